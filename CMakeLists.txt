@@ -1,0 +1,59 @@
+# ubd — upper-body detection and pose classification engine.
+# Layers (each a directory, each depends only on the ones above it):
+#   platform/  board-specific services (CPU features, arena, clock, file mapping)
+#   simd/      compute kernels: scalar reference + one file per ISA, dispatched once
+#   engine/    channels, pyramid, cascade, NMS, pose, public API (no OpenCV)
+#   models/    blob writer, importer, trainers, evaluation (offline; may use OpenCV/Eigen)
+#   bench/ tests/ toolchains/
+cmake_minimum_required(VERSION 3.22)
+project(ubd VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(UBD_SIMD "Compile the SIMD kernels (OFF = scalar reference only)" ON)
+option(UBD_BUILD_TOOLS "Build the ubd command and offline tools (needs OpenCV, Eigen, matio)" ON)
+option(UBD_BUILD_TESTS "Build the test suite" ON)
+option(UBD_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(UBD_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(UBD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Which instruction-set directories of simd/ this target can compile.
+set(UBD_ARCH_X86 OFF)
+set(UBD_ARCH_ARM OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i[3-6]86")
+  set(UBD_ARCH_X86 ON)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64|armv7|arm")
+  set(UBD_ARCH_ARM ON)
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(UBD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every header is included by its path from the repository root: "engine/channels/channels.h".
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(platform)
+add_subdirectory(simd)
+add_subdirectory(engine)
+if(UBD_BUILD_TOOLS)
+  add_subdirectory(models)
+endif()
+if(UBD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(UBD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,27 @@
+# Offline side: blob writer, toolbox importer, trainers, evaluation, plots.
+# May allocate, use threads, Eigen and OpenCV (image I/O and drawing).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui objdetect)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_library(MATIO_LIBRARY matio REQUIRED)
+find_path(MATIO_INCLUDE_DIR matio.h REQUIRED)
+
+file(GLOB UBD_OFFLINE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/format/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/importer/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/trainer/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pose/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)
+add_library(ubd_offline STATIC ${UBD_OFFLINE_SOURCES})
+target_link_libraries(ubd_offline PUBLIC ubd_engine ${OpenCV_LIBS} Eigen3::Eigen Threads::Threads ${MATIO_LIBRARY})
+target_include_directories(ubd_offline PUBLIC ${OpenCV_INCLUDE_DIRS} ${MATIO_INCLUDE_DIR})
+
+# Shipped blobs are copied next to the built executable so `ubd detect` finds them without any
+# environment (bin/models/*.ubm); `install` puts them beside the installed one.
+file(GLOB UBD_SHIPPED_BLOBS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shipped/*.ubm)
+foreach(blob ${UBD_SHIPPED_BLOBS})
+  get_filename_component(name ${blob} NAME)
+  configure_file(${blob} ${CMAKE_BINARY_DIR}/bin/models/${name} COPYONLY)
+endforeach()
+install(FILES ${UBD_SHIPPED_BLOBS} DESTINATION bin/models)

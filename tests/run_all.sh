@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Builds and runs the whole test suite: native release, ASan+UBSan, scalar-only, aarch64 and
+# armhf (NEON, under qemu-user), and a bounded libFuzzer run of the blob reader.
+# Usage: tests/run_all.sh [preset...]   (default: all of them)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+presets=("$@")
+[ ${#presets[@]} -gt 0 ] || presets=(release asan scalar aarch64 armhf fuzz)
+
+for p in "${presets[@]}"; do
+  echo "=== preset $p ==="
+  cmake --preset "$p" > /dev/null
+  cmake --build --preset "$p" -j "$jobs"
+  if [ "$p" = fuzz ]; then
+    tests/fuzz/run_fuzzers.sh build/fuzz "${UBD_FUZZ_SECONDS:-60}"
+  else
+    ctest --preset "$p" -j "$jobs"
+  fi
+done
+echo "=== all test presets passed: ${presets[*]} ==="

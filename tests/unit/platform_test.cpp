@@ -1,0 +1,78 @@
+// platform/: arena layout and measuring mode, clock, file mapping, ISA selection.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "platform/arena.h"
+#include "platform/clock.h"
+#include "platform/cpu_features.h"
+#include "platform/file_map.h"
+#include "simd/isa.h"
+#include "tests/support/test_data.h"
+
+namespace ubd {
+namespace {
+
+TEST(Arena, MeasuringCountsAlignedBlocks) {
+  Arena measure;
+  EXPECT_TRUE(measure.measuring());
+  EXPECT_EQ(measure.allocate<float>(3), nullptr);
+  EXPECT_EQ(measure.allocate<std::uint8_t>(65), nullptr);
+  EXPECT_EQ(measure.used(), 64u + 128u);
+}
+
+TEST(Arena, RealArenaAlignsAndStopsWhenFull) {
+  std::vector<std::uint8_t> buffer(Arena::with_alignment_slack(256));
+  Arena arena(buffer.data() + 1, buffer.size() - 1);  // deliberately misaligned buffer
+  float* a = arena.allocate<float>(10);
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a) % Arena::kAlign, 0u);
+  std::uint8_t* b = arena.allocate<std::uint8_t>(100);
+  ASSERT_NE(b, nullptr);
+  EXPECT_GE(b, reinterpret_cast<std::uint8_t*>(a + 10));
+  EXPECT_NE(arena.allocate<std::uint8_t>(64), nullptr);  // exactly fills the 256 bytes
+  EXPECT_EQ(arena.allocate<std::uint8_t>(64 * 3), nullptr);
+  EXPECT_TRUE(arena.exhausted());
+  EXPECT_LE(arena.used(), arena.capacity());
+}
+
+TEST(Arena, NullBufferIsExhaustedNotMeasuring) {
+  Arena arena(nullptr, 1024);
+  EXPECT_EQ(arena.allocate<float>(1), nullptr);
+  EXPECT_TRUE(arena.exhausted());
+}
+
+TEST(Clock, IsMonotonic) {
+  const auto a = monotonic_ns();
+  const auto b = monotonic_ns();
+  EXPECT_GE(b, a);
+}
+
+TEST(MappedFile, MapsAFileAndReportsErrors) {
+  MappedFile f;
+  ASSERT_TRUE(f.open(test::data_path("golden/detections_640x480.txt").c_str())) << f.error();
+  EXPECT_GT(f.size(), 0u);
+  EXPECT_EQ(f.data()[0], '5');  // the file starts with the first box's x, 577.77...
+  MappedFile missing;
+  EXPECT_FALSE(missing.open("/nonexistent/ubd.ubm"));
+  EXPECT_NE(missing.error().find("cannot open"), std::string::npos);
+}
+
+TEST(Isa, ScalarAlwaysAvailableAndForcible) {
+  const Isa before = active_isa();
+  EXPECT_TRUE(isa_available(Isa::Scalar));
+  EXPECT_TRUE(force_isa(Isa::Scalar));
+  EXPECT_EQ(active_isa(), Isa::Scalar);
+  EXPECT_TRUE(force_isa(before));
+  Isa parsed;
+  EXPECT_TRUE(parse_isa("scalar", &parsed));
+  EXPECT_EQ(parsed, Isa::Scalar);
+  EXPECT_FALSE(parse_isa("mmx", &parsed));
+#if defined(__aarch64__)
+  EXPECT_TRUE(cpu_features().neon);
+#endif
+}
+
+}  // namespace
+}  // namespace ubd

@@ -69,8 +69,11 @@ TEST(Isa, ScalarAlwaysAvailableAndForcible) {
   EXPECT_TRUE(parse_isa("scalar", &parsed));
   EXPECT_EQ(parsed, Isa::Scalar);
   EXPECT_FALSE(parse_isa("mmx", &parsed));
-#if defined(__aarch64__)
+#if defined(__ARM_NEON)
+  // Compiled for NEON (aarch64, or armv7 with -mfpu=neon): the CPU (or qemu) must report it,
+  // or the NEON kernels would silently never be tested.
   EXPECT_TRUE(cpu_features().neon);
+  EXPECT_TRUE(isa_available(Isa::Neon));
 #endif
 }
 

@@ -1,0 +1,99 @@
+#include "models/eval/evaluation.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "models/common/plot.h"
+#include "models/eval/matching.h"
+
+namespace ubd::eval {
+namespace {
+constexpr double kPlotFppiMin = 1e-3, kPlotFppiMax = 10.0;
+constexpr double kPlotMissMin = 0.05, kPlotMissMax = 1.0;
+}  // namespace
+
+std::vector<std::vector<Box>> upper_body_truth(const std::vector<AnnotatedImage>& images) {
+  std::vector<std::vector<Box>> t(images.size());
+  for (std::size_t i = 0; i < images.size(); ++i)
+    for (const auto& p : images[i].persons) t[i].push_back(upper_body_square(p));
+  return t;
+}
+
+DetectorScore score_detector(const std::string& name, const std::vector<std::vector<Detection>>& per_image,
+                             const std::vector<std::vector<Box>>& truth) {
+  std::vector<MatchedDetection> pooled;
+  int gt = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    gt += static_cast<int>(truth[i].size());
+    if (i < per_image.size()) {
+      auto m = match_detections(per_image[i], truth[i]);
+      pooled.insert(pooled.end(), m.begin(), m.end());
+    }
+  }
+  DetectorScore s;
+  s.name = name;
+  s.detections = static_cast<int>(pooled.size());
+  s.curve = miss_rate_curve(std::move(pooled), gt, static_cast<int>(truth.size()));
+  s.lamr = log_average_miss_rate(s.curve);
+  s.mr_at_0_1 = miss_rate_at(s.curve, 0.1);
+  s.mr_at_1 = miss_rate_at(s.curve, 1.0);
+  return s;
+}
+
+bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::string& title,
+                        const std::string& png_path, std::string* error) {
+  plot::LineChart chart;
+  chart.title = title;
+  chart.x_label = "false positives per image";
+  chart.y_label = "miss rate";
+  chart.log_x = chart.log_y = true;
+  chart.x_min = kPlotFppiMin;
+  chart.x_max = kPlotFppiMax;
+  chart.y_min = kPlotMissMin;
+  chart.y_max = kPlotMissMax;
+  chart.x_ticks = {1e-3, 1e-2, 1e-1, 1, 10};
+  chart.y_ticks = {0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.64, 0.8, 1};
+  std::vector<DetectorScore> sorted = scores;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.lamr < b.lamr; });
+  for (const auto& s : sorted) {
+    plot::Series series;
+    char label[160];
+    std::snprintf(label, sizeof label, "%.1f%% %s", 100 * s.lamr, s.name.c_str());
+    series.label = label;
+    // Staircase from the left edge: miss 1 until the first detection, clipped to the axes.
+    double prev_miss = 1.0;
+    series.x.push_back(kPlotFppiMin);
+    series.y.push_back(1.0);
+    for (std::size_t i = 0; i < s.curve.fppi.size(); ++i) {
+      const double f = std::max(s.curve.fppi[i], kPlotFppiMin);
+      const double m = std::max(s.curve.miss_rate[i], kPlotMissMin);
+      if (f > kPlotFppiMax) break;
+      if (m == prev_miss && i + 1 < s.curve.fppi.size()) continue;
+      series.x.push_back(f);
+      series.y.push_back(prev_miss);
+      series.x.push_back(f);
+      series.y.push_back(m);
+      prev_miss = m;
+    }
+    const double last_f = s.curve.fppi.empty() ? kPlotFppiMin : std::min(s.curve.fppi.back(), kPlotFppiMax);
+    series.x.push_back(std::max(last_f, kPlotFppiMin));
+    series.y.push_back(prev_miss);
+    chart.series.push_back(std::move(series));
+  }
+  return plot::write_line_chart(chart, png_path, error);
+}
+
+std::string score_table_markdown(const std::vector<DetectorScore>& scores) {
+  std::string t = "| detector | LAMR | MR@0.1 FPPI | MR@1 FPPI | ms/image | box mapping |\n|---|---|---|---|---|---|\n";
+  for (const auto& s : scores) {
+    char row[400];
+    char ms[32] = "-";
+    if (s.ms_per_image > 0) std::snprintf(ms, sizeof ms, "%.1f", s.ms_per_image);
+    std::snprintf(row, sizeof row, "| %s | %.1f%% | %.1f%% | %.1f%% | %s | %s |\n", s.name.c_str(), 100 * s.lamr,
+                  100 * s.mr_at_0_1, 100 * s.mr_at_1, ms, s.mapping.empty() ? "none" : s.mapping.c_str());
+    t += row;
+  }
+  return t;
+}
+
+}  // namespace ubd::eval

@@ -1,0 +1,21 @@
+// Per-ISA channel kernel tables, one accessor per instruction-set directory
+// (simd/<isa>/channel_table.cpp). Only the ones compiled into this binary exist; the
+// dispatcher (simd/channel_kernels.cpp) refers to them under UBD_HAVE_<ISA>.
+#pragma once
+
+#include "simd/channel_kernels.h"
+
+namespace ubd {
+
+const ChannelKernels& scalar_channel_kernels();
+#ifdef UBD_HAVE_SSE41
+const ChannelKernels& sse41_channel_kernels();
+#endif
+#ifdef UBD_HAVE_AVX2
+const ChannelKernels& avx2_channel_kernels();
+#endif
+#ifdef UBD_HAVE_NEON
+const ChannelKernels& neon_channel_kernels();
+#endif
+
+}  // namespace ubd

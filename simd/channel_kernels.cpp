@@ -1,0 +1,36 @@
+// Dispatch of the channel kernel tables: the scalar table always, the others when their
+// directory was compiled (UBD_HAVE_* from simd/CMakeLists.txt) and the CPU supports them.
+#include "simd/channel_kernels.h"
+
+#include "simd/channel_kernel_tables.h"
+#include "simd/scalar/channel_scalar.h"
+
+namespace ubd {
+
+const ChannelKernels& scalar_channel_kernels() {
+  static const ChannelKernels table = {
+      scalar::luv,       scalar::gray,      scalar::conv_tri,  scalar::grad_mag,
+      scalar::grad_mag_norm, scalar::grad_hist, scalar::lbp,   scalar::aggregate,
+      scalar::resample,  scalar::multiply,
+  };
+  return table;
+}
+
+const ChannelKernels& channel_kernels_for(Isa isa) {
+  switch (isa) {
+#ifdef UBD_HAVE_SSE41
+    case Isa::Sse41: return sse41_channel_kernels();
+#endif
+#ifdef UBD_HAVE_AVX2
+    case Isa::Avx2: return avx2_channel_kernels();
+#endif
+#ifdef UBD_HAVE_NEON
+    case Isa::Neon: return neon_channel_kernels();
+#endif
+    default: return scalar_channel_kernels();
+  }
+}
+
+const ChannelKernels& channel_kernels() { return channel_kernels_for(active_isa()); }
+
+}  // namespace ubd

@@ -1,0 +1,127 @@
+// Channel-feature kernels (DESIGN.md section 2): colour conversion, triangle smoothing,
+// gradients, orientation histograms, LBP, block aggregation, resampling.
+//
+// One table of function pointers per ISA; channel_kernels() returns the table of
+// active_isa(), channel_kernels_for(isa) a given one (the scalar table when that ISA has no
+// channel kernels compiled in). The scalar kernels (simd/scalar/, declared in
+// simd/scalar/channel_scalar.h) are the specification; every other table is tested against
+// them (tests/unit/channels_kernels_test.cpp and the SIMD equality tests).
+//
+// Conventions shared by every kernel:
+//  - planes are row-major float arrays; `*_stride` arguments count elements (floats for
+//    float planes, bytes for uint8 images) from one row to the next, and are >= the width;
+//  - width and height are >= 1 unless stated; nothing is allocated, all memory is the
+//    caller's (scratch sizes are given by the *_scratch_floats() helpers below);
+//  - outputs never alias inputs unless the kernel says so.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "simd/isa.h"
+
+namespace ubd {
+
+// Where R, G and B sit inside one pixel of an interleaved 8-bit image. A grey image is
+// bytes_per_pixel = 1 with r = g = b = 0 (it is then treated as R = G = B).
+struct PixelLayout {
+  int bytes_per_pixel = 3;
+  int r = 0, g = 1, b = 2;
+};
+
+// Separable resampling weights along one axis (the toolbox's imResampleMex coefficients):
+// output sample d is sum over taps t in [begin[d], begin[d+1]) of weight[t] * in[index[t]].
+// Shrinking averages the covered input area (weights sum to 1), enlarging interpolates
+// linearly between pixel centres, clamped at the borders. Built by build_resample_axis().
+struct ResampleAxis {
+  int src_len = 0;
+  int dst_len = 0;
+  const int* begin = nullptr;    // dst_len + 1 offsets into index / weight
+  const int* index = nullptr;    // input sample of each tap, in [0, src_len)
+  const float* weight = nullptr;
+};
+
+struct ChannelKernels {
+  // Interleaved uint8 pixels -> L, U, V planes (DESIGN.md section 2; cube-root LUT of
+  // luv_cube_root_table(), indexed (int)(Y * 1024)). src_stride in bytes.
+  void (*luv)(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
+              float* l, float* u, float* v, std::ptrdiff_t dst_stride);
+  // Interleaved uint8 pixels -> grey in [0,1]: (.2989360213 R + .5870430745 G + .1140209043 B) / 255
+  // (the toolbox's rgbConvert 'gray'); grey input is just divided by 255.
+  void (*gray)(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
+               float* dst, std::ptrdiff_t dst_stride);
+  // Triangle filter of integer radius r >= 1 (kernel 1 2 .. r+1 .. 2 1, normalised), first
+  // along rows then along columns, symmetric borders (x[-1] = x[0], x[-2] = x[1], ...,
+  // reflected again for planes smaller than the kernel). scratch: conv_tri_scratch_floats().
+  // dst may equal src (in place).
+  void (*conv_tri)(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
+                   int height, int radius, float* scratch);
+  // Gradient magnitude and orientation of a stack of `plane_count` planes (gradMag of the
+  // toolbox): Gx, Gy central differences / 2 inside, one-sided at the borders; each pixel
+  // takes the plane with the largest Gx^2 + Gy^2 (first plane wins ties). mag = sqrt(.),
+  // orientation in [0, pi) through grad_acos_table() (the toolbox's quantised acos).
+  // `ori` may be null (magnitude only). A flat pixel gets mag 1e-10 and orientation pi/2,
+  // as in the toolbox.
+  void (*grad_mag)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+                   float* mag, float* ori, std::ptrdiff_t dst_stride);
+  // mag = mag / (smooth + norm_const), element-wise, in place.
+  void (*grad_mag_norm)(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
+                        float norm_const);
+  // Orientation histogram aggregated over bin x bin cells (gradHist, softBin = 0): each
+  // pixel's mag / bin^2 is split linearly between the two nearest of `orient_count` bins
+  // over [0, pi) (bin k centred at k*pi/orient_count, wrapping). Output: (height/bin) rows x
+  // (width/bin) cells x orient_count planes; pixels beyond the last whole cell are ignored.
+  // The kernel overwrites (zeroes first) the output.
+  void (*grad_hist)(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,
+                    int orient_count, float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
+  // Rotation-invariant uniform LBP (P=8, R=1) of a grey plane, code/9 in [0,1]: the exact
+  // definition (neighbours, comparison, borders) is in simd/scalar/lbp.cpp.
+  void (*lbp)(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
+              std::ptrdiff_t dst_stride);
+  // dst cell (cy, cx) = multiplier * sum of the shrink x shrink block of src at
+  // (cy*shrink, cx*shrink), for cells_w x cells_h cells (src holds at least cells*shrink).
+  void (*aggregate)(const float* src, std::ptrdiff_t src_stride, int cells_w, int cells_h, int shrink,
+                    float multiplier, float* dst, std::ptrdiff_t dst_stride);
+  // dst = ratio * resample(src): first along rows with `x` (src rows of x.src_len ->
+  // x.dst_len), then along columns with `y`. scratch: resample_scratch_floats().
+  void (*resample)(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
+                   const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch);
+  // data *= factor (the pyramid's power-law correction when no resampling is needed).
+  void (*multiply)(float* data, std::ptrdiff_t stride, int width, int height, float factor);
+};
+
+const ChannelKernels& channel_kernels();             // table of active_isa()
+const ChannelKernels& channel_kernels_for(Isa isa);  // a given ISA (scalar when none)
+
+// ---- Shared constants, tables and set-up helpers (not per ISA) ----
+
+// Entries of the L lookup table: 1025 values for Y in [0,1] in steps of 1/1024, padded with
+// the last value so that (int)(Y * 1024) may overshoot a little.
+constexpr int kLuvTableSize = 1064;
+// L / 270 for Y = i / 1024 (the toolbox's lTable).
+const float* luv_cube_root_table();
+
+// The toolbox's acos table: grad_acos_table()[i] = acos(i / 10000) for i in [-10000, 10000),
+// pi (clamped to pi - 1e-6) below, 0 above; valid indices [-kAcosTableSpan, kAcosTableSpan).
+// The orientation of (gx, gy) is table[(int)(gx / |g| * 10000 * sign(gy))] (truncation).
+constexpr int kAcosTableSteps = 10000;
+constexpr int kAcosTableSpan = 10010;
+const float* grad_acos_table();  // points at the entry for 0
+
+// Scratch floats conv_tri needs for a width x height plane.
+inline std::size_t conv_tri_scratch_floats(int width, int height) {
+  return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+}
+// Taps one ResampleAxis may hold (capacity of its index / weight arrays).
+inline std::size_t resample_axis_capacity(int src_len, int dst_len) {
+  return static_cast<std::size_t>(src_len) + 2u * static_cast<std::size_t>(dst_len) + 2u;
+}
+// Fills begin (dst_len + 1 entries), index and weight (resample_axis_capacity() entries)
+// with the coefficients for resampling src_len samples to dst_len, and points `out` at them.
+void build_resample_axis(int src_len, int dst_len, int* begin, int* index, float* weight, ResampleAxis* out);
+// Scratch floats resample() needs: the row-resampled intermediate (src rows x dst columns).
+inline std::size_t resample_scratch_floats(const ResampleAxis& x, const ResampleAxis& y) {
+  return static_cast<std::size_t>(y.src_len) * static_cast<std::size_t>(x.dst_len);
+}
+
+}  // namespace ubd

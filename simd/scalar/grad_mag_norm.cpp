@@ -1,0 +1,16 @@
+// Magnitude normalisation M / (S + c), S the radius-5 triangle filter of M (computed by the
+// caller with conv_tri). The reference multiplies by an approximate reciprocal; we divide.
+#include "simd/scalar/channel_scalar.h"
+
+namespace ubd::scalar {
+
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
+                   float norm_const) {
+  for (int y = 0; y < height; ++y) {
+    float* m = mag + y * stride;
+    const float* s = smooth + y * stride;
+    for (int x = 0; x < width; ++x) m[x] = m[x] / (s[x] + norm_const);
+  }
+}
+
+}  // namespace ubd::scalar

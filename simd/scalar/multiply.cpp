@@ -1,0 +1,13 @@
+// In-place scaling of a plane (the pyramid's power-law correction (s / s_exact)^-lambda).
+#include "simd/scalar/channel_scalar.h"
+
+namespace ubd::scalar {
+
+void multiply(float* data, std::ptrdiff_t stride, int width, int height, float factor) {
+  for (int y = 0; y < height; ++y) {
+    float* row = data + y * stride;
+    for (int x = 0; x < width; ++x) row[x] *= factor;
+  }
+}
+
+}  // namespace ubd::scalar

@@ -1,0 +1,38 @@
+// Scalar reference of the depth-2 soft cascade: one window at a time, exit at the first
+// stage whose threshold the running score does not exceed.
+#include "simd/cascade_kernels.h"
+
+namespace ubd::scalar {
+
+bool cascade_depth2_window(const CascadeDepth2Tree* trees, int tree_count, const float* window, float* score) {
+  float h = 0.f;
+  for (int t = 0; t < tree_count; ++t) {
+    const CascadeDepth2Tree& tree = trees[t];
+    const int node = window[tree.offset[0]] < tree.threshold[0] ? 1 : 2;
+    const int leaf = (node - 1) * 2 + (window[tree.offset[node]] < tree.threshold[node] ? 0 : 1);
+    h += tree.leaf[leaf];
+    if (h <= tree.stage_threshold) {
+      *score = h;
+      return false;
+    }
+  }
+  *score = h;
+  return true;
+}
+
+int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
+                   int capacity) {
+  int found = 0;
+  for (int r = 0; r < grid.rows; ++r) {
+    const float* row = grid.origin + r * grid.row_step;
+    for (int c = 0; c < grid.cols; ++c) {
+      float h;
+      if (!cascade_depth2_window(trees, tree_count, row + c * grid.col_step, &h)) continue;
+      if (found < capacity) hits[found] = CascadeHit{r, c, h};
+      ++found;
+    }
+  }
+  return found;
+}
+
+}  // namespace ubd::scalar

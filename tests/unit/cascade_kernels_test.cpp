@@ -1,0 +1,185 @@
+// The soft-cascade kernels: scalar depth-2 against the general-depth walk and a hand-worked
+// case, and every compiled ISA against the scalar reference, bit-exact, on random planes
+// and trees with awkward grid widths and both contiguous and strided windows.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "simd/cascade_kernels.h"
+#include "simd/isa.h"
+
+namespace ubd {
+namespace {
+
+struct Scene {
+  int channels = 3, height = 30, width = 50;
+  int win_h = 6, win_w = 5;  // window in cells
+  std::vector<float> planes;
+  std::vector<CascadeDepth2Tree> trees;
+  // The same trees in the general layout (7 nodes each).
+  std::vector<std::uint32_t> offsets, children;
+  std::vector<float> thresholds, values, stages;
+
+  std::uint32_t offset_of(int c, int r, int x) const {
+    return static_cast<std::uint32_t>((c * height + r) * width + x);
+  }
+};
+
+Scene make_scene(unsigned seed, int tree_count, float leaf_bias) {
+  Scene s;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  s.planes.resize(static_cast<std::size_t>(s.channels) * s.height * s.width);
+  for (float& v : s.planes) v = unit(rng);
+  for (int t = 0; t < tree_count; ++t) {
+    CascadeDepth2Tree tree{};
+    for (int n = 0; n < 3; ++n) {
+      const int c = static_cast<int>(rng() % s.channels), r = static_cast<int>(rng() % s.win_h),
+                x = static_cast<int>(rng() % s.win_w);
+      tree.offset[n] = s.offset_of(c, r, x);
+      tree.threshold[n] = unit(rng);
+    }
+    for (float& l : tree.leaf) l = unit(rng) * 2.f - 1.f + leaf_bias;
+    tree.stage_threshold = -1.f;
+    s.trees.push_back(tree);
+    const std::uint32_t kids[7] = {1, 3, 5, 0, 0, 0, 0};
+    for (int n = 0; n < 7; ++n) {
+      s.offsets.push_back(n < 3 ? tree.offset[n] : 0);
+      s.thresholds.push_back(n < 3 ? tree.threshold[n] : 0.f);
+      s.children.push_back(kids[n]);
+      s.values.push_back(n >= 3 ? tree.leaf[n - 3] : 0.f);
+    }
+    s.stages.push_back(tree.stage_threshold);
+  }
+  return s;
+}
+
+CascadeGrid grid_of(const Scene& s, int col_step, int cols) {
+  CascadeGrid g;
+  g.origin = s.planes.data();
+  g.rows = s.height - s.win_h + 1;
+  g.col_step = col_step;
+  g.cols = cols;
+  g.row_step = s.width;
+  return g;
+}
+
+std::vector<CascadeHit> run(CascadeDepth2Fn fn, const Scene& s, const CascadeGrid& g) {
+  std::vector<CascadeHit> hits(static_cast<std::size_t>(g.rows) * g.cols + 1);
+  const int n = fn(s.trees.data(), static_cast<int>(s.trees.size()), g, hits.data(), static_cast<int>(hits.size()));
+  hits.resize(static_cast<std::size_t>(n));
+  return hits;
+}
+
+void expect_same(const std::vector<CascadeHit>& a, const std::vector<CascadeHit>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].row, b[i].row) << what << " hit " << i;
+    EXPECT_EQ(a[i].col, b[i].col) << what << " hit " << i;
+    EXPECT_EQ(std::memcmp(&a[i].score, &b[i].score, sizeof(float)), 0)
+        << what << " hit " << i << ": " << a[i].score << " vs " << b[i].score;
+  }
+}
+
+TEST(CascadeScalar, HandWorkedSingleTree) {
+  // Planes: channel 0 constant 0.2 except cell (0, 1) = 0.9. One tree: root tests (0,0,1) < 0.5,
+  // left child tests (0,0,0) < 0.5, right child tests (0,0,0) < 0.1.
+  Scene s;
+  s.channels = 1;
+  s.height = 2;
+  s.width = 4;
+  s.planes.assign(8, 0.2f);
+  s.planes[1] = 0.9f;
+  CascadeDepth2Tree t{};
+  t.offset[0] = 1;
+  t.offset[1] = 0;
+  t.offset[2] = 0;
+  t.threshold[0] = 0.5f;
+  t.threshold[1] = 0.5f;
+  t.threshold[2] = 0.1f;
+  t.leaf[0] = 3.f;   // root left, child left
+  t.leaf[1] = -5.f;  // root left, child right
+  t.leaf[2] = -5.f;  // root right, child left
+  t.leaf[3] = 2.f;   // root right, child right
+  t.stage_threshold = 0.f;
+  s.trees = {t};
+  CascadeGrid g;
+  g.origin = s.planes.data();
+  g.rows = 2;
+  g.cols = 3;  // window at (r, c) reads cells (r, c) and (r, c+1)
+  g.row_step = 4;
+  g.col_step = 1;
+  std::vector<CascadeHit> hits = run(scalar::cascade_depth2, s, g);
+  // (0,0): root feature 0.9 >= .5 -> right; 0.2 >= .1 -> leaf 2.0. Others: root 0.2 < .5 -> left; 0.2 or 0.9
+  // at the window origin: (0,1) origin 0.9 >= .5 -> -5 (rejected); the rest origin 0.2 -> 3.0.
+  ASSERT_EQ(hits.size(), 5u);
+  EXPECT_EQ(hits[0].row, 0);
+  EXPECT_EQ(hits[0].col, 0);
+  EXPECT_EQ(hits[0].score, 2.f);
+  EXPECT_EQ(hits[1].col, 2);
+  EXPECT_EQ(hits[1].score, 3.f);
+  for (int i = 2; i < 5; ++i) {
+    EXPECT_EQ(hits[i].row, 1);
+    EXPECT_EQ(hits[i].score, 3.f);
+  }
+}
+
+TEST(CascadeScalar, Depth2PathEqualsGeneralWalk) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Scene s = make_scene(seed, 80, seed % 2 ? 0.08f : 0.16f);
+    for (int col_step : {1, 2}) {
+      const CascadeGrid g = grid_of(s, col_step, (s.width - s.win_w) / col_step + 1);
+      CascadeGeneralModel m;
+      m.offsets = s.offsets.data();
+      m.thresholds = s.thresholds.data();
+      m.children = s.children.data();
+      m.values = s.values.data();
+      m.stage_thresholds = s.stages.data();
+      m.tree_count = static_cast<int>(s.trees.size());
+      m.nodes_per_tree = 7;
+      std::vector<CascadeHit> general(static_cast<std::size_t>(g.rows) * g.cols);
+      general.resize(static_cast<std::size_t>(
+          scalar::cascade_general(m, g, general.data(), static_cast<int>(general.size()))));
+      const std::vector<CascadeHit> fast = run(scalar::cascade_depth2, s, g);
+      expect_same(fast, general, "depth2 vs general");
+      EXPECT_GT(fast.size(), 0u) << "seed " << seed << ": test scene rejects everything";
+      EXPECT_LT(fast.size(), static_cast<std::size_t>(g.rows) * g.cols) << "seed " << seed << ": accepts all";
+    }
+  }
+}
+
+TEST(CascadeScalar, CapacityLimitsWritesNotTheCount) {
+  const Scene s = make_scene(3, 40, 0.5f);
+  const CascadeGrid g = grid_of(s, 1, s.width - s.win_w + 1);
+  const std::vector<CascadeHit> all = run(scalar::cascade_depth2, s, g);
+  ASSERT_GT(all.size(), 3u);
+  std::vector<CascadeHit> few(4, CascadeHit{-7, -7, -7.f});
+  EXPECT_EQ(scalar::cascade_depth2(s.trees.data(), 40, g, few.data(), 3), static_cast<int>(all.size()));
+  EXPECT_EQ(few[3].row, -7) << "wrote past capacity";
+}
+
+TEST(CascadeIsa, EveryIsaMatchesScalarBitExactly) {
+  int compared = 0;
+  for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    if (!isa_available(isa)) continue;
+    ++compared;
+    const CascadeKernels& k = cascade_kernels_for(isa);
+    for (unsigned seed = 10; seed < 16; ++seed) {
+      const Scene s = make_scene(seed, 120, 0.1f + 0.05f * static_cast<float>(seed % 4));
+      for (int col_step : {1, 2, 3}) {
+        const int max_cols = (s.width - s.win_w) / col_step + 1;
+        for (int cols : {1, 3, 4, 7, 8, 9, 15, 16, 17, max_cols}) {
+          if (cols > max_cols) continue;
+          const CascadeGrid g = grid_of(s, col_step, cols);
+          expect_same(run(k.depth2, s, g), run(scalar::cascade_depth2, s, g), isa_name(isa));
+        }
+      }
+    }
+  }
+  if (compared == 0) GTEST_SKIP() << "no SIMD ISA compiled in / available: scalar only";
+}
+
+}  // namespace
+}  // namespace ubd

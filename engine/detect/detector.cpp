@@ -1,0 +1,238 @@
+#include "engine/detect/detector.h"
+
+#include <cstring>
+#include <limits>
+
+#include "platform/clock.h"
+
+namespace ubd {
+namespace {
+
+// Largest number of cells (hence windows) any pyramid level can have for frames up to
+// max_w x max_h: the top level is the frame at scale 2^octave_up, plus padding, rounded up.
+std::size_t max_level_cells(const detector_blob::DetectorParams& p, int max_w, int max_h) {
+  const std::size_t up = std::size_t{1} << p.octave_up;
+  const std::size_t cells_h = (max_h * up + p.shrink - 1) / p.shrink + 2 * p.pad_h / p.shrink + 1;
+  const std::size_t cells_w = (max_w * up + p.shrink - 1) / p.shrink + 2 * p.pad_w / p.shrink + 1;
+  return cells_h * cells_w;
+}
+
+// Window grid extent along one axis of a level with `cells` cells (the toolbox's
+// ceil((cells*shrink - window + 1) / stride)); 0 when the window does not fit.
+int windows_along(int cells, int shrink, int window, int stride) {
+  const int room = cells * shrink - window + 1;
+  return room <= 0 ? 0 : (room + stride - 1) / stride;
+}
+
+}  // namespace
+
+std::size_t Detector::arena_bytes(const DetectorModel& model, int max_width, int max_height,
+                                  const DetectorLimits& limits) {
+  if (!model.valid() || max_width <= 0 || max_height <= 0 || limits.max_candidates <= 0) return 0;
+  const std::size_t pyramid_bytes =
+      Pyramid::arena_bytes(model.channel_config(), model.pyramid_config(), max_width, max_height);
+  if (pyramid_bytes == 0) return 0;
+  // Our own blocks, laid out by the same code init() runs, on a measuring arena.
+  Detector probe;
+  probe.model_ = model;
+  probe.limits_ = limits;
+  probe.max_width_ = max_width;
+  probe.max_height_ = max_height;
+  Arena measuring;
+  probe.layout_own(measuring);
+  return pyramid_bytes + measuring.used();
+}
+
+void Detector::layout_own(Arena& arena) {
+  const detector_blob::DetectorParams& p = model_.params();
+  const std::size_t nodes = static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree;
+  depth2_trees_ = nullptr;
+  node_offsets_ = nullptr;
+  if (p.tree_depth == 2)
+    depth2_trees_ = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
+  else
+    node_offsets_ = arena.allocate<std::uint32_t>(nodes);
+  const std::size_t cells = max_level_cells(p, max_width_, max_height_);
+  hit_capacity_ = cells > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
+                                                                                     : static_cast<int>(cells);
+  hits_ = arena.allocate<CascadeHit>(static_cast<std::size_t>(hit_capacity_));
+  const std::size_t m = static_cast<std::size_t>(limits_.max_candidates);
+  candidates_ = arena.allocate<Candidate>(m);
+  detections_ = arena.allocate<Detection>(m);
+  suppressed_ = arena.allocate<std::uint8_t>(m);
+}
+
+Status Detector::init(const DetectorModel& model, int max_width, int max_height, Arena& arena,
+                      const DetectorLimits& limits) {
+  ready_ = false;
+  if (!model.valid()) return Status::kBadModel;
+  if (max_width <= 0 || max_height <= 0) return Status::kBadImageSize;
+  if (limits.max_candidates <= 0) return Status::kBadConfig;
+  if (arena.measuring()) return Status::kNullPointer;
+  model_ = model;
+  limits_ = limits;
+  max_width_ = max_width;
+  max_height_ = max_height;
+  const Status s = pyramid_.init(model.channel_config(), model.pyramid_config(), max_width, max_height, arena);
+  if (s != Status::kOk) return s;
+  layout_own(arena);
+  if (arena.exhausted()) return Status::kArenaTooSmall;
+
+  const detector_blob::DetectorParams& p = model_.params();
+  nms_.type = static_cast<detector_blob::NmsType>(p.nms_type);
+  nms_.overlap_kind = static_cast<detector_blob::NmsOverlap>(p.nms_overlap_kind);
+  nms_.overlap = p.nms_overlap;
+  nms_.score_threshold = p.nms_score_threshold;
+  // Level-independent parts of the packed depth-2 trees; offsets follow per level.
+  if (depth2_trees_ != nullptr) {
+    for (int t = 0; t < p.tree_count; ++t) {
+      const std::size_t base = static_cast<std::size_t>(t) * 7;
+      CascadeDepth2Tree& tree = depth2_trees_[t];
+      for (int n = 0; n < 3; ++n) tree.threshold[n] = model_.thresholds()[base + n];
+      for (int l = 0; l < 4; ++l) tree.leaf[l] = model_.values()[base + 3 + l];
+      tree.stage_threshold = model_.stage_thresholds()[t];
+      tree.unused = 0;
+    }
+  }
+  compiled_row_stride_ = -1;
+  compiled_channel_stride_ = 0;
+  ready_ = true;
+  return Status::kOk;
+}
+
+Status Detector::init(const DetectorModel& model, int max_width, int max_height, void* buffer, std::size_t bytes,
+                      const DetectorLimits& limits) {
+  if (buffer == nullptr) return Status::kNullPointer;
+  if (bytes < arena_bytes(model, max_width, max_height, limits)) return Status::kArenaTooSmall;
+  Arena arena(buffer, bytes);
+  return init(model, max_width, max_height, arena, limits);
+}
+
+Status Detector::compile_level(const ChannelPlanes& planes) {
+  if (planes.row_stride == compiled_row_stride_ && planes.channel_stride == compiled_channel_stride_)
+    return Status::kOk;
+  const detector_blob::DetectorParams& p = model_.params();
+  const int channels = model_.channel_config().channel_count();
+  // Largest offset a feature can have must fit the kernels' 32-bit offsets.
+  const std::uint64_t largest = static_cast<std::uint64_t>(channels - 1) * planes.channel_stride +
+                                static_cast<std::uint64_t>(model_.window_cells_h() - 1) * planes.row_stride +
+                                static_cast<std::uint64_t>(model_.window_cells_w() - 1);
+  if (largest > std::numeric_limits<std::uint32_t>::max()) return Status::kFrameTooLarge;
+  const detector_blob::FeatureRef* features = model_.features();
+  auto offset_of = [&](const detector_blob::FeatureRef& f) {
+    return static_cast<std::uint32_t>(f.channel * planes.channel_stride +
+                                      static_cast<std::size_t>(f.row) * planes.row_stride + f.col);
+  };
+  if (depth2_trees_ != nullptr) {
+    for (int t = 0; t < p.tree_count; ++t)
+      for (int n = 0; n < 3; ++n) depth2_trees_[t].offset[n] = offset_of(features[static_cast<std::size_t>(t) * 7 + n]);
+  } else {
+    const std::size_t nodes = static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree;
+    for (std::size_t i = 0; i < nodes; ++i) node_offsets_[i] = model_.children()[i] ? offset_of(features[i]) : 0;
+  }
+  compiled_row_stride_ = planes.row_stride;
+  compiled_channel_stride_ = planes.channel_stride;
+  return Status::kOk;
+}
+
+Status Detector::scan_level(int level_index, int* candidate_count) {
+  const detector_blob::DetectorParams& p = model_.params();
+  const PyramidLevel& level = pyramid_.level(level_index);
+  const ChannelPlanes& planes = level.channels;
+  const int rows = windows_along(planes.height, p.shrink, p.padded_h, p.stride);
+  const int cols = windows_along(planes.width, p.shrink, p.padded_w, p.stride);
+  if (rows == 0 || cols == 0) return Status::kOk;
+  const int step = p.stride / p.shrink;
+  // The pyramid contract promises these; check rather than read out of bounds if it breaks.
+  if (planes.data == nullptr || planes.channels < model_.channel_config().channel_count() ||
+      (rows - 1) * step + model_.window_cells_h() > planes.height ||
+      (cols - 1) * step + model_.window_cells_w() > planes.width || planes.row_stride < planes.width ||
+      static_cast<std::size_t>(rows) * cols > static_cast<std::size_t>(hit_capacity_))
+    return Status::kBadConfig;
+  const Status s = compile_level(planes);
+  if (s != Status::kOk) return s;
+
+  CascadeGrid grid;
+  grid.origin = planes.data;
+  grid.rows = rows;
+  grid.cols = cols;
+  grid.row_step = static_cast<std::ptrdiff_t>(step) * planes.row_stride;
+  grid.col_step = step;
+  const CascadeKernels& kernels = cascade_kernels();
+  int found;
+  if (depth2_trees_ != nullptr) {
+    found = kernels.depth2(depth2_trees_, p.tree_count, grid, hits_, hit_capacity_);
+  } else {
+    CascadeGeneralModel m;
+    m.offsets = node_offsets_;
+    m.thresholds = model_.thresholds();
+    m.children = model_.children();
+    m.values = model_.values();
+    m.stage_thresholds = model_.stage_thresholds();
+    m.tree_count = p.tree_count;
+    m.nodes_per_tree = p.nodes_per_tree;
+    found = kernels.general(m, grid, hits_, hit_capacity_);
+  }
+
+  // Window (r, c) -> box in frame pixels, the toolbox's way: shift = (padded - model)/2 - pad.
+  const double shift_h = (p.padded_h - p.model_h) / 2.0 - p.pad_h;
+  const double shift_w = (p.padded_w - p.model_w) / 2.0 - p.pad_w;
+  const float box_w = static_cast<float>(p.model_w / static_cast<double>(level.scale));
+  const float box_h = static_cast<float>(p.model_h / static_cast<double>(level.scale));
+  for (int i = 0; i < found; ++i) {
+    if (*candidate_count >= limits_.max_candidates) return Status::kOutputTooSmall;
+    const CascadeHit& hit = hits_[i];
+    Candidate& c = candidates_[(*candidate_count)++];
+    c.detection.box.x = static_cast<float>((hit.col * static_cast<double>(p.stride) + shift_w) / level.scale_w);
+    c.detection.box.y = static_cast<float>((hit.row * static_cast<double>(p.stride) + shift_h) / level.scale_h);
+    c.detection.box.w = box_w;
+    c.detection.box.h = box_h;
+    c.detection.score = hit.score;
+    // The toolbox emits level by level, column-major within a level.
+    c.order = (static_cast<std::uint64_t>(level_index) << 42) | (static_cast<std::uint64_t>(hit.col) << 21) |
+              static_cast<std::uint64_t>(hit.row);
+  }
+  return Status::kOk;
+}
+
+Status Detector::detect(const ImageView& frame, Detections* out, const DetectOptions& options) {
+  if (out == nullptr) return Status::kNullPointer;
+  out->items = detections_;
+  out->count = 0;
+  if (!ready_) return Status::kNotInitialised;
+  Status s = validate(frame);
+  if (s != Status::kOk) return s;
+  if (frame.width > max_width_ || frame.height > max_height_) return Status::kFrameTooLarge;
+
+  const double t0 = monotonic_ms();
+  s = pyramid_.compute(frame);
+  const double t1 = monotonic_ms();
+  last_pyramid_ms_ = t1 - t0;
+  if (s != Status::kOk) return s;
+
+  int candidates = 0;
+  for (int i = 0; i < pyramid_.level_count(); ++i)
+    if ((s = scan_level(i, &candidates)) != Status::kOk) return s;
+  NmsParams nms = nms_;
+  if (!options.nms) nms.type = detector_blob::NmsType::kNone;
+  const int kept = non_max_suppression(candidates_, candidates, nms, suppressed_);
+  for (int i = 0; i < kept; ++i) detections_[i] = candidates_[i].detection;
+  out->count = kept;
+  last_cascade_ms_ = monotonic_ms() - t1;
+  return Status::kOk;
+}
+
+Status Detector::detect(const ImageView& frame, Detection* out, int capacity, int* count,
+                        const DetectOptions& options) {
+  if (out == nullptr || count == nullptr) return Status::kNullPointer;
+  *count = 0;
+  Detections found;
+  const Status s = detect(frame, &found, options);
+  if (s != Status::kOk) return s;
+  *count = found.count;
+  if (found.count > capacity) return Status::kOutputTooSmall;
+  std::memcpy(out, found.items, sizeof(Detection) * static_cast<std::size_t>(found.count));
+  return Status::kOk;
+}
+
+}  // namespace ubd

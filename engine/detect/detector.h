@@ -1,0 +1,108 @@
+// The detector API: ACF channel pyramid + soft cascade + NMS over one frame.
+//
+// USAGE
+//   DetectorModel model;                       // a view of the blob; the blob bytes must outlive it
+//   if (model.open(blob, blob_size) != Status::kOk) puts(model.error());
+//   std::size_t bytes = Detector::arena_bytes(model, 640, 480);   // known before anything runs
+//   std::vector<std::uint8_t> buffer(bytes);                      // or a static array
+//   Detector det;
+//   det.init(model, 640, 480, buffer.data(), buffer.size());
+//   Detections found;
+//   det.detect(frame, &found);      // any frame up to 640x480; no heap allocation, ever
+//   for (int i = 0; i < found.count; ++i) use(found.items[i]);   // valid until the next detect()
+//
+// Boxes follow the toolbox's convention (0-based continuous pixels, top-left corner, box size
+// = model size / scale; see tests/golden/README.md), scores are cascade sums, sorted by score.
+//
+// THREADS: a Detector owns mutable working memory (pyramid, candidate lists), so one Detector
+// object must be used by one thread at a time. To detect on several threads, give each its own
+// Detector (and arena); they may share one DetectorModel and blob, which are read-only.
+// The kernels' ISA is the one active (simd/isa.h) when detect() runs.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "engine/channels/pyramid.h"
+#include "engine/core/box.h"
+#include "engine/core/image_view.h"
+#include "engine/core/status.h"
+#include "engine/detect/detector_model.h"
+#include "engine/detect/nms.h"
+#include "platform/arena.h"
+#include "simd/cascade_kernels.h"
+
+namespace ubd {
+
+struct DetectorLimits {
+  // Windows that may pass the cascade in one frame (before NMS). A realistic model passes a
+  // few hundred on a busy frame; exceeding the limit makes detect() return kOutputTooSmall.
+  int max_candidates = 8192;
+};
+
+struct DetectOptions {
+  bool nms = true;  // false: every window that passed the cascade (the toolbox with pNms.type 'none')
+};
+
+struct Detections {
+  const Detection* items = nullptr;
+  int count = 0;
+};
+
+class Detector {
+ public:
+  // Exact arena bytes for `model` and frames up to max_width x max_height (alignment slack
+  // included); 0 when the model is invalid or the size impossible.
+  static std::size_t arena_bytes(const DetectorModel& model, int max_width, int max_height,
+                                 const DetectorLimits& limits = DetectorLimits());
+
+  Status init(const DetectorModel& model, int max_width, int max_height, Arena& arena,
+              const DetectorLimits& limits = DetectorLimits());
+  // Same, over a caller buffer of at least arena_bytes().
+  Status init(const DetectorModel& model, int max_width, int max_height, void* buffer, std::size_t bytes,
+              const DetectorLimits& limits = DetectorLimits());
+
+  // Detections into memory owned by the detector (valid until the next detect()).
+  Status detect(const ImageView& frame, Detections* out, const DetectOptions& options = DetectOptions());
+  // Detections copied into the caller's array; kOutputTooSmall (with *count = the number
+  // found) when it holds fewer than found.
+  Status detect(const ImageView& frame, Detection* out, int capacity, int* count,
+                const DetectOptions& options = DetectOptions());
+
+  bool ready() const { return ready_; }
+  const DetectorModel& model() const { return model_; }
+  const Pyramid& pyramid() const { return pyramid_; }
+  // Milliseconds of the last detect() spent in the pyramid and in cascade + NMS.
+  double last_pyramid_ms() const { return last_pyramid_ms_; }
+  double last_cascade_ms() const { return last_cascade_ms_; }
+
+ private:
+  // Carves the detector's own blocks (not the pyramid's) from `arena`; the same code sizes
+  // them on a measuring arena in arena_bytes().
+  void layout_own(Arena& arena);
+  Status compile_level(const ChannelPlanes& planes);
+  Status scan_level(int level_index, int* candidate_count);
+
+  DetectorModel model_;
+  DetectorLimits limits_;
+  int max_width_ = 0;
+  int max_height_ = 0;
+  Pyramid pyramid_;
+  NmsParams nms_;
+
+  // Working memory (arena): per-level tree offsets, the level's hits, the frame's candidates.
+  CascadeDepth2Tree* depth2_trees_ = nullptr;  // depth-2 models
+  std::uint32_t* node_offsets_ = nullptr;      // general models
+  int hit_capacity_ = 0;
+  CascadeHit* hits_ = nullptr;
+  Candidate* candidates_ = nullptr;
+  Detection* detections_ = nullptr;
+  std::uint8_t* suppressed_ = nullptr;
+  int compiled_row_stride_ = -1;
+  std::size_t compiled_channel_stride_ = 0;
+  bool ready_ = false;
+  double last_pyramid_ms_ = 0;
+  double last_cascade_ms_ = 0;
+};
+
+}  // namespace ubd

@@ -1,0 +1,36 @@
+// Non-maximum suppression of detection candidates (DESIGN.md section 4, the toolbox's bbNms
+// 'maxg'): sorted by score, a box suppresses every lower-scored box it overlaps by more than
+// `overlap`, where overlap = intersection / area of the smaller box (or / union); a box that
+// is suppressed suppresses nothing. In place, no allocation.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/core/box.h"
+#include "engine/detect/detector_format.h"
+
+namespace ubd {
+
+struct NmsParams {
+  detector_blob::NmsType type = detector_blob::NmsType::kGreedyMax;
+  detector_blob::NmsOverlap overlap_kind = detector_blob::NmsOverlap::kMin;
+  float overlap = 0.65f;
+  float score_threshold = -1e30f;  // candidates scoring <= this are dropped first
+};
+
+// A detection plus the position at which the toolbox would have produced it, so ties in
+// score are broken exactly as its stable sort does (and identically on every ISA).
+struct Candidate {
+  Detection detection;
+  std::uint64_t order;
+};
+
+// Sorts candidates[0, count) by score (descending, ties by order), drops those at or below
+// the threshold, suppresses, and compacts the kept ones to the front in score order.
+// Returns how many were kept. `suppressed` is caller scratch of at least `count` bytes.
+int non_max_suppression(Candidate* candidates, int count, const NmsParams& params, std::uint8_t* suppressed);
+
+// intersection / (smaller area) or / union; 0 when the boxes do not overlap.
+double box_overlap(const Box& a, const Box& b, detector_blob::NmsOverlap kind);
+
+}  // namespace ubd

@@ -1,0 +1,52 @@
+// `ubd import-toolbox MODEL.mat OUT.ubm`: converts a toolbox ACF detector into a ubd blob.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "engine/cli/command.h"
+#include "models/format/detector_blob.h"
+#include "models/importer/toolbox_importer.h"
+
+namespace {
+
+int run_import_toolbox(int argc, char** argv) {
+  if (argc != 3 || std::strcmp(argv[1], "--help") == 0) {
+    std::fprintf(stderr,
+                 "usage: ubd import-toolbox MODEL.mat OUT.ubm\n"
+                 "  converts a detector trained by Dollar's toolbox (acfTrain; MAT v5 struct `detector`)\n"
+                 "  into a ubd detector blob (models/format/BLOB_FORMAT.md)\n");
+    return argc == 2 && std::strcmp(argv[1], "--help") == 0 ? 0 : 2;
+  }
+  ubd::DetectorModelData model;
+  ubd::ToolboxImportReport report;
+  std::string error;
+  if (!ubd::import_toolbox_detector(argv[1], &model, &report, &error)) {
+    std::fprintf(stderr, "ubd import-toolbox: %s\n", error.c_str());
+    return 1;
+  }
+  const std::vector<std::uint8_t> blob = ubd::build_detector_blob(model, &error);
+  if (blob.empty()) {
+    std::fprintf(stderr, "ubd import-toolbox: the imported model is invalid: %s\n", error.c_str());
+    return 1;
+  }
+  FILE* f = std::fopen(argv[2], "wb");
+  const bool ok = f != nullptr && std::fwrite(blob.data(), 1, blob.size(), f) == blob.size();
+  if (f != nullptr && std::fclose(f) != 0) return 1;
+  if (!ok) {
+    std::fprintf(stderr, "ubd import-toolbox: cannot write %s\n", argv[2]);
+    return 1;
+  }
+  const auto& p = model.params;
+  std::printf("%s: %d trees of %d nodes (%s), window %dx%d padded %dx%d, stride %d, shrink %d -> %s (%zu bytes)\n",
+              report.name.empty() ? argv[1] : report.name.c_str(), report.trees, report.nodes_per_tree,
+              report.depth == 2 ? "depth 2" : "general depth", p.model_h, p.model_w, p.padded_h, p.padded_w, p.stride,
+              p.shrink, argv[2], blob.size());
+  return 0;
+}
+
+}  // namespace
+
+// Registered by hand: the command name has a hyphen, which UBD_COMMAND's identifier cannot.
+static const int registered_import_toolbox = ubd::cli::register_command(
+    "import-toolbox", "convert a toolbox ACF detector (.mat) into a ubd blob", run_import_toolbox);

@@ -1,0 +1,77 @@
+#include "engine/pose/crop_resize.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ubd {
+namespace {
+
+// Grey value (0..255, float) of frame pixel (x, y); x, y already clamped.
+inline float grey_at(const ImageView& f, int x, int y) {
+  const std::uint8_t* p = f.row(y) + static_cast<std::ptrdiff_t>(x) * bytes_per_pixel(f.format);
+  switch (f.format) {
+    case PixelFormat::kGray8: return p[0];
+    case PixelFormat::kRgb8:
+    case PixelFormat::kRgba8: return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
+    case PixelFormat::kBgr8:
+    case PixelFormat::kBgra8: return 0.299f * p[2] + 0.587f * p[1] + 0.114f * p[0];
+  }
+  return 0.0f;
+}
+
+}  // namespace
+
+Status validate_pose_box(const ImageView& frame, const Box& box) {
+  const Status s = validate(frame);
+  if (s != Status::kOk) return s;
+  if (!std::isfinite(box.x) || !std::isfinite(box.y) || !std::isfinite(box.w) || !std::isfinite(box.h))
+    return Status::kBadBox;
+  if (box.w < kMinPoseBoxSide || box.h < kMinPoseBoxSide) return Status::kBadBox;
+  const double ix = std::min<double>(box.x + box.w, frame.width) - std::max<double>(box.x, 0.0);
+  const double iy = std::min<double>(box.y + box.h, frame.height) - std::max<double>(box.y, 0.0);
+  if (ix <= 0 || iy <= 0) return Status::kBadBox;
+  if (ix * iy < kMinPoseBoxInside * static_cast<double>(box.w) * box.h) return Status::kBadBox;
+  return Status::kOk;
+}
+
+Status crop_resize_grey(const ImageView& frame, const Box& box, int n, std::uint8_t* out) {
+  if (out == nullptr) return Status::kNullPointer;
+  if (n < 1) return Status::kBadConfig;
+  const Status s = validate_pose_box(frame, box);
+  if (s != Status::kOk) return s;
+  const float step_x = box.w / static_cast<float>(n), step_y = box.h / static_cast<float>(n);
+  for (int i = 0; i < n; ++i) {
+    // Clamped before the int conversion: far-away sample points only ever read the border.
+    const float sy = std::clamp(box.y + (static_cast<float>(i) + 0.5f) * step_y - 0.5f, -1.0f,
+                                static_cast<float>(frame.height));
+    const float fy = std::floor(sy);
+    const float wy = sy - fy;
+    const int y0 = std::clamp(static_cast<int>(fy), 0, frame.height - 1);
+    const int y1 = std::clamp(static_cast<int>(fy) + 1, 0, frame.height - 1);
+    for (int j = 0; j < n; ++j) {
+      const float sx = std::clamp(box.x + (static_cast<float>(j) + 0.5f) * step_x - 0.5f, -1.0f,
+                                  static_cast<float>(frame.width));
+      const float fx = std::floor(sx);
+      const float wx = sx - fx;
+      const int x0 = std::clamp(static_cast<int>(fx), 0, frame.width - 1);
+      const int x1 = std::clamp(static_cast<int>(fx) + 1, 0, frame.width - 1);
+      const float top = (1 - wx) * grey_at(frame, x0, y0) + wx * grey_at(frame, x1, y0);
+      const float bottom = (1 - wx) * grey_at(frame, x0, y1) + wx * grey_at(frame, x1, y1);
+      const float v = (1 - wy) * top + wy * bottom;
+      out[i * n + j] = static_cast<std::uint8_t>(std::clamp(v + 0.5f, 0.0f, 255.0f));
+    }
+  }
+  return Status::kOk;
+}
+
+void halve_grey(const std::uint8_t* in, int n, std::uint8_t* out) {
+  const int h = n / 2;
+  for (int i = 0; i < h; ++i)
+    for (int j = 0; j < h; ++j) {
+      const int sum = in[(2 * i) * n + 2 * j] + in[(2 * i) * n + 2 * j + 1] + in[(2 * i + 1) * n + 2 * j] +
+                      in[(2 * i + 1) * n + 2 * j + 1];
+      out[i * h + j] = static_cast<std::uint8_t>((sum + 2) / 4);
+    }
+}
+
+}  // namespace ubd

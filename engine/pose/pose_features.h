@@ -1,0 +1,56 @@
+// Feature vector of one upper-body box: crop + resample to 64x64 grey, then either the
+// multi-level HOG baseline or the ACF channels of a Table 1 set (single or multiscale),
+// concatenated channel by channel (channel, cell row, cell column) and scale by scale
+// (64, 32, 16 px), finally L2-normalised (the SRC dictionary columns are unit vectors, so
+// the query is one too). The same code makes the training columns offline and the query at
+// run time, so the two cannot drift.
+//
+// USAGE
+//   PoseFeatureSpec spec{PoseFeatureKind::kGmHogLbp, true};
+//   std::vector<std::uint8_t> buf(PoseFeatureExtractor::arena_bytes(spec));   // once
+//   Arena arena(buf.data(), buf.size());
+//   PoseFeatureExtractor fx;  fx.init(spec, arena);
+//   std::vector<float> y(fx.dims());  fx.compute(frame, box, y.data());     // no allocation
+// One extractor per thread.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "engine/channels/channels.h"
+#include "engine/core/box.h"
+#include "engine/core/image_view.h"
+#include "engine/core/status.h"
+#include "engine/pose/pose_feature_set.h"
+#include "platform/arena.h"
+
+namespace ubd {
+
+class PoseFeatureExtractor {
+ public:
+  // Exact bytes init() takes from an arena (alignment slack for one buffer included).
+  static std::size_t arena_bytes(const PoseFeatureSpec& spec);
+
+  Status init(const PoseFeatureSpec& spec, Arena& arena);
+  // Writes dims() floats to `out`. kBadBox for boxes validate_pose_box() rejects.
+  Status compute(const ImageView& frame, const Box& box, float* out);
+  // Same, from an already cropped 64x64 grey image (used by tests and mirroring offline).
+  Status compute_from_crop(const std::uint8_t* grey64, float* out);
+
+  int dims() const { return dims_; }
+  const PoseFeatureSpec& spec() const { return spec_; }
+  // The 64x64 grey crop of the last compute() (for drawing/debugging).
+  const std::uint8_t* last_crop() const { return crops_[0]; }
+
+ private:
+  Status layout(const PoseFeatureSpec& spec, Arena& arena);
+
+  PoseFeatureSpec spec_;
+  int dims_ = 0;
+  bool ready_ = false;
+  std::uint8_t* crops_[kPoseScaleCount] = {};  // 64, 32, 16 px grey crops
+  float* hog_scratch_ = nullptr;
+  ChannelComputer channels_[kPoseScaleCount];
+};
+
+}  // namespace ubd

@@ -1,0 +1,70 @@
+#include "engine/pose/pose_model.h"
+
+#include <cmath>
+
+namespace ubd {
+
+Status PoseModel::open(const void* data, std::size_t size) {
+  params_ = nullptr;
+  Status s = reader_.open(data, size, blob::kKindPoseClassifier);
+  if (s != Status::kOk) return s;
+
+  const PoseModelParams* p = nullptr;
+  std::size_t n = 0;
+  if ((s = reader_.section_array(kPoseSectionParams, &p, &n)) != Status::kOk) return s;
+  if (n != 1) return reader_.fail("pose params: %zu records, expected 1", n);
+  if (p->feature_kind >= static_cast<std::uint32_t>(kPoseFeatureKindCount))
+    return reader_.fail("pose params: unknown feature kind %u", p->feature_kind);
+  if (p->multiscale > 1) return reader_.fail("pose params: multiscale flag %u", p->multiscale);
+  const PoseFeatureSpec spec{static_cast<PoseFeatureKind>(p->feature_kind), p->multiscale != 0};
+  if (!pose_feature_spec_valid(spec)) return reader_.fail("pose params: HOG has no multiscale variant");
+  if (p->dims != static_cast<std::uint32_t>(pose_feature_dims(spec)))
+    return reader_.fail("pose params: %u dims, feature set %s has %d", p->dims, pose_feature_name(spec),
+                        pose_feature_dims(spec));
+  if (p->class_count != kPoseClassCount) return reader_.fail("pose params: %u classes, expected 8", p->class_count);
+  if (p->solver != kPoseSolverPinv) return reader_.fail("pose params: unknown solver %u", p->solver);
+  if (p->crop_size != kPoseCropSize) return reader_.fail("pose params: crop size %u, expected 64", p->crop_size);
+  if (spec.kind != PoseFeatureKind::kHog) {
+    // The engine computes these channels with its fixed pose configuration: a blob trained
+    // with other constants would be silently wrong, so it is refused.
+    const ChannelConfig cfg = pose_channel_config(spec.kind);
+    if (p->shrink != static_cast<std::uint32_t>(cfg.shrink)) return reader_.fail("pose params: shrink %u", p->shrink);
+    if (p->norm_radius != static_cast<std::uint32_t>(cfg.norm_radius) || !(std::fabs(p->norm_const - cfg.norm_const) < 1e-7f))
+      return reader_.fail("pose params: magnitude normalisation differs from the engine's");
+    if (cfg.lbp && p->lbp_riu2 != 1) return reader_.fail("pose params: unknown LBP definition %u", p->lbp_riu2);
+  }
+  if (p->atoms == 0 || p->atoms > kPoseMaxAtoms) return reader_.fail("pose params: %u atoms", p->atoms);
+  if (p->rank == 0 || p->rank > p->atoms || p->rank > p->dims)
+    return reader_.fail("pose params: rank %u outside [1, min(atoms %u, dims %u)]", p->rank, p->atoms, p->dims);
+
+  const float* proj = nullptr;
+  if ((s = reader_.section_array(kPoseSectionProjection, &proj, &n)) != Status::kOk) return s;
+  if (n != static_cast<std::size_t>(p->rank) * p->dims)
+    return reader_.fail("pose projection: %zu floats, expected rank*dims = %zu", n,
+                        static_cast<std::size_t>(p->rank) * p->dims);
+  const float* expa = nullptr;
+  if ((s = reader_.section_array(kPoseSectionExpansion, &expa, &n)) != Status::kOk) return s;
+  if (n != static_cast<std::size_t>(p->atoms) * p->rank)
+    return reader_.fail("pose expansion: %zu floats, expected atoms*rank = %zu", n,
+                        static_cast<std::size_t>(p->atoms) * p->rank);
+  const std::uint32_t* ranges = nullptr;
+  if ((s = reader_.section_array(kPoseSectionClassRanges, &ranges, &n)) != Status::kOk) return s;
+  if (n != kPoseClassCount + 1) return reader_.fail("pose class ranges: %zu entries, expected 9", n);
+  if (ranges[0] != 0 || ranges[kPoseClassCount] != p->atoms)
+    return reader_.fail("pose class ranges must run from 0 to atoms (%u)", p->atoms);
+  for (int k = 0; k < kPoseClassCount; ++k)
+    if (ranges[k + 1] < ranges[k]) return reader_.fail("pose class ranges decrease at class %d", k);
+  // Non-finite weights would turn every score into NaN: check once here, never at run time.
+  for (std::size_t i = 0; i < static_cast<std::size_t>(p->rank) * p->dims; ++i)
+    if (!std::isfinite(proj[i])) return reader_.fail("pose projection: non-finite value at %zu", i);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(p->atoms) * p->rank; ++i)
+    if (!std::isfinite(expa[i])) return reader_.fail("pose expansion: non-finite value at %zu", i);
+
+  params_ = p;
+  projection_ = proj;
+  expansion_ = expa;
+  class_ranges_ = ranges;
+  return Status::kOk;
+}
+
+}  // namespace ubd

@@ -1,0 +1,72 @@
+// View of a pose-classifier blob (model kind blob::kKindPoseClassifier), used in place.
+// Sections (models/format/POSE_BLOB.md is the spec):
+//   kPoseSectionParams      1 x PoseModelParams
+//   kPoseSectionProjection  rank x dims floats, row-major: C
+//   kPoseSectionExpansion   atoms x rank floats, row-major: B
+//   kPoseSectionClassRanges 9 x u32: atoms of class k are [ranges[k], ranges[k+1])
+// The SRC coefficients of a query y (the L2-normalised feature vector) are a = B (C y):
+// B C is the pseudoinverse of the dictionary F (minimum-norm solution of F a = y), stored
+// factored as V_r S_r^-1 and U_r^T of F's SVD; with rank < min(dims, atoms) it is the
+// truncated (regularised) pseudoinverse. Class score = sum of a over the class / |a|_1.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "engine/blob/blob_reader.h"
+#include "engine/core/status.h"
+#include "engine/pose/pose_class.h"
+#include "engine/pose/pose_feature_set.h"
+
+namespace ubd {
+
+constexpr std::uint32_t kPoseSectionParams = 1;
+constexpr std::uint32_t kPoseSectionProjection = 2;
+constexpr std::uint32_t kPoseSectionExpansion = 3;
+constexpr std::uint32_t kPoseSectionClassRanges = 4;
+
+constexpr std::uint32_t kPoseSolverPinv = 1;  // the only run-time solver of format version 1
+constexpr std::uint32_t kPoseMaxDims = 1u << 16;
+constexpr std::uint32_t kPoseMaxAtoms = 1u << 20;
+
+struct PoseModelParams {
+  std::uint32_t feature_kind;   // PoseFeatureKind
+  std::uint32_t multiscale;     // 0 or 1
+  std::uint32_t dims;           // feature length; must equal pose_feature_dims()
+  std::uint32_t class_count;    // 8
+  std::uint32_t atoms;          // dictionary columns
+  std::uint32_t rank;           // rows of the projection C
+  std::uint32_t solver;         // kPoseSolverPinv
+  std::uint32_t crop_size;      // 64
+  std::uint32_t shrink;         // 4 (ACF kinds)
+  std::uint32_t lbp_riu2;       // 1: LBP channel is the riu2 code / 9 (P=8, R=1) as in channel_config.h
+  float norm_const;             // gradient magnitude normalisation constant (0.005)
+  std::uint32_t norm_radius;    // its triangle radius (5)
+  std::uint32_t reserved[4];
+};
+static_assert(sizeof(PoseModelParams) == 64, "params layout");
+
+class PoseModel {
+ public:
+  // Validates the blob and every pose section; kBadModel with error() on failure.
+  Status open(const void* data, std::size_t size);
+
+  bool valid() const { return params_ != nullptr; }
+  const char* error() const { return reader_.error(); }
+  const PoseModelParams& params() const { return *params_; }
+  PoseFeatureSpec feature_spec() const {
+    return PoseFeatureSpec{static_cast<PoseFeatureKind>(params_->feature_kind), params_->multiscale != 0};
+  }
+  const float* projection() const { return projection_; }
+  const float* expansion() const { return expansion_; }
+  const std::uint32_t* class_ranges() const { return class_ranges_; }
+
+ private:
+  BlobReader reader_;
+  const PoseModelParams* params_ = nullptr;
+  const float* projection_ = nullptr;
+  const float* expansion_ = nullptr;
+  const std::uint32_t* class_ranges_ = nullptr;
+};
+
+}  // namespace ubd

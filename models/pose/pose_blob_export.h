@@ -1,0 +1,19 @@
+// Writes a pose-classifier blob (models/format/POSE_BLOB.md) from a dictionary's factored
+// pseudoinverse, in the container of models/format/blob_writer.h.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/pose/pose_feature_set.h"
+#include "models/pose/src_classifier.h"
+
+namespace ubd::pose {
+
+std::vector<std::uint8_t> pose_blob_bytes(const PoseFeatureSpec& spec, const Dictionary& dict,
+                                          const PinvFactors& factors);
+bool write_pose_blob(const std::string& path, const PoseFeatureSpec& spec, const Dictionary& dict,
+                     const PinvFactors& factors, std::string* error);
+
+}  // namespace ubd::pose

@@ -1,0 +1,108 @@
+#include "models/pose/pose_experiment.h"
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <sstream>
+
+namespace ubd::pose {
+
+bool parse_mix(const std::string& text, MixOptions* mix) {
+  mix->inria = mix->viper = mix->mit = false;
+  std::stringstream ss(text);
+  std::string name;
+  while (std::getline(ss, name, '+')) {
+    if (name == "inria") mix->inria = true;
+    else if (name == "viper") mix->viper = true;
+    else if (name == "mit") mix->mit = true;
+    else return false;
+  }
+  return mix->inria || mix->viper || mix->mit;
+}
+
+std::string mix_name(const MixOptions& mix) {
+  std::string s;
+  auto add = [&](bool on, const char* n) {
+    if (!on) return;
+    if (!s.empty()) s += "+";
+    s += n;
+  };
+  add(mix.inria, "inria");
+  add(mix.viper, "viper");
+  add(mix.mit, "mit");
+  if (mix.mirror) s += " (+mirrors)";
+  s += mix.per_class > 0 ? ", <=" + std::to_string(mix.per_class) + "/class" : ", all";
+  return s;
+}
+
+bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
+  std::vector<PoseSample> train, test;
+  if (o.tud_root.empty()) {
+    if (!read_inria_pose(o.data_root, 0, &train, error)) return false;
+    if (!read_viper_pose(o.data_root, max_group(train) + 1, &train, error)) return false;
+    if (!read_mit_pose(o.data_root, max_group(train) + 1, &train, error)) return false;
+    if (!read_pennfudan_dev_pose(o.data_root, max_group(train) + 1, &test, error)) return false;
+    data->test_name = "pennfudan-dev";
+  } else {
+    // The paper's protocol: train on train (+validate), report on test.
+    if (!read_tud_split(o.tud_root, TudSplit::kTrain, o.tud_map, 0, &train, error)) return false;
+    if (!read_tud_split(o.tud_root, TudSplit::kValidate, o.tud_map, max_group(train) + 1, &train, error)) return false;
+    if (!read_tud_split(o.tud_root, TudSplit::kTest, o.tud_map, max_group(train) + 1, &test, error)) return false;
+    data->test_name = "tud-test";
+  }
+  add_mirrors(&train);
+  data->samples = train;
+  for (const auto& s : test) {
+    data->test.push_back(data->samples.size());
+    data->samples.push_back(s);
+  }
+  data->labels.clear();
+  for (const auto& s : data->samples) data->labels.push_back(s.label);
+  return make_crops(data->samples, o.threads, &data->crops, error);
+}
+
+std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& mix,
+                                       const std::vector<int>& excluded_groups) {
+  const std::set<int> excluded(excluded_groups.begin(), excluded_groups.end());
+  const std::set<std::size_t> test(data.test.begin(), data.test.end());
+  std::vector<std::vector<std::size_t>> by_class(kPoseClassCount);
+  for (std::size_t i = 0; i < data.samples.size(); ++i) {
+    const PoseSample& s = data.samples[i];
+    if (test.count(i) || excluded.count(s.group)) continue;
+    if (s.mirrored && !mix.mirror) continue;
+    const bool wanted = s.source == PoseSource::kTud || (s.source == PoseSource::kInria && mix.inria) ||
+                        (s.source == PoseSource::kViper && mix.viper) || (s.source == PoseSource::kMit && mix.mit);
+    if (wanted) by_class[s.label].push_back(i);
+  }
+  std::mt19937 rng(mix.seed);
+  std::vector<std::size_t> pool;
+  for (auto& members : by_class) {
+    std::shuffle(members.begin(), members.end(), rng);
+    if (mix.per_class > 0 && members.size() > static_cast<std::size_t>(mix.per_class))
+      members.resize(mix.per_class);
+    pool.insert(pool.end(), members.begin(), members.end());
+  }
+  return pool;
+}
+
+Eigen::MatrixXf select_columns(const Eigen::MatrixXf& m, const std::vector<std::size_t>& idx) {
+  Eigen::MatrixXf out(m.rows(), static_cast<Eigen::Index>(idx.size()));
+  for (std::size_t j = 0; j < idx.size(); ++j) out.col(static_cast<Eigen::Index>(j)) = m.col(static_cast<Eigen::Index>(idx[j]));
+  return out;
+}
+
+RunResult run_src(const Eigen::MatrixXf& features, const PoseData& data, const std::vector<std::size_t>& train,
+                  const std::vector<std::size_t>& test, const SolverOptions& solver) {
+  RunResult r;
+  const Dictionary dict = build_dictionary(features, data.labels, train);
+  const Eigen::MatrixXf queries = select_columns(features, test);
+  for (std::size_t i : test) r.truth.push_back(data.labels[i]);
+  const PinvFactors f = pseudoinverse_factors(dict, solver.pinv_rank);
+  r.pinv = src_labels(dict, solve_pinv(f, queries));
+  if (solver.run_lasso) r.lasso = src_labels(dict, solve_lasso(dict, queries, solver.lasso, solver.threads));
+  r.atoms = dict.size();
+  r.rank = f.rank();
+  return r;
+}
+
+}  // namespace ubd::pose

@@ -1,0 +1,68 @@
+// The pose experiments shared by `ubd train-pose` and `ubd eval-pose`: load every labelled
+// source once (crops cached), pick training pools by data mix and per-class cap, train the
+// two SRC variants and score a test set.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/pose/pose_feature_set.h"
+#include "models/pose/pose_crops.h"
+#include "models/pose/pose_metrics.h"
+#include "models/pose/pose_samples.h"
+#include "models/pose/src_classifier.h"
+#include "models/pose/tud_multiview.h"
+
+namespace ubd::pose {
+
+struct MixOptions {
+  bool inria = true, viper = true, mit = false;
+  bool mirror = true;       // add the mirror image of every training crop (E<->W, ...)
+  int per_class = 400;      // dictionary columns per class at most (0 = all)
+  unsigned seed = 1;
+};
+// "inria+viper+mit" -> flags; false on an unknown name.
+bool parse_mix(const std::string& text, MixOptions* mix);
+std::string mix_name(const MixOptions& mix);
+
+struct PoseData {
+  std::vector<PoseSample> samples;  // training sources (originals and mirrors), then test samples
+  CropSet crops;
+  std::vector<int> labels;
+  std::vector<std::size_t> test;    // indices of the evaluation samples (never mirrored)
+  std::string test_name;            // "pennfudan-dev" or "tud-test"
+};
+
+struct DataOptions {
+  std::string data_root = "../shared/data";
+  std::string tud_root;             // when set: train on TUD train+validate, test on TUD test
+  TudClassMap tud_map = default_tud_class_map();
+  int threads = 2;
+};
+bool load_pose_data(const DataOptions& options, PoseData* data, std::string* error);
+
+// Training indices for a mix: all candidates of the chosen sources (mirrors when asked),
+// excluding samples whose group is in `excluded_groups`, then at most per_class per class.
+std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& mix,
+                                       const std::vector<int>& excluded_groups = {});
+
+struct SolverOptions {
+  LassoOptions lasso;
+  int pinv_rank = 0;  // 0: full numerical rank
+  bool run_lasso = true;
+  int threads = 2;
+};
+
+struct RunResult {
+  std::vector<int> truth, lasso, pinv;
+  int atoms = 0, rank = 0;
+};
+// Trains on `train`, predicts `test` (indices into data) with both solvers.
+RunResult run_src(const Eigen::MatrixXf& features, const PoseData& data, const std::vector<std::size_t>& train,
+                  const std::vector<std::size_t>& test, const SolverOptions& solver);
+
+Eigen::MatrixXf select_columns(const Eigen::MatrixXf& m, const std::vector<std::size_t>& idx);
+
+}  // namespace ubd::pose

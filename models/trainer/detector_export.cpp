@@ -1,0 +1,64 @@
+#include "models/trainer/detector_export.h"
+
+#include "models/trainer/window_features.h"
+
+namespace ubd::train {
+
+DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig& ch, const WindowGeometry& g) {
+  constexpr int kNodes = 7;
+  DetectorModelData d;
+  detector_blob::DetectorParams& p = d.params;
+  p = default_detector_params();
+  p.model_h = p.model_w = g.object;
+  p.padded_h = p.padded_w = g.padded;
+  p.stride = ch.shrink;
+  p.tree_count = static_cast<std::int32_t>(model.trees.size());
+  p.nodes_per_tree = kNodes;
+  p.tree_depth = 2;
+  p.color_mode = static_cast<std::int32_t>(ch.color);
+  p.grad_mag = ch.grad_mag ? 1 : 0;
+  p.orient_bins = ch.orient_bins;
+  p.lbp = ch.lbp ? 1 : 0;
+  p.shrink = ch.shrink;
+  p.pre_smooth_radius = ch.pre_smooth_radius;
+  p.norm_radius = ch.norm_radius;
+  p.norm_const = ch.norm_const;
+  p.post_smooth_radius = ch.post_smooth_radius;
+  const PyramidConfig pyr = detector_pyramid(g);
+  p.per_octave = pyr.per_octave;
+  p.octave_up = pyr.octave_up;
+  p.approx = pyr.approx;
+  p.lambda_color = pyr.lambda_color;
+  p.lambda_magnitude = pyr.lambda_magnitude;
+  p.lambda_histogram = pyr.lambda_histogram;
+  p.lambda_lbp = pyr.lambda_lbp;
+  p.pad_h = pyr.pad_h;
+  p.pad_w = pyr.pad_w;
+  p.min_h = pyr.min_h;
+  p.min_w = pyr.min_w;
+
+  const int cells = g.window_cells();
+  for (const auto& t : model.trees) {
+    // Node order: 0 root, 1/2 its children, 3..6 the leaves LL, LR, RL, RR.
+    const std::uint32_t children[kNodes] = {1, 3, 5, 0, 0, 0, 0};
+    for (int n = 0; n < kNodes; ++n) {
+      d.children.push_back(children[n]);
+      if (n < 3) {
+        const FeaturePosition fp = feature_position(t.feature[n], cells);
+        d.features.push_back(detector_blob::FeatureRef{static_cast<std::uint16_t>(fp.channel),
+                                                       static_cast<std::uint16_t>(fp.row),
+                                                       static_cast<std::uint16_t>(fp.col), 0});
+        d.thresholds.push_back(t.threshold[n]);
+        d.values.push_back(0.f);
+      } else {
+        d.features.push_back(detector_blob::FeatureRef{0, 0, 0, 0});
+        d.thresholds.push_back(0.f);
+        d.values.push_back(t.leaf[n - 3]);
+      }
+    }
+    d.stage_thresholds.push_back(model.stage_threshold);
+  }
+  return d;
+}
+
+}  // namespace ubd::train

@@ -1,0 +1,214 @@
+#include "models/trainer/trainer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <mutex>
+#include <random>
+
+#include "models/common/progress.h"
+#include "models/trainer/adaboost.h"
+#include "models/trainer/cascade_calibration.h"
+#include "models/trainer/detector_export.h"
+#include "models/trainer/image_folder.h"
+#include "models/trainer/parallel.h"
+#include "models/trainer/quantized_features.h"
+#include "models/trainer/training_windows.h"
+#include "models/trainer/window_scanner.h"
+#include "platform/clock.h"
+
+namespace ubd::train {
+namespace {
+
+constexpr float kMiningNmsOverlap = 0.65f;  // the detector's NMS, so mined windows are distinct
+
+bool check_config(const TrainerConfig& c, std::string* error) {
+  const WindowGeometry& g = c.geometry;
+  if (c.channels.channel_count() == 0) return *error = "no channels enabled", false;
+  if (g.shrink != c.channels.shrink) return *error = "window shrink differs from the channel shrink", false;
+  if (g.object <= 0 || g.padded < g.object || g.padded % g.shrink || (g.padded - g.object) % (2 * g.shrink))
+    return *error = "window: padded size must be >= object size, a multiple of shrink, context a multiple of shrink per side", false;
+  if (c.rounds.empty()) return *error = "no boosting rounds", false;
+  for (std::size_t i = 0; i < c.rounds.size(); ++i)
+    if (c.rounds[i] <= 0 || (i && c.rounds[i] < c.rounds[i - 1]))
+      return *error = "rounds must be positive and non-decreasing tree counts", false;
+  if (c.threads < 1) return *error = "threads must be >= 1", false;
+  if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
+  return true;
+}
+
+bool list_limited(const std::string& dir, int limit, std::vector<std::string>* out, std::string* error) {
+  if (!list_images(dir, out, error)) return false;
+  if (limit > 0 && static_cast<int>(out->size()) > limit) out->resize(static_cast<std::size_t>(limit));
+  return true;
+}
+
+// The current model's false positives on every negative image: surviving windows, NMS, the
+// best `per_image` of each image.
+bool mine_false_positives(const std::vector<std::string>& images, int first_negative, const BoostedModel& model,
+                          const TrainerConfig& cfg, int max_w, int max_h, std::vector<WindowJob>* jobs,
+                          std::string* error) {
+  const std::size_t n = images.size() - static_cast<std::size_t>(first_negative);
+  std::vector<std::vector<Detection>> found(n);
+  std::mutex m;
+  bool failed = false;
+  Progress progress("  mining false positives", n);
+  parallel_for(cfg.threads, n, [&](std::size_t b, std::size_t e, int) {
+    WindowScanner scanner;
+    std::string err;
+    if (!scanner.init(cfg.channels, detector_pyramid(cfg.geometry), cfg.geometry, max_w, max_h, &err)) {
+      std::lock_guard<std::mutex> lock(m);
+      failed = true, *error = err;
+      return;
+    }
+    for (std::size_t i = b; i < e && !failed; ++i) {
+      cv::Mat image;
+      std::vector<Detection> windows;
+      if (!load_bgr(images[first_negative + i], &image, &err) || !scanner.scan(image, model, &windows, &err)) {
+        std::lock_guard<std::mutex> lock(m);
+        failed = true, *error = err;
+        return;
+      }
+      windows = greedy_nms_min(std::move(windows), kMiningNmsOverlap);
+      if (static_cast<int>(windows.size()) > cfg.negatives_per_image)
+        windows.resize(static_cast<std::size_t>(cfg.negatives_per_image));
+      found[i] = std::move(windows);
+      progress.tick();
+    }
+  });
+  progress.done();
+  if (failed) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    for (const auto& d : found[i]) {
+      // The square the scanner reports, made exactly square for cutting.
+      const float side = 0.5f * (d.box.w + d.box.h);
+      jobs->push_back(WindowJob{first_negative + static_cast<int>(i), Box{d.box.x, d.box.y, side, side}, 0.0, false});
+    }
+  return true;
+}
+
+// Keeps `keep` of the rows of a sample-major matrix, chosen by a seeded shuffle, in order.
+void subsample_rows(std::vector<float>* x, std::size_t nf, std::size_t keep, std::uint64_t seed) {
+  const std::size_t n = x->size() / nf;
+  if (n <= keep) return;
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = n - 1; i > 0; --i) std::swap(idx[i], idx[rng() % (i + 1)]);  // Fisher-Yates, portable
+  idx.resize(keep);
+  std::sort(idx.begin(), idx.end());
+  std::vector<float> out(keep * nf);
+  for (std::size_t k = 0; k < keep; ++k) std::copy_n(x->data() + idx[k] * nf, nf, out.data() + k * nf);
+  x->swap(out);
+}
+
+}  // namespace
+
+bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainReport* report, std::string* error) {
+  const double t_start = monotonic_ms();
+  *report = TrainReport{};
+  if (!check_config(cfg, error)) return false;
+
+  // Images: positives, extra positives, negatives, in one indexed list.
+  std::vector<std::string> pos, extra, neg;
+  if (!list_limited(cfg.positives_dir, cfg.max_positive_images, &pos, error)) return false;
+  if (!cfg.extra_positives_dir.empty() && !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
+    return false;
+  if (!list_limited(cfg.negatives_dir, cfg.max_negative_images, &neg, error)) return false;
+  pos.insert(pos.end(), extra.begin(), extra.end());
+  std::vector<std::string> images = pos;
+  const int first_negative = static_cast<int>(images.size());
+  images.insert(images.end(), neg.begin(), neg.end());
+  report->positive_images = static_cast<int>(pos.size());
+  report->negative_images = static_cast<int>(neg.size());
+
+  std::vector<WindowJob> pos_jobs, part_jobs, neg_jobs;
+  if (!positive_jobs(pos, 0, cfg.rotations_deg, cfg.mirror, cfg.geometry, &pos_jobs, error)) return false;
+  if (static_cast<int>(pos_jobs.size()) < cfg.min_positives) {
+    *error = "too few positives: " + std::to_string(pos_jobs.size()) + " windows from " + std::to_string(pos.size()) +
+             " images, at least " + std::to_string(cfg.min_positives) + " needed";
+    return false;
+  }
+  if (cfg.person_part_negatives) person_part_jobs(pos, 0, &part_jobs);
+  if (!random_negative_jobs(neg, first_negative, cfg.initial_negatives, cfg.seed, cfg.geometry, &neg_jobs, error))
+    return false;
+  int max_w = cfg.geometry.padded, max_h = cfg.geometry.padded;
+  for (std::size_t i = 0; i < neg.size(); ++i) {
+    cv::Mat m;
+    if (!load_bgr(neg[i], &m, error)) return false;
+    max_w = std::max(max_w, m.cols), max_h = std::max(max_h, m.rows);
+  }
+
+  const FeatureSetup setup{cfg.channels, detector_pyramid(cfg.geometry), cfg.geometry};
+  const std::size_t nf = static_cast<std::size_t>(window_feature_count(setup));
+  report->features = static_cast<int>(nf);
+  std::vector<float> xp, xparts, xn;
+  if (!compute_window_features(images, pos_jobs, setup, cfg.threads, "positive windows", &xp, error)) return false;
+  if (!compute_window_features(images, part_jobs, setup, cfg.threads, "person-part negatives", &xparts, error))
+    return false;
+  if (!compute_window_features(images, neg_jobs, setup, cfg.threads, "random negatives", &xn, error)) return false;
+  report->positives = static_cast<int>(pos_jobs.size());
+  report->part_negatives = static_cast<int>(part_jobs.size());
+  report->random_negatives = static_cast<int>(neg_jobs.size());
+  report->sample_seconds = (monotonic_ms() - t_start) / 1000.0;
+
+  BoostedModel model;
+  for (std::size_t r = 0; r < cfg.rounds.size(); ++r) {
+    RoundReport rr;
+    rr.trees = cfg.rounds[r];
+    // Training matrix: positives, person parts, accumulated negatives.
+    const std::size_t np = xp.size() / nf, nparts = xparts.size() / nf, nn = xn.size() / nf;
+    std::vector<float> x;
+    x.reserve((np + nparts + nn) * nf);
+    x.insert(x.end(), xp.begin(), xp.end());
+    x.insert(x.end(), xparts.begin(), xparts.end());
+    x.insert(x.end(), xn.begin(), xn.end());
+    std::vector<std::int8_t> y(np + nparts + nn, -1);
+    std::fill(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(np), 1);
+    rr.negatives = static_cast<int>(nparts + nn);
+    std::fprintf(stderr, "round %zu/%zu: %d trees on %zu positives, %zu negatives\n", r + 1, cfg.rounds.size(),
+                 rr.trees, np, nparts + nn);
+    const QuantizedFeatures q = quantize_features(x, static_cast<int>(y.size()), static_cast<int>(nf), cfg.threads);
+    x.clear();
+    x.shrink_to_fit();
+    BoostOptions bo;
+    bo.trees = rr.trees;
+    bo.kind = cfg.boost;
+    bo.threads = cfg.threads;
+    bo.progress_label = "  boosting";
+    BoostStats stats;
+    model = boost_trees(q, y, bo, &stats);
+    rr.boost_seconds = stats.seconds;
+    rr.first_error = stats.first_error;
+    rr.last_error = stats.last_error;
+    const CalibrationResult cal =
+        calibrate_cascade(&model, xp, cfg.max_positive_rejection, cfg.min_leaf_offset, cfg.threads);
+    report->leaf_offset = cal.leaf_offset;
+    report->positive_rejection = cal.positive_rejection;
+
+    if (r + 1 < cfg.rounds.size()) {
+      const double t0 = monotonic_ms();
+      std::vector<WindowJob> mined;
+      if (!mine_false_positives(images, first_negative, model, cfg, max_w, max_h, &mined, error)) return false;
+      if (!compute_window_features(images, mined, setup, cfg.threads, "  mined windows", &xn, error)) return false;
+      subsample_rows(&xn, nf, static_cast<std::size_t>(cfg.max_negatives), cfg.seed + r + 1);
+      rr.mined = static_cast<int>(mined.size());
+      rr.mine_seconds = (monotonic_ms() - t0) / 1000.0;
+      std::fprintf(stderr, "  mined %d false positives (%zu negatives kept)\n", rr.mined, xn.size() / nf);
+    }
+    report->rounds.push_back(rr);
+  }
+
+  std::size_t kept = 0;
+  const std::size_t np = xp.size() / nf;
+  for (std::size_t i = 0; i < np; ++i) {
+    bool rejected = false;
+    model.score(xp.data() + i * nf, &rejected);
+    kept += !rejected;
+  }
+  report->training_positive_recall = np ? static_cast<double>(kept) / np : 0.0;
+  *out = export_detector(model, cfg.channels, cfg.geometry);
+  report->total_seconds = (monotonic_ms() - t_start) / 1000.0;
+  return true;
+}
+
+}  // namespace ubd::train

@@ -1,0 +1,41 @@
+// The detector trainer (the toolbox's acfTrain, in C++): positives and random negatives,
+// then one boosting run per round, each followed by mining the current model's false
+// positives on the negative images (bootstrapping); the last round's model is calibrated
+// and exported as detector blob data.
+//
+// USAGE
+//   TrainerConfig cfg; cfg.positives_dir = ...; cfg.negatives_dir = ...; variant_channels('d', &cfg.channels);
+//   DetectorModelData model; TrainReport report; std::string err;
+//   if (!train_detector(cfg, &model, &report, &err)) fprintf(stderr, "%s\n", err.c_str());
+//   std::vector<uint8_t> blob = build_detector_blob(model, &err);
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/format/detector_blob.h"
+#include "models/trainer/trainer_config.h"
+
+namespace ubd::train {
+
+struct RoundReport {
+  int trees = 0;
+  int negatives = 0;      // negatives the round trained on
+  int mined = 0;          // false positives added after it (0 for the last round)
+  double boost_seconds = 0, mine_seconds = 0;
+  double first_error = 0, last_error = 0;
+};
+
+struct TrainReport {
+  int positive_images = 0, positives = 0, part_negatives = 0, random_negatives = 0, negative_images = 0;
+  int features = 0;
+  float leaf_offset = 0;
+  double positive_rejection = 0;
+  double training_positive_recall = 0;  // training positives scoring above the cascade
+  double sample_seconds = 0, total_seconds = 0;
+  std::vector<RoundReport> rounds;
+};
+
+bool train_detector(const TrainerConfig& config, DetectorModelData* model, TrainReport* report, std::string* error);
+
+}  // namespace ubd::train

@@ -1,0 +1,56 @@
+// Everything a training run depends on. The same config and seed give the same blob.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/channels/channel_config.h"
+#include "engine/channels/pyramid.h"
+#include "models/trainer/adaboost.h"
+#include "models/trainer/window_geometry.h"
+
+namespace ubd::train {
+
+struct TrainerConfig {
+  // Data.
+  std::string positives_dir;        // INRIA-style pedestrian crops (person 96 px tall, see positive_samples.h)
+  std::string extra_positives_dir;  // optional second folder of the same kind (e.g. MIT)
+  std::string negatives_dir;        // person-free images
+  int max_positive_images = 0;      // 0 = all (small values make tiny test configs)
+  int max_negative_images = 0;
+
+  // Model.
+  ChannelConfig channels;
+  WindowGeometry geometry;
+  std::vector<int> rounds = {32, 128, 512, 2048};  // trees per bootstrapping round; the last is the model
+  BoostKind boost = BoostKind::kDiscrete;
+
+  // Samples.
+  std::vector<double> rotations_deg = {-3.0, 0.0, 3.0};
+  bool mirror = true;
+  bool person_part_negatives = true;  // torso and legs windows of the positive crops
+  int initial_negatives = 10000;      // random windows before the first round
+  int negatives_per_image = 25;       // bootstrapping: at most this many false positives per image and round
+  int max_negatives = 25000;          // accumulated negatives kept (older ones subsampled)
+  int min_positives = 100;            // refuse to train on fewer (after augmentation)
+
+  // Calibration: the per-tree offset added to every leaf so that at most this fraction of the
+  // training positives is rejected by the soft cascade (threshold -1 at every stage).
+  double max_positive_rejection = 0.01;
+  float min_leaf_offset = 0.005f;  // the toolbox's cascCal
+
+  std::uint64_t seed = 1;
+  int threads = 2;
+};
+
+// Pyramid settings of the exported detector for a geometry: 8 scales per octave, 7
+// approximated, the toolbox's lambdas, context padding equal to the window's context and
+// the smallest level the object size.
+PyramidConfig detector_pyramid(const WindowGeometry& g);
+
+// Channel sets of the paper's four variants: a = GM+HOG, b = LUV+GM+HOG, c = LUV+GM+HOG+LBP,
+// d = GM+HOG+LBP. False for an unknown letter.
+bool variant_channels(char variant, ChannelConfig* out);
+
+}  // namespace ubd::train

@@ -1,0 +1,20 @@
+// Cuts the feature crop of one training window out of an image: the object square scaled to
+// WindowGeometry::object pixels, with the padded context and the discard margin around it,
+// optionally rotated about its centre and mirrored. Pixels outside the image replicate the
+// border (as the detector's colour padding does).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "engine/core/box.h"
+#include "models/trainer/window_geometry.h"
+
+namespace ubd::train {
+
+// `object` is the square in the image's continuous 0-based coordinates. Returns a
+// crop() x crop() image of the input's type. Downscaling by more than 1.5x averages pixels
+// (area resampling) so that far-away windows are not aliased.
+cv::Mat cut_window(const cv::Mat& image, const Box& object, const WindowGeometry& g, double angle_deg = 0.0,
+                   bool mirror = false);
+
+}  // namespace ubd::train

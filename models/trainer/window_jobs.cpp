@@ -1,0 +1,72 @@
+#include "models/trainer/window_jobs.h"
+
+#include <algorithm>
+#include <mutex>
+
+#include "models/common/progress.h"
+#include "models/trainer/image_folder.h"
+#include "models/trainer/parallel.h"
+#include "models/trainer/window_crop.h"
+#include "models/trainer/window_features.h"
+
+namespace ubd::train {
+
+int window_feature_count(const FeatureSetup& s) {
+  const int cells = s.geometry.window_cells();
+  return s.channels.channel_count() * cells * cells;
+}
+
+bool compute_window_features(const std::vector<std::string>& images, const std::vector<WindowJob>& jobs,
+                             const FeatureSetup& setup, int threads, const std::string& label,
+                             std::vector<float>* features, std::string* error) {
+  const std::size_t nf = static_cast<std::size_t>(window_feature_count(setup));
+  const std::size_t first_row = features->size() / nf;
+  features->resize(features->size() + jobs.size() * nf);
+  // Group jobs by image (stable: job order inside an image is kept).
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].image < jobs[b].image; });
+  std::vector<std::size_t> group_start;
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (k == 0 || jobs[order[k]].image != jobs[order[k - 1]].image) group_start.push_back(k);
+  group_start.push_back(order.size());
+  const std::size_t groups = group_start.size() - 1;
+
+  Progress progress(label, jobs.size());
+  std::mutex error_mutex;
+  bool failed = false;
+  parallel_for(threads, groups, [&](std::size_t gb, std::size_t ge, int) {
+    WindowFeatures wf;
+    std::string err;
+    if (!wf.init(setup.channels, setup.pyramid, setup.geometry, &err)) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      failed = true, *error = err;
+      return;
+    }
+    for (std::size_t g = gb; g < ge; ++g) {
+      cv::Mat image;
+      const int image_index = jobs[order[group_start[g]]].image;
+      if (!load_bgr(images[static_cast<std::size_t>(image_index)], &image, &err)) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        failed = true, *error = err;
+        return;
+      }
+      for (std::size_t k = group_start[g]; k < group_start[g + 1]; ++k) {
+        const WindowJob& job = jobs[order[k]];
+        cv::Mat crop = cut_window(image, job.object, setup.geometry, job.angle_deg, job.mirror);
+        float* out = features->data() + (first_row + order[k]) * nf;
+        if (!wf.compute(crop, out, &err)) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          failed = true, *error = err;
+          return;
+        }
+        progress.tick();
+      }
+      if (failed) return;
+    }
+  });
+  progress.done();
+  return !failed;
+}
+
+}  // namespace ubd::train

@@ -1,0 +1,36 @@
+// A batch of windows to cut and describe: each names its image, object square and
+// augmentation. Features are computed in parallel, every image decoded once, and written to
+// the job's own row, so the result does not depend on the thread count.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/channels/channel_config.h"
+#include "engine/channels/pyramid.h"
+#include "engine/core/box.h"
+#include "models/trainer/window_geometry.h"
+
+namespace ubd::train {
+
+struct WindowJob {
+  int image = 0;  // index into the image path list
+  Box object;     // upper-body square (continuous pixels)
+  double angle_deg = 0;
+  bool mirror = false;
+};
+
+struct FeatureSetup {
+  ChannelConfig channels;
+  PyramidConfig pyramid;  // the detector's (lambdas etc.); padding and levels are overridden
+  WindowGeometry geometry;
+};
+
+// Appends jobs.size() rows of feature_count floats to *features (sample-major).
+bool compute_window_features(const std::vector<std::string>& images, const std::vector<WindowJob>& jobs,
+                             const FeatureSetup& setup, int threads, const std::string& label,
+                             std::vector<float>* features, std::string* error);
+
+int window_feature_count(const FeatureSetup& setup);
+
+}  // namespace ubd::train

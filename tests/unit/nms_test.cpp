@@ -1,0 +1,85 @@
+// NMS as DESIGN.md section 4 states it (the toolbox's bbNms 'maxg' with ovrDnm 'min').
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "engine/detect/nms.h"
+
+namespace ubd {
+namespace {
+
+Candidate cand(float x, float y, float w, float h, float score, std::uint64_t order = 0) {
+  return Candidate{Detection{Box{x, y, w, h}, score}, order};
+}
+
+std::vector<Candidate> run(std::vector<Candidate> c, const NmsParams& p = NmsParams()) {
+  std::vector<std::uint8_t> scratch(c.size() + 1);
+  c.resize(static_cast<std::size_t>(non_max_suppression(c.data(), static_cast<int>(c.size()), p, scratch.data())));
+  return c;
+}
+
+TEST(BoxOverlap, MinAreaAndUnionDenominators) {
+  const Box a{0, 0, 10, 10}, b{5, 0, 10, 10}, inner{2, 2, 4, 4}, apart{10, 0, 5, 5};
+  EXPECT_DOUBLE_EQ(box_overlap(a, b, detector_blob::NmsOverlap::kMin), 0.5);
+  EXPECT_DOUBLE_EQ(box_overlap(a, b, detector_blob::NmsOverlap::kUnion), 50.0 / 150.0);
+  EXPECT_DOUBLE_EQ(box_overlap(a, inner, detector_blob::NmsOverlap::kMin), 1.0);  // contained: full overlap
+  EXPECT_DOUBLE_EQ(box_overlap(a, apart, detector_blob::NmsOverlap::kMin), 0.0);  // touching edges
+}
+
+TEST(Nms, HigherScoreSuppressesOverlapAboveThreshold) {
+  // b overlaps a by 0.7 of the smaller box (> .65): a is suppressed; d and c overlap b little.
+  const auto kept = run({cand(0, 0, 10, 10, 1.f), cand(3, 0, 10, 10, 2.f), cand(-4, 20, 10, 10, 0.5f),
+                         cand(-4, 0, 10, 10, 0.9f)});
+  // Sorted: b(2.0) a(1.0) d(0.9) c(0.5). a vs b: iw 7 -> 0.7 -> a suppressed.
+  // d vs b: iw = 6-3 = 3 -> 0.3 kept. c is far away: kept.
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept[0].detection.score, 2.f);
+  EXPECT_EQ(kept[1].detection.score, 0.9f);
+  EXPECT_EQ(kept[2].detection.score, 0.5f);
+}
+
+TEST(Nms, ExactlyAtThresholdIsNotSuppressed) {
+  NmsParams p;
+  p.overlap = 0.5f;
+  const auto kept = run({cand(0, 0, 10, 10, 2.f), cand(5, 0, 10, 10, 1.f)}, p);  // overlap exactly 0.5
+  EXPECT_EQ(kept.size(), 2u);
+}
+
+TEST(Nms, SuppressedBoxesSuppressNothing) {
+  // a > b > c; a suppresses b, b would suppress c, but a does not overlap c enough: c survives.
+  const auto kept = run({cand(0, 0, 10, 10, 3.f), cand(3, 0, 10, 10, 2.f), cand(6, 0, 10, 10, 1.f)});
+  // a-b: 0.7 (suppress). a-c: 0.4 (keep). b-c: 0.7 but b is suppressed.
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].detection.score, 3.f);
+  EXPECT_EQ(kept[1].detection.score, 1.f);
+}
+
+TEST(Nms, SmallBoxInsideLargeIsSuppressedWithMinDenominatorOnly) {
+  const std::vector<Candidate> boxes = {cand(0, 0, 100, 100, 2.f), cand(10, 10, 20, 20, 1.f)};
+  EXPECT_EQ(run(boxes).size(), 1u);  // intersection / smaller area = 1
+  NmsParams u;
+  u.overlap_kind = detector_blob::NmsOverlap::kUnion;
+  EXPECT_EQ(run(boxes, u).size(), 2u);  // intersection / union = 0.04
+}
+
+TEST(Nms, TiesAreBrokenByOrderAndScoreThresholdDrops) {
+  const auto kept = run({cand(0, 0, 10, 10, 1.f, 7), cand(1, 0, 10, 10, 1.f, 3), cand(50, 0, 10, 10, -2.f, 1)});
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].order, 3u);  // equal scores: the earlier one (toolbox order) wins
+  NmsParams p;
+  p.score_threshold = 0.f;
+  EXPECT_EQ(run({cand(0, 0, 1, 1, 0.f), cand(5, 5, 1, 1, 0.5f)}, p).size(), 1u);  // kept iff score > thr
+}
+
+TEST(Nms, NoneTypeOnlySorts) {
+  NmsParams p;
+  p.type = detector_blob::NmsType::kNone;
+  const auto kept = run({cand(0, 0, 10, 10, 1.f), cand(0, 0, 10, 10, 3.f), cand(0, 0, 10, 10, 2.f)}, p);
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept[0].detection.score, 3.f);
+  EXPECT_EQ(kept[2].detection.score, 1.f);
+  EXPECT_EQ(run({}, NmsParams()).size(), 0u);
+}
+
+}  // namespace
+}  // namespace ubd

@@ -13,13 +13,14 @@
 #include "models/trainer/parallel.h"
 #include "models/trainer/quantized_features.h"
 #include "models/trainer/training_windows.h"
-#include "models/trainer/window_scanner.h"
+#include "engine/detect/detector.h"
 #include "platform/clock.h"
 
 namespace ubd::train {
 namespace {
 
-constexpr float kMiningNmsOverlap = 0.65f;  // the detector's NMS, so mined windows are distinct
+// Early models pass many windows on a busy image; the detector must hold them all before NMS.
+constexpr int kMiningMaxCandidates = 1 << 18;
 
 bool check_config(const TrainerConfig& c, std::string* error) {
   const WindowGeometry& g = c.geometry;
@@ -42,45 +43,61 @@ bool list_limited(const std::string& dir, int limit, std::vector<std::string>* o
   return true;
 }
 
-// The current model's false positives on every negative image: surviving windows, NMS, the
-// best `per_image` of each image.
+// The current model's false positives on every negative image, found by the engine's own
+// Detector on the exported blob (so bootstrapping sees exactly what the runtime would
+// report): NMS as the blob says, the best `per_image` of each image.
 bool mine_false_positives(const std::vector<std::string>& images, int first_negative, const BoostedModel& model,
                           const TrainerConfig& cfg, int max_w, int max_h, std::vector<WindowJob>* jobs,
                           std::string* error) {
+  const std::vector<std::uint8_t> blob = build_detector_blob(export_detector(model, cfg.channels, cfg.geometry), error);
+  if (blob.empty()) return false;
+  DetectorModel dm;
+  if (dm.open(blob.data(), blob.size()) != Status::kOk) {
+    *error = std::string("mining: exported blob rejected: ") + dm.error();
+    return false;
+  }
   const std::size_t n = images.size() - static_cast<std::size_t>(first_negative);
   std::vector<std::vector<Detection>> found(n);
   std::mutex m;
   bool failed = false;
   Progress progress("  mining false positives", n);
   parallel_for(cfg.threads, n, [&](std::size_t b, std::size_t e, int) {
-    WindowScanner scanner;
+    DetectorLimits limits;
+    limits.max_candidates = kMiningMaxCandidates;
+    std::vector<std::uint8_t> arena(Detector::arena_bytes(dm, max_w, max_h, limits));
+    Detector det;
     std::string err;
-    if (!scanner.init(cfg.channels, detector_pyramid(cfg.geometry), cfg.geometry, max_w, max_h, &err)) {
-      std::lock_guard<std::mutex> lock(m);
-      failed = true, *error = err;
-      return;
-    }
-    for (std::size_t i = b; i < e && !failed; ++i) {
+    Status s = det.init(dm, max_w, max_h, arena.data(), arena.size(), limits);
+    for (std::size_t i = b; i < e && s == Status::kOk && !failed; ++i) {
       cv::Mat image;
-      std::vector<Detection> windows;
-      if (!load_bgr(images[first_negative + i], &image, &err) || !scanner.scan(image, model, &windows, &err)) {
+      if (!load_bgr(images[first_negative + i], &image, &err)) {
         std::lock_guard<std::mutex> lock(m);
         failed = true, *error = err;
         return;
       }
-      windows = greedy_nms_min(std::move(windows), kMiningNmsOverlap);
-      if (static_cast<int>(windows.size()) > cfg.negatives_per_image)
-        windows.resize(static_cast<std::size_t>(cfg.negatives_per_image));
-      found[i] = std::move(windows);
+      const ImageView view{image.data, image.cols, image.rows, static_cast<std::ptrdiff_t>(image.step[0]),
+                           PixelFormat::kBgr8};
+      Detections d;
+      s = det.detect(view, &d);
+      if (s == Status::kFrameTooSmall) {
+        s = Status::kOk;
+        continue;
+      }
+      if (s != Status::kOk) break;
+      const int keep = std::min(d.count, cfg.negatives_per_image);
+      found[i].assign(d.items, d.items + keep);
       progress.tick();
+    }
+    if (s != Status::kOk) {
+      std::lock_guard<std::mutex> lock(m);
+      failed = true, *error = std::string("mining: detector failed: ") + status_message(s);
     }
   });
   progress.done();
   if (failed) return false;
   for (std::size_t i = 0; i < n; ++i)
     for (const auto& d : found[i]) {
-      // The square the scanner reports, made exactly square for cutting.
-      const float side = 0.5f * (d.box.w + d.box.h);
+      const float side = 0.5f * (d.box.w + d.box.h);  // the model window is square
       jobs->push_back(WindowJob{first_negative + static_cast<int>(i), Box{d.box.x, d.box.y, side, side}, 0.0, false});
     }
   return true;

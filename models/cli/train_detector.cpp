@@ -1,0 +1,178 @@
+// `ubd train-detector`: trains an upper-body detector blob (models/trainer) and writes a
+// short training report beside it (BLOB.train.txt) for the model card.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "engine/cli/command.h"
+#include "models/format/detector_blob.h"
+#include "models/format/blob_writer.h"
+#include "models/trainer/trainer.h"
+
+namespace {
+using namespace ubd::train;
+
+constexpr const char* kUsage =
+    "usage: ubd train-detector --pos DIR --neg DIR --out BLOB [options]\n"
+    "  --pos DIR            INRIA-convention pedestrian crops (shared/data/inria_pos)\n"
+    "  --extra-pos DIR      more crops of the same convention (e.g. shared/data/mit_pos)\n"
+    "  --neg DIR            person-free images (shared/data/negatives)\n"
+    "  --variant a|b|c|d    channel set: a GM+HOG, b LUV+GM+HOG, c LUV+GM+HOG+LBP, d GM+HOG+LBP (default b)\n"
+    "  --rounds LIST        trees per bootstrapping round (default 32,128,512,2048)\n"
+    "  --boost discrete|real  leaf rule (default discrete, the toolbox's)\n"
+    "  --initial-neg N      random negative windows (default 10000)\n"
+    "  --neg-per-image N    false positives mined per image and round (default 25)\n"
+    "  --max-neg N          accumulated negatives kept (default 25000)\n"
+    "  --no-part-neg        no torso/legs negatives from the positive crops\n"
+    "  --object PX --padded PX  window geometry (default 40 in 64)\n"
+    "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
+    "  --min-pos N          refuse fewer positive windows (default 100)\n"
+    "  --seed N --threads N (default 1, all cores)\n";
+
+bool parse_int_list(const std::string& s, std::vector<int>* out) {
+  out->clear();
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (end == item.c_str() || *end != '\0') return false;
+    out->push_back(static_cast<int>(v));
+  }
+  return !out->empty();
+}
+
+bool parse_int(const char* s, int* out) {
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (end == s || *end != '\0') return false;
+  *out = static_cast<int>(v);
+  return true;
+}
+
+std::string report_text(const TrainerConfig& c, const TrainReport& r, char variant) {
+  std::ostringstream o;
+  o << "variant " << variant << "\nchannels " << c.channels.channel_count() << "\nfeatures " << r.features
+    << "\nwindow object " << c.geometry.object << " padded " << c.geometry.padded << "\nboost "
+    << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nseed " << c.seed << "\nthreads " << c.threads
+    << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
+    << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
+    << "\nleaf_offset " << r.leaf_offset << "\npositive_rejection " << r.positive_rejection
+    << "\ntraining_positive_recall " << r.training_positive_recall << "\nsample_seconds " << r.sample_seconds
+    << "\n";
+  for (std::size_t i = 0; i < r.rounds.size(); ++i) {
+    const RoundReport& rr = r.rounds[i];
+    o << "round " << i + 1 << " trees " << rr.trees << " negatives " << rr.negatives << " boost_s " << rr.boost_seconds
+      << " first_err " << rr.first_error << " last_err " << rr.last_error << " mined " << rr.mined << " mine_s "
+      << rr.mine_seconds << "\n";
+  }
+  o << "total_seconds " << r.total_seconds << "\n";
+  return o.str();
+}
+
+int run_train_detector(int argc, char** argv) {
+  TrainerConfig cfg;
+  cfg.threads = default_thread_count();
+  char variant = 'b';
+  std::string out_path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "train-detector: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    auto int_value = [&](int* dst) {
+      const char* v = value();
+      if (!parse_int(v, dst)) {
+        std::fprintf(stderr, "train-detector: %s expects an integer, got '%s'\n", a.c_str(), v);
+        std::exit(2);
+      }
+    };
+    if (a == "--help" || a == "-h") {
+      std::printf("%s", kUsage);
+      return 0;
+    } else if (a == "--pos") cfg.positives_dir = value();
+    else if (a == "--extra-pos") cfg.extra_positives_dir = value();
+    else if (a == "--neg") cfg.negatives_dir = value();
+    else if (a == "--out") out_path = value();
+    else if (a == "--variant") {
+      const char* v = value();
+      variant = v[0];
+      if (std::strlen(v) != 1 || !variant_channels(variant, &cfg.channels)) {
+        std::fprintf(stderr, "train-detector: unknown variant '%s' (a, b, c or d)\n", v);
+        return 2;
+      }
+    } else if (a == "--rounds") {
+      if (!parse_int_list(value(), &cfg.rounds)) {
+        std::fprintf(stderr, "train-detector: --rounds expects a comma list of tree counts\n");
+        return 2;
+      }
+    } else if (a == "--boost") {
+      const std::string v = value();
+      if (v == "discrete") cfg.boost = BoostKind::kDiscrete;
+      else if (v == "real") cfg.boost = BoostKind::kReal;
+      else {
+        std::fprintf(stderr, "train-detector: --boost is discrete or real\n");
+        return 2;
+      }
+    } else if (a == "--initial-neg") int_value(&cfg.initial_negatives);
+    else if (a == "--neg-per-image") int_value(&cfg.negatives_per_image);
+    else if (a == "--max-neg") int_value(&cfg.max_negatives);
+    else if (a == "--no-part-neg") cfg.person_part_negatives = false;
+    else if (a == "--object") int_value(&cfg.geometry.object);
+    else if (a == "--padded") int_value(&cfg.geometry.padded);
+    else if (a == "--max-pos-images") int_value(&cfg.max_positive_images);
+    else if (a == "--max-neg-images") int_value(&cfg.max_negative_images);
+    else if (a == "--min-pos") int_value(&cfg.min_positives);
+    else if (a == "--threads") int_value(&cfg.threads);
+    else if (a == "--seed") {
+      int s = 0;
+      int_value(&s);
+      cfg.seed = static_cast<std::uint64_t>(s);
+    } else {
+      std::fprintf(stderr, "train-detector: unknown option %s\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (variant == 'b') variant_channels('b', &cfg.channels);
+  if (cfg.positives_dir.empty() || cfg.negatives_dir.empty() || out_path.empty()) {
+    std::fprintf(stderr, "%s", kUsage);
+    return 2;
+  }
+  ubd::DetectorModelData model;
+  TrainReport report;
+  std::string error;
+  if (!train_detector(cfg, &model, &report, &error)) {
+    std::fprintf(stderr, "train-detector: %s\n", error.c_str());
+    return 1;
+  }
+  const std::vector<std::uint8_t> blob = ubd::build_detector_blob(model, &error);
+  if (blob.empty()) {
+    std::fprintf(stderr, "train-detector: cannot build blob: %s\n", error.c_str());
+    return 1;
+  }
+  std::ofstream f(out_path, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(blob.data()), static_cast<std::streamsize>(blob.size()));
+  if (!f) {
+    std::fprintf(stderr, "train-detector: cannot write %s\n", out_path.c_str());
+    return 1;
+  }
+  const std::string text = report_text(cfg, report, variant);
+  std::ofstream(out_path + ".train.txt") << text;
+  std::fprintf(stderr, "%s", text.c_str());
+  std::printf("wrote %s (%zu bytes, %zu trees) in %.0f s\n", out_path.c_str(), blob.size(), model.stage_thresholds.size(),
+              report.total_seconds);
+  return 0;
+}
+
+}  // namespace
+
+// Registered by hand: UBD_COMMAND stringifies an identifier and the name has a hyphen.
+static const int kTrainDetectorRegistered = ubd::cli::register_command(
+    "train-detector", "train an upper-body detector blob (AdaBoost soft cascade, bootstrapping)", run_train_detector);

@@ -1,0 +1,65 @@
+#include "models/eval/ubd_blob_source.h"
+
+#include <algorithm>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "engine/detect/detector.h"
+#include "models/common/progress.h"
+#include "platform/clock.h"
+#include "platform/file_map.h"
+
+namespace ubd::eval {
+
+bool run_blob_over_set(const std::string& blob_path, const std::vector<AnnotatedImage>& set,
+                       std::vector<std::vector<Detection>>* per_image, double* ms_per_image, std::string* error) {
+  MappedFile file;
+  if (!file.open(blob_path.c_str())) {
+    *error = "cannot map " + blob_path + ": " + file.error();
+    return false;
+  }
+  DetectorModel model;
+  if (model.open(file.data(), file.size()) != Status::kOk) {
+    *error = blob_path + ": " + model.error();
+    return false;
+  }
+  int max_w = 1, max_h = 1;
+  for (const auto& img : set) max_w = std::max(max_w, img.width), max_h = std::max(max_h, img.height);
+  std::vector<std::uint8_t> arena(Detector::arena_bytes(model, max_w, max_h));
+  Detector det;
+  Status s = det.init(model, max_w, max_h, arena.data(), arena.size());
+  if (s != Status::kOk) {
+    *error = std::string("detector init: ") + status_message(s);
+    return false;
+  }
+  per_image->assign(set.size(), {});
+  double total_ms = 0;
+  Progress progress(blob_path, set.size());
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    cv::Mat bgr = cv::imread(set[i].image_path, cv::IMREAD_COLOR);
+    if (bgr.empty()) {
+      *error = "cannot read image " + set[i].image_path;
+      return false;
+    }
+    if (bgr.cols > max_w || bgr.rows > max_h) {  // the annotation's size was wrong
+      *error = set[i].image_path + " is larger than its annotation says";
+      return false;
+    }
+    const ImageView view{bgr.data, bgr.cols, bgr.rows, static_cast<std::ptrdiff_t>(bgr.step[0]), PixelFormat::kBgr8};
+    Detections found;
+    const double t0 = monotonic_ms();
+    s = det.detect(view, &found);
+    total_ms += monotonic_ms() - t0;
+    if (s != Status::kOk && s != Status::kFrameTooSmall) {
+      *error = set[i].image_path + ": detect failed: " + status_message(s);
+      return false;
+    }
+    if (s == Status::kOk) (*per_image)[i].assign(found.items, found.items + found.count);
+    progress.tick();
+  }
+  progress.done();
+  *ms_per_image = set.empty() ? 0 : total_ms / static_cast<double>(set.size());
+  return true;
+}
+
+}  // namespace ubd::eval

@@ -1,0 +1,17 @@
+// Runs a ubd detector blob over an annotated set with the engine's Detector (the runtime
+// code path, single thread): per-image detections in the set's order and the mean detection
+// time per image (decoding excluded).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/box.h"
+#include "models/eval/annotation.h"
+
+namespace ubd::eval {
+
+bool run_blob_over_set(const std::string& blob_path, const std::vector<AnnotatedImage>& set,
+                       std::vector<std::vector<Detection>>* per_image, double* ms_per_image, std::string* error);
+
+}  // namespace ubd::eval

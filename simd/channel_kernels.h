@@ -43,7 +43,8 @@ struct ResampleAxis {
 
 struct ChannelKernels {
   // Interleaved uint8 pixels -> L, U, V planes (DESIGN.md section 2; cube-root LUT of
-  // luv_cube_root_table(), indexed (int)(Y * 1024)). src_stride in bytes.
+  // luv_cube_root_table(), indexed (int)(Y * 1024); 1/(X + 15Y + 3Z) with reference_rcp, in
+  // the reference's SSE operation order: see simd/scalar/luv.cpp). src_stride in bytes.
   void (*luv)(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
               float* l, float* u, float* v, std::ptrdiff_t dst_stride);
   // Interleaved uint8 pixels -> grey in [0,1]: (.2989360213 R + .5870430745 G + .1140209043 B) / 255
@@ -64,7 +65,7 @@ struct ChannelKernels {
   // as in the toolbox.
   void (*grad_mag)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                    float* mag, float* ori, std::ptrdiff_t dst_stride);
-  // mag = mag / (smooth + norm_const), element-wise, in place.
+  // mag = mag * reference_rcp(smooth + norm_const), element-wise, in place.
   void (*grad_mag_norm)(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                         float norm_const);
   // Orientation histogram aggregated over bin x bin cells (gradHist, softBin = 0): each
@@ -107,6 +108,14 @@ const float* luv_cube_root_table();
 constexpr int kAcosTableSteps = 10000;
 constexpr int kAcosTableSpan = 10010;
 const float* grad_acos_table();  // points at the entry for 0
+
+// The reference's approximate 1/x and 1/sqrt(x) (its _mm_rcp_ps / _mm_rsqrt_ps, reproduced
+// bit for bit from tables, see simd/scalar/reference_approx.cpp). Used by luv (1/(X+15Y+3Z)),
+// grad_mag (1/|G| and |G|) and grad_mag_norm (1/(S+c)), so that our channels match the
+// golden outputs; a vector kernel must produce the same values (a table gather, or the
+// hardware instruction where it has been checked to agree with the tables).
+float reference_rcp(float x);
+float reference_rsqrt(float x);
 
 // Scratch floats conv_tri needs for a width x height plane.
 inline std::size_t conv_tri_scratch_floats(int width, int height) {

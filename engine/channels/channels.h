@@ -20,13 +20,45 @@
 
 namespace ubd {
 
+// A frame already converted to the channel colour space, as float planes (the pyramid's
+// resampled octave images). `colour` holds config.color_channels() planes (L,U,V or grey);
+// `gray` is the grey plane of the LBP channel and, when the configuration has no colour
+// channels, of the gradients (null when neither needs it). All planes share one stride.
+struct ConvertedImage {
+  const float* colour[3] = {nullptr, nullptr, nullptr};
+  const float* gray = nullptr;
+  int width = 0;
+  int height = 0;
+  std::ptrdiff_t stride = 0;  // floats
+};
+
 class ChannelComputer {
  public:
+  // Which inputs init() prepares for: uint8 frames (compute(), needs conversion buffers) or
+  // only already converted images (compute_converted(), as the pyramid uses it).
+  enum class Input { kFrames, kConvertedOnly };
+
   // Bytes of arena (alignment slack included) for frames up to max_width x max_height.
   static std::size_t arena_bytes(const ChannelConfig& config, int max_width, int max_height);
+  static std::size_t arena_bytes(const ChannelConfig& config, int max_width, int max_height, Input input);
 
   Status init(const ChannelConfig& config, int max_width, int max_height, Arena& arena);
+  Status init(const ChannelConfig& config, int max_width, int max_height, Arena& arena, Input input);
+  // Errors: kNotInitialised, kNullPointer / kBadImageSize / kBadStride / kBadPixelFormat
+  // (validate()), kFrameTooLarge (beyond the init size), kFrameTooSmall (less than one
+  // shrink x shrink cell). `out` then is left untouched.
   Status compute(const ImageView& frame, ChannelPlanes* out);
+  Status compute_converted(const ConvertedImage& image, ChannelPlanes* out);
+
+  // Colour conversion of a frame into float planes of `stride` floats per row: the colour
+  // planes of `config` (LUV: 3, grey: 1) and, when gray != null, the grey plane. Grey
+  // frames feed LUV as R = G = B. The frame must have passed validate().
+  static void convert(const ImageView& frame, const ChannelConfig& config, float* const colour[3], float* gray,
+                      std::ptrdiff_t stride);
+  // Whether a configuration needs the separate grey plane (LBP, or gradients without colour).
+  static bool needs_gray_plane(const ChannelConfig& config);
+  // Checks a configuration (shrink, radii, bins); kOk or kBadConfig.
+  static Status check_config(const ChannelConfig& config);
 
   const ChannelConfig& config() const { return config_; }
 
@@ -35,9 +67,13 @@ class ChannelComputer {
   int max_width_ = 0;
   int max_height_ = 0;
   bool ready_ = false;
+  Input input_ = Input::kFrames;
   // Working buffers carved from the arena by init(); see channels.cpp.
   struct Buffers;
   Buffers* buffers_ = nullptr;
+  // The one layout of the working memory, run on a measuring arena and on the real one.
+  static void lay_out(const ChannelConfig& config, int max_width, int max_height, Input input, Arena& arena,
+                      Buffers* buffers);
 };
 
 }  // namespace ubd

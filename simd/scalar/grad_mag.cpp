@@ -2,11 +2,11 @@
 //
 // Gx = (I[x+1] - I[x-1]) / 2 inside, I[1] - I[0] and I[w-1] - I[w-2] at the borders (0 for a
 // one-pixel-wide plane); Gy likewise along columns. Each pixel keeps the (Gx, Gy) of the
-// plane with the largest Gx^2 + Gy^2, the first plane on ties. The magnitude is
-// max(sqrt(Gx^2 + Gy^2), 1e-10) and the orientation comes from the toolbox's acos table:
-// index (int)(Gx / |G| * 10000), negated when Gy is negative, which folds the angle into
-// [0, pi). The reference computes 1/|G| with an approximate reciprocal square root; we use
-// the exact one, which can move the table index by one step (see channels_golden_test).
+// plane with the largest Gx^2 + Gy^2, the first plane on ties. As in the reference,
+// q = min(rsqrt(Gx^2 + Gy^2), 1e10) with its approximate rsqrt (reference_rsqrt), the
+// magnitude is its approximate reciprocal of q (so a flat pixel gets 1e-10), and the
+// orientation comes from the toolbox's acos table at index (int)(Gx * q * 10000), negated
+// when Gy is negative, which folds the angle into [0, pi).
 #include <cmath>
 
 #include "simd/scalar/channel_scalar.h"
@@ -64,9 +64,9 @@ void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t s
         best_gy = gy;
       }
     }
-    float inv = 1 / std::sqrt(best_m2);
+    float inv = reference_rsqrt(best_m2);
     if (!(inv < kMaxInverseMagnitude)) inv = kMaxInverseMagnitude;  // also catches inf
-    mag_row[x] = 1 / inv;
+    mag_row[x] = reference_rcp(inv);
     if (ori_row != nullptr) {
       float c = best_gx * inv * static_cast<float>(kAcosTableSteps);
       if (std::signbit(best_gy)) c = -c;

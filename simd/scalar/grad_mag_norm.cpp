@@ -1,5 +1,6 @@
 // Magnitude normalisation M / (S + c), S the radius-5 triangle filter of M (computed by the
-// caller with conv_tri). The reference multiplies by an approximate reciprocal; we divide.
+// caller with conv_tri), computed as the reference does: M * rcp(S + c) with its
+// approximate reciprocal (reference_rcp).
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::scalar {
@@ -9,7 +10,7 @@ void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int w
   for (int y = 0; y < height; ++y) {
     float* m = mag + y * stride;
     const float* s = smooth + y * stride;
-    for (int x = 0; x < width; ++x) m[x] = m[x] / (s[x] + norm_const);
+    for (int x = 0; x < width; ++x) m[x] = m[x] * reference_rcp(s[x] + norm_const);
   }
 }
 

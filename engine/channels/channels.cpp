@@ -1,0 +1,238 @@
+// ChannelComputer: the toolbox's chnsCompute on one frame, in arena memory.
+//
+// Order of work (DESIGN.md section 2), on the frame cropped to a multiple of shrink:
+//   colour planes --convTri(pre_smooth)--> smoothed colour  (aggregated: colour channels)
+//   smoothed colour --gradMag--> M, O;  M --convTri(norm_radius)--> S;  M = M / (S + c)
+//   M (aggregated: magnitude channel), gradHist(M, O) (histogram channels),
+//   grey --LBP--> codes (aggregated: LBP channel).
+// Without colour channels the gradients are taken on the smoothed grey plane.
+#include "engine/channels/channels.h"
+
+#include <new>
+
+#include "simd/channel_kernels.h"
+
+namespace ubd {
+namespace {
+
+constexpr int kMaxShrink = 64;
+constexpr int kMaxRadius = 64;
+constexpr int kMaxOrientBins = 32;
+// imResampleMex divides its ratio by (1 + 1e-6) (to keep results below 1 for inputs at 1);
+// chnsCompute aggregates through it, so we apply the same factor to stay within rounding.
+constexpr float kToolboxResampleBias = static_cast<float>(1 + 1e-6);
+constexpr std::ptrdiff_t kRowAlignFloats = 16;  // 64-byte rows
+
+std::ptrdiff_t aligned_stride(int width) {
+  return (static_cast<std::ptrdiff_t>(width) + kRowAlignFloats - 1) / kRowAlignFloats * kRowAlignFloats;
+}
+
+PixelLayout layout_of(PixelFormat f) {
+  switch (f) {
+    case PixelFormat::kRgb8: return PixelLayout{3, 0, 1, 2};
+    case PixelFormat::kBgr8: return PixelLayout{3, 2, 1, 0};
+    case PixelFormat::kRgba8: return PixelLayout{4, 0, 1, 2};
+    case PixelFormat::kBgra8: return PixelLayout{4, 2, 1, 0};
+    case PixelFormat::kGray8: return PixelLayout{1, 0, 0, 0};
+  }
+  return PixelLayout{};
+}
+
+// Multiplier of the block mean, computed as imResampleMex does for integer factors.
+float block_mean_multiplier(int shrink) {
+  float r = 1.0f;
+  r /= static_cast<float>(shrink);
+  r /= kToolboxResampleBias;
+  return r / static_cast<float>(shrink);
+}
+
+}  // namespace
+
+struct ChannelComputer::Buffers {
+  std::ptrdiff_t stride = 0;  // floats per row of every full-resolution plane
+  float* colour[3] = {nullptr, nullptr, nullptr};  // converted frame (Input::kFrames)
+  float* gray = nullptr;                           // converted grey plane (Input::kFrames)
+  float* smooth[3] = {nullptr, nullptr, nullptr};  // pre-smoothed gradient input
+  float* mag = nullptr;
+  float* ori = nullptr;
+  float* norm = nullptr;     // triangle-filtered magnitude
+  float* lbp = nullptr;
+  float* scratch = nullptr;  // conv_tri's row pass
+  float* out = nullptr;      // aggregated channels
+};
+
+// Runs on a measuring arena (sizes) and on the real one (pointers): one code path for both.
+void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Input input, Arena& arena,
+                              Buffers* b) {
+  b->stride = aligned_stride(max_w);
+  const std::size_t plane = static_cast<std::size_t>(b->stride) * static_cast<std::size_t>(max_h);
+  const bool gray_plane = needs_gray_plane(c);
+  const bool gradients = c.grad_mag || c.orient_bins > 0;
+  if (input == Input::kFrames) {
+    for (int i = 0; i < c.color_channels(); ++i) b->colour[i] = arena.allocate<float>(plane);
+    if (gray_plane) b->gray = arena.allocate<float>(plane);
+  }
+  const int smoothed = c.color_channels() > 0 ? c.color_channels() : (gradients ? 1 : 0);
+  if (c.pre_smooth_radius > 0)
+    for (int i = 0; i < smoothed; ++i) b->smooth[i] = arena.allocate<float>(plane);
+  if (gradients) {
+    b->mag = arena.allocate<float>(plane);
+    if (c.orient_bins > 0) b->ori = arena.allocate<float>(plane);
+    if (c.norm_radius > 0) b->norm = arena.allocate<float>(plane);
+  }
+  if (c.lbp) b->lbp = arena.allocate<float>(plane);
+  b->scratch = arena.allocate<float>(conv_tri_scratch_floats(max_w, max_h));
+  const std::size_t cells = static_cast<std::size_t>(max_w / c.shrink) * static_cast<std::size_t>(max_h / c.shrink);
+  b->out = arena.allocate<float>(cells * static_cast<std::size_t>(c.channel_count()));
+}
+
+bool ChannelComputer::needs_gray_plane(const ChannelConfig& c) {
+  return c.color != ColorMode::kGray && (c.lbp || (c.color == ColorMode::kNone && (c.grad_mag || c.orient_bins > 0)));
+}
+
+Status ChannelComputer::check_config(const ChannelConfig& c) {
+  if (c.shrink < 1 || c.shrink > kMaxShrink) return Status::kBadConfig;
+  if (c.pre_smooth_radius < 0 || c.pre_smooth_radius > kMaxRadius) return Status::kBadConfig;
+  if (c.norm_radius < 0 || c.norm_radius > kMaxRadius) return Status::kBadConfig;
+  if (c.post_smooth_radius < 0 || c.post_smooth_radius > kMaxRadius) return Status::kBadConfig;
+  if (c.orient_bins < 0 || c.orient_bins > kMaxOrientBins) return Status::kBadConfig;
+  if (!(c.norm_const > 0)) return Status::kBadConfig;
+  if (c.color != ColorMode::kNone && c.color != ColorMode::kLuv && c.color != ColorMode::kGray)
+    return Status::kBadConfig;
+  if (c.channel_count() < 1) return Status::kBadConfig;
+  return Status::kOk;
+}
+
+std::size_t ChannelComputer::arena_bytes(const ChannelConfig& config, int max_width, int max_height) {
+  return arena_bytes(config, max_width, max_height, Input::kFrames);
+}
+
+std::size_t ChannelComputer::arena_bytes(const ChannelConfig& config, int max_width, int max_height, Input input) {
+  if (check_config(config) != Status::kOk || max_width <= 0 || max_height <= 0) return 0;
+  Arena measuring;
+  measuring.allocate<Buffers>(1);
+  Buffers scratch_layout;
+  lay_out(config, max_width, max_height, input, measuring, &scratch_layout);
+  return Arena::with_alignment_slack(measuring.used());
+}
+
+Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max_height, Arena& arena) {
+  return init(config, max_width, max_height, arena, Input::kFrames);
+}
+
+Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max_height, Arena& arena,
+                             Input input) {
+  ready_ = false;
+  if (const Status s = check_config(config); s != Status::kOk) return s;
+  if (max_width <= 0 || max_height <= 0) return Status::kBadImageSize;
+  if (arena.measuring()) return Status::kNullPointer;
+  void* slot = arena.allocate<Buffers>(1);
+  if (slot == nullptr) return Status::kArenaTooSmall;
+  Buffers* b = new (slot) Buffers();
+  lay_out(config, max_width, max_height, input, arena, b);
+  if (arena.exhausted()) return Status::kArenaTooSmall;
+  buffers_ = b;
+  config_ = config;
+  max_width_ = max_width;
+  max_height_ = max_height;
+  input_ = input;
+  ready_ = true;
+  return Status::kOk;
+}
+
+void ChannelComputer::convert(const ImageView& frame, const ChannelConfig& config, float* const colour[3],
+                              float* gray, std::ptrdiff_t stride) {
+  const ChannelKernels& k = channel_kernels();
+  const PixelLayout layout = layout_of(frame.format);
+  if (config.color == ColorMode::kLuv)
+    k.luv(frame.data, frame.stride, layout, frame.width, frame.height, colour[0], colour[1], colour[2], stride);
+  else if (config.color == ColorMode::kGray)
+    k.gray(frame.data, frame.stride, layout, frame.width, frame.height, colour[0], stride);
+  if (gray != nullptr) k.gray(frame.data, frame.stride, layout, frame.width, frame.height, gray, stride);
+}
+
+Status ChannelComputer::compute(const ImageView& frame, ChannelPlanes* out) {
+  if (!ready_ || input_ != Input::kFrames) return Status::kNotInitialised;
+  if (out == nullptr) return Status::kNullPointer;
+  if (const Status s = validate(frame); s != Status::kOk) return s;
+  if (frame.width > max_width_ || frame.height > max_height_) return Status::kFrameTooLarge;
+  if (frame.width < config_.shrink || frame.height < config_.shrink) return Status::kFrameTooSmall;
+  Buffers& b = *buffers_;
+  convert(frame, config_, b.colour, b.gray, b.stride);
+  ConvertedImage image;
+  for (int i = 0; i < 3; ++i) image.colour[i] = b.colour[i];
+  image.gray = b.gray;
+  image.width = frame.width;
+  image.height = frame.height;
+  image.stride = b.stride;
+  return compute_converted(image, out);
+}
+
+Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPlanes* out) {
+  if (!ready_) return Status::kNotInitialised;
+  if (out == nullptr) return Status::kNullPointer;
+  const ChannelConfig& c = config_;
+  const bool gradients = c.grad_mag || c.orient_bins > 0;
+  for (int i = 0; i < c.color_channels(); ++i)
+    if (image.colour[i] == nullptr) return Status::kNullPointer;
+  const float* gray = c.color == ColorMode::kGray ? image.colour[0] : image.gray;
+  if ((c.lbp || (c.color_channels() == 0 && gradients)) && gray == nullptr) return Status::kNullPointer;
+  if (image.width <= 0 || image.height <= 0) return Status::kBadImageSize;
+  if (image.stride < image.width) return Status::kBadStride;
+  if (image.width > max_width_ || image.height > max_height_) return Status::kFrameTooLarge;
+  if (image.width < c.shrink || image.height < c.shrink) return Status::kFrameTooSmall;
+
+  const ChannelKernels& k = channel_kernels();
+  Buffers& b = *buffers_;
+  const int shrink = c.shrink;
+  const int w = image.width - image.width % shrink, h = image.height - image.height % shrink;
+  const int cells_w = w / shrink, cells_h = h / shrink;
+
+  // Gradient input: the pre-smoothed colour planes (or grey plane without colour).
+  const int sources = c.color_channels() > 0 ? c.color_channels() : (gradients ? 1 : 0);
+  const float* source[3] = {nullptr, nullptr, nullptr};
+  std::ptrdiff_t source_stride = image.stride;
+  for (int i = 0; i < sources; ++i) {
+    const float* raw = c.color_channels() > 0 ? image.colour[i] : gray;
+    if (c.pre_smooth_radius > 0) {
+      k.conv_tri(raw, image.stride, b.smooth[i], b.stride, w, h, c.pre_smooth_radius, b.scratch);
+      source[i] = b.smooth[i];
+      source_stride = b.stride;
+    } else {
+      source[i] = raw;
+    }
+  }
+  if (gradients) {
+    k.grad_mag(source, sources, source_stride, w, h, b.mag, b.ori, b.stride);
+    if (c.norm_radius > 0) {
+      k.conv_tri(b.mag, b.stride, b.norm, b.stride, w, h, c.norm_radius, b.scratch);
+      k.grad_mag_norm(b.mag, b.norm, b.stride, w, h, c.norm_const);
+    }
+  }
+
+  ChannelPlanes planes;
+  planes.data = b.out;
+  planes.width = cells_w;
+  planes.height = cells_h;
+  planes.channels = c.channel_count();
+  planes.row_stride = cells_w;
+  planes.channel_stride = static_cast<std::size_t>(cells_w) * static_cast<std::size_t>(cells_h);
+  const float mean = block_mean_multiplier(shrink);
+  int ch = 0;
+  for (int i = 0; i < c.color_channels(); ++i, ++ch)
+    k.aggregate(source[i], source_stride, cells_w, cells_h, shrink, mean, planes.plane(ch), cells_w);
+  if (c.grad_mag) k.aggregate(b.mag, b.stride, cells_w, cells_h, shrink, mean, planes.plane(ch++), cells_w);
+  if (c.orient_bins > 0) {
+    k.grad_hist(b.mag, b.ori, b.stride, w, h, shrink, c.orient_bins, planes.plane(ch), cells_w,
+                planes.channel_stride);
+    ch += c.orient_bins;
+  }
+  if (c.lbp) {
+    k.lbp(gray, image.stride, w, h, b.lbp, b.stride);
+    k.aggregate(b.lbp, b.stride, cells_w, cells_h, shrink, mean, planes.plane(ch++), cells_w);
+  }
+  *out = planes;
+  return Status::kOk;
+}
+
+}  // namespace ubd

@@ -1,0 +1,216 @@
+// Channel features against the toolbox's outputs (tests/golden, column-major Matlab arrays).
+//
+// chns_small/: every stage of chnsCompute on a 64x48 crop, checked stage by stage through
+// the scalar kernels and then end to end through ChannelComputer. chns_640x480: the final
+// (unpadded, not post-smoothed) channels of a full frame.
+//
+// The scalar kernels reproduce the reference's approximate reciprocal / rsqrt (see
+// simd/scalar/reference_approx.cpp), so most stages agree to the bit. Measured maximum
+// absolute errors (scalar path, x86-64):
+//   LUV 0, smoothed LUV 6e-8, raw magnitude 0, orientation 0 (no pixel differs),
+//   normalised magnitude 2.2e-4: our radius-5 triangle sum rounds differently from the
+//   reference's running sums, and a last-bit change of S + c can move its approximate
+//   reciprocal by one 12-bit step (2.4e-4 relative);
+//   histograms 8.6e-6, final small-crop channels 1.4e-5;
+//   final 640x480 channels 7.9e-5 (mean 2.5e-7).
+// Asserted: the project's requirement (1e-3 on final channels) and tighter per-stage bounds
+// a little above the measurements, to catch regressions.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "engine/channels/channels.h"
+#include "simd/channel_kernels.h"
+#include "simd/scalar/channel_scalar.h"
+#include "tests/support/test_data.h"
+
+namespace ubd {
+namespace {
+
+constexpr int kH = 64, kW = 48;  // chns_small input size
+constexpr int kCellsH = 16, kCellsW = 12;
+
+std::vector<float> golden(const char* name) {
+  return test::read_floats(test::data_path(std::string("golden/chns_small/") + name));
+}
+
+// Input crop as interleaved RGB rows (the golden file is column-major H x W x 3 uint8).
+std::vector<std::uint8_t> small_input_rgb() {
+  const std::vector<std::uint8_t> cm = test::read_bytes(test::data_path("golden/chns_small/input_uint8.bin"));
+  std::vector<std::uint8_t> rgb;
+  if (cm.size() != static_cast<std::size_t>(kH * kW * 3)) return rgb;
+  rgb.resize(cm.size());
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      for (int c = 0; c < 3; ++c) rgb[(y * kW + x) * 3 + c] = cm[y + x * kH + c * kH * kW];
+  return rgb;
+}
+
+// Max |ours - golden| over an h x w x c stack of row-major planes (plane stride h*stride).
+float max_error(const std::vector<float>& g, int h, int w, int channels, const float* ours, std::ptrdiff_t stride,
+                std::size_t plane_stride) {
+  float worst = 0;
+  for (int k = 0; k < channels; ++k)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        worst = std::max(worst, std::fabs(ours[k * plane_stride + y * stride + x] - test::matlab_at(g, h, w, y, x, k)));
+  return worst;
+}
+
+// Small-crop stages computed with the scalar kernels.
+struct SmallStages {
+  std::vector<float> luv, smooth, mag, ori, norm, hist;
+  std::size_t plane = kH * kW;
+};
+
+SmallStages compute_small_stages(const std::vector<std::uint8_t>& rgb) {
+  SmallStages s;
+  const std::size_t plane = s.plane;
+  s.luv.resize(3 * plane);
+  s.smooth.resize(3 * plane);
+  s.mag.resize(plane);
+  s.ori.resize(plane);
+  s.norm.resize(plane);
+  s.hist.resize(6 * kCellsH * kCellsW);
+  std::vector<float> scratch(conv_tri_scratch_floats(kW, kH));
+  scalar::luv(rgb.data(), kW * 3, PixelLayout{3, 0, 1, 2}, kW, kH, &s.luv[0], &s.luv[plane], &s.luv[2 * plane], kW);
+  for (int c = 0; c < 3; ++c)
+    scalar::conv_tri(&s.luv[c * plane], kW, &s.smooth[c * plane], kW, kW, kH, 1, scratch.data());
+  const float* planes[3] = {&s.smooth[0], &s.smooth[plane], &s.smooth[2 * plane]};
+  scalar::grad_mag(planes, 3, kW, kW, kH, s.mag.data(), s.ori.data(), kW);
+  s.norm = s.mag;
+  std::vector<float> smoothed_mag(plane);
+  scalar::conv_tri(s.mag.data(), kW, smoothed_mag.data(), kW, kW, kH, 5, scratch.data());
+  scalar::grad_mag_norm(s.norm.data(), smoothed_mag.data(), kW, kW, kH, 0.005f);
+  scalar::grad_hist(s.norm.data(), s.ori.data(), kW, kW, kH, 4, 6, s.hist.data(), kCellsW, kCellsH * kCellsW);
+  return s;
+}
+
+class ChannelsGoldenSmall : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    rgb_ = small_input_rgb();
+    ASSERT_EQ(rgb_.size(), static_cast<std::size_t>(kH * kW * 3)) << "missing tests/golden/chns_small";
+    stages_ = compute_small_stages(rgb_);
+  }
+  std::vector<std::uint8_t> rgb_;
+  SmallStages stages_;
+};
+
+TEST_F(ChannelsGoldenSmall, Luv) {
+  const float err = max_error(golden("luv.bin"), kH, kW, 3, stages_.luv.data(), kW, stages_.plane);
+  std::printf("luv max error %.3g\n", err);
+  EXPECT_EQ(err, 0.0f);
+}
+
+TEST_F(ChannelsGoldenSmall, SmoothedLuv) {
+  const float err = max_error(golden("luv_convTri1.bin"), kH, kW, 3, stages_.smooth.data(), kW, stages_.plane);
+  std::printf("smoothed luv max error %.3g\n", err);
+  EXPECT_LE(err, 2e-7f);
+}
+
+TEST_F(ChannelsGoldenSmall, RawMagnitude) {
+  const std::vector<float> g = golden("gradMag_unnorm.bin");
+  const float err = max_error(g, kH, kW, 1, stages_.mag.data(), kW, stages_.plane);
+  std::printf("raw magnitude max error %.3g\n", err);
+  // Same inputs to the bit up to 6e-8 (smoothing), same approximations: relative 1e-5.
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const float ref = test::matlab_at(g, kH, kW, y, x, 0);
+      ASSERT_NEAR(stages_.mag[y * kW + x], ref, 1e-5f * ref + 1e-9f) << y << "," << x;
+    }
+}
+
+TEST_F(ChannelsGoldenSmall, Orientation) {
+  const std::vector<float> g = golden("gradOri.bin");
+  int off_by_table_step = 0;
+  float worst = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const float ref = test::matlab_at(g, kH, kW, y, x, 0);
+      float d = std::fabs(stages_.ori[y * kW + x] - ref);
+      d = std::min(d, 3.14159265f - d);  // 0 and pi are the same orientation
+      worst = std::max(worst, d);
+      if (d > 1e-6f) ++off_by_table_step;
+    }
+  std::printf("orientation max error %.3g rad, %d of %d pixels differ\n", worst, off_by_table_step, kH * kW);
+  EXPECT_LE(worst, 0.02f);                     // one acos-table step at most
+  EXPECT_LE(off_by_table_step, kH * kW / 100); // and for hardly any pixel (measured: none)
+}
+
+TEST_F(ChannelsGoldenSmall, NormalisedMagnitude) {
+  const float err = max_error(golden("gradMag_norm.bin"), kH, kW, 1, stages_.norm.data(), kW, stages_.plane);
+  std::printf("normalised magnitude max error %.3g\n", err);
+  EXPECT_LE(err, 5e-4f);
+}
+
+TEST_F(ChannelsGoldenSmall, Histograms) {
+  const float err = max_error(golden("gradHist.bin"), kCellsH, kCellsW, 6, stages_.hist.data(), kCellsW,
+                              kCellsH * kCellsW);
+  std::printf("histogram max error %.3g\n", err);
+  EXPECT_LE(err, 1e-4f);
+}
+
+TEST_F(ChannelsGoldenSmall, FinalChannelsThroughChannelComputer) {
+  ChannelConfig cfg;
+  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
+  Arena arena(buf.data(), buf.size());
+  ChannelComputer chn;
+  ASSERT_EQ(chn.init(cfg, kW, kH, arena), Status::kOk);
+  ChannelPlanes out;
+  const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
+  ASSERT_EQ(chn.compute(view, &out), Status::kOk);
+  ASSERT_EQ(out.width, kCellsW);
+  ASSERT_EQ(out.height, kCellsH);
+  ASSERT_EQ(out.channels, 10);
+  const std::vector<float> all = golden("chns_all_concat.bin");
+  const float err_colour = max_error(golden("chns_color.bin"), kCellsH, kCellsW, 3, out.plane(0), out.row_stride,
+                                     out.channel_stride);
+  const float err_mag = max_error(golden("chns_gradMag.bin"), kCellsH, kCellsW, 1, out.plane(3), out.row_stride,
+                                  out.channel_stride);
+  const float err_all = max_error(all, kCellsH, kCellsW, 10, out.data, out.row_stride, out.channel_stride);
+  std::printf("final channels max error: colour %.3g, magnitude %.3g, all %.3g\n", err_colour, err_mag, err_all);
+  EXPECT_LE(err_colour, 2e-7f);
+  EXPECT_LE(err_mag, 1e-4f);
+  EXPECT_LE(err_all, 1e-4f);
+}
+
+TEST(ChannelsGolden640x480, FinalChannelsWithin1e3) {
+  test::RgbImage img;
+  ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
+  ASSERT_EQ(img.width, 640);
+  ASSERT_EQ(img.height, 480);
+  const std::vector<float> g = test::read_floats(test::data_path("golden/chns_640x480_all_float32_120x160x10.bin"));
+  ASSERT_EQ(g.size(), 120u * 160u * 10u);
+  ChannelConfig cfg;
+  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, 640, 480));
+  Arena arena(buf.data(), buf.size());
+  ChannelComputer chn;
+  ASSERT_EQ(chn.init(cfg, 640, 480, arena), Status::kOk);
+  ChannelPlanes out;
+  ASSERT_EQ(chn.compute(img.view(), &out), Status::kOk);
+  ASSERT_EQ(out.width, 160);
+  ASSERT_EQ(out.height, 120);
+  float worst = 0;
+  double sum_err = 0;
+  for (int k = 0; k < 10; ++k) {
+    float worst_k = 0;
+    for (int y = 0; y < 120; ++y)
+      for (int x = 0; x < 160; ++x) {
+        const float d = std::fabs(out.at(k, y, x) - test::matlab_at(g, 120, 160, y, x, k));
+        worst_k = std::max(worst_k, d);
+        sum_err += d;
+      }
+    std::printf("channel %d max error %.3g\n", k, worst_k);
+    worst = std::max(worst, worst_k);
+  }
+  std::printf("640x480 channels: max error %.3g, mean %.3g\n", worst, sum_err / (120.0 * 160 * 10));
+  EXPECT_LE(worst, 1e-3f);  // the requirement
+  EXPECT_LE(worst, 2e-4f);  // measured 7.9e-5: regression guard
+}
+
+}  // namespace
+}  // namespace ubd

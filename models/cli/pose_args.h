@@ -1,0 +1,27 @@
+// Command-line options shared by `ubd train-pose` and `ubd eval-pose`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/pose/pose_experiment.h"
+
+namespace ubd::cli {
+
+struct PoseArgs {
+  pose::DataOptions data;
+  pose::MixOptions mix;
+  pose::SolverOptions solver;
+  std::vector<PoseFeatureSpec> features;
+  std::string out;                // train-pose: blob path; eval-pose: output directory
+  std::vector<std::string> mixes;  // eval-pose --mixes
+  std::string curve;              // eval-pose --curve FEATURE
+  bool montage = false;
+  bool help = false;
+};
+
+// Parses argv[1..]; prints the problem and returns false on a bad option.
+bool parse_pose_args(int argc, char** argv, PoseArgs* args);
+void print_pose_options();
+
+}  // namespace ubd::cli

@@ -1,0 +1,29 @@
+// The engine's Detector as `ubd detect` uses it: sized for the largest frame seen so far.
+// The engine never allocates per frame; this front end re-initialises (and allocates once
+// more) only when a frame is larger than every earlier one.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/detect/detector.h"
+
+namespace ubd::cli {
+
+class DetectorSession {
+ public:
+  explicit DetectorSession(const DetectorModel& model) : model_(model) {}
+  // Detects on `frame`; `ms` receives the time of Detector::detect() alone.
+  Status detect(const ImageView& frame, Detections* out, double* ms);
+
+ private:
+  Status fit(int width, int height);
+
+  const DetectorModel& model_;
+  Detector detector_;
+  std::vector<std::uint8_t> arena_;
+  int max_width_ = 0;
+  int max_height_ = 0;
+};
+
+}  // namespace ubd::cli

@@ -108,12 +108,17 @@ std::size_t ChannelComputer::arena_bytes(const ChannelConfig& config, int max_wi
 }
 
 std::size_t ChannelComputer::arena_bytes(const ChannelConfig& config, int max_width, int max_height, Input input) {
+  const std::size_t bytes = layout_bytes(config, max_width, max_height, input);
+  return bytes == 0 ? 0 : Arena::with_alignment_slack(bytes);
+}
+
+std::size_t ChannelComputer::layout_bytes(const ChannelConfig& config, int max_width, int max_height, Input input) {
   if (check_config(config) != Status::kOk || max_width <= 0 || max_height <= 0) return 0;
   Arena measuring;
   measuring.allocate<Buffers>(1);
   Buffers scratch_layout;
   lay_out(config, max_width, max_height, input, measuring, &scratch_layout);
-  return Arena::with_alignment_slack(measuring.used());
+  return measuring.used();
 }
 
 Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max_height, Arena& arena) {

@@ -41,6 +41,9 @@ class ChannelComputer {
   // Bytes of arena (alignment slack included) for frames up to max_width x max_height.
   static std::size_t arena_bytes(const ChannelConfig& config, int max_width, int max_height);
   static std::size_t arena_bytes(const ChannelConfig& config, int max_width, int max_height, Input input);
+  // Bytes init() takes from an arena that is already aligned (arena_bytes() minus the
+  // alignment slack): what an owner that nests a ChannelComputer in its own arena adds.
+  static std::size_t layout_bytes(const ChannelConfig& config, int max_width, int max_height, Input input);
 
   Status init(const ChannelConfig& config, int max_width, int max_height, Arena& arena);
   Status init(const ChannelConfig& config, int max_width, int max_height, Arena& arena, Input input);

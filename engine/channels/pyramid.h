@@ -36,14 +36,34 @@ struct PyramidLevel {
   ChannelPlanes channels; // padded, post-smoothed aggregated channels
 };
 
+// USAGE
+//   Pyramid pyr;
+//   std::vector<std::uint8_t> buf(Pyramid::arena_bytes(chn_cfg, pyr_cfg, 640, 480));  // once
+//   Arena arena(buf.data(), buf.size());
+//   pyr.init(chn_cfg, pyr_cfg, 640, 480, arena);
+//   pyr.compute(frame);                           // no heap allocation
+//   for (int i = 0; i < pyr.level_count(); ++i) use(pyr.level(i));
+// Level i holds (rows + 2*pad_h/shrink) x (cols + 2*pad_w/shrink) cells per channel, rows =
+// round(height * scale / shrink) (exact levels: the channels of the frame resampled to
+// rows*shrink pixels), contiguous planes (row_stride = padded width, channel_stride = rows *
+// row_stride). Computation follows chnsPyramid: the frame is converted once, each exact
+// level's image is resampled from the converted frame (or, below scale 1/2, from the
+// scale-1/2 image), approximated levels resample the nearest exact level's aggregated
+// channels times (s / s_exact)^-lambda, then every level is triangle-smoothed and padded.
 class Pyramid {
  public:
   static std::size_t arena_bytes(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width,
                                  int max_height);
 
+  // Errors: kBadConfig (channel or pyramid configuration), kBadImageSize, kArenaTooSmall,
+  // kNullPointer (a measuring arena).
   Status init(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
               Arena& arena);
+  // Errors: kNotInitialised, validate()'s codes, kFrameTooLarge (beyond the init size),
+  // kFrameTooSmall (smaller than the model: no level). On error level_count() is 0.
   Status compute(const ImageView& frame);
+  // Checks a pyramid configuration; kOk or kBadConfig.
+  static Status check_config(const ChannelConfig& channels, const PyramidConfig& pyramid);
 
   int level_count() const { return level_count_; }
   const PyramidLevel& level(int i) const { return levels_[i]; }
@@ -55,9 +75,14 @@ class Pyramid {
   PyramidConfig pyramid_config_;
   PyramidLevel levels_[PyramidConfig::kMaxLevels];
   int level_count_ = 0;
+  int max_width_ = 0;
+  int max_height_ = 0;
   bool ready_ = false;
   struct Buffers;
   Buffers* buffers_ = nullptr;
+  static void lay_out(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
+                      Arena& arena, Buffers* buffers);
+  Status compute_levels(int height, int width, int level_count);
 };
 
 }  // namespace ubd

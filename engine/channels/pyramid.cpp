@@ -1,0 +1,295 @@
+// Fast feature pyramid (the toolbox's chnsPyramid), DESIGN.md section 3, in arena memory.
+#include "engine/channels/pyramid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+
+#include "engine/channels/channels.h"
+#include "engine/channels/level_padding.h"
+#include "engine/channels/pyramid_scales.h"
+#include "simd/channel_kernels.h"
+
+namespace ubd {
+namespace {
+
+constexpr int kMaxSourcePlanes = 4;  // up to 3 colour planes and the grey plane
+constexpr int kMaxOctaveUp = 2;
+// imResampleMex divides its ratio by (1 + 1e-6); the pyramid resamples through it.
+constexpr float kToolboxResampleBias = static_cast<float>(1 + 1e-6);
+constexpr std::ptrdiff_t kRowAlignFloats = 16;  // 64-byte rows
+
+std::ptrdiff_t aligned_stride(int width) {
+  return (static_cast<std::ptrdiff_t>(width) + kRowAlignFloats - 1) / kRowAlignFloats * kRowAlignFloats;
+}
+
+int round_cells(double pixels, int shrink) { return static_cast<int>(std::round(pixels / shrink)); }
+
+// An image in the channel colour space: the colour planes, then the grey plane if any.
+struct SourceImage {
+  float* plane[kMaxSourcePlanes] = {nullptr, nullptr, nullptr, nullptr};
+  int width = 0, height = 0;          // current size
+  int max_width = 0, max_height = 0;  // capacity
+  std::ptrdiff_t stride = 0;
+};
+
+// Cells of level i of the largest frame, with room for the nudging and rounding of any
+// smaller frame (one cell of rounding, one of nudging).
+int level_cells_bound(int pixels, int shrink, const PyramidConfig& p, int i) {
+  const double s = std::pow(2.0, -static_cast<double>(i) / p.per_octave + p.octave_up);
+  return static_cast<int>(std::floor((pixels * s + shrink) / shrink)) + 1;
+}
+
+float lambda_of(const PyramidConfig& p, ChannelKind kind) {
+  switch (kind) {
+    case ChannelKind::kColor: return p.lambda_color;
+    case ChannelKind::kMagnitude: return p.lambda_magnitude;
+    case ChannelKind::kHistogram: return p.lambda_histogram;
+    case ChannelKind::kLbp: return p.lambda_lbp;
+  }
+  return 0;
+}
+
+}  // namespace
+
+struct Pyramid::Buffers {
+  ChannelComputer channels;
+  int colour_planes = 0;
+  int gray_plane = -1;  // index of the grey plane in SourceImage::plane, -1 when none
+  SourceImage full;     // the converted frame
+  SourceImage big;      // exact-level images resampled from `full`
+  SourceImage small;    // exact-level images resampled from the scale-1/2 image
+  int axis_capacity = 0;
+  int* x_begin = nullptr;
+  int* x_index = nullptr;
+  float* x_weight = nullptr;
+  int* y_begin = nullptr;
+  int* y_index = nullptr;
+  float* y_weight = nullptr;
+  float* resample_scratch = nullptr;
+  std::size_t resample_scratch_floats = 0;
+  float* approx = nullptr;  // one approximated channel before smoothing
+  float* smooth_scratch = nullptr;
+  std::size_t approx_floats = 0;
+  float* pool = nullptr;    // every level's padded channels
+  std::size_t pool_floats = 0;
+  PyramidScale scales[PyramidConfig::kMaxLevels];
+};
+
+Status Pyramid::check_config(const ChannelConfig& c, const PyramidConfig& p) {
+  if (ChannelComputer::check_config(c) != Status::kOk) return Status::kBadConfig;
+  if (p.per_octave < 1 || p.per_octave > PyramidConfig::kMaxLevels) return Status::kBadConfig;
+  if (p.octave_up < 0 || p.octave_up > kMaxOctaveUp) return Status::kBadConfig;
+  if (p.approx < 0 || p.pad_h < 0 || p.pad_w < 0 || p.min_h < 1 || p.min_w < 1) return Status::kBadConfig;
+  return Status::kOk;
+}
+
+void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h, Arena& arena,
+                      Buffers* b) {
+  const int up = 1 << p.octave_up;
+  const int shrink = c.shrink;
+  b->colour_planes = c.color_channels();
+  b->gray_plane = ChannelComputer::needs_gray_plane(c) ? b->colour_planes : -1;
+  const int planes = b->colour_planes + (b->gray_plane >= 0 ? 1 : 0);
+  auto carve = [&](SourceImage* img, int w, int h) {
+    img->max_width = w;
+    img->max_height = h;
+    img->stride = aligned_stride(w);
+    for (int i = 0; i < planes; ++i)
+      img->plane[i] = arena.allocate<float>(static_cast<std::size_t>(img->stride) * static_cast<std::size_t>(h));
+  };
+  // Exact levels are rounded to multiples of shrink, which may exceed the frame a little.
+  const int big_w = max_w * up + shrink, big_h = max_h * up + shrink;
+  carve(&b->full, max_w, max_h);
+  carve(&b->big, big_w, big_h);
+  carve(&b->small, max_w / 2 + shrink, max_h / 2 + shrink);
+
+  const int longest = std::max(big_w, big_h);
+  b->axis_capacity = static_cast<int>(resample_axis_capacity(longest, longest));
+  b->x_begin = arena.allocate<int>(static_cast<std::size_t>(longest) + 1);
+  b->y_begin = arena.allocate<int>(static_cast<std::size_t>(longest) + 1);
+  b->x_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
+  b->y_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
+  b->x_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
+  b->y_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
+  b->resample_scratch_floats = static_cast<std::size_t>(big_w) * static_cast<std::size_t>(big_h);
+  b->resample_scratch = arena.allocate<float>(b->resample_scratch_floats);
+
+  const int levels = std::min(pyramid_nominal_scale_count(max_h, max_w, shrink, p), PyramidConfig::kMaxLevels);
+  const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
+  b->approx_floats = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, 0)) *
+                     static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, 0));
+  b->approx = arena.allocate<float>(b->approx_floats);
+  b->smooth_scratch = arena.allocate<float>(b->approx_floats);
+  b->pool_floats = 0;
+  for (int i = 0; i < levels; ++i) {
+    const std::size_t rows = static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, i) + 2 * pad_h);
+    const std::size_t cols = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, i) + 2 * pad_w);
+    b->pool_floats += rows * cols * static_cast<std::size_t>(c.channel_count());
+  }
+  b->pool = arena.allocate<float>(b->pool_floats);
+  b->channels.init(c, big_w, big_h, arena, ChannelComputer::Input::kConvertedOnly);
+}
+
+std::size_t Pyramid::arena_bytes(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width,
+                                 int max_height) {
+  if (check_config(channels, pyramid) != Status::kOk || max_width <= 0 || max_height <= 0) return 0;
+  Arena measuring;
+  measuring.allocate<Buffers>(1);
+  Buffers layout;
+  lay_out(channels, pyramid, max_width, max_height, measuring, &layout);
+  // The nested ChannelComputer::init() refuses a measuring arena, so add its bytes here.
+  const int up = 1 << pyramid.octave_up;
+  const std::size_t nested = ChannelComputer::layout_bytes(channels, max_width * up + channels.shrink,
+                                                           max_height * up + channels.shrink,
+                                                           ChannelComputer::Input::kConvertedOnly);
+  return Arena::with_alignment_slack(measuring.used() + nested);
+}
+
+Status Pyramid::init(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
+                     Arena& arena) {
+  ready_ = false;
+  level_count_ = 0;
+  if (const Status s = check_config(channels, pyramid); s != Status::kOk) return s;
+  if (max_width <= 0 || max_height <= 0) return Status::kBadImageSize;
+  if (arena.measuring()) return Status::kNullPointer;
+  void* slot = arena.allocate<Buffers>(1);
+  if (slot == nullptr) return Status::kArenaTooSmall;
+  Buffers* b = new (slot) Buffers();
+  lay_out(channels, pyramid, max_width, max_height, arena, b);
+  if (arena.exhausted()) return Status::kArenaTooSmall;
+  buffers_ = b;
+  channel_config_ = channels;
+  pyramid_config_ = pyramid;
+  max_width_ = max_width;
+  max_height_ = max_height;
+  ready_ = true;
+  return Status::kOk;
+}
+
+Status Pyramid::compute(const ImageView& frame) {
+  level_count_ = 0;
+  if (!ready_) return Status::kNotInitialised;
+  if (const Status s = validate(frame); s != Status::kOk) return s;
+  if (frame.width > max_width_ || frame.height > max_height_) return Status::kFrameTooLarge;
+  Buffers& b = *buffers_;
+  const int n = pyramid_scales(frame.height, frame.width, channel_config_.shrink, pyramid_config_, b.scales,
+                               PyramidConfig::kMaxLevels);
+  if (n == 0) return Status::kFrameTooSmall;
+  float* colour[3] = {b.full.plane[0], b.full.plane[1], b.full.plane[2]};
+  ChannelComputer::convert(frame, channel_config_, colour, b.gray_plane >= 0 ? b.full.plane[b.gray_plane] : nullptr,
+                           b.full.stride);
+  b.full.width = frame.width;
+  b.full.height = frame.height;
+  const Status s = compute_levels(frame.height, frame.width, n);
+  level_count_ = s == Status::kOk ? n : 0;
+  return s;
+}
+
+namespace {
+
+// Resamples every plane of `from` to w x h into `to` (ratio 1, as chnsPyramid does).
+void resample_image(const SourceImage& from, SourceImage* to, int planes, int w, int h, int* xb, int* xi,
+                    float* xw, int* yb, int* yi, float* yw, float* scratch) {
+  const ChannelKernels& k = channel_kernels();
+  ResampleAxis ax, ay;
+  build_resample_axis(from.width, w, xb, xi, xw, &ax);
+  build_resample_axis(from.height, h, yb, yi, yw, &ay);
+  const float ratio = 1.0f / kToolboxResampleBias;
+  for (int i = 0; i < planes; ++i) k.resample(from.plane[i], from.stride, to->plane[i], to->stride, ax, ay, ratio, scratch);
+  to->width = w;
+  to->height = h;
+}
+
+}  // namespace
+
+Status Pyramid::compute_levels(int height, int width, int n) {
+  Buffers& b = *buffers_;
+  const ChannelConfig& c = channel_config_;
+  const PyramidConfig& p = pyramid_config_;
+  const ChannelKernels& k = channel_kernels();
+  const int shrink = c.shrink;
+  const int channels = c.channel_count();
+  const int planes = b.colour_planes + (b.gray_plane >= 0 ? 1 : 0);
+  const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
+
+  // Storage of every level, carved from the pool in order.
+  std::size_t used = 0;
+  for (int i = 0; i < n; ++i) {
+    const PyramidScale& sc = b.scales[i];
+    PyramidLevel& lvl = levels_[i];
+    lvl.scale = static_cast<float>(sc.scale);
+    lvl.scale_h = static_cast<float>(sc.scale_h);
+    lvl.scale_w = static_cast<float>(sc.scale_w);
+    lvl.exact = sc.exact;
+    const int rows = std::max(round_cells(height * sc.scale, shrink), 1);
+    const int cols = std::max(round_cells(width * sc.scale, shrink), 1);
+    ChannelPlanes& planes_i = lvl.channels;
+    planes_i.width = cols + 2 * pad_w;
+    planes_i.height = rows + 2 * pad_h;
+    planes_i.channels = channels;
+    planes_i.row_stride = planes_i.width;
+    planes_i.channel_stride = static_cast<std::size_t>(planes_i.width) * static_cast<std::size_t>(planes_i.height);
+    const std::size_t need = planes_i.channel_stride * static_cast<std::size_t>(channels);
+    if (used + need > b.pool_floats || static_cast<std::size_t>(rows) * cols > b.approx_floats)
+      return Status::kFrameTooLarge;  // cannot happen for frames within the init size
+    planes_i.data = b.pool + used;
+    used += need;
+  }
+
+  const SourceImage* base = &b.full;
+  for (int e = 0; e < n; ++e) {
+    if (!b.scales[e].exact) continue;
+    const double s = b.scales[e].scale;
+    const int h1 = round_cells(height * s, shrink) * shrink, w1 = round_cells(width * s, shrink) * shrink;
+    const SourceImage* img = base;
+    if (h1 != height || w1 != width) {
+      SourceImage* target = base == &b.big ? &b.small : &b.big;
+      if (w1 > target->max_width || h1 > target->max_height || w1 < 1 || h1 < 1) return Status::kFrameTooLarge;
+      resample_image(*base, target, planes, w1, h1, b.x_begin, b.x_index, b.x_weight, b.y_begin, b.y_index,
+                     b.y_weight, b.resample_scratch);
+      img = target;
+    }
+    // The toolbox resamples the scales below 1/2 from the scale-1/2 image.
+    if (s == 0.5 && (p.approx > 0 || p.per_octave == 1)) base = img;
+
+    ConvertedImage converted;
+    for (int i = 0; i < b.colour_planes; ++i) converted.colour[i] = img->plane[i];
+    converted.gray = b.gray_plane >= 0 ? img->plane[b.gray_plane] : nullptr;
+    converted.width = img->width;
+    converted.height = img->height;
+    converted.stride = img->stride;
+    ChannelPlanes exact;
+    if (const Status st = b.channels.compute_converted(converted, &exact); st != Status::kOk) return st;
+
+    for (int i = 0; i < n; ++i) {
+      if (b.scales[i].reference != e) continue;
+      ChannelPlanes& out = levels_[i].channels;
+      const int rows = out.height - 2 * pad_h, cols = out.width - 2 * pad_w;
+      ResampleAxis ax, ay;
+      if (i != e) {
+        build_resample_axis(exact.width, cols, b.x_begin, b.x_index, b.x_weight, &ax);
+        build_resample_axis(exact.height, rows, b.y_begin, b.y_index, b.y_weight, &ay);
+      }
+      for (int ch = 0; ch < channels; ++ch) {
+        const ChannelKind kind = channel_kind(c, ch);
+        const float* src = exact.plane(ch);
+        std::ptrdiff_t src_stride = exact.row_stride;
+        if (i != e) {
+          // Power-law correction of the channel energy across scales (DESIGN.md section 3).
+          const double ratio = std::pow(b.scales[i].scale / s, -static_cast<double>(lambda_of(p, kind)));
+          k.resample(src, src_stride, b.approx, cols, ax, ay, static_cast<float>(ratio) / kToolboxResampleBias,
+                     b.resample_scratch);
+          src = b.approx;
+          src_stride = cols;
+        }
+        float* interior = out.plane(ch) + static_cast<std::ptrdiff_t>(pad_h) * out.row_stride + pad_w;
+        k.conv_tri(src, src_stride, interior, out.row_stride, cols, rows, c.post_smooth_radius, b.smooth_scratch);
+        pad_plane(out.plane(ch), out.row_stride, rows, cols, pad_h, pad_w, kind == ChannelKind::kColor);
+      }
+    }
+  }
+  return Status::kOk;
+}
+
+}  // namespace ubd

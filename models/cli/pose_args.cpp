@@ -35,6 +35,8 @@ void print_pose_options() {
       "  --lambda L         LASSO weight for the homotopy solver (default 0.01)\n"
       "  --max-active K     homotopy stops at K nonzeros (default 150)\n"
       "  --rank R           keep R singular values in the pseudoinverse, 0 = numerical rank (default 0)\n"
+      "  --center           subtract the training mean from every feature vector (stored in the blob)\n"
+      "  --power P          signed power of every feature value first, e.g. 0.5 (default 1)\n"
       "  --no-lasso         pseudoinverse only\n"
       "  --threads N        worker threads (default 2)\n"
       "  --seed S           seed of the per-class sampling (default 1)\n");
@@ -99,6 +101,11 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
     } else if (opt == "--rank") {
       if (!value(&v)) return false;
       a->solver.pinv_rank = std::atoi(v);
+    } else if (opt == "--center") {
+      a->solver.center = true;
+    } else if (opt == "--power") {
+      if (!value(&v)) return false;
+      a->solver.power = static_cast<float>(std::atof(v));
     } else if (opt == "--no-lasso") {
       a->solver.run_lasso = false;
     } else if (opt == "--threads") {

@@ -1,6 +1,7 @@
 #include "models/pose/pose_experiment.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <sstream>
@@ -91,11 +92,38 @@ Eigen::MatrixXf select_columns(const Eigen::MatrixXf& m, const std::vector<std::
   return out;
 }
 
-RunResult run_src(const Eigen::MatrixXf& features, const PoseData& data, const std::vector<std::size_t>& train,
+void preprocess_columns(Eigen::MatrixXf* m, float power, const Eigen::VectorXf& mean) {
+  if (power != 1.0f)
+    *m = m->unaryExpr([power](float v) { return v >= 0 ? std::pow(v, power) : -std::pow(-v, power); });
+  if (mean.size() == m->rows()) m->colwise() -= mean;
+  for (Eigen::Index j = 0; j < m->cols(); ++j) {
+    const float n = m->col(j).norm();
+    if (n > 0) m->col(j) /= n;
+  }
+}
+
+Eigen::VectorXf column_mean(const Eigen::MatrixXf& m, float power, const std::vector<std::size_t>& idx) {
+  Eigen::MatrixXf sel = select_columns(m, idx);
+  preprocess_columns(&sel, power, Eigen::VectorXf());
+  return sel.rowwise().mean();
+}
+
+RunResult run_src(const Eigen::MatrixXf& raw, const PoseData& data, const std::vector<std::size_t>& train,
                   const std::vector<std::size_t>& test, const SolverOptions& solver) {
   RunResult r;
-  const Dictionary dict = build_dictionary(features, data.labels, train);
-  const Eigen::MatrixXf queries = select_columns(features, test);
+  // Only the columns used are preprocessed (the mean is the training columns').
+  const Eigen::VectorXf mean = solver.center ? column_mean(raw, solver.power, train) : Eigen::VectorXf();
+  std::vector<std::size_t> used = train;
+  used.insert(used.end(), test.begin(), test.end());
+  Eigen::MatrixXf features = select_columns(raw, used);
+  preprocess_columns(&features, solver.power, mean);
+  std::vector<int> labels;
+  for (std::size_t i : used) labels.push_back(data.labels[i]);
+  std::vector<std::size_t> train_cols(train.size()), test_cols(test.size());
+  for (std::size_t j = 0; j < train.size(); ++j) train_cols[j] = j;
+  for (std::size_t j = 0; j < test.size(); ++j) test_cols[j] = train.size() + j;
+  const Dictionary dict = build_dictionary(features, labels, train_cols);
+  const Eigen::MatrixXf queries = select_columns(features, test_cols);
   for (std::size_t i : test) r.truth.push_back(data.labels[i]);
   const PinvFactors f = pseudoinverse_factors(dict, solver.pinv_rank);
   r.pinv = src_labels(dict, solve_pinv(f, queries));

@@ -50,6 +50,8 @@ std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& m
 
 struct SolverOptions {
   LassoOptions lasso;
+  bool center = false;   // subtract the training mean before the SRC (stored in the blob)
+  float power = 1.0f;    // signed power applied to every feature first (0.5: square root)
   int pinv_rank = 0;  // 0: full numerical rank
   bool run_lasso = true;
   int threads = 2;
@@ -62,6 +64,11 @@ struct RunResult {
 // Trains on `train`, predicts `test` (indices into data) with both solvers.
 RunResult run_src(const Eigen::MatrixXf& features, const PoseData& data, const std::vector<std::size_t>& train,
                   const std::vector<std::size_t>& test, const SolverOptions& solver);
+
+// The pose model's preprocessing, as the engine applies it: x -> sign(x)|x|^power, minus
+// `mean` (when non-empty), then unit L2 norm per column.
+void preprocess_columns(Eigen::MatrixXf* m, float power, const Eigen::VectorXf& mean);
+Eigen::VectorXf column_mean(const Eigen::MatrixXf& m, float power, const std::vector<std::size_t>& idx);
 
 Eigen::MatrixXf select_columns(const Eigen::MatrixXf& m, const std::vector<std::size_t>& idx);
 

@@ -1,0 +1,578 @@
+// Every compiled-in ISA's channel kernels against the scalar reference (the specification,
+// simd/scalar/), on random inputs of awkward sizes and on the real images of tests/golden.
+//
+// Equality: every kernel is asserted BIT-EXACT (float bit patterns compared). The vector
+// kernels keep the scalar operation order (no FMA contraction: the build is ISO C++, so
+// GCC does not contract, and the kernels use separate multiply and add), reproduce the
+// reference's rcp/rsqrt from the same tables (no hardware rcpps/vrecpe), and accumulate
+// histograms, block sums and resampling taps in the scalar order.
+// Exception that is out of scope: armv7 NEON flushes denormals to zero, the scalar VFP code
+// does not; the inputs here (like real channel data) contain no denormals.
+//
+// Every output is written into a plane whose stride exceeds its width and whose rows start
+// off any vector alignment; the padding holds a sentinel that must survive (no kernel
+// writes outside its rows). A last test prints per-kernel timings (medians at 640x480) of
+// every ISA against scalar in the same run.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "simd/channel_kernels.h"
+#include "simd/isa.h"
+#include "tests/support/test_data.h"
+
+namespace ubd {
+namespace {
+
+constexpr float kSentinel = -12345.5f;
+
+std::vector<Isa> vector_isas() {
+  std::vector<Isa> out;
+  for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon})
+    if (isa_available(isa)) out.push_back(isa);
+  return out;
+}
+
+const ChannelKernels& scalar_k() { return channel_kernels_for(Isa::Scalar); }
+
+std::uint32_t bits(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+// A float plane of width x height with a row stride larger than the width and a first
+// element that is deliberately not 16/32-byte aligned. Everything outside the rows holds
+// the sentinel.
+struct Plane {
+  int width = 0, height = 0;
+  std::ptrdiff_t stride = 0;
+  std::vector<float> storage;
+  int offset = 1;
+
+  Plane() = default;
+  Plane(int w, int h, int extra = 3, int off = 1) : width(w), height(h), stride(w + extra), offset(off) {
+    storage.assign(static_cast<std::size_t>(stride) * (h + 1) + off + 16, kSentinel);
+  }
+  float* data() { return storage.data() + offset; }
+  const float* data() const { return storage.data() + offset; }
+  float& at(int x, int y) { return data()[y * stride + x]; }
+  float at(int x, int y) const { return data()[y * stride + x]; }
+};
+
+// Bit-exact comparison of the rows, and the sentinel check of both planes' padding.
+::testing::AssertionResult same_plane(const Plane& ref, const Plane& got, const std::string& what) {
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x)
+      if (bits(ref.at(x, y)) != bits(got.at(x, y)))
+        return ::testing::AssertionFailure() << what << ": (" << x << "," << y << ") scalar " << ref.at(x, y)
+                                             << " simd " << got.at(x, y) << " (" << ref.width << "x" << ref.height
+                                             << ")";
+  for (std::size_t i = 0; i < got.storage.size(); ++i) {
+    const std::ptrdiff_t e = static_cast<std::ptrdiff_t>(i) - got.offset;
+    const bool inside = e >= 0 && e / got.stride < got.height && e % got.stride < got.width;
+    if (!inside && bits(got.storage[i]) != bits(kSentinel))
+      return ::testing::AssertionFailure() << what << ": wrote outside the plane at element " << e;
+  }
+  return ::testing::AssertionSuccess();
+}
+
+Plane random_plane(int w, int h, std::mt19937* rng, float lo = 0.f, float hi = 1.f, int levels = 0) {
+  Plane p(w, h);
+  std::uniform_real_distribution<float> u(lo, hi);
+  std::uniform_int_distribution<int> q(0, levels > 0 ? levels : 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      p.at(x, y) = levels > 0 ? lo + (hi - lo) * static_cast<float>(q(*rng)) / static_cast<float>(levels) : u(*rng);
+  return p;
+}
+
+// Widths and heights around every vector width, plus a camera frame.
+struct Size {
+  int w, h;
+};
+const Size kSizes[] = {{1, 1},   {1, 17},  {17, 1},  {2, 2},   {3, 5},   {4, 4},   {5, 3},    {7, 9},
+                       {8, 8},   {9, 7},   {12, 12}, {15, 13}, {16, 16}, {17, 19}, {23, 29},  {31, 8},
+                       {32, 33}, {33, 31}, {47, 5},  {63, 64}, {65, 66}, {97, 41}, {640, 480}};
+
+// ---- interleaved 8-bit images ----
+
+struct Layout {
+  const char* name;
+  PixelLayout layout;
+};
+const Layout kLayouts[] = {
+    {"rgb", {3, 0, 1, 2}}, {"bgr", {3, 2, 1, 0}}, {"rgba", {4, 0, 1, 2}}, {"bgra", {4, 2, 1, 0}}, {"grey", {1, 0, 0, 0}}};
+
+struct Bytes {
+  int width = 0, height = 0, bpp = 3;
+  std::ptrdiff_t stride = 0;
+  std::vector<std::uint8_t> storage;
+  int offset = 3;  // rows start off alignment
+  const std::uint8_t* data() const { return storage.data() + offset; }
+  std::uint8_t* data() { return storage.data() + offset; }
+};
+
+Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
+  Bytes b;
+  b.width = w;
+  b.height = h;
+  b.bpp = bpp;
+  b.stride = static_cast<std::ptrdiff_t>(w) * bpp + 5;
+  // The buffer ends exactly at the last pixel: a kernel reading past the row would be
+  // caught by ASan (and reads nothing useful otherwise).
+  b.storage.resize(static_cast<std::size_t>(b.offset + b.stride * (h - 1) + static_cast<std::ptrdiff_t>(w) * bpp));
+  for (auto& v : b.storage) v = static_cast<std::uint8_t>((*rng)() & 0xff);
+  return b;
+}
+
+// ---- the per-kernel comparisons (each kernel fed identical inputs) ----
+
+::testing::AssertionResult check_luv(Isa isa, const Bytes& img, PixelLayout layout, const std::string& what) {
+  const int w = img.width, h = img.height;
+  Plane rl(w, h), ru(w, h), rv(w, h), gl(w, h), gu(w, h), gv(w, h);
+  scalar_k().luv(img.data(), img.stride, layout, w, h, rl.data(), ru.data(), rv.data(), rl.stride);
+  channel_kernels_for(isa).luv(img.data(), img.stride, layout, w, h, gl.data(), gu.data(), gv.data(), gl.stride);
+  if (auto r = same_plane(rl, gl, what + " L"); !r) return r;
+  if (auto r = same_plane(ru, gu, what + " U"); !r) return r;
+  return same_plane(rv, gv, what + " V");
+}
+
+::testing::AssertionResult check_gray(Isa isa, const Bytes& img, PixelLayout layout, const std::string& what) {
+  const int w = img.width, h = img.height;
+  Plane r(w, h), g(w, h);
+  scalar_k().gray(img.data(), img.stride, layout, w, h, r.data(), r.stride);
+  channel_kernels_for(isa).gray(img.data(), img.stride, layout, w, h, g.data(), g.stride);
+  return same_plane(r, g, what);
+}
+
+::testing::AssertionResult check_conv_tri(Isa isa, const Plane& src, int radius, const std::string& what) {
+  const int w = src.width, h = src.height;
+  std::vector<float> scratch(conv_tri_scratch_floats(w, h) + 8, kSentinel);
+  Plane r(w, h), g(w, h);
+  scalar_k().conv_tri(src.data(), src.stride, r.data(), r.stride, w, h, radius, scratch.data());
+  channel_kernels_for(isa).conv_tri(src.data(), src.stride, g.data(), g.stride, w, h, radius, scratch.data());
+  if (auto res = same_plane(r, g, what); !res) return res;
+  // In place (dst == src), as the contract allows.
+  Plane in_place = src;
+  channel_kernels_for(isa).conv_tri(in_place.data(), in_place.stride, in_place.data(), in_place.stride, w, h,
+                                    radius, scratch.data());
+  return same_plane(r, in_place, what + " in place");
+}
+
+::testing::AssertionResult check_grad_mag(Isa isa, const std::vector<const Plane*>& planes, bool with_ori,
+                                          const std::string& what) {
+  const int w = planes[0]->width, h = planes[0]->height;
+  const float* ptrs[3];
+  for (std::size_t i = 0; i < planes.size(); ++i) ptrs[i] = planes[i]->data();
+  Plane rm(w, h, 5, 3), ro(w, h, 5, 3), gm(w, h, 5, 3), go(w, h, 5, 3);
+  const int n = static_cast<int>(planes.size());
+  scalar_k().grad_mag(ptrs, n, planes[0]->stride, w, h, rm.data(), with_ori ? ro.data() : nullptr, rm.stride);
+  channel_kernels_for(isa).grad_mag(ptrs, n, planes[0]->stride, w, h, gm.data(), with_ori ? go.data() : nullptr,
+                                    gm.stride);
+  if (auto r = same_plane(rm, gm, what + " mag"); !r) return r;
+  return same_plane(ro, go, what + " ori");
+}
+
+::testing::AssertionResult check_grad_mag_norm(Isa isa, const Plane& mag, const Plane& smooth,
+                                               const std::string& what) {
+  Plane r = mag, g = mag;
+  scalar_k().grad_mag_norm(r.data(), smooth.data(), r.stride, r.width, r.height, 0.005f);
+  channel_kernels_for(isa).grad_mag_norm(g.data(), smooth.data(), g.stride, g.width, g.height, 0.005f);
+  return same_plane(r, g, what);
+}
+
+::testing::AssertionResult check_grad_hist(Isa isa, const Plane& mag, const Plane& ori, int bin, int orients,
+                                           const std::string& what) {
+  const int cw = mag.width / bin, ch = mag.height / bin;
+  if (cw == 0 || ch == 0) return ::testing::AssertionSuccess();
+  // All orientation planes in one Plane: rows of plane k start at k * channel_stride.
+  const std::ptrdiff_t hist_stride = cw + 2;
+  const std::size_t channel_stride = static_cast<std::size_t>(hist_stride) * ch + 1;
+  std::vector<float> r(channel_stride * orients + 9, kSentinel), g = r;
+  scalar_k().grad_hist(mag.data(), ori.data(), mag.stride, mag.width, mag.height, bin, orients, r.data() + 1,
+                       hist_stride, channel_stride);
+  channel_kernels_for(isa).grad_hist(mag.data(), ori.data(), mag.stride, mag.width, mag.height, bin, orients,
+                                     g.data() + 1, hist_stride, channel_stride);
+  // Compare the whole storage: cells, and untouched padding between rows and planes.
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (bits(r[i]) != bits(g[i]))
+      return ::testing::AssertionFailure() << what << ": element " << i << " scalar " << r[i] << " simd " << g[i];
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult check_lbp(Isa isa, const Plane& gray, const std::string& what) {
+  Plane r(gray.width, gray.height), g(gray.width, gray.height);
+  scalar_k().lbp(gray.data(), gray.stride, gray.width, gray.height, r.data(), r.stride);
+  channel_kernels_for(isa).lbp(gray.data(), gray.stride, gray.width, gray.height, g.data(), g.stride);
+  return same_plane(r, g, what);
+}
+
+::testing::AssertionResult check_aggregate(Isa isa, const Plane& src, int shrink, const std::string& what) {
+  const int cw = src.width / shrink, ch = src.height / shrink;
+  if (cw == 0 || ch == 0) return ::testing::AssertionSuccess();
+  const float mult = 1.0f / static_cast<float>(shrink * shrink);
+  Plane r(cw, ch), g(cw, ch);
+  scalar_k().aggregate(src.data(), src.stride, cw, ch, shrink, mult, r.data(), r.stride);
+  channel_kernels_for(isa).aggregate(src.data(), src.stride, cw, ch, shrink, mult, g.data(), g.stride);
+  return same_plane(r, g, what);
+}
+
+struct Axis {
+  std::vector<int> begin, index;
+  std::vector<float> weight;
+  ResampleAxis axis;
+  Axis(int src, int dst)
+      : begin(dst + 1), index(resample_axis_capacity(src, dst)), weight(resample_axis_capacity(src, dst)) {
+    build_resample_axis(src, dst, begin.data(), index.data(), weight.data(), &axis);
+  }
+};
+
+::testing::AssertionResult check_resample(Isa isa, const Plane& src, int dw, int dh, float ratio,
+                                          const std::string& what) {
+  Axis ax(src.width, dw), ay(src.height, dh);
+  std::vector<float> scratch(resample_scratch_floats(ax.axis, ay.axis) + 8, kSentinel);
+  Plane r(dw, dh), g(dw, dh);
+  scalar_k().resample(src.data(), src.stride, r.data(), r.stride, ax.axis, ay.axis, ratio, scratch.data());
+  channel_kernels_for(isa).resample(src.data(), src.stride, g.data(), g.stride, ax.axis, ay.axis, ratio,
+                                    scratch.data());
+  return same_plane(r, g, what);
+}
+
+::testing::AssertionResult check_multiply(Isa isa, const Plane& src, float factor, const std::string& what) {
+  Plane r = src, g = src;
+  scalar_k().multiply(r.data(), r.stride, r.width, r.height, factor);
+  channel_kernels_for(isa).multiply(g.data(), g.stride, g.width, g.height, factor);
+  return same_plane(r, g, what);
+}
+
+std::string tag(Isa isa, const char* kernel, int w, int h, const std::string& extra = "") {
+  return std::string(isa_name(isa)) + " " + kernel + " " + std::to_string(w) + "x" + std::to_string(h) +
+         (extra.empty() ? "" : " " + extra);
+}
+
+#define UBD_REQUIRE_VECTOR_ISA() \
+  if (vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in"
+
+// ---- random inputs ----
+
+TEST(ChannelKernelsIsa, LuvAndGrayOnRandomImages) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(1);
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes)
+      for (const Layout& l : kLayouts) {
+        const Bytes img = random_bytes(s.w, s.h, l.layout.bytes_per_pixel, &rng);
+        EXPECT_TRUE(check_luv(isa, img, l.layout, tag(isa, "luv", s.w, s.h, l.name)));
+        EXPECT_TRUE(check_gray(isa, img, l.layout, tag(isa, "gray", s.w, s.h, l.name)));
+      }
+}
+
+TEST(ChannelKernelsIsa, LuvOnEveryColour) {
+  // Every 8-bit value of each channel, to cover the table and reciprocal edges: a 256 x 256
+  // image with (R, G, B) = (x, y, (x + y) & 255) and (x, x ^ y, y).
+  UBD_REQUIRE_VECTOR_ISA();
+  for (int variant = 0; variant < 2; ++variant) {
+    Bytes img;
+    img.width = img.height = 256;
+    img.stride = 256 * 3;
+    img.offset = 0;
+    img.storage.resize(256 * 256 * 3);
+    for (int y = 0; y < 256; ++y)
+      for (int x = 0; x < 256; ++x) {
+        std::uint8_t* p = img.storage.data() + y * img.stride + x * 3;
+        p[0] = static_cast<std::uint8_t>(x);
+        p[1] = static_cast<std::uint8_t>(variant == 0 ? y : x ^ y);
+        p[2] = static_cast<std::uint8_t>(variant == 0 ? (x + y) & 255 : y);
+      }
+    for (Isa isa : vector_isas()) {
+      EXPECT_TRUE(check_luv(isa, img, PixelLayout{3, 0, 1, 2}, tag(isa, "luv", 256, 256, "all colours")));
+      EXPECT_TRUE(check_gray(isa, img, PixelLayout{3, 0, 1, 2}, tag(isa, "gray", 256, 256, "all colours")));
+    }
+  }
+}
+
+TEST(ChannelKernelsIsa, ConvTriOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(2);
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes) {
+      const Plane src = random_plane(s.w, s.h, &rng);
+      for (int radius : {0, 1, 2, 3, 5, 8})
+        EXPECT_TRUE(check_conv_tri(isa, src, radius, tag(isa, "conv_tri", s.w, s.h, "r" + std::to_string(radius))));
+    }
+}
+
+TEST(ChannelKernelsIsa, GradMagOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(3);
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes) {
+      // Quantised values give flat pixels (zero gradient), ties between planes and exact
+      // +-x/y gradients (orientation table edges); continuous values everything else.
+      for (int levels : {0, 4}) {
+        const Plane a = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
+        const Plane b = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
+        const Plane c = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
+        const std::string q = levels ? "quantised" : "continuous";
+        EXPECT_TRUE(check_grad_mag(isa, {&a}, true, tag(isa, "grad_mag", s.w, s.h, "1 plane " + q)));
+        EXPECT_TRUE(check_grad_mag(isa, {&a, &b, &c}, true, tag(isa, "grad_mag", s.w, s.h, "3 planes " + q)));
+        EXPECT_TRUE(check_grad_mag(isa, {&a, &b}, false, tag(isa, "grad_mag", s.w, s.h, "2 planes, no ori " + q)));
+      }
+      Plane flat(s.w, s.h);
+      for (int y = 0; y < s.h; ++y)
+        for (int x = 0; x < s.w; ++x) flat.at(x, y) = 0.25f;
+      EXPECT_TRUE(check_grad_mag(isa, {&flat}, true, tag(isa, "grad_mag", s.w, s.h, "flat")));
+      // Very small and very large values: exponent handling of the rsqrt/rcp emulation.
+      const Plane tiny = random_plane(s.w, s.h, &rng, 0.f, 1e-18f);
+      const Plane huge = random_plane(s.w, s.h, &rng, -1e18f, 1e18f);
+      EXPECT_TRUE(check_grad_mag(isa, {&tiny, &huge}, true, tag(isa, "grad_mag", s.w, s.h, "tiny/huge")));
+    }
+}
+
+TEST(ChannelKernelsIsa, GradMagNormOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(4);
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes) {
+      const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
+      const Plane sm = random_plane(s.w, s.h, &rng, 0.f, 0.5f);
+      EXPECT_TRUE(check_grad_mag_norm(isa, m, sm, tag(isa, "grad_mag_norm", s.w, s.h)));
+      const Plane big = random_plane(s.w, s.h, &rng, 0.f, 1e30f);
+      EXPECT_TRUE(check_grad_mag_norm(isa, m, big, tag(isa, "grad_mag_norm", s.w, s.h, "large")));
+    }
+}
+
+TEST(ChannelKernelsIsa, GradHistOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(5);
+  const float kPi = 3.14159265f;
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes) {
+      const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
+      Plane o = random_plane(s.w, s.h, &rng, 0.f, kPi - 1e-6f);
+      // Bin centres and the top end (wrapping) exactly.
+      for (int x = 0; x < s.w; x += 3) o.at(x, 0) = x % 2 ? kPi - 1e-6f : kPi / 6 * static_cast<float>(x % 6);
+      for (int bin : {4, 2, 3, 8})
+        for (int orients : {6, 2, 4, 9})
+          EXPECT_TRUE(check_grad_hist(isa, m, o, bin, orients,
+                                      tag(isa, "grad_hist", s.w, s.h,
+                                          "bin " + std::to_string(bin) + " orients " + std::to_string(orients))));
+    }
+}
+
+TEST(ChannelKernelsIsa, LbpOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(6);
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes) {
+      EXPECT_TRUE(check_lbp(isa, random_plane(s.w, s.h, &rng), tag(isa, "lbp", s.w, s.h, "continuous")));
+      EXPECT_TRUE(check_lbp(isa, random_plane(s.w, s.h, &rng, 0.f, 1.f, 2), tag(isa, "lbp", s.w, s.h, "ties")));
+    }
+}
+
+TEST(ChannelKernelsIsa, AggregateOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(7);
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes) {
+      const Plane src = random_plane(s.w, s.h, &rng);
+      for (int shrink : {1, 2, 3, 4, 8})
+        EXPECT_TRUE(check_aggregate(isa, src, shrink, tag(isa, "aggregate", s.w, s.h, "shrink " + std::to_string(shrink))));
+    }
+}
+
+TEST(ChannelKernelsIsa, ResampleOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(8);
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes) {
+      const Plane src = random_plane(s.w, s.h, &rng);
+      const int targets[][2] = {{1, 1},
+                                {s.w, s.h},
+                                {std::max(1, s.w / 2), std::max(1, s.h / 2)},
+                                {std::max(1, s.w * 27 / 32), std::max(1, s.h * 27 / 32)},
+                                {std::max(1, s.w * 3 / 7), std::max(1, s.h * 5 / 9)},
+                                {s.w * 2 + 1, s.h + 3},
+                                {std::max(1, s.w - 1), s.h * 3 / 2 + 1}};
+      for (const auto& t : targets) {
+        if (t[0] > 1400 || t[1] > 1400) continue;
+        EXPECT_TRUE(check_resample(isa, src, t[0], t[1], 0.87f,
+                                   tag(isa, "resample", s.w, s.h, "to " + std::to_string(t[0]) + "x" + std::to_string(t[1]))));
+      }
+    }
+}
+
+TEST(ChannelKernelsIsa, MultiplyOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(9);
+  for (Isa isa : vector_isas())
+    for (const Size& s : kSizes)
+      EXPECT_TRUE(check_multiply(isa, random_plane(s.w, s.h, &rng, -2.f, 2.f), 0.8123f, tag(isa, "multiply", s.w, s.h)));
+}
+
+// ---- real images: the channel chain, every stage fed the scalar output of the previous ----
+
+void run_chain_on(const Bytes& img, const std::string& name) {
+  const int w = img.width, h = img.height;
+  const PixelLayout rgb{3, 0, 1, 2};
+  Plane luv[3] = {Plane(w, h), Plane(w, h), Plane(w, h)};
+  scalar_k().luv(img.data(), img.stride, rgb, w, h, luv[0].data(), luv[1].data(), luv[2].data(), luv[0].stride);
+  Plane gray(w, h);
+  scalar_k().gray(img.data(), img.stride, rgb, w, h, gray.data(), gray.stride);
+  std::vector<float> scratch(conv_tri_scratch_floats(w, h));
+  Plane smooth[3] = {Plane(w, h), Plane(w, h), Plane(w, h)};
+  for (int i = 0; i < 3; ++i)
+    scalar_k().conv_tri(luv[i].data(), luv[i].stride, smooth[i].data(), smooth[i].stride, w, h, 1, scratch.data());
+  const float* src[3] = {smooth[0].data(), smooth[1].data(), smooth[2].data()};
+  Plane mag(w, h), ori(w, h), norm(w, h);
+  scalar_k().grad_mag(src, 3, smooth[0].stride, w, h, mag.data(), ori.data(), mag.stride);
+  scalar_k().conv_tri(mag.data(), mag.stride, norm.data(), norm.stride, w, h, 5, scratch.data());
+  Plane mag_n = mag;
+  scalar_k().grad_mag_norm(mag_n.data(), norm.data(), mag_n.stride, w, h, 0.005f);
+
+  for (Isa isa : vector_isas()) {
+    const std::string t = std::string(isa_name(isa)) + " " + name + " ";
+    EXPECT_TRUE(check_luv(isa, img, rgb, t + "luv"));
+    EXPECT_TRUE(check_gray(isa, img, rgb, t + "gray"));
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_conv_tri(isa, luv[i], 1, t + "conv_tri r1"));
+    EXPECT_TRUE(check_grad_mag(isa, {&smooth[0], &smooth[1], &smooth[2]}, true, t + "grad_mag"));
+    EXPECT_TRUE(check_conv_tri(isa, mag, 5, t + "conv_tri r5"));
+    EXPECT_TRUE(check_grad_mag_norm(isa, mag, norm, t + "grad_mag_norm"));
+    EXPECT_TRUE(check_grad_hist(isa, mag_n, ori, 4, 6, t + "grad_hist"));
+    EXPECT_TRUE(check_lbp(isa, gray, t + "lbp"));
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_aggregate(isa, smooth[i], 4, t + "aggregate luv"));
+    EXPECT_TRUE(check_aggregate(isa, mag_n, 4, t + "aggregate mag"));
+    // Resampling as the pyramid does: the image to the next octave, channels to the
+    // approximated scales in between (and an enlargement).
+    EXPECT_TRUE(check_resample(isa, luv[0], std::max(1, w / 2), std::max(1, h / 2), 1.f, t + "resample octave"));
+    EXPECT_TRUE(check_resample(isa, mag_n, std::max(1, w * 27 / 32), std::max(1, h * 27 / 32), 0.93f,
+                               t + "resample approx"));
+    EXPECT_TRUE(check_resample(isa, mag_n, w + w / 3, h + h / 5, 1.07f, t + "resample enlarge"));
+    EXPECT_TRUE(check_multiply(isa, mag_n, 0.917f, t + "multiply"));
+  }
+}
+
+TEST(ChannelKernelsIsa, RealImage640x480) {
+  UBD_REQUIRE_VECTOR_ISA();
+  test::RgbImage img;
+  ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
+  Bytes b;
+  b.width = img.width;
+  b.height = img.height;
+  b.stride = static_cast<std::ptrdiff_t>(img.width) * 3;
+  b.offset = 0;
+  b.storage = img.pixels;
+  run_chain_on(b, "test640x480");
+}
+
+TEST(ChannelKernelsIsa, RealImageChnsSmall) {
+  UBD_REQUIRE_VECTOR_ISA();
+  // 64 x 48 x 3 uint8, column-major (Matlab): element (r, c, k) at r + c*64 + k*64*48.
+  const std::vector<std::uint8_t> cm = test::read_bytes(test::data_path("golden/chns_small/input_uint8.bin"));
+  const int h = 64, w = 48;
+  ASSERT_EQ(cm.size(), static_cast<std::size_t>(h * w * 3));
+  Bytes b;
+  b.width = w;
+  b.height = h;
+  b.stride = w * 3 + 7;
+  b.offset = 1;
+  b.storage.assign(static_cast<std::size_t>(b.offset + b.stride * h), 0);
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+      for (int k = 0; k < 3; ++k)
+        b.data()[r * b.stride + c * 3 + k] = cm[static_cast<std::size_t>(r + c * h + k * h * w)];
+  run_chain_on(b, "chns_small");
+}
+
+// ---- timings ----
+
+double median_ms(const std::function<void()>& f, int reps) {
+  std::vector<double> t;
+  f();  // warm-up (tables, caches)
+  for (int i = 0; i < reps; ++i) {
+    const auto a = std::chrono::steady_clock::now();
+    f();
+    const auto b = std::chrono::steady_clock::now();
+    t.push_back(std::chrono::duration<double, std::milli>(b - a).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+TEST(ChannelKernelsIsa, TimingsAt640x480) {
+  UBD_REQUIRE_VECTOR_ISA();
+  const int w = 640, h = 480, reps = 15;
+  std::mt19937 rng(10);
+  test::RgbImage img;
+  ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
+  const PixelLayout rgb{3, 0, 1, 2};
+  const std::ptrdiff_t s = w;
+  std::vector<float> l(w * h), u(w * h), v(w * h), a(w * h), b(w * h), c(w * h), m(w * h), o(w * h), n(w * h),
+      scratch(conv_tri_scratch_floats(w, h)), hist(160 * 120 * 6), cells(160 * 120), out(w * h);
+  scalar_k().luv(img.pixels.data(), w * 3, rgb, w, h, l.data(), u.data(), v.data(), s);
+  const float* planes[3] = {l.data(), u.data(), v.data()};
+  scalar_k().grad_mag(planes, 3, s, w, h, m.data(), o.data(), s);
+  scalar_k().conv_tri(m.data(), s, n.data(), s, w, h, 5, scratch.data());
+  Axis ax(160, 134), ay(120, 100), bx(640, 320), by(480, 240);
+  std::vector<float> rs(std::max(resample_scratch_floats(ax.axis, ay.axis), resample_scratch_floats(bx.axis, by.axis)));
+
+  struct Row {
+    const char* name;
+    std::function<void(const ChannelKernels&)> run;
+  };
+  const std::vector<Row> rows = {
+      {"luv", [&](const ChannelKernels& k) { k.luv(img.pixels.data(), w * 3, rgb, w, h, a.data(), b.data(), c.data(), s); }},
+      {"gray", [&](const ChannelKernels& k) { k.gray(img.pixels.data(), w * 3, rgb, w, h, a.data(), s); }},
+      {"conv_tri r1 (x3)",
+       [&](const ChannelKernels& k) {
+         for (int i = 0; i < 3; ++i) k.conv_tri(planes[i], s, a.data(), s, w, h, 1, scratch.data());
+       }},
+      {"conv_tri r5", [&](const ChannelKernels& k) { k.conv_tri(m.data(), s, a.data(), s, w, h, 5, scratch.data()); }},
+      {"grad_mag (3 planes)", [&](const ChannelKernels& k) { k.grad_mag(planes, 3, s, w, h, a.data(), b.data(), s); }},
+      {"grad_mag_norm",
+       [&](const ChannelKernels& k) {
+         std::copy(m.begin(), m.end(), a.begin());
+         k.grad_mag_norm(a.data(), n.data(), s, w, h, 0.005f);
+       }},
+      {"grad_hist", [&](const ChannelKernels& k) { k.grad_hist(m.data(), o.data(), s, w, h, 4, 6, hist.data(), 160, 160 * 120); }},
+      {"lbp", [&](const ChannelKernels& k) { k.lbp(l.data(), s, w, h, a.data(), s); }},
+      {"aggregate (x4)",
+       [&](const ChannelKernels& k) {
+         for (int i = 0; i < 4; ++i) k.aggregate(planes[i % 3], s, 160, 120, 4, 1.f / 16, cells.data(), 160);
+       }},
+      {"resample 640x480->320x240",
+       [&](const ChannelKernels& k) { k.resample(l.data(), s, out.data(), 320, bx.axis, by.axis, 1.f, rs.data()); }},
+      {"resample 160x120->134x100 (x10)",
+       [&](const ChannelKernels& k) {
+         for (int i = 0; i < 10; ++i) k.resample(m.data(), 160, out.data(), 134, ax.axis, ay.axis, 0.9f, rs.data());
+       }},
+      {"multiply 160x120 (x10)",
+       [&](const ChannelKernels& k) {
+         for (int i = 0; i < 10; ++i) k.multiply(cells.data(), 160, 160, 120, 1.0001f);
+       }},
+  };
+  std::printf("%-34s %10s", "kernel (640x480 input), ms median", "scalar");
+  for (Isa isa : vector_isas()) std::printf(" %10s %7s", isa_name(isa), "x");
+  std::printf("\n");
+  for (const Row& r : rows) {
+    const double t0 = median_ms([&] { r.run(scalar_k()); }, reps);
+    std::printf("%-34s %10.3f", r.name, t0);
+    for (Isa isa : vector_isas()) {
+      const double t = median_ms([&] { r.run(channel_kernels_for(isa)); }, reps);
+      std::printf(" %10.3f %6.1fx", t, t0 / t);
+    }
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+}  // namespace ubd

@@ -10,6 +10,7 @@
 #include "engine/cli/command.h"
 #include "models/format/detector_blob.h"
 #include "models/format/blob_writer.h"
+#include "models/trainer/parallel.h"
 #include "models/trainer/trainer.h"
 
 namespace {

@@ -7,8 +7,10 @@
 namespace ubd::train {
 namespace {
 
-constexpr float kMaxOffset = 2.0f;
+// Up to the largest discrete alpha: enough to keep a positive that the first tree gets wrong.
+constexpr float kMaxOffset = 5.0f;
 constexpr int kBisectionSteps = 30;
+constexpr float kMargin = 1e-3f;
 
 // For each positive: the smallest c that keeps it alive, i.e. max over t of (thr - h_t)/(t+1)
 // (h_t the running sum after tree t, without offset); it survives for any c above this.
@@ -46,7 +48,9 @@ CalibrationResult calibrate_cascade(BoostedModel* model, const std::vector<float
       const float mid = 0.5f * (lo + hi);
       (rejected(mid) > max_rejection ? lo : hi) = mid;
     }
-    lo = hi;
+    // Bisection ends a hair above a positive's exact need, where the shifted float sum can
+    // round onto the threshold itself: keep a margin.
+    lo = hi + kMargin;
   }
   for (auto& t : model->trees)
     for (float& v : t.leaf) v += lo;

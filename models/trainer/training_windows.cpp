@@ -50,8 +50,9 @@ bool positive_jobs(const std::vector<std::string>& paths, int image_offset, cons
         cx + padded / 2 > w + kFitTolerance || cy + padded / 2 > h + kFitTolerance) {
       char buf[256];
       std::snprintf(buf, sizeof buf,
-                    "positive crop %s (%dx%d) is smaller than the %.0f px padded model window around its upper body",
-                    paths[i].c_str(), w, h, padded);
+                    "positive crop %s (%dx%d) cannot hold the %d px padded model window (%.0f px around its "
+                    "%.1f px upper body)",
+                    paths[i].c_str(), w, h, g.padded, padded, ub.w);
       *error = buf;
       return false;
     }

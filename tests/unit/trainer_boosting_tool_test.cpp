@@ -1,0 +1,142 @@
+// Quantisation, depth-2 tree boosting and soft-cascade calibration on synthetic data whose
+// answer is known by construction.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "models/trainer/adaboost.h"
+#include "models/trainer/cascade_calibration.h"
+#include "models/trainer/quantized_features.h"
+
+namespace ubd::train {
+namespace {
+
+constexpr int kFeatures = 12;
+
+// Positives have feature 3 around +1 and feature 7 around +0.5, negatives both around 0; the
+// other features are pure noise. Sample-major.
+void synthetic(int n, std::uint64_t seed, std::vector<float>* x, std::vector<std::int8_t>* y) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> noise(0.f, 0.4f);
+  x->assign(static_cast<std::size_t>(n) * kFeatures, 0.f);
+  y->assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    const bool pos = i % 3 == 0;
+    (*y)[static_cast<std::size_t>(i)] = pos ? 1 : -1;
+    for (int f = 0; f < kFeatures; ++f) (*x)[static_cast<std::size_t>(i) * kFeatures + f] = noise(rng);
+    if (pos) {
+      (*x)[static_cast<std::size_t>(i) * kFeatures + 3] += 1.0f;
+      (*x)[static_cast<std::size_t>(i) * kFeatures + 7] += 0.5f;
+    }
+  }
+}
+
+TEST(Quantisation, BinSplitEqualsFloatThreshold) {
+  std::vector<float> x;
+  std::vector<std::int8_t> y;
+  synthetic(3000, 7, &x, &y);
+  const QuantizedFeatures q = quantize_features(x, 3000, kFeatures, 2);
+  // "bin <= b" and "x < threshold(b)" must agree (the trainer trains on the first, the
+  // detector runs the second). Float rounding could flip a value lying on a bin edge; allow
+  // one in 10^4 comparisons, far below anything that would change a tree.
+  int disagree = 0, total = 0;
+  for (int f = 0; f < kFeatures; ++f)
+    for (int b = 0; b < 255; b += 17)
+      for (int i = 0; i < 3000; ++i, ++total)
+        disagree += (q.row(f)[i] <= b) != (x[static_cast<std::size_t>(i) * kFeatures + f] < q.threshold(f, b));
+  EXPECT_LE(disagree, total / 10000);
+  // Extremes land in the first and last bins.
+  for (int f = 0; f < kFeatures; ++f) {
+    const auto [lo, hi] = std::minmax_element(q.row(f), q.row(f) + 3000);
+    EXPECT_EQ(*lo, 0);
+    EXPECT_EQ(*hi, 255);
+  }
+}
+
+double training_error(const BoostedModel& m, const std::vector<float>& x, const std::vector<std::int8_t>& y) {
+  int wrong = 0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    float h = 0;
+    for (const auto& t : m.trees) h += t.leaf[leaf_index(t, x.data() + i * kFeatures)];
+    wrong += (h > 0) != (y[i] > 0);
+  }
+  return static_cast<double>(wrong) / y.size();
+}
+
+TEST(Boosting, FindsTheInformativeFeaturesAndFitsTheData) {
+  std::vector<float> x;
+  std::vector<std::int8_t> y;
+  synthetic(3000, 11, &x, &y);
+  const QuantizedFeatures q = quantize_features(x, 3000, kFeatures, 2);
+  for (BoostKind kind : {BoostKind::kDiscrete, BoostKind::kReal}) {
+    BoostOptions o;
+    o.trees = 30;
+    o.kind = kind;
+    o.threads = 2;
+    BoostStats stats;
+    const BoostedModel m = boost_trees(q, y, o, &stats);
+    ASSERT_EQ(m.trees.size(), 30u);
+    EXPECT_EQ(m.trees[0].feature[0], 3);  // the strongest feature makes the first root split
+    // Bayes error of this mixture is about 6% (two Gaussians 1.1 sigma apart per class);
+    // boosting must get close to it on the training data.
+    EXPECT_LT(training_error(m, x, y), 0.10);
+    EXPECT_LT(stats.first_error, 0.5);
+    if (kind == BoostKind::kDiscrete)
+      for (const auto& t : m.trees)
+        for (float v : t.leaf) EXPECT_FLOAT_EQ(std::abs(v), std::abs(t.leaf[0]));  // +-alpha
+  }
+}
+
+TEST(Boosting, SameTreesForAnyThreadCount) {
+  std::vector<float> x;
+  std::vector<std::int8_t> y;
+  synthetic(2000, 5, &x, &y);
+  const QuantizedFeatures q1 = quantize_features(x, 2000, kFeatures, 1);
+  const QuantizedFeatures q3 = quantize_features(x, 2000, kFeatures, 3);
+  ASSERT_EQ(q1.bins, q3.bins);
+  BoostOptions o;
+  o.trees = 12;
+  BoostStats s;
+  o.threads = 1;
+  const BoostedModel a = boost_trees(q1, y, o, &s);
+  o.threads = 3;
+  const BoostedModel b = boost_trees(q3, y, o, &s);
+  ASSERT_EQ(a.trees.size(), b.trees.size());
+  for (std::size_t t = 0; t < a.trees.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(a.trees[t].feature[k], b.trees[t].feature[k]);
+      EXPECT_EQ(a.trees[t].threshold[k], b.trees[t].threshold[k]);
+      EXPECT_EQ(a.trees[t].leaf[k], b.trees[t].leaf[k]);
+    }
+}
+
+TEST(Calibration, KeepsTheRequestedShareOfPositives) {
+  std::vector<float> x;
+  std::vector<std::int8_t> y;
+  synthetic(3000, 13, &x, &y);
+  const QuantizedFeatures q = quantize_features(x, 3000, kFeatures, 2);
+  BoostOptions o;
+  o.trees = 20;
+  BoostStats s;
+  BoostedModel m = boost_trees(q, y, o, &s);
+  std::vector<float> pos;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (y[i] > 0) pos.insert(pos.end(), x.begin() + i * kFeatures, x.begin() + (i + 1) * kFeatures);
+  const CalibrationResult c = calibrate_cascade(&m, pos, 0.02, 0.005f, 2);
+  EXPECT_GE(c.leaf_offset, 0.005f);
+  EXPECT_LE(c.positive_rejection, 0.02);
+  // Counted independently through the cascade itself.
+  int rejected = 0;
+  const int n = static_cast<int>(pos.size() / kFeatures);
+  for (int i = 0; i < n; ++i) {
+    bool r = false;
+    m.score(pos.data() + static_cast<std::size_t>(i) * kFeatures, &r);
+    rejected += r;
+  }
+  EXPECT_LE(rejected, static_cast<int>(0.02 * n) + 1);  // +1: float sums of the shifted leaves
+}
+
+}  // namespace
+}  // namespace ubd::train

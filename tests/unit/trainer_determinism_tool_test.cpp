@@ -1,0 +1,66 @@
+// A tiny but real training run (shared/data crops and negatives; skipped without them):
+// the same seed gives a byte-identical blob for any thread count, the blob is accepted by
+// the engine, and a different seed gives a different model.
+#include <gtest/gtest.h>
+
+#include "engine/detect/detector_model.h"
+#include "models/format/detector_blob.h"
+#include "models/trainer/trainer.h"
+#include "tests/support/test_data.h"
+
+namespace ubd::train {
+namespace {
+
+TrainerConfig tiny(const std::string& pos, const std::string& neg, int threads, std::uint64_t seed) {
+  TrainerConfig c;
+  c.positives_dir = pos;
+  c.negatives_dir = neg;
+  variant_channels('c', &c.channels);  // every channel kind: LUV, M, H, LBP
+  c.max_positive_images = 24;          // x 6 augmentations = 144 positives
+  c.max_negative_images = 10;
+  c.rounds = {4, 16};                  // one bootstrapping round
+  c.initial_negatives = 300;
+  c.negatives_per_image = 10;
+  c.min_positives = 100;
+  c.threads = threads;
+  c.seed = seed;
+  return c;
+}
+
+std::vector<std::uint8_t> train_blob(const TrainerConfig& c, TrainReport* report) {
+  DetectorModelData model;
+  std::string err;
+  EXPECT_TRUE(train_detector(c, &model, report, &err)) << err;
+  std::vector<std::uint8_t> blob = build_detector_blob(model, &err);
+  EXPECT_FALSE(blob.empty()) << err;
+  return blob;
+}
+
+TEST(TrainerDeterminism, SameSeedSameBytes) {
+  const std::string pos = ubd::test::shared_path("data/inria_pos");
+  const std::string neg = ubd::test::shared_path("data/negatives");
+  if (pos.empty() || neg.empty()) GTEST_SKIP() << "../shared/data not present";
+  TrainReport r1, r2, r3;
+  const auto a = train_blob(tiny(pos, neg, 2, 7), &r1);
+  const auto b = train_blob(tiny(pos, neg, 1, 7), &r2);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b) << "same seed, different thread count: blobs differ";
+  EXPECT_EQ(r1.positives, 144);
+  ASSERT_EQ(r1.rounds.size(), 2u);
+  EXPECT_GT(r1.rounds[0].mined, 0) << "a 4-tree model must have false positives to mine";
+
+  DetectorModel m;
+  ASSERT_EQ(m.open(a.data(), a.size()), Status::kOk) << m.error();
+  EXPECT_EQ(m.tree_count(), 16);
+  EXPECT_EQ(m.params().model_h, 40);
+  EXPECT_EQ(m.params().padded_w, 64);
+  EXPECT_EQ(m.channel_config().channel_count(), 11);
+  // The training positives mostly pass the calibrated cascade.
+  EXPECT_GE(r1.training_positive_recall, 0.95);
+
+  const auto c = train_blob(tiny(pos, neg, 2, 8), &r3);
+  EXPECT_NE(a, c) << "a different seed should sample different negatives";
+}
+
+}  // namespace
+}  // namespace ubd::train

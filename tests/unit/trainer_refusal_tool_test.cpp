@@ -1,0 +1,106 @@
+// The trainer refuses bad input with a message naming the problem: missing folders,
+// unreadable images, too few positives, a window larger than the images.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "models/trainer/trainer.h"
+
+namespace ubd::train {
+namespace {
+namespace fs = std::filesystem;
+
+// A fresh folder of `count` w x h grey-gradient PNGs.
+std::string make_folder(const std::string& name, int count, int w, int h) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("ubd_trainer_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (int i = 0; i < count; ++i) {
+    cv::Mat img(h, w, CV_8UC3);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) img.at<cv::Vec3b>(y, x) = cv::Vec3b(x * 3 + i, y * 2, (x + y) % 256);
+    cv::imwrite((dir / ("img" + std::to_string(i) + ".png")).string(), img);
+  }
+  return dir.string();
+}
+
+TrainerConfig config(const std::string& pos, const std::string& neg) {
+  TrainerConfig c;
+  c.positives_dir = pos;
+  c.negatives_dir = neg;
+  c.rounds = {2};
+  c.initial_negatives = 10;
+  c.min_positives = 6;
+  c.threads = 1;
+  return c;
+}
+
+std::string train_error(const TrainerConfig& c) {
+  DetectorModelData model;
+  TrainReport report;
+  std::string err;
+  EXPECT_FALSE(train_detector(c, &model, &report, &err));
+  return err;
+}
+
+TEST(TrainerRefuses, MissingFolders) {
+  const std::string neg = make_folder("neg_ok", 2, 200, 150);
+  EXPECT_NE(train_error(config("/nonexistent/pos", neg)).find("/nonexistent/pos does not exist"), std::string::npos);
+  const std::string pos = make_folder("pos_ok", 2, 96, 160);
+  EXPECT_NE(train_error(config(pos, "/nonexistent/neg")).find("/nonexistent/neg does not exist"), std::string::npos);
+  const std::string empty = make_folder("empty", 0, 1, 1);
+  EXPECT_NE(train_error(config(empty, neg)).find("holds no images"), std::string::npos);
+}
+
+TEST(TrainerRefuses, UnreadableImage) {
+  const std::string pos = make_folder("pos_broken", 2, 96, 160);
+  std::ofstream(pos + "/zz_broken.png") << "this is not a PNG";
+  const std::string neg = make_folder("neg_ok2", 2, 200, 150);
+  const std::string err = train_error(config(pos, neg));
+  EXPECT_NE(err.find("cannot read image"), std::string::npos) << err;
+  EXPECT_NE(err.find("zz_broken.png"), std::string::npos) << err;
+}
+
+TEST(TrainerRefuses, TooFewPositives) {
+  const std::string pos = make_folder("pos_few", 3, 96, 160);  // 3 crops x 6 augmentations = 18
+  const std::string neg = make_folder("neg_ok3", 2, 200, 150);
+  TrainerConfig c = config(pos, neg);
+  c.min_positives = 100;
+  const std::string err = train_error(c);
+  EXPECT_NE(err.find("too few positives: 18 windows from 3 images"), std::string::npos) << err;
+}
+
+TEST(TrainerRefuses, WindowLargerThanImages) {
+  const std::string neg = make_folder("neg_ok4", 2, 200, 150);
+  // 48x80 crops cannot hold the 64 px padded window around a 39 px upper body.
+  const std::string small_pos = make_folder("pos_small", 2, 48, 80);
+  std::string err = train_error(config(small_pos, neg));
+  EXPECT_NE(err.find("cannot hold the 64 px padded model window"), std::string::npos) << err;
+  // A 128 px window does not fit the 96x160 INRIA crops either.
+  const std::string pos = make_folder("pos_ok5", 2, 96, 160);
+  TrainerConfig c = config(pos, neg);
+  c.geometry.padded = 128;
+  err = train_error(c);
+  EXPECT_NE(err.find("cannot hold the 128 px padded model window"), std::string::npos) << err;
+  // Negative images smaller than the window.
+  const std::string tiny_neg = make_folder("neg_tiny", 2, 40, 40);
+  err = train_error(config(pos, tiny_neg));
+  EXPECT_NE(err.find("smaller than the 64 px model window"), std::string::npos) << err;
+}
+
+TEST(TrainerRefuses, InconsistentConfig) {
+  TrainerConfig c = config("/tmp", "/tmp");
+  c.rounds = {};
+  EXPECT_NE(train_error(c).find("no boosting rounds"), std::string::npos);
+  c.rounds = {8, 4};
+  EXPECT_NE(train_error(c).find("non-decreasing"), std::string::npos);
+  c.rounds = {4};
+  c.geometry.padded = 30;
+  EXPECT_NE(train_error(c).find("padded size"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ubd::train

@@ -1,0 +1,314 @@
+// The scalar channel kernels on small inputs whose results can be worked out by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "simd/channel_kernels.h"
+#include "simd/scalar/channel_scalar.h"
+
+namespace ubd {
+namespace {
+
+constexpr float kPi = 3.14159265f;
+constexpr float kApproxRel = 1.5f / 4096;  // the reference's rcp/rsqrt relative error bound
+
+TEST(ReferenceApprox, WithinTheDocumentedErrorAndSpecialCases) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> exponent(-60.0f, 60.0f);
+  for (int i = 0; i < 200000; ++i) {
+    const float x = std::exp2(exponent(rng));
+    EXPECT_NEAR(reference_rcp(x) * x, 1.0f, kApproxRel) << x;
+    EXPECT_NEAR(reference_rsqrt(x) * std::sqrt(x), 1.0f, kApproxRel) << x;
+    EXPECT_EQ(reference_rcp(-x), -reference_rcp(x));
+  }
+  EXPECT_EQ(reference_rcp(0.0f), std::numeric_limits<float>::infinity());
+  EXPECT_EQ(reference_rcp(-0.0f), -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(reference_rsqrt(0.0f), std::numeric_limits<float>::infinity());
+  EXPECT_EQ(reference_rcp(std::numeric_limits<float>::infinity()), 0.0f);
+  EXPECT_TRUE(std::isnan(reference_rsqrt(-1.0f)));
+  // Exponent scaling is exact: only the mantissa goes through the table.
+  EXPECT_EQ(reference_rcp(3.0f) * 0.25f, reference_rcp(12.0f));
+  EXPECT_EQ(reference_rsqrt(3.0f) * 0.5f, reference_rsqrt(12.0f));
+}
+
+TEST(LuvKernel, BlackWhiteAndGreyAxis) {
+  const std::uint8_t px[9] = {0, 0, 0, 255, 255, 255, 128, 128, 128};
+  float l[3], u[3], v[3];
+  scalar::luv(px, 9, PixelLayout{3, 0, 1, 2}, 3, 1, l, u, v, 3);
+  EXPECT_EQ(l[0], 0.0f);
+  EXPECT_FLOAT_EQ(u[0], 88.0f / 270);
+  EXPECT_FLOAT_EQ(v[0], 134.0f / 270);
+  EXPECT_NEAR(l[1], 100.0f / 270, 1e-6f);  // Y = 1 -> L = 116 - 16
+  // Grey pixels have the white point's chromaticity: U, V at their offsets (rcp error aside).
+  EXPECT_NEAR(u[1], 88.0f / 270, 1e-3f);
+  EXPECT_NEAR(v[1], 134.0f / 270, 1e-3f);
+  EXPECT_NEAR(u[2], 88.0f / 270, 1e-3f);
+  // Y = 128/255: L = 116 * Y^(1/3) - 16 through the 1024-step table.
+  const float y = static_cast<float>(static_cast<int>(128.0f / 255 * 1024)) / 1024;
+  EXPECT_NEAR(l[2], (116 * std::cbrt(y) - 16) / 270, 1e-5f);
+  // Byte order and grey layouts are only different reads of the same colour.
+  const std::uint8_t bgr[3] = {30, 20, 10}, rgb[3] = {10, 20, 30};
+  float l1, u1, v1, l2, u2, v2;
+  scalar::luv(bgr, 3, PixelLayout{3, 2, 1, 0}, 1, 1, &l1, &u1, &v1, 1);
+  scalar::luv(rgb, 3, PixelLayout{3, 0, 1, 2}, 1, 1, &l2, &u2, &v2, 1);
+  EXPECT_EQ(l1, l2);
+  EXPECT_EQ(u1, u2);
+  EXPECT_EQ(v1, v2);
+}
+
+TEST(GrayKernel, Weights) {
+  const std::uint8_t px[6] = {255, 0, 0, 255, 255, 255};
+  float g[2];
+  scalar::gray(px, 6, PixelLayout{3, 0, 1, 2}, 2, 1, g, 2);
+  EXPECT_NEAR(g[0], 0.2989360213f, 1e-6f);
+  EXPECT_NEAR(g[1], 1.0f, 1e-6f);
+  const std::uint8_t grey[2] = {0, 51};
+  scalar::gray(grey, 2, PixelLayout{1, 0, 0, 0}, 2, 1, g, 2);
+  EXPECT_EQ(g[0], 0.0f);
+  EXPECT_FLOAT_EQ(g[1], 0.2f);
+}
+
+std::vector<float> conv(const std::vector<float>& in, int w, int h, int r) {
+  std::vector<float> out(in.size()), scratch(conv_tri_scratch_floats(w, h));
+  scalar::conv_tri(in.data(), w, out.data(), w, w, h, r, scratch.data());
+  return out;
+}
+
+TEST(ConvTriKernel, Radius1DeltaIsTheOuterProductOf121) {
+  std::vector<float> img(25, 0.0f);
+  img[2 * 5 + 2] = 1;
+  const std::vector<float> out = conv(img, 5, 5, 1);
+  EXPECT_FLOAT_EQ(out[2 * 5 + 2], 4.0f / 16);
+  EXPECT_FLOAT_EQ(out[2 * 5 + 1], 2.0f / 16);
+  EXPECT_FLOAT_EQ(out[1 * 5 + 2], 2.0f / 16);
+  EXPECT_FLOAT_EQ(out[1 * 5 + 1], 1.0f / 16);
+  EXPECT_EQ(out[0], 0.0f);
+}
+
+TEST(ConvTriKernel, Radius5DeltaAndSymmetricBorders) {
+  const int n = 21;
+  std::vector<float> img(n * n, 0.0f);
+  img[10 * n + 10] = 1;
+  const std::vector<float> out = conv(img, n, n, 5);
+  EXPECT_NEAR(out[10 * n + 10], (6.0f / 36) * (6.0f / 36), 1e-7f);
+  EXPECT_NEAR(out[10 * n + 13], (6.0f / 36) * (3.0f / 36), 1e-7f);
+  EXPECT_NEAR(out[7 * n + 13], (3.0f / 36) * (3.0f / 36), 1e-7f);
+  EXPECT_EQ(out[10 * n + 16], 0.0f);
+  // One row: x[-1] = x[0] at the border, so [0 0 0 0 1] -> last = (0 + 2 + 1) / 4.
+  const std::vector<float> row = conv({0, 0, 0, 0, 1}, 5, 1, 1);
+  EXPECT_FLOAT_EQ(row[4], 3.0f / 4);
+  EXPECT_FLOAT_EQ(row[3], 1.0f / 4);
+  EXPECT_EQ(row[2], 0.0f);
+  // Symmetric borders keep a constant plane constant, for any radius and tiny planes.
+  for (int r : {1, 2, 5}) {
+    for (int size : {1, 2, 3, 7}) {
+      const std::vector<float> flat = conv(std::vector<float>(size * (size + 1), 0.5f), size, size + 1, r);
+      for (float v : flat) EXPECT_NEAR(v, 0.5f, 1e-6f) << r << " " << size;
+    }
+  }
+}
+
+TEST(ConvTriKernel, InPlaceEqualsOutOfPlace) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> d(0, 1);
+  const int w = 13, h = 9;
+  std::vector<float> img(w * h);
+  for (float& v : img) v = d(rng);
+  for (int r : {1, 5}) {
+    const std::vector<float> ref = conv(img, w, h, r);
+    std::vector<float> inplace = img, scratch(conv_tri_scratch_floats(w, h));
+    scalar::conv_tri(inplace.data(), w, inplace.data(), w, w, h, r, scratch.data());
+    EXPECT_EQ(inplace, ref);
+  }
+}
+
+TEST(GradMagKernel, RampsFlatAndMaxOverChannels) {
+  const int w = 5, h = 4;
+  std::vector<float> ramp_x(w * h), ramp_y(w * h), flat(w * h, 0.3f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      ramp_x[y * w + x] = 0.1f * x;
+      ramp_y[y * w + x] = 0.2f * y;
+    }
+  std::vector<float> mag(w * h), ori(w * h);
+  const float* px[1] = {ramp_x.data()};
+  scalar::grad_mag(px, 1, w, w, h, mag.data(), ori.data(), w);
+  for (int i = 0; i < w * h; ++i) {
+    EXPECT_NEAR(mag[i], 0.1f, 0.1f * 2 * kApproxRel) << i;  // one-sided at borders: same slope
+    EXPECT_TRUE(ori[i] < 0.03f || ori[i] > kPi - 0.03f) << i;  // horizontal gradient: angle ~0
+  }
+  const float* py[1] = {ramp_y.data()};
+  scalar::grad_mag(py, 1, w, w, h, mag.data(), ori.data(), w);
+  for (int i = 0; i < w * h; ++i) {
+    EXPECT_NEAR(mag[i], 0.2f, 0.2f * 2 * kApproxRel) << i;
+    EXPECT_NEAR(ori[i], kPi / 2, 1e-6f) << i;
+  }
+  const float* pf[1] = {flat.data()};
+  scalar::grad_mag(pf, 1, w, w, h, mag.data(), ori.data(), w);
+  for (int i = 0; i < w * h; ++i) {
+    EXPECT_NEAR(mag[i], 1e-10f, 1e-13f);
+    EXPECT_NEAR(ori[i], kPi / 2, 1e-6f);
+  }
+  // The stronger plane wins, wherever it is in the stack.
+  std::vector<float> mag2(w * h), ori2(w * h);
+  const float* stack[3] = {flat.data(), ramp_y.data(), ramp_x.data()};
+  scalar::grad_mag(stack, 3, w, w, h, mag2.data(), ori2.data(), w);
+  scalar::grad_mag(py, 1, w, w, h, mag.data(), ori.data(), w);
+  EXPECT_EQ(mag2, mag);
+  EXPECT_EQ(ori2, ori);
+  // A diagonal gradient (gx = gy > 0) points at 45 degrees; gx = -gy at 135 degrees.
+  std::vector<float> diag(w * h), anti(w * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      diag[y * w + x] = 0.1f * (x + y);
+      anti[y * w + x] = 0.1f * (y - x);
+    }
+  const float* pd[1] = {diag.data()};
+  scalar::grad_mag(pd, 1, w, w, h, mag.data(), ori.data(), w);
+  EXPECT_NEAR(ori[1 * w + 2], kPi / 4, 2e-3f);
+  EXPECT_NEAR(mag[1 * w + 2], 0.1f * std::sqrt(2.0f), 1e-3f);
+  const float* pa[1] = {anti.data()};
+  scalar::grad_mag(pa, 1, w, w, h, mag.data(), ori.data(), w);
+  EXPECT_NEAR(ori[1 * w + 2], 3 * kPi / 4, 2e-3f);
+  // Orientation is optional.
+  scalar::grad_mag(px, 1, w, w, h, mag.data(), nullptr, w);
+  EXPECT_NEAR(mag[0], 0.1f, 1e-3f);
+}
+
+TEST(GradMagNormKernel, DividesBySmoothedPlusConstant) {
+  std::vector<float> m = {1.0f, 2.0f, 0.5f}, s = {0.995f, 0.0f, 0.245f};
+  scalar::grad_mag_norm(m.data(), s.data(), 3, 3, 1, 0.005f);
+  EXPECT_NEAR(m[0], 1.0f, kApproxRel);
+  EXPECT_NEAR(m[1], 400.0f, 400.0f * kApproxRel);
+  EXPECT_NEAR(m[2], 2.0f, 2.0f * kApproxRel);
+}
+
+TEST(GradHistKernel, LinearOrientationSplitAndWrap) {
+  const int bin = 2, bins = 6, w = 4, h = 2;  // two cells side by side
+  std::vector<float> mag(w * h, 1.0f), ori(w * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < 2; ++x) ori[y * w + x] = kPi / 12;          // halfway between bins 0 and 1
+    for (int x = 2; x < 4; ++x) ori[y * w + x] = kPi - 1e-6f;      // just below pi: wraps to bin 0
+  }
+  std::vector<float> hist(bins * 2, -1.0f);  // the kernel overwrites
+  scalar::grad_hist(mag.data(), ori.data(), w, w, h, bin, bins, hist.data(), 2, 2);
+  EXPECT_NEAR(hist[0 * 2 + 0], 0.5f, 1e-5f);  // 4 pixels * 1/4 each, half to bin 0
+  EXPECT_NEAR(hist[1 * 2 + 0], 0.5f, 1e-5f);
+  for (int k = 2; k < bins; ++k) EXPECT_EQ(hist[k * 2 + 0], 0.0f);
+  EXPECT_NEAR(hist[0 * 2 + 1], 1.0f, 1e-5f);  // bin 5 -> bin 0 interpolation
+  EXPECT_NEAR(hist[5 * 2 + 1], 0.0f, 1e-5f);
+  // Total mass is the mean magnitude per cell.
+  float total = 0;
+  for (float v : hist) total += v;
+  EXPECT_NEAR(total, 2.0f, 1e-5f);
+  // Pixels beyond the last whole cell are ignored.
+  std::vector<float> hist3(bins, 0.0f);
+  scalar::grad_hist(mag.data(), ori.data(), w, 3, 2, bin, bins, hist3.data(), 1, 1);
+  EXPECT_NEAR(hist3[0] + hist3[1], 1.0f, 1e-5f);
+}
+
+TEST(LbpKernel, HandComputedCodes) {
+  // Flat: every neighbour >= centre -> 8 ones, uniform, code 8.
+  std::vector<float> flat(9, 0.4f), out(9);
+  scalar::lbp(flat.data(), 3, 3, 3, out.data(), 3);
+  for (float v : out) EXPECT_FLOAT_EQ(v, 8.0f / 9);
+  // Bright centre: no neighbour >= centre -> code 0.
+  std::vector<float> spot(9, 0.0f);
+  spot[4] = 1;
+  scalar::lbp(spot.data(), 3, 3, 3, out.data(), 3);
+  EXPECT_EQ(out[4], 0.0f);
+  // Vertical step (columns >= 3 bright): on the bright side of the edge E, NE, N, S, SE are
+  // >= centre and W, NW, SW are not: one run of 5 ones -> uniform, code 5.
+  std::vector<float> step(25, 0.0f), out5(25);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 3; x < 5; ++x) step[y * 5 + x] = 1;
+  scalar::lbp(step.data(), 5, 5, 5, out5.data(), 5);
+  EXPECT_FLOAT_EQ(out5[2 * 5 + 3], 5.0f / 9);
+  EXPECT_FLOAT_EQ(out5[2 * 5 + 2], 8.0f / 9);  // dark side: equal or brighter everywhere
+  // Checkerboard: neighbours alternate -> 8 transitions, non-uniform, code 9.
+  std::vector<float> checker(9);
+  for (int i = 0; i < 9; ++i) checker[i] = static_cast<float>((i / 3 + i % 3) % 2 == 0);
+  scalar::lbp(checker.data(), 3, 3, 3, out.data(), 3);
+  EXPECT_FLOAT_EQ(out[4], 1.0f);
+}
+
+TEST(AggregateKernel, BlockMeans) {
+  std::vector<float> img(8 * 4);
+  for (int i = 0; i < 32; ++i) img[i] = static_cast<float>(i % 8 < 4 ? i : 100);
+  float out[2];
+  scalar::aggregate(img.data(), 8, 2, 1, 4, 1.0f / 16, out, 2);
+  // Left block: rows 0..3, columns 0..3 of value i = 8y + x.
+  float sum = 0;
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) sum += static_cast<float>(8 * y + x);
+  EXPECT_FLOAT_EQ(out[0], sum / 16);
+  EXPECT_FLOAT_EQ(out[1], 100.0f);
+}
+
+struct Axis {
+  std::vector<int> begin, index;
+  std::vector<float> weight;
+  ResampleAxis axis;
+  Axis(int from, int to) : begin(to + 1), index(resample_axis_capacity(from, to)), weight(index.size()) {
+    build_resample_axis(from, to, begin.data(), index.data(), weight.data(), &axis);
+  }
+};
+
+TEST(ResampleKernel, AxisCoefficients) {
+  const Axis half(4, 2);  // area average: two taps of 1/2
+  EXPECT_EQ(half.begin, (std::vector<int>{0, 2, 4}));
+  EXPECT_EQ(std::vector<int>(half.index.begin(), half.index.begin() + 4), (std::vector<int>{0, 1, 2, 3}));
+  for (int t = 0; t < 4; ++t) EXPECT_FLOAT_EQ(half.weight[t], 0.5f);
+  const Axis third(3, 2);  // output 0 covers [0, 1.5): 2/3 of sample 0, 1/3 of sample 1
+  EXPECT_EQ(third.begin[1] - third.begin[0], 2);
+  EXPECT_NEAR(third.weight[0], 2.0f / 3, 1e-6f);
+  EXPECT_NEAR(third.weight[1], 1.0f / 3, 1e-6f);
+  EXPECT_EQ(third.index[third.begin[1]], 1);
+  const Axis up(2, 4);  // linear interpolation at (d + .5) / 2 - .5, clamped
+  const float expect[4][2] = {{1, 0}, {0.75f, 0.25f}, {0.25f, 0.75f}, {0, 1}};
+  for (int d = 0; d < 4; ++d) {
+    float w0 = 0, w1 = 0;
+    for (int t = up.begin[d]; t < up.begin[d + 1]; ++t) (up.index[t] == 0 ? w0 : w1) += up.weight[t];
+    EXPECT_FLOAT_EQ(w0, expect[d][0]) << d;
+    EXPECT_FLOAT_EQ(w1, expect[d][1]) << d;
+  }
+}
+
+TEST(ResampleKernel, ConstantsScaleByRatioAndEqualSizesCopy) {
+  for (int sw : {1, 3, 7, 16}) {
+    for (int dw : {1, 2, 5, 16, 23}) {
+      const int sh = sw + 1, dh = dw + 2;
+      const Axis ax(sw, dw), ay(sh, dh);
+      std::vector<float> src(sw * sh, 0.25f), dst(dw * dh), scratch(resample_scratch_floats(ax.axis, ay.axis));
+      scalar::resample(src.data(), sw, dst.data(), dw, ax.axis, ay.axis, 2.0f, scratch.data());
+      for (float v : dst) EXPECT_NEAR(v, 0.5f, 2e-6f) << sw << "->" << dw;
+    }
+  }
+  std::vector<float> src = {1, 2, 3, 4, 5, 6}, dst(6), scratch(6);
+  const Axis ax(3, 3), ay(2, 2);
+  scalar::resample(src.data(), 3, dst.data(), 3, ax.axis, ay.axis, 1.0f, scratch.data());
+  EXPECT_EQ(dst, src);
+}
+
+TEST(MultiplyKernel, ScalesRowsWithinTheirWidth) {
+  std::vector<float> img = {1, 2, 9, 3, 4, 9};
+  scalar::multiply(img.data(), 3, 2, 2, 0.5f);
+  EXPECT_EQ(img, (std::vector<float>{0.5f, 1, 9, 1.5f, 2, 9}));
+}
+
+TEST(ChannelKernelTables, EveryTableIsComplete) {
+  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    const ChannelKernels& k = channel_kernels_for(isa);
+    EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_norm && k.grad_hist && k.lbp &&
+                k.aggregate && k.resample && k.multiply)
+        << isa_name(isa);
+  }
+  EXPECT_EQ(channel_kernels_for(Isa::Scalar).luv, &scalar::luv);
+}
+
+}  // namespace
+}  // namespace ubd

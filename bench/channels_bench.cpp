@@ -1,0 +1,188 @@
+// Channel kernels and the full feature pyramid at 640x480, single thread, once per ISA this
+// CPU runs: BM_<Kernel>/640x480/<isa>, BM_Channels/640x480/<isa>, BM_Pyramid/640x480/<isa>.
+// Input: tests/golden/test640x480.ppm (a synthetic texture when it cannot be read).
+//   channels_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "engine/channels/channels.h"
+#include "engine/channels/pyramid.h"
+#include "simd/channel_kernels.h"
+#include "simd/isa.h"
+
+namespace ubd {
+namespace {
+
+constexpr int kW = 640, kH = 480, kShrink = 4;
+
+// Binary PPM (P6, maxval 255) without comments, as written for tests/golden.
+bool read_ppm(const std::string& path, std::vector<std::uint8_t>* rgb) {
+  std::ifstream f(path, std::ios::binary);
+  std::string magic;
+  int w = 0, h = 0, maxval = 0;
+  if (!(f >> magic >> w >> h >> maxval) || magic != "P6" || w != kW || h != kH || maxval != 255) return false;
+  f.get();
+  rgb->resize(static_cast<std::size_t>(w) * h * 3);
+  return static_cast<bool>(f.read(reinterpret_cast<char*>(rgb->data()), static_cast<std::streamsize>(rgb->size())));
+}
+
+const std::vector<std::uint8_t>& frame_rgb() {
+  static const std::vector<std::uint8_t> rgb = [] {
+    std::vector<std::uint8_t> px;
+    if (read_ppm(std::string(UBD_SOURCE_DIR) + "/tests/golden/test640x480.ppm", &px)) return px;
+    px.resize(static_cast<std::size_t>(kW) * kH * 3);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x)
+        for (int c = 0; c < 3; ++c)
+          px[(static_cast<std::size_t>(y) * kW + x) * 3 + c] = static_cast<std::uint8_t>((x * (c + 3) + y * (7 - c)) ^ (x * y >> 6));
+    return px;
+  }();
+  return rgb;
+}
+
+// Full-resolution planes shared by the kernel benchmarks (computed once with the scalar path).
+struct Planes {
+  std::size_t plane = static_cast<std::size_t>(kW) * kH;  // first: the vectors' sizes use it
+  std::vector<float> luv, gray, mag, ori, smooth, out, scratch;
+  Planes() : luv(3 * plane), gray(plane), mag(plane), ori(plane), smooth(plane), out(3 * plane), scratch(plane) {
+    const ChannelKernels& k = channel_kernels_for(Isa::Scalar);
+    k.luv(frame_rgb().data(), kW * 3, PixelLayout{}, kW, kH, &luv[0], &luv[plane], &luv[2 * plane], kW);
+    k.gray(frame_rgb().data(), kW * 3, PixelLayout{}, kW, kH, gray.data(), kW);
+    const float* p[3] = {&luv[0], &luv[plane], &luv[2 * plane]};
+    k.grad_mag(p, 3, kW, kW, kH, mag.data(), ori.data(), kW);
+    k.conv_tri(mag.data(), kW, smooth.data(), kW, kW, kH, 5, scratch.data());
+  }
+};
+
+Planes& planes() {
+  static Planes p;
+  return p;
+}
+
+using KernelBody = void (*)(const ChannelKernels&, Planes&);
+
+void luv_body(const ChannelKernels& k, Planes& p) {
+  k.luv(frame_rgb().data(), kW * 3, PixelLayout{}, kW, kH, &p.out[0], &p.out[p.plane], &p.out[2 * p.plane], kW);
+}
+void gray_body(const ChannelKernels& k, Planes& p) {
+  k.gray(frame_rgb().data(), kW * 3, PixelLayout{}, kW, kH, p.out.data(), kW);
+}
+void conv_tri1_body(const ChannelKernels& k, Planes& p) {
+  k.conv_tri(p.luv.data(), kW, p.out.data(), kW, kW, kH, 1, p.scratch.data());
+}
+void conv_tri5_body(const ChannelKernels& k, Planes& p) {
+  k.conv_tri(p.mag.data(), kW, p.out.data(), kW, kW, kH, 5, p.scratch.data());
+}
+void grad_mag_body(const ChannelKernels& k, Planes& p) {
+  const float* src[3] = {&p.luv[0], &p.luv[p.plane], &p.luv[2 * p.plane]};
+  k.grad_mag(src, 3, kW, kW, kH, &p.out[0], &p.out[p.plane], kW);
+}
+void grad_mag_norm_body(const ChannelKernels& k, Planes& p) {
+  std::copy(p.mag.begin(), p.mag.end(), p.out.begin());  // also timed: one plane copy
+  k.grad_mag_norm(p.out.data(), p.smooth.data(), kW, kW, kH, 0.005f);
+}
+void grad_hist_body(const ChannelKernels& k, Planes& p) {
+  const int cells = (kW / kShrink) * (kH / kShrink);
+  k.grad_hist(p.mag.data(), p.ori.data(), kW, kW, kH, kShrink, 6, p.out.data(), kW / kShrink, cells);
+}
+void lbp_body(const ChannelKernels& k, Planes& p) { k.lbp(p.gray.data(), kW, kW, kH, p.out.data(), kW); }
+void aggregate_body(const ChannelKernels& k, Planes& p) {
+  k.aggregate(p.mag.data(), kW, kW / kShrink, kH / kShrink, kShrink, 1.0f / 16, p.out.data(), kW / kShrink);
+}
+void resample_body(const ChannelKernels& k, Planes& p) {
+  // The octave step of the pyramid: one 640x480 plane to 320x240.
+  static std::vector<int> xb(kW / 2 + 1), yb(kH / 2 + 1), xi(resample_axis_capacity(kW, kW / 2)),
+      yi(resample_axis_capacity(kH, kH / 2));
+  static std::vector<float> xw(xi.size()), yw(yi.size());
+  ResampleAxis ax, ay;
+  build_resample_axis(kW, kW / 2, xb.data(), xi.data(), xw.data(), &ax);
+  build_resample_axis(kH, kH / 2, yb.data(), yi.data(), yw.data(), &ay);
+  k.resample(p.luv.data(), kW, p.out.data(), kW / 2, ax, ay, 1.0f, p.scratch.data());
+}
+void multiply_body(const ChannelKernels& k, Planes& p) { k.multiply(p.out.data(), kW, kW, kH, 0.999f); }
+
+void run_kernel(benchmark::State& state, Isa isa, KernelBody body) {
+  const ChannelKernels& k = channel_kernels_for(isa);
+  Planes& p = planes();
+  for (auto _ : state) {
+    body(k, p);
+    benchmark::DoNotOptimize(p.out.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void run_channels(benchmark::State& state, Isa isa) {
+  force_isa(isa);
+  const ChannelConfig cfg;
+  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
+  Arena arena(buf.data(), buf.size());
+  ChannelComputer chn;
+  if (chn.init(cfg, kW, kH, arena) != Status::kOk) {
+    state.SkipWithError("init failed");
+    return;
+  }
+  const ImageView view{frame_rgb().data(), kW, kH, kW * 3, PixelFormat::kRgb8};
+  ChannelPlanes out;
+  for (auto _ : state) {
+    chn.compute(view, &out);
+    benchmark::DoNotOptimize(out.data);
+  }
+}
+
+void run_pyramid(benchmark::State& state, Isa isa) {
+  force_isa(isa);
+  const ChannelConfig cc;
+  const PyramidConfig pc;
+  std::vector<std::uint8_t> buf(Pyramid::arena_bytes(cc, pc, kW, kH));
+  Arena arena(buf.data(), buf.size());
+  Pyramid pyr;
+  if (pyr.init(cc, pc, kW, kH, arena) != Status::kOk) {
+    state.SkipWithError("init failed");
+    return;
+  }
+  const ImageView view{frame_rgb().data(), kW, kH, kW * 3, PixelFormat::kRgb8};
+  for (auto _ : state) {
+    pyr.compute(view);
+    benchmark::DoNotOptimize(pyr.level(0).channels.data);
+  }
+}
+
+void register_all() {
+  struct Kernel {
+    const char* name;
+    KernelBody body;
+  };
+  const Kernel kernels[] = {
+      {"BM_Luv", luv_body},           {"BM_Gray", gray_body},
+      {"BM_ConvTri1", conv_tri1_body}, {"BM_ConvTri5", conv_tri5_body},
+      {"BM_GradMag", grad_mag_body},   {"BM_GradMagNorm", grad_mag_norm_body},
+      {"BM_GradHist", grad_hist_body}, {"BM_Lbp", lbp_body},
+      {"BM_Aggregate", aggregate_body}, {"BM_ResampleHalf", resample_body},
+      {"BM_Multiply", multiply_body},
+  };
+  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    if (!isa_available(isa)) continue;
+    const std::string suffix = std::string("/640x480/") + isa_name(isa);
+    for (const Kernel& k : kernels)
+      benchmark::RegisterBenchmark((k.name + suffix).c_str(), run_kernel, isa, k.body)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Channels" + suffix).c_str(), run_channels, isa)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Pyramid" + suffix).c_str(), run_pyramid, isa)->Unit(benchmark::kMillisecond);
+  }
+}
+
+}  // namespace
+}  // namespace ubd
+
+int main(int argc, char** argv) {
+  ubd::register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,107 @@
+// Golden equivalence with the toolbox: the imported AcfInria model's detections on the golden
+// images match acfDetect's (tests/golden/README.md), with and without NMS, on every ISA, and
+// every ISA returns exactly the scalar detections. Measured numbers are printed per image.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "engine/detect/detector.h"
+#include "simd/isa.h"
+#include "tests/support/test_data.h"
+#include "tests/unit/detector_golden_match.h"
+
+namespace ubd {
+namespace {
+
+struct GoldenCase {
+  const char* image;      // under tests/golden/
+  const char* reference;  // txt under tests/golden/, or a Penn-Fudan image name in the CSV
+  bool nms;
+};
+
+const GoldenCase kCases[] = {
+    {"crop001501.ppm", "detections_crop001501.txt", true},
+    {"crop001501.ppm", "detections_crop001501_noNms.txt", false},
+    {"test640x480.ppm", "detections_640x480.txt", true},
+    {"pennfudan_dev/FudanPed00009.ppm", "FudanPed00009.png", true},
+    {"pennfudan_dev/FudanPed00015.ppm", "FudanPed00015.png", true},
+};
+
+class DetectorGolden : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    blob_ = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
+    ASSERT_FALSE(blob_.empty());
+    aligned_.resize(blob_.size() / 8 + 1);
+    std::memcpy(aligned_.data(), blob_.data(), blob_.size());
+    ASSERT_EQ(model_.open(aligned_.data(), blob_.size()), Status::kOk) << model_.error();
+    arena_.resize(Detector::arena_bytes(model_, kMaxW, kMaxH));
+    ASSERT_GT(arena_.size(), 0u);
+    ASSERT_EQ(detector_.init(model_, kMaxW, kMaxH, arena_.data(), arena_.size()), Status::kOk);
+    csv_ = test::read_reference_csv(test::data_path("golden/pennfudan_dev/acfinria_detections.csv"));
+  }
+  void TearDown() override { force_isa(best_isa()); }
+
+  std::vector<Detection> reference(const GoldenCase& c) {
+    const std::string ref = c.reference;
+    if (ref.size() > 4 && ref.compare(ref.size() - 4, 4, ".png") == 0) return csv_[ref];
+    return test::read_reference_txt(test::data_path("golden/" + ref));
+  }
+
+  std::vector<Detection> detect(const test::RgbImage& img, bool nms) {
+    Detections found;
+    DetectOptions o;
+    o.nms = nms;
+    EXPECT_EQ(detector_.detect(img.view(), &found, o), Status::kOk);
+    return std::vector<Detection>(found.items, found.items + found.count);
+  }
+
+  static constexpr int kMaxW = 1060, kMaxH = 605;
+  std::vector<std::uint8_t> blob_;
+  std::vector<std::uint64_t> aligned_;
+  DetectorModel model_;
+  std::vector<std::uint8_t> arena_;
+  Detector detector_;
+  std::map<std::string, std::vector<Detection>> csv_;
+};
+
+TEST_F(DetectorGolden, MatchesTheToolboxOnEveryImage) {
+  ASSERT_TRUE(force_isa(Isa::Scalar));
+  for (const GoldenCase& c : kCases) {
+    test::RgbImage img;
+    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img)) << c.image;
+    const std::vector<Detection> ref = reference(c);
+    ASSERT_FALSE(ref.empty()) << c.reference;
+    const test::GoldenMatch m = test::match_golden(ref, detect(img, c.nms));
+    std::printf("[golden] %-34s %-6s %s\n", c.image, c.nms ? "nms" : "no-nms", test::describe(m).c_str());
+    EXPECT_TRUE(m.ok()) << c.image << " vs " << c.reference << ": " << test::describe(m);
+  }
+}
+
+TEST_F(DetectorGolden, EveryIsaGivesTheScalarDetections) {
+  for (const GoldenCase& c : kCases) {
+    test::RgbImage img;
+    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
+    ASSERT_TRUE(force_isa(Isa::Scalar));
+    const std::vector<Detection> scalar = detect(img, c.nms);
+    for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+      if (!force_isa(isa)) continue;
+      const std::vector<Detection> got = detect(img, c.nms);
+      ASSERT_EQ(got.size(), scalar.size()) << isa_name(isa) << " " << c.image;
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(std::memcmp(&got[i], &scalar[i], sizeof(Detection)), 0)
+            << isa_name(isa) << " " << c.image << " detection " << i << ": score " << got[i].score << " vs "
+            << scalar[i].score;
+      }
+      // Also against the toolbox on this ISA (channels may differ per ISA even if the cascade does not).
+      const test::GoldenMatch m = test::match_golden(reference(c), got);
+      EXPECT_TRUE(m.ok()) << isa_name(isa) << " " << c.image << ": " << test::describe(m);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ubd

@@ -184,14 +184,19 @@ void curve_and_cv(const PoseArgs& args, const PoseData& data, const PoseFeatureS
 }
 
 void montages(const PoseArgs& args, const PoseData& data) {
-  std::map<pose::PoseSource, std::vector<std::size_t>> first;
+  // Per source (first 32 crops: geometry) and per source and class (first 16: label meaning).
+  std::map<std::string, std::vector<std::size_t>> groups;
   for (std::size_t i = 0; i < data.samples.size(); ++i) {
-    auto& v = first[data.samples[i].source];
-    if (!data.samples[i].mirrored && v.size() < 32) v.push_back(i);
+    const pose::PoseSample& s = data.samples[i];
+    if (s.mirrored) continue;
+    auto& all = groups[pose::pose_source_name(s.source)];
+    if (all.size() < 32) all.push_back(i);
+    auto& cls = groups[std::string(pose::pose_source_name(s.source)) + "_" + pose_class_name(s.label)];
+    if (cls.size() < 16) cls.push_back(i);
   }
-  for (const auto& [source, idx] : first) {
+  for (const auto& [name, idx] : groups) {
     std::string error;
-    const std::string png = args.out + "/montage_" + pose::pose_source_name(source) + ".png";
+    const std::string png = args.out + "/montage_" + name + ".png";
     if (!pose::write_crop_montage(data.crops, idx, png, &error)) std::fprintf(stderr, "%s\n", error.c_str());
   }
 }

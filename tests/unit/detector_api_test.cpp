@@ -1,0 +1,164 @@
+// The Detector API contract: arena size known up front and sufficient, zero heap allocation
+// in detect() for any frame up to the maximum (counted), clear status codes for bad input,
+// caller-provided output, and the general-depth path agreeing with the depth-2 path.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "engine/blob/crc32.h"
+#include "engine/detect/detector.h"
+#include "simd/isa.h"
+#include "tests/support/alloc_counter.h"
+#include "tests/support/test_data.h"
+
+namespace ubd {
+namespace {
+
+class DetectorApi : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::vector<std::uint8_t> bytes = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
+    ASSERT_FALSE(bytes.empty());
+    size_ = bytes.size();
+    blob_.resize(size_ / 8 + 1);
+    std::memcpy(blob_.data(), bytes.data(), size_);
+    ASSERT_EQ(model_.open(blob_.data(), size_), Status::kOk) << model_.error();
+    ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &frame_));
+  }
+  void TearDown() override { force_isa(best_isa()); }
+
+  std::vector<std::uint64_t> blob_;
+  std::size_t size_ = 0;
+  DetectorModel model_;
+  test::RgbImage frame_;
+};
+
+TEST_F(DetectorApi, ArenaBytesAreEnoughAtAnyBufferAlignment) {
+  const std::size_t bytes = Detector::arena_bytes(model_, 640, 480);
+  ASSERT_GT(bytes, 0u);
+  std::vector<std::uint8_t> buffer(bytes + 64);
+  for (std::size_t misalign : {0, 1, 17, 63}) {
+    Detector d;
+    ASSERT_EQ(d.init(model_, 640, 480, buffer.data() + misalign, bytes), Status::kOk) << misalign;
+    Detections found;
+    EXPECT_EQ(d.detect(frame_.view(), &found), Status::kOk);
+    EXPECT_EQ(found.count, 4);
+  }
+  Detector d;
+  EXPECT_EQ(d.init(model_, 640, 480, buffer.data(), bytes - 1), Status::kArenaTooSmall);
+  EXPECT_FALSE(d.ready());
+  // A larger maximum frame needs more memory; a smaller one less.
+  EXPECT_GT(Detector::arena_bytes(model_, 1280, 960), bytes);
+  EXPECT_LT(Detector::arena_bytes(model_, 320, 240), bytes);
+}
+
+TEST_F(DetectorApi, DetectNeverAllocates) {
+  std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, 640, 480));
+  Detector d;
+  ASSERT_EQ(d.init(model_, 640, 480, buffer.data(), buffer.size()), Status::kOk);
+  // Smaller frames and crops of the golden frame, strides larger than a row, both outputs.
+  std::vector<Detection> out(64);
+  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    if (!force_isa(isa)) continue;
+    Detections found;
+    int count = 0;
+    ImageView crop = frame_.view();
+    crop.width = 401;
+    crop.height = 333;
+    ImageView tiny = frame_.view();
+    tiny.width = 50;  // below the model: no level, an error code, and still no allocation
+    tiny.height = 120;
+    test::AllocationScope scope;
+    EXPECT_EQ(d.detect(frame_.view(), &found), Status::kOk);
+    EXPECT_EQ(d.detect(crop, &found), Status::kOk);
+    EXPECT_EQ(d.detect(frame_.view(), out.data(), static_cast<int>(out.size()), &count), Status::kOk);
+    DetectOptions raw;
+    raw.nms = false;
+    EXPECT_EQ(d.detect(frame_.view(), &found, raw), Status::kOk);
+    d.detect(tiny, &found);
+    EXPECT_EQ(scope.allocations(), 0u) << isa_name(isa);
+    EXPECT_EQ(count, 4);
+  }
+}
+
+TEST_F(DetectorApi, BadInputGetsAStatusNotACrash) {
+  std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, 640, 480));
+  Detector d;
+  Detections found;
+  EXPECT_EQ(d.detect(frame_.view(), &found), Status::kNotInitialised);
+  ASSERT_EQ(d.init(model_, 640, 480, buffer.data(), buffer.size()), Status::kOk);
+  ImageView v = frame_.view();
+  v.data = nullptr;
+  EXPECT_EQ(d.detect(v, &found), Status::kNullPointer);
+  v = frame_.view();
+  v.width = 0;
+  EXPECT_EQ(d.detect(v, &found), Status::kBadImageSize);
+  v = frame_.view();
+  v.stride = 10;
+  EXPECT_EQ(d.detect(v, &found), Status::kBadStride);
+  v = frame_.view();
+  v.width = 641;
+  v.stride = 641 * 3;
+  EXPECT_EQ(d.detect(v, &found), Status::kFrameTooLarge);
+  EXPECT_EQ(d.detect(frame_.view(), nullptr), Status::kNullPointer);
+  v = frame_.view();
+  v.width = 30;
+  v.height = 60;
+  EXPECT_EQ(d.detect(v, &found), Status::kFrameTooSmall);
+  EXPECT_EQ(found.count, 0);
+  // Caller output too small: the count says how many there were.
+  Detection two[2];
+  int count = -1;
+  EXPECT_EQ(d.detect(frame_.view(), two, 2, &count), Status::kOutputTooSmall);
+  EXPECT_EQ(count, 4);
+  // Init errors.
+  Detector e;
+  DetectorModel closed;
+  EXPECT_EQ(e.init(closed, 640, 480, buffer.data(), buffer.size()), Status::kBadModel);
+  EXPECT_EQ(e.init(model_, 0, 480, buffer.data(), buffer.size()), Status::kBadImageSize);
+  EXPECT_EQ(e.init(model_, 640, 480, nullptr, buffer.size()), Status::kNullPointer);
+  EXPECT_EQ(Detector::arena_bytes(closed, 640, 480), 0u);
+}
+
+TEST_F(DetectorApi, CandidateLimitIsReportedNotOverrun) {
+  DetectorLimits limits;
+  limits.max_candidates = 10;  // crop001501-like frames pass ~60 windows before NMS here
+  std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, 640, 480, limits));
+  Detector d;
+  ASSERT_EQ(d.init(model_, 640, 480, buffer.data(), buffer.size(), limits), Status::kOk);
+  Detections found;
+  EXPECT_EQ(d.detect(frame_.view(), &found), Status::kOutputTooSmall);
+}
+
+TEST_F(DetectorApi, GeneralDepthPathGivesTheSameDetections) {
+  // The same trees with the depth-2 flag cleared run through the general-depth kernel.
+  std::vector<std::uint64_t> general(blob_);
+  auto* bytes = reinterpret_cast<std::uint8_t*>(general.data());
+  BlobReader r;
+  ASSERT_EQ(r.open(bytes, size_, blob::kKindDetector), Status::kOk);
+  BlobSection params;
+  ASSERT_TRUE(r.find(detector_blob::kParams, &params));
+  auto* p = reinterpret_cast<detector_blob::DetectorParams*>(bytes + (params.data - bytes));
+  p->tree_depth = 0;
+  const std::uint32_t crc = crc32(bytes + blob::kCrcStart, size_ - blob::kCrcStart);
+  std::memcpy(bytes + 24, &crc, 4);
+  DetectorModel general_model;
+  ASSERT_EQ(general_model.open(bytes, size_), Status::kOk) << general_model.error();
+
+  std::vector<std::uint8_t> b1(Detector::arena_bytes(model_, 640, 480)), b2(Detector::arena_bytes(general_model, 640, 480));
+  Detector fast, slow;
+  ASSERT_EQ(fast.init(model_, 640, 480, b1.data(), b1.size()), Status::kOk);
+  ASSERT_EQ(slow.init(general_model, 640, 480, b2.data(), b2.size()), Status::kOk);
+  DetectOptions raw;
+  raw.nms = false;
+  Detections a, b;
+  ASSERT_EQ(fast.detect(frame_.view(), &a, raw), Status::kOk);
+  ASSERT_EQ(slow.detect(frame_.view(), &b, raw), Status::kOk);
+  ASSERT_EQ(a.count, b.count);
+  ASSERT_GT(a.count, 4);
+  for (int i = 0; i < a.count; ++i) EXPECT_EQ(std::memcmp(&a.items[i], &b.items[i], sizeof(Detection)), 0) << i;
+}
+
+}  // namespace
+}  // namespace ubd

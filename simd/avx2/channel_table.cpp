@@ -1,15 +1,16 @@
-// The avx2 channel kernel table. Entries still pointing at scalar:: have no avx2
-// version yet; replacing one is a one-line change here plus a file per kernel.
+// The AVX2 channel kernel table: every entry has an AVX2 version (one file per kernel in
+// this directory), each bit-exact with the scalar reference; parameters outside their
+// vector paths (e.g. shrink != 4, > 4 bytes per pixel) fall back to scalar inside them.
+#include "simd/avx2/channel_kernels_avx2.h"
 #include "simd/channel_kernel_tables.h"
-#include "simd/scalar/channel_scalar.h"
 
 namespace ubd {
 
 const ChannelKernels& avx2_channel_kernels() {
   static const ChannelKernels table = {
-      scalar::luv,       scalar::gray,      scalar::conv_tri,  scalar::grad_mag,
-      scalar::grad_mag_norm, scalar::grad_hist, scalar::lbp,   scalar::aggregate,
-      scalar::resample,  scalar::multiply,
+      avx2::luv,       avx2::gray,      avx2::conv_tri,  avx2::grad_mag,
+      avx2::grad_mag_norm, avx2::grad_hist, avx2::lbp,   avx2::aggregate,
+      avx2::resample,  avx2::multiply,
   };
   return table;
 }

@@ -1,0 +1,27 @@
+// AVX2 magnitude normalisation mag * rcp(smooth + c), 8 at a time, with the reference's
+// reciprocal from its tables (channel_approx.h): bit-exact with scalar.
+#include "simd/avx2/fp_contract_off.h"  // first: see there
+
+#include <immintrin.h>
+
+#include "simd/avx2/channel_approx.h"
+#include "simd/avx2/channel_kernels_avx2.h"
+
+namespace ubd::avx2 {
+
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
+                   float norm_const) {
+  const std::int32_t* rcp_table = rcp_mantissa_table();
+  const __m256 c = _mm256_set1_ps(norm_const);
+  for (int y = 0; y < height; ++y) {
+    float* m = mag + y * stride;
+    const float* s = smooth + y * stride;
+    int x = 0;
+    for (; x + 8 <= width; x += 8)
+      _mm256_storeu_ps(m + x, _mm256_mul_ps(_mm256_loadu_ps(m + x),
+                                            reference_rcp8(_mm256_add_ps(_mm256_loadu_ps(s + x), c), rcp_table)));
+    for (; x < width; ++x) m[x] = m[x] * reference_rcp(s[x] + norm_const);
+  }
+}
+
+}  // namespace ubd::avx2

@@ -1,0 +1,69 @@
+// AVX2 rotation-invariant uniform LBP: 8 interior pixels of a row at a time (the border
+// columns and the row tail through the scalar span).
+//
+// The pattern -> code/9 table is not re-derived here: it is read off the scalar kernel
+// itself (one 3 x 3 plane per pattern, built once), so the two can never disagree on the
+// definition. Comparisons are the scalar's (neighbour >= centre, false for NaN); the
+// result is a table lookup, so the output is bit-exact.
+#include "simd/avx2/fp_contract_off.h"  // first: see there
+
+#include <immintrin.h>
+
+#include "simd/avx2/channel_kernels_avx2.h"
+#include "simd/scalar/channel_scalar.h"
+
+namespace ubd::avx2 {
+namespace {
+
+struct PatternTable {
+  float value[256];
+  PatternTable() {
+    // Neighbour p of the scalar definition at (dy, dx), counter-clockwise from the east.
+    const int dy[8] = {0, -1, -1, -1, 0, 1, 1, 1}, dx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+    for (int pattern = 0; pattern < 256; ++pattern) {
+      float plane[9];
+      plane[4] = 0.5f;
+      for (int p = 0; p < 8; ++p) plane[(1 + dy[p]) * 3 + 1 + dx[p]] = (pattern >> p) & 1 ? 1.0f : 0.0f;
+      float out[3];
+      scalar::lbp_span(plane, 3, 3, 3, 1, 1, 2, out);
+      value[pattern] = out[1];
+    }
+  }
+};
+
+const float* pattern_table() {
+  static const PatternTable table;
+  return table.value;
+}
+
+}  // namespace
+
+void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
+         std::ptrdiff_t dst_stride) {
+  const float* table = pattern_table();
+  for (int y = 0; y < height; ++y) {
+    const float* mid = gray + y * src_stride;
+    const float* up = y > 0 ? mid - src_stride : mid;
+    const float* down = y < height - 1 ? mid + src_stride : mid;
+    float* out = dst + y * dst_stride;
+    int x = 0;
+    if (width >= 10) {
+      scalar::lbp_span(gray, src_stride, width, height, y, 0, 1, out);
+      for (x = 1; x + 8 <= width - 1; x += 8) {
+        const __m256 c = _mm256_loadu_ps(mid + x);
+        const __m256 nb[8] = {_mm256_loadu_ps(mid + x + 1), _mm256_loadu_ps(up + x + 1), _mm256_loadu_ps(up + x),
+                              _mm256_loadu_ps(up + x - 1),  _mm256_loadu_ps(mid + x - 1), _mm256_loadu_ps(down + x - 1),
+                              _mm256_loadu_ps(down + x),    _mm256_loadu_ps(down + x + 1)};
+        __m256i pattern = _mm256_setzero_si256();
+        for (int p = 0; p < 8; ++p) {
+          const __m256i set = _mm256_castps_si256(_mm256_cmp_ps(nb[p], c, _CMP_GE_OQ));
+          pattern = _mm256_or_si256(pattern, _mm256_and_si256(set, _mm256_set1_epi32(1 << p)));
+        }
+        _mm256_storeu_ps(out + x, _mm256_i32gather_ps(table, pattern, 4));
+      }
+    }
+    scalar::lbp_span(gray, src_stride, width, height, y, x, width, out);
+  }
+}
+
+}  // namespace ubd::avx2

@@ -1,0 +1,69 @@
+// AVX2 RGB -> LUV, 8 pixels at a time (scalar span for the row tail and for layouts of
+// more than 4 bytes per pixel).
+//
+// Equal to scalar bit for bit: the same pre-scaled matrix constants, products summed left
+// to right as in the scalar expression (no FMA), the cube-root table gathered at the
+// truncated (int)(Y * 1024), the reciprocal from the reference tables (channel_approx.h,
+// not rcpps) and U, V formed in the scalar order.
+#include "simd/avx2/fp_contract_off.h"  // first: see there
+
+#include <immintrin.h>
+
+#include "simd/avx2/channel_approx.h"
+#include "simd/avx2/channel_kernels_avx2.h"
+#include "simd/avx2/pixel_bytes.h"
+#include "simd/scalar/channel_scalar.h"
+
+namespace ubd::avx2 {
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  const int bpp = layout.bytes_per_pixel;
+  if (bpp < 1 || bpp > 4) {
+    scalar::luv(src, src_stride, layout, width, height, l, u, v, dst_stride);
+    return;
+  }
+  // The constants exactly as simd/scalar/luv.cpp forms them (float arithmetic).
+  constexpr float kNorm = 1.0f / 255;
+  constexpr float kLuvScale = 1.0f / 270;
+  const float un = 0.197833f, vn = 0.468331f;
+  const __m256 xr = _mm256_set1_ps(0.430574f * kNorm), xg = _mm256_set1_ps(0.341550f * kNorm),
+               xb = _mm256_set1_ps(0.178325f * kNorm);
+  const __m256 yr = _mm256_set1_ps(0.222015f * kNorm), yg = _mm256_set1_ps(0.706655f * kNorm),
+               yb = _mm256_set1_ps(0.071330f * kNorm);
+  const __m256 zr = _mm256_set1_ps(0.020183f * kNorm), zg = _mm256_set1_ps(0.129553f * kNorm),
+               zb = _mm256_set1_ps(0.939180f * kNorm);
+  const __m256 u_offset = _mm256_set1_ps(13 * un), v_offset = _mm256_set1_ps(13 * vn);
+  const __m256 min_u = _mm256_set1_ps(-88 * kLuvScale), min_v = _mm256_set1_ps(-134 * kLuvScale);
+  const __m256 steps = _mm256_set1_ps(1024.0f), tiny = _mm256_set1_ps(1e-35f);
+  const __m256 c15 = _mm256_set1_ps(15.0f), c3 = _mm256_set1_ps(3.0f), c52 = _mm256_set1_ps(52.0f),
+               c117 = _mm256_set1_ps(117.0f);
+  const __m256i mr = component_mask(bpp, layout.r), mg = component_mask(bpp, layout.g),
+                mb = component_mask(bpp, layout.b);
+  const float* table = luv_cube_root_table();
+  const std::int32_t* rcp_table = rcp_mantissa_table();
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* row = src + y * src_stride;
+    float* lr = l + y * dst_stride;
+    float* ur = u + y * dst_stride;
+    float* vr = v + y * dst_stride;
+    int x = 0;
+    for (; x + 8 <= width; x += 8) {
+      const __m256i px = load_8_pixels(row + static_cast<std::ptrdiff_t>(x) * bpp, bpp);
+      const __m256 r = component(px, mr), g = component(px, mg), b = component(px, mb);
+      const __m256 cx = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(xr, r), _mm256_mul_ps(xg, g)), _mm256_mul_ps(xb, b));
+      const __m256 cy = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(yr, r), _mm256_mul_ps(yg, g)), _mm256_mul_ps(yb, b));
+      const __m256 cz = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(zr, r), _mm256_mul_ps(zg, g)), _mm256_mul_ps(zb, b));
+      const __m256 lum = _mm256_i32gather_ps(table, _mm256_cvttps_epi32(_mm256_mul_ps(cy, steps)), 4);
+      const __m256 den =
+          _mm256_add_ps(cx, _mm256_add_ps(tiny, _mm256_add_ps(_mm256_mul_ps(c15, cy), _mm256_mul_ps(c3, cz))));
+      const __m256 inv = reference_rcp8(den, rcp_table);
+      _mm256_storeu_ps(lr + x, lum);
+      _mm256_storeu_ps(ur + x, _mm256_sub_ps(_mm256_mul_ps(lum, _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(c52, cx), inv), u_offset)), min_u));
+      _mm256_storeu_ps(vr + x, _mm256_sub_ps(_mm256_mul_ps(lum, _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(c117, cy), inv), v_offset)), min_v));
+    }
+    scalar::luv_span(row, layout, x, width, lr, ur, vr);
+  }
+}
+
+}  // namespace ubd::avx2

@@ -1,6 +1,8 @@
 // Block aggregation: multiplier * sum of each shrink x shrink block. Sums go along the row
 // first, then down the block's rows (the operation order of imResampleMex's integer-factor
 // path, which is what chnsCompute uses for this step).
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::scalar {

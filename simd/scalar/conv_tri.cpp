@@ -5,6 +5,8 @@
 // so dst may be src. Radius 1 keeps the reference's operation order (normalise in the row
 // pass, [1 2 1] sum in the column pass) so that it matches convTri1 to the last bit; larger
 // radii sum the weighted taps directly (the reference's running sums differ by rounding).
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::scalar {

@@ -4,6 +4,8 @@
 // Per pixel (gradQuantize): o = ori * n / pi, b0 = (int)o (truncation), f = o - b0;
 // b0 wraps to 0 when it reaches n, b1 = b0 + 1 wraps to 0 at n; with m = mag / bin^2 the
 // pixel adds m - f*m to bin b0 and f*m to bin b1 of its cell.
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::scalar {

@@ -7,9 +7,12 @@
 // magnitude is its approximate reciprocal of q (so a flat pixel gets 1e-10), and the
 // orientation comes from the toolbox's acos table at index (int)(Gx * q * 10000), negated
 // when Gy is negative, which folds the angle into [0, pi).
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include <cmath>
 
 #include "simd/scalar/channel_scalar.h"
+#include "simd/scalar/reference_approx.h"
 
 namespace ubd {
 namespace {
@@ -39,6 +42,46 @@ const float* grad_acos_table() {
 }
 
 namespace scalar {
+namespace {
+
+constexpr int kChunk = 256;  // pixels per pass over the stack buffers
+
+// Magnitude and orientation of one pixel from its winning (gx, gy, gx^2 + gy^2).
+inline void finish_pixel(float gx, float gy, float m2, const float* acos_table, float* mag, float* ori) {
+  float inv = detail::reference_rsqrt_inline(m2);
+  inv = inv < kMaxInverseMagnitude ? inv : kMaxInverseMagnitude;  // inf (flat pixel) -> clamp
+  *mag = detail::reference_rcp_inline(inv);
+  if (ori != nullptr) {
+    // cos of the angle, negated when gy < 0 (sign-bit xor, as the reference: no branch).
+    const float c = detail::float_of(detail::bits_of(gx * inv * static_cast<float>(kAcosTableSteps)) ^
+                                     (detail::bits_of(gy) & detail::kSignBit));
+    *ori = acos_table[static_cast<int>(c)];
+  }
+}
+
+// Pixels with a border neighbour (x == 0 or x == width - 1), one at a time.
+void border_pixel(const float* const* planes, int plane_count, std::ptrdiff_t row, std::ptrdiff_t up,
+                  std::ptrdiff_t down, float gy_scale, int width, int x, const float* acos_table, float* mag,
+                  float* ori) {
+  const int left = x > 0 ? -1 : 0;
+  const int right = x < width - 1 ? 1 : 0;
+  const float gx_scale = width == 1 ? 0.0f : (x > 0 && x < width - 1) ? 0.5f : 1.0f;
+  float best_gx = 0, best_gy = 0, best_m2 = 0;
+  for (int c = 0; c < plane_count; ++c) {
+    const float* p = planes[c] + row + x;
+    const float gx = (p[right] - p[left]) * gx_scale;
+    const float gy = (p[down] - p[up]) * gy_scale;
+    const float m2 = gx * gx + gy * gy;
+    if (c == 0 || m2 > best_m2) {
+      best_m2 = m2;
+      best_gx = gx;
+      best_gy = gy;
+    }
+  }
+  finish_pixel(best_gx, best_gy, best_m2, acos_table, mag + x, ori != nullptr ? ori + x : nullptr);
+}
+
+}  // namespace
 
 void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                    int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
@@ -48,31 +91,36 @@ void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t s
   const float gy_scale = height == 1 ? 0.0f : (y > 0 && y < height - 1) ? 0.5f : 1.0f;
   const float* acos_table = grad_acos_table();
   const std::ptrdiff_t row = y * src_stride;
-  for (int x = x_begin; x < x_end; ++x) {
-    const int left = x > 0 ? -1 : 0;
-    const int right = x < width - 1 ? 1 : 0;
-    const float gx_scale = width == 1 ? 0.0f : (x > 0 && x < width - 1) ? 0.5f : 1.0f;
-    float best_gx = 0, best_gy = 0, best_m2 = 0;
+  const int inner_begin = x_begin > 1 ? x_begin : 1;
+  const int inner_end = x_end < width - 1 ? x_end : width - 1;
+  for (int x = x_begin; x < x_end && x < inner_begin; ++x)
+    border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, ori_row);
+  // Interior: central differences; the winning plane is chosen over stack buffers in
+  // branch-free passes, then each pixel is finished with the table lookups.
+  float best_gx[kChunk], best_gy[kChunk], best_m2[kChunk];
+  for (int x0 = inner_begin; x0 < inner_end; x0 += kChunk) {
+    const int n = inner_end - x0 < kChunk ? inner_end - x0 : kChunk;
     for (int c = 0; c < plane_count; ++c) {
-      const float* p = planes[c] + row + x;
-      const float gx = (p[right] - p[left]) * gx_scale;
-      const float gy = (p[down] - p[up]) * gy_scale;
-      const float m2 = gx * gx + gy * gy;
-      if (c == 0 || m2 > best_m2) {
-        best_m2 = m2;
-        best_gx = gx;
-        best_gy = gy;
+      const float* mid = planes[c] + row + x0;
+      const float* above = mid + up;
+      const float* below = mid + down;
+      for (int i = 0; i < n; ++i) {
+        const float gx = (mid[i + 1] - mid[i - 1]) * 0.5f;
+        const float gy = (below[i] - above[i]) * gy_scale;
+        const float m2 = gx * gx + gy * gy;
+        const bool take = c == 0 || m2 > best_m2[i];
+        best_gx[i] = take ? gx : best_gx[i];
+        best_gy[i] = take ? gy : best_gy[i];
+        best_m2[i] = take ? m2 : best_m2[i];
       }
     }
-    float inv = reference_rsqrt(best_m2);
-    if (!(inv < kMaxInverseMagnitude)) inv = kMaxInverseMagnitude;  // also catches inf
-    mag_row[x] = reference_rcp(inv);
-    if (ori_row != nullptr) {
-      float c = best_gx * inv * static_cast<float>(kAcosTableSteps);
-      if (std::signbit(best_gy)) c = -c;
-      ori_row[x] = acos_table[static_cast<int>(c)];
-    }
+    for (int i = 0; i < n; ++i)
+      finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag_row + x0 + i,
+                   ori_row != nullptr ? ori_row + x0 + i : nullptr);
   }
+  const int right_begin = inner_end > inner_begin ? inner_end : inner_begin;
+  for (int x = right_begin > x_begin ? right_begin : x_begin; x < x_end; ++x)
+    border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, ori_row);
 }
 
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,

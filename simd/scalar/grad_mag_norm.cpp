@@ -1,7 +1,10 @@
 // Magnitude normalisation M / (S + c), S the radius-5 triangle filter of M (computed by the
 // caller with conv_tri), computed as the reference does: M * rcp(S + c) with its
 // approximate reciprocal (reference_rcp).
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include "simd/scalar/channel_scalar.h"
+#include "simd/scalar/reference_approx.h"
 
 namespace ubd::scalar {
 
@@ -10,7 +13,7 @@ void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int w
   for (int y = 0; y < height; ++y) {
     float* m = mag + y * stride;
     const float* s = smooth + y * stride;
-    for (int x = 0; x < width; ++x) m[x] = m[x] * reference_rcp(s[x] + norm_const);
+    for (int x = 0; x < width; ++x) m[x] = m[x] * detail::reference_rcp_inline(s[x] + norm_const);
   }
 }
 

@@ -1,5 +1,7 @@
 // RGB (any byte order) or grey -> grey float in [0,1], the toolbox's rgbConvert 'gray'
 // weights (those of rgb2gray). Used by the grey channel (pose models) and the LBP channel.
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::scalar {

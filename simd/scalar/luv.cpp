@@ -6,9 +6,12 @@
 // U, V are offset by 88/270 and 134/270 so that all three channels fall in ~[0, 1].
 // 1/(X + 15Y + 3Z) is the reference's approximate reciprocal (reference_rcp), with the sums
 // in the order of its SSE path, so that the output is the reference's to the bit.
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include <cmath>
 
 #include "simd/scalar/channel_scalar.h"
+#include "simd/scalar/reference_approx.h"
 
 namespace ubd {
 namespace {
@@ -58,7 +61,7 @@ void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_en
     const float cy = yr * r + yg * g + yb * b;
     const float cz = zr * r + zg * g + zb * b;
     const float lum = table[static_cast<int>(cy * kTableSteps)];
-    const float inv = reference_rcp(cx + (1e-35f + (15 * cy + 3 * cz)));
+    const float inv = detail::reference_rcp_inline(cx + (1e-35f + (15 * cy + 3 * cz)));
     l[x] = lum;
     u[x] = lum * ((52 * cx) * inv - 13 * un) - min_u;
     v[x] = lum * ((117 * cy) * inv - 13 * vn) - min_v;

@@ -1,4 +1,6 @@
 // In-place scaling of a plane (the pyramid's power-law correction (s / s_exact)^-lambda).
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::scalar {

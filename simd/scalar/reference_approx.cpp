@@ -13,21 +13,14 @@
 // 1 + k/4096, and 2 * (1 + k/4096) for rsqrt), reproduces them for every normal input.
 // Entry v encodes the result for the input in [1,2) (rsqrt: [1,2) then [2,4)) as the float
 // with bits ((v + (126 << 12)) << 11).
-#include <cstring>
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
 
-#include "simd/scalar/channel_scalar.h"
+#include "simd/scalar/reference_approx.h"
 
 namespace ubd {
-namespace {
+namespace detail {
 
-constexpr std::uint32_t kSignBit = 0x80000000u;
-constexpr std::uint32_t kInfinity = 0x7f800000u;
-constexpr int kMantissaBits = 23;
-constexpr int kTableBits = 12;
-constexpr int kDroppedBits = kMantissaBits - kTableBits;
-constexpr std::uint32_t kResultBase = 126u << kTableBits;
-
-const std::uint16_t kRcpTable[4096] = {
+const std::uint16_t kReferenceRcpTable[kReferenceRcpEntries] = {
     4094,4092,4091,4089,4087,4085,4083,4081,4079,4077,4076,4074,4072,4070,4068,4066,
     4062,4060,4059,4057,4055,4053,4051,4049,4047,4045,4044,4042,4040,4038,4036,4034,
     4031,4029,4028,4026,4024,4022,4020,4018,4016,4014,4013,4011,4009,4007,4005,4003,
@@ -286,7 +279,7 @@ const std::uint16_t kRcpTable[4096] = {
     8,8,7,7,6,6,5,4,4,3,3,2,2,1,1,0,
 };
 
-const std::uint16_t kRsqrtTable[8192] = {
+const std::uint16_t kReferenceRsqrtTable[kReferenceRsqrtEntries] = {
     4095,4094,4093,4092,4091,4090,4089,4088,4088,4087,4086,4085,4084,4083,4082,4081,
     4079,4078,4077,4076,4075,4074,4073,4072,4072,4071,4070,4069,4068,4067,4066,4065,
     4063,4062,4061,4060,4059,4058,4057,4056,4056,4055,4054,4053,4052,4051,4050,4049,
@@ -801,47 +794,27 @@ const std::uint16_t kRsqrtTable[8192] = {
     4,4,3,3,3,3,2,2,2,2,1,1,1,1,0,0,
 };
 
-inline std::uint32_t bits_of(float f) {
-  std::uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-inline float float_of(std::uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-
-}  // namespace
-
-float reference_rcp(float x) {
+float reference_rcp_special(float x) {
   const std::uint32_t u = bits_of(x);
   const std::uint32_t sign = u & kSignBit;
-  const int exponent = static_cast<int>((u >> kMantissaBits) & 0xffu);
-  const std::uint32_t mantissa = u & 0x7fffffu;
-  if (exponent == 0) return float_of(sign | kInfinity);  // zero and denormals (treated as 0)
-  if (exponent == 0xff) return mantissa != 0 ? x : float_of(sign);  // NaN stays, 1/inf = 0
-  const std::uint32_t r = (kRcpTable[mantissa >> kDroppedBits] + kResultBase) << kDroppedBits;
-  const int r_exponent = static_cast<int>(r >> kMantissaBits) - (exponent - 127);
-  if (r_exponent <= 0) return float_of(sign);  // tiny results are flushed to zero
-  return float_of(sign | static_cast<std::uint32_t>(r_exponent) << kMantissaBits | (r & 0x7fffffu));
+  const std::uint32_t exponent = (u >> kMantissaBits) & 0xffu;
+  if (exponent == 0) return float_of(sign | kInfinity);         // zero and denormals (treated as 0)
+  if (u & 0x7fffffu) return x;                                  // NaN stays NaN
+  return float_of(sign);                                        // 1/inf = 0
 }
 
-float reference_rsqrt(float x) {
+float reference_rsqrt_special(float x) {
   const std::uint32_t u = bits_of(x);
-  const std::uint32_t sign = u & kSignBit;
-  const int exponent = static_cast<int>((u >> kMantissaBits) & 0xffu);
-  const std::uint32_t mantissa = u & 0x7fffffu;
-  if (exponent == 0) return float_of(sign | kInfinity);  // +-0 and denormals
-  if (exponent == 0xff && mantissa != 0) return x;        // NaN
-  if (sign != 0) return float_of(0x7fc00000u);            // negative: NaN
-  if (exponent == 0xff) return 0.0f;                      // 1/sqrt(inf)
-  const int unbiased = exponent - 127;
-  const int parity = unbiased & 1;
-  const std::uint32_t r =
-      (kRsqrtTable[(parity << kTableBits) | (mantissa >> kDroppedBits)] + kResultBase) << kDroppedBits;
-  const int r_exponent = static_cast<int>(r >> kMantissaBits) - (unbiased - parity) / 2;
-  return float_of(static_cast<std::uint32_t>(r_exponent) << kMantissaBits | (r & 0x7fffffu));
+  const std::uint32_t exponent = (u >> kMantissaBits) & 0xffu;
+  if (exponent == 0) return float_of((u & kSignBit) | kInfinity);  // +-0 and denormals
+  if (exponent == 0xff && (u & 0x7fffffu) != 0) return x;          // NaN
+  if (u & kSignBit) return float_of(0x7fc00000u);                  // negative: NaN
+  return 0.0f;                                                     // 1/sqrt(inf)
 }
+
+}  // namespace detail
+
+float reference_rcp(float x) { return detail::reference_rcp_inline(x); }
+float reference_rsqrt(float x) { return detail::reference_rsqrt_inline(x); }
 
 }  // namespace ubd

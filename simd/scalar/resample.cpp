@@ -9,6 +9,8 @@
 //    neighbouring samples, clamped to the first/last sample outside the interior.
 // The plane is resampled along rows first (into scratch), then along columns, and the
 // column weights carry the caller's ratio.
+#include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
+
 #include <cmath>
 
 #include "simd/scalar/channel_scalar.h"

@@ -214,3 +214,92 @@ TEST(ChannelsGolden640x480, FinalChannelsWithin1e3) {
 
 }  // namespace
 }  // namespace ubd
+
+namespace ubd {
+namespace {
+
+// Channels of test640x480 for a configuration, copied out as row-major planes.
+std::vector<float> frame_channels(const ChannelConfig& cfg, const test::RgbImage& img, ChannelPlanes* shape) {
+  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, img.width, img.height));
+  Arena arena(buf.data(), buf.size());
+  ChannelComputer chn;
+  EXPECT_EQ(chn.init(cfg, img.width, img.height, arena), Status::kOk);
+  ChannelPlanes out;
+  EXPECT_EQ(chn.compute(img.view(), &out), Status::kOk);
+  std::vector<float> values;
+  for (int k = 0; k < out.channels; ++k)
+    for (int y = 0; y < out.height; ++y)
+      for (int x = 0; x < out.width; ++x) values.push_back(out.at(k, y, x));
+  *shape = out;
+  shape->data = nullptr;
+  return values;
+}
+
+// The grey plane of the frame through the scalar kernel, and its smoothed version.
+std::vector<float> frame_gray(const test::RgbImage& img) {
+  std::vector<float> g(static_cast<std::size_t>(img.width) * img.height);
+  scalar::gray(img.pixels.data(), img.width * 3, PixelLayout{3, 0, 1, 2}, img.width, img.height, g.data(), img.width);
+  return g;
+}
+
+class ChannelSets : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img_)); }
+  test::RgbImage img_;
+};
+
+TEST_F(ChannelSets, LbpIsAppendedAndLeavesTheOtherChannelsUnchanged) {
+  ChannelPlanes base_shape, lbp_shape;
+  const std::vector<float> base = frame_channels(ChannelConfig{}, img_, &base_shape);
+  ChannelConfig cfg;
+  cfg.lbp = true;
+  const std::vector<float> with_lbp = frame_channels(cfg, img_, &lbp_shape);
+  ASSERT_EQ(lbp_shape.channels, 11);
+  ASSERT_EQ(with_lbp.size(), base.size() / 10 * 11);
+  EXPECT_TRUE(std::equal(base.begin(), base.end(), with_lbp.begin()));
+  // The LBP channel is the block mean of the per-pixel codes of the (unsmoothed) grey plane.
+  const std::vector<float> gray = frame_gray(img_);
+  std::vector<float> codes(gray.size());
+  scalar::lbp(gray.data(), img_.width, img_.width, img_.height, codes.data(), img_.width);
+  const std::size_t cells = static_cast<std::size_t>(lbp_shape.width) * lbp_shape.height;
+  for (int cy = 0; cy < lbp_shape.height; ++cy)
+    for (int cx = 0; cx < lbp_shape.width; ++cx) {
+      double sum = 0;
+      for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) sum += codes[(cy * 4 + y) * img_.width + cx * 4 + x];
+      const float v = with_lbp[10 * cells + cy * lbp_shape.width + cx];
+      ASSERT_NEAR(v, sum / 16, 1e-5) << cy << "," << cx;
+      ASSERT_GE(v, 0.0f);
+      ASSERT_LE(v, 1.0f);
+    }
+}
+
+TEST_F(ChannelSets, GreyAndColourlessSetsTakeGradientsOnTheSmoothedGreyPlane) {
+  ChannelConfig grey_cfg;
+  grey_cfg.color = ColorMode::kGray;
+  ChannelPlanes grey_shape, none_shape;
+  const std::vector<float> grey = frame_channels(grey_cfg, img_, &grey_shape);
+  ASSERT_EQ(grey_shape.channels, 8);  // grey, M, H0..H5
+  ChannelConfig none_cfg;
+  none_cfg.color = ColorMode::kNone;
+  none_cfg.lbp = true;
+  const std::vector<float> none = frame_channels(none_cfg, img_, &none_shape);
+  ASSERT_EQ(none_shape.channels, 8);  // M, H0..H5, LBP
+  const std::size_t cells = static_cast<std::size_t>(grey_shape.width) * grey_shape.height;
+  // Same gradient input (smoothed grey) -> the same M and H channels, bit for bit.
+  EXPECT_TRUE(std::equal(grey.begin() + cells, grey.end(), none.begin()));
+  // The grey channel is the block mean of the smoothed grey plane.
+  const std::vector<float> gray = frame_gray(img_);
+  std::vector<float> smooth(gray.size()), scratch(gray.size());
+  scalar::conv_tri(gray.data(), img_.width, smooth.data(), img_.width, img_.width, img_.height, 1, scratch.data());
+  for (int cy = 0; cy < grey_shape.height; cy += 7)
+    for (int cx = 0; cx < grey_shape.width; cx += 5) {
+      double sum = 0;
+      for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) sum += smooth[(cy * 4 + y) * img_.width + cx * 4 + x];
+      ASSERT_NEAR(grey[cy * grey_shape.width + cx], sum / 16, 1e-5) << cy << "," << cx;
+    }
+}
+
+}  // namespace
+}  // namespace ubd

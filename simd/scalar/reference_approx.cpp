@@ -797,10 +797,14 @@ const std::uint16_t kReferenceRsqrtTable[kReferenceRsqrtEntries] = {
 float reference_rcp_special(float x) {
   const std::uint32_t u = bits_of(x);
   const std::uint32_t sign = u & kSignBit;
-  const std::uint32_t exponent = (u >> kMantissaBits) & 0xffu;
-  if (exponent == 0) return float_of(sign | kInfinity);         // zero and denormals (treated as 0)
-  if (u & 0x7fffffu) return x;                                  // NaN stays NaN
-  return float_of(sign);                                        // 1/inf = 0
+  const int exponent = static_cast<int>((u >> kMantissaBits) & 0xffu);
+  if (exponent == 0) return float_of(sign | kInfinity);  // zero and denormals (treated as 0)
+  if (exponent == 0xff) return (u & 0x7fffffu) != 0 ? x : float_of(sign);  // NaN stays, 1/inf = 0
+  // Large inputs: same table, but tiny results are flushed to zero.
+  const std::uint32_t r = (kReferenceRcpTable[(u & 0x7fffffu) >> kDroppedBits] + kResultBase) << kDroppedBits;
+  const int r_exponent = static_cast<int>(r >> kMantissaBits) - (exponent - 127);
+  if (r_exponent <= 0) return float_of(sign);
+  return float_of(sign | static_cast<std::uint32_t>(r_exponent) << kMantissaBits | (r & 0x7fffffu));
 }
 
 float reference_rsqrt_special(float x) {

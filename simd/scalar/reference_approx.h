@@ -33,27 +33,32 @@ inline float float_of(std::uint32_t u) {
 float reference_rcp_special(float x);    // zero, denormal, infinity, NaN
 float reference_rsqrt_special(float x);  // zero, denormal, negative, infinity, NaN
 
+// Fast paths: the table gives the result for the input's mantissa at exponent 0; the
+// input's exponent is then subtracted (rcp) or halved and subtracted (rsqrt) directly in
+// the exponent field, which cannot underflow for the exponents handled here.
+constexpr std::uint32_t kExponentField = 0x7f800000u;
+constexpr std::uint32_t kBiasField = 127u << kMantissaBits;
+constexpr int kLargestPlainRcpExponent = 252;  // beyond: the result may be flushed to zero
+
 inline float reference_rcp_inline(float x) {
   const std::uint32_t u = bits_of(x);
-  const int exponent = static_cast<int>((u >> kMantissaBits) & 0xffu);
-  if (exponent == 0 || exponent == 0xff) return reference_rcp_special(x);
+  const std::uint32_t exponent = (u >> kMantissaBits) & 0xffu;
+  if (exponent - 1u >= static_cast<std::uint32_t>(kLargestPlainRcpExponent)) return reference_rcp_special(x);
   const std::uint32_t r = (kReferenceRcpTable[(u & 0x7fffffu) >> kDroppedBits] + kResultBase) << kDroppedBits;
-  const int r_exponent = static_cast<int>(r >> kMantissaBits) - (exponent - 127);
-  if (r_exponent <= 0) return float_of(u & kSignBit);  // tiny results are flushed to zero
-  return float_of((u & kSignBit) | static_cast<std::uint32_t>(r_exponent) << kMantissaBits | (r & 0x7fffffu));
+  return float_of((r - ((u & kExponentField) - kBiasField)) | (u & kSignBit));
 }
 
 inline float reference_rsqrt_inline(float x) {
   const std::uint32_t u = bits_of(x);
-  const int exponent = static_cast<int>((u >> kMantissaBits) & 0xffu);
-  if (exponent == 0 || exponent == 0xff || (u & kSignBit) != 0) return reference_rsqrt_special(x);
-  const int unbiased = exponent - 127;
+  const std::uint32_t exponent = u >> kMantissaBits;  // sign bit included: negatives go special
+  if (exponent - 1u >= 0xfeu) return reference_rsqrt_special(x);
+  const int unbiased = static_cast<int>(exponent) - 127;
   const int parity = unbiased & 1;
   const std::uint32_t r =
       (kReferenceRsqrtTable[(parity << kTableBits) | ((u & 0x7fffffu) >> kDroppedBits)] + kResultBase)
       << kDroppedBits;
-  const int r_exponent = static_cast<int>(r >> kMantissaBits) - (unbiased - parity) / 2;
-  return float_of(static_cast<std::uint32_t>(r_exponent) << kMantissaBits | (r & 0x7fffffu));
+  // (unbiased - parity) / 2 == floor(unbiased / 2): an arithmetic shift.
+  return float_of(r - static_cast<std::uint32_t>((unbiased >> 1) * (1 << kMantissaBits)));
 }
 
 }  // namespace ubd::detail

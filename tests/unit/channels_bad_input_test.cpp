@@ -240,5 +240,48 @@ TEST(PyramidBadInput, EveryFrameSizeUpToTheLimitFits) {
   EXPECT_TRUE(guarded.guard_intact());
 }
 
+TEST(PyramidChannelSets, EverySetComputesAndPadsByKind) {
+  constexpr int kW = 160, kH = 120;
+  std::vector<std::uint8_t> rgb = synthetic_rgb(kW, kH);
+  const ImageView frame{rgb.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
+  PyramidConfig pc;
+  pc.min_h = 32;
+  pc.min_w = 32;
+  ChannelConfig sets[3];
+  sets[0].lbp = true;                 // L U V M H0..H5 LBP
+  sets[1].color = ColorMode::kGray;   // grey M H0..H5
+  sets[2].color = ColorMode::kNone;   // M H0..H5 LBP
+  sets[2].lbp = true;
+  for (const ChannelConfig& cc : sets) {
+    GuardedArena guarded(Pyramid::arena_bytes(cc, pc, kW, kH));
+    Arena arena = guarded.arena();
+    Pyramid pyr;
+    ASSERT_EQ(pyr.init(cc, pc, kW, kH, arena), Status::kOk);
+    ASSERT_EQ(pyr.compute(frame), Status::kOk);
+    ASSERT_GT(pyr.level_count(), 8);
+    const int pad_h = pc.pad_h / cc.shrink, pad_w = pc.pad_w / cc.shrink;
+    for (int i = 0; i < pyr.level_count(); ++i) {
+      const ChannelPlanes& p = pyr.level(i).channels;
+      ASSERT_EQ(p.channels, cc.channel_count());
+      for (int k = 0; k < p.channels; ++k) {
+        const bool colour = channel_kind(cc, k) == ChannelKind::kColor;
+        const int last_y = p.height - pad_h - 1, last_x = p.width - pad_w - 1;
+        for (int y = 0; y < p.height; ++y)
+          for (int x = 0; x < p.width; ++x) {
+            const bool inside = y >= pad_h && y <= last_y && x >= pad_w && x <= last_x;
+            const float v = p.at(k, y, x);
+            ASSERT_TRUE(std::isfinite(v));
+            if (inside) continue;
+            // Colour replicates the nearest interior cell; every other kind is zero.
+            const int ny = y < pad_h ? pad_h : y > last_y ? last_y : y;
+            const int nx = x < pad_w ? pad_w : x > last_x ? last_x : x;
+            ASSERT_EQ(v, colour ? p.at(k, ny, nx) : 0.0f) << i << " " << k << " " << y << "," << x;
+          }
+      }
+    }
+    EXPECT_TRUE(guarded.guard_intact());
+  }
+}
+
 }  // namespace
 }  // namespace ubd

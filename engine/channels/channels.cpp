@@ -61,6 +61,14 @@ struct ChannelComputer::Buffers {
   float* out = nullptr;      // aggregated channels
 };
 
+namespace {
+// Planes pre-smoothed for the gradients: the colour planes, or the grey plane without colour.
+int smoothed_planes(const ChannelConfig& c) {
+  const bool gradients = c.grad_mag || c.orient_bins > 0;
+  return c.color_channels() > 0 ? c.color_channels() : (gradients ? 1 : 0);
+}
+}  // namespace
+
 // Runs on a measuring arena (sizes) and on the real one (pointers): one code path for both.
 void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Input input, Arena& arena,
                               Buffers* b) {
@@ -72,15 +80,16 @@ void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Inpu
     for (int i = 0; i < c.color_channels(); ++i) b->colour[i] = arena.allocate<float>(plane);
     if (gray_plane) b->gray = arena.allocate<float>(plane);
   }
-  const int smoothed = c.color_channels() > 0 ? c.color_channels() : (gradients ? 1 : 0);
-  if (c.pre_smooth_radius > 0)
-    for (int i = 0; i < smoothed; ++i) b->smooth[i] = arena.allocate<float>(plane);
+  const int smoothed = c.pre_smooth_radius > 0 ? smoothed_planes(c) : 0;
+  for (int i = 0; i < smoothed; ++i) b->smooth[i] = arena.allocate<float>(plane);
   if (gradients) {
     b->mag = arena.allocate<float>(plane);
     if (c.orient_bins > 0) b->ori = arena.allocate<float>(plane);
-    if (c.norm_radius > 0) b->norm = arena.allocate<float>(plane);
   }
-  if (c.lbp) b->lbp = arena.allocate<float>(plane);
+  // Once the gradients are taken, the first smoothed plane is free: it then holds the
+  // smoothed magnitude S and, after the normalisation, the LBP codes.
+  if (gradients && c.norm_radius > 0) b->norm = smoothed > 0 ? b->smooth[0] : arena.allocate<float>(plane);
+  if (c.lbp) b->lbp = smoothed > 0 ? b->smooth[0] : arena.allocate<float>(plane);
   b->scratch = arena.allocate<float>(conv_tri_scratch_floats(max_w, max_h));
   const std::size_t cells = static_cast<std::size_t>(max_w / c.shrink) * static_cast<std::size_t>(max_h / c.shrink);
   b->out = arena.allocate<float>(cells * static_cast<std::size_t>(c.channel_count()));
@@ -194,7 +203,7 @@ Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPl
   const int cells_w = w / shrink, cells_h = h / shrink;
 
   // Gradient input: the pre-smoothed colour planes (or grey plane without colour).
-  const int sources = c.color_channels() > 0 ? c.color_channels() : (gradients ? 1 : 0);
+  const int sources = smoothed_planes(c);
   const float* source[3] = {nullptr, nullptr, nullptr};
   std::ptrdiff_t source_stride = image.stride;
   for (int i = 0; i < sources; ++i) {
@@ -207,14 +216,6 @@ Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPl
       source[i] = raw;
     }
   }
-  if (gradients) {
-    k.grad_mag(source, sources, source_stride, w, h, b.mag, b.ori, b.stride);
-    if (c.norm_radius > 0) {
-      k.conv_tri(b.mag, b.stride, b.norm, b.stride, w, h, c.norm_radius, b.scratch);
-      k.grad_mag_norm(b.mag, b.norm, b.stride, w, h, c.norm_const);
-    }
-  }
-
   ChannelPlanes planes;
   planes.data = b.out;
   planes.width = cells_w;
@@ -224,8 +225,16 @@ Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPl
   planes.channel_stride = static_cast<std::size_t>(cells_w) * static_cast<std::size_t>(cells_h);
   const float mean = block_mean_multiplier(shrink);
   int ch = 0;
+  // Colour channels first: their smoothed planes are reused below.
   for (int i = 0; i < c.color_channels(); ++i, ++ch)
     k.aggregate(source[i], source_stride, cells_w, cells_h, shrink, mean, planes.plane(ch), cells_w);
+  if (gradients) {
+    k.grad_mag(source, sources, source_stride, w, h, b.mag, b.ori, b.stride);
+    if (c.norm_radius > 0) {
+      k.conv_tri(b.mag, b.stride, b.norm, b.stride, w, h, c.norm_radius, b.scratch);
+      k.grad_mag_norm(b.mag, b.norm, b.stride, w, h, c.norm_const);
+    }
+  }
   if (c.grad_mag) k.aggregate(b.mag, b.stride, cells_w, cells_h, shrink, mean, planes.plane(ch++), cells_w);
   if (c.orient_bins > 0) {
     k.grad_hist(b.mag, b.ori, b.stride, w, h, shrink, c.orient_bins, planes.plane(ch), cells_w,

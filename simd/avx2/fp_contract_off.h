@@ -4,13 +4,12 @@
 // Why: GCC's default in C++ (even with -std=c++17) is -ffp-contract=fast, and it applies to
 // intrinsics too (_mm256_mul_ps / _mm256_add_ps are plain vector operators in its headers),
 // so with -mfma it fuses them. The scalar reference on x86-64 is built without FMA, hence
-// unfused; a fused kernel would differ from it in the last bit. (Clang contracts only
-// within one source expression, which never spans two intrinsic calls; the STDC pragma
-// makes that explicit.)
+// unfused (simd/scalar/exact_float.h keeps it so on every target); a fused kernel would
+// differ from it in the last bit. Clang gets its own pragma.
 #pragma once
 
 #if defined(__clang__)
-#pragma STDC FP_CONTRACT OFF
+#pragma clang fp contract(off)
 #elif defined(__GNUC__)
 #pragma GCC optimize("fp-contract=off")
 #endif

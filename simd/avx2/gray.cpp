@@ -13,7 +13,7 @@ namespace ubd::avx2 {
 void gray(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
           float* dst, std::ptrdiff_t dst_stride) {
   const int bpp = layout.bytes_per_pixel;
-  if (bpp < 1 || bpp > 4) {
+  if (bpp < 1 || bpp > 4 || layout.r >= bpp || layout.g >= bpp || layout.b >= bpp) {
     scalar::gray(src, src_stride, layout, width, height, dst, dst_stride);
     return;
   }

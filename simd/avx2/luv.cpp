@@ -19,7 +19,7 @@ namespace ubd::avx2 {
 void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
          float* u, float* v, std::ptrdiff_t dst_stride) {
   const int bpp = layout.bytes_per_pixel;
-  if (bpp < 1 || bpp > 4) {
+  if (bpp < 1 || bpp > 4 || layout.r >= bpp || layout.g >= bpp || layout.b >= bpp) {
     scalar::luv(src, src_stride, layout, width, height, l, u, v, dst_stride);
     return;
   }

@@ -1,15 +1,16 @@
-// The neon channel kernel table. Entries still pointing at scalar:: have no neon
-// version yet; replacing one is a one-line change here plus a file per kernel.
+// The NEON channel kernel table: every entry has a NEON version (one file per kernel in
+// this directory), each bit-exact with the scalar reference; parameters outside their
+// vector paths (e.g. shrink != 4, > 4 bytes per pixel) fall back to scalar inside them.
+#include "simd/neon/channel_kernels_neon.h"
 #include "simd/channel_kernel_tables.h"
-#include "simd/scalar/channel_scalar.h"
 
 namespace ubd {
 
 const ChannelKernels& neon_channel_kernels() {
   static const ChannelKernels table = {
-      scalar::luv,       scalar::gray,      scalar::conv_tri,  scalar::grad_mag,
-      scalar::grad_mag_norm, scalar::grad_hist, scalar::lbp,   scalar::aggregate,
-      scalar::resample,  scalar::multiply,
+      neon::luv,       neon::gray,      neon::conv_tri,  neon::grad_mag,
+      neon::grad_mag_norm, neon::grad_hist, neon::lbp,   neon::aggregate,
+      neon::resample,  neon::multiply,
   };
   return table;
 }

@@ -2,8 +2,8 @@
 // simd/scalar/), on random inputs of awkward sizes and on the real images of tests/golden.
 //
 // Equality: every kernel is asserted BIT-EXACT (float bit patterns compared). The vector
-// kernels keep the scalar operation order (no FMA contraction: the build is ISO C++, so
-// GCC does not contract, and the kernels use separate multiply and add), reproduce the
+// kernels keep the scalar operation order (separate multiply and add, with compiler
+// contraction into FMA switched off in the kernel files as in the scalar ones), reproduce the
 // reference's rcp/rsqrt from the same tables (no hardware rcpps/vrecpe), and accumulate
 // histograms, block sums and resampling taps in the scalar order.
 // Exception that is out of scope: armv7 NEON flushes denormals to zero, the scalar VFP code

@@ -1,0 +1,26 @@
+// NEON magnitude normalisation mag * rcp(smooth + c), 4 at a time, with the reference's
+// reciprocal from its tables (channel_approx.h): bit-exact with scalar.
+#include "simd/neon/fp_contract_off.h"  // first: see there
+
+#include <arm_neon.h>
+
+#include "simd/neon/channel_approx.h"
+#include "simd/neon/channel_kernels_neon.h"
+
+namespace ubd::neon {
+
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
+                   float norm_const) {
+  const std::uint32_t* rcp_table = rcp_mantissa_table();
+  const float32x4_t c = vdupq_n_f32(norm_const);
+  for (int y = 0; y < height; ++y) {
+    float* m = mag + y * stride;
+    const float* s = smooth + y * stride;
+    int x = 0;
+    for (; x + 4 <= width; x += 4)
+      vst1q_f32(m + x, vmulq_f32(vld1q_f32(m + x), reference_rcp4(vaddq_f32(vld1q_f32(s + x), c), rcp_table)));
+    for (; x < width; ++x) m[x] = m[x] * reference_rcp(s[x] + norm_const);
+  }
+}
+
+}  // namespace ubd::neon

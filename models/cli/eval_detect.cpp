@@ -26,7 +26,8 @@ using namespace ubd::eval;
 constexpr const char* kUsage =
     "usage: ubd eval-detect --data DIR [options]\n"
     "  --data DIR              PASCAL v1.00 set: DIR/Annotation/*.txt (+ list.txt), images in DIR/PNGImages\n"
-    "  --model NAME=BLOB       a ubd detector blob (boxes are upper-body squares already)\n"
+    "  --model NAME=BLOB[@full|@upper]  a detector blob run by the engine; ubd's own blobs give\n"
+    "                          upper-body squares already, @full marks a pedestrian model (AcfInria)\n"
     "  --detections NAME=CSV[@full|@upper]  precomputed image,x,y,w,h,score lists; @full/@upper:\n"
     "                          pedestrian/upper-body boxes, mapped by a mapping fitted on DIR\n"
     "  --peers LIST            comma list of haar,hog,dpm (or all)\n"
@@ -188,7 +189,8 @@ int run_eval_detect(int argc, char** argv) {
       std::fprintf(stderr, "eval-detect: %s: %s\n", m.name.c_str(), error.c_str());
       return 1;
     }
-    DetectorScore s = score_detector(m.name, per_image, truth);
+    DetectorScore s = m.kind == "full" || m.kind == "upper" ? score_mapped(m.name, per_image, m.kind == "full", truth)
+                                                           : score_detector(m.name, per_image, truth);
     s.ms_per_image = ms;
     scores.push_back(s);
   }

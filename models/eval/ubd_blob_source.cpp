@@ -23,8 +23,18 @@ bool run_blob_over_set(const std::string& blob_path, const std::vector<Annotated
     *error = blob_path + ": " + model.error();
     return false;
   }
+  // Decoded up front: the detector is sized for the largest image, and annotation files do
+  // not always state the true size (Penn-Fudan has a few that do not).
+  std::vector<cv::Mat> images(set.size());
   int max_w = 1, max_h = 1;
-  for (const auto& img : set) max_w = std::max(max_w, img.width), max_h = std::max(max_h, img.height);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    images[i] = cv::imread(set[i].image_path, cv::IMREAD_COLOR);
+    if (images[i].empty()) {
+      *error = "cannot read image " + set[i].image_path;
+      return false;
+    }
+    max_w = std::max(max_w, images[i].cols), max_h = std::max(max_h, images[i].rows);
+  }
   std::vector<std::uint8_t> arena(Detector::arena_bytes(model, max_w, max_h));
   Detector det;
   Status s = det.init(model, max_w, max_h, arena.data(), arena.size());
@@ -36,15 +46,7 @@ bool run_blob_over_set(const std::string& blob_path, const std::vector<Annotated
   double total_ms = 0;
   Progress progress(blob_path, set.size());
   for (std::size_t i = 0; i < set.size(); ++i) {
-    cv::Mat bgr = cv::imread(set[i].image_path, cv::IMREAD_COLOR);
-    if (bgr.empty()) {
-      *error = "cannot read image " + set[i].image_path;
-      return false;
-    }
-    if (bgr.cols > max_w || bgr.rows > max_h) {  // the annotation's size was wrong
-      *error = set[i].image_path + " is larger than its annotation says";
-      return false;
-    }
+    const cv::Mat& bgr = images[i];
     const ImageView view{bgr.data, bgr.cols, bgr.rows, static_cast<std::ptrdiff_t>(bgr.step[0]), PixelFormat::kBgr8};
     Detections found;
     const double t0 = monotonic_ms();

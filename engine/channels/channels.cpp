@@ -11,6 +11,7 @@
 #include <new>
 
 #include "simd/channel_kernels.h"
+#include "simd/scalar/channel_scalar.h"
 
 namespace ubd {
 namespace {
@@ -158,8 +159,14 @@ void ChannelComputer::convert(const ImageView& frame, const ChannelConfig& confi
                               float* gray, std::ptrdiff_t stride) {
   const ChannelKernels& k = channel_kernels();
   const PixelLayout layout = layout_of(frame.format);
-  if (config.color == ColorMode::kLuv)
+  // The reference converts with its approximate reciprocal only when the pixel count is a
+  // multiple of 4 (its SSE path), else with exact division: follow it, for golden fidelity.
+  const bool reference_sse_path = (static_cast<long long>(frame.width) * frame.height) % 4 == 0;
+  if (config.color == ColorMode::kLuv && reference_sse_path)
     k.luv(frame.data, frame.stride, layout, frame.width, frame.height, colour[0], colour[1], colour[2], stride);
+  else if (config.color == ColorMode::kLuv)
+    scalar::luv_exact_division(frame.data, frame.stride, layout, frame.width, frame.height, colour[0], colour[1],
+                               colour[2], stride);
   else if (config.color == ColorMode::kGray)
     k.gray(frame.data, frame.stride, layout, frame.width, frame.height, colour[0], stride);
   if (gray != nullptr) k.gray(frame.data, frame.stride, layout, frame.width, frame.height, gray, stride);

@@ -34,9 +34,17 @@ void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
               const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch);
 void multiply(float* data, std::ptrdiff_t stride, int width, int height, float factor);
 
+// The reference's LUV for images whose pixel count is not a multiple of 4: it then skips its
+// SSE path and divides exactly, ((X + 15Y) + 3Z + 1e-35). Only the engine's fallback for
+// such frames (ChannelComputer::convert); not a table entry.
+void luv_exact_division(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width,
+                        int height, float* l, float* u, float* v, std::ptrdiff_t dst_stride);
+
 // ---- spans: one row, pixels [x_begin, x_end) ----
 // `row` points at pixel 0 of the input row; outputs point at element 0 of the output rows.
 void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v);
+void luv_exact_division_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l,
+                             float* u, float* v);
 void gray_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* dst);
 // Row y of grad_mag (borders included when the range touches them). ori_row may be null.
 void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,

@@ -6,6 +6,8 @@
 // U, V are offset by 88/270 and 134/270 so that all three channels fall in ~[0, 1].
 // 1/(X + 15Y + 3Z) is the reference's approximate reciprocal (reference_rcp), with the sums
 // in the order of its SSE path, so that the output is the reference's to the bit.
+// The reference takes that path only for images whose pixel count is a multiple of 4; for
+// the others it divides exactly (luv_exact_division below, which the engine then calls).
 #include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
 
 #include <cmath>
@@ -73,6 +75,38 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
   for (int y = 0; y < height; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
     luv_span(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);
+  }
+}
+
+void luv_exact_division_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l,
+                             float* u, float* v) {
+  constexpr float kNorm = 1.0f / 255;
+  const float xr = 0.430574f * kNorm, xg = 0.341550f * kNorm, xb = 0.178325f * kNorm;
+  const float yr = 0.222015f * kNorm, yg = 0.706655f * kNorm, yb = 0.071330f * kNorm;
+  const float zr = 0.020183f * kNorm, zg = 0.129553f * kNorm, zb = 0.939180f * kNorm;
+  const float un = 0.197833f, vn = 0.468331f;
+  const float min_u = -88 * kLuvScale, min_v = -134 * kLuvScale;
+  const float* table = luv_cube_root_table();
+  const int bpp = layout.bytes_per_pixel;
+  for (int x = x_begin; x < x_end; ++x) {
+    const std::uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * bpp;
+    const float r = p[layout.r], g = p[layout.g], b = p[layout.b];
+    const float cx = xr * r + xg * g + xb * b;
+    const float cy = yr * r + yg * g + yb * b;
+    const float cz = zr * r + zg * g + zb * b;
+    const float lum = table[static_cast<int>(cy * kTableSteps)];
+    const float inv = 1 / (cx + 15 * cy + 3 * cz + 1e-35f);  // the reference's non-SSE order
+    l[x] = lum;
+    u[x] = lum * (13 * 4 * cx * inv - 13 * un) - min_u;
+    v[x] = lum * (13 * 9 * cy * inv - 13 * vn) - min_v;
+  }
+}
+
+void luv_exact_division(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width,
+                        int height, float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
+  for (int y = 0; y < height; ++y) {
+    const std::ptrdiff_t o = y * dst_stride;
+    luv_exact_division_span(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);
   }
 }
 

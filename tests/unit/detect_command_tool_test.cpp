@@ -1,0 +1,134 @@
+// `ubd detect` end to end, through the built executable (build/bin/ubd next to build/tests/):
+// an image, a directory with an undecodable file, a video written here with OpenCV, JSON
+// records, annotated outputs, and clear errors for a missing input and a bad blob.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "tests/support/test_data.h"
+
+namespace {
+
+std::string ubd_binary() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  std::string self(buf, static_cast<std::size_t>(n));
+  return self.substr(0, self.find_last_of('/')) + "/../bin/ubd";
+}
+
+bool exists(const std::string& p) {
+  struct stat st {};
+  return stat(p.c_str(), &st) == 0;
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a command line; returns its exit status and its stderr in `err`.
+int run(const std::string& cmd, std::string* err) {
+  const std::string err_path = testing::TempDir() + "/ubd_detect_stderr.txt";
+  const int status = std::system((cmd + " > /dev/null 2> " + err_path).c_str());
+  *err = slurp(err_path);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+class DetectCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ubd_ = ubd_binary();
+    if (!exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
+    dir_ = testing::TempDir() + "/ubd_detect_cmd";
+    std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_ + "/images").c_str());
+    ubd::test::RgbImage img;
+    ASSERT_TRUE(ubd::test::read_ppm(ubd::test::data_path("golden/test640x480.ppm"), &img));
+    cv::Mat rgb(img.height, img.width, CV_8UC3, img.pixels.data()), bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    frame_ = bgr;
+    ASSERT_TRUE(cv::imwrite(dir_ + "/images/a.png", bgr));
+    ASSERT_TRUE(cv::imwrite(dir_ + "/images/b.png", bgr(cv::Rect(0, 0, 320, 400)).clone()));
+    std::ofstream(dir_ + "/images/broken.jpg") << "not a jpeg";
+  }
+  std::string ubd_, dir_;
+  cv::Mat frame_;
+};
+
+
+
+TEST_F(DetectCommand, ImageWithDefaultModelWritesJsonAndAnnotatedImage) {
+  std::string err;
+  const std::string json = dir_ + "/one.json";
+  ASSERT_EQ(run(ubd_ + " detect --json " + json + " --out " + dir_ + "/out " + dir_ + "/images/a.png", &err), 0) << err;
+  const std::string text = slurp(json);
+  EXPECT_EQ(text.front(), '[');
+  EXPECT_NE(text.find("\"image\": \"" + dir_ + "/images/a.png\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"width\": 640, \"height\": 480, \"ms\": "), std::string::npos) << text;
+  EXPECT_EQ(count(text, "\"score\""), 4) << text;  // the four golden detections
+  EXPECT_NE(text.find("\"x\": 577.7"), std::string::npos) << text;  // toolbox: 577.777778
+  EXPECT_TRUE(exists(dir_ + "/out/a.png"));
+}
+
+TEST_F(DetectCommand, DirectoryGoesOnPastAnUndecodableFileAndFails) {
+  std::string err;
+  const std::string json = dir_ + "/dir.json";
+  EXPECT_EQ(run(ubd_ + " detect --isa scalar --json " + json + " " + dir_ + "/images", &err), 1);
+  EXPECT_NE(err.find("cannot decode image " + dir_ + "/images/broken.jpg"), std::string::npos) << err;
+  const std::string text = slurp(json);
+  EXPECT_EQ(count(text, "\"image\""), 2) << text;
+  EXPECT_NE(text.find("\"width\": 320, \"height\": 400"), std::string::npos);
+}
+
+TEST_F(DetectCommand, VideoFramesAreNamedByIndex) {
+  const std::string video = dir_ + "/clip.avi";
+  {
+    cv::VideoWriter w(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, frame_.size());
+    ASSERT_TRUE(w.isOpened());
+    for (int i = 0; i < 3; ++i) w.write(frame_);
+  }
+  std::string err;
+  const std::string json = dir_ + "/video.json";
+  ASSERT_EQ(run(ubd_ + " detect --json " + json + " --out " + dir_ + "/vout " + video, &err), 0) << err;
+  const std::string text = slurp(json);
+  for (const char* idx : {"\"image\": 0,", "\"image\": 1,", "\"image\": 2,"})
+    EXPECT_NE(text.find(idx), std::string::npos) << text;
+  EXPECT_TRUE(exists(dir_ + "/vout/clip.avi"));
+  ASSERT_EQ(run(ubd_ + " detect --max-frames 2 --json " + json + " " + video, &err), 0) << err;
+  EXPECT_EQ(count(slurp(json), "\"image\""), 2);
+}
+
+TEST_F(DetectCommand, ClearErrorsForMissingInputBadBlobAndBadIsa) {
+  std::string err;
+  EXPECT_EQ(run(ubd_ + " detect " + dir_ + "/nothing_here.png", &err), 1);
+  EXPECT_NE(err.find("no such file, directory or camera:N"), std::string::npos) << err;
+  const std::string bad = dir_ + "/bad.ubm";
+  std::ofstream(bad) << "UBDBLOB but not really a blob, long enough to pass the header size check...";
+  EXPECT_EQ(run(ubd_ + " detect --model " + bad + " " + dir_ + "/images/a.png", &err), 1);
+  EXPECT_NE(err.find("bad model blob"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + " detect --model " + dir_ + "/missing.ubm " + dir_ + "/images/a.png", &err), 1);
+  EXPECT_NE(err.find("cannot read model"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + " detect --isa mmx " + dir_ + "/images/a.png", &err), 2);
+  EXPECT_NE(err.find("unknown ISA"), std::string::npos) << err;
+}
+
+}  // namespace

@@ -10,6 +10,9 @@
 #include "platform/file_map.h"
 
 namespace ubd::eval {
+namespace {
+constexpr int kSizeHeadroom = 8;
+}  // namespace
 
 bool run_blob_over_set(const std::string& blob_path, const std::vector<AnnotatedImage>& set,
                        std::vector<std::vector<Detection>>* per_image, double* ms_per_image, std::string* error) {
@@ -35,6 +38,9 @@ bool run_blob_over_set(const std::string& blob_path, const std::vector<Annotated
     }
     max_w = std::max(max_w, images[i].cols), max_h = std::max(max_h, images[i].rows);
   }
+  // Headroom: the pyramid rounds level sizes to multiples of shrink and can round a frame of
+  // exactly the maximum size up past it (906 px wide -> 908), which it then refuses.
+  max_w += kSizeHeadroom, max_h += kSizeHeadroom;
   std::vector<std::uint8_t> arena(Detector::arena_bytes(model, max_w, max_h));
   Detector det;
   Status s = det.init(model, max_w, max_h, arena.data(), arena.size());

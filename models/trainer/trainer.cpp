@@ -21,6 +21,7 @@ namespace {
 
 // Early models pass many windows on a busy image; the detector must hold them all before NMS.
 constexpr int kMiningMaxCandidates = 1 << 18;
+constexpr int kSizeHeadroom = 8;
 
 bool check_config(const TrainerConfig& c, std::string* error) {
   const WindowGeometry& g = c.geometry;
@@ -154,6 +155,9 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     if (!load_bgr(neg[i], &m, error)) return false;
     max_w = std::max(max_w, m.cols), max_h = std::max(max_h, m.rows);
   }
+  // Headroom: the pyramid rounds level sizes to multiples of shrink and can round a frame of
+  // exactly the maximum size up past it, which it then refuses.
+  max_w += kSizeHeadroom, max_h += kSizeHeadroom;
 
   const FeatureSetup setup{cfg.channels, detector_pyramid(cfg.geometry), cfg.geometry};
   const std::size_t nf = static_cast<std::size_t>(window_feature_count(setup));

@@ -11,6 +11,7 @@
 
 #include "engine/channels/channels.h"
 #include "engine/channels/pyramid.h"
+#include "engine/channels/pyramid_scales.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -278,6 +279,35 @@ TEST(PyramidChannelSets, EverySetComputesAndPadsByKind) {
             ASSERT_EQ(v, colour ? p.at(k, ny, nx) : 0.0f) << i << " " << k << " " << y << "," << x;
           }
       }
+    }
+    EXPECT_TRUE(guarded.guard_intact());
+  }
+}
+
+TEST(PyramidConfigs, OctaveUpAndAllExactLevels) {
+  constexpr int kW = 130, kH = 110;
+  std::vector<std::uint8_t> rgb = synthetic_rgb(kW, kH);
+  const ImageView frame{rgb.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
+  const ChannelConfig cc;
+  PyramidConfig up;
+  up.octave_up = 1;  // scales 2 .. : exact at 2, 1, 1/2
+  PyramidConfig exact;
+  exact.approx = 0;  // every level computed
+  for (const PyramidConfig& pc : {up, exact}) {
+    GuardedArena guarded(Pyramid::arena_bytes(cc, pc, kW, kH));
+    Arena arena = guarded.arena();
+    Pyramid pyr;
+    ASSERT_EQ(pyr.init(cc, pc, kW, kH, arena), Status::kOk);
+    ASSERT_EQ(pyr.compute(frame), Status::kOk);
+    const int expected = pyramid_nominal_scale_count(kH, kW, cc.shrink, pc);
+    EXPECT_GE(pyr.level_count(), expected - 1);  // minus duplicates after nudging
+    EXPECT_LE(pyr.level_count(), expected);
+    const PyramidLevel& first = pyr.level(0);
+    EXPECT_NEAR(first.scale, pc.octave_up == 1 ? 2.0f : 1.0f, 0.03f);
+    EXPECT_EQ(first.channels.height, static_cast<int>(std::lround(kH * double(first.scale) / 4)) + 8);
+    for (int i = 0; i < pyr.level_count(); ++i) {
+      EXPECT_EQ(pyr.level(i).exact, pc.approx == 0 || i % (pc.approx + 1) == 0) << i;
+      if (i > 0) EXPECT_LT(pyr.level(i).scale, pyr.level(i - 1).scale);
     }
     EXPECT_TRUE(guarded.guard_intact());
   }

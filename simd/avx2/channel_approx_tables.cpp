@@ -1,10 +1,13 @@
 // Tables behind simd/avx2/channel_approx.h, built once from the scalar reference functions
-// (so the vector forms cannot drift from them). Static storage, no heap.
+// (so the vector forms cannot drift from them), and the check of the hardware rcpps /
+// rsqrtps against them. Static storage, no heap.
 #include "simd/avx2/fp_contract_off.h"  // first: see there
 
+#include <atomic>
 #include <cstring>
 
 #include "simd/avx2/channel_approx.h"
+#include "simd/avx2/channel_approx_control.h"
 
 namespace ubd::avx2 {
 namespace {
@@ -33,9 +36,54 @@ const ApproxTables& tables() {
   return t;
 }
 
+// Hardware vs table path on 8 inputs with the given exponent and mantissas m .. m + 7*step.
+bool agrees(int exponent, std::int32_t mantissa, std::int32_t step, const Approx& gather, bool rsqrt) {
+  const __m256i lanes = _mm256_mullo_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(step));
+  const __m256i bits = _mm256_or_si256(_mm256_set1_epi32(exponent << 23),
+                                       _mm256_and_si256(_mm256_add_epi32(_mm256_set1_epi32(mantissa), lanes),
+                                                        _mm256_set1_epi32(0x7fffff)));
+  const __m256 x = _mm256_castsi256_ps(bits);
+  const Approx hardware{gather.rcp, gather.rsqrt, true};
+  const __m256 a = rsqrt ? reference_rsqrt8(x, hardware) : reference_rcp8(x, hardware);
+  const __m256 b = rsqrt ? reference_rsqrt8(x, gather) : reference_rcp8(x, gather);
+  const __m256i diff = _mm256_xor_si256(_mm256_castps_si256(a), _mm256_castps_si256(b));
+  return _mm256_testz_si256(diff, diff) != 0;
+}
+
+// Every mantissa at exponents 127 and 128 (both rsqrt parities), and at every exponent of
+// the fast paths ([1, 252] rcp, [1, 254] rsqrt) a sample of 2^13 mantissas whose stride
+// (an odd number) walks through all the low bits. About 4 ms, once.
+bool check_hardware() {
+  const Approx gather{tables().rcp, tables().rsqrt, false};
+  for (int exponent = 127; exponent <= 128; ++exponent)
+    for (std::int32_t m = 0; m < (1 << 23); m += 8)
+      if (!agrees(exponent, m, 1, gather, false) || !agrees(exponent, m, 1, gather, true)) return false;
+  constexpr std::int32_t kStride = 1021;
+  for (int exponent = 1; exponent <= 254; ++exponent)
+    for (std::int32_t m = exponent; m < (1 << 13) * kStride; m += 8 * kStride) {
+      if (exponent <= 252 && !agrees(exponent, m, kStride, gather, false)) return false;
+      if (!agrees(exponent, m, kStride, gather, true)) return false;
+    }
+  return true;
+}
+
+std::atomic<bool> g_allow_hardware{true};
+
 }  // namespace
 
 const std::int32_t* rcp_mantissa_table() { return tables().rcp; }
 const std::int32_t* rsqrt_mantissa_table() { return tables().rsqrt; }
+
+bool approx_hardware_agrees() {
+  static const bool agrees = check_hardware();
+  return agrees;
+}
+
+void allow_approx_hardware(bool allow) { g_allow_hardware.store(allow, std::memory_order_relaxed); }
+
+Approx approx_state() {
+  return Approx{tables().rcp, tables().rsqrt,
+                g_allow_hardware.load(std::memory_order_relaxed) && approx_hardware_agrees()};
+}
 
 }  // namespace ubd::avx2

@@ -4,7 +4,7 @@
 //
 // Equal to scalar bit for bit: the same differences, the same products and sums in the
 // same order (no FMA), "strictly greater" selection with the first plane winning ties,
-// rsqrt/rcp from the reference tables (channel_approx.h), the same clamp, truncating
+// rsqrt/rcp equal to the reference tables (channel_approx.h), the same clamp, truncating
 // conversion of the acos index, and a sign flip (exact, like the scalar negation) when Gy
 // is negative.
 #include "simd/avx2/fp_contract_off.h"  // first: see there
@@ -19,8 +19,7 @@ namespace ubd::avx2 {
 
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
               float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  const std::int32_t* rcp_table = rcp_mantissa_table();
-  const std::int32_t* rsqrt_table = rsqrt_mantissa_table();
+  const Approx approx = approx_state();
   const float* acos_table = grad_acos_table();
   const __m256 half = _mm256_set1_ps(0.5f);
   const __m256 max_inv = _mm256_set1_ps(1e10f);
@@ -56,10 +55,10 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
             best_m2 = _mm256_blendv_ps(best_m2, m2, wins);
           }
         }
-        __m256 inv = reference_rsqrt8(best_m2, rsqrt_table);
+        __m256 inv = reference_rsqrt8(best_m2, approx);
         // !(inv < 1e10) -> 1e10, as scalar (a NaN compares false and is replaced too).
         inv = _mm256_blendv_ps(max_inv, inv, _mm256_cmp_ps(inv, max_inv, _CMP_LT_OQ));
-        _mm256_storeu_ps(mag_row + x, reference_rcp8(inv, rcp_table));
+        _mm256_storeu_ps(mag_row + x, reference_rcp8(inv, approx));
         if (ori_row != nullptr) {
           __m256 c = _mm256_mul_ps(_mm256_mul_ps(best_gx, inv), steps);
           c = _mm256_xor_ps(c, _mm256_and_ps(best_gy, sign_mask));

@@ -1,5 +1,5 @@
 // AVX2 magnitude normalisation mag * rcp(smooth + c), 8 at a time, with the reference's
-// reciprocal from its tables (channel_approx.h): bit-exact with scalar.
+// reciprocal (channel_approx.h: its tables, or rcpps where checked to agree): bit-exact.
 #include "simd/avx2/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
@@ -11,7 +11,7 @@ namespace ubd::avx2 {
 
 void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                    float norm_const) {
-  const std::int32_t* rcp_table = rcp_mantissa_table();
+  const Approx approx = approx_state();
   const __m256 c = _mm256_set1_ps(norm_const);
   for (int y = 0; y < height; ++y) {
     float* m = mag + y * stride;
@@ -19,7 +19,7 @@ void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int w
     int x = 0;
     for (; x + 8 <= width; x += 8)
       _mm256_storeu_ps(m + x, _mm256_mul_ps(_mm256_loadu_ps(m + x),
-                                            reference_rcp8(_mm256_add_ps(_mm256_loadu_ps(s + x), c), rcp_table)));
+                                            reference_rcp8(_mm256_add_ps(_mm256_loadu_ps(s + x), c), approx)));
     for (; x < width; ++x) m[x] = m[x] * reference_rcp(s[x] + norm_const);
   }
 }

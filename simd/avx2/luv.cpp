@@ -3,8 +3,8 @@
 //
 // Equal to scalar bit for bit: the same pre-scaled matrix constants, products summed left
 // to right as in the scalar expression (no FMA), the cube-root table gathered at the
-// truncated (int)(Y * 1024), the reciprocal from the reference tables (channel_approx.h,
-// not rcpps) and U, V formed in the scalar order.
+// truncated (int)(Y * 1024), the reciprocal equal to the reference tables
+// (channel_approx.h: rcpps only where checked to agree) and U, V in the scalar order.
 #include "simd/avx2/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
@@ -41,7 +41,7 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
   const __m256i mr = component_mask(bpp, layout.r), mg = component_mask(bpp, layout.g),
                 mb = component_mask(bpp, layout.b);
   const float* table = luv_cube_root_table();
-  const std::int32_t* rcp_table = rcp_mantissa_table();
+  const Approx approx = approx_state();
   for (int y = 0; y < height; ++y) {
     const std::uint8_t* row = src + y * src_stride;
     float* lr = l + y * dst_stride;
@@ -57,7 +57,7 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
       const __m256 lum = _mm256_i32gather_ps(table, _mm256_cvttps_epi32(_mm256_mul_ps(cy, steps)), 4);
       const __m256 den =
           _mm256_add_ps(cx, _mm256_add_ps(tiny, _mm256_add_ps(_mm256_mul_ps(c15, cy), _mm256_mul_ps(c3, cz))));
-      const __m256 inv = reference_rcp8(den, rcp_table);
+      const __m256 inv = reference_rcp8(den, approx);
       _mm256_storeu_ps(lr + x, lum);
       _mm256_storeu_ps(ur + x, _mm256_sub_ps(_mm256_mul_ps(lum, _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(c52, cx), inv), u_offset)), min_u));
       _mm256_storeu_ps(vr + x, _mm256_sub_ps(_mm256_mul_ps(lum, _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(c117, cy), inv), v_offset)), min_v));

@@ -28,6 +28,9 @@
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
 #include "tests/support/test_data.h"
+#ifdef UBD_HAVE_AVX2
+#include "simd/avx2/channel_approx_control.h"
+#endif
 
 namespace ubd {
 namespace {
@@ -38,6 +41,33 @@ std::vector<Isa> vector_isas() {
   std::vector<Isa> out;
   for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon})
     if (isa_available(isa)) out.push_back(isa);
+  return out;
+}
+
+// The AVX2 kernels emulate the reference rcp/rsqrt either with the hardware instruction
+// (where it was checked to agree on this CPU) or with table gathers: both are tested.
+// Each variant is entered by `for (Isa isa : var.enter())`, which sets that mode.
+std::string g_variant;  // appended to failure tags
+struct Variant {
+  Isa isa;
+  bool tables_only;
+  std::vector<Isa> enter() const {
+#ifdef UBD_HAVE_AVX2
+    avx2::allow_approx_hardware(!tables_only);
+#endif
+    g_variant = tables_only ? " [tables]" : "";
+    return {isa};
+  }
+};
+std::vector<Variant> variants() {
+  std::vector<Variant> out;
+  for (Isa isa : vector_isas()) {
+#ifdef UBD_HAVE_AVX2
+    // Tables first, so that the default (instruction allowed) is what remains.
+    if (isa == Isa::Avx2 && avx2::approx_hardware_agrees()) out.push_back({isa, true});
+#endif
+    out.push_back({isa, false});
+  }
   return out;
 }
 
@@ -255,7 +285,7 @@ struct Axis {
 }
 
 std::string tag(Isa isa, const char* kernel, int w, int h, const std::string& extra = "") {
-  return std::string(isa_name(isa)) + " " + kernel + " " + std::to_string(w) + "x" + std::to_string(h) +
+  return std::string(isa_name(isa)) + g_variant + " " + kernel + " " + std::to_string(w) + "x" + std::to_string(h) +
          (extra.empty() ? "" : " " + extra);
 }
 
@@ -264,10 +294,22 @@ std::string tag(Isa isa, const char* kernel, int w, int h, const std::string& ex
 
 // ---- random inputs ----
 
+#ifdef UBD_HAVE_AVX2
+TEST(ChannelKernelsIsa, Avx2ApproxInstructionCheck) {
+  if (!isa_available(Isa::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU";
+  const auto a = std::chrono::steady_clock::now();
+  const bool agrees = avx2::approx_hardware_agrees();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
+  std::printf("rcpps/rsqrtps %s the reference tables on this CPU (check: %.1f ms, once)\n",
+              agrees ? "agree with" : "differ from", ms);
+}
+#endif
+
 TEST(ChannelKernelsIsa, LuvAndGrayOnRandomImages) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(1);
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes)
       for (const Layout& l : kLayouts) {
         const Bytes img = random_bytes(s.w, s.h, l.layout.bytes_per_pixel, &rng);
@@ -293,7 +335,8 @@ TEST(ChannelKernelsIsa, LuvOnEveryColour) {
         p[1] = static_cast<std::uint8_t>(variant == 0 ? y : x ^ y);
         p[2] = static_cast<std::uint8_t>(variant == 0 ? (x + y) & 255 : y);
       }
-    for (Isa isa : vector_isas()) {
+    for (const Variant& var : variants())
+      for (Isa isa : var.enter()) {
       EXPECT_TRUE(check_luv(isa, img, PixelLayout{3, 0, 1, 2}, tag(isa, "luv", 256, 256, "all colours")));
       EXPECT_TRUE(check_gray(isa, img, PixelLayout{3, 0, 1, 2}, tag(isa, "gray", 256, 256, "all colours")));
     }
@@ -303,7 +346,8 @@ TEST(ChannelKernelsIsa, LuvOnEveryColour) {
 TEST(ChannelKernelsIsa, ConvTriOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(2);
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes) {
       const Plane src = random_plane(s.w, s.h, &rng);
       for (int radius : {0, 1, 2, 3, 5, 8})
@@ -314,7 +358,8 @@ TEST(ChannelKernelsIsa, ConvTriOnRandomPlanes) {
 TEST(ChannelKernelsIsa, GradMagOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(3);
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes) {
       // Quantised values give flat pixels (zero gradient), ties between planes and exact
       // +-x/y gradients (orientation table edges); continuous values everything else.
@@ -341,7 +386,8 @@ TEST(ChannelKernelsIsa, GradMagOnRandomPlanes) {
 TEST(ChannelKernelsIsa, GradMagNormOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(4);
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes) {
       const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
       const Plane sm = random_plane(s.w, s.h, &rng, 0.f, 0.5f);
@@ -355,7 +401,8 @@ TEST(ChannelKernelsIsa, GradHistOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(5);
   const float kPi = 3.14159265f;
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes) {
       const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
       Plane o = random_plane(s.w, s.h, &rng, 0.f, kPi - 1e-6f);
@@ -372,7 +419,8 @@ TEST(ChannelKernelsIsa, GradHistOnRandomPlanes) {
 TEST(ChannelKernelsIsa, LbpOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(6);
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes) {
       EXPECT_TRUE(check_lbp(isa, random_plane(s.w, s.h, &rng), tag(isa, "lbp", s.w, s.h, "continuous")));
       EXPECT_TRUE(check_lbp(isa, random_plane(s.w, s.h, &rng, 0.f, 1.f, 2), tag(isa, "lbp", s.w, s.h, "ties")));
@@ -382,7 +430,8 @@ TEST(ChannelKernelsIsa, LbpOnRandomPlanes) {
 TEST(ChannelKernelsIsa, AggregateOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(7);
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes) {
       const Plane src = random_plane(s.w, s.h, &rng);
       for (int shrink : {1, 2, 3, 4, 8})
@@ -393,7 +442,8 @@ TEST(ChannelKernelsIsa, AggregateOnRandomPlanes) {
 TEST(ChannelKernelsIsa, ResampleOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(8);
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes) {
       const Plane src = random_plane(s.w, s.h, &rng);
       const int targets[][2] = {{1, 1},
@@ -414,7 +464,8 @@ TEST(ChannelKernelsIsa, ResampleOnRandomPlanes) {
 TEST(ChannelKernelsIsa, MultiplyOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(9);
-  for (Isa isa : vector_isas())
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
     for (const Size& s : kSizes)
       EXPECT_TRUE(check_multiply(isa, random_plane(s.w, s.h, &rng, -2.f, 2.f), 0.8123f, tag(isa, "multiply", s.w, s.h)));
 }
@@ -439,8 +490,9 @@ void run_chain_on(const Bytes& img, const std::string& name) {
   Plane mag_n = mag;
   scalar_k().grad_mag_norm(mag_n.data(), norm.data(), mag_n.stride, w, h, 0.005f);
 
-  for (Isa isa : vector_isas()) {
-    const std::string t = std::string(isa_name(isa)) + " " + name + " ";
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter()) {
+    const std::string t = std::string(isa_name(isa)) + g_variant + " " + name + " ";
     EXPECT_TRUE(check_luv(isa, img, rgb, t + "luv"));
     EXPECT_TRUE(check_gray(isa, img, rgb, t + "gray"));
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_conv_tri(isa, luv[i], 1, t + "conv_tri r1"));
@@ -561,17 +613,21 @@ TEST(ChannelKernelsIsa, TimingsAt640x480) {
        }},
   };
   std::printf("%-34s %10s", "kernel (640x480 input), ms median", "scalar");
-  for (Isa isa : vector_isas()) std::printf(" %10s %7s", isa_name(isa), "x");
+  const std::vector<Variant> vars = variants();
+  for (const Variant& var : vars)
+    std::printf(" %10s %7s", (std::string(isa_name(var.isa)) + (var.tables_only ? "/tab" : "")).c_str(), "x");
   std::printf("\n");
   for (const Row& r : rows) {
     const double t0 = median_ms([&] { r.run(scalar_k()); }, reps);
     std::printf("%-34s %10.3f", r.name, t0);
-    for (Isa isa : vector_isas()) {
-      const double t = median_ms([&] { r.run(channel_kernels_for(isa)); }, reps);
-      std::printf(" %10.3f %6.1fx", t, t0 / t);
-    }
+    for (const Variant& var : vars)
+      for (Isa isa : var.enter()) {
+        const double t = median_ms([&] { r.run(channel_kernels_for(isa)); }, reps);
+        std::printf(" %10.3f %6.1fx", t, t0 / t);
+      }
     std::printf("\n");
   }
+  std::printf("(avx2/tab: the AVX2 kernels with table gathers instead of rcpps/rsqrtps)\n");
 }
 
 }  // namespace

@@ -81,6 +81,10 @@ int cascade_general(const CascadeGeneralModel& model, const CascadeGrid& grid, C
 // Score of one window (depth-2 trees); true when it passes every tree. Used by the vector
 // versions for the columns left over at the right edge of a row.
 bool cascade_depth2_window(const CascadeDepth2Tree* trees, int tree_count, const float* window, float* score);
+// The same, continuing from tree `first` with running score `h` (a vector version hands its
+// last surviving lane over, so one long-lived window does not keep a whole vector busy).
+bool cascade_depth2_resume(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window, float h,
+                           float* score);
 }  // namespace scalar
 namespace sse41 {
 int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,

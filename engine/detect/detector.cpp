@@ -96,6 +96,7 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   }
   compiled_row_stride_ = -1;
   compiled_channel_stride_ = 0;
+  have_pyramid_ = false;
   ready_ = true;
   return Status::kOk;
 }
@@ -205,20 +206,33 @@ Status Detector::detect(const ImageView& frame, Detections* out, const DetectOpt
   if (frame.width > max_width_ || frame.height > max_height_) return Status::kFrameTooLarge;
 
   const double t0 = monotonic_ms();
+  have_pyramid_ = false;
   s = pyramid_.compute(frame);
-  const double t1 = monotonic_ms();
-  last_pyramid_ms_ = t1 - t0;
+  last_pyramid_ms_ = monotonic_ms() - t0;
   if (s != Status::kOk) return s;
+  have_pyramid_ = true;
+  return scan_pyramid(out, options);
+}
 
+Status Detector::rescan(Detections* out, const DetectOptions& options) {
+  if (out == nullptr) return Status::kNullPointer;
+  out->items = detections_;
+  out->count = 0;
+  if (!ready_ || !have_pyramid_) return Status::kNotInitialised;
+  return scan_pyramid(out, options);
+}
+
+Status Detector::scan_pyramid(Detections* out, const DetectOptions& options) {
+  const double t0 = monotonic_ms();
   int candidates = 0;
   for (int i = 0; i < pyramid_.level_count(); ++i)
-    if ((s = scan_level(i, &candidates)) != Status::kOk) return s;
+    if (const Status s = scan_level(i, &candidates); s != Status::kOk) return s;
   NmsParams nms = nms_;
   if (!options.nms) nms.type = detector_blob::NmsType::kNone;
   const int kept = non_max_suppression(candidates_, candidates, nms, suppressed_);
   for (int i = 0; i < kept; ++i) detections_[i] = candidates_[i].detection;
   out->count = kept;
-  last_cascade_ms_ = monotonic_ms() - t1;
+  last_cascade_ms_ = monotonic_ms() - t0;
   return Status::kOk;
 }
 

@@ -69,6 +69,10 @@ class Detector {
   Status detect(const ImageView& frame, Detection* out, int capacity, int* count,
                 const DetectOptions& options = DetectOptions());
 
+  // Cascade and NMS again over the pyramid of the last successful detect() (same frame), e.g.
+  // to time or compare the cascade kernels of several ISAs on identical channels.
+  Status rescan(Detections* out, const DetectOptions& options = DetectOptions());
+
   bool ready() const { return ready_; }
   const DetectorModel& model() const { return model_; }
   const Pyramid& pyramid() const { return pyramid_; }
@@ -82,6 +86,7 @@ class Detector {
   void layout_own(Arena& arena);
   Status compile_level(const ChannelPlanes& planes);
   Status scan_level(int level_index, int* candidate_count);
+  Status scan_pyramid(Detections* out, const DetectOptions& options);
 
   DetectorModel model_;
   DetectorLimits limits_;
@@ -101,6 +106,7 @@ class Detector {
   int compiled_row_stride_ = -1;
   std::size_t compiled_channel_stride_ = 0;
   bool ready_ = false;
+  bool have_pyramid_ = false;
   double last_pyramid_ms_ = 0;
   double last_cascade_ms_ = 0;
 };

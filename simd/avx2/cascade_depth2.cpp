@@ -17,10 +17,12 @@ inline __m256 load_feature(const float* p, __m256i lane_offsets) {
   return _mm256_i32gather_ps(p, lane_offsets, 4);
 }
 
-// Scores 8 windows starting at `window`; returns the mask of survivors and their scores.
+// Scores 8 windows starting at `window` (lane j = window + j*col_step); returns the mask of
+// survivors, their scores in `scores`. When a single lane is left it finishes on the scalar
+// path (same additions), so one long-lived window does not keep the whole vector busy.
 template <bool kContiguous>
 inline int eight_windows(const CascadeDepth2Tree* trees, int tree_count, const float* window,
-                         __m256i lane_offsets, __m256* score) {
+                         std::ptrdiff_t col_step, __m256i lane_offsets, float* scores) {
   __m256 h = _mm256_setzero_ps();
   __m256 alive = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
   for (int t = 0; t < tree_count; ++t) {
@@ -39,9 +41,17 @@ inline int eight_windows(const CascadeDepth2Tree* trees, int tree_count, const f
     h = _mm256_blendv_ps(h, next, alive);
     // Continue while !(h <= stage threshold): the scalar loop's exit test, NaN-exact.
     alive = _mm256_and_ps(alive, _mm256_cmp_ps(next, _mm256_set1_ps(tree.stage_threshold), _CMP_NLE_UQ));
-    if (_mm256_movemask_ps(alive) == 0) break;
+    const int mask = _mm256_movemask_ps(alive);
+    if (mask == 0) break;
+    if ((mask & (mask - 1)) == 0 && t + 1 < tree_count) {
+      _mm256_storeu_ps(scores, h);
+      const int lane = __builtin_ctz(static_cast<unsigned>(mask));
+      const bool passed = scalar::cascade_depth2_resume(trees, t + 1, tree_count, window + lane * col_step,
+                                                        scores[lane], &scores[lane]);
+      return passed ? mask : 0;
+    }
   }
-  *score = h;
+  _mm256_storeu_ps(scores, h);
   return _mm256_movemask_ps(alive);
 }
 
@@ -50,15 +60,14 @@ int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid
   const __m256i lane_offsets = _mm256_mullo_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
                                                   _mm256_set1_epi32(static_cast<int>(grid.col_step)));
   int found = 0;
-  alignas(32) float scores[kLanes];
+  float scores[kLanes];
   for (int r = 0; r < grid.rows; ++r) {
     const float* row = grid.origin + r * grid.row_step;
     int c = 0;
     for (; c + kLanes <= grid.cols; c += kLanes) {
-      __m256 h;
-      const int mask = eight_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, lane_offsets, &h);
+      const int mask =
+          eight_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, grid.col_step, lane_offsets, scores);
       if (mask == 0) continue;
-      _mm256_store_ps(scores, h);
       for (int j = 0; j < kLanes; ++j) {
         if (!(mask & (1 << j))) continue;
         if (found < capacity) hits[found] = CascadeHit{r, c + j, scores[j]};

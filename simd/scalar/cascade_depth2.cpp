@@ -5,8 +5,12 @@
 namespace ubd::scalar {
 
 bool cascade_depth2_window(const CascadeDepth2Tree* trees, int tree_count, const float* window, float* score) {
-  float h = 0.f;
-  for (int t = 0; t < tree_count; ++t) {
+  return cascade_depth2_resume(trees, 0, tree_count, window, 0.f, score);
+}
+
+bool cascade_depth2_resume(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window, float h,
+                           float* score) {
+  for (int t = first; t < tree_count; ++t) {
     const CascadeDepth2Tree& tree = trees[t];
     const int node = window[tree.offset[0]] < tree.threshold[0] ? 1 : 2;
     const int leaf = (node - 1) * 2 + (window[tree.offset[node]] < tree.threshold[node] ? 0 : 1);

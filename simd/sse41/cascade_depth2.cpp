@@ -16,9 +16,11 @@ inline __m128 load_feature(const float* p, std::ptrdiff_t step) {
   return _mm_setr_ps(p[0], p[step], p[2 * step], p[3 * step]);
 }
 
+// Lane j = window + j*step; survivors' mask returned, scores in `scores`. A single lane left
+// finishes on the scalar path (same additions).
 template <bool kContiguous>
 inline int four_windows(const CascadeDepth2Tree* trees, int tree_count, const float* window, std::ptrdiff_t step,
-                        __m128* score) {
+                        float* scores) {
   __m128 h = _mm_setzero_ps();
   __m128 alive = _mm_castsi128_ps(_mm_set1_epi32(-1));
   for (int t = 0; t < tree_count; ++t) {
@@ -35,24 +37,30 @@ inline int four_windows(const CascadeDepth2Tree* trees, int tree_count, const fl
     const __m128 next = _mm_add_ps(h, leaf);
     h = _mm_blendv_ps(h, next, alive);
     alive = _mm_and_ps(alive, _mm_cmpnle_ps(next, _mm_set1_ps(tree.stage_threshold)));
-    if (_mm_movemask_ps(alive) == 0) break;
+    const int mask = _mm_movemask_ps(alive);
+    if (mask == 0) break;
+    if ((mask & (mask - 1)) == 0 && t + 1 < tree_count) {
+      _mm_storeu_ps(scores, h);
+      const int lane = __builtin_ctz(static_cast<unsigned>(mask));
+      const bool passed =
+          scalar::cascade_depth2_resume(trees, t + 1, tree_count, window + lane * step, scores[lane], &scores[lane]);
+      return passed ? mask : 0;
+    }
   }
-  *score = h;
+  _mm_storeu_ps(scores, h);
   return _mm_movemask_ps(alive);
 }
 
 template <bool kContiguous>
 int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
   int found = 0;
-  alignas(16) float scores[kLanes];
+  float scores[kLanes];
   for (int r = 0; r < grid.rows; ++r) {
     const float* row = grid.origin + r * grid.row_step;
     int c = 0;
     for (; c + kLanes <= grid.cols; c += kLanes) {
-      __m128 h;
-      const int mask = four_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, grid.col_step, &h);
+      const int mask = four_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, grid.col_step, scores);
       if (mask == 0) continue;
-      _mm_store_ps(scores, h);
       for (int j = 0; j < kLanes; ++j) {
         if (!(mask & (1 << j))) continue;
         if (found < capacity) hits[found] = CascadeHit{r, c + j, scores[j]};

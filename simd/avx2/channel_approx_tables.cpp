@@ -50,14 +50,29 @@ bool agrees(int exponent, std::int32_t mantissa, std::int32_t step, const Approx
   return _mm256_testz_si256(diff, diff) != 0;
 }
 
-// Every mantissa at exponents 127 and 128 (both rsqrt parities), and at every exponent of
-// the fast paths ([1, 252] rcp, [1, 254] rsqrt) a sample of 2^13 mantissas whose stride
-// (an odd number) walks through all the low bits. About 4 ms, once.
+// Hardware result bits for the 8 inputs with the given exponent and mantissas m .. m + 7,
+// against one expected value (they share their top 12 mantissa bits when m % 8 == 0).
+bool all_equal(__m256 hardware, std::int32_t expected) {
+  const __m256i diff = _mm256_xor_si256(_mm256_castps_si256(hardware), _mm256_set1_epi32(expected));
+  return _mm256_testz_si256(diff, diff) != 0;
+}
+
+// Every mantissa at exponents 127 and 128 (both rsqrt parities; the expected value is the
+// table entry itself, adjusted by the exponent), and at every exponent of the fast paths
+// ([1, 252] rcp, [1, 254] rsqrt) a sample of 2^13 mantissas whose odd stride walks
+// through all the low bits. A few ms, once.
 bool check_hardware() {
-  const Approx gather{tables().rcp, tables().rsqrt, false};
-  for (int exponent = 127; exponent <= 128; ++exponent)
-    for (std::int32_t m = 0; m < (1 << 23); m += 8)
-      if (!agrees(exponent, m, 1, gather, false) || !agrees(exponent, m, 1, gather, true)) return false;
+  const ApproxTables& t = tables();
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (std::int32_t m = 0; m < (1 << 23); m += 8) {
+    const std::int32_t k = m >> 11;
+    const __m256 x127 = _mm256_castsi256_ps(_mm256_add_epi32(_mm256_set1_epi32((127 << 23) | m), lanes));
+    const __m256 x128 = _mm256_castsi256_ps(_mm256_add_epi32(_mm256_set1_epi32((128 << 23) | m), lanes));
+    if (!all_equal(_mm256_rcp_ps(x127), t.rcp[k]) || !all_equal(_mm256_rcp_ps(x128), t.rcp[k] - (1 << 23)) ||
+        !all_equal(_mm256_rsqrt_ps(x127), t.rsqrt[k]) || !all_equal(_mm256_rsqrt_ps(x128), t.rsqrt[4096 + k]))
+      return false;
+  }
+  const Approx gather{t.rcp, t.rsqrt, false};
   constexpr std::int32_t kStride = 1021;
   for (int exponent = 1; exponent <= 254; ++exponent)
     for (std::int32_t m = exponent; m < (1 << 13) * kStride; m += 8 * kStride) {

@@ -307,7 +307,9 @@ TEST(PyramidConfigs, OctaveUpAndAllExactLevels) {
     EXPECT_EQ(first.channels.height, static_cast<int>(std::lround(kH * double(first.scale) / 4)) + 8);
     for (int i = 0; i < pyr.level_count(); ++i) {
       EXPECT_EQ(pyr.level(i).exact, pc.approx == 0 || i % (pc.approx + 1) == 0) << i;
-      if (i > 0) EXPECT_LT(pyr.level(i).scale, pyr.level(i - 1).scale);
+      if (i > 0) {
+        EXPECT_LT(pyr.level(i).scale, pyr.level(i - 1).scale);
+      }
     }
     EXPECT_TRUE(guarded.guard_intact());
   }

@@ -1,15 +1,16 @@
-// The sse41 channel kernel table. Entries still pointing at scalar:: have no sse41
-// version yet; replacing one is a one-line change here plus a file per kernel.
+// The SSE4.1 channel kernel table: every entry has an SSE4.1 version (one file per kernel in
+// this directory), each bit-exact with the scalar reference; parameters outside their
+// vector paths (e.g. shrink != 4, > 4 bytes per pixel) fall back to scalar inside them.
+#include "simd/sse41/channel_kernels_sse41.h"
 #include "simd/channel_kernel_tables.h"
-#include "simd/scalar/channel_scalar.h"
 
 namespace ubd {
 
 const ChannelKernels& sse41_channel_kernels() {
   static const ChannelKernels table = {
-      scalar::luv,       scalar::gray,      scalar::conv_tri,  scalar::grad_mag,
-      scalar::grad_mag_norm, scalar::grad_hist, scalar::lbp,   scalar::aggregate,
-      scalar::resample,  scalar::multiply,
+      sse41::luv,       sse41::gray,      sse41::conv_tri,  sse41::grad_mag,
+      sse41::grad_mag_norm, sse41::grad_hist, sse41::lbp,   sse41::aggregate,
+      sse41::resample,  sse41::multiply,
   };
   return table;
 }

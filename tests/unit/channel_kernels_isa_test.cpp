@@ -31,6 +31,9 @@
 #ifdef UBD_HAVE_AVX2
 #include "simd/avx2/channel_approx_control.h"
 #endif
+#ifdef UBD_HAVE_SSE41
+#include "simd/sse41/channel_approx_control.h"
+#endif
 
 namespace ubd {
 namespace {
@@ -44,8 +47,8 @@ std::vector<Isa> vector_isas() {
   return out;
 }
 
-// The AVX2 kernels emulate the reference rcp/rsqrt either with the hardware instruction
-// (where it was checked to agree on this CPU) or with table gathers: both are tested.
+// The x86 kernels emulate the reference rcp/rsqrt either with the hardware instruction
+// (where it was checked to agree on this CPU) or with table lookups: both are tested.
 // Each variant is entered by `for (Isa isa : var.enter())`, which sets that mode.
 std::string g_variant;  // appended to failure tags
 struct Variant {
@@ -55,6 +58,9 @@ struct Variant {
 #ifdef UBD_HAVE_AVX2
     avx2::allow_approx_hardware(!tables_only);
 #endif
+#ifdef UBD_HAVE_SSE41
+    sse41::allow_approx_hardware(!tables_only);
+#endif
     g_variant = tables_only ? " [tables]" : "";
     return {isa};
   }
@@ -62,9 +68,12 @@ struct Variant {
 std::vector<Variant> variants() {
   std::vector<Variant> out;
   for (Isa isa : vector_isas()) {
-#ifdef UBD_HAVE_AVX2
     // Tables first, so that the default (instruction allowed) is what remains.
+#ifdef UBD_HAVE_AVX2
     if (isa == Isa::Avx2 && avx2::approx_hardware_agrees()) out.push_back({isa, true});
+#endif
+#ifdef UBD_HAVE_SSE41
+    if (isa == Isa::Sse41 && sse41::approx_hardware_agrees()) out.push_back({isa, true});
 #endif
     out.push_back({isa, false});
   }
@@ -294,14 +303,16 @@ std::string tag(Isa isa, const char* kernel, int w, int h, const std::string& ex
 
 // ---- random inputs ----
 
-#ifdef UBD_HAVE_AVX2
-TEST(ChannelKernelsIsa, Avx2ApproxInstructionCheck) {
-  if (!isa_available(Isa::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU";
-  const auto a = std::chrono::steady_clock::now();
-  const bool agrees = avx2::approx_hardware_agrees();
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
-  std::printf("rcpps/rsqrtps %s the reference tables on this CPU (check: %.1f ms, once)\n",
-              agrees ? "agree with" : "differ from", ms);
+#if defined(UBD_HAVE_AVX2) && defined(UBD_HAVE_SSE41)
+TEST(ChannelKernelsIsa, X86ApproxInstructionCheck) {
+  for (Isa isa : {Isa::Sse41, Isa::Avx2}) {
+    if (!isa_available(isa)) continue;
+    const auto a = std::chrono::steady_clock::now();
+    const bool agrees = isa == Isa::Avx2 ? avx2::approx_hardware_agrees() : sse41::approx_hardware_agrees();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
+    std::printf("%s rcpps/rsqrtps %s the reference tables on this CPU (check: %.1f ms, once)\n", isa_name(isa),
+                agrees ? "agree with" : "differ from", ms);
+  }
 }
 #endif
 
@@ -627,7 +638,7 @@ TEST(ChannelKernelsIsa, TimingsAt640x480) {
       }
     std::printf("\n");
   }
-  std::printf("(avx2/tab: the AVX2 kernels with table gathers instead of rcpps/rsqrtps)\n");
+  std::printf("(*/tab: the x86 kernels with table lookups instead of rcpps/rsqrtps)\n");
 }
 
 }  // namespace

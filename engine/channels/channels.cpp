@@ -179,12 +179,16 @@ Status ChannelComputer::compute(const ImageView& frame, ChannelPlanes* out) {
   if (frame.width > max_width_ || frame.height > max_height_) return Status::kFrameTooLarge;
   if (frame.width < config_.shrink || frame.height < config_.shrink) return Status::kFrameTooSmall;
   Buffers& b = *buffers_;
-  convert(frame, config_, b.colour, b.gray, b.stride);
+  // chnsCompute crops to multiples of shrink before converting (which decides the LUV path).
+  ImageView cropped = frame;
+  cropped.width -= frame.width % config_.shrink;
+  cropped.height -= frame.height % config_.shrink;
+  convert(cropped, config_, b.colour, b.gray, b.stride);
   ConvertedImage image;
   for (int i = 0; i < 3; ++i) image.colour[i] = b.colour[i];
   image.gray = b.gray;
-  image.width = frame.width;
-  image.height = frame.height;
+  image.width = cropped.width;
+  image.height = cropped.height;
   image.stride = b.stride;
   return compute_converted(image, out);
 }

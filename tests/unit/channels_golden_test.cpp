@@ -302,45 +302,58 @@ TEST_F(ChannelSets, GreyAndColourlessSetsTakeGradientsOnTheSmoothedGreyPlane) {
 }
 
 // The reference converts to LUV with its approximate reciprocal only when the pixel count is
-// a multiple of 4; other frames get exact division (this matters: without it 19 of the 83
-// Penn-Fudan dev images gave different detections). Checked on a crop of test640x480 by
-// recomputing the colour channels with the kernels.
+// a multiple of 4; other images get exact division (this matters: without it 19 of the 83
+// Penn-Fudan dev images gave different detections). chnsPyramid converts the whole frame
+// (ChannelComputer::convert applies the rule), chnsCompute crops to multiples of shrink first
+// (so compute() always takes the approximate path).
 TEST_F(ChannelSets, LuvFollowsTheReferencesPixelCountRule) {
-  for (const int h : {48, 47}) {  // 61 x 48: multiple of 4; 61 x 47: not
-    const int w = 61;
-    std::vector<std::uint8_t> crop(static_cast<std::size_t>(w) * h * 3);
+  const auto crop = [&](int w, int h) {
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * h * 3);
     for (int y = 0; y < h; ++y)
-      std::copy_n(&img_.pixels[(static_cast<std::size_t>(y + 200) * img_.width + 300) * 3], w * 3, &crop[y * w * 3]);
-    ChannelConfig cfg;
-    std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, w, h));
-    Arena arena(buf.data(), buf.size());
-    ChannelComputer chn;
-    ASSERT_EQ(chn.init(cfg, w, h, arena), Status::kOk);
-    ChannelPlanes out;
-    ASSERT_EQ(chn.compute(ImageView{crop.data(), w, h, w * 3, PixelFormat::kRgb8}, &out), Status::kOk);
+      std::copy_n(&img_.pixels[(static_cast<std::size_t>(y + 200) * img_.width + 300) * 3], w * 3, &px[y * w * 3]);
+    return px;
+  };
+  const ChannelConfig cfg;
+  for (const int h : {48, 47}) {  // 61 x 48: a multiple of 4 pixels; 61 x 47: not
+    const int w = 61;
+    const std::vector<std::uint8_t> px = crop(w, h);
     const std::size_t plane = static_cast<std::size_t>(w) * h;
-    std::vector<float> luv(3 * plane), smooth(plane), scratch(plane);
+    std::vector<float> got(3 * plane), want(3 * plane);
+    float* planes[3] = {&got[0], &got[plane], &got[2 * plane]};
+    ChannelComputer::convert(ImageView{px.data(), w, h, w * 3, PixelFormat::kRgb8}, cfg, planes, nullptr, w);
     if ((w * h) % 4 == 0)
-      scalar::luv(crop.data(), w * 3, PixelLayout{}, w, h, &luv[0], &luv[plane], &luv[2 * plane], w);
+      scalar::luv(px.data(), w * 3, PixelLayout{}, w, h, &want[0], &want[plane], &want[2 * plane], w);
     else
-      scalar::luv_exact_division(crop.data(), w * 3, PixelLayout{}, w, h, &luv[0], &luv[plane], &luv[2 * plane], w);
-    const int cw = w / 4 * 4, chh = h / 4 * 4;  // chnsCompute crops to multiples of shrink first
-    for (int c = 0; c < 3; ++c) {
-      scalar::conv_tri(&luv[c * plane], w, smooth.data(), w, cw, chh, 1, scratch.data());
-      for (int cy = 0; cy < out.height; ++cy)
-        for (int cx = 0; cx < out.width; ++cx) {
-          double sum = 0;
-          for (int y = 0; y < 4; ++y)
-            for (int x = 0; x < 4; ++x) sum += smooth[(cy * 4 + y) * w + cx * 4 + x];
-          ASSERT_NEAR(out.at(c, cy, cx), sum / 16, 1e-6) << h << " " << c << " " << cy << "," << cx;
-        }
-    }
+      scalar::luv_exact_division(px.data(), w * 3, PixelLayout{}, w, h, &want[0], &want[plane], &want[2 * plane], w);
+    EXPECT_EQ(got, want) << h;
   }
-  // The two conversions really differ (so the check above can tell them apart).
-  const std::uint8_t px[3] = {200, 30, 90};
+  // compute() on 61 x 47: the colour channels of the 60 x 44 crop converted the approximate way.
+  const int w = 61, h = 47, cw = 60, ch = 44;
+  const std::vector<std::uint8_t> px = crop(w, h);
+  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, w, h));
+  Arena arena(buf.data(), buf.size());
+  ChannelComputer chn;
+  ASSERT_EQ(chn.init(cfg, w, h, arena), Status::kOk);
+  ChannelPlanes out;
+  ASSERT_EQ(chn.compute(ImageView{px.data(), w, h, w * 3, PixelFormat::kRgb8}, &out), Status::kOk);
+  const std::size_t plane = static_cast<std::size_t>(cw) * ch;
+  std::vector<float> luv(3 * plane), smooth(plane), scratch(plane);
+  scalar::luv(px.data(), w * 3, PixelLayout{}, cw, ch, &luv[0], &luv[plane], &luv[2 * plane], cw);
+  for (int c = 0; c < 3; ++c) {
+    scalar::conv_tri(&luv[c * plane], cw, smooth.data(), cw, cw, ch, 1, scratch.data());
+    for (int cy = 0; cy < out.height; ++cy)
+      for (int cx = 0; cx < out.width; ++cx) {
+        double sum = 0;
+        for (int y = 0; y < 4; ++y)
+          for (int x = 0; x < 4; ++x) sum += smooth[(cy * 4 + y) * cw + cx * 4 + x];
+        ASSERT_NEAR(out.at(c, cy, cx), sum / 16, 1e-6) << c << " " << cy << "," << cx;
+      }
+  }
+  // The two conversions really differ (so the checks above can tell them apart).
+  const std::uint8_t one[3] = {200, 30, 90};
   float l1, u1, v1, l2, u2, v2;
-  scalar::luv(px, 3, PixelLayout{}, 1, 1, &l1, &u1, &v1, 1);
-  scalar::luv_exact_division(px, 3, PixelLayout{}, 1, 1, &l2, &u2, &v2, 1);
+  scalar::luv(one, 3, PixelLayout{}, 1, 1, &l1, &u1, &v1, 1);
+  scalar::luv_exact_division(one, 3, PixelLayout{}, 1, 1, &l2, &u2, &v2, 1);
   EXPECT_EQ(l1, l2);
   EXPECT_NE(u1, u2);
 }

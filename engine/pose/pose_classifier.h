@@ -36,19 +36,23 @@ class PoseClassifier {
   // kBadBox for a box outside the frame or too small (see crop_resize.h); kBadImageSize,
   // kNullPointer, ... for a bad frame; kNotInitialised before init().
   Status classify(const ImageView& frame, const Box& box, PoseResult* out);
-  // The same from a feature vector already computed (dims() floats, L2-normalised).
+  // The SRC step alone on a feature vector already computed (dims() floats, L2-normalised);
+  // no mirror averaging (that needs the crop).
   Status classify_features(const float* features, PoseResult* out);
 
   int dims() const { return features_.dims(); }
 
  private:
   Status layout(const PoseModel& model, Arena& arena);
+  // SRC class scores of the feature vector in query_ (no label).
+  void score(float* scores);
 
   const PoseModel* model_ = nullptr;
   PoseFeatureExtractor features_;
   float* query_ = nullptr;    // dims
   float* reduced_ = nullptr;  // rank
   float* coeffs_ = nullptr;   // atoms
+  std::uint8_t* flipped_ = nullptr;  // 64x64 mirrored crop (mirror_average models)
   bool ready_ = false;
 };
 

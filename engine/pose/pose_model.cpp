@@ -33,6 +33,9 @@ Status PoseModel::open(const void* data, std::size_t size) {
       return reader_.fail("pose params: magnitude normalisation differs from the engine's");
     if (cfg.lbp && p->lbp_riu2 != 1) return reader_.fail("pose params: unknown LBP definition %u", p->lbp_riu2);
   }
+  if (p->mirror_average > 1) return reader_.fail("pose params: mirror_average flag %u", p->mirror_average);
+  for (std::uint32_t r : p->reserved)
+    if (r != 0) return reader_.fail("pose params: reserved fields must be zero");
   if (p->atoms == 0 || p->atoms > kPoseMaxAtoms) return reader_.fail("pose params: %u atoms", p->atoms);
   if (p->rank == 0 || p->rank > p->atoms || p->rank > p->dims)
     return reader_.fail("pose params: rank %u outside [1, min(atoms %u, dims %u)]", p->rank, p->atoms, p->dims);

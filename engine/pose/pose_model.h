@@ -7,7 +7,10 @@
 // The SRC coefficients of a query y (the L2-normalised feature vector) are a = B (C y):
 // B C is the pseudoinverse of the dictionary F (minimum-norm solution of F a = y), stored
 // factored as V_r S_r^-1 and U_r^T of F's SVD; with rank < min(dims, atoms) it is the
-// truncated (regularised) pseudoinverse. Class score = sum of a over the class / |a|_1.
+// truncated (regularised) pseudoinverse. Class score = sum of a over the class / |a|_1;
+// with mirror_average, the flipped crop is classified too and score_k is the mean of
+// score_k(crop) and score_mirror(k)(flipped crop) (the dictionary holds mirrored crops, so
+// this only enforces the left-right symmetry the model should have anyway).
 #pragma once
 
 #include <cstddef>
@@ -42,7 +45,8 @@ struct PoseModelParams {
   std::uint32_t lbp_riu2;       // 1: LBP channel is the riu2 code / 9 (P=8, R=1) as in channel_config.h
   float norm_const;             // gradient magnitude normalisation constant (0.005)
   std::uint32_t norm_radius;    // its triangle radius (5)
-  std::uint32_t reserved[4];
+  std::uint32_t mirror_average; // 1: also classify the flipped crop, average scores of mirrored classes
+  std::uint32_t reserved[3];
 };
 static_assert(sizeof(PoseModelParams) == 64, "params layout");
 

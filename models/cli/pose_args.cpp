@@ -35,6 +35,8 @@ void print_pose_options() {
       "  --lambda L         LASSO weight for the homotopy solver (default 0.01)\n"
       "  --max-active K     homotopy stops at K nonzeros (default 150)\n"
       "  --rank R           keep R singular values in the pseudoinverse, 0 = numerical rank (default 0)\n"
+      "  --jitter K         add K copies of every training crop with the box shifted/scaled a little\n"
+      "  --mirror-test      also classify the flipped crop and add the mirrored class scores\n"
       "  --center           subtract the training mean from every feature vector (stored in the blob)\n"
       "  --power P          signed power of every feature value first, e.g. 0.5 (default 1)\n"
       "  --no-lasso         pseudoinverse only\n"
@@ -101,6 +103,11 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
     } else if (opt == "--rank") {
       if (!value(&v)) return false;
       a->solver.pinv_rank = std::atoi(v);
+    } else if (opt == "--jitter") {
+      if (!value(&v)) return false;
+      a->data.jitter = std::max(0, std::atoi(v));
+    } else if (opt == "--mirror-test") {
+      a->solver.mirror_test = true;
     } else if (opt == "--center") {
       a->solver.center = true;
     } else if (opt == "--power") {

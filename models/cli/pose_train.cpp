@@ -29,6 +29,10 @@ int run_train_pose(int argc, char** argv) {
     print_pose_options();
     return args.help ? 0 : 2;
   }
+  if (args.solver.center || args.solver.power != 1.0f) {
+    std::fprintf(stderr, "train-pose: --center / --power are evaluation options; pose blobs (version 1) store neither\n");
+    return 2;
+  }
   const PoseFeatureSpec spec = args.features.empty() ? PoseFeatureSpec{PoseFeatureKind::kGreyGmHog, false}
                                                      : args.features.front();
   pose::PoseData data;
@@ -45,7 +49,7 @@ int run_train_pose(int argc, char** argv) {
   const std::vector<std::size_t> train = pose::training_pool(data, args.mix);
   const pose::Dictionary dict = pose::build_dictionary(features, data.labels, train);
   const pose::PinvFactors factors = pose::pseudoinverse_factors(dict, args.solver.pinv_rank);
-  if (!pose::write_pose_blob(args.out, spec, dict, factors, &error)) {
+  if (!pose::write_pose_blob(args.out, spec, dict, factors, args.solver.mirror_test, &error)) {
     std::fprintf(stderr, "train-pose: %s\n", error.c_str());
     return 1;
   }
@@ -53,7 +57,8 @@ int run_train_pose(int argc, char** argv) {
               pose_feature_dims(spec), dict.size());
   for (int k = 0; k < kPoseClassCount; ++k)
     std::printf("%s%s %d", k ? ", " : "", pose_class_name(k), dict.ranges[k + 1] - dict.ranges[k]);
-  std::printf("), rank %d, mix %s\n", factors.rank(), pose::mix_name(args.mix).c_str());
+  std::printf("), rank %d, mix %s%s\n", factors.rank(), pose::mix_name(args.mix).c_str(),
+              args.solver.mirror_test ? ", mirror-averaged" : "");
 
   // Reload through the engine and classify the test people from their images.
   std::ifstream in(args.out, std::ios::binary);

@@ -18,7 +18,7 @@ std::vector<float> row_major(const Eigen::MatrixXf& m) {
 }  // namespace
 
 std::vector<std::uint8_t> pose_blob_bytes(const PoseFeatureSpec& spec, const Dictionary& dict,
-                                          const PinvFactors& factors) {
+                                          const PinvFactors& factors, bool mirror_average) {
   PoseModelParams p{};
   const ChannelConfig cfg = pose_channel_config(spec.kind);
   p.feature_kind = static_cast<std::uint32_t>(spec.kind);
@@ -33,6 +33,7 @@ std::vector<std::uint8_t> pose_blob_bytes(const PoseFeatureSpec& spec, const Dic
   p.lbp_riu2 = 1;
   p.norm_const = cfg.norm_const;
   p.norm_radius = static_cast<std::uint32_t>(cfg.norm_radius);
+  p.mirror_average = mirror_average ? 1 : 0;
 
   std::vector<std::uint32_t> ranges(dict.ranges.begin(), dict.ranges.end());
   BlobWriter w(blob::kKindPoseClassifier);
@@ -44,8 +45,8 @@ std::vector<std::uint8_t> pose_blob_bytes(const PoseFeatureSpec& spec, const Dic
 }
 
 bool write_pose_blob(const std::string& path, const PoseFeatureSpec& spec, const Dictionary& dict,
-                     const PinvFactors& factors, std::string* error) {
-  const std::vector<std::uint8_t> bytes = pose_blob_bytes(spec, dict, factors);
+                     const PinvFactors& factors, bool mirror_average, std::string* error) {
+  const std::vector<std::uint8_t> bytes = pose_blob_bytes(spec, dict, factors, mirror_average);
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   if (!out) {

@@ -11,9 +11,10 @@
 
 namespace ubd::pose {
 
+// mirror_average: the engine also classifies the flipped crop (SolverOptions::mirror_test).
 std::vector<std::uint8_t> pose_blob_bytes(const PoseFeatureSpec& spec, const Dictionary& dict,
-                                          const PinvFactors& factors);
+                                          const PinvFactors& factors, bool mirror_average = false);
 bool write_pose_blob(const std::string& path, const PoseFeatureSpec& spec, const Dictionary& dict,
-                     const PinvFactors& factors, std::string* error);
+                     const PinvFactors& factors, bool mirror_average, std::string* error);
 
 }  // namespace ubd::pose

@@ -51,11 +51,33 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
     if (!read_tud_split(o.tud_root, TudSplit::kTest, o.tud_map, max_group(train) + 1, &test, error)) return false;
     data->test_name = "tud-test";
   }
+  // Jittered copies teach tolerance to how a box sits on the person (the sources place their
+  // squares slightly differently than a detector or an annotator would); same group.
+  std::mt19937 jitter_rng(7);
+  std::uniform_real_distribution<float> shift(-0.06f, 0.06f), scale(0.92f, 1.08f);
+  const std::size_t originals = train.size();
+  for (int copy = 0; copy < o.jitter; ++copy)
+    for (std::size_t i = 0; i < originals; ++i) {
+      PoseSample j = train[i];
+      const float side = j.box.w * scale(jitter_rng);
+      j.box = Box{j.box.x + (j.box.w - side) / 2 + shift(jitter_rng) * j.box.w,
+                  j.box.y + (j.box.h - side) / 2 + shift(jitter_rng) * j.box.h, side, side};
+      train.push_back(j);
+    }
+  const std::size_t n_train = train.size(), n_test = test.size();
   add_mirrors(&train);
+  add_mirrors(&test);
   data->samples = train;
-  for (const auto& s : test) {
-    data->test.push_back(data->samples.size());
-    data->samples.push_back(s);
+  data->mirror_of.assign(2 * (n_train + n_test), -1);
+  for (std::size_t i = 0; i < n_train; ++i) {
+    data->mirror_of[i] = static_cast<long>(i + n_train);
+    data->mirror_of[i + n_train] = static_cast<long>(i);
+  }
+  for (std::size_t i = 0; i < 2 * n_test; ++i) {
+    const std::size_t at = data->samples.size();
+    if (i < n_test) data->test.push_back(at);
+    data->mirror_of[at] = static_cast<long>(i < n_test ? at + n_test : at - n_test);
+    data->samples.push_back(test[i]);
   }
   data->labels.clear();
   for (const auto& s : data->samples) data->labels.push_back(s.label);
@@ -65,7 +87,10 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
 std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& mix,
                                        const std::vector<int>& excluded_groups) {
   const std::set<int> excluded(excluded_groups.begin(), excluded_groups.end());
-  const std::set<std::size_t> test(data.test.begin(), data.test.end());
+  // Test samples and their mirrors never train.
+  std::set<std::size_t> test(data.test.begin(), data.test.end());
+  for (std::size_t i : data.test)
+    if (data.mirror_of[i] >= 0) test.insert(static_cast<std::size_t>(data.mirror_of[i]));
   std::vector<std::vector<std::size_t>> by_class(kPoseClassCount);
   for (std::size_t i = 0; i < data.samples.size(); ++i) {
     const PoseSample& s = data.samples[i];
@@ -115,6 +140,9 @@ RunResult run_src(const Eigen::MatrixXf& raw, const PoseData& data, const std::v
   const Eigen::VectorXf mean = solver.center ? column_mean(raw, solver.power, train) : Eigen::VectorXf();
   std::vector<std::size_t> used = train;
   used.insert(used.end(), test.begin(), test.end());
+  const bool mirror = solver.mirror_test;
+  if (mirror)
+    for (std::size_t i : test) used.push_back(static_cast<std::size_t>(data.mirror_of[i]));
   Eigen::MatrixXf features = select_columns(raw, used);
   preprocess_columns(&features, solver.power, mean);
   std::vector<int> labels;
@@ -122,12 +150,34 @@ RunResult run_src(const Eigen::MatrixXf& raw, const PoseData& data, const std::v
   std::vector<std::size_t> train_cols(train.size()), test_cols(test.size());
   for (std::size_t j = 0; j < train.size(); ++j) train_cols[j] = j;
   for (std::size_t j = 0; j < test.size(); ++j) test_cols[j] = train.size() + j;
+  if (mirror)
+    for (std::size_t j = 0; j < test.size(); ++j) test_cols.push_back(train.size() + test.size() + j);
   const Dictionary dict = build_dictionary(features, labels, train_cols);
   const Eigen::MatrixXf queries = select_columns(features, test_cols);
   for (std::size_t i : test) r.truth.push_back(data.labels[i]);
   const PinvFactors f = pseudoinverse_factors(dict, solver.pinv_rank);
-  r.pinv = src_labels(dict, solve_pinv(f, queries));
-  if (solver.run_lasso) r.lasso = src_labels(dict, solve_lasso(dict, queries, solver.lasso, solver.threads));
+  const std::size_t q = test.size();
+  // With test-time mirroring, class k of the query and class mirror(k) of its flipped crop
+  // are the same evidence: their scores are added.
+  auto decide = [&](const Eigen::MatrixXf& coeffs) {
+    std::vector<int> labels_out(q);
+    for (std::size_t j = 0; j < q; ++j) {
+      SrcDecision d = src_decide(dict, coeffs.col(static_cast<Eigen::Index>(j)).data());
+      if (mirror) {
+        const SrcDecision m = src_decide(dict, coeffs.col(static_cast<Eigen::Index>(q + j)).data());
+        int best = 0;
+        for (int k = 0; k < kPoseClassCount; ++k) {
+          d.scores[k] += m.scores[mirrored_pose_class(k)];
+          if (d.scores[k] > d.scores[best]) best = k;
+        }
+        d.label = best;
+      }
+      labels_out[j] = d.label;
+    }
+    return labels_out;
+  };
+  r.pinv = decide(solve_pinv(f, queries));
+  if (solver.run_lasso) r.lasso = decide(solve_lasso(dict, queries, solver.lasso, solver.threads));
   r.atoms = dict.size();
   r.rank = f.rank();
   return r;

@@ -33,6 +33,8 @@ struct PoseData {
   std::vector<int> labels;
   std::vector<std::size_t> test;    // indices of the evaluation samples (never mirrored)
   std::string test_name;            // "pennfudan-dev" or "tud-test"
+  std::vector<long> mirror_of;      // index of each sample's mirror image (-1: none); test samples
+                                    // have theirs too, used only for test-time mirroring
 };
 
 struct DataOptions {
@@ -40,6 +42,7 @@ struct DataOptions {
   std::string tud_root;             // when set: train on TUD train+validate, test on TUD test
   TudClassMap tud_map = default_tud_class_map();
   int threads = 2;
+  int jitter = 0;  // extra training copies per crop with the box shifted (+-6%) and scaled (+-8%)
 };
 bool load_pose_data(const DataOptions& options, PoseData* data, std::string* error);
 
@@ -54,6 +57,7 @@ struct SolverOptions {
   float power = 1.0f;    // signed power applied to every feature first (0.5: square root)
   int pinv_rank = 0;  // 0: full numerical rank
   bool run_lasso = true;
+  bool mirror_test = false;  // also classify the flipped crop: score_k += score_mirror(k)(flipped)
   int threads = 2;
 };
 

@@ -37,7 +37,7 @@ struct Trained {
   std::vector<std::uint8_t> blob;
 };
 
-Trained train_random(const PoseFeatureSpec& spec, int atoms, int rank) {
+Trained train_random(const PoseFeatureSpec& spec, int atoms, int rank, bool mirror_average = false) {
   std::vector<std::uint8_t> buf(PoseFeatureExtractor::arena_bytes(spec));
   Arena arena(buf.data(), buf.size());
   PoseFeatureExtractor fx;
@@ -55,7 +55,7 @@ Trained train_random(const PoseFeatureSpec& spec, int atoms, int rank) {
   t.spec = spec;
   t.dict = pose::build_dictionary(f, labels, all);
   t.factors = pose::pseudoinverse_factors(t.dict, rank);
-  t.blob = pose::pose_blob_bytes(spec, t.dict, t.factors);
+  t.blob = pose::pose_blob_bytes(spec, t.dict, t.factors, mirror_average);
   return t;
 }
 
@@ -101,6 +101,32 @@ TEST(PoseClassifier, EngineMatchesOfflineSrcWithoutAllocation) {
     EXPECT_EQ(static_cast<int>(self.label), 3);
     EXPECT_NEAR(self.scores[3], 1.0f, 1e-2f);
   }
+}
+
+TEST(PoseClassifier, MirrorAveragedModelIsLeftRightSymmetric) {
+  // With mirror averaging, the mirrored scene must get exactly the mirrored scores.
+  const Trained t = train_random({PoseFeatureKind::kGreyGmHogLbp, false}, 32, 20, true);
+  PoseModel model;
+  ASSERT_EQ(model.open(t.blob.data(), t.blob.size()), Status::kOk) << model.error();
+  EXPECT_EQ(model.params().mirror_average, 1u);
+  std::vector<std::uint8_t> buf(PoseClassifier::arena_bytes(model));
+  Arena arena(buf.data(), buf.size());
+  PoseClassifier pose;
+  ASSERT_EQ(pose.init(model, arena), Status::kOk);
+  const Grey g = random_grey(160, 120, 21);
+  Grey m = g;
+  for (int y = 0; y < g.h; ++y)
+    for (int x = 0; x < g.w; ++x) m.px[y * g.w + x] = g.px[y * g.w + g.w - 1 - x];
+  const Box box{30.0f, 20.0f, 64.0f, 64.0f}, mbox{160.0f - 30.0f - 64.0f, 20.0f, 64.0f, 64.0f};
+  PoseResult a, b;
+  {
+    test::AllocationScope scope;
+    ASSERT_EQ(pose.classify(g.view(), box, &a), Status::kOk);
+    EXPECT_EQ(scope.allocations(), 0u);
+  }
+  ASSERT_EQ(pose.classify(m.view(), mbox, &b), Status::kOk);
+  for (int k = 0; k < kPoseClassCount; ++k) EXPECT_NEAR(a.scores[k], b.scores[mirrored_pose_class(k)], 1e-5f) << k;
+  EXPECT_EQ(mirrored_pose_class(static_cast<int>(a.label)), static_cast<int>(b.label));
 }
 
 TEST(PoseClassifier, BadBoxesAndMisuseAreErrors) {
@@ -170,6 +196,8 @@ TEST(PoseModel, RejectsWrongKindAndInconsistentSections) {
       {"atoms", [](PoseModelParams* p) { p->atoms = 17; }, "expansion"},
       {"shrink", [](PoseModelParams* p) { p->shrink = 8; }, "shrink"},
       {"norm", [](PoseModelParams* p) { p->norm_const = 0.01f; }, "normalisation"},
+      {"mirror flag", [](PoseModelParams* p) { p->mirror_average = 2; }, "mirror"},
+      {"reserved", [](PoseModelParams* p) { p->reserved[1] = 1; }, "reserved"},
   };
   for (const Case& c : cases) {
     const std::vector<std::uint8_t> b = with_params(t.blob, c.edit);

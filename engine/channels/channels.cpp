@@ -123,7 +123,7 @@ std::size_t ChannelComputer::arena_bytes(const ChannelConfig& config, int max_wi
 }
 
 std::size_t ChannelComputer::layout_bytes(const ChannelConfig& config, int max_width, int max_height, Input input) {
-  if (check_config(config) != Status::kOk || max_width <= 0 || max_height <= 0) return 0;
+  if (check_config(config) != Status::kOk || !frame_size_supported(max_width, max_height)) return 0;
   Arena measuring;
   measuring.allocate<Buffers>(1);
   Buffers scratch_layout;
@@ -139,7 +139,7 @@ Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max
                              Input input) {
   ready_ = false;
   if (const Status s = check_config(config); s != Status::kOk) return s;
-  if (max_width <= 0 || max_height <= 0) return Status::kBadImageSize;
+  if (!frame_size_supported(max_width, max_height)) return Status::kBadImageSize;
   if (arena.measuring()) return Status::kNullPointer;
   void* slot = arena.allocate<Buffers>(1);
   if (slot == nullptr) return Status::kArenaTooSmall;

@@ -38,7 +38,17 @@ class ChannelComputer {
   // only already converted images (compute_converted(), as the pyramid uses it).
   enum class Input { kFrames, kConvertedOnly };
 
-  // Bytes of arena (alignment slack included) for frames up to max_width x max_height.
+  // Largest frame the engine can be sized for: keeps every size computation far from
+  // overflow, also with a 32-bit size_t (armhf).
+  static constexpr int kMaxFrameSide = 1 << 14;
+  static constexpr long long kMaxFramePixels = 1LL << 24;
+  static bool frame_size_supported(int width, int height) {
+    return width > 0 && height > 0 && width <= kMaxFrameSide && height <= kMaxFrameSide &&
+           static_cast<long long>(width) * height <= kMaxFramePixels;
+  }
+
+  // Bytes of arena (alignment slack included) for frames up to max_width x max_height; 0 for a
+  // bad configuration or unsupported size.
   static std::size_t arena_bytes(const ChannelConfig& config, int max_width, int max_height);
   static std::size_t arena_bytes(const ChannelConfig& config, int max_width, int max_height, Input input);
   // Bytes init() takes from an arena that is already aligned (arena_bytes() minus the

@@ -40,6 +40,13 @@ int level_cells_bound(int pixels, int shrink, const PyramidConfig& p, int i) {
   return static_cast<int>(std::floor((pixels * s + shrink) / shrink)) + 1;
 }
 
+// The upsampled octaves (octave_up) must fit the channel computer's limits too.
+bool supported_size(const PyramidConfig& p, int max_w, int max_h) {
+  if (!ChannelComputer::frame_size_supported(max_w, max_h)) return false;
+  const long long up = 1LL << std::max(0, std::min(p.octave_up, kMaxOctaveUp));
+  return ChannelComputer::frame_size_supported(static_cast<int>(max_w * up + 64), static_cast<int>(max_h * up + 64));
+}
+
 float lambda_of(const PyramidConfig& p, ChannelKind kind) {
   switch (kind) {
     case ChannelKind::kColor: return p.lambda_color;
@@ -133,7 +140,7 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
 
 std::size_t Pyramid::arena_bytes(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width,
                                  int max_height) {
-  if (check_config(channels, pyramid) != Status::kOk || max_width <= 0 || max_height <= 0) return 0;
+  if (check_config(channels, pyramid) != Status::kOk || !supported_size(pyramid, max_width, max_height)) return 0;
   Arena measuring;
   measuring.allocate<Buffers>(1);
   Buffers layout;
@@ -151,7 +158,7 @@ Status Pyramid::init(const ChannelConfig& channels, const PyramidConfig& pyramid
   ready_ = false;
   level_count_ = 0;
   if (const Status s = check_config(channels, pyramid); s != Status::kOk) return s;
-  if (max_width <= 0 || max_height <= 0) return Status::kBadImageSize;
+  if (!supported_size(pyramid, max_width, max_height)) return Status::kBadImageSize;
   if (arena.measuring()) return Status::kNullPointer;
   void* slot = arena.allocate<Buffers>(1);
   if (slot == nullptr) return Status::kArenaTooSmall;

@@ -124,6 +124,10 @@ TEST(ChannelsInit, BadConfigAndArenaAreRejected) {
   bad.orient_bins = 0;
   EXPECT_EQ(chn.init(bad, 64, 48, a1), Status::kBadConfig);  // no channel at all
   EXPECT_EQ(chn.init(ChannelConfig{}, 0, 48, a1), Status::kBadImageSize);
+  EXPECT_EQ(chn.init(ChannelConfig{}, 1 << 15, 8, a1), Status::kBadImageSize);   // side limit
+  EXPECT_EQ(chn.init(ChannelConfig{}, 8000, 8000, a1), Status::kBadImageSize);   // pixel limit
+  EXPECT_EQ(ChannelComputer::arena_bytes(ChannelConfig{}, 8000, 8000), 0u);
+  EXPECT_EQ(Pyramid::arena_bytes(ChannelConfig{}, PyramidConfig{}, 100000, 100000), 0u);
   Arena measuring;
   EXPECT_EQ(chn.init(ChannelConfig{}, 64, 48, measuring), Status::kNullPointer);
   GuardedArena small(buf.size() / 2);

@@ -25,6 +25,7 @@
 #include "engine/channels/channels.h"
 #include "simd/channel_kernels.h"
 #include "simd/scalar/channel_scalar.h"
+#include "simd/isa.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -178,7 +179,18 @@ TEST_F(ChannelsGoldenSmall, FinalChannelsThroughChannelComputer) {
   EXPECT_LE(err_all, 1e-4f);
 }
 
-TEST(ChannelsGolden640x480, FinalChannelsWithin1e3) {
+// Runs a test body with one ISA forced (every ISA this binary and CPU have; others skip).
+class ChannelsGolden640x480 : public ::testing::TestWithParam<Isa> {
+ protected:
+  void SetUp() override {
+    saved_ = active_isa();
+    if (!force_isa(GetParam())) GTEST_SKIP() << isa_name(GetParam()) << " not available";
+  }
+  void TearDown() override { force_isa(saved_); }
+  Isa saved_ = Isa::Scalar;
+};
+
+TEST_P(ChannelsGolden640x480, FinalChannelsWithin1e3) {
   test::RgbImage img;
   ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
   ASSERT_EQ(img.width, 640);
@@ -211,6 +223,9 @@ TEST(ChannelsGolden640x480, FinalChannelsWithin1e3) {
   EXPECT_LE(worst, 1e-3f);  // the requirement
   EXPECT_LE(worst, 2e-4f);  // measured 7.9e-5: regression guard
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryIsa, ChannelsGolden640x480, ::testing::Values(Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon),
+                         [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isa_name(info.param)); });
 
 }  // namespace
 }  // namespace ubd

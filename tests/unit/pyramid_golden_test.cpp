@@ -16,6 +16,7 @@
 
 #include "engine/channels/pyramid.h"
 #include "engine/channels/pyramid_scales.h"
+#include "simd/isa.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -70,7 +71,18 @@ TEST(PyramidGolden, ScaleListMatchesToolbox) {
   }
 }
 
-TEST(PyramidGolden, LevelsSizesAndSumsMatchToolbox) {
+// Runs a test body with one ISA forced (every ISA this binary and CPU have; others skip).
+class PyramidGoldenPerIsa : public ::testing::TestWithParam<Isa> {
+ protected:
+  void SetUp() override {
+    saved_ = active_isa();
+    if (!force_isa(GetParam())) GTEST_SKIP() << isa_name(GetParam()) << " not available";
+  }
+  void TearDown() override { force_isa(saved_); }
+  Isa saved_ = Isa::Scalar;
+};
+
+TEST_P(PyramidGoldenPerIsa, LevelsSizesAndSumsMatchToolbox) {
   const std::vector<GoldenLevel> g = read_golden_levels();
   ASSERT_EQ(g.size(), 19u);
   test::RgbImage img;
@@ -103,6 +115,9 @@ TEST(PyramidGolden, LevelsSizesAndSumsMatchToolbox) {
   }
   std::printf("largest relative sum difference: exact %.2g, approximated %.2g\n", worst_exact, worst_approx);
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryIsa, PyramidGoldenPerIsa, ::testing::Values(Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon),
+                         [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isa_name(info.param)); });
 
 }  // namespace
 }  // namespace ubd

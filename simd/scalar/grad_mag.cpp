@@ -104,19 +104,33 @@ void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t s
       const float* mid = planes[c] + row + x0;
       const float* above = mid + up;
       const float* below = mid + down;
-      for (int i = 0; i < n; ++i) {
+      if (c == 0) {
+        for (int i = 0; i < n; ++i) {
+          const float gx = (mid[i + 1] - mid[i - 1]) * 0.5f;
+          const float gy = (below[i] - above[i]) * gy_scale;
+          best_gx[i] = gx;
+          best_gy[i] = gy;
+          best_m2[i] = gx * gx + gy * gy;
+        }
+        continue;
+      }
+      for (int i = 0; i < n; ++i) {  // later planes replace only when strictly stronger
         const float gx = (mid[i + 1] - mid[i - 1]) * 0.5f;
         const float gy = (below[i] - above[i]) * gy_scale;
         const float m2 = gx * gx + gy * gy;
-        const bool take = c == 0 || m2 > best_m2[i];
+        const bool take = m2 > best_m2[i];
         best_gx[i] = take ? gx : best_gx[i];
         best_gy[i] = take ? gy : best_gy[i];
         best_m2[i] = take ? m2 : best_m2[i];
       }
     }
-    for (int i = 0; i < n; ++i)
-      finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag_row + x0 + i,
-                   ori_row != nullptr ? ori_row + x0 + i : nullptr);
+    float* mag = mag_row + x0;
+    if (ori_row == nullptr) {
+      for (int i = 0; i < n; ++i) finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, nullptr);
+    } else {
+      float* ori = ori_row + x0;
+      for (int i = 0; i < n; ++i) finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, ori + i);
+    }
   }
   const int right_begin = inner_end > inner_begin ? inner_end : inner_begin;
   for (int x = right_begin > x_begin ? right_begin : x_begin; x < x_end; ++x)

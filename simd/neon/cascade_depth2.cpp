@@ -9,9 +9,12 @@ namespace {
 
 constexpr int kLanes = 4;
 
-inline bool any_lane(uint32x4_t m) {
-  const uint32x2_t folded = vorr_u32(vget_low_u32(m), vget_high_u32(m));
-  return (vget_lane_u32(folded, 0) | vget_lane_u32(folded, 1)) != 0;
+// Bit j set when lane j is all ones (lanes are all ones or all zeros); ARMv7 has no movemask.
+inline int lane_mask(uint32x4_t m) {
+  static const std::uint32_t kBits[4] = {1u, 2u, 4u, 8u};
+  const uint32x4_t bits = vandq_u32(m, vld1q_u32(kBits));
+  const uint32x2_t folded = vorr_u32(vget_low_u32(bits), vget_high_u32(bits));
+  return static_cast<int>(vget_lane_u32(folded, 0) | vget_lane_u32(folded, 1));
 }
 
 template <bool kContiguous>
@@ -23,9 +26,11 @@ inline float32x4_t load_feature(const float* p, std::ptrdiff_t step) {
   return vsetq_lane_f32(p[3 * step], v, 3);
 }
 
+// Lane j = window + j*step. Returns the survivors as a bit mask, their scores in `scores`.
+// A single lane left finishes on the scalar path (same additions).
 template <bool kContiguous>
-inline uint32x4_t four_windows(const CascadeDepth2Tree* trees, int tree_count, const float* window,
-                               std::ptrdiff_t step, float32x4_t* score) {
+inline int four_windows(const CascadeDepth2Tree* trees, int tree_count, const float* window, std::ptrdiff_t step,
+                        float* scores) {
   float32x4_t h = vdupq_n_f32(0.f);
   uint32x4_t alive = vdupq_n_u32(0xFFFFFFFFu);
   for (int t = 0; t < tree_count; ++t) {
@@ -43,29 +48,32 @@ inline uint32x4_t four_windows(const CascadeDepth2Tree* trees, int tree_count, c
     h = vbslq_f32(alive, next, h);
     // Continue while !(h <= stage threshold), NaN-exact like the scalar exit test.
     alive = vandq_u32(alive, vmvnq_u32(vcleq_f32(next, vdupq_n_f32(tree.stage_threshold))));
-    if (!any_lane(alive)) break;
+    const int mask = lane_mask(alive);
+    if (mask == 0) break;
+    if ((mask & (mask - 1)) == 0 && t + 1 < tree_count) {
+      vst1q_f32(scores, h);
+      const int lane = __builtin_ctz(static_cast<unsigned>(mask));
+      const bool passed =
+          scalar::cascade_depth2_resume(trees, t + 1, tree_count, window + lane * step, scores[lane], &scores[lane]);
+      return passed ? mask : 0;
+    }
   }
-  *score = h;
-  return alive;
+  vst1q_f32(scores, h);
+  return lane_mask(alive);
 }
 
 template <bool kContiguous>
 int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
   int found = 0;
   float scores[kLanes];
-  std::uint32_t mask[kLanes];
   for (int r = 0; r < grid.rows; ++r) {
     const float* row = grid.origin + r * grid.row_step;
     int c = 0;
     for (; c + kLanes <= grid.cols; c += kLanes) {
-      float32x4_t h;
-      const uint32x4_t alive =
-          four_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, grid.col_step, &h);
-      if (!any_lane(alive)) continue;
-      vst1q_f32(scores, h);
-      vst1q_u32(mask, alive);
+      const int mask = four_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, grid.col_step, scores);
+      if (mask == 0) continue;
       for (int j = 0; j < kLanes; ++j) {
-        if (mask[j] == 0) continue;
+        if (!(mask & (1 << j))) continue;
         if (found < capacity) hits[found] = CascadeHit{r, c + j, scores[j]};
         ++found;
       }

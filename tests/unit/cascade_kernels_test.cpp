@@ -3,6 +3,7 @@
 // and trees with awkward grid widths and both contiguous and strided windows.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -162,23 +163,31 @@ TEST(CascadeScalar, CapacityLimitsWritesNotTheCount) {
 
 TEST(CascadeIsa, EveryIsaMatchesScalarBitExactly) {
   int compared = 0;
+  std::size_t hits = 0, windows = 0;
   for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
     if (!isa_available(isa)) continue;
     ++compared;
     const CascadeKernels& k = cascade_kernels_for(isa);
     for (unsigned seed = 10; seed < 16; ++seed) {
-      const Scene s = make_scene(seed, 120, 0.1f + 0.05f * static_cast<float>(seed % 4));
+      const Scene s = make_scene(seed, 120, 0.02f * static_cast<float>(seed % 4));
       for (int col_step : {1, 2, 3}) {
         const int max_cols = (s.width - s.win_w) / col_step + 1;
         for (int cols : {1, 3, 4, 7, 8, 9, 15, 16, 17, max_cols}) {
           if (cols > max_cols) continue;
           const CascadeGrid g = grid_of(s, col_step, cols);
-          expect_same(run(k.depth2, s, g), run(scalar::cascade_depth2, s, g), isa_name(isa));
+          const std::vector<CascadeHit> reference = run(scalar::cascade_depth2, s, g);
+          expect_same(run(k.depth2, s, g), reference, isa_name(isa));
+          hits += reference.size();
+          windows += static_cast<std::size_t>(g.rows) * g.cols;
         }
       }
     }
   }
   if (compared == 0) GTEST_SKIP() << "no SIMD ISA compiled in / available: scalar only";
+  // The scenes must exercise both outcomes (and so lanes that die at different trees).
+  EXPECT_GT(hits, windows / 20) << hits << " of " << windows;
+  EXPECT_LT(hits, windows / 2) << hits << " of " << windows;
+  std::printf("[cascade] %zu of %zu random windows survive\n", hits, windows);
 }
 
 }  // namespace

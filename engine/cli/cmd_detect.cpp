@@ -32,7 +32,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--max-frames N] INPUT...\n"
     "  INPUT      an image file, a directory of images, a video file, or camera:N\n"
-    "  --model    detector blob (.ubm); default: the first <exe dir>/models/*.ubm\n"
+    "  --model    detector blob (.ubm); default: <exe dir>/models/default.ubm, else the first detector blob there\n"
     "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention)\n"
     "  --out      write annotated images (same name) / videos (<name>.avi) into DIR\n"
     "  --isa      force an instruction set: scalar, sse41, avx2, neon (default: best available)\n"

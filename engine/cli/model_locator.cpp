@@ -1,11 +1,28 @@
 #include "engine/cli/model_locator.h"
 
+#include "engine/blob/blob_format.h"
+
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <dirent.h>
 #include <unistd.h>
 #include <vector>
 
 namespace ubd::cli {
+namespace {
+
+// Reads just the blob header: is this a detector blob?
+bool is_detector_blob(const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return false;
+  blob::BlobHeader h{};
+  const bool read = std::fread(&h, sizeof h, 1, f) == 1;
+  std::fclose(f);
+  return read && std::memcmp(h.magic, blob::kMagic, sizeof h.magic) == 0 && h.model_kind == blob::kKindDetector;
+}
+
+}  // namespace
 
 std::string executable_dir() {
   char buf[4096];
@@ -26,12 +43,12 @@ std::string default_model_path(std::string* error) {
     }
     closedir(d);
   }
-  if (blobs.empty()) {
-    *error = "no model given and no *.ubm in " + dir + " (use --model BLOB)";
-    return "";
-  }
   std::sort(blobs.begin(), blobs.end());
-  return dir + "/" + blobs.front();
+  if (std::find(blobs.begin(), blobs.end(), "default.ubm") != blobs.end()) return dir + "/default.ubm";
+  for (const std::string& name : blobs)
+    if (is_detector_blob(dir + "/" + name)) return dir + "/" + name;
+  *error = "no model given and no detector *.ubm in " + dir + " (use --model BLOB)";
+  return "";
 }
 
 }  // namespace ubd::cli

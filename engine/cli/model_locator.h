@@ -1,5 +1,6 @@
-// Finds the default model of `ubd detect`: the first *.ubm (by name) in <exe dir>/models/,
-// where the build copies models/shipped/ and `install` puts them. No environment needed.
+// Finds the default model of `ubd detect` in <exe dir>/models/, where the build copies
+// models/shipped/ and `install` puts them (no environment needed): default.ubm when present,
+// else the first *.ubm by name whose header says it is a detector (pose blobs live there too).
 #pragma once
 
 #include <string>

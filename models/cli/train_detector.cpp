@@ -61,7 +61,8 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nseed " << c.seed << "\nthreads " << c.threads
     << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
     << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
-    << "\nleaf_offset " << r.leaf_offset << "\npositive_rejection " << r.positive_rejection
+    << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
+    << "\npositive_rejection " << r.positive_rejection
     << "\ntraining_positive_recall " << r.training_positive_recall << "\nsample_seconds " << r.sample_seconds
     << "\n";
   for (std::size_t i = 0; i < r.rounds.size(); ++i) {

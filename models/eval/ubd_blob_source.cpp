@@ -12,6 +12,7 @@
 namespace ubd::eval {
 namespace {
 constexpr int kSizeHeadroom = 8;
+constexpr int kEvalMaxCandidates = 1 << 18;
 }  // namespace
 
 bool run_blob_over_set(const std::string& blob_path, const std::vector<AnnotatedImage>& set,
@@ -41,9 +42,13 @@ bool run_blob_over_set(const std::string& blob_path, const std::vector<Annotated
   // Headroom: the pyramid rounds level sizes to multiples of shrink and can round a frame of
   // exactly the maximum size up past it (906 px wide -> 908), which it then refuses.
   max_w += kSizeHeadroom, max_h += kSizeHeadroom;
-  std::vector<std::uint8_t> arena(Detector::arena_bytes(model, max_w, max_h));
+  // The MR-FPPI curve wants every window that passes the cascade on large images with large
+  // people, more than the runtime's default candidate budget.
+  DetectorLimits limits;
+  limits.max_candidates = kEvalMaxCandidates;
+  std::vector<std::uint8_t> arena(Detector::arena_bytes(model, max_w, max_h, limits));
   Detector det;
-  Status s = det.init(model, max_w, max_h, arena.data(), arena.size());
+  Status s = det.init(model, max_w, max_h, arena.data(), arena.size(), limits);
   if (s != Status::kOk) {
     *error = std::string("detector init: ") + status_message(s);
     return false;

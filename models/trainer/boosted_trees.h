@@ -6,6 +6,7 @@
 // A split goes left when feature < threshold.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -26,16 +27,20 @@ inline int leaf_index(const Depth2Tree& t, const float* x) {
 
 struct BoostedModel {
   std::vector<Depth2Tree> trees;
-  float stage_threshold = -1.0f;  // the toolbox's constant soft-cascade threshold
+  // Reject once the running sum <= stage_thresholds[t] after tree t; empty = the toolbox's
+  // constant -1 (cascade_calibration.h fills it).
+  std::vector<float> stage_thresholds;
   int feature_count = 0;
 
+  float stage_threshold(std::size_t t) const { return t < stage_thresholds.size() ? stage_thresholds[t] : -1.0f; }
+
   // Running sum with early rejection; *rejected tells whether the cascade stopped early
-  // (then the returned value is the partial sum, <= stage_threshold).
+  // (then the returned value is the partial sum, <= that stage's threshold).
   float score(const float* x, bool* rejected = nullptr) const {
     float h = 0;
-    for (const auto& t : trees) {
-      h += t.leaf[leaf_index(t, x)];
-      if (h <= stage_threshold) {
+    for (std::size_t t = 0; t < trees.size(); ++t) {
+      h += trees[t].leaf[leaf_index(trees[t], x)];
+      if (h <= stage_threshold(t)) {
         if (rejected) *rejected = true;
         return h;
       }

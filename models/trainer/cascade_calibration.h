@@ -1,8 +1,13 @@
-// Soft-cascade calibration. The detector rejects a window as soon as its running score
-// <= the stage threshold (-1 at every stage, as the toolbox does). Early trees alone often
-// score a true upper body below -1, so a constant c is added to every leaf (the toolbox adds
-// a fixed cascCal = 0.005): here c is the smallest value (at least min_offset) for which at
-// most `max_rejection` of the training positives are rejected anywhere along the cascade.
+// Soft-cascade calibration: one rejection threshold per stage (tree).
+//
+// The detector rejects a window as soon as its running score <= the stage's threshold. The
+// toolbox uses -1 everywhere (plus a small constant added to every leaf); with that rule the
+// first trees alone reject true upper bodies whose early trees disagree. Here each stage t
+// gets  thr_t = min(-1, min over kept positives of h_t - margin),  where h_t is the running
+// score after tree t and the kept positives are all training positives except the fraction
+// `max_rejection` whose traces dip lowest. So the kept positives all survive, late stages
+// keep the toolbox's -1 (strong rejection, no drift of the scores), and early stages relax
+// only as far as the positives require.
 #pragma once
 
 #include <vector>
@@ -12,12 +17,13 @@
 namespace ubd::train {
 
 struct CalibrationResult {
-  float leaf_offset = 0;
-  double positive_rejection = 0;  // fraction of positives rejected after calibration
+  double positive_rejection = 0;  // fraction of the training positives rejected by the cascade
+  float lowest_threshold = 0;     // the most lenient stage threshold
+  int relaxed_stages = 0;         // stages below -1
 };
 
-// positives: sample-major rows of model.feature_count floats. Adds the offset to the model's leaves.
+// positives: sample-major rows of model.feature_count floats. Sets model->stage_thresholds.
 CalibrationResult calibrate_cascade(BoostedModel* model, const std::vector<float>& positives, double max_rejection,
-                                    float min_offset, int threads);
+                                    int threads);
 
 }  // namespace ubd::train

@@ -38,7 +38,9 @@ DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig
   p.min_w = pyr.min_w;
 
   const int cells = g.window_cells();
-  for (const auto& t : model.trees) {
+  for (std::size_t ti = 0; ti < model.trees.size(); ++ti) {
+    const Depth2Tree& t = model.trees[ti];
+    d.stage_thresholds.push_back(model.stage_threshold(ti));
     // Node order: 0 root, 1/2 its children, 3..6 the leaves LL, LR, RL, RR.
     const std::uint32_t children[kNodes] = {1, 3, 5, 0, 0, 0, 0};
     for (int n = 0; n < kNodes; ++n) {
@@ -56,7 +58,6 @@ DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig
         d.values.push_back(t.leaf[n - 3]);
       }
     }
-    d.stage_thresholds.push_back(model.stage_threshold);
   }
   return d;
 }

@@ -201,9 +201,9 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     rr.boost_seconds = stats.seconds;
     rr.first_error = stats.first_error;
     rr.last_error = stats.last_error;
-    const CalibrationResult cal =
-        calibrate_cascade(&model, xp, cfg.max_positive_rejection, cfg.min_leaf_offset, cfg.threads);
-    report->leaf_offset = cal.leaf_offset;
+    const CalibrationResult cal = calibrate_cascade(&model, xp, cfg.max_positive_rejection, cfg.threads);
+    report->lowest_stage_threshold = cal.lowest_threshold;
+    report->relaxed_stages = cal.relaxed_stages;
     report->positive_rejection = cal.positive_rejection;
 
     if (r + 1 < cfg.rounds.size()) {

@@ -29,7 +29,8 @@ struct RoundReport {
 struct TrainReport {
   int positive_images = 0, positives = 0, part_negatives = 0, random_negatives = 0, negative_images = 0;
   int features = 0;
-  float leaf_offset = 0;
+  float lowest_stage_threshold = -1;  // calibration: most lenient stage threshold
+  int relaxed_stages = 0;              // stages calibrated below -1
   double positive_rejection = 0;
   double training_positive_recall = 0;  // training positives scoring above the cascade
   double sample_seconds = 0, total_seconds = 0;

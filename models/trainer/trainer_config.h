@@ -35,10 +35,9 @@ struct TrainerConfig {
   int max_negatives = 25000;          // accumulated negatives kept (older ones subsampled)
   int min_positives = 100;            // refuse to train on fewer (after augmentation)
 
-  // Calibration: the per-tree offset added to every leaf so that at most this fraction of the
-  // training positives is rejected by the soft cascade (threshold -1 at every stage).
+  // Calibration: per-stage thresholds that reject at most this fraction of the training
+  // positives (cascade_calibration.h).
   double max_positive_rejection = 0.01;
-  float min_leaf_offset = 0.005f;  // the toolbox's cascCal
 
   std::uint64_t seed = 1;
   int threads = 2;

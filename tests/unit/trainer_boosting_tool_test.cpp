@@ -124,9 +124,11 @@ TEST(Calibration, KeepsTheRequestedShareOfPositives) {
   std::vector<float> pos;
   for (std::size_t i = 0; i < y.size(); ++i)
     if (y[i] > 0) pos.insert(pos.end(), x.begin() + i * kFeatures, x.begin() + (i + 1) * kFeatures);
-  const CalibrationResult c = calibrate_cascade(&m, pos, 0.02, 0.005f, 2);
-  EXPECT_GE(c.leaf_offset, 0.005f);
+  const CalibrationResult c = calibrate_cascade(&m, pos, 0.02, 2);
   EXPECT_LE(c.positive_rejection, 0.02);
+  ASSERT_EQ(m.stage_thresholds.size(), m.trees.size());
+  for (float t : m.stage_thresholds) EXPECT_LE(t, -1.0f);  // never stricter than the toolbox
+  EXPECT_EQ(c.lowest_threshold, *std::min_element(m.stage_thresholds.begin(), m.stage_thresholds.end()));
   // Counted independently through the cascade itself.
   int rejected = 0;
   const int n = static_cast<int>(pos.size() / kFeatures);
@@ -135,7 +137,7 @@ TEST(Calibration, KeepsTheRequestedShareOfPositives) {
     m.score(pos.data() + static_cast<std::size_t>(i) * kFeatures, &r);
     rejected += r;
   }
-  EXPECT_LE(rejected, static_cast<int>(0.02 * n) + 1);  // +1: float sums of the shifted leaves
+  EXPECT_LE(rejected, static_cast<int>(0.02 * n));
 }
 
 }  // namespace

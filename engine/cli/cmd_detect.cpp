@@ -221,10 +221,11 @@ bool DetectRun::run_input(const std::string& input) {
       total = std::min<std::size_t>(total, static_cast<std::size_t>(options_.max_frames));
     progress = std::make_unique<Progress>(base_name(input), total);
   }
+  const bool stream = source.kind() == SourceKind::kVideo || source.kind() == SourceKind::kCamera;
   Frame frame;
   long frames = 0;
   for (;;) {
-    if (frame.from_stream && options_.max_frames > 0 && frames >= options_.max_frames) break;
+    if (stream && options_.max_frames > 0 && frames >= options_.max_frames) break;
     const FrameSource::Next next = source.next(&frame);
     if (next == FrameSource::Next::kEnd) break;
     if (next == FrameSource::Next::kUnreadable) {

@@ -16,7 +16,7 @@ enum class SourceKind { kImage, kDirectory, kVideo, kCamera };
 struct Frame {
   cv::Mat bgr;        // 8-bit, 3 channels
   std::string name;   // image path, or the frame index of a video/camera as text
-  bool from_stream;   // video or camera (frame index names)
+  bool from_stream = false;  // video or camera (frame index names)
 };
 
 class FrameSource {

@@ -59,10 +59,11 @@ struct ChannelKernels {
                    int height, int radius, float* scratch);
   // Gradient magnitude and orientation of a stack of `plane_count` planes (gradMag of the
   // toolbox): Gx, Gy central differences / 2 inside, one-sided at the borders; each pixel
-  // takes the plane with the largest Gx^2 + Gy^2 (first plane wins ties). mag = sqrt(.),
-  // orientation in [0, pi) through grad_acos_table() (the toolbox's quantised acos).
-  // `ori` may be null (magnitude only). A flat pixel gets mag 1e-10 and orientation pi/2,
-  // as in the toolbox.
+  // takes the plane with the largest Gx^2 + Gy^2 (first plane wins ties). As the toolbox,
+  // with q = min(reference_rsqrt(Gx^2 + Gy^2), 1e10): mag = reference_rcp(q) and the
+  // orientation in [0, pi) is grad_acos_table()[(int)(Gx * q * 10000) with the sign of Gy
+  // xor-ed in]. `ori` may be null (magnitude only). A flat pixel gets mag 1e-10 and
+  // orientation pi/2.
   void (*grad_mag)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                    float* mag, float* ori, std::ptrdiff_t dst_stride);
   // mag = mag * reference_rcp(smooth + norm_const), element-wise, in place.

@@ -36,6 +36,10 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64|armv7|arm")
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# No implicit fused multiply-add anywhere: GCC contracts a*b+c by default on aarch64 (and in
+# the -mfma AVX2 files), which changes results in the last bits and breaks both the golden
+# match and the scalar-vs-SIMD equality. Kernels that want FMA use the intrinsic explicitly.
+add_compile_options(-ffp-contract=off)
 if(UBD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -28,6 +28,7 @@ constexpr const char* kUsage =
     "  --neg-per-image N    false positives mined per image and round (default 25)\n"
     "  --max-neg N          accumulated negatives kept (default 25000)\n"
     "  --no-part-neg        no torso/legs negatives from the positive crops\n"
+    "  --parts-per-crop N   person-part mistakes mined per positive crop and round (default 3, 0 = off)\n"
     "  --object PX --padded PX  window geometry (default 40 in 64)\n"
     "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
     "  --min-pos N          refuse fewer positive windows (default 100)\n"
@@ -68,7 +69,7 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
   for (std::size_t i = 0; i < r.rounds.size(); ++i) {
     const RoundReport& rr = r.rounds[i];
     o << "round " << i + 1 << " trees " << rr.trees << " negatives " << rr.negatives << " boost_s " << rr.boost_seconds
-      << " first_err " << rr.first_error << " last_err " << rr.last_error << " mined " << rr.mined << " mine_s "
+      << " first_err " << rr.first_error << " last_err " << rr.last_error << " mined " << rr.mined << " parts " << rr.mined_parts << " mine_s "
       << rr.mine_seconds << "\n";
   }
   o << "total_seconds " << r.total_seconds << "\n";
@@ -126,6 +127,7 @@ int run_train_detector(int argc, char** argv) {
     } else if (a == "--initial-neg") int_value(&cfg.initial_negatives);
     else if (a == "--neg-per-image") int_value(&cfg.negatives_per_image);
     else if (a == "--max-neg") int_value(&cfg.max_negatives);
+    else if (a == "--parts-per-crop") int_value(&cfg.parts_per_crop);
     else if (a == "--no-part-neg") cfg.person_part_negatives = false;
     else if (a == "--object") int_value(&cfg.geometry.object);
     else if (a == "--padded") int_value(&cfg.geometry.padded);

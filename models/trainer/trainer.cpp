@@ -13,15 +13,12 @@
 #include "models/trainer/parallel.h"
 #include "models/trainer/quantized_features.h"
 #include "models/trainer/training_windows.h"
-#include "engine/detect/detector.h"
+#include "models/trainer/hard_negative_mining.h"
 #include "platform/clock.h"
 
 namespace ubd::train {
 namespace {
 
-// Early models pass many windows on a busy image; the detector must hold them all before NMS.
-constexpr int kMiningMaxCandidates = 1 << 18;
-constexpr int kSizeHeadroom = 8;
 
 bool check_config(const TrainerConfig& c, std::string* error) {
   const WindowGeometry& g = c.geometry;
@@ -41,66 +38,6 @@ bool check_config(const TrainerConfig& c, std::string* error) {
 bool list_limited(const std::string& dir, int limit, std::vector<std::string>* out, std::string* error) {
   if (!list_images(dir, out, error)) return false;
   if (limit > 0 && static_cast<int>(out->size()) > limit) out->resize(static_cast<std::size_t>(limit));
-  return true;
-}
-
-// The current model's false positives on every negative image, found by the engine's own
-// Detector on the exported blob (so bootstrapping sees exactly what the runtime would
-// report): NMS as the blob says, the best `per_image` of each image.
-bool mine_false_positives(const std::vector<std::string>& images, int first_negative, const BoostedModel& model,
-                          const TrainerConfig& cfg, int max_w, int max_h, std::vector<WindowJob>* jobs,
-                          std::string* error) {
-  const std::vector<std::uint8_t> blob = build_detector_blob(export_detector(model, cfg.channels, cfg.geometry), error);
-  if (blob.empty()) return false;
-  DetectorModel dm;
-  if (dm.open(blob.data(), blob.size()) != Status::kOk) {
-    *error = std::string("mining: exported blob rejected: ") + dm.error();
-    return false;
-  }
-  const std::size_t n = images.size() - static_cast<std::size_t>(first_negative);
-  std::vector<std::vector<Detection>> found(n);
-  std::mutex m;
-  bool failed = false;
-  Progress progress("  mining false positives", n);
-  parallel_for(cfg.threads, n, [&](std::size_t b, std::size_t e, int) {
-    DetectorLimits limits;
-    limits.max_candidates = kMiningMaxCandidates;
-    std::vector<std::uint8_t> arena(Detector::arena_bytes(dm, max_w, max_h, limits));
-    Detector det;
-    std::string err;
-    Status s = det.init(dm, max_w, max_h, arena.data(), arena.size(), limits);
-    for (std::size_t i = b; i < e && s == Status::kOk && !failed; ++i) {
-      cv::Mat image;
-      if (!load_bgr(images[first_negative + i], &image, &err)) {
-        std::lock_guard<std::mutex> lock(m);
-        failed = true, *error = err;
-        return;
-      }
-      const ImageView view{image.data, image.cols, image.rows, static_cast<std::ptrdiff_t>(image.step[0]),
-                           PixelFormat::kBgr8};
-      Detections d;
-      s = det.detect(view, &d);
-      if (s == Status::kFrameTooSmall) {
-        s = Status::kOk;
-        continue;
-      }
-      if (s != Status::kOk) break;
-      const int keep = std::min(d.count, cfg.negatives_per_image);
-      found[i].assign(d.items, d.items + keep);
-      progress.tick();
-    }
-    if (s != Status::kOk) {
-      std::lock_guard<std::mutex> lock(m);
-      failed = true, *error = std::string("mining: detector failed: ") + status_message(s);
-    }
-  });
-  progress.done();
-  if (failed) return false;
-  for (std::size_t i = 0; i < n; ++i)
-    for (const auto& d : found[i]) {
-      const float side = 0.5f * (d.box.w + d.box.h);  // the model window is square
-      jobs->push_back(WindowJob{first_negative + static_cast<int>(i), Box{d.box.x, d.box.y, side, side}, 0.0, false});
-    }
   return true;
 }
 
@@ -149,15 +86,6 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
   if (cfg.person_part_negatives) person_part_jobs(pos, 0, &part_jobs);
   if (!random_negative_jobs(neg, first_negative, cfg.initial_negatives, cfg.seed, cfg.geometry, &neg_jobs, error))
     return false;
-  int max_w = cfg.geometry.padded, max_h = cfg.geometry.padded;
-  for (std::size_t i = 0; i < neg.size(); ++i) {
-    cv::Mat m;
-    if (!load_bgr(neg[i], &m, error)) return false;
-    max_w = std::max(max_w, m.cols), max_h = std::max(max_h, m.rows);
-  }
-  // Headroom: the pyramid rounds level sizes to multiples of shrink and can round a frame of
-  // exactly the maximum size up past it, which it then refuses.
-  max_w += kSizeHeadroom, max_h += kSizeHeadroom;
 
   const FeatureSetup setup{cfg.channels, detector_pyramid(cfg.geometry), cfg.geometry};
   const std::size_t nf = static_cast<std::size_t>(window_feature_count(setup));
@@ -209,12 +137,19 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     if (r + 1 < cfg.rounds.size()) {
       const double t0 = monotonic_ms();
       std::vector<WindowJob> mined;
-      if (!mine_false_positives(images, first_negative, model, cfg, max_w, max_h, &mined, error)) return false;
+      if (!mine_negative_images(images, first_negative, static_cast<int>(neg.size()), model, cfg,
+                                cfg.negatives_per_image, &mined, error))
+        return false;
+      rr.mined = static_cast<int>(mined.size());
+      if (cfg.parts_per_crop > 0) {
+        if (!mine_person_parts(images, 0, first_negative, model, cfg, cfg.parts_per_crop, &mined, error)) return false;
+        rr.mined_parts = static_cast<int>(mined.size()) - rr.mined;
+      }
       if (!compute_window_features(images, mined, setup, cfg.threads, "  mined windows", &xn, error)) return false;
       subsample_rows(&xn, nf, static_cast<std::size_t>(cfg.max_negatives), cfg.seed + r + 1);
-      rr.mined = static_cast<int>(mined.size());
       rr.mine_seconds = (monotonic_ms() - t0) / 1000.0;
-      std::fprintf(stderr, "  mined %d false positives (%zu negatives kept)\n", rr.mined, xn.size() / nf);
+      std::fprintf(stderr, "  mined %d false positives, %d person parts (%zu negatives kept)\n", rr.mined, rr.mined_parts,
+                   xn.size() / nf);
     }
     report->rounds.push_back(rr);
   }

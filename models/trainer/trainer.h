@@ -22,6 +22,7 @@ struct RoundReport {
   int trees = 0;
   int negatives = 0;      // negatives the round trained on
   int mined = 0;          // false positives added after it (0 for the last round)
+  int mined_parts = 0;    // person-part mistakes added after it
   double boost_seconds = 0, mine_seconds = 0;
   double first_error = 0, last_error = 0;
 };

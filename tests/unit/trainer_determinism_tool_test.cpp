@@ -48,6 +48,7 @@ TEST(TrainerDeterminism, SameSeedSameBytes) {
   EXPECT_EQ(r1.positives, 144);
   ASSERT_EQ(r1.rounds.size(), 2u);
   EXPECT_GT(r1.rounds[0].mined, 0) << "a 4-tree model must have false positives to mine";
+  EXPECT_GT(r1.rounds[0].mined_parts, 0) << "and person parts at the wrong place or scale";
 
   DetectorModel m;
   ASSERT_EQ(m.open(a.data(), a.size()), Status::kOk) << m.error();

@@ -1,0 +1,132 @@
+#include "models/trainer/hard_negative_mining.h"
+
+#include <algorithm>
+#include <mutex>
+
+#include <opencv2/imgproc.hpp>
+
+#include "engine/detect/detector.h"
+#include "models/common/progress.h"
+#include "models/eval/matching.h"
+#include "models/format/detector_blob.h"
+#include "models/trainer/detector_export.h"
+#include "models/trainer/image_folder.h"
+#include "models/trainer/parallel.h"
+#include "models/trainer/training_windows.h"
+
+namespace ubd::train {
+namespace {
+
+// Early models pass many windows on a busy image; the detector must hold them all before NMS.
+constexpr int kMaxCandidates = 1 << 18;
+// The pyramid rounds level sizes to multiples of shrink and can round a frame of exactly the
+// maximum size up past it, which it then refuses.
+constexpr int kSizeHeadroom = 8;
+const double kPartUpscales[] = {1.0, 2.0, 3.0};
+
+// Per image: `select` turns the detections (in original coordinates, all scans pooled, sorted
+// by score) into the windows to keep.
+using Selector = std::vector<Detection> (*)(const cv::Mat& image, std::vector<Detection> found, int per_image);
+
+bool mine(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
+          const TrainerConfig& cfg, int per_image, const double* upscales, int n_upscales, Selector select,
+          const char* label, std::vector<WindowJob>* jobs, std::string* error) {
+  const std::vector<std::uint8_t> blob = build_detector_blob(export_detector(model, cfg.channels, cfg.geometry), error);
+  if (blob.empty()) return false;
+  DetectorModel dm;
+  if (dm.open(blob.data(), blob.size()) != Status::kOk) {
+    *error = std::string("mining: exported blob rejected: ") + dm.error();
+    return false;
+  }
+  std::vector<cv::Mat> decoded(static_cast<std::size_t>(count));
+  int max_w = 1, max_h = 1;
+  for (int i = 0; i < count; ++i) {
+    if (!load_bgr(images[static_cast<std::size_t>(first + i)], &decoded[static_cast<std::size_t>(i)], error)) return false;
+    const double up = *std::max_element(upscales, upscales + n_upscales);
+    max_w = std::max(max_w, static_cast<int>(decoded[static_cast<std::size_t>(i)].cols * up + 1));
+    max_h = std::max(max_h, static_cast<int>(decoded[static_cast<std::size_t>(i)].rows * up + 1));
+  }
+  max_w += kSizeHeadroom, max_h += kSizeHeadroom;
+
+  std::vector<std::vector<Detection>> kept(static_cast<std::size_t>(count));
+  std::mutex m;
+  bool failed = false;
+  Progress progress(label, static_cast<std::size_t>(count));
+  parallel_for(cfg.threads, static_cast<std::size_t>(count), [&](std::size_t b, std::size_t e, int) {
+    DetectorLimits limits;
+    limits.max_candidates = kMaxCandidates;
+    std::vector<std::uint8_t> arena(Detector::arena_bytes(dm, max_w, max_h, limits));
+    Detector det;
+    Status s = det.init(dm, max_w, max_h, arena.data(), arena.size(), limits);
+    for (std::size_t i = b; i < e && s == Status::kOk && !failed; ++i) {
+      std::vector<Detection> found;
+      for (int u = 0; u < n_upscales && s == Status::kOk; ++u) {
+        cv::Mat img = decoded[i];
+        if (upscales[u] != 1.0) cv::resize(img, img, cv::Size(), upscales[u], upscales[u], cv::INTER_LINEAR);
+        const ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step[0]), PixelFormat::kBgr8};
+        Detections d;
+        s = det.detect(view, &d);
+        if (s == Status::kFrameTooSmall) {
+          s = Status::kOk;
+          continue;
+        }
+        for (int k = 0; s == Status::kOk && k < d.count; ++k) {
+          Detection x = d.items[k];
+          const float inv = static_cast<float>(1.0 / upscales[u]);
+          x.box = Box{x.box.x * inv, x.box.y * inv, x.box.w * inv, x.box.h * inv};
+          found.push_back(x);
+        }
+      }
+      if (s != Status::kOk) break;
+      std::stable_sort(found.begin(), found.end(), [](const Detection& a, const Detection& c) { return a.score > c.score; });
+      kept[i] = select(decoded[i], std::move(found), per_image);
+      progress.tick();
+    }
+    if (s != Status::kOk) {
+      std::lock_guard<std::mutex> lock(m);
+      failed = true, *error = std::string("mining: detector failed: ") + status_message(s);
+    }
+  });
+  progress.done();
+  if (failed) return false;
+  for (int i = 0; i < count; ++i)
+    for (const auto& d : kept[static_cast<std::size_t>(i)]) {
+      const float side = 0.5f * (d.box.w + d.box.h);  // the model window is square
+      jobs->push_back(WindowJob{first + i, Box{d.box.x, d.box.y, side, side}, 0.0, false});
+    }
+  return true;
+}
+
+std::vector<Detection> best_of_image(const cv::Mat&, std::vector<Detection> found, int per_image) {
+  if (static_cast<int>(found.size()) > per_image) found.resize(static_cast<std::size_t>(per_image));
+  return found;
+}
+
+std::vector<Detection> wrong_part_of_person(const cv::Mat& image, std::vector<Detection> found, int per_image) {
+  const Box truth = inria_upper_body(image.cols, image.rows);
+  std::vector<Detection> out;
+  for (const auto& d : found) {
+    if (eval::intersection_over_union(d.box, truth) >= kPartMaxIou) continue;
+    out.push_back(d);
+    if (static_cast<int>(out.size()) >= per_image) break;
+  }
+  return out;
+}
+
+}  // namespace
+
+bool mine_negative_images(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
+                          const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error) {
+  const double one = 1.0;
+  return mine(images, first, count, model, cfg, per_image, &one, 1, best_of_image, "  mining false positives", jobs,
+              error);
+}
+
+bool mine_person_parts(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
+                       const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error) {
+  return mine(images, first, count, model, cfg, per_image, kPartUpscales,
+              static_cast<int>(sizeof kPartUpscales / sizeof kPartUpscales[0]), wrong_part_of_person,
+              "  mining person parts", jobs, error);
+}
+
+}  // namespace ubd::train

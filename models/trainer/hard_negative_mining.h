@@ -1,0 +1,28 @@
+// Bootstrapping: the current model's mistakes, found by the engine's own Detector on the
+// exported blob (so training sees exactly what the runtime reports, NMS included).
+//  - false positives on the person-free images: the best `per_image` of each image;
+//  - person-part mistakes on the positive crops, each also scanned upscaled 2x and 3x so
+//    that heads, necks, torsos and legs appear at the object size: detections whose IoU with
+//    the crop's upper-body square is below kPartMaxIou are wrong in position or scale (PASCAL
+//    counts them as false positives), the best `per_image` of each crop are kept. Person-free
+//    negatives never contain these, and on street images they are the strongest false alarms.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/trainer/boosted_trees.h"
+#include "models/trainer/trainer_config.h"
+#include "models/trainer/window_jobs.h"
+
+namespace ubd::train {
+
+constexpr double kPartMaxIou = 0.4;
+
+// images[first, first + count) are scanned; jobs refer to indices in `images`.
+bool mine_negative_images(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
+                          const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error);
+bool mine_person_parts(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
+                       const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error);
+
+}  // namespace ubd::train

@@ -19,6 +19,11 @@ std::size_t max_level_cells(const detector_blob::DetectorParams& p, int max_w, i
 
 // Window grid extent along one axis of a level with `cells` cells (the toolbox's
 // ceil((cells*shrink - window + 1) / stride)); 0 when the window does not fit.
+// The pyramid rounds each level to a multiple of shrink and nudges scales, so a level of a
+// frame of exactly the maximum size can be up to shrink/2 pixels larger than it (906 -> 908).
+// The pyramid is therefore sized this much beyond the caller's maximum, which detect() enforces.
+int pyramid_headroom(const detector_blob::DetectorParams& p) { return p.shrink; }
+
 int windows_along(int cells, int shrink, int window, int stride) {
   const int room = cells * shrink - window + 1;
   return room <= 0 ? 0 : (room + stride - 1) / stride;
@@ -29,8 +34,9 @@ int windows_along(int cells, int shrink, int window, int stride) {
 std::size_t Detector::arena_bytes(const DetectorModel& model, int max_width, int max_height,
                                   const DetectorLimits& limits) {
   if (!model.valid() || max_width <= 0 || max_height <= 0 || limits.max_candidates <= 0) return 0;
+  const int room = pyramid_headroom(model.params());
   const std::size_t pyramid_bytes =
-      Pyramid::arena_bytes(model.channel_config(), model.pyramid_config(), max_width, max_height);
+      Pyramid::arena_bytes(model.channel_config(), model.pyramid_config(), max_width + room, max_height + room);
   if (pyramid_bytes == 0) return 0;
   // Our own blocks, laid out by the same code init() runs, on a measuring arena.
   Detector probe;
@@ -52,7 +58,7 @@ void Detector::layout_own(Arena& arena) {
     depth2_trees_ = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
   else
     node_offsets_ = arena.allocate<std::uint32_t>(nodes);
-  const std::size_t cells = max_level_cells(p, max_width_, max_height_);
+  const std::size_t cells = max_level_cells(p, max_width_ + pyramid_headroom(p), max_height_ + pyramid_headroom(p));
   hit_capacity_ = cells > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
                                                                                      : static_cast<int>(cells);
   hits_ = arena.allocate<CascadeHit>(static_cast<std::size_t>(hit_capacity_));
@@ -73,7 +79,9 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   limits_ = limits;
   max_width_ = max_width;
   max_height_ = max_height;
-  const Status s = pyramid_.init(model.channel_config(), model.pyramid_config(), max_width, max_height, arena);
+  const int room = pyramid_headroom(model.params());
+  const Status s =
+      pyramid_.init(model.channel_config(), model.pyramid_config(), max_width + room, max_height + room, arena);
   if (s != Status::kOk) return s;
   layout_own(arena);
   if (arena.exhausted()) return Status::kArenaTooSmall;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "engine/blob/crc32.h"
@@ -79,6 +80,22 @@ TEST_F(DetectorApi, DetectNeverAllocates) {
     d.detect(tiny, &found);
     EXPECT_EQ(scope.allocations(), 0u) << isa_name(isa);
     EXPECT_EQ(count, 4);
+  }
+}
+
+TEST_F(DetectorApi, FramesOfExactlyTheMaximumSizeAreAccepted) {
+  // 569 x 430: the scale-1 level is nudged up (to 572 x 432 pixels), past the maximum frame.
+  for (const auto& size : {std::pair<int, int>{569, 430}, {906, 438}, {463, 341}}) {
+    test::RgbImage big;
+    ASSERT_TRUE(test::read_ppm(test::data_path("golden/crop001501.ppm"), &big));
+    ImageView v = big.view();
+    v.width = size.first;
+    v.height = size.second;
+    std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, v.width, v.height));
+    Detector d;
+    ASSERT_EQ(d.init(model_, v.width, v.height, buffer.data(), buffer.size()), Status::kOk);
+    Detections found;
+    EXPECT_EQ(d.detect(v, &found), Status::kOk) << v.width << "x" << v.height;
   }
 }
 

@@ -97,6 +97,21 @@ TEST_F(DetectorApi, FramesOfExactlyTheMaximumSizeAreAccepted) {
     Detections found;
     EXPECT_EQ(d.detect(v, &found), Status::kOk) << v.width << "x" << v.height;
   }
+  // And a sweep of awkward sizes, each the detector's maximum.
+  test::RgbImage big;
+  ASSERT_TRUE(test::read_ppm(test::data_path("golden/crop001501.ppm"), &big));
+  for (int w = 101; w <= 700; w += 53) {
+    for (int h = 101; h <= 480; h += 47) {
+      ImageView v = big.view();
+      v.width = w;
+      v.height = h;
+      std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, w, h));
+      Detector d;
+      ASSERT_EQ(d.init(model_, w, h, buffer.data(), buffer.size()), Status::kOk);
+      Detections found;
+      EXPECT_EQ(d.detect(v, &found), Status::kOk) << w << "x" << h;
+    }
+  }
 }
 
 TEST_F(DetectorApi, BadInputGetsAStatusNotACrash) {

@@ -1,18 +1,20 @@
 // Every compiled-in ISA's channel kernels against the scalar reference (the specification,
 // simd/scalar/), on random inputs of awkward sizes and on the real images of tests/golden.
 //
-// Equality: every kernel is asserted BIT-EXACT (float bit patterns compared). The vector
-// kernels keep the scalar operation order (separate multiply and add, with compiler
-// contraction into FMA switched off in the kernel files as in the scalar ones), reproduce the
-// reference's rcp/rsqrt from the same tables (no hardware rcpps/vrecpe), and accumulate
-// histograms, block sums and resampling taps in the scalar order.
-// Exception that is out of scope: armv7 NEON flushes denormals to zero, the scalar VFP code
-// does not; the inputs here (like real channel data) contain no denormals.
+// Equality: every kernel is asserted BIT-EXACT (float bit patterns compared); no kernel
+// needs a tolerance. The vector kernels keep the scalar operation order (separate
+// multiply and add, compiler contraction into FMA switched off in the kernel files as in
+// the scalar ones), reproduce the reference's rcp/rsqrt with the same values (table
+// lookups, or rcpps/rsqrtps where a run-time check found them equal: both modes are
+// tested on x86), and accumulate histograms, block sums and resampling taps in the scalar
+// order.
+// Out of scope: ARMv7 NEON flushes denormals to zero, the scalar VFP code does not; the
+// inputs here (like real channel data) produce no denormal intermediates.
 //
 // Every output is written into a plane whose stride exceeds its width and whose rows start
 // off any vector alignment; the padding holds a sentinel that must survive (no kernel
 // writes outside its rows). A last test prints per-kernel timings (medians at 640x480) of
-// every ISA against scalar in the same run.
+// every ISA against scalar in the same run (meaningless under qemu).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -8,8 +8,10 @@
 // lookups, or rcpps/rsqrtps where a run-time check found them equal: both modes are
 // tested on x86), and accumulate histograms, block sums and resampling taps in the scalar
 // order.
-// Out of scope: ARMv7 NEON flushes denormals to zero, the scalar VFP code does not; the
-// inputs here (like real channel data) produce no denormal intermediates.
+// Out of scope: ARMv7 NEON flushes denormals to zero, the scalar VFP code does not, so the
+// two could differ where an intermediate is denormal (< 1.2e-38). Real channel data never
+// gets there; the tiny-gradient test below does, and passes because such lanes end in the
+// same clamped 1/|G| either way.
 //
 // Every output is written into a plane whose stride exceeds its width and whose rows start
 // off any vector alignment; the padding holds a sentinel that must survive (no kernel

@@ -37,7 +37,12 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
     int x = 0;
     if (width >= 10) {
       scalar::grad_mag_span(planes, plane_count, src_stride, width, height, y, 0, 1, mag_row, ori_row);
-      for (x = 1; x + 8 <= width - 1; x += 8) {
+      // Interior pixels [1, width - 1) in vectors of 8; the last vector is moved back to end
+      // at width - 1 (it recomputes up to 7 pixels, with the same result), so only the
+      // border pixel is left to the scalar span.
+      const int last = width - 1 - 8;
+      for (x = 1; x <= last + 7; x += 8) {
+        if (x > last) x = last;
         __m256 best_gx = _mm256_setzero_ps(), best_gy = best_gx, best_m2 = best_gx;
         for (int c = 0; c < plane_count; ++c) {
           const float* p = planes[c] + row + x;
@@ -67,6 +72,7 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
           _mm256_storeu_ps(ori_row + x, _mm256_i32gather_ps(acos_table, index, 4));
         }
       }
+      x = width - 1;
     }
     scalar::grad_mag_span(planes, plane_count, src_stride, width, height, y, x, width, mag_row, ori_row);
   }

@@ -49,7 +49,11 @@ void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, fl
     int x = 0;
     if (width >= 10) {
       scalar::lbp_span(gray, src_stride, width, height, y, 0, 1, out);
-      for (x = 1; x + 8 <= width - 1; x += 8) {
+      // Interior pixels [1, width - 1) in vectors of 8; the last vector is moved back to end
+      // at width - 1 (recomputing up to 7 pixels, identically): only the border is scalar.
+      const int last = width - 1 - 8;
+      for (x = 1; x <= last + 7; x += 8) {
+        if (x > last) x = last;
         const __m256 c = _mm256_loadu_ps(mid + x);
         const __m256 nb[8] = {_mm256_loadu_ps(mid + x + 1), _mm256_loadu_ps(up + x + 1), _mm256_loadu_ps(up + x),
                               _mm256_loadu_ps(up + x - 1),  _mm256_loadu_ps(mid + x - 1), _mm256_loadu_ps(down + x - 1),
@@ -61,6 +65,7 @@ void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, fl
         }
         _mm256_storeu_ps(out + x, _mm256_i32gather_ps(table, pattern, 4));
       }
+      x = width - 1;
     }
     scalar::lbp_span(gray, src_stride, width, height, y, x, width, out);
   }

@@ -251,7 +251,8 @@ int run_classify(int argc, char** argv) {
     }
     if (s != Status::kOk) {
       ++failures;
-      std::fprintf(stderr, "classify: %s row %zu: %s\n", r.image.c_str(), i + 2, status_message(s));
+      std::fprintf(stderr, "classify: %s row %zu: %s\n", r.image.c_str(), i + 2,
+                   img.empty() ? "cannot decode image" : status_message(s));
     }
     json << (i + 1 < rows.size() ? ",\n" : "\n");
   }

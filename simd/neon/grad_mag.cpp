@@ -38,7 +38,11 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
     int x = 0;
     if (width >= 6) {
       scalar::grad_mag_span(planes, plane_count, src_stride, width, height, y, 0, 1, mag_row, ori_row);
-      for (x = 1; x + 4 <= width - 1; x += 4) {
+      // Interior pixels [1, width - 1) in vectors of 4; the last vector is moved back to end
+      // at width - 1 (recomputing up to 3 pixels, identically): only the border is scalar.
+      const int last = width - 1 - 4;
+      for (x = 1; x <= last + 3; x += 4) {
+        if (x > last) x = last;
         float32x4_t best_gx = vdupq_n_f32(0), best_gy = best_gx, best_m2 = best_gx;
         for (int c = 0; c < plane_count; ++c) {
           const float* p = planes[c] + row + x;
@@ -69,6 +73,7 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
           vst1q_f32(ori_row + x, lookup4(acos_table, index));
         }
       }
+      x = width - 1;
     }
     scalar::grad_mag_span(planes, plane_count, src_stride, width, height, y, x, width, mag_row, ori_row);
   }

@@ -50,7 +50,11 @@ void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, fl
     int x = 0;
     if (width >= 6) {
       scalar::lbp_span(gray, src_stride, width, height, y, 0, 1, out);
-      for (x = 1; x + 4 <= width - 1; x += 4) {
+      // Interior pixels [1, width - 1) in vectors of 4; the last vector is moved back to end
+      // at width - 1 (recomputing up to 3 pixels, identically): only the border is scalar.
+      const int last = width - 1 - 4;
+      for (x = 1; x <= last + 3; x += 4) {
+        if (x > last) x = last;
         const float32x4_t c = vld1q_f32(mid + x);
         const float32x4_t nb[8] = {vld1q_f32(mid + x + 1), vld1q_f32(up + x + 1), vld1q_f32(up + x),
                                    vld1q_f32(up + x - 1),  vld1q_f32(mid + x - 1), vld1q_f32(down + x - 1),
@@ -60,6 +64,7 @@ void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, fl
           pattern = vorrq_u32(pattern, vandq_u32(vcgeq_f32(nb[p], c), vdupq_n_u32(1u << p)));
         vst1q_f32(out + x, lookup4(table, vreinterpretq_s32_u32(pattern)));
       }
+      x = width - 1;
     }
     scalar::lbp_span(gray, src_stride, width, height, y, x, width, out);
   }

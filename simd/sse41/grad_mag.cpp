@@ -37,7 +37,11 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
     int x = 0;
     if (width >= 6) {
       scalar::grad_mag_span(planes, plane_count, src_stride, width, height, y, 0, 1, mag_row, ori_row);
-      for (x = 1; x + 4 <= width - 1; x += 4) {
+      // Interior pixels [1, width - 1) in vectors of 4; the last vector is moved back to end
+      // at width - 1 (recomputing up to 3 pixels, identically): only the border is scalar.
+      const int last = width - 1 - 4;
+      for (x = 1; x <= last + 3; x += 4) {
+        if (x > last) x = last;
         __m128 best_gx = _mm_setzero_ps(), best_gy = best_gx, best_m2 = best_gx;
         for (int c = 0; c < plane_count; ++c) {
           const float* p = planes[c] + row + x;
@@ -67,6 +71,7 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
           _mm_storeu_ps(ori_row + x, lookup4(acos_table, index));
         }
       }
+      x = width - 1;
     }
     scalar::grad_mag_span(planes, plane_count, src_stride, width, height, y, x, width, mag_row, ori_row);
   }

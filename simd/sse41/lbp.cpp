@@ -50,7 +50,11 @@ void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, fl
     int x = 0;
     if (width >= 6) {
       scalar::lbp_span(gray, src_stride, width, height, y, 0, 1, out);
-      for (x = 1; x + 4 <= width - 1; x += 4) {
+      // Interior pixels [1, width - 1) in vectors of 4; the last vector is moved back to end
+      // at width - 1 (recomputing up to 3 pixels, identically): only the border is scalar.
+      const int last = width - 1 - 4;
+      for (x = 1; x <= last + 3; x += 4) {
+        if (x > last) x = last;
         const __m128 c = _mm_loadu_ps(mid + x);
         const __m128 nb[8] = {_mm_loadu_ps(mid + x + 1), _mm_loadu_ps(up + x + 1), _mm_loadu_ps(up + x),
                               _mm_loadu_ps(up + x - 1),  _mm_loadu_ps(mid + x - 1), _mm_loadu_ps(down + x - 1),
@@ -62,6 +66,7 @@ void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, fl
         }
         _mm_storeu_ps(out + x, lookup4(table, pattern));
       }
+      x = width - 1;
     }
     scalar::lbp_span(gray, src_stride, width, height, y, x, width, out);
   }

@@ -8,6 +8,7 @@
 // Without colour channels the gradients are taken on the smoothed grey plane.
 #include "engine/channels/channels.h"
 
+#include <algorithm>
 #include <new>
 
 #include "simd/channel_kernels.h"
@@ -50,16 +51,18 @@ float block_mean_multiplier(int shrink) {
 }  // namespace
 
 struct ChannelComputer::Buffers {
-  std::ptrdiff_t stride = 0;  // floats per row of every full-resolution plane
-  float* colour[3] = {nullptr, nullptr, nullptr};  // converted frame (Input::kFrames)
-  float* gray = nullptr;                           // converted grey plane (Input::kFrames)
+  std::ptrdiff_t stride = 0;  // floats per row of every plane below
+  float* colour[3] = {nullptr, nullptr, nullptr};  // converted frame (Input::kFrames), whole frame
+  float* gray = nullptr;                           // converted grey plane (Input::kFrames), whole frame
+  // The rest holds one horizontal strip at a time (window_rows rows), see StripRows below.
+  int window_rows = 0;
   float* smooth[3] = {nullptr, nullptr, nullptr};  // pre-smoothed gradient input
   float* mag = nullptr;
   float* ori = nullptr;
   float* norm = nullptr;     // triangle-filtered magnitude
   float* lbp = nullptr;
   float* scratch = nullptr;  // conv_tri's row pass
-  float* out = nullptr;      // aggregated channels
+  float* out = nullptr;      // aggregated channels, whole frame
 };
 
 namespace {
@@ -67,6 +70,40 @@ namespace {
 int smoothed_planes(const ChannelConfig& c) {
   const bool gradients = c.grad_mag || c.orient_bins > 0;
   return c.color_channels() > 0 ? c.color_channels() : (gradients ? 1 : 0);
+}
+
+// Output rows per strip (before rounding to a multiple of shrink). The full-resolution
+// stages (pre-smoothing, gradients, normalisation, histograms, LBP) run one strip of rows
+// at a time so that their planes are strip-sized and stay in cache; each stage recomputes
+// the few halo rows its successor's filter reaches into (the strips are independent).
+constexpr int kStripRows = 64;
+
+// Halo rows above/below a strip's output that each stage must produce correctly.
+struct Halos {
+  int mag = 0;     // rows of raw magnitude the normalisation filter reads
+  int smooth = 0;  // rows of smoothed input the gradients read
+  int colour = 0;  // rows of converted input the pre-smoothing reads
+};
+
+Halos halos_of(const ChannelConfig& c) {
+  const bool gradients = c.grad_mag || c.orient_bins > 0;
+  Halos h;
+  h.mag = gradients ? c.norm_radius : 0;
+  h.smooth = gradients ? h.mag + 1 : 0;
+  h.colour = h.smooth + c.pre_smooth_radius;
+  return h;
+}
+
+int strip_rows(const ChannelConfig& c) { return (kStripRows + c.shrink - 1) / c.shrink * c.shrink; }
+
+// Rows [begin, end) of the frame one stage works on for a strip: the strip widened by a
+// halo, clipped to the frame (where the kernel's own border rule is the frame's).
+struct RowSpan {
+  int begin = 0, end = 0;
+  int rows() const { return end - begin; }
+};
+RowSpan widen(int begin, int end, int halo, int height) {
+  return RowSpan{begin - halo > 0 ? begin - halo : 0, end + halo < height ? end + halo : height};
 }
 }  // namespace
 
@@ -81,17 +118,22 @@ void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Inpu
     for (int i = 0; i < c.color_channels(); ++i) b->colour[i] = arena.allocate<float>(plane);
     if (gray_plane) b->gray = arena.allocate<float>(plane);
   }
+  // Strip planes: the widest window any stage of one strip covers (the pre-smoothing's).
+  const int strip = strip_rows(c);
+  const int window = std::min(max_h, strip + 2 * std::max(halos_of(c).colour, 1));
+  b->window_rows = window;
+  const std::size_t strip_plane = static_cast<std::size_t>(b->stride) * static_cast<std::size_t>(window);
   const int smoothed = c.pre_smooth_radius > 0 ? smoothed_planes(c) : 0;
-  for (int i = 0; i < smoothed; ++i) b->smooth[i] = arena.allocate<float>(plane);
+  for (int i = 0; i < smoothed; ++i) b->smooth[i] = arena.allocate<float>(strip_plane);
   if (gradients) {
-    b->mag = arena.allocate<float>(plane);
-    if (c.orient_bins > 0) b->ori = arena.allocate<float>(plane);
+    b->mag = arena.allocate<float>(strip_plane);
+    if (c.orient_bins > 0) b->ori = arena.allocate<float>(strip_plane);
   }
-  // Once the gradients are taken, the first smoothed plane is free: it then holds the
+  // Once a strip's gradients are taken, its first smoothed plane is free: it then holds the
   // smoothed magnitude S and, after the normalisation, the LBP codes.
-  if (gradients && c.norm_radius > 0) b->norm = smoothed > 0 ? b->smooth[0] : arena.allocate<float>(plane);
-  if (c.lbp) b->lbp = smoothed > 0 ? b->smooth[0] : arena.allocate<float>(plane);
-  b->scratch = arena.allocate<float>(conv_tri_scratch_floats(max_w, max_h));
+  if (gradients && c.norm_radius > 0) b->norm = smoothed > 0 ? b->smooth[0] : arena.allocate<float>(strip_plane);
+  if (c.lbp) b->lbp = smoothed > 0 ? b->smooth[0] : arena.allocate<float>(strip_plane);
+  b->scratch = arena.allocate<float>(conv_tri_scratch_floats(max_w, window));
   const std::size_t cells = static_cast<std::size_t>(max_w / c.shrink) * static_cast<std::size_t>(max_h / c.shrink);
   b->out = arena.allocate<float>(cells * static_cast<std::size_t>(c.channel_count()));
 }
@@ -207,26 +249,11 @@ Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPl
   if (image.width > max_width_ || image.height > max_height_) return Status::kFrameTooLarge;
   if (image.width < c.shrink || image.height < c.shrink) return Status::kFrameTooSmall;
 
-  const ChannelKernels& k = channel_kernels();
   Buffers& b = *buffers_;
   const int shrink = c.shrink;
   const int w = image.width - image.width % shrink, h = image.height - image.height % shrink;
   const int cells_w = w / shrink, cells_h = h / shrink;
 
-  // Gradient input: the pre-smoothed colour planes (or grey plane without colour).
-  const int sources = smoothed_planes(c);
-  const float* source[3] = {nullptr, nullptr, nullptr};
-  std::ptrdiff_t source_stride = image.stride;
-  for (int i = 0; i < sources; ++i) {
-    const float* raw = c.color_channels() > 0 ? image.colour[i] : gray;
-    if (c.pre_smooth_radius > 0) {
-      k.conv_tri(raw, image.stride, b.smooth[i], b.stride, w, h, c.pre_smooth_radius, b.scratch);
-      source[i] = b.smooth[i];
-      source_stride = b.stride;
-    } else {
-      source[i] = raw;
-    }
-  }
   ChannelPlanes planes;
   planes.data = b.out;
   planes.width = cells_w;
@@ -234,30 +261,85 @@ Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPl
   planes.channels = c.channel_count();
   planes.row_stride = cells_w;
   planes.channel_stride = static_cast<std::size_t>(cells_w) * static_cast<std::size_t>(cells_h);
+  // Strips of equal height (a multiple of shrink), so that the last one is not a sliver.
+  const int strip_cap = std::min(strip_rows(c), h);
+  const int strip_count = (h + strip_cap - 1) / strip_cap;
+  const int strip_cells = (cells_h + strip_count - 1) / strip_count;
+  for (int cy = 0; cy < cells_h; cy += strip_cells)
+    compute_strip(image, planes, cy * shrink, std::min(cells_h, cy + strip_cells) * shrink);
+  *out = planes;
+  return Status::kOk;
+}
+
+// One strip: output cell rows [y0, y1) / shrink of every channel. Each stage runs on the
+// rows its successor reads (the strip widened by that successor's halo, clipped to the
+// frame): a row of a stage's output is only kept where the stage saw all the rows it needs,
+// so every kept value equals the whole-frame computation's bit for bit.
+void ChannelComputer::compute_strip(const ConvertedImage& image, ChannelPlanes& planes, int y0, int y1) {
+  const ChannelKernels& k = channel_kernels();
+  const ChannelConfig& c = config_;
+  Buffers& b = *buffers_;
+  const bool gradients = c.grad_mag || c.orient_bins > 0;
+  const int shrink = c.shrink;
+  const int w = planes.width * shrink, h = planes.height * shrink;
+  const int cells_w = planes.width;
+  const int cell_row = y0 / shrink, cell_rows = (y1 - y0) / shrink;
+  const Halos halo = halos_of(c);
+  const RowSpan mag_rows = widen(y0, y1, halo.mag, h);
+  const RowSpan smooth_rows = widen(y0, y1, halo.smooth, h);
+  const RowSpan colour_rows = widen(y0, y1, halo.colour, h);
+  const float* gray = c.color == ColorMode::kGray ? image.colour[0] : image.gray;
+  auto image_row = [&](const float* plane, int y) { return plane + static_cast<std::ptrdiff_t>(y) * image.stride; };
+  auto strip_row = [&](float* plane, const RowSpan& span, int y) {
+    return plane + static_cast<std::ptrdiff_t>(y - span.begin) * b.stride;
+  };
+  auto cells_of = [&](int ch) { return planes.plane(ch) + static_cast<std::ptrdiff_t>(cell_row) * cells_w; };
   const float mean = block_mean_multiplier(shrink);
+
+  // Gradient input rows smooth_rows: the pre-smoothed colour planes (or grey plane without colour).
+  const int sources = smoothed_planes(c);
+  const float* source[3] = {nullptr, nullptr, nullptr};  // at row smooth_rows.begin
+  std::ptrdiff_t source_stride = image.stride;
+  for (int i = 0; i < sources; ++i) {
+    const float* raw = c.color_channels() > 0 ? image.colour[i] : gray;
+    if (c.pre_smooth_radius > 0) {
+      k.conv_tri(image_row(raw, colour_rows.begin), image.stride, b.smooth[i], b.stride, w, colour_rows.rows(),
+                 c.pre_smooth_radius, b.scratch);
+      source[i] = strip_row(b.smooth[i], colour_rows, smooth_rows.begin);
+      source_stride = b.stride;
+    } else {
+      source[i] = image_row(raw, smooth_rows.begin);
+    }
+  }
+  auto source_row = [&](int i, int y) { return source[i] + static_cast<std::ptrdiff_t>(y - smooth_rows.begin) * source_stride; };
   int ch = 0;
   // Colour channels first: their smoothed planes are reused below.
   for (int i = 0; i < c.color_channels(); ++i, ++ch)
-    k.aggregate(source[i], source_stride, cells_w, cells_h, shrink, mean, planes.plane(ch), cells_w);
+    k.aggregate(source_row(i, y0), source_stride, cells_w, cell_rows, shrink, mean, cells_of(ch), cells_w);
+  float* mag = nullptr;  // normalised magnitude at row y0
+  float* ori = nullptr;
   if (gradients) {
-    k.grad_mag(source, sources, source_stride, w, h, b.mag, b.ori, b.stride);
+    k.grad_mag(source, sources, source_stride, w, smooth_rows.rows(), b.mag, b.ori, b.stride);
+    mag = strip_row(b.mag, smooth_rows, y0);
+    ori = b.ori != nullptr ? strip_row(b.ori, smooth_rows, y0) : nullptr;
     if (c.norm_radius > 0) {
-      k.conv_tri(b.mag, b.stride, b.norm, b.stride, w, h, c.norm_radius, b.scratch);
-      k.grad_mag_norm(b.mag, b.norm, b.stride, w, h, c.norm_const);
+      k.conv_tri(strip_row(b.mag, smooth_rows, mag_rows.begin), b.stride, b.norm, b.stride, w, mag_rows.rows(),
+                 c.norm_radius, b.scratch);
+      k.grad_mag_norm(mag, strip_row(b.norm, mag_rows, y0), b.stride, w, y1 - y0, c.norm_const);
     }
   }
-  if (c.grad_mag) k.aggregate(b.mag, b.stride, cells_w, cells_h, shrink, mean, planes.plane(ch++), cells_w);
+  if (c.grad_mag) k.aggregate(mag, b.stride, cells_w, cell_rows, shrink, mean, cells_of(ch++), cells_w);
   if (c.orient_bins > 0) {
-    k.grad_hist(b.mag, b.ori, b.stride, w, h, shrink, c.orient_bins, planes.plane(ch), cells_w,
+    k.grad_hist(mag, ori, b.stride, w, y1 - y0, shrink, c.orient_bins, cells_of(ch), cells_w,
                 planes.channel_stride);
     ch += c.orient_bins;
   }
   if (c.lbp) {
-    k.lbp(gray, image.stride, w, h, b.lbp, b.stride);
-    k.aggregate(b.lbp, b.stride, cells_w, cells_h, shrink, mean, planes.plane(ch++), cells_w);
+    const RowSpan lbp_rows = widen(y0, y1, 1, h);  // LBP compares with the rows above and below
+    k.lbp(image_row(gray, lbp_rows.begin), image.stride, w, lbp_rows.rows(), b.lbp, b.stride);
+    k.aggregate(strip_row(b.lbp, lbp_rows, y0), b.stride, cells_w, cell_rows, shrink, mean, cells_of(ch++),
+                cells_w);
   }
-  *out = planes;
-  return Status::kOk;
 }
 
 }  // namespace ubd

@@ -90,6 +90,8 @@ class ChannelComputer {
   // The one layout of the working memory, run on a measuring arena and on the real one.
   static void lay_out(const ChannelConfig& config, int max_width, int max_height, Input input, Arena& arena,
                       Buffers* buffers);
+  // The full-resolution stages for output pixel rows [y0, y1) (multiples of shrink).
+  void compute_strip(const ConvertedImage& image, ChannelPlanes& planes, int y0, int y1);
 };
 
 }  // namespace ubd

@@ -109,7 +109,18 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
   const int big_w = max_w * up + shrink, big_h = max_h * up + shrink;
   carve(&b->full, max_w, max_h);
   carve(&b->big, big_w, big_h);
-  carve(&b->small, max_w / 2 + shrink, max_h / 2 + shrink);
+  // `small` is written only once the base has moved to the scale-1/2 image (in `big`), when
+  // the converted frame is read no more: it lives in the frame's planes when it fits there.
+  const int small_w = max_w / 2 + shrink, small_h = max_h / 2 + shrink;
+  const std::size_t small_floats = static_cast<std::size_t>(aligned_stride(small_w)) * static_cast<std::size_t>(small_h);
+  if (small_floats <= static_cast<std::size_t>(b->full.stride) * static_cast<std::size_t>(max_h)) {
+    b->small.max_width = small_w;
+    b->small.max_height = small_h;
+    b->small.stride = aligned_stride(small_w);
+    for (int i = 0; i < planes; ++i) b->small.plane[i] = b->full.plane[i];
+  } else {
+    carve(&b->small, small_w, small_h);
+  }
 
   const int longest = std::max(big_w, big_h);
   b->axis_capacity = static_cast<int>(resample_axis_capacity(longest, longest));
@@ -251,6 +262,8 @@ Status Pyramid::compute_levels(int height, int width, int n) {
     const int h1 = round_cells(height * s, shrink) * shrink, w1 = round_cells(width * s, shrink) * shrink;
     const SourceImage* img = base;
     if (h1 != height || w1 != width) {
+      // From the frame into `big`; from the scale-1/2 image in `big` into `small` (which may
+      // share the frame's memory: the frame is no longer the base then).
       SourceImage* target = base == &b.big ? &b.small : &b.big;
       if (w1 > target->max_width || h1 > target->max_height || w1 < 1 || h1 < 1) return Status::kFrameTooLarge;
       resample_image(*base, target, planes, w1, h1, b.x_begin, b.x_index, b.x_weight, b.y_begin, b.y_index,

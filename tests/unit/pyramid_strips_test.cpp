@@ -1,0 +1,227 @@
+// ChannelComputer runs its full-resolution stages in horizontal strips (each stage widened
+// by the halo rows its successor's filter reads). This test holds it to the straightforward
+// whole-frame computation (every kernel on whole planes, as chnsCompute orders them): the
+// aggregated channels must be equal BIT FOR BIT, for several channel configurations, for
+// frames of one strip, of many strips and of awkward heights, on every ISA this CPU runs.
+// The pyramid computes its exact levels through ChannelComputer, so this is what keeps the
+// pyramid identical as well (its golden test checks it against the toolbox).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/channels/channels.h"
+#include "simd/channel_kernels.h"
+#include "simd/isa.h"
+#include "tests/support/test_data.h"
+
+namespace ubd {
+namespace {
+
+class RestoreIsa {
+ public:
+  RestoreIsa() : saved_(active_isa()) {}
+  ~RestoreIsa() { force_isa(saved_); }
+
+ private:
+  Isa saved_;
+};
+
+// The converted frame as whole planes (ChannelComputer::convert, shared by both paths).
+struct Converted {
+  int width = 0, height = 0;
+  std::ptrdiff_t stride = 0;
+  std::vector<float> colour[3];
+  std::vector<float> gray;
+  ConvertedImage view() const {
+    ConvertedImage v;
+    for (int i = 0; i < 3; ++i) v.colour[i] = colour[i].empty() ? nullptr : colour[i].data();
+    v.gray = gray.empty() ? nullptr : gray.data();
+    v.width = width;
+    v.height = height;
+    v.stride = stride;
+    return v;
+  }
+};
+
+Converted convert(const ImageView& frame, const ChannelConfig& c) {
+  Converted out;
+  out.width = frame.width;
+  out.height = frame.height;
+  out.stride = frame.width + 3;  // a stride that is not the width
+  const std::size_t n = static_cast<std::size_t>(out.stride) * frame.height;
+  float* colour[3] = {nullptr, nullptr, nullptr};
+  for (int i = 0; i < c.color_channels(); ++i) {
+    out.colour[i].assign(n, 0.0f);
+    colour[i] = out.colour[i].data();
+  }
+  if (ChannelComputer::needs_gray_plane(c)) out.gray.assign(n, 0.0f);
+  ChannelComputer::convert(frame, c, colour, out.gray.empty() ? nullptr : out.gray.data(), out.stride);
+  return out;
+}
+
+// The whole-frame computation: what ChannelComputer did before it worked in strips.
+std::vector<float> whole_frame_channels(const ChannelConfig& c, const ConvertedImage& image) {
+  const ChannelKernels& k = channel_kernels();
+  const int shrink = c.shrink;
+  const int w = image.width - image.width % shrink, h = image.height - image.height % shrink;
+  const int cells_w = w / shrink, cells_h = h / shrink;
+  const std::size_t cells = static_cast<std::size_t>(cells_w) * cells_h;
+  const std::ptrdiff_t stride = w;
+  const std::size_t plane = static_cast<std::size_t>(w) * h;
+  const bool gradients = c.grad_mag || c.orient_bins > 0;
+  const float* gray = c.color == ColorMode::kGray ? image.colour[0] : image.gray;
+  float mean = 1.0f;
+  mean /= static_cast<float>(shrink);
+  mean /= static_cast<float>(1 + 1e-6);
+  mean /= static_cast<float>(shrink);
+
+  std::vector<float> out(cells * c.channel_count());
+  std::vector<float> scratch(conv_tri_scratch_floats(w, h));
+  const int sources = c.color_channels() > 0 ? c.color_channels() : (gradients ? 1 : 0);
+  std::vector<float> smooth[3];
+  const float* source[3] = {nullptr, nullptr, nullptr};
+  std::ptrdiff_t source_stride = image.stride;
+  for (int i = 0; i < sources; ++i) {
+    const float* raw = c.color_channels() > 0 ? image.colour[i] : gray;
+    if (c.pre_smooth_radius > 0) {
+      smooth[i].assign(plane, 0.0f);
+      k.conv_tri(raw, image.stride, smooth[i].data(), stride, w, h, c.pre_smooth_radius, scratch.data());
+      source[i] = smooth[i].data();
+      source_stride = stride;
+    } else {
+      source[i] = raw;
+    }
+  }
+  int ch = 0;
+  for (int i = 0; i < c.color_channels(); ++i, ++ch)
+    k.aggregate(source[i], source_stride, cells_w, cells_h, shrink, mean, out.data() + ch * cells, cells_w);
+  std::vector<float> mag(plane), ori(plane), norm(plane);
+  if (gradients) {
+    k.grad_mag(source, sources, source_stride, w, h, mag.data(), ori.data(), stride);
+    if (c.norm_radius > 0) {
+      k.conv_tri(mag.data(), stride, norm.data(), stride, w, h, c.norm_radius, scratch.data());
+      k.grad_mag_norm(mag.data(), norm.data(), stride, w, h, c.norm_const);
+    }
+  }
+  if (c.grad_mag) k.aggregate(mag.data(), stride, cells_w, cells_h, shrink, mean, out.data() + ch++ * cells, cells_w);
+  if (c.orient_bins > 0) {
+    k.grad_hist(mag.data(), ori.data(), stride, w, h, shrink, c.orient_bins, out.data() + ch * cells, cells_w, cells);
+    ch += c.orient_bins;
+  }
+  if (c.lbp) {
+    std::vector<float> codes(plane);
+    k.lbp(gray, image.stride, w, h, codes.data(), stride);
+    k.aggregate(codes.data(), stride, cells_w, cells_h, shrink, mean, out.data() + ch++ * cells, cells_w);
+  }
+  return out;
+}
+
+struct NamedConfig {
+  std::string name;
+  ChannelConfig config;
+};
+
+std::vector<NamedConfig> configs() {
+  std::vector<NamedConfig> list;
+  list.push_back({"luv_mag_hist", ChannelConfig{}});
+  ChannelConfig c;
+  c.lbp = true;
+  list.push_back({"luv_mag_hist_lbp", c});
+  c = ChannelConfig{};
+  c.color = ColorMode::kGray;
+  c.lbp = true;
+  list.push_back({"gray_mag_hist_lbp", c});
+  c = ChannelConfig{};
+  c.color = ColorMode::kNone;
+  c.lbp = true;
+  list.push_back({"none_grey_gradients_lbp", c});
+  c = ChannelConfig{};
+  c.pre_smooth_radius = 0;
+  c.norm_radius = 0;
+  list.push_back({"luv_unsmoothed_unnormalised", c});
+  c = ChannelConfig{};
+  c.shrink = 2;
+  c.pre_smooth_radius = 2;
+  c.norm_radius = 7;
+  c.orient_bins = 4;
+  list.push_back({"shrink2_wide_filters", c});
+  c = ChannelConfig{};
+  c.shrink = 8;
+  c.grad_mag = false;
+  list.push_back({"shrink8_hist_only", c});
+  c = ChannelConfig{};
+  c.grad_mag = false;
+  c.orient_bins = 0;
+  c.lbp = true;
+  list.push_back({"luv_lbp_no_gradients", c});
+  return list;
+}
+
+test::RgbImage random_image(int width, int height, unsigned seed) {
+  test::RgbImage img;
+  img.width = width;
+  img.height = height;
+  img.pixels.resize(static_cast<std::size_t>(width) * height * 3);
+  std::mt19937 rng(seed);
+  // Smooth-ish content with noise, so that gradients and LBP codes vary.
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int k = 0; k < 3; ++k) {
+        const int base = (x * (3 + k) + y * (5 - k)) % 256;
+        img.pixels[(static_cast<std::size_t>(y) * width + x) * 3 + k] =
+            static_cast<std::uint8_t>((base + static_cast<int>(rng() % 64)) % 256);
+      }
+  return img;
+}
+
+void expect_strips_equal_whole_frame(const test::RgbImage& img, const std::string& what) {
+  RestoreIsa restore;
+  for (const NamedConfig& nc : configs()) {
+    const ChannelConfig& c = nc.config;
+    if (img.width < c.shrink || img.height < c.shrink) continue;
+    std::vector<std::uint8_t> buf(
+        ChannelComputer::arena_bytes(c, img.width, img.height, ChannelComputer::Input::kConvertedOnly));
+    Arena arena(buf.data(), buf.size());
+    ChannelComputer chn;
+    ASSERT_EQ(chn.init(c, img.width, img.height, arena, ChannelComputer::Input::kConvertedOnly), Status::kOk);
+    for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+      if (!force_isa(isa)) continue;
+      const Converted converted = convert(img.view(), c);
+      const std::vector<float> expected = whole_frame_channels(c, converted.view());
+      ChannelPlanes got;
+      ASSERT_EQ(chn.compute_converted(converted.view(), &got), Status::kOk);
+      const std::size_t floats = got.channel_stride * static_cast<std::size_t>(got.channels);
+      ASSERT_EQ(floats, expected.size()) << what << " " << nc.name;
+      std::size_t differ = 0, first = 0;
+      for (std::size_t i = 0; i < floats; ++i)
+        if (std::memcmp(&got.data[i], &expected[i], sizeof(float)) != 0 && differ++ == 0) first = i;
+      EXPECT_EQ(differ, 0u) << what << " " << nc.name << " on " << isa_name(isa) << ": first at float " << first
+                            << " (channel " << first / got.channel_stride << ")";
+    }
+  }
+}
+
+TEST(PyramidStrips, RealFrameEqualsWholeFrameBitForBit) {
+  test::RgbImage img;
+  ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
+  expect_strips_equal_whole_frame(img, "640x480");
+}
+
+TEST(PyramidStrips, AwkwardSizesEqualWholeFrameBitForBit) {
+  // One strip, two strips, many strips, heights and widths that are not multiples of the
+  // strip or of shrink, thin frames whose windows reach both borders.
+  const int sizes[][2] = {{4, 4},    {9, 7},     {37, 29},  {64, 69},  {100, 300},
+                          {333, 143}, {257, 260}, {16, 517}, {641, 83}, {50, 131}};
+  unsigned seed = 1;
+  for (const auto& s : sizes) {
+    const test::RgbImage img = random_image(s[0], s[1], seed++);
+    expect_strips_equal_whole_frame(img, std::to_string(s[0]) + "x" + std::to_string(s[1]));
+  }
+}
+
+}  // namespace
+}  // namespace ubd

@@ -60,8 +60,7 @@ void BM_PoseClassify(benchmark::State& state, Isa isa) {
   }
   state.counters["blob_MB"] = static_cast<double>(s.file.size()) / 1e6;
   state.counters["arena_KB"] = static_cast<double>(buf.size()) / 1e3;
-  state.counters["ms_per_person"] =
-      benchmark::Counter(1e-3, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  // Time per iteration = time per person (one classify() call); see the CPU column under load.
   force_isa(best_isa());
 }
 

@@ -119,8 +119,7 @@ void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Inpu
     if (gray_plane) b->gray = arena.allocate<float>(plane);
   }
   // Strip planes: the widest window any stage of one strip covers (the pre-smoothing's).
-  const int strip = strip_rows(c);
-  const int window = std::min(max_h, strip + 2 * std::max(halos_of(c).colour, 1));
+  const int window = strip_window_rows(c, max_h);
   b->window_rows = window;
   const std::size_t strip_plane = static_cast<std::size_t>(b->stride) * static_cast<std::size_t>(window);
   const int smoothed = c.pre_smooth_radius > 0 ? smoothed_planes(c) : 0;
@@ -235,23 +234,63 @@ Status ChannelComputer::compute(const ImageView& frame, ChannelPlanes* out) {
   return compute_converted(image, out);
 }
 
-Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPlanes* out) {
-  if (!ready_) return Status::kNotInitialised;
-  if (out == nullptr) return Status::kNullPointer;
+namespace {
+// A whole converted image as a row source: every request is a view into it.
+class WholeImageRows final : public ConvertedRows {
+ public:
+  explicit WholeImageRows(const ConvertedImage& image) : image_(image) {}
+  bool rows(int begin, int /*end*/, ConvertedImage* out) override {
+    *out = image_;
+    const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(begin) * image_.stride;
+    for (int i = 0; i < 3; ++i)
+      if (out->colour[i] != nullptr) out->colour[i] += offset;
+    if (out->gray != nullptr) out->gray += offset;
+    return true;
+  }
+
+ private:
+  ConvertedImage image_;
+};
+}  // namespace
+
+// The planes the configuration reads are there, the stride covers the width.
+Status ChannelComputer::check_source(const ConvertedImage& image) const {
   const ChannelConfig& c = config_;
   const bool gradients = c.grad_mag || c.orient_bins > 0;
   for (int i = 0; i < c.color_channels(); ++i)
     if (image.colour[i] == nullptr) return Status::kNullPointer;
   const float* gray = c.color == ColorMode::kGray ? image.colour[0] : image.gray;
   if ((c.lbp || (c.color_channels() == 0 && gradients)) && gray == nullptr) return Status::kNullPointer;
-  if (image.width <= 0 || image.height <= 0) return Status::kBadImageSize;
   if (image.stride < image.width) return Status::kBadStride;
-  if (image.width > max_width_ || image.height > max_height_) return Status::kFrameTooLarge;
-  if (image.width < c.shrink || image.height < c.shrink) return Status::kFrameTooSmall;
+  return Status::kOk;
+}
+
+Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPlanes* out) {
+  if (!ready_) return Status::kNotInitialised;
+  if (out == nullptr) return Status::kNullPointer;
+  if (const Status s = check_source(image); s != Status::kOk) return s;
+  if (image.width <= 0 || image.height <= 0) return Status::kBadImageSize;
+  WholeImageRows source(image);
+  return compute_rows(source, image.width, image.height, out);
+}
+
+int ChannelComputer::strip_window_rows() const { return buffers_ != nullptr ? buffers_->window_rows : 0; }
+
+int ChannelComputer::strip_window_rows(const ChannelConfig& config, int max_height) {
+  return std::min(max_height, strip_rows(config) + 2 * std::max(halos_of(config).colour, 1));
+}
+
+Status ChannelComputer::compute_rows(ConvertedRows& source, int width, int height, ChannelPlanes* out) {
+  if (!ready_) return Status::kNotInitialised;
+  if (out == nullptr) return Status::kNullPointer;
+  const ChannelConfig& c = config_;
+  if (width <= 0 || height <= 0) return Status::kBadImageSize;
+  if (width > max_width_ || height > max_height_) return Status::kFrameTooLarge;
+  if (width < c.shrink || height < c.shrink) return Status::kFrameTooSmall;
 
   Buffers& b = *buffers_;
   const int shrink = c.shrink;
-  const int w = image.width - image.width % shrink, h = image.height - image.height % shrink;
+  const int w = width - width % shrink, h = height - height % shrink;
   const int cells_w = w / shrink, cells_h = h / shrink;
 
   ChannelPlanes planes;
@@ -266,7 +305,9 @@ Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPl
   const int strip_count = (h + strip_cap - 1) / strip_cap;
   const int strip_cells = (cells_h + strip_count - 1) / strip_count;
   for (int cy = 0; cy < cells_h; cy += strip_cells)
-    compute_strip(image, planes, cy * shrink, std::min(cells_h, cy + strip_cells) * shrink);
+    if (const Status s = compute_strip(source, planes, cy * shrink, std::min(cells_h, cy + strip_cells) * shrink);
+        s != Status::kOk)
+      return s;
   *out = planes;
   return Status::kOk;
 }
@@ -275,7 +316,7 @@ Status ChannelComputer::compute_converted(const ConvertedImage& image, ChannelPl
 // rows its successor reads (the strip widened by that successor's halo, clipped to the
 // frame): a row of a stage's output is only kept where the stage saw all the rows it needs,
 // so every kept value equals the whole-frame computation's bit for bit.
-void ChannelComputer::compute_strip(const ConvertedImage& image, ChannelPlanes& planes, int y0, int y1) {
+Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes, int y0, int y1) {
   const ChannelKernels& k = channel_kernels();
   const ChannelConfig& c = config_;
   Buffers& b = *buffers_;
@@ -288,8 +329,15 @@ void ChannelComputer::compute_strip(const ConvertedImage& image, ChannelPlanes& 
   const RowSpan mag_rows = widen(y0, y1, halo.mag, h);
   const RowSpan smooth_rows = widen(y0, y1, halo.smooth, h);
   const RowSpan colour_rows = widen(y0, y1, halo.colour, h);
+  // Every input row any stage of this strip reads (the LBP reads one row beyond the strip).
+  const RowSpan input_rows = widen(y0, y1, std::max(halo.colour, 1), h);
+  ConvertedImage image;
+  if (!rows.rows(input_rows.begin, input_rows.end, &image)) return Status::kFrameTooLarge;
+  if (const Status s = check_source(image); s != Status::kOk) return s;
   const float* gray = c.color == ColorMode::kGray ? image.colour[0] : image.gray;
-  auto image_row = [&](const float* plane, int y) { return plane + static_cast<std::ptrdiff_t>(y) * image.stride; };
+  auto image_row = [&](const float* plane, int y) {
+    return plane + static_cast<std::ptrdiff_t>(y - input_rows.begin) * image.stride;
+  };
   auto strip_row = [&](float* plane, const RowSpan& span, int y) {
     return plane + static_cast<std::ptrdiff_t>(y - span.begin) * b.stride;
   };
@@ -340,6 +388,7 @@ void ChannelComputer::compute_strip(const ConvertedImage& image, ChannelPlanes& 
     k.aggregate(strip_row(b.lbp, lbp_rows, y0), b.stride, cells_w, cell_rows, shrink, mean, cells_of(ch++),
                 cells_w);
   }
+  return Status::kOk;
 }
 
 }  // namespace ubd

@@ -32,6 +32,18 @@ struct ConvertedImage {
   std::ptrdiff_t stride = 0;  // floats
 };
 
+// Rows of a converted image produced on request, strip by strip (the pyramid resamples its
+// exact-level images this way instead of holding them whole).
+class ConvertedRows {
+ public:
+  // Rows [begin, end) of the image: planes as in ConvertedImage, whose first row is row
+  // `begin` (width and height give the whole image's size). False when they cannot be made.
+  virtual bool rows(int begin, int end, ConvertedImage* out) = 0;
+
+ protected:
+  ~ConvertedRows() = default;
+};
+
 class ChannelComputer {
  public:
   // Which inputs init() prepares for: uint8 frames (compute(), needs conversion buffers) or
@@ -62,6 +74,14 @@ class ChannelComputer {
   // shrink x shrink cell). `out` then is left untouched.
   Status compute(const ImageView& frame, ChannelPlanes* out);
   Status compute_converted(const ConvertedImage& image, ChannelPlanes* out);
+  // The same for an image of width x height whose rows come from `source`, asked for at most
+  // strip_window_rows() rows at a time, top to bottom. Also kFrameTooLarge when the source
+  // fails.
+  Status compute_rows(ConvertedRows& source, int width, int height, ChannelPlanes* out);
+  // Most rows compute_rows() asks a source for at once (after init()).
+  int strip_window_rows() const;
+  // The same before init(), for sizing a source's buffers.
+  static int strip_window_rows(const ChannelConfig& config, int max_height);
 
   // Colour conversion of a frame into float planes of `stride` floats per row: the colour
   // planes of `config` (LUV: 3, grey: 1) and, when gray != null, the grey plane. Grey
@@ -91,7 +111,8 @@ class ChannelComputer {
   static void lay_out(const ChannelConfig& config, int max_width, int max_height, Input input, Arena& arena,
                       Buffers* buffers);
   // The full-resolution stages for output pixel rows [y0, y1) (multiples of shrink).
-  void compute_strip(const ConvertedImage& image, ChannelPlanes& planes, int y0, int y1);
+  Status compute_strip(ConvertedRows& source, ChannelPlanes& planes, int y0, int y1);
+  Status check_source(const ConvertedImage& image) const;
 };
 
 }  // namespace ubd

@@ -64,8 +64,16 @@ struct Pyramid::Buffers {
   int colour_planes = 0;
   int gray_plane = -1;  // index of the grey plane in SourceImage::plane, -1 when none
   SourceImage full;     // the converted frame
-  SourceImage big;      // exact-level images resampled from `full`
+  SourceImage half;     // the scale-1/2 image (resampled from `full`), base of the smaller octaves
   SourceImage small;    // exact-level images resampled from the scale-1/2 image
+  // Every other resampled exact level (scale 1 of frames that are not multiples of shrink,
+  // the upsampled octaves, all levels when approx = 0) is streamed: the channel computer
+  // asks for a strip of rows, resampled from `full` into `rows`, one strip at a time.
+  SourceImage rows;     // window_rows rows of a streamed image
+  int stream_max_w = 0, stream_max_h = 0;  // largest streamed image
+  int window_rows = 0;
+  int* sub_begin = nullptr;  // the row taps of one strip, rebased to the strip's first input row
+  int* sub_index = nullptr;
   int axis_capacity = 0;
   int* x_begin = nullptr;
   int* x_index = nullptr;
@@ -108,9 +116,9 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
   // Exact levels are rounded to multiples of shrink, which may exceed the frame a little.
   const int big_w = max_w * up + shrink, big_h = max_h * up + shrink;
   carve(&b->full, max_w, max_h);
-  carve(&b->big, big_w, big_h);
-  // `small` is written only once the base has moved to the scale-1/2 image (in `big`), when
-  // the converted frame is read no more: it lives in the frame's planes when it fits there.
+  carve(&b->half, max_w / 2 + shrink, max_h / 2 + shrink);
+  // `small` is written only once the base has moved to the scale-1/2 image, when the
+  // converted frame is read no more: it lives in the frame's planes when it fits there.
   const int small_w = max_w / 2 + shrink, small_h = max_h / 2 + shrink;
   const std::size_t small_floats = static_cast<std::size_t>(aligned_stride(small_w)) * static_cast<std::size_t>(small_h);
   if (small_floats <= static_cast<std::size_t>(b->full.stride) * static_cast<std::size_t>(max_h)) {
@@ -121,6 +129,10 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
   } else {
     carve(&b->small, small_w, small_h);
   }
+  b->stream_max_w = big_w;
+  b->stream_max_h = big_h;
+  b->window_rows = ChannelComputer::strip_window_rows(c, big_h);
+  carve(&b->rows, big_w, b->window_rows);
 
   const int longest = std::max(big_w, big_h);
   b->axis_capacity = static_cast<int>(resample_axis_capacity(longest, longest));
@@ -130,8 +142,8 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
   b->y_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
   b->x_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
   b->y_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
-  b->resample_scratch_floats = static_cast<std::size_t>(big_w) * static_cast<std::size_t>(big_h);
-  b->resample_scratch = arena.allocate<float>(b->resample_scratch_floats);
+  b->sub_begin = arena.allocate<int>(static_cast<std::size_t>(b->window_rows) + 1);
+  b->sub_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
 
   const int levels = std::min(pyramid_nominal_scale_count(max_h, max_w, shrink, p), PyramidConfig::kMaxLevels);
   const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
@@ -139,6 +151,12 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
                      static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, 0));
   b->approx = arena.allocate<float>(b->approx_floats);
   b->smooth_scratch = arena.allocate<float>(b->approx_floats);
+  // Resampling scratch (the row-resampled intermediate): a strip of an image resample reads
+  // at most about 2 input rows per output row below scale 1 (where its rows are at most as
+  // wide as the frame's) and fewer above; the approximations need their exact level's cells.
+  b->resample_scratch_floats = std::max(b->approx_floats, static_cast<std::size_t>(2 * b->window_rows + 4) *
+                                                              static_cast<std::size_t>(big_w));
+  b->resample_scratch = arena.allocate<float>(b->resample_scratch_floats);
   b->pool_floats = 0;
   for (int i = 0; i < levels; ++i) {
     const std::size_t rows = static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, i) + 2 * pad_h);
@@ -206,20 +224,103 @@ Status Pyramid::compute(const ImageView& frame) {
 
 namespace {
 
-// Resamples every plane of `from` to w x h into `to` (ratio 1, as chnsPyramid does).
-void resample_image(const SourceImage& from, SourceImage* to, int planes, int w, int h, int* xb, int* xi,
-                    float* xw, int* yb, int* yi, float* yw, float* scratch) {
+// Output rows [begin, end) of every plane of `from` resampled by (ax, ay) into `to` (whose
+// first row is row `begin`), through a copy of ay's taps for those rows rebased to the first
+// input row they read: the kernel then sees a strip-sized source, and does the same
+// arithmetic for each output element as on the whole plane. A strip whose row-resampled
+// intermediate exceeds the scratch is done in smaller pieces; false when one row exceeds it.
+bool resample_rows(const SourceImage& from, int planes, const ResampleAxis& ax, const ResampleAxis& ay, int begin,
+                   int end, float* const* to, std::ptrdiff_t to_stride, int* sub_begin, int* sub_index,
+                   float* scratch, std::size_t scratch_floats) {
   const ChannelKernels& k = channel_kernels();
-  ResampleAxis ax, ay;
-  build_resample_axis(from.width, w, xb, xi, xw, &ax);
-  build_resample_axis(from.height, h, yb, yi, yw, &ay);
   const float ratio = 1.0f / kToolboxResampleBias;
-  for (int i = 0; i < planes; ++i) k.resample(from.plane[i], from.stride, to->plane[i], to->stride, ax, ay, ratio, scratch);
-  to->width = w;
-  to->height = h;
+  int piece = end - begin;
+  for (int d0 = begin; d0 < end;) {
+    const int d1 = std::min(end, d0 + piece);
+    const int t0 = ay.begin[d0], t1 = ay.begin[d1];
+    int r0 = ay.src_len, r1 = 0;
+    for (int t = t0; t < t1; ++t) {
+      r0 = std::min(r0, ay.index[t]);
+      r1 = std::max(r1, ay.index[t] + 1);
+    }
+    if (r1 <= r0) return false;
+    if (static_cast<std::size_t>(r1 - r0) * static_cast<std::size_t>(ax.dst_len) > scratch_floats) {
+      if (piece == 1) return false;
+      piece = (piece + 1) / 2;
+      continue;
+    }
+    for (int d = d0; d <= d1; ++d) sub_begin[d - d0] = ay.begin[d] - t0;
+    for (int t = t0; t < t1; ++t) sub_index[t - t0] = ay.index[t] - r0;
+    ResampleAxis sub;
+    sub.src_len = r1 - r0;
+    sub.dst_len = d1 - d0;
+    sub.begin = sub_begin;
+    sub.index = sub_index;
+    sub.weight = ay.weight + t0;
+    for (int i = 0; i < planes; ++i)
+      k.resample(from.plane[i] + static_cast<std::ptrdiff_t>(r0) * from.stride, from.stride,
+                 to[i] + static_cast<std::ptrdiff_t>(d0 - begin) * to_stride, to_stride, ax, sub, ratio, scratch);
+    d0 = d1;
+  }
+  return true;
 }
 
 }  // namespace
+
+// Rows of an exact-level image resampled from `from` on request (ChannelComputer's strips).
+class Pyramid::StreamedImage final : public ConvertedRows {
+ public:
+  StreamedImage(Buffers& b, const SourceImage& from, int planes, int w, int h) : b_(b), from_(from), planes_(planes) {
+    build_resample_axis(from.width, w, b.x_begin, b.x_index, b.x_weight, &ax_);
+    build_resample_axis(from.height, h, b.y_begin, b.y_index, b.y_weight, &ay_);
+    width_ = w;
+    height_ = h;
+  }
+  bool rows(int begin, int end, ConvertedImage* out) override {
+    if (begin < 0 || end > height_ || end - begin > b_.rows.max_height) return false;
+    if (!resample_rows(from_, planes_, ax_, ay_, begin, end, b_.rows.plane, b_.rows.stride, b_.sub_begin,
+                       b_.sub_index, b_.resample_scratch, b_.resample_scratch_floats))
+      return false;
+    *out = ConvertedImage{};
+    for (int i = 0; i < b_.colour_planes; ++i) out->colour[i] = b_.rows.plane[i];
+    out->gray = b_.gray_plane >= 0 ? b_.rows.plane[b_.gray_plane] : nullptr;
+    out->width = width_;
+    out->height = height_;
+    out->stride = b_.rows.stride;
+    return true;
+  }
+
+ private:
+  Buffers& b_;
+  const SourceImage& from_;
+  int planes_;
+  int width_ = 0, height_ = 0;
+  ResampleAxis ax_, ay_;
+};
+
+// Resamples every plane of `from` to w x h into `to` (ratio 1, as chnsPyramid does), a strip
+// of rows at a time (bounded scratch).
+class Pyramid::ImageResampler {
+ public:
+  static bool resample(Buffers& b, const SourceImage& from, SourceImage* to, int w, int h);
+};
+
+bool Pyramid::ImageResampler::resample(Buffers& b, const SourceImage& from, SourceImage* to, int w, int h) {
+  const int planes = b.colour_planes + (b.gray_plane >= 0 ? 1 : 0);
+  ResampleAxis ax, ay;
+  build_resample_axis(from.width, w, b.x_begin, b.x_index, b.x_weight, &ax);
+  build_resample_axis(from.height, h, b.y_begin, b.y_index, b.y_weight, &ay);
+  for (int y = 0; y < h; y += b.window_rows) {
+    float* to_rows[kMaxSourcePlanes] = {nullptr, nullptr, nullptr, nullptr};
+    for (int i = 0; i < planes; ++i) to_rows[i] = to->plane[i] + static_cast<std::ptrdiff_t>(y) * to->stride;
+    if (!resample_rows(from, planes, ax, ay, y, std::min(h, y + b.window_rows), to_rows, to->stride, b.sub_begin,
+                       b.sub_index, b.resample_scratch, b.resample_scratch_floats))
+      return false;
+  }
+  to->width = w;
+  to->height = h;
+  return true;
+}
 
 Status Pyramid::compute_levels(int height, int width, int n) {
   Buffers& b = *buffers_;
@@ -260,27 +361,37 @@ Status Pyramid::compute_levels(int height, int width, int n) {
     if (!b.scales[e].exact) continue;
     const double s = b.scales[e].scale;
     const int h1 = round_cells(height * s, shrink) * shrink, w1 = round_cells(width * s, shrink) * shrink;
-    const SourceImage* img = base;
+    const SourceImage* img = base;  // the level's image when held whole, null when streamed
     if (h1 != height || w1 != width) {
-      // From the frame into `big`; from the scale-1/2 image in `big` into `small` (which may
-      // share the frame's memory: the frame is no longer the base then).
-      SourceImage* target = base == &b.big ? &b.small : &b.big;
-      if (w1 > target->max_width || h1 > target->max_height || w1 < 1 || h1 < 1) return Status::kFrameTooLarge;
-      resample_image(*base, target, planes, w1, h1, b.x_begin, b.x_index, b.x_weight, b.y_begin, b.y_index,
-                     b.y_weight, b.resample_scratch);
+      if (w1 < 1 || h1 < 1) return Status::kFrameTooLarge;
+      // The scale-1/2 image is kept whole (the smaller octaves are resampled from it), and so
+      // are those smaller octaves' images (in `small`, memory the frame no longer needs);
+      // the others are streamed from the frame.
+      SourceImage* target = s == 0.5 ? &b.half : base == &b.half ? &b.small : nullptr;
+      if (target != nullptr) {
+        if (w1 > target->max_width || h1 > target->max_height) return Status::kFrameTooLarge;
+        if (!ImageResampler::resample(b, *base, target, w1, h1)) return Status::kFrameTooLarge;
+      } else if (w1 > b.stream_max_w || h1 > b.stream_max_h) {
+        return Status::kFrameTooLarge;
+      }
       img = target;
     }
     // The toolbox resamples the scales below 1/2 from the scale-1/2 image.
-    if (s == 0.5 && (p.approx > 0 || p.per_octave == 1)) base = img;
+    if (s == 0.5 && img != nullptr && (p.approx > 0 || p.per_octave == 1)) base = img;
 
-    ConvertedImage converted;
-    for (int i = 0; i < b.colour_planes; ++i) converted.colour[i] = img->plane[i];
-    converted.gray = b.gray_plane >= 0 ? img->plane[b.gray_plane] : nullptr;
-    converted.width = img->width;
-    converted.height = img->height;
-    converted.stride = img->stride;
     ChannelPlanes exact;
-    if (const Status st = b.channels.compute_converted(converted, &exact); st != Status::kOk) return st;
+    if (img != nullptr) {
+      ConvertedImage converted;
+      for (int i = 0; i < b.colour_planes; ++i) converted.colour[i] = img->plane[i];
+      converted.gray = b.gray_plane >= 0 ? img->plane[b.gray_plane] : nullptr;
+      converted.width = img->width;
+      converted.height = img->height;
+      converted.stride = img->stride;
+      if (const Status st = b.channels.compute_converted(converted, &exact); st != Status::kOk) return st;
+    } else {
+      StreamedImage streamed(b, *base, planes, w1, h1);
+      if (const Status st = b.channels.compute_rows(streamed, w1, h1, &exact); st != Status::kOk) return st;
+    }
 
     for (int i = 0; i < n; ++i) {
       if (b.scales[i].reference != e) continue;

@@ -79,6 +79,8 @@ class Pyramid {
   int max_height_ = 0;
   bool ready_ = false;
   struct Buffers;
+  class StreamedImage;   // pyramid.cpp: exact-level rows resampled on request
+  class ImageResampler;  // pyramid.cpp: whole exact-level images, a strip at a time
   Buffers* buffers_ = nullptr;
   static void lay_out(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
                       Arena& arena, Buffers* buffers);

@@ -23,7 +23,7 @@ int run_train_pose(int argc, char** argv) {
   PoseArgs args;
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help || args.out.empty()) {
-    std::printf("usage: ubd train-pose --out POSE.ubm [--features ms-d] [options]\n"
+    std::printf("usage: ubd train-pose --out POSE.ubm [--features ms-a] [options]\n"
                 "  Trains the pose classifier (SRC, pseudoinverse at run time), writes the blob and\n"
                 "  reports its accuracy on the test people through the engine.\n");
     print_pose_options();
@@ -33,7 +33,8 @@ int run_train_pose(int argc, char** argv) {
     std::fprintf(stderr, "train-pose: --center / --power are evaluation options; pose blobs (version 1) store neither\n");
     return 2;
   }
-  const PoseFeatureSpec spec = args.features.empty() ? PoseFeatureSpec{PoseFeatureKind::kGreyGmHog, false}
+  // Default: the shipped model's features (models/shipped/pose.md).
+  const PoseFeatureSpec spec = args.features.empty() ? PoseFeatureSpec{PoseFeatureKind::kGmHog, true}
                                                      : args.features.front();
   pose::PoseData data;
   std::string error;

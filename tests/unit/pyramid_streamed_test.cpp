@@ -1,0 +1,144 @@
+// The pyramid does not hold the images of its exact levels whole when they are resampled
+// from the frame (scale 1 of a frame whose sides are not multiples of shrink, the
+// upsampled octaves, every level when approx = 0): the channel computer asks for a strip of
+// rows at a time and the pyramid resamples just those rows. This test holds such levels to
+// the straightforward computation (the frame's planes resampled whole, whole-frame channels,
+// post-smoothing), BIT FOR BIT, on every ISA this CPU runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/channels/pyramid.h"
+#include "simd/isa.h"
+#include "tests/support/test_data.h"
+#include "tests/unit/pyramid_whole_frame.h"
+
+namespace ubd {
+namespace {
+
+class RestoreIsa {
+ public:
+  RestoreIsa() : saved_(active_isa()) {}
+  ~RestoreIsa() { force_isa(saved_); }
+
+ private:
+  Isa saved_;
+};
+
+// Every plane of `from` resampled whole to w x h (ratio 1 / (1 + 1e-6), as chnsPyramid).
+test::Converted resample_whole(const test::Converted& from, int w, int h) {
+  const ChannelKernels& k = channel_kernels();
+  std::vector<int> xb(w + 1), yb(h + 1);
+  std::vector<int> xi(resample_axis_capacity(from.width, w)), yi(resample_axis_capacity(from.height, h));
+  std::vector<float> xw(xi.size()), yw(yi.size());
+  ResampleAxis ax, ay;
+  build_resample_axis(from.width, w, xb.data(), xi.data(), xw.data(), &ax);
+  build_resample_axis(from.height, h, yb.data(), yi.data(), yw.data(), &ay);
+  std::vector<float> scratch(resample_scratch_floats(ax, ay));
+  test::Converted out;
+  out.width = w;
+  out.height = h;
+  out.stride = w;
+  const float ratio = 1.0f / static_cast<float>(1 + 1e-6);
+  auto one = [&](const std::vector<float>& src, std::vector<float>* dst) {
+    if (src.empty()) return;
+    dst->assign(static_cast<std::size_t>(w) * h, 0.0f);
+    k.resample(src.data(), from.stride, dst->data(), w, ax, ay, ratio, scratch.data());
+  };
+  for (int i = 0; i < 3; ++i) one(from.colour[i], &out.colour[i]);
+  one(from.gray, &out.gray);
+  return out;
+}
+
+struct Case {
+  std::string name;
+  ChannelConfig channels;
+  PyramidConfig pyramid;
+  int width, height;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> list;
+  list.push_back({"default_639x479", ChannelConfig{}, PyramidConfig{}, 639, 479});
+  list.push_back({"default_645x482", ChannelConfig{}, PyramidConfig{}, 645, 482});
+  ChannelConfig lbp;
+  lbp.lbp = true;
+  list.push_back({"lbp_331x250", lbp, PyramidConfig{}, 331, 250});
+  ChannelConfig gray;
+  gray.color = ColorMode::kGray;
+  gray.lbp = true;
+  PyramidConfig all_exact;
+  all_exact.approx = 0;
+  list.push_back({"gray_lbp_all_exact_333x245", gray, all_exact, 333, 245});
+  PyramidConfig up;
+  up.octave_up = 1;
+  list.push_back({"octave_up_161x243", ChannelConfig{}, up, 161, 243});
+  return list;
+}
+
+int round_cells(double pixels, int shrink) { return static_cast<int>(std::round(pixels / shrink)); }
+
+TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation) {
+  RestoreIsa restore;
+  for (const Case& tc : cases()) {
+    const ChannelConfig& cc = tc.channels;
+    const PyramidConfig& pc = tc.pyramid;
+    test::RgbImage img;
+    img.width = tc.width;
+    img.height = tc.height;
+    img.pixels.resize(static_cast<std::size_t>(tc.width) * tc.height * 3);
+    std::mt19937 rng(tc.width * 31 + tc.height);
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+      img.pixels[i] = static_cast<std::uint8_t>((i / 3 % tc.width * 2 + i / 3 / tc.width * 3 + rng() % 40) % 256);
+    std::vector<std::uint8_t> buf(Pyramid::arena_bytes(cc, pc, tc.width, tc.height));
+    Arena arena(buf.data(), buf.size());
+    Pyramid pyr;
+    ASSERT_EQ(pyr.init(cc, pc, tc.width, tc.height, arena), Status::kOk) << tc.name;
+    const int shrink = cc.shrink;
+    const int pad_h = round_cells(pc.pad_h, shrink), pad_w = round_cells(pc.pad_w, shrink);
+    for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+      if (!force_isa(isa)) continue;
+      ASSERT_EQ(pyr.compute(img.view()), Status::kOk) << tc.name;
+      const test::Converted frame = test::convert(img.view(), cc);
+      int checked = 0, streamed = 0;
+      for (int i = 0; i < pyr.level_count(); ++i) {
+        const PyramidLevel& level = pyr.level(i);
+        // Levels resampled from the frame: above 1/2, or all of them without approximation.
+        if (!level.exact || (level.scale < 0.5f && pc.approx > 0)) continue;
+        const ChannelPlanes& got = level.channels;
+        const int rows = got.height - 2 * pad_h, cols = got.width - 2 * pad_w;
+        const int w1 = cols * shrink, h1 = rows * shrink;
+        const bool resampled = w1 != tc.width || h1 != tc.height;
+        const test::Converted image = resampled ? resample_whole(frame, w1, h1) : frame;
+        const std::vector<float> channels = test::whole_frame_channels(cc, image.view());
+        const std::size_t cells = static_cast<std::size_t>(rows) * cols;
+        ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
+        std::vector<float> smoothed(cells), scratch(conv_tri_scratch_floats(cols, rows));
+        for (int ch = 0; ch < got.channels; ++ch) {
+          channel_kernels().conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
+                                     cc.post_smooth_radius, scratch.data());
+          int differ = 0;
+          for (int y = 0; y < rows; ++y)
+            for (int x = 0; x < cols; ++x) {
+              const float a = got.at(ch, pad_h + y, pad_w + x), b = smoothed[static_cast<std::size_t>(y) * cols + x];
+              differ += std::memcmp(&a, &b, sizeof(float)) != 0;
+            }
+          EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale "
+                               << level.scale << ") channel " << ch;
+        }
+        ++checked;
+        streamed += resampled ? 1 : 0;
+      }
+      EXPECT_GE(streamed, 1) << tc.name << ": no level took the streamed path";
+      EXPECT_GE(checked, 1) << tc.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ubd

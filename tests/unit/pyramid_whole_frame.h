@@ -1,0 +1,104 @@
+// The straightforward whole-frame channel computation (every kernel on whole planes, in
+// chnsCompute's order): what ChannelComputer did before it worked in strips, kept here as the
+// reference the strip and streaming tests hold the engine to, bit for bit.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "engine/channels/channels.h"
+#include "simd/channel_kernels.h"
+
+namespace ubd::test {
+
+// The converted frame as whole planes (ChannelComputer::convert, shared by both paths).
+struct Converted {
+  int width = 0, height = 0;
+  std::ptrdiff_t stride = 0;
+  std::vector<float> colour[3];
+  std::vector<float> gray;
+  ConvertedImage view() const {
+    ConvertedImage v;
+    for (int i = 0; i < 3; ++i) v.colour[i] = colour[i].empty() ? nullptr : colour[i].data();
+    v.gray = gray.empty() ? nullptr : gray.data();
+    v.width = width;
+    v.height = height;
+    v.stride = stride;
+    return v;
+  }
+};
+
+inline Converted convert(const ImageView& frame, const ChannelConfig& c) {
+  Converted out;
+  out.width = frame.width;
+  out.height = frame.height;
+  out.stride = frame.width + 3;  // a stride that is not the width
+  const std::size_t n = static_cast<std::size_t>(out.stride) * frame.height;
+  float* colour[3] = {nullptr, nullptr, nullptr};
+  for (int i = 0; i < c.color_channels(); ++i) {
+    out.colour[i].assign(n, 0.0f);
+    colour[i] = out.colour[i].data();
+  }
+  if (ChannelComputer::needs_gray_plane(c)) out.gray.assign(n, 0.0f);
+  ChannelComputer::convert(frame, c, colour, out.gray.empty() ? nullptr : out.gray.data(), out.stride);
+  return out;
+}
+
+// The whole-frame computation: what ChannelComputer did before it worked in strips.
+inline std::vector<float> whole_frame_channels(const ChannelConfig& c, const ConvertedImage& image) {
+  const ChannelKernels& k = channel_kernels();
+  const int shrink = c.shrink;
+  const int w = image.width - image.width % shrink, h = image.height - image.height % shrink;
+  const int cells_w = w / shrink, cells_h = h / shrink;
+  const std::size_t cells = static_cast<std::size_t>(cells_w) * cells_h;
+  const std::ptrdiff_t stride = w;
+  const std::size_t plane = static_cast<std::size_t>(w) * h;
+  const bool gradients = c.grad_mag || c.orient_bins > 0;
+  const float* gray = c.color == ColorMode::kGray ? image.colour[0] : image.gray;
+  float mean = 1.0f;
+  mean /= static_cast<float>(shrink);
+  mean /= static_cast<float>(1 + 1e-6);
+  mean /= static_cast<float>(shrink);
+
+  std::vector<float> out(cells * c.channel_count());
+  std::vector<float> scratch(conv_tri_scratch_floats(w, h));
+  const int sources = c.color_channels() > 0 ? c.color_channels() : (gradients ? 1 : 0);
+  std::vector<float> smooth[3];
+  const float* source[3] = {nullptr, nullptr, nullptr};
+  std::ptrdiff_t source_stride = image.stride;
+  for (int i = 0; i < sources; ++i) {
+    const float* raw = c.color_channels() > 0 ? image.colour[i] : gray;
+    if (c.pre_smooth_radius > 0) {
+      smooth[i].assign(plane, 0.0f);
+      k.conv_tri(raw, image.stride, smooth[i].data(), stride, w, h, c.pre_smooth_radius, scratch.data());
+      source[i] = smooth[i].data();
+      source_stride = stride;
+    } else {
+      source[i] = raw;
+    }
+  }
+  int ch = 0;
+  for (int i = 0; i < c.color_channels(); ++i, ++ch)
+    k.aggregate(source[i], source_stride, cells_w, cells_h, shrink, mean, out.data() + ch * cells, cells_w);
+  std::vector<float> mag(plane), ori(plane), norm(plane);
+  if (gradients) {
+    k.grad_mag(source, sources, source_stride, w, h, mag.data(), ori.data(), stride);
+    if (c.norm_radius > 0) {
+      k.conv_tri(mag.data(), stride, norm.data(), stride, w, h, c.norm_radius, scratch.data());
+      k.grad_mag_norm(mag.data(), norm.data(), stride, w, h, c.norm_const);
+    }
+  }
+  if (c.grad_mag) k.aggregate(mag.data(), stride, cells_w, cells_h, shrink, mean, out.data() + ch++ * cells, cells_w);
+  if (c.orient_bins > 0) {
+    k.grad_hist(mag.data(), ori.data(), stride, w, h, shrink, c.orient_bins, out.data() + ch * cells, cells_w, cells);
+    ch += c.orient_bins;
+  }
+  if (c.lbp) {
+    std::vector<float> codes(plane);
+    k.lbp(gray, image.stride, w, h, codes.data(), stride);
+    k.aggregate(codes.data(), stride, cells_w, cells_h, shrink, mean, out.data() + ch++ * cells, cells_w);
+  }
+  return out;
+}
+
+}  // namespace ubd::test

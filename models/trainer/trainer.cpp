@@ -136,12 +136,16 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
 
     if (r + 1 < cfg.rounds.size()) {
       const double t0 = monotonic_ms();
+      std::vector<WindowJob> mined;
       if (!mine_negative_images(images, first_negative, static_cast<int>(neg.size()), model, cfg,
-                                cfg.negatives_per_image, &xn, &rr.mined, error))
+                                cfg.negatives_per_image, &mined, error))
         return false;
-      if (cfg.parts_per_crop > 0 &&
-          !mine_person_parts(images, 0, first_negative, model, cfg, cfg.parts_per_crop, &xn, &rr.mined_parts, error))
-        return false;
+      rr.mined = static_cast<int>(mined.size());
+      if (cfg.parts_per_crop > 0) {
+        if (!mine_person_parts(images, 0, first_negative, model, cfg, cfg.parts_per_crop, &mined, error)) return false;
+        rr.mined_parts = static_cast<int>(mined.size()) - rr.mined;
+      }
+      if (!compute_window_features(images, mined, setup, cfg.threads, "  mined windows", &xn, error)) return false;
       subsample_rows(&xn, nf, static_cast<std::size_t>(cfg.max_negatives), cfg.seed + r + 1);
       rr.mine_seconds = (monotonic_ms() - t0) / 1000.0;
       std::fprintf(stderr, "  mined %d false positives, %d person parts (%zu negatives kept)\n", rr.mined, rr.mined_parts,

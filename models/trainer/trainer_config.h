@@ -33,7 +33,7 @@ struct TrainerConfig {
   int initial_negatives = 10000;      // random windows before the first round
   int negatives_per_image = 25;       // bootstrapping: at most this many false positives per image and round
   int max_negatives = 25000;          // accumulated negatives kept (older ones subsampled)
-  int parts_per_crop = 4;             // bootstrapping: person-part mistakes per positive crop and round
+  int parts_per_crop = 3;             // bootstrapping: person-part mistakes per positive crop and round
   int min_positives = 100;            // refuse to train on fewer (after augmentation)
 
   // Calibration: per-stage thresholds that reject at most this fraction of the training

@@ -11,6 +11,37 @@
 
 namespace ubd::train {
 
+namespace {
+
+// See window_jobs.h: non-colour channels are 0 where the window lies outside the image.
+void zero_padding_cells(const WindowJob& job, int width, int height, const FeatureSetup& setup, float* features) {
+  const WindowGeometry& g = setup.geometry;
+  const int cells = g.window_cells();
+  const double s = static_cast<double>(job.object.w) / g.object;  // image pixels per window pixel
+  const double x0 = job.object.x + 0.5 * job.object.w - 0.5 * g.padded * s;
+  const double y0 = job.object.y + 0.5 * job.object.h - 0.5 * g.padded * s;
+  const double cell = g.shrink * s;
+  std::vector<bool> outside(static_cast<std::size_t>(cells * cells), false);
+  bool any = false;
+  for (int r = 0; r < cells; ++r)
+    for (int c = 0; c < cells; ++c) {
+      double cx = x0 + (c + 0.5) * cell, cy = y0 + (r + 0.5) * cell;
+      if (job.mirror) cx = x0 + (cells - c - 0.5) * cell;  // the crop was flipped after cutting
+      const bool out = cx < 0 || cy < 0 || cx >= width || cy >= height;
+      outside[static_cast<std::size_t>(r * cells + c)] = out;
+      any = any || out;
+    }
+  if (!any) return;
+  for (int k = 0; k < setup.channels.channel_count(); ++k) {
+    if (channel_kind(setup.channels, k) == ChannelKind::kColor) continue;
+    float* plane = features + static_cast<std::size_t>(k) * cells * cells;
+    for (int i = 0; i < cells * cells; ++i)
+      if (outside[static_cast<std::size_t>(i)]) plane[i] = 0.f;
+  }
+}
+
+}  // namespace
+
 int window_feature_count(const FeatureSetup& s) {
   const int cells = s.geometry.window_cells();
   return s.channels.channel_count() * cells * cells;
@@ -60,6 +91,7 @@ bool compute_window_features(const std::vector<std::string>& images, const std::
           failed = true, *error = err;
           return;
         }
+        zero_padding_cells(job, image.cols, image.rows, setup, out);
         progress.tick();
       }
       if (failed) return;

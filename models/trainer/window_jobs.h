@@ -26,6 +26,11 @@ struct FeatureSetup {
   WindowGeometry geometry;
 };
 
+// Cells of the window whose centre falls outside the image get 0 in every non-colour channel,
+// as the detector's pyramid pads them (DESIGN.md section 3), instead of the features of the
+// replicated border pixels the crop holds there: for LBP the two differ completely (a flat
+// replicated area is code 8, the padding 0), and windows at frame borders are then scored on
+// values the trees never saw. Colour channels are padded by replication in both.
 // Appends jobs.size() rows of feature_count floats to *features (sample-major).
 bool compute_window_features(const std::vector<std::string>& images, const std::vector<WindowJob>& jobs,
                              const FeatureSetup& setup, int threads, const std::string& label,

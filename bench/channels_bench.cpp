@@ -132,6 +132,7 @@ void run_channels(benchmark::State& state, Isa isa) {
     chn.compute(view, &out);
     benchmark::DoNotOptimize(out.data);
   }
+  state.counters["arena_MB"] = static_cast<double>(buf.size()) / 1e6;
 }
 
 void run_pyramid(benchmark::State& state, Isa isa) {
@@ -150,6 +151,8 @@ void run_pyramid(benchmark::State& state, Isa isa) {
     pyr.compute(view);
     benchmark::DoNotOptimize(pyr.level(0).channels.data);
   }
+  // The memory a robot must set aside for the pyramid (the levels alone are ~5.7 MB of it).
+  state.counters["arena_MB"] = static_cast<double>(buf.size()) / 1e6;
 }
 
 void register_all() {

@@ -132,7 +132,17 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
   b->stream_max_w = big_w;
   b->stream_max_h = big_h;
   b->window_rows = ChannelComputer::strip_window_rows(c, big_h);
-  carve(&b->rows, big_w, b->window_rows);
+  // Images are streamed only while the scale-1/2 image is not live (before it is made, and
+  // after it when it is not the base): the strip lives in its planes when it fits there.
+  const std::size_t rows_floats = static_cast<std::size_t>(aligned_stride(big_w)) * static_cast<std::size_t>(b->window_rows);
+  if (rows_floats <= static_cast<std::size_t>(b->half.stride) * static_cast<std::size_t>(b->half.max_height)) {
+    b->rows.max_width = big_w;
+    b->rows.max_height = b->window_rows;
+    b->rows.stride = aligned_stride(big_w);
+    for (int i = 0; i < planes; ++i) b->rows.plane[i] = b->half.plane[i];
+  } else {
+    carve(&b->rows, big_w, b->window_rows);
+  }
 
   const int longest = std::max(big_w, big_h);
   b->axis_capacity = static_cast<int>(resample_axis_capacity(longest, longest));
@@ -371,8 +381,8 @@ Status Pyramid::compute_levels(int height, int width, int n) {
       if (target != nullptr) {
         if (w1 > target->max_width || h1 > target->max_height) return Status::kFrameTooLarge;
         if (!ImageResampler::resample(b, *base, target, w1, h1)) return Status::kFrameTooLarge;
-      } else if (w1 > b.stream_max_w || h1 > b.stream_max_h) {
-        return Status::kFrameTooLarge;
+      } else if (w1 > b.stream_max_w || h1 > b.stream_max_h || base == &b.half) {
+        return Status::kFrameTooLarge;  // (never streamed from the scale-1/2 image: see lay_out)
       }
       img = target;
     }

@@ -6,6 +6,11 @@
 //   M (aggregated: magnitude channel), gradHist(M, O) (histogram channels),
 //   grey --LBP--> codes (aggregated: LBP channel).
 // Without colour channels the gradients are taken on the smoothed grey plane.
+// These full-resolution stages run one horizontal strip of output rows at a time, each
+// stage on the strip widened by the halo rows the later filters read (compute_strip), so
+// that their planes are strip-sized (the 640x480 pyramid's working planes: 8.4 -> 2.0 MB);
+// the input rows come from a ConvertedRows source (a whole image, or the pyramid's rows
+// resampled on request).
 #include "engine/channels/channels.h"
 
 #include <algorithm>
@@ -54,7 +59,7 @@ struct ChannelComputer::Buffers {
   std::ptrdiff_t stride = 0;  // floats per row of every plane below
   float* colour[3] = {nullptr, nullptr, nullptr};  // converted frame (Input::kFrames), whole frame
   float* gray = nullptr;                           // converted grey plane (Input::kFrames), whole frame
-  // The rest holds one horizontal strip at a time (window_rows rows), see StripRows below.
+  // The rest holds one horizontal strip at a time (window_rows rows), see kStripRows below.
   int window_rows = 0;
   float* smooth[3] = {nullptr, nullptr, nullptr};  // pre-smoothed gradient input
   float* mag = nullptr;

@@ -37,6 +37,8 @@ constexpr const char* kUsage =
     "  --out      write annotated images (same name) / videos (<name>.avi) into DIR\n"
     "  --isa      force an instruction set: scalar, sse41, avx2, neon (default: best available)\n"
     "  --max-frames  stop each video/camera input after N frames\n"
+    "  --pose-model  pose blob for each person's orientation (default <exe dir>/models/pose.ubm)\n"
+    "  --no-pose  skip the pose classifier\n"
     "Without --json and --out, detections are printed to stdout.\n";
 
 struct Options {
@@ -46,6 +48,8 @@ struct Options {
   std::string isa;
   long max_frames = 0;
   std::vector<std::string> inputs;
+  std::string pose_model;  // "" = the shipped default next to the executable
+  bool pose = true;
 };
 
 // Parses argv; returns -1 to go on, else the exit code.
@@ -71,6 +75,10 @@ int parse(int argc, char** argv, Options* o) {
       if (!value(&o->out_dir)) return 2;
     } else if (a == "--isa") {
       if (!value(&o->isa)) return 2;
+    } else if (a == "--pose-model") {
+      if (!value(&o->pose_model)) return 2;
+    } else if (a == "--no-pose") {
+      o->pose = false;
     } else if (a == "--max-frames") {
       std::string n;
       if (!value(&n)) return 2;
@@ -117,8 +125,22 @@ std::string stem(const std::string& name) {
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
+}  // namespace
+
+// Pose orientation per detection (engine/cli/cmd_classify.cpp).
+std::unique_ptr<DetectionAnnotator> make_pose_annotator(const std::string& path, std::string* error);
+
+namespace {
+
 // The annotation seam: detection-describing steps (e.g. pose) are created here.
-std::vector<std::unique_ptr<DetectionAnnotator>> make_annotators(const Options& options) { return {}; }
+std::vector<std::unique_ptr<DetectionAnnotator>> make_annotators(const Options& options) {
+  std::vector<std::unique_ptr<DetectionAnnotator>> out;
+  if (!options.pose) return out;
+  std::string error;
+  if (auto pose = make_pose_annotator(options.pose_model, &error)) out.push_back(std::move(pose));
+  else std::fprintf(stderr, "ubd detect: no pose classification: %s\n", error.c_str());
+  return out;
+}
 
 class DetectRun {
  public:

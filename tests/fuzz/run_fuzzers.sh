@@ -5,6 +5,8 @@
 set -euo pipefail
 build=${1:?usage: run_fuzzers.sh <build dir> <seconds>}
 seconds=${2:?usage: run_fuzzers.sh <build dir> <seconds>}
+# Absolute, because each fuzzer runs from inside the build's fuzz/ directory.
+build=$(cd "$build" && pwd)
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 fuzz_dir="$build/fuzz"

@@ -20,8 +20,8 @@ std::size_t PoseClassifier::arena_bytes(const PoseModel& model) {
   Arena measure;
   PoseClassifier probe;
   probe.layout(model, measure);
-  // The feature extractor's figure already carries its own alignment slack.
-  return Arena::with_alignment_slack(measure.used()) + PoseFeatureExtractor::arena_bytes(model.feature_spec());
+  // One arena, one alignment slack: the classifier's blocks, then the extractor's.
+  return Arena::with_alignment_slack(measure.used() + PoseFeatureExtractor::layout_bytes(model.feature_spec()));
 }
 
 Status PoseClassifier::init(const PoseModel& model, Arena& arena) {

@@ -38,8 +38,8 @@ Status PoseFeatureExtractor::layout(const PoseFeatureSpec& spec, Arena& arena) {
   for (int level = 0; level < scale_count(spec); ++level) {
     const int side = pose_scale_side(level);
     if (arena.measuring()) {
-      // A measuring arena cannot host a real init(): count the channel computer's bytes.
-      arena.allocate_bytes(ChannelComputer::arena_bytes(cfg, side, side));
+      // A measuring arena cannot host a real init(): count exactly what it will take.
+      arena.allocate_bytes(ChannelComputer::layout_bytes(cfg, side, side, ChannelComputer::Input::kFrames));
     } else {
       const Status s = channels_[level].init(cfg, side, side, arena);
       if (s != Status::kOk) return s;
@@ -48,12 +48,17 @@ Status PoseFeatureExtractor::layout(const PoseFeatureSpec& spec, Arena& arena) {
   return Status::kOk;
 }
 
-std::size_t PoseFeatureExtractor::arena_bytes(const PoseFeatureSpec& spec) {
+std::size_t PoseFeatureExtractor::layout_bytes(const PoseFeatureSpec& spec) {
   if (!pose_feature_spec_valid(spec)) return 0;
   Arena measure;
   PoseFeatureExtractor probe;
   probe.layout(spec, measure);
-  return Arena::with_alignment_slack(measure.used());
+  return measure.used();
+}
+
+std::size_t PoseFeatureExtractor::arena_bytes(const PoseFeatureSpec& spec) {
+  const std::size_t bytes = layout_bytes(spec);
+  return bytes == 0 ? 0 : Arena::with_alignment_slack(bytes);
 }
 
 Status PoseFeatureExtractor::init(const PoseFeatureSpec& spec, Arena& arena) {

@@ -28,8 +28,11 @@ namespace ubd {
 
 class PoseFeatureExtractor {
  public:
-  // Exact bytes init() takes from an arena (alignment slack for one buffer included).
+  // Bytes init() takes from an arena, plus the slack to align a buffer of any alignment.
   static std::size_t arena_bytes(const PoseFeatureSpec& spec);
+  // Exactly the bytes init() takes from an already aligned arena (a multiple of 64), so a
+  // caller carving several objects from one arena can add them up.
+  static std::size_t layout_bytes(const PoseFeatureSpec& spec);
 
   Status init(const PoseFeatureSpec& spec, Arena& arena);
   // Writes dims() floats to `out`. kBadBox for boxes validate_pose_box() rejects.

@@ -70,6 +70,7 @@ TEST(PoseClassifier, EngineMatchesOfflineSrcWithoutAllocation) {
     Arena arena(buf.data(), buf.size());
     PoseClassifier pose;
     ASSERT_EQ(pose.init(model, arena), Status::kOk);
+    EXPECT_EQ(arena.used() + Arena::kAlign, buf.size()) << "arena_bytes is exact (plus the alignment slack)";
 
     const Grey frame = random_grey(200, 150, 7);
     const Box box{40.5f, 30.0f, 70.0f, 70.0f};

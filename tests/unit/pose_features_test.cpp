@@ -116,6 +116,7 @@ TEST(PoseFeatures, EverySetHasItsDimsUnitNormAndNoAllocation) {
     Arena arena(buf.data(), buf.size());
     PoseFeatureExtractor fx;
     ASSERT_EQ(fx.init(spec, arena), Status::kOk) << pose_feature_name(spec);
+    EXPECT_EQ(arena.used(), PoseFeatureExtractor::layout_bytes(spec)) << "measured size is exact";
     ASSERT_EQ(fx.dims(), pose_feature_dims(spec));
     std::vector<float> y(fx.dims(), -1.0f);
     test::AllocationScope scope;

@@ -10,9 +10,15 @@ namespace ubd {
 const ChannelKernels& scalar_channel_kernels();
 #ifdef UBD_HAVE_SSE41
 const ChannelKernels& sse41_channel_kernels();
+namespace sse41 {
+void prepare_channel_approx();  // one-time rcp/rsqrt tables and instruction check
+}
 #endif
 #ifdef UBD_HAVE_AVX2
 const ChannelKernels& avx2_channel_kernels();
+namespace avx2 {
+void prepare_channel_approx();
+}
 #endif
 #ifdef UBD_HAVE_NEON
 const ChannelKernels& neon_channel_kernels();

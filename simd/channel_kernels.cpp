@@ -33,4 +33,13 @@ const ChannelKernels& channel_kernels_for(Isa isa) {
 
 const ChannelKernels& channel_kernels() { return channel_kernels_for(active_isa()); }
 
+void prepare_channel_kernels() {
+#ifdef UBD_HAVE_SSE41
+  if (isa_available(Isa::Sse41)) sse41::prepare_channel_approx();
+#endif
+#ifdef UBD_HAVE_AVX2
+  if (isa_available(Isa::Avx2)) avx2::prepare_channel_approx();
+#endif
+}
+
 }  // namespace ubd

@@ -94,6 +94,10 @@ struct ChannelKernels {
 
 const ChannelKernels& channel_kernels();             // table of active_isa()
 const ChannelKernels& channel_kernels_for(Isa isa);  // a given ISA (scalar when none)
+// One-time set-up of every available ISA's kernels (the x86 kernels build rcp/rsqrt tables
+// and check rcpps/rsqrtps against them: 5-80 ms). Idempotent, no heap; ChannelComputer::init
+// calls it so that the cost never lands in the first frame.
+void prepare_channel_kernels();
 
 // ---- Shared constants, tables and set-up helpers (not per ISA) ----
 

@@ -187,6 +187,7 @@ Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max
   if (const Status s = check_config(config); s != Status::kOk) return s;
   if (!frame_size_supported(max_width, max_height)) return Status::kBadImageSize;
   if (arena.measuring()) return Status::kNullPointer;
+  prepare_channel_kernels();
   void* slot = arena.allocate<Buffers>(1);
   if (slot == nullptr) return Status::kArenaTooSmall;
   Buffers* b = new (slot) Buffers();

@@ -101,4 +101,7 @@ Approx approx_state() {
                 g_allow_hardware.load(std::memory_order_relaxed) && approx_hardware_agrees()};
 }
 
+// Builds the tables and runs the instruction check now rather than inside the first frame.
+void prepare_channel_approx() { (void)approx_state(); }
+
 }  // namespace ubd::avx2

@@ -169,15 +169,15 @@ class DetectRun {
 };
 
 bool DetectRun::open_outputs() {
-  if (!options_.json.empty() && !json_.open(options_.json, &error_)) {
-    std::fprintf(stderr, "ubd detect: %s\n", error_.c_str());
-    return false;
-  }
-  if (!options_.out_dir.empty() && !make_directories(options_.out_dir, &error_)) {
-    std::fprintf(stderr, "ubd detect: %s\n", error_.c_str());
-    return false;
-  }
-  return true;
+  // The JSON file's folder is created like --out's, so `--json out/a.json --out out` works
+  // on a fresh checkout.
+  const std::size_t slash = options_.json.find_last_of('/');
+  const std::string json_dir = slash == std::string::npos ? std::string() : options_.json.substr(0, slash);
+  const bool ok = (json_dir.empty() || make_directories(json_dir, &error_)) &&
+                  (options_.json.empty() || json_.open(options_.json, &error_)) &&
+                  (options_.out_dir.empty() || make_directories(options_.out_dir, &error_));
+  if (!ok) std::fprintf(stderr, "ubd detect: %s\n", error_.c_str());
+  return ok;
 }
 
 bool DetectRun::process(const Frame& frame, const FrameSource& source, bool print) {

@@ -17,6 +17,8 @@ const ChannelKernels& scalar_channel_kernels() {
 }
 
 const ChannelKernels& channel_kernels_for(Isa isa) {
+  // An ISA this CPU lacks would fault on its first instruction: hand out the reference.
+  if (!isa_available(isa)) return scalar_channel_kernels();
   switch (isa) {
 #ifdef UBD_HAVE_SSE41
     case Isa::Sse41: return sse41_channel_kernels();

@@ -1,6 +1,7 @@
 #include "engine/cli/frame_source.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cctype>
 #include <dirent.h>
 #include <sys/stat.h>
@@ -55,8 +56,14 @@ bool FrameSource::open(const std::string& input, std::string* error) {
       *error = "'" + input + "': expected camera:N with N a device number";
       return false;
     }
+    // Device numbers are small; a long digit string is a typo, not a device (and would
+    // overflow an int).
+    if (index.size() > 4) {
+      *error = "'" + input + "': camera number out of range";
+      return false;
+    }
     kind_ = SourceKind::kCamera;
-    if (!capture_.open(std::stoi(index))) {
+    if (!capture_.open(std::atoi(index.c_str()))) {
       *error = "cannot open camera " + index;
       return false;
     }

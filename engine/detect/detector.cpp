@@ -1,5 +1,7 @@
 #include "engine/detect/detector.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -19,10 +21,22 @@ std::size_t max_level_cells(const detector_blob::DetectorParams& p, int max_w, i
 
 // Window grid extent along one axis of a level with `cells` cells (the toolbox's
 // ceil((cells*shrink - window + 1) / stride)); 0 when the window does not fit.
-// The pyramid rounds each level to a multiple of shrink and nudges scales, so a level of a
-// frame of exactly the maximum size can be up to shrink/2 pixels larger than it (906 -> 908).
-// The pyramid is therefore sized this much beyond the caller's maximum, which detect() enforces.
-int pyramid_headroom(const detector_blob::DetectorParams& p) { return p.shrink; }
+// Pixels the pyramid is sized beyond the caller's maximum, per axis. The toolbox's scale
+// nudging (pyramid_scales.cpp) moves a scale by up to 0.75*shrink / short_side so that the
+// short side lands on a multiple of shrink; the long side then grows by up to
+// 0.75*shrink*long/short pixels, plus shrink/2 of rounding. A frame is scanned only when it
+// holds the model (min_h x min_w), so a max_w x min_h frame is the worst case for the width
+// and a min_w x max_h frame for the height. detect() still refuses frames above the maximum.
+struct Headroom {
+  int w, h;
+};
+Headroom pyramid_headroom(const detector_blob::DetectorParams& p, int max_w, int max_h) {
+  const double nudge = 0.75 * p.shrink;
+  const double aspect_w = std::max(1.0, static_cast<double>(max_w) / std::max(1, p.min_h));
+  const double aspect_h = std::max(1.0, static_cast<double>(max_h) / std::max(1, p.min_w));
+  return Headroom{p.shrink + static_cast<int>(std::ceil(nudge * aspect_w)),
+                  p.shrink + static_cast<int>(std::ceil(nudge * aspect_h))};
+}
 
 int windows_along(int cells, int shrink, int window, int stride) {
   const int room = cells * shrink - window + 1;
@@ -34,9 +48,11 @@ int windows_along(int cells, int shrink, int window, int stride) {
 std::size_t Detector::arena_bytes(const DetectorModel& model, int max_width, int max_height,
                                   const DetectorLimits& limits) {
   if (!model.valid() || max_width <= 0 || max_height <= 0 || limits.max_candidates <= 0) return 0;
-  const int room = pyramid_headroom(model.params());
-  const std::size_t pyramid_bytes =
-      Pyramid::arena_bytes(model.channel_config(), model.pyramid_config(), max_width + room, max_height + room);
+  const Headroom room = pyramid_headroom(model.params(), max_width, max_height);
+  if (max_width > std::numeric_limits<int>::max() - room.w || max_height > std::numeric_limits<int>::max() - room.h)
+    return 0;
+  const std::size_t pyramid_bytes = Pyramid::arena_bytes(model.channel_config(), model.pyramid_config(),
+                                                         max_width + room.w, max_height + room.h);
   if (pyramid_bytes == 0) return 0;
   // Our own blocks, laid out by the same code init() runs, on a measuring arena.
   Detector probe;
@@ -58,7 +74,8 @@ void Detector::layout_own(Arena& arena) {
     depth2_trees_ = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
   else
     node_offsets_ = arena.allocate<std::uint32_t>(nodes);
-  const std::size_t cells = max_level_cells(p, max_width_ + pyramid_headroom(p), max_height_ + pyramid_headroom(p));
+  const Headroom room = pyramid_headroom(p, max_width_, max_height_);
+  const std::size_t cells = max_level_cells(p, max_width_ + room.w, max_height_ + room.h);
   hit_capacity_ = cells > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
                                                                                      : static_cast<int>(cells);
   hits_ = arena.allocate<CascadeHit>(static_cast<std::size_t>(hit_capacity_));
@@ -79,9 +96,11 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   limits_ = limits;
   max_width_ = max_width;
   max_height_ = max_height;
-  const int room = pyramid_headroom(model.params());
+  const Headroom room = pyramid_headroom(model.params(), max_width, max_height);
+  if (max_width > std::numeric_limits<int>::max() - room.w || max_height > std::numeric_limits<int>::max() - room.h)
+    return Status::kBadImageSize;
   const Status s =
-      pyramid_.init(model.channel_config(), model.pyramid_config(), max_width + room, max_height + room, arena);
+      pyramid_.init(model.channel_config(), model.pyramid_config(), max_width + room.w, max_height + room.h, arena);
   if (s != Status::kOk) return s;
   layout_own(arena);
   if (arena.exhausted()) return Status::kArenaTooSmall;
@@ -111,6 +130,9 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
 
 Status Detector::init(const DetectorModel& model, int max_width, int max_height, void* buffer, std::size_t bytes,
                       const DetectorLimits& limits) {
+  // Whatever happens below, the previous buffer is no longer ours to use.
+  ready_ = false;
+  have_pyramid_ = false;
   if (buffer == nullptr) return Status::kNullPointer;
   if (bytes < arena_bytes(model, max_width, max_height, limits)) return Status::kArenaTooSmall;
   Arena arena(buffer, bytes);

@@ -114,6 +114,46 @@ TEST_F(DetectorApi, FramesOfExactlyTheMaximumSizeAreAccepted) {
   }
 }
 
+TEST_F(DetectorApi, WideAndTallFramesFitTheirOwnMaximumAndAnyNarrowerFrame) {
+  // Scale nudging moves the long side by up to 0.75 * shrink * long / short pixels: at aspect
+  // ratios >= 3.5 that exceeded a fixed headroom of shrink (371x106 made a 380x108 level).
+  // Synthetic frames (a gradient), since crop001501 is not wide enough for 1060+ columns.
+  for (const auto& size : {std::pair<int, int>{371, 106}, {4001, 203}, {399, 114}, {106, 371}, {203, 1601}}) {
+    const int w = size.first, h = size.second;
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * h * 3);
+    for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<std::uint8_t>((i * 7) % 251);
+    std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, w, h));
+    ASSERT_FALSE(buffer.empty()) << w << "x" << h;
+    Detector d;
+    ASSERT_EQ(d.init(model_, w, h, buffer.data(), buffer.size()), Status::kOk) << w << "x" << h;
+    Detections found;
+    EXPECT_EQ(d.detect(ImageView{pixels.data(), w, h, w * 3, PixelFormat::kRgb8}, &found), Status::kOk)
+        << w << "x" << h;
+  }
+  // A frame with a more extreme aspect than the maximum itself: 640 x 100 inside 640 x 480.
+  std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, 640, 480));
+  Detector d;
+  ASSERT_EQ(d.init(model_, 640, 480, buffer.data(), buffer.size()), Status::kOk);
+  ImageView strip = frame_.view();
+  strip.height = 100;
+  Detections found;
+  EXPECT_EQ(d.detect(strip, &found), Status::kOk);
+}
+
+TEST_F(DetectorApi, FailedReinitLeavesTheDetectorUnusable) {
+  // After a failed init the previous buffer may already be freed: detect() must refuse.
+  std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, 640, 480));
+  Detector d;
+  ASSERT_EQ(d.init(model_, 640, 480, buffer.data(), buffer.size()), Status::kOk);
+  std::uint8_t small[1000];
+  EXPECT_EQ(d.init(model_, 640, 480, small, sizeof small), Status::kArenaTooSmall);
+  EXPECT_FALSE(d.ready());
+  Detections found;
+  EXPECT_EQ(d.detect(frame_.view(), &found), Status::kNotInitialised);
+  EXPECT_EQ(d.init(model_, 640, 480, nullptr, buffer.size()), Status::kNullPointer);
+  EXPECT_FALSE(d.ready());
+}
+
 TEST_F(DetectorApi, BadInputGetsAStatusNotACrash) {
   std::vector<std::uint8_t> buffer(Detector::arena_bytes(model_, 640, 480));
   Detector d;

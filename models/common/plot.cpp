@@ -109,10 +109,24 @@ bool write_line_chart(const LineChart& c, const std::string& png_path, std::stri
     }
     if (pts.size() >= 2) cv::polylines(area, pts, false, colour, 2, cv::LINE_AA);
     if (pts.size() == 1) cv::circle(area, pts[0], 3, colour, cv::FILLED, cv::LINE_AA);
-    // Legend, top-right inside the plot.
+  }
+  // Legend in an opaque box (top-right) drawn over the curves, so labels stay readable.
+  int label_w = 0;
+  for (const Series& ser : c.series) {
+    int base = 0;
+    label_w = std::max(label_w, cv::getTextSize(ser.label, kFont, 0.45, 1, &base).width);
+  }
+  const int legend_x = ax.p1 - 5 - std::min(ax.p1 - ax.p0 - 10, label_w + 45);
+  if (!c.series.empty()) {
+    const cv::Rect box(legend_x, ay.p1 + 6, ax.p1 - 5 - legend_x, 20 * static_cast<int>(c.series.size()) + 8);
+    cv::rectangle(img, box, kWhite, cv::FILLED);
+    cv::rectangle(img, box, cv::Scalar(160, 160, 160));
+  }
+  for (std::size_t s = 0; s < c.series.size(); ++s) {
+    const cv::Scalar colour = kPalette[s % (sizeof kPalette / sizeof kPalette[0])];
     const int ly = ay.p1 + 20 + static_cast<int>(s) * 20;
-    cv::line(img, {ax.p1 - 250, ly}, {ax.p1 - 225, ly}, colour, 2, cv::LINE_AA);
-    cv::putText(img, ser.label, {ax.p1 - 218, ly + 5}, kFont, 0.45, kBlack, 1, cv::LINE_AA);
+    cv::line(img, {legend_x + 8, ly}, {legend_x + 33, ly}, colour, 2, cv::LINE_AA);
+    cv::putText(img, c.series[s].label, {legend_x + 40, ly + 5}, kFont, 0.45, kBlack, 1, cv::LINE_AA);
   }
   centred_text(img, c.title, {c.width / 2, 22}, 0.6, 1);
   centred_text(img, c.x_label, {(ax.p0 + ax.p1) / 2, c.height - 18}, 0.5);

@@ -1,38 +1,25 @@
-// Tables behind simd/avx2/channel_approx.h, built once from the scalar reference functions
-// (so the vector forms cannot drift from them), and the check of the hardware rcpps /
-// rsqrtps against them. Static storage, no heap.
+// Tables behind simd/avx2/channel_approx.h (the shared mantissa tables of
+// simd/approx_mantissa_tables.h) and the check of the hardware rcpps / rsqrtps against them.
 #include "simd/avx2/fp_contract_off.h"  // first: see there
 
 #include <atomic>
-#include <cstring>
 
+#include "simd/approx_mantissa_tables.h"
 #include "simd/avx2/channel_approx.h"
 #include "simd/avx2/channel_approx_control.h"
 
 namespace ubd::avx2 {
 namespace {
 
-std::int32_t bits_of(float f) {
-  std::int32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-
+// The shared tables (simd/approx_mantissa_tables.h), as the signed lanes the gathers take.
 struct ApproxTables {
-  std::int32_t rcp[4096];
-  std::int32_t rsqrt[8192];
-  ApproxTables() {
-    for (int k = 0; k < 4096; ++k) {
-      const float m = 1.0f + static_cast<float>(k) / 4096.0f;  // exact: 12 mantissa bits
-      rcp[k] = bits_of(reference_rcp(m));
-      rsqrt[k] = bits_of(reference_rsqrt(m));
-      rsqrt[4096 + k] = bits_of(reference_rsqrt(2.0f * m));
-    }
-  }
+  const std::int32_t* rcp;
+  const std::int32_t* rsqrt;
 };
 
 const ApproxTables& tables() {
-  static const ApproxTables t;
+  static const ApproxTables t{reinterpret_cast<const std::int32_t*>(reference_rcp_mantissa_bits()),
+                              reinterpret_cast<const std::int32_t*>(reference_rsqrt_mantissa_bits())};
   return t;
 }
 

@@ -74,6 +74,9 @@ Status DetectorModel::check_params() {
     return reader_.fail("detector: padding %dx%d must be multiples of shrink in [0, %d]", p.pad_h, p.pad_w, kMaxPad);
   if (!in_range(p.min_h, 1, kMaxWindowPixels) || !in_range(p.min_w, 1, kMaxWindowPixels))
     return reader_.fail("detector: minimum level size %dx%d out of range", p.min_h, p.min_w);
+  if (Pyramid::check_config(channel_config(), pyramid_config()) != Status::kOk)
+    return reader_.fail("detector: pyramid (%d per octave, %d up, %d approximated) not supported by the pyramid",
+                        p.per_octave, p.octave_up, p.approx);
   if (!in_range(p.nms_type, 0, 1) || !in_range(p.nms_overlap_kind, 0, 1) ||
       !(p.nms_overlap >= 0.f && p.nms_overlap <= 1.f) || std::isnan(p.nms_score_threshold))
     return reader_.fail("detector: NMS parameters invalid (type %d, overlap %g)", p.nms_type,

@@ -224,6 +224,9 @@ TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
   expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->reserved[3] = 1; }, "reserved");
   expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->nms_overlap = 2.f; }, "NMS");
   expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->orient_bins = -1; }, "channel set");
+  // The pyramid supports at most two octaves up: a blob asking for more would load, then
+  // fail every frame with kBadConfig.
+  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->octave_up = 3; }, "not supported by the pyramid");
   // With the depth-2 flag cleared the same trees are valid general trees.
   BlobCopy g(bytes_);
   g.section<DetectorParams>(detector_blob::kParams)->tree_depth = 0;

@@ -47,6 +47,11 @@ bool supported_size(const PyramidConfig& p, int max_w, int max_h) {
   return ChannelComputer::frame_size_supported(static_cast<int>(max_w * up + 64), static_cast<int>(max_h * up + 64));
 }
 
+// Every nominal scale of the largest frame (so of any smaller one) must have a level.
+bool level_count_supported(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h) {
+  return pyramid_nominal_scale_count(max_h, max_w, c.shrink, p) <= PyramidConfig::kMaxLevels;
+}
+
 float lambda_of(const PyramidConfig& p, ChannelKind kind) {
   switch (kind) {
     case ChannelKind::kColor: return p.lambda_color;
@@ -179,7 +184,9 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
 
 std::size_t Pyramid::arena_bytes(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width,
                                  int max_height) {
-  if (check_config(channels, pyramid) != Status::kOk || !supported_size(pyramid, max_width, max_height)) return 0;
+  if (check_config(channels, pyramid) != Status::kOk || !supported_size(pyramid, max_width, max_height) ||
+      !level_count_supported(channels, pyramid, max_width, max_height))
+    return 0;
   Arena measuring;
   measuring.allocate<Buffers>(1);
   Buffers layout;
@@ -198,6 +205,7 @@ Status Pyramid::init(const ChannelConfig& channels, const PyramidConfig& pyramid
   level_count_ = 0;
   if (const Status s = check_config(channels, pyramid); s != Status::kOk) return s;
   if (!supported_size(pyramid, max_width, max_height)) return Status::kBadImageSize;
+  if (!level_count_supported(channels, pyramid, max_width, max_height)) return Status::kBadConfig;
   if (arena.measuring()) return Status::kNullPointer;
   void* slot = arena.allocate<Buffers>(1);
   if (slot == nullptr) return Status::kArenaTooSmall;

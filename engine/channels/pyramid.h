@@ -55,7 +55,8 @@ class Pyramid {
   static std::size_t arena_bytes(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width,
                                  int max_height);
 
-  // Errors: kBadConfig (channel or pyramid configuration), kBadImageSize, kArenaTooSmall,
+  // Errors: kBadConfig (channel or pyramid configuration, or more than kMaxLevels scales for
+  // the maximum frame), kBadImageSize, kArenaTooSmall,
   // kNullPointer (a measuring arena).
   Status init(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
               Arena& arena);

@@ -226,6 +226,21 @@ TEST(PyramidBadInput, StatusesAndRecovery) {
   EXPECT_EQ(Pyramid::arena_bytes(cc, bad, 320, 240), 0u);
 }
 
+TEST(PyramidBadInput, MoreScalesThanLevelsIsRejected) {
+  // 16 scales per octave: a 2048x2048 frame has 70 scales, more than kMaxLevels (64); the
+  // pyramid used to keep the first 64 and report kOk.
+  const ChannelConfig cc;
+  PyramidConfig pc;
+  pc.per_octave = 16;
+  EXPECT_EQ(Pyramid::arena_bytes(cc, pc, 2048, 2048), 0u);
+  std::vector<std::uint8_t> buf(4096);
+  Arena arena(buf.data(), buf.size());
+  Pyramid pyr;
+  EXPECT_EQ(pyr.init(cc, pc, 2048, 2048, arena), Status::kBadConfig);
+  // 1024x1024 has 54 scales: accepted.
+  EXPECT_GT(Pyramid::arena_bytes(cc, pc, 1024, 1024), 0u);
+}
+
 TEST(PyramidBadInput, EveryFrameSizeUpToTheLimitFits) {
   // Frames of every shape within the init size: the level pool bound must hold them all.
   const ChannelConfig cc;

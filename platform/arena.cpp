@@ -3,7 +3,10 @@
 namespace ubd {
 
 namespace {
-std::size_t round_up(std::size_t n, std::size_t a) { return (n + a - 1) / a * a; }
+// Saturates to Arena::kImpossible instead of wrapping.
+std::size_t round_up(std::size_t n, std::size_t a) {
+  return n > Arena::kImpossible - (a - 1) ? Arena::kImpossible : (n + a - 1) / a * a;
+}
 }  // namespace
 
 Arena::Arena(void* buffer, std::size_t bytes) {
@@ -25,7 +28,7 @@ Arena::Arena(void* buffer, std::size_t bytes) {
 void* Arena::allocate_bytes(std::size_t bytes) {
   const std::size_t size = round_up(bytes == 0 ? 1 : bytes, kAlign);
   if (measuring()) {
-    used_ += size;
+    used_ = add(used_, size);
     return nullptr;
   }
   if (exhausted_ || size > capacity_ - used_) {

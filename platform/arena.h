@@ -19,11 +19,15 @@ class Arena {
   // Arena over caller memory. `buffer` need not be aligned; the arena aligns inside it.
   Arena(void* buffer, std::size_t bytes);
 
+  // Size a measuring arena reports once a request overflowed size_t: no buffer is this big.
+  static constexpr std::size_t kImpossible = SIZE_MAX;
+
   // Reserve `count` objects of T, aligned to kAlign. Returns nullptr when the arena is
-  // measuring or when it is exhausted (then exhausted() turns true and stays true).
+  // measuring or when it is exhausted (then exhausted() turns true and stays true). A size
+  // that overflows size_t exhausts a real arena and makes a measuring one report kImpossible.
   template <typename T>
   T* allocate(std::size_t count) {
-    return static_cast<T*>(allocate_bytes(count * sizeof(T)));
+    return static_cast<T*>(allocate_bytes(count > kImpossible / sizeof(T) ? kImpossible : count * sizeof(T)));
   }
   void* allocate_bytes(std::size_t bytes);
 
@@ -33,7 +37,10 @@ class Arena {
   std::size_t capacity() const { return capacity_; }
 
   // Bytes to request so that `needed` bytes fit whatever the buffer's alignment.
-  static std::size_t with_alignment_slack(std::size_t needed) { return needed + kAlign; }
+  // Saturating (kImpossible stays kImpossible).
+  static std::size_t with_alignment_slack(std::size_t needed) { return add(needed, kAlign); }
+  // a + b, or kImpossible when the sum overflows.
+  static std::size_t add(std::size_t a, std::size_t b) { return a > kImpossible - b ? kImpossible : a + b; }
 
  private:
   std::uint8_t* base_ = nullptr;  // first aligned byte of the buffer

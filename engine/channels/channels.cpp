@@ -165,7 +165,8 @@ std::size_t ChannelComputer::arena_bytes(const ChannelConfig& config, int max_wi
 
 std::size_t ChannelComputer::arena_bytes(const ChannelConfig& config, int max_width, int max_height, Input input) {
   const std::size_t bytes = layout_bytes(config, max_width, max_height, input);
-  return bytes == 0 ? 0 : Arena::with_alignment_slack(bytes);
+  const std::size_t total = Arena::with_alignment_slack(bytes);
+  return bytes == 0 || total == Arena::kImpossible ? 0 : total;
 }
 
 std::size_t ChannelComputer::layout_bytes(const ChannelConfig& config, int max_width, int max_height, Input input) {

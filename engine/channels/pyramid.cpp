@@ -196,7 +196,8 @@ std::size_t Pyramid::arena_bytes(const ChannelConfig& channels, const PyramidCon
   const std::size_t nested = ChannelComputer::layout_bytes(channels, max_width * up + channels.shrink,
                                                            max_height * up + channels.shrink,
                                                            ChannelComputer::Input::kConvertedOnly);
-  return Arena::with_alignment_slack(measuring.used() + nested);
+  const std::size_t total = Arena::with_alignment_slack(Arena::add(measuring.used(), nested));
+  return total == Arena::kImpossible ? 0 : total;
 }
 
 Status Pyramid::init(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,

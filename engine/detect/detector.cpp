@@ -62,7 +62,8 @@ std::size_t Detector::arena_bytes(const DetectorModel& model, int max_width, int
   probe.max_height_ = max_height;
   Arena measuring;
   probe.layout_own(measuring);
-  return pyramid_bytes + measuring.used();
+  const std::size_t total = Arena::add(pyramid_bytes, measuring.used());
+  return total == Arena::kImpossible ? 0 : total;
 }
 
 void Detector::layout_own(Arena& arena) {

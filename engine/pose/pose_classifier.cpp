@@ -21,7 +21,9 @@ std::size_t PoseClassifier::arena_bytes(const PoseModel& model) {
   PoseClassifier probe;
   probe.layout(model, measure);
   // One arena, one alignment slack: the classifier's blocks, then the extractor's.
-  return Arena::with_alignment_slack(measure.used() + PoseFeatureExtractor::layout_bytes(model.feature_spec()));
+  const std::size_t total =
+      Arena::with_alignment_slack(Arena::add(measure.used(), PoseFeatureExtractor::layout_bytes(model.feature_spec())));
+  return total == Arena::kImpossible ? 0 : total;
 }
 
 Status PoseClassifier::init(const PoseModel& model, Arena& arena) {

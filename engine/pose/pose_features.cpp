@@ -58,7 +58,8 @@ std::size_t PoseFeatureExtractor::layout_bytes(const PoseFeatureSpec& spec) {
 
 std::size_t PoseFeatureExtractor::arena_bytes(const PoseFeatureSpec& spec) {
   const std::size_t bytes = layout_bytes(spec);
-  return bytes == 0 ? 0 : Arena::with_alignment_slack(bytes);
+  const std::size_t total = Arena::with_alignment_slack(bytes);
+  return bytes == 0 || total == Arena::kImpossible ? 0 : total;
 }
 
 Status PoseFeatureExtractor::init(const PoseFeatureSpec& spec, Arena& arena) {

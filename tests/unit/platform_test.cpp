@@ -37,6 +37,32 @@ TEST(Arena, RealArenaAlignsAndStopsWhenFull) {
   EXPECT_LE(arena.used(), arena.capacity());
 }
 
+TEST(Arena, OverflowingSizesSaturateInsteadOfWrapping) {
+  // count * sizeof(T) wraps to 0: a real arena must not hand out a block for it.
+  std::vector<std::uint8_t> buffer(Arena::with_alignment_slack(256));
+  Arena arena(buffer.data(), buffer.size());
+  EXPECT_EQ(arena.allocate<float>(SIZE_MAX / sizeof(float) + 1), nullptr);
+  EXPECT_TRUE(arena.exhausted());
+  Arena real_round(buffer.data(), buffer.size());
+  EXPECT_EQ(real_round.allocate_bytes(SIZE_MAX - 10), nullptr);  // rounding up wraps
+  EXPECT_TRUE(real_round.exhausted());
+  // A measuring arena reports an impossible size, and keeps reporting it.
+  Arena wrap_count;
+  wrap_count.allocate<float>(SIZE_MAX / sizeof(float) + 1);
+  EXPECT_EQ(wrap_count.used(), Arena::kImpossible);
+  wrap_count.allocate<float>(1);
+  EXPECT_EQ(wrap_count.used(), Arena::kImpossible);
+  Arena wrap_round;
+  wrap_round.allocate_bytes(SIZE_MAX - 10);
+  EXPECT_EQ(wrap_round.used(), Arena::kImpossible);
+  Arena wrap_sum;
+  wrap_sum.allocate_bytes(SIZE_MAX / 2 + 1);
+  wrap_sum.allocate_bytes(SIZE_MAX / 2 + 1);
+  EXPECT_EQ(wrap_sum.used(), Arena::kImpossible);
+  EXPECT_EQ(Arena::with_alignment_slack(SIZE_MAX - 10), Arena::kImpossible);
+  EXPECT_EQ(Arena::with_alignment_slack(Arena::kImpossible), Arena::kImpossible);
+}
+
 TEST(Arena, NullBufferIsExhaustedNotMeasuring) {
   Arena arena(nullptr, 1024);
   EXPECT_EQ(arena.allocate<float>(1), nullptr);

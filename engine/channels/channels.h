@@ -46,6 +46,11 @@ class ConvertedRows {
 
 class ChannelComputer {
  public:
+  // Not copyable: a copy would share the arena blocks (a data race across threads).
+  ChannelComputer() = default;
+  ChannelComputer(const ChannelComputer&) = delete;
+  ChannelComputer& operator=(const ChannelComputer&) = delete;
+
   // Which inputs init() prepares for: uint8 frames (compute(), needs conversion buffers) or
   // only already converted images (compute_converted(), as the pyramid uses it).
   enum class Input { kFrames, kConvertedOnly };

@@ -52,6 +52,11 @@ struct PyramidLevel {
 // channels times (s / s_exact)^-lambda, then every level is triangle-smoothed and padded.
 class Pyramid {
  public:
+  // Not copyable: a copy would share the arena blocks (a data race across threads).
+  Pyramid() = default;
+  Pyramid(const Pyramid&) = delete;
+  Pyramid& operator=(const Pyramid&) = delete;
+
   static std::size_t arena_bytes(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width,
                                  int max_height);
 

@@ -51,6 +51,11 @@ struct Detections {
 
 class Detector {
  public:
+  // Not copyable: a copy would share the arena blocks (a data race across threads).
+  Detector() = default;
+  Detector(const Detector&) = delete;
+  Detector& operator=(const Detector&) = delete;
+
   // Exact arena bytes for `model` and frames up to max_width x max_height (alignment slack
   // included); 0 when the model is invalid or the size impossible.
   static std::size_t arena_bytes(const DetectorModel& model, int max_width, int max_height,

@@ -30,6 +30,11 @@ struct PoseResult {
 
 class PoseClassifier {
  public:
+  // Not copyable: a copy would share the arena blocks (a data race across threads).
+  PoseClassifier() = default;
+  PoseClassifier(const PoseClassifier&) = delete;
+  PoseClassifier& operator=(const PoseClassifier&) = delete;
+
   static std::size_t arena_bytes(const PoseModel& model);
 
   Status init(const PoseModel& model, Arena& arena);

@@ -28,6 +28,11 @@ namespace ubd {
 
 class PoseFeatureExtractor {
  public:
+  // Not copyable: a copy would share the arena blocks (a data race across threads).
+  PoseFeatureExtractor() = default;
+  PoseFeatureExtractor(const PoseFeatureExtractor&) = delete;
+  PoseFeatureExtractor& operator=(const PoseFeatureExtractor&) = delete;
+
   // Bytes init() takes from an arena, plus the slack to align a buffer of any alignment.
   static std::size_t arena_bytes(const PoseFeatureSpec& spec);
   // Exactly the bytes init() takes from an already aligned arena (a multiple of 64), so a

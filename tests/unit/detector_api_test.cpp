@@ -4,17 +4,33 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "engine/blob/crc32.h"
+#include "engine/channels/channels.h"
+#include "engine/channels/pyramid.h"
 #include "engine/detect/detector.h"
+#include "engine/pose/pose_classifier.h"
+#include "engine/pose/pose_features.h"
 #include "simd/isa.h"
 #include "tests/support/alloc_counter.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
 namespace {
+
+// A copy would share the original's arena blocks: the engine objects that own arena memory
+// cannot be copied (one per thread is built and init()ed, never copied).
+template <typename T>
+constexpr bool kNotCopyable = !std::is_copy_constructible_v<T> && !std::is_copy_assignable_v<T>;
+static_assert(kNotCopyable<Detector>);
+static_assert(kNotCopyable<Pyramid>);
+static_assert(kNotCopyable<ChannelComputer>);
+static_assert(kNotCopyable<PoseFeatureExtractor>);
+static_assert(kNotCopyable<PoseClassifier>);
+static_assert(std::is_default_constructible_v<Detector> && std::is_default_constructible_v<PoseClassifier>);
 
 class DetectorApi : public ::testing::Test {
  protected:

@@ -23,6 +23,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/detection_annotation.h"
+#include "engine/cli/detection_json.h"
 #include "engine/cli/model_locator.h"
 #include "engine/pose/pose_classifier.h"
 #include "platform/arena.h"
@@ -35,19 +36,6 @@ namespace {
 std::string default_pose_model() {
   const std::string dir = executable_dir();
   return (dir.empty() ? std::string(".") : dir) + "/models/pose.ubm";
-}
-
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      out += b;
-    } else out += c;
-  }
-  return out;
 }
 
 struct BoxRow {
@@ -90,6 +78,11 @@ bool read_boxes(const std::string& path, std::vector<BoxRow>* rows, std::string*
       *error = path + ":" + std::to_string(number) + ": expected image,x,y,w,h with numbers";
       return false;
     }
+    for (int i = 0; i < 4; ++i)
+      if (!std::isfinite(v[i])) {  // strtof accepts nan and inf, which JSON cannot hold
+        *error = path + ":" + std::to_string(number) + ": box value '" + cells[i + 1] + "' is not a finite number";
+        return false;
+      }
     BoxRow r;
     r.image = (!cells[0].empty() && cells[0][0] == '/') ? cells[0] : dir + cells[0];
     r.box = Box{v[0], v[1], v[2], v[3]};
@@ -232,10 +225,11 @@ int run_classify(int argc, char** argv) {
       img = cv::imread(r.image, cv::IMREAD_COLOR);
       loaded_path = r.image;
     }
-    char head[512];
-    std::snprintf(head, sizeof head, "  {\"image\": \"%s\", \"x\": %.2f, \"y\": %.2f, \"w\": %.2f, \"h\": %.2f, ",
-                  json_escape(r.image).c_str(), r.box.x, r.box.y, r.box.w, r.box.h);
-    json << head;
+    // Built as a string: a long image path must not be cut short.
+    char numbers[256];  // four finite floats with %.2f: at most 4 * 43 characters and the keys
+    std::snprintf(numbers, sizeof numbers, "\"x\": %.2f, \"y\": %.2f, \"w\": %.2f, \"h\": %.2f, ", r.box.x, r.box.y,
+                  r.box.w, r.box.h);
+    json << "  {\"image\": " << json_string(r.image) << ", " << numbers;
     PoseResult res;
     if (img.empty()) {
       s = Status::kNullPointer;

@@ -1,6 +1,7 @@
 // `ubd detect` end to end, through the built executable (build/bin/ubd next to build/tests/):
 // an image, a directory with an undecodable file, a video written here with OpenCV, JSON
-// records, annotated outputs, and clear errors for a missing input and a bad blob.
+// records, annotated outputs, and clear errors for a missing input and a bad blob; `ubd
+// classify`'s CSV checks and JSON records.
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -129,6 +130,41 @@ TEST_F(DetectCommand, ClearErrorsForMissingInputBadBlobAndBadIsa) {
   EXPECT_NE(err.find("cannot read model"), std::string::npos) << err;
   EXPECT_EQ(run(ubd_ + " detect --isa mmx " + dir_ + "/images/a.png", &err), 2);
   EXPECT_NE(err.find("unknown ISA"), std::string::npos) << err;
+}
+
+// `ubd classify` through the same executable and images.
+class ClassifyCommand : public DetectCommand {};
+
+TEST_F(ClassifyCommand, NonFiniteBoxValuesAreRejectedPerRow) {
+  // strtof accepts nan and inf; JSON cannot hold them.
+  for (const char* value : {"nan", "inf", "-INF"}) {
+    const std::string csv = dir_ + "/nonfinite.csv";
+    std::ofstream(csv) << "image,x,y,w,h\nimages/a.png,100,50,80,80\nimages/a.png,100," << value << ",80,80\n";
+    std::string err;
+    EXPECT_EQ(run(ubd_ + " classify --boxes " + csv + " --json " + dir_ + "/nonfinite.json", &err), 1) << value;
+    EXPECT_NE(err.find("nonfinite.csv:3: box value '" + std::string(value) + "' is not a finite number"),
+              std::string::npos)
+        << err;
+  }
+}
+
+TEST_F(ClassifyCommand, LongImagePathsGiveCompleteRecords) {
+  // A path longer than the 512-byte buffer the record used to be formatted in.
+  std::string deep = dir_ + "/images";
+  for (int i = 0; i < 3; ++i) deep += "/" + std::string(200, static_cast<char>('p' + i));
+  std::system(("mkdir -p " + deep).c_str());
+  const std::string image = deep + "/a.png";
+  ASSERT_GT(image.size(), 600u);
+  ASSERT_TRUE(cv::imwrite(image, frame_));
+  const std::string csv = dir_ + "/long.csv", json = dir_ + "/long.json";
+  std::ofstream(csv) << "image,x,y,w,h\n" << image << ",100,50,80,80\n";
+  std::string err;
+  ASSERT_EQ(run(ubd_ + " classify --boxes " + csv + " --json " + json, &err), 0) << err;
+  const std::string text = slurp(json);
+  EXPECT_NE(text.find("{\"image\": \"" + image + "\", \"x\": 100.00, \"y\": 50.00, \"w\": 80.00, \"h\": 80.00, \"label\": "),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(count(text, "\"scores\""), 1) << text;
 }
 
 }  // namespace

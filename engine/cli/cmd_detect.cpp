@@ -186,7 +186,9 @@ bool DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
   Detections found;
   double ms = 0;
   const Status s = session_.detect(view, &found, &ms);
-  if (s != Status::kOk) {
+  // A frame smaller than the model has no window: an empty record, not a failure.
+  if (s == Status::kFrameTooSmall) found.count = 0;
+  if (s != Status::kOk && s != Status::kFrameTooSmall) {
     std::fprintf(stderr, "ubd detect: %s (%dx%d): %s\n", frame.name.c_str(), bgr.cols, bgr.rows, status_message(s));
     ++failed_frames_;
     return false;

@@ -132,6 +132,19 @@ TEST_F(DetectCommand, ClearErrorsForMissingInputBadBlobAndBadIsa) {
   EXPECT_NE(err.find("unknown ISA"), std::string::npos) << err;
 }
 
+TEST_F(DetectCommand, FrameSmallerThanTheModelGetsAnEmptyRecord) {
+  // 40x60 is below the model's size: no window fits, which is no detection, not a failure.
+  const std::string small_dir = dir_ + "/small";
+  std::system(("mkdir -p " + small_dir).c_str());
+  ASSERT_TRUE(cv::imwrite(small_dir + "/tiny.png", frame_(cv::Rect(0, 0, 40, 60)).clone()));
+  std::string err;
+  const std::string json = dir_ + "/small.json";
+  EXPECT_EQ(run(ubd_ + " detect --json " + json + " " + small_dir + "/tiny.png", &err), 0) << err;
+  const std::string text = slurp(json);
+  EXPECT_NE(text.find("\"width\": 40, \"height\": 60, \"ms\": "), std::string::npos) << text;
+  EXPECT_NE(text.find("\"detections\": []}"), std::string::npos) << text;
+}
+
 // `ubd classify` through the same executable and images.
 class ClassifyCommand : public DetectCommand {};
 

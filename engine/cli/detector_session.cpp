@@ -8,8 +8,15 @@ namespace ubd::cli {
 
 Status DetectorSession::fit(int width, int height) {
   if (detector_.ready() && width <= max_width_ && height <= max_height_) return Status::kOk;
-  const int w = std::max(width, max_width_), h = std::max(height, max_height_);
-  const std::size_t bytes = Detector::arena_bytes(model_, w, h);
+  int w = std::max(width, max_width_), h = std::max(height, max_height_);
+  std::size_t bytes = Detector::arena_bytes(model_, w, h);
+  if (bytes == 0 && (w != width || h != height)) {
+    // The union of this frame and earlier ones is too large (4100x1000 then 1000x4100):
+    // size for this frame alone.
+    w = width;
+    h = height;
+    bytes = Detector::arena_bytes(model_, w, h);
+  }
   if (bytes == 0) return Status::kBadConfig;
   arena_.assign(bytes, 0);
   const Status s = detector_.init(model_, w, h, arena_.data(), arena_.size());

@@ -1,6 +1,7 @@
 // The engine's Detector as `ubd detect` uses it: sized for the largest frame seen so far.
 // The engine never allocates per frame; this front end re-initialises (and allocates once
-// more) only when a frame is larger than every earlier one.
+// more) only when a frame is larger than every earlier one (for this frame alone when the
+// largest width and height together exceed what the detector supports).
 #pragma once
 
 #include <cstdint>

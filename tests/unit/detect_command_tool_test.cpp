@@ -145,6 +145,24 @@ TEST_F(DetectCommand, FrameSmallerThanTheModelGetsAnEmptyRecord) {
   EXPECT_NE(text.find("\"detections\": []}"), std::string::npos) << text;
 }
 
+TEST_F(DetectCommand, WideThenTallFramesAreBothDetected) {
+  // 4100x1000 then 1000x4100: sized for both at once the detector would need 4100x4100,
+  // beyond the 2^24-pixel limit; the second frame is sized for alone instead.
+  const std::string shapes = dir_ + "/shapes";
+  std::system(("mkdir -p " + shapes).c_str());
+  cv::Mat wide, tall;
+  cv::resize(frame_, wide, cv::Size(4100, 1000));
+  cv::resize(frame_, tall, cv::Size(1000, 4100));
+  ASSERT_TRUE(cv::imwrite(shapes + "/1_wide.png", wide));
+  ASSERT_TRUE(cv::imwrite(shapes + "/2_tall.png", tall));
+  std::string err;
+  const std::string json = dir_ + "/shapes.json";
+  EXPECT_EQ(run(ubd_ + " detect --json " + json + " " + shapes, &err), 0) << err;
+  const std::string text = slurp(json);
+  EXPECT_NE(text.find("\"width\": 4100, \"height\": 1000"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"width\": 1000, \"height\": 4100"), std::string::npos) << text;
+}
+
 // `ubd classify` through the same executable and images.
 class ClassifyCommand : public DetectCommand {};
 

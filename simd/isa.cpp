@@ -1,5 +1,6 @@
 #include "simd/isa.h"
 
+#include <atomic>
 #include <cstring>
 #include <initializer_list>
 
@@ -7,7 +8,12 @@
 
 namespace ubd {
 namespace {
-Isa g_active = best_isa();
+// Initialised at the first call (the first kernel lookup or force_isa()), not during static
+// initialisation, so lookups from other translation units' static initialisers are safe.
+std::atomic<Isa>& active() {
+  static std::atomic<Isa> isa{best_isa()};
+  return isa;
+}
 }  // namespace
 
 const char* isa_name(Isa isa) {
@@ -43,11 +49,11 @@ Isa best_isa() {
   return Isa::Scalar;
 }
 
-Isa active_isa() { return g_active; }
+Isa active_isa() { return active().load(std::memory_order_relaxed); }
 
 bool force_isa(Isa isa) {
   if (!isa_available(isa)) return false;
-  g_active = isa;
+  active().store(isa, std::memory_order_relaxed);
   return true;
 }
 

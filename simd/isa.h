@@ -1,7 +1,8 @@
 // Instruction-set selection for every kernel table in simd/.
 //
-// The ISA is chosen once, at the first kernel lookup, from the CPU features (best available),
-// or forced by the caller (tests and benchmarks compare every ISA against Isa::Scalar).
+// The ISA is chosen once, at the first kernel lookup (the first active_isa() call, even from a
+// static initialiser), from the CPU features (best available), or forced by the caller
+// (tests and benchmarks compare every ISA against Isa::Scalar).
 // Each kernel family (channels, cascade, linear algebra) has its own table header and
 // returns the table for active_isa(); a family that has no kernels for an ISA falls back
 // to the scalar reference.

@@ -14,6 +14,15 @@
 namespace ubd {
 namespace {
 
+// Read during this file's static initialisation, which runs before simd/isa.cpp's (the test
+// object comes first in the link): the ISA must already be the chosen one, not a
+// zero-initialised Scalar that a later dynamic initialiser overwrites.
+const Isa g_isa_at_static_init = active_isa();
+
+TEST(Isa, ChosenAtTheFirstLookupEvenDuringStaticInitialisation) {
+  EXPECT_EQ(g_isa_at_static_init, best_isa()) << isa_name(g_isa_at_static_init);
+}
+
 TEST(Arena, MeasuringCountsAlignedBlocks) {
   Arena measure;
   EXPECT_TRUE(measure.measuring());

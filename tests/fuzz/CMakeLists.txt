@@ -14,6 +14,9 @@ add_executable(blob_reader_fuzzer
   ${CMAKE_SOURCE_DIR}/engine/detect/detector_model.cpp
   ${CMAKE_SOURCE_DIR}/engine/core/status.cpp
   ${CMAKE_SOURCE_DIR}/simd/scalar/cascade_general.cpp)
+# The model view's parameter check asks the pyramid (Pyramid::check_config): that code, and
+# what it pulls in, comes from the engine library, uninstrumented.
+target_link_libraries(blob_reader_fuzzer PRIVATE ubd_engine)
 target_compile_options(blob_reader_fuzzer PRIVATE ${UBD_FUZZ_FLAGS})
 target_link_options(blob_reader_fuzzer PRIVATE ${UBD_FUZZ_FLAGS})
 set_target_properties(blob_reader_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

@@ -16,22 +16,15 @@ const ChannelKernels& scalar_channel_kernels() {
   return table;
 }
 
-const ChannelKernels& channel_kernels_for(Isa isa) {
-  // An ISA this CPU lacks would fault on its first instruction: hand out the reference.
-  if (!isa_available(isa)) return scalar_channel_kernels();
-  switch (isa) {
-#ifdef UBD_HAVE_SSE41
-    case Isa::Sse41: return sse41_channel_kernels();
-#endif
-#ifdef UBD_HAVE_AVX2
-    case Isa::Avx2: return avx2_channel_kernels();
-#endif
-#ifdef UBD_HAVE_NEON
-    case Isa::Neon: return neon_channel_kernels();
-#endif
-    default: return scalar_channel_kernels();
-  }
+namespace {
+const IsaTables<ChannelKernels>& tables() {
+  static const IsaTables<ChannelKernels> t{&scalar_channel_kernels(), UBD_IF_SSE41(&sse41_channel_kernels()),
+                                          UBD_IF_AVX2(&avx2_channel_kernels()), UBD_IF_NEON(&neon_channel_kernels())};
+  return t;
 }
+}  // namespace
+
+const ChannelKernels& channel_kernels_for(Isa isa) { return tables().for_isa(isa); }
 
 const ChannelKernels& channel_kernels() { return channel_kernels_for(active_isa()); }
 

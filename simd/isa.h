@@ -25,4 +25,39 @@ bool force_isa(Isa isa);
 // Parses "scalar", "sse41", "avx2", "neon" (as printed by isa_name); false if unknown.
 bool parse_isa(const char* name, Isa* out);
 
+// The per-ISA tables of one kernel family (null where the ISA's directory was not compiled)
+// and the one lookup rule all families share: the table of `isa` when it is compiled in and
+// this CPU has it, else the scalar reference (so no lookup can hand out an illegal instruction).
+template <typename Table>
+struct IsaTables {
+  // Initialise as {&scalar, UBD_IF_SSE41(&sse41), UBD_IF_AVX2(&avx2), UBD_IF_NEON(&neon)}.
+  const Table* scalar = nullptr;
+  const Table* sse41 = nullptr;
+  const Table* avx2 = nullptr;
+  const Table* neon = nullptr;
+
+  const Table& for_isa(Isa isa) const {
+    const Table* t = nullptr;
+    if (isa_available(isa)) t = isa == Isa::Sse41 ? sse41 : isa == Isa::Avx2 ? avx2 : isa == Isa::Neon ? neon : nullptr;
+    return t != nullptr ? *t : *scalar;
+  }
+};
+
 }  // namespace ubd
+
+// `x` when that ISA's directory is compiled in (simd/CMakeLists.txt), else nullptr.
+#ifdef UBD_HAVE_SSE41
+#define UBD_IF_SSE41(x) x
+#else
+#define UBD_IF_SSE41(x) nullptr
+#endif
+#ifdef UBD_HAVE_AVX2
+#define UBD_IF_AVX2(x) x
+#else
+#define UBD_IF_AVX2(x) nullptr
+#endif
+#ifdef UBD_HAVE_NEON
+#define UBD_IF_NEON(x) x
+#else
+#define UBD_IF_NEON(x) nullptr
+#endif

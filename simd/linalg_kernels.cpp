@@ -12,23 +12,10 @@ const LinalgKernels kAvx2 = {avx2::dot, avx2::matvec};
 #ifdef UBD_HAVE_NEON
 const LinalgKernels kNeon = {neon::dot, neon::matvec};
 #endif
+const IsaTables<LinalgKernels> kTables{&kScalar, UBD_IF_SSE41(&kSse41), UBD_IF_AVX2(&kAvx2), UBD_IF_NEON(&kNeon)};
 }  // namespace
 
-const LinalgKernels& linalg_kernels_for(Isa isa) {
-  if (!isa_available(isa)) return kScalar;
-  switch (isa) {
-#ifdef UBD_HAVE_SSE41
-    case Isa::Sse41: return kSse41;
-#endif
-#ifdef UBD_HAVE_AVX2
-    case Isa::Avx2: return kAvx2;
-#endif
-#ifdef UBD_HAVE_NEON
-    case Isa::Neon: return kNeon;
-#endif
-    default: return kScalar;
-  }
-}
+const LinalgKernels& linalg_kernels_for(Isa isa) { return kTables.for_isa(isa); }
 
 const LinalgKernels& linalg_kernels() { return linalg_kernels_for(active_isa()); }
 

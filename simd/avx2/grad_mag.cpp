@@ -18,8 +18,6 @@
 
 #include <immintrin.h>
 
-#include <cstring>
-
 #include "simd/avx2/channel_approx.h"
 #include "simd/avx2/channel_kernels_avx2.h"
 #include "simd/scalar/channel_scalar.h"
@@ -145,16 +143,6 @@ inline void pixels(const Row& r, int plane_count, int x, __m256 gx_scale, const 
          ori_row != nullptr ? ori_row + x : nullptr);
 }
 
-// The orientation row holds acos indices (int bits): replace them by the angles.
-void look_up_angles(float* ori_row, int width) {
-  const float* table = grad_acos_table();
-  for (int x = 0; x < width; ++x) {
-    std::int32_t index;
-    std::memcpy(&index, ori_row + x, sizeof index);
-    ori_row[x] = table[index];
-  }
-}
-
 // Rows of a plane at least 9 pixels wide.
 template <int kPlanes>
 void rows(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height, float* mag,
@@ -181,7 +169,7 @@ void rows(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
       pixels<Edge::kInterior, kPlanes>(r, plane_count, x, half, f, mag_row, ori_row);
     }
     pixels<Edge::kRight, kPlanes>(r, plane_count, width - 8, right_scale, f, mag_row, ori_row);
-    if (ori_row != nullptr) look_up_angles(ori_row, width);
+    if (ori_row != nullptr) scalar::grad_mag_angles_from_indices(ori_row, 0, width);
   }
 }
 

@@ -49,6 +49,10 @@ void gray_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_e
 // Row y of grad_mag (borders included when the range touches them). ori_row may be null.
 void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                    int y, int x_begin, int x_end, float* mag_row, float* ori_row);
+// A vector grad_mag pass may leave the acos-table indices (int bits) of a row in its
+// orientation row and look the angles up afterwards with plain loads (faster than vector
+// gathers): ori_row[x] = grad_acos_table()[index], for x in [x_begin, x_end).
+void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end);
 // Row y of lbp.
 void lbp_span(const float* gray, std::ptrdiff_t src_stride, int width, int height, int y, int x_begin, int x_end,
               float* dst_row);

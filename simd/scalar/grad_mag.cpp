@@ -10,6 +10,8 @@
 #include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "simd/scalar/channel_scalar.h"
 #include "simd/scalar/reference_approx.h"
@@ -135,6 +137,15 @@ void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t s
   const int right_begin = inner_end > inner_begin ? inner_end : inner_begin;
   for (int x = right_begin > x_begin ? right_begin : x_begin; x < x_end; ++x)
     border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, ori_row);
+}
+
+void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {
+  const float* acos_table = grad_acos_table();
+  for (int x = x_begin; x < x_end; ++x) {
+    std::int32_t index;
+    std::memcpy(&index, ori_row + x, sizeof index);
+    ori_row[x] = acos_table[index];
+  }
 }
 
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,

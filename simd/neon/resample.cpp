@@ -1,8 +1,12 @@
 // NEON separable resampling (the pyramid's imResample step): the scalar two-pass scheme of
 // simd/scalar/resample.cpp.
 //
-//  - Row pass: scalar. Each output has its own taps and NEON has no gather (ARMv7 not
-//    even a 128-bit table lookup), so a lane-wise version would only add overhead.
+//  - Row pass: 4 input rows at a time, one row per lane (simd/resample_row_chunks.h): the
+//    input samples a run of outputs reads are transposed 4 x 4 into a stack window, each
+//    output is then the sum of its taps' vector products with the broadcast weights, and
+//    every 4 outputs are transposed back into the 4 scratch rows. Every lane has the same
+//    taps, so no gathers (NEON has none) or masks are needed. Rows beyond a multiple of 4
+//    and outputs that need a larger window go through the scalar loop.
 //  - Column pass: 4 columns at a time, taps in order, the running sum kept in a register.
 // Bit-exact with scalar: per output the first tap is a plain product and every further tap
 // is added in index order, no fused multiply-add.
@@ -11,25 +15,132 @@
 #include <arm_neon.h>
 
 #include "simd/neon/channel_kernels_neon.h"
+#include "simd/resample_row_chunks.h"
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::neon {
 namespace {
 
 constexpr int kMaxTaps = 64;
+constexpr int kWindow = 512;      // input samples of one output run (8 KB transposed)
+constexpr int kChunkTaps = 1024;  // taps of one output run (16 KB of broadcast weights)
 
-void rows_pass(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, int rows, float* scratch) {
+// Rows [r_begin, r_end), outputs [d_begin, d_end): exactly the scalar loop.
+void rows_scalar(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, int r_begin, int r_end,
+                 int d_begin, int d_end, float* scratch) {
   const int mid_w = x.dst_len;
-  for (int r = 0; r < rows; ++r) {
+  for (int r = r_begin; r < r_end; ++r) {
     const float* in = src + r * src_stride;
     float* out = scratch + static_cast<std::ptrdiff_t>(r) * mid_w;
-    for (int d = 0; d < mid_w; ++d) {
+    for (int d = d_begin; d < d_end; ++d) {
       int t = x.begin[d];
       const int end = x.begin[d + 1];
       float acc = in[x.index[t]] * x.weight[t];
       for (++t; t < end; ++t) acc += in[x.index[t]] * x.weight[t];
       out[d] = acc;
     }
+  }
+}
+
+// The taps of one output run, ready for the transposed window: sample offsets (in floats,
+// 4 per sample) and weights broadcast to 4 lanes.
+struct RunTaps {
+  alignas(16) float weight[kChunkTaps * 4];
+  int offset[kChunkTaps];
+};
+
+// (a b c d) x 4 rows -> 4 vectors "element j of rows 0..3".
+inline void transpose4(float32x4_t& r0, float32x4_t& r1, float32x4_t& r2, float32x4_t& r3) {
+  const float32x4x2_t t01 = vtrnq_f32(r0, r1);  // (a0 b0 a2 b2) (a1 b1 a3 b3)
+  const float32x4x2_t t23 = vtrnq_f32(r2, r3);  // (c0 d0 c2 d2) (c1 d1 c3 d3)
+  r0 = vcombine_f32(vget_low_f32(t01.val[0]), vget_low_f32(t23.val[0]));
+  r1 = vcombine_f32(vget_low_f32(t01.val[1]), vget_low_f32(t23.val[1]));
+  r2 = vcombine_f32(vget_high_f32(t01.val[0]), vget_high_f32(t23.val[0]));
+  r3 = vcombine_f32(vget_high_f32(t01.val[1]), vget_high_f32(t23.val[1]));
+}
+
+// Samples [begin, end) of rows in[0..3] as 4-lane vectors "sample j of rows 0..3".
+void transpose_window(const float* const in[4], int begin, int end, float* window) {
+  int j = begin;
+  for (; j + 4 <= end; j += 4) {
+    float32x4_t r0 = vld1q_f32(in[0] + j), r1 = vld1q_f32(in[1] + j), r2 = vld1q_f32(in[2] + j),
+                r3 = vld1q_f32(in[3] + j);
+    transpose4(r0, r1, r2, r3);
+    float* w = window + 4 * (j - begin);
+    vst1q_f32(w, r0);
+    vst1q_f32(w + 4, r1);
+    vst1q_f32(w + 8, r2);
+    vst1q_f32(w + 12, r3);
+  }
+  for (; j < end; ++j)
+    for (int k = 0; k < 4; ++k) window[4 * (j - begin) + k] = in[k][j];
+}
+
+// Output d of the 4 rows: its taps in order, the first a plain product.
+inline float32x4_t output_of(const ResampleAxis& x, int d, int tap0, const RunTaps& taps, const float* window) {
+  int t = x.begin[d] - tap0;
+  const int end = x.begin[d + 1] - tap0;
+  float32x4_t acc = vmulq_f32(vld1q_f32(window + taps.offset[t]), vld1q_f32(taps.weight + 4 * t));
+  for (++t; t < end; ++t)
+    acc = vaddq_f32(acc, vmulq_f32(vld1q_f32(window + taps.offset[t]), vld1q_f32(taps.weight + 4 * t)));
+  return acc;
+}
+
+// Outputs of `run` for rows [r0, r0 + 4).
+void rows_of_run(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, const ResampleRowChunk& run,
+                 int r0, const RunTaps& taps, float* window, float* scratch) {
+  const int mid_w = x.dst_len;
+  const float* in[4];
+  float* out[4];
+  for (int k = 0; k < 4; ++k) {
+    in[k] = src + (r0 + k) * src_stride;
+    out[k] = scratch + static_cast<std::ptrdiff_t>(r0 + k) * mid_w;
+  }
+  transpose_window(in, run.window_begin, run.window_end, window);
+  const int tap0 = x.begin[run.d_begin];
+  const int count = run.d_end - run.d_begin;
+  if (count < 4) {
+    for (int d = run.d_begin; d < run.d_end; ++d) {
+      float lanes[4];
+      vst1q_f32(lanes, output_of(x, d, tap0, taps, window));
+      for (int k = 0; k < 4; ++k) out[k][d] = lanes[k];
+    }
+    return;
+  }
+  // Groups of 4 outputs; the last one is moved back to end at d_end (recomputing a few
+  // outputs identically).
+  for (int d = run.d_begin; d < run.d_end; d += 4) {
+    const int g = d + 4 <= run.d_end ? d : run.d_end - 4;
+    float32x4_t v0 = output_of(x, g, tap0, taps, window), v1 = output_of(x, g + 1, tap0, taps, window),
+                v2 = output_of(x, g + 2, tap0, taps, window), v3 = output_of(x, g + 3, tap0, taps, window);
+    transpose4(v0, v1, v2, v3);
+    vst1q_f32(out[0] + g, v0);
+    vst1q_f32(out[1] + g, v1);
+    vst1q_f32(out[2] + g, v2);
+    vst1q_f32(out[3] + g, v3);
+  }
+}
+
+void rows_pass(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, int rows, float* scratch) {
+  const int mid_w = x.dst_len;
+  const int vector_rows = rows / 4 * 4;
+  alignas(16) float window[kWindow * 4];
+  RunTaps taps;
+  for (int d = 0; d < mid_w;) {
+    const ResampleRowChunk run = resample_row_chunk(x, d, kWindow, kChunkTaps);
+    if (run.d_end == d) {  // one output reading more than the window holds
+      rows_scalar(src, src_stride, x, 0, rows, d, d + 1, scratch);
+      ++d;
+      continue;
+    }
+    const int tap0 = x.begin[run.d_begin];
+    for (int t = tap0; t < x.begin[run.d_end]; ++t) {
+      taps.offset[t - tap0] = 4 * (x.index[t] - run.window_begin);
+      vst1q_f32(taps.weight + 4 * (t - tap0), vdupq_n_f32(x.weight[t]));
+    }
+    for (int r0 = 0; r0 < vector_rows; r0 += 4) rows_of_run(src, src_stride, x, run, r0, taps, window, scratch);
+    rows_scalar(src, src_stride, x, vector_rows, rows, run.d_begin, run.d_end, scratch);
+    d = run.d_end;
   }
 }
 

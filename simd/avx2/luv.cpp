@@ -15,6 +15,21 @@
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::avx2 {
+namespace {
+
+// reference_rcp8 for the LUV denominator X + (1e-35 + (15Y + 3Z)): X, Y, Z are >= 0 and at
+// most ~1.1, so it lies in [1e-35, 20], where the input and its reciprocal are normal and
+// reference_rcp8's special-case test can never fire.
+inline __m256 rcp_of_denominator(__m256 x, const Approx& a) {
+  if (a.hardware) return _mm256_rcp_ps(x);
+  const __m256i u = _mm256_castps_si256(x);
+  const __m256i t = _mm256_i32gather_epi32(a.rcp, _mm256_and_si256(_mm256_srli_epi32(u, 11), _mm256_set1_epi32(0xfff)), 4);
+  // The table result is for an input in [1, 2): lower its exponent by the input's.
+  const __m256i shift = _mm256_sub_epi32(_mm256_and_si256(u, _mm256_set1_epi32(0x7f800000)), _mm256_set1_epi32(127 << 23));
+  return _mm256_castsi256_ps(_mm256_sub_epi32(t, shift));
+}
+
+}  // namespace
 
 void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
          float* u, float* v, std::ptrdiff_t dst_stride) {
@@ -57,7 +72,7 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
       const __m256 lum = _mm256_i32gather_ps(table, _mm256_cvttps_epi32(_mm256_mul_ps(cy, steps)), 4);
       const __m256 den =
           _mm256_add_ps(cx, _mm256_add_ps(tiny, _mm256_add_ps(_mm256_mul_ps(c15, cy), _mm256_mul_ps(c3, cz))));
-      const __m256 inv = reference_rcp8(den, approx);
+      const __m256 inv = rcp_of_denominator(den, approx);
       _mm256_storeu_ps(lr + x, lum);
       _mm256_storeu_ps(ur + x, _mm256_sub_ps(_mm256_mul_ps(lum, _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(c52, cx), inv), u_offset)), min_u));
       _mm256_storeu_ps(vr + x, _mm256_sub_ps(_mm256_mul_ps(lum, _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(c117, cy), inv), v_offset)), min_v));

@@ -15,6 +15,20 @@
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::neon {
+namespace {
+
+// reference_rcp4 for the LUV denominator X + (1e-35 + (15Y + 3Z)): X, Y, Z are >= 0 and at
+// most ~1.1, so it lies in [1e-35, 20], where the input and its reciprocal are normal and
+// reference_rcp4's special-case test can never fire.
+inline float32x4_t rcp_of_denominator(float32x4_t x, const std::uint32_t* table) {
+  const uint32x4_t u = vreinterpretq_u32_f32(x);
+  const uint32x4_t t = lookup4(table, vreinterpretq_s32_u32(vandq_u32(vshrq_n_u32(u, 11), vdupq_n_u32(0xfff))));
+  // The table result is for an input in [1, 2): lower its exponent by the input's.
+  const uint32x4_t shift = vsubq_u32(vandq_u32(u, vdupq_n_u32(0x7f800000u)), vdupq_n_u32(127u << 23));
+  return vreinterpretq_f32_u32(vsubq_u32(t, shift));
+}
+
+}  // namespace
 
 void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
          float* u, float* v, std::ptrdiff_t dst_stride) {
@@ -55,7 +69,7 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
         const float32x4_t cz = vaddq_f32(vaddq_f32(vmulq_f32(zr, r), vmulq_f32(zg, g)), vmulq_f32(zb, b));
         const float32x4_t lum = lookup4(table, vcvtq_s32_f32(vmulq_f32(cy, steps)));
         const float32x4_t den = vaddq_f32(cx, vaddq_f32(tiny, vaddq_f32(vmulq_f32(c15, cy), vmulq_f32(c3, cz))));
-        const float32x4_t inv = reference_rcp4(den, rcp_table);
+        const float32x4_t inv = rcp_of_denominator(den, rcp_table);
         const int o = x + 4 * h;
         vst1q_f32(lr + o, lum);
         vst1q_f32(ur + o, vsubq_f32(vmulq_f32(lum, vsubq_f32(vmulq_f32(vmulq_f32(c52, cx), inv), u_offset)), min_u));

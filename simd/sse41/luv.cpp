@@ -15,6 +15,21 @@
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::sse41 {
+namespace {
+
+// reference_rcp4 for the LUV denominator X + (1e-35 + (15Y + 3Z)): X, Y, Z are >= 0 and at
+// most ~1.1, so it lies in [1e-35, 20], where the input and its reciprocal are normal and
+// reference_rcp4's special-case test can never fire.
+inline __m128 rcp_of_denominator(__m128 x, const Approx& a) {
+  if (a.hardware) return _mm_rcp_ps(x);
+  const __m128i u = _mm_castps_si128(x);
+  const __m128i t = lookup4(a.rcp, _mm_and_si128(_mm_srli_epi32(u, 11), _mm_set1_epi32(0xfff)));
+  // The table result is for an input in [1, 2): lower its exponent by the input's.
+  const __m128i shift = _mm_sub_epi32(_mm_and_si128(u, _mm_set1_epi32(0x7f800000)), _mm_set1_epi32(127 << 23));
+  return _mm_castsi128_ps(_mm_sub_epi32(t, shift));
+}
+
+}  // namespace
 
 void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
          float* u, float* v, std::ptrdiff_t dst_stride) {
@@ -57,7 +72,7 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
       const __m128 lum = lookup4(table, _mm_cvttps_epi32(_mm_mul_ps(cy, steps)));
       const __m128 den =
           _mm_add_ps(cx, _mm_add_ps(tiny, _mm_add_ps(_mm_mul_ps(c15, cy), _mm_mul_ps(c3, cz))));
-      const __m128 inv = reference_rcp4(den, approx);
+      const __m128 inv = rcp_of_denominator(den, approx);
       _mm_storeu_ps(lr + x, lum);
       _mm_storeu_ps(ur + x, _mm_sub_ps(_mm_mul_ps(lum, _mm_sub_ps(_mm_mul_ps(_mm_mul_ps(c52, cx), inv), u_offset)), min_u));
       _mm_storeu_ps(vr + x, _mm_sub_ps(_mm_mul_ps(lum, _mm_sub_ps(_mm_mul_ps(_mm_mul_ps(c117, cy), inv), v_offset)), min_v));

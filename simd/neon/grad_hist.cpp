@@ -32,7 +32,7 @@ void hist_bin4(const float* mag, const float* ori, std::ptrdiff_t src_stride, in
   const float s = static_cast<float>(bin);
   const float norm = 1 / s / s;
   const float32x4_t vscale = vdupq_n_f32(orient_scale), vnorm = vdupq_n_f32(norm);
-  const int32x4_t vn = vdupq_n_s32(n), one = vdupq_n_s32(1), zero = vdupq_n_s32(0);
+  const int32x4_t vn = vdupq_n_s32(n), zero = vdupq_n_s32(0);
   for (int cy = 0; cy < cells_h; ++cy) {
     int cx = 0;
     for (; cx + 4 <= cells_w; cx += 4) {
@@ -46,16 +46,18 @@ void hist_bin4(const float* mag, const float* ori, std::ptrdiff_t src_stride, in
           int32x4_t b0 = vcvtq_s32_f32(o);
           const float32x4_t frac = vsubq_f32(o, vcvtq_f32_s32(b0));
           b0 = vbslq_s32(vcgeq_s32(b0, vn), zero, b0);  // b0 >= n -> 0
-          int32x4_t b1 = vaddq_s32(b0, one);
-          b1 = vbslq_s32(vceqq_s32(b1, vn), zero, b1);  // b1 == n -> 0
           const float32x4_t m = vmulq_f32(m4.val[j], vnorm);
           const float32x4_t m1 = vmulq_f32(frac, m);
           const uint32x4_t m0_bits = vreinterpretq_u32_f32(vsubq_f32(m, m1));
           const uint32x4_t m1_bits = vreinterpretq_u32_f32(m1);
+          // b1 = b0 + 1 wrapped, so "b1 == k" is "b0 == k - 1 (mod n)": one comparison per
+          // bin serves both. Bin k gets m0 where b0 == k, else m1 where b1 == k, else +0.
+          uint32x4_t in0_previous = vceqq_s32(b0, vdupq_n_s32(n - 1));
           for (int k = 0; k < n; ++k) {
-            const int32x4_t vk = vdupq_n_s32(k);
-            const uint32x4_t add = vorrq_u32(vandq_u32(vceqq_s32(b0, vk), m0_bits), vandq_u32(vceqq_s32(b1, vk), m1_bits));
+            const uint32x4_t in0 = vceqq_s32(b0, vdupq_n_s32(k));
+            const uint32x4_t add = vbslq_u32(in0, m0_bits, vandq_u32(in0_previous, m1_bits));
             acc[k] = vaddq_f32(acc[k], vreinterpretq_f32_u32(add));
+            in0_previous = in0;
           }
         }
       }

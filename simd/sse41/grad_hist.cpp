@@ -33,7 +33,7 @@ void hist_bin4(const float* mag, const float* ori, std::ptrdiff_t src_stride, in
   const float s = static_cast<float>(bin);
   const float norm = 1 / s / s;
   const __m128 vscale = _mm_set1_ps(orient_scale), vnorm = _mm_set1_ps(norm);
-  const __m128i vn = _mm_set1_epi32(n), one = _mm_set1_epi32(1);
+  const __m128i last_bin = _mm_set1_epi32(n - 1);
   for (int cy = 0; cy < cells_h; ++cy) {
     int cx = 0;
     for (; cx + 4 <= cells_w; cx += 4) {
@@ -47,17 +47,17 @@ void hist_bin4(const float* mag, const float* ori, std::ptrdiff_t src_stride, in
           const __m128 o = _mm_mul_ps(o4[j], vscale);
           __m128i b0 = _mm_cvttps_epi32(o);
           const __m128 frac = _mm_sub_ps(o, _mm_cvtepi32_ps(b0));
-          b0 = _mm_andnot_si128(_mm_cmpgt_epi32(b0, _mm_sub_epi32(vn, one)), b0);  // b0 >= n -> 0
-          __m128i b1 = _mm_add_epi32(b0, one);
-          b1 = _mm_andnot_si128(_mm_cmpeq_epi32(b1, vn), b1);  // b1 == n -> 0
+          b0 = _mm_andnot_si128(_mm_cmpgt_epi32(b0, last_bin), b0);  // b0 >= n -> 0
           const __m128 m = _mm_mul_ps(m4[j], vnorm);
           const __m128 m1 = _mm_mul_ps(frac, m);
           const __m128 m0 = _mm_sub_ps(m, m1);
+          // b1 = b0 + 1 wrapped, so "b1 == k" is "b0 == k - 1 (mod n)": one comparison per
+          // bin serves both. Bin k gets m0 where b0 == k, else m1 where b1 == k, else +0.
+          __m128 in0_previous = _mm_castsi128_ps(_mm_cmpeq_epi32(b0, last_bin));
           for (int k = 0; k < n; ++k) {
-            const __m128i vk = _mm_set1_epi32(k);
-            const __m128 in0 = _mm_castsi128_ps(_mm_cmpeq_epi32(b0, vk));
-            const __m128 in1 = _mm_castsi128_ps(_mm_cmpeq_epi32(b1, vk));
-            acc[k] = _mm_add_ps(acc[k], _mm_or_ps(_mm_and_ps(in0, m0), _mm_and_ps(in1, m1)));
+            const __m128 in0 = _mm_castsi128_ps(_mm_cmpeq_epi32(b0, _mm_set1_epi32(k)));
+            acc[k] = _mm_add_ps(acc[k], _mm_blendv_ps(_mm_and_ps(in0_previous, m1), m0, in0));
+            in0_previous = in0;
           }
         }
       }

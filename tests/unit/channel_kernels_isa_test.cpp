@@ -398,6 +398,25 @@ TEST(ChannelKernelsIsa, GradMagOnRandomPlanes) {
     }
 }
 
+// Every width up to 40 (the vector kernels switch between a scalar fallback, border-only
+// vectors and moved-back interior vectors around 5, 9, 16 and 17 columns) and the heights
+// where the top and bottom border rows meet.
+TEST(ChannelKernelsIsa, GradMagEveryNarrowWidth) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(31);
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
+      for (int w = 1; w <= 40; ++w)
+        for (int h : {1, 2, 3, 6}) {
+          const Plane a = random_plane(w, h, &rng, 0.f, 1.f, w % 3 == 0 ? 4 : 0);
+          const Plane b = random_plane(w, h, &rng);
+          const Plane c = random_plane(w, h, &rng, -1.f, 1.f);
+          EXPECT_TRUE(check_grad_mag(isa, {&a, &b, &c}, true, tag(isa, "grad_mag", w, h, "3 planes")));
+          EXPECT_TRUE(check_grad_mag(isa, {&b, &c}, true, tag(isa, "grad_mag", w, h, "2 planes")));
+          EXPECT_TRUE(check_grad_mag(isa, {&a}, false, tag(isa, "grad_mag", w, h, "1 plane, no ori")));
+        }
+}
+
 TEST(ChannelKernelsIsa, GradMagNormOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(4);
@@ -473,6 +492,33 @@ TEST(ChannelKernelsIsa, ResampleOnRandomPlanes) {
         EXPECT_TRUE(check_resample(isa, src, t[0], t[1], 0.87f,
                                    tag(isa, "resample", s.w, s.h, "to " + std::to_string(t[0]) + "x" + std::to_string(t[1]))));
       }
+    }
+}
+
+// The ratios the pyramid uses (approximated levels 2^(-i/8) of an exact level, the octave
+// step, the upsampled octave) on every row count modulo 4, and the limits of the vector
+// row passes: outputs reading more input samples than a stack window holds (extreme
+// shrinks) and runs of outputs with more taps than a window's tap list (long enlargements).
+TEST(ChannelKernelsIsa, ResamplePyramidRatiosAndRunLimits) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(37);
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter()) {
+      for (int h : {1, 2, 3, 4, 5, 6, 7, 9, 120}) {
+        const Plane src = random_plane(160, h, &rng);
+        for (int i = 1; i <= 8; ++i) {
+          const int dw = static_cast<int>(std::lround(160 * std::pow(2.0, -i / 8.0)));
+          const int dh = std::max(1, static_cast<int>(std::lround(h * std::pow(2.0, -i / 8.0))));
+          EXPECT_TRUE(check_resample(isa, src, dw, dh, 0.93f, tag(isa, "resample", 160, h, "level " + std::to_string(i))));
+        }
+        EXPECT_TRUE(check_resample(isa, src, 320, 2 * h, 1.f, tag(isa, "resample", 160, h, "octave up")));
+      }
+      const Plane wide = random_plane(1100, 6, &rng);
+      for (int dw : {1, 2, 3, 5})
+        EXPECT_TRUE(check_resample(isa, wide, dw, 3, 1.f, tag(isa, "resample", 1100, 6, "to " + std::to_string(dw))));
+      const Plane row = random_plane(700, 5, &rng);
+      EXPECT_TRUE(check_resample(isa, row, 1395, 5, 1.f, tag(isa, "resample", 700, 5, "to 1395")));
+      EXPECT_TRUE(check_resample(isa, row, 699, 4, 1.f, tag(isa, "resample", 700, 5, "to 699")));
     }
 }
 

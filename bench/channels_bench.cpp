@@ -104,6 +104,19 @@ void resample_body(const ChannelKernels& k, Planes& p) {
   build_resample_axis(kH, kH / 2, yb.data(), yi.data(), yw.data(), &ay);
   k.resample(p.luv.data(), kW, p.out.data(), kW / 2, ax, ay, 1.0f, p.scratch.data());
 }
+void resample_approx_body(const ChannelKernels& k, Planes& p) {
+  // An approximated pyramid level: the 10 channels of a 160x120-cell exact level to the
+  // next scale down, 2^(-1/8) (147x110), here 10 windows of the magnitude plane.
+  constexpr int kSw = 160, kSh = 120, kDw = 147, kDh = 110, kChannels = 10;
+  static std::vector<int> xb(kDw + 1), yb(kDh + 1), xi(resample_axis_capacity(kSw, kDw)),
+      yi(resample_axis_capacity(kSh, kDh));
+  static std::vector<float> xw(xi.size()), yw(yi.size());
+  ResampleAxis ax, ay;
+  build_resample_axis(kSw, kDw, xb.data(), xi.data(), xw.data(), &ax);
+  build_resample_axis(kSh, kDh, yb.data(), yi.data(), yw.data(), &ay);
+  for (int c = 0; c < kChannels; ++c)
+    k.resample(p.mag.data() + c * 32, kW, p.out.data() + c * kDw * kDh, kDw, ax, ay, 0.95f, p.scratch.data());
+}
 void multiply_body(const ChannelKernels& k, Planes& p) { k.multiply(p.out.data(), kW, kW, kH, 0.999f); }
 
 void run_kernel(benchmark::State& state, Isa isa, KernelBody body) {
@@ -166,6 +179,7 @@ void register_all() {
       {"BM_GradMag", grad_mag_body},   {"BM_GradMagNorm", grad_mag_norm_body},
       {"BM_GradHist", grad_hist_body}, {"BM_Lbp", lbp_body},
       {"BM_Aggregate", aggregate_body}, {"BM_ResampleHalf", resample_body},
+      {"BM_ResampleApprox", resample_approx_body},
       {"BM_Multiply", multiply_body},
   };
   for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {

@@ -4,8 +4,10 @@
 //  - Row pass: 4 input rows at a time, one row per lane (simd/resample_row_chunks.h): the
 //    input samples a run of outputs reads are transposed 4 x 4 into a stack window, each
 //    output is then the sum of its taps' vector products with the broadcast weights, and
-//    every 4 outputs are transposed back into the 4 scratch rows. Every lane has the same
-//    taps, so no gathers (NEON has none) or masks are needed. Rows beyond a multiple of 4
+//    every 4 outputs are transposed back into the 4 scratch rows (outputs with fewer taps
+//    than the run's largest count padded with exact no-op taps, see RunTaps, so the tap
+//    loop is unrolled and branch-free). Every lane has the same taps, so no gathers
+//    (NEON has none) or masks are needed. Rows beyond a multiple of 4
 //    and outputs that need a larger window go through the scalar loop.
 //  - Column pass: 4 columns at a time, taps in order, the running sum kept in a register.
 // Bit-exact with scalar: per output the first tap is a plain product and every further tap
@@ -13,6 +15,8 @@
 #include "simd/neon/fp_contract_off.h"  // first: see there
 
 #include <arm_neon.h>
+
+#include <algorithm>
 
 #include "simd/neon/channel_kernels_neon.h"
 #include "simd/resample_row_chunks.h"
@@ -42,11 +46,18 @@ void rows_scalar(const float* src, std::ptrdiff_t src_stride, const ResampleAxis
   }
 }
 
+constexpr int kMaxPadded = 4;  // outputs with at most this many taps take the unrolled path
+
 // The taps of one output run, ready for the transposed window: sample offsets (in floats,
-// 4 per sample) and weights broadcast to 4 lanes.
+// 4 per sample) and weights broadcast to 4 lanes. When every output of the run has at most
+// kMaxPadded taps, each gets `slots` of them (the run's largest count): the missing ones
+// read the window's constant slot of 1.0 with weight -0.0, a product of -0 that leaves
+// any sum unchanged (x + -0 == x, also for x = +-0), so the unrolled fixed-count loop
+// gives the scalar sums without per-output branches.
 struct RunTaps {
   alignas(16) float weight[kChunkTaps * 4];
   int offset[kChunkTaps];
+  int slots = 0;  // 0: no padding, the taps in axis order
 };
 
 // (a b c d) x 4 rows -> 4 vectors "element j of rows 0..3".
@@ -64,7 +75,7 @@ void transpose_window(const float* const in[4], int begin, int end, float* windo
   int j = begin;
   for (; j + 4 <= end; j += 4) {
     float32x4_t r0 = vld1q_f32(in[0] + j), r1 = vld1q_f32(in[1] + j), r2 = vld1q_f32(in[2] + j),
-                r3 = vld1q_f32(in[3] + j);
+           r3 = vld1q_f32(in[3] + j);
     transpose4(r0, r1, r2, r3);
     float* w = window + 4 * (j - begin);
     vst1q_f32(w, r0);
@@ -76,17 +87,29 @@ void transpose_window(const float* const in[4], int begin, int end, float* windo
     for (int k = 0; k < 4; ++k) window[4 * (j - begin) + k] = in[k][j];
 }
 
-// Output d of the 4 rows: its taps in order, the first a plain product.
-inline float32x4_t output_of(const ResampleAxis& x, int d, int tap0, const RunTaps& taps, const float* window) {
-  int t = x.begin[d] - tap0;
-  const int end = x.begin[d + 1] - tap0;
-  float32x4_t acc = vmulq_f32(vld1q_f32(window + taps.offset[t]), vld1q_f32(taps.weight + 4 * t));
-  for (++t; t < end; ++t)
-    acc = vaddq_f32(acc, vmulq_f32(vld1q_f32(window + taps.offset[t]), vld1q_f32(taps.weight + 4 * t)));
+inline float32x4_t tap_product(const RunTaps& taps, int t, const float* window) {
+  return vmulq_f32(vld1q_f32(window + taps.offset[t]), vld1q_f32(taps.weight + 4 * t));
+}
+
+// Output i of the run (kSlots > 0: padded, unrolled; 0: the axis' own tap list).
+template <int kSlots>
+inline float32x4_t output_of(const ResampleAxis& x, int d_begin, int i, int tap0, const RunTaps& taps,
+                        const float* window) {
+  if (kSlots > 0) {
+    const int t = i * kSlots;
+    float32x4_t acc = tap_product(taps, t, window);
+    for (int k = 1; k < kSlots; ++k) acc = vaddq_f32(acc, tap_product(taps, t + k, window));
+    return acc;
+  }
+  int t = x.begin[d_begin + i] - tap0;
+  const int end = x.begin[d_begin + i + 1] - tap0;
+  float32x4_t acc = tap_product(taps, t, window);
+  for (++t; t < end; ++t) acc = vaddq_f32(acc, tap_product(taps, t, window));
   return acc;
 }
 
 // Outputs of `run` for rows [r0, r0 + 4).
+template <int kSlots>
 void rows_of_run(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, const ResampleRowChunk& run,
                  int r0, const RunTaps& taps, float* window, float* scratch) {
   const int mid_w = x.dst_len;
@@ -99,32 +122,65 @@ void rows_of_run(const float* src, std::ptrdiff_t src_stride, const ResampleAxis
   transpose_window(in, run.window_begin, run.window_end, window);
   const int tap0 = x.begin[run.d_begin];
   const int count = run.d_end - run.d_begin;
+  float* out0 = out[0] + run.d_begin;
+  float* out1 = out[1] + run.d_begin;
+  float* out2 = out[2] + run.d_begin;
+  float* out3 = out[3] + run.d_begin;
   if (count < 4) {
-    for (int d = run.d_begin; d < run.d_end; ++d) {
+    for (int i = 0; i < count; ++i) {
       float lanes[4];
-      vst1q_f32(lanes, output_of(x, d, tap0, taps, window));
-      for (int k = 0; k < 4; ++k) out[k][d] = lanes[k];
+      vst1q_f32(lanes, output_of<kSlots>(x, run.d_begin, i, tap0, taps, window));
+      out0[i] = lanes[0];
+      out1[i] = lanes[1];
+      out2[i] = lanes[2];
+      out3[i] = lanes[3];
     }
     return;
   }
-  // Groups of 4 outputs; the last one is moved back to end at d_end (recomputing a few
+  // Groups of 4 outputs; the last one is moved back to end with the run (recomputing a few
   // outputs identically).
-  for (int d = run.d_begin; d < run.d_end; d += 4) {
-    const int g = d + 4 <= run.d_end ? d : run.d_end - 4;
-    float32x4_t v0 = output_of(x, g, tap0, taps, window), v1 = output_of(x, g + 1, tap0, taps, window),
-                v2 = output_of(x, g + 2, tap0, taps, window), v3 = output_of(x, g + 3, tap0, taps, window);
+  for (int i = 0; i < count; i += 4) {
+    const int g = i + 4 <= count ? i : count - 4;
+    float32x4_t v0 = output_of<kSlots>(x, run.d_begin, g, tap0, taps, window);
+    float32x4_t v1 = output_of<kSlots>(x, run.d_begin, g + 1, tap0, taps, window);
+    float32x4_t v2 = output_of<kSlots>(x, run.d_begin, g + 2, tap0, taps, window);
+    float32x4_t v3 = output_of<kSlots>(x, run.d_begin, g + 3, tap0, taps, window);
     transpose4(v0, v1, v2, v3);
-    vst1q_f32(out[0] + g, v0);
-    vst1q_f32(out[1] + g, v1);
-    vst1q_f32(out[2] + g, v2);
-    vst1q_f32(out[3] + g, v3);
+    vst1q_f32(out0 + g, v0);
+    vst1q_f32(out1 + g, v1);
+    vst1q_f32(out2 + g, v2);
+    vst1q_f32(out3 + g, v3);
+  }
+}
+
+// Lays out the run's taps (padded when they fit, see RunTaps).
+void prepare_run(const ResampleAxis& x, const ResampleRowChunk& run, RunTaps* taps) {
+  const int tap0 = x.begin[run.d_begin], count = run.d_end - run.d_begin;
+  const int window_len = run.window_end - run.window_begin;
+  int slots = 0;
+  for (int d = run.d_begin; d < run.d_end; ++d) slots = std::max(slots, x.begin[d + 1] - x.begin[d]);
+  taps->slots = slots <= kMaxPadded && count * slots <= kChunkTaps ? slots : 0;
+  if (taps->slots == 0) {
+    for (int t = tap0; t < x.begin[run.d_end]; ++t) {
+      taps->offset[t - tap0] = 4 * (x.index[t] - run.window_begin);
+      vst1q_f32(taps->weight + 4 * (t - tap0), vdupq_n_f32(x.weight[t]));
+    }
+    return;
+  }
+  for (int i = 0; i < count; ++i) {
+    const int first = x.begin[run.d_begin + i], n = x.begin[run.d_begin + i + 1] - first;
+    for (int k = 0; k < slots; ++k) {
+      const int slot = i * slots + k;
+      taps->offset[slot] = k < n ? 4 * (x.index[first + k] - run.window_begin) : 4 * window_len;
+      vst1q_f32(taps->weight + 4 * slot, vdupq_n_f32(k < n ? x.weight[first + k] : -0.0f));
+    }
   }
 }
 
 void rows_pass(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, int rows, float* scratch) {
   const int mid_w = x.dst_len;
   const int vector_rows = rows / 4 * 4;
-  alignas(16) float window[kWindow * 4];
+  alignas(16) float window[(kWindow + 1) * 4];  // + the constant slot of padded taps
   RunTaps taps;
   for (int d = 0; d < mid_w;) {
     const ResampleRowChunk run = resample_row_chunk(x, d, kWindow, kChunkTaps);
@@ -133,12 +189,17 @@ void rows_pass(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& 
       ++d;
       continue;
     }
-    const int tap0 = x.begin[run.d_begin];
-    for (int t = tap0; t < x.begin[run.d_end]; ++t) {
-      taps.offset[t - tap0] = 4 * (x.index[t] - run.window_begin);
-      vst1q_f32(taps.weight + 4 * (t - tap0), vdupq_n_f32(x.weight[t]));
+    prepare_run(x, run, &taps);
+    vst1q_f32(window + 4 * (run.window_end - run.window_begin), vdupq_n_f32(1.0f));
+    for (int r0 = 0; r0 < vector_rows; r0 += 4) {
+      switch (taps.slots) {
+        case 1: rows_of_run<1>(src, src_stride, x, run, r0, taps, window, scratch); break;
+        case 2: rows_of_run<2>(src, src_stride, x, run, r0, taps, window, scratch); break;
+        case 3: rows_of_run<3>(src, src_stride, x, run, r0, taps, window, scratch); break;
+        case 4: rows_of_run<4>(src, src_stride, x, run, r0, taps, window, scratch); break;
+        default: rows_of_run<0>(src, src_stride, x, run, r0, taps, window, scratch); break;
+      }
     }
-    for (int r0 = 0; r0 < vector_rows; r0 += 4) rows_of_run(src, src_stride, x, run, r0, taps, window, scratch);
     rows_scalar(src, src_stride, x, vector_rows, rows, run.d_begin, run.d_end, scratch);
     d = run.d_end;
   }

@@ -205,6 +205,23 @@ void rows_pass(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& 
   }
 }
 
+// Output columns [0, 4 * (mid_w / 4)) of one output row: the weighted sum of `taps` rows
+// in tap order (kTaps > 0: that many, unrolled). Returns the first column not done.
+template <int kTaps>
+int column_vectors(const float* const* rows, const float* weights, int taps, int mid_w, float* out) {
+  const int n = kTaps > 0 ? kTaps : taps;
+  float32x4_t w[kTaps > 0 ? kTaps : 1];
+  for (int t = 0; t < kTaps; ++t) w[t] = vdupq_n_f32(weights[t]);
+  auto weight = [&](int t) { return kTaps > 0 ? w[t] : vdupq_n_f32(weights[t]); };
+  int i = 0;
+  for (; i + 4 <= mid_w; i += 4) {
+    float32x4_t acc = vmulq_f32(vld1q_f32(rows[0] + i), weight(0));
+    for (int t = 1; t < n; ++t) acc = vaddq_f32(acc, vmulq_f32(vld1q_f32(rows[t] + i), weight(t)));
+    vst1q_f32(out + i, acc);
+  }
+  return i;
+}
+
 void columns_pass(const float* scratch, int mid_w, const ResampleAxis& y, float ratio, float* dst,
                   std::ptrdiff_t dst_stride) {
   const float* rows[kMaxTaps];
@@ -229,10 +246,12 @@ void columns_pass(const float* scratch, int mid_w, const ResampleAxis& y, float 
       weights[t] = y.weight[first + t] * ratio;
     }
     int i = 0;
-    for (; i + 4 <= mid_w; i += 4) {
-      float32x4_t acc = vmulq_f32(vld1q_f32(rows[0] + i), vdupq_n_f32(weights[0]));
-      for (int t = 1; t < taps; ++t) acc = vaddq_f32(acc, vmulq_f32(vld1q_f32(rows[t] + i), vdupq_n_f32(weights[t])));
-      vst1q_f32(out + i, acc);
+    switch (taps) {
+      case 1: i = column_vectors<1>(rows, weights, taps, mid_w, out); break;
+      case 2: i = column_vectors<2>(rows, weights, taps, mid_w, out); break;
+      case 3: i = column_vectors<3>(rows, weights, taps, mid_w, out); break;
+      case 4: i = column_vectors<4>(rows, weights, taps, mid_w, out); break;
+      default: i = column_vectors<0>(rows, weights, taps, mid_w, out); break;
     }
     for (; i < mid_w; ++i) {
       float acc = rows[0][i] * weights[0];

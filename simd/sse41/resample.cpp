@@ -196,6 +196,23 @@ void rows_pass(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& 
   }
 }
 
+// Output columns [0, 4 * (mid_w / 4)) of one output row: the weighted sum of `taps` rows
+// in tap order (kTaps > 0: that many, unrolled). Returns the first column not done.
+template <int kTaps>
+int column_vectors(const float* const* rows, const float* weights, int taps, int mid_w, float* out) {
+  const int n = kTaps > 0 ? kTaps : taps;
+  __m128 w[kTaps > 0 ? kTaps : 1];
+  for (int t = 0; t < kTaps; ++t) w[t] = _mm_set1_ps(weights[t]);
+  auto weight = [&](int t) { return kTaps > 0 ? w[t] : _mm_set1_ps(weights[t]); };
+  int i = 0;
+  for (; i + 4 <= mid_w; i += 4) {
+    __m128 acc = _mm_mul_ps(_mm_loadu_ps(rows[0] + i), weight(0));
+    for (int t = 1; t < n; ++t) acc = _mm_add_ps(acc, _mm_mul_ps(_mm_loadu_ps(rows[t] + i), weight(t)));
+    _mm_storeu_ps(out + i, acc);
+  }
+  return i;
+}
+
 void columns_pass(const float* scratch, int mid_w, const ResampleAxis& y, float ratio, float* dst,
                   std::ptrdiff_t dst_stride) {
   const float* rows[kMaxTaps];
@@ -220,10 +237,12 @@ void columns_pass(const float* scratch, int mid_w, const ResampleAxis& y, float 
       weights[t] = y.weight[first + t] * ratio;
     }
     int i = 0;
-    for (; i + 4 <= mid_w; i += 4) {
-      __m128 acc = _mm_mul_ps(_mm_loadu_ps(rows[0] + i), _mm_set1_ps(weights[0]));
-      for (int t = 1; t < taps; ++t) acc = _mm_add_ps(acc, _mm_mul_ps(_mm_loadu_ps(rows[t] + i), _mm_set1_ps(weights[t])));
-      _mm_storeu_ps(out + i, acc);
+    switch (taps) {
+      case 1: i = column_vectors<1>(rows, weights, taps, mid_w, out); break;
+      case 2: i = column_vectors<2>(rows, weights, taps, mid_w, out); break;
+      case 3: i = column_vectors<3>(rows, weights, taps, mid_w, out); break;
+      case 4: i = column_vectors<4>(rows, weights, taps, mid_w, out); break;
+      default: i = column_vectors<0>(rows, weights, taps, mid_w, out); break;
     }
     for (; i < mid_w; ++i) {
       float acc = rows[0][i] * weights[0];

@@ -141,7 +141,18 @@ void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t s
 
 void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {
   const float* acos_table = grad_acos_table();
-  for (int x = x_begin; x < x_end; ++x) {
+  int x = x_begin;
+  for (; x + 4 <= x_end; x += 4) {  // 4 independent lookups per step (loop overhead)
+    std::int32_t index[4];
+    std::memcpy(index, ori_row + x, sizeof index);
+    const float a0 = acos_table[index[0]], a1 = acos_table[index[1]], a2 = acos_table[index[2]],
+                a3 = acos_table[index[3]];
+    ori_row[x] = a0;
+    ori_row[x + 1] = a1;
+    ori_row[x + 2] = a2;
+    ori_row[x + 3] = a3;
+  }
+  for (; x < x_end; ++x) {
     std::int32_t index;
     std::memcpy(&index, ori_row + x, sizeof index);
     ori_row[x] = acos_table[index];

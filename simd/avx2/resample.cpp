@@ -5,8 +5,11 @@
 //    own taps; per block the taps are laid out as "tap t of lane d" vectors once (stack),
 //    lanes with fewer taps are masked. Inputs are fetched either by an in-register
 //    permute from a 16-sample window (when the block's taps fit in one, the usual case for
-//    the pyramid's mild shrinks and for enlargements) or by a gather.
-//  - Column pass: 8 columns at a time, taps in order, the running sum kept in a register.
+//    the pyramid's mild shrinks and for enlargements) or by a gather. Blocks of 1-4 taps
+//    (every pyramid ratio) are unrolled with their taps in registers; a tap every lane has
+//    needs no mask; the last block is moved back to end at the last output (no scalar tail).
+//  - Column pass: 8 columns at a time, taps in order (1-4 unrolled), the running sum kept
+//    in a register.
 // Bit-exact with scalar: per output the first tap is a plain product and every further
 // tap is added in index order (masked lanes keep their sum untouched, they do not add 0,
 // which could turn -0 into +0), no FMA.

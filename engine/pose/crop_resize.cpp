@@ -34,8 +34,12 @@ Status validate_pose_box(const ImageView& frame, const Box& box) {
   return Status::kOk;
 }
 
-Status crop_resize_grey(const ImageView& frame, const Box& box, int n, std::uint8_t* out) {
-  if (out == nullptr) return Status::kNullPointer;
+namespace {
+
+// The sampling grid of crop_resize_*: calls put(i, j, x0, x1, y0, y1, wx, wy) for each output
+// pixel with its four clamped neighbours and bilinear weights.
+template <typename Put>
+Status sample_box(const ImageView& frame, const Box& box, int n, Put put) {
   if (n < 1) return Status::kBadConfig;
   const Status s = validate_pose_box(frame, box);
   if (s != Status::kOk) return s;
@@ -55,13 +59,47 @@ Status crop_resize_grey(const ImageView& frame, const Box& box, int n, std::uint
       const float wx = sx - fx;
       const int x0 = std::clamp(static_cast<int>(fx), 0, frame.width - 1);
       const int x1 = std::clamp(static_cast<int>(fx) + 1, 0, frame.width - 1);
-      const float top = (1 - wx) * grey_at(frame, x0, y0) + wx * grey_at(frame, x1, y0);
-      const float bottom = (1 - wx) * grey_at(frame, x0, y1) + wx * grey_at(frame, x1, y1);
-      const float v = (1 - wy) * top + wy * bottom;
-      out[i * n + j] = static_cast<std::uint8_t>(std::clamp(v + 0.5f, 0.0f, 255.0f));
+      put(i, j, x0, x1, y0, y1, wx, wy);
     }
   }
   return Status::kOk;
+}
+
+inline std::uint8_t round_u8(float v) { return static_cast<std::uint8_t>(std::clamp(v + 0.5f, 0.0f, 255.0f)); }
+
+// Channel c (0 B, 1 G, 2 R) of frame pixel (x, y); grey frames give their value to all three.
+inline float bgr_at(const ImageView& f, int x, int y, int c) {
+  const std::uint8_t* p = f.row(y) + static_cast<std::ptrdiff_t>(x) * bytes_per_pixel(f.format);
+  switch (f.format) {
+    case PixelFormat::kGray8: return p[0];
+    case PixelFormat::kRgb8:
+    case PixelFormat::kRgba8: return p[2 - c];
+    case PixelFormat::kBgr8:
+    case PixelFormat::kBgra8: return p[c];
+  }
+  return 0.0f;
+}
+
+}  // namespace
+
+Status crop_resize_grey(const ImageView& frame, const Box& box, int n, std::uint8_t* out) {
+  if (out == nullptr) return Status::kNullPointer;
+  return sample_box(frame, box, n, [&](int i, int j, int x0, int x1, int y0, int y1, float wx, float wy) {
+    const float top = (1 - wx) * grey_at(frame, x0, y0) + wx * grey_at(frame, x1, y0);
+    const float bottom = (1 - wx) * grey_at(frame, x0, y1) + wx * grey_at(frame, x1, y1);
+    out[i * n + j] = round_u8((1 - wy) * top + wy * bottom);
+  });
+}
+
+Status crop_resize_bgr(const ImageView& frame, const Box& box, int n, std::uint8_t* out) {
+  if (out == nullptr) return Status::kNullPointer;
+  return sample_box(frame, box, n, [&](int i, int j, int x0, int x1, int y0, int y1, float wx, float wy) {
+    for (int c = 0; c < 3; ++c) {
+      const float top = (1 - wx) * bgr_at(frame, x0, y0, c) + wx * bgr_at(frame, x1, y0, c);
+      const float bottom = (1 - wx) * bgr_at(frame, x0, y1, c) + wx * bgr_at(frame, x1, y1, c);
+      out[(i * n + j) * 3 + c] = round_u8((1 - wy) * top + wy * bottom);
+    }
+  });
 }
 
 void halve_grey(const std::uint8_t* in, int n, std::uint8_t* out) {

@@ -27,6 +27,10 @@ Status validate_pose_box(const ImageView& frame, const Box& box);
 // Writes n*n bytes (row-major, stride n) to `out`. n >= 1.
 Status crop_resize_grey(const ImageView& frame, const Box& box, int n, std::uint8_t* out);
 
+// The same sampling, per colour channel: 3*n*n bytes, BGR interleaved (grey frames give
+// B = G = R). The colour option of the pose features (pose_feature_set.h) uses it.
+Status crop_resize_bgr(const ImageView& frame, const Box& box, int n, std::uint8_t* out);
+
 // Halves a square grey image (side n, even) by 2x2 means, rounded: the 32 and 16 px scales
 // of the multiscale features come from the 64 px crop this way (area-exact, no aliasing).
 void halve_grey(const std::uint8_t* in, int n, std::uint8_t* out);

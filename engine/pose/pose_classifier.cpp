@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/pose/src_scores.h"
 #include "simd/linalg_kernels.h"
 
 namespace ubd {
@@ -11,7 +12,11 @@ Status PoseClassifier::layout(const PoseModel& model, Arena& arena) {
   query_ = arena.allocate<float>(p.dims);
   reduced_ = arena.allocate<float>(p.rank);
   coeffs_ = arena.allocate<float>(p.atoms);
+  work_ = arena.allocate<float>(p.rank);
   flipped_ = p.mirror_average ? arena.allocate<std::uint8_t>(kPoseCropSize * kPoseCropSize) : nullptr;
+  flipped_colour_ = p.mirror_average && model.feature_spec().luv()
+                        ? arena.allocate<std::uint8_t>(kPoseCropSize * kPoseCropSize * 3)
+                        : nullptr;
   return Status::kOk;
 }
 
@@ -52,17 +57,16 @@ Status PoseClassifier::classify(const ImageView& frame, const Box& box, PoseResu
   for (int y = 0; y < kPoseCropSize; ++y)
     for (int x = 0; x < kPoseCropSize; ++x)
       flipped_[y * kPoseCropSize + x] = crop[y * kPoseCropSize + kPoseCropSize - 1 - x];
-  if ((s = features_.compute_from_crop(flipped_, query_)) != Status::kOk) return s;
-  score(mirrored);
-  int best = 0;
-  for (int k = 0; k < kPoseClassCount; ++k) {
-    out->scores[k] = 0.5f * (direct[k] + mirrored[mirrored_pose_class(k)]);
-    if (out->scores[k] > out->scores[best]) best = k;
+  if (const std::uint8_t* colour = features_.last_colour_crop()) {
+    for (int y = 0; y < kPoseCropSize; ++y)
+      for (int x = 0; x < kPoseCropSize; ++x)
+        for (int c = 0; c < 3; ++c)
+          flipped_colour_[(y * kPoseCropSize + x) * 3 + c] = colour[(y * kPoseCropSize + kPoseCropSize - 1 - x) * 3 + c];
   }
-  // Both halves zero only for a structureless crop: same rule as classify_features.
-  bool all_zero = true;
-  for (float v : out->scores) all_zero = all_zero && v == 0.0f;
-  out->label = all_zero ? PoseClass::S : static_cast<PoseClass>(best);
+  if ((s = features_.compute_from_crops(flipped_, flipped_colour_, query_)) != Status::kOk) return s;
+  score(mirrored);
+  for (int k = 0; k < kPoseClassCount; ++k) out->scores[k] = 0.5f * (direct[k] + mirrored[mirrored_pose_class(k)]);
+  out->label = static_cast<PoseClass>(src_label(out->scores));
   return Status::kOk;
 }
 
@@ -72,33 +76,27 @@ Status PoseClassifier::classify_features(const float* features, PoseResult* out)
   if (features != query_)
     for (int i = 0; i < features_.dims(); ++i) query_[i] = features[i];
   score(out->scores);
-  int best = static_cast<int>(PoseClass::S);
-  float best_score = -2.0f;
-  bool all_zero = true;
-  for (int c = 0; c < kPoseClassCount; ++c) {
-    all_zero = all_zero && out->scores[c] == 0.0f;
-    if (out->scores[c] > best_score) best_score = out->scores[c], best = c;
-  }
   // A zero query (flat crop) gives a = 0: every score 0, label S (the commonest class).
-  out->label = all_zero ? PoseClass::S : static_cast<PoseClass>(best);
+  out->label = static_cast<PoseClass>(src_label(out->scores));
   return Status::kOk;
 }
 
 void PoseClassifier::score(float* scores) {
   const PoseModelParams& p = model_->params();
   const LinalgKernels& k = linalg_kernels();
-  // a = B (C y): the two products are the whole cost of the classifier.
+  // a = B (C y): the two products are the whole cost of the classifier (the residual rules
+  // add one product of W's size, class block by class block).
   k.matvec(model_->projection(), p.rank, p.dims, p.dims, query_, reduced_);
   k.matvec(model_->expansion(), p.atoms, p.rank, p.rank, reduced_, coeffs_);
-
-  double l1 = 0;
-  for (std::uint32_t i = 0; i < p.atoms; ++i) l1 += std::fabs(coeffs_[i]);
-  const std::uint32_t* ranges = model_->class_ranges();
-  for (int c = 0; c < kPoseClassCount; ++c) {
-    double sum = 0;
-    for (std::uint32_t i = ranges[c]; i < ranges[c + 1]; ++i) sum += coeffs_[i];
-    scores[c] = l1 > 0 ? static_cast<float>(sum / l1) : 0.0f;
-  }
+  SrcScoreInputs in;
+  in.coeffs = coeffs_;
+  in.reduced = reduced_;
+  in.subspace_atoms = model_->subspace_atoms();
+  in.ranges = model_->class_ranges();
+  in.atoms = p.atoms;
+  in.rank = p.rank;
+  in.query_norm2 = k.dot(query_, query_, p.dims);
+  src_class_scores(model_->decision(), in, work_, scores);
 }
 
 }  // namespace ubd

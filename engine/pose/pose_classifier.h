@@ -24,7 +24,9 @@ namespace ubd {
 
 struct PoseResult {
   PoseClass label = PoseClass::S;
-  // Class share of the coefficients, rho_k = sum_{i in k} a_i / |a|_1, in [-1, 1]; argmax = label.
+  // Class scores by the model's decision rule (engine/pose/src_scores.h; the share rule:
+  // rho_k = sum_{i in k} a_i / |a|_1 in [-1, 1]; residual rules: minus the class residual);
+  // higher is better, argmax = label.
   float scores[kPoseClassCount] = {};
 };
 
@@ -57,7 +59,9 @@ class PoseClassifier {
   float* query_ = nullptr;    // dims
   float* reduced_ = nullptr;  // rank
   float* coeffs_ = nullptr;   // atoms
+  float* work_ = nullptr;     // rank: a class's reconstruction (residual rules)
   std::uint8_t* flipped_ = nullptr;  // 64x64 mirrored crop (mirror_average models)
+  std::uint8_t* flipped_colour_ = nullptr;  // 64x64x3 mirrored colour crop (mirror_average + LUV)
   bool ready_ = false;
 };
 

@@ -34,6 +34,19 @@ Status PoseFeatureExtractor::layout(const PoseFeatureSpec& spec, Arena& arena) {
     hog_scratch_ = arena.allocate<float>(kHogScratchFloats);
     return Status::kOk;
   }
+  if (spec.luv()) {
+    colour_crop_ = arena.allocate<std::uint8_t>(static_cast<std::size_t>(kPoseCropSize) * kPoseCropSize * 3);
+    const ChannelConfig luv = pose_luv_channel_config();
+    if (arena.measuring()) {
+      arena.allocate_bytes(
+          ChannelComputer::layout_bytes(luv, kPoseCropSize, kPoseCropSize, ChannelComputer::Input::kFrames));
+    } else {
+      const Status s = luv_.init(luv, kPoseCropSize, kPoseCropSize, arena);
+      if (s != Status::kOk) return s;
+    }
+  } else {
+    colour_crop_ = nullptr;
+  }
   const ChannelConfig cfg = pose_channel_config(spec.kind);
   for (int level = 0; level < scale_count(spec); ++level) {
     const int side = pose_scale_side(level);
@@ -78,14 +91,51 @@ Status PoseFeatureExtractor::init(const PoseFeatureSpec& spec, Arena& arena) {
 Status PoseFeatureExtractor::compute(const ImageView& frame, const Box& box, float* out) {
   if (!ready_) return Status::kNotInitialised;
   if (out == nullptr) return Status::kNullPointer;
-  const Status s = crop_resize_grey(frame, box, kPoseCropSize, crops_[0]);
+  Status s = crop_resize_grey(frame, box, kPoseCropSize, crops_[0]);
   if (s != Status::kOk) return s;
-  return compute_from_crop(crops_[0], out);
+  if (spec_.luv() && (s = crop_resize_bgr(frame, box, kPoseCropSize, colour_crop_)) != Status::kOk) return s;
+  return compute_from_crops(crops_[0], colour_crop_, out);
 }
 
 Status PoseFeatureExtractor::compute_from_crop(const std::uint8_t* grey64, float* out) {
+  if (ready_ && spec_.luv()) return Status::kBadConfig;
+  return compute_from_crops(grey64, nullptr, out);
+}
+
+Status PoseFeatureExtractor::append_luv(const std::uint8_t* bgr64, float* dst, float** end) {
+  constexpr int kCells = kPoseCropSize / kPoseShrink;  // 16
+  if (bgr64 != colour_crop_)
+    for (int i = 0; i < kPoseCropSize * kPoseCropSize * 3; ++i) colour_crop_[i] = bgr64[i];
+  const ImageView view{colour_crop_, kPoseCropSize, kPoseCropSize, kPoseCropSize * 3, PixelFormat::kBgr8};
+  ChannelPlanes planes;
+  const Status s = luv_.compute(view, &planes);
+  if (s != Status::kOk) return s;
+  if (planes.width != kCells || planes.height != kCells || planes.channels != kPoseLuvChannels)
+    return Status::kBadConfig;
+  const float w = spec_.luv_weight;
+  for (int level = 0; level < (spec_.multiscale ? kPoseScaleCount : 1); ++level) {
+    const int pool = 1 << level, cells = kCells / pool;  // 16x16 cells of 1, 8x8 of 2x2, 4x4 of 4x4
+    for (int k = 0; k < kPoseLuvChannels; ++k) {
+      double mean = 0;
+      for (int y = 0; y < kCells; ++y)
+        for (int x = 0; x < kCells; ++x) mean += planes.at(k, y, x);
+      mean /= kCells * kCells;
+      for (int y = 0; y < cells; ++y)
+        for (int x = 0; x < cells; ++x) {
+          double sum = 0;
+          for (int dy = 0; dy < pool; ++dy)
+            for (int dx = 0; dx < pool; ++dx) sum += planes.at(k, y * pool + dy, x * pool + dx);
+          *dst++ = static_cast<float>(w * (sum / (pool * pool) - mean));
+        }
+    }
+  }
+  *end = dst;
+  return Status::kOk;
+}
+
+Status PoseFeatureExtractor::compute_from_crops(const std::uint8_t* grey64, const std::uint8_t* bgr64, float* out) {
   if (!ready_) return Status::kNotInitialised;
-  if (grey64 == nullptr || out == nullptr) return Status::kNullPointer;
+  if (grey64 == nullptr || out == nullptr || (spec_.luv() && bgr64 == nullptr)) return Status::kNullPointer;
   if (grey64 != crops_[0])
     for (int i = 0; i < kPoseCropSize * kPoseCropSize; ++i) crops_[0][i] = grey64[i];
 
@@ -110,6 +160,10 @@ Status PoseFeatureExtractor::compute_from_crop(const std::uint8_t* grey64, float
     for (int k = 0; k < planes.channels; ++k)
       for (int y = 0; y < cells; ++y)
         for (int x = 0; x < cells; ++x) *dst++ = planes.at(k, y, x);
+  }
+  if (spec_.luv()) {
+    const Status s = append_luv(bgr64, dst, &dst);
+    if (s != Status::kOk) return s;
   }
   if (dst - out != dims_) return Status::kBadConfig;
   l2_normalise(out, dims_);

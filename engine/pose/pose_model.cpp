@@ -16,8 +16,10 @@ Status PoseModel::open(const void* data, std::size_t size) {
   if (p->feature_kind >= static_cast<std::uint32_t>(kPoseFeatureKindCount))
     return reader_.fail("pose params: unknown feature kind %u", p->feature_kind);
   if (p->multiscale > 1) return reader_.fail("pose params: multiscale flag %u", p->multiscale);
-  const PoseFeatureSpec spec{static_cast<PoseFeatureKind>(p->feature_kind), p->multiscale != 0};
-  if (!pose_feature_spec_valid(spec)) return reader_.fail("pose params: HOG has no multiscale variant");
+  if (!(std::isfinite(p->luv_weight) && p->luv_weight >= 0 && p->luv_weight < 1e6f))
+    return reader_.fail("pose params: LUV weight must be finite, >= 0 and < 1e6");
+  const PoseFeatureSpec spec{static_cast<PoseFeatureKind>(p->feature_kind), p->multiscale != 0, p->luv_weight};
+  if (!pose_feature_spec_valid(spec)) return reader_.fail("pose params: HOG has no multiscale or colour variant");
   if (p->dims != static_cast<std::uint32_t>(pose_feature_dims(spec)))
     return reader_.fail("pose params: %u dims, feature set %s has %d", p->dims, pose_feature_name(spec),
                         pose_feature_dims(spec));
@@ -34,8 +36,8 @@ Status PoseModel::open(const void* data, std::size_t size) {
     if (cfg.lbp && p->lbp_riu2 != 1) return reader_.fail("pose params: unknown LBP definition %u", p->lbp_riu2);
   }
   if (p->mirror_average > 1) return reader_.fail("pose params: mirror_average flag %u", p->mirror_average);
-  for (std::uint32_t r : p->reserved)
-    if (r != 0) return reader_.fail("pose params: reserved fields must be zero");
+  if (p->decision >= kPoseDecisionCount) return reader_.fail("pose params: unknown decision rule %u", p->decision);
+  if (!(std::isfinite(p->ridge) && p->ridge >= 0)) return reader_.fail("pose params: ridge must be finite and >= 0");
   if (p->atoms == 0 || p->atoms > kPoseMaxAtoms) return reader_.fail("pose params: %u atoms", p->atoms);
   if (p->rank == 0 || p->rank > p->atoms || p->rank > p->dims)
     return reader_.fail("pose params: rank %u outside [1, min(atoms %u, dims %u)]", p->rank, p->atoms, p->dims);
@@ -57,6 +59,16 @@ Status PoseModel::open(const void* data, std::size_t size) {
     return reader_.fail("pose class ranges must run from 0 to atoms (%u)", p->atoms);
   for (int k = 0; k < kPoseClassCount; ++k)
     if (ranges[k + 1] < ranges[k]) return reader_.fail("pose class ranges decrease at class %d", k);
+  const float* subspace = nullptr;
+  const bool needs_atoms = pose_decision_needs_atoms(static_cast<PoseDecision>(p->decision));
+  if (needs_atoms) {
+    if ((s = reader_.section_array(kPoseSectionSubspaceAtoms, &subspace, &n)) != Status::kOk) return s;
+    if (n != static_cast<std::size_t>(p->rank) * p->atoms)
+      return reader_.fail("pose subspace atoms: %zu floats, expected rank*atoms = %zu", n,
+                          static_cast<std::size_t>(p->rank) * p->atoms);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(subspace[i])) return reader_.fail("pose subspace atoms: non-finite value at %zu", i);
+  }
   // Non-finite weights would turn every score into NaN: check once here, never at run time.
   for (std::size_t i = 0; i < static_cast<std::size_t>(p->rank) * p->dims; ++i)
     if (!std::isfinite(proj[i])) return reader_.fail("pose projection: non-finite value at %zu", i);
@@ -67,6 +79,7 @@ Status PoseModel::open(const void* data, std::size_t size) {
   projection_ = proj;
   expansion_ = expa;
   class_ranges_ = ranges;
+  subspace_atoms_ = subspace;
   return Status::kOk;
 }
 

@@ -4,13 +4,15 @@
 //   kPoseSectionProjection  rank x dims floats, row-major: C
 //   kPoseSectionExpansion   atoms x rank floats, row-major: B
 //   kPoseSectionClassRanges 9 x u32: atoms of class k are [ranges[k], ranges[k+1])
+//   kPoseSectionSubspaceAtoms rank x atoms floats, row-major: W (residual decision rules only)
 // The SRC coefficients of a query y (the L2-normalised feature vector) are a = B (C y):
 // B C is the pseudoinverse of the dictionary F (minimum-norm solution of F a = y), stored
 // factored as V_r S_r^-1 and U_r^T of F's SVD; with rank < min(dims, atoms) it is the
-// truncated (regularised) pseudoinverse. Class score = sum of a over the class / |a|_1;
-// with mirror_average, the flipped crop is classified too and score_k is the mean of
-// score_k(crop) and score_mirror(k)(flipped crop) (the dictionary holds mirrored crops, so
-// this only enforces the left-right symmetry the model should have anyway).
+// truncated (regularised) pseudoinverse; with ridge > 0 the filter is s / (s^2 + ridge)
+// instead of 1/s (collaborative representation). Class scores by the blob's decision rule
+// (engine/pose/src_scores.h); with mirror_average, the flipped crop is classified too and
+// score_k is the mean of score_k(crop) and score_mirror(k)(flipped crop) (the dictionary holds
+// mirrored crops, so this only enforces the left-right symmetry the model should have anyway).
 #pragma once
 
 #include <cstddef>
@@ -20,6 +22,7 @@
 #include "engine/core/status.h"
 #include "engine/pose/pose_class.h"
 #include "engine/pose/pose_feature_set.h"
+#include "engine/pose/src_scores.h"
 
 namespace ubd {
 
@@ -27,6 +30,7 @@ constexpr std::uint32_t kPoseSectionParams = 1;
 constexpr std::uint32_t kPoseSectionProjection = 2;
 constexpr std::uint32_t kPoseSectionExpansion = 3;
 constexpr std::uint32_t kPoseSectionClassRanges = 4;
+constexpr std::uint32_t kPoseSectionSubspaceAtoms = 5;
 
 constexpr std::uint32_t kPoseSolverPinv = 1;  // the only run-time solver of format version 1
 constexpr std::uint32_t kPoseMaxDims = 1u << 16;
@@ -46,7 +50,9 @@ struct PoseModelParams {
   float norm_const;             // gradient magnitude normalisation constant (0.005)
   std::uint32_t norm_radius;    // its triangle radius (5)
   std::uint32_t mirror_average; // 1: also classify the flipped crop, average scores of mirrored classes
-  std::uint32_t reserved[3];
+  std::uint32_t decision;       // PoseDecision (0 = share, the rule of blobs written before it existed)
+  float ridge;                  // lambda of the ridge filter (0: pseudoinverse); how B was made
+  float luv_weight;             // > 0: the features carry the LUV block with this weight (0: grey only)
 };
 static_assert(sizeof(PoseModelParams) == 64, "params layout");
 
@@ -59,11 +65,15 @@ class PoseModel {
   const char* error() const { return reader_.error(); }
   const PoseModelParams& params() const { return *params_; }
   PoseFeatureSpec feature_spec() const {
-    return PoseFeatureSpec{static_cast<PoseFeatureKind>(params_->feature_kind), params_->multiscale != 0};
+    return PoseFeatureSpec{static_cast<PoseFeatureKind>(params_->feature_kind), params_->multiscale != 0,
+                           params_->luv_weight};
   }
   const float* projection() const { return projection_; }
   const float* expansion() const { return expansion_; }
   const std::uint32_t* class_ranges() const { return class_ranges_; }
+  PoseDecision decision() const { return static_cast<PoseDecision>(params_->decision); }
+  // W (rank x atoms, row-major); null unless the decision rule needs it.
+  const float* subspace_atoms() const { return subspace_atoms_; }
 
  private:
   BlobReader reader_;
@@ -71,6 +81,7 @@ class PoseModel {
   const float* projection_ = nullptr;
   const float* expansion_ = nullptr;
   const std::uint32_t* class_ranges_ = nullptr;
+  const float* subspace_atoms_ = nullptr;
 };
 
 }  // namespace ubd

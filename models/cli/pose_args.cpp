@@ -36,15 +36,22 @@ void print_pose_options() {
       "  --max-active K     homotopy stops at K nonzeros (default 150)\n"
       "  --rank R           keep R singular values in the pseudoinverse, 0 = numerical rank (default 0)\n"
       "  --jitter K         add K copies of every training crop with the box shifted/scaled a little\n"
+      "  --train-geometry S,DX,DY  scale training squares by S about their centre, shift by DX,DY x side\n"
+      "  --test-via PX       crop test boxes at most at PX px first, then resample to 64 (resolution check)\n"
       "  --mirror-test      also classify the flipped crop and add the mirrored class scores\n"
       "  --center           subtract the training mean from every feature vector (stored in the blob)\n"
       "  --power P          signed power of every feature value first, e.g. 0.5 (default 1)\n"
       "  --no-lasso         pseudoinverse only\n"
+      "  --luv-weight W     weight of the LUV block of the +luv feature sets (default 1)\n"
+      "  --ridge L          ridge (collaborative representation) lambda instead of the pseudoinverse's 1/s\n"
+      "  --decision RULE    share, balanced, residual, residual-norm (engine/pose/src_scores.h; default share)\n"
+      "  --ranks/--ridges/--rules/--caps LIST   sweep-pose grids (comma-separated)\n"
       "  --threads N        worker threads (default 2)\n"
       "  --seed S           seed of the per-class sampling (default 1)\n");
 }
 
 bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
+  float luv_weight = kPoseDefaultLuvWeight;
   for (int i = 1; i < argc; ++i) {
     const std::string opt = argv[i];
     auto value = [&](const char** out) {
@@ -106,6 +113,16 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
     } else if (opt == "--jitter") {
       if (!value(&v)) return false;
       a->data.jitter = std::max(0, std::atoi(v));
+    } else if (opt == "--train-geometry") {
+      if (!value(&v)) return false;
+      if (std::sscanf(v, "%f,%f,%f", &a->data.train_scale, &a->data.train_dx, &a->data.train_dy) != 3 ||
+          !(a->data.train_scale > 0.25f && a->data.train_scale < 4.0f)) {
+        std::fprintf(stderr, "%s: --train-geometry needs S,DX,DY with 0.25 < S < 4, got '%s'\n", argv[0], v);
+        return false;
+      }
+    } else if (opt == "--test-via") {
+      if (!value(&v)) return false;
+      a->data.test_via_px = std::max(0, std::atoi(v));
     } else if (opt == "--mirror-test") {
       a->solver.mirror_test = true;
     } else if (opt == "--center") {
@@ -132,6 +149,39 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
         std::fprintf(stderr, "%s: unknown feature set '%s'\n", argv[0], v);
         return false;
       }
+    } else if (opt == "--luv-weight") {
+      if (!value(&v)) return false;
+      luv_weight = static_cast<float>(std::atof(v));
+      if (!(luv_weight > 0 && luv_weight < 1e6f)) {
+        std::fprintf(stderr, "%s: --luv-weight must be in (0, 1e6), got '%s'\n", argv[0], v);
+        return false;
+      }
+    } else if (opt == "--ridge") {
+      if (!value(&v)) return false;
+      a->solver.ridge = std::atof(v);
+    } else if (opt == "--decision") {
+      if (!value(&v)) return false;
+      if (!parse_pose_decision(v, &a->solver.decision)) {
+        std::fprintf(stderr, "%s: unknown decision rule '%s'\n", argv[0], v);
+        return false;
+      }
+    } else if (opt == "--ranks" || opt == "--caps" || opt == "--ridges" || opt == "--rules") {
+      if (!value(&v)) return false;
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        if (opt == "--ranks") a->ranks.push_back(std::atoi(item.c_str()));
+        else if (opt == "--caps") a->caps.push_back(std::atoi(item.c_str()));
+        else if (opt == "--ridges") a->ridges.push_back(std::atof(item.c_str()));
+        else {
+          PoseDecision d;
+          if (!parse_pose_decision(item.c_str(), &d)) {
+            std::fprintf(stderr, "%s: unknown decision rule '%s'\n", argv[0], item.c_str());
+            return false;
+          }
+          a->rules.push_back(d);
+        }
+      }
     } else if (opt == "--montage") {
       a->montage = true;
     } else {
@@ -139,6 +189,8 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       return false;
     }
   }
+  for (PoseFeatureSpec& f : a->features)
+    if (f.luv()) f.luv_weight = luv_weight;
   return true;
 }
 

@@ -17,6 +17,10 @@ struct PoseArgs {
   std::vector<std::string> mixes;  // eval-pose --mixes
   std::string curve;              // eval-pose --curve FEATURE
   bool montage = false;
+  // sweep-pose grids (empty: the single value of --rank / --ridge / --decision / --per-class)
+  std::vector<int> ranks, caps;
+  std::vector<double> ridges;
+  std::vector<PoseDecision> rules;
   bool help = false;
 };
 

@@ -199,6 +199,15 @@ void montages(const PoseArgs& args, const PoseData& data) {
     const std::string png = args.out + "/montage_" + name + ".png";
     if (!pose::write_crop_montage(data.crops, idx, png, &error)) std::fprintf(stderr, "%s\n", error.c_str());
   }
+  // Mean crop of every source (all its original crops): where the head and shoulders sit.
+  std::map<std::string, std::vector<std::size_t>> by_source;
+  for (std::size_t i = 0; i < data.samples.size(); ++i)
+    if (!data.samples[i].mirrored) by_source[pose::pose_source_name(data.samples[i].source)].push_back(i);
+  for (const auto& [name, idx] : by_source) {
+    std::string error;
+    if (!pose::write_mean_crop(data.crops, idx, args.out + "/mean_" + name + ".png", &error))
+      std::fprintf(stderr, "%s\n", error.c_str());
+  }
 }
 
 int run_eval_pose(int argc, char** argv) {

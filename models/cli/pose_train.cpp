@@ -49,8 +49,9 @@ int run_train_pose(int argc, char** argv) {
   }
   const std::vector<std::size_t> train = pose::training_pool(data, args.mix);
   const pose::Dictionary dict = pose::build_dictionary(features, data.labels, train);
-  const pose::PinvFactors factors = pose::pseudoinverse_factors(dict, args.solver.pinv_rank);
-  if (!pose::write_pose_blob(args.out, spec, dict, factors, args.solver.mirror_test, &error)) {
+  const pose::PinvFactors factors =
+      pose::src_factors(pose::dictionary_svd(dict), args.solver.pinv_rank, args.solver.ridge);
+  if (!pose::write_pose_blob(args.out, spec, dict, factors, args.solver.mirror_test, args.solver.decision, &error)) {
     std::fprintf(stderr, "train-pose: %s\n", error.c_str());
     return 1;
   }
@@ -58,7 +59,8 @@ int run_train_pose(int argc, char** argv) {
               pose_feature_dims(spec), dict.size());
   for (int k = 0; k < kPoseClassCount; ++k)
     std::printf("%s%s %d", k ? ", " : "", pose_class_name(k), dict.ranges[k + 1] - dict.ranges[k]);
-  std::printf("), rank %d, mix %s%s\n", factors.rank(), pose::mix_name(args.mix).c_str(),
+  std::printf("), rank %d, ridge %g, decision %s, mix %s%s\n", factors.rank(), factors.ridge,
+              pose_decision_name(args.solver.decision), pose::mix_name(args.mix).c_str(),
               args.solver.mirror_test ? ", mirror-averaged" : "");
 
   // Reload through the engine and classify the test people from their images.

@@ -1,5 +1,5 @@
 // Writes a pose-classifier blob (models/format/POSE_BLOB.md) from a dictionary's factored
-// pseudoinverse, in the container of models/format/blob_writer.h.
+// pseudoinverse (or ridge solution), in the container of models/format/blob_writer.h.
 #pragma once
 
 #include <cstdint>
@@ -12,9 +12,11 @@
 namespace ubd::pose {
 
 // mirror_average: the engine also classifies the flipped crop (SolverOptions::mirror_test).
+// decision: the rule the engine applies; the residual rules also store W (factors.subspace_atoms).
 std::vector<std::uint8_t> pose_blob_bytes(const PoseFeatureSpec& spec, const Dictionary& dict,
-                                          const PinvFactors& factors, bool mirror_average = false);
+                                          const PinvFactors& factors, bool mirror_average = false,
+                                          PoseDecision decision = PoseDecision::kShare);
 bool write_pose_blob(const std::string& path, const PoseFeatureSpec& spec, const Dictionary& dict,
-                     const PinvFactors& factors, bool mirror_average, std::string* error);
+                     const PinvFactors& factors, bool mirror_average, PoseDecision decision, std::string* error);
 
 }  // namespace ubd::pose

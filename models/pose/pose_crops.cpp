@@ -38,6 +38,13 @@ void flip_crop(std::uint8_t* c) {
   for (int y = 0; y < kPoseCropSize; ++y) std::reverse(c + y * kPoseCropSize, c + (y + 1) * kPoseCropSize);
 }
 
+void flip_colour_crop(std::uint8_t* c) {
+  for (int y = 0; y < kPoseCropSize; ++y)
+    for (int x = 0; x < kPoseCropSize / 2; ++x)
+      for (int k = 0; k < 3; ++k)
+        std::swap(c[(y * kPoseCropSize + x) * 3 + k], c[(y * kPoseCropSize + kPoseCropSize - 1 - x) * 3 + k]);
+}
+
 }  // namespace
 
 bool make_crops(const std::vector<PoseSample>& samples, int threads, CropSet* out, std::string* error) {
@@ -48,6 +55,7 @@ bool make_crops(const std::vector<PoseSample>& samples, int threads, CropSet* ou
   for (const auto& kv : by_image) images.push_back(&kv);
 
   out->pixels.assign(samples.size() * kCropBytes, 0);
+  out->colour.assign(samples.size() * 3 * kCropBytes, 0);
   std::mutex error_mutex;
   Progress progress("cropping", images.size());
   const bool ok = parallel_for(images.size(), threads, [&](std::size_t k) {
@@ -61,13 +69,27 @@ bool make_crops(const std::vector<PoseSample>& samples, int threads, CropSet* ou
     const ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step[0]), PixelFormat::kBgr8};
     for (std::size_t i : members) {
       std::uint8_t* dst = out->pixels.data() + i * kCropBytes;
-      const Status s = crop_resize_grey(view, samples[i].box, kPoseCropSize, dst);
+      std::uint8_t* colour = out->colour.data() + i * 3 * kCropBytes;
+      Status s;
+      const int via = samples[i].via_px;
+      if (via > 0 && samples[i].box.w > via) {
+        // Two steps: the box at `via` px, then that small image to 64 px.
+        std::vector<std::uint8_t> small(static_cast<std::size_t>(via) * via * 3);
+        s = crop_resize_bgr(view, samples[i].box, via, small.data());
+        const ImageView sv{small.data(), via, via, 3 * via, PixelFormat::kBgr8};
+        const Box all{0, 0, static_cast<float>(via), static_cast<float>(via)};
+        if (s == Status::kOk) s = crop_resize_grey(sv, all, kPoseCropSize, dst);
+        if (s == Status::kOk) s = crop_resize_bgr(sv, all, kPoseCropSize, colour);
+      } else {
+        s = crop_resize_grey(view, samples[i].box, kPoseCropSize, dst);
+        if (s == Status::kOk) s = crop_resize_bgr(view, samples[i].box, kPoseCropSize, colour);
+      }
       if (s != Status::kOk) {
         std::lock_guard<std::mutex> lock(error_mutex);
         *error = path + ": box rejected: " + status_message(s);
         return false;
       }
-      if (samples[i].mirrored) flip_crop(dst);
+      if (samples[i].mirrored) flip_crop(dst), flip_colour_crop(colour);
     }
     progress.tick();
     return true;
@@ -95,7 +117,8 @@ bool crop_features(const CropSet& crops, const PoseFeatureSpec& spec, int thread
     PoseFeatureExtractor fx;
     Status s = fx.init(spec, arena);
     for (std::size_t i; s == Status::kOk && ok && (i = next++) < crops.size();) {
-      s = fx.compute_from_crop(crops.crop(i), out->col(static_cast<Eigen::Index>(i)).data());
+      s = fx.compute_from_crops(crops.crop(i), spec.luv() ? crops.colour_crop(i) : nullptr,
+                                out->col(static_cast<Eigen::Index>(i)).data());
       progress.tick();
     }
     if (s != Status::kOk) {
@@ -130,6 +153,40 @@ bool write_crop_montage(const CropSet& crops, const std::vector<std::size_t>& in
     big.copyTo(canvas(cv::Rect(kGap + (k % kPerRow) * cell, kGap + (k / kPerRow) * cell, big.cols, big.rows)));
   }
   if (!cv::imwrite(png, canvas)) {
+    *error = "cannot write " + png;
+    return false;
+  }
+  return true;
+}
+
+bool write_mean_crop(const CropSet& crops, const std::vector<std::size_t>& indices, const std::string& png,
+                     std::string* error) {
+  if (indices.empty()) {
+    *error = "no crops for " + png;
+    return false;
+  }
+  cv::Mat sum = cv::Mat::zeros(kPoseCropSize, kPoseCropSize, CV_64FC1);
+  for (std::size_t i : indices) {
+    const cv::Mat crop(kPoseCropSize, kPoseCropSize, CV_8UC1, const_cast<std::uint8_t*>(crops.crop(i)));
+    cv::Mat d;
+    crop.convertTo(d, CV_64FC1);
+    sum += d;
+  }
+  // Contrast stretched to the full range: the means of varied people are faint.
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(sum, &lo, &hi);
+  cv::Mat mean8;
+  sum.convertTo(mean8, CV_8UC1, hi > lo ? 255.0 / (hi - lo) : 0.0, hi > lo ? -255.0 * lo / (hi - lo) : 128.0);
+  constexpr int kScale = 4;
+  cv::Mat big, colour;
+  cv::resize(mean8, big, cv::Size(), kScale, kScale, cv::INTER_NEAREST);
+  cv::cvtColor(big, colour, cv::COLOR_GRAY2BGR);
+  for (int g = 8; g < kPoseCropSize; g += 8) {
+    const cv::Scalar c = g == kPoseCropSize / 2 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 160, 0);
+    cv::line(colour, {g * kScale, 0}, {g * kScale, colour.rows - 1}, c, 1);
+    cv::line(colour, {0, g * kScale}, {colour.cols - 1, g * kScale}, c, 1);
+  }
+  if (!cv::imwrite(png, colour)) {
     *error = "cannot write " + png;
     return false;
   }

@@ -51,6 +51,11 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
     if (!read_tud_split(o.tud_root, TudSplit::kTest, o.tud_map, max_group(train) + 1, &test, error)) return false;
     data->test_name = "tud-test";
   }
+  for (PoseSample& s : train) {
+    const float side = s.box.w * o.train_scale;
+    s.box = Box{s.box.x + (s.box.w - side) / 2 + o.train_dx * s.box.w, s.box.y + (s.box.h - side) / 2 + o.train_dy * s.box.h,
+                side, side};
+  }
   // Jittered copies teach tolerance to how a box sits on the person (the sources place their
   // squares slightly differently than a detector or an annotator would); same group.
   std::mt19937 jitter_rng(7);
@@ -64,6 +69,7 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
                   j.box.y + (j.box.h - side) / 2 + shift(jitter_rng) * j.box.h, side, side};
       train.push_back(j);
     }
+  for (PoseSample& s : test) s.via_px = o.test_via_px;
   const std::size_t n_train = train.size(), n_test = test.size();
   add_mirrors(&train);
   add_mirrors(&test);

@@ -43,6 +43,12 @@ struct DataOptions {
   TudClassMap tud_map = default_tud_class_map();
   int threads = 2;
   int jitter = 0;  // extra training copies per crop with the box shifted (+-6%) and scaled (+-8%)
+  // Geometry check: every training square scaled about its centre by train_scale and moved
+  // by (train_dx, train_dy) x its side (test boxes untouched). 1, 0, 0 = DESIGN.md section 6.
+  float train_scale = 1.0f, train_dx = 0.0f, train_dy = 0.0f;
+  // Resolution check: test boxes larger than this are cropped at this side first and then
+  // resampled to 64 px (the training crops come from 40-50 px squares). 0 = off.
+  int test_via_px = 0;
 };
 bool load_pose_data(const DataOptions& options, PoseData* data, std::string* error);
 
@@ -56,6 +62,8 @@ struct SolverOptions {
   bool center = false;   // subtract the training mean before the SRC (stored in the blob)
   float power = 1.0f;    // signed power applied to every feature first (0.5: square root)
   int pinv_rank = 0;  // 0: full numerical rank
+  double ridge = 0;   // > 0: collaborative representation (ridge) filter instead of 1/s
+  PoseDecision decision = PoseDecision::kShare;  // rule of the shipped blob (train-pose)
   bool run_lasso = true;
   bool mirror_test = false;  // also classify the flipped crop: score_k += score_mirror(k)(flipped)
   int threads = 2;

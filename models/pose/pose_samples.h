@@ -29,6 +29,7 @@ struct PoseSample {
   PoseSource source = PoseSource::kInria;
   int group = -1;       // samples with the same group go to the same side of any split
   bool mirrored = false;  // use the horizontally flipped crop
+  int via_px = 0;         // > 0: crop at most at this side first, then resample to 64 (resolution match)
 };
 
 // Upper-body square of a person of height h whose head top is at `top`, centred on cx.

@@ -29,7 +29,7 @@ Dictionary build_dictionary(const Eigen::MatrixXf& features, const std::vector<i
   return d;
 }
 
-PinvFactors pseudoinverse_factors(const Dictionary& dict, int max_rank, double rel_tol) {
+DictionarySvd dictionary_svd(const Dictionary& dict, double rel_tol) {
   const Eigen::MatrixXd F = dict.atoms.cast<double>();
   const bool wide = F.cols() >= F.rows();  // more atoms than dims: decompose F F^T (dims x dims)
   const Eigen::MatrixXd gram = wide ? Eigen::MatrixXd(F * F.transpose()) : Eigen::MatrixXd(F.transpose() * F);
@@ -40,25 +40,44 @@ PinvFactors pseudoinverse_factors(const Dictionary& dict, int max_rank, double r
   // Eigenvalues are squared singular values, so the tolerance is squared too.
   Eigen::Index keep = 0;
   while (keep < m && ev(m - 1 - keep) > rel_tol * rel_tol * top) ++keep;
-  if (max_rank > 0) keep = std::min<Eigen::Index>(keep, max_rank);
-  // Columns of the kept eigenvectors, largest first.
-  Eigen::MatrixXd vecs(m, keep);
-  Eigen::VectorXd inv_s2(keep);
+  DictionarySvd svd;
+  Eigen::MatrixXd vecs(m, keep);  // kept eigenvectors, largest first
+  svd.s.resize(keep);
   for (Eigen::Index i = 0; i < keep; ++i) {
     vecs.col(i) = eig.eigenvectors().col(m - 1 - i);
-    inv_s2(i) = 1.0 / ev(m - 1 - i);
+    svd.s(i) = std::sqrt(ev(m - 1 - i));
   }
-  PinvFactors f;
+  const Eigen::VectorXd inv_s = svd.s.cwiseInverse();
   if (wide) {
-    // F F^T = U S^2 U^T  =>  F^+ = F^T U S^-2 U^T:  C = U^T, B = F^T U S^-2.
-    f.projection = vecs.transpose().cast<float>();
-    f.expansion = ((F.transpose() * vecs) * inv_s2.asDiagonal()).cast<float>();
+    // F F^T = U S^2 U^T  =>  V = F^T U S^-1.
+    svd.u = vecs;
+    svd.v = (F.transpose() * vecs) * inv_s.asDiagonal();
   } else {
-    // F^T F = V S^2 V^T  =>  F^+ = V S^-2 V^T F^T:  C = (F V)^T, B = V S^-2.
-    f.projection = (F * vecs).transpose().cast<float>();
-    f.expansion = (vecs * inv_s2.asDiagonal()).cast<float>();
+    // F^T F = V S^2 V^T  =>  U = F V S^-1.
+    svd.v = vecs;
+    svd.u = (F * vecs) * inv_s.asDiagonal();
   }
+  return svd;
+}
+
+PinvFactors src_factors(const DictionarySvd& svd, int max_rank, double ridge) {
+  Eigen::Index keep = svd.s.size();
+  if (max_rank > 0) keep = std::min<Eigen::Index>(keep, max_rank);
+  const Eigen::VectorXd s = svd.s.head(keep);
+  // Pseudoinverse: 1/s. Ridge: s / (s^2 + lambda), which damps the small singular directions
+  // smoothly instead of cutting them off.
+  const Eigen::VectorXd filter = ridge > 0 ? Eigen::VectorXd(s.array() / (s.array().square() + ridge))
+                                           : Eigen::VectorXd(s.cwiseInverse());
+  PinvFactors f;
+  f.projection = svd.u.leftCols(keep).transpose().cast<float>();
+  f.expansion = (svd.v.leftCols(keep) * filter.asDiagonal()).cast<float>();
+  f.subspace_atoms = (s.asDiagonal() * svd.v.leftCols(keep).transpose()).cast<float>();
+  f.ridge = ridge;
   return f;
+}
+
+PinvFactors pseudoinverse_factors(const Dictionary& dict, int max_rank, double rel_tol) {
+  return src_factors(dictionary_svd(dict, rel_tol), max_rank, 0.0);
 }
 
 Eigen::MatrixXf solve_pinv(const PinvFactors& f, const Eigen::MatrixXf& queries) {
@@ -198,6 +217,47 @@ SrcDecision src_decide(const Dictionary& dict, const float* a) {
 std::vector<int> src_labels(const Dictionary& dict, const Eigen::MatrixXf& coefficients) {
   std::vector<int> labels(coefficients.cols());
   for (Eigen::Index q = 0; q < coefficients.cols(); ++q) labels[q] = src_decide(dict, coefficients.col(q).data()).label;
+  return labels;
+}
+
+}  // namespace ubd::pose
+
+namespace ubd::pose {
+
+std::vector<int> src_rule_labels(const Dictionary& dict, const PinvFactors& f, PoseDecision rule,
+                                 const Eigen::MatrixXf& queries, const Eigen::MatrixXf* mirrored) {
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMajor w = f.subspace_atoms;  // the engine's layout
+  std::array<std::uint32_t, kPoseClassCount + 1> ranges{};
+  for (int k = 0; k <= kPoseClassCount; ++k) ranges[k] = static_cast<std::uint32_t>(dict.ranges[k]);
+  auto scores_of = [&](const Eigen::MatrixXf& q, std::vector<std::array<float, kPoseClassCount>>& out) {
+    const Eigen::MatrixXf reduced = f.projection * q;
+    const Eigen::MatrixXf coeffs = f.expansion * reduced;
+    std::vector<float> work(static_cast<std::size_t>(f.rank()));
+    for (Eigen::Index j = 0; j < q.cols(); ++j) {
+      SrcScoreInputs in;
+      in.coeffs = coeffs.col(j).data();
+      in.reduced = reduced.col(j).data();
+      in.subspace_atoms = w.data();
+      in.ranges = ranges.data();
+      in.atoms = static_cast<std::uint32_t>(dict.size());
+      in.rank = static_cast<std::uint32_t>(f.rank());
+      in.query_norm2 = q.col(j).squaredNorm();
+      src_class_scores(rule, in, work.data(), out[static_cast<std::size_t>(j)].data());
+    }
+  };
+  const Eigen::Index n = queries.cols();
+  std::vector<std::array<float, kPoseClassCount>> direct(static_cast<std::size_t>(n)), flipped(static_cast<std::size_t>(n));
+  scores_of(queries, direct);
+  if (mirrored) scores_of(*mirrored, flipped);
+  std::vector<int> labels(static_cast<std::size_t>(n));
+  for (Eigen::Index j = 0; j < n; ++j) {
+    float s[kPoseClassCount];
+    for (int k = 0; k < kPoseClassCount; ++k)
+      s[k] = mirrored ? 0.5f * (direct[static_cast<std::size_t>(j)][k] + flipped[static_cast<std::size_t>(j)][mirrored_pose_class(k)])
+                      : direct[static_cast<std::size_t>(j)][k];
+    labels[static_cast<std::size_t>(j)] = src_label(s);
+  }
   return labels;
 }
 

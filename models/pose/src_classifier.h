@@ -11,7 +11,12 @@
 //    computed from the eigen-decomposition of the smaller Gram matrix and kept factored,
 //    F^+ = B C (B: atoms x r, C: r x dims), optionally truncated to the r largest singular
 //    values — exactly what the engine's pose blob stores.
-// Class score rho_k = sum of a over class k / |a|_1; prediction = argmax.
+//  * ridge (collaborative representation, Zhang et al. 2011): a = (F^T F + lambda I)^-1 F^T y,
+//    "SRC without the l1": the same factored form with the filter s / (s^2 + lambda) in place
+//    of 1 / s, optionally truncated too. With the thin SVD F = U S V^T: C = U_r^T (orthonormal
+//    rows) and B = V_r diag(filter(s)); W = U_r^T F = S_r V_r^T are the atoms' coordinates in
+//    the subspace (what the residual decision rules need, engine/pose/src_scores.h).
+// Class scores: engine/pose/src_scores.h (the same code as the engine's).
 #pragma once
 
 #include <array>
@@ -20,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "engine/pose/pose_class.h"
+#include "engine/pose/src_scores.h"
 
 namespace ubd::pose {
 
@@ -34,13 +40,25 @@ Dictionary build_dictionary(const Eigen::MatrixXf& features, const std::vector<i
                             const std::vector<std::size_t>& chosen);
 
 struct PinvFactors {
-  Eigen::MatrixXf projection;  // C: r x dims
-  Eigen::MatrixXf expansion;   // B: atoms x r
+  Eigen::MatrixXf projection;      // C = U_r^T: r x dims
+  Eigen::MatrixXf expansion;       // B = V_r diag(filter(s)): atoms x r
+  Eigen::MatrixXf subspace_atoms;  // W = S_r V_r^T: r x atoms
+  double ridge = 0;                // lambda of the filter (0: pseudoinverse)
   int rank() const { return static_cast<int>(projection.rows()); }
 };
 
-// max_rank 0 keeps every singular value above rel_tol * the largest (the pseudoinverse to
-// numerical precision); a positive max_rank keeps at most that many (truncated pinv).
+// Thin SVD of the dictionary, singular values above rel_tol * the largest, largest first.
+// Computed once per dictionary; every (rank, lambda) factorisation is then cheap.
+struct DictionarySvd {
+  Eigen::MatrixXd u;  // dims x m
+  Eigen::MatrixXd v;  // atoms x m
+  Eigen::VectorXd s;  // m
+};
+DictionarySvd dictionary_svd(const Dictionary& dict, double rel_tol = 1e-4);
+
+// max_rank 0 keeps every singular value of the SVD; a positive max_rank keeps at most that
+// many (truncation). ridge 0: the (truncated) pseudoinverse; > 0: the ridge filter.
+PinvFactors src_factors(const DictionarySvd& svd, int max_rank, double ridge);
 PinvFactors pseudoinverse_factors(const Dictionary& dict, int max_rank, double rel_tol = 1e-4);
 
 struct LassoOptions {
@@ -58,7 +76,14 @@ struct SrcDecision {
   int label = static_cast<int>(PoseClass::S);
   std::array<float, kPoseClassCount> scores{};
 };
+// The coefficient-share rule (no factors needed).
 SrcDecision src_decide(const Dictionary& dict, const float* coefficients);
 std::vector<int> src_labels(const Dictionary& dict, const Eigen::MatrixXf& coefficients);
+
+// Any rule of engine/pose/src_scores.h for the query columns `queries` (unit vectors) with
+// the factorisation `f`; with `mirrored` (same size as queries: the flipped crops' features)
+// the scores of mirrored classes are averaged as the engine does. Returns the labels.
+std::vector<int> src_rule_labels(const Dictionary& dict, const PinvFactors& f, PoseDecision rule,
+                                 const Eigen::MatrixXf& queries, const Eigen::MatrixXf* mirrored);
 
 }  // namespace ubd::pose

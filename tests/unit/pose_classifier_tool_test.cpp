@@ -1,6 +1,7 @@
 // Pose blob + engine classifier: a blob exported offline is accepted, classifies exactly as
-// the offline pseudoinverse SRC does on the same features, without heap allocation; wrong
-// kinds, inconsistent sections and bad boxes are refused with clear errors.
+// the offline pseudoinverse SRC does on the same features (every decision rule, ridge
+// factors, the colour option), without heap allocation; wrong kinds, inconsistent sections
+// and bad boxes are refused with clear errors.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -104,6 +105,77 @@ TEST(PoseClassifier, EngineMatchesOfflineSrcWithoutAllocation) {
   }
 }
 
+struct Bgr {
+  int w, h;
+  std::vector<std::uint8_t> px;
+  ImageView view() const { return ImageView{px.data(), w, h, 3 * w, PixelFormat::kBgr8}; }
+};
+
+Bgr random_bgr(int w, int h, unsigned seed) {
+  Bgr b{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 3)};
+  std::mt19937 rng(seed);
+  for (auto& p : b.px) p = static_cast<std::uint8_t>(rng() & 255);
+  return b;
+}
+
+TEST(PoseClassifier, EngineMatchesOfflineForEveryRuleRidgeAndColour) {
+  const PoseFeatureSpec spec{PoseFeatureKind::kGmHog, true, 2.0f};
+  std::vector<std::uint8_t> fbuf(PoseFeatureExtractor::arena_bytes(spec));
+  Arena farena(fbuf.data(), fbuf.size());
+  PoseFeatureExtractor fx;
+  ASSERT_EQ(fx.init(spec, farena), Status::kOk);
+  const int atoms = 48;
+  Eigen::MatrixXf f(fx.dims(), atoms);
+  std::vector<int> labels;
+  std::vector<std::size_t> all;
+  for (int j = 0; j < atoms; ++j) {
+    const Bgr b = random_bgr(64, 64, 300 + j);
+    ASSERT_EQ(fx.compute(b.view(), Box{0, 0, 64, 64}, f.col(j).data()), Status::kOk);
+    labels.push_back(j % kPoseClassCount);
+    all.push_back(j);
+  }
+  const pose::Dictionary dict = pose::build_dictionary(f, labels, all);
+  const pose::PinvFactors factors = pose::src_factors(pose::dictionary_svd(dict), 30, 0.2);
+  const Bgr frame = random_bgr(200, 150, 9);
+  const Box box{40.5f, 30.0f, 70.0f, 70.0f};
+  // The offline query and its mirror, as the engine builds them.
+  Eigen::MatrixXf y(fx.dims(), 1), ym(fx.dims(), 1);
+  ASSERT_EQ(fx.compute(frame.view(), box, y.data()), Status::kOk);
+  {
+    std::vector<std::uint8_t> g(fx.last_crop(), fx.last_crop() + 64 * 64), c(64 * 64 * 3);
+    std::vector<std::uint8_t> gm(64 * 64);
+    for (int r = 0; r < 64; ++r)
+      for (int x = 0; x < 64; ++x) {
+        gm[r * 64 + x] = g[r * 64 + 63 - x];
+        for (int k = 0; k < 3; ++k) c[(r * 64 + x) * 3 + k] = fx.last_colour_crop()[(r * 64 + 63 - x) * 3 + k];
+      }
+    ASSERT_EQ(fx.compute_from_crops(gm.data(), c.data(), ym.data()), Status::kOk);
+  }
+  for (std::uint32_t rule = 0; rule < kPoseDecisionCount; ++rule) {
+    const PoseDecision d = static_cast<PoseDecision>(rule);
+    const std::vector<std::uint8_t> blob = pose::pose_blob_bytes(spec, dict, factors, true, d);
+    PoseModel model;
+    ASSERT_EQ(model.open(blob.data(), blob.size()), Status::kOk) << model.error();
+    EXPECT_EQ(model.decision(), d);
+    EXPECT_EQ(model.subspace_atoms() != nullptr, pose_decision_needs_atoms(d));
+    EXPECT_FLOAT_EQ(model.params().ridge, 0.2f);
+    EXPECT_FLOAT_EQ(model.feature_spec().luv_weight, 2.0f);
+    std::vector<std::uint8_t> buf(PoseClassifier::arena_bytes(model));
+    Arena arena(buf.data(), buf.size());
+    PoseClassifier pose;
+    ASSERT_EQ(pose.init(model, arena), Status::kOk);
+    EXPECT_EQ(arena.used() + Arena::kAlign, buf.size()) << "arena_bytes is exact (plus the alignment slack)";
+    PoseResult r;
+    {
+      test::AllocationScope scope;
+      ASSERT_EQ(pose.classify(frame.view(), box, &r), Status::kOk);
+      EXPECT_EQ(scope.allocations(), 0u);
+    }
+    const std::vector<int> offline = pose::src_rule_labels(dict, factors, d, y, &ym);
+    EXPECT_EQ(static_cast<int>(r.label), offline[0]) << pose_decision_name(d);
+  }
+}
+
 TEST(PoseClassifier, MirrorAveragedModelIsLeftRightSymmetric) {
   // With mirror averaging, the mirrored scene must get exactly the mirrored scores.
   const Trained t = train_random({PoseFeatureKind::kGreyGmHogLbp, false}, 32, 20, true);
@@ -198,7 +270,11 @@ TEST(PoseModel, RejectsWrongKindAndInconsistentSections) {
       {"shrink", [](PoseModelParams* p) { p->shrink = 8; }, "shrink"},
       {"norm", [](PoseModelParams* p) { p->norm_const = 0.01f; }, "normalisation"},
       {"mirror flag", [](PoseModelParams* p) { p->mirror_average = 2; }, "mirror"},
-      {"reserved", [](PoseModelParams* p) { p->reserved[1] = 1; }, "reserved"},
+      {"decision", [](PoseModelParams* p) { p->decision = 9; }, "decision"},
+      {"residual rule without W", [](PoseModelParams* p) { p->decision = 2; }, "section"},
+      {"ridge", [](PoseModelParams* p) { p->ridge = -1.0f; }, "ridge"},
+      {"luv weight", [](PoseModelParams* p) { p->luv_weight = NAN; }, "LUV"},
+      {"luv dims", [](PoseModelParams* p) { p->luv_weight = 1.0f; }, "dims"},
   };
   for (const Case& c : cases) {
     const std::vector<std::uint8_t> b = with_params(t.blob, c.edit);

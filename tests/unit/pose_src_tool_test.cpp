@@ -1,6 +1,8 @@
 // Offline SRC: the homotopy LASSO solution satisfies the LASSO optimality conditions, the
-// factored pseudoinverse equals the minimum-norm solution, class scores follow the
-// coefficients, and the accuracy metrics count as defined.
+// factored pseudoinverse equals the minimum-norm solution, the ridge factors the regularised
+// least-squares solution, class scores follow the coefficients under every decision rule
+// (the residual rules equal the residuals computed with the whole dictionary), and the
+// accuracy metrics count as defined.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -107,6 +109,107 @@ TEST(Src, ScoresAreClassSharesOfTheCoefficients) {
   EXPECT_NEAR(r.scores[2], 0.8f, 1e-6f);
   EXPECT_NEAR(r.scores[5], -0.2f, 1e-6f);
   EXPECT_EQ(src_decide(d, Eigen::VectorXf::Zero(d.size()).eval().data()).label, static_cast<int>(PoseClass::S));
+}
+
+TEST(Src, RidgeFactorsAreTheRegularisedLeastSquaresSolution) {
+  for (int dims : {15, 50}) {  // fewer dims than atoms, and more
+    const Dictionary d = random_dictionary(dims, 4, 21 + dims);
+    const Eigen::MatrixXf y = random_unit_columns(dims, 3, 5);
+    for (double lambda : {0.01, 0.5}) {
+      const PinvFactors f = src_factors(dictionary_svd(d), 0, lambda);
+      const Eigen::MatrixXd F = d.atoms.cast<double>();
+      const Eigen::MatrixXd ref =
+          (F.transpose() * F + lambda * Eigen::MatrixXd::Identity(F.cols(), F.cols())).ldlt().solve(F.transpose() * y.cast<double>());
+      EXPECT_LT((solve_pinv(f, y).cast<double>() - ref).norm(), 1e-3 * ref.norm()) << dims << " " << lambda;
+      EXPECT_EQ(f.ridge, lambda);
+      // C has orthonormal rows (the residual rules rely on it) and W = C F.
+      const Eigen::MatrixXf cct = f.projection * f.projection.transpose();
+      EXPECT_LT((cct - Eigen::MatrixXf::Identity(f.rank(), f.rank())).norm(), 1e-4);
+      EXPECT_LT((f.projection * d.atoms - f.subspace_atoms).norm(), 1e-4 * f.subspace_atoms.norm());
+    }
+  }
+}
+
+// Scores of one query by the engine's rule code, from offline factors.
+std::array<float, kPoseClassCount> rule_scores(const Dictionary& d, const PinvFactors& f, PoseDecision rule,
+                                               const Eigen::VectorXf& y) {
+  const Eigen::VectorXf reduced = f.projection * y, a = f.expansion * reduced;
+  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w = f.subspace_atoms;
+  std::array<std::uint32_t, kPoseClassCount + 1> ranges{};
+  for (int k = 0; k <= kPoseClassCount; ++k) ranges[k] = static_cast<std::uint32_t>(d.ranges[k]);
+  SrcScoreInputs in;
+  in.coeffs = a.data();
+  in.reduced = reduced.data();
+  in.subspace_atoms = w.data();
+  in.ranges = ranges.data();
+  in.atoms = static_cast<std::uint32_t>(d.size());
+  in.rank = static_cast<std::uint32_t>(f.rank());
+  in.query_norm2 = y.squaredNorm();
+  std::vector<float> work(f.rank());
+  std::array<float, kPoseClassCount> s{};
+  src_class_scores(rule, in, work.data(), s.data());
+  return s;
+}
+
+TEST(Src, ResidualRulesEqualTheDictionaryResiduals) {
+  // More dims than atoms: at full rank the subspace holds every class reconstruction exactly.
+  const Dictionary d = random_dictionary(60, 4, 31);
+  const PinvFactors f = src_factors(dictionary_svd(d), 0, 0.05);
+  const Eigen::VectorXf y = random_unit_columns(60, 1, 8).col(0);
+  const Eigen::VectorXf a = f.expansion * (f.projection * y);
+  const auto res = rule_scores(d, f, PoseDecision::kResidual, y);
+  const auto norm = rule_scores(d, f, PoseDecision::kNormalisedResidual, y);
+  for (int k = 0; k < kPoseClassCount; ++k) {
+    const int b = d.ranges[k], n = d.ranges[k + 1] - b;
+    const Eigen::VectorXf ak = a.segment(b, n);
+    const double r = (y - d.atoms.middleCols(b, n) * ak).norm();
+    EXPECT_NEAR(res[k], -r, 1e-4) << k;
+    EXPECT_NEAR(norm[k], -r / ak.norm(), 1e-3 * r / ak.norm()) << k;
+  }
+  // The query built from class-3 atoms only is best explained by class 3.
+  Eigen::VectorXf q = d.atoms.col(d.ranges[3]) + 0.5f * d.atoms.col(d.ranges[3] + 1);
+  q.normalize();
+  const PinvFactors exact = src_factors(dictionary_svd(d), 0, 1e-6);
+  for (PoseDecision rule : {PoseDecision::kShare, PoseDecision::kBalancedShare, PoseDecision::kResidual,
+                            PoseDecision::kNormalisedResidual}) {
+    const auto s = rule_scores(d, exact, rule, q);
+    EXPECT_EQ(src_label(s.data()), 3) << pose_decision_name(rule);
+  }
+}
+
+TEST(Src, BalancedShareDividesByClassSizeAndZeroQueriesScoreZero) {
+  // Classes of 1 and 3 atoms: the same coefficient sum counts 3x more for the small class.
+  Eigen::MatrixXf f = random_unit_columns(12, 4, 2);
+  const Dictionary d = build_dictionary(f, {0, 1, 1, 1}, {0, 1, 2, 3});
+  Eigen::VectorXf a = Eigen::VectorXf::Zero(4);
+  a(0) = 0.3f;                          // N, 1 atom
+  a(1) = 0.1f, a(2) = 0.1f, a(3) = 0.1f;  // NE, 3 atoms
+  std::array<std::uint32_t, kPoseClassCount + 1> ranges{};
+  for (int k = 0; k <= kPoseClassCount; ++k) ranges[k] = static_cast<std::uint32_t>(d.ranges[k]);
+  SrcScoreInputs in;
+  in.coeffs = a.data();
+  in.ranges = ranges.data();
+  in.atoms = 4;
+  float share[kPoseClassCount], balanced[kPoseClassCount];
+  src_class_scores(PoseDecision::kShare, in, nullptr, share);
+  src_class_scores(PoseDecision::kBalancedShare, in, nullptr, balanced);
+  EXPECT_NEAR(share[0], 0.5f, 1e-6f);
+  EXPECT_NEAR(share[1], 0.5f, 1e-6f);
+  EXPECT_NEAR(balanced[0], 0.5f * 0.5f, 1e-6f);  // mean class size 4/8 = 0.5
+  EXPECT_NEAR(balanced[1], 0.5f * 0.5f / 3, 1e-6f);
+  a.setZero();
+  for (PoseDecision rule : {PoseDecision::kShare, PoseDecision::kResidual, PoseDecision::kNormalisedResidual}) {
+    float s[kPoseClassCount];
+    src_class_scores(rule, in, nullptr, s);
+    for (float v : s) EXPECT_EQ(v, 0.0f) << pose_decision_name(rule);
+    EXPECT_EQ(src_label(s), static_cast<int>(PoseClass::S));
+  }
+  PoseDecision back;
+  for (std::uint32_t i = 0; i < kPoseDecisionCount; ++i) {
+    ASSERT_TRUE(parse_pose_decision(pose_decision_name(static_cast<PoseDecision>(i)), &back));
+    EXPECT_EQ(static_cast<std::uint32_t>(back), i);
+  }
+  EXPECT_FALSE(parse_pose_decision("argmax", &back));
 }
 
 TEST(PoseMetrics, Acc1AndAcc2CountAsDefined) {

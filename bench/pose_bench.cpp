@@ -1,6 +1,8 @@
 // Pose classification time per upper body, single thread, per ISA, with the shipped model
-// (models/shipped/pose.ubm): whole classify() (crop + features + SRC projection) and the
-// two SRC mat-vec products alone. The blob size is reported as a counter.
+// (models/shipped/pose.ubm): whole classify() (crop + features + SRC projection), the two
+// SRC mat-vec products alone, and the class-score step under each decision rule at the
+// shipped model's shape (the residual rules need W, rank x atoms: random values here, only
+// the time matters; they add rank * atoms * 4 bytes to a blob). The blob size is a counter.
 //   bench/pose_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "engine/pose/pose_classifier.h"
+#include "engine/pose/src_scores.h"
 #include "platform/arena.h"
 #include "platform/file_map.h"
 #include "simd/isa.h"
@@ -79,6 +82,33 @@ void BM_PoseProjection(benchmark::State& state, Isa isa) {
   state.counters["MFLOP"] = 2e-6 * (static_cast<double>(p.rank) * p.dims + static_cast<double>(p.atoms) * p.rank);
 }
 
+void BM_PoseScores(benchmark::State& state, Isa isa, PoseDecision rule) {
+  Shipped& s = shipped();
+  if (!s.ok) return state.SkipWithError("shipped pose model missing");
+  if (!force_isa(isa)) return state.SkipWithError("ISA not available");
+  const PoseModelParams& p = s.model.params();
+  std::mt19937 rng(3);
+  std::normal_distribution<float> n;
+  std::vector<float> w(static_cast<std::size_t>(p.rank) * p.atoms), a(p.atoms), z(p.rank), work(p.rank);
+  for (float& v : w) v = n(rng);
+  for (float& v : a) v = n(rng) / 64;
+  for (float& v : z) v = n(rng) / 16;
+  SrcScoreInputs in;
+  in.coeffs = a.data();
+  in.reduced = z.data();
+  in.subspace_atoms = s.model.subspace_atoms() ? s.model.subspace_atoms() : w.data();
+  in.ranges = s.model.class_ranges();
+  in.atoms = p.atoms;
+  in.rank = p.rank;
+  float scores[kPoseClassCount];
+  for (auto _ : state) {
+    src_class_scores(rule, in, work.data(), scores);
+    benchmark::DoNotOptimize(scores);
+  }
+  state.counters["W_MB"] = pose_decision_needs_atoms(rule) ? 4e-6 * static_cast<double>(w.size()) : 0.0;
+  force_isa(best_isa());
+}
+
 void register_all() {
   for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
     if (!isa_available(isa)) continue;
@@ -86,6 +116,13 @@ void register_all() {
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark((std::string("BM_PoseProjection/") + isa_name(isa)).c_str(), BM_PoseProjection, isa)
         ->Unit(benchmark::kMicrosecond);
+    for (std::uint32_t r = 0; r < kPoseDecisionCount; ++r) {
+      const PoseDecision rule = static_cast<PoseDecision>(r);
+      benchmark::RegisterBenchmark(
+          (std::string("BM_PoseScores/") + isa_name(isa) + "/" + pose_decision_name(rule)).c_str(),
+          [isa, rule](benchmark::State& st) { BM_PoseScores(st, isa, rule); })
+          ->Unit(benchmark::kMicrosecond);
+    }
   }
 }
 

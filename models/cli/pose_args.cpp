@@ -46,6 +46,7 @@ void print_pose_options() {
       "  --ridge L          ridge (collaborative representation) lambda instead of the pseudoinverse's 1/s\n"
       "  --decision RULE    share, balanced, residual, residual-norm (engine/pose/src_scores.h; default share)\n"
       "  --ranks/--ridges/--rules/--caps LIST   sweep-pose grids (comma-separated)\n"
+      "  --bag K            sweep-pose: sum the scores of K dictionaries drawn with seeds S..S+K-1\n"
       "  --threads N        worker threads (default 2)\n"
       "  --seed S           seed of the per-class sampling (default 1)\n");
 }
@@ -156,6 +157,9 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
         std::fprintf(stderr, "%s: --luv-weight must be in (0, 1e6), got '%s'\n", argv[0], v);
         return false;
       }
+    } else if (opt == "--bag") {
+      if (!value(&v)) return false;
+      a->bag = std::max(1, std::atoi(v));
     } else if (opt == "--ridge") {
       if (!value(&v)) return false;
       a->solver.ridge = std::atof(v);

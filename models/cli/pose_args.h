@@ -21,6 +21,7 @@ struct PoseArgs {
   std::vector<int> ranks, caps;
   std::vector<double> ridges;
   std::vector<PoseDecision> rules;
+  int bag = 1;  // sweep-pose --bag K: sum the scores of K dictionaries (seeds seed..seed+K-1)
   bool help = false;
 };
 

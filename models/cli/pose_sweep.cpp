@@ -2,6 +2,7 @@
 // for each feature set, each scored by VIPeR 5-fold cross-validation (by person) and on the
 // test people (Penn-Fudan dev). The dictionary SVD is shared by all settings of a split.
 // Settings are chosen on the VIPeR column; the dev column only confirms (it is small).
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sys/stat.h>
@@ -57,18 +58,27 @@ int run_sweep_pose(int argc, char** argv) {
       std::fprintf(stderr, "sweep-pose: %s\n", error.c_str());
       return 1;
     }
+    std::string sources = pose::mix_name(args.mix);
+    sources = sources.substr(0, sources.find(','));  // the cap is a column of the table
     md << "## Sweep — features " << pose_feature_name(spec) << " (" << pose_feature_dims(spec) << " dims), mix "
-       << pose::mix_name(args.mix) << (args.solver.mirror_test ? ", mirror averaging" : "")
+       << sources << (args.solver.mirror_test ? ", mirror averaging" : "") << ", seed " << args.mix.seed
+       << (args.bag > 1 ? ", bagged over " + std::to_string(args.bag) + " seeds" : std::string())
        << "\n\n| cap | rank | ridge | rule | VIPeR CV acc.1 | VIPeR CV acc.2 | " << data.test_name << " acc.1 | "
        << data.test_name << " acc.2 |\n|---|---|---|---|---|---|---|---|\n";
     for (int cap : caps) {
       const double t0 = monotonic_ms();
       pose::MixOptions mix = args.mix;
       mix.per_class = cap;
-      const pose::SweepResult cv =
-          pose::sweep_src(features, data, pose::viper_cv_splits(data, mix), settings, args.solver.mirror_test);
-      const pose::SweepResult dev = pose::sweep_src(
-          features, data, {pose::SweepSplit{pose::training_pool(data, mix), data.test}}, settings, args.solver.mirror_test);
+      // --bag K: K dictionaries sampled with seeds seed..seed+K-1, their scores summed.
+      std::vector<pose::SweepResult> cv_runs, dev_runs;
+      for (int b = 0; b < std::max(1, args.bag); ++b) {
+        mix.seed = args.mix.seed + static_cast<unsigned>(b);
+        cv_runs.push_back(
+            pose::sweep_src(features, data, pose::viper_cv_splits(data, mix), settings, args.solver.mirror_test));
+        dev_runs.push_back(pose::sweep_src(features, data, {pose::SweepSplit{pose::training_pool(data, mix), data.test}},
+                                           settings, args.solver.mirror_test));
+      }
+      const pose::SweepResult cv = pose::sum_sweeps(cv_runs), dev = pose::sum_sweeps(dev_runs);
       for (std::size_t i = 0; i < settings.size(); ++i) {
         const pose::Accuracies a = pose::bootstrap_accuracies(cv.truth, cv.predicted[i]);
         const pose::Accuracies b = pose::bootstrap_accuracies(dev.truth, dev.predicted[i]);

@@ -224,16 +224,17 @@ std::vector<int> src_labels(const Dictionary& dict, const Eigen::MatrixXf& coeff
 
 namespace ubd::pose {
 
-std::vector<int> src_rule_labels(const Dictionary& dict, const PinvFactors& f, PoseDecision rule,
-                                 const Eigen::MatrixXf& queries, const Eigen::MatrixXf* mirrored) {
+std::vector<ClassScores> src_rule_scores(const Dictionary& dict, const PinvFactors& f, PoseDecision rule,
+                                         const Eigen::MatrixXf& queries, const Eigen::MatrixXf* mirrored) {
   using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const RowMajor w = f.subspace_atoms;  // the engine's layout
   std::array<std::uint32_t, kPoseClassCount + 1> ranges{};
   for (int k = 0; k <= kPoseClassCount; ++k) ranges[k] = static_cast<std::uint32_t>(dict.ranges[k]);
-  auto scores_of = [&](const Eigen::MatrixXf& q, std::vector<std::array<float, kPoseClassCount>>& out) {
+  auto scores_of = [&](const Eigen::MatrixXf& q, std::vector<ClassScores>& out) {
     const Eigen::MatrixXf reduced = f.projection * q;
     const Eigen::MatrixXf coeffs = f.expansion * reduced;
     std::vector<float> work(static_cast<std::size_t>(f.rank()));
+    out.resize(static_cast<std::size_t>(q.cols()));
     for (Eigen::Index j = 0; j < q.cols(); ++j) {
       SrcScoreInputs in;
       in.coeffs = coeffs.col(j).data();
@@ -246,18 +247,20 @@ std::vector<int> src_rule_labels(const Dictionary& dict, const PinvFactors& f, P
       src_class_scores(rule, in, work.data(), out[static_cast<std::size_t>(j)].data());
     }
   };
-  const Eigen::Index n = queries.cols();
-  std::vector<std::array<float, kPoseClassCount>> direct(static_cast<std::size_t>(n)), flipped(static_cast<std::size_t>(n));
+  std::vector<ClassScores> direct, flipped;
   scores_of(queries, direct);
-  if (mirrored) scores_of(*mirrored, flipped);
-  std::vector<int> labels(static_cast<std::size_t>(n));
-  for (Eigen::Index j = 0; j < n; ++j) {
-    float s[kPoseClassCount];
-    for (int k = 0; k < kPoseClassCount; ++k)
-      s[k] = mirrored ? 0.5f * (direct[static_cast<std::size_t>(j)][k] + flipped[static_cast<std::size_t>(j)][mirrored_pose_class(k)])
-                      : direct[static_cast<std::size_t>(j)][k];
-    labels[static_cast<std::size_t>(j)] = src_label(s);
-  }
+  if (!mirrored) return direct;
+  scores_of(*mirrored, flipped);
+  for (std::size_t j = 0; j < direct.size(); ++j)
+    for (int k = 0; k < kPoseClassCount; ++k) direct[j][k] = 0.5f * (direct[j][k] + flipped[j][mirrored_pose_class(k)]);
+  return direct;
+}
+
+std::vector<int> src_rule_labels(const Dictionary& dict, const PinvFactors& f, PoseDecision rule,
+                                 const Eigen::MatrixXf& queries, const Eigen::MatrixXf* mirrored) {
+  const std::vector<ClassScores> scores = src_rule_scores(dict, f, rule, queries, mirrored);
+  std::vector<int> labels(scores.size());
+  for (std::size_t j = 0; j < scores.size(); ++j) labels[j] = src_label(scores[j].data());
   return labels;
 }
 

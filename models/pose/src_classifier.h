@@ -82,7 +82,10 @@ std::vector<int> src_labels(const Dictionary& dict, const Eigen::MatrixXf& coeff
 
 // Any rule of engine/pose/src_scores.h for the query columns `queries` (unit vectors) with
 // the factorisation `f`; with `mirrored` (same size as queries: the flipped crops' features)
-// the scores of mirrored classes are averaged as the engine does. Returns the labels.
+// the scores of mirrored classes are averaged as the engine does. Scores per query, or labels.
+using ClassScores = std::array<float, kPoseClassCount>;
+std::vector<ClassScores> src_rule_scores(const Dictionary& dict, const PinvFactors& f, PoseDecision rule,
+                                         const Eigen::MatrixXf& queries, const Eigen::MatrixXf* mirrored);
 std::vector<int> src_rule_labels(const Dictionary& dict, const PinvFactors& f, PoseDecision rule,
                                  const Eigen::MatrixXf& queries, const Eigen::MatrixXf* mirrored);
 

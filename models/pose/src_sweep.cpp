@@ -28,6 +28,7 @@ SweepResult sweep_src(const Eigen::MatrixXf& features, const PoseData& data, con
                       const std::vector<SweepSetting>& settings, bool mirror_test) {
   SweepResult r;
   r.predicted.resize(settings.size());
+  r.scores.resize(settings.size());
   for (const SweepSplit& split : splits) {
     const Dictionary dict = build_dictionary(features, data.labels, split.train);
     const DictionarySvd svd = dictionary_svd(dict);
@@ -47,13 +48,25 @@ SweepResult sweep_src(const Eigen::MatrixXf& features, const PoseData& data, con
       const PinvFactors f = src_factors(svd, settings[a].rank, settings[a].ridge);
       for (std::size_t c = a; c < settings.size(); ++c) {
         if (settings[c].rank != settings[a].rank || settings[c].ridge != settings[a].ridge) continue;
-        const std::vector<int> labels =
-            src_rule_labels(dict, f, settings[c].rule, queries, mirror_test ? &flipped : nullptr);
-        r.predicted[c].insert(r.predicted[c].end(), labels.begin(), labels.end());
+        const std::vector<ClassScores> scores =
+            src_rule_scores(dict, f, settings[c].rule, queries, mirror_test ? &flipped : nullptr);
+        for (const ClassScores& s : scores) r.predicted[c].push_back(src_label(s.data()));
+        r.scores[c].insert(r.scores[c].end(), scores.begin(), scores.end());
       }
     }
   }
   return r;
+}
+
+SweepResult sum_sweeps(const std::vector<SweepResult>& runs) {
+  SweepResult sum = runs.front();
+  for (std::size_t r = 1; r < runs.size(); ++r)
+    for (std::size_t c = 0; c < sum.scores.size(); ++c)
+      for (std::size_t j = 0; j < sum.scores[c].size(); ++j)
+        for (int k = 0; k < kPoseClassCount; ++k) sum.scores[c][j][k] += runs[r].scores[c][j][k];
+  for (std::size_t c = 0; c < sum.scores.size(); ++c)
+    for (std::size_t j = 0; j < sum.scores[c].size(); ++j) sum.predicted[c][j] = src_label(sum.scores[c][j].data());
+  return sum;
 }
 
 }  // namespace ubd::pose

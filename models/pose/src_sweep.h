@@ -10,6 +10,7 @@
 
 #include "engine/pose/src_scores.h"
 #include "models/pose/pose_experiment.h"
+#include "models/pose/src_classifier.h"
 
 namespace ubd::pose {
 
@@ -30,7 +31,12 @@ struct SweepSetting {
 struct SweepResult {
   std::vector<int> truth;                  // test labels of all splits, concatenated
   std::vector<std::vector<int>> predicted;  // per setting, aligned with truth
+  std::vector<std::vector<ClassScores>> scores;  // per setting, aligned with truth
 };
+
+// Bagging check: the scores of several results (same splits and settings, dictionaries
+// sampled with different seeds) summed, and the labels of the sums.
+SweepResult sum_sweeps(const std::vector<SweepResult>& runs);
 
 // Every setting on every split (features: dims x samples, unit columns). With mirror_test
 // the flipped crop of each test sample (data.mirror_of) is scored too and averaged.

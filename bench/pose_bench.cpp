@@ -4,9 +4,11 @@
 // shipped model's shape (the residual rules need W, rank x atoms: random values here, only
 // the time matters; they add rank * atoms * 4 bytes to a blob). The blob size is a counter.
 //   bench/pose_bench --benchmark_counters_tabular=true
+//   UBD_POSE_MODEL=other.ubm bench/pose_bench      (another blob instead of the shipped one)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -27,7 +29,9 @@ struct Shipped {
   PoseModel model;
   bool ok = false;
   Shipped() {
-    const std::string path = std::string(UBD_SOURCE_DIR) + "/models/shipped/pose.ubm";
+    // UBD_POSE_MODEL=BLOB times another pose blob (e.g. a colour or residual-rule variant).
+    const char* other = std::getenv("UBD_POSE_MODEL");
+    const std::string path = other ? std::string(other) : std::string(UBD_SOURCE_DIR) + "/models/shipped/pose.ubm";
     ok = file.open(path.c_str()) && model.open(file.data(), file.size()) == Status::kOk;
     if (!ok) std::fprintf(stderr, "pose_bench: cannot load %s\n", path.c_str());
   }

@@ -57,7 +57,7 @@ Status PoseClassifier::classify(const ImageView& frame, const Box& box, PoseResu
   for (int y = 0; y < kPoseCropSize; ++y)
     for (int x = 0; x < kPoseCropSize; ++x)
       flipped_[y * kPoseCropSize + x] = crop[y * kPoseCropSize + kPoseCropSize - 1 - x];
-  if (const std::uint8_t* colour = features_.last_colour_crop()) {
+  if (const std::uint8_t* colour = features_.last_colour_crop(); colour != nullptr && flipped_colour_ != nullptr) {
     for (int y = 0; y < kPoseCropSize; ++y)
       for (int x = 0; x < kPoseCropSize; ++x)
         for (int c = 0; c < 3; ++c)

@@ -26,6 +26,7 @@ void l2_normalise(float* v, int n) {
 // init() and arena_bytes() share this one layout routine: run on a measuring arena it only
 // counts, so the reported size is exactly what init() takes.
 Status PoseFeatureExtractor::layout(const PoseFeatureSpec& spec, Arena& arena) {
+  colour_crop_ = nullptr;  // a re-init with a grey set must not keep the old colour block
   for (int level = 0; level < kPoseScaleCount; ++level) {
     const int side = pose_scale_side(level);
     crops_[level] = arena.allocate<std::uint8_t>(static_cast<std::size_t>(side) * side);
@@ -44,8 +45,6 @@ Status PoseFeatureExtractor::layout(const PoseFeatureSpec& spec, Arena& arena) {
       const Status s = luv_.init(luv, kPoseCropSize, kPoseCropSize, arena);
       if (s != Status::kOk) return s;
     }
-  } else {
-    colour_crop_ = nullptr;
   }
   const ChannelConfig cfg = pose_channel_config(spec.kind);
   for (int level = 0; level < scale_count(spec); ++level) {

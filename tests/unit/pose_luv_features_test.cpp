@@ -110,6 +110,13 @@ TEST(PoseLuv, BlockIsCentredWeightedAndMirrors) {
     std::vector<std::uint8_t> grey(64 * 64, 100);
     EXPECT_EQ(fx.compute_from_crop(grey.data(), y.data()), Status::kBadConfig) << "colour sets need the colour crop";
     EXPECT_EQ(fx.compute_from_crops(grey.data(), nullptr, y.data()), Status::kNullPointer);
+    // Re-initialised with a grey set, no colour block is left behind.
+    const PoseFeatureSpec grey_spec{PoseFeatureKind::kGmHog, true};
+    std::vector<std::uint8_t> buf2(PoseFeatureExtractor::arena_bytes(grey_spec));
+    Arena arena2(buf2.data(), buf2.size());
+    ASSERT_EQ(fx.init(grey_spec, arena2), Status::kOk);
+    EXPECT_EQ(fx.last_colour_crop(), nullptr);
+    EXPECT_EQ(fx.dims(), 2352);
   }
 }
 

@@ -37,6 +37,7 @@ void print_pose_options() {
       "  --rank R           keep R singular values in the pseudoinverse, 0 = numerical rank (default 0)\n"
       "  --jitter K         add K copies of every training crop with the box shifted/scaled a little\n"
       "  --train-geometry S,DX,DY  scale training squares by S about their centre, shift by DX,DY x side\n"
+      "  --test-geometry S,DX,DY   the same for the test boxes (robustness to box placement)\n"
       "  --test-via PX       crop test boxes at most at PX px first, then resample to 64 (resolution check)\n"
       "  --mirror-test      also classify the flipped crop and add the mirrored class scores\n"
       "  --center           subtract the training mean from every feature vector (stored in the blob)\n"
@@ -114,11 +115,13 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
     } else if (opt == "--jitter") {
       if (!value(&v)) return false;
       a->data.jitter = std::max(0, std::atoi(v));
-    } else if (opt == "--train-geometry") {
+    } else if (opt == "--train-geometry" || opt == "--test-geometry") {
       if (!value(&v)) return false;
-      if (std::sscanf(v, "%f,%f,%f", &a->data.train_scale, &a->data.train_dx, &a->data.train_dy) != 3 ||
-          !(a->data.train_scale > 0.25f && a->data.train_scale < 4.0f)) {
-        std::fprintf(stderr, "%s: --train-geometry needs S,DX,DY with 0.25 < S < 4, got '%s'\n", argv[0], v);
+      const bool train = opt == "--train-geometry";
+      float* g[3] = {train ? &a->data.train_scale : &a->data.test_scale, train ? &a->data.train_dx : &a->data.test_dx,
+                     train ? &a->data.train_dy : &a->data.test_dy};
+      if (std::sscanf(v, "%f,%f,%f", g[0], g[1], g[2]) != 3 || !(*g[0] > 0.25f && *g[0] < 4.0f)) {
+        std::fprintf(stderr, "%s: %s needs S,DX,DY with 0.25 < S < 4, got '%s'\n", argv[0], opt.c_str(), v);
         return false;
       }
     } else if (opt == "--test-via") {

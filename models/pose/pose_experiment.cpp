@@ -51,11 +51,15 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
     if (!read_tud_split(o.tud_root, TudSplit::kTest, o.tud_map, max_group(train) + 1, &test, error)) return false;
     data->test_name = "tud-test";
   }
-  for (PoseSample& s : train) {
-    const float side = s.box.w * o.train_scale;
-    s.box = Box{s.box.x + (s.box.w - side) / 2 + o.train_dx * s.box.w, s.box.y + (s.box.h - side) / 2 + o.train_dy * s.box.h,
-                side, side};
-  }
+  auto move = [](std::vector<PoseSample>& samples, float scale, float dx, float dy) {
+    for (PoseSample& s : samples) {
+      const float side = s.box.w * scale;
+      s.box = Box{s.box.x + (s.box.w - side) / 2 + dx * s.box.w, s.box.y + (s.box.h - side) / 2 + dy * s.box.h, side,
+                  side};
+    }
+  };
+  move(train, o.train_scale, o.train_dx, o.train_dy);
+  move(test, o.test_scale, o.test_dx, o.test_dy);
   // Jittered copies teach tolerance to how a box sits on the person (the sources place their
   // squares slightly differently than a detector or an annotator would); same group.
   std::mt19937 jitter_rng(7);

@@ -46,6 +46,8 @@ struct DataOptions {
   // Geometry check: every training square scaled about its centre by train_scale and moved
   // by (train_dx, train_dy) x its side (test boxes untouched). 1, 0, 0 = DESIGN.md section 6.
   float train_scale = 1.0f, train_dx = 0.0f, train_dy = 0.0f;
+  // The same for the test boxes (how much a detector box that sits off by a few % costs).
+  float test_scale = 1.0f, test_dx = 0.0f, test_dy = 0.0f;
   // Resolution check: test boxes larger than this are cropped at this side first and then
   // resampled to 64 px (the training crops come from 40-50 px squares). 0 = off.
   int test_via_px = 0;

@@ -1,10 +1,25 @@
-// Triangle filter (the toolbox's convTri): a separable [1 2 .. r+1 .. 2 1] kernel,
-// normalised by (r+1)^2 per pass, with symmetric borders (x[-1] = x[0], x[-2] = x[1], ...).
+// Triangle filter (the toolbox's convTri): a separable [1 2 .. r+1 .. 2 1] kernel with
+// symmetric borders (x[-1] = x[0], x[-2] = x[1], ..., reflected again for lines shorter
+// than the kernel), first along rows into `scratch`, then along columns into dst (so dst
+// may be src: every source row is read before the first output row is written).
 //
-// Pass 1 filters every row into `scratch`, pass 2 filters the columns of scratch into dst,
-// so dst may be src. Radius 1 keeps the reference's operation order (normalise in the row
-// pass, [1 2 1] sum in the column pass) so that it matches convTri1 to the last bit; larger
-// radii sum the weighted taps directly (the reference's running sums differ by rounding).
+// Radius 1 keeps the reference's operation order, so that it matches convTri1 to the last
+// bit: row pass t = (1/16) * ((x[i-1] + 2 x[i]) + x[i+1]), column pass
+// out = (t[j-1] + 2 t[j]) + t[j+1].
+//
+// Radius r >= 2 uses the identity triangle(r) = box(r+1) * box(r+1) and sums each box as a
+// balanced sequence of pairs, so that every output is the same short expression of its
+// inputs (no running sum, nothing drifts along a line, any vector width can reproduce it).
+// With n = r + 1 and, along one line x[0 .. len):
+//   e[k]   = x[reflect(k - r)]                                  k in [0, len + 2r)
+//   box[k] = pairs(e, k)                                        k in [0, len + r)
+//   out[i] = pairs(box, i)                                      i in [0, len)
+//   pairs(a, k) = (...((a[k] + a[k+1]) + (a[k+2] + a[k+3])) + ... ) [+ a[k+n-1] if n is odd]
+// (left to right: the first pair, then each further pair added as a sum, then the odd
+// last term). out[i] = sum_{|d| <= r} (n - |d|) x[reflect(i + d)]. The row pass stores
+// these sums unscaled; the column pass applies them to the columns of that and multiplies
+// once by 1 / n^4 (a float constant). The vector kernels compute the same expressions,
+// sharing the pair sums between neighbouring outputs (simd/conv_tri_vector.h).
 #include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
 
 #include "simd/scalar/channel_scalar.h"
@@ -18,6 +33,8 @@ inline int reflect(int i, int n) {
   while (i < 0 || i >= n) i = i < 0 ? -1 - i : 2 * n - 1 - i;
   return i;
 }
+
+// ---- radius 1 ----
 
 void rows_radius1(const float* src, std::ptrdiff_t src_stride, float* t, int width, int height) {
   constexpr float kCentre = 2, kNorm = 1.0f / 16;  // [1 2 1] twice, normalised once here
@@ -45,42 +62,100 @@ void columns_radius1(const float* t, float* dst, std::ptrdiff_t dst_stride, int 
   }
 }
 
-inline float row_tap_sum_reflected(const float* s, int x, int width, int r) {
-  float acc = (r + 1) * s[x];
-  for (int k = 1; k <= r; ++k) acc += (r + 1 - k) * (s[reflect(x - k, width)] + s[reflect(x + k, width)]);
-  return acc;
-}
+// ---- radius >= 2: box of boxes, pair sums ----
 
-void rows_general(const float* src, std::ptrdiff_t src_stride, float* t, int width, int height, int r) {
-  // [0, left_end) and [right_begin, width) need reflected taps, the interior does not.
-  const int left_end = r < width ? r : width;
-  const int right_begin = width - r > left_end ? width - r : left_end;
-  for (int y = 0; y < height; ++y) {
-    const float* s = src + y * src_stride;
-    float* o = t + static_cast<std::ptrdiff_t>(y) * width;
-    for (int x = 0; x < left_end; ++x) o[x] = row_tap_sum_reflected(s, x, width, r);
-    for (int x = left_end; x < right_begin; ++x) {
-      float acc = (r + 1) * s[x];
-      for (int k = 1; k <= r; ++k) acc += (r + 1 - k) * (s[x - k] + s[x + k]);
-      o[x] = acc;
+// `lines` (<= kLines) parallel lines (line c at in + c * in_line, its sample i at
+// + i * in_along; the same for out): out[i] = pairs(box, i) (times scale when scaled) for
+// i in [0, len), box as above. The lines advance together, one sample at a time, so that a
+// block of adjacent columns walks down the rows once (and the loops over the lines are
+// simple enough for the compiler to vectorise). Each box is computed once and kept, twice,
+// in a ring of 2n entries per line (box[k] at k % n and k % n + n), so that the n boxes of
+// an output are contiguous; for radii beyond the ring they are recomputed, which gives the
+// same values.
+constexpr int kBoxRing = 65;
+constexpr int kLines = 16;
+
+void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_along, float* out,
+                    std::ptrdiff_t out_line, std::ptrdiff_t out_along, int lines, int len, int r, bool scaled,
+                    float scale) {
+  const int n = r + 1;
+  // e[k] of every line into v[c]: e[k] = x[reflect(k - r)].
+  auto load_e = [&](int k, float* v) {
+    const int i = k - r;
+    const float* x = in + (i >= 0 && i < len ? i : reflect(i, len)) * in_along;
+    for (int c = 0; c < lines; ++c) v[c] = x[c * in_line];
+  };
+  // box[k] = pairs(e, k) of every line into b[c].
+  auto box = [&](int k, float* b) {
+    float e0[kLines], e1[kLines];
+    load_e(k, e0);
+    load_e(k + 1, e1);
+    for (int c = 0; c < lines; ++c) b[c] = e0[c] + e1[c];
+    for (int m = 2; m + 1 < n; m += 2) {
+      load_e(k + m, e0);
+      load_e(k + m + 1, e1);
+      for (int c = 0; c < lines; ++c) b[c] = b[c] + (e0[c] + e1[c]);
     }
-    for (int x = right_begin; x < width; ++x) o[x] = row_tap_sum_reflected(s, x, width, r);
+    if (n % 2 != 0) {
+      load_e(k + n - 1, e0);
+      for (int c = 0; c < lines; ++c) b[c] = b[c] + e0[c];
+    }
+  };
+  auto store = [&](int i, const float* v) {
+    for (int c = 0; c < lines; ++c) out[c * out_line + i * out_along] = scaled ? v[c] * scale : v[c];
+  };
+  if (n > kBoxRing) {  // recompute the boxes of every output, in the same order
+    for (int i = 0; i < len; ++i) {
+      float v[kLines], b0[kLines], b1[kLines];
+      box(i, b0);
+      box(i + 1, b1);
+      for (int c = 0; c < lines; ++c) v[c] = b0[c] + b1[c];
+      for (int m = 2; m + 1 < n; m += 2) {
+        box(i + m, b0);
+        box(i + m + 1, b1);
+        for (int c = 0; c < lines; ++c) v[c] = v[c] + (b0[c] + b1[c]);
+      }
+      if (n % 2 != 0) {
+        box(i + n - 1, b0);
+        for (int c = 0; c < lines; ++c) v[c] = v[c] + b0[c];
+      }
+      store(i, v);
+    }
+    return;
+  }
+  float ring[2 * kBoxRing][kLines];
+  auto keep = [&](int k, int slot) {  // box[k] into ring slots `slot` and `slot + n`
+    box(k, ring[slot]);
+    for (int c = 0; c < lines; ++c) ring[slot + n][c] = ring[slot][c];
+  };
+  for (int k = 0; k < r; ++k) keep(k, k);
+  const float* window[2 * kBoxRing];
+  for (int i = 0, slot = 0; i < len; ++i) {                     // slot = i % n
+    keep(i + r, slot + r < n ? slot + r : slot + r - n);        // (i + r) % n
+    for (int m = 0; m < n; ++m) window[m] = ring[slot + m];     // box[i .. i + r]
+    float v[kLines];
+    for (int c = 0; c < lines; ++c) v[c] = window[0][c] + window[1][c];
+    for (int m = 2; m + 1 < n; m += 2)
+      for (int c = 0; c < lines; ++c) v[c] = v[c] + (window[m][c] + window[m + 1][c]);
+    if (n % 2 != 0)
+      for (int c = 0; c < lines; ++c) v[c] = v[c] + window[n - 1][c];
+    store(i, v);
+    slot = slot + 1 < n ? slot + 1 : 0;
   }
 }
 
-void columns_general(const float* t, float* dst, std::ptrdiff_t dst_stride, int width, int height, int r) {
-  const float norm = 1.0f / static_cast<float>((r + 1) * (r + 1) * (r + 1) * (r + 1));
-  for (int y = 0; y < height; ++y) {
-    float* o = dst + y * dst_stride;
-    const float* mid = t + static_cast<std::ptrdiff_t>(y) * width;
-    for (int x = 0; x < width; ++x) o[x] = (r + 1) * mid[x];
-    for (int k = 1; k <= r; ++k) {
-      const float w = static_cast<float>(r + 1 - k);
-      const float* up = t + static_cast<std::ptrdiff_t>(reflect(y - k, height)) * width;
-      const float* down = t + static_cast<std::ptrdiff_t>(reflect(y + k, height)) * width;
-      for (int x = 0; x < width; ++x) o[x] += w * (up[x] + down[x]);
-    }
-    for (int x = 0; x < width; ++x) o[x] *= norm;
+void triangle_general(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
+                      int width, int height, int r, float* scratch) {
+  const int n = r + 1;
+  const float norm = 1.0f / static_cast<float>(n * n * n * n);
+  const std::ptrdiff_t w = width;
+  for (int y = 0; y < height; y += kLines) {  // blocks of rows, then blocks of columns
+    const int lines = height - y < kLines ? height - y : kLines;
+    triangle_lines(src + y * src_stride, src_stride, 1, scratch + y * w, w, 1, lines, width, r, false, 1.0f);
+  }
+  for (int x = 0; x < width; x += kLines) {
+    const int lines = width - x < kLines ? width - x : kLines;
+    triangle_lines(scratch + x, 1, w, dst + x, 1, dst_stride, lines, height, r, true, norm);
   }
 }
 
@@ -99,8 +174,7 @@ void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
     columns_radius1(scratch, dst, dst_stride, width, height);
     return;
   }
-  rows_general(src, src_stride, scratch, width, height, radius);
-  columns_general(scratch, dst, dst_stride, width, height, radius);
+  triangle_general(src, src_stride, dst, dst_stride, width, height, radius, scratch);
 }
 
 }  // namespace ubd::scalar

@@ -365,9 +365,28 @@ TEST(ChannelKernelsIsa, ConvTriOnRandomPlanes) {
     for (Isa isa : var.enter())
     for (const Size& s : kSizes) {
       const Plane src = random_plane(s.w, s.h, &rng);
-      for (int radius : {0, 1, 2, 3, 5, 8})
+      for (int radius = 0; radius <= 8; ++radius)  // every radius to past the 4- and 8-lane ring sizes
         EXPECT_TRUE(check_conv_tri(isa, src, radius, tag(isa, "conv_tri", s.w, s.h, "r" + std::to_string(radius))));
     }
+}
+
+TEST(ChannelKernelsIsa, ConvTriOnNarrowTallAndFlatPlanes) {
+  // The vector schedule of radius >= 2 needs about 2r + 4 rows (fewer go to the scalar
+  // kernel): narrow planes taller than that reach its vector path with rows shorter than a
+  // vector, flat ones its fallback; integer-valued planes give exact ties.
+  UBD_REQUIRE_VECTOR_ISA();
+  const Size sizes[] = {{1, 80}, {2, 70}, {3, 60}, {5, 90}, {7, 41}, {9, 50}, {13, 64}, {41, 23},
+                        {129, 37}, {300, 2}, {100, 7}, {250, 11}};
+  std::mt19937 rng(12);
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
+      for (const Size& s : sizes)
+        for (int levels : {0, 4}) {
+          const Plane src = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
+          for (int radius = 1; radius <= 8; ++radius)
+            EXPECT_TRUE(check_conv_tri(isa, src, radius,
+                                       tag(isa, "conv_tri", s.w, s.h, "r" + std::to_string(radius))));
+        }
 }
 
 TEST(ChannelKernelsIsa, GradMagOnRandomPlanes) {
@@ -513,6 +532,7 @@ void run_chain_on(const Bytes& img, const std::string& name) {
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_conv_tri(isa, luv[i], 1, t + "conv_tri r1"));
     EXPECT_TRUE(check_grad_mag(isa, {&smooth[0], &smooth[1], &smooth[2]}, true, t + "grad_mag"));
     EXPECT_TRUE(check_conv_tri(isa, mag, 5, t + "conv_tri r5"));
+    for (int radius : {2, 3, 4, 6}) EXPECT_TRUE(check_conv_tri(isa, luv[1], radius, t + "conv_tri r" + std::to_string(radius)));
     EXPECT_TRUE(check_grad_mag_norm(isa, mag, norm, t + "grad_mag_norm"));
     EXPECT_TRUE(check_grad_hist(isa, mag_n, ori, 4, 6, t + "grad_hist"));
     EXPECT_TRUE(check_lbp(isa, gray, t + "lbp"));

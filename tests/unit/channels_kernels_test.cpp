@@ -1,7 +1,10 @@
 // The scalar channel kernels on small inputs whose results can be worked out by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -123,6 +126,59 @@ TEST(ConvTriKernel, InPlaceEqualsOutOfPlace) {
     std::vector<float> inplace = img, scratch(conv_tri_scratch_floats(w, h));
     scalar::conv_tri(inplace.data(), w, inplace.data(), w, w, h, r, scratch.data());
     EXPECT_EQ(inplace, ref);
+  }
+}
+
+// The triangle filter in double precision, straight from its definition: weights
+// (r + 1 - |d|) / (r + 1)^2 per axis, symmetric borders.
+std::vector<double> conv_exact(const std::vector<float>& in, int w, int h, int r) {
+  auto reflect = [](int i, int n) {
+    while (i < 0 || i >= n) i = i < 0 ? -1 - i : 2 * n - 1 - i;
+    return i;
+  };
+  const double norm = 1.0 / ((r + 1.0) * (r + 1.0));
+  std::vector<double> rows(in.size()), out(in.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double acc = 0;
+      for (int d = -r; d <= r; ++d) acc += (r + 1 - std::abs(d)) * static_cast<double>(in[y * w + reflect(x + d, w)]);
+      rows[y * w + x] = acc * norm;
+    }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double acc = 0;
+      for (int d = -r; d <= r; ++d) acc += (r + 1 - std::abs(d)) * rows[reflect(y + d, h) * w + x];
+      out[y * w + x] = acc * norm;
+    }
+  return out;
+}
+
+TEST(ConvTriKernel, PairSumsStayWithinAFewUlpsOfTheExactFilter) {
+  // A camera-sized plane of magnitudes with a wide dynamic range (bright edges next to
+  // flat areas, where a running sum would carry the rounding of the edges into the
+  // flat part): every output of radius r within 4 float roundings of its size, relative
+  // to the largest input in its window, and no drift along the 640-sample rows.
+  const int w = 640, h = 48;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> d(0, 1);
+  std::vector<float> img(w * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img[y * w + x] = (x / 37 + y / 11) % 3 == 0 ? 50.0f * d(rng) : 1e-4f * d(rng);
+  for (int r : {1, 2, 3, 4, 5, 6, 8}) {
+    const std::vector<float> got = conv(img, w, h, r);
+    const std::vector<double> want = conv_exact(img, w, h, r);
+    double worst = 0;  // in units of eps * (largest input in the window)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        float peak = 0;
+        for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); ++yy)
+          for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) peak = std::max(peak, img[yy * w + xx]);
+        const double err = std::fabs(got[y * w + x] - want[y * w + x]) /
+                           (peak * static_cast<double>(std::numeric_limits<float>::epsilon()));
+        worst = std::max(worst, err);
+      }
+    std::printf("radius %d: max error %.2f eps x window peak\n", r, worst);
+    EXPECT_LE(worst, 4.0) << r;
   }
 }
 

@@ -45,6 +45,8 @@ namespace ubd::conv_tri_vector {
 //   static V load(const float*);  static void store(float*, V);   (unaligned)
 //   static V add(V, V);  static V mul(V, V);  static V splat(float);
 //   static V add_twice(V a, V b);  // a + 2 * b, rounded as the two separate operations
+//   template <int K> static V shift(V a, V b);  // lanes K .. K + kLanes - 1 of a:b, 0 < K < kLanes
+//   static constexpr bool kCheapShifts;  // one instruction: the radius >= 2 row pass uses them
 
 // Sample i of a length-n signal mirrored about both ends (as the scalar kernel).
 static inline int reflect(int i, int n) {
@@ -53,6 +55,17 @@ static inline int reflect(int i, int n) {
 }
 
 // ---- radius 1 ----
+
+// Rows carved from scratch start on 64-byte boundaries where there is room (whole-row
+// stores that straddle cache lines are slow).
+struct ScratchAlign {
+  static constexpr int kFloats = 16;
+  static std::ptrdiff_t round_up(std::ptrdiff_t v) { return (v + kFloats - 1) / kFloats * kFloats; }
+  static float* aligned(float* p) {
+    const std::size_t misalign = reinterpret_cast<std::uintptr_t>(p) % (kFloats * sizeof(float));
+    return misalign == 0 ? p : p + (kFloats * sizeof(float) - misalign) / sizeof(float);
+  }
+};
 
 // Calls body(x) for vectors covering [begin, end): whole vectors, then one last vector
 // moved back to end - kLanes (overlapping the previous one: it recomputes the same
@@ -77,14 +90,35 @@ struct Radius1 {
     const float left = s[x > 0 ? x - 1 : 0], right = s[x + 1 < width ? x + 1 : width - 1];
     return kNorm * (left + kCentre * s[x] + right);
   }
-  static V row_vec(const float* s, V norm) {
-    return L::mul(norm, L::add(L::add_twice(L::load(s - 1), L::load(s)), L::load(s + 1)));
+  static V row_vec(V left, V centre, V right, V norm) {
+    return L::mul(norm, L::add(L::add_twice(left, centre), right));
+  }
+
+  // Calls body(x, s[x-1 ..], s[x ..], s[x+1 ..]) for vectors covering [1, width - 1) as
+  // cover() does. Unaligned loads that straddle cache lines are slow: while the next vector
+  // lies inside the row, each step loads one vector and shifts the other two out of it and
+  // the previous one; the last vectors load all three.
+  template <class Body>
+  static bool row_vectors(const float* s, int width, Body body) {
+    constexpr int N = L::kLanes;
+    const int end = width - 1;
+    if (end - 1 < N) return false;
+    int x = 1;
+    V left = L::load(s);
+    for (; x + 2 * N - 1 <= width; x += N) {
+      const V next = L::load(s + x + N - 1);
+      body(x, left, L::template shift<1>(left, next), L::template shift<2>(left, next));
+      left = next;
+    }
+    for (; x + N <= end; x += N) body(x, L::load(s + x - 1), L::load(s + x), L::load(s + x + 1));
+    if (x < end) body(end - N, L::load(s + end - N - 1), L::load(s + end - N), L::load(s + end - N + 1));
+    return true;
   }
 
   static void filter_row(const float* s, float* t, int width) {
     const V norm = L::splat(kNorm);
     t[0] = row_at(s, 0, width);
-    if (!cover<L>(1, width - 1, [&](int x) { L::store(t + x, row_vec(s + x, norm)); }))
+    if (!row_vectors(s, width, [&](int x, V l, V c, V r) { L::store(t + x, row_vec(l, c, r, norm)); }))
       for (int x = 1; x < width - 1; ++x) t[x] = row_at(s, x, width);
     if (width > 1) t[width - 1] = row_at(s, width - 1, width);
   }
@@ -106,8 +140,8 @@ struct Radius1 {
       o[x] = prev[x] + kCentre * cur[x] + t;
     };
     one(0);
-    if (!cover<L>(1, width - 1, [&](int x) {
-          const V t = row_vec(s + x, norm);
+    if (!row_vectors(s, width, [&](int x, V l, V c, V r) {
+          const V t = row_vec(l, c, r, norm);
           L::store(next + x, t);
           L::store(o + x, L::add(L::add_twice(L::load(prev + x), L::load(cur + x)), t));
         }))
@@ -115,10 +149,17 @@ struct Radius1 {
     if (width > 1) one(width - 1);
   }
 
-  // t[j] in slot j % 3 of scratch (min(height, 3) rows).
+  // t[j] in slot j % 3 of scratch (min(height, 3) rows), each slot placed so that its
+  // vector stores (from column 1) are aligned when the scratch has room for it.
   static void run(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
                   int height, float* scratch) {
-    auto slot = [&](int j) { return scratch + static_cast<std::ptrdiff_t>(j % 3) * width; };
+    const int rows = height < 3 ? height : 3;
+    const std::ptrdiff_t padded = ScratchAlign::round_up(width);
+    const bool room = static_cast<std::size_t>(2 * ScratchAlign::kFloats + rows * padded) <=
+                      conv_tri_scratch_floats(width, height);
+    float* base = room ? ScratchAlign::aligned(scratch) + ScratchAlign::kFloats - 1 : scratch;
+    const std::ptrdiff_t stride = room ? padded : width;
+    auto slot = [&](int j) { return base + static_cast<std::ptrdiff_t>(j % 3) * stride; };
     filter_row(src, slot(0), width);
     for (int y = 0; y + 1 < height; ++y)
       fused(src + (y + 1) * src_stride, slot(y > 0 ? y - 1 : 0), slot(y), slot(y + 1), dst + y * dst_stride, width);
@@ -188,23 +229,83 @@ struct Boxes {
 // Buffers and rings of the radius >= 2 schedule, carved from scratch: every buffer starts on
 // a 64-byte boundary (so that the whole-row stores are aligned).
 struct TreeLayout {
-  static constexpr int kAlignFloats = 16;
+  static constexpr int kAlignFloats = ScratchAlign::kFloats;
   int ring_x = 0;                  // row-filtered rows kept
   std::ptrdiff_t row_buf = 0;      // floats of each row-pass buffer (t1, t2)
   std::ptrdiff_t ring_stride = 0;  // floats of each ring row
   std::size_t floats = 0;          // scratch needed, alignment slack included
-  static std::ptrdiff_t round_up(std::ptrdiff_t v) { return (v + kAlignFloats - 1) / kAlignFloats * kAlignFloats; }
+  static std::ptrdiff_t round_up(std::ptrdiff_t v) { return ScratchAlign::round_up(v); }
   static TreeLayout of(int width, int height, int r) {
     TreeLayout t;
     t.ring_x = height < r ? height : r;
-    t.row_buf = round_up(static_cast<std::ptrdiff_t>(width) + 2 * r);
+    // + 5 vectors of 16: the register row pass reads 4 vectors beyond the row's last one.
+    t.row_buf = round_up(static_cast<std::ptrdiff_t>(width) + 2 * r) + 5 * kAlignFloats;
     t.ring_stride = round_up(width);
     t.floats = static_cast<std::size_t>(kAlignFloats - 1 + 2 * t.row_buf + (t.ring_x + 2 * r + 2) * t.ring_stride);
     return t;
   }
-  static float* aligned(float* p) {
-    const std::size_t misalign = reinterpret_cast<std::uintptr_t>(p) % (kAlignFloats * sizeof(float));
-    return misalign == 0 ? p : p + (kAlignFloats * sizeof(float) - misalign) / sizeof(float);
+  static float* aligned(float* p) { return ScratchAlign::aligned(p); }
+};
+
+// The row pass of radius R in registers, for radii whose shifts fit in two vectors: the
+// four sums of Tree::filter_row on whole vectors of e (the row with R reflected samples each
+// side, copied to an aligned buffer), the neighbours of a vector taken by lane shifts of it
+// and the next one instead of unaligned loads. Vector b of each sum needs vector b + 1 of
+// the one before, so the four run as a pipeline, each a vector behind the previous one.
+template <class L, int R>
+struct RowInRegisters {
+  using V = typename L::V;
+  static constexpr int N = L::kLanes, n = R + 1, half = n / 2;
+  static constexpr bool kOdd = n % 2 != 0;
+  static constexpr bool kSupported = 2 * (half - 1) <= N && (!kOdd || R <= N);
+
+  template <int K>
+  static V sh(V a, V b) {  // lanes K .. K + N - 1 of a:b
+    if constexpr (K == 0) return a;
+    else if constexpr (K == N) return b;
+    else return L::template shift<K>(a, b);
+  }
+  // acc + sh<2M>(a, b) + sh<2M + 2>(a, b) + ... over the pair terms M .. half - 1.
+  template <int M>
+  static V add_pairs(V acc, V a, V b) {
+    if constexpr (M >= half) return acc;
+    else return add_pairs<M + 1>(L::add(acc, sh<2 * M>(a, b)), a, b);
+  }
+  static V pair(V a, V b) { return L::add(a, sh<1>(a, b)); }  // P or Q
+  // box (or X) from pair vectors p0, p1 and, for odd n, the singles e0, e1 (box for X).
+  static V sum(V p0, V p1, V e0, V e1) {
+    const V acc = add_pairs<1>(p0, p0, p1);
+    if constexpr (kOdd) return L::add(acc, sh<R>(e0, e1));
+    else return acc;
+  }
+
+  // e: row_buf floats (aligned); x_out: room for whole vectors up to round_up(width, N).
+  static void filter_row(const float* s, int width, float* e, float* x_out) {
+    const int blocks = (width + N - 1) / N;
+    for (int k = 0; k < R; ++k) e[k] = s[reflect(k - R, width)];
+    std::memcpy(e + R, s, static_cast<std::size_t>(width) * sizeof(float));
+    for (int k = width + R; k < width + 2 * R; ++k) e[k] = s[reflect(k - R, width)];
+    for (int k = width + 2 * R; k < (blocks + 4) * N; ++k) e[k] = 0;  // lanes past the row
+    auto E = [&](int b) { return L::load(e + b * N); };
+    V e2 = E(2), e3 = E(3);
+    const V e0 = E(0), e1 = E(1);
+    const V p0 = pair(e0, e1), p1 = pair(e1, e2);
+    V p2 = pair(e2, e3);
+    V box0 = sum(p0, p1, e0, e1), box1 = sum(p1, p2, e1, e2);
+    V q0 = pair(box0, box1);
+    for (int b = 0; b < blocks; ++b) {  // in: E(b+2), E(b+3), P(b+2), box(b), box(b+1), Q(b)
+      const V e4 = E(b + 4);
+      const V p3 = pair(e3, e4);
+      const V box2 = sum(p2, p3, e2, e3);
+      const V q1 = pair(box1, box2);
+      L::store(x_out + b * N, sum(q0, q1, box0, box1));
+      e2 = e3;
+      e3 = e4;
+      p2 = p3;
+      box0 = box1;
+      box1 = box2;
+      q0 = q1;
+    }
   }
 };
 
@@ -246,6 +347,29 @@ struct Tree {
     B::sum(terms, 2, t1, width + r - 1);
     count = B::pair_terms(terms, t1, 2, t2 + r, n);
     B::sum(terms, count, x_out, width);
+  }
+
+  using RowPass = void (*)(const float* s, int width, int r, float* t1, float* t2, float* x_out);
+  template <int R>
+  static void row_in_registers(const float* s, int width, int, float* t1, float*, float* x_out) {
+    RowInRegisters<L, R>::filter_row(s, width, t1, x_out);
+  }
+  template <int R>
+  static RowPass row_pass_if_supported() {
+    if constexpr (L::kCheapShifts && RowInRegisters<L, R>::kSupported) return &row_in_registers<R>;
+    else return &filter_row;
+  }
+  static RowPass row_pass_for(int r) {
+    switch (r) {
+      case 2: return row_pass_if_supported<2>();
+      case 3: return row_pass_if_supported<3>();
+      case 4: return row_pass_if_supported<4>();
+      case 5: return row_pass_if_supported<5>();
+      case 6: return row_pass_if_supported<6>();
+      case 7: return row_pass_if_supported<7>();
+      case 8: return row_pass_if_supported<8>();
+      default: return &filter_row;
+    }
   }
 
   // One steady-state step of the column pass, fused over each vector of columns:
@@ -334,10 +458,11 @@ struct Tree {
     float* ring_p = ring_x + layout.ring_x * w;                     // r rows: P[k] in slot k % r
     float* ring_box = ring_p + static_cast<std::ptrdiff_t>(r) * w;  // 2 rows: box[k] in slot k % 2
     float* ring_q = ring_box + 2 * w;                               // r rows: Q[k] in slot k % r
+    const RowPass row_pass = row_pass_for(r);
     int filtered = 0;                                               // rows [0, filtered) are row-filtered
     auto x_row = [&](int j) {                                       // plane row j, row-filtered
       for (; filtered <= j; ++filtered)
-        filter_row(src + filtered * src_stride, width, r, t1, t2, ring_x + (filtered % layout.ring_x) * w);
+        row_pass(src + filtered * src_stride, width, r, t1, t2, ring_x + (filtered % layout.ring_x) * w);
       return ring_x + (j % layout.ring_x) * w;
     };
     auto p_row = [&](int k) { return ring_p + (k % r) * w; };

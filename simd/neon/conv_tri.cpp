@@ -12,6 +12,8 @@ namespace {
 
 struct Lanes {
   using V = float32x4_t;
+  // vext: one instruction
+  static constexpr bool kCheapShifts = true;
   static constexpr int kLanes = 4;
   static V load(const float* p) { return vld1q_f32(p); }
   static void store(float* p, V v) { vst1q_f32(p, v); }
@@ -25,6 +27,10 @@ struct Lanes {
 #else
   static V add_twice(V a, V b) { return vaddq_f32(a, vaddq_f32(b, b)); }
 #endif
+  template <int K>
+  static V shift(V a, V b) {  // lanes K .. K + 3 of a:b, 0 < K < 4
+    return vextq_f32(a, b, K);
+  }
 };
 
 }  // namespace

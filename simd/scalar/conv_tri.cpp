@@ -67,44 +67,46 @@ void columns_radius1(const float* t, float* dst, std::ptrdiff_t dst_stride, int 
 // `lines` (<= kLines) parallel lines (line c at in + c * in_line, its sample i at
 // + i * in_along; the same for out): out[i] = pairs(box, i) (times scale when scaled) for
 // i in [0, len), box as above. The lines advance together, one sample at a time, so that a
-// block of adjacent columns walks down the rows once (and the loops over the lines are
-// simple enough for the compiler to vectorise). Each box is computed once and kept, twice,
-// in a ring of 2n entries per line (box[k] at k % n and k % n + n), so that the n boxes of
-// an output are contiguous; for radii beyond the ring they are recomputed, which gives the
-// same values.
-constexpr int kBoxRing = 65;
+// block of adjacent columns walks down the rows once, and the loops over the lines are
+// simple enough for the compiler to vectorise.
+//
+// A pairs() sum is P[k] + P[k+2] + ... (+ a[k+n-1] for odd n) with P[k] = a[k] + a[k+1]:
+// each pair of samples (P[k] = e[k] + e[k+1]) and of boxes (Q[k] = box[k] + box[k+1]) is
+// added once and kept in a ring of the last r (stored twice, at k % r and k % r + r, so
+// that the r kept are contiguous). Sample t of e completes P[t-1], box[t-r], Q[t-r-1] and
+// out[t-2r]. Radii beyond the rings recompute every box, which gives the same values.
+constexpr int kMaxRing = 64;
 constexpr int kLines = 16;
 
 void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_along, float* out,
                     std::ptrdiff_t out_line, std::ptrdiff_t out_along, int lines, int len, int r, bool scaled,
                     float scale) {
-  const int n = r + 1;
-  // e[k] of every line into v[c]: e[k] = x[reflect(k - r)].
-  auto load_e = [&](int k, float* v) {
+  const int n = r + 1, half = n / 2;
+  const bool odd = n % 2 != 0;
+  auto load_e = [&](int k, float* v) {  // e[k] of every line, e[k] = x[reflect(k - r)]
     const int i = k - r;
     const float* x = in + (i >= 0 && i < len ? i : reflect(i, len)) * in_along;
     for (int c = 0; c < lines; ++c) v[c] = x[c * in_line];
   };
-  // box[k] = pairs(e, k) of every line into b[c].
-  auto box = [&](int k, float* b) {
-    float e0[kLines], e1[kLines];
-    load_e(k, e0);
-    load_e(k + 1, e1);
-    for (int c = 0; c < lines; ++c) b[c] = e0[c] + e1[c];
-    for (int m = 2; m + 1 < n; m += 2) {
-      load_e(k + m, e0);
-      load_e(k + m + 1, e1);
-      for (int c = 0; c < lines; ++c) b[c] = b[c] + (e0[c] + e1[c]);
-    }
-    if (n % 2 != 0) {
-      load_e(k + n - 1, e0);
-      for (int c = 0; c < lines; ++c) b[c] = b[c] + e0[c];
-    }
-  };
   auto store = [&](int i, const float* v) {
     for (int c = 0; c < lines; ++c) out[c * out_line + i * out_along] = scaled ? v[c] * scale : v[c];
   };
-  if (n > kBoxRing) {  // recompute the boxes of every output, in the same order
+  if (r > kMaxRing) {  // every box recomputed: pairs(e, k), then pairs(box, i)
+    auto box = [&](int k, float* b) {
+      float e0[kLines], e1[kLines];
+      load_e(k, e0);
+      load_e(k + 1, e1);
+      for (int c = 0; c < lines; ++c) b[c] = e0[c] + e1[c];
+      for (int m = 2; m + 1 < n; m += 2) {
+        load_e(k + m, e0);
+        load_e(k + m + 1, e1);
+        for (int c = 0; c < lines; ++c) b[c] = b[c] + (e0[c] + e1[c]);
+      }
+      if (odd) {
+        load_e(k + n - 1, e0);
+        for (int c = 0; c < lines; ++c) b[c] = b[c] + e0[c];
+      }
+    };
     for (int i = 0; i < len; ++i) {
       float v[kLines], b0[kLines], b1[kLines];
       box(i, b0);
@@ -115,7 +117,7 @@ void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_a
         box(i + m + 1, b1);
         for (int c = 0; c < lines; ++c) v[c] = v[c] + (b0[c] + b1[c]);
       }
-      if (n % 2 != 0) {
+      if (odd) {
         box(i + n - 1, b0);
         for (int c = 0; c < lines; ++c) v[c] = v[c] + b0[c];
       }
@@ -123,24 +125,38 @@ void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_a
     }
     return;
   }
-  float ring[2 * kBoxRing][kLines];
-  auto keep = [&](int k, int slot) {  // box[k] into ring slots `slot` and `slot + n`
-    box(k, ring[slot]);
-    for (int c = 0; c < lines; ++c) ring[slot + n][c] = ring[slot][c];
+  float p_ring[2 * kMaxRing][kLines], q_ring[2 * kMaxRing][kLines];
+  float e_prev[kLines], e_cur[kLines], box_prev[kLines], box_cur[kLines], v[kLines];
+  auto keep = [&](float (*ring)[kLines], int slot, const float* a, const float* b) {  // a + b at slot, slot + r
+    for (int c = 0; c < lines; ++c) ring[slot][c] = ring[slot + r][c] = a[c] + b[c];
   };
-  for (int k = 0; k < r; ++k) keep(k, k);
-  const float* window[2 * kBoxRing];
-  for (int i = 0, slot = 0; i < len; ++i) {                     // slot = i % n
-    keep(i + r, slot + r < n ? slot + r : slot + r - n);        // (i + r) % n
-    for (int m = 0; m < n; ++m) window[m] = ring[slot + m];     // box[i .. i + r]
-    float v[kLines];
-    for (int c = 0; c < lines; ++c) v[c] = window[0][c] + window[1][c];
-    for (int m = 2; m + 1 < n; m += 2)
-      for (int c = 0; c < lines; ++c) v[c] = v[c] + (window[m][c] + window[m + 1][c]);
-    if (n % 2 != 0)
-      for (int c = 0; c < lines; ++c) v[c] = v[c] + window[n - 1][c];
-    store(i, v);
-    slot = slot + 1 < n ? slot + 1 : 0;
+  // sums[c] = ring[first] + ring[first + 2] + ... (half terms), + last[c] for odd n.
+  auto pair_sums = [&](float (*ring)[kLines], int first, const float* last, float* sums) {
+    for (int c = 0; c < lines; ++c) sums[c] = ring[first][c];
+    for (int m = 1; m < half; ++m)
+      for (int c = 0; c < lines; ++c) sums[c] = sums[c] + ring[first + 2 * m][c];
+    if (odd)
+      for (int c = 0; c < lines; ++c) sums[c] = sums[c] + last[c];
+  };
+  load_e(0, e_prev);
+  for (int t = 1, p_slot = 0, q_slot = 0; t < len + 2 * r; ++t) {  // p_slot = (t-1) % r
+    load_e(t, e_cur);
+    keep(p_ring, p_slot, e_prev, e_cur);  // P[t-1]
+    p_slot = p_slot + 1 < r ? p_slot + 1 : 0;
+    const int k = t - r;
+    if (k >= 0) {
+      pair_sums(p_ring, p_slot, e_cur, box_cur);  // box[k]: P[k] is at (t-1-(r-1)) % r = p_slot now
+      if (k >= 1) {
+        keep(q_ring, q_slot, box_prev, box_cur);  // Q[k-1], q_slot = (k-1) % r
+        q_slot = q_slot + 1 < r ? q_slot + 1 : 0;
+        if (k - r >= 0) {
+          pair_sums(q_ring, q_slot, box_cur, v);  // out[k-r]: Q[k-r] is at q_slot now
+          store(k - r, v);
+        }
+      }
+      for (int c = 0; c < lines; ++c) box_prev[c] = box_cur[c];
+    }
+    for (int c = 0; c < lines; ++c) e_prev[c] = e_cur[c];
   }
 }
 

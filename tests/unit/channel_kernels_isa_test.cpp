@@ -387,6 +387,10 @@ TEST(ChannelKernelsIsa, ConvTriOnNarrowTallAndFlatPlanes) {
             EXPECT_TRUE(check_conv_tri(isa, src, radius,
                                        tag(isa, "conv_tri", s.w, s.h, "r" + std::to_string(radius))));
         }
+  // A radius beyond the scalar kernel's rings (it recomputes every box there).
+  const Plane big = random_plane(100, 300, &rng);  // tall enough for the vector schedule
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter()) EXPECT_TRUE(check_conv_tri(isa, big, 70, tag(isa, "conv_tri", 100, 300, "r70")));
 }
 
 TEST(ChannelKernelsIsa, GradMagOnRandomPlanes) {

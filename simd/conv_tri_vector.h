@@ -9,14 +9,17 @@
 //
 // Radius 1: one pass over the plane. The row-filtered rows t live in three rows of scratch
 // (t[j] in row j % 3); the loop that row-filters source row y + 1 also emits output row y
-// from t[y-1], t[y] and the freshly filtered vector. The first and last columns (reflected
-// taps) are scalar, once per row.
+// from t[y-1], t[y] and the freshly filtered vector. Its three taps come from one load per
+// vector and two lane shifts of it and the previous one (unaligned loads that straddle
+// cache lines are what limited it). The first and last columns (reflected taps) are
+// scalar, once per row.
 //
 // Radius r >= 2 (n = r + 1): the pair sums of the specification are shared between
 // neighbouring outputs. Along a row, P[k] = e[k] + e[k+1] (e: the row with r reflected
 // samples each side, never materialised), box[k] = P[k] + P[k+2] + ... (+ e[k+r] for odd
 // n), Q[k] = box[k] + box[k+1] and X[i] = Q[i] + Q[i+2] + ... (+ box[i+r]) are whole-row
-// passes over two short buffers; down the columns the same four sums are taken over rows
+// passes over two short buffers, or, where a lane shift is one instruction (kCheapShifts)
+// and the radius small enough, one pass in registers (RowInRegisters); down the columns the same four sums are taken over rows
 // kept in rings (row-filtered rows X, P, box and Q rows), fused in one pass per output row,
 // which is emitted as soon as its last input row is in. Plane row j is row-filtered once,
 // when first needed; at the borders the reflected rows are served from the X ring (it keeps
@@ -24,9 +27,9 @@
 // In place (dst == src) is safe: output row y is written after source rows up to y + r
 // have been read, and no source row is read twice.
 //
-// Scratch: radius 1 takes min(height, 3) rows; radius >= 2 takes 2 row buffers of
-// width + 2r and min(height, r) + 2r + 2 ring rows, each rounded up to 16 floats and
-// 64-byte aligned. When that exceeds conv_tri_scratch_floats() (planes lower than about
+// Scratch: radius 1 takes min(height, 3) rows (rounded up to 16 floats and aligned when
+// there is room); radius >= 2 takes 2 row buffers of width + 2r + 80 and
+// min(height, r) + 2r + 2 ring rows, each rounded up to 16 floats and 64-byte aligned. When that exceeds conv_tri_scratch_floats() (planes lower than about
 // 2r + 4 rows), or for an aliasing the schedule does not handle (dst == src with a
 // different stride), the scalar kernel runs instead.
 #pragma once
@@ -54,8 +57,6 @@ static inline int reflect(int i, int n) {
   return i;
 }
 
-// ---- radius 1 ----
-
 // Rows carved from scratch start on 64-byte boundaries where there is room (whole-row
 // stores that straddle cache lines are slow).
 struct ScratchAlign {
@@ -80,6 +81,8 @@ bool cover(int begin, int end, Body body) {
   return true;
 }
 
+// ---- radius 1 ----
+
 template <class L>
 struct Radius1 {
   using V = typename L::V;
@@ -94,12 +97,18 @@ struct Radius1 {
     return L::mul(norm, L::add(L::add_twice(left, centre), right));
   }
 
-  // Calls body(x, s[x-1 ..], s[x ..], s[x+1 ..]) for vectors covering [1, width - 1) as
-  // cover() does. Unaligned loads that straddle cache lines are slow: while the next vector
-  // lies inside the row, each step loads one vector and shifts the other two out of it and
-  // the previous one; the last vectors load all three.
+  // The vectors of a row, covering [1, width - 1): x = 1, 1 + N, ... while x + N <= width - 1,
+  // then one tail vector at width - 1 - N (overlapping the previous one). Calls
+  // body(x, ring_x, s[x-1 ..], s[x ..], s[x+1 ..]), where ring_x is the position of the
+  // vector in the ring rows: x, and for the tail vector `tail`, an area of its own beyond
+  // the row where there is room. (A vector load of a ring row must read what exactly one
+  // recent store wrote: a load spanning two recent stores, as the overlapping tail makes
+  // them, cannot be forwarded from the stores and waits for them.)
+  // Unaligned loads that straddle cache lines are slow: while the next vector lies inside
+  // the row, each step loads one vector and shifts the other two taps out of it and the
+  // previous one; the last vectors load all three.
   template <class Body>
-  static bool row_vectors(const float* s, int width, Body body) {
+  static bool row_vectors(const float* s, int width, int tail, Body body) {
     constexpr int N = L::kLanes;
     const int end = width - 1;
     if (end - 1 < N) return false;
@@ -107,32 +116,47 @@ struct Radius1 {
     V left = L::load(s);
     for (; x + 2 * N - 1 <= width; x += N) {
       const V next = L::load(s + x + N - 1);
-      body(x, left, L::template shift<1>(left, next), L::template shift<2>(left, next));
+      body(x, x, left, L::template shift<1>(left, next), L::template shift<2>(left, next));
       left = next;
     }
-    for (; x + N <= end; x += N) body(x, L::load(s + x - 1), L::load(s + x), L::load(s + x + 1));
-    if (x < end) body(end - N, L::load(s + end - N - 1), L::load(s + end - N), L::load(s + end - N + 1));
+    for (; x + N <= end; x += N) body(x, x, L::load(s + x - 1), L::load(s + x), L::load(s + x + 1));
+    if (x < end) body(end - N, tail, L::load(s + end - N - 1), L::load(s + end - N), L::load(s + end - N + 1));
+    return true;
+  }
+  // The same vectors for the last output row (no source row).
+  template <class Body>
+  static bool grid(int width, int tail, Body body) {
+    constexpr int N = L::kLanes;
+    const int end = width - 1;
+    if (end - 1 < N) return false;
+    int x = 1;
+    for (; x + N <= end; x += N) body(x, x);
+    if (x < end) body(end - N, tail);
     return true;
   }
 
-  static void filter_row(const float* s, float* t, int width) {
+  static void filter_row(const float* s, float* t, int width, int tail) {
     const V norm = L::splat(kNorm);
     t[0] = row_at(s, 0, width);
-    if (!row_vectors(s, width, [&](int x, V l, V c, V r) { L::store(t + x, row_vec(l, c, r, norm)); }))
+    if (!row_vectors(s, width, tail, [&](int, int rx, V l, V c, V r) { L::store(t + rx, row_vec(l, c, r, norm)); }))
       for (int x = 1; x < width - 1; ++x) t[x] = row_at(s, x, width);
     if (width > 1) t[width - 1] = row_at(s, width - 1, width);
   }
 
   // o = column sum of up, mid, down (the last output row).
-  static void column(const float* up, const float* mid, const float* down, float* o, int width) {
-    if (!cover<L>(0, width, [&](int x) {
-          L::store(o + x, L::add(L::add_twice(L::load(up + x), L::load(mid + x)), L::load(down + x)));
+  static void column(const float* up, const float* mid, const float* down, float* o, int width, int tail) {
+    auto one = [&](int x) { o[x] = up[x] + kCentre * mid[x] + down[x]; };
+    one(0);
+    if (!grid(width, tail, [&](int x, int rx) {
+          L::store(o + x, L::add(L::add_twice(L::load(up + rx), L::load(mid + rx)), L::load(down + rx)));
         }))
-      for (int x = 0; x < width; ++x) o[x] = up[x] + kCentre * mid[x] + down[x];
+      for (int x = 1; x < width - 1; ++x) one(x);
+    if (width > 1) one(width - 1);
   }
 
   // next = t of source row s; o = column sum of prev, cur, next (three different rows).
-  static void fused(const float* s, const float* prev, const float* cur, float* next, float* o, int width) {
+  static void fused(const float* s, const float* prev, const float* cur, float* next, float* o, int width,
+                    int tail) {
     const V norm = L::splat(kNorm);
     auto one = [&](int x) {
       const float t = row_at(s, x, width);
@@ -140,31 +164,35 @@ struct Radius1 {
       o[x] = prev[x] + kCentre * cur[x] + t;
     };
     one(0);
-    if (!row_vectors(s, width, [&](int x, V l, V c, V r) {
+    if (!row_vectors(s, width, tail, [&](int x, int rx, V l, V c, V r) {
           const V t = row_vec(l, c, r, norm);
-          L::store(next + x, t);
-          L::store(o + x, L::add(L::add_twice(L::load(prev + x), L::load(cur + x)), t));
+          L::store(next + rx, t);
+          L::store(o + x, L::add(L::add_twice(L::load(prev + rx), L::load(cur + rx)), t));
         }))
       for (int x = 1; x < width - 1; ++x) one(x);
     if (width > 1) one(width - 1);
   }
 
-  // t[j] in slot j % 3 of scratch (min(height, 3) rows), each slot placed so that its
-  // vector stores (from column 1) are aligned when the scratch has room for it.
+  // t[j] in slot j % 3 of scratch (min(height, 3) rows). Where the scratch has room, each
+  // slot is placed so that its vector stores (from column 1) are aligned, and has the tail
+  // area after the row; else the slots are packed and the tail vector sits in place.
   static void run(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
                   int height, float* scratch) {
+    constexpr int kA = ScratchAlign::kFloats;
     const int rows = height < 3 ? height : 3;
-    const std::ptrdiff_t padded = ScratchAlign::round_up(width);
-    const bool room = static_cast<std::size_t>(2 * ScratchAlign::kFloats + rows * padded) <=
-                      conv_tri_scratch_floats(width, height);
-    float* base = room ? ScratchAlign::aligned(scratch) + ScratchAlign::kFloats - 1 : scratch;
+    const std::ptrdiff_t padded = ScratchAlign::round_up(width) + 2 * kA;  // row, then the tail area
+    const bool room =
+        static_cast<std::size_t>(2 * kA + rows * padded) <= conv_tri_scratch_floats(width, height);
+    float* base = room ? ScratchAlign::aligned(scratch) + kA - 1 : scratch;
     const std::ptrdiff_t stride = room ? padded : width;
+    const int tail = room ? static_cast<int>(ScratchAlign::round_up(width)) + 1 : width - 1 - L::kLanes;
     auto slot = [&](int j) { return base + static_cast<std::ptrdiff_t>(j % 3) * stride; };
-    filter_row(src, slot(0), width);
+    filter_row(src, slot(0), width, tail);
     for (int y = 0; y + 1 < height; ++y)
-      fused(src + (y + 1) * src_stride, slot(y > 0 ? y - 1 : 0), slot(y), slot(y + 1), dst + y * dst_stride, width);
+      fused(src + (y + 1) * src_stride, slot(y > 0 ? y - 1 : 0), slot(y), slot(y + 1), dst + y * dst_stride, width,
+            tail);
     const int last = height - 1;
-    column(slot(last > 0 ? last - 1 : 0), slot(last), slot(last), dst + last * dst_stride, width);
+    column(slot(last > 0 ? last - 1 : 0), slot(last), slot(last), dst + last * dst_stride, width, tail);
   }
 };
 

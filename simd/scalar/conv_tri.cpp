@@ -22,6 +22,8 @@
 // sharing the pair sums between neighbouring outputs (simd/conv_tri_vector.h).
 #include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
 
+#include <utility>
+
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::scalar {
@@ -78,9 +80,12 @@ void columns_radius1(const float* t, float* dst, std::ptrdiff_t dst_stride, int 
 constexpr int kMaxRing = 64;
 constexpr int kLines = 16;
 
-void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_along, float* out,
-                    std::ptrdiff_t out_line, std::ptrdiff_t out_along, int lines, int len, int r, bool scaled,
-                    float scale) {
+// kFixedLines > 0: `lines` is that (a constant trip count for the loops over the lines).
+template <int kFixedLines>
+void triangle_lines_n(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_along, float* out,
+                      std::ptrdiff_t out_line, std::ptrdiff_t out_along, int any_lines, int len, int r, bool scaled,
+                      float scale) {
+  const int lines = kFixedLines > 0 ? kFixedLines : any_lines;
   const int n = r + 1, half = n / 2;
   const bool odd = n % 2 != 0;
   auto load_e = [&](int k, float* v) {  // e[k] of every line, e[k] = x[reflect(k - r)]
@@ -126,7 +131,8 @@ void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_a
     return;
   }
   float p_ring[2 * kMaxRing][kLines], q_ring[2 * kMaxRing][kLines];
-  float e_prev[kLines], e_cur[kLines], box_prev[kLines], box_cur[kLines], v[kLines];
+  float e_rows[2][kLines], box_rows[2][kLines], v[kLines];
+  float *e_prev = e_rows[0], *e_cur = e_rows[1], *box_prev = box_rows[0], *box_cur = box_rows[1];
   auto keep = [&](float (*ring)[kLines], int slot, const float* a, const float* b) {  // a + b at slot, slot + r
     for (int c = 0; c < lines; ++c) ring[slot][c] = ring[slot + r][c] = a[c] + b[c];
   };
@@ -154,10 +160,19 @@ void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_a
           store(k - r, v);
         }
       }
-      for (int c = 0; c < lines; ++c) box_prev[c] = box_cur[c];
+      std::swap(box_prev, box_cur);
     }
-    for (int c = 0; c < lines; ++c) e_prev[c] = e_cur[c];
+    std::swap(e_prev, e_cur);
   }
+}
+
+void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_along, float* out,
+                    std::ptrdiff_t out_line, std::ptrdiff_t out_along, int lines, int len, int r, bool scaled,
+                    float scale) {
+  if (lines == kLines)
+    triangle_lines_n<kLines>(in, in_line, in_along, out, out_line, out_along, lines, len, r, scaled, scale);
+  else
+    triangle_lines_n<0>(in, in_line, in_along, out, out_line, out_along, lines, len, r, scaled, scale);
 }
 
 void triangle_general(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,

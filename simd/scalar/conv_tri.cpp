@@ -77,8 +77,10 @@ void columns_radius1(const float* t, float* dst, std::ptrdiff_t dst_stride, int 
 // added once and kept in a ring of the last r (stored twice, at k % r and k % r + r, so
 // that the r kept are contiguous). Sample t of e completes P[t-1], box[t-r], Q[t-r-1] and
 // out[t-2r]. Radii beyond the rings recompute every box, which gives the same values.
-constexpr int kMaxRing = 64;
-constexpr int kLines = 16;
+// 32 lines (more is slower, fewer much slower: the row pass walks 32 rows at once) and rings
+// for r <= 16: 8 KB of stack.
+constexpr int kMaxRing = 16;
+constexpr int kLines = 32;
 
 // kFixedLines > 0: `lines` is that (a constant trip count for the loops over the lines).
 template <int kFixedLines>

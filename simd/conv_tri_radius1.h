@@ -41,6 +41,7 @@ struct Radius1 {
     if (end - 1 < N) return false;
     int x = 1;
     V left = L::load(s);
+#pragma GCC unroll 2  // two vectors per step: SSE4.1 1.2x faster (GCC did not unroll it)
     for (; x + 2 * N - 1 <= width; x += N) {
       const V next = L::load(s + x + N - 1);
       body(x, x, left, L::template shift<1>(left, next), L::template shift<2>(left, next));

@@ -28,6 +28,8 @@ constexpr const char* kUsage =
     "  --neg-per-image N    false positives mined per image and round (default 25)\n"
     "  --max-neg N          accumulated negatives kept (default 25000)\n"
     "  --no-part-neg        no torso/legs negatives from the positive crops\n"
+    "  --no-nested-parts    no nested/shifted person-part squares (training_windows.h)\n"
+    "  --mining-margin X    mine windows scoring up to X below every stage threshold (default 0)\n"
     "  --parts-per-crop N   person-part mistakes mined per positive crop and round (default 3, 0 = off)\n"
     "  --object PX --padded PX  window geometry (default 40 in 64)\n"
     "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
@@ -59,7 +61,8 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
   std::ostringstream o;
   o << "variant " << variant << "\nchannels " << c.channels.channel_count() << "\nfeatures " << r.features
     << "\nwindow object " << c.geometry.object << " padded " << c.geometry.padded << "\nboost "
-    << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nseed " << c.seed << "\nthreads " << c.threads
+    << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
+    << "\nmining_margin " << c.mining_margin << "\nextra_positives " << c.extra_positives_dir << "\nseed " << c.seed << "\nthreads " << c.threads
     << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
     << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
     << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
@@ -129,6 +132,16 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--max-neg") int_value(&cfg.max_negatives);
     else if (a == "--parts-per-crop") int_value(&cfg.parts_per_crop);
     else if (a == "--no-part-neg") cfg.person_part_negatives = false;
+    else if (a == "--no-nested-parts") cfg.nested_part_negatives = false;
+    else if (a == "--mining-margin") {
+      const char* v = value();
+      char* end = nullptr;
+      cfg.mining_margin = std::strtof(v, &end);
+      if (end == v || *end != '\0' || !(cfg.mining_margin >= 0.f) || cfg.mining_margin > 1e6f) {
+        std::fprintf(stderr, "train-detector: --mining-margin expects a number >= 0, got '%s'\n", v);
+        return 2;
+      }
+    }
     else if (a == "--object") int_value(&cfg.geometry.object);
     else if (a == "--padded") int_value(&cfg.geometry.padded);
     else if (a == "--max-pos-images") int_value(&cfg.max_positive_images);

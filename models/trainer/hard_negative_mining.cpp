@@ -31,7 +31,10 @@ using Selector = std::vector<Detection> (*)(const cv::Mat& image, std::vector<De
 bool mine(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
           const TrainerConfig& cfg, int per_image, const double* upscales, int n_upscales, Selector select,
           const char* label, std::vector<WindowJob>* jobs, std::string* error) {
-  const std::vector<std::uint8_t> blob = build_detector_blob(export_detector(model, cfg.channels, cfg.geometry), error);
+  BoostedModel lenient = model;
+  lenient.stage_thresholds.resize(model.trees.size(), model.stage_threshold(model.trees.size()));
+  for (std::size_t t = 0; t < model.trees.size(); ++t) lenient.stage_thresholds[t] = model.stage_threshold(t) - cfg.mining_margin;
+  const std::vector<std::uint8_t> blob = build_detector_blob(export_detector(lenient, cfg.channels, cfg.geometry), error);
   if (blob.empty()) return false;
   DetectorModel dm;
   if (dm.open(blob.data(), blob.size()) != Status::kOk) {

@@ -6,6 +6,7 @@
 //    the crop's upper-body square is below kPartMaxIou are wrong in position or scale (PASCAL
 //    counts them as false positives), the best `per_image` of each crop are kept. Person-free
 //    negatives never contain these, and on street images they are the strongest false alarms.
+// The scan uses the model's stage thresholds lowered by TrainerConfig::mining_margin.
 // Mined windows are re-cut from the image and their features computed exactly, like the
 // positives' (the toolbox does the same). Taking them from the Detector's pyramid instead
 // (approximated levels included) was measured worse: 75% vs 63% LAMR for variant b on
@@ -23,7 +24,7 @@
 
 namespace ubd::train {
 
-constexpr double kPartMaxIou = 0.4;
+constexpr double kPartMaxIou = 0.5;  // PASCAL's match threshold: below it, a false positive
 
 // images[first, first + count) are scanned; jobs refer to indices in `images`.
 bool mine_negative_images(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,

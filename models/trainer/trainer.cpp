@@ -1,6 +1,7 @@
 #include "models/trainer/trainer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <random>
@@ -32,6 +33,8 @@ bool check_config(const TrainerConfig& c, std::string* error) {
       return *error = "rounds must be positive and non-decreasing tree counts", false;
   if (c.threads < 1) return *error = "threads must be >= 1", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
+  if (!(c.mining_margin >= 0.f) || !std::isfinite(c.mining_margin))
+    return *error = "mining margin must be a finite number >= 0", false;
   return true;
 }
 
@@ -83,7 +86,7 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
              " images, at least " + std::to_string(cfg.min_positives) + " needed";
     return false;
   }
-  if (cfg.person_part_negatives) person_part_jobs(pos, 0, &part_jobs);
+  if (cfg.person_part_negatives) person_part_jobs(pos, 0, cfg.nested_part_negatives, &part_jobs);
   if (!random_negative_jobs(neg, first_negative, cfg.initial_negatives, cfg.seed, cfg.geometry, &neg_jobs, error))
     return false;
 

@@ -30,10 +30,15 @@ struct TrainerConfig {
   std::vector<double> rotations_deg = {-3.0, 0.0, 3.0};
   bool mirror = true;
   bool person_part_negatives = true;  // torso and legs windows of the positive crops
+  bool nested_part_negatives = true;  // and six nested/shifted squares per crop (training_windows.h)
   int initial_negatives = 10000;      // random windows before the first round
   int negatives_per_image = 25;       // bootstrapping: at most this many false positives per image and round
   int max_negatives = 25000;          // accumulated negatives kept (older ones subsampled)
   int parts_per_crop = 3;             // bootstrapping: person-part mistakes per positive crop and round
+  // Bootstrapping scans with every stage threshold lowered by this much, so that windows the
+  // cascade narrowly rejects are mined too (the person-free images run out of false
+  // positives that pass the full cascade after a few rounds). 0 = the model as exported.
+  float mining_margin = 0.f;
   int min_positives = 100;            // refuse to train on fewer (after augmentation)
 
   // Calibration: per-stage thresholds that reject at most this fraction of the training

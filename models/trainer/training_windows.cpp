@@ -12,6 +12,16 @@ namespace {
 
 constexpr double kTorsoTop = 0.30, kLegsTop = 0.55;  // square tops, fraction of person height
 constexpr double kFitTolerance = 1.0;                // pixels the padded window may overhang
+// Wrong squares around the upper body, as fractions of its side: side, top offset, sideways
+// offset (see training_windows.h). IoU with the upper body 0.25, 0.36, 0.49, 0.36, 0.38, 0.38.
+struct PartLayout {
+  double side, top, dx;
+};
+constexpr PartLayout kNestedLayouts[] = {
+    {0.5, 0.25, 0.0},  {0.6, 0.12, 0.0},  {0.7, 0.12, 0.0},  // head-to-chest, as mistaken on side views
+    {0.6, 0.40, 0.0},                                        // over the chest
+    {1.0, 0.0, -0.45}, {1.0, 0.0, 0.45},                     // shifted sideways
+};
 
 // Size of an image without decoding all of it when the codec allows; decodes otherwise.
 bool image_size(const std::string& path, int* w, int* h, std::string* error) {
@@ -63,7 +73,19 @@ bool positive_jobs(const std::vector<std::string>& paths, int image_offset, cons
   return true;
 }
 
-void person_part_jobs(const std::vector<std::string>& paths, int image_offset, std::vector<WindowJob>* jobs) {
+std::vector<Box> nested_part_squares(const Box& ub) {
+  std::vector<Box> out;
+  const double a = ub.w;
+  for (const PartLayout& l : kNestedLayouts) {
+    const double side = l.side * a;
+    out.push_back(Box{static_cast<float>(ub.x + 0.5 * (a - side) + l.dx * a), static_cast<float>(ub.y + l.top * a),
+                      static_cast<float>(side), static_cast<float>(side)});
+  }
+  return out;
+}
+
+void person_part_jobs(const std::vector<std::string>& paths, int image_offset, bool nested,
+                      std::vector<WindowJob>* jobs) {
   // Sizes are those of the positive crops (already checked by positive_jobs).
   for (std::size_t i = 0; i < paths.size(); ++i) {
     int w = 0, h = 0;
@@ -74,6 +96,9 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, s
       const Box sq{p.x, static_cast<float>(p.y + top * p.h), p.w, p.w};
       jobs->push_back(WindowJob{image_offset + static_cast<int>(i), sq, 0.0, false});
     }
+    if (!nested) continue;
+    for (const Box& sq : nested_part_squares(inria_upper_body(w, h)))
+      jobs->push_back(WindowJob{image_offset + static_cast<int>(i), sq, 0.0, false});
   }
 }
 

@@ -9,7 +9,13 @@
 //
 // Person-part negatives: the same crops' torso (square top at 0.30 h) and legs (0.55 h)
 // squares, IoU < 0.2 with the upper body: hard negatives that look like a person but are
-// not an upper body.
+// not an upper body. With `nested`, six more per crop, all IoU < 0.5 with the upper body
+// (PASCAL counts them as false positives). The commonest high-scoring mistake of the
+// INRIA-trained models on Penn-Fudan is a square 0.6-0.7x the true one, its top ~0.12 of
+// the side below the head top, nested over head and chest (a side-view person's narrow
+// shoulders fill such a square the way a frontal person's fill the true one; it wins NMS and
+// suppresses the right box): squares 0.5x (centred), 0.6x and 0.7x (top 0.12 down), 0.6x
+// over the chest, and the full square shifted 0.45 of its side left and right.
 //
 // Random negatives: squares at uniform positions and log-uniform sizes (object 40 px up to
 // what the image holds with its context) in the person-free images.
@@ -38,7 +44,10 @@ Box inria_upper_body(int width, int height);
 // caller's image list.
 bool positive_jobs(const std::vector<std::string>& paths, int image_offset, const std::vector<double>& rotations,
                    bool mirror, const WindowGeometry& g, std::vector<WindowJob>* jobs, std::string* error);
-void person_part_jobs(const std::vector<std::string>& paths, int image_offset, std::vector<WindowJob>* jobs);
+void person_part_jobs(const std::vector<std::string>& paths, int image_offset, bool nested,
+                      std::vector<WindowJob>* jobs);
+// The six nested/shifted squares of an upper-body square (exposed for tests).
+std::vector<Box> nested_part_squares(const Box& upper_body);
 
 // `count` random squares spread evenly over the images (image i gets its share; its random
 // stream depends only on seed and i). Refuses images smaller than the padded window.

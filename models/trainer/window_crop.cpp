@@ -1,5 +1,6 @@
 #include "models/trainer/window_crop.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -7,6 +8,8 @@
 namespace ubd::train {
 namespace {
 constexpr double kAreaResampleAbove = 1.5;  // image pixels per window pixel
+// Unrotated windows within this scale of 1 are cut pixel for pixel (see window_crop.h).
+constexpr double kNativeScaleTolerance = 0.03;
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
@@ -15,7 +18,12 @@ cv::Mat cut_window(const cv::Mat& image, const Box& object, const WindowGeometry
   const double s = static_cast<double>(object.w) / g.object;  // image pixels per window pixel
   const double cx = object.x + 0.5 * object.w, cy = object.y + 0.5 * object.h;
   cv::Mat out;
-  if (s > kAreaResampleAbove && angle_deg == 0.0) {
+  if (angle_deg == 0.0 && std::abs(s - 1.0) <= kNativeScaleTolerance) {
+    const int x0 = static_cast<int>(std::lround(cx - 0.5 * c)), y0 = static_cast<int>(std::lround(cy - 0.5 * c));
+    const int l = std::max(0, -x0), t = std::max(0, -y0);
+    const int r = std::max(0, x0 + c - image.cols), b = std::max(0, y0 + c - image.rows);
+    cv::copyMakeBorder(image(cv::Rect(x0 + l, y0 + t, c - l - r, c - t - b)), out, t, b, l, r, cv::BORDER_REPLICATE);
+  } else if (s > kAreaResampleAbove && angle_deg == 0.0) {
     // Integer region around the centre, replicated where it leaves the image, then averaged.
     const double side = c * s;
     const int x0 = static_cast<int>(std::lround(cx - 0.5 * side)), y0 = static_cast<int>(std::lround(cy - 0.5 * side));

@@ -13,7 +13,11 @@ namespace ubd::train {
 
 // `object` is the square in the image's continuous 0-based coordinates. Returns a
 // crop() x crop() image of the input's type. Downscaling by more than 1.5x averages pixels
-// (area resampling) so that far-away windows are not aliased.
+// (area resampling) so that far-away windows are not aliased. An unrotated window within 3%
+// of scale 1 (the INRIA/MIT positives: 39.4 px squares for a 40 px object) is cut pixel for
+// pixel at the nearest integer position, as the detector sees a frame at an exact level:
+// bilinear resampling at a fractional offset would blur it, and the LBP channel (computed
+// on unsmoothed grey) and the gradients then differ from the runtime's.
 cv::Mat cut_window(const cv::Mat& image, const Box& object, const WindowGeometry& g, double angle_deg = 0.0,
                    bool mirror = false);
 

@@ -1,5 +1,6 @@
 // `ubd train-detector`: trains an upper-body detector blob (models/trainer) and writes a
 // short training report beside it (BLOB.train.txt) for the model card.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -28,6 +29,7 @@ constexpr const char* kUsage =
     "  --neg-per-image N    false positives mined per image and round (default 25)\n"
     "  --max-neg N          accumulated negatives kept (default 25000)\n"
     "  --no-part-neg        no torso/legs negatives from the positive crops\n"
+    "  --rotations LIST     positive augmentation angles in degrees (default -3,0,3)\n"
     "  --no-nested-parts    no nested/shifted person-part squares (training_windows.h)\n"
     "  --mining-margin X    mine windows scoring up to X below every stage threshold (default 0)\n"
     "  --parts-per-crop N   person-part mistakes mined per positive crop and round (default 3, 0 = off)\n"
@@ -49,6 +51,19 @@ bool parse_int_list(const std::string& s, std::vector<int>* out) {
   return !out->empty();
 }
 
+bool parse_double_list(const std::string& s, std::vector<double>* out) {
+  out->clear();
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0' || !(std::abs(v) <= 45.0)) return false;
+    out->push_back(v);
+  }
+  return !out->empty();
+}
+
 bool parse_int(const char* s, int* out) {
   char* end = nullptr;
   const long v = std::strtol(s, &end, 10);
@@ -62,7 +77,7 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
   o << "variant " << variant << "\nchannels " << c.channels.channel_count() << "\nfeatures " << r.features
     << "\nwindow object " << c.geometry.object << " padded " << c.geometry.padded << "\nboost "
     << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
-    << "\nmining_margin " << c.mining_margin << "\nextra_positives " << c.extra_positives_dir << "\nseed " << c.seed << "\nthreads " << c.threads
+    << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\nseed " << c.seed << "\nthreads " << c.threads
     << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
     << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
     << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
@@ -117,6 +132,11 @@ int run_train_detector(int argc, char** argv) {
     } else if (a == "--rounds") {
       if (!parse_int_list(value(), &cfg.rounds)) {
         std::fprintf(stderr, "train-detector: --rounds expects a comma list of tree counts\n");
+        return 2;
+      }
+    } else if (a == "--rotations") {
+      if (!parse_double_list(value(), &cfg.rotations_deg)) {
+        std::fprintf(stderr, "train-detector: --rotations expects a comma list of angles within +-45 degrees\n");
         return 2;
       }
     } else if (a == "--boost") {

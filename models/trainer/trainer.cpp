@@ -32,6 +32,7 @@ bool check_config(const TrainerConfig& c, std::string* error) {
     if (c.rounds[i] <= 0 || (i && c.rounds[i] < c.rounds[i - 1]))
       return *error = "rounds must be positive and non-decreasing tree counts", false;
   if (c.threads < 1) return *error = "threads must be >= 1", false;
+  if (c.rotations_deg.empty()) return *error = "no positive rotations (0 alone keeps the crops as they are)", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
   if (!(c.mining_margin >= 0.f) || !std::isfinite(c.mining_margin))
     return *error = "mining margin must be a finite number >= 0", false;

@@ -100,6 +100,9 @@ TEST(TrainerRefuses, InconsistentConfig) {
   c.rounds = {4};
   c.geometry.padded = 30;
   EXPECT_NE(train_error(c).find("padded size"), std::string::npos);
+  c.geometry = WindowGeometry{};
+  c.rotations_deg = {};
+  EXPECT_NE(train_error(c).find("no positive rotations"), std::string::npos);
 }
 
 }  // namespace

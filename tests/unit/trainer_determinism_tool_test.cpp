@@ -63,5 +63,24 @@ TEST(TrainerDeterminism, SameSeedSameBytes) {
   EXPECT_NE(a, c) << "a different seed should sample different negatives";
 }
 
+TEST(TrainerMining, MarginMinesWindowsTheCascadeNarrowlyRejects) {
+  const std::string pos = ubd::test::shared_path("data/inria_pos");
+  const std::string neg = ubd::test::shared_path("data/negatives");
+  if (pos.empty() || neg.empty()) GTEST_SKIP() << "../shared/data not present";
+  TrainerConfig c = tiny(pos, neg, 2, 7);
+  c.rounds = {16, 16};
+  c.negatives_per_image = 200;  // not the limit: what passes the (lowered) cascade is
+  TrainReport strict, lenient;
+  train_blob(c, &strict);
+  c.mining_margin = 3.f;
+  train_blob(c, &lenient);
+  ASSERT_EQ(strict.rounds.size(), 2u);
+  ASSERT_EQ(lenient.rounds.size(), 2u);
+  // The first round's model is the same; only the scan's thresholds differ.
+  EXPECT_EQ(strict.rounds[0].last_error, lenient.rounds[0].last_error);
+  EXPECT_GT(lenient.rounds[0].mined, strict.rounds[0].mined);
+  EXPECT_GE(lenient.rounds[0].mined_parts, strict.rounds[0].mined_parts);
+}
+
 }  // namespace
 }  // namespace ubd::train

@@ -54,7 +54,7 @@ struct ChannelKernels {
   // Triangle filter of integer radius r >= 1 (kernel 1 2 .. r+1 .. 2 1, normalised), first
   // along rows then along columns, symmetric borders (x[-1] = x[0], x[-2] = x[1], ...,
   // reflected again for planes smaller than the kernel). scratch: conv_tri_scratch_floats().
-  // dst may equal src (in place).
+  // dst may equal src (in place). An empty plane (width or height 0) writes nothing.
   void (*conv_tri)(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
                    int height, int radius, float* scratch);
   // Gradient magnitude and orientation of a stack of `plane_count` planes (gradMag of the

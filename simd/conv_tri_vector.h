@@ -51,6 +51,7 @@ namespace {  // internal linkage, see conv_tri_lanes.h
 template <class L>
 void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
               int height, int radius, float* scratch) {
+  if (width <= 0 || height <= 0) return;  // nothing to filter (the vector schedules assume a row)
   const bool odd_alias = src == dst && src_stride != dst_stride;
   if (radius <= 0 || odd_alias) {
     scalar::conv_tri(src, src_stride, dst, dst_stride, width, height, radius, scratch);

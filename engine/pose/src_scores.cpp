@@ -62,7 +62,8 @@ void src_class_scores(PoseDecision rule, const SrcScoreInputs& in, float* work, 
       scores[k] = static_cast<float>(-residual);
     } else {
       const double ak = std::sqrt(static_cast<double>(kern.dot(in.coeffs + begin, in.coeffs + begin, size)));
-      scores[k] = ak > 0 ? static_cast<float>(-residual / ak) : kNoEvidence;
+      // Clamped before the float conversion: a tiny ak could put the quotient beyond float range.
+      scores[k] = ak > 0 ? static_cast<float>(std::fmax(-residual / ak, -1e30)) : kNoEvidence;
     }
   }
 }

@@ -162,10 +162,9 @@ void rows(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
     r.down = y < height - 1 ? src_stride : 0;
     r.gy_scale = _mm256_set1_ps(height == 1 ? 0.0f : (y > 0 && y < height - 1) ? 0.5f : 1.0f);
     pixels<Edge::kLeft, kPlanes>(r, plane_count, 0, left_scale, f, mag_row, ori_row);
-    // Interior vectors from x = 8; the last one is moved back to end at width - 2 (it
-    // recomputes a few pixels, with the same result).
+    // Interior vectors from x = 8 while a whole one fits before the right-edge vector at
+    // width - 8, which covers the rest (it may recompute a few pixels, with the same result).
     for (int x = 8; x < width - 8; x += 8) {
-      if (x > width - 9) x = width - 9;
       pixels<Edge::kInterior, kPlanes>(r, plane_count, x, half, f, mag_row, ori_row);
     }
     pixels<Edge::kRight, kPlanes>(r, plane_count, width - 8, right_scale, f, mag_row, ori_row);

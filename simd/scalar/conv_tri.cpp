@@ -196,6 +196,8 @@ void triangle_general(const float* src, std::ptrdiff_t src_stride, float* dst, s
 
 void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
               int height, int radius, float* scratch) {
+  // An empty plane is nothing to filter (the passes below assume at least one sample per line).
+  if (width <= 0 || height <= 0) return;
   if (radius <= 0) {  // identity (copy when not in place)
     if (src == dst && src_stride == dst_stride) return;
     for (int y = 0; y < height; ++y)

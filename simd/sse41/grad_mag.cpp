@@ -161,10 +161,9 @@ void rows(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
     r.down = y < height - 1 ? src_stride : 0;
     r.gy_scale = _mm_set1_ps(height == 1 ? 0.0f : (y > 0 && y < height - 1) ? 0.5f : 1.0f);
     pixels<Edge::kLeft, kPlanes>(r, plane_count, 0, left_scale, f, mag_row, ori_row);
-    // Interior vectors from x = 4; the last one is moved back to end at width - 2 (it
-    // recomputes a few pixels, with the same result).
+    // Interior vectors from x = 4 while a whole one fits before the right-edge vector at
+    // width - 4, which covers the rest (it may recompute a few pixels, with the same result).
     for (int x = 4; x < width - 4; x += 4) {
-      if (x > width - 5) x = width - 5;
       pixels<Edge::kInterior, kPlanes>(r, plane_count, x, half, f, mag_row, ori_row);
     }
     pixels<Edge::kRight, kPlanes>(r, plane_count, width - 4, right_scale, f, mag_row, ori_row);

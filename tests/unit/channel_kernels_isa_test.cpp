@@ -393,6 +393,24 @@ TEST(ChannelKernelsIsa, ConvTriOnNarrowTallAndFlatPlanes) {
     for (Isa isa : var.enter()) EXPECT_TRUE(check_conv_tri(isa, big, 70, tag(isa, "conv_tri", 100, 300, "r70")));
 }
 
+// An empty plane (zero rows or zero columns) is filtered as nothing: no element of the
+// destination, the rows around it or the scratch is touched, by scalar and by every ISA.
+TEST(ChannelKernelsIsa, ConvTriOnEmptyPlanesWritesNothing) {
+  constexpr int kStride = 16, kRows = 3;
+  std::vector<Isa> isas = vector_isas();
+  isas.push_back(Isa::Scalar);
+  for (Isa isa : isas)
+    for (int radius = 1; radius <= 5; radius += 4)
+      for (const Size& s : {Size{0, 4}, Size{8, 0}, Size{0, 0}}) {
+        std::vector<float> src(kStride * kRows, 1.0f), dst(kStride * kRows, kSentinel), scratch(64, kSentinel);
+        // The destination's first row is row 1, so a write to "row -1" lands in row 0.
+        channel_kernels_for(isa).conv_tri(src.data() + kStride, kStride, dst.data() + kStride, kStride, s.w, s.h,
+                                          radius, scratch.data());
+        for (float v : dst) ASSERT_EQ(bits(v), bits(kSentinel)) << tag(isa, "conv_tri", s.w, s.h, "dst");
+        for (float v : scratch) ASSERT_EQ(bits(v), bits(kSentinel)) << tag(isa, "conv_tri", s.w, s.h, "scratch");
+      }
+}
+
 TEST(ChannelKernelsIsa, GradMagOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(3);

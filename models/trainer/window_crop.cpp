@@ -22,6 +22,7 @@ cv::Mat cut_window(const cv::Mat& image, const Box& object, const WindowGeometry
     const int x0 = static_cast<int>(std::lround(cx - 0.5 * c)), y0 = static_cast<int>(std::lround(cy - 0.5 * c));
     const int l = std::max(0, -x0), t = std::max(0, -y0);
     const int r = std::max(0, x0 + c - image.cols), b = std::max(0, y0 + c - image.rows);
+    if (c - l - r <= 0 || c - t - b <= 0) return cv::Mat();  // wholly outside the image
     cv::copyMakeBorder(image(cv::Rect(x0 + l, y0 + t, c - l - r, c - t - b)), out, t, b, l, r, cv::BORDER_REPLICATE);
   } else if (s > kAreaResampleAbove && angle_deg == 0.0) {
     // Integer region around the centre, replicated where it leaves the image, then averaged.
@@ -30,6 +31,7 @@ cv::Mat cut_window(const cv::Mat& image, const Box& object, const WindowGeometry
     const int n = static_cast<int>(std::lround(side));
     const int l = std::max(0, -x0), t = std::max(0, -y0);
     const int r = std::max(0, x0 + n - image.cols), b = std::max(0, y0 + n - image.rows);
+    if (n - l - r <= 0 || n - t - b <= 0) return cv::Mat();  // wholly outside the image
     cv::Mat region;
     if (l || t || r || b) {
       cv::Mat inside = image(cv::Rect(x0 + l, y0 + t, n - l - r, n - t - b));

@@ -18,6 +18,7 @@ namespace ubd::train {
 // pixel at the nearest integer position, as the detector sees a frame at an exact level:
 // bilinear resampling at a fractional offset would blur it, and the LBP channel (computed
 // on unsmoothed grey) and the gradients then differ from the runtime's.
+// An unrotated window wholly outside the image gives an empty Mat (the caller reports it).
 cv::Mat cut_window(const cv::Mat& image, const Box& object, const WindowGeometry& g, double angle_deg = 0.0,
                    bool mirror = false);
 

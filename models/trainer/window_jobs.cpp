@@ -85,6 +85,11 @@ bool compute_window_features(const std::vector<std::string>& images, const std::
       for (std::size_t k = group_start[g]; k < group_start[g + 1]; ++k) {
         const WindowJob& job = jobs[order[k]];
         cv::Mat crop = cut_window(image, job.object, setup.geometry, job.angle_deg, job.mirror);
+        if (crop.empty()) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          failed = true, *error = "training window lies wholly outside image " + images[static_cast<std::size_t>(image_index)];
+          return;
+        }
         float* out = features->data() + (first_row + order[k]) * nf;
         if (!wf.compute(crop, out, &err)) {
           std::lock_guard<std::mutex> lock(error_mutex);

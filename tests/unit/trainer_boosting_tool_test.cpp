@@ -83,9 +83,10 @@ TEST(Boosting, FindsTheInformativeFeaturesAndFitsTheData) {
     // boosting must get close to it on the training data.
     EXPECT_LT(training_error(m, x, y), 0.10);
     EXPECT_LT(stats.first_error, 0.5);
-    if (kind == BoostKind::kDiscrete)
+    if (kind == BoostKind::kDiscrete) {  // braces: EXPECT_* expands to an if/else
       for (const auto& t : m.trees)
         for (float v : t.leaf) EXPECT_FLOAT_EQ(std::abs(v), std::abs(t.leaf[0]));  // +-alpha
+    }
   }
 }
 

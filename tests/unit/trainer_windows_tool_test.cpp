@@ -53,6 +53,17 @@ TEST(TrainingWindows, PositiveCutPixelForPixel) {
   EXPECT_GT(cv::norm(cut_window(img, ub, g, 3.0), expected, cv::NORM_INF), 0.0);
 }
 
+TEST(TrainingWindows, WindowWhollyOutsideTheImageIsEmpty) {
+  // Native scale (pixel for pixel) and a large box (area resampling), both far off the image:
+  // an empty crop the feature jobs report as an error, instead of an OpenCV exception.
+  const WindowGeometry g;
+  const cv::Mat img = noise_image(96, 160, 5);
+  EXPECT_TRUE(cut_window(img, Box{500.0f, 20.0f, 40.0f, 40.0f}, g).empty());
+  EXPECT_TRUE(cut_window(img, Box{-900.0f, -900.0f, 200.0f, 200.0f}, g).empty());
+  // Partly outside is still cut (replicated borders).
+  EXPECT_EQ(cut_window(img, Box{80.0f, 20.0f, 40.0f, 40.0f}, g).cols, g.crop());
+}
+
 TEST(TrainingWindows, NestedPartSquaresAreWrongButInside) {
   const Box ub = inria_upper_body(96, 160);
   const std::vector<Box> parts = nested_part_squares(ub);

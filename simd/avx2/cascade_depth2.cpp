@@ -1,93 +1,207 @@
-// AVX2 depth-2 soft cascade: 8 horizontally adjacent windows per pass, one per lane.
-// With col_step == 1 (stride == shrink, the usual case) a node's feature for the 8 windows is
-// one unaligned load; otherwise a gather. Rejected lanes keep their score; the pass ends when
-// every lane is rejected or all trees are done. Same additions per window as the scalar twin.
+// AVX2 depth-2 soft cascade, breadth-first over batches of windows (simd/cascade_batch.h):
+// the first trees run on 8 adjacent windows per vector (one unaligned load per node when
+// col_step == 1, else a gather), the later trees on 8 listed survivors per vector (gathers),
+// the list compacted with a permutation per vector. Same additions per window as the scalar twin.
 #include <immintrin.h>
 
+#include "simd/cascade_batch.h"
 #include "simd/cascade_kernels.h"
 
 namespace ubd::avx2 {
 namespace {
 
 constexpr int kLanes = 8;
+using List = cascade_batch::SurvivorList<kLanes>;
 
-template <bool kContiguous>
-inline __m256 load_feature(const float* p, __m256i lane_offsets) {
-  if (kContiguous) return _mm256_loadu_ps(p);
-  return _mm256_i32gather_ps(p, lane_offsets, 4);
+// For each 8-bit mask of live lanes, their lane numbers packed to the front, one per byte.
+struct CompressTable {
+  std::uint64_t lanes[256];
+};
+constexpr CompressTable make_compress_table() {
+  CompressTable table{};
+  for (int mask = 0; mask < 256; ++mask) {
+    int packed = 0;
+    for (int lane = 0; lane < kLanes; ++lane)
+      if (mask & (1 << lane)) table.lanes[mask] |= static_cast<std::uint64_t>(lane) << (8 * packed++);
+  }
+  return table;
+}
+constexpr CompressTable kCompress = make_compress_table();
+
+// Stores the live lanes of (offset, score, index) at list position `at`, in lane order;
+// returns the position after them. Writes a whole register: the list has kLanes of slack.
+inline int append_live(List& list, int at, __m256 alive, __m256i offset, __m256 score, __m256i index) {
+  const int mask = _mm256_movemask_ps(alive);
+  const __m256i order =
+      _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(kCompress.lanes[mask])));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(list.offset + at), _mm256_permutevar8x32_epi32(offset, order));
+  _mm256_storeu_ps(list.score + at, _mm256_permutevar8x32_ps(score, order));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(list.index + at), _mm256_permutevar8x32_epi32(index, order));
+  return at + __builtin_popcount(static_cast<unsigned>(mask));
 }
 
-// Scores 8 windows starting at `window` (lane j = window + j*col_step); returns the mask of
-// survivors, their scores in `scores`. When a single lane is left it finishes on the scalar
-// path (same additions), so one long-lived window does not keep the whole vector busy.
+// The leaf each lane reaches, given its features at the tree's three split nodes.
+inline __m256 leaf_value(const CascadeDepth2Tree& tree, __m256 f0, __m256 f1, __m256 f2) {
+  const __m256 left0 = _mm256_cmp_ps(f0, _mm256_set1_ps(tree.threshold[0]), _CMP_LT_OQ);
+  const __m256 left1 = _mm256_cmp_ps(f1, _mm256_set1_ps(tree.threshold[1]), _CMP_LT_OQ);
+  const __m256 left2 = _mm256_cmp_ps(f2, _mm256_set1_ps(tree.threshold[2]), _CMP_LT_OQ);
+  // blendv picks its second operand where the mask is set.
+  const __m256 under1 = _mm256_blendv_ps(_mm256_set1_ps(tree.leaf[1]), _mm256_set1_ps(tree.leaf[0]), left1);
+  const __m256 under2 = _mm256_blendv_ps(_mm256_set1_ps(tree.leaf[3]), _mm256_set1_ps(tree.leaf[2]), left2);
+  return _mm256_blendv_ps(under2, under1, left0);
+}
+
+// Lanes that pass the stage: !(h <= stage threshold), the scalar loop's test, NaN-exact.
+inline __m256 passes(const CascadeDepth2Tree& tree, __m256 h) {
+  return _mm256_cmp_ps(h, _mm256_set1_ps(tree.stage_threshold), _CMP_NLE_UQ);
+}
+
+inline __m256 gather(const float* base, __m256i offsets) { return _mm256_i32gather_ps(base, offsets, 4); }
+
+// The first `first` trees of 8 windows at grid offsets `offsets` (lanes outside `valid` are
+// dropped; their offsets must still be readable windows), survivors appended to the list.
 template <bool kContiguous>
-inline int eight_windows(const CascadeDepth2Tree* trees, int tree_count, const float* window,
-                         std::ptrdiff_t col_step, __m256i lane_offsets, float* scores) {
+inline void first_trees(const CascadeDepth2Tree* trees, int first, const float* origin, __m256i offsets,
+                        __m256 valid, __m256i index, List& list) {
+  const float* window = origin + _mm256_extract_epi32(offsets, 0);
+  const __m256i lane_offsets = _mm256_sub_epi32(offsets, _mm256_set1_epi32(_mm256_extract_epi32(offsets, 0)));
   __m256 h = _mm256_setzero_ps();
-  __m256 alive = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
-  for (int t = 0; t < tree_count; ++t) {
+  __m256 alive = valid;
+  for (int t = 0; t < first; ++t) {
     const CascadeDepth2Tree& tree = trees[t];
-    const __m256 f0 = load_feature<kContiguous>(window + tree.offset[0], lane_offsets);
-    const __m256 f1 = load_feature<kContiguous>(window + tree.offset[1], lane_offsets);
-    const __m256 f2 = load_feature<kContiguous>(window + tree.offset[2], lane_offsets);
-    const __m256 left0 = _mm256_cmp_ps(f0, _mm256_set1_ps(tree.threshold[0]), _CMP_LT_OQ);
-    const __m256 left1 = _mm256_cmp_ps(f1, _mm256_set1_ps(tree.threshold[1]), _CMP_LT_OQ);
-    const __m256 left2 = _mm256_cmp_ps(f2, _mm256_set1_ps(tree.threshold[2]), _CMP_LT_OQ);
-    // blendv picks its second operand where the mask is set.
-    const __m256 under1 = _mm256_blendv_ps(_mm256_set1_ps(tree.leaf[1]), _mm256_set1_ps(tree.leaf[0]), left1);
-    const __m256 under2 = _mm256_blendv_ps(_mm256_set1_ps(tree.leaf[3]), _mm256_set1_ps(tree.leaf[2]), left2);
-    const __m256 leaf = _mm256_blendv_ps(under2, under1, left0);
-    const __m256 next = _mm256_add_ps(h, leaf);
-    h = _mm256_blendv_ps(h, next, alive);
-    // Continue while !(h <= stage threshold): the scalar loop's exit test, NaN-exact.
-    alive = _mm256_and_ps(alive, _mm256_cmp_ps(next, _mm256_set1_ps(tree.stage_threshold), _CMP_NLE_UQ));
-    const int mask = _mm256_movemask_ps(alive);
-    if (mask == 0) break;
-    if ((mask & (mask - 1)) == 0 && t + 1 < tree_count) {
+    const float* p0 = window + tree.offset[0];
+    const float* p1 = window + tree.offset[1];
+    const float* p2 = window + tree.offset[2];
+    const __m256 f0 = kContiguous ? _mm256_loadu_ps(p0) : gather(p0, lane_offsets);
+    const __m256 f1 = kContiguous ? _mm256_loadu_ps(p1) : gather(p1, lane_offsets);
+    const __m256 f2 = kContiguous ? _mm256_loadu_ps(p2) : gather(p2, lane_offsets);
+    h = _mm256_add_ps(h, leaf_value(tree, f0, f1, f2));
+    alive = _mm256_and_ps(alive, passes(tree, h));
+  }
+  list.count = append_live(list, list.count, alive, offsets, h, index);
+}
+
+// First trees of windows (r, c0 .. c0+len-1): whole vectors of adjacent windows, then one
+// gathered vector for the rest of the segment (its missing lanes read window c0+... again).
+template <bool kContiguous>
+void first_segment(const CascadeDepth2Tree* trees, int first, const CascadeGrid& grid, int r, int c0, int len,
+                   List& list) {
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i lane_steps = _mm256_mullo_epi32(lane, _mm256_set1_epi32(static_cast<int>(grid.col_step)));
+  const __m256 all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+  const int row_offset = static_cast<int>(r * grid.row_step);
+  const int row_index = r * grid.cols;
+  int c = c0;
+  for (; c + kLanes <= c0 + len; c += kLanes) {
+    const __m256i offsets =
+        _mm256_add_epi32(_mm256_set1_epi32(row_offset + static_cast<int>(c * grid.col_step)), lane_steps);
+    first_trees<kContiguous>(trees, first, grid.origin, offsets, all, _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane),
+                             list);
+  }
+  if (c == c0 + len) return;
+  const __m256i in_segment = _mm256_cmpgt_epi32(_mm256_set1_epi32(c0 + len - c), lane);
+  const __m256i offsets = _mm256_add_epi32(_mm256_set1_epi32(row_offset + static_cast<int>(c * grid.col_step)),
+                                           _mm256_and_si256(lane_steps, in_segment));
+  first_trees<false>(trees, first, grid.origin, offsets, _mm256_castsi256_ps(in_segment),
+                     _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane), list);
+}
+
+// Trees first .. last-1 over the list, one tree at a time, compacting in place (the
+// write position never passes the read position).
+void later_trees(const CascadeDepth2Tree* trees, int first, int last, const float* origin, List& list) {
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int t = first; t < last && list.count > 0; ++t) {
+    const CascadeDepth2Tree& tree = trees[t];
+    const float* p0 = origin + tree.offset[0];
+    const float* p1 = origin + tree.offset[1];
+    const float* p2 = origin + tree.offset[2];
+    int kept = 0;
+    for (int i = 0; i < list.count; i += kLanes) {
+      const __m256i valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(list.count - i), lane);
+      // Lanes past the end read window 0 (always readable) and are dropped.
+      const __m256i offsets =
+          _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(list.offset + i)), valid);
+      const __m256 leaf = leaf_value(tree, gather(p0, offsets), gather(p1, offsets), gather(p2, offsets));
+      const __m256 h = _mm256_add_ps(_mm256_loadu_ps(list.score + i), leaf);
+      const __m256 alive = _mm256_and_ps(_mm256_castsi256_ps(valid), passes(tree, h));
+      kept = append_live(list, kept, alive, offsets, h,
+                         _mm256_loadu_si256(reinterpret_cast<const __m256i*>(list.index + i)));
+    }
+    list.count = kept;
+  }
+}
+
+// Trees first .. tree_count-1 of 8 adjacent windows (lane j = window + j*col_step) whose
+// live lanes `mask` have running scores `scores`; returns the survivors' mask, their scores
+// in `scores`. Dead lanes keep their score. A single live lane finishes on the scalar path,
+// so one long-lived window does not keep the whole vector busy.
+template <bool kContiguous>
+int last_trees(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window,
+               std::ptrdiff_t col_step, int mask, float* scores) {
+  const __m256i lane_offsets = _mm256_mullo_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+                                                  _mm256_set1_epi32(static_cast<int>(col_step)));
+  const __m256i lane_bits = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  __m256 alive = _mm256_castsi256_ps(
+      _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(mask), lane_bits), lane_bits));
+  __m256 h = _mm256_loadu_ps(scores);
+  for (int t = first; t < tree_count; ++t) {
+    if ((mask & (mask - 1)) == 0) {
       _mm256_storeu_ps(scores, h);
       const int lane = __builtin_ctz(static_cast<unsigned>(mask));
-      const bool passed = scalar::cascade_depth2_resume(trees, t + 1, tree_count, window + lane * col_step,
+      const bool passed = scalar::cascade_depth2_resume(trees, t, tree_count, window + lane * col_step,
                                                         scores[lane], &scores[lane]);
       return passed ? mask : 0;
     }
+    const CascadeDepth2Tree& tree = trees[t];
+    const float* p0 = window + tree.offset[0];
+    const float* p1 = window + tree.offset[1];
+    const float* p2 = window + tree.offset[2];
+    const __m256 f0 = kContiguous ? _mm256_loadu_ps(p0) : gather(p0, lane_offsets);
+    const __m256 f1 = kContiguous ? _mm256_loadu_ps(p1) : gather(p1, lane_offsets);
+    const __m256 f2 = kContiguous ? _mm256_loadu_ps(p2) : gather(p2, lane_offsets);
+    const __m256 next = _mm256_add_ps(h, leaf_value(tree, f0, f1, f2));
+    h = _mm256_blendv_ps(h, next, alive);
+    alive = _mm256_and_ps(alive, passes(tree, next));
+    mask = _mm256_movemask_ps(alive);
+    if (mask == 0) return 0;
   }
   _mm256_storeu_ps(scores, h);
-  return _mm256_movemask_ps(alive);
+  return mask;
 }
 
 template <bool kContiguous>
 int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  const __m256i lane_offsets = _mm256_mullo_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
-                                                  _mm256_set1_epi32(static_cast<int>(grid.col_step)));
-  int found = 0;
-  float scores[kLanes];
-  for (int r = 0; r < grid.rows; ++r) {
-    const float* row = grid.origin + r * grid.row_step;
-    int c = 0;
-    for (; c + kLanes <= grid.cols; c += kLanes) {
-      const int mask =
-          eight_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, grid.col_step, lane_offsets, scores);
-      if (mask == 0) continue;
+  const int first = tree_count < cascade_batch::kFirstTrees ? tree_count : cascade_batch::kFirstTrees;
+  const int listed = tree_count < cascade_batch::kListTrees ? tree_count : cascade_batch::kListTrees;
+  List list;
+  auto finish = [&](List& l, int found) {
+    later_trees(trees, first, listed, grid.origin, l);
+    cascade_batch::for_each_run<kLanes>(l, grid.cols, [&](int r, int start, int mask, float* scores) {
+      const float* window = grid.origin + r * grid.row_step + start * grid.col_step;
+      if (grid.cols < kLanes) {
+        mask = scalar::cascade_depth2_resume(trees, listed, tree_count, window, scores[0], &scores[0]) ? 1 : 0;
+      } else if (listed < tree_count) {
+        mask = last_trees<kContiguous>(trees, listed, tree_count, window, grid.col_step, mask, scores);
+      }
       for (int j = 0; j < kLanes; ++j) {
         if (!(mask & (1 << j))) continue;
-        if (found < capacity) hits[found] = CascadeHit{r, c + j, scores[j]};
+        if (found < capacity) hits[found] = CascadeHit{r, start + j, scores[j]};
         ++found;
       }
-    }
-    for (; c < grid.cols; ++c) {
-      float h;
-      if (!scalar::cascade_depth2_window(trees, tree_count, row + c * grid.col_step, &h)) continue;
-      if (found < capacity) hits[found] = CascadeHit{r, c, h};
-      ++found;
-    }
-  }
-  return found;
+    });
+    return found;
+  };
+  return cascade_batch::scan(
+      grid, list,
+      [&](List& l, int r, int c0, int len) { first_segment<kContiguous>(trees, first, grid, r, c0, len, l); },
+      finish);
 }
 
 }  // namespace
 
 int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
                    int capacity) {
+  if (!cascade_batch::fits_lanes(grid)) return scalar::cascade_depth2(trees, tree_count, grid, hits, capacity);
   if (grid.col_step == 1) return scan<true>(trees, tree_count, grid, hits, capacity);
   return scan<false>(trees, tree_count, grid, hits, capacity);
 }

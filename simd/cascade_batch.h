@@ -1,0 +1,106 @@
+// The schedule the vector depth-2 kernels share (DESIGN.md section 4, tests in
+// tests/unit/cascade_kernels_test.cpp).
+//
+// Nearly every window dies within the first few trees (AcfInria on peds30: 80% at tree 3,
+// 99.8% by tree 32), so one vector of adjacent windows kept until its last lane dies runs
+// mostly empty. Instead the kernels work breadth-first on a batch of windows:
+//   1. "first trees": every window of a row segment runs the first few trees, adjacent
+//      windows one per lane (contiguous loads), without branching on the outcome;
+//   2. the windows still alive are appended, in row-major order, to a survivor list
+//      (window offset, running score, window index);
+//   3. "list trees": one tree at a time over the whole list, lanes full (gathers), the
+//      list compacted after each tree, up to tree kListTrees;
+//   4. "last trees": the few windows still alive (hits among them) in vectors of adjacent
+//      windows again, each vector until its lanes die; a single live lane goes on alone on
+//      the scalar path (same additions).
+// Every window still gets the scalar twin's additions in the same order and stops at the
+// same tree; the list stays in row-major order, so survivors come out as the scalar ones do.
+#pragma once
+
+#include <cstdint>
+
+#include "simd/cascade_kernels.h"
+
+namespace ubd::cascade_batch {
+
+// Windows one batch holds: small enough for the stack, large enough that the later-tree
+// passes rarely run a part-empty vector.
+constexpr int kCapacity = 512;
+// Trees every window runs before the first compaction.
+constexpr int kFirstTrees = 5;
+// Tree from which the (few, spatially clustered) windows still alive go back to vectors of
+// adjacent windows, where a node costs one contiguous load instead of a gather.
+constexpr int kListTrees = 16;
+
+// Survivors of one batch, row-major. `Slack` extra entries let a vector store the whole
+// register at the list end.
+template <int Slack>
+struct SurvivorList {
+  alignas(64) std::int32_t offset[kCapacity + Slack] = {};  // window origin - grid origin, in floats
+  alignas(64) float score[kCapacity + Slack];
+  alignas(64) std::int32_t index[kCapacity + Slack];  // r * cols + c
+  int count = 0;
+};
+
+// The list holds window offsets and indices as int32 (vector lanes); grids too large for that
+// (far beyond any frame the engine accepts) go to the scalar reference instead.
+inline bool fits_lanes(const CascadeGrid& grid) {
+  constexpr long long kMax = 0x7fffffffLL;
+  if (grid.rows <= 0 || grid.cols <= 0) return true;
+  if (grid.row_step < 0 || grid.col_step < 0) return false;
+  const long long last = static_cast<long long>(grid.rows - 1) * grid.row_step +
+                         static_cast<long long>(grid.cols - 1) * grid.col_step;
+  return last <= kMax && static_cast<long long>(grid.rows) * grid.cols <= kMax;
+}
+
+// Drives a kernel over the grid in row-major order: `first(list, r, c0, len)` appends the
+// survivors of the first trees of windows (r, c0 .. c0+len-1) to `list`; when the list is
+// full (and at the end) `finish(list, found)` runs the rest of the trees over it and writes
+// its survivors from hit number `found` on, returning the new count. Returns the number of
+// surviving windows.
+template <int Slack, class First, class Finish>
+int scan(const CascadeGrid& grid, SurvivorList<Slack>& list, First first, Finish finish) {
+  int found = 0;
+  list.count = 0;
+  for (int r = 0; r < grid.rows; ++r) {
+    for (int c0 = 0; c0 < grid.cols; c0 += kCapacity) {
+      const int len = grid.cols - c0 < kCapacity ? grid.cols - c0 : kCapacity;
+      if (list.count + len > kCapacity) {
+        found = finish(list, found);
+        list.count = 0;
+      }
+      first(list, r, c0, len);
+    }
+  }
+  return finish(list, found);
+}
+
+// Splits the list into runs of windows of one row that fit in `lanes` adjacent windows
+// starting at `start` (the first listed window, moved left so the run stays inside the row):
+// `run(r, start, lane_mask, scores)` gets the listed windows' lanes and running scores.
+// Grids narrower than `lanes` get runs of one window each and start = that window.
+template <int Lanes, int Slack, class Run>
+void for_each_run(const SurvivorList<Slack>& list, int cols, Run run) {
+  int i = 0;
+  while (i < list.count) {
+    const int r = list.index[i] / cols;
+    const int c = list.index[i] % cols;
+    float scores[Lanes] = {};
+    if (cols < Lanes) {
+      scores[0] = list.score[i++];
+      run(r, c, 1, scores);
+      continue;
+    }
+    const int start = c < cols - Lanes ? c : cols - Lanes;
+    const int first_index = r * cols + start;
+    int mask = 0;
+    for (; i < list.count && list.index[i] < first_index + Lanes; ++i) {
+      const int lane = list.index[i] - first_index;
+      scores[lane] = list.score[i];
+      mask |= 1 << lane;
+    }
+    run(r, start, mask, scores);
+  }
+}
+
+}  // namespace ubd::cascade_batch

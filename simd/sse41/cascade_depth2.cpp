@@ -1,86 +1,212 @@
-// SSE4.1 depth-2 soft cascade: 4 horizontally adjacent windows per pass, one per lane
-// (see avx2/cascade_depth2.cpp). Without a gather instruction, strided windows
-// (col_step != 1) are loaded lane by lane.
+// SSE4.1 depth-2 soft cascade, breadth-first over batches of windows (simd/cascade_batch.h,
+// the same schedule as avx2/cascade_depth2.cpp with 4 lanes). Without a gather instruction,
+// listed windows and strided windows (col_step != 1) are loaded lane by lane; the list is
+// compacted with a byte shuffle per vector. Same additions per window as the scalar twin.
 #include <smmintrin.h>
 
+#include "simd/cascade_batch.h"
 #include "simd/cascade_kernels.h"
 
 namespace ubd::sse41 {
 namespace {
 
 constexpr int kLanes = 4;
+using List = cascade_batch::SurvivorList<kLanes>;
 
-template <bool kContiguous>
-inline __m128 load_feature(const float* p, std::ptrdiff_t step) {
-  if (kContiguous) return _mm_loadu_ps(p);
-  return _mm_setr_ps(p[0], p[step], p[2 * step], p[3 * step]);
+// For each 4-bit mask of live lanes, the pshufb control that packs their 32-bit lanes to the
+// front (the rest repeat lane 0, so every lane of a stored offset vector is still a window).
+struct CompressTable {
+  alignas(16) std::uint8_t bytes[16][16];
+};
+constexpr CompressTable make_compress_table() {
+  CompressTable table{};
+  for (int mask = 0; mask < 16; ++mask) {
+    int packed = 0;
+    for (int lane = 0; lane < kLanes; ++lane) {
+      if (!(mask & (1 << lane))) continue;
+      for (int b = 0; b < 4; ++b) table.bytes[mask][4 * packed + b] = static_cast<std::uint8_t>(4 * lane + b);
+      ++packed;
+    }
+    for (; packed < kLanes; ++packed)
+      for (int b = 0; b < 4; ++b) table.bytes[mask][4 * packed + b] = static_cast<std::uint8_t>(b);
+  }
+  return table;
+}
+constexpr CompressTable kCompress = make_compress_table();
+
+// Stores the live lanes of (offset, score, index) at list position `at`, in lane order;
+// returns the position after them. Writes a whole register: the list has kLanes of slack.
+inline int append_live(List& list, int at, __m128 alive, __m128i offset, __m128 score, __m128i index) {
+  const int mask = _mm_movemask_ps(alive);
+  const __m128i order = _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.bytes[mask]));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(list.offset + at), _mm_shuffle_epi8(offset, order));
+  _mm_storeu_ps(list.score + at, _mm_castsi128_ps(_mm_shuffle_epi8(_mm_castps_si128(score), order)));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(list.index + at), _mm_shuffle_epi8(index, order));
+  return at + __builtin_popcount(static_cast<unsigned>(mask));
 }
 
-// Lane j = window + j*step; survivors' mask returned, scores in `scores`. A single lane left
-// finishes on the scalar path (same additions).
+// The leaf each lane reaches, given its features at the tree's three split nodes.
+inline __m128 leaf_value(const CascadeDepth2Tree& tree, __m128 f0, __m128 f1, __m128 f2) {
+  const __m128 left0 = _mm_cmplt_ps(f0, _mm_set1_ps(tree.threshold[0]));
+  const __m128 left1 = _mm_cmplt_ps(f1, _mm_set1_ps(tree.threshold[1]));
+  const __m128 left2 = _mm_cmplt_ps(f2, _mm_set1_ps(tree.threshold[2]));
+  const __m128 under1 = _mm_blendv_ps(_mm_set1_ps(tree.leaf[1]), _mm_set1_ps(tree.leaf[0]), left1);
+  const __m128 under2 = _mm_blendv_ps(_mm_set1_ps(tree.leaf[3]), _mm_set1_ps(tree.leaf[2]), left2);
+  return _mm_blendv_ps(under2, under1, left0);
+}
+
+// Lanes that pass the stage: !(h <= stage threshold), the scalar loop's test, NaN-exact.
+inline __m128 passes(const CascadeDepth2Tree& tree, __m128 h) {
+  return _mm_cmpnle_ps(h, _mm_set1_ps(tree.stage_threshold));
+}
+
+inline __m128 load_lanes(const float* base, const std::int32_t* offsets) {
+  return _mm_setr_ps(base[offsets[0]], base[offsets[1]], base[offsets[2]], base[offsets[3]]);
+}
+
+// The first `first` trees of 4 windows at grid offsets `offsets` (lanes outside `valid` are
+// dropped; their offsets must still be readable windows), survivors appended to the list.
 template <bool kContiguous>
-inline int four_windows(const CascadeDepth2Tree* trees, int tree_count, const float* window, std::ptrdiff_t step,
-                        float* scores) {
+inline void first_trees(const CascadeDepth2Tree* trees, int first, const float* origin, const std::int32_t* offsets,
+                        __m128 valid, __m128i index, List& list) {
+  const float* window = origin + offsets[0];
+  const std::int32_t lane_offsets[kLanes] = {0, offsets[1] - offsets[0], offsets[2] - offsets[0],
+                                             offsets[3] - offsets[0]};
   __m128 h = _mm_setzero_ps();
-  __m128 alive = _mm_castsi128_ps(_mm_set1_epi32(-1));
-  for (int t = 0; t < tree_count; ++t) {
+  __m128 alive = valid;
+  for (int t = 0; t < first; ++t) {
     const CascadeDepth2Tree& tree = trees[t];
-    const __m128 f0 = load_feature<kContiguous>(window + tree.offset[0], step);
-    const __m128 f1 = load_feature<kContiguous>(window + tree.offset[1], step);
-    const __m128 f2 = load_feature<kContiguous>(window + tree.offset[2], step);
-    const __m128 left0 = _mm_cmplt_ps(f0, _mm_set1_ps(tree.threshold[0]));
-    const __m128 left1 = _mm_cmplt_ps(f1, _mm_set1_ps(tree.threshold[1]));
-    const __m128 left2 = _mm_cmplt_ps(f2, _mm_set1_ps(tree.threshold[2]));
-    const __m128 under1 = _mm_blendv_ps(_mm_set1_ps(tree.leaf[1]), _mm_set1_ps(tree.leaf[0]), left1);
-    const __m128 under2 = _mm_blendv_ps(_mm_set1_ps(tree.leaf[3]), _mm_set1_ps(tree.leaf[2]), left2);
-    const __m128 leaf = _mm_blendv_ps(under2, under1, left0);
-    const __m128 next = _mm_add_ps(h, leaf);
-    h = _mm_blendv_ps(h, next, alive);
-    alive = _mm_and_ps(alive, _mm_cmpnle_ps(next, _mm_set1_ps(tree.stage_threshold)));
-    const int mask = _mm_movemask_ps(alive);
-    if (mask == 0) break;
-    if ((mask & (mask - 1)) == 0 && t + 1 < tree_count) {
+    const float* p0 = window + tree.offset[0];
+    const float* p1 = window + tree.offset[1];
+    const float* p2 = window + tree.offset[2];
+    const __m128 f0 = kContiguous ? _mm_loadu_ps(p0) : load_lanes(p0, lane_offsets);
+    const __m128 f1 = kContiguous ? _mm_loadu_ps(p1) : load_lanes(p1, lane_offsets);
+    const __m128 f2 = kContiguous ? _mm_loadu_ps(p2) : load_lanes(p2, lane_offsets);
+    h = _mm_add_ps(h, leaf_value(tree, f0, f1, f2));
+    alive = _mm_and_ps(alive, passes(tree, h));
+  }
+  list.count =
+      append_live(list, list.count, alive, _mm_loadu_si128(reinterpret_cast<const __m128i*>(offsets)), h, index);
+}
+
+// First trees of windows (r, c0 .. c0+len-1): whole vectors of adjacent windows, then one
+// lane-by-lane vector for the rest of the segment (its missing lanes repeat its first window).
+template <bool kContiguous>
+void first_segment(const CascadeDepth2Tree* trees, int first, const CascadeGrid& grid, int r, int c0, int len,
+                   List& list) {
+  const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
+  const __m128 all = _mm_castsi128_ps(_mm_set1_epi32(-1));
+  const int step = static_cast<int>(grid.col_step);
+  const int row_offset = static_cast<int>(r * grid.row_step);
+  const int row_index = r * grid.cols;
+  int c = c0;
+  for (; c + kLanes <= c0 + len; c += kLanes) {
+    const int o = row_offset + c * step;
+    const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
+    first_trees<kContiguous>(trees, first, grid.origin, offsets, all, _mm_add_epi32(_mm_set1_epi32(row_index + c), lane),
+                             list);
+  }
+  if (c == c0 + len) return;
+  const int left = c0 + len - c;
+  const int o = row_offset + c * step;
+  const std::int32_t offsets[kLanes] = {o, left > 1 ? o + step : o, left > 2 ? o + 2 * step : o, o};
+  first_trees<false>(trees, first, grid.origin, offsets, _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(left), lane)),
+                     _mm_add_epi32(_mm_set1_epi32(row_index + c), lane), list);
+}
+
+// Trees first .. last-1 over the list, one tree at a time, compacting in place (the write
+// position never passes the read position). Entries past the end still hold window offsets
+// (every store writes offsets of real windows), so a part-full vector reads nothing stray.
+void list_trees(const CascadeDepth2Tree* trees, int first, int last, const float* origin, List& list) {
+  const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
+  for (int t = first; t < last && list.count > 0; ++t) {
+    const CascadeDepth2Tree& tree = trees[t];
+    const float* p0 = origin + tree.offset[0];
+    const float* p1 = origin + tree.offset[1];
+    const float* p2 = origin + tree.offset[2];
+    int kept = 0;
+    for (int i = 0; i < list.count; i += kLanes) {
+      const std::int32_t* offsets = list.offset + i;
+      const __m128i offset_vector = _mm_loadu_si128(reinterpret_cast<const __m128i*>(offsets));
+      const __m128 leaf = leaf_value(tree, load_lanes(p0, offsets), load_lanes(p1, offsets), load_lanes(p2, offsets));
+      const __m128 h = _mm_add_ps(_mm_loadu_ps(list.score + i), leaf);
+      const __m128 valid = _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(list.count - i), lane));
+      kept = append_live(list, kept, _mm_and_ps(valid, passes(tree, h)), offset_vector, h,
+                         _mm_loadu_si128(reinterpret_cast<const __m128i*>(list.index + i)));
+    }
+    list.count = kept;
+  }
+}
+
+// Trees first .. tree_count-1 of 4 adjacent windows (lane j = window + j*step) whose live
+// lanes `mask` have running scores `scores`; returns the survivors' mask, their scores in
+// `scores`. Dead lanes keep their score. A single live lane finishes on the scalar path.
+template <bool kContiguous>
+int last_trees(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window, std::ptrdiff_t step,
+               int mask, float* scores) {
+  const std::int32_t s = static_cast<std::int32_t>(step);
+  const std::int32_t lane_offsets[kLanes] = {0, s, 2 * s, 3 * s};
+  const __m128i lane_bits = _mm_setr_epi32(1, 2, 4, 8);
+  __m128 alive = _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(mask), lane_bits), lane_bits));
+  __m128 h = _mm_loadu_ps(scores);
+  for (int t = first; t < tree_count; ++t) {
+    if ((mask & (mask - 1)) == 0) {
       _mm_storeu_ps(scores, h);
       const int lane = __builtin_ctz(static_cast<unsigned>(mask));
       const bool passed =
-          scalar::cascade_depth2_resume(trees, t + 1, tree_count, window + lane * step, scores[lane], &scores[lane]);
+          scalar::cascade_depth2_resume(trees, t, tree_count, window + lane * step, scores[lane], &scores[lane]);
       return passed ? mask : 0;
     }
+    const CascadeDepth2Tree& tree = trees[t];
+    const float* p0 = window + tree.offset[0];
+    const float* p1 = window + tree.offset[1];
+    const float* p2 = window + tree.offset[2];
+    const __m128 f0 = kContiguous ? _mm_loadu_ps(p0) : load_lanes(p0, lane_offsets);
+    const __m128 f1 = kContiguous ? _mm_loadu_ps(p1) : load_lanes(p1, lane_offsets);
+    const __m128 f2 = kContiguous ? _mm_loadu_ps(p2) : load_lanes(p2, lane_offsets);
+    const __m128 next = _mm_add_ps(h, leaf_value(tree, f0, f1, f2));
+    h = _mm_blendv_ps(h, next, alive);
+    alive = _mm_and_ps(alive, passes(tree, next));
+    mask = _mm_movemask_ps(alive);
+    if (mask == 0) return 0;
   }
   _mm_storeu_ps(scores, h);
-  return _mm_movemask_ps(alive);
+  return mask;
 }
 
 template <bool kContiguous>
 int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  int found = 0;
-  float scores[kLanes];
-  for (int r = 0; r < grid.rows; ++r) {
-    const float* row = grid.origin + r * grid.row_step;
-    int c = 0;
-    for (; c + kLanes <= grid.cols; c += kLanes) {
-      const int mask = four_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, grid.col_step, scores);
-      if (mask == 0) continue;
+  const int first = tree_count < cascade_batch::kFirstTrees ? tree_count : cascade_batch::kFirstTrees;
+  const int listed = tree_count < cascade_batch::kListTrees ? tree_count : cascade_batch::kListTrees;
+  List list;
+  auto finish = [&](List& l, int found) {
+    list_trees(trees, first, listed, grid.origin, l);
+    cascade_batch::for_each_run<kLanes>(l, grid.cols, [&](int r, int start, int mask, float* scores) {
+      const float* window = grid.origin + r * grid.row_step + start * grid.col_step;
+      if (grid.cols < kLanes) {
+        mask = scalar::cascade_depth2_resume(trees, listed, tree_count, window, scores[0], &scores[0]) ? 1 : 0;
+      } else if (listed < tree_count) {
+        mask = last_trees<kContiguous>(trees, listed, tree_count, window, grid.col_step, mask, scores);
+      }
       for (int j = 0; j < kLanes; ++j) {
         if (!(mask & (1 << j))) continue;
-        if (found < capacity) hits[found] = CascadeHit{r, c + j, scores[j]};
+        if (found < capacity) hits[found] = CascadeHit{r, start + j, scores[j]};
         ++found;
       }
-    }
-    for (; c < grid.cols; ++c) {
-      float h;
-      if (!scalar::cascade_depth2_window(trees, tree_count, row + c * grid.col_step, &h)) continue;
-      if (found < capacity) hits[found] = CascadeHit{r, c, h};
-      ++found;
-    }
-  }
-  return found;
+    });
+    return found;
+  };
+  return cascade_batch::scan(
+      grid, list,
+      [&](List& l, int r, int c0, int len) { first_segment<kContiguous>(trees, first, grid, r, c0, len, l); },
+      finish);
 }
 
 }  // namespace
 
 int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
                    int capacity) {
+  if (!cascade_batch::fits_lanes(grid)) return scalar::cascade_depth2(trees, tree_count, grid, hits, capacity);
   if (grid.col_step == 1) return scan<true>(trees, tree_count, grid, hits, capacity);
   return scan<false>(trees, tree_count, grid, hits, capacity);
 }

@@ -108,7 +108,7 @@ void first_segment(const CascadeDepth2Tree* trees, int first, const CascadeGrid&
 
 // Trees first .. last-1 over the list, one tree at a time, compacting in place (the
 // write position never passes the read position).
-void later_trees(const CascadeDepth2Tree* trees, int first, int last, const float* origin, List& list) {
+void list_trees(const CascadeDepth2Tree* trees, int first, int last, const float* origin, List& list) {
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (int t = first; t < last && list.count > 0; ++t) {
     const CascadeDepth2Tree& tree = trees[t];
@@ -175,7 +175,7 @@ int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid
   const int listed = tree_count < cascade_batch::kListTrees ? tree_count : cascade_batch::kListTrees;
   List list;
   auto finish = [&](List& l, int found) {
-    later_trees(trees, first, listed, grid.origin, l);
+    list_trees(trees, first, listed, grid.origin, l);
     cascade_batch::for_each_run<kLanes>(l, grid.cols, [&](int r, int start, int mask, float* scores) {
       const float* window = grid.origin + r * grid.row_step + start * grid.col_step;
       if (grid.cols < kLanes) {

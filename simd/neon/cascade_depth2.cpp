@@ -1,15 +1,20 @@
-// NEON depth-2 soft cascade (aarch64 and ARMv7): 4 horizontally adjacent windows per pass,
-// one per lane (see avx2/cascade_depth2.cpp). Strided windows are loaded lane by lane.
+// NEON depth-2 soft cascade (aarch64 and ARMv7), breadth-first over batches of windows
+// (simd/cascade_batch.h, the same schedule as avx2/cascade_depth2.cpp with 4 lanes). Listed
+// and strided windows are loaded lane by lane; ARMv7 has neither movemask nor a 128-bit
+// table lookup, so the list is compacted by branch-free scalar stores. Same additions per
+// window as the scalar twin.
 #include <arm_neon.h>
 
+#include "simd/cascade_batch.h"
 #include "simd/cascade_kernels.h"
 
 namespace ubd::neon {
 namespace {
 
 constexpr int kLanes = 4;
+using List = cascade_batch::SurvivorList<kLanes>;
 
-// Bit j set when lane j is all ones (lanes are all ones or all zeros); ARMv7 has no movemask.
+// Bit j set when lane j is all ones (lanes are all ones or all zeros).
 inline int lane_mask(uint32x4_t m) {
   static const std::uint32_t kBits[4] = {1u, 2u, 4u, 8u};
   const uint32x4_t bits = vandq_u32(m, vld1q_u32(kBits));
@@ -17,81 +22,191 @@ inline int lane_mask(uint32x4_t m) {
   return static_cast<int>(vget_lane_u32(folded, 0) | vget_lane_u32(folded, 1));
 }
 
-template <bool kContiguous>
-inline float32x4_t load_feature(const float* p, std::ptrdiff_t step) {
-  if (kContiguous) return vld1q_f32(p);
-  float32x4_t v = vdupq_n_f32(p[0]);
-  v = vsetq_lane_f32(p[step], v, 1);
-  v = vsetq_lane_f32(p[2 * step], v, 2);
-  return vsetq_lane_f32(p[3 * step], v, 3);
+// Stores the live lanes of (offset, score, index) at list position `at`, in lane order;
+// returns the position after them. Every lane is written (a dead one is overwritten by the
+// next), so only live offsets, all of real windows, end up in the list.
+inline int append_live(List& list, int at, int mask, const std::int32_t* offsets, float32x4_t score,
+                       int32x4_t index) {
+  float scores[kLanes];
+  std::int32_t indices[kLanes];
+  vst1q_f32(scores, score);
+  vst1q_s32(indices, index);
+  for (int j = 0; j < kLanes; ++j) {
+    list.offset[at] = offsets[j];
+    list.score[at] = scores[j];
+    list.index[at] = indices[j];
+    at += (mask >> j) & 1;
+  }
+  return at;
 }
 
-// Lane j = window + j*step. Returns the survivors as a bit mask, their scores in `scores`.
-// A single lane left finishes on the scalar path (same additions).
+// The leaf each lane reaches, given its features at the tree's three split nodes.
+inline float32x4_t leaf_value(const CascadeDepth2Tree& tree, float32x4_t f0, float32x4_t f1, float32x4_t f2) {
+  const uint32x4_t left0 = vcltq_f32(f0, vdupq_n_f32(tree.threshold[0]));
+  const uint32x4_t left1 = vcltq_f32(f1, vdupq_n_f32(tree.threshold[1]));
+  const uint32x4_t left2 = vcltq_f32(f2, vdupq_n_f32(tree.threshold[2]));
+  const float32x4_t under1 = vbslq_f32(left1, vdupq_n_f32(tree.leaf[0]), vdupq_n_f32(tree.leaf[1]));
+  const float32x4_t under2 = vbslq_f32(left2, vdupq_n_f32(tree.leaf[2]), vdupq_n_f32(tree.leaf[3]));
+  return vbslq_f32(left0, under1, under2);
+}
+
+// Lanes that pass the stage: !(h <= stage threshold), the scalar loop's test, NaN-exact.
+inline uint32x4_t passes(const CascadeDepth2Tree& tree, float32x4_t h) {
+  return vmvnq_u32(vcleq_f32(h, vdupq_n_f32(tree.stage_threshold)));
+}
+
+inline float32x4_t load_lanes(const float* base, const std::int32_t* offsets) {
+  float32x4_t v = vdupq_n_f32(base[offsets[0]]);
+  v = vsetq_lane_f32(base[offsets[1]], v, 1);
+  v = vsetq_lane_f32(base[offsets[2]], v, 2);
+  return vsetq_lane_f32(base[offsets[3]], v, 3);
+}
+
+inline int32x4_t lane_numbers_from(int first) {
+  static const std::int32_t kLane[4] = {0, 1, 2, 3};
+  return vaddq_s32(vdupq_n_s32(first), vld1q_s32(kLane));
+}
+
+// The first `first` trees of 4 windows at grid offsets `offsets`, of which the first `valid`
+// count (the others must still be readable windows), survivors appended to the list.
 template <bool kContiguous>
-inline int four_windows(const CascadeDepth2Tree* trees, int tree_count, const float* window, std::ptrdiff_t step,
-                        float* scores) {
+inline void first_trees(const CascadeDepth2Tree* trees, int first, const float* origin, const std::int32_t* offsets,
+                        int valid, int first_index, List& list) {
+  const float* window = origin + offsets[0];
+  const std::int32_t lane_offsets[kLanes] = {0, offsets[1] - offsets[0], offsets[2] - offsets[0],
+                                             offsets[3] - offsets[0]};
   float32x4_t h = vdupq_n_f32(0.f);
-  uint32x4_t alive = vdupq_n_u32(0xFFFFFFFFu);
-  for (int t = 0; t < tree_count; ++t) {
+  uint32x4_t alive = vcltq_s32(lane_numbers_from(0), vdupq_n_s32(valid));
+  for (int t = 0; t < first; ++t) {
     const CascadeDepth2Tree& tree = trees[t];
-    const float32x4_t f0 = load_feature<kContiguous>(window + tree.offset[0], step);
-    const float32x4_t f1 = load_feature<kContiguous>(window + tree.offset[1], step);
-    const float32x4_t f2 = load_feature<kContiguous>(window + tree.offset[2], step);
-    const uint32x4_t left0 = vcltq_f32(f0, vdupq_n_f32(tree.threshold[0]));
-    const uint32x4_t left1 = vcltq_f32(f1, vdupq_n_f32(tree.threshold[1]));
-    const uint32x4_t left2 = vcltq_f32(f2, vdupq_n_f32(tree.threshold[2]));
-    const float32x4_t under1 = vbslq_f32(left1, vdupq_n_f32(tree.leaf[0]), vdupq_n_f32(tree.leaf[1]));
-    const float32x4_t under2 = vbslq_f32(left2, vdupq_n_f32(tree.leaf[2]), vdupq_n_f32(tree.leaf[3]));
-    const float32x4_t leaf = vbslq_f32(left0, under1, under2);
-    const float32x4_t next = vaddq_f32(h, leaf);
-    h = vbslq_f32(alive, next, h);
-    // Continue while !(h <= stage threshold), NaN-exact like the scalar exit test.
-    alive = vandq_u32(alive, vmvnq_u32(vcleq_f32(next, vdupq_n_f32(tree.stage_threshold))));
-    const int mask = lane_mask(alive);
-    if (mask == 0) break;
-    if ((mask & (mask - 1)) == 0 && t + 1 < tree_count) {
+    const float* p0 = window + tree.offset[0];
+    const float* p1 = window + tree.offset[1];
+    const float* p2 = window + tree.offset[2];
+    const float32x4_t f0 = kContiguous ? vld1q_f32(p0) : load_lanes(p0, lane_offsets);
+    const float32x4_t f1 = kContiguous ? vld1q_f32(p1) : load_lanes(p1, lane_offsets);
+    const float32x4_t f2 = kContiguous ? vld1q_f32(p2) : load_lanes(p2, lane_offsets);
+    h = vaddq_f32(h, leaf_value(tree, f0, f1, f2));
+    alive = vandq_u32(alive, passes(tree, h));
+  }
+  list.count = append_live(list, list.count, lane_mask(alive), offsets, h, lane_numbers_from(first_index));
+}
+
+// First trees of windows (r, c0 .. c0+len-1): whole vectors of adjacent windows, then one
+// lane-by-lane vector for the rest of the segment (its missing lanes repeat its first window).
+template <bool kContiguous>
+void first_segment(const CascadeDepth2Tree* trees, int first, const CascadeGrid& grid, int r, int c0, int len,
+                   List& list) {
+  const int step = static_cast<int>(grid.col_step);
+  const int row_offset = static_cast<int>(r * grid.row_step);
+  const int row_index = r * grid.cols;
+  int c = c0;
+  for (; c + kLanes <= c0 + len; c += kLanes) {
+    const int o = row_offset + c * step;
+    const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
+    first_trees<kContiguous>(trees, first, grid.origin, offsets, kLanes, row_index + c, list);
+  }
+  if (c == c0 + len) return;
+  const int left = c0 + len - c;
+  const int o = row_offset + c * step;
+  const std::int32_t offsets[kLanes] = {o, left > 1 ? o + step : o, left > 2 ? o + 2 * step : o, o};
+  first_trees<false>(trees, first, grid.origin, offsets, left, row_index + c, list);
+}
+
+// Trees first .. last-1 over the list, one tree at a time, compacting in place (the write
+// position never passes the read position). Entries past the end still hold window offsets
+// (the list starts zeroed and only ever gets real windows), so a part-full vector reads
+// nothing stray.
+void list_trees(const CascadeDepth2Tree* trees, int first, int last, const float* origin, List& list) {
+  for (int t = first; t < last && list.count > 0; ++t) {
+    const CascadeDepth2Tree& tree = trees[t];
+    const float* p0 = origin + tree.offset[0];
+    const float* p1 = origin + tree.offset[1];
+    const float* p2 = origin + tree.offset[2];
+    int kept = 0;
+    for (int i = 0; i < list.count; i += kLanes) {
+      std::int32_t offsets[kLanes];
+      for (int j = 0; j < kLanes; ++j) offsets[j] = list.offset[i + j];
+      const float32x4_t leaf =
+          leaf_value(tree, load_lanes(p0, offsets), load_lanes(p1, offsets), load_lanes(p2, offsets));
+      const float32x4_t h = vaddq_f32(vld1q_f32(list.score + i), leaf);
+      const uint32x4_t valid = vcltq_s32(lane_numbers_from(i), vdupq_n_s32(list.count));
+      kept = append_live(list, kept, lane_mask(vandq_u32(valid, passes(tree, h))), offsets, h,
+                         vld1q_s32(list.index + i));
+    }
+    list.count = kept;
+  }
+}
+
+// Trees first .. tree_count-1 of 4 adjacent windows (lane j = window + j*step) whose live
+// lanes `mask` have running scores `scores`; returns the survivors' mask, their scores in
+// `scores`. Dead lanes keep their score. A single live lane finishes on the scalar path.
+template <bool kContiguous>
+int last_trees(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window, std::ptrdiff_t step,
+               int mask, float* scores) {
+  const std::int32_t s = static_cast<std::int32_t>(step);
+  const std::int32_t lane_offsets[kLanes] = {0, s, 2 * s, 3 * s};
+  static const std::uint32_t kBits[4] = {1u, 2u, 4u, 8u};
+  const uint32x4_t lane_bits = vld1q_u32(kBits);
+  uint32x4_t alive = vceqq_u32(vandq_u32(vdupq_n_u32(static_cast<std::uint32_t>(mask)), lane_bits), lane_bits);
+  float32x4_t h = vld1q_f32(scores);
+  for (int t = first; t < tree_count; ++t) {
+    if ((mask & (mask - 1)) == 0) {
       vst1q_f32(scores, h);
       const int lane = __builtin_ctz(static_cast<unsigned>(mask));
       const bool passed =
-          scalar::cascade_depth2_resume(trees, t + 1, tree_count, window + lane * step, scores[lane], &scores[lane]);
+          scalar::cascade_depth2_resume(trees, t, tree_count, window + lane * step, scores[lane], &scores[lane]);
       return passed ? mask : 0;
     }
+    const CascadeDepth2Tree& tree = trees[t];
+    const float* p0 = window + tree.offset[0];
+    const float* p1 = window + tree.offset[1];
+    const float* p2 = window + tree.offset[2];
+    const float32x4_t f0 = kContiguous ? vld1q_f32(p0) : load_lanes(p0, lane_offsets);
+    const float32x4_t f1 = kContiguous ? vld1q_f32(p1) : load_lanes(p1, lane_offsets);
+    const float32x4_t f2 = kContiguous ? vld1q_f32(p2) : load_lanes(p2, lane_offsets);
+    const float32x4_t next = vaddq_f32(h, leaf_value(tree, f0, f1, f2));
+    h = vbslq_f32(alive, next, h);
+    alive = vandq_u32(alive, passes(tree, next));
+    mask = lane_mask(alive);
+    if (mask == 0) return 0;
   }
   vst1q_f32(scores, h);
-  return lane_mask(alive);
+  return mask;
 }
 
 template <bool kContiguous>
 int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  int found = 0;
-  float scores[kLanes];
-  for (int r = 0; r < grid.rows; ++r) {
-    const float* row = grid.origin + r * grid.row_step;
-    int c = 0;
-    for (; c + kLanes <= grid.cols; c += kLanes) {
-      const int mask = four_windows<kContiguous>(trees, tree_count, row + c * grid.col_step, grid.col_step, scores);
-      if (mask == 0) continue;
+  const int first = tree_count < cascade_batch::kFirstTrees ? tree_count : cascade_batch::kFirstTrees;
+  const int listed = tree_count < cascade_batch::kListTrees ? tree_count : cascade_batch::kListTrees;
+  List list;
+  auto finish = [&](List& l, int found) {
+    list_trees(trees, first, listed, grid.origin, l);
+    cascade_batch::for_each_run<kLanes>(l, grid.cols, [&](int r, int start, int mask, float* scores) {
+      const float* window = grid.origin + r * grid.row_step + start * grid.col_step;
+      if (grid.cols < kLanes) {
+        mask = scalar::cascade_depth2_resume(trees, listed, tree_count, window, scores[0], &scores[0]) ? 1 : 0;
+      } else if (listed < tree_count) {
+        mask = last_trees<kContiguous>(trees, listed, tree_count, window, grid.col_step, mask, scores);
+      }
       for (int j = 0; j < kLanes; ++j) {
         if (!(mask & (1 << j))) continue;
-        if (found < capacity) hits[found] = CascadeHit{r, c + j, scores[j]};
+        if (found < capacity) hits[found] = CascadeHit{r, start + j, scores[j]};
         ++found;
       }
-    }
-    for (; c < grid.cols; ++c) {
-      float h;
-      if (!scalar::cascade_depth2_window(trees, tree_count, row + c * grid.col_step, &h)) continue;
-      if (found < capacity) hits[found] = CascadeHit{r, c, h};
-      ++found;
-    }
-  }
-  return found;
+    });
+    return found;
+  };
+  return cascade_batch::scan(
+      grid, list,
+      [&](List& l, int r, int c0, int len) { first_segment<kContiguous>(trees, first, grid, r, c0, len, l); },
+      finish);
 }
 
 }  // namespace
 
 int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
                    int capacity) {
+  if (!cascade_batch::fits_lanes(grid)) return scalar::cascade_depth2(trees, tree_count, grid, hits, capacity);
   if (grid.col_step == 1) return scan<true>(trees, tree_count, grid, hits, capacity);
   return scan<false>(trees, tree_count, grid, hits, capacity);
 }

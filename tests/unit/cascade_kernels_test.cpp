@@ -1,11 +1,16 @@
 // The soft-cascade kernels: scalar depth-2 against the general-depth walk and a hand-worked
 // case, and every compiled ISA against the scalar reference, bit-exact, on random planes
-// and trees with awkward grid widths and both contiguous and strided windows.
+// and trees with awkward grid widths and both contiguous and strided windows; rows wider
+// than one batch of the vector kernels (simd/cascade_batch.h), cascades shorter than their
+// first-tree and list stages, NaN features and thresholds, and the capacity contract.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
+#include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "simd/cascade_kernels.h"
@@ -28,8 +33,9 @@ struct Scene {
   }
 };
 
-Scene make_scene(unsigned seed, int tree_count, float leaf_bias) {
+Scene make_scene(unsigned seed, int tree_count, float leaf_bias, int width = 50) {
   Scene s;
+  s.width = width;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> unit(0.f, 1.f);
   s.planes.resize(static_cast<std::size_t>(s.channels) * s.height * s.width);
@@ -188,6 +194,85 @@ TEST(CascadeIsa, EveryIsaMatchesScalarBitExactly) {
   EXPECT_GT(hits, windows / 20) << hits << " of " << windows;
   EXPECT_LT(hits, windows / 2) << hits << " of " << windows;
   std::printf("[cascade] %zu of %zu random windows survive\n", hits, windows);
+}
+
+struct Outcome {
+  std::size_t hits = 0, windows = 0;
+};
+
+// Every compiled vector ISA's kernel against the scalar one on `s` (full-width grids with
+// each column step); returns the scalar hits and windows, for checking that a scene
+// exercises both outcomes.
+Outcome expect_every_isa_matches(const Scene& s, std::initializer_list<int> col_steps, const char* what) {
+  Outcome o;
+  for (int col_step : col_steps) {
+    const CascadeGrid g = grid_of(s, col_step, (s.width - s.win_w) / col_step + 1);
+    const std::vector<CascadeHit> reference = run(scalar::cascade_depth2, s, g);
+    o.hits += reference.size();
+    o.windows += static_cast<std::size_t>(g.rows) * g.cols;
+    for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon})
+      if (isa_available(isa))
+        expect_same(run(cascade_kernels_for(isa).depth2, s, g), reference,
+                    (std::string(isa_name(isa)) + " " + what).c_str());
+  }
+  return o;
+}
+
+void expect_both_outcomes(const Outcome& o, const char* what) {
+  EXPECT_GT(o.hits, 0u) << what << ": the scene rejects every window";
+  EXPECT_LT(o.hits, o.windows) << what << ": the scene accepts every window";
+}
+
+TEST(CascadeIsa, RowsWiderThanOneBatch) {
+  // 1300 cells: a row of 1296 windows is split into segments, and batches end mid-row.
+  for (unsigned seed = 20; seed < 23; ++seed) {
+    const Scene s = make_scene(seed, 60, 0.04f * static_cast<float>(seed - 20), 1300);
+    expect_both_outcomes(expect_every_isa_matches(s, {1, 2, 3}, "wide"), "wide");
+  }
+}
+
+TEST(CascadeIsa, CascadesShorterThanTheVectorStages) {
+  // Fewer trees than the first-tree stage (3) and the list stage (16), and just past them;
+  // 0 trees passes every window with score 0.
+  for (int trees : {0, 1, 2, 3, 4, 15, 16, 17}) {
+    Scene s = make_scene(30 + static_cast<unsigned>(trees), trees, 0.1f);
+    for (CascadeDepth2Tree& t : s.trees) t.stage_threshold = -0.2f;  // short cascades reject early too
+    const Outcome o = expect_every_isa_matches(s, {1, 2}, "short cascade");
+    if (trees == 0)
+      EXPECT_EQ(o.hits, o.windows);
+    else if (trees >= 3)
+      expect_both_outcomes(o, "short cascade");
+  }
+}
+
+TEST(CascadeIsa, VaryingStageThresholdsAndNaN) {
+  // Stage thresholds that change per tree (a window may die late after living long), NaN
+  // features (every comparison with NaN is false: go right) and a NaN stage threshold (never
+  // rejects); scores must still agree bit for bit.
+  for (unsigned seed = 40; seed < 44; ++seed) {
+    Scene s = make_scene(seed, 90, 0.1f);
+    std::mt19937 rng(seed);
+    for (std::size_t t = 0; t < s.trees.size(); ++t)
+      s.trees[t].stage_threshold = -2.f + 1.5f * std::uniform_real_distribution<float>(0.f, 1.f)(rng);
+    s.trees[5].stage_threshold = std::numeric_limits<float>::quiet_NaN();
+    for (std::size_t i = 0; i < s.planes.size(); i += 7 + seed) s.planes[i] = std::numeric_limits<float>::quiet_NaN();
+    expect_both_outcomes(expect_every_isa_matches(s, {1, 2, 3}, "NaN / varying stages"), "NaN / varying stages");
+  }
+}
+
+TEST(CascadeIsa, CapacityLimitsWritesNotTheCount) {
+  const Scene s = make_scene(3, 40, 0.5f);
+  const CascadeGrid g = grid_of(s, 1, s.width - s.win_w + 1);
+  const std::vector<CascadeHit> all = run(scalar::cascade_depth2, s, g);
+  ASSERT_GT(all.size(), 3u);
+  for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    if (!isa_available(isa)) continue;
+    std::vector<CascadeHit> few(4, CascadeHit{-7, -7, -7.f});
+    EXPECT_EQ(cascade_kernels_for(isa).depth2(s.trees.data(), 40, g, few.data(), 3), static_cast<int>(all.size()))
+        << isa_name(isa);
+    EXPECT_EQ(few[3].row, -7) << isa_name(isa) << " wrote past capacity";
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(few[i].col, all[static_cast<std::size_t>(i)].col) << isa_name(isa);
+  }
 }
 
 }  // namespace

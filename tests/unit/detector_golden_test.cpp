@@ -103,5 +103,25 @@ TEST_F(DetectorGolden, EveryIsaGivesTheScalarDetections) {
   }
 }
 
+TEST_F(DetectorGolden, EveryIsaCascadeKeepsTheScalarWindowsOnOnePyramid) {
+  // The cascade kernels alone on identical channels: one scalar pyramid per image, rescanned
+  // without NMS (every window that passes, with its score) by each ISA's kernel.
+  for (const GoldenCase& c : kCases) {
+    test::RgbImage img;
+    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
+    ASSERT_TRUE(force_isa(Isa::Scalar));
+    const std::vector<Detection> scalar = detect(img, false);
+    ASSERT_FALSE(scalar.empty()) << c.image;
+    for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+      if (!force_isa(isa)) continue;
+      Detections found;
+      ASSERT_EQ(detector_.rescan(&found, DetectOptions{false}), Status::kOk);
+      ASSERT_EQ(found.count, static_cast<int>(scalar.size())) << isa_name(isa) << " " << c.image;
+      EXPECT_EQ(std::memcmp(found.items, scalar.data(), sizeof(Detection) * scalar.size()), 0)
+          << isa_name(isa) << " " << c.image;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ubd

@@ -4,7 +4,8 @@
 //
 // Window (r, c) has its top-left cell at origin + r*row_step + c*col_step; a node's feature
 // is the float at that window pointer + the node's offset (channel*channel_stride +
-// row*row_stride + col, precomputed per level by the caller). A window survives when it
+// row*row_stride + col, precomputed per level by the caller and kept apart from the
+// level-independent tree so that a caller can keep one offset table per level). A window survives when it
 // passes every tree; its score is the sum of its leaf values. Survivors are written in
 // row-major order (r outer, c inner) by every ISA.
 //
@@ -22,16 +23,22 @@
 
 namespace ubd {
 
-// One complete depth-2 tree, packed into 48 bytes for the fast path: nodes 0 (root), 1 (left),
-// 2 (right); leaves 3, 4 (under node 1) and 5, 6 (under node 2). Go left when feature < threshold.
+// One complete depth-2 tree, packed into 32 bytes (half a cache line) for the fast path: nodes
+// 0 (root), 1 (left), 2 (right); leaves 3, 4 (under node 1) and 5, 6 (under node 2). Go left
+// when feature < threshold.
 struct CascadeDepth2Tree {
-  std::uint32_t offset[3];
   float threshold[3];
   float leaf[4];
   float stage_threshold;
-  std::uint32_t unused;
 };
-static_assert(sizeof(CascadeDepth2Tree) == 48, "packed tree layout");
+static_assert(sizeof(CascadeDepth2Tree) == 32, "packed tree layout");
+
+// A depth-2 cascade at one level: tree t's node n reads the feature at window + offsets[3*t + n].
+struct CascadeDepth2Model {
+  const CascadeDepth2Tree* trees = nullptr;  // [tree_count]
+  const std::uint32_t* offsets = nullptr;    // [3 * tree_count]
+  int tree_count = 0;
+};
 
 // Trees of any shape: flat node arrays, tree t owns nodes [t*K, (t+1)*K); children[n] is the
 // tree-local index of the left child (right = left + 1), 0 for a leaf.
@@ -61,8 +68,8 @@ struct CascadeHit {
 
 // Both return the number of surviving windows; at most `capacity` are written (a caller
 // that passes rows*cols never loses one).
-using CascadeDepth2Fn = int (*)(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid,
-                                CascadeHit* hits, int capacity);
+using CascadeDepth2Fn = int (*)(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits,
+                                int capacity);
 using CascadeGeneralFn = int (*)(const CascadeGeneralModel& model, const CascadeGrid& grid, CascadeHit* hits,
                                  int capacity);
 
@@ -75,28 +82,23 @@ const CascadeKernels& cascade_kernels();             // table of active_isa()
 const CascadeKernels& cascade_kernels_for(Isa isa);  // a given ISA (scalar when not compiled in)
 
 namespace scalar {
-int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
-                   int capacity);
+int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
 int cascade_general(const CascadeGeneralModel& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
 // Score of one window (depth-2 trees); true when it passes every tree. Used by the vector
 // versions for the columns left over at the right edge of a row.
-bool cascade_depth2_window(const CascadeDepth2Tree* trees, int tree_count, const float* window, float* score);
+bool cascade_depth2_window(const CascadeDepth2Model& model, const float* window, float* score);
 // The same, continuing from tree `first` with running score `h` (a vector version hands its
 // last surviving lane over, so one long-lived window does not keep a whole vector busy).
-bool cascade_depth2_resume(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window, float h,
-                           float* score);
+bool cascade_depth2_resume(const CascadeDepth2Model& model, int first, const float* window, float h, float* score);
 }  // namespace scalar
 namespace sse41 {
-int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
-                   int capacity);
+int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
 }  // namespace sse41
 namespace avx2 {
-int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
-                   int capacity);
+int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
 }  // namespace avx2
 namespace neon {
-int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
-                   int capacity);
+int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
 }  // namespace neon
 
 }  // namespace ubd

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "engine/channels/pyramid_scales.h"
 #include "platform/clock.h"
 
 namespace ubd {
@@ -70,12 +71,23 @@ void Detector::layout_own(Arena& arena) {
   const detector_blob::DetectorParams& p = model_.params();
   const std::size_t nodes = static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree;
   depth2_trees_ = nullptr;
+  depth2_offsets_ = nullptr;
+  offset_slots_ = nullptr;
+  offset_slot_count_ = 0;
   node_offsets_ = nullptr;
-  if (p.tree_depth == 2)
-    depth2_trees_ = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
-  else
-    node_offsets_ = arena.allocate<std::uint32_t>(nodes);
   const Headroom room = pyramid_headroom(p, max_width_, max_height_);
+  if (p.tree_depth == 2) {
+    // As many slots as the largest frame has levels (smaller frames have fewer), at least one.
+    const int levels = pyramid_nominal_scale_count(max_height_ + room.h, max_width_ + room.w, p.shrink,
+                                                   model_.pyramid_config());
+    offset_slot_count_ = std::max(1, std::min(levels, PyramidConfig::kMaxLevels));
+    depth2_trees_ = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
+    offset_slots_ = arena.allocate<OffsetSlot>(static_cast<std::size_t>(offset_slot_count_));
+    depth2_offsets_ =
+        arena.allocate<std::uint32_t>(static_cast<std::size_t>(offset_slot_count_) * 3 * p.tree_count);
+  } else {
+    node_offsets_ = arena.allocate<std::uint32_t>(nodes);
+  }
   const std::size_t cells = max_level_cells(p, max_width_ + room.w, max_height_ + room.h);
   hit_capacity_ = cells > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
                                                                                      : static_cast<int>(cells);
@@ -119,8 +131,8 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
       for (int n = 0; n < 3; ++n) tree.threshold[n] = model_.thresholds()[base + n];
       for (int l = 0; l < 4; ++l) tree.leaf[l] = model_.values()[base + 3 + l];
       tree.stage_threshold = model_.stage_thresholds()[t];
-      tree.unused = 0;
     }
+    for (int i = 0; i < offset_slot_count_; ++i) offset_slots_[i] = OffsetSlot();
   }
   compiled_row_stride_ = -1;
   compiled_channel_stride_ = 0;
@@ -140,28 +152,47 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   return init(model, max_width, max_height, arena, limits);
 }
 
-Status Detector::compile_level(const ChannelPlanes& planes) {
+namespace {
+
+// Largest offset a feature can have must fit the kernels' 32-bit offsets.
+bool offsets_fit(const DetectorModel& model, const ChannelPlanes& planes) {
+  const int channels = model.channel_config().channel_count();
+  const std::uint64_t largest = static_cast<std::uint64_t>(channels - 1) * planes.channel_stride +
+                                static_cast<std::uint64_t>(model.window_cells_h() - 1) * planes.row_stride +
+                                static_cast<std::uint64_t>(model.window_cells_w() - 1);
+  return largest <= std::numeric_limits<std::uint32_t>::max();
+}
+
+std::uint32_t offset_of(const detector_blob::FeatureRef& f, const ChannelPlanes& planes) {
+  return static_cast<std::uint32_t>(f.channel * planes.channel_stride +
+                                    static_cast<std::size_t>(f.row) * planes.row_stride + f.col);
+}
+
+}  // namespace
+
+const std::uint32_t* Detector::depth2_offsets(int level_index, const ChannelPlanes& planes) {
+  const int tree_count = model_.params().tree_count;
+  const int slot = std::min(level_index, offset_slot_count_ - 1);
+  std::uint32_t* offsets = depth2_offsets_ + static_cast<std::size_t>(slot) * 3 * tree_count;
+  OffsetSlot& cached = offset_slots_[slot];
+  if (planes.row_stride == cached.row_stride && planes.channel_stride == cached.channel_stride) return offsets;
+  if (!offsets_fit(model_, planes)) return nullptr;
+  const detector_blob::FeatureRef* features = model_.features();
+  for (int t = 0; t < tree_count; ++t)
+    for (int n = 0; n < 3; ++n) offsets[3 * t + n] = offset_of(features[static_cast<std::size_t>(t) * 7 + n], planes);
+  cached.row_stride = planes.row_stride;
+  cached.channel_stride = planes.channel_stride;
+  return offsets;
+}
+
+Status Detector::compile_general(const ChannelPlanes& planes) {
   if (planes.row_stride == compiled_row_stride_ && planes.channel_stride == compiled_channel_stride_)
     return Status::kOk;
+  if (!offsets_fit(model_, planes)) return Status::kFrameTooLarge;
   const detector_blob::DetectorParams& p = model_.params();
-  const int channels = model_.channel_config().channel_count();
-  // Largest offset a feature can have must fit the kernels' 32-bit offsets.
-  const std::uint64_t largest = static_cast<std::uint64_t>(channels - 1) * planes.channel_stride +
-                                static_cast<std::uint64_t>(model_.window_cells_h() - 1) * planes.row_stride +
-                                static_cast<std::uint64_t>(model_.window_cells_w() - 1);
-  if (largest > std::numeric_limits<std::uint32_t>::max()) return Status::kFrameTooLarge;
+  const std::size_t nodes = static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree;
   const detector_blob::FeatureRef* features = model_.features();
-  auto offset_of = [&](const detector_blob::FeatureRef& f) {
-    return static_cast<std::uint32_t>(f.channel * planes.channel_stride +
-                                      static_cast<std::size_t>(f.row) * planes.row_stride + f.col);
-  };
-  if (depth2_trees_ != nullptr) {
-    for (int t = 0; t < p.tree_count; ++t)
-      for (int n = 0; n < 3; ++n) depth2_trees_[t].offset[n] = offset_of(features[static_cast<std::size_t>(t) * 7 + n]);
-  } else {
-    const std::size_t nodes = static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree;
-    for (std::size_t i = 0; i < nodes; ++i) node_offsets_[i] = model_.children()[i] ? offset_of(features[i]) : 0;
-  }
+  for (std::size_t i = 0; i < nodes; ++i) node_offsets_[i] = model_.children()[i] ? offset_of(features[i], planes) : 0;
   compiled_row_stride_ = planes.row_stride;
   compiled_channel_stride_ = planes.channel_stride;
   return Status::kOk;
@@ -181,9 +212,6 @@ Status Detector::scan_level(int level_index, int* candidate_count) {
       (cols - 1) * step + model_.window_cells_w() > planes.width || planes.row_stride < planes.width ||
       static_cast<std::size_t>(rows) * cols > static_cast<std::size_t>(hit_capacity_))
     return Status::kBadConfig;
-  const Status s = compile_level(planes);
-  if (s != Status::kOk) return s;
-
   CascadeGrid grid;
   grid.origin = planes.data;
   grid.rows = rows;
@@ -193,8 +221,14 @@ Status Detector::scan_level(int level_index, int* candidate_count) {
   const CascadeKernels& kernels = cascade_kernels();
   int found;
   if (depth2_trees_ != nullptr) {
-    found = kernels.depth2(depth2_trees_, p.tree_count, grid, hits_, hit_capacity_);
+    CascadeDepth2Model m;
+    m.trees = depth2_trees_;
+    m.offsets = depth2_offsets(level_index, planes);
+    m.tree_count = p.tree_count;
+    if (m.offsets == nullptr) return Status::kFrameTooLarge;
+    found = kernels.depth2(m, grid, hits_, hit_capacity_);
   } else {
+    if (const Status s = compile_general(planes); s != Status::kOk) return s;
     CascadeGeneralModel m;
     m.offsets = node_offsets_;
     m.thresholds = model_.thresholds();

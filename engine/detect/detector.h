@@ -89,7 +89,10 @@ class Detector {
   // Carves the detector's own blocks (not the pyramid's) from `arena`; the same code sizes
   // them on a measuring arena in arena_bytes().
   void layout_own(Arena& arena);
-  Status compile_level(const ChannelPlanes& planes);
+  // Feature offsets of the depth-2 trees for a level's strides, from the level's cache slot
+  // (compiled only when the slot last held other strides); nullptr when they do not fit 32 bits.
+  const std::uint32_t* depth2_offsets(int level_index, const ChannelPlanes& planes);
+  Status compile_general(const ChannelPlanes& planes);
   Status scan_level(int level_index, int* candidate_count);
   Status scan_pyramid(Detections* out, const DetectOptions& options);
 
@@ -100,9 +103,20 @@ class Detector {
   Pyramid pyramid_;
   NmsParams nms_;
 
-  // Working memory (arena): per-level tree offsets, the level's hits, the frame's candidates.
-  CascadeDepth2Tree* depth2_trees_ = nullptr;  // depth-2 models
-  std::uint32_t* node_offsets_ = nullptr;      // general models
+  // Working memory (arena): tree offsets, the level's hits, the frame's candidates.
+  // Depth-2 models: level-independent trees, and one offset table per pyramid level (levels
+  // keep their strides from frame to frame, so a table is compiled once, not per frame: 2048
+  // trees cost more to compile than the cascade spends on a typical level). Levels past the
+  // last slot share it.
+  struct OffsetSlot {
+    int row_stride = -1;
+    std::size_t channel_stride = 0;
+  };
+  CascadeDepth2Tree* depth2_trees_ = nullptr;
+  std::uint32_t* depth2_offsets_ = nullptr;  // [offset_slots_][3 * tree_count]
+  OffsetSlot* offset_slots_ = nullptr;
+  int offset_slot_count_ = 0;
+  std::uint32_t* node_offsets_ = nullptr;  // general models (one level at a time)
   int hit_capacity_ = 0;
   CascadeHit* hits_ = nullptr;
   Candidate* candidates_ = nullptr;

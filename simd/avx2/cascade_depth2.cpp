@@ -61,17 +61,18 @@ inline __m256 gather(const float* base, __m256i offsets) { return _mm256_i32gath
 // The first `first` trees of 8 windows at grid offsets `offsets` (lanes outside `valid` are
 // dropped; their offsets must still be readable windows), survivors appended to the list.
 template <bool kContiguous>
-inline void first_trees(const CascadeDepth2Tree* trees, int first, const float* origin, __m256i offsets,
+inline void first_trees(const CascadeDepth2Model& model, int first, const float* origin, __m256i offsets,
                         __m256 valid, __m256i index, List& list) {
   const float* window = origin + _mm256_extract_epi32(offsets, 0);
   const __m256i lane_offsets = _mm256_sub_epi32(offsets, _mm256_set1_epi32(_mm256_extract_epi32(offsets, 0)));
   __m256 h = _mm256_setzero_ps();
   __m256 alive = valid;
   for (int t = 0; t < first; ++t) {
-    const CascadeDepth2Tree& tree = trees[t];
-    const float* p0 = window + tree.offset[0];
-    const float* p1 = window + tree.offset[1];
-    const float* p2 = window + tree.offset[2];
+    const CascadeDepth2Tree& tree = model.trees[t];
+    const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+    const float* p0 = window + offset[0];
+    const float* p1 = window + offset[1];
+    const float* p2 = window + offset[2];
     const __m256 f0 = kContiguous ? _mm256_loadu_ps(p0) : gather(p0, lane_offsets);
     const __m256 f1 = kContiguous ? _mm256_loadu_ps(p1) : gather(p1, lane_offsets);
     const __m256 f2 = kContiguous ? _mm256_loadu_ps(p2) : gather(p2, lane_offsets);
@@ -84,7 +85,7 @@ inline void first_trees(const CascadeDepth2Tree* trees, int first, const float* 
 // First trees of windows (r, c0 .. c0+len-1): whole vectors of adjacent windows, then one
 // gathered vector for the rest of the segment (its missing lanes read window c0+... again).
 template <bool kContiguous>
-void first_segment(const CascadeDepth2Tree* trees, int first, const CascadeGrid& grid, int r, int c0, int len,
+void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid& grid, int r, int c0, int len,
                    List& list) {
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i lane_steps = _mm256_mullo_epi32(lane, _mm256_set1_epi32(static_cast<int>(grid.col_step)));
@@ -95,26 +96,27 @@ void first_segment(const CascadeDepth2Tree* trees, int first, const CascadeGrid&
   for (; c + kLanes <= c0 + len; c += kLanes) {
     const __m256i offsets =
         _mm256_add_epi32(_mm256_set1_epi32(row_offset + static_cast<int>(c * grid.col_step)), lane_steps);
-    first_trees<kContiguous>(trees, first, grid.origin, offsets, all, _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane),
+    first_trees<kContiguous>(model, first, grid.origin, offsets, all, _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane),
                              list);
   }
   if (c == c0 + len) return;
   const __m256i in_segment = _mm256_cmpgt_epi32(_mm256_set1_epi32(c0 + len - c), lane);
   const __m256i offsets = _mm256_add_epi32(_mm256_set1_epi32(row_offset + static_cast<int>(c * grid.col_step)),
                                            _mm256_and_si256(lane_steps, in_segment));
-  first_trees<false>(trees, first, grid.origin, offsets, _mm256_castsi256_ps(in_segment),
+  first_trees<false>(model, first, grid.origin, offsets, _mm256_castsi256_ps(in_segment),
                      _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane), list);
 }
 
 // Trees first .. last-1 over the list, one tree at a time, compacting in place (the
 // write position never passes the read position).
-void list_trees(const CascadeDepth2Tree* trees, int first, int last, const float* origin, List& list) {
+void list_trees(const CascadeDepth2Model& model, int first, int last, const float* origin, List& list) {
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (int t = first; t < last && list.count > 0; ++t) {
-    const CascadeDepth2Tree& tree = trees[t];
-    const float* p0 = origin + tree.offset[0];
-    const float* p1 = origin + tree.offset[1];
-    const float* p2 = origin + tree.offset[2];
+    const CascadeDepth2Tree& tree = model.trees[t];
+    const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+    const float* p0 = origin + offset[0];
+    const float* p1 = origin + offset[1];
+    const float* p2 = origin + offset[2];
     int kept = 0;
     for (int i = 0; i < list.count; i += kLanes) {
       const __m256i valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(list.count - i), lane);
@@ -136,7 +138,7 @@ void list_trees(const CascadeDepth2Tree* trees, int first, int last, const float
 // in `scores`. Dead lanes keep their score. A single live lane finishes on the scalar path,
 // so one long-lived window does not keep the whole vector busy.
 template <bool kContiguous>
-int last_trees(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window,
+int last_trees(const CascadeDepth2Model& model, int first, const float* window,
                std::ptrdiff_t col_step, int mask, float* scores) {
   const __m256i lane_offsets = _mm256_mullo_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
                                                   _mm256_set1_epi32(static_cast<int>(col_step)));
@@ -144,18 +146,19 @@ int last_trees(const CascadeDepth2Tree* trees, int first, int tree_count, const 
   __m256 alive = _mm256_castsi256_ps(
       _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(mask), lane_bits), lane_bits));
   __m256 h = _mm256_loadu_ps(scores);
-  for (int t = first; t < tree_count; ++t) {
+  for (int t = first; t < model.tree_count; ++t) {
     if ((mask & (mask - 1)) == 0) {
       _mm256_storeu_ps(scores, h);
       const int lane = __builtin_ctz(static_cast<unsigned>(mask));
-      const bool passed = scalar::cascade_depth2_resume(trees, t, tree_count, window + lane * col_step,
+      const bool passed = scalar::cascade_depth2_resume(model, t, window + lane * col_step,
                                                         scores[lane], &scores[lane]);
       return passed ? mask : 0;
     }
-    const CascadeDepth2Tree& tree = trees[t];
-    const float* p0 = window + tree.offset[0];
-    const float* p1 = window + tree.offset[1];
-    const float* p2 = window + tree.offset[2];
+    const CascadeDepth2Tree& tree = model.trees[t];
+    const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+    const float* p0 = window + offset[0];
+    const float* p1 = window + offset[1];
+    const float* p2 = window + offset[2];
     const __m256 f0 = kContiguous ? _mm256_loadu_ps(p0) : gather(p0, lane_offsets);
     const __m256 f1 = kContiguous ? _mm256_loadu_ps(p1) : gather(p1, lane_offsets);
     const __m256 f2 = kContiguous ? _mm256_loadu_ps(p2) : gather(p2, lane_offsets);
@@ -170,18 +173,18 @@ int last_trees(const CascadeDepth2Tree* trees, int first, int tree_count, const 
 }
 
 template <bool kContiguous>
-int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  const int first = tree_count < cascade_batch::kFirstTrees ? tree_count : cascade_batch::kFirstTrees;
-  const int listed = tree_count < cascade_batch::kListTrees ? tree_count : cascade_batch::kListTrees;
+int scan(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
+  const int first = model.tree_count < cascade_batch::kFirstTrees ? model.tree_count : cascade_batch::kFirstTrees;
+  const int listed = model.tree_count < cascade_batch::kListTrees ? model.tree_count : cascade_batch::kListTrees;
   List list;
   auto finish = [&](List& l, int found) {
-    list_trees(trees, first, listed, grid.origin, l);
+    list_trees(model, first, listed, grid.origin, l);
     cascade_batch::for_each_run<kLanes>(l, grid.cols, [&](int r, int start, int mask, float* scores) {
       const float* window = grid.origin + r * grid.row_step + start * grid.col_step;
       if (grid.cols < kLanes) {
-        mask = scalar::cascade_depth2_resume(trees, listed, tree_count, window, scores[0], &scores[0]) ? 1 : 0;
-      } else if (listed < tree_count) {
-        mask = last_trees<kContiguous>(trees, listed, tree_count, window, grid.col_step, mask, scores);
+        mask = scalar::cascade_depth2_resume(model, listed, window, scores[0], &scores[0]) ? 1 : 0;
+      } else if (listed < model.tree_count) {
+        mask = last_trees<kContiguous>(model, listed, window, grid.col_step, mask, scores);
       }
       for (int j = 0; j < kLanes; ++j) {
         if (!(mask & (1 << j))) continue;
@@ -193,17 +196,16 @@ int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid
   };
   return cascade_batch::scan(
       grid, list,
-      [&](List& l, int r, int c0, int len) { first_segment<kContiguous>(trees, first, grid, r, c0, len, l); },
+      [&](List& l, int r, int c0, int len) { first_segment<kContiguous>(model, first, grid, r, c0, len, l); },
       finish);
 }
 
 }  // namespace
 
-int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
-                   int capacity) {
-  if (!cascade_batch::fits_lanes(grid)) return scalar::cascade_depth2(trees, tree_count, grid, hits, capacity);
-  if (grid.col_step == 1) return scan<true>(trees, tree_count, grid, hits, capacity);
-  return scan<false>(trees, tree_count, grid, hits, capacity);
+int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
+  if (!cascade_batch::fits_lanes(grid)) return scalar::cascade_depth2(model, grid, hits, capacity);
+  if (grid.col_step == 1) return scan<true>(model, grid, hits, capacity);
+  return scan<false>(model, grid, hits, capacity);
 }
 
 }  // namespace ubd::avx2

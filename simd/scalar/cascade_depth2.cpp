@@ -4,16 +4,16 @@
 
 namespace ubd::scalar {
 
-bool cascade_depth2_window(const CascadeDepth2Tree* trees, int tree_count, const float* window, float* score) {
-  return cascade_depth2_resume(trees, 0, tree_count, window, 0.f, score);
+bool cascade_depth2_window(const CascadeDepth2Model& model, const float* window, float* score) {
+  return cascade_depth2_resume(model, 0, window, 0.f, score);
 }
 
-bool cascade_depth2_resume(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window, float h,
-                           float* score) {
-  for (int t = first; t < tree_count; ++t) {
-    const CascadeDepth2Tree& tree = trees[t];
-    const int node = window[tree.offset[0]] < tree.threshold[0] ? 1 : 2;
-    const int leaf = (node - 1) * 2 + (window[tree.offset[node]] < tree.threshold[node] ? 0 : 1);
+bool cascade_depth2_resume(const CascadeDepth2Model& model, int first, const float* window, float h, float* score) {
+  for (int t = first; t < model.tree_count; ++t) {
+    const CascadeDepth2Tree& tree = model.trees[t];
+    const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+    const int node = window[offset[0]] < tree.threshold[0] ? 1 : 2;
+    const int leaf = (node - 1) * 2 + (window[offset[node]] < tree.threshold[node] ? 0 : 1);
     h += tree.leaf[leaf];
     if (h <= tree.stage_threshold) {
       *score = h;
@@ -24,14 +24,13 @@ bool cascade_depth2_resume(const CascadeDepth2Tree* trees, int first, int tree_c
   return true;
 }
 
-int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
-                   int capacity) {
+int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
   int found = 0;
   for (int r = 0; r < grid.rows; ++r) {
     const float* row = grid.origin + r * grid.row_step;
     for (int c = 0; c < grid.cols; ++c) {
       float h;
-      if (!cascade_depth2_window(trees, tree_count, row + c * grid.col_step, &h)) continue;
+      if (!cascade_depth2_window(model, row + c * grid.col_step, &h)) continue;
       if (found < capacity) hits[found] = CascadeHit{r, c, h};
       ++found;
     }

@@ -67,7 +67,7 @@ inline __m128 load_lanes(const float* base, const std::int32_t* offsets) {
 // The first `first` trees of 4 windows at grid offsets `offsets` (lanes outside `valid` are
 // dropped; their offsets must still be readable windows), survivors appended to the list.
 template <bool kContiguous>
-inline void first_trees(const CascadeDepth2Tree* trees, int first, const float* origin, const std::int32_t* offsets,
+inline void first_trees(const CascadeDepth2Model& model, int first, const float* origin, const std::int32_t* offsets,
                         __m128 valid, __m128i index, List& list) {
   const float* window = origin + offsets[0];
   const std::int32_t lane_offsets[kLanes] = {0, offsets[1] - offsets[0], offsets[2] - offsets[0],
@@ -75,10 +75,11 @@ inline void first_trees(const CascadeDepth2Tree* trees, int first, const float* 
   __m128 h = _mm_setzero_ps();
   __m128 alive = valid;
   for (int t = 0; t < first; ++t) {
-    const CascadeDepth2Tree& tree = trees[t];
-    const float* p0 = window + tree.offset[0];
-    const float* p1 = window + tree.offset[1];
-    const float* p2 = window + tree.offset[2];
+    const CascadeDepth2Tree& tree = model.trees[t];
+    const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+    const float* p0 = window + offset[0];
+    const float* p1 = window + offset[1];
+    const float* p2 = window + offset[2];
     const __m128 f0 = kContiguous ? _mm_loadu_ps(p0) : load_lanes(p0, lane_offsets);
     const __m128 f1 = kContiguous ? _mm_loadu_ps(p1) : load_lanes(p1, lane_offsets);
     const __m128 f2 = kContiguous ? _mm_loadu_ps(p2) : load_lanes(p2, lane_offsets);
@@ -92,7 +93,7 @@ inline void first_trees(const CascadeDepth2Tree* trees, int first, const float* 
 // First trees of windows (r, c0 .. c0+len-1): whole vectors of adjacent windows, then one
 // lane-by-lane vector for the rest of the segment (its missing lanes repeat its first window).
 template <bool kContiguous>
-void first_segment(const CascadeDepth2Tree* trees, int first, const CascadeGrid& grid, int r, int c0, int len,
+void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid& grid, int r, int c0, int len,
                    List& list) {
   const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
   const __m128 all = _mm_castsi128_ps(_mm_set1_epi32(-1));
@@ -103,27 +104,28 @@ void first_segment(const CascadeDepth2Tree* trees, int first, const CascadeGrid&
   for (; c + kLanes <= c0 + len; c += kLanes) {
     const int o = row_offset + c * step;
     const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
-    first_trees<kContiguous>(trees, first, grid.origin, offsets, all, _mm_add_epi32(_mm_set1_epi32(row_index + c), lane),
+    first_trees<kContiguous>(model, first, grid.origin, offsets, all, _mm_add_epi32(_mm_set1_epi32(row_index + c), lane),
                              list);
   }
   if (c == c0 + len) return;
   const int left = c0 + len - c;
   const int o = row_offset + c * step;
   const std::int32_t offsets[kLanes] = {o, left > 1 ? o + step : o, left > 2 ? o + 2 * step : o, o};
-  first_trees<false>(trees, first, grid.origin, offsets, _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(left), lane)),
+  first_trees<false>(model, first, grid.origin, offsets, _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(left), lane)),
                      _mm_add_epi32(_mm_set1_epi32(row_index + c), lane), list);
 }
 
 // Trees first .. last-1 over the list, one tree at a time, compacting in place (the write
 // position never passes the read position). Entries past the end still hold window offsets
 // (every store writes offsets of real windows), so a part-full vector reads nothing stray.
-void list_trees(const CascadeDepth2Tree* trees, int first, int last, const float* origin, List& list) {
+void list_trees(const CascadeDepth2Model& model, int first, int last, const float* origin, List& list) {
   const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
   for (int t = first; t < last && list.count > 0; ++t) {
-    const CascadeDepth2Tree& tree = trees[t];
-    const float* p0 = origin + tree.offset[0];
-    const float* p1 = origin + tree.offset[1];
-    const float* p2 = origin + tree.offset[2];
+    const CascadeDepth2Tree& tree = model.trees[t];
+    const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+    const float* p0 = origin + offset[0];
+    const float* p1 = origin + offset[1];
+    const float* p2 = origin + offset[2];
     int kept = 0;
     for (int i = 0; i < list.count; i += kLanes) {
       const std::int32_t* offsets = list.offset + i;
@@ -142,25 +144,26 @@ void list_trees(const CascadeDepth2Tree* trees, int first, int last, const float
 // lanes `mask` have running scores `scores`; returns the survivors' mask, their scores in
 // `scores`. Dead lanes keep their score. A single live lane finishes on the scalar path.
 template <bool kContiguous>
-int last_trees(const CascadeDepth2Tree* trees, int first, int tree_count, const float* window, std::ptrdiff_t step,
+int last_trees(const CascadeDepth2Model& model, int first, const float* window, std::ptrdiff_t step,
                int mask, float* scores) {
   const std::int32_t s = static_cast<std::int32_t>(step);
   const std::int32_t lane_offsets[kLanes] = {0, s, 2 * s, 3 * s};
   const __m128i lane_bits = _mm_setr_epi32(1, 2, 4, 8);
   __m128 alive = _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(mask), lane_bits), lane_bits));
   __m128 h = _mm_loadu_ps(scores);
-  for (int t = first; t < tree_count; ++t) {
+  for (int t = first; t < model.tree_count; ++t) {
     if ((mask & (mask - 1)) == 0) {
       _mm_storeu_ps(scores, h);
       const int lane = __builtin_ctz(static_cast<unsigned>(mask));
       const bool passed =
-          scalar::cascade_depth2_resume(trees, t, tree_count, window + lane * step, scores[lane], &scores[lane]);
+          scalar::cascade_depth2_resume(model, t, window + lane * step, scores[lane], &scores[lane]);
       return passed ? mask : 0;
     }
-    const CascadeDepth2Tree& tree = trees[t];
-    const float* p0 = window + tree.offset[0];
-    const float* p1 = window + tree.offset[1];
-    const float* p2 = window + tree.offset[2];
+    const CascadeDepth2Tree& tree = model.trees[t];
+    const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+    const float* p0 = window + offset[0];
+    const float* p1 = window + offset[1];
+    const float* p2 = window + offset[2];
     const __m128 f0 = kContiguous ? _mm_loadu_ps(p0) : load_lanes(p0, lane_offsets);
     const __m128 f1 = kContiguous ? _mm_loadu_ps(p1) : load_lanes(p1, lane_offsets);
     const __m128 f2 = kContiguous ? _mm_loadu_ps(p2) : load_lanes(p2, lane_offsets);
@@ -175,18 +178,18 @@ int last_trees(const CascadeDepth2Tree* trees, int first, int tree_count, const 
 }
 
 template <bool kContiguous>
-int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  const int first = tree_count < cascade_batch::kFirstTrees ? tree_count : cascade_batch::kFirstTrees;
-  const int listed = tree_count < cascade_batch::kListTrees ? tree_count : cascade_batch::kListTrees;
+int scan(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
+  const int first = model.tree_count < cascade_batch::kFirstTrees ? model.tree_count : cascade_batch::kFirstTrees;
+  const int listed = model.tree_count < cascade_batch::kListTrees ? model.tree_count : cascade_batch::kListTrees;
   List list;
   auto finish = [&](List& l, int found) {
-    list_trees(trees, first, listed, grid.origin, l);
+    list_trees(model, first, listed, grid.origin, l);
     cascade_batch::for_each_run<kLanes>(l, grid.cols, [&](int r, int start, int mask, float* scores) {
       const float* window = grid.origin + r * grid.row_step + start * grid.col_step;
       if (grid.cols < kLanes) {
-        mask = scalar::cascade_depth2_resume(trees, listed, tree_count, window, scores[0], &scores[0]) ? 1 : 0;
-      } else if (listed < tree_count) {
-        mask = last_trees<kContiguous>(trees, listed, tree_count, window, grid.col_step, mask, scores);
+        mask = scalar::cascade_depth2_resume(model, listed, window, scores[0], &scores[0]) ? 1 : 0;
+      } else if (listed < model.tree_count) {
+        mask = last_trees<kContiguous>(model, listed, window, grid.col_step, mask, scores);
       }
       for (int j = 0; j < kLanes; ++j) {
         if (!(mask & (1 << j))) continue;
@@ -198,17 +201,16 @@ int scan(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid
   };
   return cascade_batch::scan(
       grid, list,
-      [&](List& l, int r, int c0, int len) { first_segment<kContiguous>(trees, first, grid, r, c0, len, l); },
+      [&](List& l, int r, int c0, int len) { first_segment<kContiguous>(model, first, grid, r, c0, len, l); },
       finish);
 }
 
 }  // namespace
 
-int cascade_depth2(const CascadeDepth2Tree* trees, int tree_count, const CascadeGrid& grid, CascadeHit* hits,
-                   int capacity) {
-  if (!cascade_batch::fits_lanes(grid)) return scalar::cascade_depth2(trees, tree_count, grid, hits, capacity);
-  if (grid.col_step == 1) return scan<true>(trees, tree_count, grid, hits, capacity);
-  return scan<false>(trees, tree_count, grid, hits, capacity);
+int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
+  if (!cascade_batch::fits_lanes(grid)) return scalar::cascade_depth2(model, grid, hits, capacity);
+  if (grid.col_step == 1) return scan<true>(model, grid, hits, capacity);
+  return scan<false>(model, grid, hits, capacity);
 }
 
 }  // namespace ubd::sse41

@@ -24,12 +24,20 @@ struct Scene {
   int win_h = 6, win_w = 5;  // window in cells
   std::vector<float> planes;
   std::vector<CascadeDepth2Tree> trees;
+  std::vector<std::uint32_t> tree_offsets;  // 3 per tree
   // The same trees in the general layout (7 nodes each).
   std::vector<std::uint32_t> offsets, children;
   std::vector<float> thresholds, values, stages;
 
   std::uint32_t offset_of(int c, int r, int x) const {
     return static_cast<std::uint32_t>((c * height + r) * width + x);
+  }
+  CascadeDepth2Model model() const {
+    CascadeDepth2Model m;
+    m.trees = trees.data();
+    m.offsets = tree_offsets.data();
+    m.tree_count = static_cast<int>(trees.size());
+    return m;
   }
 };
 
@@ -42,18 +50,20 @@ Scene make_scene(unsigned seed, int tree_count, float leaf_bias, int width = 50)
   for (float& v : s.planes) v = unit(rng);
   for (int t = 0; t < tree_count; ++t) {
     CascadeDepth2Tree tree{};
+    std::uint32_t offset[3];
     for (int n = 0; n < 3; ++n) {
       const int c = static_cast<int>(rng() % s.channels), r = static_cast<int>(rng() % s.win_h),
                 x = static_cast<int>(rng() % s.win_w);
-      tree.offset[n] = s.offset_of(c, r, x);
+      offset[n] = s.offset_of(c, r, x);
       tree.threshold[n] = unit(rng);
     }
+    s.tree_offsets.insert(s.tree_offsets.end(), offset, offset + 3);
     for (float& l : tree.leaf) l = unit(rng) * 2.f - 1.f + leaf_bias;
     tree.stage_threshold = -1.f;
     s.trees.push_back(tree);
     const std::uint32_t kids[7] = {1, 3, 5, 0, 0, 0, 0};
     for (int n = 0; n < 7; ++n) {
-      s.offsets.push_back(n < 3 ? tree.offset[n] : 0);
+      s.offsets.push_back(n < 3 ? offset[n] : 0);
       s.thresholds.push_back(n < 3 ? tree.threshold[n] : 0.f);
       s.children.push_back(kids[n]);
       s.values.push_back(n >= 3 ? tree.leaf[n - 3] : 0.f);
@@ -75,7 +85,7 @@ CascadeGrid grid_of(const Scene& s, int col_step, int cols) {
 
 std::vector<CascadeHit> run(CascadeDepth2Fn fn, const Scene& s, const CascadeGrid& g) {
   std::vector<CascadeHit> hits(static_cast<std::size_t>(g.rows) * g.cols + 1);
-  const int n = fn(s.trees.data(), static_cast<int>(s.trees.size()), g, hits.data(), static_cast<int>(hits.size()));
+  const int n = fn(s.model(), g, hits.data(), static_cast<int>(hits.size()));
   hits.resize(static_cast<std::size_t>(n));
   return hits;
 }
@@ -100,9 +110,7 @@ TEST(CascadeScalar, HandWorkedSingleTree) {
   s.planes.assign(8, 0.2f);
   s.planes[1] = 0.9f;
   CascadeDepth2Tree t{};
-  t.offset[0] = 1;
-  t.offset[1] = 0;
-  t.offset[2] = 0;
+  s.tree_offsets = {1, 0, 0};
   t.threshold[0] = 0.5f;
   t.threshold[1] = 0.5f;
   t.threshold[2] = 0.1f;
@@ -163,7 +171,7 @@ TEST(CascadeScalar, CapacityLimitsWritesNotTheCount) {
   const std::vector<CascadeHit> all = run(scalar::cascade_depth2, s, g);
   ASSERT_GT(all.size(), 3u);
   std::vector<CascadeHit> few(4, CascadeHit{-7, -7, -7.f});
-  EXPECT_EQ(scalar::cascade_depth2(s.trees.data(), 40, g, few.data(), 3), static_cast<int>(all.size()));
+  EXPECT_EQ(scalar::cascade_depth2(s.model(), g, few.data(), 3), static_cast<int>(all.size()));
   EXPECT_EQ(few[3].row, -7) << "wrote past capacity";
 }
 
@@ -268,7 +276,7 @@ TEST(CascadeIsa, CapacityLimitsWritesNotTheCount) {
   for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
     if (!isa_available(isa)) continue;
     std::vector<CascadeHit> few(4, CascadeHit{-7, -7, -7.f});
-    EXPECT_EQ(cascade_kernels_for(isa).depth2(s.trees.data(), 40, g, few.data(), 3), static_cast<int>(all.size()))
+    EXPECT_EQ(cascade_kernels_for(isa).depth2(s.model(), g, few.data(), 3), static_cast<int>(all.size()))
         << isa_name(isa);
     EXPECT_EQ(few[3].row, -7) << isa_name(isa) << " wrote past capacity";
     for (int i = 0; i < 3; ++i) EXPECT_EQ(few[i].col, all[static_cast<std::size_t>(i)].col) << isa_name(isa);

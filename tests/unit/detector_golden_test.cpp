@@ -103,6 +103,34 @@ TEST_F(DetectorGolden, EveryIsaGivesTheScalarDetections) {
   }
 }
 
+TEST_F(DetectorGolden, FramesOfOtherSizesInBetweenChangeNothing) {
+  // The detector keeps compiled feature offsets per pyramid level; frames of other sizes
+  // (other level strides) in between must not leave stale offsets behind. Reference: a new
+  // detector for each image; then one detector over all the images, twice.
+  std::vector<std::vector<Detection>> fresh;
+  for (const GoldenCase& c : kCases) {
+    test::RgbImage img;
+    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
+    Detector own;
+    std::vector<std::uint8_t> arena(arena_.size());
+    ASSERT_EQ(own.init(model_, kMaxW, kMaxH, arena.data(), arena.size()), Status::kOk);
+    Detections found;
+    ASSERT_EQ(own.detect(img.view(), &found, DetectOptions{false}), Status::kOk);
+    ASSERT_GT(found.count, 0) << c.image;
+    fresh.emplace_back(found.items, found.items + found.count);
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      test::RgbImage img;
+      ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + kCases[i].image), &img));
+      const std::vector<Detection> got = detect(img, false);
+      ASSERT_EQ(got.size(), fresh[i].size()) << kCases[i].image << " pass " << pass;
+      EXPECT_EQ(std::memcmp(got.data(), fresh[i].data(), sizeof(Detection) * got.size()), 0)
+          << kCases[i].image << " pass " << pass;
+    }
+  }
+}
+
 TEST_F(DetectorGolden, EveryIsaCascadeKeepsTheScalarWindowsOnOnePyramid) {
   // The cascade kernels alone on identical channels: one scalar pyramid per image, rescanned
   // without NMS (every window that passes, with its score) by each ISA's kernel.

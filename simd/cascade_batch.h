@@ -42,15 +42,17 @@ struct SurvivorList {
   int count = 0;
 };
 
-// The list holds window offsets and indices as int32 (vector lanes); grids too large for that
-// (far beyond any frame the engine accepts) go to the scalar reference instead.
+// Largest window offset a list holds. Lanes hold window offsets and indices as int32; with
+// offsets below 2^30 a lane may add a difference of two node offsets of up to 2^30 either way
+// and stay an int32. Grids too large for that (far beyond any frame the engine accepts) go to
+// the scalar reference instead.
+constexpr long long kMaxLaneOffset = 1LL << 30;
 inline bool fits_lanes(const CascadeGrid& grid) {
-  constexpr long long kMax = 0x7fffffffLL;
   if (grid.rows <= 0 || grid.cols <= 0) return true;
   if (grid.row_step < 0 || grid.col_step < 0) return false;
   const long long last = static_cast<long long>(grid.rows - 1) * grid.row_step +
                          static_cast<long long>(grid.cols - 1) * grid.col_step;
-  return last <= kMax && static_cast<long long>(grid.rows) * grid.cols <= kMax;
+  return last <= kMaxLaneOffset && static_cast<long long>(grid.rows) * grid.cols <= kMaxLaneOffset;
 }
 
 // Drives a kernel over the grid in row-major order: `first(list, r, c0, len)` appends the

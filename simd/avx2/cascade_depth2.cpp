@@ -107,6 +107,22 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
                      _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane), list);
 }
 
+// The leaf each listed lane reaches: the root's feature, then only the feature of the child
+// the lane goes to (a gather costs as much as 8 loads): base + offsets + child_delta where
+// the root goes right.
+inline __m256 listed_leaf(const CascadeDepth2Tree& tree, const float* root, const float* left_child,
+                          int right_minus_left, __m256i offsets) {
+  const __m256 left0 = _mm256_cmp_ps(gather(root, offsets), _mm256_set1_ps(tree.threshold[0]), _CMP_LT_OQ);
+  const __m256i child = _mm256_add_epi32(
+      offsets, _mm256_andnot_si256(_mm256_castps_si256(left0), _mm256_set1_epi32(right_minus_left)));
+  const __m256 child_threshold =
+      _mm256_blendv_ps(_mm256_set1_ps(tree.threshold[2]), _mm256_set1_ps(tree.threshold[1]), left0);
+  const __m256 left_child_side = _mm256_cmp_ps(gather(left_child, child), child_threshold, _CMP_LT_OQ);
+  const __m256 under1 = _mm256_blendv_ps(_mm256_set1_ps(tree.leaf[1]), _mm256_set1_ps(tree.leaf[0]), left_child_side);
+  const __m256 under2 = _mm256_blendv_ps(_mm256_set1_ps(tree.leaf[3]), _mm256_set1_ps(tree.leaf[2]), left_child_side);
+  return _mm256_blendv_ps(under2, under1, left0);
+}
+
 // Trees first .. last-1 over the list, one tree at a time, compacting in place (the
 // write position never passes the read position).
 void list_trees(const CascadeDepth2Model& model, int first, int last, const float* origin, List& list) {
@@ -114,16 +130,18 @@ void list_trees(const CascadeDepth2Model& model, int first, int last, const floa
   for (int t = first; t < last && list.count > 0; ++t) {
     const CascadeDepth2Tree& tree = model.trees[t];
     const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
-    const float* p0 = origin + offset[0];
-    const float* p1 = origin + offset[1];
-    const float* p2 = origin + offset[2];
+    const long long delta = static_cast<long long>(offset[2]) - static_cast<long long>(offset[1]);
+    const bool child_gather = delta >= -cascade_batch::kMaxLaneOffset && delta <= cascade_batch::kMaxLaneOffset;
     int kept = 0;
     for (int i = 0; i < list.count; i += kLanes) {
       const __m256i valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(list.count - i), lane);
       // Lanes past the end read window 0 (always readable) and are dropped.
       const __m256i offsets =
           _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(list.offset + i)), valid);
-      const __m256 leaf = leaf_value(tree, gather(p0, offsets), gather(p1, offsets), gather(p2, offsets));
+      const __m256 leaf =
+          child_gather ? listed_leaf(tree, origin + offset[0], origin + offset[1], static_cast<int>(delta), offsets)
+                       : leaf_value(tree, gather(origin + offset[0], offsets), gather(origin + offset[1], offsets),
+                                    gather(origin + offset[2], offsets));
       const __m256 h = _mm256_add_ps(_mm256_loadu_ps(list.score + i), leaf);
       const __m256 alive = _mm256_and_ps(_mm256_castsi256_ps(valid), passes(tree, h));
       kept = append_live(list, kept, alive, offsets, h,

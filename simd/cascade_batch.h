@@ -26,11 +26,11 @@ namespace ubd::cascade_batch {
 // Windows one batch holds: small enough for the stack, large enough that the later-tree
 // passes rarely run a part-empty vector.
 constexpr int kCapacity = 512;
-// Trees every window runs before the first compaction.
-constexpr int kFirstTrees = 5;
+// Trees every window runs before the first compaction: chosen per grid by first_trees().
 // Tree from which the (few, spatially clustered) windows still alive go back to vectors of
 // adjacent windows, where a node costs one contiguous load instead of a gather.
 constexpr int kListTrees = 16;
+static_assert(kListTrees <= 64, "first_trees() counts the survivors of at most 64 trees");
 
 // Survivors of one batch, row-major. `Slack` extra entries let a vector store the whole
 // register at the list end.
@@ -53,6 +53,38 @@ inline bool fits_lanes(const CascadeGrid& grid) {
   const long long last = static_cast<long long>(grid.rows - 1) * grid.row_step +
                          static_cast<long long>(grid.cols - 1) * grid.col_step;
   return last <= kMaxLaneOffset && static_cast<long long>(grid.rows) * grid.cols <= kMaxLaneOffset;
+}
+
+// Windows sampled by first_trees().
+constexpr int kProbeWindows = 32;
+
+// How many trees every window runs before the first compaction, at most `limit` (<= 64): the
+// first tree count after which fewer than half of a sample of the grid's windows are still
+// alive. Until then adjacent windows are cheaper to run (contiguous loads, lanes mostly
+// alive) than listed ones (gathers). Where that is depends on the model (AcfInria: 3 trees;
+// the trained upper-body models: 5 to 8) and a little on the image; any choice gives the
+// same scores.
+inline int first_trees(const CascadeDepth2Model& model, const CascadeGrid& grid, int limit) {
+  if (limit <= 1 || grid.rows <= 0 || grid.cols <= 0) return limit < 1 ? 0 : limit;
+  int alive_after[64] = {};  // [t]: sampled windows still alive after tree t
+  const long long windows = static_cast<long long>(grid.rows) * grid.cols;
+  const int samples = windows < kProbeWindows ? static_cast<int>(windows) : kProbeWindows;
+  for (int i = 0; i < samples; ++i) {
+    const long long w = samples > 1 ? i * (windows - 1) / (samples - 1) : 0;
+    const float* window = grid.origin + (w / grid.cols) * grid.row_step + (w % grid.cols) * grid.col_step;
+    float h = 0.f;
+    for (int t = 0; t < limit; ++t) {
+      const CascadeDepth2Tree& tree = model.trees[t];
+      const std::uint32_t* offset = model.offsets + 3 * t;
+      const int node = window[offset[0]] < tree.threshold[0] ? 1 : 2;
+      h += tree.leaf[(node - 1) * 2 + (window[offset[node]] < tree.threshold[node] ? 0 : 1)];
+      if (h <= tree.stage_threshold) break;
+      ++alive_after[t];
+    }
+  }
+  for (int t = 0; t < limit; ++t)
+    if (2 * alive_after[t] < samples) return t + 1;
+  return limit;
 }
 
 // Drives a kernel over the grid in row-major order: `first(list, r, c0, len)` appends the

@@ -192,8 +192,8 @@ int last_trees(const CascadeDepth2Model& model, int first, const float* window,
 
 template <bool kContiguous>
 int scan(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  const int first = model.tree_count < cascade_batch::kFirstTrees ? model.tree_count : cascade_batch::kFirstTrees;
   const int listed = model.tree_count < cascade_batch::kListTrees ? model.tree_count : cascade_batch::kListTrees;
+  const int first = cascade_batch::first_trees(model, grid, listed);
   List list;
   auto finish = [&](List& l, int found) {
     list_trees(model, first, listed, grid.origin, l);

@@ -9,10 +9,11 @@
 // passes every tree; its score is the sum of its leaf values. Survivors are written in
 // row-major order (r outer, c inner) by every ISA.
 //
-// The vector versions evaluate several horizontally adjacent windows at once (one lane per
-// window, lanes that were rejected keep their score frozen); they perform the same float
-// additions in the same order per window as the scalar reference, so results are bit-exact
-// (asserted in tests/unit/cascade_kernels_test.cpp). The general-depth path is scalar in
+// The vector versions work breadth-first on batches of windows, one window per lane: adjacent
+// windows for the first trees, then the survivors compacted into full vectors (schedule in
+// simd/cascade_batch.h); they perform the same float additions in the same order per window
+// as the scalar reference, so results are bit-exact (asserted in
+// tests/unit/cascade_kernels_test.cpp and, on real pyramids, tests/unit/detector_golden_test.cpp). The general-depth path is scalar in
 // every table: variable-depth models are rare and it is the reference for them.
 #pragma once
 

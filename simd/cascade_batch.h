@@ -59,13 +59,13 @@ inline bool fits_lanes(const CascadeGrid& grid) {
 constexpr int kProbeWindows = 32;
 
 // How many trees every window runs before the first compaction, at most `limit` (<= 64): the
-// first tree count after which fewer than 1/8 of a sample of the grid's windows are still
-// alive. Until then adjacent windows are cheaper to run (contiguous loads, even with most
-// lanes dead) than listed ones (gathers, each about as dear as 8 loads). Where that is
-// depends on the model (peds30: AcfInria mostly 5 or 7 trees, the trained upper-body models
-// 10 to 16) and on the image; any choice gives the same scores. (Measured on peds30 with
-// AVX2: a threshold of 1/2 was 10% slower on AcfInria, 1/16 slower on the trained models.)
-inline int first_trees(const CascadeDepth2Model& model, const CascadeGrid& grid, int limit) {
+// first tree count after which fewer than 1/`rarity` of a sample of the grid's windows are
+// still alive. Until then adjacent windows are cheaper to run (contiguous loads, even with
+// most lanes dead) than listed ones (a load per lane and node). How much cheaper is the
+// ISA's `rarity`; where the count lands depends on the model (peds30 with rarity 8: AcfInria
+// mostly 5 or 7 trees, the trained upper-body models 10 to 16) and on the image. Any choice
+// gives the same scores.
+inline int first_trees(const CascadeDepth2Model& model, const CascadeGrid& grid, int limit, int rarity) {
   if (limit <= 1 || grid.rows <= 0 || grid.cols <= 0) return limit < 1 ? 0 : limit;
   int alive_after[64] = {};  // [t]: sampled windows still alive after tree t
   const long long windows = static_cast<long long>(grid.rows) * grid.cols;
@@ -84,7 +84,7 @@ inline int first_trees(const CascadeDepth2Model& model, const CascadeGrid& grid,
     }
   }
   for (int t = 0; t < limit; ++t)
-    if (8 * alive_after[t] < samples) return t + 1;
+    if (rarity * alive_after[t] < samples) return t + 1;
   return limit;
 }
 

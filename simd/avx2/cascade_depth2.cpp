@@ -12,6 +12,11 @@ namespace {
 
 constexpr int kLanes = 8;
 using List = cascade_batch::SurvivorList<kLanes>;
+// Survivor fraction below which the first-tree stage hands over to the list (first_trees()):
+// a hardware gather costs about as much as 8 scalar loads here, so the list pays off only
+// once few windows are left (peds30: 1/2 was 10% slower on AcfInria, 1/16 on the trained
+// models).
+constexpr int kListRarity = 8;
 
 // For each 8-bit mask of live lanes, their lane numbers packed to the front, one per byte.
 struct CompressTable {
@@ -193,7 +198,7 @@ int last_trees(const CascadeDepth2Model& model, int first, const float* window,
 template <bool kContiguous>
 int scan(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
   const int listed = model.tree_count < cascade_batch::kListTrees ? model.tree_count : cascade_batch::kListTrees;
-  const int first = cascade_batch::first_trees(model, grid, listed);
+  const int first = cascade_batch::first_trees(model, grid, listed, kListRarity);
   List list;
   auto finish = [&](List& l, int found) {
     list_trees(model, first, listed, grid.origin, l);

@@ -13,6 +13,9 @@ namespace {
 
 constexpr int kLanes = 4;
 using List = cascade_batch::SurvivorList<kLanes>;
+// Survivor fraction below which the first-tree stage hands over to the list (first_trees()):
+// listed lanes cost a scalar load each, as with SSE4.1, whose measured best this is.
+constexpr int kListRarity = 4;
 
 // Bit j set when lane j is all ones (lanes are all ones or all zeros).
 inline int lane_mask(uint32x4_t m) {
@@ -180,7 +183,7 @@ int last_trees(const CascadeDepth2Model& model, int first, const float* window, 
 template <bool kContiguous>
 int scan(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
   const int listed = model.tree_count < cascade_batch::kListTrees ? model.tree_count : cascade_batch::kListTrees;
-  const int first = cascade_batch::first_trees(model, grid, listed);
+  const int first = cascade_batch::first_trees(model, grid, listed, kListRarity);
   List list;
   auto finish = [&](List& l, int found) {
     list_trees(model, first, listed, grid.origin, l);

@@ -12,6 +12,9 @@ namespace {
 
 constexpr int kLanes = 4;
 using List = cascade_batch::SurvivorList<kLanes>;
+// Survivor fraction below which the first-tree stage hands over to the list (first_trees()):
+// listed lanes cost a scalar load each (peds30: 1/4 best; 1/8 was 10% slower on AcfInria).
+constexpr int kListRarity = 4;
 
 // For each 4-bit mask of live lanes, the pshufb control that packs their 32-bit lanes to the
 // front (the rest repeat lane 0, so every lane of a stored offset vector is still a window).
@@ -180,7 +183,7 @@ int last_trees(const CascadeDepth2Model& model, int first, const float* window, 
 template <bool kContiguous>
 int scan(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
   const int listed = model.tree_count < cascade_batch::kListTrees ? model.tree_count : cascade_batch::kListTrees;
-  const int first = cascade_batch::first_trees(model, grid, listed);
+  const int first = cascade_batch::first_trees(model, grid, listed, kListRarity);
   List list;
   auto finish = [&](List& l, int found) {
     list_trees(model, first, listed, grid.origin, l);

@@ -3,12 +3,11 @@
 #include "simd/cascade_kernels.h"
 
 namespace ubd::scalar {
+namespace {
 
-bool cascade_depth2_window(const CascadeDepth2Model& model, const float* window, float* score) {
-  return cascade_depth2_resume(model, 0, window, 0.f, score);
-}
-
-bool cascade_depth2_resume(const CascadeDepth2Model& model, int first, const float* window, float h, float* score) {
+// The one definition of a window's walk; inlined into the scan loop (a call per window cost
+// the scan ~20% on peds30: most windows are rejected after a handful of trees).
+inline bool walk(const CascadeDepth2Model& model, int first, const float* window, float h, float* score) {
   for (int t = first; t < model.tree_count; ++t) {
     const CascadeDepth2Tree& tree = model.trees[t];
     const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
@@ -24,13 +23,23 @@ bool cascade_depth2_resume(const CascadeDepth2Model& model, int first, const flo
   return true;
 }
 
+}  // namespace
+
+bool cascade_depth2_window(const CascadeDepth2Model& model, const float* window, float* score) {
+  return walk(model, 0, window, 0.f, score);
+}
+
+bool cascade_depth2_resume(const CascadeDepth2Model& model, int first, const float* window, float h, float* score) {
+  return walk(model, first, window, h, score);
+}
+
 int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
   int found = 0;
   for (int r = 0; r < grid.rows; ++r) {
     const float* row = grid.origin + r * grid.row_step;
     for (int c = 0; c < grid.cols; ++c) {
       float h;
-      if (!cascade_depth2_window(model, row + c * grid.col_step, &h)) continue;
+      if (!walk(model, 0, row + c * grid.col_step, 0.f, &h)) continue;
       if (found < capacity) hits[found] = CascadeHit{r, c, h};
       ++found;
     }

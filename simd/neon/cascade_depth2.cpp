@@ -104,10 +104,43 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
   const int row_offset = static_cast<int>(r * grid.row_step);
   const int row_index = r * grid.cols;
   int c = c0;
-  for (; c + kLanes <= c0 + len; c += kLanes) {
-    const int o = row_offset + c * step;
-    const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
-    first_trees<kContiguous>(model, first, grid.origin, offsets, kLanes, row_index + c, list);
+  if (kContiguous) {
+    // Tree by tree over the whole segment, so that each node's features stream through one
+    // row of one channel (a handful of prefetch streams instead of 3 per tree).
+    const int blocks = len / kLanes;
+    alignas(16) float h[cascade_batch::kCapacity];
+    alignas(16) std::uint32_t alive[cascade_batch::kCapacity];
+    const float* row = grid.origin + row_offset + c0;
+    for (int b = 0; b < blocks; ++b) {
+      vst1q_f32(h + b * kLanes, vdupq_n_f32(0.f));
+      vst1q_u32(alive + b * kLanes, vdupq_n_u32(0xFFFFFFFFu));
+    }
+    for (int t = 0; t < first; ++t) {
+      const CascadeDepth2Tree& tree = model.trees[t];
+      const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+      const float* p0 = row + offset[0];
+      const float* p1 = row + offset[1];
+      const float* p2 = row + offset[2];
+      for (int b = 0; b < blocks; ++b) {
+        const int x = b * kLanes;
+        const float32x4_t next =
+            vaddq_f32(vld1q_f32(h + x), leaf_value(tree, vld1q_f32(p0 + x), vld1q_f32(p1 + x), vld1q_f32(p2 + x)));
+        vst1q_f32(h + x, next);
+        vst1q_u32(alive + x, vandq_u32(vld1q_u32(alive + x), passes(tree, next)));
+      }
+    }
+    for (int b = 0; b < blocks; ++b, c += kLanes) {
+      const int o = row_offset + c;
+      const std::int32_t offsets[kLanes] = {o, o + 1, o + 2, o + 3};
+      list.count = append_live(list, list.count, lane_mask(vld1q_u32(alive + b * kLanes)), offsets,
+                               vld1q_f32(h + b * kLanes), lane_numbers_from(row_index + c));
+    }
+  } else {
+    for (; c + kLanes <= c0 + len; c += kLanes) {
+      const int o = row_offset + c * step;
+      const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
+      first_trees<false>(model, first, grid.origin, offsets, kLanes, row_index + c, list);
+    }
   }
   if (c == c0 + len) return;
   const int left = c0 + len - c;

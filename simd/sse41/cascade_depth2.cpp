@@ -104,11 +104,42 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
   const int row_offset = static_cast<int>(r * grid.row_step);
   const int row_index = r * grid.cols;
   int c = c0;
-  for (; c + kLanes <= c0 + len; c += kLanes) {
-    const int o = row_offset + c * step;
-    const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
-    first_trees<kContiguous>(model, first, grid.origin, offsets, all, _mm_add_epi32(_mm_set1_epi32(row_index + c), lane),
-                             list);
+  if (kContiguous) {
+    // Tree by tree over the whole segment, so that each node's features stream through one
+    // row of one channel (a handful of prefetch streams instead of 3 per tree).
+    const int blocks = len / kLanes;
+    alignas(16) float h[cascade_batch::kCapacity];
+    alignas(16) float alive[cascade_batch::kCapacity];
+    const float* row = grid.origin + row_offset + c0;
+    for (int b = 0; b < blocks; ++b) {
+      _mm_store_ps(h + b * kLanes, _mm_setzero_ps());
+      _mm_store_ps(alive + b * kLanes, all);
+    }
+    for (int t = 0; t < first; ++t) {
+      const CascadeDepth2Tree& tree = model.trees[t];
+      const std::uint32_t* offset = model.offsets + 3 * static_cast<std::size_t>(t);
+      const float* p0 = row + offset[0];
+      const float* p1 = row + offset[1];
+      const float* p2 = row + offset[2];
+      for (int b = 0; b < blocks; ++b) {
+        const int x = b * kLanes;
+        const __m128 next = _mm_add_ps(_mm_load_ps(h + x),
+                                       leaf_value(tree, _mm_loadu_ps(p0 + x), _mm_loadu_ps(p1 + x), _mm_loadu_ps(p2 + x)));
+        _mm_store_ps(h + x, next);
+        _mm_store_ps(alive + x, _mm_and_ps(_mm_load_ps(alive + x), passes(tree, next)));
+      }
+    }
+    for (int b = 0; b < blocks; ++b, c += kLanes)
+      list.count = append_live(list, list.count, _mm_load_ps(alive + b * kLanes),
+                               _mm_add_epi32(_mm_set1_epi32(row_offset + c), lane), _mm_load_ps(h + b * kLanes),
+                               _mm_add_epi32(_mm_set1_epi32(row_index + c), lane));
+  } else {
+    for (; c + kLanes <= c0 + len; c += kLanes) {
+      const int o = row_offset + c * step;
+      const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
+      first_trees<false>(model, first, grid.origin, offsets, all, _mm_add_epi32(_mm_set1_epi32(row_index + c), lane),
+                         list);
+    }
   }
   if (c == c0 + len) return;
   const int left = c0 + len - c;

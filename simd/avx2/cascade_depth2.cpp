@@ -65,7 +65,6 @@ inline __m256 gather(const float* base, __m256i offsets) { return _mm256_i32gath
 
 // The first `first` trees of 8 windows at grid offsets `offsets` (lanes outside `valid` are
 // dropped; their offsets must still be readable windows), survivors appended to the list.
-template <bool kContiguous>
 inline void first_trees(const CascadeDepth2Model& model, int first, const float* origin, __m256i offsets,
                         __m256 valid, __m256i index, List& list) {
   const float* window = origin + _mm256_extract_epi32(offsets, 0);
@@ -78,9 +77,9 @@ inline void first_trees(const CascadeDepth2Model& model, int first, const float*
     const float* p0 = window + offset[0];
     const float* p1 = window + offset[1];
     const float* p2 = window + offset[2];
-    const __m256 f0 = kContiguous ? _mm256_loadu_ps(p0) : gather(p0, lane_offsets);
-    const __m256 f1 = kContiguous ? _mm256_loadu_ps(p1) : gather(p1, lane_offsets);
-    const __m256 f2 = kContiguous ? _mm256_loadu_ps(p2) : gather(p2, lane_offsets);
+    const __m256 f0 = gather(p0, lane_offsets);
+    const __m256 f1 = gather(p1, lane_offsets);
+    const __m256 f2 = gather(p2, lane_offsets);
     h = _mm256_add_ps(h, leaf_value(tree, f0, f1, f2));
     alive = _mm256_and_ps(alive, passes(tree, h));
   }
@@ -131,7 +130,7 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
     for (; c + kLanes <= c0 + len; c += kLanes) {
       const __m256i offsets =
           _mm256_add_epi32(_mm256_set1_epi32(row_offset + static_cast<int>(c * grid.col_step)), lane_steps);
-      first_trees<false>(model, first, grid.origin, offsets, all, _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane),
+      first_trees(model, first, grid.origin, offsets, all, _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane),
                          list);
     }
   }
@@ -139,7 +138,7 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
   const __m256i in_segment = _mm256_cmpgt_epi32(_mm256_set1_epi32(c0 + len - c), lane);
   const __m256i offsets = _mm256_add_epi32(_mm256_set1_epi32(row_offset + static_cast<int>(c * grid.col_step)),
                                            _mm256_and_si256(lane_steps, in_segment));
-  first_trees<false>(model, first, grid.origin, offsets, _mm256_castsi256_ps(in_segment),
+  first_trees(model, first, grid.origin, offsets, _mm256_castsi256_ps(in_segment),
                      _mm256_add_epi32(_mm256_set1_epi32(row_index + c), lane), list);
 }
 

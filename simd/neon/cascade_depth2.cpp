@@ -72,7 +72,6 @@ inline int32x4_t lane_numbers_from(int first) {
 
 // The first `first` trees of 4 windows at grid offsets `offsets`, of which the first `valid`
 // count (the others must still be readable windows), survivors appended to the list.
-template <bool kContiguous>
 inline void first_trees(const CascadeDepth2Model& model, int first, const float* origin, const std::int32_t* offsets,
                         int valid, int first_index, List& list) {
   const float* window = origin + offsets[0];
@@ -86,9 +85,9 @@ inline void first_trees(const CascadeDepth2Model& model, int first, const float*
     const float* p0 = window + offset[0];
     const float* p1 = window + offset[1];
     const float* p2 = window + offset[2];
-    const float32x4_t f0 = kContiguous ? vld1q_f32(p0) : load_lanes(p0, lane_offsets);
-    const float32x4_t f1 = kContiguous ? vld1q_f32(p1) : load_lanes(p1, lane_offsets);
-    const float32x4_t f2 = kContiguous ? vld1q_f32(p2) : load_lanes(p2, lane_offsets);
+    const float32x4_t f0 = load_lanes(p0, lane_offsets);
+    const float32x4_t f1 = load_lanes(p1, lane_offsets);
+    const float32x4_t f2 = load_lanes(p2, lane_offsets);
     h = vaddq_f32(h, leaf_value(tree, f0, f1, f2));
     alive = vandq_u32(alive, passes(tree, h));
   }
@@ -139,14 +138,14 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
     for (; c + kLanes <= c0 + len; c += kLanes) {
       const int o = row_offset + c * step;
       const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
-      first_trees<false>(model, first, grid.origin, offsets, kLanes, row_index + c, list);
+      first_trees(model, first, grid.origin, offsets, kLanes, row_index + c, list);
     }
   }
   if (c == c0 + len) return;
   const int left = c0 + len - c;
   const int o = row_offset + c * step;
   const std::int32_t offsets[kLanes] = {o, left > 1 ? o + step : o, left > 2 ? o + 2 * step : o, o};
-  first_trees<false>(model, first, grid.origin, offsets, left, row_index + c, list);
+  first_trees(model, first, grid.origin, offsets, left, row_index + c, list);
 }
 
 // Trees first .. last-1 over the list, one tree at a time, compacting in place (the write

@@ -69,7 +69,6 @@ inline __m128 load_lanes(const float* base, const std::int32_t* offsets) {
 
 // The first `first` trees of 4 windows at grid offsets `offsets` (lanes outside `valid` are
 // dropped; their offsets must still be readable windows), survivors appended to the list.
-template <bool kContiguous>
 inline void first_trees(const CascadeDepth2Model& model, int first, const float* origin, const std::int32_t* offsets,
                         __m128 valid, __m128i index, List& list) {
   const float* window = origin + offsets[0];
@@ -83,9 +82,9 @@ inline void first_trees(const CascadeDepth2Model& model, int first, const float*
     const float* p0 = window + offset[0];
     const float* p1 = window + offset[1];
     const float* p2 = window + offset[2];
-    const __m128 f0 = kContiguous ? _mm_loadu_ps(p0) : load_lanes(p0, lane_offsets);
-    const __m128 f1 = kContiguous ? _mm_loadu_ps(p1) : load_lanes(p1, lane_offsets);
-    const __m128 f2 = kContiguous ? _mm_loadu_ps(p2) : load_lanes(p2, lane_offsets);
+    const __m128 f0 = load_lanes(p0, lane_offsets);
+    const __m128 f1 = load_lanes(p1, lane_offsets);
+    const __m128 f2 = load_lanes(p2, lane_offsets);
     h = _mm_add_ps(h, leaf_value(tree, f0, f1, f2));
     alive = _mm_and_ps(alive, passes(tree, h));
   }
@@ -137,7 +136,7 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
     for (; c + kLanes <= c0 + len; c += kLanes) {
       const int o = row_offset + c * step;
       const std::int32_t offsets[kLanes] = {o, o + step, o + 2 * step, o + 3 * step};
-      first_trees<false>(model, first, grid.origin, offsets, all, _mm_add_epi32(_mm_set1_epi32(row_index + c), lane),
+      first_trees(model, first, grid.origin, offsets, all, _mm_add_epi32(_mm_set1_epi32(row_index + c), lane),
                          list);
     }
   }
@@ -145,7 +144,7 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
   const int left = c0 + len - c;
   const int o = row_offset + c * step;
   const std::int32_t offsets[kLanes] = {o, left > 1 ? o + step : o, left > 2 ? o + 2 * step : o, o};
-  first_trees<false>(model, first, grid.origin, offsets, _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(left), lane)),
+  first_trees(model, first, grid.origin, offsets, _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(left), lane)),
                      _mm_add_epi32(_mm_set1_epi32(row_index + c), lane), list);
 }
 

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <new>
 
+#include "engine/channels/rolling_rows.h"
 #include "simd/channel_kernels.h"
 #include "simd/scalar/channel_scalar.h"
 
@@ -59,13 +60,17 @@ struct ChannelComputer::Buffers {
   std::ptrdiff_t stride = 0;  // floats per row of every plane below
   float* colour[3] = {nullptr, nullptr, nullptr};  // converted frame (Input::kFrames), whole frame
   float* gray = nullptr;                           // converted grey plane (Input::kFrames), whole frame
-  // The rest holds one horizontal strip at a time (window_rows rows), see kStripRows below.
+  // The rest holds a few strips' rows at a time (window_rows rows), see kStripRows below.
   int window_rows = 0;
-  float* smooth[3] = {nullptr, nullptr, nullptr};  // pre-smoothed gradient input
-  float* mag = nullptr;
-  float* ori = nullptr;
-  float* norm = nullptr;     // triangle-filtered magnitude
-  float* lbp = nullptr;
+  RollingRows smooth;  // pre-smoothed gradient input (colour planes, or the grey plane)
+  RollingRows grad;    // plane 0: magnitude (raw below the strip, normalised in it), 1: orientation
+  RowStash smooth_stash;  // pre-smoothed rows a smoothing run would spoil (pre_smooth_radius rows)
+  RowStash grad_stash;    // the gradient row a gradient run would spoil
+  RowStash raw_mag;       // raw magnitude rows the next strip's normalisation filter reads
+  int smooth_done = 0;    // frame rows [0, smooth_done) of the current image are pre-smoothed
+  int grad_done = 0;      // ... and [0, grad_done) have their (raw) gradients
+  float* norm = nullptr;  // triangle-filtered magnitude of one strip
+  float* lbp = nullptr;   // LBP codes of one strip
   float* scratch = nullptr;  // conv_tri's row pass
   float* out = nullptr;      // aggregated channels, whole frame
 };
@@ -79,8 +84,9 @@ int smoothed_planes(const ChannelConfig& c) {
 
 // Output rows per strip (before rounding to a multiple of shrink). The full-resolution
 // stages (pre-smoothing, gradients, normalisation, histograms, LBP) run one strip of rows
-// at a time so that their planes are strip-sized and stay in cache; each stage recomputes
-// the few halo rows its successor's filter reaches into (the strips are independent).
+// at a time so that their planes are strip-sized and stay in cache. Each stage keeps the
+// rows the next strip still reads (RollingRows), so it only recomputes the rows its own
+// filter spoils at the strip's edge, not the halo of every later stage.
 constexpr int kStripRows = 64;
 
 // Halo rows above/below a strip's output that each stage must produce correctly.
@@ -101,14 +107,20 @@ Halos halos_of(const ChannelConfig& c) {
 
 int strip_rows(const ChannelConfig& c) { return (kStripRows + c.shrink - 1) / c.shrink * c.shrink; }
 
-// Rows [begin, end) of the frame one stage works on for a strip: the strip widened by a
-// halo, clipped to the frame (where the kernel's own border rule is the frame's).
+// Rows [begin, end) of the frame a stage works on.
 struct RowSpan {
   int begin = 0, end = 0;
   int rows() const { return end - begin; }
+  bool empty() const { return end <= begin; }
 };
 RowSpan widen(int begin, int end, int halo, int height) {
   return RowSpan{begin - halo > 0 ? begin - halo : 0, end + halo < height ? end + halo : height};
+}
+// The smallest span holding both (an empty span adds nothing).
+RowSpan cover(const RowSpan& a, const RowSpan& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return RowSpan{std::min(a.begin, b.begin), std::max(a.end, b.end)};
 }
 }  // namespace
 
@@ -123,20 +135,36 @@ void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Inpu
     for (int i = 0; i < c.color_channels(); ++i) b->colour[i] = arena.allocate<float>(plane);
     if (gray_plane) b->gray = arena.allocate<float>(plane);
   }
-  // Strip planes: the widest window any stage of one strip covers (the pre-smoothing's).
+  // Window planes: the most rows any stage of one strip holds (the pre-smoothing's).
   const int window = strip_window_rows(c, max_h);
   b->window_rows = window;
   const std::size_t strip_plane = static_cast<std::size_t>(b->stride) * static_cast<std::size_t>(window);
+  auto rolling = [&](RollingRows* r, int planes) {
+    r->planes = planes;
+    r->stride = b->stride;
+    r->capacity = window;
+    for (int i = 0; i < planes; ++i) r->plane[i] = arena.allocate<float>(strip_plane);
+  };
+  auto stash = [&](RowStash* s, int rows) {
+    s->rows = rows;
+    const std::size_t floats = static_cast<std::size_t>(rows) * RollingRows::kMaxPlanes * static_cast<std::size_t>(b->stride);
+    if (rows > 0) s->data = arena.allocate<float>(floats);
+  };
   const int smoothed = c.pre_smooth_radius > 0 ? smoothed_planes(c) : 0;
-  for (int i = 0; i < smoothed; ++i) b->smooth[i] = arena.allocate<float>(strip_plane);
-  if (gradients) {
-    b->mag = arena.allocate<float>(strip_plane);
-    if (c.orient_bins > 0) b->ori = arena.allocate<float>(strip_plane);
+  if (smoothed > 0) {
+    rolling(&b->smooth, smoothed);
+    stash(&b->smooth_stash, c.pre_smooth_radius);
   }
-  // Once a strip's gradients are taken, its first smoothed plane is free: it then holds the
-  // smoothed magnitude S and, after the normalisation, the LBP codes.
-  if (gradients && c.norm_radius > 0) b->norm = smoothed > 0 ? b->smooth[0] : arena.allocate<float>(strip_plane);
-  if (c.lbp) b->lbp = smoothed > 0 ? b->smooth[0] : arena.allocate<float>(strip_plane);
+  if (gradients) {
+    rolling(&b->grad, c.orient_bins > 0 ? 2 : 1);
+    stash(&b->grad_stash, 1);
+    stash(&b->raw_mag, c.norm_radius);
+  }
+  if (gradients && c.norm_radius > 0) b->norm = arena.allocate<float>(strip_plane);
+  // The normalisation is done with its plane before the LBP runs.
+  // (Decided on the configuration: a measuring arena hands out null pointers.)
+  const bool has_norm_plane = gradients && c.norm_radius > 0;
+  if (c.lbp) b->lbp = has_norm_plane ? b->norm : arena.allocate<float>(strip_plane);
   b->scratch = arena.allocate<float>(conv_tri_scratch_floats(max_w, window));
   const std::size_t cells = static_cast<std::size_t>(max_w / c.shrink) * static_cast<std::size_t>(max_h / c.shrink);
   b->out = arena.allocate<float>(cells * static_cast<std::size_t>(c.channel_count()));
@@ -311,6 +339,10 @@ Status ChannelComputer::compute_rows(ConvertedRows& source, int width, int heigh
   const int strip_cap = std::min(strip_rows(c), h);
   const int strip_count = (h + strip_cap - 1) / strip_cap;
   const int strip_cells = (cells_h + strip_count - 1) / strip_count;
+  b.smooth.reset();
+  b.grad.reset();
+  b.smooth_done = 0;
+  b.grad_done = 0;
   for (int cy = 0; cy < cells_h; cy += strip_cells)
     if (const Status s = compute_strip(source, planes, cy * shrink, std::min(cells_h, cy + strip_cells) * shrink);
         s != Status::kOk)
@@ -319,10 +351,12 @@ Status ChannelComputer::compute_rows(ConvertedRows& source, int width, int heigh
   return Status::kOk;
 }
 
-// One strip: output cell rows [y0, y1) / shrink of every channel. Each stage runs on the
-// rows its successor reads (the strip widened by that successor's halo, clipped to the
-// frame): a row of a stage's output is only kept where the stage saw all the rows it needs,
-// so every kept value equals the whole-frame computation's bit for bit.
+// One strip: output cell rows [y0, y1) / shrink of every channel, strips in top-down order.
+// Each stage extends the rows it has made (smooth_done, grad_done) to what this strip needs,
+// running its kernel on the new rows widened by the kernel's own reach; the rows a kernel
+// gets wrong at the top of such a band (its border rule) are already made and are stashed
+// and put back. So every row equals the whole-frame computation's bit for bit, and each
+// row of each stage is made once (up to those few border rows).
 Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes, int y0, int y1) {
   const ChannelKernels& k = channel_kernels();
   const ChannelConfig& c = config_;
@@ -332,56 +366,89 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
   const int w = planes.width * shrink, h = planes.height * shrink;
   const int cells_w = planes.width;
   const int cell_row = y0 / shrink, cell_rows = (y1 - y0) / shrink;
-  const Halos halo = halos_of(c);
-  const RowSpan mag_rows = widen(y0, y1, halo.mag, h);
-  const RowSpan smooth_rows = widen(y0, y1, halo.smooth, h);
-  const RowSpan colour_rows = widen(y0, y1, halo.colour, h);
-  // Every input row any stage of this strip reads (the LBP reads one row beyond the strip).
-  const RowSpan input_rows = widen(y0, y1, std::max(halo.colour, 1), h);
+  const int pre = c.pre_smooth_radius;
+  const int norm = gradients ? c.norm_radius : 0;
+  const int sources = smoothed_planes(c);
+  const bool smoothing = pre > 0 && sources > 0;
+
+  // Rows each stage must have made by the end of this strip, and the bands its kernel runs on.
+  const int grad_need = gradients ? std::min(h, y1 + norm) : 0;
+  const int smooth_need = std::max(c.color_channels() > 0 ? y1 : 0, gradients ? std::min(h, grad_need + 1) : 0);
+  const RowSpan grad_new{b.grad_done, grad_need};                 // gradient rows to make
+  const RowSpan grad_in = grad_new.empty() ? RowSpan{} : widen(grad_new.begin, grad_new.end, 1, h);
+  const RowSpan smooth_new{b.smooth_done, smooth_need};           // pre-smoothed rows to make
+  const RowSpan smooth_in = smooth_new.empty() ? RowSpan{} : widen(smooth_new.begin, smooth_new.end, pre, h);
+  const RowSpan colour_rows = c.color_channels() > 0 ? RowSpan{y0, y1} : RowSpan{};
+  const RowSpan lbp_rows = c.lbp ? widen(y0, y1, 1, h) : RowSpan{};  // LBP compares with the rows above/below
+
+  // Converted input rows: what the smoothing reads, or without smoothing what the gradients
+  // and the colour channels read directly; and the LBP's grey rows.
+  const RowSpan input_rows = cover(smoothing ? smooth_in : cover(grad_in, colour_rows), lbp_rows);
   ConvertedImage image;
-  if (!rows.rows(input_rows.begin, input_rows.end, &image)) return Status::kFrameTooLarge;
-  if (const Status s = check_source(image); s != Status::kOk) return s;
+  if (!input_rows.empty()) {
+    if (!rows.rows(input_rows.begin, input_rows.end, &image)) return Status::kFrameTooLarge;
+    if (const Status s = check_source(image); s != Status::kOk) return s;
+  }
   const float* gray = c.color == ColorMode::kGray ? image.colour[0] : image.gray;
   auto image_row = [&](const float* plane, int y) {
     return plane + static_cast<std::ptrdiff_t>(y - input_rows.begin) * image.stride;
   };
-  auto strip_row = [&](float* plane, const RowSpan& span, int y) {
-    return plane + static_cast<std::ptrdiff_t>(y - span.begin) * b.stride;
-  };
+  auto raw_plane = [&](int i) { return c.color_channels() > 0 ? image.colour[i] : gray; };
   auto cells_of = [&](int ch) { return planes.plane(ch) + static_cast<std::ptrdiff_t>(cell_row) * cells_w; };
   const float mean = block_mean_multiplier(shrink);
 
-  // Gradient input rows smooth_rows: the pre-smoothed colour planes (or grey plane without colour).
-  const int sources = smoothed_planes(c);
-  const float* source[3] = {nullptr, nullptr, nullptr};  // at row smooth_rows.begin
-  std::ptrdiff_t source_stride = image.stride;
-  for (int i = 0; i < sources; ++i) {
-    const float* raw = c.color_channels() > 0 ? image.colour[i] : gray;
-    if (c.pre_smooth_radius > 0) {
-      k.conv_tri(image_row(raw, colour_rows.begin), image.stride, b.smooth[i], b.stride, w, colour_rows.rows(),
-                 c.pre_smooth_radius, b.scratch);
-      source[i] = strip_row(b.smooth[i], colour_rows, smooth_rows.begin);
-      source_stride = b.stride;
-    } else {
-      source[i] = image_row(raw, smooth_rows.begin);
+  // Pre-smoothing: keep the rows still read, then smooth the new rows' band.
+  if (smoothing) {
+    const int first_read = std::min({colour_rows.empty() ? h : y0, grad_in.empty() ? h : grad_in.begin,
+                                     smooth_in.empty() ? h : smooth_in.begin});
+    b.smooth.drop_rows_before(std::min(first_read, b.smooth_done), b.smooth_done);
+    if (!smooth_new.empty()) {
+      if (!b.smooth.holds(smooth_in.begin, smooth_in.end) ||
+          !b.smooth_stash.keep(b.smooth, smooth_in.begin, smooth_new.begin))
+        return Status::kFrameTooLarge;  // cannot happen: the window is sized for a strip's reach
+      for (int i = 0; i < sources; ++i)
+        k.conv_tri(image_row(raw_plane(i), smooth_in.begin), image.stride, b.smooth.row(i, smooth_in.begin),
+                   b.stride, w, smooth_in.rows(), pre, b.scratch);
+      b.smooth_stash.put_back(b.smooth);
+      b.smooth_done = smooth_need;
     }
   }
-  auto source_row = [&](int i, int y) { return source[i] + static_cast<std::ptrdiff_t>(y - smooth_rows.begin) * source_stride; };
+  // The gradient input (and colour channel source) rows: smoothed, or converted as they are.
+  const float* source[3] = {nullptr, nullptr, nullptr};
+  auto source_row = [&](int i, int y) -> const float* {
+    return smoothing ? b.smooth.row(i, y) : image_row(raw_plane(i), y);
+  };
+  const std::ptrdiff_t source_stride = smoothing ? b.stride : image.stride;
   int ch = 0;
-  // Colour channels first: their smoothed planes are reused below.
   for (int i = 0; i < c.color_channels(); ++i, ++ch)
     k.aggregate(source_row(i, y0), source_stride, cells_w, cell_rows, shrink, mean, cells_of(ch), cells_w);
-  float* mag = nullptr;  // normalised magnitude at row y0
-  float* ori = nullptr;
+
   if (gradients) {
-    k.grad_mag(source, sources, source_stride, w, smooth_rows.rows(), b.mag, b.ori, b.stride);
-    mag = strip_row(b.mag, smooth_rows, y0);
-    ori = b.ori != nullptr ? strip_row(b.ori, smooth_rows, y0) : nullptr;
-    if (c.norm_radius > 0) {
-      k.conv_tri(strip_row(b.mag, smooth_rows, mag_rows.begin), b.stride, b.norm, b.stride, w, mag_rows.rows(),
-                 c.norm_radius, b.scratch);
-      k.grad_mag_norm(mag, strip_row(b.norm, mag_rows, y0), b.stride, w, y1 - y0, c.norm_const);
+    const int first_read = std::min(std::max(0, y0 - norm), grad_in.empty() ? h : grad_in.begin);
+    b.grad.drop_rows_before(std::min(first_read, b.grad_done), b.grad_done);
+    if (!grad_new.empty()) {
+      if (!b.grad.holds(grad_in.begin, grad_in.end) || !b.grad_stash.keep(b.grad, grad_in.begin, grad_new.begin))
+        return Status::kFrameTooLarge;  // cannot happen: the window is sized for a strip's reach
+      for (int i = 0; i < sources; ++i) source[i] = source_row(i, grad_in.begin);
+      k.grad_mag(source, sources, source_stride, w, grad_in.rows(), b.grad.row(0, grad_in.begin),
+                 c.orient_bins > 0 ? b.grad.row(1, grad_in.begin) : nullptr, b.stride);
+      b.grad_stash.put_back(b.grad);
+      b.grad_done = grad_need;
     }
+  }
+  float* mag = gradients ? b.grad.row(0, y0) : nullptr;
+  const float* ori = gradients && c.orient_bins > 0 ? b.grad.row(1, y0) : nullptr;
+  if (gradients && norm > 0) {
+    // S from the raw magnitude rows [y0 - norm, y1 + norm); the next strip's S reads the
+    // last `norm` raw rows of this one again, so they are kept raw aside and put back once
+    // this strip's normalised rows are used.
+    const RowSpan s_rows = widen(y0, y1, norm, h);
+    k.conv_tri(b.grad.row(0, s_rows.begin), b.stride, b.norm, b.stride, w, s_rows.rows(), norm, b.scratch);
+    RollingRows raw = b.grad;
+    raw.planes = 1;
+    if (!b.raw_mag.keep(raw, std::max(y0, y1 - norm), y1)) return Status::kFrameTooLarge;
+    k.grad_mag_norm(mag, b.norm + static_cast<std::ptrdiff_t>(y0 - s_rows.begin) * b.stride, b.stride, w, y1 - y0,
+                    c.norm_const);
   }
   if (c.grad_mag) k.aggregate(mag, b.stride, cells_w, cell_rows, shrink, mean, cells_of(ch++), cells_w);
   if (c.orient_bins > 0) {
@@ -389,11 +456,15 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
                 planes.channel_stride);
     ch += c.orient_bins;
   }
+  if (gradients && norm > 0) {
+    RollingRows raw = b.grad;
+    raw.planes = 1;
+    b.raw_mag.put_back(raw);
+  }
   if (c.lbp) {
-    const RowSpan lbp_rows = widen(y0, y1, 1, h);  // LBP compares with the rows above and below
     k.lbp(image_row(gray, lbp_rows.begin), image.stride, w, lbp_rows.rows(), b.lbp, b.stride);
-    k.aggregate(strip_row(b.lbp, lbp_rows, y0), b.stride, cells_w, cell_rows, shrink, mean, cells_of(ch++),
-                cells_w);
+    k.aggregate(b.lbp + static_cast<std::ptrdiff_t>(y0 - lbp_rows.begin) * b.stride, b.stride, cells_w, cell_rows,
+                shrink, mean, cells_of(ch++), cells_w);
   }
   return Status::kOk;
 }

@@ -233,19 +233,57 @@ Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max
 
 void ChannelComputer::convert(const ImageView& frame, const ChannelConfig& config, float* const colour[3],
                               float* gray, std::ptrdiff_t stride) {
+  convert_rows(frame, config, colour, gray, stride, 0, frame.height);
+}
+
+void ChannelComputer::convert_rows(const ImageView& frame, const ChannelConfig& config, float* const colour[3],
+                                   float* gray, std::ptrdiff_t stride, int begin, int end) {
+  if (end <= begin) return;
   const ChannelKernels& k = channel_kernels();
   const PixelLayout layout = layout_of(frame.format);
   // The reference converts with its approximate reciprocal only when the pixel count is a
   // multiple of 4 (its SSE path), else with exact division: follow it, for golden fidelity.
+  // (A property of the whole frame, so the same for every band of its rows.)
   const bool reference_sse_path = (static_cast<long long>(frame.width) * frame.height) % 4 == 0;
+  const std::uint8_t* src = frame.data + static_cast<std::ptrdiff_t>(begin) * frame.stride;
+  const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(begin) * stride;
+  float* out[3] = {nullptr, nullptr, nullptr};
+  for (int i = 0; i < config.color_channels(); ++i) out[i] = colour[i] + offset;
+  const int rows = end - begin;
   if (config.color == ColorMode::kLuv && reference_sse_path)
-    k.luv(frame.data, frame.stride, layout, frame.width, frame.height, colour[0], colour[1], colour[2], stride);
+    k.luv(src, frame.stride, layout, frame.width, rows, out[0], out[1], out[2], stride);
   else if (config.color == ColorMode::kLuv)
-    scalar::luv_exact_division(frame.data, frame.stride, layout, frame.width, frame.height, colour[0], colour[1],
-                               colour[2], stride);
+    scalar::luv_exact_division(src, frame.stride, layout, frame.width, rows, out[0], out[1], out[2], stride);
   else if (config.color == ColorMode::kGray)
-    k.gray(frame.data, frame.stride, layout, frame.width, frame.height, colour[0], stride);
-  if (gray != nullptr) k.gray(frame.data, frame.stride, layout, frame.width, frame.height, gray, stride);
+    k.gray(src, frame.stride, layout, frame.width, rows, out[0], stride);
+  if (gray != nullptr) k.gray(src, frame.stride, layout, frame.width, rows, gray + offset, stride);
+}
+
+FrameRows::FrameRows(const ImageView& frame, const ChannelConfig& config, float* const colour[3], float* gray,
+                     std::ptrdiff_t stride)
+    : frame_(frame), config_(config), gray_(gray), stride_(stride) {
+  for (int i = 0; i < 3; ++i) colour_[i] = colour[i];
+}
+
+bool FrameRows::rows(int begin, int end, ConvertedImage* out) {
+  if (begin < 0 || end > frame_.height || begin > end) return false;
+  if (end > converted_) {
+    ChannelComputer::convert_rows(frame_, config_, colour_, gray_, stride_, converted_, end);
+    converted_ = end;
+  }
+  *out = ConvertedImage{};
+  const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(begin) * stride_;
+  for (int i = 0; i < config_.color_channels(); ++i) out->colour[i] = colour_[i] + offset;
+  out->gray = gray_ != nullptr ? gray_ + offset : nullptr;
+  out->width = frame_.width;
+  out->height = frame_.height;
+  out->stride = stride_;
+  return true;
+}
+
+void FrameRows::convert_rest() {
+  ChannelComputer::convert_rows(frame_, config_, colour_, gray_, stride_, converted_, frame_.height);
+  converted_ = frame_.height;
 }
 
 Status ChannelComputer::compute(const ImageView& frame, ChannelPlanes* out) {
@@ -259,14 +297,8 @@ Status ChannelComputer::compute(const ImageView& frame, ChannelPlanes* out) {
   ImageView cropped = frame;
   cropped.width -= frame.width % config_.shrink;
   cropped.height -= frame.height % config_.shrink;
-  convert(cropped, config_, b.colour, b.gray, b.stride);
-  ConvertedImage image;
-  for (int i = 0; i < 3; ++i) image.colour[i] = b.colour[i];
-  image.gray = b.gray;
-  image.width = cropped.width;
-  image.height = cropped.height;
-  image.stride = b.stride;
-  return compute_converted(image, out);
+  FrameRows source(cropped, config_, b.colour, b.gray, b.stride);
+  return compute_rows(source, cropped.width, cropped.height, out);
 }
 
 namespace {

@@ -44,6 +44,26 @@ class ConvertedRows {
   ~ConvertedRows() = default;
 };
 
+// Rows of a uint8 frame converted (ChannelComputer::convert) on request into whole-frame
+// planes, top-down: the conversion then runs just ahead of the strips that read it, while its
+// rows are still in cache. The frame must have passed validate().
+class FrameRows final : public ConvertedRows {
+ public:
+  FrameRows(const ImageView& frame, const ChannelConfig& config, float* const colour[3], float* gray,
+            std::ptrdiff_t stride);
+  bool rows(int begin, int end, ConvertedImage* out) override;
+  // Converts the rows no strip has asked for (the planes then hold the whole frame).
+  void convert_rest();
+
+ private:
+  ImageView frame_;
+  ChannelConfig config_;
+  float* colour_[3] = {nullptr, nullptr, nullptr};
+  float* gray_ = nullptr;
+  std::ptrdiff_t stride_ = 0;
+  int converted_ = 0;  // rows [0, converted_) are done
+};
+
 class ChannelComputer {
  public:
   // Not copyable: a copy would share the arena blocks (a data race across threads).
@@ -96,6 +116,9 @@ class ChannelComputer {
   // multiples of shrink first (chnsCompute). The frame must have passed validate().
   static void convert(const ImageView& frame, const ChannelConfig& config, float* const colour[3], float* gray,
                       std::ptrdiff_t stride);
+  // The same for frame rows [begin, end) only (into the same rows of the planes).
+  static void convert_rows(const ImageView& frame, const ChannelConfig& config, float* const colour[3], float* gray,
+                           std::ptrdiff_t stride, int begin, int end);
   // Whether a configuration needs the separate grey plane (LBP, or gradients without colour).
   static bool needs_gray_plane(const ChannelConfig& config);
   // Checks a configuration (shrink, radii, bins); kOk or kBadConfig.

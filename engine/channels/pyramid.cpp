@@ -232,11 +232,12 @@ Status Pyramid::compute(const ImageView& frame) {
                                PyramidConfig::kMaxLevels);
   if (n == 0) return Status::kFrameTooSmall;
   float* colour[3] = {b.full.plane[0], b.full.plane[1], b.full.plane[2]};
-  ChannelComputer::convert(frame, channel_config_, colour, b.gray_plane >= 0 ? b.full.plane[b.gray_plane] : nullptr,
-                           b.full.stride);
+  // Converted as the first exact level's strips ask for the rows (see compute_levels).
+  FrameRows converting(frame, channel_config_, colour, b.gray_plane >= 0 ? b.full.plane[b.gray_plane] : nullptr,
+                       b.full.stride);
   b.full.width = frame.width;
   b.full.height = frame.height;
-  const Status s = compute_levels(frame.height, frame.width, n);
+  const Status s = compute_levels(frame.height, frame.width, n, converting);
   level_count_ = s == Status::kOk ? n : 0;
   return s;
 }
@@ -341,7 +342,9 @@ bool Pyramid::ImageResampler::resample(Buffers& b, const SourceImage& from, Sour
   return true;
 }
 
-Status Pyramid::compute_levels(int height, int width, int n) {
+// `frame` fills b.full: the first exact level, when it is the frame itself, converts it strip
+// by strip; every other use of b.full comes after the rest is converted.
+Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
   Buffers& b = *buffers_;
   const ChannelConfig& c = channel_config_;
   const PyramidConfig& p = pyramid_config_;
@@ -376,10 +379,15 @@ Status Pyramid::compute_levels(int height, int width, int n) {
   }
 
   const SourceImage* base = &b.full;
+  bool frame_pending = true;  // b.full not yet wholly converted
   for (int e = 0; e < n; ++e) {
     if (!b.scales[e].exact) continue;
     const double s = b.scales[e].scale;
     const int h1 = round_cells(height * s, shrink) * shrink, w1 = round_cells(width * s, shrink) * shrink;
+    if (frame_pending && (h1 != height || w1 != width)) {
+      frame.convert_rest();
+      frame_pending = false;
+    }
     const SourceImage* img = base;  // the level's image when held whole, null when streamed
     if (h1 != height || w1 != width) {
       if (w1 < 1 || h1 < 1) return Status::kFrameTooLarge;
@@ -399,7 +407,12 @@ Status Pyramid::compute_levels(int height, int width, int n) {
     if (s == 0.5 && img != nullptr && (p.approx > 0 || p.per_octave == 1)) base = img;
 
     ChannelPlanes exact;
-    if (img != nullptr) {
+    if (img == &b.full && frame_pending) {
+      if (const Status st = b.channels.compute_rows(frame, img->width, img->height, &exact); st != Status::kOk)
+        return st;
+      frame.convert_rest();  // the rows below the last multiple of shrink, for later resampling
+      frame_pending = false;
+    } else if (img != nullptr) {
       ConvertedImage converted;
       for (int i = 0; i < b.colour_planes; ++i) converted.colour[i] = img->plane[i];
       converted.gray = b.gray_plane >= 0 ? img->plane[b.gray_plane] : nullptr;

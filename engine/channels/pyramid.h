@@ -13,6 +13,8 @@
 
 namespace ubd {
 
+class FrameRows;
+
 struct PyramidConfig {
   int per_octave = 8;     // scales per octave
   int octave_up = 0;      // octaves above the original resolution
@@ -90,7 +92,7 @@ class Pyramid {
   Buffers* buffers_ = nullptr;
   static void lay_out(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
                       Arena& arena, Buffers* buffers);
-  Status compute_levels(int height, int width, int level_count);
+  Status compute_levels(int height, int width, int level_count, FrameRows& frame);
 };
 
 }  // namespace ubd

@@ -182,7 +182,7 @@ void register_all() {
       {"BM_ResampleApprox", resample_approx_body},
       {"BM_Multiply", multiply_body},
   };
-  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kAllIsas) {
     if (!isa_available(isa)) continue;
     const std::string suffix = std::string("/640x480/") + isa_name(isa);
     for (const Kernel& k : kernels)

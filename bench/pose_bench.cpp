@@ -114,7 +114,7 @@ void BM_PoseScores(benchmark::State& state, Isa isa, PoseDecision rule) {
 }
 
 void register_all() {
-  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kAllIsas) {
     if (!isa_available(isa)) continue;
     benchmark::RegisterBenchmark((std::string("BM_PoseClassify/") + isa_name(isa)).c_str(), BM_PoseClassify, isa)
         ->Unit(benchmark::kMicrosecond);

@@ -18,13 +18,18 @@ CpuFeatures detect() {
     f.sse41 = (c & bit_SSE4_1) != 0;
     f.fma = (c & bit_FMA) != 0;
     const bool osxsave = (c & bit_OSXSAVE) != 0;
-    bool ymm_enabled = false;
+    bool ymm_enabled = false, zmm_enabled = false;
     if (osxsave) {
       unsigned lo = 0, hi = 0;
       __asm__ volatile("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
-      ymm_enabled = (lo & 0x6) == 0x6;  // the OS saves XMM and YMM state
+      ymm_enabled = (lo & 0x6) == 0x6;     // the OS saves XMM and YMM state
+      zmm_enabled = (lo & 0xe6) == 0xe6;  // ... and the opmask and ZMM state
     }
-    if (ymm_enabled && __get_cpuid_count(7, 0, &a, &b, &c, &d)) f.avx2 = (b & bit_AVX2) != 0 && f.fma;
+    if (ymm_enabled && __get_cpuid_count(7, 0, &a, &b, &c, &d)) {
+      f.avx2 = (b & bit_AVX2) != 0 && f.fma;
+      const unsigned avx512_bits = bit_AVX512F | bit_AVX512BW | bit_AVX512DQ | bit_AVX512VL;
+      f.avx512 = zmm_enabled && f.avx2 && (b & avx512_bits) == avx512_bits;
+    }
   }
 #elif defined(__aarch64__)
   f.neon = true;  // Advanced SIMD is mandatory on AArch64.

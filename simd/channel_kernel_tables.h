@@ -20,6 +20,9 @@ namespace avx2 {
 void prepare_channel_approx();
 }
 #endif
+#ifdef UBD_HAVE_AVX512
+const ChannelKernels& avx512_channel_kernels();
+#endif
 #ifdef UBD_HAVE_NEON
 const ChannelKernels& neon_channel_kernels();
 #endif

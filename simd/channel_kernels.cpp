@@ -19,7 +19,8 @@ const ChannelKernels& scalar_channel_kernels() {
 namespace {
 const IsaTables<ChannelKernels>& tables() {
   static const IsaTables<ChannelKernels> t{&scalar_channel_kernels(), UBD_IF_SSE41(&sse41_channel_kernels()),
-                                          UBD_IF_AVX2(&avx2_channel_kernels()), UBD_IF_NEON(&neon_channel_kernels())};
+                                          UBD_IF_AVX2(&avx2_channel_kernels()), UBD_IF_NEON(&neon_channel_kernels()),
+                                          UBD_IF_AVX512(&avx512_channel_kernels())};
   return t;
 }
 }  // namespace

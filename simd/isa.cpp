@@ -21,6 +21,7 @@ const char* isa_name(Isa isa) {
     case Isa::Scalar: return "scalar";
     case Isa::Sse41: return "sse41";
     case Isa::Avx2: return "avx2";
+    case Isa::Avx512: return "avx512";
     case Isa::Neon: return "neon";
   }
   return "unknown";
@@ -36,6 +37,9 @@ bool isa_available(Isa isa) {
 #ifdef UBD_HAVE_AVX2
     case Isa::Avx2: return f.avx2;
 #endif
+#ifdef UBD_HAVE_AVX512
+    case Isa::Avx512: return f.avx512;
+#endif
 #ifdef UBD_HAVE_NEON
     case Isa::Neon: return f.neon;
 #endif
@@ -44,7 +48,7 @@ bool isa_available(Isa isa) {
 }
 
 Isa best_isa() {
-  for (Isa isa : {Isa::Avx2, Isa::Sse41, Isa::Neon})
+  for (Isa isa : {Isa::Avx512, Isa::Avx2, Isa::Sse41, Isa::Neon})
     if (isa_available(isa)) return isa;
   return Isa::Scalar;
 }
@@ -58,7 +62,7 @@ bool force_isa(Isa isa) {
 }
 
 bool parse_isa(const char* name, Isa* out) {
-  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kAllIsas) {
     if (std::strcmp(name, isa_name(isa)) == 0) {
       *out = isa;
       return true;

@@ -224,7 +224,7 @@ TEST_P(ChannelsGolden640x480, FinalChannelsWithin1e3) {
   EXPECT_LE(worst, 2e-4f);  // measured 7.9e-5: regression guard
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, ChannelsGolden640x480, ::testing::Values(Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon),
+INSTANTIATE_TEST_SUITE_P(EveryIsa, ChannelsGolden640x480, ::testing::ValuesIn(kAllIsas),
                          [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isa_name(info.param)); });
 
 }  // namespace

@@ -357,7 +357,7 @@ TEST(MultiplyKernel, ScalesRowsWithinTheirWidth) {
 }
 
 TEST(ChannelKernelTables, EveryTableIsComplete) {
-  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kAllIsas) {
     const ChannelKernels& k = channel_kernels_for(isa);
     EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_norm && k.grad_hist && k.lbp &&
                 k.aggregate && k.resample && k.multiply)

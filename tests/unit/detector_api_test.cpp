@@ -76,7 +76,7 @@ TEST_F(DetectorApi, DetectNeverAllocates) {
   ASSERT_EQ(d.init(model_, 640, 480, buffer.data(), buffer.size()), Status::kOk);
   // Smaller frames and crops of the golden frame, strides larger than a row, both outputs.
   std::vector<Detection> out(64);
-  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kAllIsas) {
     if (!force_isa(isa)) continue;
     Detections found;
     int count = 0;

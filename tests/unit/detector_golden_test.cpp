@@ -87,7 +87,7 @@ TEST_F(DetectorGolden, EveryIsaGivesTheScalarDetections) {
     ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
     ASSERT_TRUE(force_isa(Isa::Scalar));
     const std::vector<Detection> scalar = detect(img, c.nms);
-    for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    for (Isa isa : kVectorIsas) {
       if (!force_isa(isa)) continue;
       const std::vector<Detection> got = detect(img, c.nms);
       ASSERT_EQ(got.size(), scalar.size()) << isa_name(isa) << " " << c.image;

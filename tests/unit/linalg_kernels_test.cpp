@@ -33,7 +33,7 @@ double abs_dot(const float* a, const float* b, std::size_t n) {
 
 std::vector<Isa> vector_isas() {
   std::vector<Isa> out;
-  for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon})
+  for (Isa isa : kVectorIsas)
     if (isa_available(isa)) out.push_back(isa);
   return out;
 }

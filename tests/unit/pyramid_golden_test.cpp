@@ -116,7 +116,7 @@ TEST_P(PyramidGoldenPerIsa, LevelsSizesAndSumsMatchToolbox) {
   std::printf("largest relative sum difference: exact %.2g, approximated %.2g\n", worst_exact, worst_approx);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, PyramidGoldenPerIsa, ::testing::Values(Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon),
+INSTANTIATE_TEST_SUITE_P(EveryIsa, PyramidGoldenPerIsa, ::testing::ValuesIn(kAllIsas),
                          [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isa_name(info.param)); });
 
 }  // namespace

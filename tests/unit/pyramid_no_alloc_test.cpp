@@ -41,7 +41,7 @@ TEST(PyramidNoAlloc, FullPyramidOf640x480AllocatesNothing) {
     ASSERT_GE(probe.allocations(), 1u);
   }
   RestoreIsa restore;
-  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kAllIsas) {
     if (!force_isa(isa)) continue;
     Status status = Status::kNotInitialised;
     test::AllocationScope scope;

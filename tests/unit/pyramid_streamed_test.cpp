@@ -101,7 +101,7 @@ TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation
     ASSERT_EQ(pyr.init(cc, pc, tc.width, tc.height, arena), Status::kOk) << tc.name;
     const int shrink = cc.shrink;
     const int pad_h = round_cells(pc.pad_h, shrink), pad_w = round_cells(pc.pad_w, shrink);
-    for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    for (Isa isa : kAllIsas) {
       if (!force_isa(isa)) continue;
       ASSERT_EQ(pyr.compute(img.view()), Status::kOk) << tc.name;
       const test::Converted frame = test::convert(img.view(), cc);

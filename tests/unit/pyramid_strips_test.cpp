@@ -99,7 +99,7 @@ void expect_strips_equal_whole_frame(const test::RgbImage& img, const std::strin
     Arena arena(buf.data(), buf.size());
     ChannelComputer chn;
     ASSERT_EQ(chn.init(c, img.width, img.height, arena, ChannelComputer::Input::kConvertedOnly), Status::kOk);
-    for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    for (Isa isa : kAllIsas) {
       if (!force_isa(isa)) continue;
       const test::Converted converted = test::convert(img.view(), c);
       const std::vector<float> expected = test::whole_frame_channels(c, converted.view());

@@ -1,0 +1,19 @@
+// The AVX-512 channel kernel table: the AVX2 kernels, with the AVX-512 ones where they were
+// measured faster (channel_kernels_avx512.h). Only function addresses: constant-initialised,
+// so building the table runs no AVX-512 instruction on a CPU without it.
+#include "simd/avx2/channel_kernels_avx2.h"
+#include "simd/avx512/channel_kernels_avx512.h"
+#include "simd/channel_kernel_tables.h"
+
+namespace ubd {
+
+const ChannelKernels& avx512_channel_kernels() {
+  static const ChannelKernels table = {
+      avx2::luv,       avx2::gray,      avx512::conv_tri, avx2::grad_mag,
+      avx2::grad_mag_norm, avx2::grad_hist, avx2::lbp,    avx2::aggregate,
+      avx2::resample,  avx2::multiply,
+  };
+  return table;
+}
+
+}  // namespace ubd

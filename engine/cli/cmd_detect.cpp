@@ -35,7 +35,7 @@ constexpr const char* kUsage =
     "  --model    detector blob (.ubm); default: <exe dir>/models/default.ubm, else the first detector blob there\n"
     "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention)\n"
     "  --out      write annotated images (same name) / videos (<name>.avi) into DIR\n"
-    "  --isa      force an instruction set: scalar, sse41, avx2, neon (default: best available)\n"
+    "  --isa      force an instruction set: scalar, sse41, avx2, avx512, neon (default: best available)\n"
     "  --max-frames  stop each video/camera input after N frames\n"
     "  --pose-model  pose blob for each person's orientation (default <exe dir>/models/pose.ubm)\n"
     "  --no-pose  skip the pose classifier\n"
@@ -282,7 +282,7 @@ int run_detect(int argc, char** argv) {
   if (!options.isa.empty()) {
     Isa isa;
     if (!parse_isa(options.isa.c_str(), &isa)) {
-      std::fprintf(stderr, "ubd detect: unknown ISA '%s' (scalar, sse41, avx2, neon)\n", options.isa.c_str());
+      std::fprintf(stderr, "ubd detect: unknown ISA '%s' (scalar, sse41, avx2, avx512, neon)\n", options.isa.c_str());
       return 2;
     }
     if (!force_isa(isa)) {

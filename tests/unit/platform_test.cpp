@@ -104,6 +104,16 @@ TEST(Isa, ScalarAlwaysAvailableAndForcible) {
   EXPECT_TRUE(parse_isa("scalar", &parsed));
   EXPECT_EQ(parsed, Isa::Scalar);
   EXPECT_FALSE(parse_isa("mmx", &parsed));
+  for (Isa isa : kAllIsas) {
+    EXPECT_TRUE(parse_isa(isa_name(isa), &parsed)) << isa_name(isa);
+    EXPECT_EQ(parsed, isa);
+  }
+  // The AVX-512 table takes its other kernels from AVX2: it may only exist with AVX2.
+  if (cpu_features().avx512) EXPECT_TRUE(cpu_features().avx2);
+  if (isa_available(Isa::Avx512)) {
+    EXPECT_TRUE(isa_available(Isa::Avx2));
+    EXPECT_EQ(best_isa(), Isa::Avx512);
+  }
 #if defined(__ARM_NEON)
   // Compiled for NEON (aarch64, or armv7 with -mfpu=neon): the CPU (or qemu) must report it,
   // or the NEON kernels would silently never be tested.

@@ -145,25 +145,27 @@ void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Inpu
     r->capacity = window;
     for (int i = 0; i < planes; ++i) r->plane[i] = arena.allocate<float>(strip_plane);
   };
-  auto stash = [&](RowStash* s, int rows) {
+  auto stash = [&](RowStash* s, int rows, int planes) {
     s->rows = rows;
-    const std::size_t floats = static_cast<std::size_t>(rows) * RollingRows::kMaxPlanes * static_cast<std::size_t>(b->stride);
+    s->planes = planes;
+    const std::size_t floats = static_cast<std::size_t>(rows) * static_cast<std::size_t>(planes) *
+                               static_cast<std::size_t>(b->stride);
     if (rows > 0) s->data = arena.allocate<float>(floats);
   };
   const int smoothed = c.pre_smooth_radius > 0 ? smoothed_planes(c) : 0;
   if (smoothed > 0) {
     rolling(&b->smooth, smoothed);
-    stash(&b->smooth_stash, c.pre_smooth_radius);
+    stash(&b->smooth_stash, c.pre_smooth_radius, smoothed);
   }
   if (gradients) {
     rolling(&b->grad, c.orient_bins > 0 ? 2 : 1);
-    stash(&b->grad_stash, 1);
-    stash(&b->raw_mag, c.norm_radius);
+    stash(&b->grad_stash, 1, b->grad.planes);
+    stash(&b->raw_mag, c.norm_radius, 1);
   }
-  if (gradients && c.norm_radius > 0) b->norm = arena.allocate<float>(strip_plane);
-  // The normalisation is done with its plane before the LBP runs.
-  // (Decided on the configuration: a measuring arena hands out null pointers.)
+  // The normalisation is done with its plane before the LBP runs, which then reuses it.
+  // (Decided on the configuration, not on the pointer: a measuring arena hands out nulls.)
   const bool has_norm_plane = gradients && c.norm_radius > 0;
+  if (has_norm_plane) b->norm = arena.allocate<float>(strip_plane);
   if (c.lbp) b->lbp = has_norm_plane ? b->norm : arena.allocate<float>(strip_plane);
   b->scratch = arena.allocate<float>(conv_tri_scratch_floats(max_w, window));
   const std::size_t cells = static_cast<std::size_t>(max_w / c.shrink) * static_cast<std::size_t>(max_h / c.shrink);

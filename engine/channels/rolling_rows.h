@@ -36,15 +36,16 @@ struct RollingRows {
   }
 };
 
-// Up to `rows` rows of each plane of a RollingRows, set aside and put back.
+// Up to `rows` rows of each of up to `planes` planes of a RollingRows, set aside and put back.
 struct RowStash {
-  float* data = nullptr;  // rows * RollingRows::kMaxPlanes rows of the window's stride
+  float* data = nullptr;  // rows * planes rows of the window's stride
   int rows = 0;
+  int planes = 0;
   int begin = 0, end = 0;  // frame rows held
 
-  // Keeps rows [begin, end) of `from` (at most `rows` of them; false otherwise).
+  // Keeps rows [first, last) of `from` (at most `rows` rows of `planes` planes; false otherwise).
   bool keep(const RollingRows& from, int first, int last) {
-    if (last - first > rows) return false;
+    if (last - first > rows || from.planes > planes) return false;
     begin = first;
     end = last > first ? last : first;
     for (int i = 0; i < from.planes; ++i)

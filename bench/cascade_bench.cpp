@@ -65,7 +65,7 @@ void BM_Cascade(benchmark::State& state, ubd::Isa isa) {
 }
 
 const int kRegistered = [] {
-  for (ubd::Isa isa : {ubd::Isa::Scalar, ubd::Isa::Sse41, ubd::Isa::Avx2, ubd::Isa::Neon})
+  for (ubd::Isa isa : ubd::kAllIsas)
     if (ubd::isa_available(isa))
       benchmark::RegisterBenchmark((std::string("BM_Cascade/acfinria/640x480/") + ubd::isa_name(isa)).c_str(),
                                    BM_Cascade, isa)

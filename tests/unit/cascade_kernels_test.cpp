@@ -178,7 +178,7 @@ TEST(CascadeScalar, CapacityLimitsWritesNotTheCount) {
 TEST(CascadeIsa, EveryIsaMatchesScalarBitExactly) {
   int compared = 0;
   std::size_t hits = 0, windows = 0;
-  for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kVectorIsas) {
     if (!isa_available(isa)) continue;
     ++compared;
     const CascadeKernels& k = cascade_kernels_for(isa);
@@ -218,7 +218,7 @@ Outcome expect_every_isa_matches(const Scene& s, std::initializer_list<int> col_
     const std::vector<CascadeHit> reference = run(scalar::cascade_depth2, s, g);
     o.hits += reference.size();
     o.windows += static_cast<std::size_t>(g.rows) * g.cols;
-    for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon})
+    for (Isa isa : kVectorIsas)
       if (isa_available(isa))
         expect_same(run(cascade_kernels_for(isa).depth2, s, g), reference,
                     (std::string(isa_name(isa)) + " " + what).c_str());
@@ -273,7 +273,7 @@ TEST(CascadeIsa, CapacityLimitsWritesNotTheCount) {
   const CascadeGrid g = grid_of(s, 1, s.width - s.win_w + 1);
   const std::vector<CascadeHit> all = run(scalar::cascade_depth2, s, g);
   ASSERT_GT(all.size(), 3u);
-  for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kVectorIsas) {
     if (!isa_available(isa)) continue;
     std::vector<CascadeHit> few(4, CascadeHit{-7, -7, -7.f});
     EXPECT_EQ(cascade_kernels_for(isa).depth2(s.model(), g, few.data(), 3), static_cast<int>(all.size()))

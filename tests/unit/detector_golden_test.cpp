@@ -140,7 +140,7 @@ TEST_F(DetectorGolden, EveryIsaCascadeKeepsTheScalarWindowsOnOnePyramid) {
     ASSERT_TRUE(force_isa(Isa::Scalar));
     const std::vector<Detection> scalar = detect(img, false);
     ASSERT_FALSE(scalar.empty()) << c.image;
-    for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+    for (Isa isa : kVectorIsas) {
       if (!force_isa(isa)) continue;
       Detections found;
       ASSERT_EQ(detector_.rescan(&found, DetectOptions{false}), Status::kOk);

@@ -66,6 +66,14 @@ struct ChannelKernels {
   // orientation pi/2.
   void (*grad_mag)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                    float* mag, float* ori, std::ptrdiff_t dst_stride);
+  // grad_mag of a band of `rows` rows starting at `planes` (and at mag / ori), told whether
+  // the row before its first row (row_above) and the row after its last (row_below) are
+  // valid input: where they are, Gy takes central differences instead of the one-sided
+  // border rule, so a band equals the same rows of the whole-plane grad_mag bit for bit and
+  // a strip can be computed without halo rows (simd/grad_mag_rows.h). grad_mag(..., height,
+  // ...) is grad_mag_band(..., height, false, false, ...).
+  void (*grad_mag_band)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                        int rows, bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
   // mag = mag * reference_rcp(smooth + norm_const), element-wise, in place.
   void (*grad_mag_norm)(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                         float norm_const);

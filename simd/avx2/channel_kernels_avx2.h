@@ -15,6 +15,8 @@ void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
               int height, int radius, float* scratch);
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
               float* mag, float* ori, std::ptrdiff_t dst_stride);
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
 void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                    float norm_const);
 void grad_hist(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,

@@ -8,7 +8,7 @@ namespace ubd {
 
 const ChannelKernels& neon_channel_kernels() {
   static const ChannelKernels table = {
-      neon::luv,       neon::gray,      neon::conv_tri,  neon::grad_mag,
+      neon::luv,       neon::gray,      neon::conv_tri,  neon::grad_mag, neon::grad_mag_band,
       neon::grad_mag_norm, neon::grad_hist, neon::lbp,   neon::aggregate,
       neon::resample,  neon::multiply,
   };

@@ -22,6 +22,8 @@ void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
               int height, int radius, float* scratch);
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
               float* mag, float* ori, std::ptrdiff_t dst_stride);
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
 void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                    float norm_const);
 void grad_hist(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,
@@ -46,9 +48,10 @@ void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_en
 void luv_exact_division_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l,
                              float* u, float* v);
 void gray_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* dst);
-// Row y of grad_mag (borders included when the range touches them). ori_row may be null.
-void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-                   int y, int x_begin, int x_end, float* mag_row, float* ori_row);
+// Row y of grad_mag_band (a whole plane: rows = height, no neighbour rows; borders included
+// when the range touches them). ori_row may be null.
+void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row);
 // A vector grad_mag pass may leave the acos-table indices (int bits) of a row in its
 // orientation row and look the angles up afterwards with plain loads (faster than vector
 // gathers): ori_row[x] = grad_acos_table()[index], for x in [x_begin, x_end).

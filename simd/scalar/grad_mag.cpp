@@ -1,7 +1,8 @@
 // Gradient magnitude and orientation (the toolbox's gradMag, colour rule "max over channels").
 //
 // Gx = (I[x+1] - I[x-1]) / 2 inside, I[1] - I[0] and I[w-1] - I[w-2] at the borders (0 for a
-// one-pixel-wide plane); Gy likewise along columns. Each pixel keeps the (Gx, Gy) of the
+// one-pixel-wide plane); Gy likewise along columns (in a band of rows whose neighbour rows
+// exist, central differences there too: simd/grad_mag_rows.h). Each pixel keeps the (Gx, Gy) of the
 // plane with the largest Gx^2 + Gy^2, the first plane on ties. As in the reference,
 // q = min(rsqrt(Gx^2 + Gy^2), 1e10) with its approximate rsqrt (reference_rsqrt), the
 // magnitude is its approximate reciprocal of q (so a flat pixel gets 1e-10), and the
@@ -13,6 +14,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "simd/grad_mag_rows.h"
 #include "simd/scalar/channel_scalar.h"
 #include "simd/scalar/reference_approx.h"
 
@@ -85,14 +87,14 @@ void border_pixel(const float* const* planes, int plane_count, std::ptrdiff_t ro
 
 }  // namespace
 
-void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-                   int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
+void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
   // Row offsets and scale of the vertical difference for this row.
-  const std::ptrdiff_t up = y > 0 ? -src_stride : 0;
-  const std::ptrdiff_t down = y < height - 1 ? src_stride : 0;
-  const float gy_scale = height == 1 ? 0.0f : (y > 0 && y < height - 1) ? 0.5f : 1.0f;
+  const grad_mag_rows::RowRule rule = grad_mag_rows::row_rule(y, rows, row_above, row_below, src_stride);
+  const std::ptrdiff_t up = rule.up, down = rule.down;
+  const float gy_scale = rule.gy_scale;
   const float* acos_table = grad_acos_table();
-  const std::ptrdiff_t row = y * src_stride;
+  const std::ptrdiff_t row = rule.offset;
   const int inner_begin = x_begin > 1 ? x_begin : 1;
   const int inner_end = x_end < width - 1 ? x_end : width - 1;
   for (int x = x_begin; x < x_end && x < inner_begin; ++x)
@@ -159,13 +161,18 @@ void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {
   }
 }
 
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  for (int y = 0; y < height; ++y) {
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  for (int y = 0; y < rows; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
-    grad_mag_span(planes, plane_count, src_stride, width, height, y, 0, width, mag + o,
+    grad_mag_span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
                   ori != nullptr ? ori + o : nullptr);
   }
+}
+
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
 }
 
 }  // namespace scalar

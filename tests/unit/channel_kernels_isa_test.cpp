@@ -225,6 +225,26 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   return same_plane(ro, go, what + " ori");
 }
 
+// grad_mag_band on `rows` rows starting at plane row 1 (so that both neighbour rows are
+// readable whatever the flags say), against scalar.
+::testing::AssertionResult check_grad_mag_band(Isa isa, const std::vector<const Plane*>& planes, int rows,
+                                               bool row_above, bool row_below, bool with_ori,
+                                               const std::string& what) {
+  const int w = planes[0]->width;
+  const std::ptrdiff_t stride = planes[0]->stride;
+  const float* ptrs[3];
+  for (std::size_t i = 0; i < planes.size(); ++i) ptrs[i] = planes[i]->data() + stride;
+  Plane rm(w, rows, 5, 3), ro(w, rows, 5, 3), gm(w, rows, 5, 3), go(w, rows, 5, 3);
+  const int n = static_cast<int>(planes.size());
+  scalar_k().grad_mag_band(ptrs, n, stride, w, rows, row_above, row_below, rm.data(), with_ori ? ro.data() : nullptr,
+                           rm.stride);
+  channel_kernels_for(isa).grad_mag_band(ptrs, n, stride, w, rows, row_above, row_below, gm.data(),
+                                         with_ori ? go.data() : nullptr, gm.stride);
+  const std::string flags = std::string(row_above ? " above" : "") + (row_below ? " below" : "");
+  if (auto r = same_plane(rm, gm, what + flags + " mag"); !r) return r;
+  return same_plane(ro, go, what + flags + " ori");
+}
+
 ::testing::AssertionResult check_grad_mag_norm(Isa isa, const Plane& mag, const Plane& smooth,
                                                const std::string& what) {
   Plane r = mag, g = mag;
@@ -455,6 +475,28 @@ TEST(ChannelKernelsIsa, GradMagEveryNarrowWidth) {
           EXPECT_TRUE(check_grad_mag(isa, {&a, &b, &c}, true, tag(isa, "grad_mag", w, h, "3 planes")));
           EXPECT_TRUE(check_grad_mag(isa, {&b, &c}, true, tag(isa, "grad_mag", w, h, "2 planes")));
           EXPECT_TRUE(check_grad_mag(isa, {&a}, false, tag(isa, "grad_mag", w, h, "1 plane, no ori")));
+        }
+}
+
+// Bands of 1 to 5 rows with every combination of neighbour rows, at the widths where the
+// vector kernels change path and at a wide one.
+TEST(ChannelKernelsIsa, GradMagBandEveryNeighbourRule) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(37);
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
+      for (int w : {1, 3, 4, 5, 8, 9, 16, 17, 23, 100})
+        for (int rows : {1, 2, 3, 5}) {
+          const Plane a = random_plane(w, rows + 2, &rng, 0.f, 1.f, w % 3 == 0 ? 4 : 0);
+          const Plane b = random_plane(w, rows + 2, &rng);
+          const Plane c = random_plane(w, rows + 2, &rng, -1.f, 1.f);
+          for (int rule = 0; rule < 4; ++rule) {
+            const bool above = (rule & 1) != 0, below = (rule & 2) != 0;
+            EXPECT_TRUE(check_grad_mag_band(isa, {&a, &b, &c}, rows, above, below, true,
+                                            tag(isa, "grad_mag_band", w, rows, "3 planes")));
+            EXPECT_TRUE(check_grad_mag_band(isa, {&b}, rows, above, below, false,
+                                            tag(isa, "grad_mag_band", w, rows, "1 plane, no ori")));
+          }
         }
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -235,6 +236,44 @@ TEST(GradMagKernel, RampsFlatAndMaxOverChannels) {
   EXPECT_NEAR(mag[0], 0.1f, 1e-3f);
 }
 
+// A band told which of its neighbour rows exist is the same rows of the whole-plane
+// kernel bit for bit (what lets a strip skip halo rows); without neighbours it is the
+// whole-plane kernel of just those rows (one-sided differences at its own ends).
+TEST(GradMagKernel, BandEqualsTheSameRowsOfTheWholePlane) {
+  const int w = 7, h = 6;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> value(0.0f, 1.0f);
+  std::vector<float> a(w * h), b(w * h);
+  for (float& v : a) v = value(rng);
+  for (float& v : b) v = value(rng);
+  const float* whole[2] = {a.data(), b.data()};
+  std::vector<float> mag(w * h), ori(w * h);
+  scalar::grad_mag(whole, 2, w, w, h, mag.data(), ori.data(), w);
+  auto same_bits = [](const float* x, const float* y, int n) { return std::memcmp(x, y, n * sizeof(float)) == 0; };
+  for (int first = 0; first < h; ++first)
+    for (int end = first + 1; end <= h; ++end) {
+      const int rows = end - first;
+      const float* band[2] = {a.data() + first * w, b.data() + first * w};
+      std::vector<float> bm(w * rows), bo(w * rows);
+      scalar::grad_mag_band(band, 2, w, w, rows, first > 0, end < h, bm.data(), bo.data(), w);
+      EXPECT_TRUE(same_bits(bm.data(), mag.data() + first * w, w * rows)) << "rows " << first << ".." << end;
+      EXPECT_TRUE(same_bits(bo.data(), ori.data() + first * w, w * rows)) << "rows " << first << ".." << end;
+      // No neighbour rows: the band is a plane of its own.
+      std::vector<float> own_m(w * rows), own_o(w * rows);
+      scalar::grad_mag(band, 2, w, w, rows, own_m.data(), own_o.data(), w);
+      scalar::grad_mag_band(band, 2, w, w, rows, false, false, bm.data(), bo.data(), w);
+      EXPECT_TRUE(same_bits(bm.data(), own_m.data(), w * rows)) << "rows " << first << ".." << end;
+      EXPECT_TRUE(same_bits(bo.data(), own_o.data(), w * rows)) << "rows " << first << ".." << end;
+    }
+  // A one-row band with only the row above: Gy = I[y] - I[y-1] (one-sided, scale 1).
+  const float col[3] = {0.0f, 0.5f, 0.75f};  // a 1-pixel-wide plane: Gx = 0
+  const float* mid[1] = {col + 1};
+  float m = 0, o = 0;
+  scalar::grad_mag_band(mid, 1, 1, 1, 1, true, false, &m, &o, 1);
+  EXPECT_NEAR(m, 0.5f, 0.5f * 2 * kApproxRel);
+  EXPECT_NEAR(o, kPi / 2, 1e-6f);
+}
+
 TEST(GradMagNormKernel, DividesBySmoothedPlusConstant) {
   std::vector<float> m = {1.0f, 2.0f, 0.5f}, s = {0.995f, 0.0f, 0.245f};
   scalar::grad_mag_norm(m.data(), s.data(), 3, 3, 1, 0.005f);
@@ -359,7 +398,7 @@ TEST(MultiplyKernel, ScalesRowsWithinTheirWidth) {
 TEST(ChannelKernelTables, EveryTableIsComplete) {
   for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
     const ChannelKernels& k = channel_kernels_for(isa);
-    EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_norm && k.grad_hist && k.lbp &&
+    EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_band && k.grad_mag_norm && k.grad_hist && k.lbp &&
                 k.aggregate && k.resample && k.multiply)
         << isa_name(isa);
   }

@@ -9,9 +9,19 @@ namespace ubd {
 
 const ChannelKernels& scalar_channel_kernels() {
   static const ChannelKernels table = {
-      scalar::luv,       scalar::gray,      scalar::conv_tri,  scalar::grad_mag, scalar::grad_mag_band,
-      scalar::grad_mag_norm, scalar::grad_hist, scalar::lbp,   scalar::aggregate,
-      scalar::resample,  scalar::multiply,
+      scalar::luv,
+      scalar::gray,
+      scalar::conv_tri,
+      scalar::grad_mag,
+      scalar::grad_mag_band,
+      scalar::grad_mag_band_acos_index,
+      scalar::grad_mag_norm,
+      scalar::grad_hist,
+      scalar::grad_hist_acos_index,
+      scalar::lbp,
+      scalar::aggregate,
+      scalar::resample,
+      scalar::multiply,
   };
   return table;
 }

@@ -74,6 +74,14 @@ struct ChannelKernels {
   // ...) is grad_mag_band(..., height, false, false, ...).
   void (*grad_mag_band)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
                         int rows, bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
+  // grad_mag_band that leaves each pixel's acos table index (the orientation is
+  // grad_acos_table()[acos_index]) instead of the angle, for grad_hist_acos_index: the table
+  // lookups then happen inside the histogram kernel, which saves a pass over the
+  // orientation plane (grad_mag's angle lookups after each row are ~30% of its time).
+  // acos_index must not be null.
+  void (*grad_mag_band_acos_index)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride,
+                                   int width, int rows, bool row_above, bool row_below, float* mag,
+                                   std::int32_t* acos_index, std::ptrdiff_t dst_stride);
   // mag = mag * reference_rcp(smooth + norm_const), element-wise, in place.
   void (*grad_mag_norm)(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                         float norm_const);
@@ -84,6 +92,11 @@ struct ChannelKernels {
   // The kernel overwrites (zeroes first) the output.
   void (*grad_hist)(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,
                     int orient_count, float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
+  // grad_hist with the orientation given as acos table indices (grad_mag_band_acos_index):
+  // the same output as grad_hist with ori[x] = grad_acos_table()[acos_index[x]], bit for bit.
+  void (*grad_hist_acos_index)(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride,
+                               int width, int height, int bin, int orient_count, float* hist,
+                               std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
   // Rotation-invariant uniform LBP (P=8, R=1) of a grey plane, code/9 in [0,1]: the exact
   // definition (neighbours, comparison, borders) is in simd/scalar/lbp.cpp.
   void (*lbp)(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,

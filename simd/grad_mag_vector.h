@@ -20,11 +20,13 @@
 // leaves the integer indices in the orientation row. On the AVX2 machine measured (AMD Zen
 // 5) an in-loop vector gather made the 640x480 kernel 15% slower, in-loop scalar loads
 // through a stack buffer 15-20% slower (store-to-load forwarding of the index vector).
+// grad_mag_band_acos_index keeps the indices (its caller, grad_hist_acos_index, does the
+// lookups while it reads them).
 //
 // The lane policy L provides (V: float vector, I: int32 vector, M: lane mask):
 //   static constexpr int kLanes;
 //   static V load(const float*);  static void store(float*, V);  (unaligned)
-//   static void store_bits(float*, I);            // the int lanes' bits, unaligned
+//   static void store_index(std::int32_t*, I);    // unaligned
 //   static V splat(float);  static V sub(V, V);  static V mul(V, V);  static V add(V, V);
 //   static V min(V, V);     // a non-NaN result for a non-NaN first operand
 //   static M greater(V a, V b);  static M less(V a, V b);  // ordered: false with a NaN
@@ -45,6 +47,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "simd/channel_kernels.h"
 #include "simd/grad_mag_rows.h"
@@ -117,9 +120,9 @@ inline auto acos_index(const Winner<L>& w, typename L::V inv, const Finish<L>& f
   return L::truncate(L::xor_sign_of(L::mul(L::mul(w.gx, inv), f.steps), w.gy));
 }
 
-// Magnitude stored at mag, acos index (not yet the angle) at ori when not null.
+// Magnitude stored at mag, acos index (not yet the angle) at index when not null.
 template <class L>
-inline void finish(const Winner<L>& w, const Finish<L>& f, float* mag, float* ori) {
+inline void finish(const Winner<L>& w, const Finish<L>& f, float* mag, std::int32_t* index) {
   using V = typename L::V;
   if (L::any_inf_or_nan(w.m2)) {
     // The general emulation, as scalar, and a clamped index so that a NaN cannot read
@@ -127,7 +130,7 @@ inline void finish(const Winner<L>& w, const Finish<L>& f, float* mag, float* or
     V inv = L::reference_rsqrt(w.m2, f.approx);
     inv = L::select(L::less(inv, f.max_inv), inv, f.max_inv);
     L::store(mag, L::reference_rcp(inv, f.approx));
-    if (ori != nullptr) L::store_bits(ori, L::clamp(acos_index(w, inv, f), -kAcosTableSpan, kAcosTableSpan - 1));
+    if (index != nullptr) L::store_index(index, L::clamp(acos_index(w, inv, f), -kAcosTableSpan, kAcosTableSpan - 1));
     return;
   }
   // +0 and denormals: rsqrt is +inf, replaced by the clamp 1e10; otherwise min(inv, 1e10)
@@ -137,20 +140,22 @@ inline void finish(const Winner<L>& w, const Finish<L>& f, float* mag, float* or
   // inv is in [2^-64, 1e10]: normal, with a normal reciprocal (rcp's fast path).
   L::store(mag, L::rcp_normal(inv, f.approx));
   // |Gx| * inv <= 1 + 2^-11 here, so the index is within the table without a clamp.
-  if (ori != nullptr) L::store_bits(ori, acos_index(w, inv, f));
+  if (index != nullptr) L::store_index(index, acos_index(w, inv, f));
 }
 
 template <class L, Edge kEdge, int kPlanes>
 inline void pixels(const Row<L>& r, int plane_count, int x, typename L::V gx_scale, const Finish<L>& f,
-                   float* mag_row, float* ori_row) {
+                   float* mag_row, std::int32_t* index_row) {
   finish(strongest<L, kEdge, kPlanes>(r, plane_count, x, gx_scale), f, mag_row + x,
-         ori_row != nullptr ? ori_row + x : nullptr);
+         index_row != nullptr ? index_row + x : nullptr);
 }
 
-// Rows of a band at least kLanes + 1 pixels wide.
+// Rows of a band at least kLanes + 1 pixels wide; orientation as angles (ori), as acos
+// indices (acos_index) or not at all (both null).
 template <class L, int kPlanes>
 void band_rows(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-          bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+               bool row_above, bool row_below, float* mag, float* ori, std::int32_t* acos_index,
+               std::ptrdiff_t dst_stride) {
   using V = typename L::V;
   constexpr int n = L::kLanes;
   const Finish<L> f;
@@ -161,33 +166,65 @@ void band_rows(const float* const* planes, int plane_count, std::ptrdiff_t src_s
   for (int y = 0; y < rows; ++y) {
     float* mag_row = mag + y * dst_stride;
     float* ori_row = ori != nullptr ? ori + y * dst_stride : nullptr;
+    // Angles: the indices go to the angle row first, replaced by the angles after the row.
+    std::int32_t* index_row = acos_index != nullptr ? acos_index + y * dst_stride
+                              : ori_row != nullptr  ? reinterpret_cast<std::int32_t*>(ori_row)
+                                                    : nullptr;
     Row<L> r;
     r.planes = planes;
     r.rule = grad_mag_rows::row_rule(y, rows, row_above, row_below, src_stride);
     r.gy_scale = L::splat(r.rule.gy_scale);
-    pixels<L, Edge::kLeft, kPlanes>(r, plane_count, 0, left_scale, f, mag_row, ori_row);
+    pixels<L, Edge::kLeft, kPlanes>(r, plane_count, 0, left_scale, f, mag_row, index_row);
     // Interior vectors from x = kLanes while a whole one fits before the right-edge vector at
     // width - kLanes, which covers the rest (it may recompute a few pixels, with the same result).
-    for (int x = n; x < width - n; x += n) pixels<L, Edge::kInterior, kPlanes>(r, plane_count, x, half, f, mag_row, ori_row);
-    pixels<L, Edge::kRight, kPlanes>(r, plane_count, width - n, right_scale, f, mag_row, ori_row);
+    for (int x = n; x < width - n; x += n)
+      pixels<L, Edge::kInterior, kPlanes>(r, plane_count, x, half, f, mag_row, index_row);
+    pixels<L, Edge::kRight, kPlanes>(r, plane_count, width - n, right_scale, f, mag_row, index_row);
     if (ori_row != nullptr) scalar::grad_mag_angles_from_indices(ori_row, 0, width);
   }
 }
 
 template <class L>
+void band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+          bool row_above, bool row_below, float* mag, float* ori, std::int32_t* acos_index,
+          std::ptrdiff_t dst_stride) {
+  // The usual stacks (LUV, grey) get a fixed plane loop.
+  if (plane_count == 3)
+    band_rows<L, 3>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+                    dst_stride);
+  else if (plane_count == 1)
+    band_rows<L, 1>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+                    dst_stride);
+  else
+    band_rows<L, 0>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+                    dst_stride);
+}
+
+template <class L>
+bool vector_path(int width, int plane_count) {
+  return width >= L::kLanes + 1 && plane_count >= 1;
+}
+
+template <class L>
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  if (width < L::kLanes + 1 || plane_count < 1) {
+  if (!vector_path<L>(width, plane_count)) {
     scalar::grad_mag_band(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, dst_stride);
     return;
   }
-  // The usual stacks (LUV, grey) get a fixed plane loop.
-  if (plane_count == 3)
-    band_rows<L, 3>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, dst_stride);
-  else if (plane_count == 1)
-    band_rows<L, 1>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, dst_stride);
-  else
-    band_rows<L, 0>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, dst_stride);
+  band<L>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, nullptr, dst_stride);
+}
+
+template <class L>
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  if (!vector_path<L>(width, plane_count)) {
+    scalar::grad_mag_band_acos_index(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
+                                     acos_index, dst_stride);
+    return;
+  }
+  band<L>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, nullptr, acos_index, dst_stride);
 }
 
 }  // namespace

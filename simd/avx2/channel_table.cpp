@@ -8,9 +8,19 @@ namespace ubd {
 
 const ChannelKernels& avx2_channel_kernels() {
   static const ChannelKernels table = {
-      avx2::luv,       avx2::gray,      avx2::conv_tri,  avx2::grad_mag, avx2::grad_mag_band,
-      avx2::grad_mag_norm, avx2::grad_hist, avx2::lbp,   avx2::aggregate,
-      avx2::resample,  avx2::multiply,
+      avx2::luv,
+      avx2::gray,
+      avx2::conv_tri,
+      avx2::grad_mag,
+      avx2::grad_mag_band,
+      avx2::grad_mag_band_acos_index,
+      avx2::grad_mag_norm,
+      avx2::grad_hist,
+      avx2::grad_hist_acos_index,
+      avx2::lbp,
+      avx2::aggregate,
+      avx2::resample,
+      avx2::multiply,
   };
   return table;
 }

@@ -21,7 +21,7 @@ struct Lanes {
   static constexpr int kLanes = 8;
   static V load(const float* p) { return _mm256_loadu_ps(p); }
   static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
-  static void store_bits(float* p, I v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
+  static void store_index(std::int32_t* p, I v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
   static V splat(float f) { return _mm256_set1_ps(f); }
   static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
   static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
@@ -81,6 +81,13 @@ void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t s
                    bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
   grad_mag_vector::grad_mag_band<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
                                         dst_stride);
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band_acos_index<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below,
+                                                   mag, acos_index, dst_stride);
 }
 
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,

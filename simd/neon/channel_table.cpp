@@ -8,9 +8,19 @@ namespace ubd {
 
 const ChannelKernels& neon_channel_kernels() {
   static const ChannelKernels table = {
-      neon::luv,       neon::gray,      neon::conv_tri,  neon::grad_mag, neon::grad_mag_band,
-      neon::grad_mag_norm, neon::grad_hist, neon::lbp,   neon::aggregate,
-      neon::resample,  neon::multiply,
+      neon::luv,
+      neon::gray,
+      neon::conv_tri,
+      neon::grad_mag,
+      neon::grad_mag_band,
+      neon::grad_mag_band_acos_index,
+      neon::grad_mag_norm,
+      neon::grad_hist,
+      neon::grad_hist_acos_index,
+      neon::lbp,
+      neon::aggregate,
+      neon::resample,
+      neon::multiply,
   };
   return table;
 }

@@ -6,6 +6,8 @@
 
 #include <arm_neon.h>
 
+#include <cstring>
+
 #include "simd/grad_mag_vector.h"
 #include "simd/neon/channel_approx.h"
 #include "simd/neon/channel_kernels_neon.h"
@@ -26,7 +28,9 @@ struct Lanes {
   static constexpr int kLanes = 4;
   static V load(const float* p) { return vld1q_f32(p); }
   static void store(float* p, V v) { vst1q_f32(p, v); }
-  static void store_bits(float* p, I v) { vst1q_f32(p, vreinterpretq_f32_s32(v)); }
+  // memcpy: the angle mode stores the indices into the float orientation row (no aliasing
+  // question for the optimiser); compiles to one vector store.
+  static void store_index(std::int32_t* p, I v) { std::memcpy(p, &v, sizeof v); }
   static V splat(float f) { return vdupq_n_f32(f); }
   static V sub(V a, V b) { return vsubq_f32(a, b); }
   static V mul(V a, V b) { return vmulq_f32(a, b); }
@@ -75,6 +79,13 @@ void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t s
                    bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
   grad_mag_vector::grad_mag_band<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
                                         dst_stride);
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band_acos_index<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below,
+                                                   mag, acos_index, dst_stride);
 }
 
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,

@@ -50,23 +50,33 @@ namespace {
 
 constexpr int kChunk = 256;  // pixels per pass over the stack buffers
 
+// Where a row's orientation goes: the angle (ori), its acos table index (index), or nowhere.
+struct OriOut {
+  float* ori = nullptr;
+  std::int32_t* index = nullptr;
+  OriOut at(int x) const { return {ori != nullptr ? ori + x : nullptr, index != nullptr ? index + x : nullptr}; }
+  bool wanted() const { return ori != nullptr || index != nullptr; }
+};
+
 // Magnitude and orientation of one pixel from its winning (gx, gy, gx^2 + gy^2).
-inline void finish_pixel(float gx, float gy, float m2, const float* acos_table, float* mag, float* ori) {
+inline void finish_pixel(float gx, float gy, float m2, const float* acos_table, float* mag, OriOut out) {
   float inv = detail::reference_rsqrt_inline(m2);
   inv = inv < kMaxInverseMagnitude ? inv : kMaxInverseMagnitude;  // inf (flat pixel) -> clamp
   *mag = detail::reference_rcp_inline(inv);
-  if (ori != nullptr) {
+  if (out.wanted()) {
     // cos of the angle, negated when gy < 0 (sign-bit xor, as the reference: no branch).
     const float c = detail::float_of(detail::bits_of(gx * inv * static_cast<float>(kAcosTableSteps)) ^
                                      (detail::bits_of(gy) & detail::kSignBit));
-    *ori = acos_table[static_cast<int>(c)];
+    const int index = static_cast<int>(c);
+    if (out.ori != nullptr) *out.ori = acos_table[index];
+    if (out.index != nullptr) *out.index = index;
   }
 }
 
 // Pixels with a border neighbour (x == 0 or x == width - 1), one at a time.
 void border_pixel(const float* const* planes, int plane_count, std::ptrdiff_t row, std::ptrdiff_t up,
                   std::ptrdiff_t down, float gy_scale, int width, int x, const float* acos_table, float* mag,
-                  float* ori) {
+                  OriOut out) {
   const int left = x > 0 ? -1 : 0;
   const int right = x < width - 1 ? 1 : 0;
   const float gx_scale = width == 1 ? 0.0f : (x > 0 && x < width - 1) ? 0.5f : 1.0f;
@@ -82,13 +92,15 @@ void border_pixel(const float* const* planes, int plane_count, std::ptrdiff_t ro
       best_gy = gy;
     }
   }
-  finish_pixel(best_gx, best_gy, best_m2, acos_table, mag + x, ori != nullptr ? ori + x : nullptr);
+  finish_pixel(best_gx, best_gy, best_m2, acos_table, mag + x, out.at(x));
 }
 
 }  // namespace
 
-void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
+namespace {
+
+void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+          bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, OriOut out) {
   // Row offsets and scale of the vertical difference for this row.
   const grad_mag_rows::RowRule rule = grad_mag_rows::row_rule(y, rows, row_above, row_below, src_stride);
   const std::ptrdiff_t up = rule.up, down = rule.down;
@@ -98,7 +110,7 @@ void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t s
   const int inner_begin = x_begin > 1 ? x_begin : 1;
   const int inner_end = x_end < width - 1 ? x_end : width - 1;
   for (int x = x_begin; x < x_end && x < inner_begin; ++x)
-    border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, ori_row);
+    border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, out);
   // Interior: central differences; the winning plane is chosen over stack buffers in
   // branch-free passes, then each pixel is finished with the table lookups.
   float best_gx[kChunk], best_gy[kChunk], best_m2[kChunk];
@@ -129,16 +141,24 @@ void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t s
       }
     }
     float* mag = mag_row + x0;
-    if (ori_row == nullptr) {
-      for (int i = 0; i < n; ++i) finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, nullptr);
+    if (!out.wanted()) {
+      for (int i = 0; i < n; ++i) finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, OriOut{});
     } else {
-      float* ori = ori_row + x0;
-      for (int i = 0; i < n; ++i) finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, ori + i);
+      for (int i = 0; i < n; ++i)
+        finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, out.at(x0 + i));
     }
   }
   const int right_begin = inner_end > inner_begin ? inner_end : inner_begin;
   for (int x = right_begin > x_begin ? right_begin : x_begin; x < x_end; ++x)
-    border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, ori_row);
+    border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, out);
+}
+
+}  // namespace
+
+void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
+  span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
+       OriOut{ori_row, nullptr});
 }
 
 void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {
@@ -167,6 +187,16 @@ void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t s
     const std::ptrdiff_t o = y * dst_stride;
     grad_mag_span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
                   ori != nullptr ? ori + o : nullptr);
+  }
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  for (int y = 0; y < rows; ++y) {
+    const std::ptrdiff_t o = y * dst_stride;
+    span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
+         OriOut{nullptr, acos_index + o});
   }
 }
 

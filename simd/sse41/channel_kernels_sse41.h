@@ -17,10 +17,16 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
               float* mag, float* ori, std::ptrdiff_t dst_stride);
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride);
 void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                    float norm_const);
 void grad_hist(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,
                int orient_count, float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
+void grad_hist_acos_index(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride, int width,
+                          int height, int bin, int orient_count, float* hist, std::ptrdiff_t hist_stride,
+                          std::size_t hist_channel_stride);
 void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
          std::ptrdiff_t dst_stride);
 void aggregate(const float* src, std::ptrdiff_t src_stride, int cells_w, int cells_h, int shrink,

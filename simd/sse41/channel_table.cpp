@@ -8,9 +8,19 @@ namespace ubd {
 
 const ChannelKernels& sse41_channel_kernels() {
   static const ChannelKernels table = {
-      sse41::luv,       sse41::gray,      sse41::conv_tri,  sse41::grad_mag, sse41::grad_mag_band,
-      sse41::grad_mag_norm, sse41::grad_hist, sse41::lbp,   sse41::aggregate,
-      sse41::resample,  sse41::multiply,
+      sse41::luv,
+      sse41::gray,
+      sse41::conv_tri,
+      sse41::grad_mag,
+      sse41::grad_mag_band,
+      sse41::grad_mag_band_acos_index,
+      sse41::grad_mag_norm,
+      sse41::grad_hist,
+      sse41::grad_hist_acos_index,
+      sse41::lbp,
+      sse41::aggregate,
+      sse41::resample,
+      sse41::multiply,
   };
   return table;
 }

@@ -242,7 +242,24 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
                                          with_ori ? go.data() : nullptr, gm.stride);
   const std::string flags = std::string(row_above ? " above" : "") + (row_below ? " below" : "");
   if (auto r = same_plane(rm, gm, what + flags + " mag"); !r) return r;
-  return same_plane(ro, go, what + flags + " ori");
+  if (auto r = same_plane(ro, go, what + flags + " ori"); !r) return r;
+  if (!with_ori) return ::testing::AssertionSuccess();
+  // The acos-index form: the same magnitudes, and the indices of the scalar kernel's.
+  std::vector<std::int32_t> ri(static_cast<std::size_t>(rm.stride) * rows, -1), gi = ri;
+  Plane rm2(w, rows, 5, 3), gm2(w, rows, 5, 3);
+  scalar_k().grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, rm2.data(), ri.data(),
+                                      rm.stride);
+  channel_kernels_for(isa).grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, gm2.data(),
+                                                    gi.data(), gm.stride);
+  if (auto r = same_plane(rm, gm2, what + flags + " mag (acos index form)"); !r) return r;
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * rm.stride + x;
+      if (ri[i] != gi[i] || bits(grad_acos_table()[ri[i]]) != bits(ro.at(x, y)))
+        return ::testing::AssertionFailure() << what << flags << ": acos index at (" << x << "," << y << ") scalar "
+                                             << ri[i] << " simd " << gi[i] << " angle " << ro.at(x, y);
+    }
+  return ::testing::AssertionSuccess();
 }
 
 ::testing::AssertionResult check_grad_mag_norm(Isa isa, const Plane& mag, const Plane& smooth,
@@ -269,6 +286,33 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   for (std::size_t i = 0; i < r.size(); ++i)
     if (bits(r[i]) != bits(g[i]))
       return ::testing::AssertionFailure() << what << ": element " << i << " scalar " << r[i] << " simd " << g[i];
+  return ::testing::AssertionSuccess();
+}
+
+// grad_hist_acos_index against scalar, and against scalar grad_hist of the looked-up angles.
+::testing::AssertionResult check_grad_hist_acos_index(Isa isa, const Plane& mag, const std::vector<std::int32_t>& index,
+                                                      int bin, int orients, const std::string& what) {
+  const int cw = mag.width / bin, ch = mag.height / bin;
+  if (cw == 0 || ch == 0) return ::testing::AssertionSuccess();
+  const std::ptrdiff_t hist_stride = cw + 2;
+  const std::size_t channel_stride = static_cast<std::size_t>(hist_stride) * ch + 1;
+  std::vector<float> r(channel_stride * orients + 9, kSentinel), g = r, a = r;
+  Plane angles = mag;
+  for (int y = 0; y < mag.height; ++y)
+    for (int x = 0; x < mag.width; ++x) angles.at(x, y) = grad_acos_table()[index[y * mag.stride + x]];
+  scalar_k().grad_hist(mag.data(), angles.data(), mag.stride, mag.width, mag.height, bin, orients, a.data() + 1,
+                       hist_stride, channel_stride);
+  scalar_k().grad_hist_acos_index(mag.data(), index.data(), mag.stride, mag.width, mag.height, bin, orients,
+                                  r.data() + 1, hist_stride, channel_stride);
+  channel_kernels_for(isa).grad_hist_acos_index(mag.data(), index.data(), mag.stride, mag.width, mag.height, bin,
+                                                orients, g.data() + 1, hist_stride, channel_stride);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (bits(a[i]) != bits(r[i]))
+      return ::testing::AssertionFailure() << what << ": element " << i << " scalar from angles " << a[i]
+                                           << " scalar from indices " << r[i];
+    if (bits(r[i]) != bits(g[i]))
+      return ::testing::AssertionFailure() << what << ": element " << i << " scalar " << r[i] << " simd " << g[i];
+  }
   return ::testing::AssertionSuccess();
 }
 
@@ -533,6 +577,29 @@ TEST(ChannelKernelsIsa, GradHistOnRandomPlanes) {
     }
 }
 
+// Indices over the whole table: both clamped ends (pi - 1e-6 and 0), the exact +-1 steps
+// and random ones, laid out in the mag plane's stride.
+TEST(ChannelKernelsIsa, GradHistAcosIndexOnRandomPlanes) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(6);
+  std::uniform_int_distribution<int> any_index(-kAcosTableSpan, kAcosTableSpan - 1);
+  const int edges[] = {-kAcosTableSpan, -kAcosTableSteps - 1, -kAcosTableSteps, 0, kAcosTableSteps - 1,
+                       kAcosTableSteps, kAcosTableSpan - 1};
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
+      for (const Size& s : kSizes) {
+        const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
+        std::vector<std::int32_t> index(static_cast<std::size_t>(m.stride) * s.h);
+        for (std::size_t i = 0; i < index.size(); ++i) index[i] = i % 5 == 0 ? edges[i / 5 % 7] : any_index(rng);
+        for (int bin : {4, 2, 3})
+          for (int orients : {6, 2, 9})
+            EXPECT_TRUE(check_grad_hist_acos_index(
+                isa, m, index, bin, orients,
+                tag(isa, "grad_hist_acos_index", s.w, s.h,
+                    "bin " + std::to_string(bin) + " orients " + std::to_string(orients))));
+      }
+}
+
 TEST(ChannelKernelsIsa, LbpOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(6);
@@ -633,6 +700,10 @@ void run_chain_on(const Bytes& img, const std::string& name) {
   scalar_k().conv_tri(mag.data(), mag.stride, norm.data(), norm.stride, w, h, 5, scratch.data());
   Plane mag_n = mag;
   scalar_k().grad_mag_norm(mag_n.data(), norm.data(), mag_n.stride, w, h, 0.005f);
+  Plane mag_again(w, h);
+  std::vector<std::int32_t> acos_index(static_cast<std::size_t>(mag.stride) * h);
+  scalar_k().grad_mag_band_acos_index(src, 3, smooth[0].stride, w, h, false, false, mag_again.data(),
+                                      acos_index.data(), mag.stride);
 
   for (const Variant& var : variants())
     for (Isa isa : var.enter()) {
@@ -645,6 +716,7 @@ void run_chain_on(const Bytes& img, const std::string& name) {
     for (int radius : {2, 3, 4, 6}) EXPECT_TRUE(check_conv_tri(isa, luv[1], radius, t + "conv_tri r" + std::to_string(radius)));
     EXPECT_TRUE(check_grad_mag_norm(isa, mag, norm, t + "grad_mag_norm"));
     EXPECT_TRUE(check_grad_hist(isa, mag_n, ori, 4, 6, t + "grad_hist"));
+    EXPECT_TRUE(check_grad_hist_acos_index(isa, mag_n, acos_index, 4, 6, t + "grad_hist_acos_index"));
     EXPECT_TRUE(check_lbp(isa, gray, t + "lbp"));
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_aggregate(isa, smooth[i], 4, t + "aggregate luv"));
     EXPECT_TRUE(check_aggregate(isa, mag_n, 4, t + "aggregate mag"));

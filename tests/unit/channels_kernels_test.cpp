@@ -274,6 +274,28 @@ TEST(GradMagKernel, BandEqualsTheSameRowsOfTheWholePlane) {
   EXPECT_NEAR(o, kPi / 2, 1e-6f);
 }
 
+// The acos-index forms: grad_mag_band_acos_index leaves the index whose table entry is the
+// angle grad_mag_band gives (same magnitudes), and grad_hist_acos_index of those indices is
+// grad_hist of the angles.
+TEST(GradMagKernel, AcosIndexFormsEqualTheAngleForms) {
+  const int w = 9, h = 8;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> value(0.0f, 1.0f);
+  std::vector<float> a(w * h);
+  for (float& v : a) v = value(rng);
+  const float* planes[1] = {a.data()};
+  std::vector<float> mag(w * h), ori(w * h), mag2(w * h);
+  std::vector<std::int32_t> index(w * h);
+  scalar::grad_mag_band(planes, 1, w, w, h, false, true, mag.data(), ori.data(), w);
+  scalar::grad_mag_band_acos_index(planes, 1, w, w, h, false, true, mag2.data(), index.data(), w);
+  EXPECT_EQ(std::memcmp(mag.data(), mag2.data(), mag.size() * sizeof(float)), 0);
+  for (int i = 0; i < w * h; ++i) EXPECT_EQ(grad_acos_table()[index[i]], ori[i]) << i;
+  std::vector<float> from_angles(2 * 6 * 2, -1.0f), from_index(2 * 6 * 2, -2.0f);
+  scalar::grad_hist(mag.data(), ori.data(), w, w, h, 4, 6, from_angles.data(), 2, 4);
+  scalar::grad_hist_acos_index(mag.data(), index.data(), w, w, h, 4, 6, from_index.data(), 2, 4);
+  EXPECT_EQ(std::memcmp(from_angles.data(), from_index.data(), from_index.size() * sizeof(float)), 0);
+}
+
 TEST(GradMagNormKernel, DividesBySmoothedPlusConstant) {
   std::vector<float> m = {1.0f, 2.0f, 0.5f}, s = {0.995f, 0.0f, 0.245f};
   scalar::grad_mag_norm(m.data(), s.data(), 3, 3, 1, 0.005f);
@@ -398,8 +420,9 @@ TEST(MultiplyKernel, ScalesRowsWithinTheirWidth) {
 TEST(ChannelKernelTables, EveryTableIsComplete) {
   for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
     const ChannelKernels& k = channel_kernels_for(isa);
-    EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_band && k.grad_mag_norm && k.grad_hist && k.lbp &&
-                k.aggregate && k.resample && k.multiply)
+    EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_band && k.grad_mag_band_acos_index &&
+                k.grad_mag_norm && k.grad_hist && k.grad_hist_acos_index && k.lbp && k.aggregate && k.resample &&
+                k.multiply)
         << isa_name(isa);
   }
   EXPECT_EQ(channel_kernels_for(Isa::Scalar).luv, &scalar::luv);

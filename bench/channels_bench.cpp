@@ -49,12 +49,16 @@ const std::vector<std::uint8_t>& frame_rgb() {
 struct Planes {
   std::size_t plane = static_cast<std::size_t>(kW) * kH;  // first: the vectors' sizes use it
   std::vector<float> luv, gray, mag, ori, smooth, out, scratch;
-  Planes() : luv(3 * plane), gray(plane), mag(plane), ori(plane), smooth(plane), out(3 * plane), scratch(plane) {
+  std::vector<std::int32_t> acos_index, index_out;  // orientations as acos table indices
+  Planes()
+      : luv(3 * plane), gray(plane), mag(plane), ori(plane), smooth(plane), out(3 * plane), scratch(plane),
+        acos_index(plane), index_out(plane) {
     const ChannelKernels& k = channel_kernels_for(Isa::Scalar);
     k.luv(frame_rgb().data(), kW * 3, PixelLayout{}, kW, kH, &luv[0], &luv[plane], &luv[2 * plane], kW);
     k.gray(frame_rgb().data(), kW * 3, PixelLayout{}, kW, kH, gray.data(), kW);
     const float* p[3] = {&luv[0], &luv[plane], &luv[2 * plane]};
     k.grad_mag(p, 3, kW, kW, kH, mag.data(), ori.data(), kW);
+    k.grad_mag_band_acos_index(p, 3, kW, kW, kH, false, false, out.data(), acos_index.data(), kW);
     k.conv_tri(mag.data(), kW, smooth.data(), kW, kW, kH, 5, scratch.data());
   }
 };
@@ -82,6 +86,12 @@ void grad_mag_body(const ChannelKernels& k, Planes& p) {
   const float* src[3] = {&p.luv[0], &p.luv[p.plane], &p.luv[2 * p.plane]};
   k.grad_mag(src, 3, kW, kW, kH, &p.out[0], &p.out[p.plane], kW);
 }
+// The engine's pair with the orientation as acos indices: magnitude + indices, then the
+// histogram looks the angles up (compare with BM_GradMag + BM_GradHist).
+void grad_mag_acos_index_body(const ChannelKernels& k, Planes& p) {
+  const float* src[3] = {&p.luv[0], &p.luv[p.plane], &p.luv[2 * p.plane]};
+  k.grad_mag_band_acos_index(src, 3, kW, kW, kH, false, false, &p.out[0], p.index_out.data(), kW);
+}
 void grad_mag_norm_body(const ChannelKernels& k, Planes& p) {
   std::copy(p.mag.begin(), p.mag.end(), p.out.begin());  // also timed: one plane copy
   k.grad_mag_norm(p.out.data(), p.smooth.data(), kW, kW, kH, 0.005f);
@@ -89,6 +99,11 @@ void grad_mag_norm_body(const ChannelKernels& k, Planes& p) {
 void grad_hist_body(const ChannelKernels& k, Planes& p) {
   const int cells = (kW / kShrink) * (kH / kShrink);
   k.grad_hist(p.mag.data(), p.ori.data(), kW, kW, kH, kShrink, 6, p.out.data(), kW / kShrink, cells);
+}
+void grad_hist_acos_index_body(const ChannelKernels& k, Planes& p) {
+  const int cells = (kW / kShrink) * (kH / kShrink);
+  k.grad_hist_acos_index(p.mag.data(), p.acos_index.data(), kW, kW, kH, kShrink, 6, p.out.data(), kW / kShrink,
+                         cells);
 }
 void lbp_body(const ChannelKernels& k, Planes& p) { k.lbp(p.gray.data(), kW, kW, kH, p.out.data(), kW); }
 void aggregate_body(const ChannelKernels& k, Planes& p) {
@@ -177,7 +192,8 @@ void register_all() {
       {"BM_Luv", luv_body},           {"BM_Gray", gray_body},
       {"BM_ConvTri1", conv_tri1_body}, {"BM_ConvTri5", conv_tri5_body},
       {"BM_GradMag", grad_mag_body},   {"BM_GradMagNorm", grad_mag_norm_body},
-      {"BM_GradHist", grad_hist_body}, {"BM_Lbp", lbp_body},
+      {"BM_GradHist", grad_hist_body}, {"BM_GradMagAcosIndex", grad_mag_acos_index_body},
+      {"BM_GradHistAcosIndex", grad_hist_acos_index_body}, {"BM_Lbp", lbp_body},
       {"BM_Aggregate", aggregate_body}, {"BM_ResampleHalf", resample_body},
       {"BM_ResampleApprox", resample_approx_body},
       {"BM_Multiply", multiply_body},

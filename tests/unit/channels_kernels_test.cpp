@@ -281,7 +281,7 @@ TEST(GradMagKernel, AcosIndexFormsEqualTheAngleForms) {
   const int w = 9, h = 8;
   std::mt19937 rng(12);
   std::uniform_real_distribution<float> value(0.0f, 1.0f);
-  std::vector<float> a(w * h);
+  std::vector<float> a(w * (h + 1));  // the band's h rows and the row below it
   for (float& v : a) v = value(rng);
   const float* planes[1] = {a.data()};
   std::vector<float> mag(w * h), ori(w * h), mag2(w * h);

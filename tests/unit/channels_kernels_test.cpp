@@ -418,7 +418,7 @@ TEST(MultiplyKernel, ScalesRowsWithinTheirWidth) {
 }
 
 TEST(ChannelKernelTables, EveryTableIsComplete) {
-  for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {
+  for (Isa isa : kAllIsas) {
     const ChannelKernels& k = channel_kernels_for(isa);
     EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_band && k.grad_mag_band_acos_index &&
                 k.grad_mag_norm && k.grad_hist && k.grad_hist_acos_index && k.lbp && k.aggregate && k.resample &&

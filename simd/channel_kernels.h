@@ -66,6 +66,22 @@ struct ChannelKernels {
   // orientation pi/2.
   void (*grad_mag)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                    float* mag, float* ori, std::ptrdiff_t dst_stride);
+  // grad_mag of a band of `rows` rows starting at `planes` (and at mag / ori), told whether
+  // the row before its first row (row_above) and the row after its last (row_below) are
+  // valid input: where they are, Gy takes central differences instead of the one-sided
+  // border rule, so a band equals the same rows of the whole-plane grad_mag bit for bit and
+  // a strip can be computed without halo rows (simd/grad_mag_rows.h). grad_mag(..., height,
+  // ...) is grad_mag_band(..., height, false, false, ...).
+  void (*grad_mag_band)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                        int rows, bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
+  // grad_mag_band that leaves each pixel's acos table index (the orientation is
+  // grad_acos_table()[acos_index]) instead of the angle, for grad_hist_acos_index: the table
+  // lookups then happen inside the histogram kernel, which saves a pass over the
+  // orientation plane (grad_mag's angle lookups after each row are ~30% of its time).
+  // acos_index must not be null.
+  void (*grad_mag_band_acos_index)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride,
+                                   int width, int rows, bool row_above, bool row_below, float* mag,
+                                   std::int32_t* acos_index, std::ptrdiff_t dst_stride);
   // mag = mag * reference_rcp(smooth + norm_const), element-wise, in place.
   void (*grad_mag_norm)(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                         float norm_const);
@@ -76,6 +92,11 @@ struct ChannelKernels {
   // The kernel overwrites (zeroes first) the output.
   void (*grad_hist)(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,
                     int orient_count, float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
+  // grad_hist with the orientation given as acos table indices (grad_mag_band_acos_index):
+  // the same output as grad_hist with ori[x] = grad_acos_table()[acos_index[x]], bit for bit.
+  void (*grad_hist_acos_index)(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride,
+                               int width, int height, int bin, int orient_count, float* hist,
+                               std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
   // Rotation-invariant uniform LBP (P=8, R=1) of a grey plane, code/9 in [0,1]: the exact
   // definition (neighbours, comparison, borders) is in simd/scalar/lbp.cpp.
   void (*lbp)(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,

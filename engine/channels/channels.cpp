@@ -63,9 +63,9 @@ struct ChannelComputer::Buffers {
   // The rest holds a few strips' rows at a time (window_rows rows), see kStripRows below.
   int window_rows = 0;
   RollingRows smooth;  // pre-smoothed gradient input (colour planes, or the grey plane)
-  RollingRows grad;    // plane 0: magnitude (raw below the strip, normalised in it), 1: orientation
+  RollingRows grad;    // plane 0: magnitude (raw below the strip, normalised in it),
+                       // 1: orientation as acos table indices (int32, grad_hist_acos_index)
   RowStash smooth_stash;  // pre-smoothed rows a smoothing run would spoil (pre_smooth_radius rows)
-  RowStash grad_stash;    // the gradient row a gradient run would spoil
   RowStash raw_mag;       // raw magnitude rows the next strip's normalisation filter reads
   int smooth_done = 0;    // frame rows [0, smooth_done) of the current image are pre-smoothed
   int grad_done = 0;      // ... and [0, grad_done) have their (raw) gradients
@@ -159,7 +159,6 @@ void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Inpu
   }
   if (gradients) {
     rolling(&b->grad, c.orient_bins > 0 ? 2 : 1);
-    stash(&b->grad_stash, 1, b->grad.planes);
     stash(&b->raw_mag, c.norm_radius, 1);
   }
   // The normalisation is done with its plane before the LBP runs, which then reuses it.
@@ -386,11 +385,12 @@ Status ChannelComputer::compute_rows(ConvertedRows& source, int width, int heigh
 }
 
 // One strip: output cell rows [y0, y1) / shrink of every channel, strips in top-down order.
-// Each stage extends the rows it has made (smooth_done, grad_done) to what this strip needs,
-// running its kernel on the new rows widened by the kernel's own reach; the rows a kernel
-// gets wrong at the top of such a band (its border rule) are already made and are stashed
-// and put back. So every row equals the whole-frame computation's bit for bit, and each
-// row of each stage is made once (up to those few border rows).
+// Each stage extends the rows it has made (smooth_done, grad_done) to what this strip needs.
+// The gradients run on exactly the new rows (the band kernel is told which neighbour rows
+// exist); the triangle filters run on the new rows widened by their radius, and the rows
+// they get wrong at the top of such a band (their border rule) are already made, so they
+// are stashed and put back. Every row equals the whole-frame computation's bit for bit,
+// and each row of each stage is made once (up to those few filter border rows).
 Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes, int y0, int y1) {
   const ChannelKernels& k = channel_kernels();
   const ChannelConfig& c = config_;
@@ -461,17 +461,25 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
     const int first_read = std::min(std::max(0, y0 - norm), grad_in.empty() ? h : grad_in.begin);
     b.grad.drop_rows_before(std::min(first_read, b.grad_done), b.grad_done);
     if (!grad_new.empty()) {
-      if (!b.grad.holds(grad_in.begin, grad_in.end) || !b.grad_stash.keep(b.grad, grad_in.begin, grad_new.begin))
+      // Only the new rows: the band kernel is told which neighbour rows exist (it reads the
+      // smoothed rows grad_in), so no finished row is spoiled and none needs stashing. The
+      // orientation plane holds acos table indices, looked up by grad_hist_acos_index.
+      if (!b.grad.holds(grad_new.begin, grad_new.end))
         return Status::kFrameTooLarge;  // cannot happen: the window is sized for a strip's reach
-      for (int i = 0; i < sources; ++i) source[i] = source_row(i, grad_in.begin);
-      k.grad_mag(source, sources, source_stride, w, grad_in.rows(), b.grad.row(0, grad_in.begin),
-                 c.orient_bins > 0 ? b.grad.row(1, grad_in.begin) : nullptr, b.stride);
-      b.grad_stash.put_back(b.grad);
+      for (int i = 0; i < sources; ++i) source[i] = source_row(i, grad_new.begin);
+      const bool above = grad_new.begin > 0, below = grad_new.end < h;
+      float* new_mag = b.grad.row(0, grad_new.begin);
+      if (c.orient_bins > 0)
+        k.grad_mag_band_acos_index(source, sources, source_stride, w, grad_new.rows(), above, below, new_mag,
+                                   reinterpret_cast<std::int32_t*>(b.grad.row(1, grad_new.begin)), b.stride);
+      else
+        k.grad_mag_band(source, sources, source_stride, w, grad_new.rows(), above, below, new_mag, nullptr, b.stride);
       b.grad_done = grad_need;
     }
   }
   float* mag = gradients ? b.grad.row(0, y0) : nullptr;
-  const float* ori = gradients && c.orient_bins > 0 ? b.grad.row(1, y0) : nullptr;
+  const std::int32_t* ori =  // acos table indices
+      gradients && c.orient_bins > 0 ? reinterpret_cast<const std::int32_t*>(b.grad.row(1, y0)) : nullptr;
   if (gradients && norm > 0) {
     // S from the raw magnitude rows [y0 - norm, y1 + norm); the next strip's S reads the
     // last `norm` raw rows of this one again, so they are kept raw aside and put back once
@@ -486,7 +494,7 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
   }
   if (c.grad_mag) k.aggregate(mag, b.stride, cells_w, cell_rows, shrink, mean, cells_of(ch++), cells_w);
   if (c.orient_bins > 0) {
-    k.grad_hist(mag, ori, b.stride, w, y1 - y0, shrink, c.orient_bins, cells_of(ch), cells_w,
+    k.grad_hist_acos_index(mag, ori, b.stride, w, y1 - y0, shrink, c.orient_bins, cells_of(ch), cells_w,
                 planes.channel_stride);
     ch += c.orient_bins;
   }

@@ -1,0 +1,61 @@
+// Separable resampling for the vector ISAs: one schedule, instantiated by the SSE4.1, AVX2
+// and NEON resample.cpp files with their lane type. Include it after the ISA's
+// fp_contract_off.h (no FMA contraction), and only from those files.
+//
+// Bit-exact with simd/scalar/resample.cpp (the specification): the same two passes, row
+// pass into scratch (x), column pass out of it (y, weights times ratio), and per output the
+// first tap a plain product and further taps added in index order. Only the schedule
+// differs: the passes are fused. Output rows are emitted in order, each as soon as the
+// input rows its taps read are row-resampled, so a scratch row is read back while it is
+// still in cache (the plane-sized intermediate made two round trips through memory). The
+// scratch layout is the scalar kernel's (input row r at r * x.dst_len, resample_scratch_floats()).
+// When dst overlaps src (the scalar kernel reads every input row before writing any
+// output), the row pass runs to the end first.
+//
+// Files: resample_lanes.h (lane policy, scalar loops), resample_rows.h (row pass and its
+// per-call plan), resample_columns.h (column pass); this one drives them.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+#include "simd/channel_kernels.h"
+#include "simd/resample_columns.h"
+#include "simd/resample_rows.h"
+
+namespace ubd::resample_vector {
+namespace {  // internal linkage, see resample_lanes.h
+
+// True when the bytes of [a, a + a_len) and [b, b + b_len) intersect.
+inline bool overlaps(const float* a, std::size_t a_len, const float* b, std::size_t b_len) {
+  const std::uintptr_t a0 = reinterpret_cast<std::uintptr_t>(a), b0 = reinterpret_cast<std::uintptr_t>(b);
+  return a0 < b0 + b_len * sizeof(float) && b0 < a0 + a_len * sizeof(float);
+}
+
+inline std::size_t plane_floats(std::ptrdiff_t stride, int width, int rows) {
+  return rows > 0 ? static_cast<std::size_t>(stride) * static_cast<std::size_t>(rows - 1) + static_cast<std::size_t>(width)
+                  : 0;
+}
+
+template <class L>
+void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
+              const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
+  const int mid_w = x.dst_len, rows = y.src_len;
+  if (mid_w <= 0 || rows <= 0 || y.dst_len <= 0) return;
+  RowPlan<L> plan;
+  plan_rows(x, &plan);
+  typename RowPass<L>::Window window;
+  const bool in_place = overlaps(src, plane_floats(src_stride, x.src_len, rows), dst,
+                                 plane_floats(dst_stride, mid_w, y.dst_len));
+  int done = in_place ? RowPass<L>::advance(src, src_stride, x, plan, rows, 0, rows, window, scratch) : 0;
+  for (int d = 0; d < y.dst_len; ++d) {
+    int need = 0;
+    for (int t = y.begin[d]; t < y.begin[d + 1]; ++t) need = std::max(need, y.index[t] + 1);
+    if (need > done) done = RowPass<L>::advance(src, src_stride, x, plan, rows, done, need, window, scratch);
+    ColumnPass<L>::row(scratch, mid_w, y, d, ratio, dst + d * dst_stride);
+  }
+}
+
+}  // namespace
+}  // namespace ubd::resample_vector

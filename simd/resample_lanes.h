@@ -19,9 +19,6 @@ namespace {
 //       // v[s] lane k = rows[k][j + s]
 //   static void store_transposed(V (&v)[kLanes], float* const (&rows)[kLanes], int j);
 //       // rows[k][j + s] = v[s] lane k (v is clobbered)
-//   using Weight;  static Weight weight_slot(float w);  static V weight(const Weight&);
-//       // a tap weight as stored in the row pass' tables, and as a vector (where splatting
-//       // a float takes two instructions, the table holds it splatted)
 //   static V halve(const float* p, V w0, V w1);
 //       // lane i: p[2i] * w0 + p[2i + 1] * w1, the two products rounded, then their sum
 

@@ -42,15 +42,14 @@ struct RowRun {
   int table = 0;                         // first padded slot in RowPlan::offset / weight
 };
 
-template <class L>
 struct RowPlan {
-  static constexpr int kTableSlots = static_cast<int>(kTableBytes / (sizeof(int) + sizeof(typename L::Weight)));
+  static constexpr int kTableSlots = static_cast<int>(kTableBytes / (sizeof(int) + sizeof(float)));
   bool halve = false;
   float w0 = 0, w1 = 0;  // the two weights of an exact 2:1 shrink
   int runs = 0;
   RowRun run[kMaxRuns];
   int offset[kTableSlots];  // window sample of each padded slot (window_len: the 1.0 slot)
-  typename L::Weight weight[kTableSlots];
+  float weight[kTableSlots];
 };
 
 // True when output d has taps 2d, 2d + 1 with the weights of output 0, for every d.
@@ -66,8 +65,7 @@ inline bool is_exact_halving(const ResampleAxis& x) {
   return true;
 }
 
-template <class L>
-void plan_rows(const ResampleAxis& x, RowPlan<L>* p) {
+inline void plan_rows(const ResampleAxis& x, RowPlan* p) {
   p->halve = is_exact_halving(x);
   p->runs = 0;
   if (p->halve) {
@@ -75,6 +73,16 @@ void plan_rows(const ResampleAxis& x, RowPlan<L>* p) {
     p->w1 = x.weight[1];
     return;
   }
+  // The usual case, an axis whose taps all fit one window, in one sweep over the taps.
+  ResampleRowChunk whole;
+  int lo = x.src_len, hi = -1;
+  for (int t = 0; t < x.begin[x.dst_len]; ++t) {
+    lo = std::min(lo, x.index[t]);
+    hi = std::max(hi, x.index[t]);
+  }
+  bool every_output_has_taps = true;
+  for (int d = 0; d < x.dst_len; ++d) every_output_has_taps &= x.begin[d + 1] > x.begin[d];
+  if (every_output_has_taps && hi - lo + 1 <= kWindow) whole = ResampleRowChunk{0, x.dst_len, lo, hi + 1};
   int used = 0;
   for (int d = 0; d < x.dst_len;) {
     RowRun& r = p->run[p->runs++];
@@ -82,7 +90,7 @@ void plan_rows(const ResampleAxis& x, RowPlan<L>* p) {
       r = RowRun{d, x.dst_len, 0, 0, 0, 0};
       break;
     }
-    const ResampleRowChunk c = resample_row_chunk(x, d, kWindow, x.begin[x.dst_len] + 1);
+    const ResampleRowChunk c = d == 0 && whole.d_end > 0 ? whole : resample_row_chunk(x, d, kWindow, x.begin[x.dst_len] + 1);
     if (c.d_end == d) {  // one output reading more than a window
       r = RowRun{d, d + 1, 0, 0, 0, 0};
       ++d;
@@ -92,13 +100,13 @@ void plan_rows(const ResampleAxis& x, RowPlan<L>* p) {
     int slots = 0;
     for (int o = c.d_begin; o < c.d_end; ++o) slots = std::max(slots, x.begin[o + 1] - x.begin[o]);
     const int count = c.d_end - c.d_begin;
-    if (slots <= kMaxPadded && used + count * slots <= RowPlan<L>::kTableSlots) {
+    if (slots <= kMaxPadded && used + count * slots <= RowPlan::kTableSlots) {
       r.slots = slots;
       for (int o = c.d_begin; o < c.d_end; ++o) {
         const int first = x.begin[o], n = x.begin[o + 1] - first;
         for (int k = 0; k < slots; ++k, ++used) {
           p->offset[used] = k < n ? x.index[first + k] - c.window_begin : r.window_len;
-          p->weight[used] = L::weight_slot(k < n ? x.weight[first + k] : -0.0f);
+          p->weight[used] = k < n ? x.weight[first + k] : -0.0f;
         }
       }
     }
@@ -118,11 +126,11 @@ struct RowPass {
 
   // Output o (run-relative) of a padded run: kSlots taps from the table.
   template <int kSlots>
-  static V padded_output(const RowPlan<L>& p, const RowRun& run, int o, const float* window) {
+  static V padded_output(const RowPlan& p, const RowRun& run, int o, const float* window) {
     const int s = run.table + o * kSlots;
-    V acc = L::mul(L::load(window + N * p.offset[s]), L::weight(p.weight[s]));
+    V acc = L::mul(L::load(window + N * p.offset[s]), L::splat(p.weight[s]));
     for (int k = 1; k < kSlots; ++k)
-      acc = L::add(acc, L::mul(L::load(window + N * p.offset[s + k]), L::weight(p.weight[s + k])));
+      acc = L::add(acc, L::mul(L::load(window + N * p.offset[s + k]), L::splat(p.weight[s + k])));
     return acc;
   }
   // Output o of an unpadded run: the axis' taps.
@@ -149,7 +157,7 @@ struct RowPass {
 
   // The run's outputs for rows in[0..N) -> out[0..N) (kSlots > 0: padded).
   template <int kSlots>
-  static void run_rows(const ResampleAxis& x, const RowPlan<L>& p, const RowRun& run, const float* window,
+  static void run_rows(const ResampleAxis& x, const RowPlan& p, const RowRun& run, const float* window,
                        float* const (&out)[N]) {
     auto output = [&](int o) { return kSlots > 0 ? padded_output<kSlots>(p, run, o, window) : axis_output(x, run, o, window); };
     const int count = run.d_end - run.d_begin;
@@ -171,7 +179,7 @@ struct RowPass {
   }
 
   // Rows [r0, r0 + N) through every run.
-  static void row_group(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, const RowPlan<L>& p, int r0,
+  static void row_group(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, const RowPlan& p, int r0,
                         Window& w, float* scratch) {
     const int mid_w = x.dst_len;
     const float* in[N];
@@ -199,7 +207,7 @@ struct RowPass {
   }
 
   // One row of an exact 2:1 shrink.
-  static void halve_row(const float* in, const ResampleAxis& x, const RowPlan<L>& p, float* out) {
+  static void halve_row(const float* in, const ResampleAxis& x, const RowPlan& p, float* out) {
     const int mid_w = x.dst_len;
     if (mid_w < N) {
       row_scalar(in, x, 0, mid_w, out);
@@ -213,7 +221,7 @@ struct RowPass {
 
   // Resamples rows from `done` until at least `need` (of `rows` input rows) are in scratch;
   // returns the new count of rows done.
-  static int advance(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, const RowPlan<L>& p,
+  static int advance(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, const RowPlan& p,
                      int rows, int done, int need, Window& w, float* scratch) {
     const int mid_w = x.dst_len;
     if (p.halve) {

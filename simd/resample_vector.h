@@ -43,7 +43,7 @@ void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
               const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
   const int mid_w = x.dst_len, rows = y.src_len;
   if (mid_w <= 0 || rows <= 0 || y.dst_len <= 0) return;
-  RowPlan<L> plan;
+  RowPlan plan;
   plan_rows(x, &plan);
   typename RowPass<L>::Window window;
   const bool in_place = overlaps(src, plane_floats(src_stride, x.src_len, rows), dst,

@@ -28,11 +28,10 @@ struct Lanes {
   static V add(V a, V b) { return _mm256_add_ps(a, b); }
   static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
   static V splat(float f) { return _mm256_set1_ps(f); }
-  using Weight = float;
-  static Weight weight_slot(float w) { return w; }
-  static V weight(const Weight& w) { return _mm256_set1_ps(w); }  // vbroadcastss from memory
-  // The 8 x 8 transposes do their 128-bit half in the loads and stores (two-register
-  // loads and stores of 4 samples), leaving 16 in-lane shuffles instead of 24 shuffles.
+  // Loading, the 8 x 8 transpose does its 128-bit half in the loads (two-register loads
+  // of 4 samples), leaving 16 in-lane shuffles instead of 24. Storing, it keeps whole-vector
+  // stores: the column pass soon loads each scratch vector, and a load that spans two
+  // recent stores is not forwarded from them (it waits until they are written).
   static void load_transposed(const float* const (&rows)[8], int j, V (&v)[8]) {
     V a[4], b[4];  // a[k]: samples j .. j+3 of rows k (low half) and k+4 (high); b: j+4 .. j+7
     for (int k = 0; k < 4; ++k) {
@@ -44,13 +43,12 @@ struct Lanes {
     transpose_halves(b, v + 4);
   }
   static void store_transposed(V (&v)[8], float* const (&rows)[8], int j) {
-    for (int h = 0; h < 2; ++h) {
-      V m[4];
-      transpose_halves(v + 4 * h, m);  // m[k]: outputs of row k (low half) and row k + 4 (high)
-      for (int k = 0; k < 4; ++k) {
-        _mm_storeu_ps(rows[k] + j + 4 * h, _mm256_castps256_ps128(m[k]));
-        _mm_storeu_ps(rows[k + 4] + j + 4 * h, _mm256_extractf128_ps(m[k], 1));
-      }
+    V lo[4], hi[4];  // lo[k]: outputs j .. j+3 of rows k (low half) and k+4 (high); hi: j+4 .. j+7
+    transpose_halves(v, lo);
+    transpose_halves(v + 4, hi);
+    for (int k = 0; k < 4; ++k) {
+      _mm256_storeu_ps(rows[k] + j, _mm256_permute2f128_ps(lo[k], hi[k], 0x20));
+      _mm256_storeu_ps(rows[k + 4] + j, _mm256_permute2f128_ps(lo[k], hi[k], 0x31));
     }
   }
   // The in-lane shuffles leave the outputs in the order 0 1 4 5 2 3 6 7; one cross-lane

@@ -18,9 +18,6 @@ struct Lanes {
   static V add(V a, V b) { return vaddq_f32(a, b); }
   static V mul(V a, V b) { return vmulq_f32(a, b); }
   static V splat(float f) { return vdupq_n_f32(f); }
-  using Weight = float;
-  static Weight weight_slot(float w) { return w; }
-  static V weight(const Weight& w) { return vld1q_dup_f32(&w); }
   static void load_transposed(const float* const (&rows)[4], int j, V (&v)[4]) {
     for (int k = 0; k < 4; ++k) v[k] = vld1q_f32(rows[k] + j);
     transpose(v);

@@ -18,10 +18,6 @@ struct Lanes {
   static V add(V a, V b) { return _mm_add_ps(a, b); }
   static V mul(V a, V b) { return _mm_mul_ps(a, b); }
   static V splat(float f) { return _mm_set1_ps(f); }
-  // SSE has no one-instruction splat from memory: the tables hold the weights splatted.
-  using Weight = __m128;
-  static Weight weight_slot(float w) { return _mm_set1_ps(w); }
-  static V weight(const Weight& w) { return w; }
   static void load_transposed(const float* const (&rows)[4], int j, V (&v)[4]) {
     for (int k = 0; k < 4; ++k) v[k] = _mm_loadu_ps(rows[k] + j);
     _MM_TRANSPOSE4_PS(v[0], v[1], v[2], v[3]);

@@ -1,0 +1,236 @@
+// The vector resample kernels (simd/resample_vector.h) against the scalar specification,
+// bit for bit, on the paths of their schedule: the exact 2:1 row path (odd output widths,
+// widths below a vector, axes that look like it but are not), the transposed row pass
+// (row counts that are no multiple of a vector, the pyramid's approximated-level sizes,
+// enlargements, single rows and columns), signed zeros, in-place calls, and that neither
+// scratch beyond resample_scratch_floats() nor dst outside its rows is written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "simd/channel_kernels.h"
+#include "simd/isa.h"
+
+namespace ubd {
+namespace {
+
+constexpr float kSentinel = -12345.5f;
+
+std::vector<Isa> vector_isas() {
+  std::vector<Isa> out;
+  for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon})
+    if (isa_available(isa)) out.push_back(isa);
+  return out;
+}
+
+std::uint32_t bits(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+struct Axis {
+  std::vector<int> begin, index;
+  std::vector<float> weight;
+  ResampleAxis axis;
+  Axis(int src, int dst)
+      : begin(dst + 1), index(resample_axis_capacity(src, dst)), weight(resample_axis_capacity(src, dst)) {
+    build_resample_axis(src, dst, begin.data(), index.data(), weight.data(), &axis);
+  }
+};
+
+// A width x height plane in storage with a row stride of width + 3, sentinels around.
+struct Plane {
+  int width, height;
+  std::ptrdiff_t stride;
+  std::vector<float> storage;
+  Plane(int w, int h) : width(w), height(h), stride(w + 3), storage(static_cast<std::size_t>(stride) * h + 8, kSentinel) {}
+  float* data() { return storage.data() + 1; }
+  const float* data() const { return storage.data() + 1; }
+  float& at(int x, int y) { return data()[y * stride + x]; }
+};
+
+// Values in [-1, 1] with exact zeros of both signs mixed in (a sum that stays -0 in the
+// scalar kernel must stay -0: a vector path adding a +0 would turn it into +0).
+Plane random_plane(int w, int h, std::mt19937* rng) {
+  Plane p(w, h);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  std::uniform_int_distribution<int> pick(0, 5);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int k = pick(*rng);
+      p.at(x, y) = k == 0 ? -0.0f : k == 1 ? 0.0f : u(*rng);
+    }
+  return p;
+}
+
+// dst = resample(src) on `isa` and on scalar: equal bits inside dst, dst's padding and the
+// scratch beyond resample_scratch_floats() untouched.
+::testing::AssertionResult same_as_scalar(Isa isa, const Plane& src, const ResampleAxis& x, const ResampleAxis& y,
+                                          float ratio, const std::string& what) {
+  const std::size_t need = resample_scratch_floats(x, y);
+  std::vector<float> scratch(need + 64, kSentinel);
+  Plane ref(x.dst_len, y.dst_len), got(x.dst_len, y.dst_len);
+  channel_kernels_for(Isa::Scalar).resample(src.data(), src.stride, ref.data(), ref.stride, x, y, ratio, scratch.data());
+  std::fill(scratch.begin(), scratch.end(), kSentinel);
+  channel_kernels_for(isa).resample(src.data(), src.stride, got.data(), got.stride, x, y, ratio, scratch.data());
+  const std::string tag = std::string(isa_name(isa)) + " " + what + " (" + std::to_string(x.src_len) + "x" +
+                          std::to_string(y.src_len) + " -> " + std::to_string(x.dst_len) + "x" +
+                          std::to_string(y.dst_len) + ")";
+  for (std::size_t i = need; i < scratch.size(); ++i)
+    if (bits(scratch[i]) != bits(kSentinel)) return ::testing::AssertionFailure() << tag << ": scratch overrun at " << i;
+  for (std::size_t i = 0; i < got.storage.size(); ++i)
+    if (bits(ref.storage[i]) != bits(got.storage[i]))
+      return ::testing::AssertionFailure() << tag << ": storage element " << i << " scalar " << ref.storage[i]
+                                           << " simd " << got.storage[i];
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult resample_ok(Isa isa, const Plane& src, int dw, int dh, float ratio,
+                                       const std::string& what) {
+  const Axis x(src.width, dw), y(src.height, dh);
+  return same_as_scalar(isa, src, x.axis, y.axis, ratio, what);
+}
+
+#define REQUIRE_VECTOR_ISA() \
+  if (vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in"
+
+TEST(ResampleKernels, ExactHalvingEveryWidthAndHeight) {
+  REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(11);
+  for (Isa isa : vector_isas())
+    for (int dw : {1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 33, 160, 161})
+      for (int dh : {1, 2, 3, 5, 8, 9}) {
+        const Plane src = random_plane(2 * dw, 2 * dh, &rng);
+        EXPECT_TRUE(resample_ok(isa, src, dw, dh, 1.f, "halving"));
+        EXPECT_TRUE(resample_ok(isa, src, dw, dh, 1.0f / static_cast<float>(1 + 1e-6), "halving, pyramid ratio"));
+      }
+}
+
+TEST(ResampleKernels, NearHalvingOddSources) {
+  // 2w + 1 -> w is no exact 2:1 shrink (three taps for some outputs): the general row pass.
+  REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(12);
+  for (Isa isa : vector_isas())
+    for (int dw : {1, 3, 7, 8, 9, 17, 160}) {
+      const Plane src = random_plane(2 * dw + 1, 2 * 5 + 1, &rng);
+      EXPECT_TRUE(resample_ok(isa, src, dw, 5, 1.f, "near halving"));
+    }
+}
+
+TEST(ResampleKernels, HalvingShapedAxesWithOtherWeights) {
+  // Taps 2d and 2d + 1 as a halving has, but weights that vary per output, or a lone
+  // output with one tap: the exact 2:1 row path must not take them (it assumes one
+  // weight per tap position).
+  REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(13);
+  const int dw = 21, sw = 2 * dw;
+  std::vector<int> begin(dw + 1), index(2 * dw);
+  std::vector<float> weight(2 * dw);
+  for (int d = 0; d <= dw; ++d) begin[d] = 2 * d;
+  for (int t = 0; t < 2 * dw; ++t) {
+    index[t] = t;
+    weight[t] = 0.5f;
+  }
+  weight[2 * 13] = 0.25f;
+  weight[2 * 13 + 1] = 0.75f;
+  const ResampleAxis varied{sw, dw, begin.data(), index.data(), weight.data()};
+  std::vector<int> begin1 = begin, index1 = index;
+  for (int d = 7; d <= dw; ++d) begin1[d] = 2 * d - 1;  // output 6 has only tap 12
+  for (int t = 13; t < 2 * dw - 1; ++t) index1[t] = t + 1;
+  const ResampleAxis lone{sw, dw, begin1.data(), index1.data(), weight.data()};
+  const Axis y(9, 4);
+  const Plane src = random_plane(sw, 9, &rng);
+  for (Isa isa : vector_isas()) {
+    EXPECT_TRUE(same_as_scalar(isa, src, varied, y.axis, 0.9f, "varied weights"));
+    EXPECT_TRUE(same_as_scalar(isa, src, lone, y.axis, 0.9f, "lone tap"));
+  }
+}
+
+TEST(ResampleKernels, PyramidApproximatedLevels) {
+  // The level sizes the AcfInria pyramid of a 640x480 frame approximates (2^(-k/8) of its
+  // 160x120, 80x60 and 40x30 exact levels, up and down), and the same ratios on row counts
+  // around a vector's multiples.
+  REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(14);
+  struct Level {
+    int sw, sh;
+  };
+  for (Isa isa : vector_isas())
+    for (const Level& l : {Level{160, 120}, Level{80, 60}, Level{40, 30}, Level{160, 7}, Level{80, 9}, Level{40, 15}}) {
+      const Plane src = random_plane(l.sw, l.sh, &rng);
+      for (int k = -4; k <= 8; ++k) {
+        const double s = std::pow(2.0, -k / 8.0);
+        const int dw = std::max(1, static_cast<int>(std::lround(l.sw * s)));
+        const int dh = std::max(1, static_cast<int>(std::lround(l.sh * s)));
+        EXPECT_TRUE(resample_ok(isa, src, dw, dh, static_cast<float>(std::pow(s, 0.11)), "level " + std::to_string(k)));
+      }
+    }
+}
+
+TEST(ResampleKernels, SingleRowsColumnsAndNarrowPlanes) {
+  REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(15);
+  struct Case {
+    int sw, sh, dw, dh;
+  };
+  const Case cases[] = {{1, 1, 1, 1},   {1, 9, 1, 4},    {9, 1, 4, 1},    {1, 17, 1, 40},  {17, 1, 40, 1},
+                        {1, 5, 3, 5},   {5, 1, 5, 3},    {3, 3, 7, 7},    {7, 7, 3, 3},    {8, 8, 8, 8},
+                        {4, 33, 3, 31}, {33, 4, 31, 3},  {6, 6, 12, 12},  {9, 9, 2, 2},    {640, 1, 320, 1},
+                        {1, 480, 1, 240}, {300, 2, 37, 1}, {2, 300, 1, 37}};
+  for (Isa isa : vector_isas())
+    for (const Case& c : cases) {
+      const Plane src = random_plane(c.sw, c.sh, &rng);
+      EXPECT_TRUE(resample_ok(isa, src, c.dw, c.dh, 0.87f, "narrow"));
+    }
+}
+
+TEST(ResampleKernels, EnlargementsAndWideRows) {
+  REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(16);
+  struct Case {
+    int sw, sh, dw, dh;
+  };
+  // Octave up (2x, 4x), mild enlargements, a row wider than one window of the row pass
+  // with enough outputs to overflow its padded tap table, and a large shrink.
+  const Case cases[] = {{160, 9, 320, 18}, {80, 6, 320, 24}, {80, 13, 104, 17}, {40, 11, 52, 14},
+                        {700, 9, 2800, 5}, {1500, 5, 1499, 4}, {1100, 6, 3, 2}};
+  for (Isa isa : vector_isas())
+    for (const Case& c : cases) {
+      const Plane src = random_plane(c.sw, c.sh, &rng);
+      EXPECT_TRUE(resample_ok(isa, src, c.dw, c.dh, 1.f, "enlarge/wide"));
+    }
+}
+
+TEST(ResampleKernels, InPlaceShrinkMatchesScalar) {
+  // dst over src (same storage and stride): the scalar kernel reads every input row before
+  // writing an output, so the vector schedule must too.
+  REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(17);
+  struct Case {
+    int sw, sh, dw, dh;
+  };
+  for (Isa isa : vector_isas())
+    for (const Case& c : {Case{64, 40, 32, 20}, Case{50, 30, 43, 26}}) {
+      const int sw = c.sw, sh = c.sh, dw = c.dw, dh = c.dh;
+      const Axis x(sw, dw), y(sh, dh);
+      const Plane src = random_plane(sw, sh, &rng);
+      Plane ref = src, got = src;
+      std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis));
+      channel_kernels_for(Isa::Scalar).resample(ref.data(), ref.stride, ref.data(), ref.stride, x.axis, y.axis, 1.f,
+                                                scratch.data());
+      channel_kernels_for(isa).resample(got.data(), got.stride, got.data(), got.stride, x.axis, y.axis, 1.f,
+                                        scratch.data());
+      for (std::size_t i = 0; i < ref.storage.size(); ++i)
+        ASSERT_EQ(bits(ref.storage[i]), bits(got.storage[i])) << isa_name(isa) << " in place, element " << i;
+    }
+}
+
+}  // namespace
+}  // namespace ubd

@@ -117,6 +117,29 @@ void resample_approx_body(const ChannelKernels& k, Planes& p) {
   for (int c = 0; c < kChannels; ++c)
     k.resample(p.mag.data() + c * 32, kW, p.out.data() + c * kDw * kDh, kDw, ax, ay, 0.95f, p.scratch.data());
 }
+void resample_levels_body(const ChannelKernels& k, Planes& p) {
+  // Every approximated level of BM_Pyramid (AcfInria, 640x480; counted by logging its
+  // resample calls): 10 channels each, from the exact levels of 160x120, 80x60 and 40x30 cells.
+  struct Level {
+    int sw, sh, dw, dh;
+  };
+  static constexpr Level kLevels[] = {
+      {160, 120, 147, 110}, {160, 120, 135, 101}, {160, 120, 124, 93}, {160, 120, 113, 85},
+      {80, 60, 104, 78},    {80, 60, 95, 71},     {80, 60, 87, 65},    {80, 60, 73, 55},
+      {80, 60, 67, 50},     {80, 60, 61, 46},     {80, 60, 56, 42},    {40, 30, 52, 39},
+      {40, 30, 48, 36},     {40, 30, 44, 33},     {40, 30, 37, 28},    {40, 30, 33, 25}};
+  constexpr int kChannels = 10, kMaxLen = 160;
+  static std::vector<int> xb(kMaxLen + 1), yb(kMaxLen + 1), xi(resample_axis_capacity(kMaxLen, kMaxLen)),
+      yi(resample_axis_capacity(kMaxLen, kMaxLen));
+  static std::vector<float> xw(xi.size()), yw(yi.size());
+  for (const Level& l : kLevels) {
+    ResampleAxis ax, ay;
+    build_resample_axis(l.sw, l.dw, xb.data(), xi.data(), xw.data(), &ax);
+    build_resample_axis(l.sh, l.dh, yb.data(), yi.data(), yw.data(), &ay);
+    for (int c = 0; c < kChannels; ++c)
+      k.resample(p.mag.data() + c * 32, kW, p.out.data() + c * l.dw * l.dh, l.dw, ax, ay, 0.95f, p.scratch.data());
+  }
+}
 void multiply_body(const ChannelKernels& k, Planes& p) { k.multiply(p.out.data(), kW, kW, kH, 0.999f); }
 
 void run_kernel(benchmark::State& state, Isa isa, KernelBody body) {
@@ -179,7 +202,7 @@ void register_all() {
       {"BM_GradMag", grad_mag_body},   {"BM_GradMagNorm", grad_mag_norm_body},
       {"BM_GradHist", grad_hist_body}, {"BM_Lbp", lbp_body},
       {"BM_Aggregate", aggregate_body}, {"BM_ResampleHalf", resample_body},
-      {"BM_ResampleApprox", resample_approx_body},
+      {"BM_ResampleApprox", resample_approx_body}, {"BM_ResampleLevels", resample_levels_body},
       {"BM_Multiply", multiply_body},
   };
   for (Isa isa : {Isa::Scalar, Isa::Sse41, Isa::Avx2, Isa::Neon}) {

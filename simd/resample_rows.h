@@ -48,7 +48,7 @@ struct RowPlan {
   float w0 = 0, w1 = 0;  // the two weights of an exact 2:1 shrink
   int runs = 0;
   RowRun run[kMaxRuns];
-  int offset[kTableSlots];  // window sample of each padded slot (window_len: the 1.0 slot)
+  int offset[kTableSlots];  // window float of each padded slot (lanes * sample; window_len: the 1.0 slot)
   float weight[kTableSlots];
 };
 
@@ -65,7 +65,8 @@ inline bool is_exact_halving(const ResampleAxis& x) {
   return true;
 }
 
-inline void plan_rows(const ResampleAxis& x, RowPlan* p) {
+// lanes: the vector width; window offsets are stored in floats (lanes per sample).
+inline void plan_rows(const ResampleAxis& x, int lanes, RowPlan* p) {
   p->halve = is_exact_halving(x);
   p->runs = 0;
   if (p->halve) {
@@ -76,12 +77,14 @@ inline void plan_rows(const ResampleAxis& x, RowPlan* p) {
   // The usual case, an axis whose taps all fit one window, in one sweep over the taps.
   ResampleRowChunk whole;
   int lo = x.src_len, hi = -1;
-  for (int t = 0; t < x.begin[x.dst_len]; ++t) {
-    lo = std::min(lo, x.index[t]);
-    hi = std::max(hi, x.index[t]);
-  }
   bool every_output_has_taps = true;
-  for (int d = 0; d < x.dst_len; ++d) every_output_has_taps &= x.begin[d + 1] > x.begin[d];
+  for (int d = 0; d < x.dst_len; ++d) {
+    every_output_has_taps &= x.begin[d + 1] > x.begin[d];
+    for (int t = x.begin[d]; t < x.begin[d + 1]; ++t) {
+      lo = std::min(lo, x.index[t]);
+      hi = std::max(hi, x.index[t]);
+    }
+  }
   if (every_output_has_taps && hi - lo + 1 <= kWindow) whole = ResampleRowChunk{0, x.dst_len, lo, hi + 1};
   int used = 0;
   for (int d = 0; d < x.dst_len;) {
@@ -105,7 +108,7 @@ inline void plan_rows(const ResampleAxis& x, RowPlan* p) {
       for (int o = c.d_begin; o < c.d_end; ++o) {
         const int first = x.begin[o], n = x.begin[o + 1] - first;
         for (int k = 0; k < slots; ++k, ++used) {
-          p->offset[used] = k < n ? x.index[first + k] - c.window_begin : r.window_len;
+          p->offset[used] = lanes * (k < n ? x.index[first + k] - c.window_begin : r.window_len);
           p->weight[used] = k < n ? x.weight[first + k] : -0.0f;
         }
       }
@@ -128,9 +131,8 @@ struct RowPass {
   template <int kSlots>
   static V padded_output(const RowPlan& p, const RowRun& run, int o, const float* window) {
     const int s = run.table + o * kSlots;
-    V acc = L::mul(L::load(window + N * p.offset[s]), L::splat(p.weight[s]));
-    for (int k = 1; k < kSlots; ++k)
-      acc = L::add(acc, L::mul(L::load(window + N * p.offset[s + k]), L::splat(p.weight[s + k])));
+    V acc = L::mul(L::load(window + p.offset[s]), L::splat(p.weight[s]));
+    for (int k = 1; k < kSlots; ++k) acc = L::add(acc, L::mul(L::load(window + p.offset[s + k]), L::splat(p.weight[s + k])));
     return acc;
   }
   // Output o of an unpadded run: the axis' taps.

@@ -44,7 +44,7 @@ void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
   const int mid_w = x.dst_len, rows = y.src_len;
   if (mid_w <= 0 || rows <= 0 || y.dst_len <= 0) return;
   RowPlan plan;
-  plan_rows(x, &plan);
+  plan_rows(x, L::kLanes, &plan);
   typename RowPass<L>::Window window;
   const bool in_place = overlaps(src, plane_floats(src_stride, x.src_len, rows), dst,
                                  plane_floats(dst_stride, mid_w, y.dst_len));

@@ -1,5 +1,5 @@
 // See simd/resample_row_chunks.h. Plain C++ (compiled without ISA flags): shared by the
-// SSE4.1 and NEON kernels.
+// SSE4.1, AVX2 and NEON instantiations of the schedule.
 #include "simd/resample_row_chunks.h"
 
 #include <algorithm>

@@ -1,10 +1,11 @@
-// Planning of the 4-row transposed row pass of the SSE4.1 and NEON resample kernels.
+// Planning of the transposed row pass of the vector resample schedule
+// (simd/resample_rows.h).
 //
-// Those kernels resample 4 input rows at once with one row per vector lane: every lane then
+// That pass resamples N input rows at once with one row per vector lane: every lane then
 // has the same taps, so each output is a plain sequence of vector products and sums in the
-// scalar order (no per-lane masks, no gathers, which these ISAs lack). The input samples an
-// output run reads are first transposed into a fixed stack window; this splits an axis into
-// runs of consecutive outputs that fit the window and the stack's tap capacity.
+// scalar order (no per-lane masks or gathers). The input samples a run of outputs reads are
+// first transposed into a fixed stack window; this splits an axis into runs of consecutive
+// outputs that fit the window and a tap limit.
 #pragma once
 
 #include "simd/channel_kernels.h"

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <vector>
@@ -174,38 +175,35 @@ TEST(ResampleKernels, PyramidApproximatedLevels) {
     }
 }
 
-TEST(ResampleKernels, SingleRowsColumnsAndNarrowPlanes) {
-  REQUIRE_VECTOR_ISA();
-  std::mt19937 rng(15);
-  struct Case {
-    int sw, sh, dw, dh;
-  };
-  const Case cases[] = {{1, 1, 1, 1},   {1, 9, 1, 4},    {9, 1, 4, 1},    {1, 17, 1, 40},  {17, 1, 40, 1},
-                        {1, 5, 3, 5},   {5, 1, 5, 3},    {3, 3, 7, 7},    {7, 7, 3, 3},    {8, 8, 8, 8},
-                        {4, 33, 3, 31}, {33, 4, 31, 3},  {6, 6, 12, 12},  {9, 9, 2, 2},    {640, 1, 320, 1},
-                        {1, 480, 1, 240}, {300, 2, 37, 1}, {2, 300, 1, 37}};
+struct Shape {
+  int sw, sh, dw, dh;
+};
+
+void expect_shapes(std::initializer_list<Shape> shapes, unsigned seed, float ratio, const std::string& what) {
+  std::mt19937 rng(seed);
   for (Isa isa : vector_isas())
-    for (const Case& c : cases) {
+    for (const Shape& c : shapes) {
       const Plane src = random_plane(c.sw, c.sh, &rng);
-      EXPECT_TRUE(resample_ok(isa, src, c.dw, c.dh, 0.87f, "narrow"));
+      EXPECT_TRUE(resample_ok(isa, src, c.dw, c.dh, ratio, what));
     }
 }
 
-TEST(ResampleKernels, EnlargementsAndWideRows) {
+TEST(ResampleKernels, SingleRowsColumnsAndNarrowPlanes) {
   REQUIRE_VECTOR_ISA();
-  std::mt19937 rng(16);
-  struct Case {
-    int sw, sh, dw, dh;
-  };
+  expect_shapes({{1, 1, 1, 1},     {1, 9, 1, 4},     {9, 1, 4, 1},    {1, 17, 1, 40}, {17, 1, 40, 1},
+                 {1, 5, 3, 5},     {5, 1, 5, 3},     {3, 3, 7, 7},    {7, 7, 3, 3},   {8, 8, 8, 8},
+                 {4, 33, 3, 31},   {33, 4, 31, 3},   {6, 6, 12, 12},  {9, 9, 2, 2},   {640, 1, 320, 1},
+                 {1, 480, 1, 240}, {300, 2, 37, 1},  {2, 300, 1, 37}},
+                15, 0.87f, "narrow");
+}
+
+TEST(ResampleKernels, EnlargementsAndWideRows) {
   // Octave up (2x, 4x), mild enlargements, a row wider than one window of the row pass
   // with enough outputs to overflow its padded tap table, and a large shrink.
-  const Case cases[] = {{160, 9, 320, 18}, {80, 6, 320, 24}, {80, 13, 104, 17}, {40, 11, 52, 14},
-                        {700, 9, 2800, 5}, {1500, 5, 1499, 4}, {1100, 6, 3, 2}};
-  for (Isa isa : vector_isas())
-    for (const Case& c : cases) {
-      const Plane src = random_plane(c.sw, c.sh, &rng);
-      EXPECT_TRUE(resample_ok(isa, src, c.dw, c.dh, 1.f, "enlarge/wide"));
-    }
+  REQUIRE_VECTOR_ISA();
+  expect_shapes({{160, 9, 320, 18}, {80, 6, 320, 24}, {80, 13, 104, 17}, {40, 11, 52, 14}, {700, 9, 2800, 5},
+                 {1500, 5, 1499, 4}, {1100, 6, 3, 2}},
+                16, 1.f, "enlarge/wide");
 }
 
 TEST(ResampleKernels, InPlaceShrinkMatchesScalar) {
@@ -213,11 +211,8 @@ TEST(ResampleKernels, InPlaceShrinkMatchesScalar) {
   // writing an output, so the vector schedule must too.
   REQUIRE_VECTOR_ISA();
   std::mt19937 rng(17);
-  struct Case {
-    int sw, sh, dw, dh;
-  };
   for (Isa isa : vector_isas())
-    for (const Case& c : {Case{64, 40, 32, 20}, Case{50, 30, 43, 26}}) {
+    for (const Shape& c : {Shape{64, 40, 32, 20}, Shape{50, 30, 43, 26}}) {
       const int sw = c.sw, sh = c.sh, dw = c.dw, dh = c.dh;
       const Axis x(sw, dw), y(sh, dh);
       const Plane src = random_plane(sw, sh, &rng);

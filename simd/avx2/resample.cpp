@@ -31,7 +31,8 @@ struct Lanes {
   // Loading, the 8 x 8 transpose does its 128-bit half in the loads (two-register loads
   // of 4 samples), leaving 16 in-lane shuffles instead of 24. Storing, it keeps whole-vector
   // stores: the column pass soon loads each scratch vector, and a load that spans two
-  // recent stores is not forwarded from them (it waits until they are written).
+  // recent stores is not forwarded from them (it waits until they are written). (Pairs of
+  // 128-bit stores without the last 8 shuffles measured the same on BM_ResampleLevels.)
   static void load_transposed(const float* const (&rows)[8], int j, V (&v)[8]) {
     V a[4], b[4];  // a[k]: samples j .. j+3 of rows k (low half) and k+4 (high); b: j+4 .. j+7
     for (int k = 0; k < 4; ++k) {

@@ -12,6 +12,9 @@
 // When dst overlaps src (the scalar kernel reads every input row before writing any
 // output), the row pass runs to the end first.
 //
+// Stack: the row plan (a 32 KB tap table) and one transposed window (8 KB for 4 lanes,
+// 16 KB for 8), about 50 KB per call.
+//
 // Files: resample_lanes.h (lane policy, scalar loops), resample_rows.h (row pass and its
 // per-call plan), resample_columns.h (column pass); this one drives them.
 #pragma once

@@ -105,11 +105,15 @@ inline void plan_rows(const ResampleAxis& x, int lanes, RowPlan* p) {
     const int count = c.d_end - c.d_begin;
     if (slots <= kMaxPadded && used + count * slots <= RowPlan::kTableSlots) {
       r.slots = slots;
+      // Branch-free (tap counts vary irregularly): slot k reads tap min(k, n - 1), then
+      // keeps it or becomes a padding tap.
       for (int o = c.d_begin; o < c.d_end; ++o) {
-        const int first = x.begin[o], n = x.begin[o + 1] - first;
+        const int first = x.begin[o], last = x.begin[o + 1] - 1;
         for (int k = 0; k < slots; ++k, ++used) {
-          p->offset[used] = lanes * (k < n ? x.index[first + k] - c.window_begin : r.window_len);
-          p->weight[used] = k < n ? x.weight[first + k] : -0.0f;
+          const int t = std::min(first + k, last);
+          const bool real = first + k <= last;
+          p->offset[used] = lanes * (real ? x.index[t] - c.window_begin : r.window_len);
+          p->weight[used] = real ? x.weight[t] : -0.0f;
         }
       }
     }

@@ -74,17 +74,16 @@ inline void plan_rows(const ResampleAxis& x, int lanes, RowPlan* p) {
     p->w1 = x.weight[1];
     return;
   }
-  // The usual case, an axis whose taps all fit one window, in one sweep over the taps.
+  // The usual case, an axis whose taps all fit one window, without the run planner.
   ResampleRowChunk whole;
+  // (Flat loops: they vectorise.)
   int lo = x.src_len, hi = -1;
-  bool every_output_has_taps = true;
-  for (int d = 0; d < x.dst_len; ++d) {
-    every_output_has_taps &= x.begin[d + 1] > x.begin[d];
-    for (int t = x.begin[d]; t < x.begin[d + 1]; ++t) {
-      lo = std::min(lo, x.index[t]);
-      hi = std::max(hi, x.index[t]);
-    }
+  for (int t = 0; t < x.begin[x.dst_len]; ++t) {
+    lo = std::min(lo, x.index[t]);
+    hi = std::max(hi, x.index[t]);
   }
+  bool every_output_has_taps = true;
+  for (int d = 0; d < x.dst_len; ++d) every_output_has_taps &= x.begin[d + 1] > x.begin[d];
   if (every_output_has_taps && hi - lo + 1 <= kWindow) whole = ResampleRowChunk{0, x.dst_len, lo, hi + 1};
   int used = 0;
   for (int d = 0; d < x.dst_len;) {

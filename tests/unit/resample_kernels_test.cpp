@@ -25,7 +25,7 @@ constexpr float kSentinel = -12345.5f;
 
 std::vector<Isa> vector_isas() {
   std::vector<Isa> out;
-  for (Isa isa : {Isa::Sse41, Isa::Avx2, Isa::Neon})
+  for (Isa isa : kVectorIsas)
     if (isa_available(isa)) out.push_back(isa);
   return out;
 }

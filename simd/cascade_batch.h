@@ -22,6 +22,9 @@
 #include "simd/cascade_kernels.h"
 
 namespace ubd::cascade_batch {
+// Internal linkage: each ISA's cascade file compiles its own copy with its own instruction
+// set flags (an inline function shared between them could be linked in its AVX2 build).
+namespace {
 
 // Windows one batch holds: small enough for the stack, large enough that the later-tree
 // passes rarely run a part-empty vector.
@@ -138,4 +141,5 @@ void for_each_run(const SurvivorList<Slack>& list, int cols, Run run) {
   }
 }
 
+}  // namespace
 }  // namespace ubd::cascade_batch

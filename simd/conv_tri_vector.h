@@ -1,5 +1,5 @@
-// The triangle filter for the vector ISAs: one schedule, instantiated by the SSE4.1, AVX2 and
-// NEON conv_tri.cpp files with their lane type. Include it after the ISA's
+// The triangle filter for the vector ISAs: one schedule, instantiated by the SSE4.1, AVX2,
+// AVX-512 and NEON conv_tri.cpp files with their lane type. Include it after the ISA's
 // fp_contract_off.h (no FMA contraction), and only from those files.
 //
 // Bit-exact with simd/scalar/conv_tri.cpp (the specification): every output element gets

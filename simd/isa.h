@@ -33,7 +33,7 @@ bool parse_isa(const char* name, Isa* out);
 // The per-ISA tables of one kernel family (null where the ISA's directory was not compiled)
 // and the one lookup rule all families share: the table of `isa` when it is compiled in and
 // this CPU has it, else the scalar reference (so no lookup can hand out an illegal instruction).
-// A family without AVX-512 kernels gives its AVX2 table for Isa::Avx2 (AVX-512 implies AVX2).
+// A family without AVX-512 kernels gives its AVX2 table for Isa::Avx512 (AVX-512 implies AVX2).
 template <typename Table>
 struct IsaTables {
   // Initialise as {&scalar, UBD_IF_SSE41(&sse41), UBD_IF_AVX2(&avx2), UBD_IF_NEON(&neon)

@@ -6,11 +6,11 @@
 //   M (aggregated: magnitude channel), gradHist(M, O) (histogram channels),
 //   grey --LBP--> codes (aggregated: LBP channel).
 // Without colour channels the gradients are taken on the smoothed grey plane.
-// These full-resolution stages run one horizontal strip of output rows at a time, each
-// stage on the strip widened by the halo rows the later filters read (compute_strip), so
-// that their planes are strip-sized (the 640x480 pyramid's working planes: 8.4 -> 2.0 MB);
-// the input rows come from a ConvertedRows source (a whole image, or the pyramid's rows
-// resampled on request).
+// These full-resolution stages run one horizontal strip of output rows at a time, top to
+// bottom (compute_strip), so that their planes hold a strip and the rows the next strip
+// reads again (RollingRows) and stay in cache; the input rows come from a ConvertedRows
+// source (a frame converted on request, a whole image, or the pyramid's rows resampled on
+// request).
 #include "engine/channels/channels.h"
 
 #include <algorithm>
@@ -458,7 +458,8 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
     k.aggregate(source_row(i, y0), source_stride, cells_w, cell_rows, shrink, mean, cells_of(ch), cells_w);
 
   if (gradients) {
-    const int first_read = std::min(std::max(0, y0 - norm), grad_in.empty() ? h : grad_in.begin);
+    // Gradient rows still read: the normalisation filter's reach above this strip.
+    const int first_read = std::max(0, y0 - norm);
     b.grad.drop_rows_before(std::min(first_read, b.grad_done), b.grad_done);
     if (!grad_new.empty()) {
       // Only the new rows: the band kernel is told which neighbour rows exist (it reads the
@@ -486,9 +487,7 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
     // this strip's normalised rows are used.
     const RowSpan s_rows = widen(y0, y1, norm, h);
     k.conv_tri(b.grad.row(0, s_rows.begin), b.stride, b.norm, b.stride, w, s_rows.rows(), norm, b.scratch);
-    RollingRows raw = b.grad;
-    raw.planes = 1;
-    if (!b.raw_mag.keep(raw, std::max(y0, y1 - norm), y1)) return Status::kFrameTooLarge;
+    if (!b.raw_mag.keep(b.grad, std::max(y0, y1 - norm), y1)) return Status::kFrameTooLarge;  // plane 0 only
     k.grad_mag_norm(mag, b.norm + static_cast<std::ptrdiff_t>(y0 - s_rows.begin) * b.stride, b.stride, w, y1 - y0,
                     c.norm_const);
   }
@@ -499,9 +498,7 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
     ch += c.orient_bins;
   }
   if (gradients && norm > 0) {
-    RollingRows raw = b.grad;
-    raw.planes = 1;
-    b.raw_mag.put_back(raw);
+    b.raw_mag.put_back(b.grad);
   }
   if (c.lbp) {
     k.lbp(image_row(gray, lbp_rows.begin), image.stride, w, lbp_rows.rows(), b.lbp, b.stride);

@@ -36,24 +36,24 @@ struct RollingRows {
   }
 };
 
-// Up to `rows` rows of each of up to `planes` planes of a RollingRows, set aside and put back.
+// Up to `rows` rows of the first `planes` planes of a RollingRows, set aside and put back.
 struct RowStash {
   float* data = nullptr;  // rows * planes rows of the window's stride
   int rows = 0;
   int planes = 0;
   int begin = 0, end = 0;  // frame rows held
 
-  // Keeps rows [first, last) of `from` (at most `rows` rows of `planes` planes; false otherwise).
+  // Keeps rows [first, last) (at most `rows` of them) of the first `planes` planes of `from`.
   bool keep(const RollingRows& from, int first, int last) {
-    if (last - first > rows || from.planes > planes) return false;
+    if (last - first > rows || from.planes < planes) return false;
     begin = first;
     end = last > first ? last : first;
-    for (int i = 0; i < from.planes; ++i)
+    for (int i = 0; i < planes; ++i)
       for (int y = begin; y < end; ++y) std::memcpy(slot(from, i, y), from.row(i, y), row_bytes(from));
     return true;
   }
   void put_back(const RollingRows& to) const {
-    for (int i = 0; i < to.planes; ++i)
+    for (int i = 0; i < planes; ++i)
       for (int y = begin; y < end; ++y) std::memcpy(to.row(i, y), slot(to, i, y), row_bytes(to));
   }
 

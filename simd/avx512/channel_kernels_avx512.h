@@ -11,5 +11,10 @@ namespace ubd::avx512 {
 
 void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
               int height, int radius, float* scratch);
+void grad_hist(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,
+               int orient_count, float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
+void grad_hist_acos_index(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride, int width,
+                          int height, int bin, int orient_count, float* hist, std::ptrdiff_t hist_stride,
+                          std::size_t hist_channel_stride);
 
 }  // namespace ubd::avx512

@@ -6,7 +6,9 @@
 
 #include <arm_neon.h>
 
+#include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "simd/grad_mag_vector.h"
 #include "simd/neon/channel_approx.h"
@@ -43,7 +45,12 @@ struct Lanes {
   static V keep_larger(V candidate, V best, M wins) { return vbslq_f32(wins, candidate, best); }
   static V previous_or_self(V v) { return vextq_f32(vdupq_lane_f32(vget_low_f32(v), 0), v, 3); }
   static V next_or_self(V v) { return vextq_f32(v, vdupq_lane_f32(vget_high_f32(v), 1), 1); }
-  static I truncate(V v) { return vcvtq_s32_f32(v); }
+  // (int) conversion as x86's cvttps (the scalar rule): NaN and |v| >= 2^31 give INT_MIN
+  // (vcvtq alone saturates, and gives 0 for NaN).
+  static I truncate(V v) {
+    const uint32x4_t in_range = vcagtq_f32(vdupq_n_f32(2147483648.0f), v);  // |v| < 2^31, false for NaN
+    return vbslq_s32(in_range, vcvtq_s32_f32(v), vdupq_n_s32(std::numeric_limits<std::int32_t>::min()));
+  }
   static V xor_sign_of(V v, V s) {
     return vreinterpretq_f32_u32(
         veorq_u32(vreinterpretq_u32_f32(v), vandq_u32(vreinterpretq_u32_f32(s), vdupq_n_u32(0x80000000u))));

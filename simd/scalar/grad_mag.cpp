@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "simd/grad_mag_rows.h"
 #include "simd/scalar/channel_scalar.h"
@@ -58,6 +59,16 @@ struct OriOut {
   bool wanted() const { return ori != nullptr || index != nullptr; }
 };
 
+// The table index of a scaled cosine c: (int) c, as the x86 vector conversion defines it for
+// every input (NaN and values beyond the int range give INT_MIN, where C++ leaves the
+// conversion undefined), clamped into the table. Finite image data never needs the clamp
+// (|c| <= kAcosTableSteps + 1); NaN or infinite input pixels get index -kAcosTableSpan.
+inline int acos_table_index(float c) {
+  const bool in_int_range = c > -2147483904.0f && c < 2147483648.0f;  // false for NaN
+  const int index = in_int_range ? static_cast<int>(c) : std::numeric_limits<int>::min();
+  return index < -kAcosTableSpan ? -kAcosTableSpan : index > kAcosTableSpan - 1 ? kAcosTableSpan - 1 : index;
+}
+
 // Magnitude and orientation of one pixel from its winning (gx, gy, gx^2 + gy^2).
 inline void finish_pixel(float gx, float gy, float m2, const float* acos_table, float* mag, OriOut out) {
   float inv = detail::reference_rsqrt_inline(m2);
@@ -67,7 +78,7 @@ inline void finish_pixel(float gx, float gy, float m2, const float* acos_table, 
     // cos of the angle, negated when gy < 0 (sign-bit xor, as the reference: no branch).
     const float c = detail::float_of(detail::bits_of(gx * inv * static_cast<float>(kAcosTableSteps)) ^
                                      (detail::bits_of(gy) & detail::kSignBit));
-    const int index = static_cast<int>(c);
+    const int index = acos_table_index(c);
     if (out.ori != nullptr) *out.ori = acos_table[index];
     if (out.index != nullptr) *out.index = index;
   }

@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -540,8 +541,43 @@ TEST(ChannelKernelsIsa, GradMagBandEveryNeighbourRule) {
                                             tag(isa, "grad_mag_band", w, rows, "3 planes")));
             EXPECT_TRUE(check_grad_mag_band(isa, {&b}, rows, above, below, false,
                                             tag(isa, "grad_mag_band", w, rows, "1 plane, no ori")));
+            EXPECT_TRUE(check_grad_mag_band(isa, {&c}, rows, above, below, true,
+                                            tag(isa, "grad_mag_band", w, rows, "1 plane")));
           }
         }
+}
+
+// NaN and infinite input pixels (possible through compute_converted's caller-made planes):
+// the orientation index is defined (x86's conversion, clamped into the table) and equal on
+// every ISA, so the histogram that looks it up stays inside the table.
+TEST(ChannelKernelsIsa, GradMagNanAndInfinitePixelsGiveTableIndices) {
+  UBD_REQUIRE_VECTOR_ISA();
+  std::mt19937 rng(41);
+  const float specials[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity()};
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter())
+      for (int w : {5, 9, 24, 100}) {
+        const int rows = 4;
+        Plane a = random_plane(w, rows + 2, &rng), b = random_plane(w, rows + 2, &rng);
+        for (int k = 0; k < 6; ++k) {
+          a.at((k * 7) % w, 1 + k % rows) = specials[k % 3];
+          b.at((k * 5 + 2) % w, 1 + (k + 1) % rows) = specials[(k + 1) % 3];
+        }
+        const float* ptrs[2] = {a.data() + a.stride, b.data() + b.stride};
+        for (int n : {1, 2}) {
+          std::vector<std::int32_t> ri(static_cast<std::size_t>(w) * rows), gi(ri.size());
+          Plane rm(w, rows, 0, 0), gm(w, rows, 0, 0);
+          scalar_k().grad_mag_band_acos_index(ptrs, n, a.stride, w, rows, true, true, rm.data(), ri.data(), rm.stride);
+          channel_kernels_for(isa).grad_mag_band_acos_index(ptrs, n, a.stride, w, rows, true, true, gm.data(),
+                                                            gi.data(), gm.stride);
+          for (std::size_t i = 0; i < ri.size(); ++i) {
+            EXPECT_EQ(ri[i], gi[i]) << tag(isa, "grad_mag_band_acos_index", w, rows, std::to_string(n) + " planes")
+                                    << " at " << i;
+            EXPECT_TRUE(ri[i] >= -kAcosTableSpan && ri[i] < kAcosTableSpan) << ri[i];
+          }
+        }
+      }
 }
 
 TEST(ChannelKernelsIsa, GradMagNormOnRandomPlanes) {

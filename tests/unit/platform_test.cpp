@@ -109,7 +109,9 @@ TEST(Isa, ScalarAlwaysAvailableAndForcible) {
     EXPECT_EQ(parsed, isa);
   }
   // The AVX-512 table takes its other kernels from AVX2: it may only exist with AVX2.
-  if (cpu_features().avx512) EXPECT_TRUE(cpu_features().avx2);
+  if (cpu_features().avx512) {
+    EXPECT_TRUE(cpu_features().avx2);
+  }
   if (isa_available(Isa::Avx512)) {
     EXPECT_TRUE(isa_available(Isa::Avx2));
     EXPECT_EQ(best_isa(), Isa::Avx512);

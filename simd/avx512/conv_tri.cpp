@@ -3,16 +3,8 @@
 // gain is the lane shift: one valignd, so the radius >= 2 row pass runs in registers.
 #include "simd/avx2/fp_contract_off.h"  // first: the same rule as the AVX2 files (see there)
 
-// GCC 12 reports the deliberately undefined pass-through operand inside its own
-// _mm512_alignr_epi32 (_mm512_undefined_epi32, unused under the all-ones mask) as
-// uninitialised: a false positive in the compiler's header, silenced for this file only.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <immintrin.h>
-
 #include "simd/avx512/channel_kernels_avx512.h"
+#include "simd/avx512/intrinsics.h"
 #include "simd/conv_tri_vector.h"
 
 namespace ubd::avx512 {

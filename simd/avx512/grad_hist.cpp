@@ -3,15 +3,8 @@
 // simd/scalar/grad_hist.cpp (see simd/grad_hist_vector.h for why).
 #include "simd/avx2/fp_contract_off.h"  // first: the same rule as the AVX2 files (see there)
 
-// GCC 12 reports the undefined pass-through operands inside its own AVX-512 intrinsics as
-// uninitialised: a false positive in the compiler's header, silenced for this file only.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <immintrin.h>
-
 #include "simd/avx512/channel_kernels_avx512.h"
+#include "simd/avx512/intrinsics.h"
 #include "simd/grad_hist_vector.h"
 
 namespace ubd::avx512 {

@@ -32,6 +32,7 @@
 
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
+#include "tests/support/isa_under_test.h"
 #include "tests/support/test_data.h"
 #ifdef UBD_HAVE_AVX2
 #include "simd/avx2/channel_approx_control.h"
@@ -45,12 +46,7 @@ namespace {
 
 constexpr float kSentinel = -12345.5f;
 
-std::vector<Isa> vector_isas() {
-  std::vector<Isa> out;
-  for (Isa isa : kVectorIsas)
-    if (isa_available(isa)) out.push_back(isa);
-  return out;
-}
+std::vector<Isa> vector_isas() { return test::available_vector_isas(); }
 
 // The x86 kernels emulate the reference rcp/rsqrt either with the hardware instruction
 // (where it was checked to agree on this CPU) or with table lookups: both are tested.
@@ -87,11 +83,7 @@ std::vector<Variant> variants() {
 
 const ChannelKernels& scalar_k() { return channel_kernels_for(Isa::Scalar); }
 
-std::uint32_t bits(float f) {
-  std::uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
+std::uint32_t bits(float f) { return test::float_bits(f); }
 
 // A float plane of width x height with a row stride larger than the width and a first
 // element that is deliberately not 16/32-byte aligned. Everything outside the rows holds

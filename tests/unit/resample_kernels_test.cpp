@@ -17,24 +17,16 @@
 
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
+#include "tests/support/isa_under_test.h"
 
 namespace ubd {
 namespace {
 
 constexpr float kSentinel = -12345.5f;
 
-std::vector<Isa> vector_isas() {
-  std::vector<Isa> out;
-  for (Isa isa : kVectorIsas)
-    if (isa_available(isa)) out.push_back(isa);
-  return out;
-}
+std::vector<Isa> vector_isas() { return test::available_vector_isas(); }
 
-std::uint32_t bits(float f) {
-  std::uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
+std::uint32_t bits(float f) { return test::float_bits(f); }
 
 struct Axis {
   std::vector<int> begin, index;

@@ -20,7 +20,9 @@ inline constexpr Isa kVectorIsas[] = {Isa::Sse41, Isa::Avx2, Isa::Avx512, Isa::N
 const char* isa_name(Isa isa);
 // Compiled into this binary *and* supported by this CPU.
 bool isa_available(Isa isa);
-// The best available ISA (the default choice).
+// The best available ISA (the default choice): AVX-512, AVX2, SSE4.1, NEON, scalar. AVX-512
+// was measured faster only on AMD Zen 5 (full-width 512-bit units); on Intel cores that lower
+// their clock for 512-bit code, benchmark it against --isa avx2 before relying on the default.
 Isa best_isa();
 // The ISA used by kernel lookups right now.
 Isa active_isa();

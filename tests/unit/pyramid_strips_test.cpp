@@ -69,6 +69,24 @@ std::vector<NamedConfig> configs() {
   c.orient_bins = 0;
   c.lbp = true;
   list.push_back({"luv_lbp_no_gradients", c});
+  // Pre-smoothing wider than the normalisation's reach (its rows, not the gradients', set the
+  // strip windows), smoothing without normalisation, and shrinks 1 and 3.
+  c = ChannelConfig{};
+  c.pre_smooth_radius = 9;
+  c.norm_radius = 1;
+  c.lbp = true;
+  list.push_back({"wide_pre_smooth_narrow_norm", c});
+  c = ChannelConfig{};
+  c.pre_smooth_radius = 3;
+  c.norm_radius = 0;
+  list.push_back({"pre_smooth_without_norm", c});
+  c = ChannelConfig{};
+  c.shrink = 1;
+  list.push_back({"shrink1", c});
+  c = ChannelConfig{};
+  c.shrink = 3;
+  c.norm_radius = 12;
+  list.push_back({"shrink3_wide_norm", c});
   return list;
 }
 

@@ -35,6 +35,18 @@ const IsaTables<ChannelKernels>& tables() {
 }
 }  // namespace
 
+std::size_t conv_tri_scratch_floats(int width, int height) {
+  return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+}
+
+std::size_t resample_axis_capacity(int src_len, int dst_len) {
+  return static_cast<std::size_t>(src_len) + 2u * static_cast<std::size_t>(dst_len) + 2u;
+}
+
+std::size_t resample_scratch_floats(const ResampleAxis& x, const ResampleAxis& y) {
+  return static_cast<std::size_t>(y.src_len) * static_cast<std::size_t>(x.dst_len);
+}
+
 const ChannelKernels& channel_kernels_for(Isa isa) { return tables().for_isa(isa); }
 
 const ChannelKernels& channel_kernels() { return channel_kernels_for(active_isa()); }

@@ -143,20 +143,17 @@ const float* grad_acos_table();  // points at the entry for 0
 float reference_rcp(float x);
 float reference_rsqrt(float x);
 
+// The size helpers below are defined in channel_kernels.cpp, not inline here: this header is
+// included by files built with ISA flags, and an inline function's copy from such a file may
+// be the one the linker keeps for every caller.
 // Scratch floats conv_tri needs for a width x height plane.
-inline std::size_t conv_tri_scratch_floats(int width, int height) {
-  return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-}
+std::size_t conv_tri_scratch_floats(int width, int height);
 // Taps one ResampleAxis may hold (capacity of its index / weight arrays).
-inline std::size_t resample_axis_capacity(int src_len, int dst_len) {
-  return static_cast<std::size_t>(src_len) + 2u * static_cast<std::size_t>(dst_len) + 2u;
-}
+std::size_t resample_axis_capacity(int src_len, int dst_len);
 // Fills begin (dst_len + 1 entries), index and weight (resample_axis_capacity() entries)
 // with the coefficients for resampling src_len samples to dst_len, and points `out` at them.
 void build_resample_axis(int src_len, int dst_len, int* begin, int* index, float* weight, ResampleAxis* out);
 // Scratch floats resample() needs: the row-resampled intermediate (src rows x dst columns).
-inline std::size_t resample_scratch_floats(const ResampleAxis& x, const ResampleAxis& y) {
-  return static_cast<std::size_t>(y.src_len) * static_cast<std::size_t>(x.dst_len);
-}
+std::size_t resample_scratch_floats(const ResampleAxis& x, const ResampleAxis& y);
 
 }  // namespace ubd

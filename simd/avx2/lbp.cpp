@@ -1,46 +1,22 @@
 // AVX2 rotation-invariant uniform LBP: 8 interior pixels of a row at a time (the border
 // columns and the row tail through the scalar span).
 //
-// The pattern -> code/9 table is not re-derived here: it is read off the scalar kernel
-// itself (one 3 x 3 plane per pattern, built once), so the two can never disagree on the
-// definition. Comparisons are the scalar's (neighbour >= centre, false for NaN); the
-// result is a table lookup, so the output is bit-exact.
+// The pattern -> code/9 table is the scalar kernel's own (simd/lbp_patterns.h). Comparisons
+// are the scalar's (neighbour >= centre, false for NaN); the result is a table lookup, so the
+// output is bit-exact.
 #include "simd/avx2/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
 
 #include "simd/avx2/channel_kernels_avx2.h"
+#include "simd/lbp_patterns.h"
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd::avx2 {
-namespace {
-
-struct PatternTable {
-  float value[256];
-  PatternTable() {
-    // Neighbour p of the scalar definition at (dy, dx), counter-clockwise from the east.
-    const int dy[8] = {0, -1, -1, -1, 0, 1, 1, 1}, dx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-    for (int pattern = 0; pattern < 256; ++pattern) {
-      float plane[9];
-      plane[4] = 0.5f;
-      for (int p = 0; p < 8; ++p) plane[(1 + dy[p]) * 3 + 1 + dx[p]] = (pattern >> p) & 1 ? 1.0f : 0.0f;
-      float out[3];
-      scalar::lbp_span(plane, 3, 3, 3, 1, 1, 2, out);
-      value[pattern] = out[1];
-    }
-  }
-};
-
-const float* pattern_table() {
-  static const PatternTable table;
-  return table.value;
-}
-
-}  // namespace
 
 void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
          std::ptrdiff_t dst_stride) {
-  const float* table = pattern_table();
+  const float* table = lbp_pattern_values();
   for (int y = 0; y < height; ++y) {
     const float* mid = gray + y * src_stride;
     const float* up = y > 0 ? mid - src_stride : mid;

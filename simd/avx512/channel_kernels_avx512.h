@@ -26,6 +26,8 @@ void grad_hist(const float* mag, const float* ori, std::ptrdiff_t src_stride, in
 void grad_hist_acos_index(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride, int width,
                           int height, int bin, int orient_count, float* hist, std::ptrdiff_t hist_stride,
                           std::size_t hist_channel_stride);
+void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
+         std::ptrdiff_t dst_stride);
 void aggregate(const float* src, std::ptrdiff_t src_stride, int cells_w, int cells_h, int shrink,
                float multiplier, float* dst, std::ptrdiff_t dst_stride);
 void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,

@@ -18,7 +18,7 @@ const ChannelKernels& avx512_channel_kernels() {
       avx512::grad_mag_norm,
       avx512::grad_hist,
       avx512::grad_hist_acos_index,
-      avx2::lbp,
+      avx512::lbp,
       avx512::aggregate,
       avx512::resample,
       avx2::multiply,

@@ -25,6 +25,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -720,6 +721,27 @@ TEST(ChannelKernelsIsa, GradHistAcosIndexOnRandomPlanes) {
                 tag(isa, "grad_hist_acos_index", s.w, s.h,
                     "bin " + std::to_string(bin) + " orients " + std::to_string(orients))));
       }
+}
+
+// Every one of the 256 neighbour patterns at least once, inside the vector path: a 3 x (3 * 256)
+// plane of 3 x 3 blocks, block k's centre 0.5 and its neighbour p 1 or 0 by bit p of k (the
+// order of simd/scalar/lbp.cpp), so the pixel at column 3k + 1 of row 1 sees pattern k.
+TEST(ChannelKernelsIsa, LbpEveryPattern) {
+  UBD_REQUIRE_VECTOR_ISA();
+  const int dy[8] = {0, -1, -1, -1, 0, 1, 1, 1}, dx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+  Plane gray(3 * 256, 3);
+  for (int k = 0; k < 256; ++k) {
+    gray.at(3 * k + 1, 1) = 0.5f;
+    for (int p = 0; p < 8; ++p) gray.at(3 * k + 1 + dx[p], 1 + dy[p]) = (k >> p) & 1 ? 1.0f : 0.0f;
+  }
+  Plane r(gray.width, gray.height);
+  scalar_k().lbp(gray.data(), gray.stride, gray.width, gray.height, r.data(), r.stride);
+  // The blocks really hold every code: uniform patterns with 0..8 ones and non-uniform ones.
+  std::set<float> codes;
+  for (int k = 0; k < 256; ++k) codes.insert(r.at(3 * k + 1, 1));
+  EXPECT_EQ(codes.size(), 10u);
+  for (const Variant& var : variants())
+    for (Isa isa : var.enter()) EXPECT_TRUE(check_lbp(isa, gray, tag(isa, "lbp", gray.width, gray.height, "every pattern")));
 }
 
 TEST(ChannelKernelsIsa, LbpOnRandomPlanes) {

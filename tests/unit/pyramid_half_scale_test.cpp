@@ -1,0 +1,220 @@
+// When the first exact level is the frame itself and the next one is scale 1/2, the pyramid
+// makes the scale-1/2 image while it converts the frame (the rows of it whose input rows are
+// converted, strip by strip) instead of in a pass over the whole converted frame afterwards;
+// otherwise it keeps that pass. This test holds every exact level to the straightforward
+// computation (the frame converted whole, the scale-1/2 image resampled whole from it, the
+// smaller octaves' images resampled whole from that, whole-frame channels, post-smoothing),
+// BIT FOR BIT, on every ISA this CPU runs, for configurations that take either path.
+// The scale list's nudging keeps a level of scale exactly 1/2 only where no other candidate
+// puts both sides nearer to multiples of shrink: for sides that are multiples of shrink, only
+// an exact 2:1 shrink (so the early path always makes one); 641x479 keeps it (to 320x240,
+// from a streamed scale 1: the pass after the conversion), while 322x242, 100x60 and 644x484
+// have none and resample every exact level from the frame, which the test checks as well.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/channels/pyramid.h"
+#include "engine/channels/pyramid_scales.h"
+#include "simd/isa.h"
+#include "tests/support/test_data.h"
+#include "tests/unit/pyramid_whole_frame.h"
+
+namespace ubd {
+namespace {
+
+class RestoreIsa {
+ public:
+  RestoreIsa() : saved_(active_isa()) {}
+  ~RestoreIsa() { force_isa(saved_); }
+
+ private:
+  Isa saved_;
+};
+
+// Every plane of `from` resampled whole to w x h (ratio 1 / (1 + 1e-6), as chnsPyramid).
+test::Converted resample_whole(const test::Converted& from, int w, int h) {
+  const ChannelKernels& k = channel_kernels();
+  std::vector<int> xb(w + 1), yb(h + 1);
+  std::vector<int> xi(resample_axis_capacity(from.width, w)), yi(resample_axis_capacity(from.height, h));
+  std::vector<float> xw(xi.size()), yw(yi.size());
+  ResampleAxis ax, ay;
+  build_resample_axis(from.width, w, xb.data(), xi.data(), xw.data(), &ax);
+  build_resample_axis(from.height, h, yb.data(), yi.data(), yw.data(), &ay);
+  std::vector<float> scratch(resample_scratch_floats(ax, ay));
+  test::Converted out;
+  out.width = w;
+  out.height = h;
+  out.stride = w;
+  const float ratio = 1.0f / static_cast<float>(1 + 1e-6);
+  auto one = [&](const std::vector<float>& src, std::vector<float>* dst) {
+    if (src.empty()) return;
+    dst->assign(static_cast<std::size_t>(w) * h, 0.0f);
+    k.resample(src.data(), from.stride, dst->data(), w, ax, ay, ratio, scratch.data());
+  };
+  for (int i = 0; i < 3; ++i) one(from.colour[i], &out.colour[i]);
+  one(from.gray, &out.gray);
+  return out;
+}
+
+struct Case {
+  std::string name;
+  ChannelConfig channels;
+  PyramidConfig pyramid;
+  int width, height;
+  bool has_half;  // an exact level of scale exactly 1/2 (see the nudging above)
+};
+
+PyramidConfig small_model() {
+  PyramidConfig p;
+  p.min_h = 16;  // levels down to 4 cells, so that small frames have a scale-1/2 level
+  p.min_w = 16;
+  return p;
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> list;
+  ChannelConfig lbp;  // a grey plane beside the colour planes
+  lbp.lbp = true;
+  // Made while converting.
+  list.push_back({"default_640x480", ChannelConfig{}, small_model(), 640, 480, true});
+  list.push_back({"lbp_648x488", lbp, small_model(), 648, 488, true});
+  PyramidConfig one_per_octave = small_model();  // every level exact, each octave from the one above
+  one_per_octave.per_octave = 1;
+  one_per_octave.approx = 0;
+  list.push_back({"one_per_octave_320x240", ChannelConfig{}, one_per_octave, 320, 240, true});
+  ChannelConfig shrink2;
+  shrink2.shrink = 2;
+  list.push_back({"shrink2_204x124", shrink2, small_model(), 204, 124, true});
+  // The pass after the conversion: an upsampled octave first, exact levels streamed between
+  // scales 1 and 1/2.
+  PyramidConfig up = small_model();
+  up.octave_up = 1;
+  list.push_back({"octave_up_160x120", ChannelConfig{}, up, 160, 120, true});
+  PyramidConfig all_exact = small_model();
+  all_exact.approx = 0;
+  list.push_back({"all_exact_160x120", lbp, all_exact, 160, 120, true});
+  // Scale 1 streamed (sides not multiples of shrink), then 641x479 -> 320x240 (not 2:1).
+  list.push_back({"default_641x479", ChannelConfig{}, small_model(), 641, 479, true});
+  // No level of scale 1/2 (sides at 1/2 off the shrink grid).
+  list.push_back({"lbp_322x242", lbp, small_model(), 322, 242, false});
+  list.push_back({"default_100x60", ChannelConfig{}, small_model(), 100, 60, false});
+  list.push_back({"lbp_644x484", lbp, small_model(), 644, 484, false});
+  return list;
+}
+
+int round_cells(double pixels, int shrink) { return static_cast<int>(std::round(pixels / shrink)); }
+
+test::RgbImage textured_image(int width, int height) {
+  test::RgbImage img;
+  img.width = width;
+  img.height = height;
+  img.pixels.resize(static_cast<std::size_t>(width) * height * 3);
+  std::mt19937 rng(width * 31 + height);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    img.pixels[i] = static_cast<std::uint8_t>((i / 3 % width * 2 + i / 3 / width * 3 + rng() % 40) % 256);
+  return img;
+}
+
+// The exact levels' images as chnsPyramid makes them: resampled whole from the converted
+// frame down to scale 1/2, below it from the scale-1/2 image (with approximations or one
+// scale per octave), then channels and post-smoothing; compared with the pyramid's levels.
+void expect_exact_levels_equal_whole_image_computation(const Case& tc, const test::RgbImage& img, Pyramid& pyr,
+                                                       Isa isa) {
+  const ChannelConfig& cc = tc.channels;
+  const PyramidConfig& pc = tc.pyramid;
+  const int shrink = cc.shrink;
+  const int pad_h = round_cells(pc.pad_h, shrink), pad_w = round_cells(pc.pad_w, shrink);
+  PyramidScale scales[PyramidConfig::kMaxLevels];
+  const int n = pyramid_scales(tc.height, tc.width, shrink, pc, scales, PyramidConfig::kMaxLevels);
+  ASSERT_EQ(pyr.level_count(), n) << tc.name;
+  const test::Converted frame = test::convert(img.view(), cc);
+  test::Converted half;
+  bool has_half = false;   // an exact level of scale 1/2
+  bool from_half = false;  // the levels below scale 1/2 are resampled from the scale-1/2 image
+  int checked = 0, below_half = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!scales[i].exact) continue;
+    const ConstChannelPlanes& got = pyr.level(i).channels;
+    const int rows = got.height - 2 * pad_h, cols = got.width - 2 * pad_w;
+    const int w1 = cols * shrink, h1 = rows * shrink;
+    ASSERT_EQ(h1, round_cells(tc.height * scales[i].scale, shrink) * shrink) << tc.name << " level " << i;
+    const bool resampled = w1 != tc.width || h1 != tc.height;
+    const test::Converted image =
+        !resampled ? frame : resample_whole(from_half && scales[i].scale < 0.5 ? half : frame, w1, h1);
+    if (scales[i].scale == 0.5) {
+      has_half = true;
+      if (pc.approx > 0 || pc.per_octave == 1) {
+        half = image;
+        from_half = true;
+      }
+    }
+    below_half += from_half && scales[i].scale < 0.5 ? 1 : 0;
+    const std::vector<float> channels = test::whole_frame_channels(cc, image.view());
+    const std::size_t cells = static_cast<std::size_t>(rows) * cols;
+    ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
+    std::vector<float> smoothed(cells), scratch(conv_tri_scratch_floats(cols, rows));
+    for (int ch = 0; ch < got.channels; ++ch) {
+      channel_kernels().conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
+                                 cc.post_smooth_radius, scratch.data());
+      int differ = 0;
+      for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < cols; ++x) {
+          const float a = got.at(ch, pad_h + y, pad_w + x), b = smoothed[static_cast<std::size_t>(y) * cols + x];
+          differ += std::memcmp(&a, &b, sizeof(float)) != 0;
+        }
+      EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale "
+                           << scales[i].scale << ") channel " << ch;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 2) << tc.name;
+  EXPECT_EQ(has_half, tc.has_half) << tc.name << ": an exact level of scale 1/2 or not";
+  if (from_half) {
+    EXPECT_GE(below_half, 1) << tc.name << ": no exact level below scale 1/2";
+  }
+}
+
+TEST(PyramidHalfScale, ExactLevelsEqualWholeImageComputation) {
+  RestoreIsa restore;
+  for (const Case& tc : cases()) {
+    const test::RgbImage img = textured_image(tc.width, tc.height);
+    std::vector<std::uint8_t> buf(Pyramid::arena_bytes(tc.channels, tc.pyramid, tc.width, tc.height));
+    Arena arena(buf.data(), buf.size());
+    Pyramid pyr;
+    ASSERT_EQ(pyr.init(tc.channels, tc.pyramid, tc.width, tc.height, arena), Status::kOk) << tc.name;
+    for (Isa isa : kAllIsas) {
+      if (!force_isa(isa)) continue;
+      ASSERT_EQ(pyr.compute(img.view()), Status::kOk) << tc.name;
+      expect_exact_levels_equal_whole_image_computation(tc, img, pyr, isa);
+    }
+  }
+}
+
+// The same pyramid for a frame after one of another size (the plan and the scale-1/2 image
+// are remade for each size; rows of the larger frame's image must not leak into it).
+TEST(PyramidHalfScale, SmallerFrameAfterALargerOneEqualsWholeImageComputation) {
+  RestoreIsa restore;
+  const Case large{"default_640x480", ChannelConfig{}, small_model(), 640, 480, true};
+  const Case small{"default_160x120_after_640x480", ChannelConfig{}, small_model(), 160, 120, true};
+  const test::RgbImage large_img = textured_image(large.width, large.height);
+  const test::RgbImage small_img = textured_image(small.width, small.height);
+  std::vector<std::uint8_t> buf(Pyramid::arena_bytes(large.channels, large.pyramid, large.width, large.height));
+  Arena arena(buf.data(), buf.size());
+  Pyramid pyr;
+  ASSERT_EQ(pyr.init(large.channels, large.pyramid, large.width, large.height, arena), Status::kOk);
+  for (Isa isa : kAllIsas) {
+    if (!force_isa(isa)) continue;
+    ASSERT_EQ(pyr.compute(large_img.view()), Status::kOk);
+    ASSERT_EQ(pyr.compute(small_img.view()), Status::kOk);
+    expect_exact_levels_equal_whole_image_computation(small, small_img, pyr, isa);
+  }
+}
+
+}  // namespace
+}  // namespace ubd

@@ -321,20 +321,6 @@ bool resample_rows(const SourceImage& from, int planes, const ResampleAxis& ax, 
   return true;
 }
 
-// The exact level of scale 1/2 when the first exact level is the frame itself (so converted
-// strip by strip) and the next exact level is that one, else -1: then the scale-1/2 image can
-// be made while the frame is converted (Pyramid::HalfScaleAlongside), since no exact level in
-// between streams its rows (in `rows`, which lives in the scale-1/2 image's planes).
-int half_level_after_frame(const PyramidScale* scales, int n, int height, int width, int shrink) {
-  if (n < 1) return -1;
-  const double s0 = scales[0].scale;
-  if (round_cells(height * s0, shrink) * shrink != height || round_cells(width * s0, shrink) * shrink != width)
-    return -1;
-  for (int e = 1; e < n; ++e)
-    if (scales[e].exact) return scales[e].scale == 0.5 ? e : -1;
-  return -1;
-}
-
 }  // namespace
 
 // Rows of an exact-level image resampled from `from` on request (ChannelComputer's strips).
@@ -366,64 +352,6 @@ class Pyramid::StreamedImage final : public ConvertedRows {
   int planes_;
   int width_ = 0, height_ = 0;
   ResampleAxis ax_, ay_;
-};
-
-// The frame's conversion for the first exact level (the frame itself), making the scale-1/2
-// image alongside: after each conversion, the output rows whose taps all read converted rows
-// are resampled from them while they are still in cache, instead of in a second pass over
-// the whole converted frame once it is done. The same resample_rows() on the same axes as
-// that pass (ImageResampler), on other row ranges: the same image bit for bit.
-class Pyramid::HalfScaleAlongside final : public ConvertedRows {
- public:
-  // b.half gets w x h. Borrows b's axis arrays and resampling scratch: nothing else resamples
-  // while the first exact level is computed.
-  HalfScaleAlongside(Buffers& b, FrameRows& frame, int w, int h)
-      : b_(b), frame_(frame), planes_(b.colour_planes + (b.gray_plane >= 0 ? 1 : 0)) {
-    build_resample_axis(b.full.width, w, b.x_begin, b.x_index, b.x_weight, &ax_);
-    build_resample_axis(b.full.height, h, b.y_begin, b.y_index, b.y_weight, &ay_);
-  }
-  bool rows(int begin, int end, ConvertedImage* out) override {
-    if (!frame_.rows(begin, end, out)) return false;
-    converted_ = std::max(converted_, end);  // FrameRows converts top-down up to the last row asked for
-    return resample_ready_rows();
-  }
-  // Once the frame is wholly converted (FrameRows::convert_rest): the remaining output rows.
-  bool finish() {
-    converted_ = b_.full.height;
-    if (!resample_ready_rows() || made_ != ay_.dst_len) return false;
-    b_.half.width = ax_.dst_len;
-    b_.half.height = ay_.dst_len;
-    return true;
-  }
-
- private:
-  // Output rows [made_, ready), every one of which reads only converted rows.
-  bool resample_ready_rows() {
-    int ready = made_;
-    while (ready < ay_.dst_len && last_tap(ready) < converted_) ++ready;
-    while (made_ < ready) {
-      const int end = std::min(ready, made_ + b_.window_rows);  // as many rows as sub_begin holds
-      float* to[kMaxSourcePlanes] = {nullptr, nullptr, nullptr, nullptr};
-      for (int i = 0; i < planes_; ++i) to[i] = b_.half.plane[i] + static_cast<std::ptrdiff_t>(made_) * b_.half.stride;
-      if (!resample_rows(b_.full, planes_, ax_, ay_, made_, end, to, b_.half.stride, b_.sub_begin, b_.sub_index,
-                         b_.resample_scratch, b_.resample_scratch_floats))
-        return false;
-      made_ = end;
-    }
-    return true;
-  }
-  int last_tap(int d) const {
-    int last = -1;
-    for (int t = ay_.begin[d]; t < ay_.begin[d + 1]; ++t) last = std::max(last, ay_.index[t]);
-    return last;
-  }
-
-  Buffers& b_;
-  FrameRows& frame_;
-  int planes_;
-  ResampleAxis ax_, ay_;
-  int converted_ = 0;  // frame rows [0, converted_) are converted
-  int made_ = 0;       // output rows [0, made_) of the scale-1/2 image are made
 };
 
 // Resamples every plane of `from` to w x h into `to` (ratio 1, as chnsPyramid does), a strip
@@ -489,12 +417,6 @@ Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
 
   const SourceImage* base = &b.full;
   bool frame_pending = true;  // b.full not yet wholly converted
-  // The scale-1/2 image made alongside the frame's conversion (see half_level_after_frame),
-  // when it fits (else the pass below reports the sizing bug).
-  const int half_level = half_level_after_frame(b.scales, n, height, width, shrink);
-  const int half_h = round_cells(height * 0.5, shrink) * shrink, half_w = round_cells(width * 0.5, shrink) * shrink;
-  const bool half_alongside = half_level >= 0 && half_w <= b.half.max_width && half_h <= b.half.max_height;
-  bool half_made = false;
   for (int e = 0; e < n; ++e) {
     if (!b.scales[e].exact) continue;
     const double s = b.scales[e].scale;
@@ -513,8 +435,7 @@ Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
       if (target != nullptr) {
         // Cannot happen for frames within the init size (lay_out sized both images for them).
         if (w1 > target->max_width || h1 > target->max_height) return Status::kInternalError;
-        const bool made = target == &b.half && half_made;
-        if (!made && !ImageResampler::resample(b, *base, target, w1, h1)) return Status::kInternalError;
+        if (!ImageResampler::resample(b, *base, target, w1, h1)) return Status::kInternalError;
       } else if (w1 > b.stream_max_w || h1 > b.stream_max_h || base == &b.half) {
         return Status::kInternalError;  // cannot happen (nor streaming from the scale-1/2 image: see lay_out)
       }
@@ -524,16 +445,7 @@ Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
     if (s == 0.5 && img != nullptr && (p.approx > 0 || p.per_octave == 1)) base = img;
 
     ChannelPlanes exact;
-    if (img == &b.full && frame_pending && half_alongside) {
-      HalfScaleAlongside converting(b, frame, half_w, half_h);
-      if (const Status st = b.channels.compute_rows(converting, img->width, img->height, &exact); st != Status::kOk)
-        // The frame is within the init size: a source failure here is a resampling bug.
-        return st == Status::kFrameTooLarge ? Status::kInternalError : st;
-      frame.convert_rest();  // the rows below the last multiple of shrink, for later resampling
-      frame_pending = false;
-      if (!converting.finish()) return Status::kInternalError;
-      half_made = true;
-    } else if (img == &b.full && frame_pending) {
+    if (img == &b.full && frame_pending) {
       if (const Status st = b.channels.compute_rows(frame, img->width, img->height, &exact); st != Status::kOk)
         return st;
       frame.convert_rest();  // the rows below the last multiple of shrink, for later resampling

@@ -92,7 +92,6 @@ class Pyramid {
   struct Buffers;
   class StreamedImage;   // pyramid.cpp: exact-level rows resampled on request
   class ImageResampler;  // pyramid.cpp: whole exact-level images, a strip at a time
-  class HalfScaleAlongside;  // pyramid.cpp: the scale-1/2 image made while the frame is converted
   Buffers* buffers_ = nullptr;
   static void lay_out(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
                       Arena& arena, Buffers* buffers);

@@ -1,15 +1,14 @@
-// When the first exact level is the frame itself and the next one is scale 1/2, the pyramid
-// makes the scale-1/2 image while it converts the frame (the rows of it whose input rows are
-// converted, strip by strip) instead of in a pass over the whole converted frame afterwards;
-// otherwise it keeps that pass. This test holds every exact level to the straightforward
-// computation (the frame converted whole, the scale-1/2 image resampled whole from it, the
-// smaller octaves' images resampled whole from that, whole-frame channels, post-smoothing),
-// BIT FOR BIT, on every ISA this CPU runs, for configurations that take either path.
+// The pyramid resamples its scale-1/2 image from the converted frame and the smaller
+// octaves' images from it (chnsPyramid), in strips of rows. This test holds every exact level
+// to the straightforward computation (the frame converted whole, the scale-1/2 image resampled
+// whole from it, the smaller octaves' images resampled whole from that, whole-frame channels,
+// post-smoothing), BIT FOR BIT, on every ISA this CPU runs: the reference for any change to
+// how or when the scale-1/2 image is made (pyramid_streamed_test covers the levels above 1/2).
 // The scale list's nudging keeps a level of scale exactly 1/2 only where no other candidate
 // puts both sides nearer to multiples of shrink: for sides that are multiples of shrink, only
-// an exact 2:1 shrink (so the early path always makes one); 641x479 keeps it (to 320x240,
-// from a streamed scale 1: the pass after the conversion), while 322x242, 100x60 and 644x484
-// have none and resample every exact level from the frame, which the test checks as well.
+// an exact 2:1 shrink; 641x479 keeps it (to 320x240, not 2:1, after a streamed scale 1),
+// while 322x242, 100x60 and 644x484 have none and resample every exact level from the frame,
+// which the test checks as well.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,7 +80,7 @@ std::vector<Case> cases() {
   std::vector<Case> list;
   ChannelConfig lbp;  // a grey plane beside the colour planes
   lbp.lbp = true;
-  // Made while converting.
+  // The first exact level is the frame itself, the next one scale 1/2 (an exact 2:1 shrink).
   list.push_back({"default_640x480", ChannelConfig{}, small_model(), 640, 480, true});
   list.push_back({"lbp_648x488", lbp, small_model(), 648, 488, true});
   PyramidConfig one_per_octave = small_model();  // every level exact, each octave from the one above
@@ -91,8 +90,7 @@ std::vector<Case> cases() {
   ChannelConfig shrink2;
   shrink2.shrink = 2;
   list.push_back({"shrink2_204x124", shrink2, small_model(), 204, 124, true});
-  // The pass after the conversion: an upsampled octave first, exact levels streamed between
-  // scales 1 and 1/2.
+  // Other exact levels first: an upsampled octave, levels streamed between scales 1 and 1/2.
   PyramidConfig up = small_model();
   up.octave_up = 1;
   list.push_back({"octave_up_160x120", ChannelConfig{}, up, 160, 120, true});
@@ -196,8 +194,8 @@ TEST(PyramidHalfScale, ExactLevelsEqualWholeImageComputation) {
   }
 }
 
-// The same pyramid for a frame after one of another size (the plan and the scale-1/2 image
-// are remade for each size; rows of the larger frame's image must not leak into it).
+// The same for a frame after one of another size (the plan and the scale-1/2 image are
+// remade for each size; rows of the larger frame's planes must not leak into it).
 TEST(PyramidHalfScale, SmallerFrameAfterALargerOneEqualsWholeImageComputation) {
   RestoreIsa restore;
   const Case large{"default_640x480", ChannelConfig{}, small_model(), 640, 480, true};

@@ -24,4 +24,16 @@ inline std::uint32_t float_bits(float f) {
   return u;
 }
 
+// Puts the active ISA back when a test that forces others ends.
+class RestoreIsa {
+ public:
+  RestoreIsa() : saved_(active_isa()) {}
+  ~RestoreIsa() { force_isa(saved_); }
+  RestoreIsa(const RestoreIsa&) = delete;
+  RestoreIsa& operator=(const RestoreIsa&) = delete;
+
+ private:
+  Isa saved_;
+};
+
 }  // namespace ubd::test

@@ -10,19 +10,13 @@
 #include "engine/channels/pyramid.h"
 #include "simd/isa.h"
 #include "tests/support/alloc_counter.h"
+#include "tests/support/isa_under_test.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
 namespace {
 
-class RestoreIsa {
- public:
-  RestoreIsa() : saved_(active_isa()) {}
-  ~RestoreIsa() { force_isa(saved_); }
-
- private:
-  Isa saved_;
-};
+using test::RestoreIsa;
 
 TEST(PyramidNoAlloc, FullPyramidOf640x480AllocatesNothing) {
   test::RgbImage img;

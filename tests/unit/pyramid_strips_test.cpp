@@ -16,20 +16,14 @@
 #include "engine/channels/channels.h"
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
+#include "tests/support/isa_under_test.h"
 #include "tests/support/test_data.h"
 #include "tests/unit/pyramid_whole_frame.h"
 
 namespace ubd {
 namespace {
 
-class RestoreIsa {
- public:
-  RestoreIsa() : saved_(active_isa()) {}
-  ~RestoreIsa() { force_isa(saved_); }
-
- private:
-  Isa saved_;
-};
+using test::RestoreIsa;
 
 struct NamedConfig {
   std::string name;

@@ -101,4 +101,29 @@ inline std::vector<float> whole_frame_channels(const ChannelConfig& c, const Con
   return out;
 }
 
+// Every plane of `from` resampled whole to w x h (ratio 1 / (1 + 1e-6), as chnsPyramid).
+inline Converted resample_whole(const test::Converted& from, int w, int h) {
+  const ChannelKernels& k = channel_kernels();
+  std::vector<int> xb(w + 1), yb(h + 1);
+  std::vector<int> xi(resample_axis_capacity(from.width, w)), yi(resample_axis_capacity(from.height, h));
+  std::vector<float> xw(xi.size()), yw(yi.size());
+  ResampleAxis ax, ay;
+  build_resample_axis(from.width, w, xb.data(), xi.data(), xw.data(), &ax);
+  build_resample_axis(from.height, h, yb.data(), yi.data(), yw.data(), &ay);
+  std::vector<float> scratch(resample_scratch_floats(ax, ay));
+  Converted out;
+  out.width = w;
+  out.height = h;
+  out.stride = w;
+  const float ratio = 1.0f / static_cast<float>(1 + 1e-6);
+  auto one = [&](const std::vector<float>& src, std::vector<float>* dst) {
+    if (src.empty()) return;
+    dst->assign(static_cast<std::size_t>(w) * h, 0.0f);
+    k.resample(src.data(), from.stride, dst->data(), w, ax, ay, ratio, scratch.data());
+  };
+  for (int i = 0; i < 3; ++i) one(from.colour[i], &out.colour[i]);
+  one(from.gray, &out.gray);
+  return out;
+}
+
 }  // namespace ubd::test

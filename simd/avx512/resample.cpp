@@ -17,6 +17,7 @@
 #include "simd/avx512/channel_kernels_avx512.h"
 #include "simd/avx512/first_lanes.h"
 #include "simd/avx512/intrinsics.h"
+#include "simd/avx512/resample_half.h"
 #include "simd/avx512/resample_plan.h"
 #include "simd/resample_vector.h"
 
@@ -104,7 +105,8 @@ __attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t
 
 void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
               const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
-  if (resample_vector::has_no_output(x, y)) return;
+  // Both axes exact 2:1 (and no overlap): resample_half.cpp; exact 2:1 in x alone: AVX2, below.
+  if (resample_vector::has_no_output(x, y) || resample_half(src, src_stride, dst, dst_stride, x, y, ratio)) return;
   if (resample_vector::is_exact_halving(x) || !permute_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch))
     avx2::resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
 }

@@ -1,7 +1,7 @@
 // The AVX-512 channel kernels: only those measured faster than their AVX2 versions (on AMD
 // Zen 5; cores that split 512-bit operations in halves, like Zen 4, gain only where 16 lanes
-// save instructions). The AVX-512 table (channel_table.cpp) takes every other entry (grey,
-// LBP, multiply) from AVX2. Same contracts as
+// save instructions). The AVX-512 table (channel_table.cpp) takes every other entry
+// (multiply) from AVX2. Same contracts as
 // simd/channel_kernels.h, bit-exact with the scalar reference.
 #pragma once
 
@@ -11,6 +11,8 @@ namespace ubd::avx512 {
 
 void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
          float* u, float* v, std::ptrdiff_t dst_stride);
+void gray(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* dst,
+          std::ptrdiff_t dst_stride);
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
               float* mag, float* ori, std::ptrdiff_t dst_stride);
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,

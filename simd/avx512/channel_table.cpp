@@ -10,7 +10,7 @@ namespace ubd {
 const ChannelKernels& avx512_channel_kernels() {
   static const ChannelKernels table = {
       avx512::luv,
-      avx2::gray,
+      avx512::gray,
       avx512::conv_tri,
       avx512::grad_mag,
       avx512::grad_mag_band,

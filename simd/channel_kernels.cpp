@@ -22,6 +22,7 @@ const ChannelKernels& scalar_channel_kernels() {
       scalar::aggregate,
       scalar::resample,
       scalar::multiply,
+      scalar::resample_smooth,
   };
   return table;
 }

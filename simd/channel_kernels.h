@@ -111,6 +111,19 @@ struct ChannelKernels {
                    const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch);
   // data *= factor (the pyramid's power-law correction when no resampling is needed).
   void (*multiply)(float* data, std::ptrdiff_t stride, int width, int height, float factor);
+  // One approximated pyramid level: each of `planes` planes resampled and post-smoothed,
+  // dst[p] = conv_tri(ratio[p] * resample(src[p]), radius), bit for bit what
+  //   resample(src[p], src_stride, dst[p], dst_stride, x, y, ratio[p], resample_scratch);
+  //   conv_tri(dst[p], dst_stride, dst[p], dst_stride, x.dst_len, y.dst_len, radius, smooth_scratch);
+  // gives (the scalar table's entry is that composition; so is any ISA's without a fused
+  // form, and any radius a fused form does not take). The planes share the axes, so a
+  // vector kernel plans the row pass once per call, not once per plane, and streams each
+  // resampled row into the smoothing while it is in L1 (simd/resample_smooth_vector.h).
+  // No dst plane may overlap a src plane. resample_scratch: resample_scratch_floats(x, y);
+  // smooth_scratch: conv_tri_scratch_floats(x.dst_len, y.dst_len).
+  void (*resample_smooth)(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                          std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
+                          const float* ratio, int radius, float* resample_scratch, float* smooth_scratch);
 };
 
 const ChannelKernels& channel_kernels();             // table of active_isa()

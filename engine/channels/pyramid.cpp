@@ -101,7 +101,6 @@ struct Pyramid::Buffers {
   float* y_weight = nullptr;
   float* resample_scratch = nullptr;
   std::size_t resample_scratch_floats = 0;
-  float* approx = nullptr;  // one approximated channel before smoothing
   float* smooth_scratch = nullptr;
   std::size_t approx_floats = 0;
   float* pool = nullptr;    // every level's padded channels
@@ -185,7 +184,6 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
   const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
   b->approx_floats = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, 0)) *
                      static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, 0));
-  b->approx = arena.allocate<float>(b->approx_floats);
   b->smooth_scratch = arena.allocate<float>(b->approx_floats);
   // Resampling scratch (the row-resampled intermediate): a strip of an image resample reads
   // at most about 2 input rows per output row below scale 1 (where its rows are at most as
@@ -378,6 +376,33 @@ bool Pyramid::ImageResampler::resample(Buffers& b, const SourceImage& from, Sour
   return true;
 }
 
+namespace {
+
+// The interiors of an approximated level's channels: every channel of its exact level
+// resampled by the level's axes and energy factors and post-smoothed, in one kernel call
+// per batch of channels (the kernel plans its row pass once per call).
+void approximate_level(const ChannelKernels& k, const ChannelConfig& c, const LevelPlan& plan,
+                       const ChannelPlanes& exact, ChannelPlanes* out, int pad_h, int pad_w, float* resample_scratch,
+                       float* smooth_scratch) {
+  constexpr int kBatch = 16;  // channels per call (the toolbox's configurations have 10)
+  const float* src[kBatch];
+  float* dst[kBatch];
+  float ratio[kBatch];
+  const int channels = c.channel_count();
+  for (int first = 0; first < channels; first += kBatch) {
+    const int count = std::min(kBatch, channels - first);
+    for (int i = 0; i < count; ++i) {
+      src[i] = exact.plane(first + i);
+      dst[i] = out->plane(first + i) + static_cast<std::ptrdiff_t>(pad_h) * out->row_stride + pad_w;
+      ratio[i] = plan.energy_ratio(channel_kind(c, first + i));
+    }
+    k.resample_smooth(src, exact.row_stride, dst, out->row_stride, count, plan.x(), plan.y(), ratio,
+                      c.post_smooth_radius, resample_scratch, smooth_scratch);
+  }
+}
+
+}  // namespace
+
 // `frame` fills b.full: the first exact level, when it is the frame itself, converts it strip
 // by strip; every other use of b.full comes after the rest is converted.
 Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
@@ -477,19 +502,14 @@ Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
           return Status::kInternalError;  // cannot happen for frames within the init size (see lay_out)
         plan = &kept;
       }
+      if (plan != nullptr)
+        approximate_level(k, c, *plan, exact, &out, pad_h, pad_w, b.resample_scratch, b.smooth_scratch);
       for (int ch = 0; ch < channels; ++ch) {
-        const ChannelKind kind = channel_kind(c, ch);
-        const float* src = exact.plane(ch);
-        std::ptrdiff_t src_stride = exact.row_stride;
-        if (plan != nullptr) {
-          k.resample(src, src_stride, b.approx, cols, plan->x(), plan->y(), plan->energy_ratio(kind),
-                     b.resample_scratch);
-          src = b.approx;
-          src_stride = cols;
-        }
         float* interior = out.plane(ch) + static_cast<std::ptrdiff_t>(pad_h) * out.row_stride + pad_w;
-        k.conv_tri(src, src_stride, interior, out.row_stride, cols, rows, c.post_smooth_radius, b.smooth_scratch);
-        const bool replicate = kind == ChannelKind::kColor;
+        if (plan == nullptr)
+          k.conv_tri(exact.plane(ch), exact.row_stride, interior, out.row_stride, cols, rows, c.post_smooth_radius,
+                     b.smooth_scratch);
+        const bool replicate = channel_kind(c, ch) == ChannelKind::kColor;
         if (replicate || !b.zero_borders_written) pad_plane(out.plane(ch), out.row_stride, rows, cols, pad_h, pad_w, replicate);
       }
     }

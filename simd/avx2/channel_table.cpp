@@ -21,6 +21,7 @@ const ChannelKernels& avx2_channel_kernels() {
       avx2::aggregate,
       avx2::resample,
       avx2::multiply,
+      avx2::resample_smooth,
   };
   return table;
 }

@@ -30,5 +30,8 @@ void aggregate(const float* src, std::ptrdiff_t src_stride, int cells_w, int cel
                float multiplier, float* dst, std::ptrdiff_t dst_stride);
 void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
               const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch);
+void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
+                     int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
+                     float* resample_scratch, float* smooth_scratch);
 
 }  // namespace ubd::avx512

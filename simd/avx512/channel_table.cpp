@@ -22,6 +22,7 @@ const ChannelKernels& avx512_channel_kernels() {
       avx512::aggregate,
       avx512::resample,
       avx2::multiply,
+      avx512::resample_smooth,
   };
   return table;
 }

@@ -3,6 +3,7 @@
 // vector paths (e.g. shrink != 4, > 4 bytes per pixel) fall back to scalar inside them.
 #include "simd/neon/channel_kernels_neon.h"
 #include "simd/channel_kernel_tables.h"
+#include "simd/resample_smooth_composed.h"
 
 namespace ubd {
 
@@ -21,6 +22,7 @@ const ChannelKernels& neon_channel_kernels() {
       neon::aggregate,
       neon::resample,
       neon::multiply,
+      resample_smooth_composed<neon::resample, neon::conv_tri>,  // no fused form
   };
   return table;
 }

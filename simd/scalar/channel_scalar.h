@@ -41,6 +41,9 @@ void aggregate(const float* src, std::ptrdiff_t src_stride, int cells_w, int cel
 void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
               const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch);
 void multiply(float* data, std::ptrdiff_t stride, int width, int height, float factor);
+void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
+                     int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
+                     float* resample_scratch, float* smooth_scratch);
 
 // The reference's LUV for images whose pixel count is not a multiple of 4: it then skips its
 // SSE path and divides exactly, ((X + 15Y) + 3Z + 1e-35). Only the engine's fallback for

@@ -3,6 +3,7 @@
 // vector paths (e.g. shrink != 4, > 4 bytes per pixel) fall back to scalar inside them.
 #include "simd/sse41/channel_kernels_sse41.h"
 #include "simd/channel_kernel_tables.h"
+#include "simd/resample_smooth_composed.h"
 
 namespace ubd {
 
@@ -21,6 +22,7 @@ const ChannelKernels& sse41_channel_kernels() {
       sse41::aggregate,
       sse41::resample,
       sse41::multiply,
+      resample_smooth_composed<sse41::resample, sse41::conv_tri>,  // no fused form
   };
   return table;
 }

@@ -1,0 +1,79 @@
+// AVX2 level pass (ChannelKernels::resample_smooth): the permute row pass planned once for
+// all the level's planes, each plane then resampled and radius-1 smoothed in one sweep
+// (simd/resample_smooth_vector.h), 8 lanes. Bit-exact with the composition of avx2::resample
+// and avx2::conv_tri, which it runs instead for other radii and for axes the permute plan
+// refuses or avx2::resample gives to its transposed row pass (exact 2:1 shrinks).
+//
+// Stack: the permute plan, 36 KB.
+#include "simd/avx2/fp_contract_off.h"  // first: see there
+
+#include <immintrin.h>
+
+#include "simd/avx2/channel_kernels_avx2.h"
+#include "simd/avx2/resample_permute_rows.h"
+#include "simd/avx2/resample_plan.h"
+#include "simd/resample_smooth_composed.h"
+#include "simd/resample_smooth_vector.h"
+#include "simd/resample_vector.h"
+
+namespace ubd::avx2 {
+namespace {
+
+// The lane policy of both schedules: the resample's column pass (simd/resample_lanes.h)
+// and the radius-1 filter (simd/conv_tri_lanes.h), as simd/avx2/resample.cpp and
+// simd/avx2/conv_tri.cpp bind them.
+struct Lanes {
+  using V = __m256;
+  static constexpr int kLanes = 8;
+  static V load(const float* p) { return _mm256_loadu_ps(p); }
+  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  static V add(V a, V b) { return _mm256_add_ps(a, b); }
+  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+  static V splat(float f) { return _mm256_set1_ps(f); }
+  // a + 2b in one fused multiply-add: 2b is exact, so rounding once is what the separate
+  // operations give (unless 2b overflows), as in simd/avx2/conv_tri.cpp.
+  static V add_twice(V a, V b) { return _mm256_fmadd_ps(_mm256_set1_ps(2.0f), b, a); }
+  template <int K>
+  static V shift(V a, V b) {  // lanes K .. K + 7 of a:b, 0 < K < 8
+    const __m256i mid = _mm256_castps_si256(_mm256_permute2f128_ps(a, b, 0x21));  // lanes 4 .. 11
+    if constexpr (K == 4) return _mm256_castsi256_ps(mid);
+    if constexpr (K < 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(mid, _mm256_castps_si256(a), 4 * K));
+    if constexpr (K > 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(b), mid, 4 * (K - 4)));
+  }
+};
+
+// The fused planes; false (nothing written) when x does not fit the permute plan. Not
+// inlined, as avx2::resample's twin: the plan leaves the stack before a fallback runs.
+__attribute__((noinline)) bool permute_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                                              std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
+                                              const ResampleAxis& y, const float* ratio, float* resample_scratch,
+                                              float* smooth_scratch) {
+  ResamplePermutePlan plan;
+  if (!plan_resample_permute(x, &plan)) return false;
+  const int mid_w = x.dst_len, rows = y.src_len;
+  for (int p = 0; p < planes; ++p) {
+    const float* in = src[p];
+    resample_smooth_vector::plane<Lanes>(x, y, ratio[p], dst[p], dst_stride, resample_scratch, smooth_scratch,
+                                         [&](int done, int need) {
+                                           const int count = std::min(std::max(need - done, kRowBatch), rows - done);
+                                           permute_rows(in + done * src_stride, src_stride, x.src_len, count, plan,
+                                                        resample_scratch + static_cast<std::ptrdiff_t>(done) * mid_w,
+                                                        mid_w);
+                                           return done + count;
+                                         });
+  }
+  return true;
+}
+
+}  // namespace
+
+void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
+                     int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
+                     float* resample_scratch, float* smooth_scratch) {
+  if (radius != 1 || resample_vector::has_no_output(x, y) || resample_vector::is_exact_halving(x) ||
+      !permute_planes(src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, smooth_scratch))
+    resample_smooth_composed<resample, conv_tri>(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius,
+                                                 resample_scratch, smooth_scratch);
+}
+
+}  // namespace ubd::avx2

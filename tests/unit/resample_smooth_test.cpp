@@ -1,0 +1,202 @@
+// ChannelKernels::resample_smooth (the pyramid's fused level pass) on every ISA against its
+// specification, the scalar resample followed by the scalar conv_tri: bit for bit, on
+// random planes of awkward sizes (1x1, 2x2, widths around the 8 and 16 lanes), the
+// approximated levels' shrink factors (0.55 - 0.92) and enlargements (1.1 - 1.6), the
+// pyramid's own level sizes, several planes per call with their own ratios, every
+// post-smoothing radius path (0, the fused 1, the composed 2 and 5), and that neither the
+// scratch beyond its stated sizes nor anything of dst outside the planes' interiors is written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "simd/channel_kernels.h"
+#include "simd/isa.h"
+#include "tests/support/isa_under_test.h"
+
+namespace ubd {
+namespace {
+
+constexpr float kSentinel = -12345.5f;
+constexpr int kPad = 3;  // a level's padding around each interior (as the pyramid's)
+
+struct Axis {
+  std::vector<int> begin, index;
+  std::vector<float> weight;
+  ResampleAxis axis;
+  Axis(int src, int dst)
+      : begin(dst + 1), index(resample_axis_capacity(src, dst)), weight(resample_axis_capacity(src, dst)) {
+    build_resample_axis(src, dst, begin.data(), index.data(), weight.data(), &axis);
+  }
+};
+
+// `count` planes of w x h inside a padding of kPad, one after the other in one buffer
+// (a level's layout), filled with sentinels.
+struct Level {
+  int width, height, count;
+  std::ptrdiff_t stride;
+  std::size_t plane_floats;
+  std::vector<float> storage;
+  Level(int w, int h, int n)
+      : width(w), height(h), count(n), stride(w + 2 * kPad),
+        plane_floats(static_cast<std::size_t>(stride) * (h + 2 * kPad)),
+        storage(plane_floats * n, kSentinel) {}
+  float* interior(int p) { return storage.data() + p * plane_floats + kPad * stride + kPad; }
+};
+
+// Source planes sharing one stride (wider than the plane): values in [-1, 1] with zeros of
+// both signs mixed in (a sum that stays -0 in the scalar kernel must stay -0).
+struct Sources {
+  int width, height;
+  std::ptrdiff_t stride;
+  std::vector<std::vector<float>> planes;
+  std::vector<const float*> pointers;
+  Sources(int w, int h, int n, std::mt19937* rng) : width(w), height(h), stride(w + 5), planes(n) {
+    std::uniform_real_distribution<float> u(-1.f, 1.f);
+    std::uniform_int_distribution<int> pick(0, 5);
+    for (auto& p : planes) {
+      p.assign(static_cast<std::size_t>(stride) * h, kSentinel);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const int k = pick(*rng);
+          p[y * stride + x] = k == 0 ? -0.0f : k == 1 ? 0.0f : u(*rng);
+        }
+      pointers.push_back(p.data());
+    }
+  }
+};
+
+std::string shape(const Sources& s, int dw, int dh, int radius) {
+  return std::to_string(s.width) + "x" + std::to_string(s.height) + " -> " + std::to_string(dw) + "x" +
+         std::to_string(dh) + " r" + std::to_string(radius);
+}
+
+// Runs `isa`'s resample_smooth on s (to dw x dh), with scratch exactly as large as stated
+// followed by sentinels.
+Level run(Isa isa, const Sources& s, const Axis& x, const Axis& y, const std::vector<float>& ratio, int radius,
+          ::testing::AssertionResult* scratch_ok) {
+  const int dw = x.axis.dst_len, dh = y.axis.dst_len, n = static_cast<int>(s.planes.size());
+  Level out(dw, dh, n);
+  std::vector<float*> dst;
+  for (int p = 0; p < n; ++p) dst.push_back(out.interior(p));
+  const std::size_t resample_need = resample_scratch_floats(x.axis, y.axis), smooth_need = conv_tri_scratch_floats(dw, dh);
+  std::vector<float> resample_scratch(resample_need + 64, kSentinel), smooth_scratch(smooth_need + 64, kSentinel);
+  channel_kernels_for(isa).resample_smooth(s.pointers.data(), s.stride, dst.data(), out.stride, n, x.axis, y.axis,
+                                           ratio.data(), radius, resample_scratch.data(), smooth_scratch.data());
+  *scratch_ok = ::testing::AssertionSuccess();
+  for (std::size_t i = resample_need; i < resample_scratch.size(); ++i)
+    if (test::float_bits(resample_scratch[i]) != test::float_bits(kSentinel))
+      *scratch_ok = ::testing::AssertionFailure() << "resample scratch overrun at " << i;
+  for (std::size_t i = smooth_need; i < smooth_scratch.size(); ++i)
+    if (test::float_bits(smooth_scratch[i]) != test::float_bits(kSentinel))
+      *scratch_ok = ::testing::AssertionFailure() << "smooth scratch overrun at " << i;
+  return out;
+}
+
+// The specification, spelled out: scalar resample into a plane of its own, then the scalar
+// triangle filter from that plane into the level's interior.
+Level composition(const Sources& s, const Axis& x, const Axis& y, const std::vector<float>& ratio, int radius) {
+  const ChannelKernels& k = channel_kernels_for(Isa::Scalar);
+  const int dw = x.axis.dst_len, dh = y.axis.dst_len, n = static_cast<int>(s.planes.size());
+  Level out(dw, dh, n);
+  std::vector<float> resampled(static_cast<std::size_t>(dw) * dh), scratch(resample_scratch_floats(x.axis, y.axis)),
+      smooth_scratch(conv_tri_scratch_floats(dw, dh));
+  for (int p = 0; p < n; ++p) {
+    k.resample(s.pointers[p], s.stride, resampled.data(), dw, x.axis, y.axis, ratio[p], scratch.data());
+    k.conv_tri(resampled.data(), dw, out.interior(p), out.stride, dw, dh, radius, smooth_scratch.data());
+  }
+  return out;
+}
+
+::testing::AssertionResult same_bits(const Level& want, const Level& got, const std::string& tag) {
+  for (std::size_t i = 0; i < want.storage.size(); ++i)
+    if (test::float_bits(want.storage[i]) != test::float_bits(got.storage[i])) {
+      const std::size_t p = i / want.plane_floats, in = i % want.plane_floats;
+      return ::testing::AssertionFailure() << tag << ": plane " << p << " row " << in / want.stride - kPad
+                                           << " column " << static_cast<long>(in % want.stride) - kPad << " want "
+                                           << want.storage[i] << " got " << got.storage[i];
+    }
+  return ::testing::AssertionSuccess();
+}
+
+// Every ISA (the scalar table included) against the composition, for one shape.
+void check_shape(int sw, int sh, int dw, int dh, int radius, int planes, std::mt19937* rng) {
+  const Sources s(sw, sh, planes, rng);
+  const Axis x(sw, dw), y(sh, dh);
+  std::vector<float> ratio;
+  for (int p = 0; p < planes; ++p) ratio.push_back(p == 0 ? 1.0f : 0.9f + 0.03f * static_cast<float>(p));
+  const Level want = composition(s, x, y, ratio, radius);
+  std::vector<Isa> isas = {Isa::Scalar};
+  for (Isa isa : test::available_vector_isas()) isas.push_back(isa);
+  for (Isa isa : isas) {
+    const std::string tag = std::string(isa_name(isa)) + " " + shape(s, dw, dh, radius);
+    ::testing::AssertionResult scratch_ok = ::testing::AssertionSuccess();
+    const Level got = run(isa, s, x, y, ratio, radius, &scratch_ok);
+    EXPECT_TRUE(scratch_ok) << tag;
+    EXPECT_TRUE(same_bits(want, got, tag));
+  }
+}
+
+int scaled(int len, double factor) { return std::max(1, static_cast<int>(std::lround(len * factor))); }
+
+TEST(ResampleSmooth, TinyPlanes) {
+  std::mt19937 rng(1);
+  for (int radius : {0, 1, 2})
+    for (int s : {1, 2, 3})
+      for (int d : {1, 2, 3}) check_shape(s, s, d, d, radius, 2, &rng);
+}
+
+TEST(ResampleSmooth, WidthsAroundTheLanesAtLevelFactors) {
+  std::mt19937 rng(2);
+  for (double factor : {0.55, 0.6, 0.68, 0.75, 0.84, 0.92, 1.09, 1.19, 1.3, 1.41, 1.6})
+    for (int dw : {15, 16, 17, 31, 32, 33, 47, 49})
+      for (int dh : {1, 2, 5, 17}) check_shape(scaled(dw, 1 / factor), scaled(dh, 1 / factor), dw, dh, 1, 3, &rng);
+}
+
+TEST(ResampleSmooth, ThePyramidsLevels) {
+  // Every approximated level of a 640x480 frame (AcfInria: 10 channels, exact levels of
+  // 160x120, 80x60 and 40x30 cells), as in bench/channels_bench.cpp's BM_LevelPass.
+  struct Shape {
+    int sw, sh, dw, dh;
+  };
+  const Shape shapes[] = {{160, 120, 147, 110}, {160, 120, 113, 85}, {80, 60, 104, 78}, {80, 60, 56, 42},
+                          {40, 30, 52, 39},     {40, 30, 33, 25}};
+  std::mt19937 rng(3);
+  for (const Shape& s : shapes) check_shape(s.sw, s.sh, s.dw, s.dh, 1, 10, &rng);
+}
+
+TEST(ResampleSmooth, OtherRadiiTakeTheComposition) {
+  std::mt19937 rng(4);
+  for (int radius : {2, 5})
+    for (int dw : {7, 16, 33}) check_shape(scaled(dw, 1.3), 20, dw, 16, radius, 2, &rng);
+}
+
+TEST(ResampleSmooth, AxesTheFusedRowPassRefuses) {
+  // Exact 2:1 shrinks (the AVX kernels' own row path), shrinks below 1/3 (more taps than
+  // the permute plan holds) and rows longer than its groups: the composition runs instead.
+  std::mt19937 rng(5);
+  check_shape(66, 12, 33, 6, 1, 2, &rng);
+  check_shape(100, 9, 30, 4, 1, 2, &rng);
+  check_shape(2100, 3, 1800, 3, 1, 1, &rng);
+}
+
+TEST(ResampleSmooth, NoPlanesWritesNothing) {
+  std::mt19937 rng(6);
+  const Axis x(20, 17), y(20, 17);
+  for (Isa isa : test::available_vector_isas()) {
+    const Sources s(20, 20, 1, &rng);
+    Level out(17, 17, 1);
+    float* dst = out.interior(0);
+    std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis)), smooth(conv_tri_scratch_floats(17, 17));
+    const float ratio = 1;
+    channel_kernels_for(isa).resample_smooth(s.pointers.data(), s.stride, &dst, out.stride, 0, x.axis, y.axis, &ratio,
+                                             1, scratch.data(), smooth.data());
+    for (float v : out.storage) ASSERT_EQ(test::float_bits(v), test::float_bits(kSentinel)) << isa_name(isa);
+  }
+}
+
+}  // namespace
+}  // namespace ubd

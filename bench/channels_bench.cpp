@@ -140,27 +140,96 @@ void resample_approx_body(const ChannelKernels& k, Planes& p) {
   for (int c = 0; c < kChannels; ++c)
     k.resample(p.mag.data() + c * 32, kW, p.out.data() + c * kDw * kDh, kDw, ax, ay, 0.95f, p.scratch.data());
 }
+// Every approximated level of BM_Pyramid (AcfInria, 640x480; counted by logging its
+// resample calls): 10 channels each, from the exact levels of 160x120, 80x60 and 40x30 cells.
+struct ApproxLevel {
+  int sw, sh, dw, dh;
+};
+constexpr ApproxLevel kApproxLevels[] = {
+    {160, 120, 147, 110}, {160, 120, 135, 101}, {160, 120, 124, 93}, {160, 120, 113, 85},
+    {80, 60, 104, 78},    {80, 60, 95, 71},     {80, 60, 87, 65},    {80, 60, 73, 55},
+    {80, 60, 67, 50},     {80, 60, 61, 46},     {80, 60, 56, 42},    {40, 30, 52, 39},
+    {40, 30, 48, 36},     {40, 30, 44, 33},     {40, 30, 37, 28},    {40, 30, 33, 25}};
+constexpr int kLevelChannels = 10, kMaxLevelLen = 160;
+
+// The axes of one approximated level (built in the timed loop, as the pyramid's per-frame
+// work was before it kept them: a small part).
+struct LevelAxes {
+  std::vector<int> xb, yb, xi, yi;
+  std::vector<float> xw, yw;
+  ResampleAxis x, y;
+  LevelAxes()
+      : xb(kMaxLevelLen + 1), yb(kMaxLevelLen + 1), xi(resample_axis_capacity(kMaxLevelLen, kMaxLevelLen)),
+        yi(xi.size()), xw(xi.size()), yw(xi.size()) {}
+  void build(const ApproxLevel& l) {
+    build_resample_axis(l.sw, l.dw, xb.data(), xi.data(), xw.data(), &x);
+    build_resample_axis(l.sh, l.dh, yb.data(), yi.data(), yw.data(), &y);
+  }
+};
+LevelAxes& level_axes() {
+  static LevelAxes a;
+  return a;
+}
+
 void resample_levels_body(const ChannelKernels& k, Planes& p) {
-  // Every approximated level of BM_Pyramid (AcfInria, 640x480; counted by logging its
-  // resample calls): 10 channels each, from the exact levels of 160x120, 80x60 and 40x30 cells.
-  struct Level {
-    int sw, sh, dw, dh;
-  };
-  static constexpr Level kLevels[] = {
-      {160, 120, 147, 110}, {160, 120, 135, 101}, {160, 120, 124, 93}, {160, 120, 113, 85},
-      {80, 60, 104, 78},    {80, 60, 95, 71},     {80, 60, 87, 65},    {80, 60, 73, 55},
-      {80, 60, 67, 50},     {80, 60, 61, 46},     {80, 60, 56, 42},    {40, 30, 52, 39},
-      {40, 30, 48, 36},     {40, 30, 44, 33},     {40, 30, 37, 28},    {40, 30, 33, 25}};
-  constexpr int kChannels = 10, kMaxLen = 160;
-  static std::vector<int> xb(kMaxLen + 1), yb(kMaxLen + 1), xi(resample_axis_capacity(kMaxLen, kMaxLen)),
-      yi(resample_axis_capacity(kMaxLen, kMaxLen));
-  static std::vector<float> xw(xi.size()), yw(yi.size());
-  for (const Level& l : kLevels) {
-    ResampleAxis ax, ay;
-    build_resample_axis(l.sw, l.dw, xb.data(), xi.data(), xw.data(), &ax);
-    build_resample_axis(l.sh, l.dh, yb.data(), yi.data(), yw.data(), &ay);
-    for (int c = 0; c < kChannels; ++c)
-      k.resample(p.mag.data() + c * 32, kW, p.out.data() + c * l.dw * l.dh, l.dw, ax, ay, 0.95f, p.scratch.data());
+  LevelAxes& a = level_axes();
+  for (const ApproxLevel& l : kApproxLevels) {
+    a.build(l);
+    for (int c = 0; c < kLevelChannels; ++c)
+      k.resample(p.mag.data() + c * 32, kW, p.out.data() + c * l.dw * l.dh, l.dw, a.x, a.y, 0.95f, p.scratch.data());
+  }
+}
+
+// The pyramid's whole level pass over the levels of BM_ResampleLevels: each level's 10
+// channels resampled and post-smoothed (radius 1) into padded level planes (4 cells above
+// and below, 3 left and right, as AcfInria's), by the fused entry (BM_LevelPass) and by the
+// composition it replaced, resample into a plane then conv_tri into the level
+// (BM_LevelPassComposed).
+constexpr int kLevelPadH = 4, kLevelPadW = 3;
+std::size_t padded_plane_floats(const ApproxLevel& l) {
+  return static_cast<std::size_t>(l.dw + 2 * kLevelPadW) * static_cast<std::size_t>(l.dh + 2 * kLevelPadH);
+}
+struct LevelPassBuffers {
+  std::vector<float> approx, smooth_scratch, levels;  // levels: every level's planes (4.3 MB, as the pyramid's pool)
+  LevelPassBuffers()
+      : approx(static_cast<std::size_t>(kMaxLevelLen) * kMaxLevelLen),
+        smooth_scratch(static_cast<std::size_t>(kMaxLevelLen) * kMaxLevelLen) {
+    std::size_t floats = 0;
+    for (const ApproxLevel& l : kApproxLevels) floats += kLevelChannels * padded_plane_floats(l);
+    levels.assign(floats, 0.0f);
+  }
+};
+LevelPassBuffers& level_pass_buffers() {
+  static LevelPassBuffers b;
+  return b;
+}
+template <bool kFused>
+void level_pass_body(const ChannelKernels& k, Planes& p) {
+  LevelAxes& a = level_axes();
+  LevelPassBuffers& b = level_pass_buffers();
+  float* level = b.levels.data();
+  for (const ApproxLevel& l : kApproxLevels) {
+    a.build(l);
+    const std::ptrdiff_t stride = l.dw + 2 * kLevelPadW;
+    const std::size_t plane = padded_plane_floats(l);
+    const float* src[kLevelChannels];
+    float* dst[kLevelChannels];
+    float ratio[kLevelChannels];
+    for (int c = 0; c < kLevelChannels; ++c) {
+      src[c] = p.mag.data() + c * 32;
+      dst[c] = level + c * plane + kLevelPadH * stride + kLevelPadW;
+      ratio[c] = c < 3 ? 1.0f : 0.95f;
+    }
+    if (kFused) {
+      k.resample_smooth(src, kW, dst, stride, kLevelChannels, a.x, a.y, ratio, 1, p.scratch.data(),
+                        b.smooth_scratch.data());
+    } else {
+      for (int c = 0; c < kLevelChannels; ++c) {
+        k.resample(src[c], kW, b.approx.data(), l.dw, a.x, a.y, ratio[c], p.scratch.data());
+        k.conv_tri(b.approx.data(), l.dw, dst[c], stride, l.dw, l.dh, 1, b.smooth_scratch.data());
+      }
+    }
+    level += kLevelChannels * plane;
   }
 }
 void multiply_body(const ChannelKernels& k, Planes& p) { k.multiply(p.out.data(), kW, kW, kH, 0.999f); }
@@ -236,6 +305,7 @@ void register_all() {
       {"BM_GradHistAcosIndex", grad_hist_acos_index_body}, {"BM_Lbp", lbp_body},
       {"BM_Aggregate", aggregate_body}, {"BM_ResampleHalf", resample_body},
       {"BM_ResampleApprox", resample_approx_body}, {"BM_ResampleLevels", resample_levels_body},
+      {"BM_LevelPass", level_pass_body<true>}, {"BM_LevelPassComposed", level_pass_body<false>},
       {"BM_Multiply", multiply_body},
   };
   for (Isa isa : kAllIsas) {

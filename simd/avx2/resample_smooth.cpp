@@ -4,12 +4,15 @@
 // and avx2::conv_tri, which it runs instead for other radii and for axes the permute plan
 // refuses or avx2::resample gives to its transposed row pass (exact 2:1 shrinks).
 //
-// Stack: the permute plan, 36 KB.
+// Stack: the permute plan and the filter's ring, 49 KB.
 #include "simd/avx2/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
 
+#include <cstdint>
+
 #include "simd/avx2/channel_kernels_avx2.h"
+#include "simd/avx2/first_lanes.h"
 #include "simd/avx2/resample_permute_rows.h"
 #include "simd/avx2/resample_plan.h"
 #include "simd/resample_smooth_composed.h"
@@ -19,9 +22,8 @@
 namespace ubd::avx2 {
 namespace {
 
-// The lane policy of both schedules: the resample's column pass (simd/resample_lanes.h)
-// and the radius-1 filter (simd/conv_tri_lanes.h), as simd/avx2/resample.cpp and
-// simd/avx2/conv_tri.cpp bind them.
+// The lane policy of simd/resample_smooth_vector.h (the arithmetic as simd/avx2/resample.cpp
+// and simd/avx2/conv_tri.cpp bind it).
 struct Lanes {
   using V = __m256;
   static constexpr int kLanes = 8;
@@ -40,20 +42,27 @@ struct Lanes {
     if constexpr (K < 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(mid, _mm256_castps_si256(a), 4 * K));
     if constexpr (K > 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(b), mid, 4 * (K - 4)));
   }
+  using Index = __m256i;
+  static Index indices(const std::int32_t* lanes) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes)); }
+  static V permute(V v, Index i) { return _mm256_permutevar8x32_ps(v, i); }
+  using Tail = __m256i;
+  static Tail first(int n) { return first_lanes(n); }
+  static V load_first(const float* p, Tail m) { return _mm256_maskload_ps(p, m); }
+  static void store_first(float* p, V v, Tail m) { _mm256_maskstore_ps(p, m, v); }
 };
 
-// The fused planes; false (nothing written) when x does not fit the permute plan. Not
+// The fused planes; false (nothing written) when the axes do not fit the permute plan or
+// the fused schedule (resample_smooth_vector::fits). Not
 // inlined, as avx2::resample's twin: the plan leaves the stack before a fallback runs.
 __attribute__((noinline)) bool permute_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
                                               std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
-                                              const ResampleAxis& y, const float* ratio, float* resample_scratch,
-                                              float* smooth_scratch) {
+                                              const ResampleAxis& y, const float* ratio, float* resample_scratch) {
   ResamplePermutePlan plan;
-  if (!plan_resample_permute(x, &plan)) return false;
+  if (!resample_smooth_vector::fits(x, y) || !plan_resample_permute(x, &plan)) return false;
   const int mid_w = x.dst_len, rows = y.src_len;
   for (int p = 0; p < planes; ++p) {
     const float* in = src[p];
-    resample_smooth_vector::plane<Lanes>(x, y, ratio[p], dst[p], dst_stride, resample_scratch, smooth_scratch,
+    resample_smooth_vector::plane<Lanes>(x, y, ratio[p], dst[p], dst_stride, resample_scratch,
                                          [&](int done, int need) {
                                            const int count = std::min(std::max(need - done, kRowBatch), rows - done);
                                            permute_rows(in + done * src_stride, src_stride, x.src_len, count, plan,
@@ -71,7 +80,7 @@ void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* 
                      int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
                      float* resample_scratch, float* smooth_scratch) {
   if (radius != 1 || resample_vector::has_no_output(x, y) || resample_vector::is_exact_halving(x) ||
-      !permute_planes(src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, smooth_scratch))
+      !permute_planes(src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch))
     resample_smooth_composed<resample, conv_tri>(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius,
                                                  resample_scratch, smooth_scratch);
 }

@@ -4,10 +4,13 @@
 // avx512::resample and avx512::conv_tri, which it runs instead for other radii and for
 // axes the permute plan refuses or avx512::resample gives to AVX2 (exact 2:1 shrinks).
 //
-// Stack: the permute plan, 36 KB.
+// Stack: the permute plan and the filter's ring, 49 KB.
 #include "simd/avx2/fp_contract_off.h"  // first: the same rule as the AVX2 files (see there)
 
+#include <cstdint>
+
 #include "simd/avx512/channel_kernels_avx512.h"
+#include "simd/avx512/first_lanes.h"
 #include "simd/avx512/intrinsics.h"
 #include "simd/avx512/resample_permute_rows.h"
 #include "simd/avx512/resample_plan.h"
@@ -18,9 +21,8 @@
 namespace ubd::avx512 {
 namespace {
 
-// The lane policy of both schedules: the resample's column pass (simd/resample_lanes.h)
-// and the radius-1 filter (simd/conv_tri_lanes.h), as simd/avx512/resample.cpp and
-// simd/avx512/conv_tri.cpp bind them.
+// The lane policy of simd/resample_smooth_vector.h (the arithmetic as simd/avx512/resample.cpp
+// and simd/avx512/conv_tri.cpp bind it).
 struct Lanes {
   using V = __m512;
   static constexpr int kLanes = 16;
@@ -36,20 +38,27 @@ struct Lanes {
   static V shift(V a, V b) {  // lanes K .. K + 15 of a:b, 0 < K < 16
     return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(b), _mm512_castps_si512(a), K));
   }
+  using Index = __m512i;
+  static Index indices(const std::int32_t* lanes) { return _mm512_loadu_si512(lanes); }
+  static V permute(V v, Index i) { return _mm512_permutexvar_ps(i, v); }
+  using Tail = __mmask16;
+  static Tail first(int n) { return first_lanes(n); }
+  static V load_first(const float* p, Tail m) { return _mm512_maskz_loadu_ps(m, p); }
+  static void store_first(float* p, V v, Tail m) { _mm512_mask_storeu_ps(p, m, v); }
 };
 
-// The fused planes; false (nothing written) when x does not fit the permute plan. Not
+// The fused planes; false (nothing written) when the axes do not fit the permute plan or
+// the fused schedule (resample_smooth_vector::fits). Not
 // inlined, as avx512::resample's twin: the plan leaves the stack before a fallback runs.
 __attribute__((noinline)) bool permute_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
                                               std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
-                                              const ResampleAxis& y, const float* ratio, float* resample_scratch,
-                                              float* smooth_scratch) {
+                                              const ResampleAxis& y, const float* ratio, float* resample_scratch) {
   ResamplePermutePlan plan;
-  if (!plan_resample_permute(x, &plan)) return false;
+  if (!resample_smooth_vector::fits(x, y) || !plan_resample_permute(x, &plan)) return false;
   const int mid_w = x.dst_len, rows = y.src_len;
   for (int p = 0; p < planes; ++p) {
     const float* in = src[p];
-    resample_smooth_vector::plane<Lanes>(x, y, ratio[p], dst[p], dst_stride, resample_scratch, smooth_scratch,
+    resample_smooth_vector::plane<Lanes>(x, y, ratio[p], dst[p], dst_stride, resample_scratch,
                                          [&](int done, int need) {
                                            const int count = std::min(std::max(need - done, kRowBatch), rows - done);
                                            permute_rows(in + done * src_stride, src_stride, count, plan,
@@ -67,7 +76,7 @@ void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* 
                      int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
                      float* resample_scratch, float* smooth_scratch) {
   if (radius != 1 || resample_vector::has_no_output(x, y) || resample_vector::is_exact_halving(x) ||
-      !permute_planes(src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, smooth_scratch))
+      !permute_planes(src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch))
     resample_smooth_composed<resample, conv_tri>(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius,
                                                  resample_scratch, smooth_scratch);
 }

@@ -174,13 +174,23 @@ TEST(ResampleSmooth, OtherRadiiTakeTheComposition) {
     for (int dw : {7, 16, 33}) check_shape(scaled(dw, 1.3), 20, dw, 16, radius, 2, &rng);
 }
 
-TEST(ResampleSmooth, AxesTheFusedRowPassRefuses) {
-  // Exact 2:1 shrinks (the AVX kernels' own row path), shrinks below 1/3 (more taps than
-  // the permute plan holds) and rows longer than its groups: the composition runs instead.
+TEST(ResampleSmooth, AxesTheFusedPassRefuses) {
+  // Exact 2:1 shrinks (the AVX kernels' own row path), shrinks below 1/4 (more taps than
+  // the permute plan holds), rows longer than its groups, and rows wider than the fused
+  // ring (1024: 1040 is refused, 1024 fused): the composition runs instead.
   std::mt19937 rng(5);
   check_shape(66, 12, 33, 6, 1, 2, &rng);
-  check_shape(100, 9, 30, 4, 1, 2, &rng);
+  check_shape(100, 9, 22, 4, 1, 2, &rng);
   check_shape(2100, 3, 1800, 3, 1, 1, &rng);
+  check_shape(1100, 5, 1040, 4, 1, 1, &rng);
+  check_shape(1100, 5, 1024, 4, 1, 1, &rng);
+}
+
+TEST(ResampleSmooth, ColumnTapsBeyondTheUnrolledOnes) {
+  // Heights shrunk by 1/5 to 1/20 (5 to 21 taps per output row) under a row axis the
+  // permute plan takes: the fused pass' general column loop.
+  std::mt19937 rng(7);
+  for (int sh : {25, 61, 200}) check_shape(40, sh, 33, 10, 1, 2, &rng);
 }
 
 TEST(ResampleSmooth, NoPlanesWritesNothing) {

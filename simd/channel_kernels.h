@@ -117,10 +117,10 @@ struct ChannelKernels {
   //   conv_tri(dst[p], dst_stride, dst[p], dst_stride, x.dst_len, y.dst_len, radius, smooth_scratch);
   // gives (the scalar table's entry is that composition; so is any ISA's without a fused
   // form, and any radius a fused form does not take). The planes share the axes, so a
-  // vector kernel plans the row pass once per call, not once per plane, and streams each
-  // resampled row into the smoothing while it is in L1 (simd/resample_smooth_vector.h).
-  // No dst plane may overlap a src plane. resample_scratch: resample_scratch_floats(x, y);
-  // smooth_scratch: conv_tri_scratch_floats(x.dst_len, y.dst_len).
+  // vector kernel plans its row pass once per call, not once per plane, and smooths each
+  // resampled vector as it is made, in registers (simd/resample_smooth_vector.h). No dst
+  // plane may overlap a src plane. resample_scratch: resample_scratch_floats(x, y);
+  // smooth_scratch: conv_tri_scratch_floats(x.dst_len, y.dst_len) (for the composition).
   void (*resample_smooth)(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
                           std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
                           const float* ratio, int radius, float* resample_scratch, float* smooth_scratch);

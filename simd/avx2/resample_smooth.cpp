@@ -52,8 +52,8 @@ struct Lanes {
 };
 
 // The fused planes; false (nothing written) when the axes do not fit the permute plan or
-// the fused schedule (resample_smooth_vector::fits). Not
-// inlined, as avx2::resample's twin: the plan leaves the stack before a fallback runs.
+// the fused schedule (resample_smooth_vector::fits). Not inlined, as avx2::resample's
+// twin: the plan and the ring leave the stack before a fallback runs.
 __attribute__((noinline)) bool permute_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
                                               std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
                                               const ResampleAxis& y, const float* ratio, float* resample_scratch) {

@@ -43,7 +43,9 @@ struct Lanes {
     if constexpr (K > 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(b), mid, 4 * (K - 4)));
   }
   using Index = __m256i;
-  static Index indices(const std::int32_t* lanes) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes)); }
+  static Index indices(const std::int32_t* lanes) {
+    return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
+  }
   static V permute(V v, Index i) { return _mm256_permutevar8x32_ps(v, i); }
   using Tail = __m256i;
   static Tail first(int n) { return first_lanes(n); }

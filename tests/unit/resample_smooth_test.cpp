@@ -82,7 +82,8 @@ Level run(Isa isa, const Sources& s, const Axis& x, const Axis& y, const std::ve
   Level out(dw, dh, n);
   std::vector<float*> dst;
   for (int p = 0; p < n; ++p) dst.push_back(out.interior(p));
-  const std::size_t resample_need = resample_scratch_floats(x.axis, y.axis), smooth_need = conv_tri_scratch_floats(dw, dh);
+  const std::size_t resample_need = resample_scratch_floats(x.axis, y.axis);
+  const std::size_t smooth_need = conv_tri_scratch_floats(dw, dh);
   std::vector<float> resample_scratch(resample_need + 64, kSentinel), smooth_scratch(smooth_need + 64, kSentinel);
   channel_kernels_for(isa).resample_smooth(s.pointers.data(), s.stride, dst.data(), out.stride, n, x.axis, y.axis,
                                            ratio.data(), radius, resample_scratch.data(), smooth_scratch.data());

@@ -8,10 +8,10 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "bench/bench_frame.h"
 #include "engine/channels/channels.h"
 #include "engine/channels/pyramid.h"
 #include "simd/channel_kernels.h"
@@ -26,32 +26,9 @@
 namespace ubd {
 namespace {
 
-constexpr int kW = 640, kH = 480, kShrink = 4;
+constexpr int kW = bench::kFrameW, kH = bench::kFrameH, kShrink = 4;
 
-// Binary PPM (P6, maxval 255) without comments, as written for tests/golden.
-bool read_ppm(const std::string& path, std::vector<std::uint8_t>* rgb) {
-  std::ifstream f(path, std::ios::binary);
-  std::string magic;
-  int w = 0, h = 0, maxval = 0;
-  if (!(f >> magic >> w >> h >> maxval) || magic != "P6" || w != kW || h != kH || maxval != 255) return false;
-  f.get();
-  rgb->resize(static_cast<std::size_t>(w) * h * 3);
-  return static_cast<bool>(f.read(reinterpret_cast<char*>(rgb->data()), static_cast<std::streamsize>(rgb->size())));
-}
-
-const std::vector<std::uint8_t>& frame_rgb() {
-  static const std::vector<std::uint8_t> rgb = [] {
-    std::vector<std::uint8_t> px;
-    if (read_ppm(std::string(UBD_SOURCE_DIR) + "/tests/golden/test640x480.ppm", &px)) return px;
-    px.resize(static_cast<std::size_t>(kW) * kH * 3);
-    for (int y = 0; y < kH; ++y)
-      for (int x = 0; x < kW; ++x)
-        for (int c = 0; c < 3; ++c)
-          px[(static_cast<std::size_t>(y) * kW + x) * 3 + c] = static_cast<std::uint8_t>((x * (c + 3) + y * (7 - c)) ^ (x * y >> 6));
-    return px;
-  }();
-  return rgb;
-}
+using bench::frame_rgb;
 
 // Full-resolution planes shared by the kernel benchmarks (computed once with the scalar path).
 struct Planes {

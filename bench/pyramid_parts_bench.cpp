@@ -44,12 +44,14 @@ struct LuvImage {
   }
 };
 
-// The frame in LUV, and the exact octaves' image sizes of the default pyramid.
+// The frame in LUV, and the exact octaves' image sizes of the default pyramid (as its levels
+// hold them: interior cells times shrink). `ok` is false when the pyramid could not be made.
 struct Setup {
   ChannelConfig channels;
   PyramidConfig pyramid;
   LuvImage full;
   std::vector<int> octave_w, octave_h;  // exact levels other than scale 1, largest first
+  bool ok = false;
   Setup() {
     full.resize(kFrameW, kFrameH);
     float* colour[3] = {full.plane(0), full.plane(1), full.plane(2)};
@@ -61,12 +63,15 @@ struct Setup {
     if (pyr.init(channels, pyramid, kFrameW, kFrameH, arena) != Status::kOk || pyr.compute(view) != Status::kOk)
       return;
     const int shrink = channels.shrink;
+    const int pad_w = static_cast<int>(std::round(static_cast<double>(pyramid.pad_w) / shrink));
+    const int pad_h = static_cast<int>(std::round(static_cast<double>(pyramid.pad_h) / shrink));
     for (int i = 0; i < pyr.level_count(); ++i) {
-      const double s = pyr.level(i).scale;
-      if (!pyr.level(i).exact || s == 1.0) continue;
-      octave_w.push_back(static_cast<int>(std::round(kFrameW * s / shrink)) * shrink);
-      octave_h.push_back(static_cast<int>(std::round(kFrameH * s / shrink)) * shrink);
+      const PyramidLevel& level = pyr.level(i);
+      if (!level.exact || level.scale == 1.0f) continue;
+      octave_w.push_back((level.channels.width - 2 * pad_w) * shrink);
+      octave_h.push_back((level.channels.height - 2 * pad_h) * shrink);
     }
+    ok = !octave_w.empty();
   }
 };
 
@@ -98,6 +103,10 @@ void resample_image(const ChannelKernels& k, const LuvImage& from, LuvImage* to,
 void run_convert(benchmark::State& state, Isa isa) {
   force_isa(isa);
   const Setup& s = setup();
+  if (!s.ok) {
+    state.SkipWithError("the pyramid of the benchmark frame could not be made");
+    return;
+  }
   LuvImage out;
   out.resize(kFrameW, kFrameH);
   float* colour[3] = {out.plane(0), out.plane(1), out.plane(2)};
@@ -123,6 +132,10 @@ void resample_octaves(const ChannelKernels& k, const Setup& s, std::vector<LuvIm
 void run_octave_images(benchmark::State& state, Isa isa) {
   force_isa(isa);
   const Setup& s = setup();
+  if (!s.ok) {
+    state.SkipWithError("the pyramid of the benchmark frame could not be made");
+    return;
+  }
   std::vector<LuvImage> octaves = make_octaves(s);
   std::vector<int> axes;
   std::vector<float> weights, scratch;
@@ -136,6 +149,10 @@ void run_octave_images(benchmark::State& state, Isa isa) {
 void run_exact_channels(benchmark::State& state, Isa isa) {
   force_isa(isa);
   const Setup& s = setup();
+  if (!s.ok) {
+    state.SkipWithError("the pyramid of the benchmark frame could not be made");
+    return;
+  }
   std::vector<LuvImage> octaves = make_octaves(s);
   {
     std::vector<int> axes;
@@ -173,6 +190,10 @@ void run_exact_channels(benchmark::State& state, Isa isa) {
 void run_whole(benchmark::State& state, Isa isa) {
   force_isa(isa);
   const Setup& s = setup();
+  if (!s.ok) {
+    state.SkipWithError("the pyramid of the benchmark frame could not be made");
+    return;
+  }
   std::vector<std::uint8_t> buf(Pyramid::arena_bytes(s.channels, s.pyramid, kFrameW, kFrameH));
   Arena arena(buf.data(), buf.size());
   Pyramid pyr;
@@ -182,7 +203,10 @@ void run_whole(benchmark::State& state, Isa isa) {
   }
   const ImageView view{frame_rgb().data(), kFrameW, kFrameH, kFrameW * 3, PixelFormat::kRgb8};
   for (auto _ : state) {
-    pyr.compute(view);
+    if (pyr.compute(view) != Status::kOk) {
+      state.SkipWithError("compute failed");
+      return;
+    }
     benchmark::DoNotOptimize(pyr.level(0).channels.data);
   }
   state.counters["levels"] = static_cast<double>(pyr.level_count());

@@ -28,7 +28,7 @@ const char* isa_name(Isa isa) {
 }
 
 bool isa_available(Isa isa) {
-  const CpuFeatures& f = cpu_features();
+  [[maybe_unused]] const CpuFeatures& f = cpu_features();  // unused when built without SIMD
   switch (isa) {
     case Isa::Scalar: return true;
 #ifdef UBD_HAVE_SSE41

@@ -433,6 +433,7 @@ TEST(ResamplePermutePlan, TakesEveryPyramidScaleAndReproducesItsTaps) {
 }
 #endif
 
+#if defined(UBD_HAVE_AVX2)  // only the x86 vector planners use them
 // Axes for the vector planners: every scale on many widths, and two that only look usable.
 void for_each_planner_axis(const std::function<void(const ResampleAxis&, const std::string&)>& check) {
   for (int sw : {1, 2, 7, 16, 17, 33, 40, 80, 100, 160, 161, 320, 538, 640, 2000, 3000})
@@ -451,6 +452,7 @@ void for_each_planner_axis(const std::function<void(const ResampleAxis&, const s
   std::swap(swapped.index[t], swapped.index[t + 1]);
   check(swapped.axis, "taps out of order");
 }
+#endif
 
 TEST(ResamplePermutePlan, VectorPlannersBuildTheScalarPlan) {
 #if defined(UBD_HAVE_AVX2)

@@ -1,5 +1,7 @@
 // Planning of the permute row pass of the vector resample schedule (AVX-512's and AVX2's:
-// simd/avx512/resample.cpp, simd/avx2/resample.cpp).
+// the passes in simd/avx512/resample_permute_rows.h and simd/avx2/resample_permute_rows.h,
+// run by simd/avx512/resample.cpp, simd/avx2/resample.cpp and the fused level passes,
+// simd/avx512/resample_smooth.cpp and simd/avx2/resample_smooth.cpp).
 //
 // That pass resamples each input row `lanes` consecutive outputs per vector: the input
 // samples such a group of outputs reads lie in a short window (at most 2 * lanes samples
@@ -13,6 +15,7 @@
 // and the pass keeps one group's plan in registers over a batch of rows.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <type_traits>
 
@@ -67,6 +70,12 @@ bool plan_resample_permute(const ResampleAxis& x, int lanes, ResamplePermutePlan
 int resample_permute_slots(const ResampleAxis& x);
 
 namespace {  // internal linkage: ISA-flagged planners instantiate it with their own flags
+
+// Input rows the permute row pass runs next, from row `done` of `rows` on: up to row `need`,
+// and at least `batch` (each group's plan is loaded once per batch) while rows remain.
+inline int permute_rows_next(int done, int need, int rows, int batch) {
+  return std::min(std::max(need - done, batch), rows - done);
+}
 
 // The planners' shared entry: clears the plan, then runs plan_groups(std::integral_constant<int,
 // S>{}) for x's slot count S in 1 .. kPermuteMaxTaps (each planner's loop is a template on S);

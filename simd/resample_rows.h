@@ -24,6 +24,7 @@
 #include <cstddef>
 
 #include "simd/channel_kernels.h"
+#include "simd/resample_axis_checks.h"
 #include "simd/resample_lanes.h"
 #include "simd/resample_row_chunks.h"
 
@@ -51,19 +52,6 @@ struct RowPlan {
   int offset[kTableSlots];  // window float of each padded slot (lanes * sample; window_len: the 1.0 slot)
   float weight[kTableSlots];
 };
-
-// True when output d has taps 2d, 2d + 1 with the weights of output 0, for every d.
-inline bool is_exact_halving(const ResampleAxis& x) {
-  if (x.dst_len <= 0 || 2 * x.dst_len > x.src_len || x.begin[1] != 2) return false;
-  const float w0 = x.weight[0], w1 = x.weight[1];
-  for (int d = 0; d < x.dst_len; ++d) {
-    const int t = x.begin[d];
-    if (t != 2 * d || x.begin[d + 1] != t + 2 || x.index[t] != 2 * d || x.index[t + 1] != 2 * d + 1 ||
-        x.weight[t] != w0 || x.weight[t + 1] != w1)
-      return false;
-  }
-  return true;
-}
 
 // lanes: the vector width; window offsets are stored in floats (lanes per sample).
 inline void plan_rows(const ResampleAxis& x, int lanes, RowPlan* p) {

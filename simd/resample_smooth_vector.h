@@ -32,7 +32,12 @@
 //   static void store_first(float* p, V v, Tail);
 //
 // The row pass is the caller's (advance_rows, as in resample_vector::fused_passes): the ISA
-// files plan their permute row pass once per level and run it over every plane.
+// files plan their permute row pass once per level and run it over every plane (resample_smooth_planes()).
+//
+// Refused (fits(), dst_overlaps_src(): the caller runs the composition instead): rows wider
+// than the ring (kMaxRingFloats), outputs of more than resample_vector::kMaxColumnTaps
+// column taps, and any dst plane sharing memory with a src plane (this pass writes output
+// row d - 1 while later input rows are still to be row-resampled; the composition does not).
 #pragma once
 
 #include <algorithm>
@@ -40,19 +45,34 @@
 #include <cstdint>
 
 #include "simd/channel_kernels.h"
+#include "simd/resample_axis_checks.h"
+#include "simd/resample_columns.h"
+#include "simd/resample_permute_plan.h"
 
 namespace ubd::resample_smooth_vector {
 namespace {  // internal linkage, see simd/resample_lanes.h
 
-constexpr int kMaxTaps = 64;            // column taps of one output row (more: not fused)
-constexpr int kMaxRingFloats = 1024;    // widest plane fused (its ring is on the stack, 12 KB)
+// Column taps of one output row (more: not fused), the column pass' stack bound.
+constexpr int kMaxTaps = resample_vector::kMaxColumnTaps;
+constexpr int kMaxRingFloats = 1024;  // widest plane fused (its ring is on the stack, 12 KB)
 
-// Whether plane() takes these axes (else the caller runs the composition).
+// Whether resample_smooth_plane() takes these axes (else the caller runs the composition).
 inline bool fits(const ResampleAxis& x, const ResampleAxis& y) {
   if (x.dst_len <= 0 || x.dst_len > kMaxRingFloats || y.dst_len <= 0 || y.src_len <= 0) return false;
   for (int d = 0; d < y.dst_len; ++d)
     if (y.begin[d + 1] - y.begin[d] < 1 || y.begin[d + 1] - y.begin[d] > kMaxTaps) return false;
   return true;
+}
+
+// True when some dst plane shares memory with some src plane.
+inline bool dst_overlaps_src(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                             std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y) {
+  const std::size_t src_floats = resample_vector::plane_floats(src_stride, x.src_len, y.src_len);
+  const std::size_t dst_floats = resample_vector::plane_floats(dst_stride, x.dst_len, y.dst_len);
+  for (int d = 0; d < planes; ++d)
+    for (int s = 0; s < planes; ++s)
+      if (resample_vector::overlaps(src[s], src_floats, dst[d], dst_floats)) return true;
+  return false;
 }
 
 template <class L>
@@ -138,7 +158,7 @@ struct Fused {
 // advance_rows(done, need) row-resamples (see resample_vector::fused_passes); the axes
 // must fit(). dst must not overlap the plane's source.
 template <class L, class AdvanceRows>
-void plane(const ResampleAxis& x, const ResampleAxis& y, float ratio, float* dst, std::ptrdiff_t dst_stride,
+void resample_smooth_plane(const ResampleAxis& x, const ResampleAxis& y, float ratio, float* dst, std::ptrdiff_t dst_stride,
            const float* resample_scratch, AdvanceRows&& advance_rows) {
   using F = Fused<L>;
   const int width = x.dst_len, height = y.dst_len;
@@ -171,6 +191,24 @@ void plane(const ResampleAxis& x, const ResampleAxis& y, float ratio, float* dst
   }
   const int last = height - 1;
   F::last_row(shape, slot(last > 0 ? last - 1 : 0), slot(last), dst + last * dst_stride);
+}
+
+// Every plane through resample_smooth_plane(), the scratch rows made by row_pass(in, count, out): `count`
+// rows of the plane's source from `in` on -> scratch rows from `out` on (the ISA's permute
+// row pass, planned once for the call), at least `batch` rows at a time while rows remain.
+template <class L, class RowPass>
+void resample_smooth_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
+            int plane_count, const ResampleAxis& x, const ResampleAxis& y, const float* ratio,
+            float* resample_scratch, int batch, RowPass&& row_pass) {
+  const int mid_w = x.dst_len, rows = y.src_len;
+  for (int p = 0; p < plane_count; ++p) {
+    const float* in = src[p];
+    resample_smooth_plane<L>(x, y, ratio[p], dst[p], dst_stride, resample_scratch, [&](int done, int need) {
+      const int count = permute_rows_next(done, need, rows, batch);
+      row_pass(in + done * src_stride, count, resample_scratch + static_cast<std::ptrdiff_t>(done) * mid_w);
+      return done + count;
+    });
+  }
 }
 
 }  // namespace

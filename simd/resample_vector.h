@@ -18,7 +18,8 @@
 // Files: resample_lanes.h (lane policy, scalar loops), resample_rows.h (row pass and its
 // per-call plan), resample_columns.h (column pass); this one drives them. AVX-512 and AVX2
 // drive the same column pass with a row pass of permutes where their plan takes the axis
-// (simd/resample_permute_plan.h).
+// (simd/resample_permute_plan.h, simd/avx2/resample_permute_rows.h and its AVX-512 twin),
+// and so does the fused level pass (simd/resample_smooth_vector.h) without the column pass.
 #pragma once
 
 #include <algorithm>
@@ -26,22 +27,12 @@
 #include <cstdint>
 
 #include "simd/channel_kernels.h"
+#include "simd/resample_axis_checks.h"
 #include "simd/resample_columns.h"
 #include "simd/resample_rows.h"
 
 namespace ubd::resample_vector {
 namespace {  // internal linkage, see resample_lanes.h
-
-// True when the bytes of [a, a + a_len) and [b, b + b_len) intersect.
-inline bool overlaps(const float* a, std::size_t a_len, const float* b, std::size_t b_len) {
-  const std::uintptr_t a0 = reinterpret_cast<std::uintptr_t>(a), b0 = reinterpret_cast<std::uintptr_t>(b);
-  return a0 < b0 + b_len * sizeof(float) && b0 < a0 + a_len * sizeof(float);
-}
-
-inline std::size_t plane_floats(std::ptrdiff_t stride, int width, int rows) {
-  return rows > 0 ? static_cast<std::size_t>(stride) * static_cast<std::size_t>(rows - 1) + static_cast<std::size_t>(width)
-                  : 0;
-}
 
 // The fused passes: output rows in order, each once advance_rows(done, need) -- which row
 // resamples input rows from `done` until at least `need` are in scratch and returns the new
@@ -61,10 +52,6 @@ void fused_passes(const float* src, std::ptrdiff_t src_stride, float* dst, std::
     if (need > done) done = advance_rows(done, need);
     ColumnPass<L>::row(scratch, mid_w, y, d, ratio, dst + d * dst_stride);
   }
-}
-
-inline bool has_no_output(const ResampleAxis& x, const ResampleAxis& y) {
-  return x.dst_len <= 0 || y.src_len <= 0 || y.dst_len <= 0;
 }
 
 template <class L>

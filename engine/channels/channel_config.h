@@ -11,6 +11,11 @@ namespace ubd {
 enum class ColorMode : std::uint8_t { kNone = 0, kLuv = 1, kGray = 2 };
 
 struct ChannelConfig {
+  static constexpr int kMaxOrientBins = 32;  // ChannelComputer::check_config's bound
+  // The most channels a valid configuration has (LUV, M, every histogram, LBP): what the
+  // pyramid's per-level kernel call is sized for.
+  static constexpr int kMaxChannels = 3 + 1 + kMaxOrientBins + 1;
+
   ColorMode color = ColorMode::kLuv;
   bool grad_mag = true;
   int orient_bins = 6;          // 0 disables the histogram channels

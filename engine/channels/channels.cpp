@@ -25,7 +25,6 @@ namespace {
 
 constexpr int kMaxShrink = 64;
 constexpr int kMaxRadius = 64;
-constexpr int kMaxOrientBins = 32;
 // imResampleMex divides its ratio by (1 + 1e-6) (to keep results below 1 for inputs at 1);
 // chnsCompute aggregates through it, so we apply the same factor to stay within rounding.
 constexpr float kToolboxResampleBias = static_cast<float>(1 + 1e-6);
@@ -180,11 +179,11 @@ Status ChannelComputer::check_config(const ChannelConfig& c) {
   if (c.pre_smooth_radius < 0 || c.pre_smooth_radius > kMaxRadius) return Status::kBadConfig;
   if (c.norm_radius < 0 || c.norm_radius > kMaxRadius) return Status::kBadConfig;
   if (c.post_smooth_radius < 0 || c.post_smooth_radius > kMaxRadius) return Status::kBadConfig;
-  if (c.orient_bins < 0 || c.orient_bins > kMaxOrientBins) return Status::kBadConfig;
+  if (c.orient_bins < 0 || c.orient_bins > ChannelConfig::kMaxOrientBins) return Status::kBadConfig;
   if (!(c.norm_const > 0)) return Status::kBadConfig;
   if (c.color != ColorMode::kNone && c.color != ColorMode::kLuv && c.color != ColorMode::kGray)
     return Status::kBadConfig;
-  if (c.channel_count() < 1) return Status::kBadConfig;
+  if (c.channel_count() < 1 || c.channel_count() > ChannelConfig::kMaxChannels) return Status::kBadConfig;
   return Status::kOk;
 }
 

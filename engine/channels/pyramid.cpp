@@ -102,7 +102,7 @@ struct Pyramid::Buffers {
   float* resample_scratch = nullptr;
   std::size_t resample_scratch_floats = 0;
   float* smooth_scratch = nullptr;
-  std::size_t approx_floats = 0;
+  std::size_t level0_cells = 0;  // cells of the largest level (the smoothing scratch's size)
   float* pool = nullptr;    // every level's padded channels
   std::size_t pool_floats = 0;
   PyramidScale scales[PyramidConfig::kMaxLevels];
@@ -182,13 +182,13 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
 
   const int levels = std::min(pyramid_nominal_scale_count(max_h, max_w, shrink, p), PyramidConfig::kMaxLevels);
   const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
-  b->approx_floats = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, 0)) *
+  b->level0_cells = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, 0)) *
                      static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, 0));
-  b->smooth_scratch = arena.allocate<float>(b->approx_floats);
+  b->smooth_scratch = arena.allocate<float>(b->level0_cells);
   // Resampling scratch (the row-resampled intermediate): a strip of an image resample reads
   // at most about 2 input rows per output row below scale 1 (where its rows are at most as
   // wide as the frame's) and fewer above; the approximations need their exact level's cells.
-  b->resample_scratch_floats = std::max(b->approx_floats, static_cast<std::size_t>(2 * b->window_rows + 4) *
+  b->resample_scratch_floats = std::max(b->level0_cells, static_cast<std::size_t>(2 * b->window_rows + 4) *
                                                               static_cast<std::size_t>(big_w));
   b->resample_scratch = arena.allocate<float>(b->resample_scratch_floats);
   // Room for the axes of every level (exact ones never use theirs: kept simple so that no
@@ -380,25 +380,21 @@ namespace {
 
 // The interiors of an approximated level's channels: every channel of its exact level
 // resampled by the level's axes and energy factors and post-smoothed, in one kernel call
-// per batch of channels (the kernel plans its row pass once per call).
+// (the kernel plans its row pass once per call; check_config bounds the channels).
 void approximate_level(const ChannelKernels& k, const ChannelConfig& c, const LevelPlan& plan,
-                       const ChannelPlanes& exact, ChannelPlanes* out, int pad_h, int pad_w, float* resample_scratch,
-                       float* smooth_scratch) {
-  constexpr int kBatch = 16;  // channels per call (the toolbox's configurations have 10)
-  const float* src[kBatch];
-  float* dst[kBatch];
-  float ratio[kBatch];
+                       const ChannelPlanes& exact, const ChannelPlanes& out, int pad_h, int pad_w,
+                       float* resample_scratch, float* smooth_scratch) {
+  const float* src[ChannelConfig::kMaxChannels];
+  float* dst[ChannelConfig::kMaxChannels];
+  float ratio[ChannelConfig::kMaxChannels];
   const int channels = c.channel_count();
-  for (int first = 0; first < channels; first += kBatch) {
-    const int count = std::min(kBatch, channels - first);
-    for (int i = 0; i < count; ++i) {
-      src[i] = exact.plane(first + i);
-      dst[i] = out->plane(first + i) + static_cast<std::ptrdiff_t>(pad_h) * out->row_stride + pad_w;
-      ratio[i] = plan.energy_ratio(channel_kind(c, first + i));
-    }
-    k.resample_smooth(src, exact.row_stride, dst, out->row_stride, count, plan.x(), plan.y(), ratio,
-                      c.post_smooth_radius, resample_scratch, smooth_scratch);
+  for (int i = 0; i < channels; ++i) {
+    src[i] = exact.plane(i);
+    dst[i] = out.plane(i) + static_cast<std::ptrdiff_t>(pad_h) * out.row_stride + pad_w;
+    ratio[i] = plan.energy_ratio(channel_kind(c, i));
   }
+  k.resample_smooth(src, exact.row_stride, dst, out.row_stride, channels, plan.x(), plan.y(), ratio,
+                    c.post_smooth_radius, resample_scratch, smooth_scratch);
 }
 
 }  // namespace
@@ -433,7 +429,7 @@ Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
     planes_i.row_stride = planes_i.width;
     planes_i.channel_stride = static_cast<std::size_t>(planes_i.width) * static_cast<std::size_t>(planes_i.height);
     const std::size_t need = planes_i.channel_stride * static_cast<std::size_t>(channels);
-    if (used + need > b.pool_floats || static_cast<std::size_t>(rows) * cols > b.approx_floats)
+    if (used + need > b.pool_floats || static_cast<std::size_t>(rows) * cols > b.level0_cells)
       return Status::kInternalError;  // cannot happen for frames within the init size
     planes_i.data = b.pool + used;
     lvl.channels = planes_i;
@@ -503,7 +499,7 @@ Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
         plan = &kept;
       }
       if (plan != nullptr)
-        approximate_level(k, c, *plan, exact, &out, pad_h, pad_w, b.resample_scratch, b.smooth_scratch);
+        approximate_level(k, c, *plan, exact, out, pad_h, pad_w, b.resample_scratch, b.smooth_scratch);
       for (int ch = 0; ch < channels; ++ch) {
         float* interior = out.plane(ch) + static_cast<std::ptrdiff_t>(pad_h) * out.row_stride + pad_w;
         if (plan == nullptr)

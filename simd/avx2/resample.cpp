@@ -79,7 +79,7 @@ __attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t
   if (!plan_resample_permute(x, &plan)) return false;
   const int mid_w = x.dst_len, rows = y.src_len;
   resample_vector::fused_passes<Lanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch, [&](int done, int need) {
-    const int count = std::min(std::max(need - done, kRowBatch), rows - done);
+    const int count = permute_rows_next(done, need, rows, kRowBatch);
     permute_rows(src + done * src_stride, src_stride, x.src_len, count, plan,
                  scratch + static_cast<std::ptrdiff_t>(done) * mid_w, mid_w);
     return done + count;

@@ -1,8 +1,10 @@
 // AVX2 level pass (ChannelKernels::resample_smooth): the permute row pass planned once for
 // all the level's planes, each plane then resampled and radius-1 smoothed in one sweep
 // (simd/resample_smooth_vector.h), 8 lanes. Bit-exact with the composition of avx2::resample
-// and avx2::conv_tri, which it runs instead for other radii and for axes the permute plan
-// refuses or avx2::resample gives to its transposed row pass (exact 2:1 shrinks).
+// and avx2::conv_tri, which it runs instead for what resample_smooth_fused() refuses: other
+// radii, x exact 2:1 shrinks (avx2::resample's transposed row pass), axes the permute plan
+// refuses (more than 4 taps per output, or more than its 96 groups of 8 outputs: rows over
+// 768 outputs), rows over 1024 outputs, outputs of more than 64 column taps, overlap.
 //
 // Stack: the permute plan and the filter's ring, 49 KB.
 #include "simd/avx2/fp_contract_off.h"  // first: see there
@@ -15,6 +17,7 @@
 #include "simd/avx2/first_lanes.h"
 #include "simd/avx2/resample_permute_rows.h"
 #include "simd/avx2/resample_plan.h"
+#include "simd/avx2/resample_smooth_fused.h"
 #include "simd/resample_smooth_composed.h"
 #include "simd/resample_smooth_vector.h"
 #include "simd/resample_vector.h"
@@ -53,36 +56,36 @@ struct Lanes {
   static void store_first(float* p, V v, Tail m) { _mm256_maskstore_ps(p, m, v); }
 };
 
-// The fused planes; false (nothing written) when the axes do not fit the permute plan or
-// the fused schedule (resample_smooth_vector::fits). Not inlined, as avx2::resample's
-// twin: the plan and the ring leave the stack before a fallback runs.
-__attribute__((noinline)) bool permute_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
-                                              std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
-                                              const ResampleAxis& y, const float* ratio, float* resample_scratch) {
+// The fused planes under a permute plan made here, once for all of them; false (nothing
+// written) when x does not fit the plan. Not inlined, as avx2::resample's twin: the plan
+// and the ring leave the stack before a fallback runs.
+__attribute__((noinline)) bool fused_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                                            std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
+                                            const ResampleAxis& y, const float* ratio, float* resample_scratch) {
   ResamplePermutePlan plan;
-  if (!resample_smooth_vector::fits(x, y) || !plan_resample_permute(x, &plan)) return false;
-  const int mid_w = x.dst_len, rows = y.src_len;
-  for (int p = 0; p < planes; ++p) {
-    const float* in = src[p];
-    resample_smooth_vector::plane<Lanes>(x, y, ratio[p], dst[p], dst_stride, resample_scratch,
-                                         [&](int done, int need) {
-                                           const int count = std::min(std::max(need - done, kRowBatch), rows - done);
-                                           permute_rows(in + done * src_stride, src_stride, x.src_len, count, plan,
-                                                        resample_scratch + static_cast<std::ptrdiff_t>(done) * mid_w,
-                                                        mid_w);
-                                           return done + count;
-                                         });
-  }
+  if (!plan_resample_permute(x, &plan)) return false;
+  resample_smooth_vector::resample_smooth_planes<Lanes>(
+      src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, kRowBatch,
+      [&](const float* in, int count, float* out) { permute_rows(in, src_stride, x.src_len, count, plan, out, x.dst_len); });
   return true;
 }
 
 }  // namespace
 
+bool resample_smooth_fused(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                           std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
+                           const float* ratio, int radius, float* resample_scratch) {
+  if (radius != 1 || resample_vector::has_no_output(x, y) || resample_vector::is_exact_halving(x) ||
+      !resample_smooth_vector::fits(x, y) ||
+      resample_smooth_vector::dst_overlaps_src(src, src_stride, dst, dst_stride, planes, x, y))
+    return false;
+  return fused_planes(src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch);
+}
+
 void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
                      int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
                      float* resample_scratch, float* smooth_scratch) {
-  if (radius != 1 || resample_vector::has_no_output(x, y) || resample_vector::is_exact_halving(x) ||
-      !permute_planes(src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch))
+  if (!resample_smooth_fused(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius, resample_scratch))
     resample_smooth_composed<resample, conv_tri>(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius,
                                                  resample_scratch, smooth_scratch);
 }

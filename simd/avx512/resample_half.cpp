@@ -18,24 +18,10 @@
 
 #include "simd/avx512/first_lanes.h"
 #include "simd/avx512/intrinsics.h"
-#include "simd/resample_rows.h"
+#include "simd/resample_axis_checks.h"
 
 namespace ubd::avx512 {
 namespace {
-
-// Byte span of `rows` rows of `width` floats, `stride` apart (0 rows: empty).
-struct Span {
-  std::uintptr_t begin, end;
-};
-
-Span plane_span(const float* p, std::ptrdiff_t stride, int width, int rows) {
-  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(p);
-  const std::size_t floats =
-      static_cast<std::size_t>(stride) * static_cast<std::size_t>(rows - 1) + static_cast<std::size_t>(width);
-  return Span{begin, begin + floats * sizeof(float)};
-}
-
-bool overlaps(Span a, Span b) { return a.begin < b.end && b.begin < a.end; }
 
 struct HalvingWeights {
   __m512 x0, x1;  // row pass: even and odd sample
@@ -83,7 +69,8 @@ bool resample_half(const float* src, std::ptrdiff_t src_stride, float* dst, std:
   if (!resample_vector::is_exact_halving(x) || !resample_vector::is_exact_halving(y)) return false;
   const int width = x.dst_len, height = y.dst_len;
   // The scalar kernel reads every input before writing any output; this schedule does not.
-  if (overlaps(plane_span(src, src_stride, 2 * width, 2 * height), plane_span(dst, dst_stride, width, height)))
+  if (resample_vector::overlaps(src, resample_vector::plane_floats(src_stride, 2 * width, 2 * height), dst,
+                                resample_vector::plane_floats(dst_stride, width, height)))
     return false;
   const HalvingWeights w{_mm512_set1_ps(x.weight[0]), _mm512_set1_ps(x.weight[1]), _mm512_set1_ps(y.weight[0] * ratio),
                          _mm512_set1_ps(y.weight[1] * ratio)};

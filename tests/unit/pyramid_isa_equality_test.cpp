@@ -3,7 +3,8 @@
 // (ChannelKernels::resample_smooth) on the ISAs that have one and through its composition on
 // the others, and both must give the scalar pyramid. Frames: the checked-in 640x480 image
 // and an odd-sized crop of it (levels whose widths are no multiple of a vector), with the
-// default post-smoothing radius (1: the fused pass) and radius 2 (the composition).
+// default post-smoothing radius (1: the fused pass) and radius 2 (the composition), and
+// the other colour modes with LBP on (the grey, LBP and grey-gradient kernels inside a pyramid).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -64,7 +65,7 @@ Levels pyramid_levels(Isa isa, const ChannelConfig& c, const Frame& f) {
 }
 
 void expect_every_isa_equals_scalar(const ChannelConfig& c, const Frame& f, const std::string& what) {
-  const Isa saved = active_isa();
+  const test::RestoreIsa restore;
   const Levels want = pyramid_levels(Isa::Scalar, c, f);
   ASSERT_GT(want.planes.size(), 1u) << what;
   for (Isa isa : test::available_vector_isas()) {
@@ -76,7 +77,6 @@ void expect_every_isa_equals_scalar(const ChannelConfig& c, const Frame& f, cons
           << what << " " << isa_name(isa) << " level " << i << (want.exact[i] ? " (exact)" : " (approximated)");
     }
   }
-  force_isa(saved);
 }
 
 TEST(PyramidIsaEquality, SampleFrame) {
@@ -94,6 +94,29 @@ TEST(PyramidIsaEquality, PostSmoothingRadius2) {
   ChannelConfig c;
   c.post_smooth_radius = 2;
   expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, radius 2");
+}
+
+TEST(PyramidIsaEquality, LuvWithLbp) {
+  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
+  ChannelConfig c;
+  c.lbp = true;  // L, U, V, M, H0..H5, LBP: 11 channels
+  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, LUV + LBP");
+}
+
+TEST(PyramidIsaEquality, GrayWithLbp) {
+  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
+  ChannelConfig c;
+  c.color = ColorMode::kGray;
+  c.lbp = true;
+  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, grey + LBP");
+}
+
+TEST(PyramidIsaEquality, GradientsOnGreyWithLbp) {
+  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
+  ChannelConfig c;
+  c.color = ColorMode::kNone;  // no colour channels: the gradients of the grey plane
+  c.lbp = true;
+  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, no colour + LBP");
 }
 
 }  // namespace

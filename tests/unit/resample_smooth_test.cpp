@@ -5,16 +5,26 @@
 // pyramid's own level sizes, several planes per call with their own ratios, every
 // post-smoothing radius path (0, the fused 1, the composed 2 and 5), and that neither the
 // scratch beyond its stated sizes nor anything of dst outside the planes' interiors is written.
+// The AVX fused passes are also run alone (resample_smooth_fused): they must take the
+// pyramid's level shapes, and refuse, writing nothing, what they leave to the composition
+// (so a pass that refused everything would not hide behind its fallback).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
+#if defined(UBD_HAVE_AVX2)
+#include "simd/avx2/resample_smooth_fused.h"
+#endif
+#if defined(UBD_HAVE_AVX512)
+#include "simd/avx512/resample_smooth_fused.h"
+#endif
 #include "tests/support/isa_under_test.h"
 
 namespace ubd {
@@ -48,7 +58,8 @@ struct Level {
 };
 
 // Source planes sharing one stride (wider than the plane): values in [-1, 1] with zeros of
-// both signs mixed in (a sum that stays -0 in the scalar kernel must stay -0).
+// both signs mixed in (a sum that stays -0 in the scalar kernel must stay -0) and a few
+// infinities of both signs (their sums and the NaNs of inf - inf must match too).
 struct Sources {
   int width, height;
   std::ptrdiff_t stride;
@@ -56,13 +67,14 @@ struct Sources {
   std::vector<const float*> pointers;
   Sources(int w, int h, int n, std::mt19937* rng) : width(w), height(h), stride(w + 5), planes(n) {
     std::uniform_real_distribution<float> u(-1.f, 1.f);
-    std::uniform_int_distribution<int> pick(0, 5);
+    std::uniform_int_distribution<int> pick(0, 199);
+    const float inf = std::numeric_limits<float>::infinity();
     for (auto& p : planes) {
       p.assign(static_cast<std::size_t>(stride) * h, kSentinel);
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
           const int k = pick(*rng);
-          p[y * stride + x] = k == 0 ? -0.0f : k == 1 ? 0.0f : u(*rng);
+          p[y * stride + x] = k < 20 ? -0.0f : k < 40 ? 0.0f : k == 40 ? inf : k == 41 ? -inf : u(*rng);
         }
       pointers.push_back(p.data());
     }
@@ -176,20 +188,22 @@ TEST(ResampleSmooth, OtherRadiiTakeTheComposition) {
 }
 
 TEST(ResampleSmooth, AxesTheFusedPassRefuses) {
-  // Exact 2:1 shrinks (the AVX kernels' own row path), shrinks below 1/4 (more taps than
-  // the permute plan holds), rows longer than its groups, and rows wider than the fused
-  // ring (1024: 1040 is refused, 1024 fused): the composition runs instead.
+  // Exact 2:1 shrinks in x (the AVX kernels' own row paths), shrinks below about 1/3 (more
+  // taps than the permute plan holds), rows of more outputs than its groups hold, rows wider
+  // than the fused ring (1024), and heights shrunk past 64 taps per output row: the
+  // composition runs instead (FusedPassRefusals checks which pass refuses what).
   std::mt19937 rng(5);
   check_shape(66, 12, 33, 6, 1, 2, &rng);
   check_shape(100, 9, 22, 4, 1, 2, &rng);
   check_shape(2100, 3, 1800, 3, 1, 1, &rng);
   check_shape(1100, 5, 1040, 4, 1, 1, &rng);
   check_shape(1100, 5, 1024, 4, 1, 1, &rng);
+  check_shape(40, 200, 33, 3, 1, 2, &rng);
 }
 
 TEST(ResampleSmooth, ColumnTapsBeyondTheUnrolledOnes) {
-  // Heights shrunk by 1/5 to 1/20 (5 to 21 taps per output row) under a row axis the
-  // permute plan takes: the fused pass' general column loop.
+  // Heights shrunk by 1/2.5, about 1/6 and 1/20 (3-4, 7-8 and 21 taps per output row) under
+  // a row axis the permute plan takes: the fused pass' unrolled and general column loops.
   std::mt19937 rng(7);
   for (int sh : {25, 61, 200}) check_shape(40, sh, 33, 10, 1, 2, &rng);
 }
@@ -197,7 +211,9 @@ TEST(ResampleSmooth, ColumnTapsBeyondTheUnrolledOnes) {
 TEST(ResampleSmooth, NoPlanesWritesNothing) {
   std::mt19937 rng(6);
   const Axis x(20, 17), y(20, 17);
-  for (Isa isa : test::available_vector_isas()) {
+  std::vector<Isa> isas = {Isa::Scalar};
+  for (Isa isa : test::available_vector_isas()) isas.push_back(isa);
+  for (Isa isa : isas) {
     const Sources s(20, 20, 1, &rng);
     Level out(17, 17, 1);
     float* dst = out.interior(0);
@@ -208,6 +224,135 @@ TEST(ResampleSmooth, NoPlanesWritesNothing) {
     for (float v : out.storage) ASSERT_EQ(test::float_bits(v), test::float_bits(kSentinel)) << isa_name(isa);
   }
 }
+
+// A dst plane inside its own source (the kernel's contract forbids it, but a broken caller
+// must get the composition's result, not a silently different one): every ISA in place, as
+// the scalar table in place.
+TEST(ResampleSmooth, DstOverlappingSrcGivesTheComposition) {
+  std::mt19937 rng(8);
+  const Sources s(40, 30, 1, &rng);
+  const Axis x(40, 33), y(30, 25);
+  auto in_place = [&](Isa isa) {
+    // dst from source row 20 on: the fused schedule would write it before the row pass
+    // (16 rows at a time) has read those rows.
+    std::vector<float> plane = s.planes[0];
+    plane.resize(static_cast<std::size_t>(s.stride) * 46, kSentinel);
+    const float* src = plane.data();
+    float* dst = plane.data() + 20 * s.stride + 1;
+    const float ratio = 0.95f;
+    std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis)), smooth(conv_tri_scratch_floats(33, 25));
+    channel_kernels_for(isa).resample_smooth(&src, s.stride, &dst, s.stride, 1, x.axis, y.axis, &ratio, 1,
+                                             scratch.data(), smooth.data());
+    return plane;
+  };
+  const std::vector<float> want = in_place(Isa::Scalar);
+  for (Isa isa : test::available_vector_isas()) {
+    const std::vector<float> got = in_place(isa);
+    for (std::size_t i = 0; i < want.size(); ++i)
+      ASSERT_EQ(test::float_bits(got[i]), test::float_bits(want[i])) << isa_name(isa) << " at " << i;
+  }
+}
+
+#if defined(UBD_HAVE_AVX2)
+using FusedPass = bool (*)(const float* const*, std::ptrdiff_t, float* const*, std::ptrdiff_t, int,
+                           const ResampleAxis&, const ResampleAxis&, const float*, int, float*);
+
+struct NamedFusedPass {
+  Isa isa;
+  FusedPass run;
+};
+
+// The fused passes this CPU runs.
+std::vector<NamedFusedPass> fused_passes() {
+  std::vector<NamedFusedPass> out;
+  if (isa_available(Isa::Avx2)) out.push_back({Isa::Avx2, avx2::resample_smooth_fused});
+#if defined(UBD_HAVE_AVX512)
+  if (isa_available(Isa::Avx512)) out.push_back({Isa::Avx512, avx512::resample_smooth_fused});
+#endif
+  return out;
+}
+
+// Runs the fused pass alone on `planes` random planes sw x sh -> dw x dh; when it takes the
+// call, its output must be the composition's, and when it refuses, dst and the resampling
+// scratch must be untouched. Returns whether it took the call.
+bool fused_takes(const NamedFusedPass& pass, int sw, int sh, int dw, int dh, int radius, int planes,
+                 std::mt19937* rng) {
+  const Sources s(sw, sh, planes, rng);
+  const Axis x(sw, dw), y(sh, dh);
+  std::vector<float> ratio(planes, 0.93f);
+  Level out(dw, dh, planes);
+  std::vector<float*> dst;
+  for (int p = 0; p < planes; ++p) dst.push_back(out.interior(p));
+  std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis), kSentinel);
+  const std::string tag = std::string(isa_name(pass.isa)) + " " + shape(s, dw, dh, radius);
+  const bool taken =
+      pass.run(s.pointers.data(), s.stride, dst.data(), out.stride, planes, x.axis, y.axis, ratio.data(), radius,
+               scratch.data());
+  if (taken) {
+    EXPECT_TRUE(same_bits(composition(s, x, y, ratio, radius), out, tag));
+  } else {
+    const Level untouched(dw, dh, planes);
+    EXPECT_TRUE(same_bits(untouched, out, tag + " (refused)"));
+    for (float v : scratch) EXPECT_EQ(test::float_bits(v), test::float_bits(kSentinel)) << tag << " (refused)";
+  }
+  return taken;
+}
+
+TEST(ResampleSmooth, FusedPassTakesThePyramidsLevels) {
+  const auto passes = fused_passes();
+  if (passes.empty()) GTEST_SKIP() << "no AVX2 on this CPU";
+  // The approximated levels of a 640x480 frame (as ThePyramidsLevels), 10 channels per call.
+  struct Shape {
+    int sw, sh, dw, dh;
+  };
+  const Shape shapes[] = {{160, 120, 147, 110}, {160, 120, 113, 85}, {80, 60, 104, 78}, {80, 60, 56, 42},
+                          {40, 30, 52, 39},     {40, 30, 33, 25}};
+  std::mt19937 rng(9);
+  for (const NamedFusedPass& pass : passes)
+    for (const Shape& sh : shapes)
+      EXPECT_TRUE(fused_takes(pass, sh.sw, sh.sh, sh.dw, sh.dh, 1, 10, &rng))
+          << isa_name(pass.isa) << " " << sh.sw << "x" << sh.sh << " -> " << sh.dw << "x" << sh.dh;
+}
+
+TEST(ResampleSmooth, FusedPassRefusals) {
+  const auto passes = fused_passes();
+  if (passes.empty()) GTEST_SKIP() << "no AVX2 on this CPU";
+  std::mt19937 rng(10);
+  for (const NamedFusedPass& pass : passes) {
+    const char* isa = isa_name(pass.isa);
+    for (int radius : {0, 2, 5}) EXPECT_FALSE(fused_takes(pass, 40, 30, 33, 25, radius, 2, &rng)) << isa << " r" << radius;
+    EXPECT_FALSE(fused_takes(pass, 66, 12, 33, 6, 1, 2, &rng)) << isa << ": x an exact 2:1 shrink";
+    EXPECT_FALSE(fused_takes(pass, 100, 9, 22, 4, 1, 2, &rng)) << isa << ": more taps than the permute plan holds";
+    EXPECT_FALSE(fused_takes(pass, 2100, 3, 1800, 3, 1, 1, &rng)) << isa << ": more groups than the permute plan holds";
+    EXPECT_FALSE(fused_takes(pass, 1100, 5, 1040, 4, 1, 1, &rng)) << isa << ": rows wider than the ring";
+    EXPECT_FALSE(fused_takes(pass, 40, 200, 33, 3, 1, 2, &rng)) << isa << ": more than 64 column taps";
+    // 1024 outputs: 64 groups of 16 on AVX-512 (fused, the ring's full width), 128 groups of 8
+    // on AVX2 (more than the plan's 96: the composition).
+    EXPECT_EQ(fused_takes(pass, 1100, 5, 1024, 4, 1, 1, &rng), pass.isa == Isa::Avx512) << isa << ": 1024 outputs";
+  }
+}
+
+TEST(ResampleSmooth, FusedPassRefusesOverlap) {
+  const auto passes = fused_passes();
+  if (passes.empty()) GTEST_SKIP() << "no AVX2 on this CPU";
+  std::mt19937 rng(11);
+  const Sources s(40, 30, 2, &rng);
+  const Axis x(40, 33), y(30, 25);
+  const float ratio[2] = {1.0f, 0.9f};
+  for (const NamedFusedPass& pass : passes)
+    for (int in_plane : {0, 1}) {  // dst 1 inside src 0 or inside src 1
+      std::vector<float> plane = s.planes[in_plane], own(s.planes[0].size(), kSentinel);
+      const std::vector<float> before = plane;
+      const float* src[2] = {in_plane == 0 ? plane.data() : s.pointers[0], in_plane == 1 ? plane.data() : s.pointers[1]};
+      float* dst[2] = {own.data(), plane.data() + 2 * s.stride + 3};
+      std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis));
+      EXPECT_FALSE(pass.run(src, s.stride, dst, s.stride, 2, x.axis, y.axis, ratio, 1, scratch.data()))
+          << isa_name(pass.isa) << " dst 1 in src " << in_plane;
+      for (std::size_t i = 0; i < plane.size(); ++i)
+        ASSERT_EQ(test::float_bits(plane[i]), test::float_bits(before[i])) << isa_name(pass.isa) << " at " << i;
+    }
+}
+#endif
 
 }  // namespace
 }  // namespace ubd

@@ -1,8 +1,8 @@
 // The pyramid resamples its scale-1/2 image from the converted frame and the smaller
 // octaves' images from it (chnsPyramid), in strips of rows. This test holds every exact level
-// to the straightforward computation (the frame converted whole, the scale-1/2 image resampled
-// whole from it, the smaller octaves' images resampled whole from that, whole-frame channels,
-// post-smoothing), BIT FOR BIT, on every ISA this CPU runs: the reference for any change to
+// to the straightforward computation with the scalar kernels (the frame converted whole, the
+// scale-1/2 image resampled whole from it, the smaller octaves' images resampled whole from
+// that, whole-frame channels, post-smoothing), BIT FOR BIT, on every ISA this CPU runs: the reference for any change to
 // how or when the scale-1/2 image is made (pyramid_streamed_test covers the levels above 1/2).
 // The scale list's nudging keeps a level of scale exactly 1/2 only where no other candidate
 // puts both sides nearer to multiples of shrink: for sides that are multiples of shrink, only
@@ -98,6 +98,7 @@ void expect_exact_levels_equal_whole_image_computation(const Case& tc, const tes
   const ChannelConfig& cc = tc.channels;
   const PyramidConfig& pc = tc.pyramid;
   const int shrink = cc.shrink;
+  const ChannelKernels& spec = channel_kernels_for(Isa::Scalar);  // the reference's kernels
   const int pad_h = round_cells(pc.pad_h, shrink), pad_w = round_cells(pc.pad_w, shrink);
   PyramidScale scales[PyramidConfig::kMaxLevels];
   const int n = pyramid_scales(tc.height, tc.width, shrink, pc, scales, PyramidConfig::kMaxLevels);
@@ -115,7 +116,7 @@ void expect_exact_levels_equal_whole_image_computation(const Case& tc, const tes
     ASSERT_EQ(h1, round_cells(tc.height * scales[i].scale, shrink) * shrink) << tc.name << " level " << i;
     const bool resampled = w1 != tc.width || h1 != tc.height;
     const test::Converted image =
-        !resampled ? frame : resample_whole(from_half && scales[i].scale < 0.5 ? half : frame, w1, h1);
+        !resampled ? frame : resample_whole(spec, from_half && scales[i].scale < 0.5 ? half : frame, w1, h1);
     if (scales[i].scale == 0.5) {
       has_half = true;
       if (pc.approx > 0 || pc.per_octave == 1) {
@@ -124,12 +125,12 @@ void expect_exact_levels_equal_whole_image_computation(const Case& tc, const tes
       }
     }
     below_half += from_half && scales[i].scale < 0.5 ? 1 : 0;
-    const std::vector<float> channels = test::whole_frame_channels(cc, image.view());
+    const std::vector<float> channels = test::whole_frame_channels(spec, cc, image.view());
     const std::size_t cells = static_cast<std::size_t>(rows) * cols;
     ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
     std::vector<float> smoothed(cells), scratch(conv_tri_scratch_floats(cols, rows));
     for (int ch = 0; ch < got.channels; ++ch) {
-      channel_kernels().conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
+      spec.conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
                                  cc.post_smooth_radius, scratch.data());
       int differ = 0;
       for (int y = 0; y < rows; ++y)

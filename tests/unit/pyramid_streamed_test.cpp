@@ -2,8 +2,8 @@
 // from the frame (scale 1 of a frame whose sides are not multiples of shrink, the
 // upsampled octaves, every level when approx = 0): the channel computer asks for a strip of
 // rows at a time and the pyramid resamples just those rows. This test holds such levels to
-// the straightforward computation (the frame's planes resampled whole, whole-frame channels,
-// post-smoothing), BIT FOR BIT, on every ISA this CPU runs.
+// the straightforward computation with the scalar kernels (the frame's planes resampled
+// whole, whole-frame channels, post-smoothing), BIT FOR BIT, on every ISA this CPU runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,6 +59,7 @@ TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation
   for (const Case& tc : cases()) {
     const ChannelConfig& cc = tc.channels;
     const PyramidConfig& pc = tc.pyramid;
+    const ChannelKernels& spec = channel_kernels_for(Isa::Scalar);  // the reference's kernels
     test::RgbImage img;
     img.width = tc.width;
     img.height = tc.height;
@@ -85,13 +86,13 @@ TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation
         const int rows = got.height - 2 * pad_h, cols = got.width - 2 * pad_w;
         const int w1 = cols * shrink, h1 = rows * shrink;
         const bool resampled = w1 != tc.width || h1 != tc.height;
-        const test::Converted image = resampled ? resample_whole(frame, w1, h1) : frame;
-        const std::vector<float> channels = test::whole_frame_channels(cc, image.view());
+        const test::Converted image = resampled ? resample_whole(spec, frame, w1, h1) : frame;
+        const std::vector<float> channels = test::whole_frame_channels(spec, cc, image.view());
         const std::size_t cells = static_cast<std::size_t>(rows) * cols;
         ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
         std::vector<float> smoothed(cells), scratch(conv_tri_scratch_floats(cols, rows));
         for (int ch = 0; ch < got.channels; ++ch) {
-          channel_kernels().conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
+          spec.conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
                                      cc.post_smooth_radius, scratch.data());
           int differ = 0;
           for (int y = 0; y < rows; ++y)

@@ -1,8 +1,9 @@
 // ChannelComputer runs its full-resolution stages in horizontal strips (each stage widened
 // by the halo rows its successor's filter reads). This test holds it to the straightforward
-// whole-frame computation (every kernel on whole planes, as chnsCompute orders them): the
-// aggregated channels must be equal BIT FOR BIT, for several channel configurations, for
-// frames of one strip, of many strips and of awkward heights, on every ISA this CPU runs.
+// whole-frame computation with the scalar kernels (every kernel on whole planes, as
+// chnsCompute orders them): the aggregated channels must be equal BIT FOR BIT, for several
+// channel configurations, for frames of one strip, of many strips and of awkward heights, on
+// every ISA this CPU runs.
 // The pyramid computes its exact levels through ChannelComputer, so this is what keeps the
 // pyramid identical as well (its golden test checks it against the toolbox).
 #include <gtest/gtest.h>
@@ -103,6 +104,7 @@ test::RgbImage random_image(int width, int height, unsigned seed) {
 
 void expect_strips_equal_whole_frame(const test::RgbImage& img, const std::string& what) {
   RestoreIsa restore;
+  const ChannelKernels& spec = channel_kernels_for(Isa::Scalar);  // the reference's kernels
   for (const NamedConfig& nc : configs()) {
     const ChannelConfig& c = nc.config;
     if (img.width < c.shrink || img.height < c.shrink) continue;
@@ -114,7 +116,7 @@ void expect_strips_equal_whole_frame(const test::RgbImage& img, const std::strin
     for (Isa isa : kAllIsas) {
       if (!force_isa(isa)) continue;
       const test::Converted converted = test::convert(img.view(), c);
-      const std::vector<float> expected = test::whole_frame_channels(c, converted.view());
+      const std::vector<float> expected = test::whole_frame_channels(spec, c, converted.view());
       ChannelPlanes got;
       ASSERT_EQ(chn.compute_converted(converted.view(), &got), Status::kOk);
       const std::size_t floats = got.channel_stride * static_cast<std::size_t>(got.channels);

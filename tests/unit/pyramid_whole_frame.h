@@ -1,6 +1,10 @@
-// The straightforward whole-frame channel computation (every kernel on whole planes, in
-// chnsCompute's order): what ChannelComputer did before it worked in strips, kept here as the
-// reference the strip and streaming tests hold the engine to, bit for bit.
+// The references the strip, streaming and scale-1/2 tests hold the engine to, bit for bit:
+// the straightforward whole-frame channel computation (every kernel on whole planes, in
+// chnsCompute's order: what ChannelComputer did before it worked in strips), the frame's
+// conversion, and whole-plane resampling of a converted image (as chnsPyramid resamples
+// its exact levels' images). The callers pass the scalar kernels (the specification), so
+// the engine on any ISA is checked against the scalar results, not only against its own
+// kernels in another schedule.
 #pragma once
 
 #include <cstddef>
@@ -8,10 +12,13 @@
 
 #include "engine/channels/channels.h"
 #include "simd/channel_kernels.h"
+#include "simd/isa.h"
+#include "tests/support/isa_under_test.h"
 
 namespace ubd::test {
 
-// The converted frame as whole planes (ChannelComputer::convert, shared by both paths).
+// The converted frame as whole planes: ChannelComputer::convert with the scalar kernels
+// (the active ISA is put back after it).
 struct Converted {
   int width = 0, height = 0;
   std::ptrdiff_t stride = 0;
@@ -40,13 +47,15 @@ inline Converted convert(const ImageView& frame, const ChannelConfig& c) {
     colour[i] = out.colour[i].data();
   }
   if (ChannelComputer::needs_gray_plane(c)) out.gray.assign(n, 0.0f);
+  const RestoreIsa restore;
+  force_isa(Isa::Scalar);
   ChannelComputer::convert(frame, c, colour, out.gray.empty() ? nullptr : out.gray.data(), out.stride);
   return out;
 }
 
-// The whole-frame computation: what ChannelComputer did before it worked in strips.
-inline std::vector<float> whole_frame_channels(const ChannelConfig& c, const ConvertedImage& image) {
-  const ChannelKernels& k = channel_kernels();
+// The whole-frame computation with kernels k: what ChannelComputer did before it worked in strips.
+inline std::vector<float> whole_frame_channels(const ChannelKernels& k, const ChannelConfig& c,
+                                               const ConvertedImage& image) {
   const int shrink = c.shrink;
   const int w = image.width - image.width % shrink, h = image.height - image.height % shrink;
   const int cells_w = w / shrink, cells_h = h / shrink;
@@ -101,9 +110,8 @@ inline std::vector<float> whole_frame_channels(const ChannelConfig& c, const Con
   return out;
 }
 
-// Every plane of `from` resampled whole to w x h (ratio 1 / (1 + 1e-6), as chnsPyramid).
-inline Converted resample_whole(const test::Converted& from, int w, int h) {
-  const ChannelKernels& k = channel_kernels();
+// Every plane of `from` resampled whole to w x h with kernels k (ratio 1 / (1 + 1e-6), as chnsPyramid).
+inline Converted resample_whole(const ChannelKernels& k, const test::Converted& from, int w, int h) {
   std::vector<int> xb(w + 1), yb(h + 1);
   std::vector<int> xi(resample_axis_capacity(from.width, w)), yi(resample_axis_capacity(from.height, h));
   std::vector<float> xw(xi.size()), yw(yi.size());

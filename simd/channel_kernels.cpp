@@ -3,6 +3,7 @@
 #include "simd/channel_kernels.h"
 
 #include "simd/channel_kernel_tables.h"
+#include "simd/lbp_patterns.h"
 #include "simd/scalar/channel_scalar.h"
 
 namespace ubd {
@@ -53,6 +54,7 @@ const ChannelKernels& channel_kernels_for(Isa isa) { return tables().for_isa(isa
 const ChannelKernels& channel_kernels() { return channel_kernels_for(active_isa()); }
 
 void prepare_channel_kernels() {
+  lbp_pattern_values();  // the vector LBP kernels' table (a function-local static)
 #ifdef UBD_HAVE_SSE41
   if (isa_available(Isa::Sse41)) sse41::prepare_channel_approx();
 #endif

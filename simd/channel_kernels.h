@@ -116,10 +116,13 @@ struct ChannelKernels {
   //   resample(src[p], src_stride, dst[p], dst_stride, x, y, ratio[p], resample_scratch);
   //   conv_tri(dst[p], dst_stride, dst[p], dst_stride, x.dst_len, y.dst_len, radius, smooth_scratch);
   // gives (the scalar table's entry is that composition; so is any ISA's without a fused
-  // form, and any radius a fused form does not take). The planes share the axes, so a
-  // vector kernel plans its row pass once per call, not once per plane, and smooths each
-  // resampled vector as it is made, in registers (simd/resample_smooth_vector.h). No dst
-  // plane may overlap a src plane. resample_scratch: resample_scratch_floats(x, y);
+  // form, and any radius a fused form does not take), with the one exception of the AVX
+  // conv_tri kernels: the fused forms also compute a + 2b as one FMA, which differs only
+  // where 2b overflows (|b| >= 2^127). The planes share the axes, so a vector kernel plans
+  // its row pass once per call, not once per plane, and smooths each resampled vector as it
+  // is made, in registers (simd/resample_smooth_vector.h). No dst plane may overlap a src
+  // plane (the fused forms detect it and run the composition, which gives the scalar
+  // in-place result). resample_scratch: resample_scratch_floats(x, y);
   // smooth_scratch: conv_tri_scratch_floats(x.dst_len, y.dst_len) (for the composition).
   void (*resample_smooth)(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
                           std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
@@ -129,7 +132,7 @@ struct ChannelKernels {
 const ChannelKernels& channel_kernels();             // table of active_isa()
 const ChannelKernels& channel_kernels_for(Isa isa);  // a given ISA (scalar when none)
 // One-time set-up of every available ISA's kernels (the x86 kernels build rcp/rsqrt tables
-// and check rcpps/rsqrtps against them: 5-80 ms). Idempotent, no heap; ChannelComputer::init
+// and check rcpps/rsqrtps against them: 5-80 ms; the vector LBP kernels' pattern table). Idempotent, no heap; ChannelComputer::init
 // calls it so that the cost never lands in the first frame.
 void prepare_channel_kernels();
 

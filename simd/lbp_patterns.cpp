@@ -1,3 +1,6 @@
+// The LBP pattern table (simd/lbp_patterns.h): each of the 256 patterns' value read off the
+// scalar kernel, once, into static storage. prepare_channel_kernels() builds it, so that the
+// first frame's first lbp call does not.
 #include "simd/lbp_patterns.h"
 
 #include "simd/scalar/channel_scalar.h"

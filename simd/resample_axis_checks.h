@@ -38,8 +38,8 @@ inline bool overlaps(const float* a, std::size_t a_len, const float* b, std::siz
 
 // Floats from a plane's first sample to its last: `rows` rows of `width`, `stride` apart.
 inline std::size_t plane_floats(std::ptrdiff_t stride, int width, int rows) {
-  return rows > 0 ? static_cast<std::size_t>(stride) * static_cast<std::size_t>(rows - 1) + static_cast<std::size_t>(width)
-                  : 0;
+  if (rows <= 0) return 0;
+  return static_cast<std::size_t>(stride) * static_cast<std::size_t>(rows - 1) + static_cast<std::size_t>(width);
 }
 
 }  // namespace

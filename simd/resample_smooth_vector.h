@@ -32,7 +32,8 @@
 //   static void store_first(float* p, V v, Tail);
 //
 // The row pass is the caller's (advance_rows, as in resample_vector::fused_passes): the ISA
-// files plan their permute row pass once per level and run it over every plane (resample_smooth_planes()).
+// files plan their permute row pass once per level and run it over every plane
+// (resample_smooth_planes()).
 //
 // Refused (fits(), dst_overlaps_src(): the caller runs the composition instead): rows wider
 // than the ring (kMaxRingFloats), outputs of more than resample_vector::kMaxColumnTaps
@@ -158,8 +159,8 @@ struct Fused {
 // advance_rows(done, need) row-resamples (see resample_vector::fused_passes); the axes
 // must fit(). dst must not overlap the plane's source.
 template <class L, class AdvanceRows>
-void resample_smooth_plane(const ResampleAxis& x, const ResampleAxis& y, float ratio, float* dst, std::ptrdiff_t dst_stride,
-           const float* resample_scratch, AdvanceRows&& advance_rows) {
+void resample_smooth_plane(const ResampleAxis& x, const ResampleAxis& y, float ratio, float* dst,
+                           std::ptrdiff_t dst_stride, const float* resample_scratch, AdvanceRows&& advance_rows) {
   using F = Fused<L>;
   const int width = x.dst_len, height = y.dst_len;
   const typename F::Row shape(width);
@@ -193,13 +194,14 @@ void resample_smooth_plane(const ResampleAxis& x, const ResampleAxis& y, float r
   F::last_row(shape, slot(last > 0 ? last - 1 : 0), slot(last), dst + last * dst_stride);
 }
 
-// Every plane through resample_smooth_plane(), the scratch rows made by row_pass(in, count, out): `count`
-// rows of the plane's source from `in` on -> scratch rows from `out` on (the ISA's permute
-// row pass, planned once for the call), at least `batch` rows at a time while rows remain.
+// Every plane through resample_smooth_plane(), the scratch rows made by
+// row_pass(in, count, out): `count` rows of the plane's source from `in` on -> scratch rows
+// from `out` on (the ISA's permute row pass, planned once for the call), at least `batch`
+// rows at a time while rows remain.
 template <class L, class RowPass>
-void resample_smooth_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
-            int plane_count, const ResampleAxis& x, const ResampleAxis& y, const float* ratio,
-            float* resample_scratch, int batch, RowPass&& row_pass) {
+void resample_smooth_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                            std::ptrdiff_t dst_stride, int plane_count, const ResampleAxis& x, const ResampleAxis& y,
+                            const float* ratio, float* resample_scratch, int batch, RowPass&& row_pass) {
   const int mid_w = x.dst_len, rows = y.src_len;
   for (int p = 0; p < plane_count; ++p) {
     const float* in = src[p];

@@ -66,7 +66,9 @@ __attribute__((noinline)) bool fused_planes(const float* const* src, std::ptrdif
   if (!plan_resample_permute(x, &plan)) return false;
   resample_smooth_vector::resample_smooth_planes<Lanes>(
       src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, kRowBatch,
-      [&](const float* in, int count, float* out) { permute_rows(in, src_stride, x.src_len, count, plan, out, x.dst_len); });
+      [&](const float* in, int count, float* out) {
+        permute_rows(in, src_stride, x.src_len, count, plan, out, x.dst_len);
+      });
   return true;
 }
 

@@ -1,8 +1,9 @@
 // The AVX-512 channel kernels: only those measured faster than their AVX2 versions (on AMD
 // Zen 5; cores that split 512-bit operations in halves, like Zen 4, gain only where 16 lanes
-// save instructions). The AVX-512 table (channel_table.cpp) takes every other entry
-// (multiply) from AVX2. Same contracts as
-// simd/channel_kernels.h, bit-exact with the scalar reference.
+// save instructions). The AVX-512 table (channel_table.cpp) takes the one other entry,
+// multiply, from AVX2, and some of these kernels hand calls to their AVX2 twins: resample
+// gives x-only exact halving and axes its permute plan refuses to avx2::resample. Same
+// contracts as the entries of simd/channel_kernels.h, bit-exact with the scalar reference.
 #pragma once
 
 #include "simd/channel_kernels.h"

@@ -69,7 +69,8 @@ void gray(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout
       _mm512_storeu_ps(out + x, grey16(px));
     }
     if (tail != 0)
-      _mm512_mask_storeu_ps(out + x, tail_lanes, grey16(pixels.load_first(row + static_cast<std::ptrdiff_t>(x) * bpp, tail)));
+      _mm512_mask_storeu_ps(out + x, tail_lanes,
+                            grey16(pixels.load_first(row + static_cast<std::ptrdiff_t>(x) * bpp, tail)));
   }
 }
 

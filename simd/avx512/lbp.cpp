@@ -41,7 +41,8 @@ struct PatternRegisters {
 // Pattern of the 16 pixels at x: bit p set where neighbour p >= the centre.
 inline __m512i patterns(const float* up, const float* mid, const float* down, int x) {
   const __m512 c = _mm512_loadu_ps(mid + x);
-  const float* neighbour[8] = {mid + x + 1, up + x + 1, up + x, up + x - 1, mid + x - 1, down + x - 1, down + x, down + x + 1};
+  const float* neighbour[8] = {mid + x + 1,  up + x + 1,   up + x,   up + x - 1,
+                               mid + x - 1,  down + x - 1, down + x, down + x + 1};
   __m512i pattern = _mm512_setzero_si512();
   for (int p = 0; p < 8; ++p) {
     const __mmask16 set = _mm512_cmp_ps_mask(_mm512_loadu_ps(neighbour[p]), c, _CMP_GE_OQ);

@@ -22,7 +22,9 @@ const ChannelKernels& neon_channel_kernels() {
       neon::aggregate,
       neon::resample,
       neon::multiply,
-      resample_smooth_composed<neon::resample, neon::conv_tri>,  // no fused form
+      // No fused form: the composition of this ISA's resample and conv_tri, a template of
+      // simd/resample_smooth_composed.h instantiated here (no kernel file of its own).
+      resample_smooth_composed<neon::resample, neon::conv_tri>,
   };
   return table;
 }

@@ -22,7 +22,9 @@ const ChannelKernels& sse41_channel_kernels() {
       sse41::aggregate,
       sse41::resample,
       sse41::multiply,
-      resample_smooth_composed<sse41::resample, sse41::conv_tri>,  // no fused form
+      // No fused form: the composition of this ISA's resample and conv_tri, a template of
+      // simd/resample_smooth_composed.h instantiated here (no kernel file of its own).
+      resample_smooth_composed<sse41::resample, sse41::conv_tri>,
   };
   return table;
 }

@@ -145,8 +145,11 @@ struct Layout {
   const char* name;
   PixelLayout layout;
 };
-const Layout kLayouts[] = {
-    {"rgb", {3, 0, 1, 2}}, {"bgr", {3, 2, 1, 0}}, {"rgba", {4, 0, 1, 2}}, {"bgra", {4, 2, 1, 0}}, {"grey", {1, 0, 0, 0}}};
+// Two bytes per pixel (grey and alpha, and two components spread over R, G, B) as well:
+// the AVX kernels load them through their own paths (pixel_bytes.h, PixelBytes16).
+const Layout kLayouts[] = {{"rgb", {3, 0, 1, 2}},  {"bgr", {3, 2, 1, 0}},        {"rgba", {4, 0, 1, 2}},
+                           {"bgra", {4, 2, 1, 0}}, {"grey", {1, 0, 0, 0}},       {"grey+alpha", {2, 0, 0, 0}},
+                           {"2 bytes", {2, 1, 0, 1}}};
 
 struct Bytes {
   int width = 0, height = 0, bpp = 3;
@@ -740,8 +743,9 @@ TEST(ChannelKernelsIsa, LbpEveryPattern) {
   std::set<float> codes;
   for (int k = 0; k < 256; ++k) codes.insert(r.at(3 * k + 1, 1));
   EXPECT_EQ(codes.size(), 10u);
-  for (const Variant& var : variants())
-    for (Isa isa : var.enter()) EXPECT_TRUE(check_lbp(isa, gray, tag(isa, "lbp", gray.width, gray.height, "every pattern")));
+  // LBP has no reciprocal approximations: the vector ISAs alone, without the [tables] variants.
+  for (Isa isa : vector_isas())
+    EXPECT_TRUE(check_lbp(isa, gray, tag(isa, "lbp", gray.width, gray.height, "every pattern")));
 }
 
 TEST(ChannelKernelsIsa, LbpOnRandomPlanes) {

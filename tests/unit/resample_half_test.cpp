@@ -1,8 +1,10 @@
 // The AVX-512 exact 2:1 resample (simd/avx512/resample_half.h) against the scalar
 // specification, bit for bit: every output width 1..40 (whole vectors, a masked tail, only a
 // tail) on heights 1..9, with row strides that are no multiple of a vector, sources and
-// outputs that end exactly at their last sample (a load or store past a plane end shows
-// under ASan), nothing written between output rows; the pyramid's octave sizes; and the calls
+// outputs that end exactly at their last sample (GCC's ASan does not instrument masked
+// AVX-512 loads and stores, so it would not report one past a plane end: these cases rest
+// on the masks, and on the sentinels for stores), nothing written between output rows; the
+// pyramid's octave sizes; and the calls
 // it must leave to the general kernel (one axis not halved, overlapping planes), where it
 // writes nothing and the AVX-512 table's resample still matches scalar.
 #include <gtest/gtest.h>

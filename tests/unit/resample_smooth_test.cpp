@@ -320,7 +320,8 @@ TEST(ResampleSmooth, FusedPassRefusals) {
   std::mt19937 rng(10);
   for (const NamedFusedPass& pass : passes) {
     const char* isa = isa_name(pass.isa);
-    for (int radius : {0, 2, 5}) EXPECT_FALSE(fused_takes(pass, 40, 30, 33, 25, radius, 2, &rng)) << isa << " r" << radius;
+    for (int radius : {0, 2, 5})
+      EXPECT_FALSE(fused_takes(pass, 40, 30, 33, 25, radius, 2, &rng)) << isa << " r" << radius;
     EXPECT_FALSE(fused_takes(pass, 66, 12, 33, 6, 1, 2, &rng)) << isa << ": x an exact 2:1 shrink";
     EXPECT_FALSE(fused_takes(pass, 100, 9, 22, 4, 1, 2, &rng)) << isa << ": more taps than the permute plan holds";
     EXPECT_FALSE(fused_takes(pass, 2100, 3, 1800, 3, 1, 1, &rng)) << isa << ": more groups than the permute plan holds";
@@ -343,7 +344,8 @@ TEST(ResampleSmooth, FusedPassRefusesOverlap) {
     for (int in_plane : {0, 1}) {  // dst 1 inside src 0 or inside src 1
       std::vector<float> plane = s.planes[in_plane], own(s.planes[0].size(), kSentinel);
       const std::vector<float> before = plane;
-      const float* src[2] = {in_plane == 0 ? plane.data() : s.pointers[0], in_plane == 1 ? plane.data() : s.pointers[1]};
+      const float* src[2] = {in_plane == 0 ? plane.data() : s.pointers[0],
+                             in_plane == 1 ? plane.data() : s.pointers[1]};
       float* dst[2] = {own.data(), plane.data() + 2 * s.stride + 3};
       std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis));
       EXPECT_FALSE(pass.run(src, s.stride, dst, s.stride, 2, x.axis, y.axis, ratio, 1, scratch.data()))

@@ -32,6 +32,7 @@
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
 #include "tests/support/isa_under_test.h"
+#include "tests/support/resample_axis.h"
 #include "tests/support/test_data.h"
 #ifdef UBD_HAVE_AVX2
 #include "simd/avx2/channel_approx_control.h"
@@ -329,15 +330,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   return same_plane(r, g, what);
 }
 
-struct Axis {
-  std::vector<int> begin, index;
-  std::vector<float> weight;
-  ResampleAxis axis;
-  Axis(int src, int dst)
-      : begin(dst + 1), index(resample_axis_capacity(src, dst)), weight(resample_axis_capacity(src, dst)) {
-    build_resample_axis(src, dst, begin.data(), index.data(), weight.data(), &axis);
-  }
-};
+using test::Axis;
 
 ::testing::AssertionResult check_resample(Isa isa, const Plane& src, int dw, int dh, float ratio,
                                           const std::string& what) {

@@ -13,6 +13,7 @@
 
 #include "simd/channel_kernels.h"
 #include "simd/scalar/channel_scalar.h"
+#include "tests/support/resample_axis.h"
 
 namespace ubd {
 namespace {
@@ -366,14 +367,7 @@ TEST(AggregateKernel, BlockMeans) {
   EXPECT_FLOAT_EQ(out[1], 100.0f);
 }
 
-struct Axis {
-  std::vector<int> begin, index;
-  std::vector<float> weight;
-  ResampleAxis axis;
-  Axis(int from, int to) : begin(to + 1), index(resample_axis_capacity(from, to)), weight(index.size()) {
-    build_resample_axis(from, to, begin.data(), index.data(), weight.data(), &axis);
-  }
-};
+using test::Axis;
 
 TEST(ResampleKernel, AxisCoefficients) {
   const Axis half(4, 2);  // area average: two taps of 1/2

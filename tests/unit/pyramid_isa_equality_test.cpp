@@ -4,7 +4,8 @@
 // the others, and both must give the scalar pyramid. Frames: the checked-in 640x480 image
 // and an odd-sized crop of it (levels whose widths are no multiple of a vector), with the
 // default post-smoothing radius (1: the fused pass) and radius 2 (the composition), and
-// the other colour modes with LBP on (the grey, LBP and grey-gradient kernels inside a pyramid).
+// the other colour modes with LBP on (the grey, LBP and grey-gradient kernels inside a
+// pyramid), and the most channels a configuration has (37, one level-pass call per level).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -117,6 +118,15 @@ TEST(PyramidIsaEquality, GradientsOnGreyWithLbp) {
   c.color = ColorMode::kNone;  // no colour channels: the gradients of the grey plane
   c.lbp = true;
   expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, no colour + LBP");
+}
+
+TEST(PyramidIsaEquality, TheMostChannels) {
+  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
+  ChannelConfig c;
+  c.orient_bins = ChannelConfig::kMaxOrientBins;
+  c.lbp = true;
+  ASSERT_EQ(c.channel_count(), ChannelConfig::kMaxChannels);  // all in one level-pass call
+  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, 37 channels");
 }
 
 }  // namespace

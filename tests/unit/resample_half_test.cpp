@@ -18,10 +18,12 @@
 
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
+#include "simd/resample_axis_checks.h"
 #if defined(UBD_HAVE_AVX512)
 #include "simd/avx512/resample_half.h"
 #endif
 #include "tests/support/isa_under_test.h"
+#include "tests/support/resample_axis.h"
 
 namespace ubd {
 namespace {
@@ -32,21 +34,8 @@ constexpr float kSentinel = -12345.5f;
 
 std::uint32_t bits(float f) { return test::float_bits(f); }
 
-struct Axis {
-  std::vector<int> begin, index;
-  std::vector<float> weight;
-  ResampleAxis axis;
-  Axis(int src, int dst)
-      : begin(dst + 1), index(resample_axis_capacity(src, dst)), weight(resample_axis_capacity(src, dst)) {
-    build_resample_axis(src, dst, begin.data(), index.data(), weight.data(), &axis);
-  }
-};
-
-// Floats a plane of `rows` rows of `width` samples, `stride` apart, spans: no slack after
-// its last sample.
-std::size_t span_floats(std::ptrdiff_t stride, int width, int rows) {
-  return static_cast<std::size_t>(stride) * static_cast<std::size_t>(rows - 1) + static_cast<std::size_t>(width);
-}
+using test::Axis;
+using resample_vector::plane_floats;  // floats from a plane's first sample to its last
 
 // Values in [-1, 1] with zeros of both signs and infinities of both signs mixed in. A sum of
 // opposite infinities gives the same default NaN in any operand order, so the outputs stay
@@ -78,8 +67,8 @@ std::string describe(const Case& c) {
 // every output, sentinels between output rows untouched.
 ::testing::AssertionResult halves_as_scalar(const Case& c, std::mt19937* rng) {
   const Axis x(2 * c.dw, c.dw), y(2 * c.dh, c.dh);
-  const std::vector<float> src = random_samples(span_floats(c.src_stride, 2 * c.dw, 2 * c.dh), rng);
-  const std::size_t dst_floats = span_floats(c.dst_stride, c.dw, c.dh);
+  const std::vector<float> src = random_samples(plane_floats(c.src_stride, 2 * c.dw, 2 * c.dh), rng);
+  const std::size_t dst_floats = plane_floats(c.dst_stride, c.dw, c.dh);
   std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis));
   std::vector<float> ref(dst_floats, kSentinel), half(dst_floats, kSentinel), table(dst_floats, kSentinel);
   channel_kernels_for(Isa::Scalar)
@@ -132,8 +121,8 @@ TEST(ResampleHalfAvx512, PyramidOctaveSizes) {
                                                   const std::string& what, std::mt19937* rng) {
   const Axis x(sw, dw), y(sh, dh);
   const std::ptrdiff_t src_stride = sw + 3, dst_stride = dw + 3;
-  const std::size_t src_floats = span_floats(src_stride, sw, sh);
-  const std::size_t floats = std::max(src_floats, dst_offset + span_floats(dst_stride, dw, dh));
+  const std::size_t src_floats = plane_floats(src_stride, sw, sh);
+  const std::size_t floats = std::max(src_floats, dst_offset + plane_floats(dst_stride, dw, dh));
   std::vector<float> ref(floats, kSentinel);
   const std::vector<float> samples = random_samples(src_floats, rng);
   std::copy(samples.begin(), samples.end(), ref.begin());

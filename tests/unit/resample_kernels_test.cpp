@@ -29,6 +29,7 @@
 #include "simd/avx512/resample_plan.h"
 #endif
 #include "tests/support/isa_under_test.h"
+#include "tests/support/resample_axis.h"
 
 namespace ubd {
 namespace {
@@ -39,15 +40,7 @@ std::vector<Isa> vector_isas() { return test::available_vector_isas(); }
 
 std::uint32_t bits(float f) { return test::float_bits(f); }
 
-struct Axis {
-  std::vector<int> begin, index;
-  std::vector<float> weight;
-  ResampleAxis axis;
-  Axis(int src, int dst)
-      : begin(dst + 1), index(resample_axis_capacity(src, dst)), weight(resample_axis_capacity(src, dst)) {
-    build_resample_axis(src, dst, begin.data(), index.data(), weight.data(), &axis);
-  }
-};
+using test::Axis;
 
 // A width x height plane in storage with a row stride of width + 3, sentinels around.
 struct Plane {

@@ -26,6 +26,7 @@
 #include "simd/avx512/resample_smooth_fused.h"
 #endif
 #include "tests/support/isa_under_test.h"
+#include "tests/support/resample_axis.h"
 
 namespace ubd {
 namespace {
@@ -33,15 +34,7 @@ namespace {
 constexpr float kSentinel = -12345.5f;
 constexpr int kPad = 3;  // a level's padding around each interior (as the pyramid's)
 
-struct Axis {
-  std::vector<int> begin, index;
-  std::vector<float> weight;
-  ResampleAxis axis;
-  Axis(int src, int dst)
-      : begin(dst + 1), index(resample_axis_capacity(src, dst)), weight(resample_axis_capacity(src, dst)) {
-    build_resample_axis(src, dst, begin.data(), index.data(), weight.data(), &axis);
-  }
-};
+using test::Axis;
 
 // `count` planes of w x h inside a padding of kPad, one after the other in one buffer
 // (a level's layout), filled with sentinels.

@@ -3,8 +3,9 @@
 // (simd/resample_smooth_vector.h), 8 lanes. Bit-exact with the composition of avx2::resample
 // and avx2::conv_tri, which it runs instead for what resample_smooth_fused() refuses: other
 // radii, x exact 2:1 shrinks (avx2::resample's transposed row pass), axes the permute plan
-// refuses (more than 4 taps per output, or more than its 96 groups of 8 outputs: rows over
-// 768 outputs), rows over 1024 outputs, outputs of more than 64 column taps, overlap.
+// refuses (more than 4 taps per output, an output reading more than its 16-sample window, or
+// more than its 96 groups of at most 8 outputs: any row over 768 outputs), rows over 1024
+// outputs, outputs of more than 64 column taps, overlap.
 //
 // Stack: the permute plan and the filter's ring, 49 KB.
 #include "simd/avx2/fp_contract_off.h"  // first: see there

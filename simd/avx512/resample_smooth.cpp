@@ -4,8 +4,9 @@
 // avx512::resample and avx512::conv_tri, which it runs instead for what
 // resample_smooth_fused() refuses: other radii, x an exact 2:1 shrink (avx512::resample halves
 // both axes itself or hands x-only halving to AVX2), axes the permute plan refuses (more
-// than 4 taps per output, or more than its 96 groups of 16 outputs), rows over 1024
-// outputs, outputs of more than 64 column taps, overlap.
+// than 4 taps per output, an output reading more than its 32-sample window, or more than its
+// 96 groups of at most 16 outputs), rows over 1024 outputs, outputs of more than 64 column
+// taps, overlap.
 //
 // Stack: the permute plan and the filter's ring, 49 KB.
 #include "simd/avx2/fp_contract_off.h"  // first: the same rule as the AVX2 files (see there)

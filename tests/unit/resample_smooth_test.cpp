@@ -320,8 +320,8 @@ TEST(ResampleSmooth, FusedPassRefusals) {
     EXPECT_FALSE(fused_takes(pass, 2100, 3, 1800, 3, 1, 1, &rng)) << isa << ": more groups than the permute plan holds";
     EXPECT_FALSE(fused_takes(pass, 1100, 5, 1040, 4, 1, 1, &rng)) << isa << ": rows wider than the ring";
     EXPECT_FALSE(fused_takes(pass, 40, 200, 33, 3, 1, 2, &rng)) << isa << ": more than 64 column taps";
-    // 1024 outputs: 64 groups of 16 on AVX-512 (fused, the ring's full width), 128 groups of 8
-    // on AVX2 (more than the plan's 96: the composition).
+    // 1024 outputs: 64 groups of 16 on AVX-512 (fused, the ring's full width), at least 128
+    // groups of at most 8 on AVX2 (more than the plan's 96: the composition).
     EXPECT_EQ(fused_takes(pass, 1100, 5, 1024, 4, 1, 1, &rng), pass.isa == Isa::Avx512) << isa << ": 1024 outputs";
   }
 }

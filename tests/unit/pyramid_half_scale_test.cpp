@@ -11,10 +11,8 @@
 // which the test checks as well.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -31,6 +29,8 @@ namespace {
 using test::RestoreIsa;
 
 using test::resample_whole;
+using test::round_cells;
+using test::textured_image;
 
 struct Case {
   std::string name;
@@ -75,19 +75,6 @@ std::vector<Case> cases() {
   list.push_back({"default_100x60", ChannelConfig{}, small_model(), 100, 60, false});
   list.push_back({"lbp_644x484", lbp, small_model(), 644, 484, false});
   return list;
-}
-
-int round_cells(double pixels, int shrink) { return static_cast<int>(std::round(pixels / shrink)); }
-
-test::RgbImage textured_image(int width, int height) {
-  test::RgbImage img;
-  img.width = width;
-  img.height = height;
-  img.pixels.resize(static_cast<std::size_t>(width) * height * 3);
-  std::mt19937 rng(width * 31 + height);
-  for (std::size_t i = 0; i < img.pixels.size(); ++i)
-    img.pixels[i] = static_cast<std::uint8_t>((i / 3 % width * 2 + i / 3 / width * 3 + rng() % 40) % 256);
-  return img;
 }
 
 // The exact levels' images as chnsPyramid makes them: resampled whole from the converted

@@ -6,10 +6,8 @@
 // whole, whole-frame channels, post-smoothing), BIT FOR BIT, on every ISA this CPU runs.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -25,6 +23,7 @@ namespace {
 using test::RestoreIsa;
 
 using test::resample_whole;
+using test::round_cells;
 
 struct Case {
   std::string name;
@@ -52,21 +51,13 @@ std::vector<Case> cases() {
   return list;
 }
 
-int round_cells(double pixels, int shrink) { return static_cast<int>(std::round(pixels / shrink)); }
-
 TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation) {
   RestoreIsa restore;
   for (const Case& tc : cases()) {
     const ChannelConfig& cc = tc.channels;
     const PyramidConfig& pc = tc.pyramid;
     const ChannelKernels& spec = channel_kernels_for(Isa::Scalar);  // the reference's kernels
-    test::RgbImage img;
-    img.width = tc.width;
-    img.height = tc.height;
-    img.pixels.resize(static_cast<std::size_t>(tc.width) * tc.height * 3);
-    std::mt19937 rng(tc.width * 31 + tc.height);
-    for (std::size_t i = 0; i < img.pixels.size(); ++i)
-      img.pixels[i] = static_cast<std::uint8_t>((i / 3 % tc.width * 2 + i / 3 / tc.width * 3 + rng() % 40) % 256);
+    const test::RgbImage img = test::textured_image(tc.width, tc.height);
     std::vector<std::uint8_t> buf(Pyramid::arena_bytes(cc, pc, tc.width, tc.height));
     Arena arena(buf.data(), buf.size());
     Pyramid pyr;

@@ -4,18 +4,38 @@
 // conversion, and whole-plane resampling of a converted image (as chnsPyramid resamples
 // its exact levels' images). The callers pass the scalar kernels (the specification), so
 // the engine on any ISA is checked against the scalar results, not only against its own
-// kernels in another schedule.
+// kernels in another schedule. Also the inputs those tests share: a textured frame, and the
+// pyramid's rounding of pixels to cells.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <random>
 #include <vector>
 
 #include "engine/channels/channels.h"
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
 #include "tests/support/isa_under_test.h"
+#include "tests/support/test_data.h"
 
 namespace ubd::test {
+
+// A frame of gradients and noise (seeded by its size): every channel has structure at every scale.
+inline RgbImage textured_image(int width, int height) {
+  RgbImage img;
+  img.width = width;
+  img.height = height;
+  img.pixels.resize(static_cast<std::size_t>(width) * height * 3);
+  std::mt19937 rng(width * 31 + height);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    img.pixels[i] = static_cast<std::uint8_t>((i / 3 % width * 2 + i / 3 / width * 3 + rng() % 40) % 256);
+  return img;
+}
+
+// Pixels -> cells, rounded as the pyramid rounds its level sizes and padding.
+inline int round_cells(double pixels, int shrink) { return static_cast<int>(std::round(pixels / shrink)); }
 
 // The converted frame as whole planes: ChannelComputer::convert with the scalar kernels
 // (the active ISA is put back after it).

@@ -65,10 +65,11 @@ __attribute__((noinline)) bool fused_planes(const float* const* src, std::ptrdif
                                             const ResampleAxis& y, const float* ratio, float* resample_scratch) {
   ResamplePermutePlan plan;
   if (!plan_resample_permute(x, &plan)) return false;
+  const int src_len = x.src_len, mid_w = x.dst_len;  // by value, as the AVX-512 twin
   resample_smooth_vector::resample_smooth_planes<Lanes>(
       src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, kRowBatch,
-      [&](const float* in, int count, float* out) {
-        permute_rows(in, src_stride, x.src_len, count, plan, out, x.dst_len);
+      [&plan, src_stride, src_len, mid_w](const float* in, int count, float* out) {
+        permute_rows(in, src_stride, src_len, count, plan, out, mid_w);
       });
   return true;
 }

@@ -60,10 +60,11 @@ __attribute__((noinline)) bool fused_planes(const float* const* src, std::ptrdif
                                             const ResampleAxis& y, const float* ratio, float* resample_scratch) {
   ResamplePermutePlan plan;
   if (!plan_resample_permute(x, &plan)) return false;
+  const int mid_w = x.dst_len;  // by value: read through x, the pass was 4% slower (BM_LevelPass)
   resample_smooth_vector::resample_smooth_planes<Lanes>(
       src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, kRowBatch,
-      [&](const float* in, int count, float* out) {
-        permute_rows(in, src_stride, count, plan, out, x.dst_len);
+      [&plan, src_stride, mid_w](const float* in, int count, float* out) {
+        permute_rows(in, src_stride, count, plan, out, mid_w);
       });
   return true;
 }

@@ -32,6 +32,7 @@
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
 #include "tests/support/isa_under_test.h"
+#include "tests/support/resample_axis.h"
 #include "tests/support/test_data.h"
 #ifdef UBD_HAVE_AVX2
 #include "simd/avx2/channel_approx_control.h"
@@ -145,8 +146,11 @@ struct Layout {
   const char* name;
   PixelLayout layout;
 };
-const Layout kLayouts[] = {
-    {"rgb", {3, 0, 1, 2}}, {"bgr", {3, 2, 1, 0}}, {"rgba", {4, 0, 1, 2}}, {"bgra", {4, 2, 1, 0}}, {"grey", {1, 0, 0, 0}}};
+// Two bytes per pixel (grey and alpha, and two components spread over R, G, B) as well:
+// the AVX kernels load them through their own paths (pixel_bytes.h, PixelBytes16).
+const Layout kLayouts[] = {{"rgb", {3, 0, 1, 2}},  {"bgr", {3, 2, 1, 0}},        {"rgba", {4, 0, 1, 2}},
+                           {"bgra", {4, 2, 1, 0}}, {"grey", {1, 0, 0, 0}},       {"grey+alpha", {2, 0, 0, 0}},
+                           {"2 bytes", {2, 1, 0, 1}}};
 
 struct Bytes {
   int width = 0, height = 0, bpp = 3;
@@ -326,15 +330,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   return same_plane(r, g, what);
 }
 
-struct Axis {
-  std::vector<int> begin, index;
-  std::vector<float> weight;
-  ResampleAxis axis;
-  Axis(int src, int dst)
-      : begin(dst + 1), index(resample_axis_capacity(src, dst)), weight(resample_axis_capacity(src, dst)) {
-    build_resample_axis(src, dst, begin.data(), index.data(), weight.data(), &axis);
-  }
-};
+using test::Axis;
 
 ::testing::AssertionResult check_resample(Isa isa, const Plane& src, int dw, int dh, float ratio,
                                           const std::string& what) {
@@ -740,8 +736,9 @@ TEST(ChannelKernelsIsa, LbpEveryPattern) {
   std::set<float> codes;
   for (int k = 0; k < 256; ++k) codes.insert(r.at(3 * k + 1, 1));
   EXPECT_EQ(codes.size(), 10u);
-  for (const Variant& var : variants())
-    for (Isa isa : var.enter()) EXPECT_TRUE(check_lbp(isa, gray, tag(isa, "lbp", gray.width, gray.height, "every pattern")));
+  // LBP has no reciprocal approximations: the vector ISAs alone, without the [tables] variants.
+  for (Isa isa : vector_isas())
+    EXPECT_TRUE(check_lbp(isa, gray, tag(isa, "lbp", gray.width, gray.height, "every pattern")));
 }
 
 TEST(ChannelKernelsIsa, LbpOnRandomPlanes) {

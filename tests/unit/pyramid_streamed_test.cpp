@@ -2,14 +2,12 @@
 // from the frame (scale 1 of a frame whose sides are not multiples of shrink, the
 // upsampled octaves, every level when approx = 0): the channel computer asks for a strip of
 // rows at a time and the pyramid resamples just those rows. This test holds such levels to
-// the straightforward computation (the frame's planes resampled whole, whole-frame channels,
-// post-smoothing), BIT FOR BIT, on every ISA this CPU runs.
+// the straightforward computation with the scalar kernels (the frame's planes resampled
+// whole, whole-frame channels, post-smoothing), BIT FOR BIT, on every ISA this CPU runs.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -25,6 +23,7 @@ namespace {
 using test::RestoreIsa;
 
 using test::resample_whole;
+using test::round_cells;
 
 struct Case {
   std::string name;
@@ -52,20 +51,13 @@ std::vector<Case> cases() {
   return list;
 }
 
-int round_cells(double pixels, int shrink) { return static_cast<int>(std::round(pixels / shrink)); }
-
 TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation) {
   RestoreIsa restore;
   for (const Case& tc : cases()) {
     const ChannelConfig& cc = tc.channels;
     const PyramidConfig& pc = tc.pyramid;
-    test::RgbImage img;
-    img.width = tc.width;
-    img.height = tc.height;
-    img.pixels.resize(static_cast<std::size_t>(tc.width) * tc.height * 3);
-    std::mt19937 rng(tc.width * 31 + tc.height);
-    for (std::size_t i = 0; i < img.pixels.size(); ++i)
-      img.pixels[i] = static_cast<std::uint8_t>((i / 3 % tc.width * 2 + i / 3 / tc.width * 3 + rng() % 40) % 256);
+    const ChannelKernels& spec = channel_kernels_for(Isa::Scalar);  // the reference's kernels
+    const test::RgbImage img = test::textured_image(tc.width, tc.height);
     std::vector<std::uint8_t> buf(Pyramid::arena_bytes(cc, pc, tc.width, tc.height));
     Arena arena(buf.data(), buf.size());
     Pyramid pyr;
@@ -85,13 +77,13 @@ TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation
         const int rows = got.height - 2 * pad_h, cols = got.width - 2 * pad_w;
         const int w1 = cols * shrink, h1 = rows * shrink;
         const bool resampled = w1 != tc.width || h1 != tc.height;
-        const test::Converted image = resampled ? resample_whole(frame, w1, h1) : frame;
-        const std::vector<float> channels = test::whole_frame_channels(cc, image.view());
+        const test::Converted image = resampled ? resample_whole(spec, frame, w1, h1) : frame;
+        const std::vector<float> channels = test::whole_frame_channels(spec, cc, image.view());
         const std::size_t cells = static_cast<std::size_t>(rows) * cols;
         ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
         std::vector<float> smoothed(cells), scratch(conv_tri_scratch_floats(cols, rows));
         for (int ch = 0; ch < got.channels; ++ch) {
-          channel_kernels().conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
+          spec.conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
                                      cc.post_smooth_radius, scratch.data());
           int differ = 0;
           for (int y = 0; y < rows; ++y)

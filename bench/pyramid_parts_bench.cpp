@@ -80,6 +80,16 @@ const Setup& setup() {
   return s;
 }
 
+// Forces the ISA and returns the shared setup, or null (the benchmark skipped with an error)
+// when the benchmark pyramid could not be made.
+const Setup* prepare(benchmark::State& state, Isa isa) {
+  force_isa(isa);
+  const Setup& s = setup();
+  if (s.ok) return &s;
+  state.SkipWithError("the pyramid of the benchmark frame could not be made");
+  return nullptr;
+}
+
 // Every plane of `from` resampled to `to`'s size with `k`.
 void resample_image(const ChannelKernels& k, const LuvImage& from, LuvImage* to, std::vector<int>* axes,
                     std::vector<float>* weights, std::vector<float>* scratch) {
@@ -101,12 +111,9 @@ void resample_image(const ChannelKernels& k, const LuvImage& from, LuvImage* to,
 }
 
 void run_convert(benchmark::State& state, Isa isa) {
-  force_isa(isa);
-  const Setup& s = setup();
-  if (!s.ok) {
-    state.SkipWithError("the pyramid of the benchmark frame could not be made");
-    return;
-  }
+  const Setup* setup_or_null = prepare(state, isa);
+  if (setup_or_null == nullptr) return;
+  const Setup& s = *setup_or_null;
   LuvImage out;
   out.resize(kFrameW, kFrameH);
   float* colour[3] = {out.plane(0), out.plane(1), out.plane(2)};
@@ -130,12 +137,9 @@ void resample_octaves(const ChannelKernels& k, const Setup& s, std::vector<LuvIm
 }
 
 void run_octave_images(benchmark::State& state, Isa isa) {
-  force_isa(isa);
-  const Setup& s = setup();
-  if (!s.ok) {
-    state.SkipWithError("the pyramid of the benchmark frame could not be made");
-    return;
-  }
+  const Setup* setup_or_null = prepare(state, isa);
+  if (setup_or_null == nullptr) return;
+  const Setup& s = *setup_or_null;
   std::vector<LuvImage> octaves = make_octaves(s);
   std::vector<int> axes;
   std::vector<float> weights, scratch;
@@ -147,12 +151,9 @@ void run_octave_images(benchmark::State& state, Isa isa) {
 }
 
 void run_exact_channels(benchmark::State& state, Isa isa) {
-  force_isa(isa);
-  const Setup& s = setup();
-  if (!s.ok) {
-    state.SkipWithError("the pyramid of the benchmark frame could not be made");
-    return;
-  }
+  const Setup* setup_or_null = prepare(state, isa);
+  if (setup_or_null == nullptr) return;
+  const Setup& s = *setup_or_null;
   std::vector<LuvImage> octaves = make_octaves(s);
   {
     std::vector<int> axes;
@@ -188,12 +189,9 @@ void run_exact_channels(benchmark::State& state, Isa isa) {
 }
 
 void run_whole(benchmark::State& state, Isa isa) {
-  force_isa(isa);
-  const Setup& s = setup();
-  if (!s.ok) {
-    state.SkipWithError("the pyramid of the benchmark frame could not be made");
-    return;
-  }
+  const Setup* setup_or_null = prepare(state, isa);
+  if (setup_or_null == nullptr) return;
+  const Setup& s = *setup_or_null;
   std::vector<std::uint8_t> buf(Pyramid::arena_bytes(s.channels, s.pyramid, kFrameW, kFrameH));
   Arena arena(buf.data(), buf.size());
   Pyramid pyr;

@@ -5,32 +5,16 @@
 #include <immintrin.h>
 
 #include "simd/avx2/channel_kernels_avx2.h"
+#include "simd/avx2/filter_lanes.h"
 #include "simd/conv_tri_vector.h"
 
 namespace ubd::avx2 {
 namespace {
 
-struct Lanes {
-  using V = __m256;
-  // two instructions (vperm2f128 + vpalignr): the row pass of radius >= 2 measured 8%
+struct Lanes : FilterLanes {
+  // Lane shifts take two instructions (vperm2f128 + vpalignr): the row pass of radius >= 2 measured 8%
   // slower with them than with unaligned loads
   static constexpr bool kCheapShifts = false;
-  static constexpr int kLanes = 8;
-  static V load(const float* p) { return _mm256_loadu_ps(p); }
-  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm256_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
-  static V splat(float f) { return _mm256_set1_ps(f); }
-  // a + 2b in one fused multiply-add: 2b is exact (a power-of-two scaling), so rounding
-  // a + 2b once is what the separate multiply and add give (unless 2b overflows, |b| >= 2^127).
-  static V add_twice(V a, V b) { return _mm256_fmadd_ps(_mm256_set1_ps(2.0f), b, a); }
-  template <int K>
-  static V shift(V a, V b) {  // lanes K .. K + 7 of a:b, 0 < K < 8
-    const __m256i mid = _mm256_castps_si256(_mm256_permute2f128_ps(a, b, 0x21));  // lanes 4 .. 11
-    if constexpr (K == 4) return _mm256_castsi256_ps(mid);
-    if constexpr (K < 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(mid, _mm256_castps_si256(a), 4 * K));
-    if constexpr (K > 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(b), mid, 4 * (K - 4)));
-  }
 };
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "simd/avx2/channel_kernels_avx2.h"
+#include "simd/avx2/filter_lanes.h"
 #include "simd/avx2/first_lanes.h"
 #include "simd/avx2/resample_permute_rows.h"
 #include "simd/avx2/resample_plan.h"
@@ -26,26 +27,9 @@
 namespace ubd::avx2 {
 namespace {
 
-// The lane policy of simd/resample_smooth_vector.h (the arithmetic as simd/avx2/resample.cpp
-// and simd/avx2/conv_tri.cpp bind it).
-struct Lanes {
-  using V = __m256;
-  static constexpr int kLanes = 8;
-  static V load(const float* p) { return _mm256_loadu_ps(p); }
-  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm256_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
-  static V splat(float f) { return _mm256_set1_ps(f); }
-  // a + 2b in one fused multiply-add: 2b is exact, so rounding once is what the separate
-  // operations give (unless 2b overflows), as in simd/avx2/conv_tri.cpp.
-  static V add_twice(V a, V b) { return _mm256_fmadd_ps(_mm256_set1_ps(2.0f), b, a); }
-  template <int K>
-  static V shift(V a, V b) {  // lanes K .. K + 7 of a:b, 0 < K < 8
-    const __m256i mid = _mm256_castps_si256(_mm256_permute2f128_ps(a, b, 0x21));  // lanes 4 .. 11
-    if constexpr (K == 4) return _mm256_castsi256_ps(mid);
-    if constexpr (K < 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(mid, _mm256_castps_si256(a), 4 * K));
-    if constexpr (K > 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(b), mid, 4 * (K - 4)));
-  }
+// The lane policy of simd/resample_smooth_vector.h: the filters' shared arithmetic
+// (filter_lanes.h), plus the permutes and masked tails of the fused pass.
+struct Lanes : FilterLanes {
   using Index = __m256i;
   static Index indices(const std::int32_t* lanes) {
     return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));

@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "simd/avx512/channel_kernels_avx512.h"
+#include "simd/avx512/filter_lanes.h"
 #include "simd/avx512/first_lanes.h"
 #include "simd/avx512/intrinsics.h"
 #include "simd/avx512/resample_permute_rows.h"
@@ -26,23 +27,9 @@
 namespace ubd::avx512 {
 namespace {
 
-// The lane policy of simd/resample_smooth_vector.h (the arithmetic as simd/avx512/resample.cpp
-// and simd/avx512/conv_tri.cpp bind it).
-struct Lanes {
-  using V = __m512;
-  static constexpr int kLanes = 16;
-  static V load(const float* p) { return _mm512_loadu_ps(p); }
-  static void store(float* p, V v) { _mm512_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm512_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
-  static V splat(float f) { return _mm512_set1_ps(f); }
-  // a + 2b in one fused multiply-add: 2b is exact, so rounding once is what the separate
-  // operations give (unless 2b overflows), as in simd/avx512/conv_tri.cpp.
-  static V add_twice(V a, V b) { return _mm512_fmadd_ps(_mm512_set1_ps(2.0f), b, a); }
-  template <int K>
-  static V shift(V a, V b) {  // lanes K .. K + 15 of a:b, 0 < K < 16
-    return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(b), _mm512_castps_si512(a), K));
-  }
+// The lane policy of simd/resample_smooth_vector.h: the filters' shared arithmetic
+// (filter_lanes.h), plus the permutes and masked tails of the fused pass.
+struct Lanes : FilterLanes {
   using Index = __m512i;
   static Index indices(const std::int32_t* lanes) { return _mm512_loadu_si512(lanes); }
   static V permute(V v, Index i) { return _mm512_permutexvar_ps(i, v); }

@@ -115,16 +115,10 @@ void expect_exact_levels_equal_whole_image_computation(const Case& tc, const tes
     const std::vector<float> channels = test::whole_frame_channels(spec, cc, image.view());
     const std::size_t cells = static_cast<std::size_t>(rows) * cols;
     ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
-    std::vector<float> smoothed(cells), scratch(conv_tri_scratch_floats(cols, rows));
     for (int ch = 0; ch < got.channels; ++ch) {
-      spec.conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows,
-                                 cc.post_smooth_radius, scratch.data());
-      int differ = 0;
-      for (int y = 0; y < rows; ++y)
-        for (int x = 0; x < cols; ++x) {
-          const float a = got.at(ch, pad_h + y, pad_w + x), b = smoothed[static_cast<std::size_t>(y) * cols + x];
-          differ += std::memcmp(&a, &b, sizeof(float)) != 0;
-        }
+      const int differ =
+          test::differing_after_post_smoothing(spec, channels, ch, cols, rows, cc.post_smooth_radius, got,
+                                               pad_h, pad_w);
       EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale "
                            << scales[i].scale << ") channel " << ch;
     }

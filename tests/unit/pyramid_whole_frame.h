@@ -11,9 +11,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <vector>
 
+#include "engine/channels/channel_planes.h"
 #include "engine/channels/channels.h"
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
@@ -152,6 +154,23 @@ inline Converted resample_whole(const ChannelKernels& k, const test::Converted& 
   for (int i = 0; i < 3; ++i) one(from.colour[i], &out.colour[i]);
   one(from.gray, &out.gray);
   return out;
+}
+
+// Elements of channel `ch` of a pyramid level whose interior differs (bitwise) from
+// `channels` (whole-frame channels, cols x rows cells each) post-smoothed with k.conv_tri.
+inline int differing_after_post_smoothing(const ChannelKernels& k, const std::vector<float>& channels, int ch,
+                                          int cols, int rows, int radius, const ConstChannelPlanes& level,
+                                          int pad_h, int pad_w) {
+  const std::size_t cells = static_cast<std::size_t>(rows) * cols;
+  std::vector<float> smoothed(cells), scratch(conv_tri_scratch_floats(cols, rows));
+  k.conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows, radius, scratch.data());
+  int differ = 0;
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < cols; ++x) {
+      const float a = level.at(ch, pad_h + y, pad_w + x), b = smoothed[static_cast<std::size_t>(y) * cols + x];
+      differ += std::memcmp(&a, &b, sizeof(float)) != 0;
+    }
+  return differ;
 }
 
 }  // namespace ubd::test

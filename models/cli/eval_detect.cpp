@@ -1,23 +1,26 @@
 // `ubd eval-detect`: MR-FPPI evaluation of ubd blobs, OpenCV peers and precomputed detection
 // lists on a PASCAL-annotated image set, against upper-body squares (DESIGN.md section 6).
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "engine/cli/command.h"
-#include "models/common/progress.h"
 #include "models/eval/annotation.h"
 #include "models/eval/box_mapping.h"
 #include "models/eval/detection_csv.h"
 #include "models/eval/evaluation.h"
+#include "models/eval/ignore_regions.h"
 #include "models/eval/peer_detectors.h"
+#include "models/eval/peer_runner.h"
+#include "models/eval/robot_view.h"
 #include "models/eval/ubd_blob_source.h"
-#include "platform/clock.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -26,18 +29,28 @@ using namespace ubd::eval;
 constexpr const char* kUsage =
     "usage: ubd eval-detect --data DIR [options]\n"
     "  --data DIR              PASCAL v1.00 set: DIR/Annotation/*.txt (+ list.txt), images in DIR/PNGImages\n"
+    "  --views LIST            comma list of full,robot (default both): robot = each image cut at row\n"
+    "                          ceil(max over its people of top + 0.5 h); every detector runs on the cut image\n"
+    "  --ignore CSV            ignore regions image,x,y,w,h,kind (default DIR/ignore_upper_bodies.csv if\n"
+    "                          present); LAMR is reported with and without them\n"
     "  --model NAME=BLOB[@full|@upper]  a detector blob run by the engine; ubd's own blobs give\n"
     "                          upper-body squares already, @full marks a pedestrian model (AcfInria)\n"
-    "  --detections NAME=CSV[@full|@upper]  precomputed image,x,y,w,h,score lists; @full/@upper:\n"
-    "                          pedestrian/upper-body boxes, mapped by a mapping fitted on DIR\n"
+    "  --detections NAME=CSV[@full|@upper]  precomputed image,x,y,w,h,score lists on the full images;\n"
+    "                          @full/@upper: pedestrian/upper-body boxes, mapped by a mapping fitted on DIR\n"
+    "  --robot-detections NAME=CSV[@full|@upper]  the same, computed on the robot-view (cut) images\n"
     "  --peers LIST            comma list of haar,hog,dpm (or all)\n"
     "  --haar XML --dpm-model XML   peer models (defaults: opencv-data cascade, shared/data/peers)\n"
-    "  --cache DIR             keep peer detections (CSV) and timings here and reuse them\n"
-    "  --plot PNG --table MD   outputs (the table is printed in any case)\n"
-    "  --title TEXT            plot title\n";
+    "  --cache DIR             keep peer detections (CSV) and timings here per view and reuse them\n"
+    "  --plot PNG              MR-FPPI plots, one per view: PNG with _full / _robot before the extension\n"
+    "  --table MD              the tables (printed in any case)\n"
+    "  --matches CSV           per detector, view and annotated person: the matched detection (or none)\n"
+    "  --title TEXT            plot title (the view is appended)\n";
+
+enum class Mapping { kNone, kFull, kUpper };
 
 struct NamedPath {
-  std::string name, path, kind;
+  std::string name, path;
+  Mapping mapping = Mapping::kNone;
 };
 
 bool split_named(const std::string& arg, NamedPath* out) {
@@ -47,22 +60,20 @@ bool split_named(const std::string& arg, NamedPath* out) {
   out->path = arg.substr(eq + 1);
   const std::size_t at = out->path.rfind('@');
   if (at != std::string::npos) {
-    out->kind = out->path.substr(at + 1);
+    const std::string kind = out->path.substr(at + 1);
+    if (kind != "full" && kind != "upper") return false;
+    out->mapping = kind == "full" ? Mapping::kFull : Mapping::kUpper;
     out->path = out->path.substr(0, at);
   }
   return true;
 }
 
-std::string slug(const std::string& s) {
-  std::string o;
-  for (char c : s) o += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
-  return o;
-}
-
 std::string base_name(const std::string& p) { return fs::path(p).filename().string(); }
 
-std::vector<std::vector<ubd::Detection>> by_image(const DetectionsByImage& d, const std::vector<AnnotatedImage>& set) {
-  std::vector<std::vector<ubd::Detection>> out(set.size());
+using PerImage = std::vector<std::vector<ubd::Detection>>;
+
+PerImage by_image(const DetectionsByImage& d, const std::vector<AnnotatedImage>& set) {
+  PerImage out(set.size());
   for (std::size_t i = 0; i < set.size(); ++i) {
     auto it = d.find(base_name(set[i].image_path));
     if (it != d.end()) out[i] = it->second;
@@ -70,55 +81,85 @@ std::vector<std::vector<ubd::Detection>> by_image(const DetectionsByImage& d, co
   return out;
 }
 
-// Runs a peer over the set (or reads its cached detections); returns false on error.
-bool run_peer(PeerDetector& peer, const std::vector<AnnotatedImage>& set, const std::string& cache,
-              DetectionsByImage* dets, double* ms_per_image, std::string* error) {
-  const std::string csv = cache.empty() ? "" : cache + "/" + slug(peer.name()) + ".csv";
-  const std::string ms_file = cache.empty() ? "" : cache + "/" + slug(peer.name()) + ".ms";
-  if (!csv.empty() && fs::exists(csv) && fs::exists(ms_file)) {
-    std::ifstream(ms_file) >> *ms_per_image;
-    std::fprintf(stderr, "%s: cached detections %s\n", peer.name().c_str(), csv.c_str());
-    return read_detection_csv(csv, dets, error);
+// One row of the tables: a detector that can produce per-image detections in some views.
+struct Entry {
+  std::string name;
+  Mapping mapping = Mapping::kNone;
+  std::vector<View> available;  // views it can produce
+  std::function<bool(View, PerImage*, double* ms, std::string* error)> run;
+  bool can(View v) const { return std::find(available.begin(), available.end(), v) != available.end(); }
+};
+
+// Per-image ignore regions of a view; the robot view's are clipped at the cut.
+std::vector<std::vector<ubd::Box>> ignore_for_view(const IgnoreRegionsByImage& regions,
+                                                   const std::vector<AnnotatedImage>& set, View view) {
+  std::vector<std::vector<ubd::Box>> out(set.size());
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    auto it = regions.find(base_name(set[i].image_path));
+    if (it == regions.end()) continue;
+    const int cut = robot_cut_row(set[i].persons);
+    out[i] = view == View::kRobot && cut > 0 ? clip_to_rows(it->second, cut) : it->second;
   }
-  ubd::Progress progress(peer.name(), set.size());
-  double total_ms = 0;
-  for (const auto& img : set) {
-    cv::Mat bgr = cv::imread(img.image_path, cv::IMREAD_COLOR);
-    if (bgr.empty()) {
-      *error = "cannot read image " + img.image_path;
+  return out;
+}
+
+// Scores one entry in every requested view it can produce. The box mapping of a peer is a
+// property of the detector, not of the view: it is fitted on the full view (run for that even
+// when only the robot view is asked for) and applied unchanged to the robot view, so the
+// robot view measures what the cut does to the detector, not a refit to cut people.
+bool score_entry(const Entry& e, const std::vector<View>& views, const std::vector<std::vector<ubd::Box>>& truth,
+                 const std::vector<std::vector<std::vector<ubd::Box>>>& ignore_by_view,
+                 std::vector<DetectorScore>* scores, std::string* error) {
+  BoxMapping mapping = identity_mapping();
+  std::string mapping_text;
+  PerImage full_raw;
+  double full_ms = 0;
+  bool have_full = false;
+  if (e.mapping != Mapping::kNone) {
+    const View fit_view = e.can(View::kFull) ? View::kFull : View::kRobot;
+    if (!e.run(fit_view, &full_raw, &full_ms, error)) return false;
+    have_full = fit_view == View::kFull;
+    int votes = 0;
+    mapping = fit_box_mapping(full_raw, truth, e.mapping == Mapping::kFull ? full_body_mapping() : identity_mapping(),
+                              &votes);
+    mapping_text = mapping.describe() + " (fitted on the " + view_name(fit_view) + " view, " +
+                   std::to_string(votes) + " votes)";
+  }
+  for (std::size_t vi = 0; vi < views.size(); ++vi) {
+    const View v = views[vi];
+    if (!e.can(v)) continue;
+    PerImage raw;
+    double ms = 0;
+    if (have_full && v == View::kFull) {
+      raw = full_raw, ms = full_ms;
+    } else if (!e.run(v, &raw, &ms, error)) {
       return false;
     }
-    const double t0 = ubd::monotonic_ms();
-    (*dets)[base_name(img.image_path)] = peer.detect(bgr);
-    total_ms += ubd::monotonic_ms() - t0;
-    progress.tick();
-  }
-  progress.done();
-  *ms_per_image = total_ms / static_cast<double>(set.size());
-  if (!csv.empty()) {
-    fs::create_directories(cache);
-    if (!write_detection_csv(csv, *dets, error)) return false;
-    std::ofstream(ms_file) << *ms_per_image << "\n";
+    if (e.mapping != Mapping::kNone)
+      for (auto& d : raw) d = apply_mapping(mapping, d);
+    DetectorScore s = score_detector(e.name, raw, truth, ignore_by_view[vi]);
+    s.view = v;
+    s.mapping = mapping_text;
+    s.ms_per_image = ms;
+    scores->push_back(std::move(s));
   }
   return true;
 }
 
-// Scores boxes that need mapping to the upper-body square, fitting the mapping on the set.
-DetectorScore score_mapped(const std::string& name, const std::vector<std::vector<ubd::Detection>>& raw,
-                           bool full_body, const std::vector<std::vector<ubd::Box>>& truth) {
-  int votes = 0;
-  const BoxMapping m = fit_box_mapping(raw, truth, full_body ? full_body_mapping() : identity_mapping(), &votes);
-  std::vector<std::vector<ubd::Detection>> mapped(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) mapped[i] = apply_mapping(m, raw[i]);
-  DetectorScore s = score_detector(name, mapped, truth);
-  s.mapping = m.describe() + " (fitted, " + std::to_string(votes) + " votes)";
-  return s;
+std::string plot_path_for(const std::string& png, View v) {
+  const fs::path p(png);
+  return (p.parent_path() / (p.stem().string() + "_" + view_name(v) + p.extension().string())).string();
+}
+
+std::string view_title(const std::string& title, View v) {
+  return title + (v == View::kFull ? ", full view" : ", robot view (cut below the lowest waist)");
 }
 
 int run_eval_detect(int argc, char** argv) {
-  std::string data, plot_path, table_path, cache, title = "Upper bodies, Penn-Fudan dev";
+  std::string data, plot_path, table_path, matches_path, cache, ignore_path, title = "Upper bodies, Penn-Fudan dev";
+  std::string views_list = "full,robot";
   std::string haar_xml = kDefaultHaarUpperBody, dpm_xml = "/work/shared/data/peers/inriaperson.xml";
-  std::vector<NamedPath> models, lists;
+  std::vector<NamedPath> models, lists, robot_lists;
   std::vector<std::string> peers;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -135,12 +176,12 @@ int run_eval_detect(int argc, char** argv) {
       return 0;
     } else if (a == "--data") {
       data = value("--data");
-    } else if (a == "--model" || a == "--detections") {
+    } else if (a == "--model" || a == "--detections" || a == "--robot-detections") {
       if (!split_named(value(a.c_str()), &np)) {
-        std::fprintf(stderr, "eval-detect: %s expects NAME=PATH\n", a.c_str());
+        std::fprintf(stderr, "eval-detect: %s expects NAME=PATH[@full|@upper]\n", a.c_str());
         return 2;
       }
-      (a == "--model" ? models : lists).push_back(np);
+      (a == "--model" ? models : a == "--detections" ? lists : robot_lists).push_back(np);
     } else if (a == "--peers") {
       std::string list = value("--peers");
       if (list == "all") list = "haar,hog,dpm";
@@ -149,6 +190,10 @@ int run_eval_detect(int argc, char** argv) {
         if (e == std::string::npos) e = list.size();
         if (e > s) peers.push_back(list.substr(s, e - s));
       }
+    } else if (a == "--views") {
+      views_list = value("--views");
+    } else if (a == "--ignore") {
+      ignore_path = value("--ignore");
     } else if (a == "--haar") {
       haar_xml = value("--haar");
     } else if (a == "--dpm-model") {
@@ -159,6 +204,8 @@ int run_eval_detect(int argc, char** argv) {
       plot_path = value("--plot");
     } else if (a == "--table") {
       table_path = value("--table");
+    } else if (a == "--matches") {
+      matches_path = value("--matches");
     } else if (a == "--title") {
       title = value("--title");
     } else {
@@ -170,8 +217,13 @@ int run_eval_detect(int argc, char** argv) {
     std::fprintf(stderr, "%s", kUsage);
     return 2;
   }
-  std::vector<AnnotatedImage> set;
   std::string error;
+  std::vector<View> views;
+  if (!parse_views(views_list, &views, &error)) {
+    std::fprintf(stderr, "eval-detect: --views: %s\n", error.c_str());
+    return 2;
+  }
+  std::vector<AnnotatedImage> set;
   if (!read_pascal_dataset(data, &set, &error)) {
     std::fprintf(stderr, "eval-detect: %s\n", error.c_str());
     return 1;
@@ -181,30 +233,51 @@ int run_eval_detect(int argc, char** argv) {
   for (const auto& t : truth) gt += static_cast<int>(t.size());
   std::fprintf(stderr, "%zu images, %d annotated people\n", set.size(), gt);
 
-  std::vector<DetectorScore> scores;
-  for (const auto& m : models) {
-    std::vector<std::vector<ubd::Detection>> per_image;
-    double ms = 0;
-    if (!run_blob_over_set(m.path, set, &per_image, &ms, &error)) {
-      std::fprintf(stderr, "eval-detect: %s: %s\n", m.name.c_str(), error.c_str());
-      return 1;
-    }
-    DetectorScore s = m.kind == "full" || m.kind == "upper" ? score_mapped(m.name, per_image, m.kind == "full", truth)
-                                                           : score_detector(m.name, per_image, truth);
-    s.ms_per_image = ms;
-    scores.push_back(s);
-  }
-  for (const auto& l : lists) {
-    DetectionsByImage d;
-    if (!read_detection_csv(l.path, &d, &error)) {
+  if (ignore_path.empty() && fs::exists(fs::path(data) / "ignore_upper_bodies.csv"))
+    ignore_path = (fs::path(data) / "ignore_upper_bodies.csv").string();
+  IgnoreRegionsByImage regions;
+  if (!ignore_path.empty()) {
+    if (!read_ignore_regions(ignore_path, &regions, &error)) {
       std::fprintf(stderr, "eval-detect: %s\n", error.c_str());
       return 1;
     }
-    if (l.kind == "full" || l.kind == "upper")
-      scores.push_back(score_mapped(l.name, by_image(d, set), l.kind == "full", truth));
-    else
-      scores.push_back(score_detector(l.name, by_image(d, set), truth));
+    std::size_t n = 0;
+    for (const auto& [image, r] : regions) n += r.size();
+    std::fprintf(stderr, "%zu ignore regions in %zu images (%s)\n", n, regions.size(), ignore_path.c_str());
   }
+  std::vector<std::vector<std::vector<ubd::Box>>> ignore_by_view;
+  for (View v : views) ignore_by_view.push_back(ignore_for_view(regions, set, v));
+
+  std::vector<Entry> entries;
+  for (const auto& m : models) {
+    const std::string path = m.path;
+    entries.push_back(Entry{m.name, m.mapping, {View::kFull, View::kRobot},
+                            [&set, path](View v, PerImage* d, double* ms, std::string* err) {
+                              return run_blob_over_set(path, set, v, d, ms, err);
+                            }});
+  }
+  // Precomputed lists: one entry per name, in the views a list was given for.
+  std::vector<std::pair<std::string, std::map<View, NamedPath>>> list_sets;
+  for (int robot = 0; robot < 2; ++robot)
+    for (const auto& l : robot ? robot_lists : lists) {
+      auto it = std::find_if(list_sets.begin(), list_sets.end(), [&](const auto& p) { return p.first == l.name; });
+      if (it == list_sets.end()) it = list_sets.insert(list_sets.end(), {l.name, {}});
+      it->second[robot ? View::kRobot : View::kFull] = l;
+    }
+  for (const auto& [name, by_view] : list_sets) {
+    Entry e{name, by_view.begin()->second.mapping, {}, nullptr};
+    for (const auto& [v, l] : by_view) e.available.push_back(v);
+    const auto files = by_view;
+    e.run = [&set, files](View v, PerImage* d, double* ms, std::string* err) {
+      DetectionsByImage read;
+      if (!read_detection_csv(files.at(v).path, &read, err)) return false;
+      *d = by_image(read, set);
+      *ms = 0;
+      return true;
+    };
+    entries.push_back(std::move(e));
+  }
+  std::vector<std::unique_ptr<PeerDetector>> peer_objects;
   for (const auto& p : peers) {
     std::unique_ptr<PeerDetector> peer;
     if (p == "haar") peer = make_haar_upper_body(haar_xml, &error);
@@ -215,22 +288,38 @@ int run_eval_detect(int argc, char** argv) {
       std::fprintf(stderr, "eval-detect: %s\n", error.c_str());
       return 1;
     }
-    DetectionsByImage d;
-    double ms = 0;
-    if (!run_peer(*peer, set, cache, &d, &ms, &error)) {
+    PeerDetector* raw = peer.get();
+    entries.push_back(Entry{raw->name(), raw->full_body() ? Mapping::kFull : Mapping::kUpper,
+                            {View::kFull, View::kRobot},
+                            [&set, &data, &cache, raw](View v, PerImage* d, double* ms, std::string* err) {
+                              DetectionsByImage found;
+                              if (!run_peer_over_set(*raw, set, data, v, cache, &found, ms, err)) return false;
+                              *d = by_image(found, set);
+                              return true;
+                            }});
+    peer_objects.push_back(std::move(peer));
+  }
+
+  std::vector<DetectorScore> scores;
+  for (const auto& e : entries) {
+    if (!score_entry(e, views, truth, ignore_by_view, &scores, &error)) {
+      std::fprintf(stderr, "eval-detect: %s: %s\n", e.name.c_str(), error.c_str());
+      return 1;
+    }
+  }
+  std::string table = "LAMR with ignore regions (targets) and without:\n\n" + summary_table_markdown(scores, views);
+  for (View v : views) table += std::string("\n") + view_name(v) + " view:\n\n" + view_table_markdown(scores, v);
+  std::printf("%s", table.c_str());
+  if (!table_path.empty()) std::ofstream(table_path) << table;
+  for (View v : views) {
+    if (plot_path.empty()) break;
+    std::vector<DetectorScore> in_view;
+    for (const auto& s : scores)
+      if (s.view == v) in_view.push_back(s);
+    if (!write_mr_fppi_plot(in_view, view_title(title, v), plot_path_for(plot_path, v), &error)) {
       std::fprintf(stderr, "eval-detect: %s\n", error.c_str());
       return 1;
     }
-    DetectorScore s = score_mapped(peer->name(), by_image(d, set), peer->full_body(), truth);
-    s.ms_per_image = ms;
-    scores.push_back(s);
-  }
-  const std::string table = score_table_markdown(scores);
-  std::printf("%s", table.c_str());
-  if (!table_path.empty()) std::ofstream(table_path) << table;
-  if (!plot_path.empty() && !write_mr_fppi_plot(scores, title, plot_path, &error)) {
-    std::fprintf(stderr, "eval-detect: %s\n", error.c_str());
-    return 1;
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "models/common/plot.h"
+#include "models/eval/ignore_regions.h"
 #include "models/eval/matching.h"
 
 namespace ubd::eval {
@@ -20,23 +21,47 @@ std::vector<std::vector<Box>> upper_body_truth(const std::vector<AnnotatedImage>
 }
 
 DetectorScore score_detector(const std::string& name, const std::vector<std::vector<Detection>>& per_image,
-                             const std::vector<std::vector<Box>>& truth) {
+                             const std::vector<std::vector<Box>>& truth,
+                             const std::vector<std::vector<Box>>& ignore) {
+  DetectorScore s;
+  s.name = name;
   std::vector<MatchedDetection> pooled;
   int gt = 0;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     gt += static_cast<int>(truth[i].size());
-    if (i < per_image.size()) {
-      auto m = match_detections(per_image[i], truth[i]);
-      pooled.insert(pooled.end(), m.begin(), m.end());
+    const std::vector<Detection> none;
+    const auto& dets = i < per_image.size() ? per_image[i] : none;
+    std::vector<MatchedDetection> m = match_detections(dets, truth[i]);
+    if (i < ignore.size()) mark_ignored(dets, ignore[i], &m);
+    std::vector<PersonMatch> persons(truth[i].size());
+    for (std::size_t g = 0; g < truth[i].size(); ++g) {
+      persons[g].image = static_cast<int>(i);
+      persons[g].person = static_cast<int>(g);
+      persons[g].truth = truth[i][g];
     }
+    for (const auto& d : m) {
+      s.ignored += d.ignored ? 1 : 0;
+      if (d.truth < 0) continue;
+      PersonMatch& p = persons[static_cast<std::size_t>(d.truth)];
+      p.found = true;
+      p.box = dets[static_cast<std::size_t>(d.detection)].box;
+      p.score = d.score;
+      p.iou = intersection_over_union(p.box, p.truth);
+    }
+    s.persons.insert(s.persons.end(), persons.begin(), persons.end());
+    pooled.insert(pooled.end(), m.begin(), m.end());
   }
-  DetectorScore s;
-  s.name = name;
   s.detections = static_cast<int>(pooled.size());
-  s.curve = miss_rate_curve(std::move(pooled), gt, static_cast<int>(truth.size()));
+  const int images = static_cast<int>(truth.size());
+  s.curve = miss_rate_curve(pooled, gt, images);
   s.lamr = log_average_miss_rate(s.curve);
   s.mr_at_0_1 = miss_rate_at(s.curve, 0.1);
   s.mr_at_1 = miss_rate_at(s.curve, 1.0);
+  s.score_at_1_fppi = score_at(s.curve, 1.0);
+  for (auto& d : pooled) d.ignored = false;
+  s.curve_no_ignore = miss_rate_curve(std::move(pooled), gt, images);
+  s.lamr_no_ignore = log_average_miss_rate(s.curve_no_ignore);
+  s.mr_at_1_no_ignore = miss_rate_at(s.curve_no_ignore, 1.0);
   return s;
 }
 
@@ -44,7 +69,7 @@ bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::str
                         const std::string& png_path, std::string* error) {
   plot::LineChart chart;
   chart.title = title;
-  chart.x_label = "false positives per image";
+  chart.x_label = "false positives per image (detections in ignore regions dropped)";
   chart.y_label = "miss rate";
   chart.log_x = chart.log_y = true;
   chart.x_min = kPlotFppiMin;
@@ -83,15 +108,48 @@ bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::str
   return plot::write_line_chart(chart, png_path, error);
 }
 
-std::string score_table_markdown(const std::vector<DetectorScore>& scores) {
-  std::string t = "| detector | LAMR | MR@0.1 FPPI | MR@1 FPPI | ms/image | box mapping |\n|---|---|---|---|---|---|\n";
+namespace {
+std::string percent(double v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%.1f%%", 100 * v);
+  return b;
+}
+}  // namespace
+
+std::string summary_table_markdown(const std::vector<DetectorScore>& scores, const std::vector<View>& views) {
+  std::vector<std::string> names;
+  for (const auto& s : scores)
+    if (std::find(names.begin(), names.end(), s.name) == names.end()) names.push_back(s.name);
+  std::string t = "| detector |";
+  std::string rule = "|---|";
+  for (View v : views) {
+    t += std::string(" ") + view_name(v) + " view LAMR | " + view_name(v) + " (no ignore) |";
+    rule += "---|---|";
+  }
+  t += "\n" + rule + "\n";
+  for (const auto& n : names) {
+    t += "| " + n + " |";
+    for (View v : views) {
+      const auto it = std::find_if(scores.begin(), scores.end(),
+                                   [&](const DetectorScore& s) { return s.name == n && s.view == v; });
+      t += it == scores.end() ? " - | - |" : " " + percent(it->lamr) + " | " + percent(it->lamr_no_ignore) + " |";
+    }
+    t += "\n";
+  }
+  return t;
+}
+
+std::string view_table_markdown(const std::vector<DetectorScore>& scores, View view) {
+  std::string t =
+      "| detector | LAMR | LAMR no ignore | MR@0.1 FPPI | MR@1 FPPI | MR@1 no ignore | ignored dets | ms/image | "
+      "box mapping |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : scores) {
-    char row[400];
+    if (s.view != view) continue;
     char ms[32] = "-";
     if (s.ms_per_image > 0) std::snprintf(ms, sizeof ms, "%.1f", s.ms_per_image);
-    std::snprintf(row, sizeof row, "| %s | %.1f%% | %.1f%% | %.1f%% | %s | %s |\n", s.name.c_str(), 100 * s.lamr,
-                  100 * s.mr_at_0_1, 100 * s.mr_at_1, ms, s.mapping.empty() ? "none" : s.mapping.c_str());
-    t += row;
+    t += "| " + s.name + " | " + percent(s.lamr) + " | " + percent(s.lamr_no_ignore) + " | " + percent(s.mr_at_0_1) +
+         " | " + percent(s.mr_at_1) + " | " + percent(s.mr_at_1_no_ignore) + " | " + std::to_string(s.ignored) +
+         " | " + ms + " | " + (s.mapping.empty() ? "none" : s.mapping) + " |\n";
   }
   return t;
 }

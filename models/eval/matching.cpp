@@ -35,7 +35,7 @@ std::vector<MatchedDetection> match_detections(const std::vector<Detection>& det
       }
     }
     if (best_gt >= 0) taken[static_cast<std::size_t>(best_gt)] = true;
-    out.push_back(MatchedDetection{detections[i].score, best_gt >= 0});
+    out.push_back(MatchedDetection{detections[i].score, best_gt >= 0, best_gt, static_cast<int>(i)});
   }
   return out;
 }

@@ -14,6 +14,9 @@ constexpr double kPascalIou = 0.5;
 struct MatchedDetection {
   float score = 0;
   bool true_positive = false;
+  int truth = -1;         // index of the matched ground-truth box, -1 for a false positive
+  int detection = -1;     // index in the input detection list
+  bool ignored = false;   // dropped by an ignore region (ignore_regions.h): neither hit nor FP
 };
 
 double intersection_over_union(const Box& a, const Box& b);

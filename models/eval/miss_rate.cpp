@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ubd::eval {
 
@@ -13,9 +14,11 @@ MissRateCurve miss_rate_curve(std::vector<MatchedDetection> pooled, int ground_t
   c.ground_truth = ground_truth_count;
   int tp = 0, fp = 0;
   for (const auto& d : pooled) {
+    if (d.ignored) continue;
     (d.true_positive ? tp : fp) += 1;
     c.fppi.push_back(image_count > 0 ? static_cast<double>(fp) / image_count : 0.0);
     c.miss_rate.push_back(ground_truth_count > 0 ? 1.0 - static_cast<double>(tp) / ground_truth_count : 0.0);
+    c.score.push_back(d.score);
   }
   return c;
 }
@@ -25,6 +28,12 @@ double miss_rate_at(const MissRateCurve& curve, double fppi) {
   const auto it = std::upper_bound(curve.fppi.begin(), curve.fppi.end(), fppi);
   if (it == curve.fppi.begin()) return 1.0;
   return curve.miss_rate[static_cast<std::size_t>(it - curve.fppi.begin()) - 1];
+}
+
+float score_at(const MissRateCurve& curve, double fppi) {
+  const auto it = std::upper_bound(curve.fppi.begin(), curve.fppi.end(), fppi);
+  if (it == curve.fppi.begin()) return std::numeric_limits<float>::infinity();
+  return curve.score[static_cast<std::size_t>(it - curve.fppi.begin()) - 1];
 }
 
 std::vector<double> lamr_reference_points() {

@@ -5,6 +5,7 @@
 // k-th detection, fppi = false positives so far / images, miss = 1 - true positives / gt.
 // The miss rate at a reference FPPI r is the one of the last point with fppi <= r (1 when no
 // point qualifies: nothing detected yet). LAMR = exp(mean(log(max(miss, 1e-10)))).
+// Detections marked `ignored` (ignore_regions.h) make no point.
 #pragma once
 
 #include <vector>
@@ -16,6 +17,7 @@ namespace ubd::eval {
 struct MissRateCurve {
   std::vector<double> fppi;       // non-decreasing
   std::vector<double> miss_rate;  // non-increasing
+  std::vector<float> score;       // the score of the detection that made each point
   int images = 0;
   int ground_truth = 0;
 };
@@ -23,6 +25,8 @@ struct MissRateCurve {
 MissRateCurve miss_rate_curve(std::vector<MatchedDetection> pooled, int ground_truth_count, int image_count);
 
 double miss_rate_at(const MissRateCurve& curve, double fppi);
+// Score of that last point (the operating threshold at `fppi`); +infinity when none qualifies.
+float score_at(const MissRateCurve& curve, double fppi);
 
 // The nine reference points 10^(-2 + 0.25 i).
 std::vector<double> lamr_reference_points();

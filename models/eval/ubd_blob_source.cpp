@@ -15,7 +15,7 @@ constexpr int kSizeHeadroom = 8;
 constexpr int kEvalMaxCandidates = 1 << 18;
 }  // namespace
 
-bool run_blob_over_set(const std::string& blob_path, const std::vector<AnnotatedImage>& set,
+bool run_blob_over_set(const std::string& blob_path, const std::vector<AnnotatedImage>& set, View view,
                        std::vector<std::vector<Detection>>* per_image, double* ms_per_image, std::string* error) {
   MappedFile file;
   if (!file.open(blob_path.c_str())) {
@@ -37,6 +37,7 @@ bool run_blob_over_set(const std::string& blob_path, const std::vector<Annotated
       *error = "cannot read image " + set[i].image_path;
       return false;
     }
+    images[i] = view_image(images[i], view, robot_cut_row(set[i].persons));
     max_w = std::max(max_w, images[i].cols), max_h = std::max(max_h, images[i].rows);
   }
   // Headroom: the pyramid rounds level sizes to multiples of shrink and can round a frame of
@@ -55,7 +56,7 @@ bool run_blob_over_set(const std::string& blob_path, const std::vector<Annotated
   }
   per_image->assign(set.size(), {});
   double total_ms = 0;
-  Progress progress(blob_path, set.size());
+  Progress progress(blob_path + " (" + view_name(view) + " view)", set.size());
   for (std::size_t i = 0; i < set.size(); ++i) {
     const cv::Mat& bgr = images[i];
     const ImageView view{bgr.data, bgr.cols, bgr.rows, static_cast<std::ptrdiff_t>(bgr.step[0]), PixelFormat::kBgr8};

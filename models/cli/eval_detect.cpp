@@ -17,6 +17,7 @@
 #include "models/eval/detection_csv.h"
 #include "models/eval/evaluation.h"
 #include "models/eval/ignore_regions.h"
+#include "models/eval/localisation.h"
 #include "models/eval/peer_detectors.h"
 #include "models/eval/peer_runner.h"
 #include "models/eval/robot_view.h"
@@ -309,8 +310,14 @@ int run_eval_detect(int argc, char** argv) {
   }
   std::string table = "LAMR with ignore regions (targets) and without:\n\n" + summary_table_markdown(scores, views);
   for (View v : views) table += std::string("\n") + view_name(v) + " view:\n\n" + view_table_markdown(scores, v);
+  table += "\nLocalisation of matched detections against the ground-truth square (mean ± sd):\n\n" +
+           localisation_table_markdown(scores);
   std::printf("%s", table.c_str());
   if (!table_path.empty()) std::ofstream(table_path) << table;
+  if (!matches_path.empty() && !write_matches_csv(matches_path, scores, set, &error)) {
+    std::fprintf(stderr, "eval-detect: %s\n", error.c_str());
+    return 1;
+  }
   for (View v : views) {
     if (plot_path.empty()) break;
     std::vector<DetectorScore> in_view;

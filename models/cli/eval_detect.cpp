@@ -318,10 +318,20 @@ int run_eval_detect(int argc, char** argv) {
     std::fprintf(stderr, "eval-detect: %s\n", error.c_str());
     return 1;
   }
+  // Every plot lists the detectors in the order of their LAMR in the first view, so that a
+  // detector keeps its colour from one view's plot to the other's.
+  std::vector<DetectorScore> plot_order = scores;
+  auto first_view_lamr = [&](const DetectorScore& x) {
+    for (const auto& s : scores)
+      if (s.name == x.name && s.view == views.front()) return s.lamr;
+    return 2.0;  // not scored in the first view: last
+  };
+  std::stable_sort(plot_order.begin(), plot_order.end(),
+                   [&](const auto& a, const auto& b) { return first_view_lamr(a) < first_view_lamr(b); });
   for (View v : views) {
     if (plot_path.empty()) break;
     std::vector<DetectorScore> in_view;
-    for (const auto& s : scores)
+    for (const auto& s : plot_order)
       if (s.view == v) in_view.push_back(s);
     if (!write_mr_fppi_plot(in_view, view_title(title, v), plot_path_for(plot_path, v), &error)) {
       std::fprintf(stderr, "eval-detect: %s\n", error.c_str());

@@ -78,9 +78,7 @@ bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::str
   chart.y_max = kPlotMissMax;
   chart.x_ticks = {1e-3, 1e-2, 1e-1, 1, 10};
   chart.y_ticks = {0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.64, 0.8, 1};
-  std::vector<DetectorScore> sorted = scores;
-  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.lamr < b.lamr; });
-  for (const auto& s : sorted) {
+  for (const auto& s : scores) {
     plot::Series series;
     char label[160];
     std::snprintf(label, sizeof label, "%.1f%% %s", 100 * s.lamr, s.name.c_str());

@@ -53,7 +53,9 @@ DetectorScore score_detector(const std::string& name, const std::vector<std::vec
                              const std::vector<std::vector<Box>>& ignore = {});
 
 // Log-log MR vs FPPI (x 10^-3..10^1, y 0.05..1 as in Dollar's plots) with ignore regions
-// applied, LAMR in each label. `scores` are those of one view.
+// applied, LAMR in each label. `scores` are those of one view, drawn and listed in the given
+// order: the palette goes by position, so plots of two views with the same order give each
+// detector the same colour.
 bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::string& title,
                         const std::string& png_path, std::string* error);
 

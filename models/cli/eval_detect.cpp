@@ -5,7 +5,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,6 +21,7 @@
 #include "models/eval/peer_runner.h"
 #include "models/eval/robot_view.h"
 #include "models/eval/ubd_blob_source.h"
+#include "models/eval/view_scoring.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -47,11 +47,9 @@ constexpr const char* kUsage =
     "  --matches CSV           per detector, view and annotated person: the matched detection (or none)\n"
     "  --title TEXT            plot title (the view is appended)\n";
 
-enum class Mapping { kNone, kFull, kUpper };
-
 struct NamedPath {
   std::string name, path;
-  Mapping mapping = Mapping::kNone;
+  BoxKind boxes = BoxKind::kSquare;
 };
 
 bool split_named(const std::string& arg, NamedPath* out) {
@@ -63,15 +61,13 @@ bool split_named(const std::string& arg, NamedPath* out) {
   if (at != std::string::npos) {
     const std::string kind = out->path.substr(at + 1);
     if (kind != "full" && kind != "upper") return false;
-    out->mapping = kind == "full" ? Mapping::kFull : Mapping::kUpper;
+    out->boxes = kind == "full" ? BoxKind::kPedestrian : BoxKind::kUpperBody;
     out->path = out->path.substr(0, at);
   }
   return true;
 }
 
 std::string base_name(const std::string& p) { return fs::path(p).filename().string(); }
-
-using PerImage = std::vector<std::vector<ubd::Detection>>;
 
 PerImage by_image(const DetectionsByImage& d, const std::vector<AnnotatedImage>& set) {
   PerImage out(set.size());
@@ -80,71 +76,6 @@ PerImage by_image(const DetectionsByImage& d, const std::vector<AnnotatedImage>&
     if (it != d.end()) out[i] = it->second;
   }
   return out;
-}
-
-// One row of the tables: a detector that can produce per-image detections in some views.
-struct Entry {
-  std::string name;
-  Mapping mapping = Mapping::kNone;
-  std::vector<View> available;  // views it can produce
-  std::function<bool(View, PerImage*, double* ms, std::string* error)> run;
-  bool can(View v) const { return std::find(available.begin(), available.end(), v) != available.end(); }
-};
-
-// Per-image ignore regions of a view; the robot view's are clipped at the cut.
-std::vector<std::vector<ubd::Box>> ignore_for_view(const IgnoreRegionsByImage& regions,
-                                                   const std::vector<AnnotatedImage>& set, View view) {
-  std::vector<std::vector<ubd::Box>> out(set.size());
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    auto it = regions.find(base_name(set[i].image_path));
-    if (it == regions.end()) continue;
-    const int cut = robot_cut_row(set[i].persons);
-    out[i] = view == View::kRobot && cut > 0 ? clip_to_rows(it->second, cut) : it->second;
-  }
-  return out;
-}
-
-// Scores one entry in every requested view it can produce. The box mapping of a peer is a
-// property of the detector, not of the view: it is fitted on the full view (run for that even
-// when only the robot view is asked for) and applied unchanged to the robot view, so the
-// robot view measures what the cut does to the detector, not a refit to cut people.
-bool score_entry(const Entry& e, const std::vector<View>& views, const std::vector<std::vector<ubd::Box>>& truth,
-                 const std::vector<std::vector<std::vector<ubd::Box>>>& ignore_by_view,
-                 std::vector<DetectorScore>* scores, std::string* error) {
-  BoxMapping mapping = identity_mapping();
-  std::string mapping_text;
-  PerImage full_raw;
-  double full_ms = 0;
-  bool have_full = false;
-  if (e.mapping != Mapping::kNone) {
-    const View fit_view = e.can(View::kFull) ? View::kFull : View::kRobot;
-    if (!e.run(fit_view, &full_raw, &full_ms, error)) return false;
-    have_full = fit_view == View::kFull;
-    int votes = 0;
-    mapping = fit_box_mapping(full_raw, truth, e.mapping == Mapping::kFull ? full_body_mapping() : identity_mapping(),
-                              &votes);
-    mapping_text = mapping.describe() + " (fitted on the " + view_name(fit_view) + " view, " +
-                   std::to_string(votes) + " votes)";
-  }
-  for (std::size_t vi = 0; vi < views.size(); ++vi) {
-    const View v = views[vi];
-    if (!e.can(v)) continue;
-    PerImage raw;
-    double ms = 0;
-    if (have_full && v == View::kFull) {
-      raw = full_raw, ms = full_ms;
-    } else if (!e.run(v, &raw, &ms, error)) {
-      return false;
-    }
-    if (e.mapping != Mapping::kNone)
-      for (auto& d : raw) d = apply_mapping(mapping, d);
-    DetectorScore s = score_detector(e.name, raw, truth, ignore_by_view[vi]);
-    s.view = v;
-    s.mapping = mapping_text;
-    s.ms_per_image = ms;
-    scores->push_back(std::move(s));
-  }
-  return true;
 }
 
 std::string plot_path_for(const std::string& png, View v) {
@@ -247,12 +178,12 @@ int run_eval_detect(int argc, char** argv) {
     std::fprintf(stderr, "%zu ignore regions in %zu images (%s)\n", n, regions.size(), ignore_path.c_str());
   }
   std::vector<std::vector<std::vector<ubd::Box>>> ignore_by_view;
-  for (View v : views) ignore_by_view.push_back(ignore_for_view(regions, set, v));
+  for (View v : views) ignore_by_view.push_back(ignore_regions_in_view(regions, set, v));
 
-  std::vector<Entry> entries;
+  std::vector<DetectorSource> sources;
   for (const auto& m : models) {
     const std::string path = m.path;
-    entries.push_back(Entry{m.name, m.mapping, {View::kFull, View::kRobot},
+    sources.push_back(DetectorSource{m.name, m.boxes, {View::kFull, View::kRobot},
                             [&set, path](View v, PerImage* d, double* ms, std::string* err) {
                               return run_blob_over_set(path, set, v, d, ms, err);
                             }});
@@ -266,8 +197,8 @@ int run_eval_detect(int argc, char** argv) {
       it->second[robot ? View::kRobot : View::kFull] = l;
     }
   for (const auto& [name, by_view] : list_sets) {
-    Entry e{name, by_view.begin()->second.mapping, {}, nullptr};
-    for (const auto& [v, l] : by_view) e.available.push_back(v);
+    DetectorSource e{name, by_view.begin()->second.boxes, {}, nullptr};
+    for (const auto& [v, l] : by_view) e.views.push_back(v);
     const auto files = by_view;
     e.run = [&set, files](View v, PerImage* d, double* ms, std::string* err) {
       DetectionsByImage read;
@@ -276,7 +207,7 @@ int run_eval_detect(int argc, char** argv) {
       *ms = 0;
       return true;
     };
-    entries.push_back(std::move(e));
+    sources.push_back(std::move(e));
   }
   std::vector<std::unique_ptr<PeerDetector>> peer_objects;
   for (const auto& p : peers) {
@@ -290,7 +221,7 @@ int run_eval_detect(int argc, char** argv) {
       return 1;
     }
     PeerDetector* raw = peer.get();
-    entries.push_back(Entry{raw->name(), raw->full_body() ? Mapping::kFull : Mapping::kUpper,
+    sources.push_back(DetectorSource{raw->name(), raw->full_body() ? BoxKind::kPedestrian : BoxKind::kUpperBody,
                             {View::kFull, View::kRobot},
                             [&set, &data, &cache, raw](View v, PerImage* d, double* ms, std::string* err) {
                               DetectionsByImage found;
@@ -302,8 +233,8 @@ int run_eval_detect(int argc, char** argv) {
   }
 
   std::vector<DetectorScore> scores;
-  for (const auto& e : entries) {
-    if (!score_entry(e, views, truth, ignore_by_view, &scores, &error)) {
+  for (const auto& e : sources) {
+    if (!score_in_views(e, views, truth, ignore_by_view, &scores, &error)) {
       std::fprintf(stderr, "eval-detect: %s: %s\n", e.name.c_str(), error.c_str());
       return 1;
     }

@@ -27,9 +27,9 @@ DetectorScore score_detector(const std::string& name, const std::vector<std::vec
   s.name = name;
   std::vector<MatchedDetection> pooled;
   int gt = 0;
+  const std::vector<Detection> none;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     gt += static_cast<int>(truth[i].size());
-    const std::vector<Detection> none;
     const auto& dets = i < per_image.size() ? per_image[i] : none;
     std::vector<MatchedDetection> m = match_detections(dets, truth[i]);
     if (i < ignore.size()) mark_ignored(dets, ignore[i], &m);
@@ -58,6 +58,7 @@ DetectorScore score_detector(const std::string& name, const std::vector<std::vec
   s.mr_at_0_1 = miss_rate_at(s.curve, 0.1);
   s.mr_at_1 = miss_rate_at(s.curve, 1.0);
   s.score_at_1_fppi = score_at(s.curve, 1.0);
+  // Without ignore regions: the same matches, every unmatched detection a false positive.
   for (auto& d : pooled) d.ignored = false;
   s.curve_no_ignore = miss_rate_curve(std::move(pooled), gt, images);
   s.lamr_no_ignore = log_average_miss_rate(s.curve_no_ignore);

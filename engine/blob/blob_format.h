@@ -25,6 +25,7 @@ constexpr std::uint32_t kCrcStart = 28;       // first byte covered by payload_c
 // Model kinds. The container does not interpret them; a model view asks for its own kind.
 constexpr std::uint32_t kKindDetector = 1;
 constexpr std::uint32_t kKindPoseClassifier = 2;
+constexpr std::uint32_t kKindDetectorBundle = 3;  // 1..4 detector blobs over one pyramid
 
 struct BlobHeader {
   char magic[8];                  // kMagic

@@ -13,10 +13,10 @@ namespace {
 
 // Largest number of cells (hence windows) any pyramid level can have for frames up to
 // max_w x max_h: the top level is the frame at scale 2^octave_up, plus padding, rounded up.
-std::size_t max_level_cells(const detector_blob::DetectorParams& p, int max_w, int max_h) {
+std::size_t max_level_cells(const PyramidConfig& p, int shrink, int max_w, int max_h) {
   const std::size_t up = std::size_t{1} << p.octave_up;
-  const std::size_t cells_h = (max_h * up + p.shrink - 1) / p.shrink + 2 * p.pad_h / p.shrink + 1;
-  const std::size_t cells_w = (max_w * up + p.shrink - 1) / p.shrink + 2 * p.pad_w / p.shrink + 1;
+  const std::size_t cells_h = (max_h * up + shrink - 1) / shrink + 2 * p.pad_h / shrink + 1;
+  const std::size_t cells_w = (max_w * up + shrink - 1) / shrink + 2 * p.pad_w / shrink + 1;
   return cells_h * cells_w;
 }
 
@@ -31,12 +31,14 @@ std::size_t max_level_cells(const detector_blob::DetectorParams& p, int max_w, i
 struct Headroom {
   int w, h;
 };
-Headroom pyramid_headroom(const detector_blob::DetectorParams& p, int max_w, int max_h) {
-  const double nudge = 0.75 * p.shrink;
+Headroom pyramid_headroom(const DetectorModel& model, int max_w, int max_h) {
+  const int shrink = model.channel_config().shrink;
+  const PyramidConfig p = model.pyramid_config();
+  const double nudge = 0.75 * shrink;
   const double aspect_w = std::max(1.0, static_cast<double>(max_w) / std::max(1, p.min_h));
   const double aspect_h = std::max(1.0, static_cast<double>(max_h) / std::max(1, p.min_w));
-  return Headroom{p.shrink + static_cast<int>(std::ceil(nudge * aspect_w)),
-                  p.shrink + static_cast<int>(std::ceil(nudge * aspect_h))};
+  return Headroom{shrink + static_cast<int>(std::ceil(nudge * aspect_w)),
+                  shrink + static_cast<int>(std::ceil(nudge * aspect_h))};
 }
 
 int windows_along(int cells, int shrink, int window, int stride) {
@@ -49,7 +51,7 @@ int windows_along(int cells, int shrink, int window, int stride) {
 std::size_t Detector::arena_bytes(const DetectorModel& model, int max_width, int max_height,
                                   const DetectorLimits& limits) {
   if (!model.valid() || max_width <= 0 || max_height <= 0 || limits.max_candidates <= 0) return 0;
-  const Headroom room = pyramid_headroom(model.params(), max_width, max_height);
+  const Headroom room = pyramid_headroom(model, max_width, max_height);
   if (max_width > std::numeric_limits<int>::max() - room.w || max_height > std::numeric_limits<int>::max() - room.h)
     return 0;
   const std::size_t pyramid_bytes = Pyramid::arena_bytes(model.channel_config(), model.pyramid_config(),
@@ -68,27 +70,28 @@ std::size_t Detector::arena_bytes(const DetectorModel& model, int max_width, int
 }
 
 void Detector::layout_own(Arena& arena) {
-  const detector_blob::DetectorParams& p = model_.params();
-  const std::size_t nodes = static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree;
-  depth2_trees_ = nullptr;
-  depth2_offsets_ = nullptr;
-  offset_slots_ = nullptr;
-  offset_slot_count_ = 0;
-  node_offsets_ = nullptr;
-  const Headroom room = pyramid_headroom(p, max_width_, max_height_);
-  if (p.tree_depth == 2) {
-    // As many slots as the largest frame has levels (smaller frames have fewer), at least one.
-    const int levels = pyramid_nominal_scale_count(max_height_ + room.h, max_width_ + room.w, p.shrink,
-                                                   model_.pyramid_config());
-    offset_slot_count_ = std::max(1, std::min(levels, PyramidConfig::kMaxLevels));
-    depth2_trees_ = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
-    offset_slots_ = arena.allocate<OffsetSlot>(static_cast<std::size_t>(offset_slot_count_));
-    depth2_offsets_ =
-        arena.allocate<std::uint32_t>(static_cast<std::size_t>(offset_slot_count_) * 3 * p.tree_count);
-  } else {
-    node_offsets_ = arena.allocate<std::uint32_t>(nodes);
+  const Headroom room = pyramid_headroom(model_, max_width_, max_height_);
+  const int shrink = model_.channel_config().shrink;
+  // As many offset slots as the largest frame has levels (smaller frames have fewer), at least one.
+  const int levels = pyramid_nominal_scale_count(max_height_ + room.h, max_width_ + room.w, shrink,
+                                                 model_.pyramid_config());
+  for (int m = 0; m < DetectorModel::kMaxMembers; ++m) scans_[m] = MemberScan();
+  for (int m = 0; m < model_.member_count(); ++m) {
+    const detector_blob::DetectorParams& p = model_.member(m).params();
+    MemberScan& scan = scans_[m];
+    if (p.tree_depth == 2) {
+      scan.offset_slot_count = std::max(1, std::min(levels, PyramidConfig::kMaxLevels));
+      scan.depth2_trees = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
+      scan.offset_slots = arena.allocate<OffsetSlot>(static_cast<std::size_t>(scan.offset_slot_count));
+      scan.depth2_offsets =
+          arena.allocate<std::uint32_t>(static_cast<std::size_t>(scan.offset_slot_count) * 3 * p.tree_count);
+    } else {
+      scan.node_offsets = arena.allocate<std::uint32_t>(static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree);
+    }
   }
-  const std::size_t cells = max_level_cells(p, max_width_ + room.w, max_height_ + room.h);
+  // Members scan one level at a time, each from its own sub-rectangle of the shared planes:
+  // the whole level bounds every member's window grid.
+  const std::size_t cells = max_level_cells(model_.pyramid_config(), shrink, max_width_ + room.w, max_height_ + room.h);
   hit_capacity_ = cells > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
                                                                                      : static_cast<int>(cells);
   hits_ = arena.allocate<CascadeHit>(static_cast<std::size_t>(hit_capacity_));
@@ -109,7 +112,7 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   limits_ = limits;
   max_width_ = max_width;
   max_height_ = max_height;
-  const Headroom room = pyramid_headroom(model.params(), max_width, max_height);
+  const Headroom room = pyramid_headroom(model, max_width, max_height);
   if (max_width > std::numeric_limits<int>::max() - room.w || max_height > std::numeric_limits<int>::max() - room.h)
     return Status::kBadImageSize;
   const Status s =
@@ -118,24 +121,21 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   layout_own(arena);
   if (arena.exhausted()) return Status::kArenaTooSmall;
 
-  const detector_blob::DetectorParams& p = model_.params();
-  nms_.type = static_cast<detector_blob::NmsType>(p.nms_type);
-  nms_.overlap_kind = static_cast<detector_blob::NmsOverlap>(p.nms_overlap_kind);
-  nms_.overlap = p.nms_overlap;
-  nms_.score_threshold = p.nms_score_threshold;
+  nms_ = model_.nms_params();
   // Level-independent parts of the packed depth-2 trees; offsets follow per level.
-  if (depth2_trees_ != nullptr) {
-    for (int t = 0; t < p.tree_count; ++t) {
+  for (int m = 0; m < model_.member_count(); ++m) {
+    const CascadeModel& cascade = model_.member(m);
+    MemberScan& scan = scans_[m];
+    if (scan.depth2_trees == nullptr) continue;
+    for (int t = 0; t < cascade.tree_count(); ++t) {
       const std::size_t base = static_cast<std::size_t>(t) * 7;
-      CascadeDepth2Tree& tree = depth2_trees_[t];
-      for (int n = 0; n < 3; ++n) tree.threshold[n] = model_.thresholds()[base + n];
-      for (int l = 0; l < 4; ++l) tree.leaf[l] = model_.values()[base + 3 + l];
-      tree.stage_threshold = model_.stage_thresholds()[t];
+      CascadeDepth2Tree& tree = scan.depth2_trees[t];
+      for (int n = 0; n < 3; ++n) tree.threshold[n] = cascade.thresholds()[base + n];
+      for (int l = 0; l < 4; ++l) tree.leaf[l] = cascade.values()[base + 3 + l];
+      tree.stage_threshold = cascade.stage_thresholds()[t];
     }
-    for (int i = 0; i < offset_slot_count_; ++i) offset_slots_[i] = OffsetSlot();
+    for (int i = 0; i < scan.offset_slot_count; ++i) scan.offset_slots[i] = OffsetSlot();
   }
-  compiled_row_stride_ = -1;
-  compiled_channel_stride_ = 0;
   have_pyramid_ = false;
   ready_ = true;
   return Status::kOk;
@@ -155,7 +155,7 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
 namespace {
 
 // Largest offset a feature can have must fit the kernels' 32-bit offsets.
-bool offsets_fit(const DetectorModel& model, const ConstChannelPlanes& planes) {
+bool offsets_fit(const CascadeModel& model, const ConstChannelPlanes& planes) {
   const int channels = model.channel_config().channel_count();
   const std::uint64_t largest = static_cast<std::uint64_t>(channels - 1) * planes.channel_stride +
                                 static_cast<std::uint64_t>(model.window_cells_h() - 1) * planes.row_stride +
@@ -170,14 +170,16 @@ std::uint32_t offset_of(const detector_blob::FeatureRef& f, const ConstChannelPl
 
 }  // namespace
 
-const std::uint32_t* Detector::depth2_offsets(int level_index, const ConstChannelPlanes& planes) {
-  const int tree_count = model_.params().tree_count;
-  const int slot = std::min(level_index, offset_slot_count_ - 1);
-  std::uint32_t* offsets = depth2_offsets_ + static_cast<std::size_t>(slot) * 3 * tree_count;
-  OffsetSlot& cached = offset_slots_[slot];
+const std::uint32_t* Detector::depth2_offsets(int member, int level_index, const ConstChannelPlanes& planes) {
+  const CascadeModel& cascade = model_.member(member);
+  MemberScan& scan = scans_[member];
+  const int tree_count = cascade.tree_count();
+  const int slot = std::min(level_index, scan.offset_slot_count - 1);
+  std::uint32_t* offsets = scan.depth2_offsets + static_cast<std::size_t>(slot) * 3 * tree_count;
+  OffsetSlot& cached = scan.offset_slots[slot];
   if (planes.row_stride == cached.row_stride && planes.channel_stride == cached.channel_stride) return offsets;
-  if (!offsets_fit(model_, planes)) return nullptr;
-  const detector_blob::FeatureRef* features = model_.features();
+  if (!offsets_fit(cascade, planes)) return nullptr;
+  const detector_blob::FeatureRef* features = cascade.features();
   for (int t = 0; t < tree_count; ++t)
     for (int n = 0; n < 3; ++n) offsets[3 * t + n] = offset_of(features[static_cast<std::size_t>(t) * 7 + n], planes);
   cached.row_stride = planes.row_stride;
@@ -185,78 +187,99 @@ const std::uint32_t* Detector::depth2_offsets(int level_index, const ConstChanne
   return offsets;
 }
 
-Status Detector::compile_general(const ConstChannelPlanes& planes) {
-  if (planes.row_stride == compiled_row_stride_ && planes.channel_stride == compiled_channel_stride_)
+Status Detector::compile_general(int member, const ConstChannelPlanes& planes) {
+  const CascadeModel& cascade = model_.member(member);
+  MemberScan& scan = scans_[member];
+  if (planes.row_stride == scan.compiled_row_stride && planes.channel_stride == scan.compiled_channel_stride)
     return Status::kOk;
-  if (!offsets_fit(model_, planes)) return Status::kFrameTooLarge;
-  const detector_blob::DetectorParams& p = model_.params();
-  const std::size_t nodes = static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree;
-  const detector_blob::FeatureRef* features = model_.features();
-  for (std::size_t i = 0; i < nodes; ++i) node_offsets_[i] = model_.children()[i] ? offset_of(features[i], planes) : 0;
-  compiled_row_stride_ = planes.row_stride;
-  compiled_channel_stride_ = planes.channel_stride;
+  if (!offsets_fit(cascade, planes)) return Status::kFrameTooLarge;
+  const std::size_t nodes = static_cast<std::size_t>(cascade.tree_count()) * cascade.nodes_per_tree();
+  const detector_blob::FeatureRef* features = cascade.features();
+  for (std::size_t i = 0; i < nodes; ++i)
+    scan.node_offsets[i] = cascade.children()[i] ? offset_of(features[i], planes) : 0;
+  scan.compiled_row_stride = planes.row_stride;
+  scan.compiled_channel_stride = planes.channel_stride;
   return Status::kOk;
 }
 
-Status Detector::scan_level(int level_index, int* candidate_count) {
-  const detector_blob::DetectorParams& p = model_.params();
+Status Detector::scan_level(int member, int level_index, int* candidate_count) {
+  const CascadeModel& cascade = model_.member(member);
+  const detector_blob::DetectorParams& p = cascade.params();
   const PyramidLevel& level = pyramid_.level(level_index);
   const ConstChannelPlanes& planes = level.channels;
-  const int rows = windows_along(planes.height, p.shrink, p.padded_h, p.stride);
-  const int cols = windows_along(planes.width, p.shrink, p.padded_w, p.stride);
+  // The member's padded level is the shared one less the padding it does not use, on each side:
+  // replicated and zero borders do not depend on their width, so this sub-rectangle holds
+  // exactly the cells the member's own pyramid would have.
+  const PyramidConfig& shared = model_.pyramid_config();
+  const int inset_rows = (shared.pad_h - p.pad_h) / p.shrink;
+  const int inset_cols = (shared.pad_w - p.pad_w) / p.shrink;
+  const int height = planes.height - 2 * inset_rows;
+  const int width = planes.width - 2 * inset_cols;
+  const int rows = windows_along(height, p.shrink, p.padded_h, p.stride);
+  const int cols = windows_along(width, p.shrink, p.padded_w, p.stride);
   if (rows == 0 || cols == 0) return Status::kOk;
   const int step = p.stride / p.shrink;
   // The pyramid contract promises these; check rather than read out of bounds if it breaks.
-  if (planes.data == nullptr || planes.channels < model_.channel_config().channel_count() ||
-      (rows - 1) * step + model_.window_cells_h() > planes.height ||
-      (cols - 1) * step + model_.window_cells_w() > planes.width || planes.row_stride < planes.width ||
+  if (planes.data == nullptr || planes.channels < cascade.channel_config().channel_count() || inset_rows < 0 ||
+      inset_cols < 0 || (rows - 1) * step + cascade.window_cells_h() > height ||
+      (cols - 1) * step + cascade.window_cells_w() > width || planes.row_stride < planes.width ||
       static_cast<std::size_t>(rows) * cols > static_cast<std::size_t>(hit_capacity_))
     return Status::kBadConfig;
   CascadeGrid grid;
-  grid.origin = planes.data;
+  grid.origin = planes.data + static_cast<std::ptrdiff_t>(inset_rows) * planes.row_stride + inset_cols;
   grid.rows = rows;
   grid.cols = cols;
   grid.row_step = static_cast<std::ptrdiff_t>(step) * planes.row_stride;
   grid.col_step = step;
   const CascadeKernels& kernels = cascade_kernels();
+  MemberScan& scan = scans_[member];
   int found;
-  if (depth2_trees_ != nullptr) {
+  if (scan.depth2_trees != nullptr) {
     CascadeDepth2Model m;
-    m.trees = depth2_trees_;
-    m.offsets = depth2_offsets(level_index, planes);
+    m.trees = scan.depth2_trees;
+    m.offsets = depth2_offsets(member, level_index, planes);
     m.tree_count = p.tree_count;
     if (m.offsets == nullptr) return Status::kFrameTooLarge;
     found = kernels.depth2(m, grid, hits_, hit_capacity_);
   } else {
-    if (const Status s = compile_general(planes); s != Status::kOk) return s;
+    if (const Status s = compile_general(member, planes); s != Status::kOk) return s;
     CascadeGeneralModel m;
-    m.offsets = node_offsets_;
-    m.thresholds = model_.thresholds();
-    m.children = model_.children();
-    m.values = model_.values();
-    m.stage_thresholds = model_.stage_thresholds();
+    m.offsets = scan.node_offsets;
+    m.thresholds = cascade.thresholds();
+    m.children = cascade.children();
+    m.values = cascade.values();
+    m.stage_thresholds = cascade.stage_thresholds();
     m.tree_count = p.tree_count;
     m.nodes_per_tree = p.nodes_per_tree;
     found = kernels.general(m, grid, hits_, hit_capacity_);
   }
 
-  // Window (r, c) -> box in frame pixels, the toolbox's way: shift = (padded - model)/2 - pad.
+  // Window (r, c) -> box in frame pixels, the toolbox's way: shift = (padded - model)/2 - pad,
+  // with the member's own pad (its window grid starts at its own padded origin).
   const double shift_h = (p.padded_h - p.model_h) / 2.0 - p.pad_h;
   const double shift_w = (p.padded_w - p.model_w) / 2.0 - p.pad_w;
   const float box_w = static_cast<float>(p.model_w / static_cast<double>(level.scale));
   const float box_h = static_cast<float>(p.model_h / static_cast<double>(level.scale));
+  const bool bundle = model_.is_bundle();
+  const MemberMapping& mapping = model_.mapping(member);
   for (int i = 0; i < found; ++i) {
     if (*candidate_count >= limits_.max_candidates) return Status::kOutputTooSmall;
     const CascadeHit& hit = hits_[i];
     Candidate& c = candidates_[(*candidate_count)++];
-    c.detection.box.x = static_cast<float>((hit.col * static_cast<double>(p.stride) + shift_w) / level.scale_w);
-    c.detection.box.y = static_cast<float>((hit.row * static_cast<double>(p.stride) + shift_h) / level.scale_h);
-    c.detection.box.w = box_w;
-    c.detection.box.h = box_h;
-    c.detection.score = hit.score;
-    // The toolbox emits level by level, column-major within a level.
-    c.order = (static_cast<std::uint64_t>(level_index) << 42) | (static_cast<std::uint64_t>(hit.col) << 21) |
-              static_cast<std::uint64_t>(hit.row);
+    Box own;
+    own.x = static_cast<float>((hit.col * static_cast<double>(p.stride) + shift_w) / level.scale_w);
+    own.y = static_cast<float>((hit.row * static_cast<double>(p.stride) + shift_h) / level.scale_h);
+    own.w = box_w;
+    own.h = box_h;
+    c.detection.source = own;
+    c.detection.member = member;
+    // A plain blob's boxes and scores are the cascade's, untouched.
+    c.detection.box = bundle ? mapping.map(own) : own;
+    c.detection.score = bundle ? mapping.calibrate(hit.score) : hit.score;
+    // The toolbox emits level by level, column-major within a level; bundle members in order
+    // (member 0, a plain blob's only one, keeps the toolbox's key).
+    c.order = (static_cast<std::uint64_t>(member) << 48) | (static_cast<std::uint64_t>(level_index) << 42) |
+              (static_cast<std::uint64_t>(hit.col) << 21) | static_cast<std::uint64_t>(hit.row);
   }
   return Status::kOk;
 }
@@ -290,8 +313,9 @@ Status Detector::rescan(Detections* out, const DetectOptions& options) {
 Status Detector::scan_pyramid(Detections* out, const DetectOptions& options) {
   const double t0 = monotonic_ms();
   int candidates = 0;
-  for (int i = 0; i < pyramid_.level_count(); ++i)
-    if (const Status s = scan_level(i, &candidates); s != Status::kOk) return s;
+  for (int m = 0; m < model_.member_count(); ++m)
+    for (int i = 0; i < pyramid_.level_count(); ++i)
+      if (const Status s = scan_level(m, i, &candidates); s != Status::kOk) return s;
   NmsParams nms = nms_;
   if (!options.nms) nms.type = detector_blob::NmsType::kNone;
   const int kept = non_max_suppression(candidates_, candidates, nms, suppressed_);

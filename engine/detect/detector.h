@@ -13,6 +13,10 @@
 //
 // Boxes follow the toolbox's convention (0-based continuous pixels, top-left corner, box size
 // = model size / scale; see tests/golden/README.md), scores are cascade sums, sorted by score.
+// A detector bundle (detector_model.h) computes one pyramid, runs every member's cascade over
+// every level its window fits, maps each passing window to the upper-body square with the
+// member's calibrated score (Detection::member, Detection::source keep where it came from)
+// and runs one NMS over all members' boxes.
 //
 // THREADS: a Detector owns mutable working memory (pyramid, candidate lists), so one Detector
 // object must be used by one thread at a time. To detect on several threads, give each its own
@@ -88,14 +92,34 @@ class Detector {
   double last_cascade_ms() const { return last_cascade_ms_; }
 
  private:
+  // Per member: its packed trees and feature-offset tables (the level planes' strides are the
+  // same for every member, but each member's features index its own window).
+  // Depth-2 models: level-independent trees, and one offset table per pyramid level (levels
+  // keep their strides from frame to frame, so a table is compiled once, not per frame: 2048
+  // trees cost more to compile than the cascade spends on a typical level). Levels past the
+  // last slot share it.
+  struct OffsetSlot {
+    int row_stride = -1;
+    std::size_t channel_stride = 0;
+  };
+  struct MemberScan {
+    CascadeDepth2Tree* depth2_trees = nullptr;
+    std::uint32_t* depth2_offsets = nullptr;  // [offset_slot_count][3 * tree_count]
+    OffsetSlot* offset_slots = nullptr;
+    int offset_slot_count = 0;
+    std::uint32_t* node_offsets = nullptr;  // general models (one level at a time)
+    int compiled_row_stride = -1;
+    std::size_t compiled_channel_stride = 0;
+  };
+
   // Carves the detector's own blocks (not the pyramid's) from `arena`; the same code sizes
   // them on a measuring arena in arena_bytes().
   void layout_own(Arena& arena);
-  // Feature offsets of the depth-2 trees for a level's strides, from the level's cache slot
-  // (compiled only when the slot last held other strides); nullptr when they do not fit 32 bits.
-  const std::uint32_t* depth2_offsets(int level_index, const ConstChannelPlanes& planes);
-  Status compile_general(const ConstChannelPlanes& planes);
-  Status scan_level(int level_index, int* candidate_count);
+  // Feature offsets of a member's depth-2 trees for a level's strides, from the level's cache
+  // slot (compiled only when the slot last held other strides); nullptr when they do not fit 32 bits.
+  const std::uint32_t* depth2_offsets(int member, int level_index, const ConstChannelPlanes& planes);
+  Status compile_general(int member, const ConstChannelPlanes& planes);
+  Status scan_level(int member, int level_index, int* candidate_count);
   Status scan_pyramid(Detections* out, const DetectOptions& options);
 
   DetectorModel model_;
@@ -105,27 +129,13 @@ class Detector {
   Pyramid pyramid_;
   NmsParams nms_;
 
-  // Working memory (arena): tree offsets, the level's hits, the frame's candidates.
-  // Depth-2 models: level-independent trees, and one offset table per pyramid level (levels
-  // keep their strides from frame to frame, so a table is compiled once, not per frame: 2048
-  // trees cost more to compile than the cascade spends on a typical level). Levels past the
-  // last slot share it.
-  struct OffsetSlot {
-    int row_stride = -1;
-    std::size_t channel_stride = 0;
-  };
-  CascadeDepth2Tree* depth2_trees_ = nullptr;
-  std::uint32_t* depth2_offsets_ = nullptr;  // [offset_slots_][3 * tree_count]
-  OffsetSlot* offset_slots_ = nullptr;
-  int offset_slot_count_ = 0;
-  std::uint32_t* node_offsets_ = nullptr;  // general models (one level at a time)
+  // Working memory (arena): per-member tree tables, the level's hits, the frame's candidates.
+  MemberScan scans_[DetectorModel::kMaxMembers];
   int hit_capacity_ = 0;
   CascadeHit* hits_ = nullptr;
   Candidate* candidates_ = nullptr;
   Detection* detections_ = nullptr;
   std::uint8_t* suppressed_ = nullptr;
-  int compiled_row_stride_ = -1;
-  std::size_t compiled_channel_stride_ = 0;
   bool ready_ = false;
   bool have_pyramid_ = false;
   double last_pyramid_ms_ = 0;

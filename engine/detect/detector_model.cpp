@@ -1,168 +1,218 @@
 #include "engine/detect/detector_model.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+
+#include "engine/blob/blob_format.h"
+#include "engine/blob/blob_reader.h"
 
 namespace ubd {
 namespace {
 
-using detector_blob::DetectorParams;
+using bundle_blob::BundleMember;
+using bundle_blob::BundleParams;
 
-// Generous sanity bounds: far beyond any real detector, small enough that products of them
-// cannot overflow 32-bit offsets.
-constexpr int kMaxWindowPixels = 2048;
-constexpr int kMaxShrink = 16;
-constexpr int kMaxTrees = 1 << 16;
-constexpr int kMaxNodesPerTree = 1 << 10;
-constexpr int kMaxPad = 1024;
+// Generous bounds on the mapping: a member box maps to a square between a hundredth and a
+// hundred times its height, displaced by at most a hundred box sizes. Outside is a typo.
+constexpr float kMaxSidePerH = 100.f, kMinSidePerH = 0.01f, kMaxShift = 100.f;
+constexpr float kMaxScoreMagnitude = 1e6f;
 
-bool in_range(int v, int lo, int hi) { return v >= lo && v <= hi; }
+bool label_ok(const char (&label)[bundle_blob::kLabelBytes]) {
+  std::size_t n = 0;
+  while (n < sizeof label && label[n] != '\0') {
+    const char c = label[n];
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+    ++n;
+  }
+  if (n == sizeof label) return false;  // no terminating NUL
+  for (std::size_t i = n; i < sizeof label; ++i)
+    if (label[i] != '\0') return false;
+  return true;
+}
 
 }  // namespace
 
+Box MemberMapping::map(const Box& own) const {
+  const double side = static_cast<double>(side_per_h) * own.h;
+  const double cx = own.x + 0.5 * own.w + static_cast<double>(dx_per_w) * own.w;
+  return Box{static_cast<float>(cx - 0.5 * side), static_cast<float>(own.y + static_cast<double>(top_per_h) * own.h),
+             static_cast<float>(side), static_cast<float>(side)};
+}
+
+Status DetectorModel::fail(const char* format, ...) {
+  std::va_list args;
+  va_start(args, format);
+  std::vsnprintf(error_, sizeof error_, format, args);
+  va_end(args);
+  clear();
+  return Status::kBadModel;
+}
+
+void DetectorModel::clear() {
+  member_count_ = 0;
+  bundle_ = false;
+}
+
 Status DetectorModel::open(const void* data, std::size_t size) {
-  params_ = nullptr;
-  Status s = reader_.open(data, size, blob::kKindDetector);
-  if (s != Status::kOk) return s;
-  const DetectorParams* params = nullptr;
-  std::size_t n = 0;
-  if ((s = reader_.section_array(detector_blob::kParams, &params, &n)) != Status::kOk) return s;
-  if (n != 1) return reader_.fail("detector: params section holds %zu entries, expected 1", n);
-  params_ = params;
-  if ((s = check_params()) != Status::kOk || (s = check_trees()) != Status::kOk) {
-    params_ = nullptr;
+  clear();
+  error_[0] = '\0';
+  // The header's kind decides which view reads the blob; everything else (including a
+  // header too short to hold a kind) is left to the plain detector's reader and its messages.
+  blob::BlobHeader h{};
+  if (data != nullptr && size >= sizeof h) {
+    std::memcpy(&h, data, sizeof h);
+    if (std::memcmp(h.magic, blob::kMagic, sizeof h.magic) == 0 && h.model_kind == blob::kKindDetectorBundle)
+      return open_bundle(data, size);
+  }
+  const Status s = members_[0].open(data, size);
+  if (s != Status::kOk) {
+    std::snprintf(error_, sizeof error_, "%s", members_[0].error());
     return s;
   }
+  mappings_[0] = MemberMapping();
+  const detector_blob::DetectorParams& p = members_[0].params();
+  nms_.type = static_cast<detector_blob::NmsType>(p.nms_type);
+  nms_.overlap_kind = static_cast<detector_blob::NmsOverlap>(p.nms_overlap_kind);
+  nms_.overlap = p.nms_overlap;
+  nms_.score_threshold = p.nms_score_threshold;
+  pyramid_ = members_[0].pyramid_config();
+  member_count_ = 1;
   return Status::kOk;
 }
 
-Status DetectorModel::check_params() {
-  const DetectorParams& p = *params_;
+Status DetectorModel::open_bundle(const void* data, std::size_t size) {
+  BlobReader reader;
+  if (reader.open(data, size, blob::kKindDetectorBundle) != Status::kOk) return fail("bundle: %s", reader.error());
+  const BundleParams* params = nullptr;
+  const BundleMember* entries = nullptr;
+  const std::uint8_t* blobs = nullptr;
+  std::size_t n_params = 0, n_entries = 0, blob_bytes = 0;
+  if (reader.section_array(bundle_blob::kParams, &params, &n_params) != Status::kOk ||
+      reader.section_array(bundle_blob::kMembers, &entries, &n_entries) != Status::kOk ||
+      reader.section_array(bundle_blob::kMemberBlobs, &blobs, &blob_bytes) != Status::kOk)
+    return fail("bundle: %s", reader.error());
+  if (n_params != 1) return fail("bundle: params section holds %zu entries, expected 1", n_params);
+  const BundleParams& p = *params;
   for (std::int32_t r : p.reserved)
-    if (r != 0) return reader_.fail("detector: reserved parameter fields are not zero");
-  if (!in_range(p.shrink, 1, kMaxShrink)) return reader_.fail("detector: shrink %d out of range", p.shrink);
-  if (!in_range(p.model_h, 1, kMaxWindowPixels) || !in_range(p.model_w, 1, kMaxWindowPixels))
-    return reader_.fail("detector: model size %dx%d out of range", p.model_h, p.model_w);
-  if (!in_range(p.padded_h, p.model_h, kMaxWindowPixels) || !in_range(p.padded_w, p.model_w, kMaxWindowPixels))
-    return reader_.fail("detector: padded window %dx%d smaller than the model or too large", p.padded_h, p.padded_w);
-  if (p.padded_h % p.shrink != 0 || p.padded_w % p.shrink != 0)
-    return reader_.fail("detector: padded window %dx%d is not a multiple of shrink %d", p.padded_h, p.padded_w,
-                        p.shrink);
-  if (!in_range(p.stride, p.shrink, kMaxWindowPixels) || p.stride % p.shrink != 0)
-    return reader_.fail("detector: stride %d must be a positive multiple of shrink %d", p.stride, p.shrink);
-  if (!in_range(p.tree_count, 1, kMaxTrees)) return reader_.fail("detector: %d trees out of range", p.tree_count);
-  if (!in_range(p.nodes_per_tree, 1, kMaxNodesPerTree))
-    return reader_.fail("detector: %d nodes per tree out of range", p.nodes_per_tree);
-  if (p.tree_depth != 0 && !(p.tree_depth == 2 && p.nodes_per_tree == 7))
-    return reader_.fail("detector: tree depth %d with %d nodes per tree is not supported", p.tree_depth,
-                        p.nodes_per_tree);
-  if (!in_range(p.color_mode, 0, 2) || !in_range(p.grad_mag, 0, 1) || !in_range(p.lbp, 0, 1) ||
-      !in_range(p.orient_bins, 0, 16))
-    return reader_.fail("detector: channel set (colour %d, magnitude %d, %d orientations, lbp %d) invalid",
-                        p.color_mode, p.grad_mag, p.orient_bins, p.lbp);
-  if (channel_config().channel_count() == 0) return reader_.fail("detector: no channels enabled");
-  if (!in_range(p.pre_smooth_radius, 0, 16) || !in_range(p.norm_radius, 0, 32) ||
-      !in_range(p.post_smooth_radius, 0, 16) || !(p.norm_const > 0.f && std::isfinite(p.norm_const)))
-    return reader_.fail("detector: channel smoothing/normalisation parameters out of range");
-  if (!in_range(p.per_octave, 1, 64) || !in_range(p.octave_up, 0, 4) || !in_range(p.approx, 0, 64))
-    return reader_.fail("detector: pyramid (%d per octave, %d up, %d approximated) out of range", p.per_octave,
-                        p.octave_up, p.approx);
-  if (!std::isfinite(p.lambda_color) || !std::isfinite(p.lambda_magnitude) || !std::isfinite(p.lambda_histogram) ||
-      !std::isfinite(p.lambda_lbp))
-    return reader_.fail("detector: pyramid lambdas are not finite");
-  if (!in_range(p.pad_h, 0, kMaxPad) || !in_range(p.pad_w, 0, kMaxPad) || p.pad_h % p.shrink != 0 ||
-      p.pad_w % p.shrink != 0)
-    return reader_.fail("detector: padding %dx%d must be multiples of shrink in [0, %d]", p.pad_h, p.pad_w, kMaxPad);
-  if (!in_range(p.min_h, 1, kMaxWindowPixels) || !in_range(p.min_w, 1, kMaxWindowPixels))
-    return reader_.fail("detector: minimum level size %dx%d out of range", p.min_h, p.min_w);
-  if (Pyramid::check_config(channel_config(), pyramid_config()) != Status::kOk)
-    return reader_.fail("detector: pyramid (%d per octave, %d up, %d approximated) not supported by the pyramid",
-                        p.per_octave, p.octave_up, p.approx);
-  if (!in_range(p.nms_type, 0, 1) || !in_range(p.nms_overlap_kind, 0, 1) ||
+    if (r != 0) return fail("bundle: reserved parameter fields are not zero");
+  if (p.member_count < 1 || p.member_count > bundle_blob::kMaxMembers)
+    return fail("bundle: %u members, a bundle holds 1 to %u", p.member_count, bundle_blob::kMaxMembers);
+  if (n_entries != p.member_count)
+    return fail("bundle: member table holds %zu entries but the params say %u members", n_entries, p.member_count);
+  if (p.nms_type < 0 || p.nms_type > 1 || p.nms_overlap_kind < 0 || p.nms_overlap_kind > 1 ||
       !(p.nms_overlap >= 0.f && p.nms_overlap <= 1.f) || std::isnan(p.nms_score_threshold))
-    return reader_.fail("detector: NMS parameters invalid (type %d, overlap %g)", p.nms_type,
-                        static_cast<double>(p.nms_overlap));
-  return Status::kOk;
-}
+    return fail("bundle: NMS parameters invalid (type %d, overlap kind %d, overlap %g, threshold %g)", p.nms_type,
+                p.nms_overlap_kind, static_cast<double>(p.nms_overlap), static_cast<double>(p.nms_score_threshold));
 
-Status DetectorModel::check_trees() {
-  const DetectorParams& p = *params_;
-  const std::size_t nodes = static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree;
-  std::size_t n[5] = {};
-  Status s;
-  if ((s = reader_.section_array(detector_blob::kFeatures, &features_, &n[0])) != Status::kOk ||
-      (s = reader_.section_array(detector_blob::kThresholds, &thresholds_, &n[1])) != Status::kOk ||
-      (s = reader_.section_array(detector_blob::kChildren, &children_, &n[2])) != Status::kOk ||
-      (s = reader_.section_array(detector_blob::kValues, &values_, &n[3])) != Status::kOk ||
-      (s = reader_.section_array(detector_blob::kStageThresholds, &stage_thresholds_, &n[4])) != Status::kOk)
-    return s;
-  for (int i = 0; i < 4; ++i)
-    if (n[i] != nodes)
-      return reader_.fail("detector: tree section %d holds %zu nodes, expected %d trees x %d = %zu",
-                          static_cast<int>(detector_blob::kFeatures) + i, n[i], p.tree_count, p.nodes_per_tree, nodes);
-  if (n[4] != static_cast<std::size_t>(p.tree_count))
-    return reader_.fail("detector: %zu cascade thresholds for %d trees", n[4], p.tree_count);
-
-  const int channels = channel_config().channel_count();
-  const int cells_h = window_cells_h(), cells_w = window_cells_w();
-  const std::uint32_t k = static_cast<std::uint32_t>(p.nodes_per_tree);
-  for (int t = 0; t < p.tree_count; ++t) {
-    if (std::isnan(stage_thresholds_[t])) return reader_.fail("detector: tree %d: cascade threshold is NaN", t);
-    const std::size_t base = static_cast<std::size_t>(t) * k;
-    for (std::uint32_t node = 0; node < k; ++node) {
-      const std::size_t i = base + node;
-      const std::uint32_t left = children_[i];
-      if (left == 0) {
-        if (!std::isfinite(values_[i])) return reader_.fail("detector: tree %d leaf %u: value not finite", t, node);
-        continue;
-      }
-      // Children strictly after their parent and both inside the tree: every walk ends.
-      if (left <= node || left >= k - 1)
-        return reader_.fail("detector: tree %d node %u: child index %u out of range", t, node, left);
-      const detector_blob::FeatureRef& f = features_[i];
-      if (f.channel >= channels || f.row >= cells_h || f.col >= cells_w)
-        return reader_.fail("detector: tree %d node %u: feature (channel %u, row %u, col %u) outside %d x %d x %d", t,
-                            node, f.channel, f.row, f.col, channels, cells_h, cells_w);
-      if (!std::isfinite(thresholds_[i])) return reader_.fail("detector: tree %d node %u: threshold not finite", t, node);
-    }
-    if (p.tree_depth == 2) {
-      const std::uint32_t* c = children_ + base;
-      if (c[0] != 1 || c[1] != 3 || c[2] != 5 || c[3] || c[4] || c[5] || c[6])
-        return reader_.fail("detector: tree %d is not a complete depth-2 tree but the model says depth 2", t);
-    }
+  std::uint64_t previous_end = 0;
+  for (std::uint32_t i = 0; i < p.member_count; ++i) {
+    const BundleMember& e = entries[i];
+    for (std::int32_t r : e.reserved)
+      if (r != 0) return fail("bundle: member %u: reserved fields are not zero", i);
+    if (!label_ok(e.label)) return fail("bundle: member %u: label is not [a-z0-9_]* NUL-padded within 16 bytes", i);
+    if (e.offset % blob::kAlignment != 0)
+      return fail("bundle: member %u: offset %llu is not a multiple of %u", i, static_cast<unsigned long long>(e.offset),
+                  blob::kAlignment);
+    if (e.offset < previous_end)
+      return fail("bundle: member %u: offset %llu overlaps the previous member (members are stored in order)", i,
+                  static_cast<unsigned long long>(e.offset));
+    if (e.offset > blob_bytes || e.size > blob_bytes - e.offset)
+      return fail("bundle: member %u: %llu bytes at offset %llu run past the %zu-byte member section (truncated?)", i,
+                  static_cast<unsigned long long>(e.size), static_cast<unsigned long long>(e.offset), blob_bytes);
+    previous_end = e.offset + e.size;
+    const float map_values[3] = {e.side_per_h, e.top_per_h, e.dx_per_w};
+    if (!std::isfinite(map_values[0]) || !std::isfinite(map_values[1]) || !std::isfinite(map_values[2]))
+      return fail("bundle: member %u: box mapping (%g, %g, %g) is not finite", i, static_cast<double>(e.side_per_h),
+                  static_cast<double>(e.top_per_h), static_cast<double>(e.dx_per_w));
+    if (!(e.side_per_h >= kMinSidePerH && e.side_per_h <= kMaxSidePerH) || std::fabs(e.top_per_h) > kMaxShift ||
+        std::fabs(e.dx_per_w) > kMaxShift)
+      return fail("bundle: member %u: box mapping side %gh, top %+gh, centre %+gw out of range", i,
+                  static_cast<double>(e.side_per_h), static_cast<double>(e.top_per_h),
+                  static_cast<double>(e.dx_per_w));
+    if (!std::isfinite(e.score_scale) || !std::isfinite(e.score_offset))
+      return fail("bundle: member %u: score calibration (scale %g, offset %g) is not finite", i,
+                  static_cast<double>(e.score_scale), static_cast<double>(e.score_offset));
+    if (!(e.score_scale > 0.f) || e.score_scale > kMaxScoreMagnitude || std::fabs(e.score_offset) > kMaxScoreMagnitude)
+      return fail("bundle: member %u: score calibration (scale %g, offset %g) out of range (scale must be > 0)", i,
+                  static_cast<double>(e.score_scale), static_cast<double>(e.score_offset));
+    // A complete detector blob in place: its own container, CRC, params and trees.
+    if (members_[i].open(blobs + e.offset, static_cast<std::size_t>(e.size)) != Status::kOk)
+      return fail("bundle: member %u: %s", i, members_[i].error());
+    MemberMapping& m = mappings_[i];
+    m.side_per_h = e.side_per_h;
+    m.top_per_h = e.top_per_h;
+    m.dx_per_w = e.dx_per_w;
+    m.score_scale = e.score_scale;
+    m.score_offset = e.score_offset;
+    m.label = e.label;
   }
+  member_count_ = static_cast<int>(p.member_count);  // check_agreement() reads the members
+  if (const Status s = check_agreement(); s != Status::kOk) return s;
+  nms_.type = static_cast<detector_blob::NmsType>(p.nms_type);
+  nms_.overlap_kind = static_cast<detector_blob::NmsOverlap>(p.nms_overlap_kind);
+  nms_.overlap = p.nms_overlap;
+  nms_.score_threshold = p.nms_score_threshold;
+  bundle_ = true;
   return Status::kOk;
 }
 
-ChannelConfig DetectorModel::channel_config() const {
-  const DetectorParams& p = *params_;
-  ChannelConfig c;
-  c.color = static_cast<ColorMode>(p.color_mode);
-  c.grad_mag = p.grad_mag != 0;
-  c.orient_bins = p.orient_bins;
-  c.lbp = p.lbp != 0;
-  c.shrink = p.shrink;
-  c.pre_smooth_radius = p.pre_smooth_radius;
-  c.norm_radius = p.norm_radius;
-  c.norm_const = p.norm_const;
-  c.post_smooth_radius = p.post_smooth_radius;
-  return c;
-}
-
-PyramidConfig DetectorModel::pyramid_config() const {
-  const DetectorParams& p = *params_;
-  PyramidConfig c;
-  c.per_octave = p.per_octave;
-  c.octave_up = p.octave_up;
-  c.approx = p.approx;
-  c.lambda_color = p.lambda_color;
-  c.lambda_magnitude = p.lambda_magnitude;
-  c.lambda_histogram = p.lambda_histogram;
-  c.lambda_lbp = p.lambda_lbp;
-  c.pad_h = p.pad_h;
-  c.pad_w = p.pad_w;
-  c.min_h = p.min_h;
-  c.min_w = p.min_w;
-  return c;
+Status DetectorModel::check_agreement() {
+  const detector_blob::DetectorParams& a = members_[0].params();
+  for (int i = 1; i < member_count_; ++i) {
+    const detector_blob::DetectorParams& b = members_[i].params();
+    // One pyramid computes one set of channels at one set of scales: all of this must match.
+    struct IntField {
+      const char* name;
+      std::int32_t x, y;
+    };
+    const IntField ints[] = {
+        {"color_mode", a.color_mode, b.color_mode},
+        {"grad_mag", a.grad_mag, b.grad_mag},
+        {"orient_bins", a.orient_bins, b.orient_bins},
+        {"lbp", a.lbp, b.lbp},
+        {"shrink", a.shrink, b.shrink},
+        {"pre_smooth_radius", a.pre_smooth_radius, b.pre_smooth_radius},
+        {"norm_radius", a.norm_radius, b.norm_radius},
+        {"post_smooth_radius", a.post_smooth_radius, b.post_smooth_radius},
+        {"per_octave", a.per_octave, b.per_octave},
+        {"octave_up", a.octave_up, b.octave_up},
+        {"approx", a.approx, b.approx},
+    };
+    for (const IntField& f : ints)
+      if (f.x != f.y)
+        return fail("bundle: member %d disagrees with member 0 on %s (%d vs %d): one pyramid cannot serve both", i,
+                    f.name, f.y, f.x);
+    struct FloatField {
+      const char* name;
+      float x, y;
+    };
+    const FloatField floats[] = {
+        {"norm_const", a.norm_const, b.norm_const},
+        {"lambda_color", a.lambda_color, b.lambda_color},
+        {"lambda_magnitude", a.lambda_magnitude, b.lambda_magnitude},
+        {"lambda_histogram", a.lambda_histogram, b.lambda_histogram},
+        {"lambda_lbp", a.lambda_lbp, b.lambda_lbp},
+    };
+    for (const FloatField& f : floats)
+      if (std::memcmp(&f.x, &f.y, sizeof f.x) != 0)
+        return fail("bundle: member %d disagrees with member 0 on %s (%.9g vs %.9g): one pyramid cannot serve both", i,
+                    f.name, static_cast<double>(f.y), static_cast<double>(f.x));
+  }
+  pyramid_ = members_[0].pyramid_config();
+  for (int i = 1; i < member_count_; ++i) {
+    const PyramidConfig c = members_[i].pyramid_config();
+    pyramid_.pad_h = std::max(pyramid_.pad_h, c.pad_h);
+    pyramid_.pad_w = std::max(pyramid_.pad_w, c.pad_w);
+    pyramid_.min_h = std::min(pyramid_.min_h, c.min_h);
+    pyramid_.min_w = std::min(pyramid_.min_w, c.min_w);
+  }
+  if (Pyramid::check_config(channel_config(), pyramid_) != Status::kOk)
+    return fail("bundle: the shared pyramid (pad %dx%d, smallest level %dx%d) is not supported", pyramid_.pad_h,
+                pyramid_.pad_w, pyramid_.min_h, pyramid_.min_w);
+  return Status::kOk;
 }
 
 }  // namespace ubd

@@ -12,6 +12,7 @@ add_executable(blob_reader_fuzzer
   ${CMAKE_SOURCE_DIR}/engine/blob/blob_reader.cpp
   ${CMAKE_SOURCE_DIR}/engine/blob/crc32.cpp
   ${CMAKE_SOURCE_DIR}/engine/detect/detector_model.cpp
+  ${CMAKE_SOURCE_DIR}/engine/detect/cascade_model.cpp
   ${CMAKE_SOURCE_DIR}/engine/core/status.cpp
   ${CMAKE_SOURCE_DIR}/simd/scalar/cascade_general.cpp)
 # The model view's parameter check asks the pyramid (Pyramid::check_config): that code, and

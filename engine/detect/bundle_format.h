@@ -1,0 +1,45 @@
+// Sections of a detector bundle blob (model kind blob::kKindDetectorBundle): several complete
+// detector blobs stored in place, scanned over one shared pyramid, their boxes mapped to the
+// upper-body square (DESIGN.md section 6) and their scores calibrated onto one scale so that a
+// single NMS can fuse them. Spec: models/format/BLOB_FORMAT.md ("Detector bundles").
+#pragma once
+
+#include <cstdint>
+
+namespace ubd::bundle_blob {
+
+constexpr std::uint32_t kMaxMembers = 4;
+constexpr std::uint32_t kLabelBytes = 16;
+
+enum SectionId : std::uint32_t {
+  kParams = 1,       // one BundleParams
+  kMembers = 2,      // BundleMember[member_count]
+  kMemberBlobs = 3,  // u8[]: the member detector blobs, each at a 64-byte aligned offset
+};
+
+struct BundleParams {
+  std::uint32_t member_count;     // 1 .. kMaxMembers
+  // NMS over the mapped, calibrated boxes of all members (same meaning as DetectorParams').
+  std::int32_t nms_type;          // detector_blob::NmsType
+  std::int32_t nms_overlap_kind;  // detector_blob::NmsOverlap
+  float nms_overlap;
+  float nms_score_threshold;      // on calibrated scores
+  std::int32_t reserved[11];      // zero
+};
+static_assert(sizeof(BundleParams) == 64, "BundleParams layout");
+
+struct BundleMember {
+  std::uint64_t offset;           // of the member blob from the start of section kMemberBlobs; multiple of 64
+  std::uint64_t size;             // bytes of the member blob (its header's total_size)
+  // Member box (x, y, w, h) -> upper-body square: side = side_per_h * h, top = y + top_per_h * h,
+  // centre x = x + w/2 + dx_per_w * w. (1, 0, 0) for a member whose windows are the square.
+  float side_per_h, top_per_h, dx_per_w;
+  // Calibrated score = score * score_scale + score_offset (scale > 0: the order within a
+  // member is kept, so its own NMS decisions do not change).
+  float score_scale, score_offset;
+  std::int32_t reserved[3];       // zero
+  char label[kLabelBytes];        // [a-z0-9_]*, NUL-padded: names the member's own box in JSON ("full_body")
+};
+static_assert(sizeof(BundleMember) == 64, "BundleMember layout");
+
+}  // namespace ubd::bundle_blob

@@ -32,8 +32,11 @@ namespace {
 constexpr const char* kUsage =
     "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--max-frames N] INPUT...\n"
     "  INPUT      an image file, a directory of images, a video file, or camera:N\n"
-    "  --model    detector blob (.ubm); default: <exe dir>/models/default.ubm, else the first detector blob there\n"
-    "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention)\n"
+    "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME ",\n"
+    "             else the first detector blob there\n"
+    "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention; with a\n"
+    "             bundle, x/y/w/h is the upper-body square, \"member\" the member that found it and a\n"
+    "             mapped member's own box follows under its label, e.g. \"full_body\")\n"
     "  --out      write annotated images (same name) / videos (<name>.avi) into DIR\n"
     "  --isa      force an instruction set: scalar, sse41, avx2, avx512, neon (default: best available)\n"
     "  --max-frames  stop each video/camera input after N frames\n"
@@ -142,11 +145,24 @@ std::vector<std::unique_ptr<DetectionAnnotator>> make_annotators(const Options& 
   return out;
 }
 
+// A bundle detection's origin: which member found it and, when that member's boxes are mapped
+// to the upper-body square, its own box under the member's label ("member_box" if unnamed).
+std::string bundle_json_fields(const DetectorModel& model, const Detection& d) {
+  char buf[256];
+  int n = std::snprintf(buf, sizeof buf, "\"member\": %d", d.member);
+  const MemberMapping& m = model.mapping(d.member);
+  if (!m.identity_box())
+    std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n),
+                  ", \"%s\": {\"x\": %.3f, \"y\": %.3f, \"w\": %.3f, \"h\": %.3f}",
+                  m.label[0] ? m.label : "member_box", d.source.x, d.source.y, d.source.w, d.source.h);
+  return buf;
+}
+
 class DetectRun {
  public:
   DetectRun(const Options& o, const DetectorModel& model,
             std::vector<std::unique_ptr<DetectionAnnotator>> annotators)
-      : options_(o), session_(model), annotators_(std::move(annotators)) {
+      : options_(o), model_(model), session_(model), annotators_(std::move(annotators)) {
     for (const auto& a : annotators_) annotator_views_.push_back(a.get());
   }
   bool open_outputs();
@@ -159,6 +175,7 @@ class DetectRun {
   void write_annotated(const Frame& frame, const FrameSource& source, const std::vector<AnnotatedDetection>& dets);
 
   const Options& options_;
+  const DetectorModel& model_;
   DetectorSession session_;
   std::vector<std::unique_ptr<DetectionAnnotator>> annotators_;
   std::vector<const DetectionAnnotator*> annotator_views_;
@@ -194,7 +211,11 @@ bool DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
     return false;
   }
   std::vector<AnnotatedDetection> dets(static_cast<std::size_t>(found.count));
-  for (int i = 0; i < found.count; ++i) dets[static_cast<std::size_t>(i)].detection = found.items[i];
+  for (int i = 0; i < found.count; ++i) {
+    AnnotatedDetection& d = dets[static_cast<std::size_t>(i)];
+    d.detection = found.items[i];
+    if (model_.is_bundle()) d.json_fields = bundle_json_fields(model_, d.detection);
+  }
   for (const auto& a : annotators_) {
     if (!a->annotate(view, bgr, &dets, &error_))
       std::fprintf(stderr, "ubd detect: %s: %s\n", frame.name.c_str(), error_.c_str());

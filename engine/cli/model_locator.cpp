@@ -12,14 +12,14 @@
 namespace ubd::cli {
 namespace {
 
-// Reads just the blob header: is this a detector blob?
+// Reads just the blob header: is this a detector blob or a detector bundle?
 bool is_detector_blob(const std::string& path) {
   FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) return false;
   blob::BlobHeader h{};
   const bool read = std::fread(&h, sizeof h, 1, f) == 1;
   std::fclose(f);
-  return read && std::memcmp(h.magic, blob::kMagic, sizeof h.magic) == 0 && h.model_kind == blob::kKindDetector;
+  return read && std::memcmp(h.magic, blob::kMagic, sizeof h.magic) == 0 && (h.model_kind == blob::kKindDetector || h.model_kind == blob::kKindDetectorBundle);
 }
 
 }  // namespace
@@ -44,7 +44,7 @@ std::string default_model_path(std::string* error) {
     closedir(d);
   }
   std::sort(blobs.begin(), blobs.end());
-  if (std::find(blobs.begin(), blobs.end(), "default.ubm") != blobs.end()) return dir + "/default.ubm";
+  if (std::find(blobs.begin(), blobs.end(), kDefaultModelName) != blobs.end()) return dir + "/" + kDefaultModelName;
   for (const std::string& name : blobs)
     if (is_detector_blob(dir + "/" + name)) return dir + "/" + name;
   *error = "no model given and no detector *.ubm in " + dir + " (use --model BLOB)";

@@ -1,0 +1,346 @@
+// `ubd bundle --member BLOB[:a,b,c[:scale,offset]] [--label NAME] ... [--calibrate-neg DIR] --out OUT.ubm`:
+// several detector blobs -> one detector bundle (engine/detect/bundle_format.h), scanned over
+// one pyramid. With --calibrate-neg the score calibration is chosen on person-free training
+// negatives (never on evaluation images): models/eval/fppi_calibration.h says how.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "engine/cli/command.h"
+#include "engine/detect/detector.h"
+#include "engine/detect/nms.h"
+#include "models/common/progress.h"
+#include "models/eval/fppi_calibration.h"
+#include "models/format/blob_writer.h"
+#include "models/format/bundle_blob.h"
+#include "models/trainer/image_folder.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: ubd bundle --member BLOB[:a,b,c[:scale,offset]] [--label NAME] ... --out OUT.ubm [options]\n"
+    "  --member   a detector blob (1 to 4 members; the first is the calibration reference). Its boxes\n"
+    "             map to the upper-body square: side = a*h, top = y + b*h, centre x = cx + c*w\n"
+    "             (default 1,0,0: the member's windows are the square); its scores become\n"
+    "             score*scale + offset (default 1,0)\n"
+    "  --label    names the preceding member's own box in `ubd detect --json` (e.g. full_body)\n"
+    "  --calibrate-neg DIR  choose every non-reference member's scale,offset so that the members'\n"
+    "             false-positives-per-image curves on the person-free images in DIR coincide\n"
+    "             at two FPPI points (training negatives, never the evaluation set)\n"
+    "  --fppi HI,LO         the two FPPI points (default: 1,0.1 when every member's curve reaches\n"
+    "             1.25 x FPPI 1 on DIR, else the first of 0.5,0.05  0.2,0.02  0.1,0.01  0.05,0.005 that does)\n"
+    "  --max-images N       use the first N images of DIR (sorted by name)\n"
+    "  --out      the bundle blob to write\n"
+    "Members must agree on channels and pyramid scales; pads and windows may differ.\n"
+    "example: ubd bundle --member ubd_upperbody_b.ubm --member acfinria.ubm:0.415,0.003,0.002 \\\n"
+    "           --label full_body --calibrate-neg ../shared/data/negatives --out ub_plus_acf.ubm\n";
+
+constexpr int kCalibrationMaxCandidates = 1 << 18;
+constexpr int kCalibrationSizeHeadroom = 8;  // level rounding can exceed the largest image by a few pixels
+
+struct MemberArg {
+  std::string path;
+  ubd::BundleMemberSpec spec;
+  bool explicit_calibration = false;
+};
+
+bool parse_floats(const std::string& text, std::vector<float>* out) {
+  out->clear();
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    const float v = std::strtof(item.c_str(), &end);
+    if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v)) return false;
+    out->push_back(v);
+    if (comma == std::string::npos) return true;
+    start = comma + 1;
+  }
+}
+
+// BLOB[:a,b,c[:scale,offset]], read from the right so that paths may hold colons.
+bool parse_member(const std::string& arg, MemberArg* m, std::string* error) {
+  std::string path = arg;
+  std::vector<float> last, before;
+  const std::size_t c1 = arg.rfind(':');
+  if (c1 != std::string::npos && parse_floats(arg.substr(c1 + 1), &last)) {
+    const std::size_t c0 = c1 == 0 ? std::string::npos : arg.rfind(':', c1 - 1);
+    if (last.size() == 2 && c0 != std::string::npos && parse_floats(arg.substr(c0 + 1, c1 - c0 - 1), &before) &&
+        before.size() == 3) {
+      path = arg.substr(0, c0);
+      m->spec.side_per_h = before[0], m->spec.top_per_h = before[1], m->spec.dx_per_w = before[2];
+      m->spec.score_scale = last[0], m->spec.score_offset = last[1];
+      m->explicit_calibration = true;
+    } else if (last.size() == 3) {
+      path = arg.substr(0, c1);
+      m->spec.side_per_h = last[0], m->spec.top_per_h = last[1], m->spec.dx_per_w = last[2];
+    } else {
+      *error = "--member " + arg + ": expected BLOB[:a,b,c[:scale,offset]]";
+      return false;
+    }
+  }
+  m->path = path;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = "cannot read member blob " + path;
+    return false;
+  }
+  m->spec.blob.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return true;
+}
+
+// Opens blob bytes as a model (from an aligned copy: the engine reads sections in place).
+struct OpenedModel {
+  std::vector<std::uint64_t> storage;
+  ubd::DetectorModel model;
+  bool open(const std::vector<std::uint8_t>& bytes, std::string* error) {
+    storage.assign(bytes.size() / 8 + 1, 0);
+    std::memcpy(storage.data(), bytes.data(), bytes.size());
+    if (model.open(storage.data(), bytes.size()) == ubd::Status::kOk) return true;
+    *error = model.error();
+    return false;
+  }
+};
+
+// Every member's false-positive scores on the negatives, member by member: the uncalibrated
+// bundle runs once per image (one pyramid, as at run time) without NMS, and each member's
+// windows get the bundle's NMS among themselves only, as if it ran alone.
+bool member_false_positives(const std::vector<std::uint8_t>& bundle_bytes, const std::vector<std::string>& images,
+                            std::vector<std::vector<float>>* scores, std::string* error) {
+  OpenedModel opened;
+  if (!opened.open(bundle_bytes, error)) return false;
+  const ubd::DetectorModel& model = opened.model;
+  std::vector<cv::Mat> frames(images.size());
+  int max_w = 1, max_h = 1;
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    if (!ubd::train::load_bgr(images[i], &frames[i], error)) return false;
+    max_w = std::max(max_w, frames[i].cols), max_h = std::max(max_h, frames[i].rows);
+  }
+  max_w += kCalibrationSizeHeadroom, max_h += kCalibrationSizeHeadroom;
+  ubd::DetectorLimits limits;
+  limits.max_candidates = kCalibrationMaxCandidates;
+  std::vector<std::uint8_t> arena(ubd::Detector::arena_bytes(model, max_w, max_h, limits));
+  ubd::Detector det;
+  if (arena.empty() || det.init(model, max_w, max_h, arena.data(), arena.size(), limits) != ubd::Status::kOk) {
+    *error = "cannot set up the detector for " + std::to_string(max_w) + "x" + std::to_string(max_h) + " images";
+    return false;
+  }
+  scores->assign(static_cast<std::size_t>(model.member_count()), {});
+  ubd::DetectOptions raw;
+  raw.nms = false;
+  std::vector<ubd::Candidate> mine;
+  std::vector<std::uint8_t> suppressed;
+  ubd::Progress progress("calibration negatives", images.size());
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const cv::Mat& bgr = frames[i];
+    const ubd::ImageView view{bgr.data, bgr.cols, bgr.rows, static_cast<std::ptrdiff_t>(bgr.step[0]),
+                              ubd::PixelFormat::kBgr8};
+    ubd::Detections found;
+    const ubd::Status s = det.detect(view, &found, raw);
+    if (s != ubd::Status::kOk && s != ubd::Status::kFrameTooSmall) {
+      *error = images[i] + ": detect failed: " + ubd::status_message(s);
+      return false;
+    }
+    for (int m = 0; m < model.member_count(); ++m) {
+      mine.clear();
+      for (int j = 0; s == ubd::Status::kOk && j < found.count; ++j)
+        if (found.items[j].member == m) mine.push_back(ubd::Candidate{found.items[j], static_cast<std::uint64_t>(j)});
+      suppressed.assign(mine.size(), 0);
+      const int kept = ubd::non_max_suppression(mine.data(), static_cast<int>(mine.size()), model.nms_params(),
+                                                suppressed.data());
+      for (int j = 0; j < kept; ++j) (*scores)[static_cast<std::size_t>(m)].push_back(mine[j].detection.score);
+    }
+    progress.tick();
+  }
+  progress.done();
+  return true;
+}
+
+// Person-free training negatives are the ones the members were bootstrapped on, so they pass
+// few windows: a member may never reach FPPI 1 there. The automatic choice takes the highest
+// standard point every member reaches with a margin (its score then is not the lowest one
+// the cascade lets through), and the point a decade below it.
+constexpr double kAutoFppi[] = {1, 0.5, 0.2, 0.1, 0.05};
+constexpr double kAutoMargin = 1.25;
+constexpr int kMinDetectionsAtLowPoint = 5;
+
+bool choose_fppi(const std::vector<std::vector<float>>& scores, int images, double* hi, double* lo,
+                 std::string* error) {
+  std::size_t fewest = scores.empty() ? 0 : scores[0].size();
+  for (const auto& s : scores) fewest = std::min(fewest, s.size());
+  for (double f : kAutoFppi) {
+    if (static_cast<double>(fewest) >= kAutoMargin * f * images && f / 10 * images >= kMinDetectionsAtLowPoint) {
+      *hi = f, *lo = f / 10;
+      return true;
+    }
+  }
+  *error = "a member has only " + std::to_string(fewest) + " false positives on " + std::to_string(images) +
+           " negatives: too few for two FPPI points (use more negative images or give --fppi)";
+  return false;
+}
+
+bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_images, double fppi_hi,
+               double fppi_lo, const ubd::BundleSpec& base, std::string* error) {
+  std::vector<std::string> images;
+  if (!ubd::train::list_images(dir, &images, error)) return false;
+  if (max_images > 0 && images.size() > static_cast<std::size_t>(max_images)) images.resize(max_images);
+  // Measured with every member uncalibrated; the reference's own calibration is applied after.
+  ubd::BundleSpec raw = base;
+  for (ubd::BundleMemberSpec& m : raw.members) m.score_scale = 1, m.score_offset = 0;
+  const std::vector<std::uint8_t> bytes = ubd::build_bundle_blob(raw, error);
+  if (bytes.empty()) return false;
+  std::vector<std::vector<float>> scores;
+  if (!member_false_positives(bytes, images, &scores, error)) return false;
+  const int n = static_cast<int>(images.size());
+  if (fppi_hi <= 0 && !choose_fppi(scores, n, &fppi_hi, &fppi_lo, error)) return false;
+  std::printf("calibration on %d person-free images in %s, FPPI points %g and %g:\n", n, dir.c_str(), fppi_hi,
+              fppi_lo);
+  std::vector<double> hi(members->size()), lo(members->size());
+  for (std::size_t m = 0; m < members->size(); ++m) {
+    std::string why;
+    if (!ubd::eval::score_at_fppi(scores[m], n, fppi_hi, &hi[m], &why) ||
+        !ubd::eval::score_at_fppi(scores[m], n, fppi_lo, &lo[m], &why)) {
+      *error = "member " + std::to_string(m) + " (" + (*members)[m].path + "): " + why;
+      return false;
+    }
+  }
+  const ubd::BundleMemberSpec& ref = (*members)[0].spec;
+  const double ref_hi = hi[0] * ref.score_scale + ref.score_offset, ref_lo = lo[0] * ref.score_scale + ref.score_offset;
+  for (std::size_t m = 0; m < members->size(); ++m) {
+    ubd::BundleMemberSpec& spec = (*members)[m].spec;
+    if (m > 0) {
+      double scale = 1, offset = 0;
+      std::string why;
+      if (!ubd::eval::affine_through(ref_hi, ref_lo, hi[m], lo[m], &scale, &offset, &why)) {
+        *error = "member " + std::to_string(m) + " (" + (*members)[m].path + "): " + why;
+        return false;
+      }
+      spec.score_scale = static_cast<float>(scale);
+      spec.score_offset = static_cast<float>(offset);
+    }
+    std::printf("  member %zu %-24s %6zu false positives; raw score at FPPI %g: %9.4f, at %g: %9.4f -> scale %.6g offset %.6g%s\n",
+                m, (*members)[m].path.c_str(), scores[m].size(), fppi_hi, hi[m], fppi_lo, lo[m],
+                static_cast<double>(spec.score_scale), static_cast<double>(spec.score_offset),
+                m == 0 ? " (reference)" : "");
+  }
+  return true;
+}
+
+int run_bundle(int argc, char** argv) {
+  std::vector<MemberArg> members;
+  std::string out, neg_dir;
+  double fppi_hi = 0, fppi_lo = 0;  // 0: chosen from the negatives (choose_fppi)
+  int max_images = 0;
+  std::string error;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--member" && has_value) {
+      MemberArg m;
+      if (!parse_member(argv[++i], &m, &error)) {
+        std::fprintf(stderr, "ubd bundle: %s\n", error.c_str());
+        return error.rfind("cannot read", 0) == 0 ? 1 : 2;
+      }
+      members.push_back(std::move(m));
+    } else if (a == "--label" && has_value) {
+      if (members.empty()) {
+        std::fprintf(stderr, "ubd bundle: --label names the preceding --member\n");
+        return 2;
+      }
+      members.back().spec.label = argv[++i];
+    } else if (a == "--calibrate-neg" && has_value) {
+      neg_dir = argv[++i];
+    } else if (a == "--fppi" && has_value) {
+      std::vector<float> v;
+      if (!parse_floats(argv[++i], &v) || v.size() != 2 || !(v[0] > v[1]) || !(v[1] > 0)) {
+        std::fprintf(stderr, "ubd bundle: --fppi needs HI,LO with HI > LO > 0\n");
+        return 2;
+      }
+      fppi_hi = v[0], fppi_lo = v[1];
+    } else if (a == "--max-images" && has_value) {
+      max_images = std::atoi(argv[++i]);
+      if (max_images <= 0) {
+        std::fprintf(stderr, "ubd bundle: --max-images needs a positive number\n");
+        return 2;
+      }
+    } else if (a == "--out" && has_value) {
+      out = argv[++i];
+    } else {
+      std::fprintf(stderr, "ubd bundle: %s %s\n%s", has_value || a.rfind("--", 0) != 0 ? "unknown argument" : "missing value for",
+                   a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (members.empty() || out.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  if (!neg_dir.empty())
+    for (std::size_t m = 1; m < members.size(); ++m)
+      if (members[m].explicit_calibration) {
+        std::fprintf(stderr, "ubd bundle: member %zu (%s) gives scale,offset and --calibrate-neg would choose them: "
+                             "give one or the other\n", m, members[m].path.c_str());
+        return 2;
+      }
+
+  ubd::BundleSpec spec;
+  for (const MemberArg& m : members) spec.members.push_back(m.spec);
+  // The bundle's NMS is its first member's: members trained with the toolbox defaults agree.
+  {
+    OpenedModel first;
+    if (!first.open(members[0].spec.blob, &error)) {
+      std::fprintf(stderr, "ubd bundle: member 0 (%s): %s\n", members[0].path.c_str(), error.c_str());
+      return 1;
+    }
+    ubd::copy_nms(first.model.params(), &spec);
+  }
+  if (!neg_dir.empty()) {
+    if (!calibrate(&members, neg_dir, max_images, fppi_hi, fppi_lo, spec, &error)) {
+      std::fprintf(stderr, "ubd bundle: calibration: %s\n", error.c_str());
+      return 1;
+    }
+    for (std::size_t m = 0; m < members.size(); ++m) spec.members[m] = members[m].spec;
+  }
+  const std::vector<std::uint8_t> bytes = ubd::build_bundle_blob(spec, &error);
+  if (bytes.empty()) {
+    std::fprintf(stderr, "ubd bundle: %s\n", error.c_str());
+    return 1;
+  }
+  FILE* f = std::fopen(out.c_str(), "wb");
+  const bool written = f != nullptr && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  if (f == nullptr || std::fclose(f) != 0 || !written) {
+    std::fprintf(stderr, "ubd bundle: cannot write %s\n", out.c_str());
+    return 1;
+  }
+  OpenedModel check;
+  check.open(bytes, &error);
+  const ubd::PyramidConfig pc = check.model.pyramid_config();
+  std::printf("%s: %zu bytes, %d members, one pyramid padded %dx%d px down to %dx%d px levels\n", out.c_str(),
+              bytes.size(), check.model.member_count(), pc.pad_h, pc.pad_w, pc.min_h, pc.min_w);
+  for (int m = 0; m < check.model.member_count(); ++m) {
+    const ubd::detector_blob::DetectorParams& p = check.model.member(m).params();
+    const ubd::MemberMapping& map = check.model.mapping(m);
+    std::printf("  member %d %s: %dx%d in %dx%d, pad %dx%d, %d trees; box: side %.4gh, top y%+.4gh, cx%+.4gw; "
+                "score*%.6g%+.6g%s%s\n",
+                m, members[static_cast<std::size_t>(m)].path.c_str(), p.model_h, p.model_w, p.padded_h, p.padded_w,
+                p.pad_h, p.pad_w, p.tree_count, static_cast<double>(map.side_per_h), static_cast<double>(map.top_per_h),
+                static_cast<double>(map.dx_per_w), static_cast<double>(map.score_scale),
+                static_cast<double>(map.score_offset), map.label[0] ? "; label " : "", map.label);
+  }
+  return 0;
+}
+
+}  // namespace
+
+UBD_COMMAND(bundle, "combine 1-4 detector blobs into one bundle over one pyramid (optionally calibrated)", run_bundle);

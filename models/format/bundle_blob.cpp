@@ -1,0 +1,66 @@
+#include "models/format/bundle_blob.h"
+
+#include <cstring>
+
+#include "engine/blob/blob_format.h"
+#include "engine/detect/bundle_format.h"
+#include "engine/detect/detector_model.h"
+#include "models/format/blob_writer.h"
+
+namespace ubd {
+
+void copy_nms(const detector_blob::DetectorParams& from, BundleSpec* to) {
+  to->nms_type = static_cast<detector_blob::NmsType>(from.nms_type);
+  to->nms_overlap_kind = static_cast<detector_blob::NmsOverlap>(from.nms_overlap_kind);
+  to->nms_overlap = from.nms_overlap;
+  to->nms_score_threshold = from.nms_score_threshold;
+}
+
+std::vector<std::uint8_t> build_bundle_blob(const BundleSpec& spec, std::string* error) {
+  bundle_blob::BundleParams params{};
+  params.member_count = static_cast<std::uint32_t>(spec.members.size());
+  params.nms_type = static_cast<std::int32_t>(spec.nms_type);
+  params.nms_overlap_kind = static_cast<std::int32_t>(spec.nms_overlap_kind);
+  params.nms_overlap = spec.nms_overlap;
+  params.nms_score_threshold = spec.nms_score_threshold;
+
+  std::vector<bundle_blob::BundleMember> table(spec.members.size());
+  std::vector<std::uint8_t> blobs;
+  for (std::size_t i = 0; i < spec.members.size(); ++i) {
+    const BundleMemberSpec& m = spec.members[i];
+    if (m.label.size() >= bundle_blob::kLabelBytes) {
+      if (error) *error = "member " + std::to_string(i) + ": label '" + m.label + "' is longer than 15 characters";
+      return {};
+    }
+    // Members start on 64-byte marks of the section (itself 64-byte aligned), so each is
+    // aligned in memory exactly as a blob of its own would be.
+    blobs.resize((blobs.size() + blob::kAlignment - 1) / blob::kAlignment * blob::kAlignment, 0);
+    bundle_blob::BundleMember& e = table[i];
+    e.offset = blobs.size();
+    e.size = m.blob.size();
+    e.side_per_h = m.side_per_h;
+    e.top_per_h = m.top_per_h;
+    e.dx_per_w = m.dx_per_w;
+    e.score_scale = m.score_scale;
+    e.score_offset = m.score_offset;
+    std::memcpy(e.label, m.label.data(), m.label.size());
+    blobs.insert(blobs.end(), m.blob.begin(), m.blob.end());
+  }
+
+  BlobWriter w(blob::kKindDetectorBundle);
+  w.add_struct(bundle_blob::kParams, params);
+  w.add_array(bundle_blob::kMembers, table);
+  w.add_array(bundle_blob::kMemberBlobs, blobs);
+  std::vector<std::uint8_t> bytes = w.finish();
+  // The engine reads sections in place at their alignment: check from a 64-byte aligned copy.
+  std::vector<std::uint64_t> aligned(bytes.size() / 8 + 1);
+  std::memcpy(aligned.data(), bytes.data(), bytes.size());
+  DetectorModel check;
+  if (check.open(aligned.data(), bytes.size()) != Status::kOk) {
+    if (error) *error = check.error();
+    return {};
+  }
+  return bytes;
+}
+
+}  // namespace ubd

@@ -1,8 +1,12 @@
-// libFuzzer target: the blob container reader and the detector model view on arbitrary bytes.
-// The first input byte is a mode: bit 0 set = recompute the CRC before reading, so mutations
-// reach the structural checks behind the checksum. A model that passes validation is then
-// evaluated on a zero-filled plane stack of exactly one window, with the general-depth
-// kernel: validation must guarantee that evaluation stays inside that stack (ASan checks).
+// libFuzzer target: the blob container reader and the detector model view on arbitrary bytes,
+// plain detector blobs and detector bundles alike. The first input byte is a mode: bit 0 set =
+// recompute the CRC before reading, so mutations reach the structural checks behind the
+// checksum (of a bundle's members too, when bit 1 is set: every member's own CRC is redone
+// first). Every member of a model that passes validation is then evaluated on a plane stack
+// of exactly one window, with the general-depth kernel: validation must guarantee that
+// evaluation stays inside that stack (ASan checks), and its box mapping and calibration must
+// give finite numbers (UBSan checks float-to-int nowhere, so check them here).
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -11,12 +15,13 @@
 #include "engine/blob/blob_format.h"
 #include "engine/blob/blob_reader.h"
 #include "engine/blob/crc32.h"
+#include "engine/detect/bundle_format.h"
 #include "engine/detect/detector_model.h"
 #include "simd/cascade_kernels.h"
 
 namespace {
 
-void evaluate_one_window(const ubd::DetectorModel& m) {
+void evaluate_one_window(const ubd::CascadeModel& m) {
   const int channels = m.channel_config().channel_count();
   const int h = m.window_cells_h(), w = m.window_cells_w();
   const std::size_t nodes = static_cast<std::size_t>(m.tree_count()) * m.nodes_per_tree();
@@ -44,11 +49,46 @@ void evaluate_one_window(const ubd::DetectorModel& m) {
   ubd::scalar::cascade_general(g, grid, &hit, 1);
 }
 
+void evaluate(const ubd::DetectorModel& model) {
+  for (int i = 0; i < model.member_count(); ++i) {
+    evaluate_one_window(model.member(i));
+    const ubd::MemberMapping& map = model.mapping(i);
+    const ubd::Box b = map.map(ubd::Box{10.f, 20.f, 41.f, 100.f});
+    const float score = map.calibrate(3.5f);
+    if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.w) || !std::isfinite(score) || b.w <= 0)
+      __builtin_trap();  // validation let a mapping through that breaks the boxes
+  }
+}
+
+// Redoes the CRC of every member blob a bundle's tables point at (where they lie inside the
+// input), so mutations of the members' insides reach their structural checks.
+void reseal_members(std::uint8_t* bytes, std::size_t size) {
+  ubd::BlobReader outer;
+  if (outer.open(bytes, size, ubd::blob::kKindDetectorBundle) != ubd::Status::kOk) return;
+  const ubd::bundle_blob::BundleMember* table = nullptr;
+  const std::uint8_t* blobs = nullptr;
+  std::size_t members = 0, blob_bytes = 0;
+  if (outer.section_array(ubd::bundle_blob::kMembers, &table, &members) != ubd::Status::kOk ||
+      outer.section_array(ubd::bundle_blob::kMemberBlobs, &blobs, &blob_bytes) != ubd::Status::kOk)
+    return;
+  auto* writable = bytes + (blobs - bytes);
+  for (std::size_t i = 0; i < members && i < ubd::bundle_blob::kMaxMembers; ++i) {
+    const std::uint64_t at = table[i].offset, n = table[i].size;
+    if (at > blob_bytes || n > blob_bytes - at || n < ubd::blob::kHeaderBytes) continue;
+    std::uint8_t* member = writable + at;
+    const std::uint32_t crc = ubd::crc32(member + ubd::blob::kCrcStart, n - ubd::blob::kCrcStart);
+    std::memcpy(member + 24, &crc, 4);
+  }
+  const std::uint32_t crc = ubd::crc32(bytes + ubd::blob::kCrcStart, size - ubd::blob::kCrcStart);
+  std::memcpy(bytes + 24, &crc, 4);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   const bool reseal = data[0] & 1;
+  const bool reseal_inner = data[0] & 2;
   ++data;
   --size;
   // Blobs are used in place from aligned memory (mmap, linked arrays): give the reader that.
@@ -58,6 +98,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (reseal && size >= ubd::blob::kHeaderBytes) {
     const std::uint32_t crc = ubd::crc32(bytes + ubd::blob::kCrcStart, size - ubd::blob::kCrcStart);
     std::memcpy(bytes + 24, &crc, 4);
+    if (reseal_inner) reseal_members(bytes, size);
   }
 
   ubd::BlobReader reader;
@@ -70,6 +111,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   ubd::DetectorModel model;
-  if (model.open(bytes, size) == ubd::Status::kOk) evaluate_one_window(model);
+  if (model.open(bytes, size) == ubd::Status::kOk) evaluate(model);
   return 0;
 }

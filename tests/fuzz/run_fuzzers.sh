@@ -12,8 +12,8 @@ repo=$(cd "$here/../.." && pwd)
 fuzz_dir="$build/fuzz"
 [ -d "$fuzz_dir" ] || { echo "run_fuzzers: no $fuzz_dir (build the fuzz preset first)" >&2; exit 2; }
 
-# Seed corpus: small checked-in blobs (fast to mutate) and the shipped ones, each once as is
-# and once with the "reseal CRC" mode byte.
+# Seed corpus: small checked-in blobs (fast to mutate; a two-member bundle among them) and the
+# shipped ones, each as is, with the "reseal CRC" mode byte and with "reseal the members' CRCs too".
 corpus="$fuzz_dir/corpus_blob_reader"
 mkdir -p "$corpus"
 for blob in "$here"/seeds/*.ubm "$repo"/models/shipped/*.ubm; do
@@ -21,6 +21,7 @@ for blob in "$here"/seeds/*.ubm "$repo"/models/shipped/*.ubm; do
   name=$(basename "$blob" .ubm)
   { printf '\x00'; cat "$blob"; } > "$corpus/$name.plain"
   { printf '\x01'; cat "$blob"; } > "$corpus/$name.reseal"
+  { printf '\x03'; cat "$blob"; } > "$corpus/$name.reseal_members"  # bundles: members' CRCs too
 done
 
 status=0

@@ -1,0 +1,269 @@
+// The offline side of detector bundles: the writer (models/format/bundle_blob.h) produces what
+// the engine reads, in place, and refuses what it would reject; the FPPI calibration arithmetic;
+// `ubd bundle` (members with mappings, labels, --calibrate-neg) and `ubd detect --model BUNDLE
+// --json` end to end through the built executable.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/detect/detector.h"
+#include "engine/detect/detector_model.h"
+#include "models/eval/fppi_calibration.h"
+#include "models/format/bundle_blob.h"
+#include "tests/support/test_data.h"
+
+namespace ubd {
+namespace {
+
+std::vector<std::uint8_t> shipped(const char* name) {
+  return test::read_bytes(test::data_path(std::string("../models/shipped/") + name));
+}
+
+struct Opened {
+  std::vector<std::uint64_t> storage;
+  DetectorModel model;
+  Status open(const std::vector<std::uint8_t>& bytes) {
+    storage.assign(bytes.size() / 8 + 1, 0);
+    std::memcpy(storage.data(), bytes.data(), bytes.size());
+    return model.open(storage.data(), bytes.size());
+  }
+};
+
+TEST(BundleWriter, WritesWhatTheEngineReadsInPlace) {
+  BundleSpec spec;
+  BundleMemberSpec ub, acf;
+  ub.blob = shipped("ubd_upperbody_b.ubm");
+  acf.blob = shipped("acfinria.ubm");
+  ASSERT_FALSE(ub.blob.empty());
+  ASSERT_FALSE(acf.blob.empty());
+  acf.side_per_h = 0.415f, acf.top_per_h = 0.003f, acf.dx_per_w = 0.002f;
+  acf.score_scale = 0.25f, acf.score_offset = -1.5f;
+  acf.label = "full_body";
+  spec.members = {ub, acf};
+  std::string error;
+  const std::vector<std::uint8_t> bytes = build_bundle_blob(spec, &error);
+  ASSERT_FALSE(bytes.empty()) << error;
+  Opened o;
+  ASSERT_EQ(o.open(bytes), Status::kOk) << o.model.error();
+  EXPECT_TRUE(o.model.is_bundle());
+  ASSERT_EQ(o.model.member_count(), 2);
+  EXPECT_STREQ(o.model.mapping(1).label, "full_body");
+  EXPECT_EQ(o.model.mapping(1).side_per_h, 0.415f);
+  EXPECT_EQ(o.model.mapping(1).score_offset, -1.5f);
+  EXPECT_TRUE(o.model.mapping(0).identity_box());
+  EXPECT_EQ(o.model.member(1).tree_count(), 2048);
+  // Members sit at 64-byte marks of the bundle (their params section, first in a member, shows it).
+  for (int m = 0; m < 2; ++m) {
+    const auto* first = reinterpret_cast<const std::uint8_t*>(&o.model.member(m).params());
+    const auto offset = static_cast<std::size_t>(first - reinterpret_cast<const std::uint8_t*>(o.storage.data()));
+    EXPECT_EQ(offset % 64, 0u) << m;
+  }
+  // The same detections as the member alone when the bundle holds only it (identity mapping).
+  BundleSpec one;
+  one.members = {ub};
+  Opened single, plain;
+  ASSERT_EQ(single.open(build_bundle_blob(one, &error)), Status::kOk) << error;
+  ASSERT_EQ(plain.open(ub.blob), Status::kOk);
+  test::RgbImage frame;
+  ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &frame));
+  std::vector<std::uint8_t> a1(Detector::arena_bytes(single.model, 640, 480)), a2(Detector::arena_bytes(plain.model, 640, 480));
+  Detector d1, d2;
+  ASSERT_EQ(d1.init(single.model, 640, 480, a1.data(), a1.size()), Status::kOk);
+  ASSERT_EQ(d2.init(plain.model, 640, 480, a2.data(), a2.size()), Status::kOk);
+  Detections r1, r2;
+  ASSERT_EQ(d1.detect(frame.view(), &r1), Status::kOk);
+  ASSERT_EQ(d2.detect(frame.view(), &r2), Status::kOk);
+  ASSERT_EQ(r1.count, r2.count);
+  for (int i = 0; i < r1.count; ++i) EXPECT_EQ(std::memcmp(&r1.items[i], &r2.items[i], sizeof(Detection)), 0) << i;
+}
+
+TEST(BundleWriter, RefusesWhatTheEngineWouldRejectWithItsMessage) {
+  std::string error;
+  BundleSpec none;
+  EXPECT_TRUE(build_bundle_blob(none, &error).empty());
+  EXPECT_NE(error.find("0 members"), std::string::npos) << error;
+  BundleSpec grey_and_luv;
+  BundleMemberSpec a, b;
+  a.blob = shipped("ubd_upperbody_a.ubm");
+  b.blob = shipped("acfinria.ubm");
+  grey_and_luv.members = {a, b};
+  EXPECT_TRUE(build_bundle_blob(grey_and_luv, &error).empty());
+  EXPECT_NE(error.find("member 1 disagrees with member 0 on color_mode"), std::string::npos) << error;
+  BundleSpec nan_scale;
+  b.score_scale = std::nanf("");
+  a.blob = b.blob;
+  nan_scale.members = {a, b};
+  EXPECT_TRUE(build_bundle_blob(nan_scale, &error).empty());
+  EXPECT_NE(error.find("member 1: score calibration"), std::string::npos) << error;
+  BundleSpec long_label;
+  a.label = "a_label_of_sixteen";
+  long_label.members = {a};
+  EXPECT_TRUE(build_bundle_blob(long_label, &error).empty());
+  EXPECT_NE(error.find("longer than 15"), std::string::npos) << error;
+  BundleSpec bad_label;
+  a.label = "Full Body";
+  bad_label.members = {a};
+  EXPECT_TRUE(build_bundle_blob(bad_label, &error).empty());
+  EXPECT_NE(error.find("label"), std::string::npos) << error;
+}
+
+TEST(FppiCalibration, ScoreAtFppiIsTheKthHighestScore) {
+  const std::vector<float> scores = {5, 1, 9, 3, 7, 2, 8, 4, 6, 0};
+  double s = 0;
+  std::string error;
+  // 10 images: FPPI 0.5 -> 5 detections above the threshold -> the 5th highest, 5.
+  ASSERT_TRUE(eval::score_at_fppi(scores, 10, 0.5, &s, &error)) << error;
+  EXPECT_EQ(s, 5);
+  ASSERT_TRUE(eval::score_at_fppi(scores, 10, 0.1, &s, &error));
+  EXPECT_EQ(s, 9);
+  ASSERT_TRUE(eval::score_at_fppi(scores, 100, 0.001, &s, &error));  // at least one detection
+  EXPECT_EQ(s, 9);
+  EXPECT_FALSE(eval::score_at_fppi(scores, 10, 2, &s, &error));  // 20 needed, 10 present
+  EXPECT_NE(error.find("never reach FPPI 2"), std::string::npos) << error;
+  EXPECT_FALSE(eval::score_at_fppi(scores, 0, 1, &s, &error));
+}
+
+TEST(FppiCalibration, AffineMapSendsTheMembersPointsOntoTheReferences) {
+  double scale = 0, offset = 0;
+  std::string error;
+  ASSERT_TRUE(eval::affine_through(1.5, 4.5, 10, 40, &scale, &offset, &error)) << error;
+  EXPECT_DOUBLE_EQ(10 * scale + offset, 1.5);
+  EXPECT_DOUBLE_EQ(40 * scale + offset, 4.5);
+  EXPECT_GT(scale, 0);
+  EXPECT_FALSE(eval::affine_through(1.5, 4.5, 10, 10, &scale, &offset, &error));
+  EXPECT_FALSE(eval::affine_through(4.5, 1.5, 10, 40, &scale, &offset, &error));
+}
+
+// --- the commands ---------------------------------------------------------------------------
+
+std::string ubd_binary() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  const std::string self(buf, static_cast<std::size_t>(n));
+  return self.substr(0, self.find_last_of('/')) + "/../bin/ubd";
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& cmd, std::string* out, std::string* err) {
+  const std::string out_path = testing::TempDir() + "/ubd_bundle_stdout.txt";
+  const std::string err_path = testing::TempDir() + "/ubd_bundle_stderr.txt";
+  const int status = std::system((cmd + " > " + out_path + " 2> " + err_path).c_str());
+  *out = slurp(out_path);
+  *err = slurp(err_path);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class BundleCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ubd_ = ubd_binary();
+    struct stat st {};
+    if (stat(ubd_.c_str(), &st) != 0) GTEST_SKIP() << "ubd executable not built at " << ubd_;
+    dir_ = testing::TempDir() + "/ubd_bundle_cmd";
+    std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_ + "/neg").c_str());
+    // Stand-in "negatives" for the mechanics (the real ones are ../shared/data/negatives):
+    // the golden frames and crops of them, so that both members fire often enough.
+    for (const char* name : {"test640x480", "crop001501"}) {
+      test::RgbImage img;
+      ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + name + ".ppm"), &img));
+      cv::Mat rgb(img.height, img.width, CV_8UC3, img.pixels.data()), bgr;
+      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+      ASSERT_TRUE(cv::imwrite(dir_ + "/neg/" + name + ".png", bgr));
+      if (std::string(name) == "test640x480") image_ = dir_ + "/neg/" + name + ".png";
+    }
+    shipped_ = test::data_path("../models/shipped/");
+  }
+  std::string ubd_, dir_, image_, shipped_;
+};
+
+TEST_F(BundleCommand, BuildsACalibratedBundleThatDetectEmitsWithMembersAndFullBodyBoxes) {
+  std::string out, err;
+  const std::string bundle = dir_ + "/b.ubm";
+  ASSERT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+                    "acfinria.ubm:0.415,0.003,0.002 --label full_body --calibrate-neg " + dir_ +
+                    "/neg --fppi 2,0.5 --out " + bundle,
+                &out, &err),
+            0)
+      << err;
+  EXPECT_NE(out.find("calibration on 2 person-free images"), std::string::npos) << out;
+  EXPECT_NE(out.find("(reference)"), std::string::npos) << out;
+  EXPECT_NE(out.find("2 members, one pyramid padded 16x12 px down to 40x40 px levels"), std::string::npos) << out;
+  EXPECT_NE(out.find("label full_body"), std::string::npos) << out;
+  // The printed calibration is the one stored.
+  Opened o;
+  ASSERT_EQ(o.open(test::read_bytes(bundle)), Status::kOk) << o.model.error();
+  char stored[64];
+  std::snprintf(stored, sizeof stored, "scale %.6g offset %.6g", static_cast<double>(o.model.mapping(1).score_scale),
+                static_cast<double>(o.model.mapping(1).score_offset));
+  EXPECT_NE(out.find(stored), std::string::npos) << stored << "\n" << out;
+  EXPECT_NE(o.model.mapping(1).score_scale, 1.f);
+
+  const std::string json = dir_ + "/b.json";
+  ASSERT_EQ(run(ubd_ + " detect --no-pose --model " + bundle + " --json " + json + " " + image_, &out, &err), 0) << err;
+  const std::string text = slurp(json);
+  EXPECT_NE(text.find("\"member\": 0"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"member\": 1, \"full_body\": {\"x\": "), std::string::npos) << text;
+  // A plain blob's JSON has neither.
+  ASSERT_EQ(run(ubd_ + " detect --no-pose --model " + shipped_ + "acfinria.ubm --json " + json + " " + image_, &out, &err),
+            0)
+      << err;
+  EXPECT_EQ(slurp(json).find("\"member\""), std::string::npos);
+}
+
+TEST_F(BundleCommand, ClearErrors) {
+  std::string out, err;
+  const std::string bundle = dir_ + "/x.ubm";
+  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_a.ubm --member " + shipped_ +
+                    "acfinria.ubm --out " + bundle,
+                &out, &err),
+            1);
+  EXPECT_NE(err.find("member 1 disagrees with member 0 on color_mode"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + " bundle --member " + dir_ + "/missing.ubm --out " + bundle, &out, &err), 1);
+  EXPECT_NE(err.find("cannot read member blob"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "acfinria.ubm:1,2 --out " + bundle, &out, &err), 2);
+  EXPECT_NE(err.find("expected BLOB[:a,b,c[:scale,offset]]"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+                    "acfinria.ubm:0.415,0,0:2,1 --calibrate-neg " + dir_ + "/neg --out " + bundle,
+                &out, &err),
+            2);
+  EXPECT_NE(err.find("give one or the other"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+                    "acfinria.ubm --calibrate-neg " + dir_ + "/nowhere --out " + bundle,
+                &out, &err),
+            1);
+  EXPECT_NE(err.find(dir_ + "/nowhere"), std::string::npos) << err;
+  // Two images cannot give FPPI 1 and 0.1 with any confidence: said so, not guessed.
+  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+                    "acfinria.ubm --calibrate-neg " + dir_ + "/neg --out " + bundle,
+                &out, &err),
+            1);
+  EXPECT_NE(err.find("too few for two FPPI points"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+                    "acfinria.ubm --calibrate-neg " + dir_ + "/neg --fppi 100,50 --out " + bundle,
+                &out, &err),
+            1);
+  EXPECT_NE(err.find("never reach FPPI 100"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace ubd

@@ -1,0 +1,148 @@
+// What a detector bundle costs next to its members alone, in the same run: AcfInria, the
+// shipped upper-body model (b), a bundle of (b) alone and the bundle of (b) + AcfInria (mapped
+// to the upper-body square), at 640x480, single thread, on the 30 real frames of
+// shared/data/sequences/peds30 (cycled; decoded beforehand, detection only).
+//   bench/bundle_tool_bench [--frames DIR] --benchmark_repetitions=5
+//       [--benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true]
+// Counters: pyramid_ms and cascade_ms (cascades of every member + NMS) per frame, so the
+// second cascade's cost can be read off against the one pyramid both share.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/detect/detector.h"
+#include "models/format/bundle_blob.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 640, kHeight = 480;
+const char* const kShipped = UBD_SOURCE_DIR "/models/shipped/";
+// AcfInria's box -> upper-body square (models/shipped/ubd_upperbody_b.md) and the calibration
+// `ubd bundle --calibrate-neg ../shared/data/negatives` chose for it (no effect on speed).
+constexpr float kAcfSide = 0.415f, kAcfTop = 0.003f, kAcfDx = 0.002f, kAcfScale = 0.120744f, kAcfOffset = 0.85598f;
+
+std::vector<cv::Mat> load_frames(const std::string& dir) {
+  std::vector<cv::Mat> frames;
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".jpg") names.push_back(e.path().string());
+  std::sort(names.begin(), names.end());
+  for (const auto& n : names) {
+    cv::Mat m = cv::imread(n, cv::IMREAD_COLOR);
+    if (m.empty()) continue;
+    if (m.cols != kWidth || m.rows != kHeight) cv::resize(m, m, cv::Size(kWidth, kHeight), 0, 0, cv::INTER_AREA);
+    frames.push_back(m);
+  }
+  return frames;
+}
+
+std::vector<std::uint8_t> read(const char* name) {
+  std::ifstream in(std::string(kShipped) + name, std::ios::binary);
+  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+struct LoadedModel {
+  std::vector<std::uint64_t> storage;  // aligned copy: blobs are used in place
+  ubd::DetectorModel model;
+  bool open(const std::vector<std::uint8_t>& bytes) {
+    storage.assign(bytes.size() / 8 + 1, 0);
+    std::memcpy(storage.data(), bytes.data(), bytes.size());
+    return !bytes.empty() && model.open(storage.data(), bytes.size()) == ubd::Status::kOk;
+  }
+};
+
+void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m,
+                  const std::shared_ptr<std::vector<cv::Mat>>& frames) {
+  std::vector<std::uint8_t> arena(ubd::Detector::arena_bytes(m->model, kWidth, kHeight));
+  ubd::Detector det;
+  if (det.init(m->model, kWidth, kHeight, arena.data(), arena.size()) != ubd::Status::kOk) {
+    state.SkipWithError("detector init failed");
+    return;
+  }
+  std::size_t i = 0;
+  long boxes = 0;
+  double pyramid_ms = 0, cascade_ms = 0;
+  for (auto _ : state) {
+    const cv::Mat& f = (*frames)[i++ % frames->size()];
+    const ubd::ImageView v{f.data, f.cols, f.rows, static_cast<std::ptrdiff_t>(f.step[0]), ubd::PixelFormat::kBgr8};
+    ubd::Detections out;
+    if (det.detect(v, &out) != ubd::Status::kOk) {
+      state.SkipWithError("detect failed");
+      return;
+    }
+    boxes += out.count;
+    pyramid_ms += det.last_pyramid_ms();
+    cascade_ms += det.last_cascade_ms();
+    benchmark::DoNotOptimize(out.items);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["boxes/frame"] = benchmark::Counter(static_cast<double>(boxes) / n);
+  state.counters["pyramid_ms"] = benchmark::Counter(pyramid_ms / n);
+  state.counters["cascade_ms"] = benchmark::Counter(cascade_ms / n);
+  state.counters["arena_KB"] = benchmark::Counter(static_cast<double>(arena.size()) / 1024);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string frames_dir = UBD_SOURCE_DIR "/../shared/data/sequences/peds30";
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
+      frames_dir = argv[++i];
+      continue;
+    }
+    args.push_back(argv[i]);
+  }
+  int n_args = static_cast<int>(args.size());
+  auto frames = std::make_shared<std::vector<cv::Mat>>(load_frames(frames_dir));
+  if (frames->empty()) {
+    std::fprintf(stderr, "no frames in %s (give --frames DIR): nothing to measure\n", frames_dir.c_str());
+    return 0;
+  }
+  const std::vector<std::uint8_t> acf = read("acfinria.ubm"), ub = read("ubd_upperbody_b.ubm");
+  ubd::BundleMemberSpec ub_member, acf_member;
+  ub_member.blob = ub;
+  acf_member.blob = acf;
+  acf_member.side_per_h = kAcfSide, acf_member.top_per_h = kAcfTop, acf_member.dx_per_w = kAcfDx;
+  acf_member.score_scale = kAcfScale, acf_member.score_offset = kAcfOffset;
+  acf_member.label = "full_body";
+  ubd::BundleSpec one, two;
+  one.members = {ub_member};
+  two.members = {ub_member, acf_member};
+  std::string error;
+  const std::vector<std::pair<std::string, std::vector<std::uint8_t>>> models = {
+      {"acfinria", acf},
+      {"ubd_upperbody_b", ub},
+      {"bundle_b", ubd::build_bundle_blob(one, &error)},
+      {"bundle_b+acfinria", ubd::build_bundle_blob(two, &error)},
+  };
+  for (const auto& [name, bytes] : models) {
+    auto m = std::make_shared<LoadedModel>();
+    if (!m->open(bytes)) {
+      std::fprintf(stderr, "skipping %s: cannot open the blob %s\n", name.c_str(), error.c_str());
+      continue;
+    }
+    const std::string bench = "BM_Bundle/" + name + "/640x480";
+    benchmark::RegisterBenchmark(bench.c_str(), [m, frames](benchmark::State& s) { run_detector(s, m, frames); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+  benchmark::Initialize(&n_args, args.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -224,9 +224,13 @@ bool DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
   if (!options_.out_dir.empty()) write_annotated(frame, source, dets);
   if (print) {
     std::printf("%s: %dx%d, %d detections, %.2f ms\n", frame.name.c_str(), bgr.cols, bgr.rows, found.count, ms);
-    for (const AnnotatedDetection& d : dets)
-      std::printf("  x %.1f y %.1f w %.1f h %.1f score %.2f%s%s\n", d.detection.box.x, d.detection.box.y,
-                  d.detection.box.w, d.detection.box.h, d.detection.score, d.label.empty() ? "" : " ", d.label.c_str());
+    for (const AnnotatedDetection& d : dets) {
+      char member[24] = "";
+      if (model_.is_bundle()) std::snprintf(member, sizeof member, " member %d", d.detection.member);
+      std::printf("  x %.1f y %.1f w %.1f h %.1f score %.2f%s%s%s\n", d.detection.box.x, d.detection.box.y,
+                  d.detection.box.w, d.detection.box.h, d.detection.score, member, d.label.empty() ? "" : " ",
+                  d.label.c_str());
+    }
   }
   return true;
 }

@@ -62,8 +62,8 @@ class Detector {
 
   // Exact arena bytes for `model` and frames up to max_width x max_height (alignment slack
   // included); 0 when the model is invalid or the size impossible. Besides the pyramid and the
-  // candidate lists it holds one feature-offset table per pyramid level (3 offsets per tree:
-  // ~24 KB per level for AcfInria's 2048 trees), so that no frame recompiles them.
+  // candidate lists it holds one feature-offset table per pyramid level and bundle member (3
+  // offsets per tree: ~24 KB per level for AcfInria's 2048 trees), so that no frame recompiles them.
   static std::size_t arena_bytes(const DetectorModel& model, int max_width, int max_height,
                                  const DetectorLimits& limits = DetectorLimits());
 

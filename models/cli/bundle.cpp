@@ -196,7 +196,12 @@ bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_
   ubd::BundleSpec raw = base;
   for (ubd::BundleMemberSpec& m : raw.members) m.score_scale = 1, m.score_offset = 0;
   const std::vector<std::uint8_t> bytes = ubd::build_bundle_blob(raw, error);
-  if (bytes.empty()) return false;
+  if (bytes.empty()) {
+    for (std::size_t m = 0; m < members->size(); ++m)
+      *error += (m ? ", " : " (members: ") + std::to_string(m) + " = " + (*members)[m].path;
+    *error += ")";
+    return false;
+  }
   std::vector<std::vector<float>> scores;
   if (!member_false_positives(bytes, images, &scores, error)) return false;
   const int n = static_cast<int>(images.size());
@@ -314,7 +319,11 @@ int run_bundle(int argc, char** argv) {
   }
   const std::vector<std::uint8_t> bytes = ubd::build_bundle_blob(spec, &error);
   if (bytes.empty()) {
-    std::fprintf(stderr, "ubd bundle: %s\n", error.c_str());
+    // The engine's message numbers the members: say which files those are.
+    std::string which;
+    for (std::size_t m = 0; m < members.size(); ++m)
+      which += (m ? ", " : "") + std::to_string(m) + " = " + members[m].path;
+    std::fprintf(stderr, "ubd bundle: %s (members: %s)\n", error.c_str(), which.c_str());
     return 1;
   }
   FILE* f = std::fopen(out.c_str(), "wb");

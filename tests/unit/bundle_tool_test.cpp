@@ -238,6 +238,7 @@ TEST_F(BundleCommand, ClearErrors) {
                 &out, &err),
             1);
   EXPECT_NE(err.find("member 1 disagrees with member 0 on color_mode"), std::string::npos) << err;
+  EXPECT_NE(err.find("1 = " + shipped_ + "acfinria.ubm"), std::string::npos) << err;  // which file that is
   EXPECT_EQ(run(ubd_ + " bundle --member " + dir_ + "/missing.ubm --out " + bundle, &out, &err), 1);
   EXPECT_NE(err.find("cannot read member blob"), std::string::npos) << err;
   EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "acfinria.ubm:1,2 --out " + bundle, &out, &err), 2);

@@ -3,7 +3,7 @@
 // - a one-member bundle with the identity mapping gives exactly its member's detections;
 // - a two-member bundle (ubd_upperbody_b, 12x12 pad; AcfInria, 16x12 pad, mapped and
 //   calibrated) gives exactly the NMS of the union of each member's own raw windows, mapped
-//   and calibrated by this test;
+//   and calibrated by this test, also with AcfInria on the general-depth kernel;
 // - detect() allocates nothing with a bundle, on every ISA;
 // - every kind of bad bundle is refused with a message naming what is wrong.
 #include <gtest/gtest.h>
@@ -255,8 +255,14 @@ Box map_box(const Box& b, double side_per_h, double top_per_h, double dx_per_w) 
              static_cast<float>(side)};
 }
 
-TEST_F(DetectorBundle, TwoMembersGiveTheNmsOfTheUnionOfTheirMappedWindows) {
-  Aligned bundle_bytes(assemble({Member{ub_}, acf_member()}));
+// `general`: AcfInria with the depth-2 flag cleared, so that its member runs the general-depth
+// kernel next to the upper body's depth-2 one.
+void expect_union(const std::vector<std::uint8_t>& ub_, const std::vector<std::uint8_t>& acf_,
+                  std::vector<test::RgbImage*> images, bool general) {
+  const std::vector<std::uint8_t> acf_blob =
+      general ? edit_params(acf_, [](detector_blob::DetectorParams* p) { p->tree_depth = 0; }) : acf_;
+  Member acf{acf_blob, kAcfSide, kAcfTop, kAcfDx, kAcfScale, kAcfOffset, "full_body"};
+  Aligned bundle_bytes(assemble({Member{ub_}, acf}));
   DetectorModel bundle;
   ASSERT_EQ(bundle.open(bundle_bytes.data(), bundle_bytes.size()), Status::kOk) << bundle.error();
   // Each member alone over the bundle's scales: the shared pyramid runs down to the smaller
@@ -265,12 +271,12 @@ TEST_F(DetectorBundle, TwoMembersGiveTheNmsOfTheUnionOfTheirMappedWindows) {
   // Its padding stays its own (16x12 vs the upper body's 12x12): the bundle pads once by the
   // largest and each member scans from its own offset, which must change nothing.
   Aligned ub_alone(ub_);
-  Aligned acf_alone(edit_params(acf_, [](detector_blob::DetectorParams* p) { p->min_h = p->min_w = 40; }));
+  Aligned acf_alone(edit_params(acf_blob, [](detector_blob::DetectorParams* p) { p->min_h = p->min_w = 40; }));
   DetectorModel ub_model, acf_model;
   ASSERT_EQ(ub_model.open(ub_alone.data(), ub_alone.size()), Status::kOk);
   ASSERT_EQ(acf_model.open(acf_alone.data(), acf_alone.size()), Status::kOk) << acf_model.error();
 
-  for (test::RgbImage* image : {&frame_, &crop_}) {
+  for (test::RgbImage* image : images) {
     const std::vector<Detection> raw[2] = {run(ub_model, image->view(), false), run(acf_model, image->view(), false)};
     ASSERT_FALSE(raw[0].empty());
     ASSERT_FALSE(raw[1].empty());
@@ -312,6 +318,12 @@ TEST_F(DetectorBundle, TwoMembersGiveTheNmsOfTheUnionOfTheirMappedWindows) {
     EXPECT_LT(from_acf, static_cast<int>(got.size()));
   }
 }
+
+TEST_F(DetectorBundle, TwoMembersGiveTheNmsOfTheUnionOfTheirMappedWindows) {
+  expect_union(ub_, acf_, {&frame_, &crop_}, false);
+}
+
+TEST_F(DetectorBundle, AGeneralDepthMemberBesideADepth2One) { expect_union(ub_, acf_, {&frame_}, true); }
 
 TEST_F(DetectorBundle, DetectAndRescanNeverAllocate) {
   Aligned a(assemble({Member{ub_}, acf_member()}));

@@ -45,7 +45,7 @@ class Aligned {
     storage_.assign(bytes.size() + 64, 0);
     const auto addr = reinterpret_cast<std::uintptr_t>(storage_.data());
     data_ = storage_.data() + ((64 - addr % 64) % 64);
-    std::memcpy(data_, bytes.data(), bytes.size());
+    if (!bytes.empty()) std::memcpy(data_, bytes.data(), bytes.size());
     size_ = bytes.size();
   }
   std::uint8_t* data() { return data_; }

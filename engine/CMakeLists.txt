@@ -1,4 +1,5 @@
-# The engine proper: no OpenCV, no allocation after init. cli/ is the only OpenCV user here.
+# The engine proper: no OpenCV, no allocation after init. cli/ (the `ubd` command) is the only
+# OpenCV user here.
 file(GLOB UBD_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/channels/*.cpp
@@ -8,6 +9,6 @@ file(GLOB UBD_ENGINE_SOURCES CONFIGURE_DEPENDS
 add_library(ubd_engine STATIC ${UBD_ENGINE_SOURCES})
 target_link_libraries(ubd_engine PUBLIC ubd_simd ubd_platform)
 
-if(UBD_BUILD_TOOLS)
+if(UBD_BUILD_CLI OR UBD_BUILD_TOOLS)
   add_subdirectory(cli)
 endif()

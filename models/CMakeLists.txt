@@ -14,14 +14,10 @@ file(GLOB UBD_OFFLINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/pose/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)
 add_library(ubd_offline STATIC ${UBD_OFFLINE_SOURCES})
-target_link_libraries(ubd_offline PUBLIC ubd_engine ${OpenCV_LIBS} Eigen3::Eigen Threads::Threads ${MATIO_LIBRARY})
+target_link_libraries(ubd_offline PUBLIC ubd_cli_common ubd_engine ${OpenCV_LIBS} Eigen3::Eigen Threads::Threads ${MATIO_LIBRARY})
 target_include_directories(ubd_offline PUBLIC ${OpenCV_INCLUDE_DIRS} ${MATIO_INCLUDE_DIR})
 
-# Shipped blobs are copied next to the built executable so `ubd detect` finds them without any
-# environment (bin/models/*.ubm); `install` puts them beside the installed one.
-file(GLOB UBD_SHIPPED_BLOBS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shipped/*.ubm)
-foreach(blob ${UBD_SHIPPED_BLOBS})
-  get_filename_component(name ${blob} NAME)
-  configure_file(${blob} ${CMAKE_BINARY_DIR}/bin/models/${name} COPYONLY)
-endforeach()
-install(FILES ${UBD_SHIPPED_BLOBS} DESTINATION bin/models)
+# `ubd-offline`: the offline sub-commands (models/cli/*.cpp), sharing the runtime's command registry.
+file(GLOB UBD_OFFLINE_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(ubd-offline ${UBD_OFFLINE_COMMANDS})
+target_link_libraries(ubd-offline PRIVATE ubd_offline)

@@ -25,6 +25,13 @@ foreach(src ${UBD_TESTS})
   target_link_libraries(${name} PRIVATE ubd_test_support gtest_main)
   if(name MATCHES "_tool_test$")
     target_link_libraries(${name} PRIVATE ubd_offline)
+    # Tool tests may also run the built commands (bin/ubd, bin/ubd-offline) and use the runtime
+    # command's helpers (engine/cli).
+    if(TARGET ubd)
+      target_link_libraries(${name} PRIVATE ubd_cli_support)
+      add_dependencies(${name} ubd)
+    endif()
+    add_dependencies(${name} ubd-offline)
   endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   add_test(NAME ${name} COMMAND ${name})
@@ -33,4 +40,13 @@ endforeach()
 
 if(UBD_FUZZ)
   add_subdirectory(fuzz)
+endif()
+
+# The runtime stays apart from the offline side: nothing under engine/ includes models/, and the
+# runtime command links none of the offline libraries.
+add_test(NAME runtime_includes_no_models
+  COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*\"models/' '${CMAKE_SOURCE_DIR}/engine'")
+if(TARGET ubd AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME runtime_links_no_offline_libraries
+    COMMAND sh -c "! ldd '$<TARGET_FILE:ubd>' | grep -E 'libmatio|libopencv_(objdetect|highgui|dnn|ml)'")
 endif()

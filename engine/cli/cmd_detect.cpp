@@ -22,7 +22,7 @@
 #include "engine/cli/frame_source.h"
 #include "engine/cli/model_locator.h"
 #include "engine/detect/detector_model.h"
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "platform/file_map.h"
 #include "simd/isa.h"
 

@@ -1,6 +1,6 @@
 // Sub-command registry of the `ubd` front end. A command file registers itself:
 //   UBD_COMMAND(detect, "detect people in images, directories, videos or camera:N", run_detect);
-// so runtime (engine/cli) and offline (models/cli) commands live in their own files.
+// Runtime commands (engine/cli/cmd_*.cpp) make `ubd`; offline ones (models/cli) make `ubd-offline`.
 #pragma once
 
 namespace ubd::cli {
@@ -18,6 +18,9 @@ int register_command(const char* name, const char* summary, CommandFn run);
 const Command* find_command(const char* name);
 int command_count();
 const Command& command_at(int i);
+// The front end's main(): `program <command> ...`; `other_hint` is appended to the
+// unknown-command error (where the other executable's commands are).
+int command_main(const char* program, const char* other_hint, int argc, char** argv);
 
 }  // namespace ubd::cli
 

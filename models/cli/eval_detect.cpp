@@ -1,4 +1,4 @@
-// `ubd eval-detect`: MR-FPPI evaluation of ubd blobs, OpenCV peers and precomputed detection
+// `ubd-offline eval-detect`: MR-FPPI evaluation of ubd blobs, OpenCV peers and precomputed detection
 // lists on a PASCAL-annotated image set, against upper-body squares (DESIGN.md section 6).
 #include <cstdio>
 #include <cstring>
@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/cli/command.h"
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "models/eval/annotation.h"
 #include "models/eval/box_mapping.h"
 #include "models/eval/detection_csv.h"
@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 using namespace ubd::eval;
 
 constexpr const char* kUsage =
-    "usage: ubd eval-detect --data DIR [options]\n"
+    "usage: ubd-offline eval-detect --data DIR [options]\n"
     "  --data DIR              PASCAL v1.00 set: DIR/Annotation/*.txt (+ list.txt), images in DIR/PNGImages\n"
     "  --model NAME=BLOB[@full|@upper]  a detector blob run by the engine; ubd's own blobs give\n"
     "                          upper-body squares already, @full marks a pedestrian model (AcfInria)\n"

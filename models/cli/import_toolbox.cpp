@@ -1,4 +1,4 @@
-// `ubd import-toolbox MODEL.mat OUT.ubm`: converts a toolbox ACF detector into a ubd blob.
+// `ubd-offline import-toolbox MODEL.mat OUT.ubm`: converts a toolbox ACF detector into a ubd blob.
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -13,7 +13,7 @@ namespace {
 int run_import_toolbox(int argc, char** argv) {
   if (argc != 3 || std::strcmp(argv[1], "--help") == 0) {
     std::fprintf(stderr,
-                 "usage: ubd import-toolbox MODEL.mat OUT.ubm\n"
+                 "usage: ubd-offline import-toolbox MODEL.mat OUT.ubm\n"
                  "  converts a detector trained by Dollar's toolbox (acfTrain; MAT v5 struct `detector`)\n"
                  "  into a ubd detector blob (models/format/BLOB_FORMAT.md)\n");
     return argc == 2 && std::strcmp(argv[1], "--help") == 0 ? 0 : 2;
@@ -22,19 +22,19 @@ int run_import_toolbox(int argc, char** argv) {
   ubd::ToolboxImportReport report;
   std::string error;
   if (!ubd::import_toolbox_detector(argv[1], &model, &report, &error)) {
-    std::fprintf(stderr, "ubd import-toolbox: %s\n", error.c_str());
+    std::fprintf(stderr, "ubd-offline import-toolbox: %s\n", error.c_str());
     return 1;
   }
   const std::vector<std::uint8_t> blob = ubd::build_detector_blob(model, &error);
   if (blob.empty()) {
-    std::fprintf(stderr, "ubd import-toolbox: the imported model is invalid: %s\n", error.c_str());
+    std::fprintf(stderr, "ubd-offline import-toolbox: the imported model is invalid: %s\n", error.c_str());
     return 1;
   }
   FILE* f = std::fopen(argv[2], "wb");
   const bool ok = f != nullptr && std::fwrite(blob.data(), 1, blob.size(), f) == blob.size();
   if (f != nullptr && std::fclose(f) != 0) return 1;
   if (!ok) {
-    std::fprintf(stderr, "ubd import-toolbox: cannot write %s\n", argv[2]);
+    std::fprintf(stderr, "ubd-offline import-toolbox: cannot write %s\n", argv[2]);
     return 1;
   }
   const auto& p = model.params;

@@ -1,4 +1,4 @@
-// Command-line options shared by `ubd train-pose` and `ubd eval-pose`.
+// Command-line options shared by `ubd-offline train-pose` and `ubd-offline eval-pose`.
 #pragma once
 
 #include <string>

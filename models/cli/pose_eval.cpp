@@ -1,4 +1,4 @@
-// `ubd eval-pose`: the paper's Table 1 on our data (11 feature rows x {LASSO homotopy,
+// `ubd-offline eval-pose`: the paper's Table 1 on our data (11 feature rows x {LASSO homotopy,
 // pseudoinverse}: dims, acc.1, acc.2 with bootstrap intervals), confusion matrices (PNG +
 // text), data-mix comparison, the learning curve over 200..400 columns per class + all
 // (PNG), and cross-validation on VIPeR with both views of a person on the same side.
@@ -215,7 +215,7 @@ int run_eval_pose(int argc, char** argv) {
   args.out = "pose_eval";
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help) {
-    std::printf("usage: ubd eval-pose [options] [--out DIR] [--mixes M1,M2,...] [--curve FEATURE] [--montage]\n"
+    std::printf("usage: ubd-offline eval-pose [options] [--out DIR] [--mixes M1,M2,...] [--curve FEATURE] [--montage]\n"
                 "  Table 1 (all 11 feature rows unless --features), confusion matrices, optional mix\n"
                 "  comparison (mix = sources[/nomirror|/N]), learning curve + VIPeR CV (--curve).\n");
     print_pose_options();

@@ -1,4 +1,4 @@
-// `ubd sweep-pose`: grid of SRC settings (per-class cap x rank x ridge lambda x decision rule)
+// `ubd-offline sweep-pose`: grid of SRC settings (per-class cap x rank x ridge lambda x decision rule)
 // for each feature set, each scored by VIPeR 5-fold cross-validation (by person) and on the
 // test people (Penn-Fudan dev). The dictionary SVD is shared by all settings of a split.
 // Settings are chosen on the VIPeR column; the dev column only confirms (it is small).
@@ -24,7 +24,7 @@ int run_sweep_pose(int argc, char** argv) {
   args.out = "pose_sweep";
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help) {
-    std::printf("usage: ubd sweep-pose [options] --features LIST --caps LIST --ranks LIST --ridges LIST --rules LIST\n"
+    std::printf("usage: ubd-offline sweep-pose [options] --features LIST --caps LIST --ranks LIST --ridges LIST --rules LIST\n"
                 "  VIPeR 5-fold CV and test-set accuracy of every setting; appends to OUT/sweep.md.\n");
     print_pose_options();
     return 0;

@@ -1,4 +1,4 @@
-// `ubd train-pose`: builds the SRC dictionary from the chosen data mix, factors its
+// `ubd-offline train-pose`: builds the SRC dictionary from the chosen data mix, factors its
 // pseudoinverse and exports the pose blob; then loads that blob with the engine and
 // classifies every test person from the original images through the run-time path
 // (PoseModel + PoseClassifier), so the reported accuracy is the shipped model's.
@@ -23,7 +23,7 @@ int run_train_pose(int argc, char** argv) {
   PoseArgs args;
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help || args.out.empty()) {
-    std::printf("usage: ubd train-pose --out POSE.ubm [--features ms-a] [options]\n"
+    std::printf("usage: ubd-offline train-pose --out POSE.ubm [--features ms-a] [options]\n"
                 "  Trains the pose classifier (SRC, pseudoinverse at run time), writes the blob and\n"
                 "  reports its accuracy on the test people through the engine.\n");
     print_pose_options();

@@ -1,4 +1,4 @@
-// `ubd train-detector`: trains an upper-body detector blob (models/trainer) and writes a
+// `ubd-offline train-detector`: trains an upper-body detector blob (models/trainer) and writes a
 // short training report beside it (BLOB.train.txt) for the model card.
 #include <cmath>
 #include <cstdio>
@@ -18,7 +18,7 @@ namespace {
 using namespace ubd::train;
 
 constexpr const char* kUsage =
-    "usage: ubd train-detector --pos DIR --neg DIR --out BLOB [options]\n"
+    "usage: ubd-offline train-detector --pos DIR --neg DIR --out BLOB [options]\n"
     "  --pos DIR            INRIA-convention pedestrian crops (shared/data/inria_pos)\n"
     "  --extra-pos DIR      more crops of the same convention (e.g. shared/data/mit_pos)\n"
     "  --neg DIR            person-free images (shared/data/negatives)\n"

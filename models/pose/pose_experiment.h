@@ -1,4 +1,4 @@
-// The pose experiments shared by `ubd train-pose` and `ubd eval-pose`: load every labelled
+// The pose experiments shared by `ubd-offline train-pose` and `ubd-offline eval-pose`: load every labelled
 // source once (crops cached), pick training pools by data mix and per-class cap, train the
 // two SRC variants and score a test set.
 #pragma once

@@ -2,7 +2,7 @@
 // square of it is the upper body, its class, and which samples must stay together in a split.
 //
 // Upper-body squares (DESIGN.md section 6: side 0.41 * person height, top at the head,
-// centred on the person), per source, checked on the images (`ubd eval-pose --montage`):
+// centred on the person), per source, checked on the images (`ubd-offline eval-pose --montage`):
 //   INRIA 96x160  person ~96 px tall from row 32, centred at x = 48  -> x 28.3..67.7, y 32..71.4
 //   MIT   64x128  person ~98 px tall from row 15, centred at x = 32  -> x 11.9..52.1, y 15..55.2
 //   VIPeR 48x128  person from row ~3.5 to the bottom (~124 px), x = 24 -> side 50.8, 1.4 px wider than

@@ -1,7 +1,7 @@
 // Solver and decision-rule sweep of the SRC pose classifier: for each training split the
 // dictionary's SVD is computed once, then every (rank, ridge lambda, decision rule) setting
 // is scored from it, so a grid of settings costs little more than one of them. Used by
-// `ubd sweep-pose` to choose the shipped settings by VIPeR cross-validation.
+// `ubd-offline sweep-pose` to choose the shipped settings by VIPeR cross-validation.
 #pragma once
 
 #include <vector>

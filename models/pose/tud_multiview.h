@@ -16,7 +16,7 @@
 // mapping below assumes id 1 = right profile (E), then right-back (NE), back (N), left-back
 // (NW), left (W), left-front (SW), front (S), right-front (SE). This is our reading of the
 // data set's description, not checked against its images here (we do not have them): check a
-// few crops (`ubd eval-pose --montage`) and pass another mapping if it differs.
+// few crops (`ubd-offline eval-pose --montage`) and pass another mapping if it differs.
 #pragma once
 
 #include <array>

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "engine/detect/detector_model.h"
-#include "models/format/blob_c_array.h"
+#include "engine/cli/blob_c_array.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {

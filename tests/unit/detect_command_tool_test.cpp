@@ -1,4 +1,4 @@
-// `ubd detect` end to end, through the built executable (build/bin/ubd next to build/tests/):
+// `ubd detect` end to end, through the built executable (build/<preset>/bin/ubd next to build/<preset>/tests/):
 // an image, a directory with an undecodable file, a video written here with OpenCV, JSON
 // records, annotated outputs, and clear errors for a missing input and a bad blob; `ubd
 // classify`'s CSV checks and JSON records.

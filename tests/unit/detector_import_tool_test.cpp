@@ -59,7 +59,7 @@ TEST(ToolboxImporter, RemapsFeatureIdsAndKeepsTreesExactly) {
   ASSERT_FALSE(blob.empty()) << error;
   // The shipped blob is exactly this import.
   EXPECT_EQ(blob, test::read_bytes(test::data_path("../models/shipped/acfinria.ubm")))
-      << "models/shipped/acfinria.ubm is stale: re-run ubd import-toolbox";
+      << "models/shipped/acfinria.ubm is stale: re-run ubd-offline import-toolbox";
 }
 
 TEST(ToolboxImporter, RefusesWhatItCannotRead) {

@@ -1,4 +1,4 @@
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 
 #include <cstdio>
 #include <unistd.h>

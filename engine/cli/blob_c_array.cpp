@@ -1,4 +1,4 @@
-#include "models/format/blob_c_array.h"
+#include "engine/cli/blob_c_array.h"
 
 #include <cctype>
 #include <cstdio>

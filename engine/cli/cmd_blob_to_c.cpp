@@ -8,7 +8,7 @@
 
 #include "engine/blob/blob_reader.h"
 #include "engine/cli/command.h"
-#include "models/format/blob_c_array.h"
+#include "engine/cli/blob_c_array.h"
 
 namespace {
 

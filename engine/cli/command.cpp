@@ -1,0 +1,51 @@
+// Sub-command registry and dispatch shared by the runtime command (`ubd`, engine/cli/main.cpp)
+// and the offline one (`ubd-offline`, models/cli/main.cpp).
+#include "engine/cli/command.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace ubd::cli {
+namespace {
+constexpr int kMaxCommands = 32;
+Command g_commands[kMaxCommands];
+int g_count = 0;
+
+void print_usage(const char* program) {
+  std::printf("usage: %s <command> [options]\n\ncommands:\n", program);
+  for (int i = 0; i < command_count(); ++i) {
+    const auto& c = command_at(i);
+    std::printf("  %-16s %s\n", c.name, c.summary);
+  }
+  std::printf("\n`%s <command> --help` describes a command.\n", program);
+}
+}  // namespace
+
+int register_command(const char* name, const char* summary, CommandFn run) {
+  if (g_count < kMaxCommands) g_commands[g_count++] = Command{name, summary, run};
+  return g_count;
+}
+
+const Command* find_command(const char* name) {
+  for (int i = 0; i < g_count; ++i)
+    if (std::strcmp(g_commands[i].name, name) == 0) return &g_commands[i];
+  return nullptr;
+}
+
+int command_count() { return g_count; }
+const Command& command_at(int i) { return g_commands[i]; }
+
+int command_main(const char* program, const char* other_hint, int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    print_usage(program);
+    return argc < 2 ? 2 : 0;
+  }
+  const Command* cmd = find_command(argv[1]);
+  if (cmd == nullptr) {
+    std::fprintf(stderr, "%s: unknown command '%s'%s\n", program, argv[1], other_hint);
+    return 2;
+  }
+  return cmd->run(argc - 1, argv + 1);
+}
+
+}  // namespace ubd::cli

@@ -2,19 +2,33 @@
 # I/O (core, imgproc, imgcodecs, videoio), nothing from models/. Each cmd_*.cpp registers one
 # sub-command (command.h); main.cpp dispatches. The registry, the progress bar and the C-array
 # writer are ubd_cli_common (no OpenCV), which the offline command `ubd-offline` (models/cli) shares.
-add_library(ubd_cli_common STATIC command.cpp progress.cpp blob_c_array.cpp)
+add_library(ubd_cli_common STATIC command.cpp progress.cpp blob_c_array.cpp output_file.cpp image_header.cpp pnm_image.cpp)
 target_link_libraries(ubd_cli_common PUBLIC ubd_engine)
 
 if(NOT UBD_BUILD_CLI)
   return()
 endif()
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# OpenCV (core, imgproc, imgcodecs, videoio) decodes images and videos and draws. Where it is not
+# installed for the target (the aarch64/armhf cross builds: Debian's multiarch OpenCV is not set up
+# there), the command is built with its own binary PNM reader instead: detect and classify on
+# .ppm/.pgm images, no video, camera or --out.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
+if(OpenCV_FOUND)
+  set(UBD_CLI_OPENCV 1)
+else()
+  set(UBD_CLI_OPENCV 0)
+  message(STATUS "ubd: OpenCV not found for this target; the ubd command reads binary PNM images only")
+endif()
 file(GLOB UBD_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 file(GLOB UBD_CLI_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(cmd_[^/]*|main|command|progress|blob_c_array)\\.cpp$")
+list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(cmd_[^/]*|main|command|progress|blob_c_array|output_file|image_header|pnm_image)\\.cpp$")
 add_library(ubd_cli_support STATIC ${UBD_CLI_SUPPORT})
-target_link_libraries(ubd_cli_support PUBLIC ubd_cli_common ubd_engine ${OpenCV_LIBS})
-target_include_directories(ubd_cli_support SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(ubd_cli_support PUBLIC UBD_CLI_OPENCV=${UBD_CLI_OPENCV})
+target_link_libraries(ubd_cli_support PUBLIC ubd_cli_common ubd_engine)
+if(OpenCV_FOUND)
+  target_link_libraries(ubd_cli_support PUBLIC ${OpenCV_LIBS})
+  target_include_directories(ubd_cli_support SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+endif()
 add_executable(ubd main.cpp ${UBD_CLI_COMMANDS})
 target_link_libraries(ubd PRIVATE ubd_cli_support)
 install(TARGETS ubd RUNTIME DESTINATION bin)

@@ -1,55 +1,96 @@
 // `ubd blob-to-c BLOB OUT.c NAME`: the blob as a const, 64-byte-aligned C array for firmware.
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "engine/blob/blob_reader.h"
-#include "engine/cli/command.h"
 #include "engine/cli/blob_c_array.h"
+#include "engine/cli/command.h"
+#include "engine/cli/frame_source.h"
+#include "engine/cli/output_file.h"
 
 namespace {
 
-int run_blob_to_c(int argc, char** argv) {
+// Largest blob embedded (the shipped ones are 0.1-2 MB): a C file of ~6 bytes per blob byte.
+constexpr long kMaxBlobBytes = 256L << 20;
+
+int run_blob_to_c_checked(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr,
+    std::fprintf(argc == 2 && std::strcmp(argv[1], "--help") == 0 ? stdout : stderr,
                  "usage: ubd blob-to-c BLOB OUT.c NAME\n"
                  "  writes OUT.c defining `const unsigned char NAME[]` (64-byte aligned) and\n"
-                 "  `const unsigned long NAME_size`, for linking a model into firmware\n");
+                 "  `const unsigned long NAME_size`, for linking a model into firmware.\n"
+                 "  OUT.c is written to a temporary file and renamed when complete.\n"
+                 "  Exit status: 0 written, 1 the blob is not valid, 2 usage or I/O error.\n");
     return argc == 2 && std::strcmp(argv[1], "--help") == 0 ? 0 : 2;
   }
-  const std::string name = argv[3];
+  const std::string in_path = argv[1], out_path = argv[2], name = argv[3];
   if (!ubd::is_c_identifier(name)) {
     std::fprintf(stderr, "ubd blob-to-c: '%s' is not a C identifier\n", name.c_str());
     return 2;
   }
-  std::ifstream in(argv[1], std::ios::binary);
-  if (!in) {
-    std::fprintf(stderr, "ubd blob-to-c: cannot read %s\n", argv[1]);
-    return 1;
+  if (!ubd::cli::is_regular_file(in_path)) {
+    std::fprintf(stderr, "ubd blob-to-c: %s is not a regular file\n", in_path.c_str());
+    return 2;
   }
-  const std::vector<std::uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (ubd::cli::same_file(in_path, out_path)) {
+    std::fprintf(stderr, "ubd blob-to-c: OUT.c %s is the blob itself; refusing to write over it\n", out_path.c_str());
+    return 2;
+  }
+  FILE* in = std::fopen(in_path.c_str(), "rb");
+  if (in == nullptr) {
+    std::fprintf(stderr, "ubd blob-to-c: cannot read %s: %s\n", in_path.c_str(), std::strerror(errno));
+    return 2;
+  }
+  std::vector<std::uint8_t> blob;
+  std::uint8_t chunk[65536];
+  std::size_t n;
+  bool too_big = false;
+  while ((n = std::fread(chunk, 1, sizeof chunk, in)) > 0) {
+    blob.insert(blob.end(), chunk, chunk + n);
+    if (static_cast<long>(blob.size()) > kMaxBlobBytes) {
+      too_big = true;
+      break;
+    }
+  }
+  const bool read_error = std::ferror(in) != 0;
+  std::fclose(in);
+  if (read_error || too_big) {
+    std::fprintf(stderr, "ubd blob-to-c: %s: %s\n", in_path.c_str(),
+                 too_big ? "larger than 256 MB, not a model blob" : "read error");
+    return 2;
+  }
   // Refuse to embed something the engine would reject later, on the robot.
   std::vector<std::uint64_t> aligned((blob.size() + 7) / 8);
   if (!blob.empty()) std::memcpy(aligned.data(), blob.data(), blob.size());
   ubd::BlobReader reader;
   if (reader.open(aligned.data(), blob.size(), 0) != ubd::Status::kOk) {
-    std::fprintf(stderr, "ubd blob-to-c: %s is not a valid blob: %s\n", argv[1], reader.error());
+    std::fprintf(stderr, "ubd blob-to-c: %s is not a valid blob: %s\n", in_path.c_str(), reader.error());
     return 1;
   }
-  const std::string source = ubd::blob_to_c_source(blob, name, argv[1]);
-  FILE* f = std::fopen(argv[2], "w");
-  const bool ok = f != nullptr && std::fwrite(source.data(), 1, source.size(), f) == source.size();
-  const bool closed = f != nullptr && std::fclose(f) == 0;
-  if (!ok || !closed) {
-    std::fprintf(stderr, "ubd blob-to-c: cannot write %s\n", argv[2]);
-    return 1;
+  const std::string source = ubd::blob_to_c_source(blob, name, in_path);
+  std::string error;
+  if (!ubd::cli::write_file_atomically(out_path, source, &error)) {
+    std::fprintf(stderr, "ubd blob-to-c: %s\n", error.c_str());
+    return 2;
   }
-  std::printf("%s: %zu bytes (model kind %u) -> %s as %s[]\n", argv[1], blob.size(), reader.model_kind(), argv[2],
-              name.c_str());
+  std::printf("%s: %zu bytes (model kind %u) -> %s as %s[]\n", in_path.c_str(), blob.size(), reader.model_kind(),
+              out_path.c_str(), name.c_str());
   return 0;
+}
+
+int run_blob_to_c(int argc, char** argv) {
+  try {
+    return run_blob_to_c_checked(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "ubd blob-to-c: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ubd blob-to-c: %s\n", e.what());
+  }
+  return 2;
 }
 
 }  // namespace

@@ -17,13 +17,17 @@
 
 #include <cmath>
 #include <memory>
+#include <new>
 
-#include <opencv2/imgcodecs.hpp>
+#if UBD_CLI_OPENCV
 #include <opencv2/imgproc.hpp>
+#endif
 
 #include "engine/cli/command.h"
 #include "engine/cli/detection_annotation.h"
 #include "engine/cli/detection_json.h"
+#include "engine/cli/frame_image.h"
+#include "engine/cli/output_file.h"
 #include "engine/cli/model_locator.h"
 #include "engine/pose/pose_classifier.h"
 #include "platform/arena.h"
@@ -108,7 +112,13 @@ struct PoseEngine {
       *error = path + ": " + model.error();
       return false;
     }
-    arena_buf.assign(PoseClassifier::arena_bytes(model), 0);
+    const std::size_t bytes = PoseClassifier::arena_bytes(model);
+    try {
+      arena_buf.assign(bytes, 0);
+    } catch (const std::bad_alloc&) {
+      *error = "out of memory: the pose classifier needs " + std::to_string(bytes >> 20) + " MB";
+      return false;
+    }
     arena = Arena(arena_buf.data(), arena_buf.size());
     const Status s = classifier.init(model, arena);
     if (s != Status::kOk) {
@@ -136,7 +146,7 @@ class PoseAnnotator : public DetectionAnnotator {
  public:
   bool load(const std::string& path, std::string* error) { return engine_.load(path, error); }
 
-  bool annotate(const ImageView& frame, const cv::Mat&, std::vector<AnnotatedDetection>* dets,
+  bool annotate(const ImageView& frame, const FrameImage&, std::vector<AnnotatedDetection>* dets,
                 std::string*) override {
     labels_.clear();
     boxes_.clear();
@@ -154,7 +164,8 @@ class PoseAnnotator : public DetectionAnnotator {
     return true;
   }
 
-  void draw(cv::Mat& canvas, const AnnotatedDetection& det) const override {
+  void draw(FrameImage& canvas, const AnnotatedDetection& det) const override {
+#if UBD_CLI_OPENCV
     for (std::size_t i = 0; i < boxes_.size(); ++i) {
       const Box& b = boxes_[i];
       if (b.x != det.detection.box.x || b.y != det.detection.box.y || b.w != det.detection.box.w) continue;
@@ -167,6 +178,10 @@ class PoseAnnotator : public DetectionAnnotator {
       cv::arrowedLine(canvas, c, tip, cv::Scalar(0, 200, 255), std::max(2, static_cast<int>(ub.w / 25)), cv::LINE_AA,
                       0, 0.3);
     }
+#else
+    (void)canvas;
+    (void)det;
+#endif
   }
 
   // The upper-body square of a detection: a pedestrian-shaped box (taller than 1.5 x its
@@ -180,7 +195,17 @@ class PoseAnnotator : public DetectionAnnotator {
   mutable std::vector<Box> boxes_;
 };
 
-int run_classify(int argc, char** argv) {
+// One line from an exception's text.
+std::string one_line(const char* what) {
+  std::string s = what;
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+// Exit status: 0 every row classified, 1 some rows failed (each has an "error" record),
+// 2 nothing could run (usage, model, CSV, output).
+int run_classify_checked(int argc, char** argv) {
   std::string model_path = default_pose_model(), boxes_path, json_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -189,40 +214,55 @@ int run_classify(int argc, char** argv) {
     } else if (a == "--help" || a == "-h") {
       std::printf("usage: ubd classify [--model POSE_BLOB] --boxes BOXES.csv [--json OUT.json]\n"
                   "  BOXES.csv: header image,x,y,w,h; one upper-body box per row (0-based pixels).\n"
-                  "  Default model: %s\n", default_pose_model().c_str());
+                  "  Default model: %s\n"
+                  "  A row that fails (image unreadable, box rejected) gets an \"error\" record and a line on\n"
+                  "  stderr; the others go on. --json is written to a temporary file and renamed when done.\n"
+                  "  Exit status: 0 all rows classified, 1 some rows failed, 2 nothing could run.\n",
+                  default_pose_model().c_str());
       return 0;
     } else {
-      std::fprintf(stderr, "classify: unknown or incomplete option %s (see --help)\n", a.c_str());
+      std::fprintf(stderr, "ubd classify: unknown or incomplete option %s (see --help)\n", a.c_str());
       return 2;
     }
   }
   if (boxes_path.empty()) {
-    std::fprintf(stderr, "classify: --boxes BOXES.csv is required\n");
+    std::fprintf(stderr, "ubd classify: --boxes BOXES.csv is required\n");
+    return 2;
+  }
+  if (!json_path.empty() && (same_file(json_path, boxes_path) || same_file(json_path, model_path))) {
+    std::fprintf(stderr, "ubd classify: --json %s is an input; refusing to write over it\n", json_path.c_str());
     return 2;
   }
   std::string error;
   PoseEngine engine;
   if (!engine.load(model_path, &error)) {
-    std::fprintf(stderr, "classify: %s\n", error.c_str());
-    return 1;
+    std::fprintf(stderr, "ubd classify: %s\n", error.c_str());
+    return 2;
   }
   PoseClassifier& classifier = engine.classifier;
   Status s = Status::kOk;
   std::vector<BoxRow> rows;
   if (!read_boxes(boxes_path, &rows, &error)) {
-    std::fprintf(stderr, "classify: %s\n", error.c_str());
-    return 1;
+    std::fprintf(stderr, "ubd classify: %s\n", error.c_str());
+    return 2;
   }
+  for (const BoxRow& r : rows)
+    if (!json_path.empty() && same_file(json_path, r.image)) {
+      std::fprintf(stderr, "ubd classify: --json %s is an input image; refusing to write over it\n", json_path.c_str());
+      return 2;
+    }
 
   std::ostringstream json;
   json << "[\n";
-  std::string loaded_path;
-  cv::Mat img;
+  std::string loaded_path, decode_error;
+  FrameImage img;
   int failures = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const BoxRow& r = rows[i];
     if (r.image != loaded_path) {  // consecutive rows of one image decode it once
-      img = cv::imread(r.image, cv::IMREAD_COLOR);
+      img = FrameImage();
+      decode_error.clear();
+      if (!decode_image_file(r.image, &img, &decode_error)) img = FrameImage();
       loaded_path = r.image;
     }
     // Built as a string: a long image path must not be cut short.
@@ -231,37 +271,45 @@ int run_classify(int argc, char** argv) {
                   r.box.w, r.box.h);
     json << "  {\"image\": " << json_string(r.image) << ", " << numbers;
     PoseResult res;
+    std::string why;
     if (img.empty()) {
-      s = Status::kNullPointer;
-      json << "\"error\": \"cannot decode image\"}";
+      why = decode_error.empty() ? "cannot decode image" : decode_error;
     } else {
-      const ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step[0]), PixelFormat::kBgr8};
-      s = classifier.classify(view, r.box, &res);
-      if (s != Status::kOk) {
-        json << "\"error\": \"" << status_message(s) << "\"}";
-      } else {
-        json << "\"label\": \"" << pose_class_name(res.label) << "\", \"scores\": " << scores_json(res) << "}";
-      }
+      s = classifier.classify(bgr_view(img), r.box, &res);
+      if (s != Status::kOk) why = status_message(s);
     }
-    if (s != Status::kOk) {
+    if (!why.empty()) {
+      json << "\"error\": " << json_string(why) << "}";
       ++failures;
-      std::fprintf(stderr, "classify: %s row %zu: %s\n", r.image.c_str(), i + 2,
-                   img.empty() ? "cannot decode image" : status_message(s));
+      std::fprintf(stderr, "ubd classify: %s row %zu: %s\n", boxes_path.c_str(), i + 2, why.c_str());
+    } else {
+      json << "\"label\": \"" << pose_class_name(res.label) << "\", \"scores\": " << scores_json(res) << "}";
     }
     json << (i + 1 < rows.size() ? ",\n" : "\n");
   }
   json << "]\n";
+  const std::string text = json.str();
   if (json_path.empty()) {
-    std::fputs(json.str().c_str(), stdout);
-  } else {
-    std::ofstream out(json_path);
-    out << json.str();
-    if (!out) {
-      std::fprintf(stderr, "classify: cannot write %s\n", json_path.c_str());
-      return 1;
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
+      std::fprintf(stderr, "ubd classify: cannot write the JSON to stdout\n");
+      return 2;
     }
+  } else if (!write_file_atomically(json_path, text, &error)) {
+    std::fprintf(stderr, "ubd classify: %s\n", error.c_str());
+    return 2;
   }
   return failures ? 1 : 0;
+}
+
+int run_classify(int argc, char** argv) {
+  try {
+    return run_classify_checked(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "ubd classify: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ubd classify: %s\n", one_line(e.what()).c_str());
+  }
+  return 2;
 }
 
 }  // namespace

@@ -1,18 +1,24 @@
 // `ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--max-frames N] INPUT...`
 // Detects upper bodies (or whatever the model was trained on) in image files, directories of
 // images, video files or cameras (camera:N). Single-threaded. OpenCV decodes and draws only.
+#include <signal.h>
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <memory>
+#include <new>
+#include <set>
 #include <string>
 #include <vector>
 
+#if UBD_CLI_OPENCV
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#endif
 
 #include "engine/cli/command.h"
 #include "engine/cli/detection_annotation.h"
@@ -21,6 +27,7 @@
 #include "engine/cli/detector_session.h"
 #include "engine/cli/frame_source.h"
 #include "engine/cli/model_locator.h"
+#include "engine/cli/output_file.h"
 #include "engine/detect/detector_model.h"
 #include "engine/cli/progress.h"
 #include "platform/file_map.h"
@@ -39,7 +46,15 @@ constexpr const char* kUsage =
     "  --max-frames  stop each video/camera input after N frames\n"
     "  --pose-model  pose blob for each person's orientation (default <exe dir>/models/pose.ubm)\n"
     "  --no-pose  skip the pose classifier\n"
-    "Without --json and --out, detections are printed to stdout.\n";
+    "Without --json and --out, detections are printed to stdout.\n"
+    "Outputs are complete or absent: each is written to a temporary file beside it and renamed into\n"
+    "place when done. --out never writes over an input; inputs of the same file name from different\n"
+    "folders get NAME-2.EXT, NAME-3.EXT (the JSON record's \"annotated\" field names the file).\n"
+    "A failed input or frame is reported on stderr (one line) and gets a JSON record with \"error\";\n"
+    "the other inputs go on. SIGINT/SIGTERM: the current frame finishes, the JSON is closed (ending\n"
+    "with {\"interrupted\": ..}) and an unfinished annotated video is removed.\n"
+    "Exit status: 0 all inputs done, 1 some inputs or frames failed (or a video ended early),\n"
+    "2 nothing could run (usage, model, outputs), 128+N interrupted by signal N.\n";
 
 struct Options {
   std::string model;
@@ -88,14 +103,18 @@ int parse(int argc, char** argv, Options* o) {
         return 2;
       }
     } else if (a.size() > 1 && a[0] == '-' && a[1] == '-') {
-      std::fprintf(stderr, "ubd detect: unknown option %s\n%s", a.c_str(), kUsage);
+      std::fprintf(stderr, "ubd detect: unknown option %s (see --help)\n", a.c_str());
       return 2;
     } else {
       o->inputs.push_back(a);
     }
   }
   if (o->inputs.empty()) {
-    std::fputs(kUsage, stderr);
+    std::fprintf(stderr, "ubd detect: no INPUT given (see --help)\n");
+    return 2;
+  }
+  if (!o->out_dir.empty() && !kHaveVideoAndDrawing) {
+    std::fprintf(stderr, "ubd detect: --out needs a build with OpenCV (this one reads PNM images only)\n");
     return 2;
   }
   return -1;
@@ -125,6 +144,84 @@ std::string stem(const std::string& name) {
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
+std::string extension(const std::string& name) {
+  const std::size_t dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
+}
+
+// One line from an exception's text (OpenCV's span several).
+std::string one_line(const char* what) {
+  std::string s = what;
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+// Where each input's annotated copy goes (--out), decided before anything runs: never over an
+// input (or the models or the JSON), and files of the same name from different folders apart.
+class OutputPlan {
+ public:
+  bool make(const Options& o, std::string* error) {
+    std::vector<std::pair<std::string, std::string>> wanted;  // (input file, output file name)
+    std::vector<std::string> protected_files = {o.model};
+    if (!o.pose_model.empty()) protected_files.push_back(o.pose_model);
+    for (const std::string& input : o.inputs) {
+      if (input.rfind("camera:", 0) == 0) {
+        wanted.emplace_back(input, "camera" + input.substr(7) + ".avi");
+        continue;
+      }
+      if (is_directory(input)) {
+        for (const std::string& f : list_image_directory(input)) {
+          wanted.emplace_back(f, base_name(f));
+          protected_files.push_back(f);
+        }
+        continue;
+      }
+      protected_files.push_back(input);
+      wanted.emplace_back(input, is_image_path(input) ? base_name(input) : stem(base_name(input)) + ".avi");
+    }
+    if (!o.json.empty())
+      for (const std::string& p : protected_files)
+        if (same_file(o.json, p)) {
+          *error = "--json " + o.json + " is an input; refusing to write over it";
+          return false;
+        }
+    if (o.out_dir.empty()) return true;
+    std::set<std::string> taken;
+    for (const auto& [input, name] : wanted) {
+      if (outputs_.count(input) != 0) continue;  // the same input given twice: one output
+      std::string candidate = name;
+      for (int k = 2; taken.count(candidate) != 0; ++k)
+        candidate = stem(name) + "-" + std::to_string(k) + extension(name);
+      const std::string path = o.out_dir + "/" + candidate;
+      for (const std::string& p : protected_files)
+        if (same_file(path, p)) {
+          *error = "--out " + o.out_dir + " would write " + path + " over the input " + p +
+                   "; choose another output directory";
+          return false;
+        }
+      if (!o.json.empty() && same_file(path, o.json)) {
+        *error = "--out would write " + path + " over the --json file";
+        return false;
+      }
+      if (candidate != name)
+        std::fprintf(stderr, "ubd detect: %s: another input has the name %s; its annotated copy is %s\n",
+                     input.c_str(), name.c_str(), path.c_str());
+      taken.insert(candidate);
+      outputs_[input] = path;
+    }
+    return true;
+  }
+  std::string output_for(const std::string& input) const {
+    const auto it = outputs_.find(input);
+    return it == outputs_.end() ? std::string() : it->second;
+  }
+
+ private:
+  std::map<std::string, std::string> outputs_;
+};
+
 }  // namespace
 
 // Pose orientation per detection (engine/cli/cmd_classify.cpp).
@@ -132,40 +229,60 @@ std::unique_ptr<DetectionAnnotator> make_pose_annotator(const std::string& path,
 
 namespace {
 
-// The annotation seam: detection-describing steps (e.g. pose) are created here.
-std::vector<std::unique_ptr<DetectionAnnotator>> make_annotators(const Options& options) {
-  std::vector<std::unique_ptr<DetectionAnnotator>> out;
-  if (!options.pose) return out;
+// The annotation seam: detection-describing steps (e.g. pose) are created here. A pose model
+// named on the command line that cannot be used is an error; the default one missing is a note.
+bool make_annotators(const Options& options, std::vector<std::unique_ptr<DetectionAnnotator>>* out) {
+  if (!options.pose) return true;
   std::string error;
-  if (auto pose = make_pose_annotator(options.pose_model, &error)) out.push_back(std::move(pose));
-  else std::fprintf(stderr, "ubd detect: no pose classification: %s\n", error.c_str());
-  return out;
+  if (auto pose = make_pose_annotator(options.pose_model, &error)) {
+    out->push_back(std::move(pose));
+    return true;
+  }
+  if (!options.pose_model.empty()) {
+    std::fprintf(stderr, "ubd detect: --pose-model: %s\n", error.c_str());
+    return false;
+  }
+  std::fprintf(stderr, "ubd detect: no pose classification (use --no-pose to silence this): %s\n", error.c_str());
+  return true;
 }
 
 class DetectRun {
  public:
-  DetectRun(const Options& o, const DetectorModel& model,
+  DetectRun(const Options& o, const DetectorModel& model, const OutputPlan& plan,
             std::vector<std::unique_ptr<DetectionAnnotator>> annotators)
-      : options_(o), session_(model), annotators_(std::move(annotators)) {
+      : options_(o), plan_(plan), session_(model), annotators_(std::move(annotators)) {
     for (const auto& a : annotators_) annotator_views_.push_back(a.get());
   }
   bool open_outputs();
-  // Processes one input; false when it could not be read at all.
-  bool run_input(const std::string& input);
-  bool finish();
+  // Processes one input; every failure is reported and counted, never thrown.
+  void run_input(const std::string& input);
+  // Closes the outputs; the exit status of the run.
+  int finish();
+  bool output_failed() const { return output_failed_; }
 
  private:
-  bool process(const Frame& frame, const FrameSource& source, bool print);
-  void write_annotated(const Frame& frame, const FrameSource& source, const std::vector<AnnotatedDetection>& dets);
+  void run_source(const std::string& input);
+  void process(const Frame& frame, const FrameSource& source, bool print);
+  void fail(const std::string& name, bool index_name, const std::string& message);
+  std::string write_annotated(const Frame& frame, const FrameSource& source,
+                              const std::vector<AnnotatedDetection>& dets);
+  void close_video(bool keep);
 
   const Options& options_;
+  const OutputPlan& plan_;
   DetectorSession session_;
   std::vector<std::unique_ptr<DetectionAnnotator>> annotators_;
   std::vector<const DetectionAnnotator*> annotator_views_;
   DetectionJsonWriter json_;
+#if UBD_CLI_OPENCV
   cv::VideoWriter video_;
+#endif
+  OutputFile video_file_;
+  bool video_failed_ = false;
   std::string error_;
-  int failed_frames_ = 0;
+  int failures_ = 0;
+  bool output_failed_ = false;  // a write failed: stop, nothing more can be recorded
+  bool progress_line_ = false;
 };
 
 bool DetectRun::open_outputs() {
@@ -180,18 +297,28 @@ bool DetectRun::open_outputs() {
   return ok;
 }
 
-bool DetectRun::process(const Frame& frame, const FrameSource& source, bool print) {
-  const cv::Mat& bgr = frame.bgr;
-  ImageView view{bgr.data, bgr.cols, bgr.rows, static_cast<std::ptrdiff_t>(bgr.step[0]), PixelFormat::kBgr8};
+void DetectRun::fail(const std::string& name, bool index_name, const std::string& message) {
+  std::fprintf(stderr, "%subd detect: %s\n", progress_line_ ? "\n" : "", message.c_str());
+  ++failures_;
+  if (!json_.write_error(name, index_name, message)) {
+    std::fprintf(stderr, "ubd detect: %s\n", json_.error().c_str());
+    output_failed_ = true;
+  }
+}
+
+void DetectRun::process(const Frame& frame, const FrameSource& source, bool print) {
+  const FrameImage& bgr = frame.bgr;
+  const ImageView view = bgr_view(bgr);
   Detections found;
   double ms = 0;
   const Status s = session_.detect(view, &found, &ms);
   // A frame smaller than the model has no window: an empty record, not a failure.
   if (s == Status::kFrameTooSmall) found.count = 0;
   if (s != Status::kOk && s != Status::kFrameTooSmall) {
-    std::fprintf(stderr, "ubd detect: %s (%dx%d): %s\n", frame.name.c_str(), bgr.cols, bgr.rows, status_message(s));
-    ++failed_frames_;
-    return false;
+    char size[48];
+    std::snprintf(size, sizeof size, " (%dx%d): ", bgr.cols, bgr.rows);
+    fail(frame.name, frame.from_stream, frame.name + size + session_.error());
+    return;
   }
   std::vector<AnnotatedDetection> dets(static_cast<std::size_t>(found.count));
   for (int i = 0; i < found.count; ++i) dets[static_cast<std::size_t>(i)].detection = found.items[i];
@@ -199,62 +326,141 @@ bool DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
     if (!a->annotate(view, bgr, &dets, &error_))
       std::fprintf(stderr, "ubd detect: %s: %s\n", frame.name.c_str(), error_.c_str());
   }
-  json_.write_frame(frame.name, frame.from_stream, bgr.cols, bgr.rows, ms, dets);
-  if (!options_.out_dir.empty()) write_annotated(frame, source, dets);
+  std::string extra;
+  if (!options_.out_dir.empty()) {
+    const std::string written = write_annotated(frame, source, dets);
+    if (!written.empty() && !frame.from_stream) extra = "\"annotated\": " + json_string(written);
+  }
+  if (!json_.write_frame(frame.name, frame.from_stream, bgr.cols, bgr.rows, ms, dets, extra)) {
+    std::fprintf(stderr, "ubd detect: %s\n", json_.error().c_str());
+    output_failed_ = true;
+    return;
+  }
   if (print) {
     std::printf("%s: %dx%d, %d detections, %.2f ms\n", frame.name.c_str(), bgr.cols, bgr.rows, found.count, ms);
     for (const AnnotatedDetection& d : dets)
       std::printf("  x %.1f y %.1f w %.1f h %.1f score %.2f%s%s\n", d.detection.box.x, d.detection.box.y,
                   d.detection.box.w, d.detection.box.h, d.detection.score, d.label.empty() ? "" : " ", d.label.c_str());
   }
-  return true;
 }
 
-void DetectRun::write_annotated(const Frame& frame, const FrameSource& source,
-                                const std::vector<AnnotatedDetection>& dets) {
+// Writes the annotated copy; returns its path ("" when it failed, which is reported and counted).
+std::string DetectRun::write_annotated(const Frame& frame, const FrameSource& source,
+                                       const std::vector<AnnotatedDetection>& dets) {
+#if UBD_CLI_OPENCV
   cv::Mat canvas = frame.bgr.clone();
   draw_detections(canvas, dets, annotator_views_);
+  const std::string path = plan_.output_for(frame.from_stream ? source.input() : frame.input);
   if (!frame.from_stream) {
-    const std::string path = options_.out_dir + "/" + base_name(frame.name);
-    if (!cv::imwrite(path, canvas)) std::fprintf(stderr, "ubd detect: cannot write %s\n", path.c_str());
-    return;
+    std::vector<unsigned char> encoded;
+    std::string error;
+    bool ok = false;
+    try {
+      ok = cv::imencode(extension(path), canvas, encoded);
+    } catch (const std::exception& e) {
+      error = one_line(e.what());
+    }
+    if (!ok) {
+      fail(frame.name, false, "cannot encode the annotated copy " + path + (error.empty() ? "" : ": " + error));
+      return "";
+    }
+    OutputFile out;
+    if (!out.open(path, &error) || !out.write(encoded.data(), encoded.size(), &error) || !out.commit(&error)) {
+      fail(frame.name, false, "cannot write the annotated copy: " + error);
+      return "";
+    }
+    return path;
   }
+  if (video_failed_) return "";
   if (!video_.isOpened()) {
-    const std::string name = source.kind() == SourceKind::kCamera ? "camera" + source.input().substr(7)
-                                                                  : stem(base_name(source.input()));
-    const std::string path = options_.out_dir + "/" + name + ".avi";
+    std::string error;
     const double fps = source.fps() > 0 ? source.fps() : 25.0;
-    if (!video_.open(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, canvas.size()))
-      std::fprintf(stderr, "ubd detect: cannot write video %s\n", path.c_str());
+    bool ok = video_file_.open(path, &error);
+    if (ok) {
+      video_file_.release_stream();  // the encoder writes the temporary file itself
+      ok = video_.open(video_file_.temp_path(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, canvas.size());
+      if (!ok) error = "the encoder cannot open it";
+    }
+    if (!ok) {
+      video_failed_ = true;
+      video_file_.abandon();
+      fail(source.input(), false, "cannot write the annotated video " + path + ": " + error);
+      return "";
+    }
   }
-  if (video_.isOpened()) video_.write(canvas);
+  video_.write(canvas);
+  return path;
+#else
+  (void)frame;
+  (void)source;
+  (void)dets;
+  return "";
+#endif
 }
 
-bool DetectRun::run_input(const std::string& input) {
+void DetectRun::close_video(bool keep) {
+#if UBD_CLI_OPENCV
+  if (!video_.isOpened()) {
+    video_file_.abandon();
+    return;
+  }
+  video_.release();
+  std::string error;
+  if (!keep) {
+    video_file_.abandon();
+  } else if (!video_file_.commit(&error)) {
+    fail(video_file_.destination(), false, "cannot write the annotated video: " + error);
+  }
+#else
+  (void)keep;
+#endif
+}
+
+void DetectRun::run_input(const std::string& input) {
+  try {
+    run_source(input);
+  } catch (const std::bad_alloc&) {
+    close_video(false);
+    fail(input, false, input + ": out of memory");
+  } catch (const std::exception& e) {
+    close_video(false);
+    fail(input, false, input + ": " + one_line(e.what()));
+  }
+}
+
+void DetectRun::run_source(const std::string& input) {
   FrameSource source;
   if (!source.open(input, &error_)) {
-    std::fprintf(stderr, "ubd detect: %s\n", error_.c_str());
-    return false;
+    fail(input, false, error_);
+    return;
   }
   const bool quiet = !options_.json.empty() || !options_.out_dir.empty();
   const bool many = source.kind() == SourceKind::kDirectory || source.kind() == SourceKind::kVideo;
   std::unique_ptr<Progress> progress;
+  std::size_t expected = source.expected_frames();
   if (quiet && many) {
-    std::size_t total = source.expected_frames();
+    std::size_t total = expected;
     if (options_.max_frames > 0 && source.kind() == SourceKind::kVideo)
       total = std::min<std::size_t>(total, static_cast<std::size_t>(options_.max_frames));
     progress = std::make_unique<Progress>(base_name(input), total);
+    progress_line_ = true;
   }
   const bool stream = source.kind() == SourceKind::kVideo || source.kind() == SourceKind::kCamera;
   Frame frame;
   long frames = 0;
+  bool limited = false;
+  video_failed_ = false;
   for (;;) {
-    if (stream && options_.max_frames > 0 && frames >= options_.max_frames) break;
+    if (interrupted() || output_failed_) break;
+    if (stream && options_.max_frames > 0 && frames >= options_.max_frames) {
+      limited = true;
+      break;
+    }
     const FrameSource::Next next = source.next(&frame);
     if (next == FrameSource::Next::kEnd) break;
     if (next == FrameSource::Next::kUnreadable) {
-      std::fprintf(stderr, "%subd detect: %s\n", progress ? "\n" : "", source.error().c_str());
-      ++failed_frames_;
+      fail(stream ? input : source.current_path(), false, source.error());
+      if (stream) break;
     } else {
       process(frame, source, !quiet);
       ++frames;
@@ -262,19 +468,34 @@ bool DetectRun::run_input(const std::string& input) {
     if (progress) progress->tick();
   }
   if (progress) progress->done();
-  if (video_.isOpened()) video_.release();
-  return true;
-}
-
-bool DetectRun::finish() {
-  if (!json_.close(&error_)) {
-    std::fprintf(stderr, "ubd detect: %s\n", error_.c_str());
-    return false;
+  progress_line_ = false;
+  close_video(!interrupted() && !output_failed_);
+  // A video that ends before the frame count its container declares is damaged or truncated.
+  if (source.kind() == SourceKind::kVideo && !limited && !interrupted() && !output_failed_ && expected > 0 &&
+      static_cast<std::size_t>(frames) < expected) {
+    fail(input, false,
+         input + ": the video ended after " + std::to_string(frames) + " of its " + std::to_string(expected) +
+             " frames (truncated or damaged)");
   }
-  return failed_frames_ == 0;
 }
 
-int run_detect(int argc, char** argv) {
+int DetectRun::finish() {
+  const int sig = interrupt_signal();
+  const char* by = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : nullptr;
+  if (!output_failed_ && !json_.close(&error_, by)) {
+    std::fprintf(stderr, "ubd detect: %s\n", error_.c_str());
+    output_failed_ = true;
+  }
+  if (sig != 0) {
+    std::fprintf(stderr, "ubd detect: interrupted (signal %d)%s\n", sig,
+                 options_.json.empty() ? "" : "; the JSON holds the records so far");
+    return 128 + sig;
+  }
+  if (output_failed_) return 2;
+  return failures_ == 0 ? 0 : 1;
+}
+
+int run_detect_checked(int argc, char** argv) {
   Options options;
   const int parsed = parse(argc, argv, &options);
   if (parsed >= 0) return parsed;
@@ -295,26 +516,46 @@ int run_detect(int argc, char** argv) {
     options.model = default_model_path(&error);
     if (options.model.empty()) {
       std::fprintf(stderr, "ubd detect: %s\n", error.c_str());
-      return 1;
+      return 2;
     }
   }
   MappedFile blob;
   if (!blob.open(options.model.c_str())) {
     std::fprintf(stderr, "ubd detect: cannot read model %s: %s\n", options.model.c_str(), blob.error().c_str());
-    return 1;
+    return 2;
   }
   DetectorModel model;
   if (model.open(blob.data(), blob.size()) != Status::kOk) {
     std::fprintf(stderr, "ubd detect: bad model blob %s: %s\n", options.model.c_str(), model.error());
-    return 1;
+    return 2;
   }
+  OutputPlan plan;
+  if (!plan.make(options, &error)) {
+    std::fprintf(stderr, "ubd detect: %s\n", error.c_str());
+    return 2;
+  }
+  std::vector<std::unique_ptr<DetectionAnnotator>> annotators;
+  if (!make_annotators(options, &annotators)) return 2;
 
-  DetectRun run(options, model, make_annotators(options));
-  if (!run.open_outputs()) return 1;
-  bool all_read = true;
-  for (const std::string& input : options.inputs) all_read = run.run_input(input) && all_read;
-  const bool clean = run.finish();
-  return all_read && clean ? 0 : 1;
+  install_interrupt_handlers();
+  DetectRun run(options, model, plan, std::move(annotators));
+  if (!run.open_outputs()) return 2;
+  for (const std::string& input : options.inputs) {
+    if (interrupted() || run.output_failed()) break;
+    run.run_input(input);
+  }
+  return run.finish();
+}
+
+int run_detect(int argc, char** argv) {
+  try {
+    return run_detect_checked(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "ubd detect: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ubd detect: %s\n", one_line(e.what()).c_str());
+  }
+  return 2;
 }
 
 }  // namespace

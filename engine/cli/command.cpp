@@ -4,6 +4,9 @@
 
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <new>
+#include <string>
 
 namespace ubd::cli {
 namespace {
@@ -45,7 +48,20 @@ int command_main(const char* program, const char* other_hint, int argc, char** a
     std::fprintf(stderr, "%s: unknown command '%s'%s\n", program, argv[1], other_hint);
     return 2;
   }
-  return cmd->run(argc - 1, argv + 1);
+  // The boundary: whatever a command did not catch becomes one line and exit status 2.
+  try {
+    return cmd->run(argc - 1, argv + 1);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s %s: out of memory\n", program, argv[1]);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n' || c == '\r') c = ' ';
+    std::fprintf(stderr, "%s %s: %s\n", program, argv[1], what.c_str());
+  } catch (...) {
+    std::fprintf(stderr, "%s %s: unexpected error\n", program, argv[1]);
+  }
+  return 2;
 }
 
 }  // namespace ubd::cli

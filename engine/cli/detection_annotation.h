@@ -6,8 +6,7 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
+#include "engine/cli/frame_image.h"
 #include "engine/core/box.h"
 #include "engine/core/image_view.h"
 
@@ -27,10 +26,10 @@ class DetectionAnnotator {
   virtual ~DetectionAnnotator() = default;
   // Describes the frame's detections (fills json_fields / label). `frame` views the same
   // pixels as `bgr`. Returns false with `error` when it cannot work on this frame.
-  virtual bool annotate(const ImageView& frame, const cv::Mat& bgr, std::vector<AnnotatedDetection>* detections,
+  virtual bool annotate(const ImageView& frame, const FrameImage& bgr, std::vector<AnnotatedDetection>* detections,
                         std::string* error) = 0;
   // Draws this annotator's marks for one detection (the box itself is already drawn).
-  virtual void draw(cv::Mat& canvas, const AnnotatedDetection& detection) const {}
+  virtual void draw(FrameImage& canvas, const AnnotatedDetection& detection) const {}
 };
 
 }  // namespace ubd::cli

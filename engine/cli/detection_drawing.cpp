@@ -4,11 +4,15 @@
 #include <cmath>
 #include <cstdio>
 
+#if UBD_CLI_OPENCV
 #include <opencv2/imgproc.hpp>
+#endif
 
 namespace ubd::cli {
 
-void draw_detections(cv::Mat& canvas, const std::vector<AnnotatedDetection>& detections,
+#if UBD_CLI_OPENCV
+
+void draw_detections(FrameImage& canvas, const std::vector<AnnotatedDetection>& detections,
                      const std::vector<const DetectionAnnotator*>& annotators) {
   // Line width grows with the frame so boxes stay visible on large images.
   const int thickness = std::max(1, static_cast<int>(std::lround(std::max(canvas.cols, canvas.rows) / 400.0)));
@@ -30,5 +34,7 @@ void draw_detections(cv::Mat& canvas, const std::vector<AnnotatedDetection>& det
     for (const DetectionAnnotator* annotator : annotators) annotator->draw(canvas, a);
   }
 }
+
+#endif
 
 }  // namespace ubd::cli

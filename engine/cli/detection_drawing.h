@@ -3,13 +3,12 @@
 
 #include <vector>
 
-#include <opencv2/core.hpp>
-
 #include "engine/cli/detection_annotation.h"
 
 namespace ubd::cli {
 
-void draw_detections(cv::Mat& canvas, const std::vector<AnnotatedDetection>& detections,
+// Only in builds with OpenCV (kHaveVideoAndDrawing).
+void draw_detections(FrameImage& canvas, const std::vector<AnnotatedDetection>& detections,
                      const std::vector<const DetectionAnnotator*>& annotators);
 
 }  // namespace ubd::cli

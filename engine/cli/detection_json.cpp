@@ -1,5 +1,8 @@
 #include "engine/cli/detection_json.h"
 
+#include <cerrno>
+#include <cstring>
+
 namespace ubd::cli {
 
 std::string json_string(const std::string& s) {
@@ -20,46 +23,76 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-DetectionJsonWriter::~DetectionJsonWriter() {
-  std::string ignored;
-  close(&ignored);
-}
-
 bool DetectionJsonWriter::open(const std::string& path, std::string* error) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (file_ == nullptr) {
-    *error = "cannot open " + path + " for writing";
+  first_ = true;
+  failed_ = false;
+  if (!out_.open(path, error)) return false;
+  if (!put("[")) {
+    *error = error_;
     return false;
   }
-  std::fputs("[", file_);
-  first_ = true;
   return true;
 }
 
-void DetectionJsonWriter::write_frame(const std::string& name, bool index_name, int width, int height, double ms,
-                                      const std::vector<AnnotatedDetection>& detections) {
-  if (file_ == nullptr) return;
-  std::fprintf(file_, "%s\n{\"image\": %s, \"width\": %d, \"height\": %d, \"ms\": %.3f, \"detections\": [",
-               first_ ? "" : ",", index_name ? name.c_str() : json_string(name).c_str(), width, height, ms);
-  for (std::size_t i = 0; i < detections.size(); ++i) {
-    const Detection& d = detections[i].detection;
-    std::fprintf(file_, "%s{\"x\": %.3f, \"y\": %.3f, \"w\": %.3f, \"h\": %.3f, \"score\": %.4f", i ? ", " : "",
-                 d.box.x, d.box.y, d.box.w, d.box.h, d.score);
-    if (!detections[i].json_fields.empty()) std::fprintf(file_, ", %s", detections[i].json_fields.c_str());
-    std::fputs("}", file_);
+bool DetectionJsonWriter::put(const std::string& text) {
+  if (failed_ || !out_.is_open()) return false;
+  // Flushed per record: a record is on disk when the frame is done, and a full disk shows at once.
+  if (!out_.write(text.data(), text.size(), &error_)) {
+    failed_ = true;
+    return false;
   }
-  std::fputs("]}", file_);
-  std::fflush(file_);
-  first_ = false;
+  if (std::fflush(out_.stream()) != 0) {
+    error_ = "cannot write " + out_.destination() + ": " + std::strerror(errno);
+    failed_ = true;
+    return false;
+  }
+  return true;
 }
 
-bool DetectionJsonWriter::close(std::string* error) {
-  if (file_ == nullptr) return true;
-  std::fputs("\n]\n", file_);
-  const bool ok = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!ok) *error = "error writing the JSON file";
-  return ok;
+bool DetectionJsonWriter::write_frame(const std::string& name, bool index_name, int width, int height, double ms,
+                                      const std::vector<AnnotatedDetection>& detections,
+                                      const std::string& extra_fields) {
+  if (!out_.is_open()) return true;
+  std::string r = first_ ? "\n" : ",\n";
+  char b[160];
+  std::snprintf(b, sizeof b, ", \"width\": %d, \"height\": %d, \"ms\": %.3f, ", width, height, ms);
+  r += "{\"image\": " + (index_name ? name : json_string(name)) + b;
+  if (!extra_fields.empty()) r += extra_fields + ", ";
+  r += "\"detections\": [";
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const Detection& d = detections[i].detection;
+    char t[200];
+    std::snprintf(t, sizeof t, "%s{\"x\": %.3f, \"y\": %.3f, \"w\": %.3f, \"h\": %.3f, \"score\": %.4f", i ? ", " : "",
+                  d.box.x, d.box.y, d.box.w, d.box.h, d.score);
+    r += t;
+    if (!detections[i].json_fields.empty()) r += ", " + detections[i].json_fields;
+    r += "}";
+  }
+  r += "]}";
+  first_ = false;
+  return put(r);
+}
+
+bool DetectionJsonWriter::write_error(const std::string& name, bool index_name, const std::string& message) {
+  if (!out_.is_open()) return true;
+  const std::string r = std::string(first_ ? "\n" : ",\n") + "{\"image\": " + (index_name ? name : json_string(name)) +
+                        ", \"error\": " + json_string(message) + "}";
+  first_ = false;
+  return put(r);
+}
+
+bool DetectionJsonWriter::close(std::string* error, const char* interrupted_by) {
+  if (!out_.is_open()) return true;
+  std::string tail;
+  if (interrupted_by != nullptr)
+    tail = std::string(first_ ? "\n" : ",\n") + "{\"interrupted\": " + json_string(interrupted_by) + "}";
+  tail += "\n]\n";
+  if (!put(tail) || !out_.commit(&error_)) {
+    out_.abandon();
+    *error = error_.empty() ? "error writing the JSON file" : error_;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace ubd::cli

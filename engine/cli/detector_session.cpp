@@ -1,6 +1,8 @@
 #include "engine/cli/detector_session.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <new>
 
 #include "platform/clock.h"
 
@@ -17,10 +19,29 @@ Status DetectorSession::fit(int width, int height) {
     h = height;
     bytes = Detector::arena_bytes(model_, w, h);
   }
-  if (bytes == 0) return Status::kBadConfig;
-  arena_.assign(bytes, 0);
+  if (bytes == 0) {
+    char b[160];
+    std::snprintf(b, sizeof b, "the detector cannot be sized for a %dx%d frame with this model", width, height);
+    error_ = b;
+    return Status::kBadConfig;
+  }
+  // The old arena goes first so that the new one can take its place.
+  std::vector<std::uint8_t>().swap(arena_);
+  max_width_ = max_height_ = 0;
+  try {
+    arena_.assign(bytes, 0);
+  } catch (const std::bad_alloc&) {
+    char b[160];
+    std::snprintf(b, sizeof b, "out of memory: the detector needs %.0f MB for a %dx%d frame",
+                  static_cast<double>(bytes) / (1 << 20), w, h);
+    error_ = b;
+    return Status::kArenaTooSmall;
+  }
   const Status s = detector_.init(model_, w, h, arena_.data(), arena_.size());
-  if (s != Status::kOk) return s;
+  if (s != Status::kOk) {
+    error_ = status_message(s);
+    return s;
+  }
   max_width_ = w;
   max_height_ = h;
   return Status::kOk;
@@ -28,12 +49,17 @@ Status DetectorSession::fit(int width, int height) {
 
 Status DetectorSession::detect(const ImageView& frame, Detections* out, double* ms) {
   *ms = 0;
+  error_.clear();
   Status s = validate(frame);
-  if (s != Status::kOk) return s;
+  if (s != Status::kOk) {
+    error_ = status_message(s);
+    return s;
+  }
   if ((s = fit(frame.width, frame.height)) != Status::kOk) return s;
   const double t0 = monotonic_ms();
   s = detector_.detect(frame, out);
   *ms = monotonic_ms() - t0;
+  if (s != Status::kOk) error_ = status_message(s);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/detect/detector.h"
@@ -15,7 +16,9 @@ class DetectorSession {
  public:
   explicit DetectorSession(const DetectorModel& model) : model_(model) {}
   // Detects on `frame`; `ms` receives the time of Detector::detect() alone.
+  // On failure error() says why in one line (an allocation failure names the bytes and frame).
   Status detect(const ImageView& frame, Detections* out, double* ms);
+  const std::string& error() const { return error_; }
 
  private:
   Status fit(int width, int height);
@@ -25,6 +28,7 @@ class DetectorSession {
   std::vector<std::uint8_t> arena_;
   int max_width_ = 0;
   int max_height_ = 0;
+  std::string error_;
 };
 
 }  // namespace ubd::cli

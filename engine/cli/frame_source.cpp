@@ -1,13 +1,20 @@
 #include "engine/cli/frame_source.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <dirent.h>
+#include <new>
 #include <sys/stat.h>
 
+#include "engine/cli/image_header.h"
+#include "engine/cli/pnm_image.h"
+
+#if UBD_CLI_OPENCV
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#endif
 
 namespace ubd::cli {
 namespace {
@@ -21,6 +28,28 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+#if UBD_CLI_OPENCV
+// Frames as 8-bit BGR whatever the decoder produced (grey, BGRA, 16-bit).
+cv::Mat to_bgr8(const cv::Mat& in) {
+  cv::Mat m = in;
+  if (m.depth() != CV_8U) m.convertTo(m, CV_8U, m.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
+  if (m.channels() == 1) cv::cvtColor(m, m, cv::COLOR_GRAY2BGR);
+  else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
+  return m;
+}
+#endif
+
+// One line from an exception's text (OpenCV's span several).
+std::string one_line(const char* what) {
+  std::string s = what;
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
 bool is_directory(const std::string& path) {
   struct stat st {};
   return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
@@ -31,21 +60,76 @@ bool is_regular_file(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-// Frames as 8-bit BGR whatever the decoder produced (grey, BGRA, 16-bit).
-cv::Mat to_bgr8(const cv::Mat& in) {
-  cv::Mat m = in;
-  if (m.depth() != CV_8U) m.convertTo(m, CV_8U, m.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
-  if (m.channels() == 1) cv::cvtColor(m, m, cv::COLOR_GRAY2BGR);
-  else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
-  return m;
-}
-
-}  // namespace
-
 bool is_image_path(const std::string& path) {
   static const char* const kExtensions[] = {"png", "jpg", "jpeg", "ppm", "pgm", "pnm", "bmp", "tif", "tiff", "webp"};
   const std::string ext = lower_extension(path);
   return std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return ext == e; });
+}
+
+std::vector<std::string> list_image_directory(const std::string& input) {
+  std::vector<std::string> files;
+  DIR* dir = opendir(input.c_str());
+  if (dir == nullptr) return files;
+  while (const dirent* e = readdir(dir)) {
+    const std::string path = input + (input.back() == '/' ? "" : "/") + e->d_name;
+    if (is_image_path(path) && is_regular_file(path)) files.push_back(path);
+  }
+  closedir(dir);
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+bool decode_image_file(const std::string& path, FrameImage* image, std::string* error) {
+  ImageHeader header;
+  if (!check_image_file(path, &header, error)) return false;
+  try {
+#if UBD_CLI_OPENCV
+    const cv::Mat decoded = cv::imread(path, cv::IMREAD_UNCHANGED);
+    if (decoded.empty()) {
+      *error = "cannot decode image " + path;
+      return false;
+    }
+    const std::string limit = image_size_error(decoded.cols, decoded.rows);
+    if (!limit.empty()) {
+      *error = path + ": " + limit;
+      return false;
+    }
+    *image = to_bgr8(decoded);
+#else
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (f == nullptr) {
+      *error = "cannot open image " + path;
+      return false;
+    }
+    std::vector<std::uint8_t> bytes;
+    std::uint8_t chunk[65536];
+    std::size_t n;
+    while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0) bytes.insert(bytes.end(), chunk, chunk + n);
+    const bool bad = std::ferror(f) != 0;
+    std::fclose(f);
+    if (bad) {
+      *error = "cannot read image " + path;
+      return false;
+    }
+    FrameImage m;
+    std::string why;
+    if (!decode_pnm(bytes.data(), bytes.size(), &m.pixels, &m.cols, &m.rows, &why)) {
+      *error = path + ": " + why;
+      return false;
+    }
+    m.data = m.pixels.data();
+    m.step[0] = static_cast<std::size_t>(m.cols) * 3;
+    *image = std::move(m);
+#endif
+  } catch (const std::bad_alloc&) {
+    *error = path + ": out of memory decoding a " + std::to_string(header.width) + "x" + std::to_string(header.height) +
+             " image";
+    return false;
+  } catch (const std::exception& e) {
+    *error = "cannot decode image " + path + ": " + one_line(e.what());
+    return false;
+  }
+  return true;
 }
 
 bool FrameSource::open(const std::string& input, std::string* error) {
@@ -63,25 +147,20 @@ bool FrameSource::open(const std::string& input, std::string* error) {
       return false;
     }
     kind_ = SourceKind::kCamera;
+#if UBD_CLI_OPENCV
     if (!capture_.open(std::atoi(index.c_str()))) {
       *error = "cannot open camera " + index;
       return false;
     }
     return true;
+#else
+    *error = "this build of ubd has no camera support (built without OpenCV)";
+    return false;
+#endif
   }
   if (is_directory(input)) {
     kind_ = SourceKind::kDirectory;
-    DIR* dir = opendir(input.c_str());
-    if (dir == nullptr) {
-      *error = "cannot list directory " + input;
-      return false;
-    }
-    while (const dirent* e = readdir(dir)) {
-      const std::string path = input + (input.back() == '/' ? "" : "/") + e->d_name;
-      if (is_image_path(path) && is_regular_file(path)) files_.push_back(path);
-    }
-    closedir(dir);
-    std::sort(files_.begin(), files_.end());
+    files_ = list_image_directory(input);
     if (files_.empty()) {
       *error = "no images in directory " + input;
       return false;
@@ -98,51 +177,66 @@ bool FrameSource::open(const std::string& input, std::string* error) {
     return true;
   }
   kind_ = SourceKind::kVideo;
+#if UBD_CLI_OPENCV
   if (!capture_.open(input)) {
     *error = "cannot open '" + input + "' as an image or a video";
     return false;
   }
   return true;
-}
-
-bool FrameSource::read_image(const std::string& path, Frame* frame) {
-  const cv::Mat decoded = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (decoded.empty()) {
-    error_ = "cannot decode image " + path;
-    return false;
-  }
-  frame->bgr = to_bgr8(decoded);
-  frame->name = path;
-  frame->from_stream = false;
-  return true;
+#else
+  *error = "cannot open '" + input + "': this build of ubd reads PNM images only (built without OpenCV)";
+  return false;
+#endif
 }
 
 FrameSource::Next FrameSource::next(Frame* frame) {
   error_.clear();
   if (kind_ == SourceKind::kImage || kind_ == SourceKind::kDirectory) {
     if (next_file_ >= files_.size()) return Next::kEnd;
-    return read_image(files_[next_file_++], frame) ? Next::kFrame : Next::kUnreadable;
+    current_ = files_[next_file_++];
+    if (!decode_image_file(current_, &frame->bgr, &error_)) return Next::kUnreadable;
+    frame->name = current_;
+    frame->input = current_;
+    frame->from_stream = false;
+    return Next::kFrame;
   }
+  current_ = input_;
+#if UBD_CLI_OPENCV
   cv::Mat m;
   if (!capture_.read(m) || m.empty()) return Next::kEnd;
+  const std::string limit = image_size_error(m.cols, m.rows);
+  if (!limit.empty()) {
+    error_ = input_ + ": " + limit;
+    return Next::kUnreadable;
+  }
   frame->bgr = to_bgr8(m);
   frame->name = std::to_string(frame_index_++);
+  frame->input = input_;
   frame->from_stream = true;
   return Next::kFrame;
+#else
+  return Next::kEnd;
+#endif
 }
 
 std::size_t FrameSource::expected_frames() const {
   if (kind_ == SourceKind::kImage || kind_ == SourceKind::kDirectory) return files_.size();
+#if UBD_CLI_OPENCV
   if (kind_ == SourceKind::kVideo) {
     const double n = capture_.get(cv::CAP_PROP_FRAME_COUNT);
-    return n > 0 ? static_cast<std::size_t>(n) : 0;
+    return n > 0 && n < 1e12 ? static_cast<std::size_t>(n) : 0;
   }
+#endif
   return 0;
 }
 
 double FrameSource::fps() const {
+#if UBD_CLI_OPENCV
   const double f = kind_ == SourceKind::kVideo || kind_ == SourceKind::kCamera ? capture_.get(cv::CAP_PROP_FPS) : 0;
   return f > 0 && f < 1000 ? f : 0;
+#else
+  return 0;
+#endif
 }
 
 }  // namespace ubd::cli

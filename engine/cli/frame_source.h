@@ -1,21 +1,26 @@
 // Where `ubd detect` gets frames: an image file, a directory of images (sorted by name), a
-// video file, or a camera ("camera:N"). OpenCV decodes; frames come out as 8-bit BGR.
+// video file, or a camera ("camera:N"). OpenCV decodes (videos and cameras need it); a build
+// without OpenCV reads binary PNM images only. Frames come out as 8-bit BGR.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
+#include "engine/cli/frame_image.h"
+
+#if UBD_CLI_OPENCV
 #include <opencv2/videoio.hpp>
+#endif
 
 namespace ubd::cli {
 
 enum class SourceKind { kImage, kDirectory, kVideo, kCamera };
 
 struct Frame {
-  cv::Mat bgr;        // 8-bit, 3 channels
-  std::string name;   // image path, or the frame index of a video/camera as text
+  FrameImage bgr;            // 8-bit, 3 channels
+  std::string name;          // image path, or the frame index of a video/camera as text
+  std::string input;         // the file the frame came from (the image, or the video/camera input)
   bool from_stream = false;  // video or camera (frame index names)
 };
 
@@ -24,8 +29,8 @@ class FrameSource {
   // Opens `input`; false and `error` when it cannot be read.
   bool open(const std::string& input, std::string* error);
   enum class Next { kFrame, kEnd, kUnreadable };
-  // Next frame. kUnreadable: this entry (an image that does not decode) was skipped, error()
-  // says why, and the source can go on.
+  // Next frame. kUnreadable: this entry (an image that does not decode, or a video frame that
+  // cannot be read) was skipped, error() says why; an image source can go on, a stream ends.
   Next next(Frame* frame);
 
   SourceKind kind() const { return kind_; }
@@ -35,20 +40,27 @@ class FrameSource {
   // Frame rate of a video (0 when unknown); annotated videos are written at this rate.
   double fps() const;
   const std::string& error() const { return error_; }
+  // The path of the entry next() returned last (an image file or the video).
+  const std::string& current_path() const { return current_; }
 
  private:
-  bool read_image(const std::string& path, Frame* frame);
-
   SourceKind kind_ = SourceKind::kImage;
   std::string input_;
   std::vector<std::string> files_;
   std::size_t next_file_ = 0;
+#if UBD_CLI_OPENCV
   cv::VideoCapture capture_;
+#endif
   long frame_index_ = 0;
   std::string error_;
+  std::string current_;
 };
 
 // True when `path` has an image extension OpenCV reads (.png .jpg .jpeg .ppm .pgm .bmp .tif .tiff).
 bool is_image_path(const std::string& path);
+bool is_directory(const std::string& path);
+bool is_regular_file(const std::string& path);
+// The image files of a directory, sorted by name (what a directory input processes).
+std::vector<std::string> list_image_directory(const std::string& dir);
 
 }  // namespace ubd::cli

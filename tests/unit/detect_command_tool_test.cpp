@@ -96,7 +96,8 @@ TEST_F(DetectCommand, DirectoryGoesOnPastAnUndecodableFileAndFails) {
   EXPECT_EQ(run(ubd_ + " detect --isa scalar --json " + json + " " + dir_ + "/images", &err), 1);
   EXPECT_NE(err.find("cannot decode image " + dir_ + "/images/broken.jpg"), std::string::npos) << err;
   const std::string text = slurp(json);
-  EXPECT_EQ(count(text, "\"image\""), 2) << text;
+  EXPECT_EQ(count(text, "\"width\""), 2) << text;  // the two good images
+  EXPECT_EQ(count(text, "\"error\""), 1) << text;  // and a record for the broken one
   EXPECT_NE(text.find("\"width\": 320, \"height\": 400"), std::string::npos);
 }
 
@@ -124,9 +125,10 @@ TEST_F(DetectCommand, ClearErrorsForMissingInputBadBlobAndBadIsa) {
   EXPECT_NE(err.find("no such file, directory or camera:N"), std::string::npos) << err;
   const std::string bad = dir_ + "/bad.ubm";
   std::ofstream(bad) << "UBDBLOB but not really a blob, long enough to pass the header size check...";
-  EXPECT_EQ(run(ubd_ + " detect --model " + bad + " " + dir_ + "/images/a.png", &err), 1);
+  // A model that cannot be used: nothing could run (2); a missing input: that input failed (1).
+  EXPECT_EQ(run(ubd_ + " detect --model " + bad + " " + dir_ + "/images/a.png", &err), 2);
   EXPECT_NE(err.find("bad model blob"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + " detect --model " + dir_ + "/missing.ubm " + dir_ + "/images/a.png", &err), 1);
+  EXPECT_EQ(run(ubd_ + " detect --model " + dir_ + "/missing.ubm " + dir_ + "/images/a.png", &err), 2);
   EXPECT_NE(err.find("cannot read model"), std::string::npos) << err;
   EXPECT_EQ(run(ubd_ + " detect --isa mmx " + dir_ + "/images/a.png", &err), 2);
   EXPECT_NE(err.find("unknown ISA"), std::string::npos) << err;
@@ -172,7 +174,8 @@ TEST_F(ClassifyCommand, NonFiniteBoxValuesAreRejectedPerRow) {
     const std::string csv = dir_ + "/nonfinite.csv";
     std::ofstream(csv) << "image,x,y,w,h\nimages/a.png,100,50,80,80\nimages/a.png,100," << value << ",80,80\n";
     std::string err;
-    EXPECT_EQ(run(ubd_ + " classify --boxes " + csv + " --json " + dir_ + "/nonfinite.json", &err), 1) << value;
+    // A malformed CSV is refused as a whole: nothing could run.
+    EXPECT_EQ(run(ubd_ + " classify --boxes " + csv + " --json " + dir_ + "/nonfinite.json", &err), 2) << value;
     EXPECT_NE(err.find("nonfinite.csv:3: box value '" + std::string(value) + "' is not a finite number"),
               std::string::npos)
         << err;

@@ -1,0 +1,180 @@
+#include "engine/cli/output_file.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace ubd::cli {
+namespace {
+
+// Temporary files not yet committed, for the signal handler (async-signal-safe: fixed slots).
+constexpr int kSlots = 64;
+constexpr std::size_t kPathMax = 4096;
+char g_temp_paths[kSlots][kPathMax];
+volatile sig_atomic_t g_temp_used[kSlots];
+volatile sig_atomic_t g_signal = 0;
+
+int remember(const std::string& path) {
+  if (path.size() >= kPathMax) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    if (g_temp_used[i]) continue;
+    std::memcpy(g_temp_paths[i], path.c_str(), path.size() + 1);
+    g_temp_used[i] = 1;
+    return i;
+  }
+  return -1;
+}
+
+void forget(const std::string& path) {
+  for (int i = 0; i < kSlots; ++i)
+    if (g_temp_used[i] && path == g_temp_paths[i]) g_temp_used[i] = 0;
+}
+
+void on_signal(int sig) {
+  if (g_signal != 0) {  // second signal: remove what is unfinished and go
+    for (int i = 0; i < kSlots; ++i)
+      if (g_temp_used[i]) unlink(g_temp_paths[i]);
+    _exit(128 + sig);
+  }
+  g_signal = sig;
+}
+
+std::string errno_text() { return std::strerror(errno); }
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a blocking read returns, the loop sees the flag
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);
+}
+
+bool interrupted() { return g_signal != 0; }
+int interrupt_signal() { return g_signal; }
+
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+OutputFile::~OutputFile() { abandon(); }
+
+bool OutputFile::open(const std::string& destination, std::string* error) {
+  abandon();
+  destination_ = destination;
+  failed_ = false;
+  struct stat st {};
+  if (stat(destination.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (S_ISDIR(st.st_mode)) {
+      *error = destination + " is a directory";
+      return false;
+    }
+    direct_ = true;  // a device or a pipe: no rename possible, write it directly
+    file_ = std::fopen(destination.c_str(), "wb");
+    if (file_ == nullptr) {
+      *error = "cannot open " + destination + " for writing: " + errno_text();
+      return false;
+    }
+    return true;
+  }
+  direct_ = false;
+  const std::size_t slash = destination.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "" : destination.substr(0, slash + 1);
+  const std::string name = slash == std::string::npos ? destination : destination.substr(slash + 1);
+  const std::size_t dot = name.find_last_of('.');
+  const std::string ext = dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
+  std::string pattern = dir + "." + name + ".ubd-XXXXXX" + ext;
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  const int fd = mkstemps(buf.data(), static_cast<int>(ext.size()));
+  if (fd < 0) {
+    *error = "cannot create a file in " + (dir.empty() ? std::string(".") : dir) + " for " + destination + ": " +
+             errno_text();
+    return false;
+  }
+  fchmod(fd, 0644);
+  temp_ = buf.data();
+  remember(temp_);
+  file_ = fdopen(fd, "wb");
+  if (file_ == nullptr) {
+    close(fd);
+    *error = "cannot write " + destination + ": " + errno_text();
+    abandon();
+    return false;
+  }
+  return true;
+}
+
+bool OutputFile::write(const void* data, std::size_t size, std::string* error) {
+  if (file_ == nullptr) {
+    failed_ = true;
+    *error = "cannot write " + destination_ + ": not open";
+    return false;
+  }
+  if (size > 0 && std::fwrite(data, 1, size, file_) != size) {
+    failed_ = true;
+    *error = "cannot write " + destination_ + ": " + errno_text();
+    return false;
+  }
+  return true;
+}
+
+void OutputFile::release_stream() {
+  if (file_ != nullptr) std::fclose(file_);
+  file_ = nullptr;
+}
+
+bool OutputFile::commit(std::string* error) {
+  bool ok = !failed_;
+  if (file_ != nullptr) {
+    if (std::fflush(file_) != 0 || std::ferror(file_) != 0) ok = false;
+    if (ok && !direct_ && fsync(fileno(file_)) != 0) ok = false;
+    if (std::fclose(file_) != 0) ok = false;
+    file_ = nullptr;
+  }
+  if (!ok) {
+    *error = "cannot write " + destination_ + ": " + (errno ? errno_text() : std::string("write error"));
+    abandon();
+    return false;
+  }
+  if (!direct_ && !temp_.empty()) {
+    if (std::rename(temp_.c_str(), destination_.c_str()) != 0) {
+      *error = "cannot rename the finished output to " + destination_ + ": " + errno_text();
+      abandon();
+      return false;
+    }
+    forget(temp_);
+    temp_.clear();
+  }
+  direct_ = false;
+  return true;
+}
+
+void OutputFile::abandon() {
+  if (file_ != nullptr) std::fclose(file_);
+  file_ = nullptr;
+  if (!temp_.empty()) {
+    unlink(temp_.c_str());
+    forget(temp_);
+    temp_.clear();
+  }
+  direct_ = false;
+}
+
+bool write_file_atomically(const std::string& path, const std::string& content, std::string* error) {
+  OutputFile out;
+  return out.open(path, error) && out.write(content.data(), content.size(), error) && out.commit(error);
+}
+
+}  // namespace ubd::cli

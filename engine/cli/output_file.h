@@ -1,0 +1,58 @@
+// Outputs that are complete or absent. An OutputFile writes into a temporary file in the
+// destination's directory (".<name>.ubd-XXXXXX<ext>") and renames it over the destination on
+// commit(); until then an earlier file of that name is untouched, and on failure, destruction or a
+// fatal signal the temporary file is removed. A destination that exists and is not a regular file
+// (/dev/stdout, /dev/full, a FIFO) is written directly, and every write error is reported.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace ubd::cli {
+
+class OutputFile {
+ public:
+  OutputFile() = default;
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+  ~OutputFile();  // abandons (removes the temporary file) unless committed
+
+  // Creates the temporary file. The temporary name keeps the destination's extension so that
+  // encoders choosing the format by name (video writers) can write to temp_path() themselves.
+  bool open(const std::string& destination, std::string* error);
+  FILE* stream() const { return file_; }
+  const std::string& temp_path() const { return temp_; }
+  const std::string& destination() const { return destination_; }
+  // Writes bytes; false (and error) on a short write.
+  bool write(const void* data, std::size_t size, std::string* error);
+  // Flushes, closes and renames into place; false with `error` when any write failed.
+  bool commit(std::string* error);
+  // Closes and removes the temporary file.
+  void abandon();
+  bool is_open() const { return file_ != nullptr || !temp_.empty(); }
+  // Closes the stream but keeps the temporary file for an external writer (e.g. a video encoder
+  // that opens temp_path() itself); commit() then renames it.
+  void release_stream();
+
+ private:
+  std::string destination_;
+  std::string temp_;   // empty when writing the destination directly
+  FILE* file_ = nullptr;
+  bool direct_ = false;
+  bool failed_ = false;
+};
+
+// Writes `content` to `path` through an OutputFile.
+bool write_file_atomically(const std::string& path, const std::string& content, std::string* error);
+
+// SIGINT / SIGTERM handling for long runs: the first signal sets interrupted() (the command
+// finishes the current frame, closes its outputs and exits 128 + signal); a second one removes
+// every uncommitted temporary file and exits at once.
+void install_interrupt_handlers();
+bool interrupted();
+int interrupt_signal();  // the signal number, 0 when none
+
+// Same file (device and inode) as an existing path; false when either does not exist.
+bool same_file(const std::string& a, const std::string& b);
+
+}  // namespace ubd::cli

@@ -50,3 +50,15 @@ if(TARGET ubd AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME runtime_links_no_offline_libraries
     COMMAND sh -c "! ldd '$<TARGET_FILE:ubd>' | grep -E 'libmatio|libopencv_(objdetect|highgui|dnn|ml)'")
 endif()
+
+# The runtime command on the shipped sample (PNM, which every build reads), natively and, in the
+# aarch64/armhf builds, under qemu-user: its JSON must match the native run's
+# (runtime_sample_json_test; tolerances there).
+if(TARGET ubd)
+  set(UBD_RUNTIME_JSON ${CMAKE_BINARY_DIR}/tests/runtime_sample.json)
+  add_test(NAME runtime_sample_detect
+    COMMAND ubd detect --json ${UBD_RUNTIME_JSON} ${CMAKE_SOURCE_DIR}/models/samples/pennfudan_FudanPed00047.ppm)
+  set_tests_properties(runtime_sample_detect PROPERTIES FIXTURES_SETUP runtime_sample TIMEOUT 600)
+  set_tests_properties(runtime_sample_json_test PROPERTIES FIXTURES_REQUIRED runtime_sample
+    ENVIRONMENT "UBD_RUNTIME_JSON=${UBD_RUNTIME_JSON}")
+endif()

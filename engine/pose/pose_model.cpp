@@ -4,6 +4,45 @@
 
 namespace ubd {
 
+namespace {
+constexpr double kOrthoTolerance = 1e-5;
+}  // namespace
+
+Status PoseModel::check_factors(const PoseModelParams& p, const float* proj, const float* expa) {
+  const std::size_t rank = p.rank, dims = p.dims, atoms = p.atoms;
+  // Pairwise checks for the first kPoseMaxRankChecked rows/columns (a bounded cost at load:
+  // ~20 ms for the shipped rank 100), norms for all.
+  const std::size_t checked = rank < kPoseMaxRankChecked ? rank : kPoseMaxRankChecked;
+  for (std::size_t i = 0; i < rank; ++i) {
+    const float* ci = proj + i * dims;
+    for (std::size_t j = i; j < (i < checked ? checked : i + 1); ++j) {
+      const float* cj = proj + j * dims;
+      double dot = 0;
+      for (std::size_t k = 0; k < dims; ++k) dot += static_cast<double>(ci[k]) * cj[k];
+      const double want = i == j ? 1.0 : 0.0;
+      if (!(std::fabs(dot - want) <= kOrthoTolerance))
+        return reader_.fail("pose projection: rows %zu and %zu are not orthonormal (dot %.3g)", i, j, dot);
+    }
+  }
+  // Column norms of B first, then their pairwise cosines.
+  double norms[kPoseMaxRankChecked];
+  for (std::size_t i = 0; i < checked; ++i) {
+    double n2 = 0;
+    for (std::size_t a = 0; a < atoms; ++a) n2 += static_cast<double>(expa[a * rank + i]) * expa[a * rank + i];
+    if (!(n2 > 0)) return reader_.fail("pose expansion: column %zu is zero", i);
+    norms[i] = std::sqrt(n2);
+  }
+  for (std::size_t i = 0; i < checked; ++i)
+    for (std::size_t j = i + 1; j < checked; ++j) {
+      double dot = 0;
+      for (std::size_t a = 0; a < atoms; ++a) dot += static_cast<double>(expa[a * rank + i]) * expa[a * rank + j];
+      const double cosine = dot / (norms[i] * norms[j]);
+      if (!(std::fabs(cosine) <= kOrthoTolerance))
+        return reader_.fail("pose expansion: columns %zu and %zu are not orthogonal (cosine %.3g)", i, j, cosine);
+    }
+  return Status::kOk;
+}
+
 Status PoseModel::open(const void* data, std::size_t size) {
   params_ = nullptr;
   Status s = reader_.open(data, size, blob::kKindPoseClassifier);
@@ -74,6 +113,13 @@ Status PoseModel::open(const void* data, std::size_t size) {
     if (!std::isfinite(proj[i])) return reader_.fail("pose projection: non-finite value at %zu", i);
   for (std::size_t i = 0; i < static_cast<std::size_t>(p->atoms) * p->rank; ++i)
     if (!std::isfinite(expa[i])) return reader_.fail("pose expansion: non-finite value at %zu", i);
+
+  for (int k = 0; k < kPoseClassCount; ++k)
+    if (ranges[k + 1] == ranges[k]) return reader_.fail("pose class ranges: class %s has no atom", pose_class_name(k));
+  // Past the CRC (a blob re-sealed after a change): C = U_r^T has orthonormal rows and
+  // B = V_r diag(f(s)) orthogonal columns, to ~1e-8 in every blob the trainer writes; a changed
+  // weight that matters breaks this.
+  if ((s = check_factors(*p, proj, expa)) != Status::kOk) return s;
 
   params_ = p;
   projection_ = proj;

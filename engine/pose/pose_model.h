@@ -76,6 +76,10 @@ class PoseModel {
   const float* subspace_atoms() const { return subspace_atoms_; }
 
  private:
+  // The factors' orthogonality (see open()); columns of B beyond kPoseMaxRankChecked unchecked.
+  static constexpr std::size_t kPoseMaxRankChecked = 512;
+  Status check_factors(const PoseModelParams& p, const float* proj, const float* expa);
+
   BlobReader reader_;
   const PoseModelParams* params_ = nullptr;
   const float* projection_ = nullptr;

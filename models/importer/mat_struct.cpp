@@ -1,6 +1,9 @@
 #include "models/importer/mat_struct.h"
 
 #include <cstdint>
+#include <limits>
+
+#include "models/importer/mat_precheck.h"
 
 namespace ubd::mat {
 
@@ -10,6 +13,8 @@ MatFile::~MatFile() {
 }
 
 bool MatFile::open(const std::string& path, const char* variable, std::string* error) {
+  // matio trusts the dimensions it reads: bound them by the file's own bytes first.
+  if (!precheck_mat_file(path, error)) return false;
   file_ = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
   if (file_ == nullptr) {
     *error = "cannot open " + path + " as a MAT file";
@@ -24,9 +29,12 @@ bool MatFile::open(const std::string& path, const char* variable, std::string* e
 }
 
 std::size_t element_count(const matvar_t* v) {
-  if (v == nullptr) return 0;
+  if (v == nullptr || v->dims == nullptr) return 0;
   std::size_t n = 1;
-  for (int i = 0; i < v->rank; ++i) n *= v->dims[i];
+  for (int i = 0; i < v->rank; ++i) {
+    if (v->dims[i] != 0 && n > std::numeric_limits<std::size_t>::max() / v->dims[i]) return 0;
+    n *= v->dims[i];
+  }
   return n;
 }
 
@@ -36,7 +44,11 @@ const matvar_t* field(const matvar_t* root, const std::string& dotted_path) {
   while (v != nullptr && start <= dotted_path.size()) {
     const std::size_t dot = dotted_path.find('.', start);
     const std::string name = dotted_path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (v->class_type != MAT_C_STRUCT || element_count(v) < 1) return nullptr;
+    // matio leaves data null when it could not allocate the fields: check before asking it.
+    if (v->class_type != MAT_C_STRUCT || element_count(v) < 1 || v->data == nullptr ||
+        Mat_VarGetNumberOfFields(const_cast<matvar_t*>(v)) == 0 ||
+        v->nbytes < element_count(v) * Mat_VarGetNumberOfFields(const_cast<matvar_t*>(v)) * sizeof(matvar_t*))
+      return nullptr;
     v = Mat_VarGetStructFieldByName(const_cast<matvar_t*>(v), name.c_str(), 0);
     if (dot == std::string::npos) break;
     start = dot + 1;
@@ -58,7 +70,7 @@ bool numbers(const matvar_t* v, std::vector<double>* out) {
   if (v == nullptr || v->isComplex) return false;
   const std::size_t n = element_count(v);
   if (n == 0) return true;
-  if (v->data == nullptr) return false;
+  if (v->data == nullptr || v->data_size <= 0 || v->nbytes / static_cast<std::size_t>(v->data_size) < n) return false;
   switch (v->class_type) {
     case MAT_C_DOUBLE: convert<double>(v->data, n, out); return true;
     case MAT_C_SINGLE: convert<float>(v->data, n, out); return true;
@@ -79,7 +91,8 @@ bool text(const matvar_t* v, std::string* out) {
   if (v == nullptr || v->class_type != MAT_C_CHAR) return false;
   const std::size_t n = element_count(v);
   if (n == 0) return true;
-  if (v->data == nullptr) return false;
+  const std::size_t unit = v->data_type == MAT_T_UINT16 || v->data_type == MAT_T_UTF16 ? 2 : 1;
+  if (v->data == nullptr || v->nbytes / unit < n) return false;
   for (std::size_t i = 0; i < n; ++i) {
     unsigned code = 0;
     if (v->data_type == MAT_T_UINT16 || v->data_type == MAT_T_UTF16)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <new>
 
+#include "engine/channels/pyramid.h"
 #include "platform/clock.h"
 
 namespace ubd::cli {
@@ -20,8 +21,20 @@ Status DetectorSession::fit(int width, int height) {
     bytes = Detector::arena_bytes(model_, w, h);
   }
   if (bytes == 0) {
-    char b[160];
-    std::snprintf(b, sizeof b, "the detector cannot be sized for a %dx%d frame with this model", width, height);
+    // Name the limit: the largest frame of this aspect the model's pyramid supports
+    // (Pyramid::kMaxLevels scales, 32-bit feature offsets).
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 30; ++i) {
+      const double mid = (lo + hi) / 2;
+      const int mw = static_cast<int>(width * mid), mh = static_cast<int>(height * mid);
+      (mw > 0 && mh > 0 && Detector::arena_bytes(model_, mw, mh) > 0 ? lo : hi) = mid;
+    }
+    char b[220];
+    std::snprintf(b, sizeof b,
+                  "a %dx%d frame exceeds what this model's detector supports (about %dx%d at this aspect: at most "
+                  "%d pyramid scales); downscale the input",
+                  width, height, static_cast<int>(width * lo), static_cast<int>(height * lo),
+                  PyramidConfig::kMaxLevels);
     error_ = b;
     return Status::kBadConfig;
   }

@@ -1,0 +1,435 @@
+// The commands (`ubd`, `ubd-offline import-toolbox`) on hostile inputs and interrupted runs, through
+// the built executables: each failure is one line on stderr and a non-zero exit status (never an
+// abort or a hang), inputs are never written over, and outputs are complete or absent. One test
+// per row of the reliability table in the README.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "tests/support/test_data.h"
+
+namespace {
+
+std::string bin_dir() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  std::string self(buf, static_cast<std::size_t>(n));
+  return self.substr(0, self.find_last_of('/')) + "/../bin";
+}
+
+bool exists(const std::string& p) {
+  struct stat st {};
+  return stat(p.c_str(), &st) == 0;
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spit(const std::string& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+
+struct Result {
+  int status = -1;     // exit status; 128 + N when killed by signal N
+  std::string err;     // stderr
+  double seconds = 0;
+};
+
+// Runs a shell command line with a 120 s guard (a hang fails the test instead of the suite).
+Result run(const std::string& cmd) {
+  const std::string err_path = testing::TempDir() + "/ubd_hostile_stderr.txt";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int st = std::system(("timeout -s KILL 120 sh -c '" + cmd + "' > /dev/null 2> " + err_path).c_str());
+  Result r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.err = slurp(err_path);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// stderr lines that contain `what`: exactly one, and nothing that looks like a crash.
+void expect_one_line(const Result& r, const std::string& what) {
+  EXPECT_EQ(count(r.err, what), 1) << r.err;
+  const std::size_t at = r.err.find(what);
+  if (at != std::string::npos) {
+    const std::size_t begin = r.err.rfind('\n', at);
+    const std::size_t end = r.err.find('\n', at);
+    EXPECT_NE(end, std::string::npos) << "line not terminated: " << r.err;
+    (void)begin;
+  }
+  for (const char* crash : {"terminate called", "Aborted", "Segmentation", "core dumped", "OpenCV("})
+    EXPECT_EQ(r.err.find(crash), std::string::npos) << r.err;
+  EXPECT_NE(r.status, 134);
+  EXPECT_NE(r.status, 139);
+}
+
+// A JSON array as ubd writes it: '[' ... ']' with balanced brackets outside strings.
+bool valid_json_array(const std::string& t) {
+  std::size_t b = t.find_first_not_of(" \n");
+  std::size_t e = t.find_last_not_of(" \n");
+  if (b == std::string::npos || t[b] != '[' || t[e] != ']') return false;
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = b; i <= e; ++i) {
+    const char c = t[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') ++depth;
+    else if (c == ']' || c == '}') {
+      if (--depth < 0) return false;
+      if (depth == 0 && i != e) return false;
+    }
+  }
+  return depth == 0 && !in_string;
+}
+
+// Files in `dir` whose name contains ".ubd-" (an output's temporary file).
+int temp_files(const std::string& dir) {
+  int n = 0;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (const dirent* e = readdir(d))
+      if (std::strstr(e->d_name, ".ubd-") != nullptr) ++n;
+    closedir(d);
+  }
+  return n;
+}
+
+std::uint32_t crc(const std::string& s, std::size_t from) {
+  return static_cast<std::uint32_t>(
+      crc32(0, reinterpret_cast<const Bytef*>(s.data() + from), static_cast<uInt>(s.size() - from)));
+}
+void put_be32(std::string* s, std::size_t at, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) (*s)[at + k] = static_cast<char>((v >> (24 - 8 * k)) & 0xFF);
+}
+
+// A PNG of only a signature, IHDR claiming w x h, and IEND: 57 bytes.
+std::string png_header_only(std::uint32_t w, std::uint32_t h) {
+  std::string s("\x89PNG\r\n\x1a\n", 8);
+  std::string ihdr("\0\0\0\x0dIHDR", 8);
+  ihdr += std::string(13, '\0');
+  put_be32(&ihdr, 8, w);
+  put_be32(&ihdr, 12, h);
+  ihdr[16] = 8;  // bit depth
+  ihdr[17] = 2;  // RGB
+  ihdr += std::string(4, '\0');
+  put_be32(&ihdr, 21, crc(ihdr.substr(4, 17), 0));
+  std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return s + ihdr + iend;
+}
+
+class HostileInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ubd_ = bin_dir() + "/ubd";
+    offline_ = bin_dir() + "/ubd-offline";
+    if (!exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
+    dir_ = testing::TempDir() + "/ubd_hostile";
+    std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
+    sample_ = ubd::test::data_path("../models/samples/pennfudan_FudanPed00047.jpg");
+    good_ = dir_ + "/good.jpg";
+    spit(good_, slurp(sample_));
+    ASSERT_FALSE(slurp(good_).empty());
+  }
+  std::string video(const std::string& name, int frames, int w = 320, int h = 240) {
+    const std::string path = dir_ + "/" + name;
+    cv::Mat img = cv::imread(sample_), small;
+    cv::resize(img, small, cv::Size(w, h));
+    cv::VideoWriter out(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, small.size());
+    EXPECT_TRUE(out.isOpened());
+    for (int i = 0; i < frames; ++i) out.write(small);
+    return path;
+  }
+  std::string ubd_, offline_, dir_, sample_, good_;
+};
+
+// Row: a PNG header claiming 1,000,000 x 1,000,000 pixels, to detect and classify.
+TEST_F(HostileInput, HugePngHeaderIsRefusedByNameAndLaterInputsGoOn) {
+  const std::string huge = dir_ + "/huge.png";
+  spit(huge, png_header_only(1000000, 1000000));
+  const std::string json = dir_ + "/huge.json";
+  Result r = run(ubd_ + " detect --json " + json + " " + huge + " " + good_);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "image is 1000000x1000000 pixels; ubd's limit is 8192 pixels per side and 16 Mpixel");
+  const std::string text = slurp(json);
+  EXPECT_TRUE(valid_json_array(text)) << text;
+  EXPECT_EQ(count(text, "\"error\""), 1) << text;
+  EXPECT_EQ(count(text, "\"width\": 472"), 1) << text;  // the later input was processed
+
+  const std::string csv = dir_ + "/boxes.csv";
+  spit(csv, "image,x,y,w,h\nhuge.png,10,10,100,100\ngood.jpg,259,191,127,127\n");
+  const std::string cjson = dir_ + "/classify.json";
+  r = run(ubd_ + " classify --boxes " + csv + " --json " + cjson);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "ubd's limit is 8192 pixels per side");
+  const std::string ctext = slurp(cjson);
+  EXPECT_TRUE(valid_json_array(ctext)) << ctext;
+  EXPECT_EQ(count(ctext, "\"error\""), 1) << ctext;
+  EXPECT_EQ(count(ctext, "\"label\""), 1) << ctext;
+}
+
+// Row: a real, decodable image above the size limit is refused from its header, at once.
+TEST_F(HostileInput, OversizedRealImageIsRefusedBeforeDecoding) {
+  const std::string wide = dir_ + "/wide.png";
+  ASSERT_TRUE(cv::imwrite(wide, cv::Mat(8, 9000, CV_8UC3, cv::Scalar(50, 90, 130))));
+  const Result r = run(ubd_ + " detect --no-pose " + wide);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "image is 9000x8 pixels; ubd's limit is 8192 pixels per side");
+  EXPECT_LT(r.seconds, 10.0);
+}
+
+// Row: blob-to-c on a directory.
+TEST_F(HostileInput, BlobToCOnADirectoryIsAnError) {
+  const std::string out = dir_ + "/out.c";
+  const Result r = run(ubd_ + " blob-to-c " + dir_ + " " + out + " model");
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "is not a regular file");
+  EXPECT_FALSE(exists(out));
+}
+
+// Row: blob-to-c with "*/" in the path produces C that compiles.
+TEST_F(HostileInput, BlobToCWithCommentCloserInThePathCompiles) {
+  if (std::system("command -v cc > /dev/null 2>&1") != 0) GTEST_SKIP() << "no C compiler";
+  const std::string odd = dir_ + "/a*";
+  ASSERT_EQ(mkdir(odd.c_str(), 0755), 0);
+  const std::string blob = odd + "/pose.ubm";
+  spit(blob, slurp(ubd::test::data_path("../models/shipped/pose.ubm")));
+  const std::string out = dir_ + "/pose_blob.c";
+  const Result r = run(ubd_ + " blob-to-c \"" + blob + "\" " + out + " pose_blob");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(slurp(out).find("a* /pose.ubm"), std::string::npos);
+  const Result cc = run("cc -std=c99 -Wall -Werror -c " + out + " -o " + dir_ + "/pose_blob.o");
+  EXPECT_EQ(cc.status, 0) << cc.err;
+}
+
+// Row: a MAT file whose struct claims a huge dimension, to import-toolbox.
+TEST_F(HostileInput, MatFileClaimingHugeDimensionsIsRefusedQuickly) {
+  if (!exists(offline_)) GTEST_SKIP() << "ubd-offline not built";
+  // The golden toolbox detector, inflated to a plain MAT v5 file, then its top struct's
+  // dimensions patched (1 x 1 -> 1 x 2^31-1, 1 x 2e7) and its first field's (1 x 1 -> 1e5 x 1e5).
+  const std::string mat = slurp(ubd::test::data_path("golden/AcfInriaDetector.mat"));
+  ASSERT_GT(mat.size(), 136u);
+  std::uint32_t n;
+  std::memcpy(&n, mat.data() + 132, 4);
+  std::vector<unsigned char> raw(4u << 20);
+  uLongf raw_size = raw.size();
+  ASSERT_EQ(uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(mat.data() + 136), n), Z_OK);
+  const std::string plain = mat.substr(0, 128) + std::string(reinterpret_cast<char*>(raw.data()), raw_size);
+  const std::string ok_path = dir_ + "/plain.mat";
+  spit(ok_path, plain);
+  Result r = run(offline_ + " import-toolbox " + ok_path + " " + dir_ + "/plain.ubm");
+  ASSERT_EQ(r.status, 0) << r.err;  // the unpatched file imports
+  const std::size_t top_dims = 128 + 8 + 16 + 8;
+  const std::size_t first_field_dims = 128 + 8 + 16 + 16 + 16 + 8 + 24 + 8 + 16 + 8;
+  struct Patch {
+    std::size_t at;
+    std::int32_t rows, cols;
+  };
+  for (const Patch p : {Patch{top_dims, 1, 2147483647}, Patch{top_dims, 1, 20000000},
+                        Patch{first_field_dims, 100000, 100000}, Patch{first_field_dims, 1, 30000000}}) {
+    std::string bad = plain;
+    std::memcpy(&bad[p.at], &p.rows, 4);
+    std::memcpy(&bad[p.at + 4], &p.cols, 4);
+    const std::string path = dir_ + "/bad.mat", out = dir_ + "/bad.ubm";
+    spit(path, bad);
+    r = run(offline_ + " import-toolbox " + path + " " + out);
+    EXPECT_EQ(r.status, 1) << p.rows << "x" << p.cols << ": " << r.err;
+    expect_one_line(r, "malformed MAT file");
+    EXPECT_LT(r.seconds, 10.0);
+    EXPECT_FALSE(exists(out));
+  }
+}
+
+// Row: detect with the address space limited: the arena that does not fit is reported with its
+// size and the frame; the next input still runs; no hang.
+TEST_F(HostileInput, ArenaThatDoesNotFitIsReportedWithItsSize) {
+  const std::string big = dir_ + "/big.png";
+  ASSERT_TRUE(cv::imwrite(big, cv::Mat(3000, 4000, CV_8UC3, cv::Scalar(90, 120, 150))));
+  const std::string json = dir_ + "/mem.json";
+  const Result r = run("ulimit -v 600000; exec " + ubd_ + " detect --no-pose --json " + json + " " + big + " " + good_);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "MB for a 4000x3000 frame");
+  EXPECT_NE(r.err.find("out of memory: the detector needs "), std::string::npos) << r.err;
+  EXPECT_EQ(count(slurp(json), "\"width\": 472"), 1);
+}
+
+// Row: --out DIR DIR/image.jpg (and a video): refused, the input intact.
+TEST_F(HostileInput, OutNeverWritesOverAnInput) {
+  const std::string before = slurp(good_);
+  Result r = run(ubd_ + " detect --out " + dir_ + " " + good_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "would write " + dir_ + "/good.jpg over the input");
+  EXPECT_EQ(slurp(good_), before);
+  const std::string clip = video("clip.avi", 3);
+  const std::string clip_before = slurp(clip);
+  r = run(ubd_ + " detect --out " + dir_ + " " + clip);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "over the input");
+  EXPECT_EQ(slurp(clip), clip_before);
+  // --json naming an input is refused too.
+  r = run(ubd_ + " detect --json " + good_ + " " + good_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(slurp(good_), before);
+}
+
+// Row: --out D a/x.jpg b/x.jpg: both annotated copies kept.
+TEST_F(HostileInput, SameFileNameFromTwoFoldersKeepsBothOutputs) {
+  std::system(("mkdir -p " + dir_ + "/a " + dir_ + "/b").c_str());
+  spit(dir_ + "/a/x.jpg", slurp(good_));
+  cv::Mat flipped;
+  cv::flip(cv::imread(good_), flipped, 1);
+  ASSERT_TRUE(cv::imwrite(dir_ + "/b/x.jpg", flipped));
+  const std::string json = dir_ + "/two.json";
+  const Result r = run(ubd_ + " detect --json " + json + " --out " + dir_ + "/D " + dir_ + "/a/x.jpg " + dir_ + "/b/x.jpg");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(exists(dir_ + "/D/x.jpg"));
+  EXPECT_TRUE(exists(dir_ + "/D/x-2.jpg"));
+  EXPECT_NE(slurp(dir_ + "/D/x.jpg"), slurp(dir_ + "/D/x-2.jpg"));
+  const std::string text = slurp(json);
+  EXPECT_NE(text.find("\"annotated\": \"" + dir_ + "/D/x-2.jpg\""), std::string::npos) << text;
+  expect_one_line(r, "its annotated copy is " + dir_ + "/D/x-2.jpg");
+}
+
+// Row: classify --json /dev/full, detect --json /dev/full, a failed annotated-image write.
+TEST_F(HostileInput, FailedWritesGiveANonZeroExit) {
+  if (!exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string csv = dir_ + "/boxes.csv";
+  spit(csv, "image,x,y,w,h\ngood.jpg,259,191,127,127\n");
+  Result r = run(ubd_ + " classify --boxes " + csv + " --json /dev/full");
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "cannot write /dev/full: No space left on device");
+  r = run(ubd_ + " detect --json /dev/full " + good_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "cannot write /dev/full");
+  // The annotated copy's place is taken by a directory: that input fails, the run says so.
+  std::system(("mkdir -p " + dir_ + "/D/good.jpg").c_str());
+  r = run(ubd_ + " detect --out " + dir_ + "/D " + good_);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "cannot write the annotated copy");
+}
+
+// Row: --pose-model naming a missing or a wrong blob.
+TEST_F(HostileInput, UnusablePoseModelIsAnError) {
+  const std::string json = dir_ + "/pose.json";
+  Result r = run(ubd_ + " detect --pose-model " + dir_ + "/missing.ubm --json " + json + " " + good_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "--pose-model: cannot open pose model");
+  EXPECT_FALSE(exists(json));
+  r = run(ubd_ + " detect --pose-model " + ubd::test::data_path("../models/shipped/acfinria.ubm") + " " + good_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "--pose-model");
+}
+
+// Row: SIGINT / SIGTERM / SIGKILL during detect --json over a video.
+TEST_F(HostileInput, InterruptedRunLeavesValidJsonAndNeverEmptiesTheEarlierFile) {
+  const std::string clip = video("long.avi", 400);
+  for (const int sig : {SIGTERM, SIGINT, SIGKILL}) {
+    SCOPED_TRACE("signal " + std::to_string(sig));
+    const std::string out = dir_ + "/run";
+    std::system(("rm -rf " + out + " && mkdir -p " + out).c_str());
+    const std::string json = out + "/frames.json";
+    spit(json, "OLD");
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      dup2(null, 2);
+      execl(ubd_.c_str(), "ubd", "detect", "--json", json.c_str(), clip.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // Wait until a few records are in the temporary file, then check the earlier file is intact.
+    bool running = false;
+    for (int i = 0; i < 600 && !running; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (DIR* d = opendir(out.c_str())) {
+        while (const dirent* e = readdir(d))
+          if (std::strstr(e->d_name, ".ubd-") != nullptr && count(slurp(out + "/" + e->d_name), "\"image\"") >= 3)
+            running = true;
+        closedir(d);
+      }
+    }
+    ASSERT_TRUE(running) << "the run never wrote records";
+    EXPECT_EQ(slurp(json), "OLD") << "the earlier output was touched before the run ended";
+    kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    if (sig == SIGKILL) {
+      EXPECT_TRUE(WIFSIGNALED(status));
+      EXPECT_EQ(slurp(json), "OLD");  // nothing can run on SIGKILL: the earlier file stays whole
+      continue;
+    }
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    const std::string text = slurp(json);
+    EXPECT_TRUE(valid_json_array(text)) << text.substr(text.size() > 300 ? text.size() - 300 : 0);
+    EXPECT_NE(text.find(sig == SIGINT ? "{\"interrupted\": \"SIGINT\"}" : "{\"interrupted\": \"SIGTERM\"}"),
+              std::string::npos);
+    EXPECT_GE(count(text, "\"detections\""), 3);
+    EXPECT_EQ(temp_files(out), 0);
+  }
+}
+
+// Row: a truncated video is reported.
+TEST_F(HostileInput, TruncatedVideoIsReported) {
+  const std::string clip = video("whole.avi", 40);
+  const std::string bytes = slurp(clip);
+  const std::string cut = dir_ + "/cut.avi";
+  spit(cut, bytes.substr(0, bytes.size() * 6 / 10));
+  const std::string json = dir_ + "/cut.json";
+  Result r = run(ubd_ + " detect --no-pose --json " + json + " " + clip);
+  EXPECT_EQ(r.status, 0) << r.err;  // the whole one is fine
+  r = run(ubd_ + " detect --no-pose --json " + json + " " + cut);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "of its 40 frames (truncated or damaged)");
+  const std::string text = slurp(json);
+  EXPECT_TRUE(valid_json_array(text));
+  EXPECT_NE(text.find("truncated or damaged"), std::string::npos);
+}
+
+// Outputs replace an earlier file only when complete; nothing temporary is left behind.
+TEST_F(HostileInput, SuccessfulRunReplacesTheEarlierOutputAndLeavesNoTemporaryFile) {
+  const std::string json = dir_ + "/o/result.json";
+  std::system(("mkdir -p " + dir_ + "/o").c_str());
+  spit(json, "OLD");
+  const Result r = run(ubd_ + " detect --json " + json + " --out " + dir_ + "/o " + good_);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(valid_json_array(slurp(json)));
+  EXPECT_TRUE(exists(dir_ + "/o/good.jpg"));
+  EXPECT_EQ(temp_files(dir_ + "/o"), 0);
+}
+
+}  // namespace

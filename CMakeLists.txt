@@ -46,6 +46,14 @@ if(UBD_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The fuzz build instruments everything it compiles (coverage for libFuzzer, ASan + UBSan), so the
+# fuzzers' mutations are guided by, and checked in, the engine and kernels themselves.
+if(UBD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every header is included by its path from the repository root: "engine/channels/channels.h".
 include_directories(${CMAKE_SOURCE_DIR})
 
@@ -66,6 +74,9 @@ install(FILES ${UBD_SHIPPED_BLOBS} DESTINATION bin/models)
 if(UBD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(UBD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(UBD_BUILD_BENCH)
   add_subdirectory(bench)

@@ -38,9 +38,6 @@ foreach(src ${UBD_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
 
-if(UBD_FUZZ)
-  add_subdirectory(fuzz)
-endif()
 
 # The runtime stays apart from the offline side: nothing under engine/ includes models/, and the
 # runtime command links none of the offline libraries.

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of a `fuzz` build for a bounded time each.
+# Runs every libFuzzer target of a `fuzz` build for a bounded time each, from small seed corpora
+# (tests/fuzz/seeds/ and the shipped blobs). Total time: about <seconds> x 5 targets plus start-up;
+# tests/run_all.sh uses 20 s each (under 2 minutes; UBD_FUZZ_SECONDS overrides).
 # Usage: tests/fuzz/run_fuzzers.sh <build dir> <seconds per fuzzer>
 # Exit status non-zero when a fuzzer crashes (the crashing input is left in <build dir>/fuzz/).
 set -euo pipefail
@@ -12,16 +14,27 @@ repo=$(cd "$here/../.." && pwd)
 fuzz_dir="$build/fuzz"
 [ -d "$fuzz_dir" ] || { echo "run_fuzzers: no $fuzz_dir (build the fuzz preset first)" >&2; exit 2; }
 
-# Seed corpus: small checked-in blobs (fast to mutate) and the shipped ones, each once as is
-# and once with the "reseal CRC" mode byte.
-corpus="$fuzz_dir/corpus_blob_reader"
-mkdir -p "$corpus"
+# Seed corpora. Blob targets take a leading mode byte (bit 0: recompute the CRC); the detector
+# target takes 4 bytes of frame parameters (width, height, pixel seed, ISA) before the blob.
+seed() { mkdir -p "$fuzz_dir/corpus_$1"; }
+seed blob_reader; seed detector; seed pose_blob; seed image_header; seed mat_importer
 for blob in "$here"/seeds/*.ubm "$repo"/models/shipped/*.ubm; do
   [ -f "$blob" ] || continue
   name=$(basename "$blob" .ubm)
-  { printf '\x00'; cat "$blob"; } > "$corpus/$name.plain"
-  { printf '\x01'; cat "$blob"; } > "$corpus/$name.reseal"
+  kind=$(od -An -tu4 -j12 -N4 "$blob" | tr -d ' ')  # model kind: 1 detector, 2 pose
+  if [ "$kind" = 2 ]; then
+    [ "$(stat -c %s "$blob")" -le 400000 ] || continue  # the shipped 1.6 MB pose blob is too slow to mutate
+    { printf '\x00'; cat "$blob"; } > "$fuzz_dir/corpus_pose_blob/$name.plain"
+    { printf '\x01'; cat "$blob"; } > "$fuzz_dir/corpus_pose_blob/$name.reseal"
+    continue
+  fi
+  { printf '\x00'; cat "$blob"; } > "$fuzz_dir/corpus_blob_reader/$name.plain"
+  { printf '\x01'; cat "$blob"; } > "$fuzz_dir/corpus_blob_reader/$name.reseal"
+  { printf '\x60\xa0\x01\x00'; cat "$blob"; } > "$fuzz_dir/corpus_detector/$name.scalar"
+  { printf '\x40\x80\x02\x02'; cat "$blob"; } > "$fuzz_dir/corpus_detector/$name.avx2"
 done
+cp "$here"/seeds/images/* "$fuzz_dir/corpus_image_header/"
+cp "$repo"/tests/golden/AcfInriaDetector.mat "$fuzz_dir/corpus_mat_importer/"
 
 status=0
 for fuzzer in "$fuzz_dir"/*_fuzzer; do
@@ -30,9 +43,10 @@ for fuzzer in "$fuzz_dir"/*_fuzzer; do
   seeds="$fuzz_dir/corpus_${name%_fuzzer}"
   mkdir -p "$seeds"
   echo "=== $name for ${seconds}s ==="
-  # -max_len above the largest seed so whole blobs can be mutated; artifacts next to the build.
+  # -max_len above the largest seed so whole blobs can be mutated; allocations capped so that a
+  # claimed dimension shows as a finding, not as a machine out of memory.
   if ! (cd "$fuzz_dir" && "$fuzzer" -max_total_time="$seconds" -max_len=400000 -rss_limit_mb=2048 \
-          -print_final_stats=1 "$seeds" 2>&1 | tail -n 25); then
+          -malloc_limit_mb=1024 -timeout=20 -print_final_stats=1 "$seeds" 2>&1 | tail -n 25); then
     echo "run_fuzzers: $name FAILED (see crash-* in $fuzz_dir)" >&2
     status=1
   fi

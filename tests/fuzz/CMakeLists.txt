@@ -6,6 +6,7 @@
 #   detector_fuzzer      detector blob -> arena_bytes, init, detect() on a small frame (any ISA)
 #   pose_blob_fuzzer     pose blob -> PoseModel, PoseClassifier init + classify
 #   image_header_fuzzer  the image header check before decoding + the PNM decoder
+#   box_csv_fuzzer       the CSV reader of `ubd classify --boxes`
 #   mat_importer_fuzzer  MAT pre-check + libmatio + toolbox importer (when matio is installed)
 # tests/fuzz/run_fuzzers.sh runs each for a bounded time.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -27,6 +28,8 @@ ubd_fuzzer(pose_blob_fuzzer)
 target_link_libraries(pose_blob_fuzzer PRIVATE ubd_engine)
 ubd_fuzzer(image_header_fuzzer)
 target_link_libraries(image_header_fuzzer PRIVATE ubd_cli_common)
+ubd_fuzzer(box_csv_fuzzer)
+target_link_libraries(box_csv_fuzzer PRIVATE ubd_cli_common)
 
 find_library(UBD_FUZZ_MATIO matio)
 find_path(UBD_FUZZ_MATIO_INCLUDE matio.h)

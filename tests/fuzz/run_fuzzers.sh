@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of a `fuzz` build for a bounded time each, from small seed corpora
-# (tests/fuzz/seeds/ and the shipped blobs). Total time: about <seconds> x 5 targets plus start-up;
-# tests/run_all.sh uses 20 s each (under 2 minutes; UBD_FUZZ_SECONDS overrides).
+# (tests/fuzz/seeds/ and the shipped blobs). Total time: about <seconds> x 6 targets plus start-up;
+# tests/run_all.sh uses 20 s each (about 2 minutes; UBD_FUZZ_SECONDS overrides).
 # Usage: tests/fuzz/run_fuzzers.sh <build dir> <seconds per fuzzer>
 # Exit status non-zero when a fuzzer crashes (the crashing input is left in <build dir>/fuzz/).
 set -euo pipefail
@@ -17,7 +17,7 @@ fuzz_dir="$build/fuzz"
 # Seed corpora. Blob targets take a leading mode byte (bit 0: recompute the CRC); the detector
 # target takes 4 bytes of frame parameters (width, height, pixel seed, ISA) before the blob.
 seed() { mkdir -p "$fuzz_dir/corpus_$1"; }
-seed blob_reader; seed detector; seed pose_blob; seed image_header; seed mat_importer
+seed blob_reader; seed detector; seed pose_blob; seed image_header; seed mat_importer; seed box_csv
 for blob in "$here"/seeds/*.ubm "$repo"/models/shipped/*.ubm; do
   [ -f "$blob" ] || continue
   name=$(basename "$blob" .ubm)
@@ -35,6 +35,7 @@ for blob in "$here"/seeds/*.ubm "$repo"/models/shipped/*.ubm; do
 done
 cp "$here"/seeds/images/* "$fuzz_dir/corpus_image_header/"
 cp "$repo"/tests/golden/AcfInriaDetector.mat "$fuzz_dir/corpus_mat_importer/"
+printf 'image,x,y,w,h\na.png,10,20.5,64,64\n/abs/b.jpg,-1e3,0,1e-3,7\r\n\n' > "$fuzz_dir/corpus_box_csv/rows.csv"
 
 status=0
 for fuzzer in "$fuzz_dir"/*_fuzzer; do

@@ -210,7 +210,7 @@ bool precheck_mat_file(const std::string& path, std::string* error) {
   }
   std::string why;
   if (!precheck_mat_bytes(bytes.data(), bytes.size(), &why)) {
-    *error = path + ": " + why;
+    *error = why.rfind("not a MAT", 0) == 0 ? "cannot open " + path + " as a MAT file: " + why : path + ": " + why;
     return false;
   }
   return true;

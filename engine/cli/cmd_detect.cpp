@@ -462,6 +462,8 @@ void DetectRun::run_source(const std::string& input) {
       fail(stream ? input : source.current_path(), false, source.error());
       if (stream) break;
     } else {
+      if (!source.warning().empty())
+        std::fprintf(stderr, "%subd detect: %s\n", progress ? "\n" : "", source.warning().c_str());
       process(frame, source, !quiet);
       ++frames;
     }
@@ -490,6 +492,11 @@ int DetectRun::finish() {
     std::fprintf(stderr, "ubd detect: interrupted (signal %d)%s\n", sig,
                  options_.json.empty() ? "" : "; the JSON holds the records so far");
     return 128 + sig;
+  }
+  // Printed detections (no --json/--out): stdout must have taken them (`> /dev/full`).
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+    std::fprintf(stderr, "ubd detect: cannot write to stdout: %s\n", std::strerror(errno));
+    return 2;
   }
   if (output_failed_) return 2;
   return failures_ == 0 ? 0 : 1;

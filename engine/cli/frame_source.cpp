@@ -7,6 +7,7 @@
 #include <dirent.h>
 #include <new>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "engine/cli/image_header.h"
 #include "engine/cli/pnm_image.h"
@@ -37,6 +38,44 @@ cv::Mat to_bgr8(const cv::Mat& in) {
   else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
   return m;
 }
+#endif
+
+#if UBD_CLI_OPENCV
+// What the decoders (libjpeg, libpng, FFmpeg) print to stderr while it is alive, caught so that
+// `ubd` can fold it into its own one-line messages instead of letting it through.
+class StderrCapture {
+ public:
+  StderrCapture() {
+    std::fflush(stderr);
+    file_ = std::tmpfile();
+    saved_ = file_ != nullptr ? dup(2) : -1;
+    if (saved_ >= 0) dup2(fileno(file_), 2);
+  }
+  ~StderrCapture() { finish(); }
+  // Restores stderr; the captured text as one line ("" when nothing was printed).
+  std::string finish() {
+    if (saved_ < 0) return text_;
+    std::fflush(stderr);
+    dup2(saved_, 2);
+    close(saved_);
+    saved_ = -1;
+    std::rewind(file_);
+    char buf[512];
+    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, file_);
+    std::fclose(file_);
+    file_ = nullptr;
+    text_.assign(buf, n);
+    for (char& c : text_)
+      if (c == '\n' || c == '\r') c = ' ';
+    while (!text_.empty() && text_.back() == ' ') text_.pop_back();
+    return text_;
+  }
+
+ private:
+  FILE* file_ = nullptr;
+  int saved_ = -1;
+  std::string text_;
+};
 #endif
 
 // One line from an exception's text (OpenCV's span several).
@@ -79,16 +118,20 @@ std::vector<std::string> list_image_directory(const std::string& input) {
   return files;
 }
 
-bool decode_image_file(const std::string& path, FrameImage* image, std::string* error) {
+bool decode_image_file(const std::string& path, FrameImage* image, std::string* error, std::string* warning) {
+  if (warning != nullptr) warning->clear();
   ImageHeader header;
   if (!check_image_file(path, &header, error)) return false;
   try {
 #if UBD_CLI_OPENCV
+    StderrCapture capture;
     const cv::Mat decoded = cv::imread(path, cv::IMREAD_UNCHANGED);
+    const std::string said = capture.finish();
     if (decoded.empty()) {
-      *error = "cannot decode image " + path;
+      *error = "cannot decode image " + path + (said.empty() ? "" : " (" + said + ")");
       return false;
     }
+    if (!said.empty() && warning != nullptr) *warning = path + ": the decoder says: " + said;
     const std::string limit = image_size_error(decoded.cols, decoded.rows);
     if (!limit.empty()) {
       *error = path + ": " + limit;
@@ -191,10 +234,11 @@ bool FrameSource::open(const std::string& input, std::string* error) {
 
 FrameSource::Next FrameSource::next(Frame* frame) {
   error_.clear();
+  warning_.clear();
   if (kind_ == SourceKind::kImage || kind_ == SourceKind::kDirectory) {
     if (next_file_ >= files_.size()) return Next::kEnd;
     current_ = files_[next_file_++];
-    if (!decode_image_file(current_, &frame->bgr, &error_)) return Next::kUnreadable;
+    if (!decode_image_file(current_, &frame->bgr, &error_, &warning_)) return Next::kUnreadable;
     frame->name = current_;
     frame->input = current_;
     frame->from_stream = false;
@@ -203,7 +247,11 @@ FrameSource::Next FrameSource::next(Frame* frame) {
   current_ = input_;
 #if UBD_CLI_OPENCV
   cv::Mat m;
-  if (!capture_.read(m) || m.empty()) return Next::kEnd;
+  StderrCapture said;
+  const bool read = capture_.read(m);
+  const std::string text = said.finish();
+  if (!text.empty()) warning_ = input_ + " frame " + std::to_string(frame_index_) + ": the decoder says: " + text;
+  if (!read || m.empty()) return Next::kEnd;
   const std::string limit = image_size_error(m.cols, m.rows);
   if (!limit.empty()) {
     error_ = input_ + ": " + limit;

@@ -40,6 +40,9 @@ class FrameSource {
   // Frame rate of a video (0 when unknown); annotated videos are written at this rate.
   double fps() const;
   const std::string& error() const { return error_; }
+  // What a decoder printed while producing the last frame (e.g. "Premature end of JPEG file"),
+  // as one line; "" when it was silent.
+  const std::string& warning() const { return warning_; }
   // The path of the entry next() returned last (an image file or the video).
   const std::string& current_path() const { return current_; }
 
@@ -53,6 +56,7 @@ class FrameSource {
 #endif
   long frame_index_ = 0;
   std::string error_;
+  std::string warning_;
   std::string current_;
 };
 

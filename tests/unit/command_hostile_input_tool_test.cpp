@@ -420,6 +420,27 @@ TEST_F(HostileInput, TruncatedVideoIsReported) {
   EXPECT_NE(text.find("truncated or damaged"), std::string::npos);
 }
 
+// Decoders' own messages (libjpeg, libpng) come folded into ubd's one line; printed results that
+// stdout cannot take fail the run.
+TEST_F(HostileInput, DecoderMessagesAreFoldedIntoOneLine) {
+  const std::string jpeg = slurp(good_);
+  spit(dir_ + "/cut.jpg", jpeg.substr(0, 3000));
+  ASSERT_TRUE(cv::imwrite(dir_ + "/p.png", cv::Mat(40, 40, CV_8UC3, cv::Scalar(1, 2, 3))));
+  const std::string png = slurp(dir_ + "/p.png");
+  spit(dir_ + "/cut.png", png.substr(0, 60));
+  const std::string json = dir_ + "/cut.json";
+  Result r = run(ubd_ + " detect --no-pose --json " + json + " " + dir_ + "/cut.jpg " + dir_ + "/cut.png");
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "cut.jpg: the decoder says: Premature end of JPEG file");
+  expect_one_line(r, "cannot decode image " + dir_ + "/cut.png");
+  EXPECT_EQ(count(r.err, "\n"), 2) << r.err;
+  if (exists("/dev/full")) {
+    r = run(ubd_ + " detect --no-pose " + good_ + " > /dev/full");
+    EXPECT_EQ(r.status, 2) << r.err;
+    expect_one_line(r, "cannot write to stdout");
+  }
+}
+
 // Outputs replace an earlier file only when complete; nothing temporary is left behind.
 TEST_F(HostileInput, SuccessfulRunReplacesTheEarlierOutputAndLeavesNoTemporaryFile) {
   const std::string json = dir_ + "/o/result.json";

@@ -181,12 +181,22 @@ class OutputPlan {
       protected_files.push_back(input);
       wanted.emplace_back(input, is_image_path(input) ? base_name(input) : stem(base_name(input)) + ".avi");
     }
-    if (!o.json.empty())
-      for (const std::string& p : protected_files)
-        if (same_file(o.json, p)) {
-          *error = "--json " + o.json + " is an input; refusing to write over it";
-          return false;
-        }
+    // Inputs by device and inode, so that another spelling of the same file is caught too.
+    std::map<std::pair<dev_t, ino_t>, std::string> inputs;
+    for (const std::string& p : protected_files) {
+      struct stat st {};
+      if (stat(p.c_str(), &st) == 0) inputs.emplace(std::make_pair(st.st_dev, st.st_ino), p);
+    }
+    auto input_at = [&](const std::string& path) -> const std::string* {
+      struct stat st {};
+      if (stat(path.c_str(), &st) != 0) return nullptr;
+      const auto it = inputs.find(std::make_pair(st.st_dev, st.st_ino));
+      return it == inputs.end() ? nullptr : &it->second;
+    };
+    if (!o.json.empty() && input_at(o.json) != nullptr) {
+      *error = "--json " + o.json + " is an input; refusing to write over it";
+      return false;
+    }
     if (o.out_dir.empty()) return true;
     std::set<std::string> taken;
     for (const auto& [input, name] : wanted) {
@@ -195,12 +205,11 @@ class OutputPlan {
       for (int k = 2; taken.count(candidate) != 0; ++k)
         candidate = stem(name) + "-" + std::to_string(k) + extension(name);
       const std::string path = o.out_dir + "/" + candidate;
-      for (const std::string& p : protected_files)
-        if (same_file(path, p)) {
-          *error = "--out " + o.out_dir + " would write " + path + " over the input " + p +
-                   "; choose another output directory";
-          return false;
-        }
+      if (const std::string* over = input_at(path)) {
+        *error = "--out " + o.out_dir + " would write " + path + " over the input " + *over +
+                 "; choose another output directory";
+        return false;
+      }
       if (!o.json.empty() && same_file(path, o.json)) {
         *error = "--out would write " + path + " over the --json file";
         return false;

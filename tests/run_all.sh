@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds and runs the whole test suite: native release, ASan+UBSan, scalar-only, aarch64 and
-# armhf (NEON, under qemu-user), and a bounded libFuzzer run of the blob reader.
+# armhf (NEON, under qemu-user), and a bounded libFuzzer run of every fuzz target (tests/fuzz).
 # Usage: tests/run_all.sh [preset...]   (default: all of them)
 set -euo pipefail
 cd "$(dirname "$0")/.."

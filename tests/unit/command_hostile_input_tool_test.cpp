@@ -284,6 +284,13 @@ TEST_F(HostileInput, ArenaThatDoesNotFitIsReportedWithItsSize) {
   expect_one_line(r, "MB for a 4000x3000 frame");
   EXPECT_NE(r.err.find("out of memory: the detector needs "), std::string::npos) << r.err;
   EXPECT_EQ(count(slurp(json), "\"width\": 472"), 1);
+  // Tighter limits: the run ends (done, or a one-line error, or the dynamic loader failing before
+  // main when the 244 libraries do not fit), never an abort or a hang.
+  for (const char* kb : {"500000", "400000", "300000"}) {
+    const Result t = run(std::string("ulimit -v ") + kb + "; exec " + ubd_ + " detect --json " + json + " " + good_);
+    EXPECT_TRUE(t.status == 0 || t.status == 1 || t.status == 2 || t.status == 127) << kb << ": " << t.status << " " << t.err;
+    EXPECT_LT(t.seconds, 60.0) << kb;
+  }
 }
 
 // Row: --out DIR DIR/image.jpg (and a video): refused, the input intact.

@@ -135,11 +135,14 @@ void OutputFile::release_stream() {
   file_ = nullptr;
 }
 
+// No fsync: the rename makes the output appear whole to every reader even if the process dies;
+// surviving a power cut is not promised (and an fsync per annotated image would cost a run over
+// a large directory dearly).
 bool OutputFile::commit(std::string* error) {
   bool ok = !failed_;
+  errno = 0;
   if (file_ != nullptr) {
     if (std::fflush(file_) != 0 || std::ferror(file_) != 0) ok = false;
-    if (ok && !direct_ && fsync(fileno(file_)) != 0) ok = false;
     if (std::fclose(file_) != 0) ok = false;
     file_ = nullptr;
   }

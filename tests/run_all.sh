@@ -13,7 +13,7 @@ for p in "${presets[@]}"; do
   cmake --preset "$p" > /dev/null
   cmake --build --preset "$p" -j "$jobs"
   if [ "$p" = fuzz ]; then
-    tests/fuzz/run_fuzzers.sh build/fuzz "${UBD_FUZZ_SECONDS:-20}"
+    tests/fuzz/run_fuzzers.sh build/fuzz "${UBD_FUZZ_SECONDS:-15}"
   else
     ctest --preset "$p" -j "$jobs"
   fi

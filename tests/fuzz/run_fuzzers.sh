@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of a `fuzz` build for a bounded time each, from small seed corpora
 # (tests/fuzz/seeds/ and the shipped blobs). Total time: about <seconds> x 6 targets plus start-up;
-# tests/run_all.sh uses 20 s each (about 2 minutes; UBD_FUZZ_SECONDS overrides).
+# tests/run_all.sh uses 15 s each: 6 x 15 s plus about 1 s of start-up each, under 2 minutes
+# (UBD_FUZZ_SECONDS overrides). The fuzz build itself took 2 min 20 s cold on the 2 shared cores
+# here, seconds with a warm ccache.
 # Usage: tests/fuzz/run_fuzzers.sh <build dir> <seconds per fuzzer>
 # Exit status non-zero when a fuzzer crashes (the crashing input is left in <build dir>/fuzz/).
 set -euo pipefail

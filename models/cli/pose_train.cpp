@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/cli/command.h"
+#include "engine/cli/output_file.h"
 #include "engine/pose/pose_classifier.h"
 #include "models/cli/pose_args.h"
 #include "models/pose/pose_blob_export.h"
@@ -51,7 +52,10 @@ int run_train_pose(int argc, char** argv) {
   const pose::Dictionary dict = pose::build_dictionary(features, data.labels, train);
   const pose::PinvFactors factors =
       pose::src_factors(pose::dictionary_svd(dict), args.solver.pinv_rank, args.solver.ridge);
-  if (!pose::write_pose_blob(args.out, spec, dict, factors, args.solver.mirror_test, args.solver.decision, &error)) {
+  // Complete or absent (engine/cli/output_file.h): an earlier blob stays until the new one is whole.
+  const std::vector<std::uint8_t> blob_bytes =
+      pose::pose_blob_bytes(spec, dict, factors, args.solver.mirror_test, args.solver.decision);
+  if (!ubd::cli::write_file_atomically(args.out, std::string(blob_bytes.begin(), blob_bytes.end()), &error)) {
     std::fprintf(stderr, "train-pose: %s\n", error.c_str());
     return 1;
   }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "engine/cli/command.h"
+#include "engine/cli/output_file.h"
 #include "models/format/detector_blob.h"
 #include "models/format/blob_writer.h"
 #include "models/trainer/parallel.h"
@@ -194,14 +195,14 @@ int run_train_detector(int argc, char** argv) {
     std::fprintf(stderr, "train-detector: cannot build blob: %s\n", error.c_str());
     return 1;
   }
-  std::ofstream f(out_path, std::ios::binary);
-  f.write(reinterpret_cast<const char*>(blob.data()), static_cast<std::streamsize>(blob.size()));
-  if (!f) {
-    std::fprintf(stderr, "train-detector: cannot write %s\n", out_path.c_str());
+  // Complete or absent (engine/cli/output_file.h): an earlier blob stays until the new one is whole.
+  if (!ubd::cli::write_file_atomically(out_path, std::string(blob.begin(), blob.end()), &error)) {
+    std::fprintf(stderr, "train-detector: %s\n", error.c_str());
     return 1;
   }
   const std::string text = report_text(cfg, report, variant);
-  std::ofstream(out_path + ".train.txt") << text;
+  if (!ubd::cli::write_file_atomically(out_path + ".train.txt", text, &error))
+    std::fprintf(stderr, "train-detector: %s\n", error.c_str());
   std::fprintf(stderr, "%s", text.c_str());
   std::printf("wrote %s (%zu bytes, %zu trees) in %.0f s\n", out_path.c_str(), blob.size(), model.stage_thresholds.size(),
               report.total_seconds);

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "engine/blob/crc32.h"
+#include "engine/cli/output_file.h"
 
 namespace ubd {
 namespace {
@@ -57,16 +58,11 @@ std::vector<std::uint8_t> BlobWriter::finish() const {
 }
 
 bool BlobWriter::write_file(const std::string& path, std::string* error) const {
+  // Complete or absent: a temporary file beside `path`, renamed when whole.
   const std::vector<std::uint8_t> bytes = finish();
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) {
-    if (error) *error = "cannot open " + path + " for writing";
-    return false;
-  }
-  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!(ok && closed)) {
-    if (error) *error = "cannot write " + path;
+  std::string why;
+  if (!cli::write_file_atomically(path, std::string(bytes.begin(), bytes.end()), &why)) {
+    if (error) *error = why;
     return false;
   }
   return true;

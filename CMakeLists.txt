@@ -18,7 +18,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(UBD_SIMD "Compile the SIMD kernels (OFF = scalar reference only)" ON)
-option(UBD_BUILD_TOOLS "Build the ubd command and offline tools (needs OpenCV, Eigen, matio)" ON)
+option(UBD_BUILD_CLI "Build the runtime command ubd (detect, classify, blob-to-c)" ON)
+option(UBD_BUILD_TOOLS "Build the offline tools: ubd-offline, trainer, evaluation (needs OpenCV, Eigen, matio)" ON)
 option(UBD_BUILD_TESTS "Build the test suite" ON)
 option(UBD_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(UBD_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
@@ -45,6 +46,14 @@ if(UBD_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The fuzz build instruments everything it compiles (coverage for libFuzzer, ASan + UBSan), so the
+# fuzzers' mutations are guided by, and checked in, the engine and kernels themselves.
+if(UBD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every header is included by its path from the repository root: "engine/channels/channels.h".
 include_directories(${CMAKE_SOURCE_DIR})
 
@@ -54,9 +63,20 @@ add_subdirectory(engine)
 if(UBD_BUILD_TOOLS)
   add_subdirectory(models)
 endif()
+# Shipped blobs are copied next to the built executables so `ubd detect` finds them without any
+# environment (bin/models/*.ubm); `install` puts them beside the installed one.
+file(GLOB UBD_SHIPPED_BLOBS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/models/shipped/*.ubm)
+foreach(blob ${UBD_SHIPPED_BLOBS})
+  get_filename_component(name ${blob} NAME)
+  configure_file(${blob} ${CMAKE_BINARY_DIR}/bin/models/${name} COPYONLY)
+endforeach()
+install(FILES ${UBD_SHIPPED_BLOBS} DESTINATION bin/models)
 if(UBD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(UBD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(UBD_BUILD_BENCH)
   add_subdirectory(bench)

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 constexpr int kWidth = 640, kHeight = 480;
 const char* const kShipped = UBD_SOURCE_DIR "/models/shipped/";
 // AcfInria's box -> upper-body square (models/shipped/ubd_upperbody_b.md) and the calibration
-// `ubd bundle --calibrate-neg ../shared/data/negatives` chose for it (no effect on speed).
+// `ubd-offline bundle --calibrate-neg ../shared/data/negatives` chose for it (no effect on speed).
 constexpr float kAcfSide = 0.415f, kAcfTop = 0.003f, kAcfDx = 0.002f, kAcfScale = 0.120744f, kAcfOffset = 0.85598f;
 
 std::vector<cv::Mat> load_frames(const std::string& dir) {

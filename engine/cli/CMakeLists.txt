@@ -1,9 +1,38 @@
-# The `ubd` command. Runtime sub-commands live here (engine/cli), offline ones in models/cli;
-# each file registers itself with UBD_COMMAND (see command.h). OpenCV: decoding and drawing only.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
-file(GLOB UBD_CLI_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-  ${CMAKE_SOURCE_DIR}/models/cli/*.cpp)
-add_executable(ubd ${UBD_CLI_SOURCES})
-target_link_libraries(ubd PRIVATE ubd_offline ubd_engine ${OpenCV_LIBS})
-target_include_directories(ubd PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The runtime command `ubd` (detect, classify, blob-to-c): the engine and OpenCV's image and video
+# I/O (core, imgproc, imgcodecs, videoio), nothing from models/. Each cmd_*.cpp registers one
+# sub-command (command.h); main.cpp dispatches. The registry, the progress bar and the C-array
+# writer are ubd_cli_common (no OpenCV), which the offline command `ubd-offline` (models/cli) shares.
+add_library(ubd_cli_common STATIC command.cpp progress.cpp blob_c_array.cpp output_file.cpp image_header.cpp pnm_image.cpp box_csv.cpp)
+target_link_libraries(ubd_cli_common PUBLIC ubd_engine)
+
+if(NOT UBD_BUILD_CLI)
+  return()
+endif()
+# OpenCV (core, imgproc, imgcodecs, videoio) decodes images and videos and draws. Where it is not
+# installed for the target (the aarch64/armhf cross builds: Debian's multiarch OpenCV is not set up
+# there), the command is built with its own binary PNM reader instead: detect and classify on
+# .ppm/.pgm images, no video, camera or --out.
+# UBD_CLI_OPENCV=OFF builds that PNM-only command natively too (4 shared libraries instead of ~244).
+option(UBD_CLI_OPENCV "Decode images and videos with OpenCV in the ubd command (else PNM only)" ON)
+if(UBD_CLI_OPENCV)
+  find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
+endif()
+if(OpenCV_FOUND)
+  set(UBD_CLI_IO_OPENCV 1)
+else()
+  set(UBD_CLI_IO_OPENCV 0)
+  message(STATUS "ubd: no OpenCV (not found for this target, or UBD_CLI_OPENCV=OFF); the ubd command reads binary PNM images only")
+endif()
+file(GLOB UBD_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+file(GLOB UBD_CLI_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(cmd_[^/]*|main|command|progress|blob_c_array|output_file|image_header|pnm_image|box_csv)\\.cpp$")
+add_library(ubd_cli_support STATIC ${UBD_CLI_SUPPORT})
+target_compile_definitions(ubd_cli_support PUBLIC UBD_CLI_OPENCV=${UBD_CLI_IO_OPENCV})
+target_link_libraries(ubd_cli_support PUBLIC ubd_cli_common ubd_engine)
+if(OpenCV_FOUND)
+  target_link_libraries(ubd_cli_support PUBLIC ${OpenCV_LIBS})
+  target_include_directories(ubd_cli_support SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+endif()
+add_executable(ubd main.cpp ${UBD_CLI_COMMANDS})
+target_link_libraries(ubd PRIVATE ubd_cli_support)
+install(TARGETS ubd RUNTIME DESTINATION bin)

@@ -1,7 +1,10 @@
 #include "engine/cli/detector_session.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <new>
 
+#include "engine/channels/pyramid.h"
 #include "platform/clock.h"
 
 namespace ubd::cli {
@@ -17,10 +20,41 @@ Status DetectorSession::fit(int width, int height) {
     h = height;
     bytes = Detector::arena_bytes(model_, w, h);
   }
-  if (bytes == 0) return Status::kBadConfig;
-  arena_.assign(bytes, 0);
+  if (bytes == 0) {
+    // Name the limit: the largest frame of this aspect the model's pyramid supports
+    // (Pyramid::kMaxLevels scales, 32-bit feature offsets).
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 30; ++i) {
+      const double mid = (lo + hi) / 2;
+      const int mw = static_cast<int>(width * mid), mh = static_cast<int>(height * mid);
+      (mw > 0 && mh > 0 && Detector::arena_bytes(model_, mw, mh) > 0 ? lo : hi) = mid;
+    }
+    char b[220];
+    std::snprintf(b, sizeof b,
+                  "a %dx%d frame exceeds what this model's detector supports (about %dx%d at this aspect: at most "
+                  "%d pyramid scales); downscale the input",
+                  width, height, static_cast<int>(width * lo), static_cast<int>(height * lo),
+                  PyramidConfig::kMaxLevels);
+    error_ = b;
+    return Status::kBadConfig;
+  }
+  // The old arena goes first so that the new one can take its place.
+  std::vector<std::uint8_t>().swap(arena_);
+  max_width_ = max_height_ = 0;
+  try {
+    arena_.assign(bytes, 0);
+  } catch (const std::bad_alloc&) {
+    char b[160];
+    std::snprintf(b, sizeof b, "out of memory: the detector needs %.0f MB for a %dx%d frame",
+                  static_cast<double>(bytes) / (1 << 20), w, h);
+    error_ = b;
+    return Status::kArenaTooSmall;
+  }
   const Status s = detector_.init(model_, w, h, arena_.data(), arena_.size());
-  if (s != Status::kOk) return s;
+  if (s != Status::kOk) {
+    error_ = status_message(s);
+    return s;
+  }
   max_width_ = w;
   max_height_ = h;
   return Status::kOk;
@@ -28,12 +62,17 @@ Status DetectorSession::fit(int width, int height) {
 
 Status DetectorSession::detect(const ImageView& frame, Detections* out, double* ms) {
   *ms = 0;
+  error_.clear();
   Status s = validate(frame);
-  if (s != Status::kOk) return s;
+  if (s != Status::kOk) {
+    error_ = status_message(s);
+    return s;
+  }
   if ((s = fit(frame.width, frame.height)) != Status::kOk) return s;
   const double t0 = monotonic_ms();
   s = detector_.detect(frame, out);
   *ms = monotonic_ms() - t0;
+  if (s != Status::kOk) error_ = status_message(s);
   return s;
 }
 

@@ -1,4 +1,4 @@
-// `ubd bundle --member BLOB[:a,b,c[:scale,offset]] [--label NAME] ... [--calibrate-neg DIR] --out OUT.ubm`:
+// `ubd-offline bundle --member BLOB[:a,b,c[:scale,offset]] [--label NAME] ... [--calibrate-neg DIR] --out OUT.ubm`:
 // several detector blobs -> one detector bundle (engine/detect/bundle_format.h), scanned over
 // one pyramid. With --calibrate-neg the score calibration is chosen on person-free training
 // negatives (never on evaluation images): models/eval/fppi_calibration.h says how.
@@ -25,7 +25,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: ubd bundle --member BLOB[:a,b,c[:scale,offset]] [--label NAME] ... --out OUT.ubm [options]\n"
+    "usage: ubd-offline bundle --member BLOB[:a,b,c[:scale,offset]] [--label NAME] ... --out OUT.ubm [options]\n"
     "  --member   a detector blob (1 to 4 members; the first is the calibration reference). Its boxes\n"
     "             map to the upper-body square: side = a*h, top = y + b*h, centre x = cx + c*w\n"
     "             (default 1,0,0: the member's windows are the square); its scores become\n"
@@ -39,7 +39,7 @@ constexpr const char* kUsage =
     "  --max-images N       use the first N images of DIR (sorted by name)\n"
     "  --out      the bundle blob to write\n"
     "Members must agree on channels and pyramid scales; pads and windows may differ.\n"
-    "example: ubd bundle --member ubd_upperbody_b.ubm --member acfinria.ubm:0.415,0.003,0.002 \\\n"
+    "example: ubd-offline bundle --member ubd_upperbody_b.ubm --member acfinria.ubm:0.415,0.003,0.002 \\\n"
     "           --label full_body --calibrate-neg ../shared/data/negatives --out ub_plus_acf.ubm\n";
 
 constexpr int kCalibrationMaxCandidates = 1 << 18;
@@ -254,13 +254,13 @@ int run_bundle(int argc, char** argv) {
     } else if (a == "--member" && has_value) {
       MemberArg m;
       if (!parse_member(argv[++i], &m, &error)) {
-        std::fprintf(stderr, "ubd bundle: %s\n", error.c_str());
+        std::fprintf(stderr, "ubd-offline bundle: %s\n", error.c_str());
         return error.rfind("cannot read", 0) == 0 ? 1 : 2;
       }
       members.push_back(std::move(m));
     } else if (a == "--label" && has_value) {
       if (members.empty()) {
-        std::fprintf(stderr, "ubd bundle: --label names the preceding --member\n");
+        std::fprintf(stderr, "ubd-offline bundle: --label names the preceding --member\n");
         return 2;
       }
       members.back().spec.label = argv[++i];
@@ -269,20 +269,20 @@ int run_bundle(int argc, char** argv) {
     } else if (a == "--fppi" && has_value) {
       std::vector<float> v;
       if (!parse_floats(argv[++i], &v) || v.size() != 2 || !(v[0] > v[1]) || !(v[1] > 0)) {
-        std::fprintf(stderr, "ubd bundle: --fppi needs HI,LO with HI > LO > 0\n");
+        std::fprintf(stderr, "ubd-offline bundle: --fppi needs HI,LO with HI > LO > 0\n");
         return 2;
       }
       fppi_hi = v[0], fppi_lo = v[1];
     } else if (a == "--max-images" && has_value) {
       max_images = std::atoi(argv[++i]);
       if (max_images <= 0) {
-        std::fprintf(stderr, "ubd bundle: --max-images needs a positive number\n");
+        std::fprintf(stderr, "ubd-offline bundle: --max-images needs a positive number\n");
         return 2;
       }
     } else if (a == "--out" && has_value) {
       out = argv[++i];
     } else {
-      std::fprintf(stderr, "ubd bundle: %s %s\n%s", has_value || a.rfind("--", 0) != 0 ? "unknown argument" : "missing value for",
+      std::fprintf(stderr, "ubd-offline bundle: %s %s\n%s", has_value || a.rfind("--", 0) != 0 ? "unknown argument" : "missing value for",
                    a.c_str(), kUsage);
       return 2;
     }
@@ -294,7 +294,7 @@ int run_bundle(int argc, char** argv) {
   if (!neg_dir.empty())
     for (std::size_t m = 1; m < members.size(); ++m)
       if (members[m].explicit_calibration) {
-        std::fprintf(stderr, "ubd bundle: member %zu (%s) gives scale,offset and --calibrate-neg would choose them: "
+        std::fprintf(stderr, "ubd-offline bundle: member %zu (%s) gives scale,offset and --calibrate-neg would choose them: "
                              "give one or the other\n", m, members[m].path.c_str());
         return 2;
       }
@@ -305,14 +305,14 @@ int run_bundle(int argc, char** argv) {
   {
     OpenedModel first;
     if (!first.open(members[0].spec.blob, &error)) {
-      std::fprintf(stderr, "ubd bundle: member 0 (%s): %s\n", members[0].path.c_str(), error.c_str());
+      std::fprintf(stderr, "ubd-offline bundle: member 0 (%s): %s\n", members[0].path.c_str(), error.c_str());
       return 1;
     }
     ubd::copy_nms(first.model.params(), &spec);
   }
   if (!neg_dir.empty()) {
     if (!calibrate(&members, neg_dir, max_images, fppi_hi, fppi_lo, spec, &error)) {
-      std::fprintf(stderr, "ubd bundle: calibration: %s\n", error.c_str());
+      std::fprintf(stderr, "ubd-offline bundle: calibration: %s\n", error.c_str());
       return 1;
     }
     for (std::size_t m = 0; m < members.size(); ++m) spec.members[m] = members[m].spec;
@@ -323,13 +323,13 @@ int run_bundle(int argc, char** argv) {
     std::string which;
     for (std::size_t m = 0; m < members.size(); ++m)
       which += (m ? ", " : "") + std::to_string(m) + " = " + members[m].path;
-    std::fprintf(stderr, "ubd bundle: %s (members: %s)\n", error.c_str(), which.c_str());
+    std::fprintf(stderr, "ubd-offline bundle: %s (members: %s)\n", error.c_str(), which.c_str());
     return 1;
   }
   FILE* f = std::fopen(out.c_str(), "wb");
   const bool written = f != nullptr && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
   if (f == nullptr || std::fclose(f) != 0 || !written) {
-    std::fprintf(stderr, "ubd bundle: cannot write %s\n", out.c_str());
+    std::fprintf(stderr, "ubd-offline bundle: cannot write %s\n", out.c_str());
     return 1;
   }
   OpenedModel check;

@@ -1,4 +1,4 @@
-// `ubd eval-detect`: MR-FPPI evaluation of ubd blobs, OpenCV peers and precomputed detection
+// `ubd-offline eval-detect`: MR-FPPI evaluation of ubd blobs, OpenCV peers and precomputed detection
 // lists on a PASCAL-annotated image set, against upper-body squares (DESIGN.md section 6).
 #include <algorithm>
 #include <cstdio>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/cli/command.h"
+#include "engine/cli/progress.h"
 #include "models/eval/annotation.h"
 #include "models/eval/box_mapping.h"
 #include "models/eval/detection_csv.h"
@@ -28,7 +29,7 @@ namespace fs = std::filesystem;
 using namespace ubd::eval;
 
 constexpr const char* kUsage =
-    "usage: ubd eval-detect --data DIR [options]\n"
+    "usage: ubd-offline eval-detect --data DIR [options]\n"
     "  --data DIR              PASCAL v1.00 set: DIR/Annotation/*.txt (+ list.txt), images in DIR/PNGImages\n"
     "  --views LIST            comma list of full,robot (default both): robot = each image cut at row\n"
     "                          ceil(max over its people of top + 0.5 h); every detector runs on the cut image\n"

@@ -1,6 +1,6 @@
 // The offline side of detector bundles: the writer (models/format/bundle_blob.h) produces what
 // the engine reads, in place, and refuses what it would reject; the FPPI calibration arithmetic;
-// `ubd bundle` (members with mappings, labels, --calibrate-neg) and `ubd detect --model BUNDLE
+// `ubd-offline bundle` (members with mappings, labels, --calibrate-neg) and `ubd detect --model BUNDLE
 // --json` end to end through the built executable.
 #include <gtest/gtest.h>
 
@@ -199,7 +199,7 @@ class BundleCommand : public ::testing::Test {
 TEST_F(BundleCommand, BuildsACalibratedBundleThatDetectEmitsWithMembersAndFullBodyBoxes) {
   std::string out, err;
   const std::string bundle = dir_ + "/b.ubm";
-  ASSERT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+  ASSERT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
                     "acfinria.ubm:0.415,0.003,0.002 --label full_body --calibrate-neg " + dir_ +
                     "/neg --fppi 2,0.5 --out " + bundle,
                 &out, &err),

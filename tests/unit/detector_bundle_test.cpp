@@ -32,7 +32,7 @@ using bundle_blob::BundleMember;
 using bundle_blob::BundleParams;
 
 // AcfInria's box -> upper-body square (models/shipped/ubd_upperbody_b.md, fitted) and a score
-// calibration of the kind `ubd bundle --calibrate-neg` chooses.
+// calibration of the kind `ubd-offline bundle --calibrate-neg` chooses.
 constexpr float kAcfSide = 0.415f, kAcfTop = 0.003f, kAcfDx = 0.002f;
 constexpr float kAcfScale = 0.120744f, kAcfOffset = 0.85598f;
 

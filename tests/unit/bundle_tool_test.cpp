@@ -233,33 +233,33 @@ TEST_F(BundleCommand, BuildsACalibratedBundleThatDetectEmitsWithMembersAndFullBo
 TEST_F(BundleCommand, ClearErrors) {
   std::string out, err;
   const std::string bundle = dir_ + "/x.ubm";
-  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_a.ubm --member " + shipped_ +
+  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_a.ubm --member " + shipped_ +
                     "acfinria.ubm --out " + bundle,
                 &out, &err),
             1);
   EXPECT_NE(err.find("member 1 disagrees with member 0 on color_mode"), std::string::npos) << err;
   EXPECT_NE(err.find("1 = " + shipped_ + "acfinria.ubm"), std::string::npos) << err;  // which file that is
-  EXPECT_EQ(run(ubd_ + " bundle --member " + dir_ + "/missing.ubm --out " + bundle, &out, &err), 1);
+  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + dir_ + "/missing.ubm --out " + bundle, &out, &err), 1);
   EXPECT_NE(err.find("cannot read member blob"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "acfinria.ubm:1,2 --out " + bundle, &out, &err), 2);
+  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "acfinria.ubm:1,2 --out " + bundle, &out, &err), 2);
   EXPECT_NE(err.find("expected BLOB[:a,b,c[:scale,offset]]"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
                     "acfinria.ubm:0.415,0,0:2,1 --calibrate-neg " + dir_ + "/neg --out " + bundle,
                 &out, &err),
             2);
   EXPECT_NE(err.find("give one or the other"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
                     "acfinria.ubm --calibrate-neg " + dir_ + "/nowhere --out " + bundle,
                 &out, &err),
             1);
   EXPECT_NE(err.find(dir_ + "/nowhere"), std::string::npos) << err;
   // Two images cannot give FPPI 1 and 0.1 with any confidence: said so, not guessed.
-  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
                     "acfinria.ubm --calibrate-neg " + dir_ + "/neg --out " + bundle,
                 &out, &err),
             1);
   EXPECT_NE(err.find("too few for two FPPI points"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + " bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
                     "acfinria.ubm --calibrate-neg " + dir_ + "/neg --fppi 100,50 --out " + bundle,
                 &out, &err),
             1);

@@ -34,3 +34,34 @@ endforeach()
 if(UBD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The C API from C11 (not GoogleTest): libubd plus the allocation counter.
+add_executable(capi_test unit/capi_test.c support/alloc_counter.cpp)
+target_link_libraries(capi_test PRIVATE ubd_capi m)
+target_compile_definitions(capi_test PRIVATE UBD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(capi_test PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                           RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME capi_test COMMAND capi_test)
+
+# The installed package seen from outside (tests/consumer): native, and aarch64 under qemu.
+set(UBD_PACKAGE_TEST_DEFAULT OFF)
+if(NOT UBD_SANITIZE AND NOT UBD_FUZZ AND UBD_SIMD AND CMAKE_BUILD_TYPE STREQUAL "Release"
+   AND (NOT CMAKE_CROSSCOMPILING OR CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64"))
+  set(UBD_PACKAGE_TEST_DEFAULT ON)
+endif()
+option(UBD_PACKAGE_TEST "Test the installed package with an out-of-tree consumer" ${UBD_PACKAGE_TEST_DEFAULT})
+if(UBD_PACKAGE_TEST)
+  add_executable(consumer_reference consumer/detect_sample.cpp)
+  target_link_libraries(consumer_reference PRIVATE ubd_engine)
+  target_compile_definitions(consumer_reference PRIVATE UBD_MODEL_DIR="${CMAKE_SOURCE_DIR}/models/shipped")
+  set_target_properties(consumer_reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  string(REPLACE ";" "|" emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  add_test(NAME consumer_package_test
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/consumer_test -DGENERATOR=${CMAKE_GENERATOR}
+                   -DC_COMPILER=${CMAKE_C_COMPILER} -DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE} -DEMULATOR=${emulator}
+                   -DIMAGE=${CMAKE_CURRENT_SOURCE_DIR}/golden/pennfudan_FudanPed00047.ppm
+                   -DREFERENCE=$<TARGET_FILE:consumer_reference>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  set_tests_properties(consumer_package_test PROPERTIES TIMEOUT 600)
+endif()

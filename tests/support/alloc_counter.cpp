@@ -72,3 +72,6 @@ void* realloc(void* p, std::size_t n) {
 }
 }
 #endif
+
+// For tests written in C (tests/support/alloc_counter_c.h).
+extern "C" std::size_t ubd_test_allocation_count(void) { return ubd::test::allocation_count(); }

@@ -1,0 +1,68 @@
+# ctest driver (cmake -P): installs the build tree into a fresh prefix, builds tests/consumer
+# against it (find_package(ubd)) and a C file by hand with `pkg-config ubd`, runs them (under the
+# emulator when cross-compiled) on IMAGE, and requires their detections to equal the in-tree
+# engine's (REFERENCE: the same detect_sample.cpp linked against the build tree).
+# -D: BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR C_COMPILER IMAGE REFERENCE [TOOLCHAIN] [EMULATOR]
+cmake_minimum_required(VERSION 3.22)
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+string(REPLACE "|" ";" EMULATOR "${EMULATOR}")
+set(prefix ${WORK_DIR}/prefix)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+foreach(f lib/cmake/ubd/ubdConfig.cmake lib/cmake/ubd/ubdConfigVersion.cmake lib/cmake/ubd/ubdTargets.cmake
+          lib/pkgconfig/ubd.pc lib/pkgconfig/ubd-engine.pc include/ubd/engine/capi/ubd.h
+          include/ubd/engine/detect/detector.h share/ubd/models/acfinria.ubm share/ubd/models/acfinria.md
+          share/ubd/models/pose.ubm)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+
+# find_package(ubd) route. ubd_DIR rather than CMAKE_PREFIX_PATH: cross toolchains re-root the
+# package search under their sysroot.
+set(args -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release
+         -Dubd_DIR=${prefix}/lib/cmake/ubd)
+if(TOOLCHAIN)
+  list(APPEND args -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN})
+endif()
+run(${CMAKE_COMMAND} ${args})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+
+# pkg-config route, the way a Makefile would do it.
+set(ENV{PKG_CONFIG_LIBDIR} ${prefix}/lib/pkgconfig)
+run(pkg-config --cflags ubd)
+string(STRIP "${out}" cflags)
+run(pkg-config --libs ubd)
+string(STRIP "${out}" libs)
+run(pkg-config --variable=modeldir ubd)
+string(STRIP "${out}" modeldir)
+separate_arguments(cflags UNIX_COMMAND "${cflags}")
+separate_arguments(libs UNIX_COMMAND "${libs}")
+run(${C_COMPILER} -std=c11 -O2 ${cflags} -DUBD_MODEL_DIR="${modeldir}" ${SOURCE_DIR}/tests/consumer/detect_sample_c.c
+    -o ${WORK_DIR}/detect_sample_pc ${libs} -Wl,-rpath,${prefix}/lib)
+
+run(${EMULATOR} ${REFERENCE} ${IMAGE})
+set(reference "${out}")
+string(REGEX MATCHALL "\n" lines "${reference}")
+list(LENGTH lines n)
+if(n LESS 1)
+  message(FATAL_ERROR "the in-tree engine found nothing on ${IMAGE}")
+endif()
+foreach(program build/detect_sample build/detect_sample_c detect_sample_pc)
+  run(${EMULATOR} ${WORK_DIR}/${program} ${IMAGE})
+  if(NOT out STREQUAL reference)
+    message(FATAL_ERROR "${program} (installed package) differs from the in-tree engine:\n${out}\nvs\n${reference}")
+  endif()
+endforeach()
+run(${EMULATOR} ${WORK_DIR}/build/detect_sample_c ${IMAGE} --pose)
+message(STATUS "installed package, ${n} detections equal to the in-tree engine's (C++, C, pkg-config):\n${out}")

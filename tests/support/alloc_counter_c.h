@@ -1,0 +1,12 @@
+/* The allocation counter of alloc_counter.h for tests written in C: link alloc_counter.cpp. */
+#ifndef UBD_TESTS_SUPPORT_ALLOC_COUNTER_C_H
+#define UBD_TESTS_SUPPORT_ALLOC_COUNTER_C_H
+#include <stddef.h>
+#ifdef __cplusplus
+extern "C" {
+#endif
+size_t ubd_test_allocation_count(void);
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -61,7 +61,16 @@ if(UBD_PACKAGE_TEST)
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/consumer_test -DGENERATOR=${CMAKE_GENERATOR}
                    -DC_COMPILER=${CMAKE_C_COMPILER} -DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE} -DEMULATOR=${emulator}
                    -DIMAGE=${CMAKE_CURRENT_SOURCE_DIR}/golden/pennfudan_FudanPed00047.ppm
-                   -DREFERENCE=$<TARGET_FILE:consumer_reference>
+                   -DREFERENCE=$<TARGET_FILE:consumer_reference> -DPYTHON=${UBD_PYTHON_EXECUTABLE}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
   set_tests_properties(consumer_package_test PROPERTIES TIMEOUT 600)
+endif()
+
+# The Python module with the system Python (engine/bindings/python; built when pybind11 is found).
+if(TARGET ubd_python)
+  add_test(NAME python_module_test
+           COMMAND ${UBD_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/ubd_module_test.py
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/models/shipped)
+  set_tests_properties(python_module_test PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:ubd_python>;PYTHONDONTWRITEBYTECODE=1")
 endif()

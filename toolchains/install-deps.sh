@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Installs, on Debian bookworm, everything the build, the tests and the cross builds need.
+# Installs, on Debian bookworm, everything the build, the tests and the cross builds need
+# (Python module: pybind11, NumPy; ROS node: Debian's ROS 1 Noetic packages, roscore from ros-core).
 # Idempotent; needs root (or sudo). Skips apt entirely when every package is already there.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config git
   libeigen3-dev libopencv-dev libopencv-contrib-dev opencv-data libmatio-dev
   libgtest-dev libbenchmark-dev
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy
+  libroscpp-dev libsensor-msgs-dev libstd-msgs-dev ros-std-msgs libimage-transport-dev libcv-bridge-dev
+  python3-genmsg python3-gencpp ros-core)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

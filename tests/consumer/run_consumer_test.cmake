@@ -2,7 +2,8 @@
 # against it (find_package(ubd)) and a C file by hand with `pkg-config ubd`, runs them (under the
 # emulator when cross-compiled) on IMAGE, and requires their detections to equal the in-tree
 # engine's (REFERENCE: the same detect_sample.cpp linked against the build tree).
-# -D: BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR C_COMPILER IMAGE REFERENCE [TOOLCHAIN] [EMULATOR]
+# With PYTHON (native builds with the module), the installed module is imported and run too.
+# -D: BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR C_COMPILER IMAGE REFERENCE [TOOLCHAIN] [EMULATOR] [PYTHON]
 cmake_minimum_required(VERSION 3.22)
 
 function(run)
@@ -66,3 +67,19 @@ foreach(program build/detect_sample build/detect_sample_c detect_sample_pc)
 endforeach()
 run(${EMULATOR} ${WORK_DIR}/build/detect_sample_c ${IMAGE} --pose)
 message(STATUS "installed package, ${n} detections equal to the in-tree engine's (C++, C, pkg-config):\n${out}")
+
+file(GLOB python_module ${prefix}/lib/python3/dist-packages/ubd*.so)
+if(PYTHON AND python_module)
+  set(ENV{PYTHONPATH} ${prefix}/lib/python3/dist-packages)
+  run(${PYTHON} -c "import sys, numpy as np, ubd
+f = open(sys.argv[1], 'rb').read().split(maxsplit=4)
+w, h = int(f[1]), int(f[2])
+img = np.frombuffer(f[4][:w * h * 3], np.uint8).reshape(h, w, 3)
+r = ubd.Detector(sys.argv[2] + '/acfinria.ubm').detect(img)
+print(''.join('%.3f %.3f %.3f %.3f %.4f\\n' % (tuple(b) + (s,)) for b, s in zip(r.boxes.tolist(), r.scores.tolist())), end='')
+" ${IMAGE} ${prefix}/share/ubd/models)
+  if(NOT out STREQUAL reference)
+    message(FATAL_ERROR "the installed Python module differs from the in-tree engine:\n${out}\nvs\n${reference}")
+  endif()
+  message(STATUS "installed Python module: same detections")
+endif()

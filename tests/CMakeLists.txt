@@ -74,3 +74,20 @@ if(TARGET ubd_python)
   set_tests_properties(python_module_test PROPERTIES TIMEOUT 300
                        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:ubd_python>;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# ubd_node against a real roscore (engine/bindings/ros; built when Debian's ROS packages are found).
+# Frames of ../shared/data/sequences/vtest.avi (skipped without ../shared); UBD_ROS_TEST_FRAMES
+# bounds how many (0 = the whole video).
+if(TARGET ubd_node)
+  find_package(OpenCV REQUIRED COMPONENTS core videoio)
+  set(UBD_ROS_TEST_FRAMES 0 CACHE STRING "Frames of vtest.avi the ROS test publishes (0 = all)")
+  add_executable(ros_node_test ros/ros_node_test.cpp)
+  target_link_libraries(ros_node_test PRIVATE ubd_engine ubd_ros_deps ${OpenCV_LIBS})
+  target_include_directories(ros_node_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  set_target_properties(ros_node_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ros_node_test
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_ros_node_test.sh $<TARGET_FILE:ubd_node>
+                   $<TARGET_FILE:ros_node_test> ${CMAKE_SOURCE_DIR}/models/shipped ${CMAKE_SOURCE_DIR}
+                   ${UBD_ROS_TEST_FRAMES})
+  set_tests_properties(ros_node_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()

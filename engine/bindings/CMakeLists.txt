@@ -10,6 +10,6 @@ option(UBD_ROS "Build the ROS 1 node (Debian's libroscpp-dev, libsensor-msgs-dev
 if(UBD_PYTHON)
   add_subdirectory(python)
 endif()
-if(UBD_ROS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ros/CMakeLists.txt)
+if(UBD_ROS)
   add_subdirectory(ros)
 endif()

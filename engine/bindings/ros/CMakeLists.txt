@@ -1,0 +1,56 @@
+# ubd_node (ROS 1, Debian bookworm's Noetic packages) and its message package ubd_msgs, whose
+# C++ headers gencpp generates at build time (no catkin: Debian ships genmsg/gencpp as tools).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)  # ament/pluginlib's config scripts need the system Python
+endif()
+find_package(roscpp CONFIG QUIET)
+find_package(sensor_msgs CONFIG QUIET)
+find_package(image_transport CONFIG QUIET)
+find_package(cv_bridge CONFIG QUIET)
+find_program(UBD_GENCPP gen_cpp.py PATHS /usr/lib/gencpp NO_DEFAULT_PATH)
+find_path(UBD_STD_MSGS_DIR Header.msg PATHS /usr/share/std_msgs/msg NO_DEFAULT_PATH)
+find_path(UBD_GENCPP_TEMPLATES msg.h.template PATHS /usr/share/gencpp NO_DEFAULT_PATH)
+foreach(what roscpp sensor_msgs image_transport cv_bridge)
+  if(NOT ${what}_FOUND)
+    list(APPEND missing ${what})
+  endif()
+endforeach()
+foreach(what UBD_GENCPP UBD_STD_MSGS_DIR UBD_GENCPP_TEMPLATES)
+  if(NOT ${what})
+    list(APPEND missing ${what})
+  endif()
+endforeach()
+if(missing)
+  message(STATUS "ubd ROS node: skipped (not found: ${missing}; toolchains/install-deps.sh installs them)")
+  return()
+endif()
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+set(msg_dir ${CMAKE_CURRENT_SOURCE_DIR}/ubd_msgs/msg)
+set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(headers "")
+foreach(msg UpperBody UpperBodies)
+  add_custom_command(OUTPUT ${gen_dir}/ubd_msgs/${msg}.h
+    COMMAND ${Python3_EXECUTABLE} ${UBD_GENCPP} ${msg_dir}/${msg}.msg -p ubd_msgs -o ${gen_dir}/ubd_msgs
+            -I ubd_msgs:${msg_dir} -I std_msgs:${UBD_STD_MSGS_DIR} -e ${UBD_GENCPP_TEMPLATES}
+    DEPENDS ${msg_dir}/${msg}.msg ${msg_dir}/UpperBody.msg
+    COMMENT "gencpp ubd_msgs/${msg}")
+  list(APPEND headers ${gen_dir}/ubd_msgs/${msg}.h)
+endforeach()
+add_custom_target(ubd_msgs_cpp DEPENDS ${headers})
+
+include(GNUInstallDirs)
+add_library(ubd_ros_deps INTERFACE)
+target_include_directories(ubd_ros_deps SYSTEM INTERFACE ${gen_dir} ${roscpp_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS}
+                           ${image_transport_INCLUDE_DIRS} ${cv_bridge_INCLUDE_DIRS})
+target_link_libraries(ubd_ros_deps INTERFACE ${roscpp_LIBRARIES} ${image_transport_LIBRARIES} ${cv_bridge_LIBRARIES})
+add_dependencies(ubd_ros_deps ubd_msgs_cpp)
+
+add_executable(ubd_node ubd_node.cpp)
+target_link_libraries(ubd_node PRIVATE ubd_capi ubd_ros_deps)
+target_compile_definitions(ubd_node PRIVATE
+  UBD_DEFAULT_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ubd/models")
+set_target_properties(ubd_node PROPERTIES INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS ubd_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/ubd)
+install(DIRECTORY ubd_msgs DESTINATION ${CMAKE_INSTALL_DATADIR})
+install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ubd_msgs)

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <type_traits>
 
 #include "engine/blob/blob_format.h"
 #include "engine/core/status.h"
@@ -169,7 +170,10 @@ void fill_pose(ubd_detector* d, const ubd::ImageView& frame, ubd_detection* r) {
 
 extern "C" {
 
-const char* ubd_status_message(ubd_status status) {
+const char* ubd_status_message(ubd_status status_value) {
+  // As an integer: C callers may pass any int.
+  std::underlying_type_t<ubd_status> status;
+  std::memcpy(&status, &status_value, sizeof status);
   switch (status) {
     case UBD_FILE_ERROR: return "model file cannot be opened or mapped";
     case UBD_OUT_OF_MEMORY: return "out of memory";
@@ -319,9 +323,12 @@ ubd_status ubd_detect(ubd_detector* detector, const ubd_image* frame, ubd_detect
     if (detector == nullptr || frame == nullptr || count == nullptr) return UBD_NULL_POINTER;
     if (capacity < 0) return UBD_BAD_CONFIG;
     if (out == nullptr && capacity > 0) return UBD_NULL_POINTER;
-    if (frame->format < UBD_PIXEL_RGB8 || frame->format > UBD_PIXEL_GRAY8) return UBD_BAD_PIXEL_FORMAT;
+    // Read as an integer: C callers may store any int in the enum field.
+    std::underlying_type_t<ubd_pixel_format> format;
+    std::memcpy(&format, &frame->format, sizeof format);
+    if (format < UBD_PIXEL_RGB8 || format > UBD_PIXEL_GRAY8) return UBD_BAD_PIXEL_FORMAT;
     const ubd::ImageView view{frame->data, frame->width, frame->height, frame->stride,
-                              static_cast<ubd::PixelFormat>(static_cast<int>(frame->format))};
+                              static_cast<ubd::PixelFormat>(format)};
     const double t0 = ubd::monotonic_ms();
     ubd::Detections found;
     const ubd::Status s = detector->detector.detect(view, &found);

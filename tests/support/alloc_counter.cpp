@@ -75,3 +75,10 @@ void* realloc(void* p, std::size_t n) {
 
 // For tests written in C (tests/support/alloc_counter_c.h).
 extern "C" std::size_t ubd_test_allocation_count(void) { return ubd::test::allocation_count(); }
+extern "C" int ubd_test_counts_malloc(void) {
+#if defined(UBD_COUNT_MALLOC) && defined(__GLIBC__)
+  return 1;
+#else
+  return 0;
+#endif
+}

@@ -161,7 +161,7 @@ static void test_golden_detections(void) {
   const size_t before_create = ubd_test_allocation_count();
   CHECK_STATUS(ubd_detector_create(g_det, NULL, 640, 480, &det), UBD_OK);
   if (det == NULL) return;
-  CHECK(ubd_test_allocation_count() > before_create); /* the counter sees the library's malloc */
+  if (ubd_test_counts_malloc()) CHECK(ubd_test_allocation_count() > before_create); /* it sees the library's malloc */
   ubd_image v = view_of(&im);
   ubd_detection out[16];
   int count = -1;

@@ -85,8 +85,12 @@ if(TARGET ubd_node)
   target_link_libraries(ros_node_test PRIVATE ubd_engine ubd_ros_deps ${OpenCV_LIBS})
   target_include_directories(ros_node_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   set_target_properties(ros_node_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # The same node with the allocation counter linked in (it reports allocations per image).
+  add_executable(ubd_node_counted $<TARGET_OBJECTS:ubd_node_objects> support/alloc_counter.cpp)
+  target_link_libraries(ubd_node_counted PRIVATE ubd_node_objects)
+  set_target_properties(ubd_node_counted PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   add_test(NAME ros_node_test
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_ros_node_test.sh $<TARGET_FILE:ubd_node>
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_ros_node_test.sh $<TARGET_FILE:ubd_node_counted>
                    $<TARGET_FILE:ros_node_test> ${CMAKE_SOURCE_DIR}/models/shipped ${CMAKE_SOURCE_DIR}
                    ${UBD_ROS_TEST_FRAMES})
   set_tests_properties(ros_node_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -252,14 +252,6 @@ ubd_status ubd_model_open_memory(const void* data, size_t size, ubd_model** out,
 
 int ubd_model_kind_of(const ubd_model* model) { return model == nullptr ? 0 : model->kind; }
 
-int ubd_model_window_width(const ubd_model* model) {
-  return detector_model(model) ? model->detector.params().model_w : 0;
-}
-
-int ubd_model_window_height(const ubd_model* model) {
-  return detector_model(model) ? model->detector.params().model_h : 0;
-}
-
 void ubd_model_close(ubd_model* model) { delete model; }
 
 size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width,

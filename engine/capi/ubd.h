@@ -117,9 +117,6 @@ UBD_API ubd_status ubd_model_open_memory(const void* data, size_t size, ubd_mode
                                          size_t message_bytes);
 /* Kind of an open model; 0 for NULL. */
 UBD_API int ubd_model_kind_of(const ubd_model* model);
-/* Detector models: the window the detector looks for (model size, pixels at scale 1); 0 otherwise. */
-UBD_API int ubd_model_window_width(const ubd_model* model);
-UBD_API int ubd_model_window_height(const ubd_model* model);
 /* Frees the handle (and unmaps the file). NULL is allowed. Detectors using it must be gone. */
 UBD_API void ubd_model_close(ubd_model* model);
 

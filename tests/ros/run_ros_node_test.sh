@@ -46,8 +46,16 @@ SECONDS=0
 rc=0
 "$test" "$video" "$models/acfinria.ubm" "$frames" || rc=$?
 echo "ros_node_test took ${SECONDS} s"
+# A clean shutdown of the node prints its allocation counts (ubd_node_counted).
 kill -INT -- "-${pids[1]}" 2>/dev/null || true
-sleep 0.5
+for _ in $(seq 50); do
+  kill -0 "${pids[1]}" 2>/dev/null || break
+  sleep 0.1
+done
 echo "ubd_node log:"
 cat "$work/node.log"
+if grep -q "allocations on the callback thread" "$work/node.log" && ! grep -q " 0 during ubd_detect" "$work/node.log"; then
+  echo "FAILED: ubd_detect allocated in the node"
+  rc=1
+fi
 exit $rc

@@ -6,9 +6,12 @@
 
 namespace {
 std::atomic<std::size_t> g_allocations{0};
+// This thread's share (static TLS of the executable: no allocation to set it up).
+thread_local std::size_t t_allocations = 0;
 
 void* counted_alloc(std::size_t n, std::size_t align) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
   if (n == 0) n = 1;
   void* p = nullptr;
   if (align <= alignof(std::max_align_t)) {
@@ -60,14 +63,17 @@ void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
 void* malloc(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
   return __libc_malloc(n);
 }
 void* calloc(std::size_t a, std::size_t b) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
   return __libc_calloc(a, b);
 }
 void* realloc(void* p, std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
   return __libc_realloc(p, n);
 }
 }
@@ -75,6 +81,7 @@ void* realloc(void* p, std::size_t n) {
 
 // For tests written in C (tests/support/alloc_counter_c.h).
 extern "C" std::size_t ubd_test_allocation_count(void) { return ubd::test::allocation_count(); }
+extern "C" std::size_t ubd_test_thread_allocation_count(void) { return t_allocations; }
 extern "C" int ubd_test_counts_malloc(void) {
 #if defined(UBD_COUNT_MALLOC) && defined(__GLIBC__)
   return 1;

@@ -6,6 +6,8 @@
 extern "C" {
 #endif
 size_t ubd_test_allocation_count(void);
+/* Those made by the calling thread. */
+size_t ubd_test_thread_allocation_count(void);
 /* 1 when malloc/calloc/realloc are counted too (not under a sanitizer, whose runtime owns malloc). */
 int ubd_test_counts_malloc(void);
 #ifdef __cplusplus

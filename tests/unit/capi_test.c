@@ -108,8 +108,6 @@ static void test_models(void) {
   CHECK_STATUS(ubd_model_open_file(path_of("../models/shipped/pose.ubm"), &g_pose, why, sizeof why), UBD_OK);
   CHECK(ubd_model_kind_of(g_det) == UBD_MODEL_DETECTOR);
   CHECK(ubd_model_kind_of(g_pose) == UBD_MODEL_POSE);
-  CHECK(ubd_model_window_width(g_det) == 41 && ubd_model_window_height(g_det) == 100);
-  CHECK(ubd_model_window_width(g_pose) == 0);
 
   /* Missing file, garbage, a truncated and a corrupted blob: status plus the reader's reason. */
   ubd_model* m = (ubd_model*)&why; /* must be reset to NULL */

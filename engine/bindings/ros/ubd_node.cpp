@@ -25,11 +25,16 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "engine/capi/ubd.h"
 #include "ubd_msgs/UpperBodies.h"
+
+// Linked in only by the test build (ubd_node_counted, tests/support/alloc_counter.cpp): heap
+// allocations of the callback's thread, so that the test can report them per image.
+extern "C" std::size_t ubd_test_thread_allocation_count(void) __attribute__((weak));
 
 #ifndef UBD_DEFAULT_MODEL_DIR
 #define UBD_DEFAULT_MODEL_DIR "/usr/share/ubd/models"
@@ -86,6 +91,11 @@ class UbdNode {
              pose_path.c_str(), ubd_active_isa(), max_width_, max_height_, queue);
   }
   ~UbdNode() {
+    if (ubd_test_thread_allocation_count != nullptr)
+      std::printf("ubd_node allocations on the callback thread over %d images: %zu during ubd_detect, %zu in the whole "
+                  "callbacks (%.1f per image: message filling, publishing)\n",
+                  counted_images_, detect_allocations_, callback_allocations_,
+                  counted_images_ > 0 ? static_cast<double>(callback_allocations_) / counted_images_ : 0.0);
     ubd_detector_destroy(detector_);
     ubd_model_close(pose_);
     ubd_model_close(model_);
@@ -121,7 +131,18 @@ class UbdNode {
     return true;
   }
 
+  static std::size_t allocations() {
+    return ubd_test_thread_allocation_count != nullptr ? ubd_test_thread_allocation_count() : 0;
+  }
+
   void on_image(const sensor_msgs::ImageConstPtr& msg) {
+    const std::size_t callback_start = allocations();
+    handle(msg);
+    callback_allocations_ += allocations() - callback_start;
+    ++counted_images_;
+  }
+
+  void handle(const sensor_msgs::ImageConstPtr& msg) {
     ubd_image image{};
     cv_bridge::CvImageConstPtr converted;  // only for encodings the engine does not read
     if (native_format(msg->encoding, &image.format)) {
@@ -152,7 +173,9 @@ class UbdNode {
       if (!fit(std::max(image.width, max_width_), std::max(image.height, max_height_))) return;
     }
     int count = 0;
+    const std::size_t detect_start = allocations();
     const ubd_status s = ubd_detect(detector_, &image, found_.data(), static_cast<int>(found_.size()), &count);
+    detect_allocations_ += allocations() - detect_start;
     out_.header = msg->header;
     out_.bodies.resize(s == UBD_OK ? static_cast<std::size_t>(count) : 0);
     if (s != UBD_OK && s != UBD_FRAME_TOO_SMALL)
@@ -242,6 +265,9 @@ class UbdNode {
   int max_height_ = 480;
   bool annotate_ = false;
   bool ok_ = true;
+  int counted_images_ = 0;
+  std::size_t detect_allocations_ = 0;
+  std::size_t callback_allocations_ = 0;
 };
 
 }  // namespace

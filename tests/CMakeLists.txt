@@ -73,6 +73,10 @@ if(TARGET ubd_python)
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/models/shipped)
   set_tests_properties(python_module_test PROPERTIES TIMEOUT 300
                        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:ubd_python>;PYTHONDONTWRITEBYTECODE=1")
+elseif(UBD_PYTHON)
+  add_test(NAME python_module_test
+           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: pybind11-dev not found (toolchains/install-deps.sh)")
+  set_tests_properties(python_module_test PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
 endif()
 
 # ubd_node against a real roscore (engine/bindings/ros; built when Debian's ROS packages are found).
@@ -94,4 +98,8 @@ if(TARGET ubd_node)
                    $<TARGET_FILE:ros_node_test> ${CMAKE_SOURCE_DIR}/models/shipped ${CMAKE_SOURCE_DIR}
                    ${UBD_ROS_TEST_FRAMES})
   set_tests_properties(ros_node_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+elseif(UBD_ROS)
+  add_test(NAME ros_node_test
+           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: Debian's ROS packages not found (toolchains/install-deps.sh)")
+  set_tests_properties(ros_node_test PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
 endif()

@@ -59,7 +59,8 @@ if(UBD_PACKAGE_TEST)
   add_test(NAME consumer_package_test
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/consumer_test -DGENERATOR=${CMAKE_GENERATOR}
-                   -DC_COMPILER=${CMAKE_C_COMPILER} -DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE} -DEMULATOR=${emulator}
+                   -DC_COMPILER=${CMAKE_C_COMPILER}
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE} -DEMULATOR=${emulator}
                    -DIMAGE=${CMAKE_CURRENT_SOURCE_DIR}/golden/pennfudan_FudanPed00047.ppm
                    -DREFERENCE=$<TARGET_FILE:consumer_reference> -DPYTHON=${UBD_PYTHON_EXECUTABLE}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)

@@ -3,7 +3,7 @@
 # emulator when cross-compiled) on IMAGE, and requires their detections to equal the in-tree
 # engine's (REFERENCE: the same detect_sample.cpp linked against the build tree).
 # With PYTHON (native builds with the module), the installed module is imported and run too.
-# -D: BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR C_COMPILER IMAGE REFERENCE [TOOLCHAIN] [EMULATOR] [PYTHON]
+# -D: BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR C_COMPILER CXX_COMPILER IMAGE REFERENCE [TOOLCHAIN] [EMULATOR] [PYTHON]
 cmake_minimum_required(VERSION 3.22)
 
 function(run)
@@ -51,6 +51,14 @@ separate_arguments(cflags UNIX_COMMAND "${cflags}")
 separate_arguments(libs UNIX_COMMAND "${libs}")
 run(${C_COMPILER} -std=c11 -O2 ${cflags} -DUBD_MODEL_DIR="${modeldir}" ${SOURCE_DIR}/tests/consumer/detect_sample_c.c
     -o ${WORK_DIR}/detect_sample_pc ${libs} -Wl,-rpath,${prefix}/lib)
+run(pkg-config --cflags ubd-engine)
+string(STRIP "${out}" cflags)
+run(pkg-config --libs ubd-engine)
+string(STRIP "${out}" libs)
+separate_arguments(cflags UNIX_COMMAND "${cflags}")
+separate_arguments(libs UNIX_COMMAND "${libs}")
+run(${CXX_COMPILER} -std=c++17 -O2 ${cflags} -DUBD_MODEL_DIR="${modeldir}"
+    ${SOURCE_DIR}/tests/consumer/detect_sample.cpp -o ${WORK_DIR}/detect_sample_engine_pc ${libs})
 
 run(${EMULATOR} ${REFERENCE} ${IMAGE})
 set(reference "${out}")
@@ -59,14 +67,14 @@ list(LENGTH lines n)
 if(n LESS 1)
   message(FATAL_ERROR "the in-tree engine found nothing on ${IMAGE}")
 endif()
-foreach(program build/detect_sample build/detect_sample_c detect_sample_pc)
+foreach(program build/detect_sample build/detect_sample_c detect_sample_pc detect_sample_engine_pc)
   run(${EMULATOR} ${WORK_DIR}/${program} ${IMAGE})
   if(NOT out STREQUAL reference)
     message(FATAL_ERROR "${program} (installed package) differs from the in-tree engine:\n${out}\nvs\n${reference}")
   endif()
 endforeach()
 run(${EMULATOR} ${WORK_DIR}/build/detect_sample_c ${IMAGE} --pose)
-message(STATUS "installed package, ${n} detections equal to the in-tree engine's (C++, C, pkg-config):\n${out}")
+message(STATUS "installed package, ${n} detections equal to the in-tree engine's (C++ and C via CMake and via pkg-config):\n${out}")
 
 file(GLOB python_module ${prefix}/lib/python3/dist-packages/ubd*.so)
 if(PYTHON AND python_module)

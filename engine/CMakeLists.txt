@@ -8,9 +8,6 @@ file(GLOB UBD_ENGINE_SOURCES CONFIGURE_DEPENDS
 add_library(ubd_engine STATIC ${UBD_ENGINE_SOURCES})
 target_link_libraries(ubd_engine PUBLIC ubd_simd ubd_platform)
 
-add_subdirectory(capi)
-add_subdirectory(bindings)
-
 if(UBD_BUILD_TOOLS)
   add_subdirectory(cli)
 endif()

@@ -2,7 +2,8 @@
 # ubd::platform), the C library (ubd::capi, libubd.so), public headers under include/ubd/
 # (included by their repository path: "engine/detect/detector.h", "engine/capi/ubd.h"), the
 # shipped models and their cards under share/ubd/models/, CMake package files and pkg-config
-# files (ubd = the C API, ubd-engine = the C++ engine).
+# files (ubd = the C API, ubd-engine = the C++ engine). Install component `ubd`; the bindings
+# are components `python` and `ros` (cmake --install <build> --component ubd installs this alone).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -17,19 +18,19 @@ set_target_properties(ubd_simd PROPERTIES EXPORT_NAME simd)
 set_target_properties(ubd_platform PROPERTIES EXPORT_NAME platform)
 
 install(TARGETS ubd_engine ubd_simd ubd_platform ubd_capi EXPORT ubdTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(EXPORT ubdTargets NAMESPACE ubd:: DESTINATION ${UBD_INSTALL_CMAKE})
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT ubd
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT ubd
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ubd)
+install(EXPORT ubdTargets NAMESPACE ubd:: DESTINATION ${UBD_INSTALL_CMAKE} COMPONENT ubd)
 
 foreach(dir engine/core engine/channels engine/blob engine/detect engine/pose engine/capi
             simd simd/scalar platform)
   file(GLOB headers ${CMAKE_SOURCE_DIR}/${dir}/*.h)
-  install(FILES ${headers} DESTINATION ${UBD_INSTALL_INCLUDE}/${dir})
+  install(FILES ${headers} DESTINATION ${UBD_INSTALL_INCLUDE}/${dir} COMPONENT ubd)
 endforeach()
 
 file(GLOB UBD_SHIPPED ${CMAKE_SOURCE_DIR}/models/shipped/*.ubm ${CMAKE_SOURCE_DIR}/models/shipped/*.md)
-install(FILES ${UBD_SHIPPED} DESTINATION ${UBD_INSTALL_MODELS})
+install(FILES ${UBD_SHIPPED} DESTINATION ${UBD_INSTALL_MODELS} COMPONENT ubd)
 
 configure_package_config_file(ubdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ubdConfig.cmake
   INSTALL_DESTINATION ${UBD_INSTALL_CMAKE}
@@ -37,7 +38,7 @@ configure_package_config_file(ubdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ubd
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ubdConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ubdConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ubdConfigVersion.cmake
-  DESTINATION ${UBD_INSTALL_CMAKE})
+  DESTINATION ${UBD_INSTALL_CMAKE} COMPONENT ubd)
 
 # pkg-config files are relocatable (prefix from their own location).
 file(RELATIVE_PATH UBD_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
@@ -52,4 +53,4 @@ endif()
 configure_file(ubd.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ubd.pc @ONLY)
 configure_file(ubd-engine.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ubd-engine.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ubd.pc ${CMAKE_CURRENT_BINARY_DIR}/ubd-engine.pc
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT ubd)

@@ -19,7 +19,11 @@ set(prefix ${WORK_DIR}/prefix)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 
-run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# The package's own install components only (the build may hold other installable programs).
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component ubd)
+if(PYTHON)
+  run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component python)
+endif()
 foreach(f lib/cmake/ubd/ubdConfig.cmake lib/cmake/ubd/ubdConfigVersion.cmake lib/cmake/ubd/ubdTargets.cmake
           lib/pkgconfig/ubd.pc lib/pkgconfig/ubd-engine.pc include/ubd/engine/capi/ubd.h
           include/ubd/engine/detect/detector.h share/ubd/models/acfinria.ubm share/ubd/models/acfinria.md

@@ -47,8 +47,6 @@ struct ubd_model {
   ubd::PoseModel pose;
 };
 
-static_assert(sizeof(ubd_model) < 1024, "the header promises a small model handle");
-
 struct ubd_detector {
   ubd::Detector detector;
   ubd::PoseClassifier pose;

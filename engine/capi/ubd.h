@@ -22,7 +22,8 @@
  *   ubd_detector_destroy(det);  ubd_model_close(pose_model);  ubd_model_close(det_model);
  *
  * MEMORY
- *   - ubd_model_open_* allocate the model handle (under 1 KB) and, for files, map the file read-only;
+ *   - ubd_model_open_* allocate the model handle once (the engine's view of the blob, no copy of
+ *     the blob) and, for files, map the file read-only;
  *     ubd_model_open_memory uses the caller's bytes in place (they must outlive the model).
  *   - A detector lives entirely in one buffer: ubd_detector_arena_bytes() gives its exact size
  *     (handle, channel pyramid, candidate lists, pose classifier), ubd_detector_init() builds it

@@ -91,7 +91,7 @@ if(TARGET ubd_node)
   target_include_directories(ros_node_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   set_target_properties(ros_node_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # The same node with the allocation counter linked in (it reports allocations per image).
-  add_executable(ubd_node_counted $<TARGET_OBJECTS:ubd_node_objects> support/alloc_counter.cpp)
+  add_executable(ubd_node_counted support/alloc_counter.cpp)
   target_link_libraries(ubd_node_counted PRIVATE ubd_node_objects)
   set_target_properties(ubd_node_counted PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   add_test(NAME ros_node_test

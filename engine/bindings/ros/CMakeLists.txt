@@ -50,7 +50,7 @@ add_library(ubd_node_objects OBJECT ubd_node.cpp)
 target_link_libraries(ubd_node_objects PUBLIC ubd_capi ubd_ros_deps)
 target_compile_definitions(ubd_node_objects PRIVATE
   UBD_DEFAULT_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ubd/models")
-add_executable(ubd_node $<TARGET_OBJECTS:ubd_node_objects>)
+add_executable(ubd_node)
 target_link_libraries(ubd_node PRIVATE ubd_node_objects)
 set_target_properties(ubd_node PROPERTIES INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS ubd_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/ubd COMPONENT ros)

@@ -8,7 +8,7 @@
  *   ubd_model_open_file("pose.ubm", &pose_model, why, sizeof why);       (optional)
  *
  *   size_t bytes = ubd_detector_arena_bytes(det_model, pose_model, 640, 480);
- *   void* arena = my_aligned_or_static_buffer(bytes);                   (caller memory) ...
+ *   void* arena = my_buffer;     (caller memory of at least `bytes`, any alignment) ...
  *   ubd_detector* det = NULL;
  *   ubd_detector_init(det_model, pose_model, 640, 480, arena, bytes, &det);
  *   ... or let the library allocate it once:  ubd_detector_create(det_model, pose_model, 640, 480, &det);

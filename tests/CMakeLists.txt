@@ -97,7 +97,7 @@ if(TARGET ubd_node)
   add_test(NAME ros_node_test
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_ros_node_test.sh $<TARGET_FILE:ubd_node_counted>
                    $<TARGET_FILE:ros_node_test> ${CMAKE_SOURCE_DIR}/models/shipped ${CMAKE_SOURCE_DIR}
-                   ${UBD_ROS_TEST_FRAMES})
+                   ${UBD_ROS_TEST_FRAMES} ${UBD_ROS_PYTHON_DIR})
   set_tests_properties(ros_node_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 elseif(UBD_ROS)
   add_test(NAME ros_node_test

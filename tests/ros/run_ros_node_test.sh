@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # ctest driver of ros_node_test: a real roscore on a free port, ubd_node, then the test program
 # publishing ../shared/data/sequences/vtest.avi. Exits 77 (ctest: skipped) when the video is absent.
-# Usage: run_ros_node_test.sh NODE TEST MODELS_DIR SOURCE_DIR [MAX_FRAMES]
+# Usage: run_ros_node_test.sh NODE TEST MODELS_DIR SOURCE_DIR [MAX_FRAMES [ROS_PYTHON_DIR]]
+# With ROS_PYTHON_DIR (the genpy messages), `rostopic echo` must decode one UpperBodies too.
 # (UBD_SHARED_DIR overrides ../shared beside the checkout.)
 set -euo pipefail
-node=$1 test=$2 models=$3 src=$4 frames=${5:-0}
+node=$1 test=$2 models=$3 src=$4 frames=${5:-0} pymsgs=${6:-}
 shared=${UBD_SHARED_DIR:-$src/../shared}
 video=$shared/data/sequences/vtest.avi
 if [ ! -f "$video" ]; then
@@ -42,6 +43,14 @@ rosnode list > /dev/null 2>&1 || { echo "roscore did not start"; cat "$work/rosc
 setsid "$node" _model:="$models/acfinria.ubm" _pose_model:="$models/pose.ubm" _annotate:=true \
   _max_width:=768 _max_height:=576 _queue_size:=10 > "$work/node.log" 2>&1 &
 pids+=($!)
+if [ -n "$pymsgs" ]; then
+  PYTHONPATH=$pymsgs setsid rostopic echo -n 1 /upper_bodies > "$work/echo.log" 2>&1 &
+  pids+=($!)
+  for _ in $(seq 100); do
+    rosnode list 2>/dev/null | grep -q rostopic && break
+    sleep 0.1
+  done
+fi
 SECONDS=0
 rc=0
 "$test" "$video" "$models/acfinria.ubm" "$frames" || rc=$?
@@ -54,6 +63,19 @@ for _ in $(seq 50); do
 done
 echo "ubd_node log:"
 cat "$work/node.log"
+if [ -n "$pymsgs" ]; then
+  for _ in $(seq 50); do
+    grep -q orientation_name "$work/echo.log" && break
+    sleep 0.1
+  done
+  if grep -q orientation_name "$work/echo.log"; then
+    echo "rostopic echo decoded an UpperBodies message (genpy messages): $(grep -c orientation_name "$work/echo.log") bodies"
+  else
+    echo "FAILED: rostopic echo /upper_bodies printed:"
+    cat "$work/echo.log"
+    rc=1
+  fi
+fi
 if grep -q "allocations on the callback thread" "$work/node.log" && ! grep -q " 0 during ubd_detect" "$work/node.log"; then
   echo "FAILED: ubd_detect allocated in the node"
   rc=1

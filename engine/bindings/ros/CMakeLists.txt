@@ -39,6 +39,29 @@ foreach(msg UpperBody UpperBodies)
 endforeach()
 add_custom_target(ubd_msgs_cpp DEPENDS ${headers})
 
+# The Python side (genpy), so that rospy programs and `rostopic echo` decode the messages:
+# PYTHONPATH=<build>/ros_python, or the installed lib/python3/dist-packages.
+set(py_dir ${CMAKE_BINARY_DIR}/ros_python/ubd_msgs/msg)
+find_program(UBD_GENPY genmsg_py.py PATHS /usr/lib/genpy NO_DEFAULT_PATH)
+if(UBD_GENPY)
+  set(py_files "")
+  foreach(msg UpperBody UpperBodies)
+    add_custom_command(OUTPUT ${py_dir}/_${msg}.py
+      COMMAND ${Python3_EXECUTABLE} ${UBD_GENPY} ${msg_dir}/${msg}.msg -p ubd_msgs -o ${py_dir}
+              -I ubd_msgs:${msg_dir} -I std_msgs:${UBD_STD_MSGS_DIR}
+      DEPENDS ${msg_dir}/${msg}.msg ${msg_dir}/UpperBody.msg
+      COMMENT "genpy ubd_msgs/${msg}")
+    list(APPEND py_files ${py_dir}/_${msg}.py)
+  endforeach()
+  add_custom_command(OUTPUT ${py_dir}/__init__.py
+    COMMAND ${Python3_EXECUTABLE} ${UBD_GENPY} --initpy -p ubd_msgs -o ${py_dir}
+    DEPENDS ${py_files}
+    COMMENT "genpy ubd_msgs/__init__")
+  add_custom_target(ubd_msgs_py ALL DEPENDS ${py_files} ${py_dir}/__init__.py)
+  install(DIRECTORY ${CMAKE_BINARY_DIR}/ros_python/ubd_msgs DESTINATION lib/python3/dist-packages COMPONENT ros)
+  set(UBD_ROS_PYTHON_DIR ${CMAKE_BINARY_DIR}/ros_python CACHE INTERNAL "")
+endif()
+
 include(GNUInstallDirs)
 add_library(ubd_ros_deps INTERFACE)
 target_include_directories(ubd_ros_deps SYSTEM INTERFACE ${gen_dir} ${roscpp_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS}

@@ -77,7 +77,9 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   image_transport::ImageTransport it(nh);
   image_transport::Publisher images = it.advertise("image", 1);
-  ros::Subscriber results = nh.subscribe("upper_bodies", 100, &on_bodies);
+  const bool nodelay = std::getenv("UBD_ROS_TEST_NAGLE") == nullptr;  // set: measure without TCP_NODELAY
+  ros::Subscriber results = nh.subscribe("upper_bodies", 100, &on_bodies,
+                                         nodelay ? ros::TransportHints().tcpNoDelay() : ros::TransportHints());
   image_transport::Subscriber annotated = it.subscribe("image_annotated", 1, &on_annotated);
   const double connect_deadline = ubd::monotonic_ms() + 30000;
   while (ros::ok() && (images.getNumSubscribers() == 0 || results.getNumPublishers() == 0 ||
@@ -93,7 +95,7 @@ int main(int argc, char** argv) {
 
   cv::Mat frame;
   int frames = 0, answered = 0, mismatched = 0, total_boxes = 0, oriented = 0;
-  std::vector<double> latency, detect_ms, pose_ms;
+  std::vector<double> latency, detect_ms, pose_ms, transport_in;
   while ((max_frames <= 0 || frames < max_frames) && video.read(frame)) {
     sensor_msgs::Image msg;
     msg.header.stamp = ros::Time::now();
@@ -139,6 +141,7 @@ int main(int argc, char** argv) {
     latency.push_back(received - sent);
     detect_ms.push_back(g_last.detect_ms);
     pose_ms.push_back(g_last.pose_ms);
+    transport_in.push_back((g_last.received - msg.header.stamp).toSec() * 1e3);
     bool same = static_cast<int>(g_last.bodies.size()) == want.count;
     for (int i = 0; same && i < want.count; ++i) {
       const ubd_msgs::UpperBody& b = g_last.bodies[static_cast<std::size_t>(i)];
@@ -164,10 +167,10 @@ int main(int argc, char** argv) {
   std::printf("ros_node_test: %d frames (%dx%d) published, %d answered, %d differ from the C++ API; %d upper bodies, "
               "%d with an orientation; %d annotated images\n",
               frames, w, h, answered, mismatched, total_boxes, oriented, g_annotated);
-  std::printf("latency image -> detections: median %.2f ms, p95 %.2f ms, max %.2f ms (in the node, medians: "
-              "detection %.2f ms, orientation %.2f ms)\n",
-              percentile(latency, 0.5), percentile(latency, 0.95), percentile(latency, 1.0), percentile(detect_ms, 0.5),
-              percentile(pose_ms, 0.5));
+  std::printf("latency image -> detections: median %.2f ms, p95 %.2f ms, max %.2f ms (medians: image to the node's "
+              "callback %.2f ms, detection %.2f ms, orientation %.2f ms)\n",
+              percentile(latency, 0.5), percentile(latency, 0.95), percentile(latency, 1.0),
+              percentile(transport_in, 0.5), percentile(detect_ms, 0.5), percentile(pose_ms, 0.5));
   bool ok = frames > 0 && answered == frames && mismatched == 0 && total_boxes > 0 && oriented > 0 && g_annotated > 0;
   if (g_annotated > 0 && (g_annotated_last.width != static_cast<std::uint32_t>(w) ||
                           g_annotated_last.height != static_cast<std::uint32_t>(h))) {

@@ -12,6 +12,8 @@
 //               ~queue_size  image queue (default 1: the newest image, older ones dropped when the
 //                            detector is slower than the camera)
 //               ~annotate    publish image_annotated (default false)
+//               ~tcp_nodelay TCP_NODELAY on the image subscription (default true; subscribers of
+//                            upper_bodies ask for it themselves: ros::TransportHints().tcpNoDelay())
 //
 // One detector for the node's lifetime, in one arena allocated at start-up; ubd_detect() never
 // allocates. The output message and the annotated image are members reused from image to image
@@ -86,7 +88,14 @@ class UbdNode {
     out_.bodies.reserve(found_.size());
     publisher_ = nh.advertise<ubd_msgs::UpperBodies>("upper_bodies", 10);
     if (annotate_) annotated_publisher_ = it_.advertise("image_annotated", 1);
-    subscriber_ = it_.subscribe("image", static_cast<std::uint32_t>(std::max(queue, 1)), &UbdNode::on_image, this);
+    // TCP_NODELAY on the image connection: without it Nagle's algorithm holds the last segment of
+    // each image back until the previous one is acknowledged.
+    bool nodelay = true;
+    pnh.param("tcp_nodelay", nodelay, true);
+    const image_transport::TransportHints hints("raw", nodelay ? ros::TransportHints().tcpNoDelay()
+                                                               : ros::TransportHints());
+    subscriber_ = it_.subscribe("image", static_cast<std::uint32_t>(std::max(queue, 1)), &UbdNode::on_image, this,
+                                hints);
     ROS_INFO("ubd: %s%s%s, isa %s, %dx%d, queue %d", model_path.c_str(), pose_ == nullptr ? "" : " + ",
              pose_path.c_str(), ubd_active_isa(), max_width_, max_height_, queue);
   }
@@ -143,6 +152,7 @@ class UbdNode {
   }
 
   void handle(const sensor_msgs::ImageConstPtr& msg) {
+    out_.received = ros::Time::now();
     ubd_image image{};
     cv_bridge::CvImageConstPtr converted;  // only for encodings the engine does not read
     if (native_format(msg->encoding, &image.format)) {

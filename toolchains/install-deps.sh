@@ -10,7 +10,7 @@ packages=(build-essential cmake ninja-build pkg-config git
   clang libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy
   libroscpp-dev libsensor-msgs-dev libstd-msgs-dev ros-std-msgs libimage-transport-dev libcv-bridge-dev
-  python3-genmsg python3-gencpp ros-core)
+  python3-genmsg python3-gencpp python3-genpy ros-core)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

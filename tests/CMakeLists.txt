@@ -59,3 +59,73 @@ if(TARGET ubd)
   set_tests_properties(runtime_sample_json_test PROPERTIES FIXTURES_REQUIRED runtime_sample
     ENVIRONMENT "UBD_RUNTIME_JSON=${UBD_RUNTIME_JSON}")
 endif()
+
+# The C API from C11 (not GoogleTest): libubd plus the allocation counter.
+add_executable(capi_test unit/capi_test.c support/alloc_counter.cpp)
+target_link_libraries(capi_test PRIVATE ubd_capi m)
+target_compile_definitions(capi_test PRIVATE UBD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(capi_test PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                           RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME capi_test COMMAND capi_test)
+
+# The installed package seen from outside (tests/consumer): native, and aarch64 under qemu.
+set(UBD_PACKAGE_TEST_DEFAULT OFF)
+if(NOT UBD_SANITIZE AND NOT UBD_FUZZ AND UBD_SIMD AND CMAKE_BUILD_TYPE STREQUAL "Release"
+   AND (NOT CMAKE_CROSSCOMPILING OR CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64"))
+  set(UBD_PACKAGE_TEST_DEFAULT ON)
+endif()
+option(UBD_PACKAGE_TEST "Test the installed package with an out-of-tree consumer" ${UBD_PACKAGE_TEST_DEFAULT})
+if(UBD_PACKAGE_TEST)
+  add_executable(consumer_reference consumer/detect_sample.cpp)
+  target_link_libraries(consumer_reference PRIVATE ubd_engine)
+  target_compile_definitions(consumer_reference PRIVATE UBD_MODEL_DIR="${CMAKE_SOURCE_DIR}/models/shipped")
+  set_target_properties(consumer_reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  string(REPLACE ";" "|" emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  add_test(NAME consumer_package_test
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/consumer_test -DGENERATOR=${CMAKE_GENERATOR}
+                   -DC_COMPILER=${CMAKE_C_COMPILER}
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE} -DEMULATOR=${emulator}
+                   -DIMAGE=${CMAKE_CURRENT_SOURCE_DIR}/golden/pennfudan_FudanPed00047.ppm
+                   -DREFERENCE=$<TARGET_FILE:consumer_reference> -DPYTHON=${UBD_PYTHON_EXECUTABLE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  set_tests_properties(consumer_package_test PROPERTIES TIMEOUT 600)
+endif()
+
+# The Python module with the system Python (engine/bindings/python; built when pybind11 is found).
+if(TARGET ubd_python)
+  add_test(NAME python_module_test
+           COMMAND ${UBD_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/ubd_module_test.py
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/models/shipped)
+  set_tests_properties(python_module_test PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:ubd_python>;PYTHONDONTWRITEBYTECODE=1")
+elseif(UBD_PYTHON)
+  add_test(NAME python_module_test
+           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: pybind11-dev not found (toolchains/install-deps.sh)")
+  set_tests_properties(python_module_test PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+endif()
+
+# ubd_node against a real roscore (engine/bindings/ros; built when Debian's ROS packages are found).
+# Frames of ../shared/data/sequences/vtest.avi (skipped without ../shared); UBD_ROS_TEST_FRAMES
+# bounds how many (0 = the whole video).
+if(TARGET ubd_node)
+  find_package(OpenCV REQUIRED COMPONENTS core videoio)
+  set(UBD_ROS_TEST_FRAMES 0 CACHE STRING "Frames of vtest.avi the ROS test publishes (0 = all)")
+  add_executable(ros_node_test ros/ros_node_test.cpp)
+  target_link_libraries(ros_node_test PRIVATE ubd_engine ubd_ros_deps ${OpenCV_LIBS})
+  target_include_directories(ros_node_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  set_target_properties(ros_node_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # The same node with the allocation counter linked in (it reports allocations per image).
+  add_executable(ubd_node_counted support/alloc_counter.cpp)
+  target_link_libraries(ubd_node_counted PRIVATE ubd_node_objects)
+  set_target_properties(ubd_node_counted PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ros_node_test
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_ros_node_test.sh $<TARGET_FILE:ubd_node_counted>
+                   $<TARGET_FILE:ros_node_test> ${CMAKE_SOURCE_DIR}/models/shipped ${CMAKE_SOURCE_DIR}
+                   ${UBD_ROS_TEST_FRAMES} ${UBD_ROS_PYTHON_DIR})
+  set_tests_properties(ros_node_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+elseif(UBD_ROS)
+  add_test(NAME ros_node_test
+           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: Debian's ROS packages not found (toolchains/install-deps.sh)")
+  set_tests_properties(ros_node_test PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+endif()

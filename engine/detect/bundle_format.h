@@ -17,6 +17,8 @@ enum SectionId : std::uint32_t {
   kMemberBlobs = 3,  // u8[]: the member detector blobs, each at a 64-byte aligned offset
 };
 
+enum class Fusion : std::int32_t { kUnion = 0, kAgreement = 1 };
+
 struct BundleParams {
   std::uint32_t member_count;     // 1 .. kMaxMembers
   // NMS over the mapped, calibrated boxes of all members (same meaning as DetectorParams').
@@ -24,7 +26,14 @@ struct BundleParams {
   std::int32_t nms_overlap_kind;  // detector_blob::NmsOverlap
   float nms_overlap;
   float nms_score_threshold;      // on calibrated scores
-  std::int32_t reserved[11];      // zero
+  // How the members' boxes are fused (Fusion): kUnion = the NMS above over every member's raw
+  // windows; kAgreement = each member's own NMS first, then a box of a later member that
+  // overlaps an earlier member's box by IoU >= agree_iou adds agree_weight x its score to the
+  // best such box and is dropped (one box per person and member), then the NMS above.
+  std::int32_t fusion;
+  float agree_iou;                // kAgreement: (0, 1]; kUnion: 0
+  float agree_weight;             // kAgreement: [0, 100]; kUnion: 0
+  std::int32_t reserved[8];       // zero
 };
 static_assert(sizeof(BundleParams) == 64, "BundleParams layout");
 

@@ -54,7 +54,22 @@ Status DetectorModel::fail(const char* format, ...) {
 void DetectorModel::clear() {
   member_count_ = 0;
   bundle_ = false;
+  fusion_ = bundle_blob::Fusion::kUnion;
+  agreement_ = AgreementParams();
 }
+
+namespace {
+
+NmsParams own_nms(const detector_blob::DetectorParams& p) {
+  NmsParams n;
+  n.type = static_cast<detector_blob::NmsType>(p.nms_type);
+  n.overlap_kind = static_cast<detector_blob::NmsOverlap>(p.nms_overlap_kind);
+  n.overlap = p.nms_overlap;
+  n.score_threshold = p.nms_score_threshold;
+  return n;
+}
+
+}  // namespace
 
 Status DetectorModel::open(const void* data, std::size_t size) {
   clear();
@@ -73,11 +88,8 @@ Status DetectorModel::open(const void* data, std::size_t size) {
     return s;
   }
   mappings_[0] = MemberMapping();
-  const detector_blob::DetectorParams& p = members_[0].params();
-  nms_.type = static_cast<detector_blob::NmsType>(p.nms_type);
-  nms_.overlap_kind = static_cast<detector_blob::NmsOverlap>(p.nms_overlap_kind);
-  nms_.overlap = p.nms_overlap;
-  nms_.score_threshold = p.nms_score_threshold;
+  nms_ = own_nms(members_[0].params());
+  member_nms_[0] = nms_;
   pyramid_ = members_[0].pyramid_config();
   member_count_ = 1;
   return Status::kOk;
@@ -106,6 +118,17 @@ Status DetectorModel::open_bundle(const void* data, std::size_t size) {
       !(p.nms_overlap >= 0.f && p.nms_overlap <= 1.f) || std::isnan(p.nms_score_threshold))
     return fail("bundle: NMS parameters invalid (type %d, overlap kind %d, overlap %g, threshold %g)", p.nms_type,
                 p.nms_overlap_kind, static_cast<double>(p.nms_overlap), static_cast<double>(p.nms_score_threshold));
+  if (p.fusion == static_cast<std::int32_t>(bundle_blob::Fusion::kUnion)) {
+    if (p.agree_iou != 0.f || p.agree_weight != 0.f)
+      return fail("bundle: union fusion with agreement parameters set (iou %g, weight %g; both must be 0)",
+                  static_cast<double>(p.agree_iou), static_cast<double>(p.agree_weight));
+  } else if (p.fusion == static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement)) {
+    if (!(p.agree_iou > 0.f && p.agree_iou <= 1.f) || !(p.agree_weight >= 0.f && p.agree_weight <= 100.f))
+      return fail("bundle: agreement fusion needs iou in (0, 1] and weight in [0, 100] (got %g, %g)",
+                  static_cast<double>(p.agree_iou), static_cast<double>(p.agree_weight));
+  } else {
+    return fail("bundle: unknown fusion %d (0 union, 1 agreement)", p.fusion);
+  }
 
   std::uint64_t previous_end = 0;
   for (std::uint32_t i = 0; i < p.member_count; ++i) {
@@ -148,6 +171,7 @@ Status DetectorModel::open_bundle(const void* data, std::size_t size) {
     m.score_scale = e.score_scale;
     m.score_offset = e.score_offset;
     m.label = e.label;
+    member_nms_[i] = own_nms(members_[i].params());
   }
   member_count_ = static_cast<int>(p.member_count);  // check_agreement() reads the members
   if (const Status s = check_agreement(); s != Status::kOk) return s;
@@ -155,6 +179,9 @@ Status DetectorModel::open_bundle(const void* data, std::size_t size) {
   nms_.overlap_kind = static_cast<detector_blob::NmsOverlap>(p.nms_overlap_kind);
   nms_.overlap = p.nms_overlap;
   nms_.score_threshold = p.nms_score_threshold;
+  fusion_ = static_cast<bundle_blob::Fusion>(p.fusion);
+  agreement_.iou = p.agree_iou;
+  agreement_.weight = p.agree_weight;
   bundle_ = true;
   return Status::kOk;
 }

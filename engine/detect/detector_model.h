@@ -22,6 +22,7 @@
 #include "engine/detect/bundle_format.h"
 #include "engine/detect/cascade_model.h"
 #include "engine/detect/detector_format.h"
+#include "engine/detect/bundle_fusion.h"
 #include "engine/detect/nms.h"
 
 namespace ubd {
@@ -53,6 +54,11 @@ class DetectorModel {
   const MemberMapping& mapping(int i) const { return mappings_[i]; }
   // NMS over all members' (mapped, calibrated) boxes: the bundle's, or the plain blob's own.
   const NmsParams& nms_params() const { return nms_; }
+  // Member i's own NMS (from its blob): what agreement fusion applies to its boxes first.
+  const NmsParams& member_nms_params(int i) const { return member_nms_[i]; }
+  // How members' boxes are fused (a plain blob: kUnion, i.e. just its NMS).
+  bundle_blob::Fusion fusion() const { return fusion_; }
+  const AgreementParams& agreement() const { return agreement_; }
 
   // The shared pyramid: every member's channels; the members' common scale settings, the
   // largest padding and the smallest minimum level size (a plain blob: its own settings).
@@ -82,6 +88,9 @@ class DetectorModel {
   int member_count_ = 0;
   bool bundle_ = false;
   NmsParams nms_;
+  NmsParams member_nms_[kMaxMembers];
+  bundle_blob::Fusion fusion_ = bundle_blob::Fusion::kUnion;
+  AgreementParams agreement_;
   PyramidConfig pyramid_;
   char error_[kErrorCapacity] = {};
 };

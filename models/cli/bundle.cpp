@@ -37,6 +37,9 @@ constexpr const char* kUsage =
     "  --fppi HI,LO         the two FPPI points (default: 1,0.1 when every member's curve reaches\n"
     "             1.25 x FPPI 1 on DIR, else the first of 0.5,0.05  0.2,0.02  0.1,0.01  0.05,0.005 that does)\n"
     "  --max-images N       use the first N images of DIR (sorted by name)\n"
+    "  --agree IOU,WEIGHT   agreement fusion (engine/detect/bundle_fusion.h): each member's own NMS,\n"
+    "             then a later member's box overlapping an earlier member's by IoU >= IOU adds\n"
+    "             WEIGHT x its score to it and is dropped (default: union, one NMS over all windows)\n"
     "  --out      the bundle blob to write\n"
     "Members must agree on channels and pyramid scales; pads and windows may differ.\n"
     "example: ubd-offline bundle --member ubd_upperbody_b.ubm --member acfinria.ubm:0.415,0.003,0.002 \\\n"
@@ -244,6 +247,7 @@ int run_bundle(int argc, char** argv) {
   std::string out, neg_dir;
   double fppi_hi = 0, fppi_lo = 0;  // 0: chosen from the negatives (choose_fppi)
   int max_images = 0;
+  float agree_iou = 0, agree_weight = 0;  // 0: union fusion
   std::string error;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -279,6 +283,13 @@ int run_bundle(int argc, char** argv) {
         std::fprintf(stderr, "ubd-offline bundle: --max-images needs a positive number\n");
         return 2;
       }
+    } else if (a == "--agree" && has_value) {
+      std::vector<float> v;
+      if (!parse_floats(argv[++i], &v) || v.size() != 2 || !(v[0] > 0 && v[0] <= 1) || !(v[1] >= 0 && v[1] <= 100)) {
+        std::fprintf(stderr, "ubd-offline bundle: --agree needs IOU,WEIGHT with 0 < IOU <= 1, 0 <= WEIGHT <= 100\n");
+        return 2;
+      }
+      agree_iou = v[0], agree_weight = v[1];
     } else if (a == "--out" && has_value) {
       out = argv[++i];
     } else {
@@ -301,6 +312,10 @@ int run_bundle(int argc, char** argv) {
 
   ubd::BundleSpec spec;
   for (const MemberArg& m : members) spec.members.push_back(m.spec);
+  if (agree_iou > 0) {
+    spec.fusion = ubd::bundle_blob::Fusion::kAgreement;
+    spec.agree_iou = agree_iou, spec.agree_weight = agree_weight;
+  }
   // The bundle's NMS is its first member's: members trained with the toolbox defaults agree.
   {
     OpenedModel first;
@@ -337,6 +352,11 @@ int run_bundle(int argc, char** argv) {
   const ubd::PyramidConfig pc = check.model.pyramid_config();
   std::printf("%s: %zu bytes, %d members, one pyramid padded %dx%d px down to %dx%d px levels\n", out.c_str(),
               bytes.size(), check.model.member_count(), pc.pad_h, pc.pad_w, pc.min_h, pc.min_w);
+  if (check.model.fusion() == ubd::bundle_blob::Fusion::kAgreement)
+    std::printf("  fusion: agreement (IoU >= %g adds %g x the later member's score)\n",
+                static_cast<double>(check.model.agreement().iou), static_cast<double>(check.model.agreement().weight));
+  else
+    std::printf("  fusion: union (one NMS over every member's windows)\n");
   for (int m = 0; m < check.model.member_count(); ++m) {
     const ubd::detector_blob::DetectorParams& p = check.model.member(m).params();
     const ubd::MemberMapping& map = check.model.mapping(m);

@@ -23,6 +23,9 @@ std::vector<std::uint8_t> build_bundle_blob(const BundleSpec& spec, std::string*
   params.nms_overlap_kind = static_cast<std::int32_t>(spec.nms_overlap_kind);
   params.nms_overlap = spec.nms_overlap;
   params.nms_score_threshold = spec.nms_score_threshold;
+  params.fusion = static_cast<std::int32_t>(spec.fusion);
+  params.agree_iou = spec.agree_iou;
+  params.agree_weight = spec.agree_weight;
 
   std::vector<bundle_blob::BundleMember> table(spec.members.size());
   std::vector<std::uint8_t> blobs;

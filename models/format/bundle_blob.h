@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/detect/bundle_format.h"
 #include "engine/detect/detector_format.h"
 
 namespace ubd {
@@ -26,6 +27,8 @@ struct BundleSpec {
   detector_blob::NmsOverlap nms_overlap_kind = detector_blob::NmsOverlap::kMin;
   float nms_overlap = 0.65f;
   float nms_score_threshold = -1e30f;  // on calibrated scores (copy_nms() takes the member's, often -inf)
+  bundle_blob::Fusion fusion = bundle_blob::Fusion::kUnion;  // bundle_format.h
+  float agree_iou = 0, agree_weight = 0;                     // kAgreement only
 };
 
 // NMS settings of a detector blob (the bundle's defaults: those of its first member).

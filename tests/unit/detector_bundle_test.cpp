@@ -18,6 +18,7 @@
 #include "engine/blob/blob_reader.h"
 #include "engine/blob/crc32.h"
 #include "engine/detect/bundle_format.h"
+#include "engine/detect/bundle_fusion.h"
 #include "engine/detect/detector.h"
 #include "engine/detect/detector_model.h"
 #include "engine/detect/nms.h"
@@ -362,6 +363,47 @@ TEST_F(DetectorBundle, DetectAndRescanNeverAllocate) {
   }
 }
 
+// Agreement fusion in the detector: the raw windows of the same bundle (nms = false), fused by
+// fuse_by_agreement (its semantics: bundle_fusion_test) and then the bundle's NMS; and no
+// allocation on the way.
+TEST_F(DetectorBundle, AgreementFusionIsTheFusedWindowsThenTheBundleNms) {
+  Member acf = acf_member();
+  Aligned a(assemble({acf, Member{ub_}}));
+  BundleParams* p = a.section<BundleParams>(bundle_blob::kParams);
+  p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
+  p->agree_iou = 0.3f;
+  p->agree_weight = 0.5f;
+  a.reseal();
+  DetectorModel m;
+  ASSERT_EQ(m.open(a.data(), a.size()), Status::kOk) << m.error();
+  ASSERT_EQ(m.fusion(), bundle_blob::Fusion::kAgreement);
+  for (const test::RgbImage* image : {&frame_, &crop_}) {
+    const std::vector<Detection> raw = run(m, image->view(), false);
+    std::vector<Candidate> c;
+    for (std::size_t i = 0; i < raw.size(); ++i) c.push_back(Candidate{raw[i], (std::uint64_t(raw[i].member) << 32) | i});
+    std::vector<std::uint8_t> scratch(c.size());
+    const NmsParams own[2] = {m.member_nms_params(0), m.member_nms_params(1)};
+    int n = fuse_by_agreement(c.data(), static_cast<int>(c.size()), own, 2, m.agreement(), scratch.data());
+    n = non_max_suppression(c.data(), n, m.nms_params(), scratch.data());
+    std::vector<Detection> want;
+    for (int i = 0; i < n; ++i) want.push_back(c[i].detection);
+    const std::vector<Detection> got = run(m, image->view(), true);
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_TRUE(same_box(got[i].box, want[i].box)) << i;
+      EXPECT_EQ(got[i].score, want[i].score) << i;
+      EXPECT_EQ(got[i].member, want[i].member) << i;
+    }
+  }
+  std::vector<std::uint8_t> buffer(Detector::arena_bytes(m, 640, 480));
+  Detector d;
+  ASSERT_EQ(d.init(m, 640, 480, buffer.data(), buffer.size()), Status::kOk);
+  Detections found;
+  test::AllocationScope scope;
+  EXPECT_EQ(d.detect(frame_.view(), &found), Status::kOk);
+  EXPECT_EQ(scope.allocations(), 0u);
+}
+
 // --- bad bundles -------------------------------------------------------------------------
 
 class BadBundle : public DetectorBundle {
@@ -504,8 +546,37 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
   a.section<BundleParams>(bundle_blob::kParams)->nms_overlap = nan;
   EXPECT_ERROR_HAS(error_of(a), "bundle: NMS parameters invalid");
   Aligned b = good();
-  b.section<BundleParams>(bundle_blob::kParams)->reserved[10] = 5;
+  b.section<BundleParams>(bundle_blob::kParams)->reserved[7] = 5;
   EXPECT_ERROR_HAS(error_of(b), "bundle: reserved parameter fields");
+  // Fusion: a known kind, and agreement parameters exactly when the kind uses them.
+  Aligned c = good();
+  c.section<BundleParams>(bundle_blob::kParams)->fusion = 2;
+  EXPECT_ERROR_HAS(error_of(c), "bundle: unknown fusion 2");
+  Aligned d = good();
+  d.section<BundleParams>(bundle_blob::kParams)->agree_iou = 0.3f;
+  EXPECT_ERROR_HAS(error_of(d), "union fusion with agreement parameters set");
+  for (float iou : {0.f, 1.5f, nan}) {
+    Aligned e = good();
+    BundleParams* p = e.section<BundleParams>(bundle_blob::kParams);
+    p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
+    p->agree_iou = iou;
+    p->agree_weight = 0.5f;
+    EXPECT_ERROR_HAS(error_of(e), "agreement fusion needs iou in (0, 1]") << iou;
+  }
+  for (float weight : {-1.f, inf, nan}) {
+    Aligned e = good();
+    BundleParams* p = e.section<BundleParams>(bundle_blob::kParams);
+    p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
+    p->agree_iou = 0.3f;
+    p->agree_weight = weight;
+    EXPECT_ERROR_HAS(error_of(e), "agreement fusion needs") << weight;
+  }
+  Aligned f = good();
+  BundleParams* p = f.section<BundleParams>(bundle_blob::kParams);
+  p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
+  p->agree_iou = 0.3f;
+  p->agree_weight = 0.5f;
+  EXPECT_EQ(error_of(f), std::string()) << "a valid agreement bundle opens";
 }
 
 TEST_F(BadBundle, PlainBlobMessagesAreUnchanged) {

@@ -1,0 +1,68 @@
+#include "engine/detect/bundle_fusion.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace ubd {
+namespace {
+
+// NMS of one member's windows on the member's own boxes (its NMS was tuned on them, and the
+// mapping to squares may change which of two boxes is the smaller one).
+int member_nms(Candidate* first, int count, const NmsParams& params, std::uint8_t* scratch) {
+  for (int i = 0; i < count; ++i) std::swap(first[i].detection.box, first[i].detection.source);
+  const int kept = non_max_suppression(first, count, params, scratch);
+  for (int i = 0; i < kept; ++i) std::swap(first[i].detection.box, first[i].detection.source);
+  return kept;
+}
+
+}  // namespace
+
+int fuse_by_agreement(Candidate* candidates, int count, const NmsParams* member_nms_params, int member_count,
+                      const AgreementParams& params, std::uint8_t* scratch) {
+  // Group by member, each group in scan order (std::sort, unlike stable_sort, never allocates;
+  // order keys are unique, so the result is deterministic), then each member's NMS compacts
+  // its group; groups are packed to the front one after another.
+  std::sort(candidates, candidates + count, [](const Candidate& a, const Candidate& b) {
+    if (a.detection.member != b.detection.member) return a.detection.member < b.detection.member;
+    return a.order < b.order;
+  });
+  int begin[kMaxFusedMembers + 1] = {};
+  int read = 0, write = 0;
+  for (int m = 0; m < member_count && m < kMaxFusedMembers; ++m) {
+    int end = read;
+    while (end < count && candidates[end].detection.member == m) ++end;
+    const int kept = member_nms(candidates + read, end - read, member_nms_params[m], scratch);
+    std::move(candidates + read, candidates + read + kept, candidates + write);
+    begin[m] = write;
+    write += kept;
+    read = end;
+  }
+  begin[std::min(member_count, kMaxFusedMembers)] = write;
+
+  // scratch[i]: bit m set once box i has taken a second opinion from member m; bit 7: dropped.
+  constexpr std::uint8_t kDropped = 0x80;
+  std::fill(scratch, scratch + write, std::uint8_t{0});
+  for (int m = 1; m < member_count && m < kMaxFusedMembers; ++m) {
+    const std::uint8_t bit = static_cast<std::uint8_t>(1u << m);
+    for (int j = begin[m]; j < begin[m + 1]; ++j) {  // by score: the strongest opinion goes first
+      int best = -1;
+      double best_iou = 0;
+      for (int i = 0; i < begin[m]; ++i) {
+        if (scratch[i] & (kDropped | bit)) continue;
+        const double iou =
+            box_overlap(candidates[i].detection.box, candidates[j].detection.box, detector_blob::NmsOverlap::kUnion);
+        if (iou >= params.iou && iou > best_iou) best = i, best_iou = iou;
+      }
+      if (best < 0) continue;
+      candidates[best].detection.score += params.weight * candidates[j].detection.score;
+      scratch[best] |= bit;
+      scratch[j] |= kDropped;
+    }
+  }
+  int kept = 0;
+  for (int i = 0; i < write; ++i)
+    if (!(scratch[i] & kDropped)) candidates[kept++] = candidates[i];
+  return kept;
+}
+
+}  // namespace ubd

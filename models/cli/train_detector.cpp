@@ -10,9 +10,11 @@
 
 #include "engine/cli/command.h"
 #include "models/format/detector_blob.h"
+#include "models/eval/annotation.h"
 #include "models/format/blob_writer.h"
 #include "models/trainer/parallel.h"
 #include "models/trainer/trainer.h"
+#include "models/trainer/training_windows.h"
 
 namespace {
 using namespace ubd::train;
@@ -33,7 +35,17 @@ constexpr const char* kUsage =
     "  --no-nested-parts    no nested/shifted person-part squares (training_windows.h)\n"
     "  --mining-margin X    mine windows scoring up to X below every stage threshold (default 0)\n"
     "  --parts-per-crop N   person-part mistakes mined per positive crop and round (default 3, 0 = off)\n"
-    "  --object PX --padded PX  window geometry (default 40 in 64)\n"
+    "  --shape upperbody|fullbody  model window (default upperbody: 40 px square in 64; fullbody:\n"
+    "                       100x41 (h x w) in 128x64, the INRIA window, mapped to the upper-body square\n"
+    "                       by side 0.3936 h, top y + 0.02 h, same centre)\n"
+    "  --object PX --padded PX  square window geometry (upper body; default 40 in 64)\n"
+    "  --street-neg DIR     street frames with person masks (DIR/frames, DIR/person_masks; shared/data/camvid):\n"
+    "                       random windows and mined false positives clear of the dilated mask\n"
+    "  --street-margin PX   mask dilation (default 8)   --street-initial-neg N  (default 5000)\n"
+    "  --max-street-images N  use only the first N frames\n"
+    "  --edge-cut F         add an edge-cut copy (bottom or side padded as at a frame border) of this\n"
+    "                       fraction of the positive windows (default 0)\n"
+    "  --near-miss          add near-miss squares (IoU 0.43-0.46) to the person-part negatives\n"
     "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
     "  --min-pos N          refuse fewer positive windows (default 100)\n"
     "  --seed N --threads N (default 1, all cores)\n";
@@ -74,8 +86,15 @@ bool parse_int(const char* s, int* out) {
 
 std::string report_text(const TrainerConfig& c, const TrainReport& r, char variant) {
   std::ostringstream o;
+  const WindowGeometry& g = c.geometry;
   o << "variant " << variant << "\nchannels " << c.channels.channel_count() << "\nfeatures " << r.features
-    << "\nwindow object " << c.geometry.object << " padded " << c.geometry.padded << "\nboost "
+    << "\nshape " << (c.shape == WindowShape::kFullBody ? "fullbody" : "upperbody") << "\nwindow object "
+    << g.object_h << "x" << g.object_w << " padded " << g.padded_h << "x" << g.padded_w << " frame_pad "
+    << g.frame_pad_h << "x" << g.frame_pad_w << "\nstreet_negatives_dir " << c.street_negatives_dir
+    << "\nstreet_mask_margin " << c.street_mask_margin << "\nstreet_images " << r.street_images
+    << "\nstreet_random_negatives " << r.street_negatives << "\nedge_cut_fraction " << c.edge_cut_fraction
+    << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
+    << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop " << c.parts_per_crop << "\nboost "
     << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
     << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\nseed " << c.seed << "\nthreads " << c.threads
     << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
@@ -87,10 +106,20 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
   for (std::size_t i = 0; i < r.rounds.size(); ++i) {
     const RoundReport& rr = r.rounds[i];
     o << "round " << i + 1 << " trees " << rr.trees << " negatives " << rr.negatives << " boost_s " << rr.boost_seconds
-      << " first_err " << rr.first_error << " last_err " << rr.last_error << " mined " << rr.mined << " parts " << rr.mined_parts << " mine_s "
+      << " first_err " << rr.first_error << " last_err " << rr.last_error << " mined " << rr.mined << " street "
+      << rr.mined_street << " parts " << rr.mined_parts << " mine_s "
       << rr.mine_seconds << "\n";
   }
   o << "total_seconds " << r.total_seconds << "\n";
+  if (c.shape == WindowShape::kFullBody) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "upper_body_mapping detection box (x, y, w, h) -> upper-body square: side %.4f h, top y + %.4f h, "
+                  "centre x + w/2 (person height %.2f h from y + %.2f h)\n",
+                  ubd::eval::kUpperBodySidePerHeight * kFullBodyPersonPerObject, kFullBodyHeadTopInObject,
+                  kFullBodyPersonPerObject, kFullBodyHeadTopInObject);
+    o << buf;
+  }
   return o.str();
 }
 
@@ -99,6 +128,7 @@ int run_train_detector(int argc, char** argv) {
   cfg.threads = default_thread_count();
   char variant = 'b';
   std::string out_path;
+  int object_px = 0, padded_px = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
@@ -162,8 +192,30 @@ int run_train_detector(int argc, char** argv) {
         return 2;
       }
     }
-    else if (a == "--object") int_value(&cfg.geometry.object);
-    else if (a == "--padded") int_value(&cfg.geometry.padded);
+    else if (a == "--object") int_value(&object_px);
+    else if (a == "--padded") int_value(&padded_px);
+    else if (a == "--shape") {
+      const std::string v = value();
+      if (v == "upperbody") cfg.shape = WindowShape::kUpperBody;
+      else if (v == "fullbody") cfg.shape = WindowShape::kFullBody;
+      else {
+        std::fprintf(stderr, "train-detector: --shape is upperbody or fullbody\n");
+        return 2;
+      }
+    } else if (a == "--street-neg") cfg.street_negatives_dir = value();
+    else if (a == "--street-margin") int_value(&cfg.street_mask_margin);
+    else if (a == "--street-initial-neg") int_value(&cfg.street_initial_negatives);
+    else if (a == "--max-street-images") int_value(&cfg.max_street_images);
+    else if (a == "--near-miss") cfg.near_miss_negatives = true;
+    else if (a == "--edge-cut") {
+      const char* v = value();
+      char* end = nullptr;
+      cfg.edge_cut_fraction = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !(cfg.edge_cut_fraction >= 0.0 && cfg.edge_cut_fraction <= 1.0)) {
+        std::fprintf(stderr, "train-detector: --edge-cut expects a fraction in [0, 1], got '%s'\n", v);
+        return 2;
+      }
+    }
     else if (a == "--max-pos-images") int_value(&cfg.max_positive_images);
     else if (a == "--max-neg-images") int_value(&cfg.max_negative_images);
     else if (a == "--min-pos") int_value(&cfg.min_positives);
@@ -178,6 +230,17 @@ int run_train_detector(int argc, char** argv) {
     }
   }
   if (variant == 'b') variant_channels('b', &cfg.channels);
+  cfg.geometry = window_geometry(cfg.shape);
+  if (object_px || padded_px) {
+    if (cfg.shape != WindowShape::kUpperBody) {
+      std::fprintf(stderr, "train-detector: --object/--padded set the square upper-body window only\n");
+      return 2;
+    }
+    if (object_px) cfg.geometry.object_h = cfg.geometry.object_w = object_px;
+    if (padded_px) cfg.geometry.padded_h = cfg.geometry.padded_w = padded_px;
+    // The pyramid pads frames by the square window's context.
+    cfg.geometry.frame_pad_h = cfg.geometry.frame_pad_w = (cfg.geometry.padded_h - cfg.geometry.object_h) / 2;
+  }
   if (cfg.positives_dir.empty() || cfg.negatives_dir.empty() || out_path.empty()) {
     std::fprintf(stderr, "%s", kUsage);
     return 2;

@@ -9,8 +9,10 @@ DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig
   DetectorModelData d;
   detector_blob::DetectorParams& p = d.params;
   p = default_detector_params();
-  p.model_h = p.model_w = g.object;
-  p.padded_h = p.padded_w = g.padded;
+  p.model_h = g.object_h;
+  p.model_w = g.object_w;
+  p.padded_h = g.padded_h;
+  p.padded_w = g.padded_w;
   p.stride = ch.shrink;
   p.tree_count = static_cast<std::int32_t>(model.trees.size());
   p.nodes_per_tree = kNodes;
@@ -37,7 +39,6 @@ DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig
   p.min_h = pyr.min_h;
   p.min_w = pyr.min_w;
 
-  const int cells = g.window_cells();
   for (std::size_t ti = 0; ti < model.trees.size(); ++ti) {
     const Depth2Tree& t = model.trees[ti];
     d.stage_thresholds.push_back(model.stage_threshold(ti));
@@ -46,7 +47,7 @@ DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig
     for (int n = 0; n < kNodes; ++n) {
       d.children.push_back(children[n]);
       if (n < 3) {
-        const FeaturePosition fp = feature_position(t.feature[n], cells);
+        const FeaturePosition fp = feature_position(t.feature[n], g.cells_h(), g.cells_w());
         d.features.push_back(detector_blob::FeatureRef{static_cast<std::uint16_t>(fp.channel),
                                                        static_cast<std::uint16_t>(fp.row),
                                                        static_cast<std::uint16_t>(fp.col), 0});

@@ -1,6 +1,7 @@
 #include "models/trainer/hard_negative_mining.h"
 
 #include <algorithm>
+#include <functional>
 #include <mutex>
 
 #include <opencv2/imgproc.hpp>
@@ -26,10 +27,11 @@ const double kPartUpscales[] = {1.0, 2.0, 3.0};
 
 // Per image: `select` turns the detections (in original coordinates, all scans pooled, sorted
 // by score) into the windows to keep.
-using Selector = std::vector<Detection> (*)(const cv::Mat& image, std::vector<Detection> found, int per_image);
+using Selector = std::function<std::vector<Detection>(std::size_t i, const cv::Mat& image, std::vector<Detection> found,
+                                                       int per_image)>;
 
 bool mine(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
-          const TrainerConfig& cfg, int per_image, const double* upscales, int n_upscales, Selector select,
+          const TrainerConfig& cfg, int per_image, const double* upscales, int n_upscales, const Selector& select,
           const char* label, std::vector<WindowJob>* jobs, std::string* error) {
   BoostedModel lenient = model;
   lenient.stage_thresholds.resize(model.trees.size(), model.stage_threshold(model.trees.size()));
@@ -82,7 +84,7 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
       }
       if (s != Status::kOk) break;
       std::stable_sort(found.begin(), found.end(), [](const Detection& a, const Detection& c) { return a.score > c.score; });
-      kept[i] = select(decoded[i], std::move(found), per_image);
+      kept[i] = select(i, decoded[i], std::move(found), per_image);
       progress.tick();
     }
     if (s != Status::kOk) {
@@ -93,27 +95,13 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
   progress.done();
   if (failed) return false;
   for (int i = 0; i < count; ++i)
-    for (const auto& d : kept[static_cast<std::size_t>(i)]) {
-      const float side = 0.5f * (d.box.w + d.box.h);  // the model window is square
-      jobs->push_back(WindowJob{first + i, Box{d.box.x, d.box.y, side, side}, 0.0, false});
-    }
+    for (const auto& d : kept[static_cast<std::size_t>(i)]) jobs->push_back(WindowJob{first + i, d.box, 0.0, false});
   return true;
 }
 
-std::vector<Detection> best_of_image(const cv::Mat&, std::vector<Detection> found, int per_image) {
+std::vector<Detection> best_of_image(std::size_t, const cv::Mat&, std::vector<Detection> found, int per_image) {
   if (static_cast<int>(found.size()) > per_image) found.resize(static_cast<std::size_t>(per_image));
   return found;
-}
-
-std::vector<Detection> wrong_part_of_person(const cv::Mat& image, std::vector<Detection> found, int per_image) {
-  const Box truth = inria_upper_body(image.cols, image.rows);
-  std::vector<Detection> out;
-  for (const auto& d : found) {
-    if (eval::intersection_over_union(d.box, truth) >= kPartMaxIou) continue;
-    out.push_back(d);
-    if (static_cast<int>(out.size()) >= per_image) break;
-  }
-  return out;
 }
 
 }  // namespace
@@ -125,8 +113,36 @@ bool mine_negative_images(const std::vector<std::string>& images, int first, int
               error);
 }
 
+bool mine_street_images(const std::vector<std::string>& images, int first, const StreetMasks& masks,
+                        const BoostedModel& model, const TrainerConfig& cfg, int per_image,
+                        std::vector<WindowJob>* jobs, std::string* error) {
+  const double one = 1.0;
+  const WindowGeometry& g = cfg.geometry;
+  auto clear_of_people = [&](std::size_t i, const cv::Mat&, std::vector<Detection> found, int n) {
+    std::vector<Detection> out;
+    for (const auto& d : found) {
+      if (!masks.clear(i, padded_window(d.box, g))) continue;
+      out.push_back(d);
+      if (static_cast<int>(out.size()) >= n) break;
+    }
+    return out;
+  };
+  return mine(images, first, static_cast<int>(masks.size()), model, cfg, per_image, &one, 1, clear_of_people,
+              "  mining street false positives", jobs, error);
+}
+
 bool mine_person_parts(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
                        const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error) {
+  auto wrong_part_of_person = [&](std::size_t, const cv::Mat& image, std::vector<Detection> found, int n) {
+    const Box truth = object_box(cfg.shape, cfg.geometry, image.cols, image.rows);
+    std::vector<Detection> out;
+    for (const auto& d : found) {
+      if (eval::intersection_over_union(d.box, truth) >= kPartMaxIou) continue;
+      out.push_back(d);
+      if (static_cast<int>(out.size()) >= n) break;
+    }
+    return out;
+  };
   return mine(images, first, count, model, cfg, per_image, kPartUpscales,
               static_cast<int>(sizeof kPartUpscales / sizeof kPartUpscales[0]), wrong_part_of_person,
               "  mining person parts", jobs, error);

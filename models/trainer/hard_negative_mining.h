@@ -3,7 +3,7 @@
 //  - false positives on the person-free images: the best `per_image` of each image;
 //  - person-part mistakes on the positive crops, each also scanned upscaled 2x and 3x so
 //    that heads, necks, torsos and legs appear at the object size: detections whose IoU with
-//    the crop's upper-body square is below kPartMaxIou are wrong in position or scale (PASCAL
+//    the crop's object box (upper-body square or full-body box) is below kPartMaxIou are wrong in position or scale (PASCAL
 //    counts them as false positives), the best `per_image` of each crop are kept. Person-free
 //    negatives never contain these, and on street images they are the strongest false alarms.
 // The scan uses the model's stage thresholds lowered by TrainerConfig::mining_margin.
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "models/trainer/boosted_trees.h"
+#include "models/trainer/street_negatives.h"
 #include "models/trainer/trainer_config.h"
 #include "models/trainer/window_jobs.h"
 
@@ -29,6 +30,11 @@ constexpr double kPartMaxIou = 0.5;  // PASCAL's match threshold: below it, a fa
 // images[first, first + count) are scanned; jobs refer to indices in `images`.
 bool mine_negative_images(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
                           const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error);
+// Street frames images[first, first + masks.size()): false positives whose padded window is
+// clear of the frame's dilated person mask.
+bool mine_street_images(const std::vector<std::string>& images, int first, const StreetMasks& masks,
+                        const BoostedModel& model, const TrainerConfig& cfg, int per_image,
+                        std::vector<WindowJob>* jobs, std::string* error);
 bool mine_person_parts(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
                        const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error);
 

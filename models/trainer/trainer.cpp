@@ -25,8 +25,18 @@ bool check_config(const TrainerConfig& c, std::string* error) {
   const WindowGeometry& g = c.geometry;
   if (c.channels.channel_count() == 0) return *error = "no channels enabled", false;
   if (g.shrink != c.channels.shrink) return *error = "window shrink differs from the channel shrink", false;
-  if (g.object <= 0 || g.padded < g.object || g.padded % g.shrink || (g.padded - g.object) % (2 * g.shrink))
-    return *error = "window: padded size must be >= object size, a multiple of shrink, context a multiple of shrink per side", false;
+  if (g.object_h <= 0 || g.object_w <= 0 || g.padded_h < g.object_h || g.padded_w < g.object_w ||
+      g.padded_h % g.shrink || g.padded_w % g.shrink)
+    return *error = "window: padded size must be >= object size and a multiple of shrink", false;
+  if (g.square() && (g.padded_h - g.object_h) % (2 * g.shrink))
+    return *error = "window: the square window's context must be a multiple of shrink per side", false;
+  if (g.frame_pad_h < 0 || g.frame_pad_w < 0 || g.frame_pad_h % g.shrink || g.frame_pad_w % g.shrink)
+    return *error = "window: frame padding must be a non-negative multiple of shrink", false;
+  if (!(c.edge_cut_fraction >= 0.0 && c.edge_cut_fraction <= 1.0))
+    return *error = "edge-cut fraction must be within [0, 1]", false;
+  if (c.street_mask_margin < 0) return *error = "street mask margin must be >= 0", false;
+  if (!c.street_negatives_dir.empty() && c.street_initial_negatives < 1)
+    return *error = "street initial negatives must be >= 1", false;
   if (c.rounds.empty()) return *error = "no boosting rounds", false;
   for (std::size_t i = 0; i < c.rounds.size(); ++i)
     if (c.rounds[i] <= 0 || (i && c.rounds[i] < c.rounds[i - 1]))
@@ -73,23 +83,44 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
   if (!cfg.extra_positives_dir.empty() && !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
     return false;
   if (!list_limited(cfg.negatives_dir, cfg.max_negative_images, &neg, error)) return false;
+  std::vector<std::string> street;
+  StreetMasks masks;
+  if (!cfg.street_negatives_dir.empty() &&
+      !masks.load(cfg.street_negatives_dir, cfg.max_street_images, cfg.street_mask_margin, &street, error))
+    return false;
   pos.insert(pos.end(), extra.begin(), extra.end());
   std::vector<std::string> images = pos;
   const int first_negative = static_cast<int>(images.size());
   images.insert(images.end(), neg.begin(), neg.end());
+  const int first_street = static_cast<int>(images.size());
+  images.insert(images.end(), street.begin(), street.end());
   report->positive_images = static_cast<int>(pos.size());
   report->negative_images = static_cast<int>(neg.size());
+  report->street_images = static_cast<int>(street.size());
 
   std::vector<WindowJob> pos_jobs, part_jobs, neg_jobs;
-  if (!positive_jobs(pos, 0, cfg.rotations_deg, cfg.mirror, cfg.geometry, &pos_jobs, error)) return false;
+  if (!positive_jobs(pos, 0, cfg.rotations_deg, cfg.mirror, cfg.shape, cfg.geometry, &pos_jobs, error)) return false;
   if (static_cast<int>(pos_jobs.size()) < cfg.min_positives) {
     *error = "too few positives: " + std::to_string(pos_jobs.size()) + " windows from " + std::to_string(pos.size()) +
              " images, at least " + std::to_string(cfg.min_positives) + " needed";
     return false;
   }
-  if (cfg.person_part_negatives) person_part_jobs(pos, 0, cfg.nested_part_negatives, &part_jobs);
+  const std::size_t uncut_positives = pos_jobs.size();
+  edge_cut_jobs(std::vector<WindowJob>(pos_jobs), cfg.edge_cut_fraction, cfg.shape, cfg.geometry, cfg.seed, &pos_jobs);
+  report->edge_cut_positives = static_cast<int>(pos_jobs.size() - uncut_positives);
+  if (cfg.person_part_negatives)
+    person_part_jobs(pos, 0, cfg.shape, cfg.geometry, PartOptions{cfg.nested_part_negatives, cfg.near_miss_negatives},
+                     &part_jobs);
   if (!random_negative_jobs(neg, first_negative, cfg.initial_negatives, cfg.seed, cfg.geometry, &neg_jobs, error))
     return false;
+  if (!street.empty()) {
+    const std::size_t before = neg_jobs.size();
+    const WindowFilter clear = [&](std::size_t i, const Box& b) { return masks.clear(i, b); };
+    if (!random_negative_jobs(street, first_street, cfg.street_initial_negatives, cfg.seed + 0x57EE7, cfg.geometry,
+                              &neg_jobs, error, clear))
+      return false;
+    report->street_negatives = static_cast<int>(neg_jobs.size() - before);
+  }
 
   const FeatureSetup setup{cfg.channels, detector_pyramid(cfg.geometry), cfg.geometry};
   const std::size_t nf = static_cast<std::size_t>(window_feature_count(setup));
@@ -144,6 +175,12 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
       if (!mine_negative_images(images, first_negative, static_cast<int>(neg.size()), model, cfg,
                                 cfg.negatives_per_image, &mined, error))
         return false;
+      if (!street.empty()) {
+        const std::size_t before = mined.size();
+        if (!mine_street_images(images, first_street, masks, model, cfg, cfg.negatives_per_image, &mined, error))
+          return false;
+        rr.mined_street = static_cast<int>(mined.size() - before);
+      }
       rr.mined = static_cast<int>(mined.size());
       if (cfg.parts_per_crop > 0) {
         if (!mine_person_parts(images, 0, first_negative, model, cfg, cfg.parts_per_crop, &mined, error)) return false;
@@ -152,8 +189,8 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
       if (!compute_window_features(images, mined, setup, cfg.threads, "  mined windows", &xn, error)) return false;
       subsample_rows(&xn, nf, static_cast<std::size_t>(cfg.max_negatives), cfg.seed + r + 1);
       rr.mine_seconds = (monotonic_ms() - t0) / 1000.0;
-      std::fprintf(stderr, "  mined %d false positives, %d person parts (%zu negatives kept)\n", rr.mined, rr.mined_parts,
-                   xn.size() / nf);
+      std::fprintf(stderr, "  mined %d false positives (%d in street frames), %d person parts (%zu negatives kept)\n",
+                   rr.mined, rr.mined_street, rr.mined_parts, xn.size() / nf);
     }
     report->rounds.push_back(rr);
   }

@@ -22,6 +22,7 @@ struct RoundReport {
   int trees = 0;
   int negatives = 0;      // negatives the round trained on
   int mined = 0;          // false positives added after it (0 for the last round)
+  int mined_street = 0;   // of which in street frames
   int mined_parts = 0;    // person-part mistakes added after it
   double boost_seconds = 0, mine_seconds = 0;
   double first_error = 0, last_error = 0;
@@ -29,6 +30,8 @@ struct RoundReport {
 
 struct TrainReport {
   int positive_images = 0, positives = 0, part_negatives = 0, random_negatives = 0, negative_images = 0;
+  int edge_cut_positives = 0;  // of the positives
+  int street_images = 0, street_negatives = 0;  // street_negatives: of the random negatives
   int features = 0;
   float lowest_stage_threshold = -1;  // calibration: most lenient stage threshold
   int relaxed_stages = 0;              // stages calibrated below -1

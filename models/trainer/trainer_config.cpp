@@ -2,13 +2,24 @@
 
 namespace ubd::train {
 
+WindowGeometry window_geometry(WindowShape shape) {
+  WindowGeometry g;
+  if (shape == WindowShape::kFullBody) {
+    g.object_h = 100, g.object_w = 41;
+    g.padded_h = 128, g.padded_w = 64;
+  }
+  return g;
+}
+
 PyramidConfig detector_pyramid(const WindowGeometry& g) {
   PyramidConfig p;
   p.per_octave = 8;
   p.octave_up = 0;
   p.approx = 7;
-  p.pad_h = p.pad_w = g.pad();
-  p.min_h = p.min_w = g.object;
+  p.pad_h = g.frame_pad_h;
+  p.pad_w = g.frame_pad_w;
+  p.min_h = g.object_h;
+  p.min_w = g.object_w;
   return p;
 }
 

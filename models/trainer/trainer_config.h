@@ -17,12 +17,20 @@ struct TrainerConfig {
   std::string positives_dir;        // INRIA-style pedestrian crops (person 96 px tall, see positive_samples.h)
   std::string extra_positives_dir;  // optional second folder of the same kind (e.g. MIT)
   std::string negatives_dir;        // person-free images
+  // Street frames with person masks (CamVid layout: DIR/frames/<stem>.jpg|png and
+  // DIR/person_masks/<stem>.png, white = person): random windows and mined false positives
+  // only where the padded window is clear of the mask dilated by street_mask_margin pixels.
+  std::string street_negatives_dir;
+  int street_mask_margin = 8;
+  int street_initial_negatives = 5000;  // random street windows before the first round
+  int max_street_images = 0;            // 0 = all
   int max_positive_images = 0;      // 0 = all (small values make tiny test configs)
   int max_negative_images = 0;
 
   // Model.
   ChannelConfig channels;
-  WindowGeometry geometry;
+  WindowShape shape = WindowShape::kUpperBody;  // where the object lies in the positive crops
+  WindowGeometry geometry;                      // window_geometry(shape) unless changed
   std::vector<int> rounds = {32, 128, 512, 2048};  // trees per bootstrapping round; the last is the model
   BoostKind boost = BoostKind::kDiscrete;
 
@@ -31,6 +39,13 @@ struct TrainerConfig {
   bool mirror = true;
   bool person_part_negatives = true;  // torso and legs windows of the positive crops
   bool nested_part_negatives = true;  // and six nested/shifted squares per crop (training_windows.h)
+  // Near-miss squares (IoU 0.3-0.5 with the upper body: larger, and shifted up or down by
+  // 0.4 side) added to the person-part negatives; upper-body shape only.
+  bool near_miss_negatives = false;
+  // Edge-cut positives: this fraction of the positive windows gets one more copy whose bottom
+  // (2/3 of the copies) or one side (1/3) is replaced by the pyramid's border padding, as if
+  // the frame ended there (training_windows.h has the cut distribution). 0 = none.
+  double edge_cut_fraction = 0.0;
   int initial_negatives = 10000;      // random windows before the first round
   int negatives_per_image = 25;       // bootstrapping: at most this many false positives per image and round
   int max_negatives = 25000;          // accumulated negatives kept (older ones subsampled)

@@ -1,6 +1,8 @@
 #include "models/trainer/training_windows.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <opencv2/imgcodecs.hpp>
@@ -34,10 +36,29 @@ bool image_size(const std::string& path, int* w, int* h, std::string* error) {
   return true;
 }
 
+// Full-body part boxes: scale of the person box, top-aligned, and sideways shift in widths.
+constexpr PartLayout kFullBodyParts[] = {{0.5, 0.0, 0.0}, {0.65, 0.0, 0.0}, {1.0, 0.0, -0.6}, {1.0, 0.0, 0.6}};
+// Near misses of the upper-body square (side, top offset, sideways offset; fractions of it).
+constexpr PartLayout kNearMissLayouts[] = {{1.45, -0.1, 0.0}, {1.0, -0.4, 0.0}, {1.0, 0.4, 0.0}};
+// Edge cuts: cells cut at the bottom (upper body, full body) and at one side.
+constexpr int kUpperBottomCut[2] = {1, 6}, kFullBottomCut[2] = {1, 12}, kSideCut[2] = {1, 4};
+
 Box person_box(int width, int height) {
   const double top = (height - kInriaWindowHeight) / 2 + kInriaTopMargin;
   return Box{static_cast<float>(width / 2.0 - kInriaPersonHeight * eval::kUpperBodySidePerHeight / 2), static_cast<float>(top),
              static_cast<float>(kInriaPersonHeight * eval::kUpperBodySidePerHeight), static_cast<float>(kInriaPersonHeight)};
+}
+
+std::vector<Box> layout_boxes(const Box& ref, const PartLayout* layouts, std::size_t n) {
+  std::vector<Box> out;
+  const double a = ref.w, b = ref.h;
+  for (std::size_t i = 0; i < n; ++i) {
+    const PartLayout& l = layouts[i];
+    const double w = l.side * a, h = l.side * b;
+    out.push_back(Box{static_cast<float>(ref.x + 0.5 * (a - w) + l.dx * a), static_cast<float>(ref.y + l.top * b),
+                      static_cast<float>(w), static_cast<float>(h)});
+  }
+  return out;
 }
 
 }  // namespace
@@ -48,85 +69,142 @@ Box inria_upper_body(int width, int height) {
   return Box{p.x, p.y, side, side};
 }
 
+Box inria_person(int width, int height) { return person_box(width, height); }
+
+Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height) {
+  if (shape == WindowShape::kUpperBody) return inria_upper_body(width, height);
+  const Box p = person_box(width, height);
+  const double h = p.h / kFullBodyPersonPerObject, w = h * g.object_w / g.object_h;
+  const double cx = p.x + 0.5 * p.w;
+  return Box{static_cast<float>(cx - 0.5 * w), static_cast<float>(p.y - kFullBodyHeadTopInObject * h),
+             static_cast<float>(w), static_cast<float>(h)};
+}
+
+Box full_body_to_upper_body(const Box& d) {
+  const double side = eval::kUpperBodySidePerHeight * kFullBodyPersonPerObject * d.h;
+  const double cx = d.x + 0.5 * d.w;
+  return Box{static_cast<float>(cx - 0.5 * side), static_cast<float>(d.y + kFullBodyHeadTopInObject * d.h),
+             static_cast<float>(side), static_cast<float>(side)};
+}
+
+Box padded_window(const Box& o, const WindowGeometry& g) {
+  const double s = static_cast<double>(o.w) / g.object_w;
+  const double w = g.padded_w * s, h = g.padded_h * s;
+  return Box{static_cast<float>(o.x + 0.5 * o.w - 0.5 * w), static_cast<float>(o.y + 0.5 * o.h - 0.5 * h),
+             static_cast<float>(w), static_cast<float>(h)};
+}
+
 bool positive_jobs(const std::vector<std::string>& paths, int image_offset, const std::vector<double>& rotations,
-                   bool mirror, const WindowGeometry& g, std::vector<WindowJob>* jobs, std::string* error) {
+                   bool mirror, WindowShape shape, const WindowGeometry& g, std::vector<WindowJob>* jobs,
+                   std::string* error) {
   for (std::size_t i = 0; i < paths.size(); ++i) {
     int w, h;
     if (!image_size(paths[i], &w, &h, error)) return false;
-    const Box ub = inria_upper_body(w, h);
-    const double padded = ub.w * g.padded / g.object;
-    const double cx = ub.x + ub.w / 2, cy = ub.y + ub.h / 2;
-    if (cx - padded / 2 < -kFitTolerance || cy - padded / 2 < -kFitTolerance ||
-        cx + padded / 2 > w + kFitTolerance || cy + padded / 2 > h + kFitTolerance) {
-      char buf[256];
+    const Box ob = object_box(shape, g, w, h);
+    const Box pw = padded_window(ob, g);
+    if (pw.x < -kFitTolerance || pw.y < -kFitTolerance || pw.x + pw.w > w + kFitTolerance ||
+        pw.y + pw.h > h + kFitTolerance) {
+      char buf[512];
       std::snprintf(buf, sizeof buf,
-                    "positive crop %s (%dx%d) cannot hold the %d px padded model window (%.0f px around its "
-                    "%.1f px upper body)",
-                    paths[i].c_str(), w, h, g.padded, padded, ub.w);
+                    "positive crop %s (%dx%d) cannot hold the %dx%d px padded model window (%.0fx%.0f px around its "
+                    "%.1fx%.1f px object)",
+                    paths[i].c_str(), w, h, g.padded_w, g.padded_h, pw.w, pw.h, ob.w, ob.h);
       *error = buf;
       return false;
     }
     for (double a : rotations)
       for (int m = 0; m < (mirror ? 2 : 1); ++m)
-        jobs->push_back(WindowJob{image_offset + static_cast<int>(i), ub, a, m == 1});
+        jobs->push_back(WindowJob{image_offset + static_cast<int>(i), ob, a, m == 1});
   }
   return true;
 }
 
 std::vector<Box> nested_part_squares(const Box& ub) {
-  std::vector<Box> out;
-  const double a = ub.w;
-  for (const PartLayout& l : kNestedLayouts) {
-    const double side = l.side * a;
-    out.push_back(Box{static_cast<float>(ub.x + 0.5 * (a - side) + l.dx * a), static_cast<float>(ub.y + l.top * a),
-                      static_cast<float>(side), static_cast<float>(side)});
-  }
-  return out;
+  return layout_boxes(ub, kNestedLayouts, sizeof kNestedLayouts / sizeof kNestedLayouts[0]);
 }
 
-void person_part_jobs(const std::vector<std::string>& paths, int image_offset, bool nested,
-                      std::vector<WindowJob>* jobs) {
+std::vector<Box> near_miss_squares(const Box& ub) {
+  return layout_boxes(ub, kNearMissLayouts, sizeof kNearMissLayouts / sizeof kNearMissLayouts[0]);
+}
+
+void person_part_jobs(const std::vector<std::string>& paths, int image_offset, WindowShape shape,
+                      const WindowGeometry& g, const PartOptions& parts, std::vector<WindowJob>* jobs) {
   // Sizes are those of the positive crops (already checked by positive_jobs).
   for (std::size_t i = 0; i < paths.size(); ++i) {
     int w = 0, h = 0;
     std::string ignored;
     if (!image_size(paths[i], &w, &h, &ignored)) continue;
+    const int image = image_offset + static_cast<int>(i);
+    if (shape == WindowShape::kFullBody) {
+      for (const Box& b : layout_boxes(object_box(shape, g, w, h), kFullBodyParts,
+                                       sizeof kFullBodyParts / sizeof kFullBodyParts[0]))
+        jobs->push_back(WindowJob{image, b, 0.0, false});
+      continue;
+    }
     const Box p = person_box(w, h);
     for (double top : {kTorsoTop, kLegsTop}) {
       const Box sq{p.x, static_cast<float>(p.y + top * p.h), p.w, p.w};
-      jobs->push_back(WindowJob{image_offset + static_cast<int>(i), sq, 0.0, false});
+      jobs->push_back(WindowJob{image, sq, 0.0, false});
     }
-    if (!nested) continue;
-    for (const Box& sq : nested_part_squares(inria_upper_body(w, h)))
-      jobs->push_back(WindowJob{image_offset + static_cast<int>(i), sq, 0.0, false});
+    if (parts.nested)
+      for (const Box& sq : nested_part_squares(inria_upper_body(w, h))) jobs->push_back(WindowJob{image, sq, 0.0, false});
+    if (parts.near_miss)
+      for (const Box& sq : near_miss_squares(inria_upper_body(w, h))) jobs->push_back(WindowJob{image, sq, 0.0, false});
+  }
+}
+
+void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, WindowShape shape,
+                   const WindowGeometry& g, std::uint64_t seed, std::vector<WindowJob>* jobs) {
+  if (!(fraction > 0.0)) return;
+  std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ull + 0x5EED);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int* bottom = shape == WindowShape::kFullBody ? kFullBottomCut : kUpperBottomCut;
+  auto pick = [&](const int* range) {
+    const int n = range[1] - range[0] + 1;
+    return range[0] + std::min(n - 1, static_cast<int>(u(rng) * n));
+  };
+  for (const WindowJob& p : positives) {
+    const double take = u(rng), kind = u(rng);
+    if (take >= fraction) continue;
+    WindowJob j = p;
+    if (kind < 2.0 / 3.0)
+      j.cut_bottom = std::min(pick(bottom), g.cells_h() - 1);
+    else
+      j.cut_right = std::min(pick(kSideCut), g.cells_w() - 1);  // on a mirrored copy: the person's other side
+    jobs->push_back(j);
   }
 }
 
 bool random_negative_jobs(const std::vector<std::string>& paths, int image_offset, int count, std::uint64_t seed,
-                          const WindowGeometry& g, std::vector<WindowJob>* jobs, std::string* error) {
+                          const WindowGeometry& g, std::vector<WindowJob>* jobs, std::string* error,
+                          const WindowFilter& accept) {
   const std::size_t n = paths.size();
   for (std::size_t i = 0; i < n; ++i) {
     int w, h;
     if (!image_size(paths[i], &w, &h, error)) return false;
-    if (w < g.padded || h < g.padded) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "negative image %s (%dx%d) is smaller than the %d px model window",
-                    paths[i].c_str(), w, h, g.padded);
+    if (w < g.padded_w || h < g.padded_h) {
+      char buf[512];
+      std::snprintf(buf, sizeof buf, "negative image %s (%dx%d) is smaller than the %dx%d px model window",
+                    paths[i].c_str(), w, h, g.padded_w, g.padded_h);
       *error = buf;
       return false;
     }
     const int share = static_cast<int>(count / n + (i < count % n ? 1 : 0));
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + i);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double max_object = std::min(w, h) * static_cast<double>(g.object) / g.padded;
+    const double max_object_h = std::min(static_cast<double>(w) / g.padded_w, static_cast<double>(h) / g.padded_h) * g.object_h;
     for (int k = 0; k < share; ++k) {
-      const double side = g.object * std::exp(u(rng) * std::log(max_object / g.object));
-      const double padded = side * g.padded / g.object;
-      const double cx = padded / 2 + u(rng) * (w - padded), cy = padded / 2 + u(rng) * (h - padded);
-      jobs->push_back(WindowJob{image_offset + static_cast<int>(i),
-                                Box{static_cast<float>(cx - side / 2), static_cast<float>(cy - side / 2),
-                                    static_cast<float>(side), static_cast<float>(side)},
-                                0.0, false});
+      for (int draw = 0; draw < (accept ? kMaxDrawsPerWindow : 1); ++draw) {
+        const double oh = g.object_h * std::exp(u(rng) * std::log(max_object_h / g.object_h));
+        const double ow = g.object_w == g.object_h ? oh : oh * g.object_w / g.object_h;
+        const double pw = ow * g.padded_w / g.object_w, ph = oh * g.padded_h / g.object_h;
+        const double cx = pw / 2 + u(rng) * (w - pw), cy = ph / 2 + u(rng) * (h - ph);
+        const Box ob{static_cast<float>(cx - ow / 2), static_cast<float>(cy - oh / 2), static_cast<float>(ow),
+                     static_cast<float>(oh)};
+        if (accept && !accept(i, padded_window(ob, g))) continue;
+        jobs->push_back(WindowJob{image_offset + static_cast<int>(i), ob, 0.0, false});
+        break;
+      }
     }
   }
   return true;

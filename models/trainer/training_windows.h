@@ -17,11 +17,29 @@
 // suppresses the right box): squares 0.5x (centred), 0.6x and 0.7x (top 0.12 down), 0.6x
 // over the chest, and the full square shifted 0.45 of its side left and right.
 //
-// Random negatives: squares at uniform positions and log-uniform sizes (object 40 px up to
+// Full-body shape: the object box is the 100 x 41 box of window_geometry.h placed so that
+// the padded window is the crop's INRIA 64x128 window (person 96 px tall, head top 2 px
+// below the box top, centred): object_box() below. Its person-part negatives (when on):
+// boxes 0.5x and 0.65x the person's, top-aligned (the upper half taken for a whole person),
+// and the full box shifted 0.6 of its width left and right.
+//
+// Near-miss negatives (upper body, optional): the square 1.45x the upper body (top 0.1 side
+// above the head top, IoU 0.46), and the square shifted 0.4 side up and down (IoU 0.43),
+// the near-misses (IoU 0.3-0.5) that the nested layouts do not cover.
+//
+// Edge-cut positives: a seeded fraction of the positive windows gets a copy cut as by a
+// frame border. Upper body: 2/3 bottom cuts of 1..6 cells of the 16 (the window's 3 context
+// cells below the square, and up to 3 more into the chest: the frame edge of a close robot
+// camera; DESIGN's robot view cuts every person at or below top + 0.5 h, i.e. at most the
+// window's last cell), 1/3 side cuts of 1..4 cells on the right or (mirror) left. Full body:
+// bottom cuts of 1..12 of the 32 cells (down to the knees), side cuts 1..4.
+//
+// Random negatives: boxes at uniform positions and log-uniform sizes (object size up to
 // what the image holds with its context) in the person-free images.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,20 +56,44 @@ constexpr double kInriaTopMargin = 16.0;
 
 // Upper-body square of the person in an INRIA-convention crop of this size.
 Box inria_upper_body(int width, int height);
+// Person box (height 96, top, centre) in an INRIA-convention crop, width 0.41 h.
+Box inria_person(int width, int height);
+// The object box of a crop for a shape: the upper-body square, or the full-body box.
+Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height);
+// The DESIGN section-6 upper-body square of a full-body model's detection box.
+Box full_body_to_upper_body(const Box& detection);
 
-// Checks that every crop holds the padded window around its upper body (refusing "window
+// Checks that every crop holds the padded window around its object (refusing "window
 // larger than the images") and fills jobs. `image_offset` is the index of paths[0] in the
 // caller's image list.
 bool positive_jobs(const std::vector<std::string>& paths, int image_offset, const std::vector<double>& rotations,
-                   bool mirror, const WindowGeometry& g, std::vector<WindowJob>* jobs, std::string* error);
-void person_part_jobs(const std::vector<std::string>& paths, int image_offset, bool nested,
-                      std::vector<WindowJob>* jobs);
+                   bool mirror, WindowShape shape, const WindowGeometry& g, std::vector<WindowJob>* jobs,
+                   std::string* error);
+struct PartOptions {
+  bool nested = true;     // the six nested/shifted squares (upper body)
+  bool near_miss = false;
+};
+void person_part_jobs(const std::vector<std::string>& paths, int image_offset, WindowShape shape,
+                      const WindowGeometry& g, const PartOptions& parts, std::vector<WindowJob>* jobs);
 // The six nested/shifted squares of an upper-body square (exposed for tests).
 std::vector<Box> nested_part_squares(const Box& upper_body);
+std::vector<Box> near_miss_squares(const Box& upper_body);
 
-// `count` random squares spread evenly over the images (image i gets its share; its random
+// Appends edge-cut copies of a seeded `fraction` of `positives` (see above).
+void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, WindowShape shape,
+                   const WindowGeometry& g, std::uint64_t seed, std::vector<WindowJob>* jobs);
+
+// `count` random boxes spread evenly over the images (image i gets its share; its random
 // stream depends only on seed and i). Refuses images smaller than the padded window.
+// `accept` (optional) is asked about each box's padded window (image i of paths); a refused
+// box is drawn again, at most kMaxDrawsPerWindow times per window.
+using WindowFilter = std::function<bool(std::size_t image, const Box& padded)>;
+constexpr int kMaxDrawsPerWindow = 20;
 bool random_negative_jobs(const std::vector<std::string>& paths, int image_offset, int count, std::uint64_t seed,
-                          const WindowGeometry& g, std::vector<WindowJob>* jobs, std::string* error);
+                          const WindowGeometry& g, std::vector<WindowJob>* jobs, std::string* error,
+                          const WindowFilter& accept = nullptr);
+
+// The padded window (image pixels) around an object box.
+Box padded_window(const Box& object, const WindowGeometry& g);
 
 }  // namespace ubd::train

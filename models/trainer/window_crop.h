@@ -1,5 +1,5 @@
-// Cuts the feature crop of one training window out of an image: the object square scaled to
-// WindowGeometry::object pixels, with the padded context and the discard margin around it,
+// Cuts the feature crop of one training window out of an image: the object box scaled to
+// WindowGeometry::object_h x object_w pixels, with the padded context and the discard margin around it,
 // optionally rotated about its centre and mirrored. Pixels outside the image replicate the
 // border (as the detector's colour padding does).
 #pragma once
@@ -11,8 +11,8 @@
 
 namespace ubd::train {
 
-// `object` is the square in the image's continuous 0-based coordinates. Returns a
-// crop() x crop() image of the input's type. Downscaling by more than 1.5x averages pixels
+// `object` is the object box (of the window's aspect) in the image's continuous 0-based
+// coordinates. Returns a crop_h() x crop_w() image of the input's type. Downscaling by more than 1.5x averages pixels
 // (area resampling) so that far-away windows are not aliased. An unrotated window within 3%
 // of scale 1 (the INRIA/MIT positives: 39.4 px squares for a 40 px object) is cut pixel for
 // pixel at the nearest integer position, as the detector sees a frame at an exact level:

@@ -16,26 +16,26 @@ namespace {
 // See window_jobs.h: non-colour channels are 0 where the window lies outside the image.
 void zero_padding_cells(const WindowJob& job, int width, int height, const FeatureSetup& setup, float* features) {
   const WindowGeometry& g = setup.geometry;
-  const int cells = g.window_cells();
-  const double s = static_cast<double>(job.object.w) / g.object;  // image pixels per window pixel
-  const double x0 = job.object.x + 0.5 * job.object.w - 0.5 * g.padded * s;
-  const double y0 = job.object.y + 0.5 * job.object.h - 0.5 * g.padded * s;
+  const int cells_h = g.cells_h(), cells_w = g.cells_w();
+  const double s = static_cast<double>(job.object.w) / g.object_w;  // image pixels per window pixel
+  const double x0 = job.object.x + 0.5 * job.object.w - 0.5 * g.padded_w * s;
+  const double y0 = job.object.y + 0.5 * job.object.h - 0.5 * g.padded_h * s;
   const double cell = g.shrink * s;
-  std::vector<bool> outside(static_cast<std::size_t>(cells * cells), false);
+  std::vector<bool> outside(static_cast<std::size_t>(cells_h * cells_w), false);
   bool any = false;
-  for (int r = 0; r < cells; ++r)
-    for (int c = 0; c < cells; ++c) {
+  for (int r = 0; r < cells_h; ++r)
+    for (int c = 0; c < cells_w; ++c) {
       double cx = x0 + (c + 0.5) * cell, cy = y0 + (r + 0.5) * cell;
-      if (job.mirror) cx = x0 + (cells - c - 0.5) * cell;  // the crop was flipped after cutting
+      if (job.mirror) cx = x0 + (cells_w - c - 0.5) * cell;  // the crop was flipped after cutting
       const bool out = cx < 0 || cy < 0 || cx >= width || cy >= height;
-      outside[static_cast<std::size_t>(r * cells + c)] = out;
+      outside[static_cast<std::size_t>(r * cells_w + c)] = out;
       any = any || out;
     }
   if (!any) return;
   for (int k = 0; k < setup.channels.channel_count(); ++k) {
     if (channel_kind(setup.channels, k) == ChannelKind::kColor) continue;
-    float* plane = features + static_cast<std::size_t>(k) * cells * cells;
-    for (int i = 0; i < cells * cells; ++i)
+    float* plane = features + static_cast<std::size_t>(k) * cells_h * cells_w;
+    for (int i = 0; i < cells_h * cells_w; ++i)
       if (outside[static_cast<std::size_t>(i)]) plane[i] = 0.f;
   }
 }
@@ -43,8 +43,7 @@ void zero_padding_cells(const WindowJob& job, int width, int height, const Featu
 }  // namespace
 
 int window_feature_count(const FeatureSetup& s) {
-  const int cells = s.geometry.window_cells();
-  return s.channels.channel_count() * cells * cells;
+  return s.channels.channel_count() * s.geometry.cells_h() * s.geometry.cells_w();
 }
 
 bool compute_window_features(const std::vector<std::string>& images, const std::vector<WindowJob>& jobs,
@@ -91,7 +90,7 @@ bool compute_window_features(const std::vector<std::string>& images, const std::
           return;
         }
         float* out = features->data() + (first_row + order[k]) * nf;
-        if (!wf.compute(crop, out, &err)) {
+        if (!wf.compute_cut(crop, job.cut_bottom, job.cut_right, out, &err)) {
           std::lock_guard<std::mutex> lock(error_mutex);
           failed = true, *error = err;
           return;

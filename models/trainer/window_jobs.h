@@ -15,9 +15,12 @@ namespace ubd::train {
 
 struct WindowJob {
   int image = 0;  // index into the image path list
-  Box object;     // upper-body square (continuous pixels)
+  Box object;     // object box of the window's aspect (continuous pixels)
   double angle_deg = 0;
   bool mirror = false;
+  // Edge cut (WindowFeatures::compute_cut): window cells at the bottom / right of the final
+  // (mirrored) window replaced by the pyramid's frame-border padding.
+  int cut_bottom = 0, cut_right = 0;
 };
 
 struct FeatureSetup {

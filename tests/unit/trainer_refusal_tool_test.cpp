@@ -82,9 +82,9 @@ TEST(TrainerRefuses, WindowLargerThanImages) {
   // A 128 px window does not fit the 96x160 INRIA crops either.
   const std::string pos = make_folder("pos_ok5", 2, 96, 160);
   TrainerConfig c = config(pos, neg);
-  c.geometry.padded = 128;
+  c.geometry.padded_h = c.geometry.padded_w = 128;
   err = train_error(c);
-  EXPECT_NE(err.find("cannot hold the 128 px padded model window"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot hold the 128x128 px padded model window"), std::string::npos) << err;
   // Negative images smaller than the window.
   const std::string tiny_neg = make_folder("neg_tiny", 2, 40, 40);
   err = train_error(config(pos, tiny_neg));

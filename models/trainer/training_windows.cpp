@@ -40,8 +40,6 @@ bool image_size(const std::string& path, int* w, int* h, std::string* error) {
 constexpr PartLayout kFullBodyParts[] = {{0.5, 0.0, 0.0}, {0.65, 0.0, 0.0}, {1.0, 0.0, -0.6}, {1.0, 0.0, 0.6}};
 // Near misses of the upper-body square (side, top offset, sideways offset; fractions of it).
 constexpr PartLayout kNearMissLayouts[] = {{1.45, -0.1, 0.0}, {1.0, -0.4, 0.0}, {1.0, 0.4, 0.0}};
-// Edge cuts: cells cut at the bottom (upper body, full body) and at one side.
-constexpr int kUpperBottomCut[2] = {1, 6}, kFullBottomCut[2] = {1, 12}, kSideCut[2] = {1, 4};
 
 Box person_box(int width, int height) {
   const double top = (height - kInriaWindowHeight) / 2 + kInriaTopMargin;
@@ -153,24 +151,24 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, W
   }
 }
 
-void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, WindowShape shape,
-                   const WindowGeometry& g, std::uint64_t seed, std::vector<WindowJob>* jobs) {
+void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, WindowShape, const WindowGeometry& g,
+                   std::uint64_t seed, std::vector<WindowJob>* jobs) {
   if (!(fraction > 0.0)) return;
+  // The detector scans windows overhanging the frame by at most its padding.
+  const int max_bottom = std::min(g.frame_pad_h / g.shrink, g.cells_h() - 1);
+  const int max_side = std::min(g.frame_pad_w / g.shrink, g.cells_w() - 1);
+  if (max_bottom < 1 && max_side < 1) return;
   std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ull + 0x5EED);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const int* bottom = shape == WindowShape::kFullBody ? kFullBottomCut : kUpperBottomCut;
-  auto pick = [&](const int* range) {
-    const int n = range[1] - range[0] + 1;
-    return range[0] + std::min(n - 1, static_cast<int>(u(rng) * n));
-  };
+  auto pick = [&](int n) { return 1 + std::min(n - 1, static_cast<int>(u(rng) * n)); };
   for (const WindowJob& p : positives) {
     const double take = u(rng), kind = u(rng);
     if (take >= fraction) continue;
     WindowJob j = p;
-    if (kind < 2.0 / 3.0)
-      j.cut_bottom = std::min(pick(bottom), g.cells_h() - 1);
+    if ((kind < 2.0 / 3.0 && max_bottom > 0) || max_side < 1)
+      j.cut_bottom = pick(max_bottom);
     else
-      j.cut_right = std::min(pick(kSideCut), g.cells_w() - 1);  // on a mirrored copy: the person's other side
+      j.cut_right = pick(max_side);  // on a mirrored copy: the person's other side
     jobs->push_back(j);
   }
 }

@@ -28,11 +28,13 @@
 // the near-misses (IoU 0.3-0.5) that the nested layouts do not cover.
 //
 // Edge-cut positives: a seeded fraction of the positive windows gets a copy cut as by a
-// frame border. Upper body: 2/3 bottom cuts of 1..6 cells of the 16 (the window's 3 context
-// cells below the square, and up to 3 more into the chest: the frame edge of a close robot
-// camera; DESIGN's robot view cuts every person at or below top + 0.5 h, i.e. at most the
-// window's last cell), 1/3 side cuts of 1..4 cells on the right or (mirror) left. Full body:
-// bottom cuts of 1..12 of the 32 cells (down to the knees), side cuts 1..4.
+// frame border: 2/3 of them at the bottom, 1/3 on the right or (mirrored copies) the left,
+// by 1 up to frame_pad / shrink cells (uniform). The detector scans only windows that
+// overhang the frame by at most its padding (12 px = 3 cells), so these are all the cuts
+// it can meet: for the upper body, 1-3 of the 3 context cells below the square (DESIGN's
+// robot view cuts every person at or below top + 0.5 h, i.e. at most the window's last cell;
+// a frame edge higher up, through the square, hides the person from the model at every
+// scale where the square is cut), for the full body the 3 cells below the feet.
 //
 // Random negatives: boxes at uniform positions and log-uniform sizes (object size up to
 // what the image holds with its context) in the person-free images.

@@ -78,7 +78,7 @@ TEST(TrainerRefuses, WindowLargerThanImages) {
   // 48x80 crops cannot hold the 64 px padded window around a 39 px upper body.
   const std::string small_pos = make_folder("pos_small", 2, 48, 80);
   std::string err = train_error(config(small_pos, neg));
-  EXPECT_NE(err.find("cannot hold the 64 px padded model window"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot hold the 64x64 px padded model window"), std::string::npos) << err;
   // A 128 px window does not fit the 96x160 INRIA crops either.
   const std::string pos = make_folder("pos_ok5", 2, 96, 160);
   TrainerConfig c = config(pos, neg);
@@ -88,7 +88,7 @@ TEST(TrainerRefuses, WindowLargerThanImages) {
   // Negative images smaller than the window.
   const std::string tiny_neg = make_folder("neg_tiny", 2, 40, 40);
   err = train_error(config(pos, tiny_neg));
-  EXPECT_NE(err.find("smaller than the 64 px model window"), std::string::npos) << err;
+  EXPECT_NE(err.find("smaller than the 64x64 px model window"), std::string::npos) << err;
 }
 
 TEST(TrainerRefuses, InconsistentConfig) {
@@ -98,7 +98,7 @@ TEST(TrainerRefuses, InconsistentConfig) {
   c.rounds = {8, 4};
   EXPECT_NE(train_error(c).find("non-decreasing"), std::string::npos);
   c.rounds = {4};
-  c.geometry.padded = 30;
+  c.geometry.padded_h = c.geometry.padded_w = 30;
   EXPECT_NE(train_error(c).find("padded size"), std::string::npos);
   c.geometry = WindowGeometry{};
   c.rotations_deg = {};

@@ -32,11 +32,11 @@ TEST(TrainingWindows, PositiveCutPixelForPixel) {
   const cv::Mat img = noise_image(96, 160, 3);
   const Box ub = inria_upper_body(96, 160);
   const cv::Mat crop = cut_window(img, ub, g);
-  ASSERT_EQ(crop.cols, g.crop());
-  ASSERT_EQ(crop.rows, g.crop());
-  const int x0 = static_cast<int>(std::lround(ub.x + ub.w / 2 - g.crop() / 2.0));
-  const int y0 = static_cast<int>(std::lround(ub.y + ub.h / 2 - g.crop() / 2.0));
-  const cv::Mat expected = img(cv::Rect(x0, y0, g.crop(), g.crop()));
+  ASSERT_EQ(crop.cols, g.crop_w());
+  ASSERT_EQ(crop.rows, g.crop_h());
+  const int x0 = static_cast<int>(std::lround(ub.x + ub.w / 2 - g.crop_w() / 2.0));
+  const int y0 = static_cast<int>(std::lround(ub.y + ub.h / 2 - g.crop_h() / 2.0));
+  const cv::Mat expected = img(cv::Rect(x0, y0, g.crop_w(), g.crop_h()));
   EXPECT_EQ(cv::norm(crop, expected, cv::NORM_INF), 0.0);
   // Mirrored: the same pixels flipped.
   cv::Mat flipped;
@@ -61,7 +61,7 @@ TEST(TrainingWindows, WindowWhollyOutsideTheImageIsEmpty) {
   EXPECT_TRUE(cut_window(img, Box{500.0f, 20.0f, 40.0f, 40.0f}, g).empty());
   EXPECT_TRUE(cut_window(img, Box{-900.0f, -900.0f, 200.0f, 200.0f}, g).empty());
   // Partly outside is still cut (replicated borders).
-  EXPECT_EQ(cut_window(img, Box{80.0f, 20.0f, 40.0f, 40.0f}, g).cols, g.crop());
+  EXPECT_EQ(cut_window(img, Box{80.0f, 20.0f, 40.0f, 40.0f}, g).cols, g.crop_w());
 }
 
 TEST(TrainingWindows, NestedPartSquaresAreWrongButInside) {
@@ -84,9 +84,9 @@ TEST(TrainingWindows, NestedPartSquaresAreWrongButInside) {
       EXPECT_LE(p.y + p.h, ub.y + ub.h + 1e-4f);
     } else {
       // Shifted: the padded window's cells stay on the 96 px crop (no zero-padded columns).
-      const double pad = (g.padded - g.object) / 2.0 * p.w / g.object;
-      EXPECT_GT(p.x - pad + g.shrink * p.w / g.object / 2, 0.0);
-      EXPECT_LT(p.x + p.w + pad - g.shrink * p.w / g.object / 2, 96.0);
+      const double pad = (g.padded_w - g.object_w) / 2.0 * p.w / g.object_w;
+      EXPECT_GT(p.x - pad + g.shrink * p.w / g.object_w / 2, 0.0);
+      EXPECT_LT(p.x + p.w + pad - g.shrink * p.w / g.object_w / 2, 96.0);
     }
   }
   EXPECT_EQ(smaller, 4);

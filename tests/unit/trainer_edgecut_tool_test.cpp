@@ -1,0 +1,148 @@
+// Edge-cut positives (--edge-cut): a window cut by the frame's bottom or side edge gets, in
+// the cut cells, exactly the values the detector's pyramid pads a frame with (colour
+// replicated from the last row/column inside, every other channel 0), and inside it the
+// values of the frame's own level (its border effects included).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "engine/channels/pyramid.h"
+#include "models/trainer/trainer_config.h"
+#include "models/trainer/training_windows.h"
+#include "models/trainer/window_crop.h"
+#include "models/trainer/window_features.h"
+#include "platform/arena.h"
+
+namespace ubd::train {
+namespace {
+
+cv::Mat smooth_noise(int w, int h, std::uint64_t seed) {
+  cv::Mat img(h, w, CV_8UC3);
+  std::mt19937_64 rng(seed);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int base = (x * 3 + y * 2) % 200;
+      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(base + rng() % 40), static_cast<uchar>(rng() % 256),
+                                          static_cast<uchar>((x * y) % 256));
+    }
+  return img;
+}
+
+// Compares the cut window's features with the pyramid of the frame `frame_rect` of `image`,
+// the window's padded top-left at (wx, wy) in frame pixels.
+void expect_pyramid_values(const cv::Mat& image, const cv::Rect& frame_rect, int wx, int wy, int cut_bottom,
+                           int cut_right) {
+  ChannelConfig ch;
+  ASSERT_TRUE(variant_channels('c', &ch));  // LUV, M, H, LBP: every channel kind
+  const WindowGeometry g;
+  const PyramidConfig pc = detector_pyramid(g);
+
+  // The frame's level at scale 1, as the detector computes it.
+  const cv::Mat frame = image(frame_rect).clone();
+  std::vector<std::uint8_t> buf(Pyramid::arena_bytes(ch, pc, frame.cols, frame.rows));
+  Arena arena(buf.data(), buf.size());
+  Pyramid pyr;
+  ASSERT_EQ(pyr.init(ch, pc, frame.cols, frame.rows, arena), Status::kOk);
+  ASSERT_EQ(pyr.compute(ImageView{frame.data, frame.cols, frame.rows, static_cast<std::ptrdiff_t>(frame.step[0]),
+                                  PixelFormat::kBgr8}),
+            Status::kOk);
+  const PyramidLevel& level = pyr.level(0);
+  ASSERT_TRUE(level.exact);
+  ASSERT_EQ(level.scale_h, 1.0f);
+  ASSERT_EQ(level.scale_w, 1.0f);
+
+  // The training window: cut from the uncut image (pixels beyond the frame exist there).
+  const Box object{static_cast<float>(frame_rect.x + wx + g.pad_w()), static_cast<float>(frame_rect.y + wy + g.pad_h()),
+                   static_cast<float>(g.object_w), static_cast<float>(g.object_h)};
+  const cv::Mat crop = cut_window(image, object, g);
+  WindowFeatures wf;
+  std::string err;
+  ASSERT_TRUE(wf.init(ch, pc, g, &err)) << err;
+  std::vector<float> f(static_cast<std::size_t>(wf.feature_count()));
+  ASSERT_TRUE(wf.compute_cut(crop, cut_bottom, cut_right, f.data(), &err)) << err;
+
+  const int cells_h = g.cells_h(), cells_w = g.cells_w();
+  const int r0 = (wy + pc.pad_h) / g.shrink, c0 = (wx + pc.pad_w) / g.shrink;  // the window in the padded level
+  ASSERT_LE(r0 + g.cells_h(), level.channels.height) << "the detector never scans this window";
+  ASSERT_LE(c0 + g.cells_w(), level.channels.width) << "the detector never scans this window";
+  int padded_cells = 0;
+  for (int k = 0; k < ch.channel_count(); ++k)
+    for (int r = 0; r < cells_h; ++r)
+      for (int c = 0; c < cells_w; ++c) {
+        const float mine = f[static_cast<std::size_t>((k * cells_h + r) * cells_w + c)];
+        const float theirs = level.channels.at(k, r0 + r, c0 + c);
+        if (r >= cells_h - cut_bottom || c >= cells_w - cut_right) {
+          // The frame's padding: exactly.
+          ++padded_cells;
+          if (channel_kind(ch, k) != ChannelKind::kColor) {
+            EXPECT_EQ(theirs, 0.f);
+            EXPECT_EQ(mine, 0.f) << "channel " << k << " cell " << r << "," << c;
+          } else {
+            EXPECT_NEAR(mine, theirs, 1e-6f) << "channel " << k << " cell " << r << "," << c;
+          }
+        } else if (r >= 1 && c >= 1 && (r < cells_h - 1 || cut_bottom) && (c < cells_w - 1 || cut_right)) {
+          // Inside, away from the crop's own borders (the window's outermost cells see the
+          // crop's margin through the smoothing), but up to the cut: there the crop ends
+          // where the frame does, with the same border gradients and smoothing.
+          EXPECT_NEAR(mine, theirs, 1e-5f) << "channel " << k << " cell " << r << "," << c;
+        }
+      }
+  EXPECT_EQ(padded_cells, ch.channel_count() * (cells_h * cells_w - (cells_h - cut_bottom) * (cells_w - cut_right)));
+}
+
+TEST(EdgeCut, BottomCutCellsEqualThePyramidPadding) {
+  const cv::Mat image = smooth_noise(200, 180, 1);
+  // Frame rows 0..132; the window's padded rows 80..144 overhang it by 12 px = 3 cells, as
+  // far as the detector's 12 px padding lets a window reach.
+  expect_pyramid_values(image, cv::Rect(0, 0, 200, 132), 48, 80, 3, 0);
+  // A one-cell cut.
+  expect_pyramid_values(image, cv::Rect(0, 0, 200, 140), 48, 80, 1, 0);
+}
+
+TEST(EdgeCut, SideCutCellsEqualThePyramidPadding) {
+  const cv::Mat image = smooth_noise(200, 180, 2);
+  // Frame columns 0..120; the window's padded columns 64..128 overhang it by 8 px = 2 cells.
+  expect_pyramid_values(image, cv::Rect(0, 0, 120, 180), 64, 40, 0, 2);
+  // Both at once (a frame corner), 3 cells each.
+  expect_pyramid_values(image, cv::Rect(0, 0, 116, 132), 64, 80, 3, 3);
+}
+
+TEST(EdgeCut, JobsFollowTheCutDistribution) {
+  const WindowGeometry g;
+  std::vector<WindowJob> pos(3000, WindowJob{0, Box{10.f, 10.f, 40.f, 40.f}, 0.0, false});
+  std::vector<WindowJob> cut;
+  edge_cut_jobs(pos, 0.3, WindowShape::kUpperBody, g, 1, &cut);
+  EXPECT_NEAR(static_cast<double>(cut.size()) / pos.size(), 0.3, 0.04);
+  int bottom = 0;
+  for (const WindowJob& j : cut) {
+    EXPECT_TRUE((j.cut_bottom > 0) != (j.cut_right > 0));
+    EXPECT_LE(j.cut_bottom, 3);  // the frame padding, 12 px
+    EXPECT_LE(j.cut_right, 3);
+    bottom += j.cut_bottom > 0;
+  }
+  EXPECT_NEAR(static_cast<double>(bottom) / cut.size(), 2.0 / 3.0, 0.06);
+  std::vector<WindowJob> none;
+  edge_cut_jobs(pos, 0.0, WindowShape::kUpperBody, g, 1, &none);
+  EXPECT_TRUE(none.empty());
+  // Same seed, same cuts.
+  std::vector<WindowJob> again;
+  edge_cut_jobs(pos, 0.3, WindowShape::kUpperBody, g, 1, &again);
+  ASSERT_EQ(again.size(), cut.size());
+  for (std::size_t i = 0; i < cut.size(); ++i) EXPECT_EQ(again[i].cut_bottom, cut[i].cut_bottom);
+}
+
+TEST(EdgeCut, RefusesACutLeavingNoWindow) {
+  ChannelConfig ch;
+  ASSERT_TRUE(variant_channels('b', &ch));
+  const WindowGeometry g;
+  WindowFeatures wf;
+  std::string err;
+  ASSERT_TRUE(wf.init(ch, detector_pyramid(g), g, &err)) << err;
+  const cv::Mat crop = smooth_noise(g.crop_w(), g.crop_h(), 3);
+  std::vector<float> f(static_cast<std::size_t>(wf.feature_count()));
+  EXPECT_FALSE(wf.compute_cut(crop, g.cells_h(), 0, f.data(), &err));
+  EXPECT_NE(err.find("at least one cell"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace ubd::train

@@ -10,10 +10,13 @@ namespace ubd::test {
 std::string data_path(const std::string& relative) { return std::string(UBD_TEST_DATA_DIR) + "/" + relative; }
 
 std::string shared_path(const std::string& relative) {
-  const std::string root = std::string(UBD_TEST_DATA_DIR) + "/../../shared/";
-  struct stat st {};
-  const std::string p = root + relative;
-  return stat(p.c_str(), &st) == 0 ? p : std::string();
+  // ../shared beside the checkout, or beside the folder holding it (a worktree under wt/).
+  for (const char* up : {"/../../shared/", "/../../../shared/"}) {
+    struct stat st {};
+    const std::string p = std::string(UBD_TEST_DATA_DIR) + up + relative;
+    if (stat(p.c_str(), &st) == 0) return p;
+  }
+  return std::string();
 }
 
 std::vector<std::uint8_t> read_bytes(const std::string& path) {

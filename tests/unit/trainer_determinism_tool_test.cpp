@@ -63,6 +63,33 @@ TEST(TrainerDeterminism, SameSeedSameBytes) {
   EXPECT_NE(a, c) << "a different seed should sample different negatives";
 }
 
+TEST(TrainerDeterminism, StreetNegativesAndEdgeCutsSameSeedSameBytes) {
+  const std::string pos = ubd::test::shared_path("data/inria_pos");
+  const std::string neg = ubd::test::shared_path("data/negatives");
+  const std::string street = ubd::test::shared_path("data/camvid");
+  if (pos.empty() || neg.empty() || street.empty()) GTEST_SKIP() << "../shared/data not present";
+  auto config = [&](int threads) {
+    TrainerConfig c = tiny(pos, neg, threads, 7);
+    c.street_negatives_dir = street;
+    c.max_street_images = 6;
+    c.street_initial_negatives = 200;
+    c.edge_cut_fraction = 0.5;
+    c.near_miss_negatives = true;
+    return c;
+  };
+  TrainReport r1, r2;
+  const auto a = train_blob(config(2), &r1);
+  const auto b = train_blob(config(1), &r2);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b) << "same seed, different thread count: blobs differ";
+  EXPECT_EQ(r1.street_images, 6);
+  EXPECT_GT(r1.street_negatives, 150);
+  EXPECT_GT(r1.edge_cut_positives, 40);
+  EXPECT_EQ(r1.positives, 144 + r1.edge_cut_positives);
+  EXPECT_EQ(r1.part_negatives, 24 * (2 + 6 + 3));
+  EXPECT_GT(r1.rounds[0].mined_street, 0);
+}
+
 TEST(TrainerMining, MarginMinesWindowsTheCascadeNarrowlyRejects) {
   const std::string pos = ubd::test::shared_path("data/inria_pos");
   const std::string neg = ubd::test::shared_path("data/negatives");

@@ -1,5 +1,6 @@
-// `ubd train-detector`: trains an upper-body detector blob (models/trainer) and writes a
-// short training report beside it (BLOB.train.txt) for the model card.
+// `ubd train-detector`: trains an upper-body (or full-body) detector blob (models/trainer)
+// and writes a short training report beside it (BLOB.train.txt) for the model card; for a
+// full-body model the report ends with the mapping of its boxes to the upper-body square.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -275,4 +276,4 @@ int run_train_detector(int argc, char** argv) {
 
 // Registered by hand: UBD_COMMAND stringifies an identifier and the name has a hyphen.
 static const int kTrainDetectorRegistered = ubd::cli::register_command(
-    "train-detector", "train an upper-body detector blob (AdaBoost soft cascade, bootstrapping)", run_train_detector);
+    "train-detector", "train an upper-body or full-body detector blob (AdaBoost soft cascade, bootstrapping)", run_train_detector);

@@ -3,9 +3,12 @@
 //  - false positives on the person-free images: the best `per_image` of each image;
 //  - person-part mistakes on the positive crops, each also scanned upscaled 2x and 3x so
 //    that heads, necks, torsos and legs appear at the object size: detections whose IoU with
-//    the crop's object box (upper-body square or full-body box) is below kPartMaxIou are wrong in position or scale (PASCAL
-//    counts them as false positives), the best `per_image` of each crop are kept. Person-free
-//    negatives never contain these, and on street images they are the strongest false alarms.
+//    the crop's object box (upper-body square or full-body box) is below kPartMaxIou are
+//    wrong in position or scale (PASCAL counts them as false positives), the best
+//    `per_image` of each crop are kept. Person-free negatives never contain these, and on
+//    street images they are the strongest false alarms;
+//  - with street frames: false positives whose padded window is clear of the frame's
+//    dilated person mask (street_negatives.h).
 // The scan uses the model's stage thresholds lowered by TrainerConfig::mining_margin.
 // Mined windows are re-cut from the image and their features computed exactly, like the
 // positives' (the toolbox does the same). Taking them from the Detector's pyramid instead

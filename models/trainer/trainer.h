@@ -1,7 +1,9 @@
 // The detector trainer (the toolbox's acfTrain, in C++): positives and random negatives,
 // then one boosting run per round, each followed by mining the current model's false
-// positives on the negative images (bootstrapping); the last round's model is calibrated
-// and exported as detector blob data.
+// positives on the negative images (and street frames, clear of their person masks)
+// (bootstrapping); the last round's model is calibrated and exported as detector blob data.
+// The window is the upper-body square or the full-body box (window_geometry.h, which also
+// gives the full-body box's mapping to the upper-body square).
 //
 // USAGE
 //   TrainerConfig cfg; cfg.positives_dir = ...; cfg.negatives_dir = ...; variant_channels('d', &cfg.channels);

@@ -36,9 +36,10 @@ constexpr const char* kUsage =
     "  --no-nested-parts    no nested/shifted person-part squares (training_windows.h)\n"
     "  --mining-margin X    mine windows scoring up to X below every stage threshold (default 0)\n"
     "  --parts-per-crop N   person-part mistakes mined per positive crop and round (default 3, 0 = off)\n"
-    "  --shape upperbody|fullbody  model window (default upperbody: 40 px square in 64; fullbody:\n"
-    "                       100x41 (h x w) in 128x64, the INRIA window, mapped to the upper-body square\n"
-    "                       by side 0.3936 h, top y + 0.02 h, same centre)\n"
+    "  --shape upperbody|halfbody|fullbody  model window (default upperbody: 40 px square in 64;\n"
+    "                       halfbody: head top to waist, 48x40 (h x w) in 72x64, mapped to the upper-body\n"
+    "                       square by side 0.82 h, top y, same centre; fullbody: 100x41 (h x w) in 128x64,\n"
+    "                       the INRIA window, mapped by side 0.3936 h, top y + 0.02 h, same centre)\n"
     "  --object PX --padded PX  square window geometry (upper body; default 40 in 64)\n"
     "  --street-neg DIR     street frames with person masks (DIR/frames, DIR/person_masks; shared/data/camvid):\n"
     "                       random windows and mined false positives clear of the dilated mask\n"
@@ -85,11 +86,15 @@ bool parse_int(const char* s, int* out) {
   return true;
 }
 
+const char* shape_name(WindowShape s) {
+  return s == WindowShape::kFullBody ? "fullbody" : s == WindowShape::kHalfBody ? "halfbody" : "upperbody";
+}
+
 std::string report_text(const TrainerConfig& c, const TrainReport& r, char variant) {
   std::ostringstream o;
   const WindowGeometry& g = c.geometry;
   o << "variant " << variant << "\nchannels " << c.channels.channel_count() << "\nfeatures " << r.features
-    << "\nshape " << (c.shape == WindowShape::kFullBody ? "fullbody" : "upperbody") << "\nwindow object "
+    << "\nshape " << shape_name(c.shape) << "\nwindow object "
     << g.object_h << "x" << g.object_w << " padded " << g.padded_h << "x" << g.padded_w << " frame_pad "
     << g.frame_pad_h << "x" << g.frame_pad_w << "\nstreet_negatives_dir " << c.street_negatives_dir
     << "\nstreet_mask_margin " << c.street_mask_margin << "\nstreet_images " << r.street_images
@@ -119,6 +124,14 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
                   "centre x + w/2 (person height %.2f h from y + %.2f h)\n",
                   ubd::eval::kUpperBodySidePerHeight * kFullBodyPersonPerObject, kFullBodyHeadTopInObject,
                   kFullBodyPersonPerObject, kFullBodyHeadTopInObject);
+    o << buf;
+  }
+  if (c.shape == WindowShape::kHalfBody) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "upper_body_mapping detection box (x, y, w, h) -> upper-body square: side %.4f h, top y + 0 h, "
+                  "centre x + w/2 (head top to waist)\n",
+                  ubd::eval::kUpperBodySidePerHeight / kHalfBodyObjectPerPerson);
     o << buf;
   }
   return o.str();
@@ -199,8 +212,9 @@ int run_train_detector(int argc, char** argv) {
       const std::string v = value();
       if (v == "upperbody") cfg.shape = WindowShape::kUpperBody;
       else if (v == "fullbody") cfg.shape = WindowShape::kFullBody;
+      else if (v == "halfbody") cfg.shape = WindowShape::kHalfBody;
       else {
-        std::fprintf(stderr, "train-detector: --shape is upperbody or fullbody\n");
+        std::fprintf(stderr, "train-detector: --shape is upperbody, halfbody or fullbody\n");
         return 2;
       }
     } else if (a == "--street-neg") cfg.street_negatives_dir = value();

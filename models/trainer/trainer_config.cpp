@@ -7,6 +7,9 @@ WindowGeometry window_geometry(WindowShape shape) {
   if (shape == WindowShape::kFullBody) {
     g.object_h = 100, g.object_w = 41;
     g.padded_h = 128, g.padded_w = 64;
+  } else if (shape == WindowShape::kHalfBody) {
+    g.object_h = 48, g.object_w = 40;
+    g.padded_h = 72, g.padded_w = 64;
   }
   return g;
 }

@@ -71,6 +71,7 @@ Box inria_person(int width, int height) { return person_box(width, height); }
 
 Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height) {
   if (shape == WindowShape::kUpperBody) return inria_upper_body(width, height);
+  if (shape == WindowShape::kHalfBody) return upper_body_to_half_body(inria_upper_body(width, height), g);
   const Box p = person_box(width, height);
   const double h = p.h / kFullBodyPersonPerObject, w = h * g.object_w / g.object_h;
   const double cx = p.x + 0.5 * p.w;
@@ -83,6 +84,19 @@ Box full_body_to_upper_body(const Box& d) {
   const double cx = d.x + 0.5 * d.w;
   return Box{static_cast<float>(cx - 0.5 * side), static_cast<float>(d.y + kFullBodyHeadTopInObject * d.h),
              static_cast<float>(side), static_cast<float>(side)};
+}
+
+Box upper_body_to_half_body(const Box& square, const WindowGeometry& g) {
+  const double h = square.w / eval::kUpperBodySidePerHeight * kHalfBodyObjectPerPerson;
+  const double w = h * g.object_w / g.object_h;
+  const double cx = square.x + 0.5 * square.w;
+  return Box{static_cast<float>(cx - 0.5 * w), square.y, static_cast<float>(w), static_cast<float>(h)};
+}
+
+Box half_body_to_upper_body(const Box& d) {
+  const double side = eval::kUpperBodySidePerHeight / kHalfBodyObjectPerPerson * d.h;
+  const double cx = d.x + 0.5 * d.w;
+  return Box{static_cast<float>(cx - 0.5 * side), d.y, static_cast<float>(side), static_cast<float>(side)};
 }
 
 Box padded_window(const Box& o, const WindowGeometry& g) {
@@ -139,15 +153,18 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, W
         jobs->push_back(WindowJob{image, b, 0.0, false});
       continue;
     }
+    // Half-body parts are the upper-body parts' squares, each grown to the half body it would
+    // be the upper body of: the same mistakes of place and scale.
+    auto add = [&](const Box& sq) {
+      const Box b = shape == WindowShape::kHalfBody ? upper_body_to_half_body(sq, g) : sq;
+      jobs->push_back(WindowJob{image, b, 0.0, false});
+    };
     const Box p = person_box(w, h);
-    for (double top : {kTorsoTop, kLegsTop}) {
-      const Box sq{p.x, static_cast<float>(p.y + top * p.h), p.w, p.w};
-      jobs->push_back(WindowJob{image, sq, 0.0, false});
-    }
+    for (double top : {kTorsoTop, kLegsTop}) add(Box{p.x, static_cast<float>(p.y + top * p.h), p.w, p.w});
     if (parts.nested)
-      for (const Box& sq : nested_part_squares(inria_upper_body(w, h))) jobs->push_back(WindowJob{image, sq, 0.0, false});
+      for (const Box& sq : nested_part_squares(inria_upper_body(w, h))) add(sq);
     if (parts.near_miss)
-      for (const Box& sq : near_miss_squares(inria_upper_body(w, h))) jobs->push_back(WindowJob{image, sq, 0.0, false});
+      for (const Box& sq : near_miss_squares(inria_upper_body(w, h))) add(sq);
   }
 }
 

@@ -64,6 +64,9 @@ Box inria_person(int width, int height);
 Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height);
 // The DESIGN section-6 upper-body square of a full-body model's detection box.
 Box full_body_to_upper_body(const Box& detection);
+// Half-body shape: the object box whose upper-body square is `square`, and back.
+Box upper_body_to_half_body(const Box& square, const WindowGeometry& g);
+Box half_body_to_upper_body(const Box& detection);
 
 // Checks that every crop holds the padded window around its object (refusing "window
 // larger than the images") and fills jobs. `image_offset` is the index of paths[0] in the

@@ -16,6 +16,15 @@
 // detection box (x, y, w, h) of this model maps to the DESIGN section-6 upper-body square
 //   side = 0.41 * 0.96 * h = 0.3936 h,  top = y + 0.02 h,  centre x = x + w / 2.
 //
+// Half body (WindowShape::kHalfBody): the object is the top half of the person, head top to
+// waist, 48 x 40 (h x w) centred in a 72 x 64 padded window (12 px of context on every side,
+// the upper-body window's). The robot view (DESIGN section 6) keeps every person down to at
+// least top + 0.5 h, so this object is always in view; it holds the upper-body square plus
+// the chest and arms below it, which fix the scale that a square alone leaves ambiguous (a
+// square 0.6x the true one over head and neck scores like the true one). A detection box
+// (x, y, w, h) maps to the upper-body square
+//   side = 0.41 / 0.5 * h = 0.82 h,  top = y,  centre x = x + w / 2.
+//
 // Features are computed on a crop larger than the padded window by margin_cells cells on
 // every side and only the central window is kept, so that channel border effects (gradient
 // one-sided differences, smoothing) fall outside the window as they do in a full frame.
@@ -23,7 +32,7 @@
 
 namespace ubd::train {
 
-enum class WindowShape { kUpperBody, kFullBody };
+enum class WindowShape { kUpperBody, kFullBody, kHalfBody };
 
 struct WindowGeometry {
   int object_h = 40, object_w = 40;  // pixels, the object box at scale 1
@@ -49,5 +58,7 @@ WindowGeometry window_geometry(WindowShape shape);
 // Full-body model: the person's height and head top inside the object box (see above).
 constexpr double kFullBodyPersonPerObject = 0.96;
 constexpr double kFullBodyHeadTopInObject = 0.02;
+// Half-body model: the object box is this fraction of the person's height, from the head top.
+constexpr double kHalfBodyObjectPerPerson = 0.5;
 
 }  // namespace ubd::train

@@ -1,5 +1,5 @@
 // How well matched detections sit on the ground-truth square, and the per-person matches
-// dump (`ubd eval-detect --matches`), for whoever needs detector-like boxes downstream (pose
+// dump (`ubd-offline eval-detect --matches`), for whoever needs detector-like boxes downstream (pose
 // training jitter, pose accuracy on detected boxes).
 //
 // Offsets of a matched detection d against its ground-truth square g (side s):

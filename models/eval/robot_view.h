@@ -1,4 +1,4 @@
-// The two views of an annotated image that `ubd eval-detect` scores (DESIGN.md section 6):
+// The two views of an annotated image that `ubd-offline eval-detect` scores (DESIGN.md section 6):
 // the full image, and the robot view, the same image cut just below the lowest annotated
 // waist, which is what a robot's camera sees of people at close range (legs out of frame).
 //

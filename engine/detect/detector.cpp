@@ -324,6 +324,7 @@ Status Detector::scan_pyramid(Detections* out, const DetectOptions& options) {
     for (int m = 0; m < model_.member_count(); ++m) member_nms[m] = model_.member_nms_params(m);
     candidates = fuse_by_agreement(candidates_, candidates, member_nms, model_.member_count(), model_.agreement(),
                                    suppressed_);
+    nms.across_members_only = true;
   }
   const int kept = non_max_suppression(candidates_, candidates, nms, suppressed_);
   for (int i = 0; i < kept; ++i) detections_[i] = candidates_[i].detection;

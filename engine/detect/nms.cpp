@@ -34,6 +34,7 @@ int non_max_suppression(Candidate* candidates, int count, const NmsParams& param
     if (suppressed[i]) continue;
     for (int j = i + 1; j < n; ++j) {
       if (suppressed[j]) continue;
+      if (params.across_members_only && candidates[i].detection.member == candidates[j].detection.member) continue;
       if (box_overlap(candidates[i].detection.box, candidates[j].detection.box, params.overlap_kind) >
           params.overlap)
         suppressed[j] = 1;

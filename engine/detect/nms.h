@@ -16,6 +16,9 @@ struct NmsParams {
   detector_blob::NmsOverlap overlap_kind = detector_blob::NmsOverlap::kMin;
   float overlap = 0.65f;
   float score_threshold = -1e30f;  // candidates scoring <= this are dropped first
+  // Only boxes of different bundle members suppress each other (agreement fusion: each
+  // member's own NMS has already settled its boxes, on its own boxes).
+  bool across_members_only = false;
 };
 
 // A detection plus the position at which the toolbox would have produced it, so ties in

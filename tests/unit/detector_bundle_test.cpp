@@ -384,7 +384,9 @@ TEST_F(DetectorBundle, AgreementFusionIsTheFusedWindowsThenTheBundleNms) {
     std::vector<std::uint8_t> scratch(c.size());
     const NmsParams own[2] = {m.member_nms_params(0), m.member_nms_params(1)};
     int n = fuse_by_agreement(c.data(), static_cast<int>(c.size()), own, 2, m.agreement(), scratch.data());
-    n = non_max_suppression(c.data(), n, m.nms_params(), scratch.data());
+    NmsParams across = m.nms_params();  // each member's own NMS has settled its boxes already
+    across.across_members_only = true;
+    n = non_max_suppression(c.data(), n, across, scratch.data());
     std::vector<Detection> want;
     for (int i = 0; i < n; ++i) want.push_back(c[i].detection);
     const std::vector<Detection> got = run(m, image->view(), true);

@@ -71,6 +71,20 @@ TEST(Nms, TiesAreBrokenByOrderAndScoreThresholdDrops) {
   EXPECT_EQ(run({cand(0, 0, 1, 1, 0.f), cand(5, 5, 1, 1, 0.5f)}, p).size(), 1u);  // kept iff score > thr
 }
 
+TEST(Nms, AcrossMembersOnlyLeavesAMembersOwnBoxesAlone) {
+  // Three heavily overlapping boxes: two of member 0, one of member 1 (between them in score).
+  std::vector<Candidate> c = {cand(0, 0, 10, 10, 3.f, 0), cand(1, 0, 10, 10, 1.f, 1), cand(2, 0, 10, 10, 2.f, 2)};
+  c[2].detection.member = 1;
+  NmsParams p;
+  ASSERT_EQ(run(c, p).size(), 1u);  // plain NMS: the best box suppresses both others
+  p.across_members_only = true;
+  const auto kept = run(c, p);
+  // 3.0 (member 0) suppresses 2.0 (member 1) but not 1.0 (member 0 again).
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].detection.score, 3.f);
+  EXPECT_EQ(kept[1].detection.score, 1.f);
+}
+
 TEST(Nms, NoneTypeOnlySorts) {
   NmsParams p;
   p.type = detector_blob::NmsType::kNone;

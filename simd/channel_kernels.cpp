@@ -8,7 +8,7 @@
 
 namespace ubd {
 
-const ChannelKernels& scalar_channel_kernels() {
+const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic) {
   static const ChannelKernels table = {
       scalar::luv,
       scalar::gray,
@@ -25,15 +25,41 @@ const ChannelKernels& scalar_channel_kernels() {
       scalar::multiply,
       scalar::resample_smooth,
   };
-  return table;
+  // The same with the portable arithmetic's entries (simd/arithmetic.h); written out, not
+  // copied at run time, so that both tables are constant-initialised (no code of this
+  // file's ISA runs before its CPU check).
+  static const ChannelKernels portable = {
+      scalar::portable::luv,
+      scalar::gray,
+      scalar::conv_tri,
+      scalar::portable::grad_mag,
+      scalar::portable::grad_mag_band,
+      scalar::portable::grad_mag_band_acos_index,
+      scalar::portable::grad_mag_norm,
+      scalar::grad_hist,
+      scalar::grad_hist_acos_index,
+      scalar::lbp,
+      scalar::aggregate,
+      scalar::resample,
+      scalar::multiply,
+      scalar::resample_smooth,
+  };
+  return arithmetic == Arithmetic::kPortable ? portable : table;
 }
 
 namespace {
-const IsaTables<ChannelKernels>& tables() {
-  static const IsaTables<ChannelKernels> t{&scalar_channel_kernels(), UBD_IF_SSE41(&sse41_channel_kernels()),
-                                          UBD_IF_AVX2(&avx2_channel_kernels()), UBD_IF_NEON(&neon_channel_kernels()),
-                                          UBD_IF_AVX512(&avx512_channel_kernels())};
-  return t;
+const IsaTables<ChannelKernels>& tables(Arithmetic a) {
+  static const IsaTables<ChannelKernels> reference{
+      &scalar_channel_kernels(Arithmetic::kReference), UBD_IF_SSE41(&sse41_channel_kernels(Arithmetic::kReference)),
+      UBD_IF_AVX2(&avx2_channel_kernels(Arithmetic::kReference)),
+      UBD_IF_NEON(&neon_channel_kernels(Arithmetic::kReference)),
+      UBD_IF_AVX512(&avx512_channel_kernels(Arithmetic::kReference))};
+  static const IsaTables<ChannelKernels> portable{
+      &scalar_channel_kernels(Arithmetic::kPortable), UBD_IF_SSE41(&sse41_channel_kernels(Arithmetic::kPortable)),
+      UBD_IF_AVX2(&avx2_channel_kernels(Arithmetic::kPortable)),
+      UBD_IF_NEON(&neon_channel_kernels(Arithmetic::kPortable)),
+      UBD_IF_AVX512(&avx512_channel_kernels(Arithmetic::kPortable))};
+  return a == Arithmetic::kPortable ? portable : reference;
 }
 }  // namespace
 
@@ -49,9 +75,11 @@ std::size_t resample_scratch_floats(const ResampleAxis& x, const ResampleAxis& y
   return static_cast<std::size_t>(y.src_len) * static_cast<std::size_t>(x.dst_len);
 }
 
-const ChannelKernels& channel_kernels_for(Isa isa) { return tables().for_isa(isa); }
+const ChannelKernels& channel_kernels_for(Isa isa, Arithmetic arithmetic) { return tables(arithmetic).for_isa(isa); }
 
-const ChannelKernels& channel_kernels() { return channel_kernels_for(active_isa()); }
+const ChannelKernels& channel_kernels_for(Isa isa) { return channel_kernels_for(isa, Arithmetic::kReference); }
+
+const ChannelKernels& channel_kernels(Arithmetic arithmetic) { return channel_kernels_for(active_isa(), arithmetic); }
 
 void prepare_channel_kernels() {
   lbp_pattern_values();  // the vector LBP kernels' table (a function-local static)

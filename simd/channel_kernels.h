@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "simd/arithmetic.h"
 #include "simd/isa.h"
 
 namespace ubd {
@@ -43,8 +44,9 @@ struct ResampleAxis {
 
 struct ChannelKernels {
   // Interleaved uint8 pixels -> L, U, V planes (DESIGN.md section 2; cube-root LUT of
-  // luv_cube_root_table(), indexed (int)(Y * 1024); 1/(X + 15Y + 3Z) with reference_rcp, in
-  // the reference's SSE operation order: see simd/scalar/luv.cpp). src_stride in bytes.
+  // luv_cube_root_table(), indexed (int)(Y * 1024); 1/(X + 15Y + 3Z) with reference_rcp, or
+  // correctly rounded in the portable table, in the reference's SSE operation order: see
+  // simd/scalar/luv.cpp). src_stride in bytes.
   void (*luv)(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
               float* l, float* u, float* v, std::ptrdiff_t dst_stride);
   // Interleaved uint8 pixels -> grey in [0,1]: (.2989360213 R + .5870430745 G + .1140209043 B) / 255
@@ -63,7 +65,8 @@ struct ChannelKernels {
   // with q = min(reference_rsqrt(Gx^2 + Gy^2), 1e10): mag = reference_rcp(q) and the
   // orientation in [0, pi) is grad_acos_table()[(int)(Gx * q * 10000) with the sign of Gy
   // xor-ed in]. `ori` may be null (magnitude only). A flat pixel gets mag 1e-10 and
-  // orientation pi/2.
+  // orientation pi/2. Portable table: mag = max(sqrt(Gx^2 + Gy^2), 1e-10) and the index
+  // (int)((Gx * 10000) / mag), both correctly rounded (simd/scalar/grad_mag.cpp).
   void (*grad_mag)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                    float* mag, float* ori, std::ptrdiff_t dst_stride);
   // grad_mag of a band of `rows` rows starting at `planes` (and at mag / ori), told whether
@@ -82,7 +85,8 @@ struct ChannelKernels {
   void (*grad_mag_band_acos_index)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride,
                                    int width, int rows, bool row_above, bool row_below, float* mag,
                                    std::int32_t* acos_index, std::ptrdiff_t dst_stride);
-  // mag = mag * reference_rcp(smooth + norm_const), element-wise, in place.
+  // mag = mag * reference_rcp(smooth + norm_const), element-wise, in place; portable table:
+  // mag = mag / (smooth + norm_const).
   void (*grad_mag_norm)(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
                         float norm_const);
   // Orientation histogram aggregated over bin x bin cells (gradHist, softBin = 0): each
@@ -129,8 +133,14 @@ struct ChannelKernels {
                           const float* ratio, int radius, float* resample_scratch, float* smooth_scratch);
 };
 
-const ChannelKernels& channel_kernels();             // table of active_isa()
-const ChannelKernels& channel_kernels_for(Isa isa);  // a given ISA (scalar when none)
+// Two tables per ISA, one per arithmetic (simd/arithmetic.h): they differ only in luv, the
+// grad_mag entries and grad_mag_norm. The reference table's entries are specified by
+// scalar::luv, scalar::grad_mag, ..., the portable table's by scalar::portable::luv, ...
+const ChannelKernels& channel_kernels(Arithmetic arithmetic);               // active_isa()'s
+const ChannelKernels& channel_kernels_for(Isa isa, Arithmetic arithmetic);  // scalar's when none
+// The reference arithmetic's table of `isa` (what the scalar specification functions outside
+// scalar::portable name).
+const ChannelKernels& channel_kernels_for(Isa isa);
 // One-time set-up of every available ISA's kernels (the x86 kernels build rcp/rsqrt tables
 // and check rcpps/rsqrtps against them: 5-80 ms; the vector LBP kernels' pattern table). Idempotent, no heap; ChannelComputer::init
 // calls it so that the cost never lands in the first frame.

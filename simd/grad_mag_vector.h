@@ -8,9 +8,10 @@
 //
 // Equal to simd/scalar/grad_mag.cpp (the specification) bit for bit: the same differences,
 // the same products and sums in the same order, "strictly greater" selection with the first
-// plane winning ties, rsqrt/rcp equal to the reference tables, the same clamp, truncating
-// conversion of the acos index, and a sign flip (exact, like the scalar negation) when Gy is
-// negative.
+// plane winning ties, rsqrt/rcp equal to the reference tables (reference arithmetic) or
+// correctly rounded sqrt and division (portable arithmetic, kPortable), the same clamp,
+// truncating conversion of the acos index, and a sign flip (exact, like the scalar negation)
+// when Gy is negative.
 //
 // Speed: a sum of squares is +0, positive, +inf or NaN, so one unsigned comparison tells
 // whether a vector needs the general rsqrt/rcp emulation (inf/NaN: never in image data);
@@ -44,6 +45,7 @@
 //   static V reference_rcp(V, const Approx&);      // reference_rcp, every input
 //   static V rsqrt_positive_normal(V, const Approx&);  // reference_rsqrt where positive normal
 //   static V rcp_normal(V, const Approx&);  // reference_rcp for positive x in [2^-64, 1e10]
+//   static V sqrt(V);  static V div(V, V);   // correctly rounded (portable arithmetic)
 #pragma once
 
 #include <cstddef>
@@ -79,6 +81,7 @@ struct Finish {
   using V = typename L::V;
   typename L::Approx approx = L::approx();
   V max_inv = L::splat(1e10f);  // 1/|G| clamp: flat pixels get |G| = 1e-10
+  V min_mag = L::splat(1e-10f);  // the same clamp on the portable |G|
   V steps = L::splat(static_cast<float>(kAcosTableSteps));
 };
 
@@ -143,16 +146,35 @@ inline void finish(const Winner<L>& w, const Finish<L>& f, float* mag, std::int3
   if (index != nullptr) L::store_index(index, acos_index(w, inv, f));
 }
 
-template <class L, Edge kEdge, int kPlanes>
+// finish() in portable arithmetic: |G| = max(sqrt(m2), 1e-10) (a NaN root gives 1e-10, as the
+// scalar comparison) and the index (int)((Gx * 10000) / |G|). For finite m2, |G| >= |Gx| keeps
+// the index within the table (simd/scalar/grad_mag.cpp); inf/NaN input gets the scalar clamp.
+template <class L>
+inline void finish_portable(const Winner<L>& w, const Finish<L>& f, float* mag, std::int32_t* index) {
+  using V = typename L::V;
+  const V root = L::sqrt(w.m2);
+  const V m = L::select(L::greater(root, f.min_mag), root, f.min_mag);
+  L::store(mag, m);
+  if (index == nullptr) return;
+  auto i = L::truncate(L::xor_sign_of(L::div(L::mul(w.gx, f.steps), m), w.gy));
+  if (L::any_inf_or_nan(w.m2)) i = L::clamp(i, -kAcosTableSpan, kAcosTableSpan - 1);
+  L::store_index(index, i);
+}
+
+template <class L, bool kPortable, Edge kEdge, int kPlanes>
 inline void pixels(const Row<L>& r, int plane_count, int x, typename L::V gx_scale, const Finish<L>& f,
                    float* mag_row, std::int32_t* index_row) {
-  finish(strongest<L, kEdge, kPlanes>(r, plane_count, x, gx_scale), f, mag_row + x,
-         index_row != nullptr ? index_row + x : nullptr);
+  const Winner<L> w = strongest<L, kEdge, kPlanes>(r, plane_count, x, gx_scale);
+  std::int32_t* index = index_row != nullptr ? index_row + x : nullptr;
+  if (kPortable)
+    finish_portable(w, f, mag_row + x, index);
+  else
+    finish(w, f, mag_row + x, index);
 }
 
 // Rows of a band at least kLanes + 1 pixels wide; orientation as angles (ori), as acos
 // indices (acos_index) or not at all (both null).
-template <class L, int kPlanes>
+template <class L, bool kPortable, int kPlanes>
 void band_rows(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                bool row_above, bool row_below, float* mag, float* ori, std::int32_t* acos_index,
                std::ptrdiff_t dst_stride) {
@@ -174,29 +196,29 @@ void band_rows(const float* const* planes, int plane_count, std::ptrdiff_t src_s
     r.planes = planes;
     r.rule = grad_mag_rows::row_rule(y, rows, row_above, row_below, src_stride);
     r.gy_scale = L::splat(r.rule.gy_scale);
-    pixels<L, Edge::kLeft, kPlanes>(r, plane_count, 0, left_scale, f, mag_row, index_row);
+    pixels<L, kPortable, Edge::kLeft, kPlanes>(r, plane_count, 0, left_scale, f, mag_row, index_row);
     // Interior vectors from x = kLanes while a whole one fits before the right-edge vector at
     // width - kLanes, which covers the rest (it may recompute a few pixels, with the same result).
     for (int x = n; x < width - n; x += n)
-      pixels<L, Edge::kInterior, kPlanes>(r, plane_count, x, half, f, mag_row, index_row);
-    pixels<L, Edge::kRight, kPlanes>(r, plane_count, width - n, right_scale, f, mag_row, index_row);
+      pixels<L, kPortable, Edge::kInterior, kPlanes>(r, plane_count, x, half, f, mag_row, index_row);
+    pixels<L, kPortable, Edge::kRight, kPlanes>(r, plane_count, width - n, right_scale, f, mag_row, index_row);
     if (ori_row != nullptr) scalar::grad_mag_angles_from_indices(ori_row, 0, width);
   }
 }
 
-template <class L>
+template <class L, bool kPortable>
 void band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
           bool row_above, bool row_below, float* mag, float* ori, std::int32_t* acos_index,
           std::ptrdiff_t dst_stride) {
   // The usual stacks (LUV, grey) get a fixed plane loop.
   if (plane_count == 3)
-    band_rows<L, 3>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+    band_rows<L, kPortable, 3>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
                     dst_stride);
   else if (plane_count == 1)
-    band_rows<L, 1>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+    band_rows<L, kPortable, 1>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
                     dst_stride);
   else
-    band_rows<L, 0>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+    band_rows<L, kPortable, 0>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
                     dst_stride);
 }
 
@@ -205,26 +227,35 @@ bool vector_path(int width, int plane_count) {
   return width >= L::kLanes + 1 && plane_count >= 1;
 }
 
-template <class L>
+// kPortable: the portable arithmetic's kernel (scalar::portable's twin), else the reference's.
+template <class L, bool kPortable = false>
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
   if (!vector_path<L>(width, plane_count)) {
-    scalar::grad_mag_band(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, dst_stride);
+    if (kPortable)
+      scalar::portable::grad_mag_band(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
+                                      dst_stride);
+    else
+      scalar::grad_mag_band(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, dst_stride);
     return;
   }
-  band<L>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, nullptr, dst_stride);
+  band<L, kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, nullptr, dst_stride);
 }
 
-template <class L>
+template <class L, bool kPortable = false>
 void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
                               int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
                               std::ptrdiff_t dst_stride) {
   if (!vector_path<L>(width, plane_count)) {
-    scalar::grad_mag_band_acos_index(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
-                                     acos_index, dst_stride);
+    if (kPortable)
+      scalar::portable::grad_mag_band_acos_index(planes, plane_count, src_stride, width, rows, row_above, row_below,
+                                                 mag, acos_index, dst_stride);
+    else
+      scalar::grad_mag_band_acos_index(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
+                                       acos_index, dst_stride);
     return;
   }
-  band<L>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, nullptr, acos_index, dst_stride);
+  band<L, kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, nullptr, acos_index, dst_stride);
 }
 
 }  // namespace

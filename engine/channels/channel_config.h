@@ -1,10 +1,13 @@
-// Which channels are computed and with which parameters (stored in every model blob).
+// Which channels are computed and with which parameters (stored in every model blob, except
+// `arithmetic`: a run-time choice, see there).
 //
 // Channel order is fixed: colour (L,U,V or grey), gradient magnitude M, orientation
 // histograms H0..H(n-1), LBP. A disabled group is skipped, later groups move up.
 #pragma once
 
 #include <cstdint>
+
+#include "simd/arithmetic.h"
 
 namespace ubd {
 
@@ -25,6 +28,11 @@ struct ChannelConfig {
   int norm_radius = 5;          // triangle filter radius of the magnitude normalisation
   float norm_const = 0.005f;    // M / (S + norm_const)
   int post_smooth_radius = 1;   // triangle filter on every aggregated channel (pyramid step)
+  // How the kernels take reciprocals and square roots (simd/arithmetic.h): the toolbox's own
+  // approximations (bit-exact golden outputs) or portable (the same bits on every CPU and
+  // ISA, no tables). Not stored in blobs: a run-time choice of the caller at init
+  // (DetectorModel::set_arithmetic, `ubd detect --arith`), like the ISA.
+  Arithmetic arithmetic = Arithmetic::kReference;
 
   int color_channels() const { return color == ColorMode::kLuv ? 3 : color == ColorMode::kGray ? 1 : 0; }
   int channel_count() const { return color_channels() + (grad_mag ? 1 : 0) + orient_bins + (lbp ? 1 : 0); }

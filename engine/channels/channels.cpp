@@ -184,6 +184,7 @@ Status ChannelComputer::check_config(const ChannelConfig& c) {
   if (c.color != ColorMode::kNone && c.color != ColorMode::kLuv && c.color != ColorMode::kGray)
     return Status::kBadConfig;
   if (c.channel_count() < 1 || c.channel_count() > ChannelConfig::kMaxChannels) return Status::kBadConfig;
+  if (c.arithmetic != Arithmetic::kPortable && c.arithmetic != Arithmetic::kReference) return Status::kBadConfig;
   return Status::kOk;
 }
 
@@ -239,12 +240,14 @@ void ChannelComputer::convert(const ImageView& frame, const ChannelConfig& confi
 void ChannelComputer::convert_rows(const ImageView& frame, const ChannelConfig& config, float* const colour[3],
                                    float* gray, std::ptrdiff_t stride, int begin, int end) {
   if (end <= begin) return;
-  const ChannelKernels& k = channel_kernels();
+  const ChannelKernels& k = channel_kernels(config.arithmetic);
   const PixelLayout layout = layout_of(frame.format);
   // The reference converts with its approximate reciprocal only when the pixel count is a
-  // multiple of 4 (its SSE path), else with exact division: follow it, for golden fidelity.
-  // (A property of the whole frame, so the same for every band of its rows.)
-  const bool reference_sse_path = (static_cast<long long>(frame.width) * frame.height) % 4 == 0;
+  // multiple of 4 (its SSE path), else with exact division: reference arithmetic follows it,
+  // for golden fidelity (a property of the whole frame, so the same for every band of its
+  // rows). Portable arithmetic divides exactly for every frame (one kernel, k.luv).
+  const bool reference_sse_path = config.arithmetic == Arithmetic::kPortable ||
+                                  (static_cast<long long>(frame.width) * frame.height) % 4 == 0;
   const std::uint8_t* src = frame.data + static_cast<std::ptrdiff_t>(begin) * frame.stride;
   const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(begin) * stride;
   float* out[3] = {nullptr, nullptr, nullptr};
@@ -391,7 +394,7 @@ Status ChannelComputer::compute_rows(ConvertedRows& source, int width, int heigh
 // are stashed and put back. Every row equals the whole-frame computation's bit for bit,
 // and each row of each stage is made once (up to those few filter border rows).
 Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes, int y0, int y1) {
-  const ChannelKernels& k = channel_kernels();
+  const ChannelKernels& k = channel_kernels(config_.arithmetic);
   const ChannelConfig& c = config_;
   Buffers& b = *buffers_;
   const bool gradients = c.grad_mag || c.orient_bins > 0;

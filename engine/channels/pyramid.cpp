@@ -286,7 +286,8 @@ namespace {
 bool resample_rows(const SourceImage& from, int planes, const ResampleAxis& ax, const ResampleAxis& ay, int begin,
                    int end, float* const* to, std::ptrdiff_t to_stride, int* sub_begin, int* sub_index,
                    float* scratch, std::size_t scratch_floats) {
-  const ChannelKernels& k = channel_kernels();
+  // resample is the same in both arithmetics' tables.
+  const ChannelKernels& k = channel_kernels(Arithmetic::kPortable);
   const float ratio = 1.0f / kToolboxResampleBias;
   int piece = end - begin;
   for (int d0 = begin; d0 < end;) {
@@ -405,7 +406,7 @@ Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
   Buffers& b = *buffers_;
   const ChannelConfig& c = channel_config_;
   const PyramidConfig& p = pyramid_config_;
-  const ChannelKernels& k = channel_kernels();
+  const ChannelKernels& k = channel_kernels(c.arithmetic);
   const int shrink = c.shrink;
   const int channels = c.channel_count();
   const int planes = b.colour_planes + (b.gray_plane >= 0 ? 1 : 0);

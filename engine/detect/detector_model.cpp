@@ -145,6 +145,7 @@ ChannelConfig DetectorModel::channel_config() const {
   c.norm_radius = p.norm_radius;
   c.norm_const = p.norm_const;
   c.post_smooth_radius = p.post_smooth_radius;
+  c.arithmetic = arithmetic_;
   return c;
 }
 

@@ -26,7 +26,11 @@ class DetectorModel {
   bool valid() const { return params_ != nullptr; }
 
   const detector_blob::DetectorParams& params() const { return *params_; }
+  // The blob's channel settings with this view's arithmetic (not in the blob: a run-time
+  // choice, reference unless set_arithmetic() says otherwise; a Detector takes it at init).
   ChannelConfig channel_config() const;
+  void set_arithmetic(Arithmetic arithmetic) { arithmetic_ = arithmetic; }
+  Arithmetic arithmetic() const { return arithmetic_; }
   PyramidConfig pyramid_config() const;
 
   int tree_count() const { return params_->tree_count; }
@@ -51,6 +55,7 @@ class DetectorModel {
   const std::uint32_t* children_ = nullptr;
   const float* values_ = nullptr;
   const float* stage_thresholds_ = nullptr;
+  Arithmetic arithmetic_ = Arithmetic::kReference;
 };
 
 }  // namespace ubd

@@ -73,6 +73,9 @@ struct Lanes {
     const __m256i shift = _mm256_sub_epi32(_mm256_and_si256(v, _mm256_set1_epi32(0x7f800000)), _mm256_set1_epi32(127 << 23));
     return _mm256_castsi256_ps(_mm256_sub_epi32(t, shift));
   }
+  // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
+  static V sqrt(V x) { return _mm256_sqrt_ps(x); }
+  static V div(V a, V b) { return _mm256_div_ps(a, b); }
 };
 
 }  // namespace
@@ -94,5 +97,27 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
               float* mag, float* ori, std::ptrdiff_t dst_stride) {
   grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
 }
+
+namespace portable {
+
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
+                                              ori, dst_stride);
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band_acos_index<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above,
+                                                         row_below, mag, acos_index, dst_stride);
+}
+
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
+}
+
+}  // namespace portable
 
 }  // namespace ubd::avx2

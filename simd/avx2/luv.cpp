@@ -29,13 +29,19 @@ inline __m256 rcp_of_denominator(__m256 x, const Approx& a) {
   return _mm256_castsi256_ps(_mm256_sub_epi32(t, shift));
 }
 
-}  // namespace
+// 1/den: the reference's reciprocal, or (portable) the correctly rounded quotient.
+template <bool kPortable>
+inline __m256 reciprocal(__m256 den, const Approx& a) {
+  return kPortable ? _mm256_div_ps(_mm256_set1_ps(1.0f), den) : rcp_of_denominator(den, a);
+}
 
-void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
-         float* u, float* v, std::ptrdiff_t dst_stride) {
+
+template <bool kPortable>
+void luv_rows(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
+              float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
   const int bpp = layout.bytes_per_pixel;
   if (bpp < 1 || bpp > 4 || layout.r >= bpp || layout.g >= bpp || layout.b >= bpp) {
-    scalar::luv(src, src_stride, layout, width, height, l, u, v, dst_stride);
+    (kPortable ? scalar::portable::luv : scalar::luv)(src, src_stride, layout, width, height, l, u, v, dst_stride);
     return;
   }
   // The constants exactly as simd/scalar/luv.cpp forms them (float arithmetic).
@@ -72,13 +78,29 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
       const __m256 lum = _mm256_i32gather_ps(table, _mm256_cvttps_epi32(_mm256_mul_ps(cy, steps)), 4);
       const __m256 den =
           _mm256_add_ps(cx, _mm256_add_ps(tiny, _mm256_add_ps(_mm256_mul_ps(c15, cy), _mm256_mul_ps(c3, cz))));
-      const __m256 inv = rcp_of_denominator(den, approx);
+      const __m256 inv = reciprocal<kPortable>(den, approx);
       _mm256_storeu_ps(lr + x, lum);
       _mm256_storeu_ps(ur + x, _mm256_sub_ps(_mm256_mul_ps(lum, _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(c52, cx), inv), u_offset)), min_u));
       _mm256_storeu_ps(vr + x, _mm256_sub_ps(_mm256_mul_ps(lum, _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(c117, cy), inv), v_offset)), min_v));
     }
-    scalar::luv_span(row, layout, x, width, lr, ur, vr);
+    (kPortable ? scalar::portable::luv_span : scalar::luv_span)(row, layout, x, width, lr, ur, vr);
   }
 }
+
+}  // namespace
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  luv_rows<false>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+}
+
+namespace portable {
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  luv_rows<true>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+}
+
+}  // namespace portable
 
 }  // namespace ubd::avx2

@@ -39,4 +39,19 @@ void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* 
                      int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
                      float* resample_scratch, float* smooth_scratch);
 
+// Portable arithmetic (simd/arithmetic.h): bit-exact with scalar::portable's kernels.
+namespace portable {
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride);
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride);
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride);
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
+                   float norm_const);
+}  // namespace portable
+
 }  // namespace ubd::avx512

@@ -42,6 +42,8 @@ struct LuvPixels {
 
 // The LUV denominator X + (1e-35 + (15Y + 3Z)) lies in [1e-35, 20] (X, Y, Z >= 0 and at most
 // ~1.1): a normal input with a normal reciprocal, rcp's fast path without its checks.
+// Portable arithmetic: the correctly rounded 1 / den instead.
+template <bool kPortable>
 inline LuvPixels luv16(__m512 r, __m512 g, __m512 b, const LuvConstants& k, const float* table, const Approx& a) {
   const __m512 cx = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(k.xr, r), _mm512_mul_ps(k.xg, g)), _mm512_mul_ps(k.xb, b));
   const __m512 cy = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(k.yr, r), _mm512_mul_ps(k.yg, g)), _mm512_mul_ps(k.yb, b));
@@ -49,7 +51,7 @@ inline LuvPixels luv16(__m512 r, __m512 g, __m512 b, const LuvConstants& k, cons
   const __m512 lum = _mm512_i32gather_ps(_mm512_cvttps_epi32(_mm512_mul_ps(cy, k.steps)), table, 4);
   const __m512 den =
       _mm512_add_ps(cx, _mm512_add_ps(k.tiny, _mm512_add_ps(_mm512_mul_ps(k.c15, cy), _mm512_mul_ps(k.c3, cz))));
-  const __m512 inv = rcp_positive_normal16(den, a);
+  const __m512 inv = kPortable ? _mm512_div_ps(_mm512_set1_ps(1.0f), den) : rcp_positive_normal16(den, a);
   LuvPixels p;
   p.l = lum;
   p.u = _mm512_sub_ps(_mm512_mul_ps(lum, _mm512_sub_ps(_mm512_mul_ps(_mm512_mul_ps(k.c52, cx), inv), k.u_offset)), k.min_u);
@@ -57,13 +59,13 @@ inline LuvPixels luv16(__m512 r, __m512 g, __m512 b, const LuvConstants& k, cons
   return p;
 }
 
-}  // namespace
 
-void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
-         float* u, float* v, std::ptrdiff_t dst_stride) {
+template <bool kPortable>
+void luv_rows(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
+              float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
   const int bpp = layout.bytes_per_pixel;
   if (bpp < 1 || bpp > 4 || layout.r >= bpp || layout.g >= bpp || layout.b >= bpp) {
-    scalar::luv(src, src_stride, layout, width, height, l, u, v, dst_stride);
+    (kPortable ? scalar::portable::luv : scalar::luv)(src, src_stride, layout, width, height, l, u, v, dst_stride);
     return;
   }
   const LuvConstants k;
@@ -85,19 +87,35 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
       const std::uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * bpp;
       // A masked load measured slower than a plain one (48 bytes crossing cache lines).
       const __m512i px = x + plain_load_pixels <= width ? pixels.load_within(p) : pixels.load_first(p, 16);
-      const LuvPixels o = luv16(component(px, mr), component(px, mg), component(px, mb), k, table, approx);
+      const LuvPixels o = luv16<kPortable>(component(px, mr), component(px, mg), component(px, mb), k, table, approx);
       _mm512_storeu_ps(lr + x, o.l);
       _mm512_storeu_ps(ur + x, o.u);
       _mm512_storeu_ps(vr + x, o.v);
     }
     if (tail != 0) {
       const __m512i px = pixels.load_first(row + static_cast<std::ptrdiff_t>(x) * bpp, tail);
-      const LuvPixels o = luv16(component(px, mr), component(px, mg), component(px, mb), k, table, approx);
+      const LuvPixels o = luv16<kPortable>(component(px, mr), component(px, mg), component(px, mb), k, table, approx);
       _mm512_mask_storeu_ps(lr + x, tail_lanes, o.l);
       _mm512_mask_storeu_ps(ur + x, tail_lanes, o.u);
       _mm512_mask_storeu_ps(vr + x, tail_lanes, o.v);
     }
   }
 }
+
+}  // namespace
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  luv_rows<false>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+}
+
+namespace portable {
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  luv_rows<true>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+}
+
+}  // namespace portable
 
 }  // namespace ubd::avx512

@@ -6,6 +6,7 @@
 
 #include <arm_neon.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -78,6 +79,27 @@ struct Lanes {
     const uint32x4_t shift = vsubq_u32(vandq_u32(v, vdupq_n_u32(0x7f800000u)), vdupq_n_u32(127u << 23));
     return vreinterpretq_f32_u32(vsubq_u32(t, shift));
   }
+#if defined(__aarch64__)
+  // Correctly rounded (IEEE) on AArch64, as on x86 (portable arithmetic).
+  static V sqrt(V x) { return vsqrtq_f32(x); }
+  static V div(V a, V b) { return vdivq_f32(a, b); }
+#else
+  // ARMv7 NEON has neither instruction (and flushes denormals): the VFP unit's IEEE sqrt and
+  // division, lane by lane.
+  static V sqrt(V x) {
+    float v[4];
+    vst1q_f32(v, x);
+    for (float& e : v) e = std::sqrt(e);
+    return vld1q_f32(v);
+  }
+  static V div(V a, V b) {
+    float n[4], d[4];
+    vst1q_f32(n, a);
+    vst1q_f32(d, b);
+    for (int i = 0; i < 4; ++i) n[i] /= d[i];
+    return vld1q_f32(n);
+  }
+#endif
 };
 
 }  // namespace
@@ -99,5 +121,27 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
               float* mag, float* ori, std::ptrdiff_t dst_stride) {
   grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
 }
+
+namespace portable {
+
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
+                                              ori, dst_stride);
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band_acos_index<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above,
+                                                         row_below, mag, acos_index, dst_stride);
+}
+
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
+}
+
+}  // namespace portable
 
 }  // namespace ubd::neon

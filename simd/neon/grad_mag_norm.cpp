@@ -6,6 +6,7 @@
 
 #include "simd/neon/channel_approx.h"
 #include "simd/neon/channel_kernels_neon.h"
+#include "simd/scalar/channel_scalar.h"
 
 namespace ubd::neon {
 
@@ -22,5 +23,27 @@ void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int w
     for (; x < width; ++x) m[x] = m[x] * reference_rcp(s[x] + norm_const);
   }
 }
+
+namespace portable {
+
+// mag / (smooth + c), correctly rounded: vdivq on AArch64; ARMv7 NEON has no division, so
+// there the scalar kernel (the VFP unit's IEEE division).
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
+                   float norm_const) {
+#if defined(__aarch64__)
+  const float32x4_t c = vdupq_n_f32(norm_const);
+  for (int y = 0; y < height; ++y) {
+    float* m = mag + y * stride;
+    const float* s = smooth + y * stride;
+    int x = 0;
+    for (; x + 4 <= width; x += 4) vst1q_f32(m + x, vdivq_f32(vld1q_f32(m + x), vaddq_f32(vld1q_f32(s + x), c)));
+    for (; x < width; ++x) m[x] = m[x] / (s[x] + norm_const);
+  }
+#else
+  scalar::portable::grad_mag_norm(mag, smooth, stride, width, height, norm_const);
+#endif
+}
+
+}  // namespace portable
 
 }  // namespace ubd::neon

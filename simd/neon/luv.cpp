@@ -28,13 +28,28 @@ inline float32x4_t rcp_of_denominator(float32x4_t x, const std::uint32_t* table)
   return vreinterpretq_f32_u32(vsubq_u32(t, shift));
 }
 
-}  // namespace
+// 1/den: the reference's reciprocal, or (portable) the correctly rounded quotient: vdivq on
+// AArch64; ARMv7 NEON has no division, so there the VFP unit's IEEE division, lane by lane.
+template <bool kPortable>
+inline float32x4_t reciprocal(float32x4_t den, const std::uint32_t* rcp_table) {
+  if (!kPortable) return rcp_of_denominator(den, rcp_table);
+#if defined(__aarch64__)
+  return vdivq_f32(vdupq_n_f32(1.0f), den);
+#else
+  float d[4];
+  vst1q_f32(d, den);
+  for (float& e : d) e = 1.0f / e;
+  return vld1q_f32(d);
+#endif
+}
 
-void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
-         float* u, float* v, std::ptrdiff_t dst_stride) {
+
+template <bool kPortable>
+void luv_rows(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
+              float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
   const int bpp = layout.bytes_per_pixel;
   if (bpp < 1 || bpp > 4 || layout.r >= bpp || layout.g >= bpp || layout.b >= bpp) {
-    scalar::luv(src, src_stride, layout, width, height, l, u, v, dst_stride);
+    (kPortable ? scalar::portable::luv : scalar::luv)(src, src_stride, layout, width, height, l, u, v, dst_stride);
     return;
   }
   // The constants exactly as simd/scalar/luv.cpp forms them (float arithmetic).
@@ -69,15 +84,31 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
         const float32x4_t cz = vaddq_f32(vaddq_f32(vmulq_f32(zr, r), vmulq_f32(zg, g)), vmulq_f32(zb, b));
         const float32x4_t lum = lookup4(table, vcvtq_s32_f32(vmulq_f32(cy, steps)));
         const float32x4_t den = vaddq_f32(cx, vaddq_f32(tiny, vaddq_f32(vmulq_f32(c15, cy), vmulq_f32(c3, cz))));
-        const float32x4_t inv = rcp_of_denominator(den, rcp_table);
+        const float32x4_t inv = reciprocal<kPortable>(den, rcp_table);
         const int o = x + 4 * h;
         vst1q_f32(lr + o, lum);
         vst1q_f32(ur + o, vsubq_f32(vmulq_f32(lum, vsubq_f32(vmulq_f32(vmulq_f32(c52, cx), inv), u_offset)), min_u));
         vst1q_f32(vr + o, vsubq_f32(vmulq_f32(lum, vsubq_f32(vmulq_f32(vmulq_f32(c117, cy), inv), v_offset)), min_v));
       }
     }
-    scalar::luv_span(row, layout, x, width, lr, ur, vr);
+    (kPortable ? scalar::portable::luv_span : scalar::luv_span)(row, layout, x, width, lr, ur, vr);
   }
 }
+
+}  // namespace
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  luv_rows<false>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+}
+
+namespace portable {
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  luv_rows<true>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+}
+
+}  // namespace portable
 
 }  // namespace ubd::neon

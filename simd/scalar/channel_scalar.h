@@ -69,4 +69,25 @@ void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end);
 void lbp_span(const float* gray, std::ptrdiff_t src_stride, int width, int height, int y, int x_begin, int x_end,
               float* dst_row);
 
+// ---- portable arithmetic (simd/arithmetic.h): the kernels whose reference form uses the
+// reference's approximate reciprocal / rsqrt, with correctly rounded division and square root
+// instead (the definitions sit beside the reference forms, luv.cpp, grad_mag.cpp,
+// grad_mag_norm.cpp). Every other kernel is the same in both arithmetics. ----
+namespace portable {
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride);
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride);
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride);
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
+                   float norm_const);
+void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v);
+void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row);
+}  // namespace portable
+
 }  // namespace ubd::scalar

@@ -8,6 +8,11 @@
 // magnitude is its approximate reciprocal of q (so a flat pixel gets 1e-10), and the
 // orientation comes from the toolbox's acos table at index (int)(Gx * q * 10000), negated
 // when Gy is negative, which folds the angle into [0, pi).
+// Portable arithmetic (portable::grad_mag*) takes the correctly rounded |G| = sqrt(Gx^2 + Gy^2)
+// instead, raised to 1e-10 (the reference's clamp: flat pixels get the same magnitude), and
+// the index (int)((Gx * 10000) / |G|) with a correctly rounded division. |G| >= |Gx| (the
+// rounded sum of squares is at least Gx^2, and sqrt(Gx^2) rounds back to |Gx|), so the
+// index stays within [-10000, 10000] for finite input.
 #include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
 
 #include <cmath>
@@ -24,6 +29,7 @@ namespace {
 
 constexpr float kPi = 3.14159265f;  // the reference's PI (float)
 constexpr float kMaxInverseMagnitude = 1e10f;  // 1/|G| clamp: flat pixels get |G| = 1e-10
+constexpr float kMinMagnitude = 1e-10f;        // the same clamp, for the portable |G|
 
 struct AcosTable {
   float value[2 * kAcosTableSpan];
@@ -69,22 +75,32 @@ inline int acos_table_index(float c) {
   return index < -kAcosTableSpan ? -kAcosTableSpan : index > kAcosTableSpan - 1 ? kAcosTableSpan - 1 : index;
 }
 
+// The orientation of a pixel from its scaled cosine c (sign of gy still to be applied).
+inline void store_orientation(float c, float gy, const float* acos_table, OriOut out) {
+  // cos of the angle, negated when gy < 0 (sign-bit xor, as the reference: no branch).
+  const int index = acos_table_index(detail::float_of(detail::bits_of(c) ^ (detail::bits_of(gy) & detail::kSignBit)));
+  if (out.ori != nullptr) *out.ori = acos_table[index];
+  if (out.index != nullptr) *out.index = index;
+}
+
 // Magnitude and orientation of one pixel from its winning (gx, gy, gx^2 + gy^2).
+template <bool kPortable>
 inline void finish_pixel(float gx, float gy, float m2, const float* acos_table, float* mag, OriOut out) {
+  if (kPortable) {
+    const float root = std::sqrt(m2);
+    const float m = root > kMinMagnitude ? root : kMinMagnitude;  // also for a NaN root
+    *mag = m;
+    if (out.wanted()) store_orientation(gx * static_cast<float>(kAcosTableSteps) / m, gy, acos_table, out);
+    return;
+  }
   float inv = detail::reference_rsqrt_inline(m2);
   inv = inv < kMaxInverseMagnitude ? inv : kMaxInverseMagnitude;  // inf (flat pixel) -> clamp
   *mag = detail::reference_rcp_inline(inv);
-  if (out.wanted()) {
-    // cos of the angle, negated when gy < 0 (sign-bit xor, as the reference: no branch).
-    const float c = detail::float_of(detail::bits_of(gx * inv * static_cast<float>(kAcosTableSteps)) ^
-                                     (detail::bits_of(gy) & detail::kSignBit));
-    const int index = acos_table_index(c);
-    if (out.ori != nullptr) *out.ori = acos_table[index];
-    if (out.index != nullptr) *out.index = index;
-  }
+  if (out.wanted()) store_orientation(gx * inv * static_cast<float>(kAcosTableSteps), gy, acos_table, out);
 }
 
 // Pixels with a border neighbour (x == 0 or x == width - 1), one at a time.
+template <bool kPortable>
 void border_pixel(const float* const* planes, int plane_count, std::ptrdiff_t row, std::ptrdiff_t up,
                   std::ptrdiff_t down, float gy_scale, int width, int x, const float* acos_table, float* mag,
                   OriOut out) {
@@ -103,13 +119,14 @@ void border_pixel(const float* const* planes, int plane_count, std::ptrdiff_t ro
       best_gy = gy;
     }
   }
-  finish_pixel(best_gx, best_gy, best_m2, acos_table, mag + x, out.at(x));
+  finish_pixel<kPortable>(best_gx, best_gy, best_m2, acos_table, mag + x, out.at(x));
 }
 
 }  // namespace
 
 namespace {
 
+template <bool kPortable>
 void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
           bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, OriOut out) {
   // Row offsets and scale of the vertical difference for this row.
@@ -121,7 +138,7 @@ void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
   const int inner_begin = x_begin > 1 ? x_begin : 1;
   const int inner_end = x_end < width - 1 ? x_end : width - 1;
   for (int x = x_begin; x < x_end && x < inner_begin; ++x)
-    border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, out);
+    border_pixel<kPortable>(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, out);
   // Interior: central differences; the winning plane is chosen over stack buffers in
   // branch-free passes, then each pixel is finished with the table lookups.
   float best_gx[kChunk], best_gy[kChunk], best_m2[kChunk];
@@ -153,23 +170,47 @@ void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
     }
     float* mag = mag_row + x0;
     if (!out.wanted()) {
-      for (int i = 0; i < n; ++i) finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, OriOut{});
+      for (int i = 0; i < n; ++i) finish_pixel<kPortable>(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, OriOut{});
     } else {
       for (int i = 0; i < n; ++i)
-        finish_pixel(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, out.at(x0 + i));
+        finish_pixel<kPortable>(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, out.at(x0 + i));
     }
   }
   const int right_begin = inner_end > inner_begin ? inner_end : inner_begin;
   for (int x = right_begin > x_begin ? right_begin : x_begin; x < x_end; ++x)
-    border_pixel(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, out);
+    border_pixel<kPortable>(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, out);
 }
 
 }  // namespace
 
 void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
-  span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
+  span<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
        OriOut{ori_row, nullptr});
+}
+
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  for (int y = 0; y < rows; ++y) {
+    const std::ptrdiff_t o = y * dst_stride;
+    grad_mag_span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
+                  ori != nullptr ? ori + o : nullptr);
+  }
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  for (int y = 0; y < rows; ++y) {
+    const std::ptrdiff_t o = y * dst_stride;
+    span<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
+         OriOut{nullptr, acos_index + o});
+  }
+}
+
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
 }
 
 void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {
@@ -192,6 +233,14 @@ void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {
   }
 }
 
+namespace portable {
+
+void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
+  span<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
+       OriOut{ori_row, nullptr});
+}
+
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
   for (int y = 0; y < rows; ++y) {
@@ -206,7 +255,7 @@ void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::
                               std::ptrdiff_t dst_stride) {
   for (int y = 0; y < rows; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
-    span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
+    span<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
          OriOut{nullptr, acos_index + o});
   }
 }
@@ -215,6 +264,8 @@ void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_st
               float* mag, float* ori, std::ptrdiff_t dst_stride) {
   grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
 }
+
+}  // namespace portable
 
 }  // namespace scalar
 }  // namespace ubd

@@ -4,10 +4,12 @@
 // matrix rows are pre-multiplied by 1/255, L comes from a 1025-entry cube-root table
 // indexed by (int)(Y * 1024) (so L is quantised in Y, exactly as the reference), and
 // U, V are offset by 88/270 and 134/270 so that all three channels fall in ~[0, 1].
-// 1/(X + 15Y + 3Z) is the reference's approximate reciprocal (reference_rcp), with the sums
-// in the order of its SSE path, so that the output is the reference's to the bit.
-// The reference takes that path only for images whose pixel count is a multiple of 4; for
-// the others it divides exactly (luv_exact_division below, which the engine then calls).
+// 1/(X + 15Y + 3Z), with the sums in the order of the reference's SSE path, is
+//  - reference arithmetic (luv): the reference's approximate reciprocal (reference_rcp), so
+//    that the output is the reference's to the bit. The reference takes that path only for
+//    images whose pixel count is a multiple of 4; for the others it divides exactly
+//    (luv_exact_division below, which the engine then calls);
+//  - portable arithmetic (portable::luv): the correctly rounded 1 / d, for every image.
 #include "simd/scalar/exact_float.h"  // first: no FMA contraction (see there)
 
 #include <cmath>
@@ -45,8 +47,11 @@ const float* luv_cube_root_table() {
 }
 
 namespace scalar {
+namespace {
 
-void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v) {
+// The pixels [x_begin, x_end) of one row, with `reciprocal` giving 1/d.
+template <float (*reciprocal)(float)>
+void luv_pixels(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v) {
   constexpr float kNorm = 1.0f / 255;
   // Rows of the RGB -> XYZ matrix, pre-scaled from [0,255] to [0,1] (as the reference).
   const float xr = 0.430574f * kNorm, xg = 0.341550f * kNorm, xb = 0.178325f * kNorm;
@@ -63,20 +68,48 @@ void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_en
     const float cy = yr * r + yg * g + yb * b;
     const float cz = zr * r + zg * g + zb * b;
     const float lum = table[static_cast<int>(cy * kTableSteps)];
-    const float inv = detail::reference_rcp_inline(cx + (1e-35f + (15 * cy + 3 * cz)));
+    const float inv = reciprocal(cx + (1e-35f + (15 * cy + 3 * cz)));
     l[x] = lum;
     u[x] = lum * ((52 * cx) * inv - 13 * un) - min_u;
     v[x] = lum * ((117 * cy) * inv - 13 * vn) - min_v;
   }
 }
 
-void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
-         float* u, float* v, std::ptrdiff_t dst_stride) {
+float reference_reciprocal(float d) { return detail::reference_rcp_inline(d); }
+float exact_reciprocal(float d) { return 1.0f / d; }
+
+template <float (*reciprocal)(float)>
+void luv_plane(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
+               float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
   for (int y = 0; y < height; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
-    luv_span(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);
+    luv_pixels<reciprocal>(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);
   }
 }
+
+}  // namespace
+
+void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v) {
+  luv_pixels<reference_reciprocal>(row, layout, x_begin, x_end, l, u, v);
+}
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  luv_plane<reference_reciprocal>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+}
+
+namespace portable {
+
+void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v) {
+  luv_pixels<exact_reciprocal>(row, layout, x_begin, x_end, l, u, v);
+}
+
+void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+         float* u, float* v, std::ptrdiff_t dst_stride) {
+  luv_plane<exact_reciprocal>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+}
+
+}  // namespace portable
 
 void luv_exact_division_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l,
                              float* u, float* v) {

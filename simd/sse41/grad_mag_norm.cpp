@@ -24,4 +24,22 @@ void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int w
   }
 }
 
+namespace portable {
+
+// mag / (smooth + c), correctly rounded: the same bits as scalar::portable on every CPU.
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
+                   float norm_const) {
+  const __m128 c = _mm_set1_ps(norm_const);
+  for (int y = 0; y < height; ++y) {
+    float* m = mag + y * stride;
+    const float* s = smooth + y * stride;
+    int x = 0;
+    for (; x + 4 <= width; x += 4)
+      _mm_storeu_ps(m + x, _mm_div_ps(_mm_loadu_ps(m + x), _mm_add_ps(_mm_loadu_ps(s + x), c)));
+    for (; x < width; ++x) m[x] = m[x] / (s[x] + norm_const);
+  }
+}
+
+}  // namespace portable
+
 }  // namespace ubd::sse41

@@ -7,7 +7,8 @@
 // the scalar ones), reproduce the reference's rcp/rsqrt with the same values (table
 // lookups, or rcpps/rsqrtps where a run-time check found them equal: both modes are
 // tested on x86), and accumulate histograms, block sums and resampling taps in the scalar
-// order.
+// order. Both arithmetics (simd/arithmetic.h) are tested: each ISA's portable table against
+// the scalar portable table (correctly rounded division and sqrt: no tables, no modes).
 // Out of scope: ARMv7 NEON flushes denormals to zero, the scalar VFP code does not, so the
 // two could differ where an intermediate is denormal (< 1.2e-38). Real channel data never
 // gets there; the tiny-gradient test below does, and passes because such lanes end in the
@@ -49,12 +50,15 @@ constexpr float kSentinel = -12345.5f;
 std::vector<Isa> vector_isas() { return test::available_vector_isas(); }
 
 // The x86 kernels emulate the reference rcp/rsqrt either with the hardware instruction
-// (where it was checked to agree on this CPU) or with table lookups: both are tested.
-// Each variant is entered by `for (Isa isa : var.enter())`, which sets that mode.
+// (where it was checked to agree on this CPU) or with table lookups: both are tested, and
+// so is the portable arithmetic. Each variant is entered by `for (Isa isa : var.enter())`,
+// which sets that mode; scalar_k() and kernels() then give that arithmetic's tables.
 std::string g_variant;  // appended to failure tags
+Arithmetic g_arith = Arithmetic::kReference;
 struct Variant {
   Isa isa;
   bool tables_only;
+  Arithmetic arith;
   std::vector<Isa> enter() const {
 #ifdef UBD_HAVE_AVX2
     avx2::allow_approx_hardware(!tables_only);
@@ -62,27 +66,31 @@ struct Variant {
 #ifdef UBD_HAVE_SSE41
     sse41::allow_approx_hardware(!tables_only);
 #endif
-    g_variant = tables_only ? " [tables]" : "";
+    g_arith = arith;
+    g_variant = arith == Arithmetic::kPortable ? " [portable]" : tables_only ? " [tables]" : "";
     return {isa};
   }
 };
 std::vector<Variant> variants() {
   std::vector<Variant> out;
   for (Isa isa : vector_isas()) {
-    // Tables first, so that the default (instruction allowed) is what remains.
+    out.push_back({isa, false, Arithmetic::kPortable});
+    // Tables next, so that the default (reference, instruction allowed) is what remains.
 #ifdef UBD_HAVE_AVX2
     // AVX-512 shares the AVX2 state (simd/avx2/channel_approx_state.h) and its switch.
-    if ((isa == Isa::Avx2 || isa == Isa::Avx512) && avx2::approx_hardware_agrees()) out.push_back({isa, true});
+    if ((isa == Isa::Avx2 || isa == Isa::Avx512) && avx2::approx_hardware_agrees())
+      out.push_back({isa, true, Arithmetic::kReference});
 #endif
 #ifdef UBD_HAVE_SSE41
-    if (isa == Isa::Sse41 && sse41::approx_hardware_agrees()) out.push_back({isa, true});
+    if (isa == Isa::Sse41 && sse41::approx_hardware_agrees()) out.push_back({isa, true, Arithmetic::kReference});
 #endif
-    out.push_back({isa, false});
+    out.push_back({isa, false, Arithmetic::kReference});
   }
   return out;
 }
 
-const ChannelKernels& scalar_k() { return channel_kernels_for(Isa::Scalar); }
+const ChannelKernels& scalar_k() { return channel_kernels_for(Isa::Scalar, g_arith); }
+const ChannelKernels& kernels(Isa isa) { return channel_kernels_for(isa, g_arith); }
 
 std::uint32_t bits(float f) { return test::float_bits(f); }
 
@@ -180,7 +188,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   const int w = img.width, h = img.height;
   Plane rl(w, h), ru(w, h), rv(w, h), gl(w, h), gu(w, h), gv(w, h);
   scalar_k().luv(img.data(), img.stride, layout, w, h, rl.data(), ru.data(), rv.data(), rl.stride);
-  channel_kernels_for(isa).luv(img.data(), img.stride, layout, w, h, gl.data(), gu.data(), gv.data(), gl.stride);
+  kernels(isa).luv(img.data(), img.stride, layout, w, h, gl.data(), gu.data(), gv.data(), gl.stride);
   if (auto r = same_plane(rl, gl, what + " L"); !r) return r;
   if (auto r = same_plane(ru, gu, what + " U"); !r) return r;
   return same_plane(rv, gv, what + " V");
@@ -190,7 +198,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   const int w = img.width, h = img.height;
   Plane r(w, h), g(w, h);
   scalar_k().gray(img.data(), img.stride, layout, w, h, r.data(), r.stride);
-  channel_kernels_for(isa).gray(img.data(), img.stride, layout, w, h, g.data(), g.stride);
+  kernels(isa).gray(img.data(), img.stride, layout, w, h, g.data(), g.stride);
   return same_plane(r, g, what);
 }
 
@@ -199,11 +207,11 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   std::vector<float> scratch(conv_tri_scratch_floats(w, h) + 8, kSentinel);
   Plane r(w, h), g(w, h);
   scalar_k().conv_tri(src.data(), src.stride, r.data(), r.stride, w, h, radius, scratch.data());
-  channel_kernels_for(isa).conv_tri(src.data(), src.stride, g.data(), g.stride, w, h, radius, scratch.data());
+  kernels(isa).conv_tri(src.data(), src.stride, g.data(), g.stride, w, h, radius, scratch.data());
   if (auto res = same_plane(r, g, what); !res) return res;
   // In place (dst == src), as the contract allows.
   Plane in_place = src;
-  channel_kernels_for(isa).conv_tri(in_place.data(), in_place.stride, in_place.data(), in_place.stride, w, h,
+  kernels(isa).conv_tri(in_place.data(), in_place.stride, in_place.data(), in_place.stride, w, h,
                                     radius, scratch.data());
   return same_plane(r, in_place, what + " in place");
 }
@@ -216,7 +224,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   Plane rm(w, h, 5, 3), ro(w, h, 5, 3), gm(w, h, 5, 3), go(w, h, 5, 3);
   const int n = static_cast<int>(planes.size());
   scalar_k().grad_mag(ptrs, n, planes[0]->stride, w, h, rm.data(), with_ori ? ro.data() : nullptr, rm.stride);
-  channel_kernels_for(isa).grad_mag(ptrs, n, planes[0]->stride, w, h, gm.data(), with_ori ? go.data() : nullptr,
+  kernels(isa).grad_mag(ptrs, n, planes[0]->stride, w, h, gm.data(), with_ori ? go.data() : nullptr,
                                     gm.stride);
   if (auto r = same_plane(rm, gm, what + " mag"); !r) return r;
   return same_plane(ro, go, what + " ori");
@@ -235,7 +243,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   const int n = static_cast<int>(planes.size());
   scalar_k().grad_mag_band(ptrs, n, stride, w, rows, row_above, row_below, rm.data(), with_ori ? ro.data() : nullptr,
                            rm.stride);
-  channel_kernels_for(isa).grad_mag_band(ptrs, n, stride, w, rows, row_above, row_below, gm.data(),
+  kernels(isa).grad_mag_band(ptrs, n, stride, w, rows, row_above, row_below, gm.data(),
                                          with_ori ? go.data() : nullptr, gm.stride);
   const std::string flags = std::string(row_above ? " above" : "") + (row_below ? " below" : "");
   if (auto r = same_plane(rm, gm, what + flags + " mag"); !r) return r;
@@ -246,7 +254,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   Plane rm2(w, rows, 5, 3), gm2(w, rows, 5, 3);
   scalar_k().grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, rm2.data(), ri.data(),
                                       rm.stride);
-  channel_kernels_for(isa).grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, gm2.data(),
+  kernels(isa).grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, gm2.data(),
                                                     gi.data(), gm.stride);
   if (auto r = same_plane(rm, gm2, what + flags + " mag (acos index form)"); !r) return r;
   for (int y = 0; y < rows; ++y)
@@ -263,7 +271,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
                                                const std::string& what, float norm_const = 0.005f) {
   Plane r = mag, g = mag;
   scalar_k().grad_mag_norm(r.data(), smooth.data(), r.stride, r.width, r.height, norm_const);
-  channel_kernels_for(isa).grad_mag_norm(g.data(), smooth.data(), g.stride, g.width, g.height, norm_const);
+  kernels(isa).grad_mag_norm(g.data(), smooth.data(), g.stride, g.width, g.height, norm_const);
   return same_plane(r, g, what);
 }
 
@@ -277,7 +285,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   std::vector<float> r(channel_stride * orients + 9, kSentinel), g = r;
   scalar_k().grad_hist(mag.data(), ori.data(), mag.stride, mag.width, mag.height, bin, orients, r.data() + 1,
                        hist_stride, channel_stride);
-  channel_kernels_for(isa).grad_hist(mag.data(), ori.data(), mag.stride, mag.width, mag.height, bin, orients,
+  kernels(isa).grad_hist(mag.data(), ori.data(), mag.stride, mag.width, mag.height, bin, orients,
                                      g.data() + 1, hist_stride, channel_stride);
   // Compare the whole storage: cells, and untouched padding between rows and planes.
   for (std::size_t i = 0; i < r.size(); ++i)
@@ -301,7 +309,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
                        hist_stride, channel_stride);
   scalar_k().grad_hist_acos_index(mag.data(), index.data(), mag.stride, mag.width, mag.height, bin, orients,
                                   r.data() + 1, hist_stride, channel_stride);
-  channel_kernels_for(isa).grad_hist_acos_index(mag.data(), index.data(), mag.stride, mag.width, mag.height, bin,
+  kernels(isa).grad_hist_acos_index(mag.data(), index.data(), mag.stride, mag.width, mag.height, bin,
                                                 orients, g.data() + 1, hist_stride, channel_stride);
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (bits(a[i]) != bits(r[i]))
@@ -316,7 +324,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
 ::testing::AssertionResult check_lbp(Isa isa, const Plane& gray, const std::string& what) {
   Plane r(gray.width, gray.height), g(gray.width, gray.height);
   scalar_k().lbp(gray.data(), gray.stride, gray.width, gray.height, r.data(), r.stride);
-  channel_kernels_for(isa).lbp(gray.data(), gray.stride, gray.width, gray.height, g.data(), g.stride);
+  kernels(isa).lbp(gray.data(), gray.stride, gray.width, gray.height, g.data(), g.stride);
   return same_plane(r, g, what);
 }
 
@@ -326,7 +334,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   const float mult = 1.0f / static_cast<float>(shrink * shrink);
   Plane r(cw, ch), g(cw, ch);
   scalar_k().aggregate(src.data(), src.stride, cw, ch, shrink, mult, r.data(), r.stride);
-  channel_kernels_for(isa).aggregate(src.data(), src.stride, cw, ch, shrink, mult, g.data(), g.stride);
+  kernels(isa).aggregate(src.data(), src.stride, cw, ch, shrink, mult, g.data(), g.stride);
   return same_plane(r, g, what);
 }
 
@@ -338,7 +346,7 @@ using test::Axis;
   std::vector<float> scratch(resample_scratch_floats(ax.axis, ay.axis) + 8, kSentinel);
   Plane r(dw, dh), g(dw, dh);
   scalar_k().resample(src.data(), src.stride, r.data(), r.stride, ax.axis, ay.axis, ratio, scratch.data());
-  channel_kernels_for(isa).resample(src.data(), src.stride, g.data(), g.stride, ax.axis, ay.axis, ratio,
+  kernels(isa).resample(src.data(), src.stride, g.data(), g.stride, ax.axis, ay.axis, ratio,
                                     scratch.data());
   return same_plane(r, g, what);
 }
@@ -346,7 +354,7 @@ using test::Axis;
 ::testing::AssertionResult check_multiply(Isa isa, const Plane& src, float factor, const std::string& what) {
   Plane r = src, g = src;
   scalar_k().multiply(r.data(), r.stride, r.width, r.height, factor);
-  channel_kernels_for(isa).multiply(g.data(), g.stride, g.width, g.height, factor);
+  kernels(isa).multiply(g.data(), g.stride, g.width, g.height, factor);
   return same_plane(r, g, what);
 }
 
@@ -495,7 +503,7 @@ TEST(ChannelKernelsIsa, ConvTriOnEmptyPlanesWritesNothing) {
       for (const Size& s : {Size{0, 4}, Size{8, 0}, Size{0, 0}}) {
         std::vector<float> src(kStride * kRows, 1.0f), dst(kStride * kRows, kSentinel), scratch(64, kSentinel);
         // The destination's first row is row 1, so a write to "row -1" lands in row 0.
-        channel_kernels_for(isa).conv_tri(src.data() + kStride, kStride, dst.data() + kStride, kStride, s.w, s.h,
+        kernels(isa).conv_tri(src.data() + kStride, kStride, dst.data() + kStride, kStride, s.w, s.h,
                                           radius, scratch.data());
         for (float v : dst) ASSERT_EQ(bits(v), bits(kSentinel)) << tag(isa, "conv_tri", s.w, s.h, "dst");
         for (float v : scratch) ASSERT_EQ(bits(v), bits(kSentinel)) << tag(isa, "conv_tri", s.w, s.h, "scratch");
@@ -595,7 +603,7 @@ TEST(ChannelKernelsIsa, GradMagNanAndInfinitePixelsGiveTableIndices) {
           std::vector<std::int32_t> ri(static_cast<std::size_t>(w) * rows), gi(ri.size());
           Plane rm(w, rows, 0, 0), gm(w, rows, 0, 0);
           scalar_k().grad_mag_band_acos_index(ptrs, n, a.stride, w, rows, true, true, rm.data(), ri.data(), rm.stride);
-          channel_kernels_for(isa).grad_mag_band_acos_index(ptrs, n, a.stride, w, rows, true, true, gm.data(),
+          kernels(isa).grad_mag_band_acos_index(ptrs, n, a.stride, w, rows, true, true, gm.data(),
                                                             gi.data(), gm.stride);
           for (std::size_t i = 0; i < ri.size(); ++i) {
             EXPECT_EQ(ri[i], gi[i]) << tag(isa, "grad_mag_band_acos_index", w, rows, std::to_string(n) + " planes")

@@ -14,12 +14,20 @@
 //   histograms 8.6e-6, final small-crop channels 1.4e-5;
 //   final 640x480 channels 7.9e-5 (mean 2.5e-7).
 // Asserted: the project's requirement (1e-3 on final channels) and tighter per-stage bounds
-// a little above the measurements, to catch regressions.
+// a little above the measurements, to catch regressions. These run the reference arithmetic
+// (simd/arithmetic.h), the default. The portable arithmetic (PortableFinalChannels*) gives every
+// ISA the scalar channels bit for bit; against the golden ones (measured, 640x480): L, U, V
+// within 2.3e-4 (the 1e-3 requirement holds), but M up to 0.012 and the histograms up to
+// 0.067 (mean over all channels 9.4e-4): the toolbox's rcp/rsqrt are only good to ~4e-4
+// relative and M / (S + 0.005) amplifies the difference in flat regions, and near-horizontal
+// gradients move the acos-table orientation by up to 0.014 rad. Asserted: 1e-3 on the colour
+// channels, regression guards a little above the measurements on the rest.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "engine/channels/channels.h"
@@ -157,6 +165,7 @@ TEST_F(ChannelsGoldenSmall, Histograms) {
 
 TEST_F(ChannelsGoldenSmall, FinalChannelsThroughChannelComputer) {
   ChannelConfig cfg;
+  cfg.arithmetic = Arithmetic::kReference;
   std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
   Arena arena(buf.data(), buf.size());
   ChannelComputer chn;
@@ -190,38 +199,86 @@ class ChannelsGolden640x480 : public ::testing::TestWithParam<Isa> {
   Isa saved_ = Isa::Scalar;
 };
 
-TEST_P(ChannelsGolden640x480, FinalChannelsWithin1e3) {
+// Final channels of test640x480 in `arithmetic`, as 10 row-major 120 x 160 planes.
+std::vector<float> final_640x480(Arithmetic arithmetic) {
   test::RgbImage img;
-  ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
-  ASSERT_EQ(img.width, 640);
-  ASSERT_EQ(img.height, 480);
-  const std::vector<float> g = test::read_floats(test::data_path("golden/chns_640x480_all_float32_120x160x10.bin"));
-  ASSERT_EQ(g.size(), 120u * 160u * 10u);
+  EXPECT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
   ChannelConfig cfg;
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, 640, 480));
+  cfg.arithmetic = arithmetic;
+  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, img.width, img.height));
   Arena arena(buf.data(), buf.size());
   ChannelComputer chn;
-  ASSERT_EQ(chn.init(cfg, 640, 480, arena), Status::kOk);
+  EXPECT_EQ(chn.init(cfg, img.width, img.height, arena), Status::kOk);
   ChannelPlanes out;
-  ASSERT_EQ(chn.compute(img.view(), &out), Status::kOk);
-  ASSERT_EQ(out.width, 160);
-  ASSERT_EQ(out.height, 120);
+  EXPECT_EQ(chn.compute(img.view(), &out), Status::kOk);
+  EXPECT_EQ(out.width, 160);
+  EXPECT_EQ(out.height, 120);
+  std::vector<float> v;
+  for (int k = 0; k < out.channels; ++k)
+    for (int y = 0; y < out.height; ++y)
+      for (int x = 0; x < out.width; ++x) v.push_back(out.at(k, y, x));
+  return v;
+}
+
+// Largest |ours - golden| of final_640x480's planes [k0, k1), printed per channel.
+float max_error_640x480(const std::vector<float>& ours, int k0 = 0, int k1 = 10) {
+  const std::vector<float> g = test::read_floats(test::data_path("golden/chns_640x480_all_float32_120x160x10.bin"));
+  EXPECT_EQ(g.size(), 120u * 160u * 10u);
+  if (g.size() != ours.size()) return INFINITY;
   float worst = 0;
   double sum_err = 0;
-  for (int k = 0; k < 10; ++k) {
+  for (int k = k0; k < k1; ++k) {
     float worst_k = 0;
     for (int y = 0; y < 120; ++y)
       for (int x = 0; x < 160; ++x) {
-        const float d = std::fabs(out.at(k, y, x) - test::matlab_at(g, 120, 160, y, x, k));
+        const float d = std::fabs(ours[(k * 120 + y) * 160 + x] - test::matlab_at(g, 120, 160, y, x, k));
         worst_k = std::max(worst_k, d);
         sum_err += d;
       }
     std::printf("channel %d max error %.3g\n", k, worst_k);
     worst = std::max(worst, worst_k);
   }
-  std::printf("640x480 channels: max error %.3g, mean %.3g\n", worst, sum_err / (120.0 * 160 * 10));
+  std::printf("640x480 channels %d-%d: max error %.3g, mean %.3g\n", k0, k1 - 1, worst,
+              sum_err / (120.0 * 160 * (k1 - k0)));
+  return worst;
+}
+
+TEST_P(ChannelsGolden640x480, FinalChannelsWithin1e3) {
+  const float worst = max_error_640x480(final_640x480(Arithmetic::kReference));
   EXPECT_LE(worst, 1e-3f);  // the requirement
   EXPECT_LE(worst, 2e-4f);  // measured 7.9e-5: regression guard
+}
+
+// The portable arithmetic: the same bits on every ISA; colour within the requirement (see the
+// top for why the other channels are not).
+TEST_P(ChannelsGolden640x480, PortableFinalChannelsEqualToScalar) {
+  const std::vector<float> ours = final_640x480(Arithmetic::kPortable);
+  EXPECT_LE(max_error_640x480(ours, 0, 3), 1e-3f);  // the requirement (measured 2.3e-4)
+  EXPECT_LE(max_error_640x480(ours, 3, 4), 0.02f);  // measured 0.012: regression guard
+  EXPECT_LE(max_error_640x480(ours, 4, 10), 0.1f);  // measured 0.067: regression guard
+  ASSERT_TRUE(force_isa(Isa::Scalar));
+  const std::vector<float> scalar = final_640x480(Arithmetic::kPortable);
+  ASSERT_EQ(ours.size(), scalar.size());
+  EXPECT_EQ(std::memcmp(ours.data(), scalar.data(), ours.size() * sizeof(float)), 0) << isa_name(GetParam());
+}
+
+TEST_F(ChannelsGoldenSmall, PortableFinalChannelsThroughChannelComputer) {
+  ChannelConfig cfg;
+  cfg.arithmetic = Arithmetic::kPortable;
+  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
+  Arena arena(buf.data(), buf.size());
+  ChannelComputer chn;
+  ASSERT_EQ(chn.init(cfg, kW, kH, arena), Status::kOk);
+  ChannelPlanes out;
+  const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
+  ASSERT_EQ(chn.compute(view, &out), Status::kOk);
+  const float err_colour = max_error(golden("chns_color.bin"), kCellsH, kCellsW, 3, out.plane(0), out.row_stride,
+                                     out.channel_stride);
+  const float err_all = max_error(golden("chns_all_concat.bin"), kCellsH, kCellsW, 10, out.data, out.row_stride,
+                                  out.channel_stride);
+  std::printf("portable final channels max error: colour %.3g, all %.3g\n", err_colour, err_all);
+  EXPECT_LE(err_colour, 1e-3f);  // the requirement
+  EXPECT_LE(err_all, 0.03f);     // measured 0.0155: regression guard (see the top)
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIsa, ChannelsGolden640x480, ::testing::ValuesIn(kAllIsas),
@@ -328,7 +385,8 @@ TEST_F(ChannelSets, LuvFollowsTheReferencesPixelCountRule) {
       std::copy_n(&img_.pixels[(static_cast<std::size_t>(y + 200) * img_.width + 300) * 3], w * 3, &px[y * w * 3]);
     return px;
   };
-  const ChannelConfig cfg;
+  ChannelConfig cfg;
+  cfg.arithmetic = Arithmetic::kReference;  // the rule is the reference arithmetic's
   for (const int h : {48, 47}) {  // 61 x 48: a multiple of 4 pixels; 61 x 47: not
     const int w = 61;
     const std::vector<std::uint8_t> px = crop(w, h);
@@ -371,6 +429,25 @@ TEST_F(ChannelSets, LuvFollowsTheReferencesPixelCountRule) {
   scalar::luv_exact_division(one, 3, PixelLayout{}, 1, 1, &l2, &u2, &v2, 1);
   EXPECT_EQ(l1, l2);
   EXPECT_NE(u1, u2);
+}
+
+// Portable arithmetic has one conversion (exact division, in the reference's SSE operation
+// order) for every frame, whatever its pixel count.
+TEST_F(ChannelSets, PortableLuvIsOneConversionForEveryFrame) {
+  ChannelConfig cfg;
+  cfg.arithmetic = Arithmetic::kPortable;
+  for (const int h : {48, 47}) {
+    const int w = 61;
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * h * 3);
+    for (int y = 0; y < h; ++y)
+      std::copy_n(&img_.pixels[(static_cast<std::size_t>(y + 200) * img_.width + 300) * 3], w * 3, &px[y * w * 3]);
+    const std::size_t plane = static_cast<std::size_t>(w) * h;
+    std::vector<float> got(3 * plane), want(3 * plane);
+    float* planes[3] = {&got[0], &got[plane], &got[2 * plane]};
+    ChannelComputer::convert(ImageView{px.data(), w, h, w * 3, PixelFormat::kRgb8}, cfg, planes, nullptr, w);
+    scalar::portable::luv(px.data(), w * 3, PixelLayout{}, w, h, &want[0], &want[plane], &want[2 * plane], w);
+    EXPECT_EQ(got, want) << h;
+  }
 }
 
 }  // namespace

@@ -412,14 +412,48 @@ TEST(MultiplyKernel, ScalesRowsWithinTheirWidth) {
 }
 
 TEST(ChannelKernelTables, EveryTableIsComplete) {
-  for (Isa isa : kAllIsas) {
-    const ChannelKernels& k = channel_kernels_for(isa);
-    EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_band && k.grad_mag_band_acos_index &&
-                k.grad_mag_norm && k.grad_hist && k.grad_hist_acos_index && k.lbp && k.aggregate && k.resample &&
-                k.multiply)
-        << isa_name(isa);
-  }
+  for (Arithmetic a : {Arithmetic::kPortable, Arithmetic::kReference})
+    for (Isa isa : kAllIsas) {
+      const ChannelKernels& k = channel_kernels_for(isa, a);
+      EXPECT_TRUE(k.luv && k.gray && k.conv_tri && k.grad_mag && k.grad_mag_band && k.grad_mag_band_acos_index &&
+                  k.grad_mag_norm && k.grad_hist && k.grad_hist_acos_index && k.lbp && k.aggregate && k.resample &&
+                  k.multiply && k.resample_smooth)
+          << isa_name(isa) << " " << arithmetic_name(a);
+    }
   EXPECT_EQ(channel_kernels_for(Isa::Scalar).luv, &scalar::luv);
+  EXPECT_EQ(channel_kernels_for(Isa::Scalar, Arithmetic::kReference).luv, &scalar::luv);
+  const ChannelKernels& p = channel_kernels_for(Isa::Scalar, Arithmetic::kPortable);
+  EXPECT_EQ(p.luv, &scalar::portable::luv);
+  EXPECT_EQ(p.grad_mag_band_acos_index, &scalar::portable::grad_mag_band_acos_index);
+  EXPECT_EQ(p.grad_mag_norm, &scalar::portable::grad_mag_norm);
+  EXPECT_EQ(p.conv_tri, &scalar::conv_tri);  // the rest is shared
+}
+
+// The portable arithmetic against its definition: |G| and the normalisation are the
+// correctly rounded float results, the acos index the truncated rounded quotient.
+TEST(PortableArithmetic, IsCorrectlyRounded) {
+  const float m2s[] = {1e-6f, 0.3f, 2.0f, 17.5f};
+  for (float m2 : m2s) EXPECT_EQ(std::sqrt(m2), static_cast<float>(std::sqrt(static_cast<double>(m2))));
+  std::vector<float> mag = {0.25f, 1.0f, 0.7f}, smooth = {0.1f, 0.33f, 2.0f};
+  std::vector<float> want(3);
+  for (int i = 0; i < 3; ++i) want[i] = static_cast<float>(double(mag[i]) / double(smooth[i] + 0.005f));
+  scalar::portable::grad_mag_norm(mag.data(), smooth.data(), 3, 3, 1, 0.005f);
+  EXPECT_EQ(mag, want);
+  // A 3-pixel row: |G| of the middle pixel and its acos index, against the definition.
+  const float row[3] = {0.1f, 0.5f, 0.9f};
+  const float* planes[1] = {row};
+  float m[3];
+  std::int32_t index[3];
+  scalar::portable::grad_mag_band_acos_index(planes, 1, 3, 3, 1, false, false, m, index, 3);
+  const float gx = (0.9f - 0.1f) * 0.5f;
+  EXPECT_EQ(m[1], std::sqrt(gx * gx + 0.0f));
+  EXPECT_EQ(index[1], static_cast<int>(gx * 10000.0f / m[1]));
+  // Flat: the reference's clamp, 1e-10, and orientation index 0 (pi/2).
+  const float flat[3] = {0.5f, 0.5f, 0.5f};
+  const float* flat_planes[1] = {flat};
+  scalar::portable::grad_mag_band_acos_index(flat_planes, 1, 3, 3, 1, false, false, m, index, 3);
+  EXPECT_EQ(m[1], 1e-10f);
+  EXPECT_EQ(index[1], 0);
 }
 
 }  // namespace

@@ -61,6 +61,7 @@ inline double iou(const Box& a, const Box& b) {
 struct GoldenMatch {
   int references = 0;
   int found = 0;                  // references matched within both tolerances
+  int box_found = 0;              // references with a detection at IoU >= kMinIou (any score)
   int detections = 0;
   int extra_above_lowest = 0;     // unmatched detections scoring above the lowest reference
   double worst_iou = 1.0;         // over matched references
@@ -98,6 +99,7 @@ inline GoldenMatch match_golden(const std::vector<Detection>& reference, const s
     }
     const double rel = std::fabs(got[best].score - ref.score) / std::fabs(ref.score);
     used[static_cast<std::size_t>(best)] = true;
+    ++m.box_found;
     m.worst_iou = std::min(m.worst_iou, best_iou);
     m.worst_score_rel = std::max(m.worst_score_rel, rel);
     if (rel > kMaxScoreRelError) {
@@ -116,6 +118,36 @@ inline GoldenMatch match_golden(const std::vector<Detection>& reference, const s
     m.problems.push_back(buf);
   }
   return m;
+}
+
+// The portable arithmetic's rule (issue 16), over a set of images: at least 99% of the
+// reference boxes found (IoU >= 0.95, score within 1%), and unmatched detections scoring
+// above their image's lowest reference at most 1% of the reference count.
+constexpr double kPortableMinFound = 0.99;
+constexpr double kPortableMaxExtra = 0.01;
+struct MatchTotals {
+  int images = 0, references = 0, found = 0, box_found = 0, extra_above_lowest = 0;
+  void add(const GoldenMatch& m) {
+    ++images;
+    references += m.references;
+    found += m.found;
+    box_found += m.box_found;
+    extra_above_lowest += m.extra_above_lowest;
+  }
+  double found_share() const { return references > 0 ? double(found) / references : 1.0; }
+  double box_share() const { return references > 0 ? double(box_found) / references : 1.0; }
+  double extra_share() const { return references > 0 ? double(extra_above_lowest) / references : 0.0; }
+  bool within_portable_rule() const {
+    return found_share() >= kPortableMinFound && extra_share() <= kPortableMaxExtra;
+  }
+};
+
+inline std::string describe(const MatchTotals& t) {
+  char buf[260];
+  std::snprintf(buf, sizeof buf, "%d images: %d/%d reference boxes found (%.2f%%; %.2f%% at IoU >= 0.95 whatever "
+                "the score), %d extra above the lowest reference (%.2f%%)", t.images, t.found, t.references,
+                100 * t.found_share(), 100 * t.box_share(), t.extra_above_lowest, 100 * t.extra_share());
+  return buf;
 }
 
 inline std::string describe(const GoldenMatch& m) {

@@ -1,6 +1,8 @@
 // Golden equivalence with the toolbox: the imported AcfInria model's detections on the golden
 // images match acfDetect's (tests/golden/README.md), with and without NMS, on every ISA, and
 // every ISA returns exactly the scalar detections. Measured numbers are printed per image.
+// All in the reference arithmetic (simd/arithmetic.h); the default, portable one:
+// detector_portable_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -38,6 +40,7 @@ class DetectorGolden : public ::testing::Test {
     aligned_.resize(blob_.size() / 8 + 1);
     std::memcpy(aligned_.data(), blob_.data(), blob_.size());
     ASSERT_EQ(model_.open(aligned_.data(), blob_.size()), Status::kOk) << model_.error();
+    model_.set_arithmetic(Arithmetic::kReference);
     arena_.resize(Detector::arena_bytes(model_, kMaxW, kMaxH));
     ASSERT_GT(arena_.size(), 0u);
     ASSERT_EQ(detector_.init(model_, kMaxW, kMaxH, arena_.data(), arena_.size()), Status::kOk);

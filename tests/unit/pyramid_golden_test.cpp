@@ -4,10 +4,13 @@
 //
 // Measured (scalar path, x86-64): scales equal to the printed 8 decimals, sizes equal, largest
 // relative sum difference 5.9e-8 (exact and approximated levels alike); asserted: 0.5% (the
-// requirement) and 1e-6 (regression guard).
+// requirement) and 1e-6 (regression guard), in the reference arithmetic (simd/arithmetic.h).
+// The portable arithmetic is asserted to the requirement, and to give every ISA the scalar
+// pyramid bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -87,7 +90,8 @@ TEST_P(PyramidGoldenPerIsa, LevelsSizesAndSumsMatchToolbox) {
   ASSERT_EQ(g.size(), 19u);
   test::RgbImage img;
   ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
-  const ChannelConfig cc;
+  ChannelConfig cc;
+  cc.arithmetic = Arithmetic::kReference;
   const PyramidConfig pc;
   std::vector<std::uint8_t> buf(Pyramid::arena_bytes(cc, pc, 640, 480));
   Arena arena(buf.data(), buf.size());
@@ -114,6 +118,52 @@ TEST_P(PyramidGoldenPerIsa, LevelsSizesAndSumsMatchToolbox) {
     (lvl.exact ? worst_exact : worst_approx) = std::max(lvl.exact ? worst_exact : worst_approx, rel);
   }
   std::printf("largest relative sum difference: exact %.2g, approximated %.2g\n", worst_exact, worst_approx);
+}
+
+// Every level's values, level after level.
+std::vector<float> portable_pyramid_values(const test::RgbImage& img, std::vector<GoldenLevel>* sums) {
+  ChannelConfig cc;
+  cc.arithmetic = Arithmetic::kPortable;
+  const PyramidConfig pc;
+  std::vector<std::uint8_t> buf(Pyramid::arena_bytes(cc, pc, img.width, img.height));
+  Arena arena(buf.data(), buf.size());
+  Pyramid pyr;
+  EXPECT_EQ(pyr.init(cc, pc, img.width, img.height, arena), Status::kOk);
+  EXPECT_EQ(pyr.compute(img.view()), Status::kOk);
+  std::vector<float> v;
+  for (int i = 0; i < pyr.level_count(); ++i) {
+    const ConstChannelPlanes& p = pyr.level(i).channels;
+    for (int k = 0; k < p.channels; ++k)
+      for (int y = 0; y < p.height; ++y)
+        for (int x = 0; x < p.width; ++x) v.push_back(p.at(k, y, x));
+    GoldenLevel g;
+    g.exact = pyr.level(i).exact;
+    g.sum = level_sum(pyr.level(i));
+    sums->push_back(g);
+  }
+  return v;
+}
+
+TEST_P(PyramidGoldenPerIsa, PortableLevelSumsMatchToolboxAndScalar) {
+  const std::vector<GoldenLevel> g = read_golden_levels();
+  ASSERT_EQ(g.size(), 19u);
+  test::RgbImage img;
+  ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
+  std::vector<GoldenLevel> ours;
+  const std::vector<float> values = portable_pyramid_values(img, &ours);
+  ASSERT_EQ(ours.size(), 19u);
+  double worst = 0;
+  for (int i = 0; i < 19; ++i) {
+    const double rel = std::fabs(ours[i].sum - g[i].sum) / g[i].sum;
+    EXPECT_LE(rel, 0.005) << i;  // the requirement
+    worst = std::max(worst, rel);
+  }
+  std::printf("portable: largest relative level-sum difference %.2g\n", worst);
+  ASSERT_TRUE(force_isa(Isa::Scalar));
+  std::vector<GoldenLevel> scalar_sums;
+  const std::vector<float> scalar = portable_pyramid_values(img, &scalar_sums);
+  ASSERT_EQ(values.size(), scalar.size());
+  EXPECT_EQ(std::memcmp(values.data(), scalar.data(), values.size() * sizeof(float)), 0) << isa_name(GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIsa, PyramidGoldenPerIsa, ::testing::ValuesIn(kAllIsas),

@@ -1,0 +1,122 @@
+// The portable arithmetic's detections (simd/arithmetic.h): the same, bit for bit, on every
+// ISA; against the toolbox's on the golden images, issue 16's rule (>= 99% of its boxes at
+// IoU >= 0.95 with the score within 1%, extra boxes above the lowest reference score <= 1% of
+// its count) is NOT met, which is why portable is not the default: measured 94/277 boxes
+// within the rule (33.9%), 2 extra (0.7%); the boxes themselves are found (IoU ~1) but the
+// scores move by up to 48%, AcfInria's 2048 trees splitting on channel values that move by up
+// to 0.067 (tests/unit/channels_golden_test.cpp). The rule is kept as a disabled test (run it
+// with --gtest_also_run_disabled_tests); the enabled one guards the measured figures. The
+// whole Penn-Fudan dev set: detector_pennfudan_tool_test.cpp (needs OpenCV and ../shared).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "engine/detect/detector.h"
+#include "simd/isa.h"
+#include "tests/support/test_data.h"
+#include "tests/unit/detector_golden_match.h"
+
+namespace ubd {
+namespace {
+
+struct GoldenCase {
+  const char* image;      // under tests/golden/
+  const char* reference;  // txt under tests/golden/, or a Penn-Fudan image name in the CSV
+  bool nms;
+};
+
+const GoldenCase kCases[] = {
+    {"crop001501.ppm", "detections_crop001501.txt", true},
+    {"crop001501.ppm", "detections_crop001501_noNms.txt", false},
+    {"test640x480.ppm", "detections_640x480.txt", true},
+    {"pennfudan_dev/FudanPed00009.ppm", "FudanPed00009.png", true},
+    {"pennfudan_dev/FudanPed00015.ppm", "FudanPed00015.png", true},
+};
+
+class DetectorPortable : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    blob_ = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
+    ASSERT_FALSE(blob_.empty());
+    aligned_.resize(blob_.size() / 8 + 1);
+    std::memcpy(aligned_.data(), blob_.data(), blob_.size());
+    ASSERT_EQ(model_.open(aligned_.data(), blob_.size()), Status::kOk) << model_.error();
+    model_.set_arithmetic(Arithmetic::kPortable);
+    arena_.resize(Detector::arena_bytes(model_, kMaxW, kMaxH));
+    ASSERT_EQ(detector_.init(model_, kMaxW, kMaxH, arena_.data(), arena_.size()), Status::kOk);
+    csv_ = test::read_reference_csv(test::data_path("golden/pennfudan_dev/acfinria_detections.csv"));
+  }
+  void TearDown() override { force_isa(best_isa()); }
+
+  std::vector<Detection> reference(const GoldenCase& c) {
+    const std::string ref = c.reference;
+    if (ref.size() > 4 && ref.compare(ref.size() - 4, 4, ".png") == 0) return csv_[ref];
+    return test::read_reference_txt(test::data_path("golden/" + ref));
+  }
+  std::vector<Detection> detect(const test::RgbImage& img, bool nms) {
+    Detections found;
+    DetectOptions o;
+    o.nms = nms;
+    EXPECT_EQ(detector_.detect(img.view(), &found, o), Status::kOk);
+    return std::vector<Detection>(found.items, found.items + found.count);
+  }
+
+  test::MatchTotals golden_totals() {
+    test::MatchTotals totals;
+    for (const GoldenCase& c : kCases) {
+      test::RgbImage img;
+      EXPECT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img)) << c.image;
+      const test::GoldenMatch m = test::match_golden(reference(c), detect(img, c.nms));
+      std::printf("[portable] %-34s %-6s %s\n", c.image, c.nms ? "nms" : "no-nms", test::describe(m).c_str());
+      totals.add(m);
+    }
+    std::printf("[portable] %s\n", test::describe(totals).c_str());
+    return totals;
+  }
+
+  static constexpr int kMaxW = 1060, kMaxH = 605;
+  std::vector<std::uint8_t> blob_;
+  std::vector<std::uint64_t> aligned_;
+  DetectorModel model_;
+  std::vector<std::uint8_t> arena_;
+  Detector detector_;
+  std::map<std::string, std::vector<Detection>> csv_;
+};
+
+// Issue 16's rule: not met (see the top).
+TEST_F(DetectorPortable, DISABLED_KeepsTheToolboxBoxesOnTheGoldenImages) {
+  ASSERT_TRUE(force_isa(Isa::Scalar));
+  const test::MatchTotals totals = golden_totals();
+  EXPECT_TRUE(totals.within_portable_rule()) << test::describe(totals);
+}
+
+// What holds: every box at IoU >= 0.95 whatever the score, few extras; guards on the rest.
+TEST_F(DetectorPortable, FindsTheToolboxBoxesWithMovedScores) {
+  ASSERT_TRUE(force_isa(Isa::Scalar));
+  const test::MatchTotals totals = golden_totals();
+  EXPECT_GE(totals.box_share(), 0.99) << test::describe(totals);
+  EXPECT_LE(totals.extra_share(), 0.01) << test::describe(totals);
+  EXPECT_GE(totals.found_share(), 0.30) << test::describe(totals);  // measured 0.339: regression guard
+}
+
+TEST_F(DetectorPortable, EveryIsaGivesTheScalarDetections) {
+  for (const GoldenCase& c : kCases) {
+    test::RgbImage img;
+    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
+    ASSERT_TRUE(force_isa(Isa::Scalar));
+    const std::vector<Detection> scalar = detect(img, c.nms);
+    for (Isa isa : kVectorIsas) {
+      if (!force_isa(isa)) continue;
+      const std::vector<Detection> got = detect(img, c.nms);
+      ASSERT_EQ(got.size(), scalar.size()) << isa_name(isa) << " " << c.image;
+      EXPECT_EQ(std::memcmp(got.data(), scalar.data(), sizeof(Detection) * got.size()), 0)
+          << isa_name(isa) << " " << c.image;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ubd

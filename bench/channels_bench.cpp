@@ -2,7 +2,8 @@
 // CPU runs: BM_<Kernel>/640x480/<isa>, BM_Channels/640x480/<isa>, BM_Pyramid/640x480/<isa>.
 // Input: tests/golden/test640x480.ppm (a synthetic texture when it cannot be read).
 // x86 ISAs also run as <isa>_tables: the rcp/rsqrt emulation's table path, which CPUs whose
-// rcpps/rsqrtps differ from the reference take.
+// rcpps/rsqrtps differ from the reference take; every ISA as <isa>_portable: the portable
+// arithmetic (simd/arithmetic.h), which every CPU runs the same way.
 //   channels_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -211,8 +212,8 @@ void level_pass_body(const ChannelKernels& k, Planes& p) {
 }
 void multiply_body(const ChannelKernels& k, Planes& p) { k.multiply(p.out.data(), kW, kW, kH, 0.999f); }
 
-void run_kernel(benchmark::State& state, Isa isa, KernelBody body) {
-  const ChannelKernels& k = channel_kernels_for(isa);
+void run_kernel(benchmark::State& state, Isa isa, KernelBody body, Arithmetic arith) {
+  const ChannelKernels& k = channel_kernels_for(isa, arith);
   Planes& p = planes();
   for (auto _ : state) {
     body(k, p);
@@ -221,9 +222,10 @@ void run_kernel(benchmark::State& state, Isa isa, KernelBody body) {
   }
 }
 
-void run_channels(benchmark::State& state, Isa isa) {
+void run_channels(benchmark::State& state, Isa isa, Arithmetic arith) {
   force_isa(isa);
-  const ChannelConfig cfg;
+  ChannelConfig cfg;
+  cfg.arithmetic = arith;
   std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
   Arena arena(buf.data(), buf.size());
   ChannelComputer chn;
@@ -240,9 +242,10 @@ void run_channels(benchmark::State& state, Isa isa) {
   state.counters["arena_MB"] = static_cast<double>(buf.size()) / 1e6;
 }
 
-void run_pyramid(benchmark::State& state, Isa isa) {
+void run_pyramid(benchmark::State& state, Isa isa, Arithmetic arith) {
   force_isa(isa);
-  const ChannelConfig cc;
+  ChannelConfig cc;
+  cc.arithmetic = arith;
   const PyramidConfig pc;
   std::vector<std::uint8_t> buf(Pyramid::arena_bytes(cc, pc, kW, kH));
   Arena arena(buf.data(), buf.size());
@@ -289,9 +292,22 @@ void register_all() {
     if (!isa_available(isa)) continue;
     const std::string suffix = std::string("/640x480/") + isa_name(isa);
     for (const Kernel& k : kernels)
-      benchmark::RegisterBenchmark((k.name + suffix).c_str(), run_kernel, isa, k.body)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("BM_Channels" + suffix).c_str(), run_channels, isa)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("BM_Pyramid" + suffix).c_str(), run_pyramid, isa)->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark((k.name + suffix).c_str(), run_kernel, isa, k.body, Arithmetic::kReference)
+          ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Channels" + suffix).c_str(), run_channels, isa, Arithmetic::kReference)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Pyramid" + suffix).c_str(), run_pyramid, isa, Arithmetic::kReference)
+        ->Unit(benchmark::kMillisecond);
+  }
+  // The portable arithmetic: <isa>_portable.
+  for (Isa isa : kAllIsas) {
+    if (!isa_available(isa)) continue;
+    const std::string suffix = std::string("/640x480/") + isa_name(isa) + "_portable";
+    const Arithmetic p = Arithmetic::kPortable;
+    for (const Kernel& k : kernels)
+      benchmark::RegisterBenchmark((k.name + suffix).c_str(), run_kernel, isa, k.body, p)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Channels" + suffix).c_str(), run_channels, isa, p)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Pyramid" + suffix).c_str(), run_pyramid, isa, p)->Unit(benchmark::kMillisecond);
   }
   // The x86 kernels on a CPU whose rcpps/rsqrtps differ from the reference (they then gather
   // from the reference tables): the same runs with the instruction refused, <isa>_tables.
@@ -307,13 +323,13 @@ void register_all() {
     };
     for (const Kernel& k : kernels)
       benchmark::RegisterBenchmark((k.name + suffix).c_str(),
-                                   with_tables([isa, k](benchmark::State& st) { run_kernel(st, isa, k.body); }))
+                                   with_tables([isa, k](benchmark::State& st) { run_kernel(st, isa, k.body, Arithmetic::kReference); }))
           ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_Channels" + suffix).c_str(),
-                                 with_tables([isa](benchmark::State& st) { run_channels(st, isa); }))
+                                 with_tables([isa](benchmark::State& st) { run_channels(st, isa, Arithmetic::kReference); }))
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_Pyramid" + suffix).c_str(),
-                                 with_tables([isa](benchmark::State& st) { run_pyramid(st, isa); }))
+                                 with_tables([isa](benchmark::State& st) { run_pyramid(st, isa, Arithmetic::kReference); }))
         ->Unit(benchmark::kMillisecond);
   }
 }

@@ -1,4 +1,4 @@
-// `ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--max-frames N] INPUT...`
+// `ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N] INPUT...`
 // Detects upper bodies (or whatever the model was trained on) in image files, directories of
 // images, video files or cameras (camera:N). Single-threaded. OpenCV decodes and draws only.
 #include <sys/stat.h>
@@ -24,18 +24,22 @@
 #include "engine/detect/detector_model.h"
 #include "models/common/progress.h"
 #include "platform/file_map.h"
+#include "simd/arithmetic.h"
 #include "simd/isa.h"
 
 namespace ubd::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--max-frames N] INPUT...\n"
+    "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N]\n"
+    "                  INPUT...\n"
     "  INPUT      an image file, a directory of images, a video file, or camera:N\n"
     "  --model    detector blob (.ubm); default: <exe dir>/models/default.ubm, else the first detector blob there\n"
     "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention)\n"
     "  --out      write annotated images (same name) / videos (<name>.avi) into DIR\n"
     "  --isa      force an instruction set: scalar, sse41, avx2, avx512, neon (default: best available)\n"
+    "  --arith    channel arithmetic: reference (the toolbox's rcp/rsqrt, default) or portable (correctly\n"
+    "             rounded division and sqrt: the same detections on every CPU and ISA, no tables)\n"
     "  --max-frames  stop each video/camera input after N frames\n"
     "  --pose-model  pose blob for each person's orientation (default <exe dir>/models/pose.ubm)\n"
     "  --no-pose  skip the pose classifier\n"
@@ -46,6 +50,7 @@ struct Options {
   std::string json;
   std::string out_dir;
   std::string isa;
+  std::string arith;
   long max_frames = 0;
   std::vector<std::string> inputs;
   std::string pose_model;  // "" = the shipped default next to the executable
@@ -75,6 +80,8 @@ int parse(int argc, char** argv, Options* o) {
       if (!value(&o->out_dir)) return 2;
     } else if (a == "--isa") {
       if (!value(&o->isa)) return 2;
+    } else if (a == "--arith") {
+      if (!value(&o->arith)) return 2;
     } else if (a == "--pose-model") {
       if (!value(&o->pose_model)) return 2;
     } else if (a == "--no-pose") {
@@ -290,6 +297,11 @@ int run_detect(int argc, char** argv) {
       return 2;
     }
   }
+  Arithmetic arithmetic = Arithmetic::kReference;
+  if (!options.arith.empty() && !parse_arithmetic(options.arith.c_str(), &arithmetic)) {
+    std::fprintf(stderr, "ubd detect: unknown arithmetic '%s' (reference, portable)\n", options.arith.c_str());
+    return 2;
+  }
   std::string error;
   if (options.model.empty()) {
     options.model = default_model_path(&error);
@@ -308,6 +320,7 @@ int run_detect(int argc, char** argv) {
     std::fprintf(stderr, "ubd detect: bad model blob %s: %s\n", options.model.c_str(), model.error());
     return 1;
   }
+  model.set_arithmetic(arithmetic);
 
   DetectRun run(options, model, make_annotators(options));
   if (!run.open_outputs()) return 1;

@@ -305,7 +305,8 @@ void register_all() {
     const std::string suffix = std::string("/640x480/") + isa_name(isa) + "_portable";
     const Arithmetic p = Arithmetic::kPortable;
     for (const Kernel& k : kernels)
-      benchmark::RegisterBenchmark((k.name + suffix).c_str(), run_kernel, isa, k.body, p)->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark((k.name + suffix).c_str(), run_kernel, isa, k.body, p)
+          ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_Channels" + suffix).c_str(), run_channels, isa, p)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_Pyramid" + suffix).c_str(), run_pyramid, isa, p)->Unit(benchmark::kMillisecond);
   }

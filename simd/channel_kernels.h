@@ -137,7 +137,8 @@ struct ChannelKernels {
 // grad_mag entries and grad_mag_norm. The reference table's entries are specified by
 // scalar::luv, scalar::grad_mag, ..., the portable table's by scalar::portable::luv, ...
 const ChannelKernels& channel_kernels(Arithmetic arithmetic);               // active_isa()'s
-const ChannelKernels& channel_kernels_for(Isa isa, Arithmetic arithmetic);  // scalar's when none
+// `isa`'s table for `arithmetic` (the scalar one when that ISA has no channel kernels).
+const ChannelKernels& channel_kernels_for(Isa isa, Arithmetic arithmetic);
 // The reference arithmetic's table of `isa` (what the scalar specification functions outside
 // scalar::portable name).
 const ChannelKernels& channel_kernels_for(Isa isa);

@@ -51,7 +51,8 @@ inline LuvPixels luv16(__m512 r, __m512 g, __m512 b, const LuvConstants& k, cons
   const __m512 lum = _mm512_i32gather_ps(_mm512_cvttps_epi32(_mm512_mul_ps(cy, k.steps)), table, 4);
   const __m512 den =
       _mm512_add_ps(cx, _mm512_add_ps(k.tiny, _mm512_add_ps(_mm512_mul_ps(k.c15, cy), _mm512_mul_ps(k.c3, cz))));
-  const __m512 inv = kPortable ? _mm512_div_ps(_mm512_set1_ps(1.0f), den) : rcp_positive_normal16(den, a);
+  const __m512 one = _mm512_set1_ps(1.0f);
+  const __m512 inv = kPortable ? _mm512_div_ps(one, den) : rcp_positive_normal16(den, a);
   LuvPixels p;
   p.l = lum;
   p.u = _mm512_sub_ps(_mm512_mul_ps(lum, _mm512_sub_ps(_mm512_mul_ps(_mm512_mul_ps(k.c52, cx), inv), k.u_offset)), k.min_u);

@@ -186,7 +186,7 @@ void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
 void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
   span<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
-       OriOut{ori_row, nullptr});
+              OriOut{ori_row, nullptr});
 }
 
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
@@ -204,7 +204,7 @@ void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::
   for (int y = 0; y < rows; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
     span<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
-         OriOut{nullptr, acos_index + o});
+                OriOut{nullptr, acos_index + o});
   }
 }
 
@@ -238,7 +238,7 @@ namespace portable {
 void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
   span<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
-       OriOut{ori_row, nullptr});
+             OriOut{ori_row, nullptr});
 }
 
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
@@ -256,7 +256,7 @@ void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::
   for (int y = 0; y < rows; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
     span<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
-         OriOut{nullptr, acos_index + o});
+               OriOut{nullptr, acos_index + o});
   }
 }
 

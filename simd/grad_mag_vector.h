@@ -212,14 +212,14 @@ void band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
           std::ptrdiff_t dst_stride) {
   // The usual stacks (LUV, grey) get a fixed plane loop.
   if (plane_count == 3)
-    band_rows<L, kPortable, 3>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
-                    dst_stride);
+    band_rows<L, kPortable, 3>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
+                               acos_index, dst_stride);
   else if (plane_count == 1)
-    band_rows<L, kPortable, 1>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
-                    dst_stride);
+    band_rows<L, kPortable, 1>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
+                               acos_index, dst_stride);
   else
-    band_rows<L, kPortable, 0>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
-                    dst_stride);
+    band_rows<L, kPortable, 0>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
+                               acos_index, dst_stride);
 }
 
 template <class L>
@@ -239,7 +239,8 @@ void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t s
       scalar::grad_mag_band(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, dst_stride);
     return;
   }
-  band<L, kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, nullptr, dst_stride);
+  band<L, kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, nullptr,
+                     dst_stride);
 }
 
 template <class L, bool kPortable = false>
@@ -255,7 +256,8 @@ void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::
                                        acos_index, dst_stride);
     return;
   }
-  band<L, kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, nullptr, acos_index, dst_stride);
+  band<L, kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, nullptr, acos_index,
+                     dst_stride);
 }
 
 }  // namespace

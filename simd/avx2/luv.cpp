@@ -35,7 +35,6 @@ inline __m256 reciprocal(__m256 den, const Approx& a) {
   return kPortable ? _mm256_div_ps(_mm256_set1_ps(1.0f), den) : rcp_of_denominator(den, a);
 }
 
-
 template <bool kPortable>
 void luv_rows(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
               float* l, float* u, float* v, std::ptrdiff_t dst_stride) {

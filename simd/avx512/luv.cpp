@@ -60,7 +60,6 @@ inline LuvPixels luv16(__m512 r, __m512 g, __m512 b, const LuvConstants& k, cons
   return p;
 }
 
-
 template <bool kPortable>
 void luv_rows(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
               float* l, float* u, float* v, std::ptrdiff_t dst_stride) {

@@ -43,7 +43,6 @@ inline float32x4_t reciprocal(float32x4_t den, const std::uint32_t* rcp_table) {
 #endif
 }
 
-
 template <bool kPortable>
 void luv_rows(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
               float* l, float* u, float* v, std::ptrdiff_t dst_stride) {

@@ -143,7 +143,7 @@ void run_octave_images(benchmark::State& state, Isa isa) {
   std::vector<LuvImage> octaves = make_octaves(s);
   std::vector<int> axes;
   std::vector<float> weights, scratch;
-  const ChannelKernels& k = channel_kernels();
+  const ChannelKernels& k = channel_kernels(Arithmetic::kReference);  // resample: the same in both
   for (auto _ : state) {
     resample_octaves(k, s, &octaves, &axes, &weights, &scratch);
     benchmark::DoNotOptimize(octaves.back().data.data());
@@ -158,7 +158,7 @@ void run_exact_channels(benchmark::State& state, Isa isa) {
   {
     std::vector<int> axes;
     std::vector<float> weights, scratch;
-    resample_octaves(channel_kernels(), s, &octaves, &axes, &weights, &scratch);
+    resample_octaves(channel_kernels(Arithmetic::kReference), s, &octaves, &axes, &weights, &scratch);
   }
   std::vector<const LuvImage*> images{&s.full};
   for (const LuvImage& o : octaves) images.push_back(&o);

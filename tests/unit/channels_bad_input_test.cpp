@@ -123,6 +123,11 @@ TEST(ChannelsInit, BadConfigAndArenaAreRejected) {
   bad.grad_mag = false;
   bad.orient_bins = 0;
   EXPECT_EQ(chn.init(bad, 64, 48, a1), Status::kBadConfig);  // no channel at all
+  bad = ChannelConfig{};
+  bad.arithmetic = static_cast<Arithmetic>(7);  // neither reference nor portable
+  EXPECT_EQ(chn.init(bad, 64, 48, a1), Status::kBadConfig);
+  bad.arithmetic = Arithmetic::kPortable;
+  EXPECT_EQ(chn.init(bad, 64, 48, a1), Status::kOk);
   EXPECT_EQ(chn.init(ChannelConfig{}, 0, 48, a1), Status::kBadImageSize);
   EXPECT_EQ(chn.init(ChannelConfig{}, 1 << 15, 8, a1), Status::kBadImageSize);   // side limit
   EXPECT_EQ(chn.init(ChannelConfig{}, 8000, 8000, a1), Status::kBadImageSize);   // pixel limit

@@ -1,7 +1,7 @@
 // Channel-feature kernels (DESIGN.md section 2): colour conversion, triangle smoothing,
 // gradients, orientation histograms, LBP, block aggregation, resampling.
 //
-// One table of function pointers per ISA; channel_kernels() returns the table of
+// One table of function pointers per ISA (and arithmetic); channel_kernels() returns the table of
 // active_isa(), channel_kernels_for(isa) a given one (the scalar table when that ISA has no
 // channel kernels compiled in). The scalar kernels (simd/scalar/, declared in
 // simd/scalar/channel_scalar.h) are the specification; every other table is tested against

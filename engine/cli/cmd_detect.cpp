@@ -1,4 +1,4 @@
-// `ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--max-frames N] INPUT...`
+// `ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N] INPUT...`
 // Detects upper bodies (or whatever the model was trained on) in image files, directories of
 // images, video files or cameras (camera:N). Single-threaded. OpenCV decodes and draws only.
 #include <signal.h>
@@ -31,13 +31,15 @@
 #include "engine/detect/detector_model.h"
 #include "engine/cli/progress.h"
 #include "platform/file_map.h"
+#include "simd/arithmetic.h"
 #include "simd/isa.h"
 
 namespace ubd::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--max-frames N] INPUT...\n"
+    "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N]\n"
+    "                  INPUT...\n"
     "  INPUT      an image file, a directory of images, a video file, or camera:N\n"
     "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME ",\n"
     "             else the first detector blob there\n"
@@ -46,6 +48,8 @@ constexpr const char* kUsage =
     "             mapped member's own box follows under its label, e.g. \"full_body\")\n"
     "  --out      write annotated images (same name) / videos (<name>.avi) into DIR\n"
     "  --isa      force an instruction set: scalar, sse41, avx2, avx512, neon (default: best available)\n"
+    "  --arith    channel arithmetic: reference (the toolbox's rcp/rsqrt, default) or portable (correctly\n"
+    "             rounded division and sqrt: the same detections on every CPU and ISA, no tables)\n"
     "  --max-frames  stop each video/camera input after N frames\n"
     "  --pose-model  pose blob for each person's orientation (default <exe dir>/models/pose.ubm)\n"
     "  --no-pose  skip the pose classifier\n"
@@ -64,6 +68,7 @@ struct Options {
   std::string json;
   std::string out_dir;
   std::string isa;
+  std::string arith;
   long max_frames = 0;
   std::vector<std::string> inputs;
   std::string pose_model;  // "" = the shipped default next to the executable
@@ -93,6 +98,8 @@ int parse(int argc, char** argv, Options* o) {
       if (!value(&o->out_dir)) return 2;
     } else if (a == "--isa") {
       if (!value(&o->isa)) return 2;
+    } else if (a == "--arith") {
+      if (!value(&o->arith)) return 2;
     } else if (a == "--pose-model") {
       if (!value(&o->pose_model)) return 2;
     } else if (a == "--no-pose") {
@@ -552,6 +559,11 @@ int run_detect_checked(int argc, char** argv) {
       return 2;
     }
   }
+  Arithmetic arithmetic = Arithmetic::kReference;
+  if (!options.arith.empty() && !parse_arithmetic(options.arith.c_str(), &arithmetic)) {
+    std::fprintf(stderr, "ubd detect: unknown arithmetic '%s' (reference, portable)\n", options.arith.c_str());
+    return 2;
+  }
   std::string error;
   if (options.model.empty()) {
     options.model = default_model_path(&error);
@@ -570,6 +582,7 @@ int run_detect_checked(int argc, char** argv) {
     std::fprintf(stderr, "ubd detect: bad model blob %s: %s\n", options.model.c_str(), model.error());
     return 2;
   }
+  model.set_arithmetic(arithmetic);
   OutputPlan plan;
   if (!plan.make(options, &error)) {
     std::fprintf(stderr, "ubd detect: %s\n", error.c_str());

@@ -59,10 +59,18 @@ class DetectorModel {
   // How members' boxes are fused (a plain blob: kUnion, i.e. just its NMS).
   bundle_blob::Fusion fusion() const { return fusion_; }
   const AgreementParams& agreement() const { return agreement_; }
+  // The run-time arithmetic of the channel kernels (not in the blob: reference unless
+  // set_arithmetic() says otherwise; a Detector takes it at init).
+  void set_arithmetic(Arithmetic arithmetic) { arithmetic_ = arithmetic; }
+  Arithmetic arithmetic() const { return arithmetic_; }
 
   // The shared pyramid: every member's channels; the members' common scale settings, the
   // largest padding and the smallest minimum level size (a plain blob: its own settings).
-  ChannelConfig channel_config() const { return members_[0].channel_config(); }
+  ChannelConfig channel_config() const {
+    ChannelConfig c = members_[0].channel_config();
+    c.arithmetic = arithmetic_;
+    return c;
+  }
   PyramidConfig pyramid_config() const { return pyramid_; }
 
   // Member 0 (the only member of a plain blob): the single-cascade view earlier code uses.
@@ -92,6 +100,7 @@ class DetectorModel {
   bundle_blob::Fusion fusion_ = bundle_blob::Fusion::kUnion;
   AgreementParams agreement_;
   PyramidConfig pyramid_;
+  Arithmetic arithmetic_ = Arithmetic::kReference;
   char error_[kErrorCapacity] = {};
 };
 

@@ -8,7 +8,7 @@
 
 // The default detector: the one name to change when another shipped model (or bundle)
 // becomes the default. A macro as well, so usage texts can splice it in at compile time.
-#define UBD_DEFAULT_MODEL_NAME "acfinria.ubm"
+#define UBD_DEFAULT_MODEL_NAME "ubd_default.ubm"
 
 namespace ubd::cli {
 

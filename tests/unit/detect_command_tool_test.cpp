@@ -77,10 +77,35 @@ class DetectCommand : public ::testing::Test {
 
 
 
-TEST_F(DetectCommand, ImageWithDefaultModelWritesJsonAndAnnotatedImage) {
+TEST_F(DetectCommand, DefaultModelIsTheBundleAndGivesUpperBodySquares) {
+  std::string err;
+  const std::string json = dir_ + "/default.json";
+  ASSERT_EQ(run(ubd_ + " detect --no-pose --json " + json + " " + dir_ + "/images/a.png", &err), 0) << err;
+  const std::string text = slurp(json);
+  // Bundle output: every detection names its member; full-body members add their own box.
+  const std::size_t members = count(text, "\"member\"");
+  EXPECT_GT(members, 0u) << text;
+  EXPECT_EQ(members, count(text, "\"score\"")) << text;
+  EXPECT_GT(count(text, "\"full_body\""), 0u) << text;
+  // The box (the fields just before each "score") is the upper-body square: w and h print the same.
+  for (std::size_t at = text.find("\"score\""); at != std::string::npos; at = text.find("\"score\"", at + 1)) {
+    const std::size_t w_at = text.rfind("\"w\": ", at), h_at = text.rfind("\"h\": ", at);
+    ASSERT_LT(w_at, h_at) << text;
+    const std::string w = text.substr(w_at + 5, text.find(',', w_at) - w_at - 5);
+    const std::string h = text.substr(h_at + 5, text.find(',', h_at) - h_at - 5);
+    EXPECT_EQ(w, h) << text;
+  }
+}
+
+TEST_F(DetectCommand, ImageWithAcfInriaWritesJsonAndAnnotatedImage) {
   std::string err;
   const std::string json = dir_ + "/one.json";
-  ASSERT_EQ(run(ubd_ + " detect --json " + json + " --out " + dir_ + "/out " + dir_ + "/images/a.png", &err), 0) << err;
+  const std::string acf = ubd::test::data_path("../models/shipped/acfinria.ubm");
+  ASSERT_EQ(run(ubd_ + " detect --model " + acf + " --json " + json + " --out " + dir_ + "/out " + dir_ +
+                    "/images/a.png",
+                &err),
+            0)
+      << err;
   const std::string text = slurp(json);
   EXPECT_EQ(text.front(), '[');
   EXPECT_NE(text.find("\"image\": \"" + dir_ + "/images/a.png\""), std::string::npos) << text;

@@ -1,6 +1,6 @@
 // What a detector bundle costs next to its members alone, in the same run: AcfInria, the
-// shipped upper-body model (b), a bundle of (b) alone and the bundle of (b) + AcfInria (mapped
-// to the upper-body square), at 640x480, single thread, on the 30 real frames of
+// shipped upper-body model (b), a bundle of (b) alone, the bundle of (b) + AcfInria (mapped
+// to the upper-body square) and the shipped default bundle, at 640x480, single thread, on the 30 real frames of
 // shared/data/sequences/peds30 (cycled; decoded beforehand, detection only).
 //   bench/bundle_tool_bench [--frames DIR] --benchmark_repetitions=5
 //       [--benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true]
@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
       {"ubd_upperbody_b", ub},
       {"bundle_b", ubd::build_bundle_blob(one, &error)},
       {"bundle_b+acfinria", ubd::build_bundle_blob(two, &error)},
+      {"ubd_default", read("ubd_default.ubm")},  // the shipped default of `ubd detect`
   };
   for (const auto& [name, bytes] : models) {
     auto m = std::make_shared<LoadedModel>();

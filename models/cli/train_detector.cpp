@@ -46,6 +46,7 @@ constexpr const char* kUsage =
     "  --max-street-images N  use only the first N frames\n"
     "  --edge-cut F         add an edge-cut copy (bottom or side padded as at a frame border) of this\n"
     "                       fraction of the positive windows (default 0)\n"
+    "  --edge-cut-cells B,S  most cells cut at the bottom / a side (default 0,0 = the frame padding, 3)\n"
     "  --near-miss          add near-miss squares (IoU 0.43-0.46) to the person-part negatives\n"
     "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
     "  --min-pos N          refuse fewer positive windows (default 100)\n"
@@ -94,7 +95,7 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << g.frame_pad_h << "x" << g.frame_pad_w << "\nstreet_negatives_dir " << c.street_negatives_dir
     << "\nstreet_mask_margin " << c.street_mask_margin << "\nstreet_images " << r.street_images
     << "\nstreet_random_negatives " << r.street_negatives << "\nedge_cut_fraction " << c.edge_cut_fraction
-    << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
+    << "\nedge_cut_cells " << c.edge_cut_max_bottom << "," << c.edge_cut_max_side << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
     << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop " << c.parts_per_crop << "\nboost "
     << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
     << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\nseed " << c.seed << "\nthreads " << c.threads
@@ -208,6 +209,14 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--street-initial-neg") int_value(&cfg.street_initial_negatives);
     else if (a == "--max-street-images") int_value(&cfg.max_street_images);
     else if (a == "--near-miss") cfg.near_miss_negatives = true;
+    else if (a == "--edge-cut-cells") {
+      std::vector<int> v;
+      if (!parse_int_list(value(), &v) || v.size() != 2 || v[0] < 0 || v[1] < 0) {
+        std::fprintf(stderr, "train-detector: --edge-cut-cells expects BOTTOM,SIDE cell counts >= 0\n");
+        return 2;
+      }
+      cfg.edge_cut_max_bottom = v[0], cfg.edge_cut_max_side = v[1];
+    }
     else if (a == "--edge-cut") {
       const char* v = value();
       char* end = nullptr;

@@ -34,6 +34,7 @@ bool check_config(const TrainerConfig& c, std::string* error) {
     return *error = "window: frame padding must be a non-negative multiple of shrink", false;
   if (!(c.edge_cut_fraction >= 0.0 && c.edge_cut_fraction <= 1.0))
     return *error = "edge-cut fraction must be within [0, 1]", false;
+  if (c.edge_cut_max_bottom < 0 || c.edge_cut_max_side < 0) return *error = "edge-cut cell caps must be >= 0", false;
   if (c.street_mask_margin < 0) return *error = "street mask margin must be >= 0", false;
   if (!c.street_negatives_dir.empty() && c.street_initial_negatives < 1)
     return *error = "street initial negatives must be >= 1", false;
@@ -106,7 +107,8 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     return false;
   }
   const std::size_t uncut_positives = pos_jobs.size();
-  edge_cut_jobs(std::vector<WindowJob>(pos_jobs), cfg.edge_cut_fraction, cfg.shape, cfg.geometry, cfg.seed, &pos_jobs);
+  edge_cut_jobs(std::vector<WindowJob>(pos_jobs), cfg.edge_cut_fraction,
+                EdgeCutCells{cfg.edge_cut_max_bottom, cfg.edge_cut_max_side}, cfg.geometry, cfg.seed, &pos_jobs);
   report->edge_cut_positives = static_cast<int>(pos_jobs.size() - uncut_positives);
   if (cfg.person_part_negatives)
     person_part_jobs(pos, 0, cfg.shape, cfg.geometry, PartOptions{cfg.nested_part_negatives, cfg.near_miss_negatives},

@@ -46,6 +46,7 @@ struct TrainerConfig {
   // (2/3 of the copies) or one side (1/3) is replaced by the pyramid's border padding, as if
   // the frame ended there (training_windows.h has the cut distribution). 0 = none.
   double edge_cut_fraction = 0.0;
+  int edge_cut_max_bottom = 0, edge_cut_max_side = 0;  // cells; 0 = the frame padding's (3)
   int initial_negatives = 10000;      // random windows before the first round
   int negatives_per_image = 25;       // bootstrapping: at most this many false positives per image and round
   int max_negatives = 25000;          // accumulated negatives kept (older ones subsampled)

@@ -151,12 +151,12 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, W
   }
 }
 
-void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, WindowShape, const WindowGeometry& g,
-                   std::uint64_t seed, std::vector<WindowJob>* jobs) {
+void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, const EdgeCutCells& cells,
+                   const WindowGeometry& g, std::uint64_t seed, std::vector<WindowJob>* jobs) {
   if (!(fraction > 0.0)) return;
-  // The detector scans windows overhanging the frame by at most its padding.
-  const int max_bottom = std::min(g.frame_pad_h / g.shrink, g.cells_h() - 1);
-  const int max_side = std::min(g.frame_pad_w / g.shrink, g.cells_w() - 1);
+  // By default the cuts the detector can meet: a window overhangs the frame by at most its padding.
+  const int max_bottom = std::min(cells.bottom > 0 ? cells.bottom : g.frame_pad_h / g.shrink, g.cells_h() - 1);
+  const int max_side = std::min(cells.side > 0 ? cells.side : g.frame_pad_w / g.shrink, g.cells_w() - 1);
   if (max_bottom < 1 && max_side < 1) return;
   std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ull + 0x5EED);
   std::uniform_real_distribution<double> u(0.0, 1.0);

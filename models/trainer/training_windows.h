@@ -34,7 +34,9 @@
 // it can meet: for the upper body, 1-3 of the 3 context cells below the square (DESIGN's
 // robot view cuts every person at or below top + 0.5 h, i.e. at most the window's last cell;
 // a frame edge higher up, through the square, hides the person from the model at every
-// scale where the square is cut), for the full body the 3 cells below the feet.
+// scale where the square is cut), for the full body the 3 cells below the feet. Larger caps
+// (EdgeCutCells) add cuts the detector never meets (the shipped upper-body b recipe was
+// measured with bottom 6, side 4).
 //
 // Random negatives: boxes at uniform positions and log-uniform sizes (object size up to
 // what the image holds with its context) in the person-free images.
@@ -81,8 +83,12 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, W
 std::vector<Box> nested_part_squares(const Box& upper_body);
 std::vector<Box> near_miss_squares(const Box& upper_body);
 
-// Appends edge-cut copies of a seeded `fraction` of `positives` (see above).
-void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, WindowShape shape,
+// Appends edge-cut copies of a seeded `fraction` of `positives` (see above); `cells` caps
+// the cuts (0 = the frame padding's cells).
+struct EdgeCutCells {
+  int bottom = 0, side = 0;
+};
+void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, const EdgeCutCells& cells,
                    const WindowGeometry& g, std::uint64_t seed, std::vector<WindowJob>* jobs);
 
 // `count` random boxes spread evenly over the images (image i gets its share; its random

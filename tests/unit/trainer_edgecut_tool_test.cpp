@@ -111,7 +111,7 @@ TEST(EdgeCut, JobsFollowTheCutDistribution) {
   const WindowGeometry g;
   std::vector<WindowJob> pos(3000, WindowJob{0, Box{10.f, 10.f, 40.f, 40.f}, 0.0, false});
   std::vector<WindowJob> cut;
-  edge_cut_jobs(pos, 0.3, WindowShape::kUpperBody, g, 1, &cut);
+  edge_cut_jobs(pos, 0.3, EdgeCutCells{}, g, 1, &cut);
   EXPECT_NEAR(static_cast<double>(cut.size()) / pos.size(), 0.3, 0.04);
   int bottom = 0;
   for (const WindowJob& j : cut) {
@@ -122,13 +122,23 @@ TEST(EdgeCut, JobsFollowTheCutDistribution) {
   }
   EXPECT_NEAR(static_cast<double>(bottom) / cut.size(), 2.0 / 3.0, 0.06);
   std::vector<WindowJob> none;
-  edge_cut_jobs(pos, 0.0, WindowShape::kUpperBody, g, 1, &none);
+  edge_cut_jobs(pos, 0.0, EdgeCutCells{}, g, 1, &none);
   EXPECT_TRUE(none.empty());
   // Same seed, same cuts.
   std::vector<WindowJob> again;
-  edge_cut_jobs(pos, 0.3, WindowShape::kUpperBody, g, 1, &again);
+  edge_cut_jobs(pos, 0.3, EdgeCutCells{}, g, 1, &again);
   ASSERT_EQ(again.size(), cut.size());
   for (std::size_t i = 0; i < cut.size(); ++i) EXPECT_EQ(again[i].cut_bottom, cut[i].cut_bottom);
+  // Wider caps reach further.
+  std::vector<WindowJob> wide;
+  edge_cut_jobs(pos, 0.3, EdgeCutCells{6, 4}, g, 1, &wide);
+  int deep = 0;
+  for (const WindowJob& j : wide) {
+    EXPECT_LE(j.cut_bottom, 6);
+    EXPECT_LE(j.cut_right, 4);
+    deep += j.cut_bottom > 3 || j.cut_right > 3;
+  }
+  EXPECT_GT(deep, 0);
 }
 
 TEST(EdgeCut, RefusesACutLeavingNoWindow) {

@@ -76,7 +76,8 @@ Status PoseClassifier::classify_features(const float* features, PoseResult* out)
   if (features != query_)
     for (int i = 0; i < features_.dims(); ++i) query_[i] = features[i];
   score(out->scores);
-  // A zero query (flat crop) gives a = 0: every score 0, label S (the commonest class).
+  // SRC: a zero query (flat crop) gives a = 0: every score 0, label S (the commonest class);
+  // linear: the scores are the bias.
   out->label = static_cast<PoseClass>(src_label(out->scores));
   return Status::kOk;
 }
@@ -84,6 +85,13 @@ Status PoseClassifier::classify_features(const float* features, PoseResult* out)
 void PoseClassifier::score(float* scores) {
   const PoseModelParams& p = model_->params();
   const LinalgKernels& k = linalg_kernels();
+  if (model_->linear()) {
+    // score = W y + b: one 8 x dims product.
+    k.matvec(model_->linear_weights(), kPoseClassCount, p.dims, p.dims, query_, scores);
+    const float* bias = model_->linear_bias();
+    for (int c = 0; c < kPoseClassCount; ++c) scores[c] += bias[c];
+    return;
+  }
   // a = B (C y): the two products are the whole cost of the classifier (the residual rules
   // add one product of W's size, class block by class block).
   k.matvec(model_->projection(), p.rank, p.dims, p.dims, query_, reduced_);

@@ -1,4 +1,4 @@
-// Upper-body orientation of one box: features -> SRC coefficients -> 8 class scores.
+// Upper-body orientation of one box: features -> SRC coefficients (or the linear model) -> 8 class scores.
 //
 // USAGE
 //   PoseModel model;  model.open(blob_bytes, blob_size);          // in place, checked
@@ -25,8 +25,8 @@ namespace ubd {
 struct PoseResult {
   PoseClass label = PoseClass::S;
   // Class scores by the model's decision rule (engine/pose/src_scores.h; the share rule:
-  // rho_k = sum_{i in k} a_i / |a|_1 in [-1, 1]; residual rules: minus the class residual);
-  // higher is better, argmax = label.
+  // rho_k = sum_{i in k} a_i / |a|_1 in [-1, 1]; residual rules: minus the class residual), or
+  // the linear model's w_k . y + b_k; higher is better, argmax = label.
   float scores[kPoseClassCount] = {};
 };
 

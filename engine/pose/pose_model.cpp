@@ -24,7 +24,8 @@ Status PoseModel::open(const void* data, std::size_t size) {
     return reader_.fail("pose params: %u dims, feature set %s has %d", p->dims, pose_feature_name(spec),
                         pose_feature_dims(spec));
   if (p->class_count != kPoseClassCount) return reader_.fail("pose params: %u classes, expected 8", p->class_count);
-  if (p->solver != kPoseSolverPinv) return reader_.fail("pose params: unknown solver %u", p->solver);
+  if (p->solver != kPoseSolverPinv && p->solver != kPoseSolverLinear)
+    return reader_.fail("pose params: unknown solver %u", p->solver);
   if (p->crop_size != kPoseCropSize) return reader_.fail("pose params: crop size %u, expected 64", p->crop_size);
   if (spec.kind != PoseFeatureKind::kHog) {
     // The engine computes these channels with its fixed pose configuration: a blob trained
@@ -38,6 +39,7 @@ Status PoseModel::open(const void* data, std::size_t size) {
   if (p->mirror_average > 1) return reader_.fail("pose params: mirror_average flag %u", p->mirror_average);
   if (p->decision >= kPoseDecisionCount) return reader_.fail("pose params: unknown decision rule %u", p->decision);
   if (!(std::isfinite(p->ridge) && p->ridge >= 0)) return reader_.fail("pose params: ridge must be finite and >= 0");
+  if (p->solver == kPoseSolverLinear) return open_linear(p);
   if (p->atoms == 0 || p->atoms > kPoseMaxAtoms) return reader_.fail("pose params: %u atoms", p->atoms);
   if (p->rank == 0 || p->rank > p->atoms || p->rank > p->dims)
     return reader_.fail("pose params: rank %u outside [1, min(atoms %u, dims %u)]", p->rank, p->atoms, p->dims);
@@ -80,7 +82,42 @@ Status PoseModel::open(const void* data, std::size_t size) {
   expansion_ = expa;
   class_ranges_ = ranges;
   subspace_atoms_ = subspace;
+  linear_weights_ = linear_bias_ = nullptr;
   return Status::kOk;
+}
+
+Status PoseModel::open_linear(const PoseModelParams* p) {
+  if (p->atoms != 0 || p->rank != 0)
+    return reader_.fail("pose params: linear solver with atoms %u / rank %u (must be 0)", p->atoms, p->rank);
+  if (p->decision != static_cast<std::uint32_t>(PoseDecision::kShare))
+    return reader_.fail("pose params: linear solver with decision rule %u (must be 0)", p->decision);
+  for (std::uint32_t id : {kPoseSectionProjection, kPoseSectionExpansion, kPoseSectionClassRanges,
+                           kPoseSectionSubspaceAtoms})
+    if (BlobSection unused; reader_.find(id, &unused)) return reader_.fail("pose linear model: unexpected SRC section %u", id);
+  const float* weights = nullptr;
+  std::size_t n = 0;
+  Status s;
+  if ((s = reader_.section_array(kPoseSectionLinearWeights, &weights, &n)) != Status::kOk) return s;
+  const std::size_t expected = static_cast<std::size_t>(kPoseClassCount) * p->dims;
+  if (n != expected) return reader_.fail("pose linear weights: %zu floats, expected 8*dims = %zu", n, expected);
+  const float* bias = nullptr;
+  if ((s = reader_.section_array(kPoseSectionLinearBias, &bias, &n)) != Status::kOk) return s;
+  if (n != kPoseClassCount) return reader_.fail("pose linear bias: %zu floats, expected 8", n);
+  for (std::size_t i = 0; i < expected; ++i)
+    if (!std::isfinite(weights[i])) return reader_.fail("pose linear weights: non-finite value at %zu", i);
+  for (int k = 0; k < kPoseClassCount; ++k)
+    if (!std::isfinite(bias[k])) return reader_.fail("pose linear bias: non-finite value at %d", k);
+  params_ = p;
+  projection_ = expansion_ = subspace_atoms_ = nullptr;
+  class_ranges_ = nullptr;
+  linear_weights_ = weights;
+  linear_bias_ = bias;
+  return Status::kOk;
+}
+
+const char* PoseModel::solver_name() const {
+  if (params_ == nullptr) return "none";
+  return params_->solver == kPoseSolverLinear ? "linear" : "src-pinv";
 }
 
 }  // namespace ubd

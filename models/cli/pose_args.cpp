@@ -7,6 +7,7 @@
 #include <sstream>
 
 namespace ubd::cli {
+using pose::DataOptions;
 namespace {
 
 bool parse_feature_list(const std::string& text, std::vector<PoseFeatureSpec>* out) {
@@ -25,10 +26,11 @@ bool parse_feature_list(const std::string& text, std::vector<PoseFeatureSpec>* o
 
 void print_pose_options() {
   std::printf(
-      "  --data DIR         data/ directory with pose/, inria_pos/, viper/, mit_pos/, pennfudan/ (../shared/data)\n"
+      "  --data DIR         data/ directory with pose/, inria_pos/, viper/, mit_pos/, peta/, pennfudan/ (../shared/data)\n"
       "  --tud ROOT         use TUD Multiview Pedestrians instead: train+validate for training, test for testing\n"
       "  --tud-map LIST     our classes for TUD ids 1..8 (default E,NE,N,NW,W,SW,S,SE)\n"
-      "  --mix LIST         training sources joined by '+': inria, viper, mit (default inria+viper)\n"
+      "  --mix LIST         training sources joined by '+': inria, viper, mit, peta (= towncentre+grid+cuhk+3dpes)\n"
+      "                     (default inria+viper)\n"
       "  --no-mirror        do not add mirrored crops\n"
       "  --per-class N      dictionary columns per class at most, 0 = all (default 400)\n"
       "  --features LIST    comma-separated: hog, a, b, c, d, ms-a, ms-b, ms-c, ms-d\n"
@@ -36,6 +38,8 @@ void print_pose_options() {
       "  --max-active K     homotopy stops at K nonzeros (default 150)\n"
       "  --rank R           keep R singular values in the pseudoinverse, 0 = numerical rank (default 0)\n"
       "  --jitter K         add K copies of every training crop with the box shifted/scaled a little\n"
+      "  --jitter-shift F   their shift: uniform +-F of the side in x and y (0.06)\n"
+      "  --jitter-scale F   their scale: side x uniform [1-F, 1+F] (0.08)\n"
       "  --train-geometry S,DX,DY  scale training squares by S about their centre, shift by DX,DY x side\n"
       "  --test-geometry S,DX,DY   the same for the test boxes (robustness to box placement)\n"
       "  --test-via PX       crop test boxes at most at PX px first, then resample to 64 (resolution check)\n"
@@ -49,7 +53,16 @@ void print_pose_options() {
       "  --ranks/--ridges/--rules/--caps LIST   sweep-pose grids (comma-separated)\n"
       "  --bag K            sweep-pose: sum the scores of K dictionaries drawn with seeds S..S+K-1\n"
       "  --threads N        worker threads (default 2)\n"
-      "  --seed S           seed of the per-class sampling (default 1)\n");
+      "  --seed S           seed of the per-class sampling (default 1)\n"
+      "  --classifier(s) LIST  pinv, lasso, linear (cv-pose: compared; train-pose: the first is shipped)\n"
+      "  --lambdas LIST     linear classifier: relative ridge lambdas (cv-pose grid; train-pose: the first)\n"
+      "  --seeds N / --folds K  cv-pose: N seeds of K-fold cross-validation grouped by person (5 / 5)\n"
+      "  --detector BLOB    also score pose on this detector's boxes matched to the dev people\n"
+      "  --det-min-score S  drop detections scoring below S (default: keep all)\n"
+      "  --curve-sources    cv-pose: learning curve over the amount of each training source\n"
+      "  --cv-detector-like DX,SD,DY,SD,LOGS,SD  cv-pose: also test every CV crop on a box moved like a\n"
+      "                     detector's (normal centre offsets in units of the side, log scale: mean, sd)\n"
+      "  --pose-model BLOB  eval-pose: evaluate this pose blob through the engine (annotated + detector boxes)\n");
 }
 
 bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
@@ -189,6 +202,55 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
           a->rules.push_back(d);
         }
       }
+    } else if (opt == "--classifiers" || opt == "--classifier") {
+      if (!value(&v)) return false;
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        if (item != "pinv" && item != "lasso" && item != "linear") {
+          std::fprintf(stderr, "%s: unknown classifier '%s' (pinv, lasso, linear)\n", argv[0], item.c_str());
+          return false;
+        }
+        a->classifiers.push_back(item);
+      }
+    } else if (opt == "--lambdas") {
+      if (!value(&v)) return false;
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ',')) a->lambdas.push_back(std::atof(item.c_str()));
+    } else if (opt == "--seeds") {
+      if (!value(&v)) return false;
+      a->seeds = std::max(1, std::atoi(v));
+    } else if (opt == "--folds") {
+      if (!value(&v)) return false;
+      a->folds = std::max(2, std::atoi(v));
+    } else if (opt == "--detector") {
+      if (!value(&v)) return false;
+      a->detector = v;
+    } else if (opt == "--det-min-score") {
+      if (!value(&v)) return false;
+      a->det_min_score = static_cast<float>(std::atof(v));
+    } else if (opt == "--cv-detector-like") {
+      if (!value(&v)) return false;
+      DataOptions& d = a->data;
+      if (std::sscanf(v, "%f,%f,%f,%f,%f,%f", &d.det_dx, &d.det_dx_sd, &d.det_dy, &d.det_dy_sd, &d.det_log_scale,
+                      &d.det_log_scale_sd) != 6) {
+        std::fprintf(stderr, "%s: --cv-detector-like needs DX,SD,DY,SD,LOGS,SD, got '%s'\n", argv[0], v);
+        return false;
+      }
+    } else if (opt == "--curve-sources") {
+      a->curve_sources = true;
+    } else if (opt == "--pose-model") {
+      if (!value(&v)) return false;
+      a->pose_model = v;
+    } else if (opt == "--jitter-shift" || opt == "--jitter-scale") {
+      if (!value(&v)) return false;
+      const float x = static_cast<float>(std::atof(v));
+      if (!(x >= 0 && x < 0.5f)) {
+        std::fprintf(stderr, "%s: %s must be in [0, 0.5), got '%s'\n", argv[0], opt.c_str(), v);
+        return false;
+      }
+      (opt == "--jitter-shift" ? a->data.jitter_shift : a->data.jitter_scale) = x;
     } else if (opt == "--montage") {
       a->montage = true;
     } else {

@@ -22,6 +22,14 @@ struct PoseArgs {
   std::vector<double> ridges;
   std::vector<PoseDecision> rules;
   int bag = 1;  // sweep-pose --bag K: sum the scores of K dictionaries (seeds seed..seed+K-1)
+  // cv-pose / eval-pose
+  std::vector<std::string> classifiers;  // pinv, lasso, linear
+  std::vector<double> lambdas;           // linear: relative ridge lambdas
+  int seeds = 5, folds = 5;
+  std::string detector;                  // detector blob: also score on its matched dev boxes
+  float det_min_score = -1e30f;
+  bool curve_sources = false;            // learning curve over the amount of each source
+  std::string pose_model;                // eval-pose: evaluate this blob through the engine
   bool help = false;
 };
 

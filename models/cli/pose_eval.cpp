@@ -6,10 +6,14 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <sys/stat.h>
 
 #include "engine/cli/command.h"
 #include "models/cli/pose_args.h"
+#include "models/cli/pose_engine_eval.h"
+#include "models/pose/pose_blob_export.h"
+#include "models/pose/pose_detected.h"
 #include "models/common/plot.h"
 #include "platform/clock.h"
 
@@ -210,18 +214,78 @@ void montages(const PoseArgs& args, const PoseData& data) {
   }
 }
 
+// --pose-model: one blob through the engine on the dev people, annotated boxes and (with
+// --detector) the detector's matched boxes; confusion matrices as PNG and text, a summary in
+// OUT/pose_model_eval.md.
+int eval_blob(const PoseArgs& args) {
+  std::vector<pose::PoseSample> people;
+  std::string error;
+  if (!pose::read_pennfudan_dev_pose(args.data.data_root, 0, &people, &error)) {
+    std::fprintf(stderr, "eval-pose: %s\n", error.c_str());
+    return 1;
+  }
+  EngineEval annotated;
+  if (!engine_eval(args.pose_model, people, &annotated, &error)) {
+    std::fprintf(stderr, "eval-pose: %s\n", error.c_str());
+    return 1;
+  }
+  std::ostringstream md;
+  auto row = [&](const std::string& boxes, const EngineEval& e) {
+    const Accuracies a = pose::bootstrap_accuracies(e.truth, e.predicted);
+    md << "| " << boxes << " | " << e.truth.size() << " | " << cell(a) << " |\n";
+    std::fprintf(stderr, "%s: %zu people, acc.1 %s, acc.2 %s\n", boxes.c_str(), e.truth.size(),
+                 pose::format_interval(a.acc1).c_str(), pose::format_interval(a.acc2).c_str());
+  };
+  md << "# " << args.pose_model << " (" << annotated.solver << ", " << annotated.blob_bytes
+     << " bytes) on Penn-Fudan dev, through the engine\n\n| boxes | people | acc.1 | acc.2 |\n|---|---|---|---|\n";
+  row("annotated", annotated);
+  write_confusion(args.out, "confusion_dev_annotated", "dev, annotated boxes", annotated.truth, annotated.predicted);
+  if (!args.detector.empty()) {
+    std::vector<pose::PoseSample> found;
+    pose::BoxOffsets off;
+    EngineEval detected;
+    if (!pose::detect_and_match(args.detector, people, args.det_min_score, &found, &off, &error) ||
+        !engine_eval(args.pose_model, found, &detected, &error)) {
+      std::fprintf(stderr, "eval-pose: %s\n", error.c_str());
+      return 1;
+    }
+    row("detected by " + args.detector, detected);
+    write_confusion(args.out, "confusion_dev_detected", "dev, detector boxes", detected.truth, detected.predicted);
+    char b[400];
+    std::snprintf(b, sizeof(b),
+                  "\n%d of %d labelled people matched (IoU > 0.5); matched box against the annotated square, in "
+                  "units of its side: dx %.3f ± %.3f, dy %.3f ± %.3f, log(scale) %.3f ± %.3f\n",
+                  off.matched, off.people, off.mean_dx, off.sd_dx, off.mean_dy, off.sd_dy, off.mean_log_scale,
+                  off.sd_log_scale);
+    md << b;
+    std::fprintf(stderr, "%s", b);
+  }
+  const std::string text = md.str();
+  if (!pose::write_file_atomically(args.out + "/pose_model_eval.md",
+                                   std::vector<std::uint8_t>(text.begin(), text.end()), &error)) {
+    std::fprintf(stderr, "eval-pose: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("%s", text.c_str());
+  return 0;
+}
+
 int run_eval_pose(int argc, char** argv) {
   PoseArgs args;
   args.out = "pose_eval";
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help) {
     std::printf("usage: ubd eval-pose [options] [--out DIR] [--mixes M1,M2,...] [--curve FEATURE] [--montage]\n"
+                "       ubd eval-pose --pose-model POSE.ubm [--detector DETECTOR.ubm] [--out DIR]\n"
                 "  Table 1 (all 11 feature rows unless --features), confusion matrices, optional mix\n"
-                "  comparison (mix = sources[/nomirror|/N]), learning curve + VIPeR CV (--curve).\n");
+                "  comparison (mix = sources[/nomirror|/N]), learning curve + VIPeR CV (--curve).\n"
+                "  --pose-model: that blob through the engine on the dev people, on the annotated boxes and\n"
+                "  on the detector's boxes matched to them (IoU > 0.5), with the box offsets measured.\n");
     print_pose_options();
     return 0;
   }
   mkdir(args.out.c_str(), 0755);
+  if (!args.pose_model.empty()) return eval_blob(args);
   PoseData data;
   std::string error;
   if (!pose::load_pose_data(args.data, &data, &error)) {

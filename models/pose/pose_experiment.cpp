@@ -6,19 +6,27 @@
 #include <set>
 #include <sstream>
 
+#include "engine/pose/crop_resize.h"
+
 namespace ubd::pose {
 
 bool parse_mix(const std::string& text, MixOptions* mix) {
   mix->inria = mix->viper = mix->mit = false;
+  mix->towncentre = mix->grid = mix->cuhk = mix->threedpes = false;
   std::stringstream ss(text);
   std::string name;
   while (std::getline(ss, name, '+')) {
     if (name == "inria") mix->inria = true;
     else if (name == "viper") mix->viper = true;
     else if (name == "mit") mix->mit = true;
+    else if (name == "peta") mix->towncentre = mix->grid = mix->cuhk = mix->threedpes = true;
+    else if (name == "towncentre") mix->towncentre = true;
+    else if (name == "grid") mix->grid = true;
+    else if (name == "cuhk") mix->cuhk = true;
+    else if (name == "3dpes") mix->threedpes = true;
     else return false;
   }
-  return mix->inria || mix->viper || mix->mit;
+  return mix->inria || mix->viper || mix->mit || mix->towncentre || mix->grid || mix->cuhk || mix->threedpes;
 }
 
 std::string mix_name(const MixOptions& mix) {
@@ -31,6 +39,14 @@ std::string mix_name(const MixOptions& mix) {
   add(mix.inria, "inria");
   add(mix.viper, "viper");
   add(mix.mit, "mit");
+  if (mix.towncentre && mix.grid && mix.cuhk && mix.threedpes) {
+    add(true, "peta");
+  } else {
+    add(mix.towncentre, "towncentre");
+    add(mix.grid, "grid");
+    add(mix.cuhk, "cuhk");
+    add(mix.threedpes, "3dpes");
+  }
   if (mix.mirror) s += " (+mirrors)";
   s += mix.per_class > 0 ? ", <=" + std::to_string(mix.per_class) + "/class" : ", all";
   return s;
@@ -42,6 +58,7 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
     if (!read_inria_pose(o.data_root, 0, &train, error)) return false;
     if (!read_viper_pose(o.data_root, max_group(train) + 1, &train, error)) return false;
     if (!read_mit_pose(o.data_root, max_group(train) + 1, &train, error)) return false;
+    if (!read_peta_pose(o.data_root, max_group(train) + 1, &train, error)) return false;
     if (!read_pennfudan_dev_pose(o.data_root, max_group(train) + 1, &test, error)) return false;
     data->test_name = "pennfudan-dev";
   } else {
@@ -62,17 +79,54 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
   move(test, o.test_scale, o.test_dx, o.test_dy);
   // Jittered copies teach tolerance to how a box sits on the person (the sources place their
   // squares slightly differently than a detector or an annotator would); same group.
-  std::mt19937 jitter_rng(7);
-  std::uniform_real_distribution<float> shift(-0.06f, 0.06f), scale(0.92f, 1.08f);
+  // A moved box must keep most of itself inside the image (crop_resize.h refuses less than half):
+  // redrawn a few times, else the sample keeps its box.
+  auto inside = [](const PoseSample& s, const Box& b) {
+    if (s.image_w <= 0) return true;
+    const float w = std::max(0.0f, std::min(b.x + b.w, static_cast<float>(s.image_w)) - std::max(b.x, 0.0f));
+    const float h = std::max(0.0f, std::min(b.y + b.h, static_cast<float>(s.image_h)) - std::max(b.y, 0.0f));
+    return w * h >= 0.6f * b.w * b.h && b.w >= kMinPoseBoxSide;
+  };
+  std::mt19937 jitter_rng(o.jitter_seed);
+  std::uniform_real_distribution<float> shift(-o.jitter_shift, o.jitter_shift),
+      scale(1 - o.jitter_scale, 1 + o.jitter_scale);
   const std::size_t originals = train.size();
   for (int copy = 0; copy < o.jitter; ++copy)
     for (std::size_t i = 0; i < originals; ++i) {
       PoseSample j = train[i];
-      const float side = j.box.w * scale(jitter_rng);
-      j.box = Box{j.box.x + (j.box.w - side) / 2 + shift(jitter_rng) * j.box.w,
-                  j.box.y + (j.box.h - side) / 2 + shift(jitter_rng) * j.box.h, side, side};
+      for (int attempt = 0; attempt < 10; ++attempt) {
+        const float side = train[i].box.w * scale(jitter_rng);
+        const Box& b = train[i].box;
+        const Box moved{b.x + (b.w - side) / 2 + shift(jitter_rng) * b.w, b.y + (b.h - side) / 2 + shift(jitter_rng) * b.h,
+                        side, side};
+        if (inside(j, moved)) {
+          j.box = moved;
+          break;
+        }
+      }
+      j.jittered = true;
       train.push_back(j);
     }
+  if (o.det_dx_sd > 0 || o.det_dy_sd > 0 || o.det_log_scale_sd > 0) {
+    std::mt19937 det_rng(11);
+    std::normal_distribution<float> dx(o.det_dx, o.det_dx_sd), dy(o.det_dy, o.det_dy_sd),
+        ls(o.det_log_scale, o.det_log_scale_sd);
+    for (std::size_t i = 0; i < originals; ++i) {
+      PoseSample j = train[i];
+      for (int attempt = 0; attempt < 10; ++attempt) {
+        const Box& b = train[i].box;
+        const float side = b.w * std::exp(ls(det_rng));
+        const float cx = b.x + b.w / 2 + dx(det_rng) * b.w, cy = b.y + b.h / 2 + dy(det_rng) * b.h;
+        const Box moved{cx - side / 2, cy - side / 2, side, side};
+        if (inside(j, moved)) {
+          j.box = moved;
+          break;
+        }
+      }
+      j.detector_like = true;
+      train.push_back(j);
+    }
+  }
   for (PoseSample& s : test) s.via_px = o.test_via_px;
   const std::size_t n_train = train.size(), n_test = test.size();
   add_mirrors(&train);
@@ -94,6 +148,21 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
   return make_crops(data->samples, o.threads, &data->crops, error);
 }
 
+bool mix_has_source(const MixOptions& mix, PoseSource source) {
+  switch (source) {
+    case PoseSource::kTud: return true;
+    case PoseSource::kInria: return mix.inria;
+    case PoseSource::kViper: return mix.viper;
+    case PoseSource::kMit: return mix.mit;
+    case PoseSource::kTownCentre: return mix.towncentre;
+    case PoseSource::kGrid: return mix.grid;
+    case PoseSource::kCuhk: return mix.cuhk;
+    case PoseSource::k3dpes: return mix.threedpes;
+    case PoseSource::kPennFudan: return false;
+  }
+  return false;
+}
+
 std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& mix,
                                        const std::vector<int>& excluded_groups) {
   const std::set<int> excluded(excluded_groups.begin(), excluded_groups.end());
@@ -104,11 +173,9 @@ std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& m
   std::vector<std::vector<std::size_t>> by_class(kPoseClassCount);
   for (std::size_t i = 0; i < data.samples.size(); ++i) {
     const PoseSample& s = data.samples[i];
-    if (test.count(i) || excluded.count(s.group)) continue;
+    if (test.count(i) || excluded.count(s.group) || s.detector_like) continue;
     if (s.mirrored && !mix.mirror) continue;
-    const bool wanted = s.source == PoseSource::kTud || (s.source == PoseSource::kInria && mix.inria) ||
-                        (s.source == PoseSource::kViper && mix.viper) || (s.source == PoseSource::kMit && mix.mit);
-    if (wanted) by_class[s.label].push_back(i);
+    if (mix_has_source(mix, s.source)) by_class[s.label].push_back(i);
   }
   std::mt19937 rng(mix.seed);
   std::vector<std::size_t> pool;

@@ -19,11 +19,12 @@ namespace ubd::pose {
 
 struct MixOptions {
   bool inria = true, viper = true, mit = false;
+  bool towncentre = false, grid = false, cuhk = false, threedpes = false;  // PETA sets ("peta" = all four)
   bool mirror = true;       // add the mirror image of every training crop (E<->W, ...)
   int per_class = 400;      // dictionary columns per class at most (0 = all)
   unsigned seed = 1;
 };
-// "inria+viper+mit" -> flags; false on an unknown name.
+// "inria+viper+mit+peta" (or single PETA sets towncentre, grid, cuhk, 3dpes) -> flags; false on an unknown name.
 bool parse_mix(const std::string& text, MixOptions* mix);
 std::string mix_name(const MixOptions& mix);
 
@@ -42,7 +43,14 @@ struct DataOptions {
   std::string tud_root;             // when set: train on TUD train+validate, test on TUD test
   TudClassMap tud_map = default_tud_class_map();
   int threads = 2;
-  int jitter = 0;  // extra training copies per crop with the box shifted (+-6%) and scaled (+-8%)
+  int jitter = 0;  // extra training copies per crop with the box shifted and scaled (uniform)
+  float jitter_shift = 0.06f;  // +- this fraction of the side, x and y
+  float jitter_scale = 0.08f;  // side x [1 - s, 1 + s]
+  unsigned jitter_seed = 7;
+  // > 0 sd: one extra test copy of every training crop with its box moved like a detector's
+  // (normal centre offsets dx, dy in units of the side and log scale: mean, sd), for
+  // cross-validation on detector-like boxes; these copies never train.
+  float det_dx = 0, det_dx_sd = 0, det_dy = 0, det_dy_sd = 0, det_log_scale = 0, det_log_scale_sd = 0;
   // Geometry check: every training square scaled about its centre by train_scale and moved
   // by (train_dx, train_dy) x its side (test boxes untouched). 1, 0, 0 = DESIGN.md section 6.
   float train_scale = 1.0f, train_dx = 0.0f, train_dy = 0.0f;
@@ -53,6 +61,9 @@ struct DataOptions {
   int test_via_px = 0;
 };
 bool load_pose_data(const DataOptions& options, PoseData* data, std::string* error);
+
+// Whether sample s belongs to one of the mix's sources.
+bool mix_has_source(const MixOptions& mix, PoseSource source);
 
 // Training indices for a mix: all candidates of the chosen sources (mirrors when asked),
 // excluding samples whose group is in `excluded_groups`, then at most per_class per class.

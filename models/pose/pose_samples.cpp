@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "engine/pose/crop_resize.h"
 #include "engine/pose/pose_class.h"
 
 namespace ubd::pose {
@@ -66,6 +70,10 @@ bool read_fixed_crops(const std::string& csv, const std::string& image_dir, std:
         if (label < 0) return cells[label_column] == "?" || cells[label_column] == "x";
         PoseSample s;
         s.image = image_dir + "/" + cells[0];
+        if (!std::ifstream(s.image)) {
+          *error = csv + ": crop " + s.image + " is missing";
+          return false;
+        }
         s.box = box;
         s.label = label;
         s.source = source;
@@ -85,6 +93,10 @@ const char* pose_source_name(PoseSource s) {
     case PoseSource::kMit: return "mit";
     case PoseSource::kPennFudan: return "pennfudan";
     case PoseSource::kTud: return "tud";
+    case PoseSource::kTownCentre: return "towncentre";
+    case PoseSource::kGrid: return "grid";
+    case PoseSource::kCuhk: return "cuhk";
+    case PoseSource::k3dpes: return "3dpes";
   }
   return "?";
 }
@@ -129,6 +141,85 @@ bool read_viper_pose(const std::string& root, int first_group, std::vector<PoseS
         return true;
       },
       error);
+}
+
+namespace {
+
+struct PetaSet {
+  const char* dir;
+  PoseSource source;
+  float top, height;  // head top and person height as fractions of the crop height (header)
+  bool grouped;       // leading <id>_ of the file name is the person
+};
+constexpr PetaSet kPetaSets[] = {
+    {"TownCentre", PoseSource::kTownCentre, 0.055f, 0.92f, true},
+    {"CUHK", PoseSource::kCuhk, 0.055f, 0.91f, false},
+    {"GRID", PoseSource::kGrid, 0.015f, 0.955f, true},
+    {"3DPeS", PoseSource::k3dpes, 0.015f, 0.965f, true},
+};
+
+}  // namespace
+
+bool read_peta_pose(const std::string& root, int first_group, std::vector<PoseSample>* out, std::string* error) {
+  const std::string csv = root + "/pose/peta_pose.csv";
+  std::map<std::string, int> person_group;  // "<set>/<id>" -> group
+  int next_group = first_group;
+  std::vector<PoseSample> read;
+  std::string row_error;
+  const bool ok = read_csv(
+      csv, 2,
+      [&](const std::vector<std::string>& cells, int line) {
+        const std::string where = csv + ":" + std::to_string(line) + ": ";
+        const std::string& f = cells[0];
+        const int label = parse_pose_class(cells[1].c_str());
+        if (label < 0 && cells[1] != "?" && cells[1] != "x") {
+          row_error = where + "unknown class '" + cells[1] + "' (N NE E SE S SW W NW, ? or x)";
+          return false;
+        }
+        const std::size_t slash = f.find('/');
+        const PetaSet* set = nullptr;
+        for (const PetaSet& p : kPetaSets)
+          if (slash != std::string::npos && f.compare(0, slash, p.dir) == 0) set = &p;
+        if (set == nullptr) {
+          row_error = where + "'" + f + "' is in none of the sets TownCentre/, CUHK/, GRID/, 3DPeS/";
+          return false;
+        }
+        if (label < 0) return true;
+        const std::string path = root + "/peta/" + f;
+        const cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+        if (img.empty()) {
+          row_error = where + "crop " + path + " is missing or cannot be decoded";
+          return false;
+        }
+        PoseSample s;
+        s.image = path;
+        s.box = upper_body_square(img.cols / 2.0f, set->top * img.rows, set->height * img.rows);
+        if (s.box.w < kMinPoseBoxSide) {
+          row_error = where + "crop " + f + " (" + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                      ") gives an upper-body square of " + std::to_string(s.box.w) + " px, below the " +
+                      std::to_string(static_cast<int>(kMinPoseBoxSide)) + " px minimum";
+          return false;
+        }
+        s.label = label;
+        s.source = set->source;
+        s.image_w = img.cols;
+        s.image_h = img.rows;
+        const std::string name = f.substr(slash + 1);
+        const std::string person = set->grouped ? name.substr(0, name.find('_')) : name;
+        const std::string key = std::string(set->dir) + "/" + person;
+        auto it = person_group.find(key);
+        if (it == person_group.end()) it = person_group.emplace(key, next_group++).first;
+        s.group = it->second;
+        read.push_back(s);
+        return true;
+      },
+      error);
+  if (!ok) {
+    if (!row_error.empty()) *error = row_error;
+    return false;
+  }
+  out->insert(out->end(), read.begin(), read.end());
+  return true;
 }
 
 bool read_pennfudan_dev_pose(const std::string& root, int first_group, std::vector<PoseSample>* out,

@@ -10,6 +10,12 @@
 //   Penn-Fudan    from the 1-based inclusive annotation box (data/README): h = y1 - y0 + 1,
 //                 cx = (x0 + x1) / 2 - 0.5, top = y0 - 1
 //   TUD Multiview from the full-body annorect (x1, y1, x2, y2): h = y2 - y1, top = y1
+//   PETA crops of varying size W x H, person centred at x = W/2; head top and person height as
+//                 fractions of H, per set, measured on the mean images of the labelled crops
+//                 (row where the centre columns' contrast against the crop border rises; feet row
+//                 likewise from the bottom):
+//                 TownCentre top 0.055 H, height 0.92 H;  CUHK (80x160) top 0.055 H, height 0.91 H;
+//                 GRID top 0.015 H, height 0.955 H;  3DPeS top 0.015 H, height 0.965 H
 #pragma once
 
 #include <string>
@@ -19,7 +25,7 @@
 
 namespace ubd::pose {
 
-enum class PoseSource { kInria, kViper, kMit, kPennFudan, kTud };
+enum class PoseSource { kInria, kViper, kMit, kPennFudan, kTud, kTownCentre, kGrid, kCuhk, k3dpes };
 const char* pose_source_name(PoseSource s);
 
 struct PoseSample {
@@ -30,6 +36,9 @@ struct PoseSample {
   int group = -1;       // samples with the same group go to the same side of any split
   bool mirrored = false;  // use the horizontally flipped crop
   int via_px = 0;         // > 0: crop at most at this side first, then resample to 64 (resolution match)
+  bool jittered = false;  // a training copy with the box moved (never a test sample)
+  int image_w = 0, image_h = 0;  // image size when the reader knows it (PETA), else 0
+  bool detector_like = false;  // a test copy with the box moved like a detector's (never trains)
 };
 
 // Upper-body square of a person of height h whose head top is at `top`, centred on cx.
@@ -42,6 +51,12 @@ Box upper_body_square(float cx, float top, float person_height);
 bool read_inria_pose(const std::string& data_root, int first_group, std::vector<PoseSample>* out, std::string* error);
 bool read_viper_pose(const std::string& data_root, int first_group, std::vector<PoseSample>* out, std::string* error);
 bool read_mit_pose(const std::string& data_root, int first_group, std::vector<PoseSample>* out, std::string* error);
+// peta_pose.csv (file,label; file relative to peta/, first directory = the set). Every image is
+// opened to size its box: a missing or undecodable crop, an unknown set or class, or a crop
+// whose upper-body square is below kMinPoseBoxSide fails with the file and row named. Groups:
+// TownCentre <person>_<frame>, GRID <id>_<camera>_..., 3DPeS <id>_<sequence>_... share a group per
+// person; CUHK <n> one group per crop.
+bool read_peta_pose(const std::string& data_root, int first_group, std::vector<PoseSample>* out, std::string* error);
 bool read_pennfudan_dev_pose(const std::string& data_root, int first_group, std::vector<PoseSample>* out,
                              std::string* error);
 

@@ -2,7 +2,13 @@
 // squares, mirroring, and (when ../shared/data is present) the real label files.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <set>
+#include <sys/stat.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "engine/pose/pose_class.h"
 #include "models/pose/pose_samples.h"
@@ -115,6 +121,73 @@ TEST(PoseSamples, RealLabelFilesAndTheirUpperBodySquares) {
   EXPECT_NEAR(pf[0].box.y, 181, 1e-4);
   EXPECT_NEAR(pf[0].box.x + pf[0].box.w / 2, 230.5, 1e-3);
   EXPECT_EQ(pf[0].label, static_cast<int>(PoseClass::SW));
+}
+
+TEST(PetaReader, RealLabelsGroupsAndGeometry) {
+  const std::string root = test::shared_path("data");
+  if (root.empty()) GTEST_SKIP() << "../shared/data not present";
+  std::vector<PoseSample> peta;
+  std::string error;
+  ASSERT_TRUE(read_peta_pose(root, 0, &peta, &error)) << error;
+  EXPECT_EQ(peta.size(), 1537u - 138u - 54u);  // data/README: minus '?' and 'x'
+  std::set<int> town_groups;
+  std::size_t town = 0;
+  for (const PoseSample& s : peta) {
+    if (s.source == PoseSource::kTownCentre) ++town, town_groups.insert(s.group);
+    if (s.source == PoseSource::kCuhk) {  // every CUHK crop is 80x160
+      EXPECT_NEAR(s.box.w, 0.41 * 0.91 * 160, 1e-3);
+      EXPECT_NEAR(s.box.y, 0.055 * 160, 1e-3);
+      EXPECT_NEAR(s.box.x + s.box.w / 2, 40, 1e-3);
+    }
+  }
+  EXPECT_GT(town, 0u);
+  EXPECT_LT(town_groups.size(), town) << "first and last crop of a TownCentre track share the person";
+}
+
+// A scratch data/ directory with a PETA label file and a few crops.
+struct ScratchData {
+  std::string root;
+  ScratchData() {
+    char tmpl[] = "/tmp/ubd_peta_XXXXXX";
+    root = mkdtemp(tmpl);
+    mkdir((root + "/pose").c_str(), 0755);
+    mkdir((root + "/peta").c_str(), 0755);
+    mkdir((root + "/peta/TownCentre").c_str(), 0755);
+    cv::imwrite(root + "/peta/TownCentre/1_10.png", cv::Mat(120, 50, CV_8UC3, cv::Scalar(90, 120, 150)));
+    cv::imwrite(root + "/peta/TownCentre/1_90.png", cv::Mat(120, 50, CV_8UC3, cv::Scalar(90, 120, 150)));
+    cv::imwrite(root + "/peta/TownCentre/2_5.png", cv::Mat(16, 8, CV_8UC3, cv::Scalar(1, 2, 3)));
+  }
+  ~ScratchData() { std::system(("rm -rf " + root).c_str()); }
+  void labels(const std::string& rows) const { std::ofstream(root + "/pose/peta_pose.csv") << "file,label\n" << rows; }
+};
+
+TEST(PetaReader, BadRowsAreErrorsNamingTheRowAndAddNothing) {
+  ScratchData d;
+  std::vector<PoseSample> out;
+  std::string error;
+  d.labels("TownCentre/1_10.png,S\nTownCentre/1_90.png,NE\n");
+  ASSERT_TRUE(read_peta_pose(d.root, 5, &out, &error)) << error;
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].group, out[1].group);
+  EXPECT_EQ(out[0].group, 5);
+  struct Case {
+    const char* rows;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"TownCentre/1_10.png,S\nTownCentre/9_9.png,N\n", "peta_pose.csv:3: crop"},
+      {"TownCentre/1_10.png,S\nTownCentre/1_90.png,SSW\n", "peta_pose.csv:3: unknown class 'SSW'"},
+      {"TownCentre/2_5.png,S\n", "peta_pose.csv:2: crop TownCentre/2_5.png (8x16)"},
+      {"Elsewhere/1_10.png,S\n", "peta_pose.csv:2: 'Elsewhere/1_10.png' is in none of the sets"},
+  };
+  for (const Case& c : cases) {
+    d.labels(c.rows);
+    std::vector<PoseSample> none;
+    error.clear();
+    EXPECT_FALSE(read_peta_pose(d.root, 0, &none, &error)) << c.rows;
+    EXPECT_NE(error.find(c.message), std::string::npos) << error;
+    EXPECT_TRUE(none.empty()) << "nothing is added when a row is bad";
+  }
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // Pose classification time per upper body, single thread, per ISA, with the shipped model
-// (models/shipped/pose.ubm): whole classify() (crop + features + SRC projection), the two
-// SRC mat-vec products alone, and the class-score step under each decision rule at the
-// shipped model's shape (the residual rules need W, rank x atoms: random values here, only
-// the time matters; they add rank * atoms * 4 bytes to a blob). The blob size is a counter.
+// (models/shipped/pose.ubm): whole classify() (crop + features + classifier), the
+// classifier's products alone (linear model: the 8 x dims product; SRC: the two mat-vec
+// products) and, for SRC models, the class-score step under each decision rule at the
+// model's shape (the residual rules need W, rank x atoms: random values here, only the time
+// matters; they add rank * atoms * 4 bytes to a blob). The blob size is a counter.
 //   bench/pose_bench --benchmark_counters_tabular=true
 //   UBD_POSE_MODEL=other.ubm bench/pose_bench      (another blob instead of the shipped one)
 #include <benchmark/benchmark.h>
@@ -78,6 +79,15 @@ void BM_PoseProjection(benchmark::State& state, Isa isa) {
   const LinalgKernels& k = linalg_kernels_for(isa);
   const PoseModelParams& p = s.model.params();
   std::vector<float> y(p.dims, 1.0f / 64), z(p.rank), a(p.atoms);
+  if (s.model.linear()) {
+    float scores[kPoseClassCount];
+    for (auto _ : state) {
+      k.matvec(s.model.linear_weights(), kPoseClassCount, p.dims, p.dims, y.data(), scores);
+      benchmark::DoNotOptimize(scores);
+    }
+    state.counters["MFLOP"] = 2e-6 * kPoseClassCount * static_cast<double>(p.dims);
+    return;
+  }
   for (auto _ : state) {
     k.matvec(s.model.projection(), p.rank, p.dims, p.dims, y.data(), z.data());
     k.matvec(s.model.expansion(), p.atoms, p.rank, p.rank, z.data(), a.data());
@@ -90,6 +100,7 @@ void BM_PoseScores(benchmark::State& state, Isa isa, PoseDecision rule) {
   Shipped& s = shipped();
   if (!s.ok) return state.SkipWithError("shipped pose model missing");
   if (!force_isa(isa)) return state.SkipWithError("ISA not available");
+  if (s.model.linear()) return state.SkipWithError("linear model: no SRC class-score step");
   const PoseModelParams& p = s.model.params();
   std::mt19937 rng(3);
   std::normal_distribution<float> n;
@@ -120,6 +131,7 @@ void register_all() {
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark((std::string("BM_PoseProjection/") + isa_name(isa)).c_str(), BM_PoseProjection, isa)
         ->Unit(benchmark::kMicrosecond);
+    if (shipped().ok && shipped().model.linear()) continue;
     for (std::uint32_t r = 0; r < kPoseDecisionCount; ++r) {
       const PoseDecision rule = static_cast<PoseDecision>(r);
       benchmark::RegisterBenchmark(

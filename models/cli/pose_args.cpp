@@ -40,6 +40,7 @@ void print_pose_options() {
       "  --jitter K         add K copies of every training crop with the box shifted/scaled a little\n"
       "  --jitter-shift F   their shift: uniform +-F of the side in x and y (0.06)\n"
       "  --jitter-scale F   their scale: side x uniform [1-F, 1+F] (0.08)\n"
+      "  --jitter-seed S    seed of the jitter draws (default 7)\n"
       "  --train-geometry S,DX,DY  scale training squares by S about their centre, shift by DX,DY x side\n"
       "  --test-geometry S,DX,DY   the same for the test boxes (robustness to box placement)\n"
       "  --test-via PX       crop test boxes at most at PX px first, then resample to 64 (resolution check)\n"
@@ -56,7 +57,8 @@ void print_pose_options() {
       "  --seed S           seed of the per-class sampling (default 1)\n"
       "  --classifier(s) LIST  pinv, lasso, linear (cv-pose: compared; train-pose: the first is shipped)\n"
       "  --lambdas LIST     linear classifier: relative ridge lambdas (cv-pose grid; train-pose: the first)\n"
-      "  --seeds N / --folds K  cv-pose: N seeds of K-fold cross-validation grouped by person (5 / 5)\n"
+      "  --seeds N / --folds K  cv-pose: N seeds of K-fold cross-validation grouped by person (5 / 5;\n"
+      "                     K = 0: no cross-validation, dev figures only)\n"
       "  --detector BLOB    also score pose on this detector's boxes matched to the dev people\n"
       "  --det-min-score S  drop detections scoring below S (default: keep all)\n"
       "  --curve-sources    cv-pose: learning curve over the amount of each training source\n"
@@ -223,7 +225,7 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       a->seeds = std::max(1, std::atoi(v));
     } else if (opt == "--folds") {
       if (!value(&v)) return false;
-      a->folds = std::max(2, std::atoi(v));
+      a->folds = std::atoi(v) <= 0 ? 0 : std::max(2, std::atoi(v));  // 0: dev figures only
     } else if (opt == "--detector") {
       if (!value(&v)) return false;
       a->detector = v;
@@ -243,6 +245,9 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
     } else if (opt == "--pose-model") {
       if (!value(&v)) return false;
       a->pose_model = v;
+    } else if (opt == "--jitter-seed") {
+      if (!value(&v)) return false;
+      a->data.jitter_seed = static_cast<unsigned>(std::strtoul(v, nullptr, 10));
     } else if (opt == "--jitter-shift" || opt == "--jitter-scale") {
       if (!value(&v)) return false;
       const float x = static_cast<float>(std::atof(v));

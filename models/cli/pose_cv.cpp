@@ -229,7 +229,7 @@ struct Experiment {
     std::mt19937 rng(1000003u * seed + 17u);
     std::shuffle(g.begin(), g.end(), rng);
     std::map<int, int> fold_of;
-    for (std::size_t i = 0; i < g.size(); ++i) fold_of[g[i]] = static_cast<int>(i % args.folds);
+    for (std::size_t i = 0; i < g.size() && args.folds > 0; ++i) fold_of[g[i]] = static_cast<int>(i % args.folds);
     // Fold predictions land at their position in cv_test.
     std::map<std::string, std::vector<int>> pred;
     for (int fold = 0; fold < args.folds; ++fold) {
@@ -306,6 +306,11 @@ struct Experiment {
   }
 
   void run(const pose::ClassMoments* all_moments, const std::vector<std::size_t>& full_pool) {
+    // Table order: SRC pinv, SRC l1, linear by lambda as given.
+    if (run_pinv) order.push_back(pinv_name());
+    if (run_lasso) order.push_back(lasso_name());
+    if (run_linear)
+      for (double l : lambdas) order.push_back(linear_name(l));
     for (int s = 0; s < args.seeds; ++s) run_seed(args.mix.seed + static_cast<unsigned>(s), all_moments, full_pool);
   }
 };
@@ -474,7 +479,8 @@ int run_cv_pose(int argc, char** argv) {
       for (const auto& [kind, kg] : kind_groups) {
         plot::Series a{kind + " CV", {}, {}}, b{kind + " dev", {}, {}}, a2{kind + " CV", {}, {}}, b2{kind + " dev", {}, {}};
         for (double frac : {0.0, 0.25, 0.5}) {
-          if (kind == "all" && frac == 0.0) continue;
+          // Without the source, half of it, all of it; for all sources together a quarter and a half.
+          if (kind == "all" ? frac == 0.0 : frac == 0.25) continue;
           Experiment c(args, data, f);
           c.cv_test = e.cv_test;
           c.cv_group = e.cv_group;

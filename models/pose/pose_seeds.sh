@@ -11,7 +11,7 @@ DATA=${3:-../shared/data}
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 for seed in 1 2 3 4 5; do
-  "$UBD" train-pose --data "$DATA" --mix inria+viper+mit+peta --features ms-a --classifier linear --lambdas 3 \
+  "$UBD" train-pose --data "$DATA" --mix inria+viper+mit+peta --features ms-c --classifier linear --lambdas 3 \
     --jitter 2 --jitter-shift 0.14 --jitter-scale 0.22 --jitter-seed "$seed" --mirror-test --threads 1 \
     --out "$WORK/pose_$seed.ubm" > "$WORK/train_$seed.txt" 2> /dev/null
   "$UBD" eval-pose --data "$DATA" --pose-model "$WORK/pose_$seed.ubm" --detector "$DET" --out "$WORK/eval_$seed" \

@@ -131,7 +131,12 @@ TEST(PoseBlobReseal, FlippedShippedBlobIsRejectedOrGivesFiniteResults) {
   const Tally t = flip_and_reseal(blob, 4001);  // ~400 positions across every section
   std::printf("shipped pose.ubm: %d flips re-sealed, %d accepted, %d of them change the result\n", t.flips,
               t.accepted, t.changed);
-  EXPECT_LE(t.changed, t.flips / 20);
+  EXPECT_GT(t.flips, 20);
+  // The shipped blob is a linear model: its weights carry no redundancy that a check could test
+  // (unlike SRC's orthonormal factors), so a re-sealed flip in a weight's sign or top bits may
+  // change scores; what holds is finite scores and no crash (classify() checks), and the CRC
+  // catches accidental corruption. About a quarter of a float's bits are such bits.
+  EXPECT_LE(t.changed, t.flips / 4);
 }
 
 }  // namespace

@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
       {"bundle_b", ubd::build_bundle_blob(one, &error)},
       {"bundle_b+acfinria", ubd::build_bundle_blob(two, &error)},
       {"ubd_default", read("ubd_default.ubm")},  // the shipped default of `ubd detect`
+      {"ubd_fast", read("ubd_fast.ubm")},
   };
   for (const auto& [name, bytes] : models) {
     auto m = std::make_shared<LoadedModel>();

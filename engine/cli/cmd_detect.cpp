@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include <memory>
 #include <new>
 #include <set>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -51,6 +53,9 @@ constexpr const char* kUsage =
     "  --arith    channel arithmetic: reference (the toolbox's rcp/rsqrt, default) or portable (correctly\n"
     "             rounded division and sqrt: the same detections on every CPU and ISA, no tables)\n"
     "  --max-frames  stop each video/camera input after N frames\n"
+    "  --min-score S  leave out detections scoring below S (default: keep every box that passes the\n"
+    "             cascade; for ubd_default.ubm, 5 is where its upper-body member leaves 0.01 false\n"
+    "             positives per person-free training image)\n"
     "  --pose-model  pose blob for each person's orientation (default <exe dir>/models/pose.ubm)\n"
     "  --no-pose  skip the pose classifier\n"
     "Without --json and --out, detections are printed to stdout.\n"
@@ -70,6 +75,9 @@ struct Options {
   std::string isa;
   std::string arith;
   long max_frames = 0;
+  // Detections scoring below this are left out of every output (the engine's own threshold is
+  // the cascade's; its weakest boxes are mostly false positives).
+  double min_score = -std::numeric_limits<double>::infinity();
   std::vector<std::string> inputs;
   std::string pose_model;  // "" = the shipped default next to the executable
   bool pose = true;
@@ -110,6 +118,15 @@ int parse(int argc, char** argv, Options* o) {
       o->max_frames = std::strtol(n.c_str(), nullptr, 10);
       if (o->max_frames <= 0) {
         std::fprintf(stderr, "ubd detect: --max-frames needs a positive number\n");
+        return 2;
+      }
+    } else if (a == "--min-score") {
+      std::string v;
+      if (!value(&v)) return 2;
+      char* end = nullptr;
+      o->min_score = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !std::isfinite(o->min_score)) {
+        std::fprintf(stderr, "ubd detect: --min-score needs a number, got '%s'\n", v.c_str());
         return 2;
       }
     } else if (a.size() > 1 && a[0] == '-' && a[1] == '-') {
@@ -353,8 +370,11 @@ void DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
     fail(frame.name, frame.from_stream, frame.name + size + session_.error());
     return;
   }
-  std::vector<AnnotatedDetection> dets(static_cast<std::size_t>(found.count));
-  for (int i = 0; i < found.count; ++i) {
+  // Detections come sorted by score: the kept ones are a prefix.
+  int kept = 0;
+  while (kept < found.count && found.items[kept].score >= options_.min_score) ++kept;
+  std::vector<AnnotatedDetection> dets(static_cast<std::size_t>(kept));
+  for (int i = 0; i < kept; ++i) {
     AnnotatedDetection& d = dets[static_cast<std::size_t>(i)];
     d.detection = found.items[i];
     if (model_.is_bundle()) d.json_fields = bundle_json_fields(model_, d.detection);

@@ -97,6 +97,26 @@ TEST_F(DetectCommand, DefaultModelIsTheBundleAndGivesUpperBodySquares) {
   }
 }
 
+TEST_F(DetectCommand, MinScoreLeavesOutTheWeakerDetections) {
+  std::string err;
+  const std::string all = dir_ + "/all.json", strong = dir_ + "/strong.json", none = dir_ + "/none.json";
+  const std::string image = dir_ + "/images/a.png";
+  ASSERT_EQ(run(ubd_ + " detect --no-pose --json " + all + " " + image, &err), 0) << err;
+  ASSERT_EQ(run(ubd_ + " detect --no-pose --min-score 14 --json " + strong + " " + image, &err), 0) << err;
+  ASSERT_EQ(run(ubd_ + " detect --no-pose --min-score 1e9 --json " + none + " " + image, &err), 0) << err;
+  const std::string a = slurp(all), s = slurp(strong);
+  EXPECT_EQ(count(slurp(none), "\"score\""), 0);
+  // Every score of the filtered run is >= 14, and they are exactly the unfiltered run's scores >= 14.
+  int strong_in_all = 0;
+  for (std::size_t at = a.find("\"score\": "); at != std::string::npos; at = a.find("\"score\": ", at + 1))
+    strong_in_all += std::strtod(a.c_str() + at + 9, nullptr) >= 14.0;
+  for (std::size_t at = s.find("\"score\": "); at != std::string::npos; at = s.find("\"score\": ", at + 1))
+    EXPECT_GE(std::strtod(s.c_str() + at + 9, nullptr), 14.0) << s;
+  EXPECT_EQ(count(s, "\"score\""), strong_in_all);
+  EXPECT_LT(strong_in_all, count(a, "\"score\"")) << "the test image should hold weak boxes too";
+  EXPECT_EQ(run(ubd_ + " detect --min-score nan " + image, &err), 2);
+}
+
 TEST_F(DetectCommand, ImageWithAcfInriaWritesJsonAndAnnotatedImage) {
   std::string err;
   const std::string json = dir_ + "/one.json";

@@ -129,3 +129,11 @@ elseif(UBD_ROS)
            COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: Debian's ROS packages not found (toolchains/install-deps.sh)")
   set_tests_properties(ros_node_test PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
 endif()
+
+# The soak test runs 10,000 frames natively in an optimised build with SIMD; sanitizer, scalar
+# and emulated (qemu) builds, 10-50x slower, run 300 (the same checks, a shorter loop).
+if(TARGET soak_test)
+  if(CMAKE_CROSSCOMPILING OR UBD_SANITIZE OR NOT UBD_SIMD OR NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+    set_tests_properties(soak_test PROPERTIES ENVIRONMENT "UBD_SOAK_FRAMES=300")
+  endif()
+endif()

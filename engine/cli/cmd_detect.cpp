@@ -33,6 +33,7 @@
 #include "engine/detect/detector_model.h"
 #include "engine/cli/progress.h"
 #include "platform/file_map.h"
+#include "platform/clock.h"
 #include "simd/arithmetic.h"
 #include "simd/isa.h"
 
@@ -53,6 +54,9 @@ constexpr const char* kUsage =
     "  --arith    channel arithmetic: reference (the toolbox's rcp/rsqrt, default) or portable (correctly\n"
     "             rounded division and sqrt: the same detections on every CPU and ISA, no tables)\n"
     "  --max-frames  stop each video/camera input after N frames\n"
+    "  --every-frame  process every frame of a video or camera; by default they run in real time:\n"
+    "             frames that went by while the detector was busy are dropped (counted on stderr,\n"
+    "             with the frame rate achieved; JSON records keep the frames' own indices)\n"
     "  --min-score S  leave out detections scoring below S (default: keep every box that passes the\n"
     "             cascade; for ubd_default.ubm, 5 is where its upper-body member leaves 0.01 false\n"
     "             positives per person-free training image)\n"
@@ -81,6 +85,9 @@ struct Options {
   std::vector<std::string> inputs;
   std::string pose_model;  // "" = the shipped default next to the executable
   bool pose = true;
+  // Videos and cameras are processed in real time: frames whose time has passed while the
+  // detector was busy are dropped. true: every frame, however long it takes.
+  bool every_frame = false;
 };
 
 // Parses argv; returns -1 to go on, else the exit code.
@@ -110,6 +117,8 @@ int parse(int argc, char** argv, Options* o) {
       if (!value(&o->arith)) return 2;
     } else if (a == "--pose-model") {
       if (!value(&o->pose_model)) return 2;
+    } else if (a == "--every-frame") {
+      o->every_frame = true;
     } else if (a == "--no-pose") {
       o->pose = false;
     } else if (a == "--max-frames") {
@@ -507,6 +516,11 @@ void DetectRun::run_source(const std::string& input) {
     progress_line_ = true;
   }
   const bool stream = source.kind() == SourceKind::kVideo || source.kind() == SourceKind::kCamera;
+  // Real time: frame i is due i / fps after the first one; a camera without a rate is taken as 30 fps.
+  const bool real_time = stream && !options_.every_frame;
+  const double period_ms = 1000.0 / (source.fps() > 0 ? source.fps() : 30.0);
+  double start_ms = -1;
+  long dropped = 0;
   Frame frame;
   long frames = 0;
   bool limited = false;
@@ -517,7 +531,14 @@ void DetectRun::run_source(const std::string& input) {
       limited = true;
       break;
     }
+    if (real_time && start_ms >= 0) {
+      const long due = static_cast<long>((monotonic_ms() - start_ms) / period_ms);
+      bool more = true;
+      while (source.stream_index() < due && (more = source.skip())) ++dropped;
+      if (!more) break;
+    }
     const FrameSource::Next next = source.next(&frame);
+    if (stream && start_ms < 0) start_ms = monotonic_ms();
     if (next == FrameSource::Next::kEnd) break;
     if (next == FrameSource::Next::kUnreadable) {
       fail(stream ? input : source.current_path(), false, source.error());
@@ -533,11 +554,19 @@ void DetectRun::run_source(const std::string& input) {
   if (progress) progress->done();
   progress_line_ = false;
   close_video(!interrupted() && !output_failed_);
+  if (stream && start_ms >= 0) {
+    const double seconds = (monotonic_ms() - start_ms) / 1000.0;
+    std::fprintf(stderr, "ubd detect: %s: %ld frames in %.2f s (%.1f fps)", input.c_str(), frames, seconds,
+                 seconds > 0 ? frames / seconds : 0.0);
+    if (real_time) std::fprintf(stderr, ", %ld dropped to keep up (--every-frame processes all)", dropped);
+    std::fprintf(stderr, "\n");
+  }
   // A video that ends before the frame count its container declares is damaged or truncated.
+  const long seen = frames + dropped;
   if (source.kind() == SourceKind::kVideo && !limited && !interrupted() && !output_failed_ && expected > 0 &&
-      static_cast<std::size_t>(frames) < expected) {
+      static_cast<std::size_t>(seen) < expected) {
     fail(input, false,
-         input + ": the video ended after " + std::to_string(frames) + " of its " + std::to_string(expected) +
+         input + ": the video ended after " + std::to_string(seen) + " of its " + std::to_string(expected) +
              " frames (truncated or damaged)");
   }
 }

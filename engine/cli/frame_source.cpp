@@ -267,6 +267,19 @@ FrameSource::Next FrameSource::next(Frame* frame) {
 #endif
 }
 
+bool FrameSource::skip() {
+  if (kind_ != SourceKind::kVideo && kind_ != SourceKind::kCamera) return false;
+#if UBD_CLI_OPENCV
+  StderrCapture said;  // decoder chatter about a frame nobody looks at
+  const bool grabbed = capture_.grab();
+  said.finish();
+  if (grabbed) ++frame_index_;
+  return grabbed;
+#else
+  return false;
+#endif
+}
+
 std::size_t FrameSource::expected_frames() const {
   if (kind_ == SourceKind::kImage || kind_ == SourceKind::kDirectory) return files_.size();
 #if UBD_CLI_OPENCV

@@ -32,6 +32,11 @@ class FrameSource {
   // Next frame. kUnreadable: this entry (an image that does not decode, or a video frame that
   // cannot be read) was skipped, error() says why; an image source can go on, a stream ends.
   Next next(Frame* frame);
+  // Streams: passes over the next frame without decoding it (its index is used up, so later
+  // frames keep their names); false at the end. Images: false.
+  bool skip();
+  // Index the next stream frame will have (frames read or skipped so far).
+  long stream_index() const { return frame_index_; }
 
   SourceKind kind() const { return kind_; }
   const std::string& input() const { return input_; }

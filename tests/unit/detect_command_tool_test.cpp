@@ -155,13 +155,38 @@ TEST_F(DetectCommand, VideoFramesAreNamedByIndex) {
   }
   std::string err;
   const std::string json = dir_ + "/video.json";
-  ASSERT_EQ(run(ubd_ + " detect --json " + json + " --out " + dir_ + "/vout " + video, &err), 0) << err;
+  ASSERT_EQ(run(ubd_ + " detect --every-frame --json " + json + " --out " + dir_ + "/vout " + video, &err), 0) << err;
   const std::string text = slurp(json);
   for (const char* idx : {"\"image\": 0,", "\"image\": 1,", "\"image\": 2,"})
     EXPECT_NE(text.find(idx), std::string::npos) << text;
   EXPECT_TRUE(exists(dir_ + "/vout/clip.avi"));
-  ASSERT_EQ(run(ubd_ + " detect --max-frames 2 --json " + json + " " + video, &err), 0) << err;
+  ASSERT_EQ(run(ubd_ + " detect --every-frame --max-frames 2 --json " + json + " " + video, &err), 0) << err;
   EXPECT_EQ(count(slurp(json), "\"image\""), 2);
+}
+
+TEST_F(DetectCommand, VideoRunsInRealTimeDroppingFramesUnlessEveryFrameIsAsked) {
+  // 500 frames per second: 2 ms per frame, less than the default detector needs for a
+  // 640x480 frame, so a real-time run has to drop frames; --every-frame keeps them all.
+  const std::string video = dir_ + "/fast.avi";
+  constexpr int kFrames = 120;
+  {
+    cv::VideoWriter w(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 500, frame_.size());
+    ASSERT_TRUE(w.isOpened());
+    for (int i = 0; i < kFrames; ++i) w.write(frame_);
+  }
+  std::string err;
+  const std::string live = dir_ + "/live.json", all = dir_ + "/all.json";
+  ASSERT_EQ(run(ubd_ + " detect --no-pose --isa scalar --json " + live + " " + video, &err), 0) << err;
+  EXPECT_NE(err.find("dropped to keep up"), std::string::npos) << err;
+  const int kept = count(slurp(live), "\"image\"");
+  EXPECT_GT(kept, 0);
+  EXPECT_LT(kept, kFrames) << err;
+  // The records keep the frames' own indices: the first frame is always processed.
+  EXPECT_NE(slurp(live).find("\"image\": 0,"), std::string::npos);
+  ASSERT_EQ(run(ubd_ + " detect --no-pose --isa scalar --every-frame --json " + all + " " + video, &err), 0) << err;
+  EXPECT_EQ(count(slurp(all), "\"image\""), kFrames);
+  EXPECT_EQ(err.find("dropped"), std::string::npos) << err;
+  EXPECT_NE(err.find("120 frames in"), std::string::npos) << err;
 }
 
 TEST_F(DetectCommand, ClearErrorsForMissingInputBadBlobAndBadIsa) {

@@ -516,8 +516,10 @@ void DetectRun::run_source(const std::string& input) {
     progress_line_ = true;
   }
   const bool stream = source.kind() == SourceKind::kVideo || source.kind() == SourceKind::kCamera;
-  // Real time: frame i is due i / fps after the first one; a camera without a rate is taken as 30 fps.
-  const bool real_time = stream && !options_.every_frame;
+  // Real time: video frame i is due i / fps after the first one; frames already past are
+  // skipped undecoded. A camera keeps only its freshest frame (FrameSource), so it needs no
+  // skipping here, and its unseen frames are not counted.
+  const bool real_time = source.kind() == SourceKind::kVideo && !options_.every_frame;
   const double period_ms = 1000.0 / (source.fps() > 0 ? source.fps() : 30.0);
   double start_ms = -1;
   long dropped = 0;

@@ -195,6 +195,9 @@ bool FrameSource::open(const std::string& input, std::string* error) {
       *error = "cannot open camera " + index;
       return false;
     }
+    // The freshest frame, not a queue of old ones, where the driver allows (V4L2 does): a
+    // detector slower than the camera then skips frames instead of falling behind.
+    capture_.set(cv::CAP_PROP_BUFFERSIZE, 1);
     return true;
 #else
     *error = "this build of ubd has no camera support (built without OpenCV)";

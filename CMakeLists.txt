@@ -37,6 +37,9 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64|armv7|arm")
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# 64-bit file offsets and inode numbers on 32-bit boards (armhf): readdir() and stat() otherwise
+# fail with EOVERFLOW on large file systems.
+add_compile_definitions(_FILE_OFFSET_BITS=64)
 # No implicit fused multiply-add anywhere: GCC contracts a*b+c by default on aarch64 (and in
 # the -mfma AVX2 files), which changes results in the last bits and breaks both the golden
 # match and the scalar-vs-SIMD equality. Kernels that want FMA use the intrinsic explicitly.

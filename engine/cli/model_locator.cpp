@@ -35,6 +35,9 @@ std::string executable_dir() {
 
 std::string default_model_path(std::string* error) {
   const std::string dir = executable_dir() + "/models";
+  // The default by name first: no directory listing needed (32-bit readdir() can fail on a
+  // 64-bit file system's inode numbers).
+  if (is_detector_blob(dir + "/" + kDefaultModelName)) return dir + "/" + kDefaultModelName;
   std::vector<std::string> blobs;
   if (DIR* d = opendir(dir.c_str())) {
     while (const dirent* e = readdir(d)) {

@@ -23,6 +23,7 @@ option(UBD_BUILD_TOOLS "Build the offline tools: ubd-offline, trainer, evaluatio
 option(UBD_BUILD_TESTS "Build the test suite" ON)
 option(UBD_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(UBD_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(UBD_TSAN "Build with ThreadSanitizer (threads sharing one model: tests/unit/threads_test)" OFF)
 option(UBD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -47,6 +48,11 @@ add_compile_options(-ffp-contract=off)
 if(UBD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(UBD_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # The fuzz build instruments everything it compiles (coverage for libFuzzer, ASan + UBSan), so the

@@ -21,6 +21,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench/sequence_frames.h"
 #include "engine/detect/detector.h"
 #include "models/format/bundle_blob.h"
 
@@ -32,22 +33,6 @@ const char* const kShipped = UBD_SOURCE_DIR "/models/shipped/";
 // AcfInria's box -> upper-body square (models/shipped/ubd_upperbody_b.md) and the calibration
 // `ubd-offline bundle --calibrate-neg ../shared/data/negatives` chose for it (no effect on speed).
 constexpr float kAcfSide = 0.415f, kAcfTop = 0.003f, kAcfDx = 0.002f, kAcfScale = 0.120744f, kAcfOffset = 0.85598f;
-
-std::vector<cv::Mat> load_frames(const std::string& dir) {
-  std::vector<cv::Mat> frames;
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().extension() == ".jpg") names.push_back(e.path().string());
-  std::sort(names.begin(), names.end());
-  for (const auto& n : names) {
-    cv::Mat m = cv::imread(n, cv::IMREAD_COLOR);
-    if (m.empty()) continue;
-    if (m.cols != kWidth || m.rows != kHeight) cv::resize(m, m, cv::Size(kWidth, kHeight), 0, 0, cv::INTER_AREA);
-    frames.push_back(m);
-  }
-  return frames;
-}
 
 std::vector<std::uint8_t> read(const char* name) {
   std::ifstream in(std::string(kShipped) + name, std::ios::binary);
@@ -98,7 +83,7 @@ void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string frames_dir = UBD_SOURCE_DIR "/../shared/data/sequences/peds30";
+  std::string frames_dir = ubd::bench::peds30_dir();
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
@@ -108,7 +93,7 @@ int main(int argc, char** argv) {
     args.push_back(argv[i]);
   }
   int n_args = static_cast<int>(args.size());
-  auto frames = std::make_shared<std::vector<cv::Mat>>(load_frames(frames_dir));
+  auto frames = std::make_shared<std::vector<cv::Mat>>(ubd::bench::load_sequence_frames(frames_dir));
   if (frames->empty()) {
     std::fprintf(stderr, "no frames in %s (give --frames DIR): nothing to measure\n", frames_dir.c_str());
     return 0;

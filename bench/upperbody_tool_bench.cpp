@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench/sequence_frames.h"
 #include "engine/detect/detector.h"
 #include "platform/file_map.h"
 
@@ -24,22 +25,6 @@ namespace fs = std::filesystem;
 constexpr int kWidth = 640, kHeight = 480;
 const char* const kFrames = UBD_SOURCE_DIR "/../shared/data/sequences/peds30";
 const char* const kShipped = UBD_SOURCE_DIR "/models/shipped";
-
-std::vector<cv::Mat> load_frames() {
-  std::vector<cv::Mat> frames;
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(kFrames, ec))
-    if (e.path().extension() == ".jpg") names.push_back(e.path().string());
-  std::sort(names.begin(), names.end());
-  for (const auto& n : names) {
-    cv::Mat m = cv::imread(n, cv::IMREAD_COLOR);
-    if (m.empty()) continue;
-    if (m.cols != kWidth || m.rows != kHeight) cv::resize(m, m, cv::Size(kWidth, kHeight), 0, 0, cv::INTER_AREA);
-    frames.push_back(m);
-  }
-  return frames;
-}
 
 struct LoadedModel {
   ubd::MappedFile file;
@@ -74,7 +59,7 @@ void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto frames = std::make_shared<std::vector<cv::Mat>>(load_frames());
+  auto frames = std::make_shared<std::vector<cv::Mat>>(ubd::bench::load_sequence_frames(kFrames));
   if (frames->empty()) {
     std::fprintf(stderr, "no frames in %s: nothing to measure\n", kFrames);
     return 0;

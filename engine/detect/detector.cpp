@@ -320,10 +320,8 @@ Status Detector::scan_pyramid(Detections* out, const DetectOptions& options) {
   if (!options.nms) nms.type = detector_blob::NmsType::kNone;
   // Without NMS every member's raw windows are the output, whatever the fusion.
   if (options.nms && model_.fusion() == bundle_blob::Fusion::kAgreement) {
-    NmsParams member_nms[DetectorModel::kMaxMembers];
-    for (int m = 0; m < model_.member_count(); ++m) member_nms[m] = model_.member_nms_params(m);
-    candidates = fuse_by_agreement(candidates_, candidates, member_nms, model_.member_count(), model_.agreement(),
-                                   suppressed_);
+    candidates = fuse_by_agreement(candidates_, candidates, &model_.member_nms_params(0), model_.member_count(),
+                                   model_.agreement(), suppressed_);
     nms.across_members_only = true;
   }
   const int kept = non_max_suppression(candidates_, candidates, nms, suppressed_);

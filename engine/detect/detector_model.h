@@ -54,7 +54,8 @@ class DetectorModel {
   const MemberMapping& mapping(int i) const { return mappings_[i]; }
   // NMS over all members' (mapped, calibrated) boxes: the bundle's, or the plain blob's own.
   const NmsParams& nms_params() const { return nms_; }
-  // Member i's own NMS (from its blob): what agreement fusion applies to its boxes first.
+  // Member i's own NMS (from its blob): what agreement fusion applies to its boxes first; the
+  // members' entries are contiguous, so &member_nms_params(0) is the array fusion takes.
   const NmsParams& member_nms_params(int i) const { return member_nms_[i]; }
   // How members' boxes are fused (a plain blob: kUnion, i.e. just its NMS).
   bundle_blob::Fusion fusion() const { return fusion_; }

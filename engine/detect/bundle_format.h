@@ -33,7 +33,10 @@ struct BundleParams {
   std::int32_t fusion;
   float agree_iou;                // kAgreement: (0, 1]; kUnion: 0
   float agree_weight;             // kAgreement: [0, 100]; kUnion: 0
-  std::int32_t reserved[8];       // zero
+  // kAgreement: 1 = box voting, the second opinion also moves the earlier box toward its own,
+  // weighted by the scores (bundle_fusion.h); 0 = the earlier box keeps its place. kUnion: 0.
+  std::int32_t agree_box_vote;
+  std::int32_t reserved[7];       // zero
 };
 static_assert(sizeof(BundleParams) == 64, "BundleParams layout");
 

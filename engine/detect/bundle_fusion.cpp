@@ -15,6 +15,19 @@ int member_nms(Candidate* first, int count, const NmsParams& params, std::uint8_
   return kept;
 }
 
+// Moves `into`'s box toward `opinion` by the weights of box voting (bundle_fusion.h).
+void vote(const Box& opinion, float share, Detection* into) {
+  constexpr double kLeastWeight = 1e-3;  // a box scoring <= 0 still has a place to move from
+  const double held = std::max(static_cast<double>(into->score), kLeastWeight);
+  const double added = std::max(static_cast<double>(share), 0.0);
+  const double t = added / (held + added);
+  Box& b = into->box;
+  b.x = static_cast<float>(b.x + t * (opinion.x - b.x));
+  b.y = static_cast<float>(b.y + t * (opinion.y - b.y));
+  b.w = static_cast<float>(b.w + t * (opinion.w - b.w));
+  b.h = static_cast<float>(b.h + t * (opinion.h - b.h));
+}
+
 }  // namespace
 
 int fuse_by_agreement(Candidate* candidates, int count, const NmsParams* member_nms_params, int member_count,
@@ -54,7 +67,9 @@ int fuse_by_agreement(Candidate* candidates, int count, const NmsParams* member_
         if (iou >= params.iou && iou > best_iou) best = i, best_iou = iou;
       }
       if (best < 0) continue;
-      candidates[best].detection.score += params.weight * candidates[j].detection.score;
+      const float share = params.weight * candidates[j].detection.score;
+      if (params.box_vote) vote(candidates[j].detection.box, share, &candidates[best].detection);
+      candidates[best].detection.score += share;
       scratch[best] |= bit;
       scratch[j] |= kDropped;
     }

@@ -10,6 +10,14 @@
 // earlier box keeps its place and gains agree_weight x the later score; the later box goes.
 // Boxes only one member found stay as they are. Member order is the priority order.
 //
+// Box voting (optional): members disagree on place and scale more than on whether a person is
+// there (a head-and-chest square 0.6x the true one scores like the true one), so with box_vote
+// the second opinion also pulls the earlier box toward its own square: the new box is the
+// average of the two weighted by the earlier box's score so far and the share added to it
+// (each clipped at 0, a non-positive box takes the opinion's place). The running score is the
+// running weight, so no per-box state beyond the candidate is needed. detection.source (the
+// member's own window) is left as it was found.
+//
 // USAGE
 //   // candidates[0, count): every member's windows (member index in detection.member,
 //   // its own box in detection.source, the mapped square in detection.box, calibrated score)
@@ -29,6 +37,7 @@ constexpr int kMaxFusedMembers = 4;
 struct AgreementParams {
   float iou = 0.3f;     // IoU of two mapped squares that makes them the same person
   float weight = 0.5f;  // share of the later member's score added to the earlier box
+  bool box_vote = false;  // see "Box voting" above
 };
 
 // member_nms[m]: member m's own NMS (applied to detection.source). scratch: >= count bytes.

@@ -40,6 +40,8 @@ constexpr const char* kUsage =
     "  --agree IOU,WEIGHT   agreement fusion (engine/detect/bundle_fusion.h): each member's own NMS,\n"
     "             then a later member's box overlapping an earlier member's by IoU >= IOU adds\n"
     "             WEIGHT x its score to it and is dropped (default: union, one NMS over all windows)\n"
+    "  --box-vote           with --agree: the dropped box also pulls the kept one toward it, weighted\n"
+    "             by the scores (box voting, bundle_fusion.h)\n"
     "  --out      the bundle blob to write\n"
     "Members must agree on channels and pyramid scales; pads and windows may differ.\n"
     "example: ubd-offline bundle --member ubd_upperbody_b.ubm --member acfinria.ubm:0.415,0.003,0.002 \\\n"
@@ -248,6 +250,7 @@ int run_bundle(int argc, char** argv) {
   double fppi_hi = 0, fppi_lo = 0;  // 0: chosen from the negatives (choose_fppi)
   int max_images = 0;
   float agree_iou = 0, agree_weight = 0;  // 0: union fusion
+  bool box_vote = false;
   std::string error;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -290,6 +293,8 @@ int run_bundle(int argc, char** argv) {
         return 2;
       }
       agree_iou = v[0], agree_weight = v[1];
+    } else if (a == "--box-vote") {
+      box_vote = true;
     } else if (a == "--out" && has_value) {
       out = argv[++i];
     } else {
@@ -300,6 +305,10 @@ int run_bundle(int argc, char** argv) {
   }
   if (members.empty() || out.empty()) {
     std::fputs(kUsage, stderr);
+    return 2;
+  }
+  if (box_vote && !(agree_iou > 0)) {
+    std::fprintf(stderr, "ubd-offline bundle: --box-vote needs --agree IOU,WEIGHT\n");
     return 2;
   }
   if (!neg_dir.empty())
@@ -315,6 +324,7 @@ int run_bundle(int argc, char** argv) {
   if (agree_iou > 0) {
     spec.fusion = ubd::bundle_blob::Fusion::kAgreement;
     spec.agree_iou = agree_iou, spec.agree_weight = agree_weight;
+    spec.agree_box_vote = box_vote;
   }
   // The bundle's NMS is its first member's: members trained with the toolbox defaults agree.
   {
@@ -353,8 +363,9 @@ int run_bundle(int argc, char** argv) {
   std::printf("%s: %zu bytes, %d members, one pyramid padded %dx%d px down to %dx%d px levels\n", out.c_str(),
               bytes.size(), check.model.member_count(), pc.pad_h, pc.pad_w, pc.min_h, pc.min_w);
   if (check.model.fusion() == ubd::bundle_blob::Fusion::kAgreement)
-    std::printf("  fusion: agreement (IoU >= %g adds %g x the later member's score)\n",
-                static_cast<double>(check.model.agreement().iou), static_cast<double>(check.model.agreement().weight));
+    std::printf("  fusion: agreement (IoU >= %g adds %g x the later member's score%s)\n",
+                static_cast<double>(check.model.agreement().iou), static_cast<double>(check.model.agreement().weight),
+                check.model.agreement().box_vote ? ", box voting" : "");
   else
     std::printf("  fusion: union (one NMS over every member's windows)\n");
   for (int m = 0; m < check.model.member_count(); ++m) {

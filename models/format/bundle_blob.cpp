@@ -26,6 +26,7 @@ std::vector<std::uint8_t> build_bundle_blob(const BundleSpec& spec, std::string*
   params.fusion = static_cast<std::int32_t>(spec.fusion);
   params.agree_iou = spec.agree_iou;
   params.agree_weight = spec.agree_weight;
+  params.agree_box_vote = spec.agree_box_vote ? 1 : 0;
 
   std::vector<bundle_blob::BundleMember> table(spec.members.size());
   std::vector<std::uint8_t> blobs;

@@ -29,6 +29,7 @@ struct BundleSpec {
   float nms_score_threshold = -1e30f;  // on calibrated scores (copy_nms() takes the member's, often -inf)
   bundle_blob::Fusion fusion = bundle_blob::Fusion::kUnion;  // bundle_format.h
   float agree_iou = 0, agree_weight = 0;                     // kAgreement only
+  bool agree_box_vote = false;                               // kAgreement only
 };
 
 // NMS settings of a detector blob (the bundle's defaults: those of its first member).

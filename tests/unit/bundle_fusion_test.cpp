@@ -112,5 +112,47 @@ TEST(AgreementFusion, MemberNmsUsesTheMembersOwnBoxes) {
   EXPECT_EQ(fuse_by_agreement(b.data(), 2, own, 1, AgreementParams{}, scratch.data()), 2);
 }
 
+TEST(AgreementFusion, BoxVotingMovesTheKeptBoxByTheScoreShares) {
+  std::vector<Candidate> c = {
+      make(0, Box{100, 100, 50, 50}, 3.0f, 0),
+      // IoU 2000 / 4100 = 0.49 with A: share 0.5 x 4 = 2, A moves 2 / (3 + 2) = 0.4 of the way
+      make(1, Box{110, 100, 60, 60}, 4.0f, 1),
+      // IoU 1520 / 2996 = 0.51 with the moved A (104, 100, 54, 54): share 1, moves 1 / (5 + 1)
+      make(2, Box{120, 100, 40, 40}, 2.0f, 2),
+  };
+  const NmsParams own[3] = {greedy_min(), greedy_min(), greedy_min()};
+  std::vector<std::uint8_t> scratch(c.size());
+  AgreementParams vote{0.3f, 0.5f, true};
+  ASSERT_EQ(fuse_by_agreement(c.data(), 3, own, 3, vote, scratch.data()), 1);
+  EXPECT_FLOAT_EQ(c[0].detection.score, 6.0f);
+  EXPECT_NEAR(c[0].detection.box.x, 104.0 + 16.0 / 6, 1e-4);
+  EXPECT_NEAR(c[0].detection.box.y, 100.0, 1e-4);
+  EXPECT_NEAR(c[0].detection.box.w, 54.0 - 14.0 / 6, 1e-4);
+  EXPECT_NEAR(c[0].detection.box.h, 54.0 - 14.0 / 6, 1e-4);
+  EXPECT_EQ(c[0].detection.member, 0);
+}
+
+TEST(AgreementFusion, BoxVotingClipsNonPositiveWeights) {
+  const NmsParams own[2] = {greedy_min(), greedy_min()};
+  std::vector<std::uint8_t> scratch(2);
+  AgreementParams vote{0.3f, 0.5f, true};
+  // A kept box scoring below 0 takes the positive opinion's place (almost all of it).
+  std::vector<Candidate> a = {make(0, Box{100, 100, 50, 50}, -1.0f, 0), make(1, Box{110, 100, 60, 60}, 4.0f, 1)};
+  ASSERT_EQ(fuse_by_agreement(a.data(), 2, own, 2, vote, scratch.data()), 1);
+  EXPECT_NEAR(a[0].detection.box.x, 100.0 + 10.0 * 2 / 2.001, 1e-4);
+  EXPECT_FLOAT_EQ(a[0].detection.score, 1.0f);
+  // A negative opinion lowers the score and does not move the box.
+  std::vector<Candidate> b = {make(0, Box{100, 100, 50, 50}, 3.0f, 0), make(1, Box{110, 100, 60, 60}, -2.0f, 1)};
+  ASSERT_EQ(fuse_by_agreement(b.data(), 2, own, 2, vote, scratch.data()), 1);
+  EXPECT_FLOAT_EQ(b[0].detection.box.x, 100.f);
+  EXPECT_FLOAT_EQ(b[0].detection.box.w, 50.f);
+  EXPECT_FLOAT_EQ(b[0].detection.score, 2.0f);
+  // Without voting the same opinion leaves the box where it was.
+  std::vector<Candidate> d = {make(0, Box{100, 100, 50, 50}, 3.0f, 0), make(1, Box{110, 100, 60, 60}, 4.0f, 1)};
+  ASSERT_EQ(fuse_by_agreement(d.data(), 2, own, 2, AgreementParams{0.3f, 0.5f}, scratch.data()), 1);
+  EXPECT_FLOAT_EQ(d[0].detection.box.x, 100.f);
+  EXPECT_FLOAT_EQ(d[0].detection.score, 5.0f);
+}
+
 }  // namespace
 }  // namespace ubd

@@ -195,6 +195,8 @@ class DetectorBundle : public ::testing::Test {
     ASSERT_TRUE(test::read_ppm(test::data_path("golden/crop001501.ppm"), &crop_));
   }
   void TearDown() override { force_isa(best_isa()); }
+  // The agreement test's body, with and without box voting.
+  void check_agreement_fusion(int box_vote);
   Member acf_member() const {
     Member m{acf_, kAcfSide, kAcfTop, kAcfDx, kAcfScale, kAcfOffset, "full_body"};
     return m;
@@ -367,16 +369,25 @@ TEST_F(DetectorBundle, DetectAndRescanNeverAllocate) {
 // fuse_by_agreement (its semantics: bundle_fusion_test) and then the bundle's NMS; and no
 // allocation on the way.
 TEST_F(DetectorBundle, AgreementFusionIsTheFusedWindowsThenTheBundleNms) {
+  for (int box_vote : {0, 1}) {
+    SCOPED_TRACE(box_vote ? "box voting" : "no box voting");
+    check_agreement_fusion(box_vote);
+  }
+}
+
+void DetectorBundle::check_agreement_fusion(int box_vote) {
   Member acf = acf_member();
   Aligned a(assemble({acf, Member{ub_}}));
   BundleParams* p = a.section<BundleParams>(bundle_blob::kParams);
   p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
   p->agree_iou = 0.3f;
   p->agree_weight = 0.5f;
+  p->agree_box_vote = box_vote;
   a.reseal();
   DetectorModel m;
   ASSERT_EQ(m.open(a.data(), a.size()), Status::kOk) << m.error();
   ASSERT_EQ(m.fusion(), bundle_blob::Fusion::kAgreement);
+  ASSERT_EQ(m.agreement().box_vote, box_vote == 1);
   for (const test::RgbImage* image : {&frame_, &crop_}) {
     const std::vector<Detection> raw = run(m, image->view(), false);
     std::vector<Candidate> c;
@@ -548,7 +559,7 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
   a.section<BundleParams>(bundle_blob::kParams)->nms_overlap = nan;
   EXPECT_ERROR_HAS(error_of(a), "bundle: NMS parameters invalid");
   Aligned b = good();
-  b.section<BundleParams>(bundle_blob::kParams)->reserved[7] = 5;
+  b.section<BundleParams>(bundle_blob::kParams)->reserved[6] = 5;
   EXPECT_ERROR_HAS(error_of(b), "bundle: reserved parameter fields");
   // Fusion: a known kind, and agreement parameters exactly when the kind uses them.
   Aligned c = good();
@@ -579,6 +590,13 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
   p->agree_iou = 0.3f;
   p->agree_weight = 0.5f;
   EXPECT_EQ(error_of(f), std::string()) << "a valid agreement bundle opens";
+  p->agree_box_vote = 1;
+  EXPECT_EQ(error_of(f), std::string()) << "a valid agreement bundle with box voting opens";
+  p->agree_box_vote = 2;
+  EXPECT_ERROR_HAS(error_of(f), "bundle: agreement box vote is 2 (0 or 1)");
+  Aligned g = good();
+  g.section<BundleParams>(bundle_blob::kParams)->agree_box_vote = 1;
+  EXPECT_ERROR_HAS(error_of(g), "union fusion with agreement parameters set");
 }
 
 TEST_F(BadBundle, PlainBlobMessagesAreUnchanged) {

@@ -22,9 +22,14 @@ namespace {
 using namespace ubd::train;
 
 constexpr const char* kUsage =
-    "usage: ubd-offline train-detector --pos DIR --neg DIR --out BLOB [options]\n"
+    "usage: ubd-offline train-detector --pos DIR|--pos-boxes CSV --neg DIR --out BLOB [options]\n"
     "  --pos DIR            INRIA-convention pedestrian crops (shared/data/inria_pos)\n"
     "  --extra-pos DIR      more crops of the same convention (e.g. shared/data/mit_pos)\n"
+    "  --pos-boxes CSV      crops with a person box, lines file,x,y,w,h (head top to feet, 0-based\n"
+    "                       continuous pixels; models/trainer/POSITIVE_BOXES.md); repeatable, with or\n"
+    "                       without --pos; the window runs past a tight crop padded as at a frame border\n"
+    "  --pos-root DIR       folder that relative file names in the CSVs start from (default: as given)\n"
+    "  --max-pos-boxes N    use only the first N box lines over all CSVs (learning curves)\n"
     "  --neg DIR            person-free images (shared/data/negatives)\n"
     "  --variant a|b|c|d    channel set: a GM+HOG, b LUV+GM+HOG, c LUV+GM+HOG+LBP, d GM+HOG+LBP (default b)\n"
     "  --rounds LIST        trees per bootstrapping round (default 32,128,512,2048)\n"
@@ -92,6 +97,12 @@ const char* shape_name(WindowShape s) {
   return s == WindowShape::kFullBody ? "fullbody" : s == WindowShape::kHalfBody ? "halfbody" : "upperbody";
 }
 
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& s : v) out += (out.empty() ? "" : ",") + s;
+  return out;
+}
+
 std::string report_text(const TrainerConfig& c, const TrainReport& r, char variant) {
   std::ostringstream o;
   const WindowGeometry& g = c.geometry;
@@ -104,7 +115,9 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << "\nedge_cut_cells " << c.edge_cut_max_bottom << "," << c.edge_cut_max_side << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
     << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop " << c.parts_per_crop << "\nboost "
     << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
-    << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\nseed " << c.seed << "\nthreads " << c.threads
+    << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir
+    << "\npositive_box_csvs " << join(c.positive_box_csvs) << "\nmax_positive_boxes " << c.max_positive_boxes
+    << "\npositive_boxes " << r.positive_boxes << "\nseed " << c.seed << "\nthreads " << c.threads
     << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
     << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
     << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
@@ -166,6 +179,9 @@ int run_train_detector(int argc, char** argv) {
       return 0;
     } else if (a == "--pos") cfg.positives_dir = value();
     else if (a == "--extra-pos") cfg.extra_positives_dir = value();
+    else if (a == "--pos-boxes") cfg.positive_box_csvs.push_back(value());
+    else if (a == "--pos-root") cfg.positive_box_root = value();
+    else if (a == "--max-pos-boxes") int_value(&cfg.max_positive_boxes);
     else if (a == "--neg") cfg.negatives_dir = value();
     else if (a == "--out") out_path = value();
     else if (a == "--variant") {
@@ -266,7 +282,11 @@ int run_train_detector(int argc, char** argv) {
     // The pyramid pads frames by the square window's context.
     cfg.geometry.frame_pad_h = cfg.geometry.frame_pad_w = (cfg.geometry.padded_h - cfg.geometry.object_h) / 2;
   }
-  if (cfg.positives_dir.empty() || cfg.negatives_dir.empty() || out_path.empty()) {
+  if (cfg.max_positive_boxes < 0) {
+    std::fprintf(stderr, "train-detector: --max-pos-boxes must be >= 0\n");
+    return 2;
+  }
+  if ((cfg.positives_dir.empty() && cfg.positive_box_csvs.empty()) || cfg.negatives_dir.empty() || out_path.empty()) {
     std::fprintf(stderr, "%s", kUsage);
     return 2;
   }

@@ -131,13 +131,14 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
               "  mining street false positives", jobs, error);
 }
 
-bool mine_person_parts(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
-                       const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error) {
-  auto wrong_part_of_person = [&](std::size_t, const cv::Mat& image, std::vector<Detection> found, int n) {
-    const Box truth = object_box(cfg.shape, cfg.geometry, image.cols, image.rows);
+bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
+                       const BoostedModel& model, const TrainerConfig& cfg, int per_image,
+                       std::vector<WindowJob>* jobs, std::string* error) {
+  const int count = static_cast<int>(truth.size());
+  auto wrong_part_of_person = [&](std::size_t i, const cv::Mat&, std::vector<Detection> found, int n) {
     std::vector<Detection> out;
     for (const auto& d : found) {
-      if (eval::intersection_over_union(d.box, truth) >= kPartMaxIou) continue;
+      if (eval::intersection_over_union(d.box, truth[i]) >= kPartMaxIou) continue;
       out.push_back(d);
       if (static_cast<int>(out.size()) >= n) break;
     }

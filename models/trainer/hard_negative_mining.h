@@ -38,7 +38,9 @@ bool mine_negative_images(const std::vector<std::string>& images, int first, int
 bool mine_street_images(const std::vector<std::string>& images, int first, const StreetMasks& masks,
                         const BoostedModel& model, const TrainerConfig& cfg, int per_image,
                         std::vector<WindowJob>* jobs, std::string* error);
-bool mine_person_parts(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
-                       const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error);
+// truth[i]: the object box of images[first + i] (the positive crop's upper-body square or full-body box).
+bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
+                       const BoostedModel& model, const TrainerConfig& cfg, int per_image,
+                       std::vector<WindowJob>* jobs, std::string* error);
 
 }  // namespace ubd::train

@@ -12,6 +12,7 @@
 #include "models/trainer/detector_export.h"
 #include "models/trainer/image_folder.h"
 #include "models/trainer/parallel.h"
+#include "models/trainer/positive_boxes.h"
 #include "models/trainer/quantized_features.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/hard_negative_mining.h"
@@ -80,7 +81,10 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
 
   // Images: positives, extra positives, negatives, in one indexed list.
   std::vector<std::string> pos, extra, neg;
-  if (!list_limited(cfg.positives_dir, cfg.max_positive_images, &pos, error)) return false;
+  if (cfg.positives_dir.empty() && cfg.positive_box_csvs.empty())
+    return *error = "no positives: give a crop folder or positive-box CSVs", false;
+  if (!cfg.positives_dir.empty() && !list_limited(cfg.positives_dir, cfg.max_positive_images, &pos, error))
+    return false;
   if (!cfg.extra_positives_dir.empty() && !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
     return false;
   if (!list_limited(cfg.negatives_dir, cfg.max_negative_images, &neg, error)) return false;
@@ -89,30 +93,43 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
   if (!cfg.street_negatives_dir.empty() &&
       !masks.load(cfg.street_negatives_dir, cfg.max_street_images, cfg.street_mask_margin, &street, error))
     return false;
+  std::vector<PositiveBox> boxes;
+  if (!read_positive_boxes(cfg.positive_box_csvs, cfg.positive_box_root, cfg.max_positive_boxes, &boxes, error))
+    return false;
   pos.insert(pos.end(), extra.begin(), extra.end());
+  // Image list: convention crops, then one entry per positive box, then negatives.
+  const int first_box = static_cast<int>(pos.size());
   std::vector<std::string> images = pos;
+  for (const PositiveBox& b : boxes) images.push_back(b.path);
   const int first_negative = static_cast<int>(images.size());
   images.insert(images.end(), neg.begin(), neg.end());
   const int first_street = static_cast<int>(images.size());
   images.insert(images.end(), street.begin(), street.end());
-  report->positive_images = static_cast<int>(pos.size());
+  report->positive_images = first_box;
+  report->positive_boxes = static_cast<int>(boxes.size());
   report->negative_images = static_cast<int>(neg.size());
   report->street_images = static_cast<int>(street.size());
 
   std::vector<WindowJob> pos_jobs, part_jobs, neg_jobs;
   if (!positive_jobs(pos, 0, cfg.rotations_deg, cfg.mirror, cfg.shape, cfg.geometry, &pos_jobs, error)) return false;
+  positive_box_jobs(boxes, first_box, cfg.rotations_deg, cfg.mirror, cfg.shape, cfg.geometry, &pos_jobs);
   if (static_cast<int>(pos_jobs.size()) < cfg.min_positives) {
-    *error = "too few positives: " + std::to_string(pos_jobs.size()) + " windows from " + std::to_string(pos.size()) +
-             " images, at least " + std::to_string(cfg.min_positives) + " needed";
+    *error = "too few positives: " + std::to_string(pos_jobs.size()) + " windows from " +
+             std::to_string(first_negative) + " images, at least " + std::to_string(cfg.min_positives) + " needed";
     return false;
   }
+  // Each positive image's object box, for the person-part mining (rotation does not move it).
+  std::vector<Box> part_truth(static_cast<std::size_t>(first_negative));
+  for (const WindowJob& j : pos_jobs) part_truth[static_cast<std::size_t>(j.image)] = j.object;
   const std::size_t uncut_positives = pos_jobs.size();
   edge_cut_jobs(std::vector<WindowJob>(pos_jobs), cfg.edge_cut_fraction,
                 EdgeCutCells{cfg.edge_cut_max_bottom, cfg.edge_cut_max_side}, cfg.geometry, cfg.seed, &pos_jobs);
   report->edge_cut_positives = static_cast<int>(pos_jobs.size() - uncut_positives);
-  if (cfg.person_part_negatives)
-    person_part_jobs(pos, 0, cfg.shape, cfg.geometry, PartOptions{cfg.nested_part_negatives, cfg.near_miss_negatives},
-                     &part_jobs);
+  if (cfg.person_part_negatives) {
+    const PartOptions parts{cfg.nested_part_negatives, cfg.near_miss_negatives};
+    person_part_jobs(pos, 0, cfg.shape, cfg.geometry, parts, &part_jobs);
+    positive_box_part_jobs(boxes, first_box, cfg.shape, cfg.geometry, parts, &part_jobs);
+  }
   if (!random_negative_jobs(neg, first_negative, cfg.initial_negatives, cfg.seed, cfg.geometry, &neg_jobs, error))
     return false;
   if (!street.empty()) {
@@ -185,7 +202,7 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
       }
       rr.mined = static_cast<int>(mined.size());
       if (cfg.parts_per_crop > 0) {
-        if (!mine_person_parts(images, 0, first_negative, model, cfg, cfg.parts_per_crop, &mined, error)) return false;
+        if (!mine_person_parts(images, 0, part_truth, model, cfg, cfg.parts_per_crop, &mined, error)) return false;
         rr.mined_parts = static_cast<int>(mined.size()) - rr.mined;
       }
       if (!compute_window_features(images, mined, setup, cfg.threads, "  mined windows", &xn, error)) return false;

@@ -14,9 +14,14 @@ namespace ubd::train {
 
 struct TrainerConfig {
   // Data.
-  std::string positives_dir;        // INRIA-style pedestrian crops (person 96 px tall, see positive_samples.h)
+  std::string positives_dir;        // INRIA-style crops (person 96 px tall, training_windows.h); "" with boxes
   std::string extra_positives_dir;  // optional second folder of the same kind (e.g. MIT)
   std::string negatives_dir;        // person-free images
+  // Crops with an explicit person box (positive_boxes.h): CSVs of file,x,y,w,h, relative file
+  // names taken from positive_box_root; only the first max_positive_boxes lines (0 = all).
+  std::vector<std::string> positive_box_csvs;
+  std::string positive_box_root;
+  int max_positive_boxes = 0;
   // Street frames with person masks (CamVid layout: DIR/frames/<stem>.jpg|png and
   // DIR/person_masks/<stem>.png, white = person): random windows and mined false positives
   // only where the padded window is clear of the mask dilated by street_mask_margin pixels.

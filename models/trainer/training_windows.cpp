@@ -79,6 +79,22 @@ Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height
              static_cast<float>(w), static_cast<float>(h)};
 }
 
+Box upper_body_of_person(const Box& p) {
+  const double side = eval::kUpperBodySidePerHeight * static_cast<double>(p.h);
+  const double cx = p.x + 0.5 * static_cast<double>(p.w);
+  return Box{static_cast<float>(cx - 0.5 * side), p.y, static_cast<float>(side), static_cast<float>(side)};
+}
+
+Box object_box_of_person(WindowShape shape, const WindowGeometry& g, const Box& p) {
+  const Box ub = upper_body_of_person(p);
+  if (shape == WindowShape::kUpperBody) return ub;
+  if (shape == WindowShape::kHalfBody) return upper_body_to_half_body(ub, g);
+  const double h = p.h / kFullBodyPersonPerObject, w = h * g.object_w / g.object_h;
+  const double cx = p.x + 0.5 * static_cast<double>(p.w);
+  return Box{static_cast<float>(cx - 0.5 * w), static_cast<float>(p.y - kFullBodyHeadTopInObject * h),
+             static_cast<float>(w), static_cast<float>(h)};
+}
+
 Box full_body_to_upper_body(const Box& d) {
   const double side = eval::kUpperBodySidePerHeight * kFullBodyPersonPerObject * d.h;
   const double cx = d.x + 0.5 * d.w;
@@ -139,6 +155,24 @@ std::vector<Box> near_miss_squares(const Box& ub) {
   return layout_boxes(ub, kNearMissLayouts, sizeof kNearMissLayouts / sizeof kNearMissLayouts[0]);
 }
 
+std::vector<Box> person_part_boxes(WindowShape shape, const WindowGeometry& g, const PartOptions& parts,
+                                   const Box& p, const Box& ub, const Box& object) {
+  if (shape == WindowShape::kFullBody)
+    return layout_boxes(object, kFullBodyParts, sizeof kFullBodyParts / sizeof kFullBodyParts[0]);
+  // Half-body parts are the upper-body parts' squares, each grown to the half body it would
+  // be the upper body of: the same mistakes of place and scale.
+  std::vector<Box> out;
+  auto add = [&](const Box& sq) {
+    out.push_back(shape == WindowShape::kHalfBody ? upper_body_to_half_body(sq, g) : sq);
+  };
+  for (double top : {kTorsoTop, kLegsTop}) add(Box{ub.x, static_cast<float>(p.y + top * p.h), ub.w, ub.w});
+  if (parts.nested)
+    for (const Box& sq : nested_part_squares(ub)) add(sq);
+  if (parts.near_miss)
+    for (const Box& sq : near_miss_squares(ub)) add(sq);
+  return out;
+}
+
 void person_part_jobs(const std::vector<std::string>& paths, int image_offset, WindowShape shape,
                       const WindowGeometry& g, const PartOptions& parts, std::vector<WindowJob>* jobs) {
   // Sizes are those of the positive crops (already checked by positive_jobs).
@@ -147,24 +181,9 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, W
     std::string ignored;
     if (!image_size(paths[i], &w, &h, &ignored)) continue;
     const int image = image_offset + static_cast<int>(i);
-    if (shape == WindowShape::kFullBody) {
-      for (const Box& b : layout_boxes(object_box(shape, g, w, h), kFullBodyParts,
-                                       sizeof kFullBodyParts / sizeof kFullBodyParts[0]))
-        jobs->push_back(WindowJob{image, b, 0.0, false});
-      continue;
-    }
-    // Half-body parts are the upper-body parts' squares, each grown to the half body it would
-    // be the upper body of: the same mistakes of place and scale.
-    auto add = [&](const Box& sq) {
-      const Box b = shape == WindowShape::kHalfBody ? upper_body_to_half_body(sq, g) : sq;
+    for (const Box& b : person_part_boxes(shape, g, parts, person_box(w, h), inria_upper_body(w, h),
+                                          object_box(shape, g, w, h)))
       jobs->push_back(WindowJob{image, b, 0.0, false});
-    };
-    const Box p = person_box(w, h);
-    for (double top : {kTorsoTop, kLegsTop}) add(Box{p.x, static_cast<float>(p.y + top * p.h), p.w, p.w});
-    if (parts.nested)
-      for (const Box& sq : nested_part_squares(inria_upper_body(w, h))) add(sq);
-    if (parts.near_miss)
-      for (const Box& sq : near_miss_squares(inria_upper_body(w, h))) add(sq);
   }
 }
 

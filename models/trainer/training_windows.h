@@ -64,6 +64,12 @@ Box inria_upper_body(int width, int height);
 Box inria_person(int width, int height);
 // The object box of a crop for a shape: the upper-body square, or the full-body box.
 Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height);
+// The same from an explicit person box (head top to feet; positive_boxes.h): the upper-body
+// square (side 0.41 h, top at the head top, centred on the box), the half body grown from it,
+// the full-body box of height h / 0.96 with the head top 0.02 of it below its top. For the
+// INRIA person box these are the boxes above.
+Box upper_body_of_person(const Box& person);
+Box object_box_of_person(WindowShape shape, const WindowGeometry& g, const Box& person);
 // The DESIGN section-6 upper-body square of a full-body model's detection box.
 Box full_body_to_upper_body(const Box& detection);
 // Half-body shape: the object box whose upper-body square is `square`, and back.
@@ -82,6 +88,9 @@ struct PartOptions {
 };
 void person_part_jobs(const std::vector<std::string>& paths, int image_offset, WindowShape shape,
                       const WindowGeometry& g, const PartOptions& parts, std::vector<WindowJob>* jobs);
+// The person-part object boxes of one person (its box, upper-body square and object box).
+std::vector<Box> person_part_boxes(WindowShape shape, const WindowGeometry& g, const PartOptions& parts,
+                                   const Box& person, const Box& upper_body, const Box& object);
 // The six nested/shifted squares of an upper-body square (exposed for tests).
 std::vector<Box> nested_part_squares(const Box& upper_body);
 std::vector<Box> near_miss_squares(const Box& upper_body);

@@ -11,6 +11,7 @@
 
 #include "engine/blob/blob_format.h"
 #include "engine/core/status.h"
+#include "engine/core/upper_body.h"
 #include "engine/detect/detector.h"
 #include "engine/pose/pose_classifier.h"
 #include "platform/arena.h"
@@ -120,10 +121,6 @@ bool layout(const ubd_model* model, const ubd_model* pose_model, int w, int h, L
   out->total = t;
   return true;
 }
-
-// The upper-body square of a detection (the rule `ubd detect` uses): the top w x w of a
-// pedestrian-shaped box, else the box itself.
-ubd::Box upper_body(const ubd::Box& b) { return b.h > 1.5f * b.w ? ubd::Box{b.x, b.y, b.w, b.w} : b; }
 
 ubd_status init_detector(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
                          void* arena, std::size_t arena_bytes, ubd_detector** out) {
@@ -334,7 +331,7 @@ ubd_status ubd_detect(ubd_detector* detector, const ubd_image* frame, ubd_detect
       ubd_detection& r = out[i];
       r.box = ubd_box{d.box.x, d.box.y, d.box.w, d.box.h};
       r.score = d.score;
-      const ubd::Box ub = upper_body(d.box);
+      const ubd::Box ub = ubd::pose_square(d.box);
       r.upper_body = ubd_box{ub.x, ub.y, ub.w, ub.h};
       fill_pose(detector, view, &r);
     }

@@ -8,6 +8,7 @@
 
 #include "engine/blob/blob_format.h"
 #include "engine/blob/blob_reader.h"
+#include "engine/core/upper_body.h"
 
 namespace ubd {
 namespace {
@@ -36,10 +37,7 @@ bool label_ok(const char (&label)[bundle_blob::kLabelBytes]) {
 }  // namespace
 
 Box MemberMapping::map(const Box& own) const {
-  const double side = static_cast<double>(side_per_h) * own.h;
-  const double cx = own.x + 0.5 * own.w + static_cast<double>(dx_per_w) * own.w;
-  return Box{static_cast<float>(cx - 0.5 * side), static_cast<float>(own.y + static_cast<double>(top_per_h) * own.h),
-             static_cast<float>(side), static_cast<float>(side)};
+  return map_to_upper_body(own, UpperBodyMapping{side_per_h, top_per_h, dx_per_w});
 }
 
 Status DetectorModel::fail(const char* format, ...) {

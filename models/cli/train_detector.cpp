@@ -11,6 +11,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/output_file.h"
+#include "engine/core/upper_body.h"
 #include "models/format/detector_blob.h"
 #include "models/eval/annotation.h"
 #include "models/format/blob_writer.h"
@@ -124,7 +125,7 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     std::snprintf(buf, sizeof buf,
                   "upper_body_mapping detection box (x, y, w, h) -> upper-body square: side %.4f h, top y + %.4f h, "
                   "centre x + w/2 (person height %.2f h from y + %.2f h)\n",
-                  ubd::eval::kUpperBodySidePerHeight * kFullBodyPersonPerObject, kFullBodyHeadTopInObject,
+                  ubd::kUpperBodySidePerHeight * kFullBodyPersonPerObject, kFullBodyHeadTopInObject,
                   kFullBodyPersonPerObject, kFullBodyHeadTopInObject);
     o << buf;
   }
@@ -133,7 +134,7 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     std::snprintf(buf, sizeof buf,
                   "upper_body_mapping detection box (x, y, w, h) -> upper-body square: side %.4f h, top y + 0 h, "
                   "centre x + w/2 (head top to waist)\n",
-                  ubd::eval::kUpperBodySidePerHeight / kHalfBodyObjectPerPerson);
+                  ubd::kUpperBodySidePerHeight / kHalfBodyObjectPerPerson);
     o << buf;
   }
   return o.str();

@@ -37,12 +37,6 @@ std::string resolve_image(const std::string& named, const std::string& root) {
 
 }  // namespace
 
-Box upper_body_square(const Box& person) {
-  const float side = kUpperBodySidePerHeight * person.h;
-  const float cx = person.x + 0.5f * person.w;
-  return Box{cx - 0.5f * side, person.y, side, side};
-}
-
 bool read_pascal_annotation(const std::string& path, const std::string& image_root, AnnotatedImage* out,
                             std::string* error) {
   std::ifstream in(path, std::ios::binary);

@@ -1,10 +1,10 @@
-// Reader of PASCAL "Annotation Version 1.00" text files (Penn-Fudan, INRIA Person) and the
-// conversion of a pedestrian box to the upper-body square of DESIGN.md section 6.
+// Reader of PASCAL "Annotation Version 1.00" text files (Penn-Fudan, INRIA Person). The
+// persons' upper-body squares (the ground truth) come from engine/core/upper_body.h.
 //
 // USAGE
 //   std::vector<AnnotatedImage> set; std::string err;
 //   if (!read_pascal_dataset("/work/shared/data/pennfudan", &set, &err)) puts(err.c_str());
-//   Box ub = upper_body_square(set[0].persons[0]);
+//   Box ub = person_upper_body(set[0].persons[0]);   // engine/core/upper_body.h
 // Coordinates: the file's pixels are 1-based and inclusive, so (x0,y0)-(x1,y1) covers the
 // continuous 0-based region [x0-1, x1] x [y0-1, y1]; boxes here are in that continuous form
 // (engine/core/box.h), i.e. x = x0-1, w = x1-x0+1.
@@ -17,18 +17,12 @@
 
 namespace ubd::eval {
 
-// Side of the upper-body square relative to the pedestrian height (INRIA aspect).
-constexpr float kUpperBodySidePerHeight = 0.41f;
-
 struct AnnotatedImage {
   std::string annotation_path;
   std::string image_path;   // resolved on disk (empty if the annotation names none)
   int width = 0, height = 0;
   std::vector<Box> persons; // pedestrian boxes, 0-based continuous
 };
-
-// Square of side 0.41*h, top edge at the box top, centred on the box centre column.
-Box upper_body_square(const Box& person);
 
 // Parses one annotation file. `image_root` is where image paths are resolved: the file's
 // "Image filename" is tried relative to image_root, its parent, then by its base name in

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "models/eval/annotation.h"
+#include "engine/core/upper_body.h"
 #include "models/eval/matching.h"
 
 namespace ubd::eval {
@@ -30,10 +30,7 @@ BoxMapping full_body_mapping() { return BoxMapping{kUpperBodySidePerHeight, 0.0,
 BoxMapping identity_mapping() { return BoxMapping{1.0, 0.0, 0.0}; }
 
 Box apply_mapping(const BoxMapping& m, const Box& b) {
-  const double side = m.side_per_h * b.h;
-  const double cx = b.x + 0.5 * b.w + m.dx_per_w * b.w;
-  return Box{static_cast<float>(cx - 0.5 * side), static_cast<float>(b.y + m.top_per_h * b.h),
-             static_cast<float>(side), static_cast<float>(side)};
+  return map_to_upper_body(b, UpperBodyMapping{m.side_per_h, m.top_per_h, m.dx_per_w});
 }
 
 std::vector<Detection> apply_mapping(const BoxMapping& m, const std::vector<Detection>& d) {

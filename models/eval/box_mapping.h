@@ -1,4 +1,4 @@
-// Fixed mapping from a peer detector's box to the upper-body square of DESIGN.md section 6,
+// Fixed mapping from a peer detector's box to the upper-body square (engine/core/upper_body.h),
 // so that full-body detectors (HOG, DPM, AcfInria) and other upper-body detectors (Haar) are
 // scored against the same ground truth as ours.
 //
@@ -24,7 +24,7 @@ struct BoxMapping {
   std::string describe() const;  // "side 0.41h, top y+0.00h, cx+0.00w"
 };
 
-// Pedestrian box -> upper-body square exactly as DESIGN.md defines it: the starting guess for
+// Pedestrian box -> upper-body square exactly as the upper-body rule defines it: the starting guess for
 // full-body detectors. Upper-body detectors start from the identity (side = h).
 BoxMapping full_body_mapping();
 BoxMapping identity_mapping();

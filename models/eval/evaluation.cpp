@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "engine/core/upper_body.h"
 #include "models/common/plot.h"
 #include "models/eval/ignore_regions.h"
 #include "models/eval/matching.h"
@@ -16,7 +17,7 @@ constexpr double kPlotMissMin = 0.05, kPlotMissMax = 1.0;
 std::vector<std::vector<Box>> upper_body_truth(const std::vector<AnnotatedImage>& images) {
   std::vector<std::vector<Box>> t(images.size());
   for (std::size_t i = 0; i < images.size(); ++i)
-    for (const auto& p : images[i].persons) t[i].push_back(upper_body_square(p));
+    for (const auto& p : images[i].persons) t[i].push_back(person_upper_body(p));
   return t;
 }
 

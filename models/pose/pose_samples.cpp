@@ -8,13 +8,12 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "engine/core/upper_body.h"
 #include "engine/pose/crop_resize.h"
 #include "engine/pose/pose_class.h"
 
 namespace ubd::pose {
 namespace {
-
-constexpr float kUpperBodyRatio = 0.41f;  // DESIGN.md section 6
 
 // Geometry of the fixed-size crops of each source (see the header).
 constexpr float kInriaCx = 48.0f, kInriaTop = 32.0f, kInriaHeight = 96.0f;
@@ -102,7 +101,7 @@ const char* pose_source_name(PoseSource s) {
 }
 
 Box upper_body_square(float cx, float top, float person_height) {
-  const float side = kUpperBodyRatio * person_height;
+  const float side = kUpperBodySidePerHeight * person_height;
   return Box{cx - side / 2, top, side, side};
 }
 

@@ -7,7 +7,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "models/eval/annotation.h"
+#include "engine/core/upper_body.h"
 
 namespace ubd::train {
 namespace {
@@ -43,8 +43,9 @@ constexpr PartLayout kNearMissLayouts[] = {{1.45, -0.1, 0.0}, {1.0, -0.4, 0.0}, 
 
 Box person_box(int width, int height) {
   const double top = (height - kInriaWindowHeight) / 2 + kInriaTopMargin;
-  return Box{static_cast<float>(width / 2.0 - kInriaPersonHeight * eval::kUpperBodySidePerHeight / 2), static_cast<float>(top),
-             static_cast<float>(kInriaPersonHeight * eval::kUpperBodySidePerHeight), static_cast<float>(kInriaPersonHeight)};
+  const double width_px = kInriaPersonHeight * kUpperBodySidePerHeight;
+  return Box{static_cast<float>(width / 2.0 - width_px / 2), static_cast<float>(top), static_cast<float>(width_px),
+             static_cast<float>(kInriaPersonHeight)};
 }
 
 std::vector<Box> layout_boxes(const Box& ref, const PartLayout* layouts, std::size_t n) {
@@ -80,23 +81,19 @@ Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height
 }
 
 Box full_body_to_upper_body(const Box& d) {
-  const double side = eval::kUpperBodySidePerHeight * kFullBodyPersonPerObject * d.h;
-  const double cx = d.x + 0.5 * d.w;
-  return Box{static_cast<float>(cx - 0.5 * side), static_cast<float>(d.y + kFullBodyHeadTopInObject * d.h),
-             static_cast<float>(side), static_cast<float>(side)};
+  return map_to_upper_body(d, UpperBodyMapping{kUpperBodySidePerHeight * kFullBodyPersonPerObject,
+                                               kFullBodyHeadTopInObject, 0.0});
 }
 
 Box upper_body_to_half_body(const Box& square, const WindowGeometry& g) {
-  const double h = square.w / eval::kUpperBodySidePerHeight * kHalfBodyObjectPerPerson;
+  const double h = square.w / kUpperBodySidePerHeight * kHalfBodyObjectPerPerson;
   const double w = h * g.object_w / g.object_h;
   const double cx = square.x + 0.5 * square.w;
   return Box{static_cast<float>(cx - 0.5 * w), square.y, static_cast<float>(w), static_cast<float>(h)};
 }
 
 Box half_body_to_upper_body(const Box& d) {
-  const double side = eval::kUpperBodySidePerHeight / kHalfBodyObjectPerPerson * d.h;
-  const double cx = d.x + 0.5 * d.w;
-  return Box{static_cast<float>(cx - 0.5 * side), d.y, static_cast<float>(side), static_cast<float>(side)};
+  return map_to_upper_body(d, UpperBodyMapping{kUpperBodySidePerHeight / kHalfBodyObjectPerPerson, 0.0, 0.0});
 }
 
 Box padded_window(const Box& o, const WindowGeometry& g) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "engine/core/upper_body.h"
 #include "models/eval/annotation.h"
 #include "tests/support/test_data.h"
 
@@ -51,7 +52,7 @@ TEST(PascalAnnotation, InriaStyleWithCrlfAndCentrePoint) {
 TEST(PascalAnnotation, UpperBodySquareFollowsDesignSection6) {
   // Person of height 40 at x 30..50: side 0.41*40 = 16.4, top at the box top, centred on
   // column 40: x = 40 - 8.2 = 31.8.
-  const Box ub = upper_body_square(Box{30.f, 8.f, 20.f, 40.f});
+  const Box ub = person_upper_body(Box{30.f, 8.f, 20.f, 40.f});
   EXPECT_NEAR(ub.w, 16.4f, 1e-5);
   EXPECT_NEAR(ub.h, 16.4f, 1e-5);
   EXPECT_NEAR(ub.x, 31.8f, 1e-5);

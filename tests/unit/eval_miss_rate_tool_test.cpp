@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "engine/core/upper_body.h"
 #include "models/eval/box_mapping.h"
 #include "models/eval/evaluation.h"
 #include "models/eval/matching.h"
@@ -100,7 +101,7 @@ TEST(BoxMapping, FitRecoversAKnownMapping) {
   std::vector<std::vector<Box>> truth(3);
   for (int i = 0; i < 3; ++i) {
     const Box person{10.f + 50 * i, 20.f, 40.f + 10 * i, 100.f + 20 * i};
-    truth[i].push_back(upper_body_square(person));
+    truth[i].push_back(person_upper_body(person));
     const float w = person.w * 1.1f, h = person.h * 1.1f;
     dets[i].push_back(Detection{Box{person.x + person.w / 2 - w / 2, person.y - 0.05f * person.h + 0.02f * h, w, h}, 1.f});
   }

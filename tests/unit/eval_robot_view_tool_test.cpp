@@ -6,6 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "engine/core/upper_body.h"
 #include "models/eval/annotation.h"
 #include "models/eval/peer_runner.h"
 #include "models/eval/robot_view.h"
@@ -28,7 +29,7 @@ TEST(RobotView, CutRowOfAHandWrittenAnnotation) {
   // (Reading y0 as the top would give 62, h = y1 - y0 would give 60.)
   EXPECT_EQ(robot_cut_row(img.persons), 61);
   // Every upper-body square ends above the cut: object 2's at 40 + 0.41 * 41 = 56.81.
-  for (const auto& p : img.persons) EXPECT_LT(upper_body_square(p).y + upper_body_square(p).h, 61.f);
+  for (const auto& p : img.persons) EXPECT_LT(person_upper_body(p).y + person_upper_body(p).h, 61.f);
 }
 
 TEST(RobotView, VisibleRowsAndTheCutImage) {

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/detect/detector_model.h"
+#include "engine/core/upper_body.h"
 #include "models/eval/annotation.h"
 #include "models/format/detector_blob.h"
 #include "models/trainer/trainer.h"
@@ -84,7 +85,7 @@ TEST(FullBodyWindow, DetectionMapsToTheUpperBodySquare) {
   }
   // A detection of height 250: side 0.41 * 0.96 * 250, top 5 px below, same centre.
   const Box ub = full_body_to_upper_body(Box{100.f, 50.f, 102.5f, 250.f});
-  EXPECT_NEAR(ub.w, eval::kUpperBodySidePerHeight * 0.96 * 250, 1e-3);
+  EXPECT_NEAR(ub.w, kUpperBodySidePerHeight * 0.96 * 250, 1e-3);
   EXPECT_NEAR(ub.h, ub.w, 1e-6);
   EXPECT_NEAR(ub.y, 55.0, 1e-4);
   EXPECT_NEAR(ub.x + ub.w / 2, 151.25, 1e-4);

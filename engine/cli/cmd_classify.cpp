@@ -11,137 +11,20 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <cmath>
-#include <memory>
-#include <new>
-
-#if UBD_CLI_OPENCV
-#include <opencv2/imgproc.hpp>
-#endif
-
 #include "engine/cli/box_csv.h"
 #include "engine/cli/command.h"
-#include "engine/cli/detection_annotation.h"
 #include "engine/cli/detection_json.h"
 #include "engine/cli/frame_image.h"
 #include "engine/cli/output_file.h"
-#include "engine/cli/model_locator.h"
-#include "engine/pose/pose_classifier.h"
-#include "platform/arena.h"
-#include "platform/file_map.h"
+#include "engine/cli/pose_engine.h"
 
 namespace ubd::cli {
 namespace {
-
-// <exe dir>/models/pose.ubm (the build copies models/shipped/ there, like the detector's blob).
-std::string default_pose_model() {
-  const std::string dir = executable_dir();
-  return (dir.empty() ? std::string(".") : dir) + "/models/pose.ubm";
-}
-
-// A loaded pose model with its classifier and arena (one per command run).
-struct PoseEngine {
-  MappedFile blob;
-  PoseModel model;
-  std::vector<std::uint8_t> arena_buf;
-  Arena arena;
-  PoseClassifier classifier;
-
-  bool load(const std::string& path, std::string* error) {
-    if (!blob.open(path.c_str())) {
-      *error = "cannot open pose model " + path + ": " + blob.error();
-      return false;
-    }
-    if (model.open(blob.data(), blob.size()) != Status::kOk) {
-      *error = path + ": " + model.error();
-      return false;
-    }
-    const std::size_t bytes = PoseClassifier::arena_bytes(model);
-    try {
-      arena_buf.assign(bytes, 0);
-    } catch (const std::bad_alloc&) {
-      *error = "out of memory: the pose classifier needs " + std::to_string(bytes >> 20) + " MB";
-      return false;
-    }
-    arena = Arena(arena_buf.data(), arena_buf.size());
-    const Status s = classifier.init(model, arena);
-    if (s != Status::kOk) {
-      *error = std::string("pose classifier: ") + status_message(s);
-      return false;
-    }
-    return true;
-  }
-};
-
-std::string scores_json(const PoseResult& r) {
-  std::string out = "{";
-  for (int k = 0; k < kPoseClassCount; ++k) {
-    char b[48];
-    std::snprintf(b, sizeof b, "%s\"%s\": %.4f", k ? ", " : "", pose_class_name(k), r.scores[k]);
-    out += b;
-  }
-  return out + "}";
-}
-
-// `ubd detect`'s pose step: classifies every detection's upper body, adds
-// "pose": {"label": .., "scores": {..}} to its JSON and draws the orientation as an arrow
-// seen from above: S (chest to the camera) points down, N up, E right, W left.
-class PoseAnnotator : public DetectionAnnotator {
- public:
-  bool load(const std::string& path, std::string* error) { return engine_.load(path, error); }
-
-  bool annotate(const ImageView& frame, const FrameImage&, std::vector<AnnotatedDetection>* dets,
-                std::string*) override {
-    labels_.clear();
-    boxes_.clear();
-    for (AnnotatedDetection& d : *dets) {
-      PoseResult r;
-      if (engine_.classifier.classify(frame, upper_body(d.detection.box), &r) != Status::kOk) continue;
-      if (!d.json_fields.empty()) d.json_fields += ", ";
-      d.json_fields += std::string("\"pose\": {\"label\": \"") + pose_class_name(r.label) + "\", \"scores\": " +
-                       scores_json(r) + "}";
-      d.label += d.label.empty() ? pose_class_name(r.label) : std::string(" ") + pose_class_name(r.label);
-      // Remembered for draw(), which only gets the detection back.
-      labels_.push_back(static_cast<int>(r.label));
-      boxes_.push_back(d.detection.box);
-    }
-    return true;
-  }
-
-  void draw(FrameImage& canvas, const AnnotatedDetection& det) const override {
-#if UBD_CLI_OPENCV
-    for (std::size_t i = 0; i < boxes_.size(); ++i) {
-      const Box& b = boxes_[i];
-      if (b.x != det.detection.box.x || b.y != det.detection.box.y || b.w != det.detection.box.w) continue;
-      // Compass angle of class k: N = up, clockwise in 45-degree steps.
-      const double angle = labels_[i] * 3.14159265358979 / 4;
-      const Box ub = upper_body(b);
-      const cv::Point2d c(ub.x + ub.w / 2, ub.y + ub.h / 2);
-      const double len = 0.45 * ub.w;
-      const cv::Point2d tip(c.x + len * std::sin(angle), c.y - len * std::cos(angle));
-      cv::arrowedLine(canvas, c, tip, cv::Scalar(0, 200, 255), std::max(2, static_cast<int>(ub.w / 25)), cv::LINE_AA,
-                      0, 0.3);
-    }
-#else
-    (void)canvas;
-    (void)det;
-#endif
-  }
-
-  // The upper-body square of a detection: a pedestrian-shaped box (taller than 1.5 x its
-  // width, e.g. AcfInria's 0.41 aspect) gives its top w x w square (DESIGN.md section 6);
-  // a square-ish box is the upper body already.
-  static Box upper_body(const Box& b) { return b.h > 1.5f * b.w ? Box{b.x, b.y, b.w, b.w} : b; }
-
- private:
-  PoseEngine engine_;
-  mutable std::vector<int> labels_;
-  mutable std::vector<Box> boxes_;
-};
 
 // One line from an exception's text.
 std::string one_line(const char* what) {
@@ -231,7 +114,7 @@ int run_classify_checked(int argc, char** argv) {
       ++failures;
       std::fprintf(stderr, "ubd classify: %s row %zu: %s\n", boxes_path.c_str(), i + 2, why.c_str());
     } else {
-      json << "\"label\": \"" << pose_class_name(res.label) << "\", \"scores\": " << scores_json(res) << "}";
+      json << "\"label\": \"" << pose_class_name(res.label) << "\", \"scores\": " << pose_scores_json(res) << "}";
     }
     json << (i + 1 < rows.size() ? ",\n" : "\n");
   }
@@ -263,13 +146,5 @@ int run_classify(int argc, char** argv) {
 }  // namespace
 
 UBD_COMMAND(classify, "upper-body orientation (8 classes) of boxes listed in a CSV", run_classify);
-
-// For `ubd detect`: the pose annotator with the model at `path` ("" = the shipped default).
-// nullptr with *error when the model cannot be used.
-std::unique_ptr<DetectionAnnotator> make_pose_annotator(const std::string& path, std::string* error) {
-  auto a = std::make_unique<PoseAnnotator>();
-  if (!a->load(path.empty() ? default_pose_model() : path, error)) return nullptr;
-  return a;
-}
 
 }  // namespace ubd::cli

@@ -25,6 +25,7 @@
 #include "engine/cli/command.h"
 #include "engine/cli/detection_annotation.h"
 #include "engine/cli/detection_drawing.h"
+#include "engine/cli/pose_step.h"
 #include "engine/cli/detection_json.h"
 #include "engine/cli/detector_session.h"
 #include "engine/cli/frame_source.h"
@@ -266,13 +267,6 @@ class OutputPlan {
  private:
   std::map<std::string, std::string> outputs_;
 };
-
-}  // namespace
-
-// Pose orientation per detection (engine/cli/cmd_classify.cpp).
-std::unique_ptr<DetectionAnnotator> make_pose_annotator(const std::string& path, std::string* error);
-
-namespace {
 
 // The annotation seam: detection-describing steps (e.g. pose) are created here. A pose model
 // named on the command line that cannot be used is an error; the default one missing is a note.

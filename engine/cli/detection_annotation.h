@@ -3,6 +3,7 @@
 // detections, then writes the JSON fields and drawings they added.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,9 @@ class DetectionAnnotator {
   // pixels as `bgr`. Returns false with `error` when it cannot work on this frame.
   virtual bool annotate(const ImageView& frame, const FrameImage& bgr, std::vector<AnnotatedDetection>* detections,
                         std::string* error) = 0;
-  // Draws this annotator's marks for one detection (the box itself is already drawn).
-  virtual void draw(FrameImage& canvas, const AnnotatedDetection& detection) const {}
+  // Draws this annotator's marks for detection `index` of the last annotate() call (the box
+  // itself is already drawn).
+  virtual void draw(FrameImage& canvas, std::size_t index, const AnnotatedDetection& detection) const {}
 };
 
 }  // namespace ubd::cli

@@ -17,7 +17,8 @@ void draw_detections(FrameImage& canvas, const std::vector<AnnotatedDetection>& 
   // Line width grows with the frame so boxes stay visible on large images.
   const int thickness = std::max(1, static_cast<int>(std::lround(std::max(canvas.cols, canvas.rows) / 400.0)));
   const cv::Scalar box_colour(0, 220, 0), text_colour(255, 255, 255), text_back(0, 120, 0);
-  for (const AnnotatedDetection& a : detections) {
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const AnnotatedDetection& a = detections[i];
     const Box& b = a.detection.box;
     const cv::Point p0(static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)));
     const cv::Point p1(static_cast<int>(std::lround(b.x + b.w)), static_cast<int>(std::lround(b.y + b.h)));
@@ -31,7 +32,7 @@ void draw_detections(FrameImage& canvas, const std::vector<AnnotatedDetection>& 
     cv::rectangle(canvas, origin + cv::Point(0, baseline), origin + cv::Point(size.width, -size.height - 2), text_back,
                   cv::FILLED);
     cv::putText(canvas, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, text_colour, 1, cv::LINE_AA);
-    for (const DetectionAnnotator* annotator : annotators) annotator->draw(canvas, a);
+    for (const DetectionAnnotator* annotator : annotators) annotator->draw(canvas, i, a);
   }
 }
 

@@ -7,7 +7,8 @@
 
 namespace ubd::cli {
 
-// Only in builds with OpenCV (kHaveVideoAndDrawing).
+// Only in builds with OpenCV (kHaveVideoAndDrawing). `detections` are those the annotators last
+// annotated, in the same order.
 void draw_detections(FrameImage& canvas, const std::vector<AnnotatedDetection>& detections,
                      const std::vector<const DetectionAnnotator*>& annotators);
 

@@ -16,7 +16,7 @@
 #include "engine/cli/command.h"
 #include "engine/detect/detector.h"
 #include "engine/detect/nms.h"
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "models/eval/fppi_calibration.h"
 #include "models/format/blob_writer.h"
 #include "models/format/bundle_blob.h"

@@ -7,7 +7,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "platform/clock.h"
 
 namespace ubd::eval {

@@ -5,7 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/detect/detector.h"
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "platform/clock.h"
 #include "platform/file_map.h"
 

@@ -12,7 +12,7 @@
 
 #include "engine/pose/crop_resize.h"
 #include "engine/pose/pose_features.h"
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "platform/arena.h"
 
 namespace ubd::pose {

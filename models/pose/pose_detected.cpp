@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/detect/detector.h"
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "models/eval/matching.h"
 
 namespace ubd::pose {

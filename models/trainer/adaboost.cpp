@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "models/trainer/parallel.h"
 #include "platform/clock.h"
 

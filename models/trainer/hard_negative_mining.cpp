@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/detect/detector.h"
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "models/eval/matching.h"
 #include "models/format/detector_blob.h"
 #include "models/trainer/detector_export.h"

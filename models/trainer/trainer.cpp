@@ -6,7 +6,7 @@
 #include <mutex>
 #include <random>
 
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "models/trainer/adaboost.h"
 #include "models/trainer/cascade_calibration.h"
 #include "models/trainer/detector_export.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <mutex>
 
-#include "models/common/progress.h"
+#include "engine/cli/progress.h"
 #include "models/trainer/image_folder.h"
 #include "models/trainer/parallel.h"
 #include "models/trainer/window_crop.h"

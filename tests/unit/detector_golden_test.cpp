@@ -12,70 +12,26 @@
 
 #include "engine/detect/detector.h"
 #include "simd/isa.h"
+#include "tests/support/detector_golden_match.h"
+#include "tests/support/golden_detector.h"
 #include "tests/support/test_data.h"
-#include "tests/unit/detector_golden_match.h"
 
 namespace ubd {
 namespace {
 
-struct GoldenCase {
-  const char* image;      // under tests/golden/
-  const char* reference;  // txt under tests/golden/, or a Penn-Fudan image name in the CSV
-  bool nms;
-};
+using test::GoldenCase;
+using test::kGoldenCases;
 
-const GoldenCase kCases[] = {
-    {"crop001501.ppm", "detections_crop001501.txt", true},
-    {"crop001501.ppm", "detections_crop001501_noNms.txt", false},
-    {"test640x480.ppm", "detections_640x480.txt", true},
-    {"pennfudan_dev/FudanPed00009.ppm", "FudanPed00009.png", true},
-    {"pennfudan_dev/FudanPed00015.ppm", "FudanPed00015.png", true},
-};
-
-class DetectorGolden : public ::testing::Test {
+class DetectorGolden : public test::GoldenDetectorTest {
  protected:
-  void SetUp() override {
-    blob_ = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
-    ASSERT_FALSE(blob_.empty());
-    aligned_.resize(blob_.size() / 8 + 1);
-    std::memcpy(aligned_.data(), blob_.data(), blob_.size());
-    ASSERT_EQ(model_.open(aligned_.data(), blob_.size()), Status::kOk) << model_.error();
-    model_.set_arithmetic(Arithmetic::kReference);
-    arena_.resize(Detector::arena_bytes(model_, kMaxW, kMaxH));
-    ASSERT_GT(arena_.size(), 0u);
-    ASSERT_EQ(detector_.init(model_, kMaxW, kMaxH, arena_.data(), arena_.size()), Status::kOk);
-    csv_ = test::read_reference_csv(test::data_path("golden/pennfudan_dev/acfinria_detections.csv"));
-  }
-  void TearDown() override { force_isa(best_isa()); }
-
-  std::vector<Detection> reference(const GoldenCase& c) {
-    const std::string ref = c.reference;
-    if (ref.size() > 4 && ref.compare(ref.size() - 4, 4, ".png") == 0) return csv_[ref];
-    return test::read_reference_txt(test::data_path("golden/" + ref));
-  }
-
-  std::vector<Detection> detect(const test::RgbImage& img, bool nms) {
-    Detections found;
-    DetectOptions o;
-    o.nms = nms;
-    EXPECT_EQ(detector_.detect(img.view(), &found, o), Status::kOk);
-    return std::vector<Detection>(found.items, found.items + found.count);
-  }
-
-  static constexpr int kMaxW = 1060, kMaxH = 605;
-  std::vector<std::uint8_t> blob_;
-  std::vector<std::uint64_t> aligned_;
-  DetectorModel model_;
-  std::vector<std::uint8_t> arena_;
-  Detector detector_;
-  std::map<std::string, std::vector<Detection>> csv_;
+  DetectorGolden() : GoldenDetectorTest(Arithmetic::kReference) {}
 };
 
 TEST_F(DetectorGolden, MatchesTheToolboxOnEveryImage) {
   ASSERT_TRUE(force_isa(Isa::Scalar));
-  for (const GoldenCase& c : kCases) {
+  for (const GoldenCase& c : kGoldenCases) {
     test::RgbImage img;
-    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img)) << c.image;
+    ASSERT_TRUE(test::read_golden_image(c, &img)) << c.image;
     const std::vector<Detection> ref = reference(c);
     ASSERT_FALSE(ref.empty()) << c.reference;
     const test::GoldenMatch m = test::match_golden(ref, detect(img, c.nms));
@@ -85,9 +41,9 @@ TEST_F(DetectorGolden, MatchesTheToolboxOnEveryImage) {
 }
 
 TEST_F(DetectorGolden, EveryIsaGivesTheScalarDetections) {
-  for (const GoldenCase& c : kCases) {
+  for (const GoldenCase& c : kGoldenCases) {
     test::RgbImage img;
-    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
+    ASSERT_TRUE(test::read_golden_image(c, &img));
     ASSERT_TRUE(force_isa(Isa::Scalar));
     const std::vector<Detection> scalar = detect(img, c.nms);
     for (Isa isa : kVectorIsas) {
@@ -111,9 +67,9 @@ TEST_F(DetectorGolden, FramesOfOtherSizesInBetweenChangeNothing) {
   // (other level strides) in between must not leave stale offsets behind. Reference: a new
   // detector for each image; then one detector over all the images, twice.
   std::vector<std::vector<Detection>> fresh;
-  for (const GoldenCase& c : kCases) {
+  for (const GoldenCase& c : kGoldenCases) {
     test::RgbImage img;
-    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
+    ASSERT_TRUE(test::read_golden_image(c, &img));
     Detector own;
     std::vector<std::uint8_t> arena(arena_.size());
     ASSERT_EQ(own.init(model_, kMaxW, kMaxH, arena.data(), arena.size()), Status::kOk);
@@ -125,11 +81,11 @@ TEST_F(DetectorGolden, FramesOfOtherSizesInBetweenChangeNothing) {
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < fresh.size(); ++i) {
       test::RgbImage img;
-      ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + kCases[i].image), &img));
+      ASSERT_TRUE(test::read_golden_image(kGoldenCases[i], &img));
       const std::vector<Detection> got = detect(img, false);
-      ASSERT_EQ(got.size(), fresh[i].size()) << kCases[i].image << " pass " << pass;
+      ASSERT_EQ(got.size(), fresh[i].size()) << kGoldenCases[i].image << " pass " << pass;
       EXPECT_EQ(std::memcmp(got.data(), fresh[i].data(), sizeof(Detection) * got.size()), 0)
-          << kCases[i].image << " pass " << pass;
+          << kGoldenCases[i].image << " pass " << pass;
     }
   }
 }
@@ -137,9 +93,9 @@ TEST_F(DetectorGolden, FramesOfOtherSizesInBetweenChangeNothing) {
 TEST_F(DetectorGolden, EveryIsaCascadeKeepsTheScalarWindowsOnOnePyramid) {
   // The cascade kernels alone on identical channels: one scalar pyramid per image, rescanned
   // without NMS (every window that passes, with its score) by each ISA's kernel.
-  for (const GoldenCase& c : kCases) {
+  for (const GoldenCase& c : kGoldenCases) {
     test::RgbImage img;
-    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
+    ASSERT_TRUE(test::read_golden_image(c, &img));
     ASSERT_TRUE(force_isa(Isa::Scalar));
     const std::vector<Detection> scalar = detect(img, false);
     ASSERT_FALSE(scalar.empty()) << c.image;

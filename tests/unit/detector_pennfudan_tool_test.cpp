@@ -16,7 +16,7 @@
 #include "engine/detect/detector.h"
 #include "simd/isa.h"
 #include "tests/support/test_data.h"
-#include "tests/unit/detector_golden_match.h"
+#include "tests/support/detector_golden_match.h"
 
 namespace ubd {
 namespace {

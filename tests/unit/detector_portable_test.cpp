@@ -16,59 +16,25 @@
 
 #include "engine/detect/detector.h"
 #include "simd/isa.h"
+#include "tests/support/detector_golden_match.h"
+#include "tests/support/golden_detector.h"
 #include "tests/support/test_data.h"
-#include "tests/unit/detector_golden_match.h"
 
 namespace ubd {
 namespace {
 
-struct GoldenCase {
-  const char* image;      // under tests/golden/
-  const char* reference;  // txt under tests/golden/, or a Penn-Fudan image name in the CSV
-  bool nms;
-};
+using test::GoldenCase;
+using test::kGoldenCases;
 
-const GoldenCase kCases[] = {
-    {"crop001501.ppm", "detections_crop001501.txt", true},
-    {"crop001501.ppm", "detections_crop001501_noNms.txt", false},
-    {"test640x480.ppm", "detections_640x480.txt", true},
-    {"pennfudan_dev/FudanPed00009.ppm", "FudanPed00009.png", true},
-    {"pennfudan_dev/FudanPed00015.ppm", "FudanPed00015.png", true},
-};
-
-class DetectorPortable : public ::testing::Test {
+class DetectorPortable : public test::GoldenDetectorTest {
  protected:
-  void SetUp() override {
-    blob_ = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
-    ASSERT_FALSE(blob_.empty());
-    aligned_.resize(blob_.size() / 8 + 1);
-    std::memcpy(aligned_.data(), blob_.data(), blob_.size());
-    ASSERT_EQ(model_.open(aligned_.data(), blob_.size()), Status::kOk) << model_.error();
-    model_.set_arithmetic(Arithmetic::kPortable);
-    arena_.resize(Detector::arena_bytes(model_, kMaxW, kMaxH));
-    ASSERT_EQ(detector_.init(model_, kMaxW, kMaxH, arena_.data(), arena_.size()), Status::kOk);
-    csv_ = test::read_reference_csv(test::data_path("golden/pennfudan_dev/acfinria_detections.csv"));
-  }
-  void TearDown() override { force_isa(best_isa()); }
-
-  std::vector<Detection> reference(const GoldenCase& c) {
-    const std::string ref = c.reference;
-    if (ref.size() > 4 && ref.compare(ref.size() - 4, 4, ".png") == 0) return csv_[ref];
-    return test::read_reference_txt(test::data_path("golden/" + ref));
-  }
-  std::vector<Detection> detect(const test::RgbImage& img, bool nms) {
-    Detections found;
-    DetectOptions o;
-    o.nms = nms;
-    EXPECT_EQ(detector_.detect(img.view(), &found, o), Status::kOk);
-    return std::vector<Detection>(found.items, found.items + found.count);
-  }
+  DetectorPortable() : GoldenDetectorTest(Arithmetic::kPortable) {}
 
   test::MatchTotals golden_totals() {
     test::MatchTotals totals;
-    for (const GoldenCase& c : kCases) {
+    for (const GoldenCase& c : kGoldenCases) {
       test::RgbImage img;
-      EXPECT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img)) << c.image;
+      EXPECT_TRUE(test::read_golden_image(c, &img)) << c.image;
       const test::GoldenMatch m = test::match_golden(reference(c), detect(img, c.nms));
       std::printf("[portable] %-34s %-6s %s\n", c.image, c.nms ? "nms" : "no-nms", test::describe(m).c_str());
       totals.add(m);
@@ -76,14 +42,6 @@ class DetectorPortable : public ::testing::Test {
     std::printf("[portable] %s\n", test::describe(totals).c_str());
     return totals;
   }
-
-  static constexpr int kMaxW = 1060, kMaxH = 605;
-  std::vector<std::uint8_t> blob_;
-  std::vector<std::uint64_t> aligned_;
-  DetectorModel model_;
-  std::vector<std::uint8_t> arena_;
-  Detector detector_;
-  std::map<std::string, std::vector<Detection>> csv_;
 };
 
 // Issue 16's rule: not met (see the top).
@@ -103,9 +61,9 @@ TEST_F(DetectorPortable, FindsTheToolboxBoxesWithMovedScores) {
 }
 
 TEST_F(DetectorPortable, EveryIsaGivesTheScalarDetections) {
-  for (const GoldenCase& c : kCases) {
+  for (const GoldenCase& c : kGoldenCases) {
     test::RgbImage img;
-    ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
+    ASSERT_TRUE(test::read_golden_image(c, &img));
     ASSERT_TRUE(force_isa(Isa::Scalar));
     const std::vector<Detection> scalar = detect(img, c.nms);
     for (Isa isa : kVectorIsas) {

@@ -1,0 +1,43 @@
+#include "tests/support/golden_detector.h"
+
+#include <cstring>
+
+#include "simd/isa.h"
+#include "tests/support/detector_golden_match.h"
+
+namespace ubd::test {
+
+bool read_golden_image(const GoldenCase& c, RgbImage* out) {
+  return read_ppm(data_path(std::string("golden/") + c.image), out);
+}
+
+void GoldenDetectorTest::SetUp() {
+  blob_ = read_bytes(data_path("../models/shipped/acfinria.ubm"));
+  ASSERT_FALSE(blob_.empty());
+  aligned_.resize(blob_.size() / 8 + 1);
+  std::memcpy(aligned_.data(), blob_.data(), blob_.size());
+  ASSERT_EQ(model_.open(aligned_.data(), blob_.size()), Status::kOk) << model_.error();
+  model_.set_arithmetic(arithmetic_);
+  arena_.resize(Detector::arena_bytes(model_, kMaxW, kMaxH));
+  ASSERT_GT(arena_.size(), 0u);
+  ASSERT_EQ(detector_.init(model_, kMaxW, kMaxH, arena_.data(), arena_.size()), Status::kOk);
+  csv_ = read_reference_csv(data_path("golden/pennfudan_dev/acfinria_detections.csv"));
+}
+
+void GoldenDetectorTest::TearDown() { force_isa(best_isa()); }
+
+std::vector<Detection> GoldenDetectorTest::reference(const GoldenCase& c) {
+  const std::string ref = c.reference;
+  if (ref.size() > 4 && ref.compare(ref.size() - 4, 4, ".png") == 0) return csv_[ref];
+  return read_reference_txt(data_path("golden/" + ref));
+}
+
+std::vector<Detection> GoldenDetectorTest::detect(const RgbImage& img, bool nms) {
+  Detections found;
+  DetectOptions o;
+  o.nms = nms;
+  EXPECT_EQ(detector_.detect(img.view(), &found, o), Status::kOk);
+  return std::vector<Detection>(found.items, found.items + found.count);
+}
+
+}  // namespace ubd::test

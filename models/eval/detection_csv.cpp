@@ -3,33 +3,18 @@
 #include <cstdio>
 #include <fstream>
 
+#include "models/eval/image_box_csv.h"
+
 namespace ubd::eval {
 
 bool read_detection_csv(const std::string& path, DetectionsByImage* out, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = "cannot open detections file " + path;
-    return false;
-  }
   out->clear();
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::size_t comma = line.find(',');
-    Detection d;
-    if (comma == std::string::npos ||
-        std::sscanf(line.c_str() + comma + 1, "%f,%f,%f,%f,%f", &d.box.x, &d.box.y, &d.box.w, &d.box.h,
-                    &d.score) != 5) {
-      if (line_no == 1) continue;  // header
-      *error = path + ":" + std::to_string(line_no) + ": expected image,x,y,w,h,score";
-      return false;
-    }
-    (*out)[line.substr(0, comma)].push_back(d);
-  }
-  return true;
+  return read_image_box_csv(path, "detections file", "image,x,y,w,h,score", 5,
+                            [out](const std::string& image, const float* v, int, std::string*) {
+                              (*out)[image].push_back(Detection{Box{v[0], v[1], v[2], v[3]}, v[4]});
+                              return true;
+                            },
+                            error);
 }
 
 bool write_detection_csv(const std::string& path, const DetectionsByImage& d, std::string* error) {

@@ -1,39 +1,24 @@
 #include "models/eval/ignore_regions.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
+
+#include "models/eval/image_box_csv.h"
 
 namespace ubd::eval {
 
 bool read_ignore_regions(const std::string& path, IgnoreRegionsByImage* out, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = "cannot open ignore regions file " + path;
-    return false;
-  }
   out->clear();
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::size_t comma = line.find(',');
-    Box b;
-    if (comma == std::string::npos ||
-        std::sscanf(line.c_str() + comma + 1, "%f,%f,%f,%f", &b.x, &b.y, &b.w, &b.h) != 4) {
-      if (line_no == 1) continue;  // header
-      *error = path + ":" + std::to_string(line_no) + ": expected image,x,y,w,h,kind";
-      return false;
-    }
-    if (b.w <= 0 || b.h <= 0) {
-      *error = path + ":" + std::to_string(line_no) + ": empty ignore region";
-      return false;
-    }
-    (*out)[line.substr(0, comma)].push_back(b);
-  }
-  return true;
+  return read_image_box_csv(path, "ignore regions file", "image,x,y,w,h,kind", 4,
+                            [&path, out](const std::string& image, const float* v, int line, std::string* error) {
+                              const Box b{v[0], v[1], v[2], v[3]};
+                              if (b.w <= 0 || b.h <= 0) {
+                                *error = path + ":" + std::to_string(line) + ": empty ignore region";
+                                return false;
+                              }
+                              (*out)[image].push_back(b);
+                              return true;
+                            },
+                            error);
 }
 
 double coverage_by(const Box& d, const Box& region) {

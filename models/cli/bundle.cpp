@@ -17,6 +17,7 @@
 #include "engine/detect/detector.h"
 #include "engine/detect/nms.h"
 #include "engine/cli/progress.h"
+#include "models/eval/detector_runner.h"
 #include "models/eval/fppi_calibration.h"
 #include "models/format/blob_writer.h"
 #include "models/format/bundle_blob.h"
@@ -46,7 +47,6 @@ constexpr const char* kUsage =
     "           --label full_body --calibrate-neg ../shared/data/negatives --out ub_plus_acf.ubm\n";
 
 constexpr int kCalibrationMaxCandidates = 1 << 18;
-constexpr int kCalibrationSizeHeadroom = 8;  // level rounding can exceed the largest image by a few pixels
 
 struct MemberArg {
   std::string path;
@@ -100,62 +100,36 @@ bool parse_member(const std::string& arg, MemberArg* m, std::string* error) {
   return true;
 }
 
-// Opens blob bytes as a model (from an aligned copy: the engine reads sections in place).
-struct OpenedModel {
-  std::vector<std::uint64_t> storage;
-  ubd::DetectorModel model;
-  bool open(const std::vector<std::uint8_t>& bytes, std::string* error) {
-    storage.assign(bytes.size() / 8 + 1, 0);
-    std::memcpy(storage.data(), bytes.data(), bytes.size());
-    if (model.open(storage.data(), bytes.size()) == ubd::Status::kOk) return true;
-    *error = model.error();
-    return false;
-  }
-};
-
 // Every member's false-positive scores on the negatives, member by member: the uncalibrated
 // bundle runs once per image (one pyramid, as at run time) without NMS, and each member's
 // windows get the bundle's NMS among themselves only, as if it ran alone.
 bool member_false_positives(const std::vector<std::uint8_t>& bundle_bytes, const std::vector<std::string>& images,
                             std::vector<std::vector<float>>* scores, std::string* error) {
-  OpenedModel opened;
-  if (!opened.open(bundle_bytes, error)) return false;
-  const ubd::DetectorModel& model = opened.model;
+  ubd::eval::DetectorRunner runner;
+  if (!runner.open_bytes(bundle_bytes, error)) return false;
+  const ubd::DetectorModel& model = runner.model();
   std::vector<cv::Mat> frames(images.size());
-  int max_w = 1, max_h = 1;
-  for (std::size_t i = 0; i < images.size(); ++i) {
+  for (std::size_t i = 0; i < images.size(); ++i)
     if (!ubd::train::load_bgr(images[i], &frames[i], error)) return false;
-    max_w = std::max(max_w, frames[i].cols), max_h = std::max(max_h, frames[i].rows);
-  }
-  max_w += kCalibrationSizeHeadroom, max_h += kCalibrationSizeHeadroom;
   ubd::DetectorLimits limits;
   limits.max_candidates = kCalibrationMaxCandidates;
-  std::vector<std::uint8_t> arena(ubd::Detector::arena_bytes(model, max_w, max_h, limits));
-  ubd::Detector det;
-  if (arena.empty() || det.init(model, max_w, max_h, arena.data(), arena.size(), limits) != ubd::Status::kOk) {
-    *error = "cannot set up the detector for " + std::to_string(max_w) + "x" + std::to_string(max_h) + " images";
-    return false;
-  }
+  if (!runner.init_for(frames, limits, error)) return false;
   scores->assign(static_cast<std::size_t>(model.member_count()), {});
   ubd::DetectOptions raw;
   raw.nms = false;
   std::vector<ubd::Candidate> mine;
   std::vector<std::uint8_t> suppressed;
+  std::vector<ubd::Detection> found;
   ubd::Progress progress("calibration negatives", images.size());
   for (std::size_t i = 0; i < images.size(); ++i) {
-    const cv::Mat& bgr = frames[i];
-    const ubd::ImageView view{bgr.data, bgr.cols, bgr.rows, static_cast<std::ptrdiff_t>(bgr.step[0]),
-                              ubd::PixelFormat::kBgr8};
-    ubd::Detections found;
-    const ubd::Status s = det.detect(view, &found, raw);
-    if (s != ubd::Status::kOk && s != ubd::Status::kFrameTooSmall) {
-      *error = images[i] + ": detect failed: " + ubd::status_message(s);
+    if (!runner.detect(frames[i], raw, &found, error)) {
+      *error = images[i] + ": " + *error;
       return false;
     }
     for (int m = 0; m < model.member_count(); ++m) {
       mine.clear();
-      for (int j = 0; s == ubd::Status::kOk && j < found.count; ++j)
-        if (found.items[j].member == m) mine.push_back(ubd::Candidate{found.items[j], static_cast<std::uint64_t>(j)});
+      for (std::size_t j = 0; j < found.size(); ++j)
+        if (found[j].member == m) mine.push_back(ubd::Candidate{found[j], static_cast<std::uint64_t>(j)});
       suppressed.assign(mine.size(), 0);
       const int kept = ubd::non_max_suppression(mine.data(), static_cast<int>(mine.size()), model.nms_params(),
                                                 suppressed.data());
@@ -318,12 +292,12 @@ int run_bundle(int argc, char** argv) {
   }
   // The bundle's NMS is its first member's: members trained with the toolbox defaults agree.
   {
-    OpenedModel first;
-    if (!first.open(members[0].spec.blob, &error)) {
+    ubd::eval::DetectorRunner first;
+    if (!first.open_bytes(members[0].spec.blob, &error)) {
       std::fprintf(stderr, "ubd-offline bundle: member 0 (%s): %s\n", members[0].path.c_str(), error.c_str());
       return 1;
     }
-    ubd::copy_nms(first.model.params(), &spec);
+    ubd::copy_nms(first.model().params(), &spec);
   }
   if (!neg_dir.empty()) {
     if (!calibrate(&members, neg_dir, max_images, fppi_hi, fppi_lo, spec, &error)) {
@@ -347,19 +321,19 @@ int run_bundle(int argc, char** argv) {
     std::fprintf(stderr, "ubd-offline bundle: cannot write %s\n", out.c_str());
     return 1;
   }
-  OpenedModel check;
-  check.open(bytes, &error);
-  const ubd::PyramidConfig pc = check.model.pyramid_config();
+  ubd::eval::DetectorRunner check;
+  check.open_bytes(bytes, &error);
+  const ubd::PyramidConfig pc = check.model().pyramid_config();
   std::printf("%s: %zu bytes, %d members, one pyramid padded %dx%d px down to %dx%d px levels\n", out.c_str(),
-              bytes.size(), check.model.member_count(), pc.pad_h, pc.pad_w, pc.min_h, pc.min_w);
-  if (check.model.fusion() == ubd::bundle_blob::Fusion::kAgreement)
+              bytes.size(), check.model().member_count(), pc.pad_h, pc.pad_w, pc.min_h, pc.min_w);
+  if (check.model().fusion() == ubd::bundle_blob::Fusion::kAgreement)
     std::printf("  fusion: agreement (IoU >= %g adds %g x the later member's score)\n",
-                static_cast<double>(check.model.agreement().iou), static_cast<double>(check.model.agreement().weight));
+                static_cast<double>(check.model().agreement().iou), static_cast<double>(check.model().agreement().weight));
   else
     std::printf("  fusion: union (one NMS over every member's windows)\n");
-  for (int m = 0; m < check.model.member_count(); ++m) {
-    const ubd::detector_blob::DetectorParams& p = check.model.member(m).params();
-    const ubd::MemberMapping& map = check.model.mapping(m);
+  for (int m = 0; m < check.model().member_count(); ++m) {
+    const ubd::detector_blob::DetectorParams& p = check.model().member(m).params();
+    const ubd::MemberMapping& map = check.model().mapping(m);
     std::printf("  member %d %s: %dx%d in %dx%d, pad %dx%d, %d trees; box: side %.4gh, top y%+.4gh, cx%+.4gw; "
                 "score*%.6g%+.6g%s%s\n",
                 m, members[static_cast<std::size_t>(m)].path.c_str(), p.model_h, p.model_w, p.padded_h, p.padded_w,

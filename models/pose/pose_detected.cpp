@@ -2,58 +2,44 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <map>
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/detect/detector.h"
 #include "engine/cli/progress.h"
+#include "engine/core/upper_body.h"
+#include "models/eval/detector_runner.h"
 #include "models/eval/matching.h"
 
 namespace ubd::pose {
 
 bool detect_and_match(const std::string& detector_blob, const std::vector<PoseSample>& people, float min_score,
                       std::vector<PoseSample>* out, BoxOffsets* offsets, std::string* error) {
-  std::ifstream in(detector_blob, std::ios::binary);
-  if (!in) {
-    *error = "cannot read detector blob " + detector_blob;
-    return false;
-  }
-  const std::vector<char> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  DetectorModel model;
-  if (model.open(blob.data(), blob.size()) != Status::kOk) {
-    *error = detector_blob + ": " + model.error();
-    return false;
-  }
+  eval::DetectorRunner runner;
+  if (!runner.open_file(detector_blob, error)) return false;
   std::map<std::string, std::vector<std::size_t>> by_image;
   for (std::size_t i = 0; i < people.size(); ++i) by_image[people[i].image].push_back(i);
   *offsets = BoxOffsets{};
   offsets->people = static_cast<int>(people.size());
   std::vector<double> dx, dy, ls;
+  std::vector<Detection> found, dets;
   Progress progress("detecting", by_image.size());
   for (const auto& [path, members] : by_image) {
-    const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
-    if (img.empty()) {
+    // One image at a time (test sets can be large), the detector sized for it.
+    const std::vector<cv::Mat> image{cv::imread(path, cv::IMREAD_COLOR)};
+    if (image[0].empty()) {
       *error = "cannot decode " + path;
       return false;
     }
-    std::vector<std::uint8_t> arena(Detector::arena_bytes(model, img.cols, img.rows));
-    Detector det;
-    Status s = arena.empty() ? Status::kBadImageSize : det.init(model, img.cols, img.rows, arena.data(), arena.size());
-    Detections found;
-    const ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step[0]), PixelFormat::kBgr8};
-    if (s == Status::kOk) s = det.detect(view, &found);
-    if (s != Status::kOk) {
-      *error = path + ": detection failed: " + status_message(s);
+    if (!runner.init_for(image, DetectorLimits(), error) ||
+        !runner.detect(image[0], DetectOptions(), &found, error)) {
+      *error = path + ": " + *error;
       return false;
     }
-    std::vector<Detection> dets;
-    for (int k = 0; k < found.count; ++k) {
-      Detection d = found.items[k];
+    dets.clear();
+    for (Detection d : found) {
       if (d.score < min_score) continue;
-      if (d.box.h > 1.5f * d.box.w) d.box.h = d.box.w;  // pedestrian-shaped: its top square
+      d.box = pose_square(d.box);  // what `ubd detect` classifies
       dets.push_back(d);
     }
     std::stable_sort(dets.begin(), dets.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });

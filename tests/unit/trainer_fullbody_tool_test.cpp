@@ -1,5 +1,5 @@
 // Full-body window (--shape fullbody): the geometry of a full-body crop, the mapping of its
-// detection boxes to the DESIGN section-6 upper-body square, and a tiny real training run
+// detection boxes to the upper-body square (DESIGN.md section 6), and a tiny real training run
 // whose blob the engine accepts with that geometry (same bytes for any thread count).
 #include <gtest/gtest.h>
 
@@ -8,26 +8,20 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/detect/detector_model.h"
 #include "engine/core/upper_body.h"
+#include "engine/detect/detector_model.h"
 #include "models/eval/annotation.h"
 #include "models/format/detector_blob.h"
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/window_crop.h"
 #include "tests/support/test_data.h"
+#include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
 
-cv::Mat noise_image(int w, int h, std::uint64_t seed) {
-  cv::Mat img(h, w, CV_8UC3);
-  std::mt19937_64 rng(seed);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()), static_cast<uchar>(rng()));
-  return img;
-}
+using test::noise_image;
 
 TEST(FullBodyWindow, Geometry) {
   const WindowGeometry g = window_geometry(WindowShape::kFullBody);

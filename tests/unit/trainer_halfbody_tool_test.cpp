@@ -1,6 +1,6 @@
 // Half-body window (--shape halfbody): where the head-top-to-waist object lies in the INRIA
-// and MIT crops, and the mapping of its detection boxes back to the DESIGN section-6
-// upper-body square.
+// and MIT crops, and the mapping of its detection boxes back to the upper-body square
+// (DESIGN.md section 6).
 #include <gtest/gtest.h>
 
 #include "models/eval/annotation.h"

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "models/trainer/trainer.h"
+#include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
@@ -15,36 +16,16 @@ namespace fs = std::filesystem;
 
 // A fresh folder of `count` w x h grey-gradient PNGs.
 std::string make_folder(const std::string& name, int count, int w, int h) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("ubd_trainer_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  for (int i = 0; i < count; ++i) {
+  return test::image_folder("ubd_trainer_" + name, count, w, h, [](int w, int h, int i) {
     cv::Mat img(h, w, CV_8UC3);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) img.at<cv::Vec3b>(y, x) = cv::Vec3b(x * 3 + i, y * 2, (x + y) % 256);
-    cv::imwrite((dir / ("img" + std::to_string(i) + ".png")).string(), img);
-  }
-  return dir.string();
+    return img;
+  });
 }
 
-TrainerConfig config(const std::string& pos, const std::string& neg) {
-  TrainerConfig c;
-  c.positives_dir = pos;
-  c.negatives_dir = neg;
-  c.rounds = {2};
-  c.initial_negatives = 10;
-  c.min_positives = 6;
-  c.threads = 1;
-  return c;
-}
-
-std::string train_error(const TrainerConfig& c) {
-  DetectorModelData model;
-  TrainReport report;
-  std::string err;
-  EXPECT_FALSE(train_detector(c, &model, &report, &err));
-  return err;
-}
+TrainerConfig config(const std::string& pos, const std::string& neg) { return test::small_trainer_config(pos, neg); }
+using test::train_error;
 
 TEST(TrainerRefuses, MissingFolders) {
   const std::string neg = make_folder("neg_ok", 2, 200, 150);

@@ -11,6 +11,7 @@
 #include "models/trainer/street_negatives.h"
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
+#include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
@@ -40,11 +41,7 @@ std::string make_street(const std::string& name, int count) {
 }
 
 std::string make_folder(const std::string& name, int count, int w, int h) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("ubd_street_imgs_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  for (int i = 0; i < count; ++i) cv::imwrite((dir / ("img" + std::to_string(i) + ".png")).string(), texture(w, h, i));
-  return dir.string();
+  return test::image_folder("ubd_street_imgs_" + name, count, w, h, texture);
 }
 
 TEST(StreetMasks, MarginExcludesWindowsNearAPerson) {
@@ -113,24 +110,11 @@ TEST(StreetMasks, RefusesBadFolders) {
 }
 
 TrainerConfig config(const std::string& pos, const std::string& neg) {
-  TrainerConfig c;
-  c.positives_dir = pos;
-  c.negatives_dir = neg;
-  c.rounds = {2};
-  c.initial_negatives = 10;
+  TrainerConfig c = test::small_trainer_config(pos, neg);
   c.street_initial_negatives = 10;
-  c.min_positives = 6;
-  c.threads = 1;
   return c;
 }
-
-std::string train_error(const TrainerConfig& c) {
-  DetectorModelData model;
-  TrainReport report;
-  std::string err;
-  EXPECT_FALSE(train_detector(c, &model, &report, &err));
-  return err;
-}
+using test::train_error;
 
 TEST(StreetTraining, TrainerNamesTheBadFile) {
   const std::string pos = make_folder("pos", 2, 96, 160);

@@ -11,18 +11,12 @@
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/window_crop.h"
+#include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
 
-cv::Mat noise_image(int w, int h, std::uint64_t seed) {
-  cv::Mat img(h, w, CV_8UC3);
-  std::mt19937_64 rng(seed);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()), static_cast<uchar>(rng()));
-  return img;
-}
+using test::noise_image;
 
 TEST(TrainingWindows, PositiveCutPixelForPixel) {
   // The INRIA upper body (39.4 px, at a fractional row) is within 3% of the 40 px object: the

@@ -9,10 +9,9 @@ namespace {
 // NMS of one member's windows on the member's own boxes (its NMS was tuned on them, and the
 // mapping to squares may change which of two boxes is the smaller one).
 int member_nms(Candidate* first, int count, const NmsParams& params, std::uint8_t* scratch) {
-  for (int i = 0; i < count; ++i) std::swap(first[i].detection.box, first[i].detection.source);
-  const int kept = non_max_suppression(first, count, params, scratch);
-  for (int i = 0; i < kept; ++i) std::swap(first[i].detection.box, first[i].detection.source);
-  return kept;
+  NmsParams own = params;
+  own.boxes = NmsBoxes::kSource;
+  return non_max_suppression(first, count, own, scratch);
 }
 
 }  // namespace

@@ -30,12 +30,13 @@ int non_max_suppression(Candidate* candidates, int count, const NmsParams& param
   if (params.type == detector_blob::NmsType::kNone) return n;
 
   std::fill(suppressed, suppressed + n, std::uint8_t{0});
+  Box Detection::*const compared = params.boxes == NmsBoxes::kSource ? &Detection::source : &Detection::box;
   for (int i = 0; i < n; ++i) {
     if (suppressed[i]) continue;
     for (int j = i + 1; j < n; ++j) {
       if (suppressed[j]) continue;
       if (params.across_members_only && candidates[i].detection.member == candidates[j].detection.member) continue;
-      if (box_overlap(candidates[i].detection.box, candidates[j].detection.box, params.overlap_kind) >
+      if (box_overlap(candidates[i].detection.*compared, candidates[j].detection.*compared, params.overlap_kind) >
           params.overlap)
         suppressed[j] = 1;
     }

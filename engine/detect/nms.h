@@ -11,6 +11,12 @@
 
 namespace ubd {
 
+// Which box of a Detection NMS compares.
+enum class NmsBoxes : std::uint8_t {
+  kBox,     // Detection::box (a bundle's: mapped to the upper-body square)
+  kSource,  // Detection::source, the member's own box (a member's NMS was tuned on those)
+};
+
 struct NmsParams {
   detector_blob::NmsType type = detector_blob::NmsType::kGreedyMax;
   detector_blob::NmsOverlap overlap_kind = detector_blob::NmsOverlap::kMin;
@@ -19,6 +25,7 @@ struct NmsParams {
   // Only boxes of different bundle members suppress each other (agreement fusion: each
   // member's own NMS has already settled its boxes, on its own boxes).
   bool across_members_only = false;
+  NmsBoxes boxes = NmsBoxes::kBox;
 };
 
 // A detection plus the position at which the toolbox would have produced it, so ties in

@@ -1,4 +1,4 @@
-// The upper-body rule (DESIGN.md, "Upper body"): the square a person's upper body occupies,
+// The upper-body rule (DESIGN.md section 6): the square a person's upper body occupies,
 // and the fixed mappings from other box shapes (a full-body or half-body detector's box, a
 // bundle member's box) onto it. The runtime command, the C API, the trainer and the
 // evaluation all take the square from here, so that what a model is trained on, what it is

@@ -23,7 +23,7 @@ using PerImage = std::vector<std::vector<Detection>>;
 
 enum class BoxKind {
   kSquare,      // upper-body squares already (ubd's blobs): scored as they come
-  kPedestrian,  // whole-person boxes: mapped, fit started from DESIGN.md's square
+  kPedestrian,  // whole-person boxes: mapped, fit started from the DESIGN.md section 6 square
   kUpperBody,   // another detector's upper-body boxes: mapped, fit started from the identity
 };
 

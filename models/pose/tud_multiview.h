@@ -8,7 +8,7 @@
 //   <annotationlist><annotation><image><name>train/x.png</name></image>
 //     <annorect><x1>..</x1><y1>..</y1><x2>..</x2><y2>..</y2>
 //       <silhouette><id>3</id></silhouette></annorect> ...</annotation> ...</annotationlist>
-// Boxes are full-body; the upper body is the 0.41 * height square at the top (DESIGN.md 6).
+// Boxes are full-body; the upper body is the 0.41 * height square at the top (DESIGN.md section 6).
 // For the training lists the class is the file's number; an annorect's own silhouette id,
 // when present, must agree with it (else the reader fails rather than guess).
 //

@@ -31,10 +31,10 @@
 // frame border: 2/3 of them at the bottom, 1/3 on the right or (mirrored copies) the left,
 // by 1 up to frame_pad / shrink cells (uniform). The detector scans only windows that
 // overhang the frame by at most its padding (12 px = 3 cells), so these are all the cuts
-// it can meet: for the upper body, 1-3 of the 3 context cells below the square (DESIGN's
-// robot view cuts every person at or below top + 0.5 h, i.e. at most the window's last cell;
-// a frame edge higher up, through the square, hides the person from the model at every
-// scale where the square is cut), for the full body the 3 cells below the feet. Larger caps
+// it can meet: for the upper body, 1-3 of the 3 context cells below the square (the robot
+// view, DESIGN.md section 6, cuts every person at or below top + 0.5 h, i.e. at most the
+// window's last cell; a frame edge higher up, through the square, hides the person from the
+// model at every scale where the square is cut), for the full body the 3 cells below the feet. Larger caps
 // (EdgeCutCells) add cuts the detector never meets (the shipped upper-body b recipe was
 // measured with bottom 6, side 4).
 //
@@ -64,7 +64,7 @@ Box inria_upper_body(int width, int height);
 Box inria_person(int width, int height);
 // The object box of a crop for a shape: the upper-body square, or the full-body box.
 Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height);
-// The DESIGN section-6 upper-body square of a full-body model's detection box.
+// The upper-body square (DESIGN.md section 6) of a full-body model's detection box.
 Box full_body_to_upper_body(const Box& detection);
 // Half-body shape: the object box whose upper-body square is `square`, and back.
 Box upper_body_to_half_body(const Box& square, const WindowGeometry& g);

@@ -13,12 +13,12 @@
 // normalised window itself (person 96 px tall, head top 16 px below the window top, centred),
 // so positives are cut pixel for pixel; the person then fills the object box's height 0.96,
 // its head top 2 px (0.02 of the box height) below the box top (training_windows.h). A
-// detection box (x, y, w, h) of this model maps to the DESIGN section-6 upper-body square
+// detection box (x, y, w, h) of this model maps to the upper-body square (DESIGN.md section 6)
 //   side = 0.41 * 0.96 * h = 0.3936 h,  top = y + 0.02 h,  centre x = x + w / 2.
 //
 // Half body (WindowShape::kHalfBody): the object is the top half of the person, head top to
 // waist, 48 x 40 (h x w) centred in a 72 x 64 padded window (12 px of context on every side,
-// the upper-body window's). The robot view (DESIGN section 6) keeps every person down to at
+// the upper-body window's). The robot view (DESIGN.md section 6) keeps every person down to at
 // least top + 0.5 h, so this object is always in view; it holds the upper-body square plus
 // the chest and arms below it, which fix the scale that a square alone leaves ambiguous (a
 // square 0.6x the true one over head and neck scores like the true one). A detection box

@@ -7,7 +7,7 @@ packages=(build-essential cmake ninja-build pkg-config git
   libeigen3-dev libopencv-dev libopencv-contrib-dev opencv-data libmatio-dev
   libgtest-dev libbenchmark-dev
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   pybind11-dev python3-dev python3-numpy
   libroscpp-dev libsensor-msgs-dev libstd-msgs-dev ros-std-msgs libimage-transport-dev libcv-bridge-dev
   python3-genmsg python3-gencpp python3-genpy ros-core)

@@ -14,8 +14,8 @@ Method (bench/arm_cost/frame_driver.cpp runs the frame between marker calls):
   3. Each block is attributed to the object file its code came from (the static link's map), so
      simd/neon/<kernel>.cpp's cycles (plus simd/scalar/<kernel>.cpp's: at the NEON ISA scalar
      kernel code runs only as the NEON kernels' tails and fallbacks) divided by the outputs that
-     kernel produced in the same phase, counted natively (frame_driver linked with bench/arm_cost/count_outputs.cpp, which
-     wraps every scalar kernel-table entry), give cycles per output.
+     kernel produced in the same phase, counted natively (frame_driver linked with
+     bench/arm_cost/count_outputs.cpp, which wraps every scalar kernel-table entry), give cycles per output.
 Needs: build/release and build/aarch64 built (their static libraries), qemu-aarch64,
 aarch64-linux-gnu-g++/objdump, llvm-mca (llvm-mca-19 when installed, else Debian's llvm-mca).
 Usage: bench/arm_cost.py [--arith reference|portable|both] [--work DIR] [--out FILE.md]

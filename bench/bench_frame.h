@@ -16,8 +16,7 @@ inline bool read_ppm(const std::string& path, std::vector<std::uint8_t>* rgb) {
   std::ifstream f(path, std::ios::binary);
   std::string magic;
   int w = 0, h = 0, maxval = 0;
-  if (!(f >> magic >> w >> h >> maxval) || magic != "P6" || w != kFrameW || h != kFrameH || maxval != 255)
-    return false;
+  if (!(f >> magic >> w >> h >> maxval) || magic != "P6" || w != kFrameW || h != kFrameH || maxval != 255) return false;
   f.get();
   rgb->resize(static_cast<std::size_t>(w) * h * 3);
   return static_cast<bool>(f.read(reinterpret_cast<char*>(rgb->data()), static_cast<std::streamsize>(rgb->size())));
@@ -32,8 +31,8 @@ inline const std::vector<std::uint8_t>& frame_rgb() {
     for (int y = 0; y < kFrameH; ++y)
       for (int x = 0; x < kFrameW; ++x)
         for (int c = 0; c < 3; ++c)
-          px[(static_cast<std::size_t>(y) * kFrameW + x) * 3 + c] =
-              static_cast<std::uint8_t>((x * (c + 3) + y * (7 - c)) ^ (x * y >> 6));
+          px[(static_cast<std::size_t>(y) * kFrameW + x) * 3 + c] = static_cast<std::uint8_t>(
+              (x * (c + 3) + y * (7 - c)) ^ (x * y >> 6));
     return px;
   }();
   return rgb;

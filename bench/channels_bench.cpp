@@ -88,8 +88,7 @@ void grad_hist_body(const ChannelKernels& k, Planes& p) {
 }
 void grad_hist_acos_index_body(const ChannelKernels& k, Planes& p) {
   const int cells = (kW / kShrink) * (kH / kShrink);
-  k.grad_hist_acos_index(p.mag.data(), p.acos_index.data(), kW, kW, kH, kShrink, 6, p.out.data(), kW / kShrink,
-                         cells);
+  k.grad_hist_acos_index(p.mag.data(), p.acos_index.data(), kW, kW, kH, kShrink, 6, p.out.data(), kW / kShrink, cells);
 }
 void lbp_body(const ChannelKernels& k, Planes& p) { k.lbp(p.gray.data(), kW, kW, kH, p.out.data(), kW); }
 void aggregate_body(const ChannelKernels& k, Planes& p) {
@@ -278,14 +277,22 @@ void register_all() {
     KernelBody body;
   };
   const Kernel kernels[] = {
-      {"BM_Luv", luv_body},           {"BM_Gray", gray_body},
-      {"BM_ConvTri1", conv_tri1_body}, {"BM_ConvTri5", conv_tri5_body},
-      {"BM_GradMag", grad_mag_body},   {"BM_GradMagNorm", grad_mag_norm_body},
-      {"BM_GradHist", grad_hist_body}, {"BM_GradMagAcosIndex", grad_mag_acos_index_body},
-      {"BM_GradHistAcosIndex", grad_hist_acos_index_body}, {"BM_Lbp", lbp_body},
-      {"BM_Aggregate", aggregate_body}, {"BM_ResampleHalf", resample_body},
-      {"BM_ResampleApprox", resample_approx_body}, {"BM_ResampleLevels", resample_levels_body},
-      {"BM_LevelPass", level_pass_body<true>}, {"BM_LevelPassComposed", level_pass_body<false>},
+      {"BM_Luv", luv_body},
+      {"BM_Gray", gray_body},
+      {"BM_ConvTri1", conv_tri1_body},
+      {"BM_ConvTri5", conv_tri5_body},
+      {"BM_GradMag", grad_mag_body},
+      {"BM_GradMagNorm", grad_mag_norm_body},
+      {"BM_GradHist", grad_hist_body},
+      {"BM_GradMagAcosIndex", grad_mag_acos_index_body},
+      {"BM_GradHistAcosIndex", grad_hist_acos_index_body},
+      {"BM_Lbp", lbp_body},
+      {"BM_Aggregate", aggregate_body},
+      {"BM_ResampleHalf", resample_body},
+      {"BM_ResampleApprox", resample_approx_body},
+      {"BM_ResampleLevels", resample_levels_body},
+      {"BM_LevelPass", level_pass_body<true>},
+      {"BM_LevelPassComposed", level_pass_body<false>},
       {"BM_Multiply", multiply_body},
   };
   for (Isa isa : kAllIsas) {
@@ -323,14 +330,17 @@ void register_all() {
       };
     };
     for (const Kernel& k : kernels)
-      benchmark::RegisterBenchmark((k.name + suffix).c_str(),
-                                   with_tables([isa, k](benchmark::State& st) { run_kernel(st, isa, k.body, Arithmetic::kReference); }))
+      benchmark::RegisterBenchmark((k.name + suffix).c_str(), with_tables([isa, k](benchmark::State& st) {
+                                     run_kernel(st, isa, k.body, Arithmetic::kReference);
+                                   }))
           ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("BM_Channels" + suffix).c_str(),
-                                 with_tables([isa](benchmark::State& st) { run_channels(st, isa, Arithmetic::kReference); }))
+    benchmark::RegisterBenchmark(("BM_Channels" + suffix).c_str(), with_tables([isa](benchmark::State& st) {
+                                   run_channels(st, isa, Arithmetic::kReference);
+                                 }))
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("BM_Pyramid" + suffix).c_str(),
-                                 with_tables([isa](benchmark::State& st) { run_pyramid(st, isa, Arithmetic::kReference); }))
+    benchmark::RegisterBenchmark(("BM_Pyramid" + suffix).c_str(), with_tables([isa](benchmark::State& st) {
+                                   run_pyramid(st, isa, Arithmetic::kReference);
+                                 }))
         ->Unit(benchmark::kMillisecond);
   }
 }

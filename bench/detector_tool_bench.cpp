@@ -122,8 +122,8 @@ void BM_OpenCvHaarUpperBody(benchmark::State& state) {
 const int kRegistered = [] {
   for (ubd::Isa isa : ubd::kAllIsas) {
     if (!ubd::isa_available(isa)) continue;
-    benchmark::RegisterBenchmark((std::string("BM_Detect/acfinria/640x480/") + ubd::isa_name(isa)).c_str(),
-                                 BM_Detect, isa)
+    benchmark::RegisterBenchmark((std::string("BM_Detect/acfinria/640x480/") + ubd::isa_name(isa)).c_str(), BM_Detect,
+                                 isa)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }

@@ -60,8 +60,7 @@ struct Setup {
     std::vector<std::uint8_t> buf(Pyramid::arena_bytes(channels, pyramid, kFrameW, kFrameH));
     Arena arena(buf.data(), buf.size());
     Pyramid pyr;
-    if (pyr.init(channels, pyramid, kFrameW, kFrameH, arena) != Status::kOk || pyr.compute(view) != Status::kOk)
-      return;
+    if (pyr.init(channels, pyramid, kFrameW, kFrameH, arena) != Status::kOk || pyr.compute(view) != Status::kOk) return;
     const int shrink = channels.shrink;
     const int pad_w = static_cast<int>(std::round(static_cast<double>(pyramid.pad_w) / shrink));
     const int pad_h = static_cast<int>(std::round(static_cast<double>(pyramid.pad_h) / shrink));
@@ -130,8 +129,8 @@ std::vector<LuvImage> make_octaves(const Setup& s) {
   for (std::size_t i = 0; i < octaves.size(); ++i) octaves[i].resize(s.octave_w[i], s.octave_h[i]);
   return octaves;
 }
-void resample_octaves(const ChannelKernels& k, const Setup& s, std::vector<LuvImage>* octaves,
-                      std::vector<int>* axes, std::vector<float>* weights, std::vector<float>* scratch) {
+void resample_octaves(const ChannelKernels& k, const Setup& s, std::vector<LuvImage>* octaves, std::vector<int>* axes,
+                      std::vector<float>* weights, std::vector<float>* scratch) {
   for (std::size_t i = 0; i < octaves->size(); ++i)
     resample_image(k, i == 0 ? s.full : (*octaves)[0], &(*octaves)[i], axes, weights, scratch);
 }

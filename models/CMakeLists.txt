@@ -15,7 +15,8 @@ file(GLOB UBD_OFFLINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/pose/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)
 add_library(ubd_offline STATIC ${UBD_OFFLINE_SOURCES})
-target_link_libraries(ubd_offline PUBLIC ubd_cli_common ubd_engine ${OpenCV_LIBS} Eigen3::Eigen Threads::Threads ${MATIO_LIBRARY} ZLIB::ZLIB)
+target_link_libraries(ubd_offline PUBLIC
+  ubd_cli_common ubd_engine ${OpenCV_LIBS} Eigen3::Eigen Threads::Threads ${MATIO_LIBRARY} ZLIB::ZLIB)
 target_include_directories(ubd_offline PUBLIC ${OpenCV_INCLUDE_DIRS} ${MATIO_INCLUDE_DIR})
 
 # `ubd-offline`: the offline sub-commands (models/cli/*.cpp), sharing the runtime's command registry.

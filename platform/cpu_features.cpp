@@ -22,7 +22,7 @@ CpuFeatures detect() {
     if (osxsave) {
       unsigned lo = 0, hi = 0;
       __asm__ volatile("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
-      ymm_enabled = (lo & 0x6) == 0x6;     // the OS saves XMM and YMM state
+      ymm_enabled = (lo & 0x6) == 0x6;    // the OS saves XMM and YMM state
       zmm_enabled = (lo & 0xe6) == 0xe6;  // ... and the opmask and ZMM state
     }
     if (ymm_enabled && __get_cpuid_count(7, 0, &a, &b, &c, &d)) {

@@ -2,7 +2,7 @@
 # The format check of tests/run_all.sh: every tracked (or new, not ignored) C/C++ source is as
 # clang-format (.clang-format) would write it, and no line of a source, CMake, shell or Python
 # file is longer than 120 columns (what clang-format cannot fix: comments, string literals, and
-# the files it does not format). Paths matching a pattern of .clang-format-ignore are skipped.
+# the files it does not format; needs python3). Paths matching a pattern of .clang-format-ignore are skipped.
 # Usage: tests/check_format.sh           check; non-zero exit and a list of offenders if any
 #        tests/check_format.sh --list    print the C/C++ sources it checks (toolchains/format.sh)
 set -euo pipefail
@@ -31,7 +31,10 @@ if [ "${1:-}" = "--list" ]; then
   printf '%s\n' "${sources[@]}"
   exit 0
 fi
-command -v clang-format > /dev/null || { echo "check_format: clang-format not installed (toolchains/install-deps.sh)" >&2; exit 2; }
+if ! command -v clang-format > /dev/null; then
+  echo "check_format: clang-format is not installed (toolchains/install-deps.sh)" >&2
+  exit 2
+fi
 
 status=0
 if ! clang-format --dry-run --Werror "${sources[@]}" 2> /tmp/ubd_check_format.$$; then
@@ -40,8 +43,18 @@ if ! clang-format --dry-run --Werror "${sources[@]}" 2> /tmp/ubd_check_format.$$
 fi
 rm -f /tmp/ubd_check_format.$$
 mapfile -t others < <(files_matching '*CMakeLists.txt' '*.cmake' '*.sh' '*.py')
-long=$(awk -v max="$max_columns" 'length($0) > max { print FILENAME ":" FNR ": " length($0) " columns" }' \
-  "${sources[@]}" "${others[@]}")
+# Columns are characters, not bytes (a UTF-8 dash is one column, as clang-format counts it).
+long=$(python3 - "$max_columns" "${sources[@]}" "${others[@]}" <<'PY'
+import sys
+limit = int(sys.argv[1])
+for path in sys.argv[2:]:
+    with open(path, encoding="utf-8", errors="replace") as f:
+        for number, line in enumerate(f, 1):
+            width = len(line.rstrip("\r\n"))
+            if width > limit:
+                print(f"{path}:{number}: {width} columns")
+PY
+)
 if [ -n "$long" ]; then
   echo "$long"
   status=1

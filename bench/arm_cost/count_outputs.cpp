@@ -80,7 +80,8 @@ WRAP(_ZN3ubd6scalar4grayEPKhlNS_11PixelLayoutEiiPfl, void,
      add("gray", double(w) * h))
 WRAP(_ZN3ubd6scalar8conv_triEPKflPfliiiS3_, void,
      (const float* s, ptrdiff_t ss, float* d, ptrdiff_t ds, int w, int h, int r, float* t), (s, ss, d, ds, w, h, r, t),
-     add("conv_tri", double(w) * h); add("conv_tri r" + std::to_string(r), double(w) * h))
+     add("conv_tri", double(w) * h);
+     add("conv_tri r" + std::to_string(r), double(w) * h))
 #define GM_P (const float* const* p, int n, ptrdiff_t ss, int w, int h, float* m, float* o, ptrdiff_t ds)
 #define GM_A (p, n, ss, w, h, m, o, ds)
 WRAP(_ZN3ubd6scalar8grad_magEPKPKfiliiPfS5_l, void, GM_P, GM_A, add("grad_mag", double(w) * h))
@@ -90,8 +91,7 @@ WRAP(_ZN3ubd6scalar8portable8grad_magEPKPKfiliiPfS6_l, void, GM_P, GM_A, add("gr
 #define GMB_A (p, n, ss, w, h, a, b, m, o, ds)
 WRAP(_ZN3ubd6scalar13grad_mag_bandEPKPKfiliibbPfS5_l, void, GMB_P, GMB_A, add("grad_mag", double(w) * h))
 WRAP(_ZN3ubd6scalar8portable13grad_mag_bandEPKPKfiliibbPfS6_l, void, GMB_P, GMB_A, add("grad_mag", double(w) * h))
-#define GMI_P \
-  (const float* const* p, int n, ptrdiff_t ss, int w, int h, bool a, bool b, float* m, int* o, ptrdiff_t ds)
+#define GMI_P (const float* const* p, int n, ptrdiff_t ss, int w, int h, bool a, bool b, float* m, int* o, ptrdiff_t ds)
 WRAP(_ZN3ubd6scalar24grad_mag_band_acos_indexEPKPKfiliibbPfPil, void, GMI_P, GMB_A, add("grad_mag", double(w) * h))
 WRAP(_ZN3ubd6scalar8portable24grad_mag_band_acos_indexEPKPKfiliibbPfPil, void, GMI_P, GMB_A,
      add("grad_mag", double(w) * h))
@@ -104,8 +104,7 @@ WRAP(_ZN3ubd6scalar9grad_histEPKfS2_liiiiPflm, void,
       unsigned long cs),
      (m, o, ss, w, h, b, n, d, hs, cs), add("grad_hist", double(w) * h))
 WRAP(_ZN3ubd6scalar20grad_hist_acos_indexEPKfPKiliiiiPflm, void,
-     (const float* m, const int* o, ptrdiff_t ss, int w, int h, int b, int n, float* d, ptrdiff_t hs,
-      unsigned long cs),
+     (const float* m, const int* o, ptrdiff_t ss, int w, int h, int b, int n, float* d, ptrdiff_t hs, unsigned long cs),
      (m, o, ss, w, h, b, n, d, hs, cs), add("grad_hist", double(w) * h))
 WRAP(_ZN3ubd6scalar3lbpEPKfliiPfl, void, (const float* g, ptrdiff_t ss, int w, int h, float* d, ptrdiff_t ds),
      (g, ss, w, h, d, ds), add("lbp", double(w) * h))
@@ -119,14 +118,15 @@ WRAP(_ZN3ubd6scalar8resampleEPKflPflRKNS_12ResampleAxisES6_fS3_, void,
 WRAP(_ZN3ubd6scalar8multiplyEPfliif, void, (float* d, ptrdiff_t s, int w, int h, float f), (d, s, w, h, f),
      add("multiply", double(w) * h))
 WRAP(_ZN3ubd6scalar14cascade_depth2ERKNS_18CascadeDepth2ModelERKNS_11CascadeGridEPNS_10CascadeHitEi, int,
-     (const ubd::CascadeDepth2Model& m, const ubd::CascadeGrid& g, ubd::CascadeHit* hits, int cap),
-     (m, g, hits, cap), add("cascade_depth2", depth2_trees(m, g)); add("cascade windows", double(g.rows) * g.cols))
+     (const ubd::CascadeDepth2Model& m, const ubd::CascadeGrid& g, ubd::CascadeHit* hits, int cap), (m, g, hits, cap),
+     add("cascade_depth2", depth2_trees(m, g));
+     add("cascade windows", double(g.rows) * g.cols))
 WRAP(_ZN3ubd6scalar3dotEPKfS2_m, float, (const float* a, const float* b, unsigned long n), (a, b, n),
      if (!g_in_matvec) add("linalg_dot", double(n)))
 extern "C" void __real__ZN3ubd6scalar6matvecEPKfmmmS2_Pf(const float* a, unsigned long r, unsigned long c,
-                                                          unsigned long s, const float* x, float* y);
+                                                         unsigned long s, const float* x, float* y);
 extern "C" void __wrap__ZN3ubd6scalar6matvecEPKfmmmS2_Pf(const float* a, unsigned long r, unsigned long c,
-                                                          unsigned long s, const float* x, float* y) {
+                                                         unsigned long s, const float* x, float* y) {
   add("linalg_matvec", double(r) * c);
   g_in_matvec = true;
   __real__ZN3ubd6scalar6matvecEPKfmmmS2_Pf(a, r, c, s, x, y);

@@ -70,7 +70,8 @@ Status BlobReader::open(const void* data, std::size_t size, std::uint32_t expect
                 static_cast<unsigned long long>(h.section_table_offset), blob::kHeaderBytes);
   if (h.section_count > blob::kMaxSections)
     return fail("blob: %u sections, at most %u allowed", h.section_count, blob::kMaxSections);
-  const std::size_t table_end = blob::kHeaderBytes + static_cast<std::size_t>(h.section_count) * blob::kSectionEntryBytes;
+  const std::size_t table_end = blob::kHeaderBytes +
+                                static_cast<std::size_t>(h.section_count) * blob::kSectionEntryBytes;
   if (table_end > size) return fail("blob: section table (%u entries) runs past the end", h.section_count);
 
   // Sections lie in table order, 64-byte aligned, inside the blob, after the table, disjoint.
@@ -132,8 +133,8 @@ bool BlobReader::find(std::uint32_t id, BlobSection* out) const {
   return false;
 }
 
-Status BlobReader::typed_section(std::uint32_t id, std::size_t element_size, std::size_t alignment,
-                                 const void** out, std::size_t* count) {
+Status BlobReader::typed_section(std::uint32_t id, std::size_t element_size, std::size_t alignment, const void** out,
+                                 std::size_t* count) {
   *out = nullptr;
   *count = 0;
   if (!valid()) return fail("blob: not open");

@@ -227,8 +227,7 @@ ubd_status ubd_model_open_file(const char* path, ubd_model** out, char* message,
   }
 }
 
-ubd_status ubd_model_open_memory(const void* data, size_t size, ubd_model** out, char* message,
-                                 size_t message_bytes) {
+ubd_status ubd_model_open_memory(const void* data, size_t size, ubd_model** out, char* message, size_t message_bytes) {
   try {
     write_message(message, message_bytes, "");
     if (out == nullptr) return UBD_NULL_POINTER;
@@ -251,8 +250,7 @@ int ubd_model_kind_of(const ubd_model* model) { return model == nullptr ? 0 : mo
 
 void ubd_model_close(ubd_model* model) { delete model; }
 
-size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width,
-                                int max_height) {
+size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height) {
   try {
     Layout l;
     return layout(model, pose_model, max_width, max_height, &l) ? l.total : 0;
@@ -305,8 +303,7 @@ int ubd_detector_max_detections(const ubd_detector* detector) {
   return detector == nullptr ? 0 : detector->max_detections;
 }
 
-ubd_status ubd_detect(ubd_detector* detector, const ubd_image* frame, ubd_detection* out, int capacity,
-                      int* count) {
+ubd_status ubd_detect(ubd_detector* detector, const ubd_image* frame, ubd_detection* out, int capacity, int* count) {
   try {
     if (count != nullptr) *count = 0;
     if (detector == nullptr || frame == nullptr || count == nullptr) return UBD_NULL_POINTER;

@@ -105,8 +105,8 @@ UBD_API const char* ubd_active_isa(void);
 typedef struct ubd_model ubd_model;
 
 typedef enum ubd_model_kind {
-  UBD_MODEL_DETECTOR = 1,  /* ACF soft cascade (acfinria.ubm, ubd_upperbody_*.ubm) */
-  UBD_MODEL_POSE = 2,      /* orientation classifier (pose.ubm) */
+  UBD_MODEL_DETECTOR = 1, /* ACF soft cascade (acfinria.ubm, ubd_upperbody_*.ubm) */
+  UBD_MODEL_POSE = 2,     /* orientation classifier (pose.ubm) */
 } ubd_model_kind;
 
 /* Maps and checks a model blob (either kind). On failure *out is NULL and, when `message` is
@@ -151,19 +151,19 @@ typedef enum ubd_pose {
   UBD_POSE_NONE = -1, /* no pose model, or the upper body is not inside the frame */
   UBD_POSE_N = 0,     /* back to the camera */
   UBD_POSE_NE = 1,
-  UBD_POSE_E = 2,     /* profile facing image-right */
+  UBD_POSE_E = 2, /* profile facing image-right */
   UBD_POSE_SE = 3,
-  UBD_POSE_S = 4,     /* chest to the camera */
+  UBD_POSE_S = 4, /* chest to the camera */
   UBD_POSE_SW = 5,
   UBD_POSE_W = 6,
   UBD_POSE_NW = 7,
 } ubd_pose;
 
 typedef struct ubd_detection {
-  ubd_box box;         /* the detector's window */
-  float score;         /* cascade score (higher = more confident) */
-  ubd_box upper_body;  /* the square the pose is classified on */
-  int pose;            /* ubd_pose */
+  ubd_box box;                             /* the detector's window */
+  float score;                             /* cascade score (higher = more confident) */
+  ubd_box upper_body;                      /* the square the pose is classified on */
+  int pose;                                /* ubd_pose */
   float pose_scores[UBD_POSE_CLASS_COUNT]; /* class scores (higher = better); 0 when pose is NONE */
 } ubd_detection;
 
@@ -174,8 +174,8 @@ UBD_API size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model*
                                         int max_height);
 /* Builds a detector inside `arena` (at least ubd_detector_arena_bytes() bytes, caller-owned, must
  * outlive the detector; ubd_detector_destroy() does not free it). *out points into the arena. */
-UBD_API ubd_status ubd_detector_init(const ubd_model* model, const ubd_model* pose_model, int max_width,
-                                     int max_height, void* arena, size_t arena_bytes, ubd_detector** out);
+UBD_API ubd_status ubd_detector_init(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
+                                     void* arena, size_t arena_bytes, ubd_detector** out);
 /* Same with the arena allocated (once) by the library and freed by ubd_detector_destroy(). */
 UBD_API ubd_status ubd_detector_create(const ubd_model* model, const ubd_model* pose_model, int max_width,
                                        int max_height, ubd_detector** out);

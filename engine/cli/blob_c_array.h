@@ -14,7 +14,6 @@ namespace ubd {
 bool is_c_identifier(const std::string& name);
 
 // The C source text (C99 and C++ compatible). `origin` is mentioned in the header comment.
-std::string blob_to_c_source(const std::vector<std::uint8_t>& blob, const std::string& name,
-                             const std::string& origin);
+std::string blob_to_c_source(const std::vector<std::uint8_t>& blob, const std::string& name, const std::string& origin);
 
 }  // namespace ubd

@@ -43,13 +43,14 @@ int run_classify_checked(int argc, char** argv) {
     if ((a == "--model" || a == "--boxes" || a == "--json") && i + 1 < argc) {
       (a == "--model" ? model_path : a == "--boxes" ? boxes_path : json_path) = argv[++i];
     } else if (a == "--help" || a == "-h") {
-      std::printf("usage: ubd classify [--model POSE_BLOB] --boxes BOXES.csv [--json OUT.json]\n"
-                  "  BOXES.csv: header image,x,y,w,h; one upper-body box per row (0-based pixels).\n"
-                  "  Default model: %s\n"
-                  "  A row that fails (image unreadable, box rejected) gets an \"error\" record and a line on\n"
-                  "  stderr; the others go on. --json is written to a temporary file and renamed when done.\n"
-                  "  Exit status: 0 all rows classified, 1 some rows failed, 2 nothing could run.\n",
-                  default_pose_model().c_str());
+      std::printf(
+          "usage: ubd classify [--model POSE_BLOB] --boxes BOXES.csv [--json OUT.json]\n"
+          "  BOXES.csv: header image,x,y,w,h; one upper-body box per row (0-based pixels).\n"
+          "  Default model: %s\n"
+          "  A row that fails (image unreadable, box rejected) gets an \"error\" record and a line on\n"
+          "  stderr; the others go on. --json is written to a temporary file and renamed when done.\n"
+          "  Exit status: 0 all rows classified, 1 some rows failed, 2 nothing could run.\n",
+          default_pose_model().c_str());
       return 0;
     } else {
       std::fprintf(stderr, "ubd classify: unknown or incomplete option %s (see --help)\n", a.c_str());

@@ -45,7 +45,8 @@ constexpr const char* kUsage =
     "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N]\n"
     "                  INPUT...\n"
     "  INPUT      an image file, a directory of images, a video file, or camera:N\n"
-    "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME ",\n"
+    "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME
+    ",\n"
     "             else the first detector blob there\n"
     "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention; with a\n"
     "             bundle, x/y/w/h is the upper-body square, \"member\" the member that found it and a\n"
@@ -252,8 +253,8 @@ class OutputPlan {
         return false;
       }
       if (candidate != name)
-        std::fprintf(stderr, "ubd detect: %s: another input has the name %s; its annotated copy is %s\n",
-                     input.c_str(), name.c_str(), path.c_str());
+        std::fprintf(stderr, "ubd detect: %s: another input has the name %s; its annotated copy is %s\n", input.c_str(),
+                     name.c_str(), path.c_str());
       taken.insert(candidate);
       outputs_[input] = path;
     }
@@ -293,8 +294,8 @@ std::string bundle_json_fields(const DetectorModel& model, const Detection& d) {
   const MemberMapping& m = model.mapping(d.member);
   if (!m.identity_box())
     std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n),
-                  ", \"%s\": {\"x\": %.3f, \"y\": %.3f, \"w\": %.3f, \"h\": %.3f}",
-                  m.label[0] ? m.label : "member_box", d.source.x, d.source.y, d.source.w, d.source.h);
+                  ", \"%s\": {\"x\": %.3f, \"y\": %.3f, \"w\": %.3f, \"h\": %.3f}", m.label[0] ? m.label : "member_box",
+                  d.source.x, d.source.y, d.source.w, d.source.h);
   return buf;
 }
 

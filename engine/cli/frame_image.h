@@ -36,8 +36,7 @@ inline ImageView bgr_view(const FrameImage& m) {
 // Decodes an image file to 8-bit BGR after checking its header's size against the limits
 // (image_header.h). false with a one-line `error`; never throws. `warning`: what the decoder
 // printed for an image it did decode (a truncated JPEG), as one line.
-bool decode_image_file(const std::string& path, FrameImage* image, std::string* error,
-                       std::string* warning = nullptr);
+bool decode_image_file(const std::string& path, FrameImage* image, std::string* error, std::string* warning = nullptr);
 
 // True when this build can decode videos and cameras and write annotated images (OpenCV).
 constexpr bool kHaveVideoAndDrawing = UBD_CLI_OPENCV != 0;

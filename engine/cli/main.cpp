@@ -3,6 +3,6 @@
 #include "engine/cli/command.h"
 
 int main(int argc, char** argv) {
-  return ubd::cli::command_main(
-      "ubd", " (import-toolbox, train-*, eval-* and sweep-* are commands of ubd-offline)", argc, argv);
+  return ubd::cli::command_main("ubd", " (import-toolbox, train-*, eval-* and sweep-* are commands of ubd-offline)",
+                                argc, argv);
 }

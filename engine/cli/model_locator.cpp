@@ -19,7 +19,8 @@ bool is_detector_blob(const std::string& path) {
   blob::BlobHeader h{};
   const bool read = std::fread(&h, sizeof h, 1, f) == 1;
   std::fclose(f);
-  return read && std::memcmp(h.magic, blob::kMagic, sizeof h.magic) == 0 && (h.model_kind == blob::kKindDetector || h.model_kind == blob::kKindDetectorBundle);
+  return read && std::memcmp(h.magic, blob::kMagic, sizeof h.magic) == 0 &&
+         (h.model_kind == blob::kKindDetector || h.model_kind == blob::kKindDetectorBundle);
 }
 
 }  // namespace

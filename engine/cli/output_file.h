@@ -36,7 +36,7 @@ class OutputFile {
 
  private:
   std::string destination_;
-  std::string temp_;   // empty when writing the destination directly
+  std::string temp_;  // empty when writing the destination directly
   FILE* file_ = nullptr;
   bool direct_ = false;
   bool failed_ = false;

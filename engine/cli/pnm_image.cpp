@@ -71,8 +71,9 @@ bool decode_pnm(const std::uint8_t* d, std::size_t n, std::vector<std::uint8_t>*
       const std::uint32_t s = sample == 2 ? (std::uint32_t(p[0]) << 8) | p[1] : p[0];
       p += sample;
       // Scaled to 0..255 with rounding, as OpenCV does for maxval != 255.
-      v[c] = maxval == 255 ? static_cast<std::uint8_t>(s)
-                           : static_cast<std::uint8_t>((std::min<std::uint32_t>(s, maxval) * 255u + maxval / 2) / maxval);
+      v[c] = maxval == 255
+                 ? static_cast<std::uint8_t>(s)
+                 : static_cast<std::uint8_t>((std::min<std::uint32_t>(s, maxval) * 255u + maxval / 2) / maxval);
     }
     if (channels == 1) v[1] = v[2] = v[0];
     out[0] = v[2];  // PNM is RGB, frames are BGR

@@ -28,8 +28,8 @@ class PoseAnnotator : public DetectionAnnotator {
       PoseResult r;
       if (engine_.classifier.classify(frame, pose_square(d.detection.box), &r) != Status::kOk) continue;
       if (!d.json_fields.empty()) d.json_fields += ", ";
-      d.json_fields += std::string("\"pose\": {\"label\": \"") + pose_class_name(r.label) + "\", \"scores\": " +
-                       pose_scores_json(r) + "}";
+      d.json_fields += std::string("\"pose\": {\"label\": \"") + pose_class_name(r.label) +
+                       "\", \"scores\": " + pose_scores_json(r) + "}";
       d.label += d.label.empty() ? pose_class_name(r.label) : std::string(" ") + pose_class_name(r.label);
       labels_[i] = static_cast<int>(r.label);
     }

@@ -7,7 +7,7 @@
 
 namespace ubd {
 namespace {
-constexpr std::int64_t kRedrawNs = 100'000'000;       // terminal: redraw at most 10x a second
+constexpr std::int64_t kRedrawNs = 100'000'000;        // terminal: redraw at most 10x a second
 constexpr std::int64_t kLogRedrawNs = 10'000'000'000;  // log file: one line every 10 s
 constexpr int kBarWidth = 30;
 
@@ -15,10 +15,8 @@ std::string format_seconds(double s) {
   char buf[32];
   if (s < 0 || s > 1e7) return "--:--";
   const int t = static_cast<int>(s + 0.5);
-  if (t >= 3600)
-    std::snprintf(buf, sizeof buf, "%d:%02d:%02d", t / 3600, t / 60 % 60, t % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%02d:%02d", t / 60, t % 60);
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%d:%02d:%02d", t / 3600, t / 60 % 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%02d:%02d", t / 60, t % 60);
   return buf;
 }
 }  // namespace

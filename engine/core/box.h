@@ -9,10 +9,10 @@ struct Box {
 };
 
 struct Detection {
-  Box box;           // for a detector bundle: the member's box mapped to the upper-body square
-  float score = 0;   // for a bundle: the member's calibrated score
-  int member = 0;    // which bundle member found it (0 for a plain detector)
-  Box source{};      // the member's own box before mapping (== box for a plain detector)
+  Box box;          // for a detector bundle: the member's box mapped to the upper-body square
+  float score = 0;  // for a bundle: the member's calibrated score
+  int member = 0;   // which bundle member found it (0 for a plain detector)
+  Box source{};     // the member's own box before mapping (== box for a plain detector)
 };
 
 }  // namespace ubd

@@ -18,8 +18,8 @@
 
 namespace ubd {
 
-constexpr float kMinPoseBoxSide = 8.0f;     // pixels; below this there is no shoulder to see
-constexpr float kMinPoseBoxInside = 0.5f;   // fraction of the box area that must lie in the frame
+constexpr float kMinPoseBoxSide = 8.0f;    // pixels; below this there is no shoulder to see
+constexpr float kMinPoseBoxInside = 0.5f;  // fraction of the box area that must lie in the frame
 
 // Checks a box against a frame (see above) without touching pixels.
 Status validate_pose_box(const ImageView& frame, const Box& box);

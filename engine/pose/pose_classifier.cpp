@@ -26,8 +26,8 @@ std::size_t PoseClassifier::arena_bytes(const PoseModel& model) {
   PoseClassifier probe;
   probe.layout(model, measure);
   // One arena, one alignment slack: the classifier's blocks, then the extractor's.
-  const std::size_t total =
-      Arena::with_alignment_slack(Arena::add(measure.used(), PoseFeatureExtractor::layout_bytes(model.feature_spec())));
+  const std::size_t total = Arena::with_alignment_slack(
+      Arena::add(measure.used(), PoseFeatureExtractor::layout_bytes(model.feature_spec())));
   return total == Arena::kImpossible ? 0 : total;
 }
 
@@ -61,7 +61,8 @@ Status PoseClassifier::classify(const ImageView& frame, const Box& box, PoseResu
     for (int y = 0; y < kPoseCropSize; ++y)
       for (int x = 0; x < kPoseCropSize; ++x)
         for (int c = 0; c < 3; ++c)
-          flipped_colour_[(y * kPoseCropSize + x) * 3 + c] = colour[(y * kPoseCropSize + kPoseCropSize - 1 - x) * 3 + c];
+          flipped_colour_[(y * kPoseCropSize + x) * 3 + c] =
+              colour[(y * kPoseCropSize + kPoseCropSize - 1 - x) * 3 + c];
   }
   if ((s = features_.compute_from_crops(flipped_, flipped_colour_, query_)) != Status::kOk) return s;
   score(mirrored);

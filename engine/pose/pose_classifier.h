@@ -56,11 +56,11 @@ class PoseClassifier {
 
   const PoseModel* model_ = nullptr;
   PoseFeatureExtractor features_;
-  float* query_ = nullptr;    // dims
-  float* reduced_ = nullptr;  // rank
-  float* coeffs_ = nullptr;   // atoms
-  float* work_ = nullptr;     // rank: a class's reconstruction (residual rules)
-  std::uint8_t* flipped_ = nullptr;  // 64x64 mirrored crop (mirror_average models)
+  float* query_ = nullptr;                  // dims
+  float* reduced_ = nullptr;                // rank
+  float* coeffs_ = nullptr;                 // atoms
+  float* work_ = nullptr;                   // rank: a class's reconstruction (residual rules)
+  std::uint8_t* flipped_ = nullptr;         // 64x64 mirrored crop (mirror_average models)
   std::uint8_t* flipped_colour_ = nullptr;  // 64x64x3 mirrored colour crop (mirror_average + LUV)
   bool ready_ = false;
 };

@@ -31,9 +31,9 @@ struct PoseFeatureSpec {
   bool luv() const { return luv_weight > 0.0f; }
 };
 
-constexpr int kPoseCropSize = 64;        // every box is resampled to this square
-constexpr int kPoseShrink = 4;           // ACF aggregation block
-constexpr int kPoseScaleCount = 3;       // multiscale: 64, 32, 16 px
+constexpr int kPoseCropSize = 64;   // every box is resampled to this square
+constexpr int kPoseShrink = 4;      // ACF aggregation block
+constexpr int kPoseScaleCount = 3;  // multiscale: 64, 32, 16 px
 constexpr int kHogBins = 9;
 constexpr int kHogLevels = 3;
 constexpr int kHogCellSizes[kHogLevels] = {8, 16, 32};
@@ -62,7 +62,7 @@ inline ChannelConfig pose_luv_channel_config() {
 inline ChannelConfig pose_channel_config(PoseFeatureKind kind) {
   ChannelConfig c;
   c.color = (kind == PoseFeatureKind::kGreyGmHog || kind == PoseFeatureKind::kGreyGmHogLbp) ? ColorMode::kGray
-                                                                                              : ColorMode::kNone;
+                                                                                            : ColorMode::kNone;
   c.grad_mag = true;
   c.orient_bins = 6;
   c.lbp = (kind == PoseFeatureKind::kGreyGmHogLbp || kind == PoseFeatureKind::kGmHogLbp);

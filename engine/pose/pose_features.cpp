@@ -153,8 +153,7 @@ Status PoseFeatureExtractor::compute_from_crops(const std::uint8_t* grey64, cons
     if (s != Status::kOk) return s;
     const int cells = side / kPoseShrink;
     // Never trust the shape blindly: writing past `out` would be the price.
-    if (planes.width != cells || planes.height != cells ||
-        planes.channels != channels_[level].config().channel_count())
+    if (planes.width != cells || planes.height != cells || planes.channels != channels_[level].config().channel_count())
       return Status::kBadConfig;
     for (int k = 0; k < planes.channels; ++k)
       for (int y = 0; y < cells; ++y)

@@ -2,9 +2,9 @@
 // multi-level HOG baseline or the ACF channels of a Table 1 set (single or multiscale),
 // concatenated channel by channel (channel, cell row, cell column) and scale by scale
 // (64, 32, 16 px), for a "+luv" set followed by the LUV block of the 64x64 colour crop
-// (scale, channel, cell row, cell column; pose_feature_set.h), finally L2-normalised (the SRC dictionary columns are unit vectors, so
-// the query is one too). The same code makes the training columns offline and the query at
-// run time, so the two cannot drift.
+// (scale, channel, cell row, cell column; pose_feature_set.h), finally L2-normalised (the SRC
+// dictionary columns are unit vectors, so the query is one too). The same code makes the
+// training columns offline and the query at run time, so the two cannot drift.
 //
 // USAGE
 //   PoseFeatureSpec spec{PoseFeatureKind::kGmHogLbp, true};

@@ -71,7 +71,8 @@ Status PoseModel::open(const void* data, std::size_t size) {
     // with other constants would be silently wrong, so it is refused.
     const ChannelConfig cfg = pose_channel_config(spec.kind);
     if (p->shrink != static_cast<std::uint32_t>(cfg.shrink)) return reader_.fail("pose params: shrink %u", p->shrink);
-    if (p->norm_radius != static_cast<std::uint32_t>(cfg.norm_radius) || !(std::fabs(p->norm_const - cfg.norm_const) < 1e-7f))
+    if (p->norm_radius != static_cast<std::uint32_t>(cfg.norm_radius) ||
+        !(std::fabs(p->norm_const - cfg.norm_const) < 1e-7f))
       return reader_.fail("pose params: magnitude normalisation differs from the engine's");
     if (cfg.lbp && p->lbp_riu2 != 1) return reader_.fail("pose params: unknown LBP definition %u", p->lbp_riu2);
   }
@@ -137,9 +138,10 @@ Status PoseModel::open_linear(const PoseModelParams* p) {
     return reader_.fail("pose params: linear solver with atoms %u / rank %u (must be 0)", p->atoms, p->rank);
   if (p->decision != static_cast<std::uint32_t>(PoseDecision::kShare))
     return reader_.fail("pose params: linear solver with decision rule %u (must be 0)", p->decision);
-  for (std::uint32_t id : {kPoseSectionProjection, kPoseSectionExpansion, kPoseSectionClassRanges,
-                           kPoseSectionSubspaceAtoms})
-    if (BlobSection unused; reader_.find(id, &unused)) return reader_.fail("pose linear model: unexpected SRC section %u", id);
+  for (std::uint32_t id :
+       {kPoseSectionProjection, kPoseSectionExpansion, kPoseSectionClassRanges, kPoseSectionSubspaceAtoms})
+    if (BlobSection unused; reader_.find(id, &unused))
+      return reader_.fail("pose linear model: unexpected SRC section %u", id);
   const float* weights = nullptr;
   std::size_t n = 0;
   Status s;

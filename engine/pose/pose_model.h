@@ -46,22 +46,22 @@ constexpr std::uint32_t kPoseMaxDims = 1u << 16;
 constexpr std::uint32_t kPoseMaxAtoms = 1u << 20;
 
 struct PoseModelParams {
-  std::uint32_t feature_kind;   // PoseFeatureKind
-  std::uint32_t multiscale;     // 0 or 1
-  std::uint32_t dims;           // feature length; must equal pose_feature_dims()
-  std::uint32_t class_count;    // 8
-  std::uint32_t atoms;          // dictionary columns (0 with the linear solver)
-  std::uint32_t rank;           // rows of the projection C (0 with the linear solver)
-  std::uint32_t solver;         // kPoseSolverPinv or kPoseSolverLinear
-  std::uint32_t crop_size;      // 64
-  std::uint32_t shrink;         // 4 (ACF kinds)
-  std::uint32_t lbp_riu2;       // 1: LBP channel is the riu2 code / 9 (P=8, R=1) as in channel_config.h
-  float norm_const;             // gradient magnitude normalisation constant (0.005)
-  std::uint32_t norm_radius;    // its triangle radius (5)
-  std::uint32_t mirror_average; // 1: also classify the flipped crop, average scores of mirrored classes
-  std::uint32_t decision;       // PoseDecision (0 = share, the rule of blobs written before it existed)
-  float ridge;                  // lambda of the ridge filter (0: pseudoinverse); how B (or the linear model) was made
-  float luv_weight;             // > 0: the features carry the LUV block with this weight (0: grey only)
+  std::uint32_t feature_kind;    // PoseFeatureKind
+  std::uint32_t multiscale;      // 0 or 1
+  std::uint32_t dims;            // feature length; must equal pose_feature_dims()
+  std::uint32_t class_count;     // 8
+  std::uint32_t atoms;           // dictionary columns (0 with the linear solver)
+  std::uint32_t rank;            // rows of the projection C (0 with the linear solver)
+  std::uint32_t solver;          // kPoseSolverPinv or kPoseSolverLinear
+  std::uint32_t crop_size;       // 64
+  std::uint32_t shrink;          // 4 (ACF kinds)
+  std::uint32_t lbp_riu2;        // 1: LBP channel is the riu2 code / 9 (P=8, R=1) as in channel_config.h
+  float norm_const;              // gradient magnitude normalisation constant (0.005)
+  std::uint32_t norm_radius;     // its triangle radius (5)
+  std::uint32_t mirror_average;  // 1: also classify the flipped crop, average scores of mirrored classes
+  std::uint32_t decision;        // PoseDecision (0 = share, the rule of blobs written before it existed)
+  float ridge;                   // lambda of the ridge filter (0: pseudoinverse); how B (or the linear model) was made
+  float luv_weight;              // > 0: the features carry the LUV block with this weight (0: grey only)
 };
 static_assert(sizeof(PoseModelParams) == 64, "params layout");
 

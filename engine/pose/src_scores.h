@@ -39,7 +39,7 @@ struct SrcScoreInputs {
   const std::uint32_t* ranges = nullptr;  // 9: class k owns atoms [ranges[k], ranges[k+1])
   std::uint32_t atoms = 0;
   std::uint32_t rank = 0;
-  float query_norm2 = 1.0f;               // |y|^2 (1 for the unit feature vectors)
+  float query_norm2 = 1.0f;  // |y|^2 (1 for the unit feature vectors)
 };
 
 // Writes kPoseClassCount scores. `work` holds `rank` floats (residual rules). A zero

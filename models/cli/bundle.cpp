@@ -164,8 +164,8 @@ bool choose_fppi(const std::vector<std::vector<float>>& scores, int images, doub
   return false;
 }
 
-bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_images, double fppi_hi,
-               double fppi_lo, const ubd::BundleSpec& base, std::string* error) {
+bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_images, double fppi_hi, double fppi_lo,
+               const ubd::BundleSpec& base, std::string* error) {
   std::vector<std::string> images;
   if (!ubd::train::list_images(dir, &images, error)) return false;
   if (max_images > 0 && images.size() > static_cast<std::size_t>(max_images)) images.resize(max_images);
@@ -183,8 +183,7 @@ bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_
   if (!member_false_positives(bytes, images, &scores, error)) return false;
   const int n = static_cast<int>(images.size());
   if (fppi_hi <= 0 && !choose_fppi(scores, n, &fppi_hi, &fppi_lo, error)) return false;
-  std::printf("calibration on %d person-free images in %s, FPPI points %g and %g:\n", n, dir.c_str(), fppi_hi,
-              fppi_lo);
+  std::printf("calibration on %d person-free images in %s, FPPI points %g and %g:\n", n, dir.c_str(), fppi_hi, fppi_lo);
   std::vector<double> hi(members->size()), lo(members->size());
   for (std::size_t m = 0; m < members->size(); ++m) {
     std::string why;
@@ -208,10 +207,11 @@ bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_
       spec.score_scale = static_cast<float>(scale);
       spec.score_offset = static_cast<float>(offset);
     }
-    std::printf("  member %zu %-24s %6zu false positives; raw score at FPPI %g: %9.4f, at %g: %9.4f -> scale %.6g offset %.6g%s\n",
-                m, (*members)[m].path.c_str(), scores[m].size(), fppi_hi, hi[m], fppi_lo, lo[m],
-                static_cast<double>(spec.score_scale), static_cast<double>(spec.score_offset),
-                m == 0 ? " (reference)" : "");
+    std::printf(
+        "  member %zu %-24s %6zu false positives; raw score at FPPI %g: %9.4f, at %g: %9.4f"
+        " -> scale %.6g offset %.6g%s\n",
+        m, (*members)[m].path.c_str(), scores[m].size(), fppi_hi, hi[m], fppi_lo, lo[m],
+        static_cast<double>(spec.score_scale), static_cast<double>(spec.score_offset), m == 0 ? " (reference)" : "");
   }
   return true;
 }
@@ -267,8 +267,8 @@ int run_bundle(int argc, char** argv) {
     } else if (a == "--out" && has_value) {
       out = argv[++i];
     } else {
-      std::fprintf(stderr, "ubd-offline bundle: %s %s\n%s", has_value || a.rfind("--", 0) != 0 ? "unknown argument" : "missing value for",
-                   a.c_str(), kUsage);
+      std::fprintf(stderr, "ubd-offline bundle: %s %s\n%s",
+                   has_value || a.rfind("--", 0) != 0 ? "unknown argument" : "missing value for", a.c_str(), kUsage);
       return 2;
     }
   }
@@ -279,8 +279,10 @@ int run_bundle(int argc, char** argv) {
   if (!neg_dir.empty())
     for (std::size_t m = 1; m < members.size(); ++m)
       if (members[m].explicit_calibration) {
-        std::fprintf(stderr, "ubd-offline bundle: member %zu (%s) gives scale,offset and --calibrate-neg would choose them: "
-                             "give one or the other\n", m, members[m].path.c_str());
+        std::fprintf(stderr,
+                     "ubd-offline bundle: member %zu (%s) gives scale,offset and --calibrate-neg would choose them: "
+                     "give one or the other\n",
+                     m, members[m].path.c_str());
         return 2;
       }
 
@@ -328,18 +330,19 @@ int run_bundle(int argc, char** argv) {
               bytes.size(), check.model().member_count(), pc.pad_h, pc.pad_w, pc.min_h, pc.min_w);
   if (check.model().fusion() == ubd::bundle_blob::Fusion::kAgreement)
     std::printf("  fusion: agreement (IoU >= %g adds %g x the later member's score)\n",
-                static_cast<double>(check.model().agreement().iou), static_cast<double>(check.model().agreement().weight));
-  else
-    std::printf("  fusion: union (one NMS over every member's windows)\n");
+                static_cast<double>(check.model().agreement().iou),
+                static_cast<double>(check.model().agreement().weight));
+  else std::printf("  fusion: union (one NMS over every member's windows)\n");
   for (int m = 0; m < check.model().member_count(); ++m) {
     const ubd::detector_blob::DetectorParams& p = check.model().member(m).params();
     const ubd::MemberMapping& map = check.model().mapping(m);
-    std::printf("  member %d %s: %dx%d in %dx%d, pad %dx%d, %d trees; box: side %.4gh, top y%+.4gh, cx%+.4gw; "
-                "score*%.6g%+.6g%s%s\n",
-                m, members[static_cast<std::size_t>(m)].path.c_str(), p.model_h, p.model_w, p.padded_h, p.padded_w,
-                p.pad_h, p.pad_w, p.tree_count, static_cast<double>(map.side_per_h), static_cast<double>(map.top_per_h),
-                static_cast<double>(map.dx_per_w), static_cast<double>(map.score_scale),
-                static_cast<double>(map.score_offset), map.label[0] ? "; label " : "", map.label);
+    std::printf(
+        "  member %d %s: %dx%d in %dx%d, pad %dx%d, %d trees; box: side %.4gh, top y%+.4gh, cx%+.4gw; "
+        "score*%.6g%+.6g%s%s\n",
+        m, members[static_cast<std::size_t>(m)].path.c_str(), p.model_h, p.model_w, p.padded_h, p.padded_w, p.pad_h,
+        p.pad_w, p.tree_count, static_cast<double>(map.side_per_h), static_cast<double>(map.top_per_h),
+        static_cast<double>(map.dx_per_w), static_cast<double>(map.score_scale), static_cast<double>(map.score_offset),
+        map.label[0] ? "; label " : "", map.label);
   }
   return 0;
 }

@@ -184,10 +184,12 @@ int run_eval_detect(int argc, char** argv) {
   std::vector<DetectorSource> sources;
   for (const auto& m : models) {
     const std::string path = m.path;
-    sources.push_back(DetectorSource{m.name, m.boxes, {View::kFull, View::kRobot},
-                            [&set, path](View v, PerImage* d, double* ms, std::string* err) {
-                              return run_blob_over_set(path, set, v, d, ms, err);
-                            }});
+    sources.push_back(DetectorSource{m.name,
+                                     m.boxes,
+                                     {View::kFull, View::kRobot},
+                                     [&set, path](View v, PerImage* d, double* ms, std::string* err) {
+                                       return run_blob_over_set(path, set, v, d, ms, err);
+                                     }});
   }
   // Precomputed lists: one entry per name, in the views a list was given for.
   std::vector<std::pair<std::string, std::map<View, NamedPath>>> list_sets;
@@ -222,14 +224,15 @@ int run_eval_detect(int argc, char** argv) {
       return 1;
     }
     PeerDetector* raw = peer.get();
-    sources.push_back(DetectorSource{raw->name(), raw->full_body() ? BoxKind::kPedestrian : BoxKind::kUpperBody,
-                            {View::kFull, View::kRobot},
-                            [&set, &data, &cache, raw](View v, PerImage* d, double* ms, std::string* err) {
-                              DetectionsByImage found;
-                              if (!run_peer_over_set(*raw, set, data, v, cache, &found, ms, err)) return false;
-                              *d = by_image(found, set);
-                              return true;
-                            }});
+    sources.push_back(DetectorSource{raw->name(),
+                                     raw->full_body() ? BoxKind::kPedestrian : BoxKind::kUpperBody,
+                                     {View::kFull, View::kRobot},
+                                     [&set, &data, &cache, raw](View v, PerImage* d, double* ms, std::string* err) {
+                                       DetectionsByImage found;
+                                       if (!run_peer_over_set(*raw, set, data, v, cache, &found, ms, err)) return false;
+                                       *d = by_image(found, set);
+                                       return true;
+                                     }});
     peer_objects.push_back(std::move(peer));
   }
 

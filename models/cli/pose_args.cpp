@@ -26,7 +26,8 @@ bool parse_feature_list(const std::string& text, std::vector<PoseFeatureSpec>* o
 
 void print_pose_options() {
   std::printf(
-      "  --data DIR         data/ directory with pose/, inria_pos/, viper/, mit_pos/, peta/, pennfudan/ (../shared/data)\n"
+      "  --data DIR         data/ directory with pose/, inria_pos/, viper/, mit_pos/, peta/, pennfudan/\n"
+      "                     (../shared/data)\n"
       "  --tud ROOT         use TUD Multiview Pedestrians instead: train+validate for training, test for testing\n"
       "  --tud-map LIST     our classes for TUD ids 1..8 (default E,NE,N,NW,W,SW,S,SE)\n"
       "  --mix LIST         training sources joined by '+': inria, viper, mit, peta (= towncentre+grid+cuhk+3dpes)\n"

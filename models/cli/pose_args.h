@@ -13,9 +13,9 @@ struct PoseArgs {
   pose::MixOptions mix;
   pose::SolverOptions solver;
   std::vector<PoseFeatureSpec> features;
-  std::string out;                // train-pose: blob path; eval-pose: output directory
+  std::string out;                 // train-pose: blob path; eval-pose: output directory
   std::vector<std::string> mixes;  // eval-pose --mixes
-  std::string curve;              // eval-pose --curve FEATURE
+  std::string curve;               // eval-pose --curve FEATURE
   bool montage = false;
   // sweep-pose grids (empty: the single value of --rank / --ridge / --decision / --per-class)
   std::vector<int> ranks, caps;
@@ -26,10 +26,10 @@ struct PoseArgs {
   std::vector<std::string> classifiers;  // pinv, lasso, linear
   std::vector<double> lambdas;           // linear: relative ridge lambdas
   int seeds = 5, folds = 5;
-  std::string detector;                  // detector blob: also score on its matched dev boxes
+  std::string detector;  // detector blob: also score on its matched dev boxes
   float det_min_score = -1e30f;
-  bool curve_sources = false;            // learning curve over the amount of each source
-  std::string pose_model;                // eval-pose: evaluate this blob through the engine
+  bool curve_sources = false;  // learning curve over the amount of each source
+  std::string pose_model;      // eval-pose: evaluate this blob through the engine
   bool help = false;
 };
 

@@ -211,7 +211,8 @@ struct Experiment {
   }
 
   std::string pinv_name() const {
-    return "SRC pinv rank " + std::to_string(args.solver.pinv_rank) + ", <=" + std::to_string(args.mix.per_class) + "/class";
+    return "SRC pinv rank " + std::to_string(args.solver.pinv_rank) + ", <=" + std::to_string(args.mix.per_class) +
+           "/class";
   }
   std::string lasso_name() const {
     char b[64];
@@ -283,14 +284,16 @@ struct Experiment {
     both.insert(both.end(), det.begin(), det.end());
     auto put_dev = [&](const std::string& name, const std::vector<int>& out) {
       slot(on_dev, name, dev).pred.emplace_back(out.begin(), out.begin() + static_cast<long>(dev.size()));
-      if (!det.empty()) slot(on_det, name, det).pred.emplace_back(out.begin() + static_cast<long>(dev.size()), out.end());
+      if (!det.empty())
+        slot(on_det, name, det).pred.emplace_back(out.begin() + static_cast<long>(dev.size()), out.end());
     };
     const std::vector<int> excl = excluded({});
     if (run_linear) {
       const std::vector<std::size_t> kept = pose::training_pool(data, all_mix, excl);
-      const pose::ClassMoments m =
-          dropped.empty() ? *all_moments
-                          : pose::subtract_moments(*all_moments, pose::class_moments(f, data.labels, minus(full_pool, kept)));
+      const pose::ClassMoments m = dropped.empty()
+                                       ? *all_moments
+                                       : pose::subtract_moments(
+                                             *all_moments, pose::class_moments(f, data.labels, minus(full_pool, kept)));
       for (const auto& model : pose::solve_balanced_ridge(m, lambdas))
         put_dev(linear_name(model.lambda), linear_predict(model, f, data, both, args.solver.mirror_test));
     }
@@ -323,7 +326,8 @@ void confusion_png(const std::string& dir, const std::string& stem, const std::s
   if (r.pred.empty()) return;
   const pose::Confusion c = pose::confusion_matrix(r.truth, r.pred.front());
   std::string error;
-  if (!pose::write_confusion_png(c, title, dir + "/" + stem + ".png", &error)) std::fprintf(stderr, "%s\n", error.c_str());
+  if (!pose::write_confusion_png(c, title, dir + "/" + stem + ".png", &error))
+    std::fprintf(stderr, "%s\n", error.c_str());
   std::ofstream(dir + "/" + stem + ".txt") << title << "\n" << pose::confusion_text(c);
 }
 
@@ -337,19 +341,21 @@ int run_cv_pose(int argc, char** argv) {
   PoseArgs args;
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help || args.out.empty()) {
-    std::printf("usage: ubd-offline cv-pose --out DIR [--features LIST] [--classifiers pinv,lasso,linear] [options]\n"
-                "  Cross-validation grouped by person over the training sources (N seeds of K folds),\n"
-                "  dev figures beside it (annotated boxes; --detector: the detector's matched boxes).\n"
-                "  Writes DIR/cv.md (tables), confusion matrices and, with --curve-sources, the learning curve.\n");
+    std::printf(
+        "usage: ubd-offline cv-pose --out DIR [--features LIST] [--classifiers pinv,lasso,linear] [options]\n"
+        "  Cross-validation grouped by person over the training sources (N seeds of K folds),\n"
+        "  dev figures beside it (annotated boxes; --detector: the detector's matched boxes).\n"
+        "  Writes DIR/cv.md (tables), confusion matrices and, with --curve-sources, the learning curve.\n");
     print_pose_options();
     return args.help ? 0 : 2;
   }
   mkdir(args.out.c_str(), 0755);
-  const std::vector<std::string> classifiers =
-      args.classifiers.empty() ? std::vector<std::string>{"pinv", "linear"} : args.classifiers;
+  const std::vector<std::string> classifiers = args.classifiers.empty() ? std::vector<std::string>{"pinv", "linear"}
+                                                                        : args.classifiers;
   const std::vector<double> lambdas = args.lambdas.empty() ? std::vector<double>{0.1} : args.lambdas;
-  const std::vector<PoseFeatureSpec> specs =
-      args.features.empty() ? std::vector<PoseFeatureSpec>{{PoseFeatureKind::kGmHog, true}} : args.features;
+  const std::vector<PoseFeatureSpec> specs = args.features.empty()
+                                                 ? std::vector<PoseFeatureSpec>{{PoseFeatureKind::kGmHog, true}}
+                                                 : args.features;
 
   PoseData data;
   std::string error;
@@ -365,7 +371,8 @@ int run_cv_pose(int argc, char** argv) {
   }
   std::ostringstream md;
   md << "# Pose classifier cross-validation\n\n"
-     << "Training mix: " << pose::mix_name(args.mix) << " (the SRC cap; the linear model takes every crop, class-balanced)"
+     << "Training mix: " << pose::mix_name(args.mix)
+     << " (the SRC cap; the linear model takes every crop, class-balanced)"
      << (args.data.jitter ? ", jitter " + std::to_string(args.data.jitter) + " copies" : std::string())
      << (args.solver.mirror_test ? ", test-time mirror averaging" : "") << ". " << args.seeds << " seeds x "
      << args.folds << "-fold CV grouped by person; mean ± sd over seeds [95% bootstrap interval of the seed mean].\n";
@@ -425,11 +432,12 @@ int run_cv_pose(int argc, char** argv) {
     pose::ClassMoments all;
     if (e.run_linear) all = pose::class_moments(f, data.labels, full_pool);
     std::fprintf(stderr, "cv-pose %s: %zu CV crops (%zu people), %zu training columns, %zu dev, %zu detected\n",
-                 pose_feature_name(spec), e.cv_test.size(), e.groups.size(), full_pool.size(), e.dev.size(), e.det.size());
+                 pose_feature_name(spec), e.cv_test.size(), e.groups.size(), full_pool.size(), e.dev.size(),
+                 e.det.size());
     e.run(&all, full_pool);
 
-    const std::string fname = std::string(pose_feature_description(spec.kind)) + (spec.multiscale ? " multiscale" : "") +
-                              (spec.luv() ? " + LUV" : "");
+    const std::string fname = std::string(pose_feature_description(spec.kind)) +
+                              (spec.multiscale ? " multiscale" : "") + (spec.luv() ? " + LUV" : "");
     md << "## " << fname << " (" << pose_feature_name(spec) << ", " << pose_feature_dims(spec) << " dims)\n\n"
        << "| classifier | CV acc.1 | CV acc.2 | CV detector-like boxes acc.1 | acc.2 | dev acc.1 | dev acc.2 | "
           "dev detected acc.1 | dev detected acc.2 |\n"
@@ -460,7 +468,8 @@ int run_cv_pose(int argc, char** argv) {
       // training, the CV test crops and the dev people unchanged; first classifier setting.
       md << "### Learning curve (" << pose_feature_name(spec) << ", " << e.order.front()
          << "): fraction of each source's people kept for training\n\n"
-         << "| source | people | fraction | CV acc.1 | CV acc.2 | dev acc.1 | dev acc.2 |\n|---|---|---|---|---|---|---|\n";
+         << "| source | people | fraction | CV acc.1 | CV acc.2 | dev acc.1 | dev acc.2 |\n"
+         << "|---|---|---|---|---|---|---|\n";
       std::map<std::string, std::vector<int>> kind_groups;
       for (std::size_t j = 0; j < e.cv_plain; ++j) {
         const int g = e.cv_group[j];
@@ -477,7 +486,8 @@ int run_cv_pose(int argc, char** argv) {
       const Summary full_cv = summarise(e.cv[first]), full_dev = summarise(e.on_dev[first]);
       std::vector<plot::Series> s1, s2;
       for (const auto& [kind, kg] : kind_groups) {
-        plot::Series a{kind + " CV", {}, {}}, b{kind + " dev", {}, {}}, a2{kind + " CV", {}, {}}, b2{kind + " dev", {}, {}};
+        plot::Series a{kind + " CV", {}, {}}, b{kind + " dev", {}, {}}, a2{kind + " CV", {}, {}},
+            b2{kind + " dev", {}, {}};
         for (double frac : {0.0, 0.25, 0.5}) {
           // Without the source, half of it, all of it; for all sources together a quarter and a half.
           if (kind == "all" ? frac == 0.0 : frac == 0.25) continue;
@@ -513,7 +523,8 @@ int run_cv_pose(int argc, char** argv) {
       md << "\n";
       for (int metric = 1; metric <= 2; ++metric) {
         plot::LineChart chart;
-        chart.title = std::string("pose learning curve, ") + pose_feature_name(spec) + ", acc." + std::to_string(metric);
+        chart.title = std::string("pose learning curve, ") + pose_feature_name(spec) + ", acc." +
+                      std::to_string(metric);
         chart.x_label = "fraction of the source's people used for training (others: all)";
         chart.y_label = "acc." + std::to_string(metric) + " (mean of " + std::to_string(args.seeds) + " seeds)";
         chart.x_min = 0, chart.x_max = 1;

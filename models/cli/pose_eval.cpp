@@ -32,15 +32,14 @@ std::vector<PoseFeatureSpec> table1_rows() {
   return rows;
 }
 
-std::string cell(const Accuracies& a) {
-  return pose::format_interval(a.acc1) + " | " + pose::format_interval(a.acc2);
-}
+std::string cell(const Accuracies& a) { return pose::format_interval(a.acc1) + " | " + pose::format_interval(a.acc2); }
 
 void write_confusion(const std::string& dir, const std::string& stem, const std::string& title,
                      const std::vector<int>& truth, const std::vector<int>& pred) {
   const pose::Confusion c = pose::confusion_matrix(truth, pred);
   std::string error;
-  if (!pose::write_confusion_png(c, title, dir + "/" + stem + ".png", &error)) std::fprintf(stderr, "%s\n", error.c_str());
+  if (!pose::write_confusion_png(c, title, dir + "/" + stem + ".png", &error))
+    std::fprintf(stderr, "%s\n", error.c_str());
   std::ofstream(dir + "/" + stem + ".txt") << title << "\n" << pose::confusion_text(c);
 }
 
@@ -48,8 +47,8 @@ void write_confusion(const std::string& dir, const std::string& stem, const std:
 void table1(const PoseArgs& args, const PoseData& data, std::ofstream& md) {
   const std::vector<PoseFeatureSpec> rows = args.features.empty() ? table1_rows() : args.features;
   const std::vector<std::size_t> train = pose::training_pool(data, args.mix);
-  md << "## Table 1 — test: " << data.test_name << " (" << data.test.size() << " people), train: "
-     << pose::mix_name(args.mix) << ", " << train.size() << " columns\n\n"
+  md << "## Table 1 — test: " << data.test_name << " (" << data.test.size()
+     << " people), train: " << pose::mix_name(args.mix) << ", " << train.size() << " columns\n\n"
      << "acc.1 / acc.2 with 95% bootstrap intervals; LASSO = homotopy, lambda " << args.solver.lasso.lambda
      << ", at most " << args.solver.lasso.max_active << " nonzeros; pinv rank "
      << (args.solver.pinv_rank ? std::to_string(args.solver.pinv_rank) : std::string("numerical")) << "\n\n"
@@ -72,8 +71,8 @@ void table1(const PoseArgs& args, const PoseData& data, std::ofstream& md) {
     const std::string stem = std::string("confusion_") + pose_feature_name(spec);
     write_confusion(args.out, stem + "_pinv", name + " / pinv", r.truth, r.pinv);
     if (args.solver.run_lasso) write_confusion(args.out, stem + "_lasso", name + " / LASSO", r.truth, r.lasso);
-    std::fprintf(stderr, "%-28s dims %4d  LASSO %s / %s   pinv %s / %s   (%d atoms, rank %d, %.1f s)\n",
-                 name.c_str(), pose_feature_dims(spec), pose::format_interval(lasso.acc1).c_str(),
+    std::fprintf(stderr, "%-28s dims %4d  LASSO %s / %s   pinv %s / %s   (%d atoms, rank %d, %.1f s)\n", name.c_str(),
+                 pose_feature_dims(spec), pose::format_interval(lasso.acc1).c_str(),
                  pose::format_interval(lasso.acc2).c_str(), pose::format_interval(pinv.acc1).c_str(),
                  pose::format_interval(pinv.acc2).c_str(), r.atoms, r.rank, (monotonic_ms() - t0) / 1000);
   }
@@ -106,8 +105,8 @@ void compare_mixes(const PoseArgs& args, const PoseData& data, const PoseFeature
     const pose::RunResult r = pose::run_src(features, data, train, data.test, args.solver);
     const Accuracies pinv = pose::bootstrap_accuracies(r.truth, r.pinv);
     const Accuracies lasso = args.solver.run_lasso ? pose::bootstrap_accuracies(r.truth, r.lasso) : Accuracies{};
-    md << "| " << pose::mix_name(mix) << " | " << train.size() << " | " << (args.solver.run_lasso ? cell(lasso) : "- | -")
-       << " | " << cell(pinv) << " |\n";
+    md << "| " << pose::mix_name(mix) << " | " << train.size() << " | "
+       << (args.solver.run_lasso ? cell(lasso) : "- | -") << " | " << cell(pinv) << " |\n";
     md.flush();
     std::fprintf(stderr, "mix %-40s LASSO %.2f/%.2f  pinv %.2f/%.2f\n", pose::mix_name(mix).c_str(), lasso.acc1.value,
                  lasso.acc2.value, pinv.acc1.value, pinv.acc2.value);
@@ -153,7 +152,8 @@ void curve_and_cv(const PoseArgs& args, const PoseData& data, const PoseFeatureS
                  lasso.acc1.value, lasso.acc2.value, pinv.acc1.value, pinv.acc2.value);
   }
   chart.series = args.solver.run_lasso ? std::vector<plot::Series>{l1, l2, p1, p2} : std::vector<plot::Series>{p1, p2};
-  if (!plot::write_line_chart(chart, args.out + "/learning_curve.png", &error)) std::fprintf(stderr, "%s\n", error.c_str());
+  if (!plot::write_line_chart(chart, args.out + "/learning_curve.png", &error))
+    std::fprintf(stderr, "%s\n", error.c_str());
 
   if (!args.mix.viper) return;
   // 5-fold cross-validation on VIPeR: folds by person id; a fold's people (both views and
@@ -179,12 +179,13 @@ void curve_and_cv(const PoseArgs& args, const PoseData& data, const PoseFeatureS
   }
   const Accuracies pinv = pose::bootstrap_accuracies(truth, pinv_pred);
   const Accuracies lasso = args.solver.run_lasso ? pose::bootstrap_accuracies(truth, lasso_pred) : Accuracies{};
-  md << "\n## VIPeR 5-fold cross-validation (people split, both views together) — features "
-     << pose_feature_name(spec) << "\n\n| test crops | LASSO acc.1 | LASSO acc.2 | pinv acc.1 | pinv acc.2 |\n"
-        "|---|---|---|---|---|\n| " << truth.size() << " | " << (args.solver.run_lasso ? cell(lasso) : "- | -")
-     << " | " << cell(pinv) << " |\n\n";
+  md << "\n## VIPeR 5-fold cross-validation (people split, both views together) — features " << pose_feature_name(spec)
+     << "\n\n| test crops | LASSO acc.1 | LASSO acc.2 | pinv acc.1 | pinv acc.2 |\n"
+        "|---|---|---|---|---|\n| "
+     << truth.size() << " | " << (args.solver.run_lasso ? cell(lasso) : "- | -") << " | " << cell(pinv) << " |\n\n";
   write_confusion(args.out, "confusion_viper_cv_pinv", "VIPeR CV / pinv", truth, pinv_pred);
-  if (args.solver.run_lasso) write_confusion(args.out, "confusion_viper_cv_lasso", "VIPeR CV / LASSO", truth, lasso_pred);
+  if (args.solver.run_lasso)
+    write_confusion(args.out, "confusion_viper_cv_lasso", "VIPeR CV / LASSO", truth, lasso_pred);
 }
 
 void montages(const PoseArgs& args, const PoseData& data) {
@@ -275,12 +276,13 @@ int run_eval_pose(int argc, char** argv) {
   args.out = "pose_eval";
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help) {
-    std::printf("usage: ubd-offline eval-pose [options] [--out DIR] [--mixes M1,M2,...] [--curve FEATURE] [--montage]\n"
-                "       ubd-offline eval-pose --pose-model POSE.ubm [--detector DETECTOR.ubm] [--out DIR]\n"
-                "  Table 1 (all 11 feature rows unless --features), confusion matrices, optional mix\n"
-                "  comparison (mix = sources[/nomirror|/N]), learning curve + VIPeR CV (--curve).\n"
-                "  --pose-model: that blob through the engine on the dev people, on the annotated boxes and\n"
-                "  on the detector's boxes matched to them (IoU > 0.5), with the box offsets measured.\n");
+    std::printf(
+        "usage: ubd-offline eval-pose [options] [--out DIR] [--mixes M1,M2,...] [--curve FEATURE] [--montage]\n"
+        "       ubd-offline eval-pose --pose-model POSE.ubm [--detector DETECTOR.ubm] [--out DIR]\n"
+        "  Table 1 (all 11 feature rows unless --features), confusion matrices, optional mix\n"
+        "  comparison (mix = sources[/nomirror|/N]), learning curve + VIPeR CV (--curve).\n"
+        "  --pose-model: that blob through the engine on the dev people, on the annotated boxes and\n"
+        "  on the detector's boxes matched to them (IoU > 0.5), with the box offsets measured.\n");
     print_pose_options();
     return 0;
   }
@@ -296,8 +298,9 @@ int run_eval_pose(int argc, char** argv) {
   if (args.montage) montages(args, data);
   std::ofstream md(args.out + "/pose_eval.md", std::ios::app);
   if (!args.mixes.empty()) {
-    compare_mixes(args, data, args.features.empty() ? PoseFeatureSpec{PoseFeatureKind::kGreyGmHog, false}
-                                                    : args.features.front(), md);
+    compare_mixes(args, data,
+                  args.features.empty() ? PoseFeatureSpec{PoseFeatureKind::kGreyGmHog, false} : args.features.front(),
+                  md);
   } else if (!args.curve.empty()) {
     PoseFeatureSpec spec;
     parse_pose_feature_name(args.curve.c_str(), &spec);

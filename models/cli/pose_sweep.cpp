@@ -24,8 +24,9 @@ int run_sweep_pose(int argc, char** argv) {
   args.out = "pose_sweep";
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help) {
-    std::printf("usage: ubd-offline sweep-pose [options] --features LIST --caps LIST --ranks LIST --ridges LIST --rules LIST\n"
-                "  VIPeR 5-fold CV and test-set accuracy of every setting; appends to OUT/sweep.md.\n");
+    std::printf(
+        "usage: ubd-offline sweep-pose [options] --features LIST --caps LIST --ranks LIST --ridges LIST --rules LIST\n"
+        "  VIPeR 5-fold CV and test-set accuracy of every setting; appends to OUT/sweep.md.\n");
     print_pose_options();
     return 0;
   }
@@ -36,9 +37,11 @@ int run_sweep_pose(int argc, char** argv) {
   const std::vector<int> caps = args.caps.empty() ? std::vector<int>{args.mix.per_class} : args.caps;
   const std::vector<int> ranks = args.ranks.empty() ? std::vector<int>{args.solver.pinv_rank} : args.ranks;
   const std::vector<double> ridges = args.ridges.empty() ? std::vector<double>{args.solver.ridge} : args.ridges;
-  const std::vector<PoseDecision> rules = args.rules.empty() ? std::vector<PoseDecision>{args.solver.decision} : args.rules;
-  const std::vector<PoseFeatureSpec> specs =
-      args.features.empty() ? std::vector<PoseFeatureSpec>{{PoseFeatureKind::kGmHog, true}} : args.features;
+  const std::vector<PoseDecision> rules = args.rules.empty() ? std::vector<PoseDecision>{args.solver.decision}
+                                                             : args.rules;
+  const std::vector<PoseFeatureSpec> specs = args.features.empty()
+                                                 ? std::vector<PoseFeatureSpec>{{PoseFeatureKind::kGmHog, true}}
+                                                 : args.features;
   std::vector<pose::SweepSetting> settings;
   for (int rank : ranks)
     for (double ridge : ridges)
@@ -75,8 +78,9 @@ int run_sweep_pose(int argc, char** argv) {
         mix.seed = args.mix.seed + static_cast<unsigned>(b);
         cv_runs.push_back(
             pose::sweep_src(features, data, pose::viper_cv_splits(data, mix), settings, args.solver.mirror_test));
-        dev_runs.push_back(pose::sweep_src(features, data, {pose::SweepSplit{pose::training_pool(data, mix), data.test}},
-                                           settings, args.solver.mirror_test));
+        dev_runs.push_back(pose::sweep_src(features, data,
+                                           {pose::SweepSplit{pose::training_pool(data, mix), data.test}}, settings,
+                                           args.solver.mirror_test));
       }
       const pose::SweepResult cv = pose::sum_sweeps(cv_runs), dev = pose::sum_sweeps(dev_runs);
       for (std::size_t i = 0; i < settings.size(); ++i) {
@@ -101,6 +105,7 @@ int run_sweep_pose(int argc, char** argv) {
 
 // Registered by hand: UBD_COMMAND stringifies an identifier, which cannot hold the hyphen.
 const int kSweepPoseRegistered = register_command(
-    "sweep-pose", "pose classifier settings grid: VIPeR cross-validation and test accuracy per setting", run_sweep_pose);
+    "sweep-pose", "pose classifier settings grid: VIPeR cross-validation and test accuracy per setting",
+    run_sweep_pose);
 
 }  // namespace ubd::cli

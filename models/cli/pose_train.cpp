@@ -28,15 +28,17 @@ int run_train_pose(int argc, char** argv) {
   PoseArgs args;
   if (!parse_pose_args(argc, argv, &args)) return 2;
   if (args.help || args.out.empty()) {
-    std::printf("usage: ubd-offline train-pose --out POSE.ubm [--features ms-a] [--classifier pinv|linear] [options]\n"
-                "  Trains the pose classifier (SRC with the pseudoinverse at run time, or the class-balanced\n"
-                "  linear model), writes the blob and reports its accuracy on the test people through the\n"
-                "  engine (--detector BLOB: also on that detector's matched boxes).\n");
+    std::printf(
+        "usage: ubd-offline train-pose --out POSE.ubm [--features ms-a] [--classifier pinv|linear] [options]\n"
+        "  Trains the pose classifier (SRC with the pseudoinverse at run time, or the class-balanced\n"
+        "  linear model), writes the blob and reports its accuracy on the test people through the\n"
+        "  engine (--detector BLOB: also on that detector's matched boxes).\n");
     print_pose_options();
     return args.help ? 0 : 2;
   }
   if (args.solver.center || args.solver.power != 1.0f) {
-    std::fprintf(stderr, "train-pose: --center / --power are evaluation options; pose blobs (version 1) store neither\n");
+    std::fprintf(stderr,
+                 "train-pose: --center / --power are evaluation options; pose blobs (version 1) store neither\n");
     return 2;
   }
   // Default: the shipped model's features (models/shipped/pose.md).
@@ -69,10 +71,11 @@ int run_train_pose(int argc, char** argv) {
   } else {
     const std::vector<std::size_t> train = pose::training_pool(data, args.mix);
     const pose::Dictionary dict = pose::build_dictionary(features, data.labels, train);
-    const pose::PinvFactors factors =
-        pose::src_factors(pose::dictionary_svd(dict), args.solver.pinv_rank, args.solver.ridge);
+    const pose::PinvFactors factors = pose::src_factors(pose::dictionary_svd(dict), args.solver.pinv_rank,
+                                                        args.solver.ridge);
     bytes = pose::pose_blob_bytes(spec, dict, factors, args.solver.mirror_test, args.solver.decision);
-    std::printf("features %s (%d dims), SRC, %d atoms (", pose_feature_name(spec), pose_feature_dims(spec), dict.size());
+    std::printf("features %s (%d dims), SRC, %d atoms (", pose_feature_name(spec), pose_feature_dims(spec),
+                dict.size());
     for (int k = 0; k < kPoseClassCount; ++k)
       std::printf("%s%s %d", k ? ", " : "", pose_class_name(k), dict.ranges[k + 1] - dict.ranges[k]);
     std::printf("), rank %d, ridge %g, decision %s, mix %s%s\n", factors.rank(), factors.ridge,
@@ -114,7 +117,8 @@ int run_train_pose(int argc, char** argv) {
     }
     const pose::Accuracies da = pose::bootstrap_accuracies(dv.truth, dv.predicted);
     std::printf("detector %s: %d of %d people matched; on their boxes acc.1 %s, acc.2 %s\n", args.detector.c_str(),
-                off.matched, off.people, pose::format_interval(da.acc1).c_str(), pose::format_interval(da.acc2).c_str());
+                off.matched, off.people, pose::format_interval(da.acc1).c_str(),
+                pose::format_interval(da.acc2).c_str());
   }
   return 0;
 }

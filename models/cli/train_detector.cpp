@@ -96,28 +96,27 @@ const char* shape_name(WindowShape s) {
 std::string report_text(const TrainerConfig& c, const TrainReport& r, char variant) {
   std::ostringstream o;
   const WindowGeometry& g = c.geometry;
-  o << "variant " << variant << "\nchannels " << c.channels.channel_count() << "\nfeatures " << r.features
-    << "\nshape " << shape_name(c.shape) << "\nwindow object "
-    << g.object_h << "x" << g.object_w << " padded " << g.padded_h << "x" << g.padded_w << " frame_pad "
-    << g.frame_pad_h << "x" << g.frame_pad_w << "\nstreet_negatives_dir " << c.street_negatives_dir
-    << "\nstreet_mask_margin " << c.street_mask_margin << "\nstreet_images " << r.street_images
-    << "\nstreet_random_negatives " << r.street_negatives << "\nedge_cut_fraction " << c.edge_cut_fraction
-    << "\nedge_cut_cells " << c.edge_cut_max_bottom << "," << c.edge_cut_max_side << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
+  o << "variant " << variant << "\nchannels " << c.channels.channel_count() << "\nfeatures " << r.features << "\nshape "
+    << shape_name(c.shape) << "\nwindow object " << g.object_h << "x" << g.object_w << " padded " << g.padded_h << "x"
+    << g.padded_w << " frame_pad " << g.frame_pad_h << "x" << g.frame_pad_w << "\nstreet_negatives_dir "
+    << c.street_negatives_dir << "\nstreet_mask_margin " << c.street_mask_margin << "\nstreet_images "
+    << r.street_images << "\nstreet_random_negatives " << r.street_negatives << "\nedge_cut_fraction "
+    << c.edge_cut_fraction << "\nedge_cut_cells " << c.edge_cut_max_bottom << "," << c.edge_cut_max_side
+    << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
     << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop " << c.parts_per_crop << "\nboost "
     << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
-    << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\nseed " << c.seed << "\nthreads " << c.threads
-    << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
-    << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
+    << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives "
+    << c.extra_positives_dir << "\nseed " << c.seed << "\nthreads " << c.threads << "\npositive_images "
+    << r.positive_images << "\npositives " << r.positives << "\npart_negatives " << r.part_negatives
+    << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
     << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
-    << "\npositive_rejection " << r.positive_rejection
-    << "\ntraining_positive_recall " << r.training_positive_recall << "\nsample_seconds " << r.sample_seconds
-    << "\n";
+    << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall
+    << "\nsample_seconds " << r.sample_seconds << "\n";
   for (std::size_t i = 0; i < r.rounds.size(); ++i) {
     const RoundReport& rr = r.rounds[i];
     o << "round " << i + 1 << " trees " << rr.trees << " negatives " << rr.negatives << " boost_s " << rr.boost_seconds
       << " first_err " << rr.first_error << " last_err " << rr.last_error << " mined " << rr.mined << " street "
-      << rr.mined_street << " parts " << rr.mined_parts << " mine_s "
-      << rr.mine_seconds << "\n";
+      << rr.mined_street << " parts " << rr.mined_parts << " mine_s " << rr.mine_seconds << "\n";
   }
   o << "total_seconds " << r.total_seconds << "\n";
   if (c.shape == WindowShape::kFullBody) {
@@ -208,8 +207,7 @@ int run_train_detector(int argc, char** argv) {
         std::fprintf(stderr, "train-detector: --mining-margin expects a number >= 0, got '%s'\n", v);
         return 2;
       }
-    }
-    else if (a == "--object") int_value(&object_px);
+    } else if (a == "--object") int_value(&object_px);
     else if (a == "--padded") int_value(&padded_px);
     else if (a == "--shape") {
       const std::string v = value();
@@ -232,8 +230,7 @@ int run_train_detector(int argc, char** argv) {
         return 2;
       }
       cfg.edge_cut_max_bottom = v[0], cfg.edge_cut_max_side = v[1];
-    }
-    else if (a == "--edge-cut") {
+    } else if (a == "--edge-cut") {
       const char* v = value();
       char* end = nullptr;
       cfg.edge_cut_fraction = std::strtod(v, &end);
@@ -241,8 +238,7 @@ int run_train_detector(int argc, char** argv) {
         std::fprintf(stderr, "train-detector: --edge-cut expects a fraction in [0, 1], got '%s'\n", v);
         return 2;
       }
-    }
-    else if (a == "--max-pos-images") int_value(&cfg.max_positive_images);
+    } else if (a == "--max-pos-images") int_value(&cfg.max_positive_images);
     else if (a == "--max-neg-images") int_value(&cfg.max_negative_images);
     else if (a == "--min-pos") int_value(&cfg.min_positives);
     else if (a == "--threads") int_value(&cfg.threads);
@@ -292,8 +288,8 @@ int run_train_detector(int argc, char** argv) {
   if (!ubd::cli::write_file_atomically(out_path + ".train.txt", text, &error))
     std::fprintf(stderr, "train-detector: %s\n", error.c_str());
   std::fprintf(stderr, "%s", text.c_str());
-  std::printf("wrote %s (%zu bytes, %zu trees) in %.0f s\n", out_path.c_str(), blob.size(), model.stage_thresholds.size(),
-              report.total_seconds);
+  std::printf("wrote %s (%zu bytes, %zu trees) in %.0f s\n", out_path.c_str(), blob.size(),
+              model.stage_thresholds.size(), report.total_seconds);
   return 0;
 }
 
@@ -301,4 +297,5 @@ int run_train_detector(int argc, char** argv) {
 
 // Registered by hand: UBD_COMMAND stringifies an identifier and the name has a hyphen.
 static const int kTrainDetectorRegistered = ubd::cli::register_command(
-    "train-detector", "train an upper-body or full-body detector blob (AdaBoost soft cascade, bootstrapping)", run_train_detector);
+    "train-detector", "train an upper-body or full-body detector blob (AdaBoost soft cascade, bootstrapping)",
+    run_train_detector);

@@ -58,8 +58,8 @@ bool read_pascal_annotation(const std::string& path, const std::string& image_ro
     } else if (line.rfind("Image size", 0) == 0) {
       const std::size_t colon = line.find(':');
       int c = 0;
-      if (colon == std::string::npos || std::sscanf(line.c_str() + colon + 1, " %d x %d x %d", &img.width,
-                                                    &img.height, &c) < 2) {
+      if (colon == std::string::npos ||
+          std::sscanf(line.c_str() + colon + 1, " %d x %d x %d", &img.width, &img.height, &c) < 2) {
         *error = path + ":" + std::to_string(line_no) + ": unreadable image size";
         return false;
       }
@@ -77,8 +77,8 @@ bool read_pascal_annotation(const std::string& path, const std::string& image_ro
         return false;
       }
       // 1-based inclusive pixels -> 0-based continuous region [x0-1, x1] x [y0-1, y1].
-      img.persons.push_back(Box{static_cast<float>(x0 - 1), static_cast<float>(y0 - 1),
-                                static_cast<float>(x1 - x0 + 1), static_cast<float>(y1 - y0 + 1)});
+      img.persons.push_back(Box{static_cast<float>(x0 - 1), static_cast<float>(y0 - 1), static_cast<float>(x1 - x0 + 1),
+                                static_cast<float>(y1 - y0 + 1)});
     }
   }
   if (img.width <= 0 || img.height <= 0) {

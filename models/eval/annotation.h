@@ -19,9 +19,9 @@ namespace ubd::eval {
 
 struct AnnotatedImage {
   std::string annotation_path;
-  std::string image_path;   // resolved on disk (empty if the annotation names none)
+  std::string image_path;  // resolved on disk (empty if the annotation names none)
   int width = 0, height = 0;
-  std::vector<Box> persons; // pedestrian boxes, 0-based continuous
+  std::vector<Box> persons;  // pedestrian boxes, 0-based continuous
 };
 
 // Parses one annotation file. `image_root` is where image paths are resolved: the file's

@@ -9,7 +9,7 @@
 namespace ubd::eval {
 namespace {
 
-constexpr double kVoteIou = 0.3;   // loose: the guess may be off before the first fit
+constexpr double kVoteIou = 0.3;  // loose: the guess may be off before the first fit
 constexpr int kFitIterations = 4;
 
 double median(std::vector<double> v) {

@@ -34,7 +34,6 @@ std::vector<Detection> apply_mapping(const BoxMapping& m, const std::vector<Dete
 
 // detections[i] and truth[i] belong to image i; truth holds upper-body squares.
 BoxMapping fit_box_mapping(const std::vector<std::vector<Detection>>& detections,
-                           const std::vector<std::vector<Box>>& truth, const BoxMapping& guess,
-                           int* votes = nullptr);
+                           const std::vector<std::vector<Box>>& truth, const BoxMapping& guess, int* votes = nullptr);
 
 }  // namespace ubd::eval

@@ -9,12 +9,13 @@ namespace ubd::eval {
 
 bool read_detection_csv(const std::string& path, DetectionsByImage* out, std::string* error) {
   out->clear();
-  return read_image_box_csv(path, "detections file", "image,x,y,w,h,score", 5,
-                            [out](const std::string& image, const float* v, int, std::string*) {
-                              (*out)[image].push_back(Detection{Box{v[0], v[1], v[2], v[3]}, v[4]});
-                              return true;
-                            },
-                            error);
+  return read_image_box_csv(
+      path, "detections file", "image,x,y,w,h,score", 5,
+      [out](const std::string& image, const float* v, int, std::string*) {
+        (*out)[image].push_back(Detection{Box{v[0], v[1], v[2], v[3]}, v[4]});
+        return true;
+      },
+      error);
 }
 
 bool write_detection_csv(const std::string& path, const DetectionsByImage& d, std::string* error) {

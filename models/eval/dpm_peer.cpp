@@ -13,8 +13,7 @@
 namespace ubd::eval {
 namespace {
 
-using CreateFn = cv::Ptr<cv::dpm::DPMDetector> (*)(const std::vector<std::string>&,
-                                                  const std::vector<std::string>&);
+using CreateFn = cv::Ptr<cv::dpm::DPMDetector> (*)(const std::vector<std::string>&, const std::vector<std::string>&);
 constexpr const char* kCreateSymbol =
     "_ZN2cv3dpm11DPMDetector6createERKSt6vectorINSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEESaIS8_EESC_";
 
@@ -29,8 +28,8 @@ class DpmPerson final : public PeerDetector {
     dpm_->detect(copy, found);
     std::vector<Detection> out;
     for (const auto& f : found)
-      out.push_back(Detection{Box{float(f.rect.x), float(f.rect.y), float(f.rect.width), float(f.rect.height)},
-                              f.score});
+      out.push_back(
+          Detection{Box{float(f.rect.x), float(f.rect.y), float(f.rect.width), float(f.rect.height)}, f.score});
     return out;
   }
 

@@ -22,8 +22,7 @@ std::vector<std::vector<Box>> upper_body_truth(const std::vector<AnnotatedImage>
 }
 
 DetectorScore score_detector(const std::string& name, const std::vector<std::vector<Detection>>& per_image,
-                             const std::vector<std::vector<Box>>& truth,
-                             const std::vector<std::vector<Box>>& ignore) {
+                             const std::vector<std::vector<Box>>& truth, const std::vector<std::vector<Box>>& ignore) {
   DetectorScore s;
   s.name = name;
   std::vector<MatchedDetection> pooled;
@@ -67,8 +66,8 @@ DetectorScore score_detector(const std::string& name, const std::vector<std::vec
   return s;
 }
 
-bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::string& title,
-                        const std::string& png_path, std::string* error) {
+bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::string& title, const std::string& png_path,
+                        std::string* error) {
   plot::LineChart chart;
   chart.title = title;
   chart.x_label = "false positives per image (detections in ignore regions dropped)";
@@ -148,8 +147,8 @@ std::string view_table_markdown(const std::vector<DetectorScore>& scores, View v
     char ms[32] = "-";
     if (s.ms_per_image > 0) std::snprintf(ms, sizeof ms, "%.1f", s.ms_per_image);
     t += "| " + s.name + " | " + percent(s.lamr) + " | " + percent(s.lamr_no_ignore) + " | " + percent(s.mr_at_0_1) +
-         " | " + percent(s.mr_at_1) + " | " + percent(s.mr_at_1_no_ignore) + " | " + std::to_string(s.ignored) +
-         " | " + ms + " | " + (s.mapping.empty() ? "none" : s.mapping) + " |\n";
+         " | " + percent(s.mr_at_1) + " | " + percent(s.mr_at_1_no_ignore) + " | " + std::to_string(s.ignored) + " | " +
+         ms + " | " + (s.mapping.empty() ? "none" : s.mapping) + " |\n";
   }
   return t;
 }

@@ -32,15 +32,15 @@ struct PersonMatch {
 struct DetectorScore {
   std::string name;
   View view = View::kFull;
-  std::string mapping;        // how boxes were mapped to upper-body squares ("" = none)
-  MissRateCurve curve;        // with ignore regions: the figures targets are stated in
+  std::string mapping;  // how boxes were mapped to upper-body squares ("" = none)
+  MissRateCurve curve;  // with ignore regions: the figures targets are stated in
   MissRateCurve curve_no_ignore;
   double lamr = 1, mr_at_0_1 = 1, mr_at_1 = 1;
   double lamr_no_ignore = 1, mr_at_1_no_ignore = 1;
-  float score_at_1_fppi = 0;  // operating threshold at 1 FPPI (with ignore regions)
-  double ms_per_image = 0;    // 0 = not timed here
-  int detections = 0;         // all detections scored
-  int ignored = 0;            // of them, dropped by ignore regions
+  float score_at_1_fppi = 0;         // operating threshold at 1 FPPI (with ignore regions)
+  double ms_per_image = 0;           // 0 = not timed here
+  int detections = 0;                // all detections scored
+  int ignored = 0;                   // of them, dropped by ignore regions
   std::vector<PersonMatch> persons;  // one per annotated person, set order
 };
 
@@ -56,8 +56,8 @@ DetectorScore score_detector(const std::string& name, const std::vector<std::vec
 // applied, LAMR in each label. `scores` are those of one view, drawn and listed in the given
 // order: the palette goes by position, so plots of two views with the same order give each
 // detector the same colour.
-bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::string& title,
-                        const std::string& png_path, std::string* error);
+bool write_mr_fppi_plot(const std::vector<DetectorScore>& scores, const std::string& title, const std::string& png_path,
+                        std::string* error);
 
 // Markdown, one row per detector name (first-appearance order), LAMR with and without ignore
 // regions for each view in `views`.

@@ -24,8 +24,7 @@ class HaarUpperBody final : public PeerDetector {
     cascade_.detectMultiScale(grey, rects, levels, weights, 1.05, 1, 0, cv::Size(), cv::Size(), true);
     std::vector<Detection> out;
     for (std::size_t i = 0; i < rects.size(); ++i)
-      out.push_back(Detection{Box{float(rects[i].x), float(rects[i].y), float(rects[i].width),
-                                  float(rects[i].height)},
+      out.push_back(Detection{Box{float(rects[i].x), float(rects[i].y), float(rects[i].width), float(rects[i].height)},
                               static_cast<float>(i < weights.size() ? weights[i] : 0.0)});
     return out;
   }
@@ -48,8 +47,7 @@ class HogPeople final : public PeerDetector {
     hog_.detectMultiScale(bgr, rects, weights, -0.5, cv::Size(8, 8), cv::Size(16, 16), 1.05, 2.0);
     std::vector<Detection> out;
     for (std::size_t i = 0; i < rects.size(); ++i)
-      out.push_back(Detection{Box{float(rects[i].x), float(rects[i].y), float(rects[i].width),
-                                  float(rects[i].height)},
+      out.push_back(Detection{Box{float(rects[i].x), float(rects[i].y), float(rects[i].width), float(rects[i].height)},
                               static_cast<float>(i < weights.size() ? weights[i] : 0.0)});
     return out;
   }

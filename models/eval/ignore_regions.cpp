@@ -8,17 +8,18 @@ namespace ubd::eval {
 
 bool read_ignore_regions(const std::string& path, IgnoreRegionsByImage* out, std::string* error) {
   out->clear();
-  return read_image_box_csv(path, "ignore regions file", "image,x,y,w,h,kind", 4,
-                            [&path, out](const std::string& image, const float* v, int line, std::string* error) {
-                              const Box b{v[0], v[1], v[2], v[3]};
-                              if (b.w <= 0 || b.h <= 0) {
-                                *error = path + ":" + std::to_string(line) + ": empty ignore region";
-                                return false;
-                              }
-                              (*out)[image].push_back(b);
-                              return true;
-                            },
-                            error);
+  return read_image_box_csv(
+      path, "ignore regions file", "image,x,y,w,h,kind", 4,
+      [&path, out](const std::string& image, const float* v, int line, std::string* error) {
+        const Box b{v[0], v[1], v[2], v[3]};
+        if (b.w <= 0 || b.h <= 0) {
+          *error = path + ":" + std::to_string(line) + ": empty ignore region";
+          return false;
+        }
+        (*out)[image].push_back(b);
+        return true;
+      },
+      error);
 }
 
 double coverage_by(const Box& d, const Box& region) {

@@ -18,8 +18,8 @@ std::string mean_sd(double mean, double sd) {
 
 std::string stats_cells(const OffsetStats& s) {
   if (s.n == 0) return " 0 | - | - | - |";
-  return " " + std::to_string(s.n) + " | " + mean_sd(s.mean.dx, s.sd.dx) + " | " + mean_sd(s.mean.dy, s.sd.dy) +
-         " | " + mean_sd(s.mean.log_side, s.sd.log_side) + " |";
+  return " " + std::to_string(s.n) + " | " + mean_sd(s.mean.dx, s.sd.dx) + " | " + mean_sd(s.mean.dy, s.sd.dy) + " | " +
+         mean_sd(s.mean.log_side, s.sd.log_side) + " |";
 }
 
 // Quotes a detector name for CSV when it holds a comma or a quote.

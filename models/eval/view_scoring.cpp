@@ -36,8 +36,8 @@ bool score_in_views(const DetectorSource& source, const std::vector<View>& views
     int votes = 0;
     mapping = fit_box_mapping(fit_raw, truth,
                               source.boxes == BoxKind::kPedestrian ? full_body_mapping() : identity_mapping(), &votes);
-    mapping_text = mapping.describe() + " (fitted on the " + view_name(fit_view) + " view, " +
-                   std::to_string(votes) + " votes)";
+    mapping_text = mapping.describe() + " (fitted on the " + view_name(fit_view) + " view, " + std::to_string(votes) +
+                   " votes)";
   }
   for (std::size_t vi = 0; vi < views.size(); ++vi) {
     const View v = views[vi];

@@ -15,7 +15,7 @@
 namespace ubd {
 
 struct BundleMemberSpec {
-  std::vector<std::uint8_t> blob;  // a complete detector blob (model kind 1)
+  std::vector<std::uint8_t> blob;                     // a complete detector blob (model kind 1)
   float side_per_h = 1, top_per_h = 0, dx_per_w = 0;  // box -> upper-body square
   float score_scale = 1, score_offset = 0;
   std::string label;  // [a-z0-9_]{0,15}: JSON name of the member's own box, e.g. "full_body"

@@ -82,8 +82,8 @@ struct Walker {
       if (name_len == 0 && length != 0) return fail("struct field name length 0");
       const std::uint64_t fields = name_len == 0 ? 0 : length / name_len;
       if (fields != 0 && elements * fields > (end - at) / 8)
-        return fail("struct claims " + std::to_string(elements) + " x " + std::to_string(fields) +
-                    " fields in " + std::to_string(end - at) + " bytes");
+        return fail("struct claims " + std::to_string(elements) + " x " + std::to_string(fields) + " fields in " +
+                    std::to_string(end - at) + " bytes");
       for (std::uint64_t k = 0; k < elements * fields; ++k)
         if (!child(d, end, &at, depth)) return false;
       return true;

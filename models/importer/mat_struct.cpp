@@ -97,8 +97,7 @@ bool text(const matvar_t* v, std::string* out) {
     unsigned code = 0;
     if (v->data_type == MAT_T_UINT16 || v->data_type == MAT_T_UTF16)
       code = static_cast<const std::uint16_t*>(v->data)[i];
-    else
-      code = static_cast<const std::uint8_t*>(v->data)[i];
+    else code = static_cast<const std::uint8_t*>(v->data)[i];
     out->push_back(static_cast<char>(code < 128 ? code : '?'));
   }
   return true;

@@ -32,8 +32,8 @@ struct LinearModel {
 
 struct ClassMoments {
   std::array<double, kPoseClassCount> count{};
-  std::array<Eigen::VectorXd, kPoseClassCount> sum;       // dims
-  std::array<Eigen::MatrixXf, kPoseClassCount> outer;     // dims x dims, lower triangle valid
+  std::array<Eigen::VectorXd, kPoseClassCount> sum;    // dims
+  std::array<Eigen::MatrixXf, kPoseClassCount> outer;  // dims x dims, lower triangle valid
   int dims = 0;
 };
 

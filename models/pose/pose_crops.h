@@ -39,8 +39,8 @@ bool write_crop_montage(const CropSet& crops, const std::vector<std::size_t>& in
                         std::string* error);
 
 // Writes the pixel-wise mean of the crops `indices` (64x64, contrast stretched, 4x enlarged,
-// with a grid every 8 px, the centre lines red) to a PNG: a systematic offset of the person between two sources shows up as
-// shifted head and shoulder outlines in their means.
+// with a grid every 8 px, the centre lines red) to a PNG: a systematic offset of the person
+// between two sources shows up as shifted head and shoulder outlines in their means.
 bool write_mean_crop(const CropSet& crops, const std::vector<std::size_t>& indices, const std::string& png,
                      std::string* error);
 

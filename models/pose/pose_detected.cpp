@@ -31,8 +31,7 @@ bool detect_and_match(const std::string& detector_blob, const std::vector<PoseSa
       *error = "cannot decode " + path;
       return false;
     }
-    if (!runner.init_for(image, DetectorLimits(), error) ||
-        !runner.detect(image[0], DetectOptions(), &found, error)) {
+    if (!runner.init_for(image, DetectorLimits(), error) || !runner.detect(image[0], DetectOptions(), &found, error)) {
       *error = path + ": " + *error;
       return false;
     }
@@ -42,7 +41,8 @@ bool detect_and_match(const std::string& detector_blob, const std::vector<PoseSa
       d.box = pose_square(d.box);  // what `ubd detect` classifies
       dets.push_back(d);
     }
-    std::stable_sort(dets.begin(), dets.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });
+    std::stable_sort(dets.begin(), dets.end(),
+                     [](const Detection& a, const Detection& b) { return a.score > b.score; });
     std::vector<bool> taken(members.size(), false);
     for (const Detection& d : dets) {
       int best = -1;

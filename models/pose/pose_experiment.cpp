@@ -97,8 +97,8 @@ bool load_pose_data(const DataOptions& o, PoseData* data, std::string* error) {
       for (int attempt = 0; attempt < 10; ++attempt) {
         const float side = train[i].box.w * scale(jitter_rng);
         const Box& b = train[i].box;
-        const Box moved{b.x + (b.w - side) / 2 + shift(jitter_rng) * b.w, b.y + (b.h - side) / 2 + shift(jitter_rng) * b.h,
-                        side, side};
+        const Box moved{b.x + (b.w - side) / 2 + shift(jitter_rng) * b.w,
+                        b.y + (b.h - side) / 2 + shift(jitter_rng) * b.h, side, side};
         if (inside(j, moved)) {
           j.box = moved;
           break;
@@ -181,8 +181,7 @@ std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& m
   std::vector<std::size_t> pool;
   for (auto& members : by_class) {
     std::shuffle(members.begin(), members.end(), rng);
-    if (mix.per_class > 0 && members.size() > static_cast<std::size_t>(mix.per_class))
-      members.resize(mix.per_class);
+    if (mix.per_class > 0 && members.size() > static_cast<std::size_t>(mix.per_class)) members.resize(mix.per_class);
     pool.insert(pool.end(), members.begin(), members.end());
   }
   return pool;
@@ -190,13 +189,13 @@ std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& m
 
 Eigen::MatrixXf select_columns(const Eigen::MatrixXf& m, const std::vector<std::size_t>& idx) {
   Eigen::MatrixXf out(m.rows(), static_cast<Eigen::Index>(idx.size()));
-  for (std::size_t j = 0; j < idx.size(); ++j) out.col(static_cast<Eigen::Index>(j)) = m.col(static_cast<Eigen::Index>(idx[j]));
+  for (std::size_t j = 0; j < idx.size(); ++j)
+    out.col(static_cast<Eigen::Index>(j)) = m.col(static_cast<Eigen::Index>(idx[j]));
   return out;
 }
 
 void preprocess_columns(Eigen::MatrixXf* m, float power, const Eigen::VectorXf& mean) {
-  if (power != 1.0f)
-    *m = m->unaryExpr([power](float v) { return v >= 0 ? std::pow(v, power) : -std::pow(-v, power); });
+  if (power != 1.0f) *m = m->unaryExpr([power](float v) { return v >= 0 ? std::pow(v, power) : -std::pow(-v, power); });
   if (mean.size() == m->rows()) m->colwise() -= mean;
   for (Eigen::Index j = 0; j < m->cols(); ++j) {
     const float n = m->col(j).norm();

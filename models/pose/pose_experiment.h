@@ -20,8 +20,8 @@ namespace ubd::pose {
 struct MixOptions {
   bool inria = true, viper = true, mit = false;
   bool towncentre = false, grid = false, cuhk = false, threedpes = false;  // PETA sets ("peta" = all four)
-  bool mirror = true;       // add the mirror image of every training crop (E<->W, ...)
-  int per_class = 400;      // dictionary columns per class at most (0 = all)
+  bool mirror = true;   // add the mirror image of every training crop (E<->W, ...)
+  int per_class = 400;  // dictionary columns per class at most (0 = all)
   unsigned seed = 1;
 };
 // "inria+viper+mit+peta" (or single PETA sets towncentre, grid, cuhk, 3dpes) -> flags; false on an unknown name.
@@ -32,18 +32,18 @@ struct PoseData {
   std::vector<PoseSample> samples;  // training sources (originals and mirrors), then test samples
   CropSet crops;
   std::vector<int> labels;
-  std::vector<std::size_t> test;    // indices of the evaluation samples (never mirrored)
-  std::string test_name;            // "pennfudan-dev" or "tud-test"
-  std::vector<long> mirror_of;      // index of each sample's mirror image (-1: none); test samples
-                                    // have theirs too, used only for test-time mirroring
+  std::vector<std::size_t> test;  // indices of the evaluation samples (never mirrored)
+  std::string test_name;          // "pennfudan-dev" or "tud-test"
+  std::vector<long> mirror_of;    // index of each sample's mirror image (-1: none); test samples
+                                  // have theirs too, used only for test-time mirroring
 };
 
 struct DataOptions {
   std::string data_root = "../shared/data";
-  std::string tud_root;             // when set: train on TUD train+validate, test on TUD test
+  std::string tud_root;  // when set: train on TUD train+validate, test on TUD test
   TudClassMap tud_map = default_tud_class_map();
   int threads = 2;
-  int jitter = 0;  // extra training copies per crop with the box shifted and scaled (uniform)
+  int jitter = 0;              // extra training copies per crop with the box shifted and scaled (uniform)
   float jitter_shift = 0.06f;  // +- this fraction of the side, x and y
   float jitter_scale = 0.08f;  // side x [1 - s, 1 + s]
   unsigned jitter_seed = 7;
@@ -72,10 +72,10 @@ std::vector<std::size_t> training_pool(const PoseData& data, const MixOptions& m
 
 struct SolverOptions {
   LassoOptions lasso;
-  bool center = false;   // subtract the training mean before the SRC (stored in the blob)
-  float power = 1.0f;    // signed power applied to every feature first (0.5: square root)
-  int pinv_rank = 0;  // 0: full numerical rank
-  double ridge = 0;   // > 0: collaborative representation (ridge) filter instead of 1/s
+  bool center = false;                           // subtract the training mean before the SRC (stored in the blob)
+  float power = 1.0f;                            // signed power applied to every feature first (0.5: square root)
+  int pinv_rank = 0;                             // 0: full numerical rank
+  double ridge = 0;                              // > 0: collaborative representation (ridge) filter instead of 1/s
   PoseDecision decision = PoseDecision::kShare;  // rule of the shipped blob (train-pose)
   bool run_lasso = true;
   bool mirror_test = false;  // also classify the flipped crop: score_k += score_mirror(k)(flipped)

@@ -59,8 +59,8 @@ bool read_csv(const std::string& path, std::size_t min_cells, RowFn row, std::st
 }
 
 // Fixed-geometry crops listed as file,label (INRIA, MIT) or file,angle,label (VIPeR).
-bool read_fixed_crops(const std::string& csv, const std::string& image_dir, std::size_t label_column,
-                      PoseSource source, Box box, int first_group, std::vector<PoseSample>* out, std::string* error) {
+bool read_fixed_crops(const std::string& csv, const std::string& image_dir, std::size_t label_column, PoseSource source,
+                      Box box, int first_group, std::vector<PoseSample>* out, std::string* error) {
   int group = first_group;
   return read_csv(
       csv, label_column + 1,

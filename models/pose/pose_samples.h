@@ -29,16 +29,16 @@ enum class PoseSource { kInria, kViper, kMit, kPennFudan, kTud, kTownCentre, kGr
 const char* pose_source_name(PoseSource s);
 
 struct PoseSample {
-  std::string image;    // path of the image file
-  Box box;              // upper-body square in that image (toolbox convention)
-  int label = -1;       // class index 0..7 (engine/pose/pose_class.h); already swapped when mirrored
+  std::string image;  // path of the image file
+  Box box;            // upper-body square in that image (toolbox convention)
+  int label = -1;     // class index 0..7 (engine/pose/pose_class.h); already swapped when mirrored
   PoseSource source = PoseSource::kInria;
-  int group = -1;       // samples with the same group go to the same side of any split
-  bool mirrored = false;  // use the horizontally flipped crop
-  int via_px = 0;         // > 0: crop at most at this side first, then resample to 64 (resolution match)
-  bool jittered = false;  // a training copy with the box moved (never a test sample)
+  int group = -1;                // samples with the same group go to the same side of any split
+  bool mirrored = false;         // use the horizontally flipped crop
+  int via_px = 0;                // > 0: crop at most at this side first, then resample to 64 (resolution match)
+  bool jittered = false;         // a training copy with the box moved (never a test sample)
   int image_w = 0, image_h = 0;  // image size when the reader knows it (PETA), else 0
-  bool detector_like = false;  // a test copy with the box moved like a detector's (never trains)
+  bool detector_like = false;    // a test copy with the box moved like a detector's (never trains)
 };
 
 // Upper-body square of a person of height h whose head top is at `top`, centred on cx.

@@ -18,7 +18,9 @@ for seed in 1 2 3 4 5; do
     > /dev/null 2>&1
   # rows: | annotated | n | acc1 [lo, hi] | acc2 [lo, hi] |
   grep '^| annotated\|^| detected' "$WORK/eval_$seed/pose_model_eval.md" | \
-    awk -v s="$seed" -F'|' '{split($4, a, " "); split($5, b, " "); printf "seed %s %-10s n %s acc.1 %s acc.2 %s\n", s, ($2 ~ /annotated/ ? "annotated" : "detected"), $3, a[1], b[1]}'
+    awk -v s="$seed" -F'|' '{split($4, a, " "); split($5, b, " ");
+      kind = $2 ~ /annotated/ ? "annotated" : "detected";
+      printf "seed %s %-10s n %s acc.1 %s acc.2 %s\n", s, kind, $3, a[1], b[1]}'
 done | tee "$WORK/all.txt"
 awk '{k=$3; n[k]++; s1[k]+=$7; q1[k]+=$7*$7; s2[k]+=$9; q2[k]+=$9*$9}
      END {for (k in n) {m1=s1[k]/n[k]; m2=s2[k]/n[k];

@@ -30,7 +30,7 @@
 namespace ubd::pose {
 
 struct Dictionary {
-  Eigen::MatrixXf atoms;                         // dims x n, columns sorted by class
+  Eigen::MatrixXf atoms;                          // dims x n, columns sorted by class
   std::array<int, kPoseClassCount + 1> ranges{};  // class k owns columns [ranges[k], ranges[k+1])
   int size() const { return static_cast<int>(atoms.cols()); }
 };
@@ -62,9 +62,9 @@ PinvFactors src_factors(const DictionarySvd& svd, int max_rank, double ridge);
 PinvFactors pseudoinverse_factors(const Dictionary& dict, int max_rank, double rel_tol = 1e-4);
 
 struct LassoOptions {
-  double lambda = 0.01;   // absolute (queries are unit vectors)
-  int max_active = 150;   // stop the path when this many atoms are active
-  int max_steps = 600;    // path breakpoints
+  double lambda = 0.01;  // absolute (queries are unit vectors)
+  int max_active = 150;  // stop the path when this many atoms are active
+  int max_steps = 600;   // path breakpoints
 };
 
 // Coefficients (atoms x queries). Pinv: B (C Y). Lasso: homotopy per query column, `threads` threads.

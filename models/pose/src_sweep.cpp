@@ -43,13 +43,14 @@ SweepResult sweep_src(const Eigen::MatrixXf& features, const PoseData& data, con
     // Factorisations are shared by the rules of the same (rank, lambda).
     for (std::size_t a = 0; a < settings.size(); ++a) {
       bool done = false;
-      for (std::size_t b = 0; b < a && !done; ++b) done = settings[b].rank == settings[a].rank && settings[b].ridge == settings[a].ridge;
+      for (std::size_t b = 0; b < a && !done; ++b)
+        done = settings[b].rank == settings[a].rank && settings[b].ridge == settings[a].ridge;
       if (done) continue;
       const PinvFactors f = src_factors(svd, settings[a].rank, settings[a].ridge);
       for (std::size_t c = a; c < settings.size(); ++c) {
         if (settings[c].rank != settings[a].rank || settings[c].ridge != settings[a].ridge) continue;
-        const std::vector<ClassScores> scores =
-            src_rule_scores(dict, f, settings[c].rule, queries, mirror_test ? &flipped : nullptr);
+        const std::vector<ClassScores> scores = src_rule_scores(dict, f, settings[c].rule, queries,
+                                                                mirror_test ? &flipped : nullptr);
         for (const ClassScores& s : scores) r.predicted[c].push_back(src_label(s.data()));
         r.scores[c].insert(r.scores[c].end(), scores.begin(), scores.end());
       }

@@ -23,14 +23,14 @@ struct SweepSplit {
 std::vector<SweepSplit> viper_cv_splits(const PoseData& data, const MixOptions& mix, int folds = 5);
 
 struct SweepSetting {
-  int rank = 100;       // 0: numerical rank
-  double ridge = 0;     // 0: pseudoinverse
+  int rank = 100;    // 0: numerical rank
+  double ridge = 0;  // 0: pseudoinverse
   PoseDecision rule = PoseDecision::kShare;
 };
 
 struct SweepResult {
-  std::vector<int> truth;                  // test labels of all splits, concatenated
-  std::vector<std::vector<int>> predicted;  // per setting, aligned with truth
+  std::vector<int> truth;                        // test labels of all splits, concatenated
+  std::vector<std::vector<int>> predicted;       // per setting, aligned with truth
   std::vector<std::vector<ClassScores>> scores;  // per setting, aligned with truth
 };
 

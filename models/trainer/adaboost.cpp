@@ -12,8 +12,8 @@ namespace ubd::train {
 namespace {
 
 constexpr int kBins = QuantizedFeatures::kBins;
-constexpr double kMaxAlpha = 5.0;      // discrete: |alpha| bound (toolbox)
-constexpr double kMaxRealLeaf = 4.0;   // real: |leaf| bound
+constexpr double kMaxAlpha = 5.0;        // discrete: |alpha| bound (toolbox)
+constexpr double kMaxRealLeaf = 4.0;     // real: |leaf| bound
 constexpr double kRealSmoothing = 1e-6;  // added to both weight sums of a real leaf
 constexpr double kMinError = 1e-10;
 
@@ -112,7 +112,8 @@ Depth2Tree train_tree(const QuantizedFeatures& d, const std::vector<double>& w, 
   leaf_of->resize(static_cast<std::size_t>(d.samples));
   for (int s = 0; s < 2; ++s) {
     const std::uint8_t* c = d.row(t.feature[1 + s]);
-    for (int i : side[s]) (*leaf_of)[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(2 * s + (c[i] <= t.bin[1 + s] ? 0 : 1));
+    for (int i : side[s])
+      (*leaf_of)[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(2 * s + (c[i] <= t.bin[1 + s] ? 0 : 1));
   }
   *error = err;
   return t;

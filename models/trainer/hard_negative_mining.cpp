@@ -28,15 +28,17 @@ const double kPartUpscales[] = {1.0, 2.0, 3.0};
 // Per image: `select` turns the detections (in original coordinates, all scans pooled, sorted
 // by score) into the windows to keep.
 using Selector = std::function<std::vector<Detection>(std::size_t i, const cv::Mat& image, std::vector<Detection> found,
-                                                       int per_image)>;
+                                                      int per_image)>;
 
 bool mine(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
           const TrainerConfig& cfg, int per_image, const double* upscales, int n_upscales, const Selector& select,
           const char* label, std::vector<WindowJob>* jobs, std::string* error) {
   BoostedModel lenient = model;
   lenient.stage_thresholds.resize(model.trees.size(), model.stage_threshold(model.trees.size()));
-  for (std::size_t t = 0; t < model.trees.size(); ++t) lenient.stage_thresholds[t] = model.stage_threshold(t) - cfg.mining_margin;
-  const std::vector<std::uint8_t> blob = build_detector_blob(export_detector(lenient, cfg.channels, cfg.geometry), error);
+  for (std::size_t t = 0; t < model.trees.size(); ++t)
+    lenient.stage_thresholds[t] = model.stage_threshold(t) - cfg.mining_margin;
+  const std::vector<std::uint8_t> blob = build_detector_blob(export_detector(lenient, cfg.channels, cfg.geometry),
+                                                             error);
   if (blob.empty()) return false;
   DetectorModel dm;
   if (dm.open(blob.data(), blob.size()) != Status::kOk) {
@@ -46,7 +48,8 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
   std::vector<cv::Mat> decoded(static_cast<std::size_t>(count));
   int max_w = 1, max_h = 1;
   for (int i = 0; i < count; ++i) {
-    if (!load_bgr(images[static_cast<std::size_t>(first + i)], &decoded[static_cast<std::size_t>(i)], error)) return false;
+    if (!load_bgr(images[static_cast<std::size_t>(first + i)], &decoded[static_cast<std::size_t>(i)], error))
+      return false;
     const double up = *std::max_element(upscales, upscales + n_upscales);
     max_w = std::max(max_w, static_cast<int>(decoded[static_cast<std::size_t>(i)].cols * up + 1));
     max_h = std::max(max_h, static_cast<int>(decoded[static_cast<std::size_t>(i)].rows * up + 1));
@@ -68,7 +71,8 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
       for (int u = 0; u < n_upscales && s == Status::kOk; ++u) {
         cv::Mat img = decoded[i];
         if (upscales[u] != 1.0) cv::resize(img, img, cv::Size(), upscales[u], upscales[u], cv::INTER_LINEAR);
-        const ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step[0]), PixelFormat::kBgr8};
+        const ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step[0]),
+                             PixelFormat::kBgr8};
         Detections d;
         s = det.detect(view, &d);
         if (s == Status::kFrameTooSmall) {
@@ -83,7 +87,8 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
         }
       }
       if (s != Status::kOk) break;
-      std::stable_sort(found.begin(), found.end(), [](const Detection& a, const Detection& c) { return a.score > c.score; });
+      std::stable_sort(found.begin(), found.end(),
+                       [](const Detection& a, const Detection& c) { return a.score > c.score; });
       kept[i] = select(i, decoded[i], std::move(found), per_image);
       progress.tick();
     }

@@ -17,8 +17,9 @@ bool StreetMasks::load(const std::string& dir, int limit, int margin, std::vecto
   masks_.clear();
   if (!list_images((fs::path(dir) / "frames").string(), frames, error)) return false;
   if (limit > 0 && static_cast<int>(frames->size()) > limit) frames->resize(static_cast<std::size_t>(limit));
-  const cv::Mat kernel =
-      margin > 0 ? cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * margin + 1, 2 * margin + 1)) : cv::Mat();
+  const cv::Mat kernel = margin > 0
+                             ? cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * margin + 1, 2 * margin + 1))
+                             : cv::Mat();
   for (const std::string& f : *frames) {
     const std::string mask_path = (fs::path(dir) / "person_masks" / (fs::path(f).stem().string() + ".png")).string();
     if (!fs::is_regular_file(mask_path)) {
@@ -51,7 +52,8 @@ bool StreetMasks::load(const std::string& dir, int limit, int margin, std::vecto
       for (int c = 0; c < m.cols; ++c) {
         bool any = false;
         for (int y = r * kMaskCell; y < std::min(bin.rows, (r + 1) * kMaskCell) && !any; ++y)
-          for (int x = c * kMaskCell; x < std::min(bin.cols, (c + 1) * kMaskCell) && !any; ++x) any = bin.at<std::uint8_t>(y, x) != 0;
+          for (int x = c * kMaskCell; x < std::min(bin.cols, (c + 1) * kMaskCell) && !any; ++x)
+            any = bin.at<std::uint8_t>(y, x) != 0;
         row_sum += any;
         m.integral[static_cast<std::size_t>((r + 1) * (m.cols + 1) + c + 1)] =
             m.integral[static_cast<std::size_t>(r * (m.cols + 1) + c + 1)] + row_sum;

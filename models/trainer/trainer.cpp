@@ -20,7 +20,6 @@
 namespace ubd::train {
 namespace {
 
-
 bool check_config(const TrainerConfig& c, std::string* error) {
   const WindowGeometry& g = c.geometry;
   if (c.channels.channel_count() == 0) return *error = "no channels enabled", false;
@@ -81,7 +80,8 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
   // Images: positives, extra positives, negatives, in one indexed list.
   std::vector<std::string> pos, extra, neg;
   if (!list_limited(cfg.positives_dir, cfg.max_positive_images, &pos, error)) return false;
-  if (!cfg.extra_positives_dir.empty() && !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
+  if (!cfg.extra_positives_dir.empty() &&
+      !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
     return false;
   if (!list_limited(cfg.negatives_dir, cfg.max_negative_images, &neg, error)) return false;
   std::vector<std::string> street;

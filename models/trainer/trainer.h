@@ -22,21 +22,21 @@ namespace ubd::train {
 
 struct RoundReport {
   int trees = 0;
-  int negatives = 0;      // negatives the round trained on
-  int mined = 0;          // false positives added after it (0 for the last round)
-  int mined_street = 0;   // of which in street frames
-  int mined_parts = 0;    // person-part mistakes added after it
+  int negatives = 0;     // negatives the round trained on
+  int mined = 0;         // false positives added after it (0 for the last round)
+  int mined_street = 0;  // of which in street frames
+  int mined_parts = 0;   // person-part mistakes added after it
   double boost_seconds = 0, mine_seconds = 0;
   double first_error = 0, last_error = 0;
 };
 
 struct TrainReport {
   int positive_images = 0, positives = 0, part_negatives = 0, random_negatives = 0, negative_images = 0;
-  int edge_cut_positives = 0;  // of the positives
+  int edge_cut_positives = 0;                   // of the positives
   int street_images = 0, street_negatives = 0;  // street_negatives: of the random negatives
   int features = 0;
   float lowest_stage_threshold = -1;  // calibration: most lenient stage threshold
-  int relaxed_stages = 0;              // stages calibrated below -1
+  int relaxed_stages = 0;             // stages calibrated below -1
   double positive_rejection = 0;
   double training_positive_recall = 0;  // training positives scoring above the cascade
   double sample_seconds = 0, total_seconds = 0;

@@ -31,10 +31,22 @@ bool variant_channels(char variant, ChannelConfig* out) {
   c.grad_mag = true;
   c.orient_bins = 6;
   switch (variant) {
-    case 'a': c.color = ColorMode::kNone; c.lbp = false; break;
-    case 'b': c.color = ColorMode::kLuv; c.lbp = false; break;
-    case 'c': c.color = ColorMode::kLuv; c.lbp = true; break;
-    case 'd': c.color = ColorMode::kNone; c.lbp = true; break;
+    case 'a':
+      c.color = ColorMode::kNone;
+      c.lbp = false;
+      break;
+    case 'b':
+      c.color = ColorMode::kLuv;
+      c.lbp = false;
+      break;
+    case 'c':
+      c.color = ColorMode::kLuv;
+      c.lbp = true;
+      break;
+    case 'd':
+      c.color = ColorMode::kNone;
+      c.lbp = true;
+      break;
     default: return false;
   }
   *out = c;

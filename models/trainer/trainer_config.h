@@ -24,13 +24,13 @@ struct TrainerConfig {
   int street_mask_margin = 8;
   int street_initial_negatives = 5000;  // random street windows before the first round
   int max_street_images = 0;            // 0 = all
-  int max_positive_images = 0;      // 0 = all (small values make tiny test configs)
+  int max_positive_images = 0;          // 0 = all (small values make tiny test configs)
   int max_negative_images = 0;
 
   // Model.
   ChannelConfig channels;
-  WindowShape shape = WindowShape::kUpperBody;  // where the object lies in the positive crops
-  WindowGeometry geometry;                      // window_geometry(shape) unless changed
+  WindowShape shape = WindowShape::kUpperBody;     // where the object lies in the positive crops
+  WindowGeometry geometry;                         // window_geometry(shape) unless changed
   std::vector<int> rounds = {32, 128, 512, 2048};  // trees per bootstrapping round; the last is the model
   BoostKind boost = BoostKind::kDiscrete;
 
@@ -47,15 +47,15 @@ struct TrainerConfig {
   // the frame ended there (training_windows.h has the cut distribution). 0 = none.
   double edge_cut_fraction = 0.0;
   int edge_cut_max_bottom = 0, edge_cut_max_side = 0;  // cells; 0 = the frame padding's (3)
-  int initial_negatives = 10000;      // random windows before the first round
-  int negatives_per_image = 25;       // bootstrapping: at most this many false positives per image and round
-  int max_negatives = 25000;          // accumulated negatives kept (older ones subsampled)
-  int parts_per_crop = 3;             // bootstrapping: person-part mistakes per positive crop and round
+  int initial_negatives = 10000;                       // random windows before the first round
+  int negatives_per_image = 25;  // bootstrapping: at most this many false positives per image and round
+  int max_negatives = 25000;     // accumulated negatives kept (older ones subsampled)
+  int parts_per_crop = 3;        // bootstrapping: person-part mistakes per positive crop and round
   // Bootstrapping scans with every stage threshold lowered by this much, so that windows the
   // cascade narrowly rejects are mined too (the person-free images run out of false
   // positives that pass the full cascade after a few rounds). 0 = the model as exported.
   float mining_margin = 0.f;
-  int min_positives = 100;            // refuse to train on fewer (after augmentation)
+  int min_positives = 100;  // refuse to train on fewer (after augmentation)
 
   // Calibration: per-stage thresholds that reject at most this fraction of the training
   // positives (cascade_calibration.h).

@@ -20,9 +20,9 @@ struct PartLayout {
   double side, top, dx;
 };
 constexpr PartLayout kNestedLayouts[] = {
-    {0.5, 0.25, 0.0},  {0.6, 0.12, 0.0},  {0.7, 0.12, 0.0},  // head-to-chest, as mistaken on side views
-    {0.6, 0.40, 0.0},                                        // over the chest
-    {1.0, 0.0, -0.45}, {1.0, 0.0, 0.45},                     // shifted sideways
+    {0.5, 0.25, 0.0},  {0.6, 0.12, 0.0}, {0.7, 0.12, 0.0},  // head-to-chest, as mistaken on side views
+    {0.6, 0.40, 0.0},                                       // over the chest
+    {1.0, 0.0, -0.45}, {1.0, 0.0, 0.45},                    // shifted sideways
 };
 
 // Size of an image without decoding all of it when the codec allows; decodes otherwise.
@@ -81,8 +81,8 @@ Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height
 }
 
 Box full_body_to_upper_body(const Box& d) {
-  return map_to_upper_body(d, UpperBodyMapping{kUpperBodySidePerHeight * kFullBodyPersonPerObject,
-                                               kFullBodyHeadTopInObject, 0.0});
+  return map_to_upper_body(
+      d, UpperBodyMapping{kUpperBodySidePerHeight * kFullBodyPersonPerObject, kFullBodyHeadTopInObject, 0.0});
 }
 
 Box upper_body_to_half_body(const Box& square, const WindowGeometry& g) {
@@ -145,8 +145,8 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, W
     if (!image_size(paths[i], &w, &h, &ignored)) continue;
     const int image = image_offset + static_cast<int>(i);
     if (shape == WindowShape::kFullBody) {
-      for (const Box& b : layout_boxes(object_box(shape, g, w, h), kFullBodyParts,
-                                       sizeof kFullBodyParts / sizeof kFullBodyParts[0]))
+      for (const Box& b :
+           layout_boxes(object_box(shape, g, w, h), kFullBodyParts, sizeof kFullBodyParts / sizeof kFullBodyParts[0]))
         jobs->push_back(WindowJob{image, b, 0.0, false});
       continue;
     }
@@ -179,10 +179,8 @@ void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, con
     const double take = u(rng), kind = u(rng);
     if (take >= fraction) continue;
     WindowJob j = p;
-    if ((kind < 2.0 / 3.0 && max_bottom > 0) || max_side < 1)
-      j.cut_bottom = pick(max_bottom);
-    else
-      j.cut_right = pick(max_side);  // on a mirrored copy: the person's other side
+    if ((kind < 2.0 / 3.0 && max_bottom > 0) || max_side < 1) j.cut_bottom = pick(max_bottom);
+    else j.cut_right = pick(max_side);  // on a mirrored copy: the person's other side
     jobs->push_back(j);
   }
 }
@@ -204,7 +202,8 @@ bool random_negative_jobs(const std::vector<std::string>& paths, int image_offse
     const int share = static_cast<int>(count / n + (i < count % n ? 1 : 0));
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + i);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double max_object_h = std::min(static_cast<double>(w) / g.padded_w, static_cast<double>(h) / g.padded_h) * g.object_h;
+    const double max_object_h = std::min(static_cast<double>(w) / g.padded_w, static_cast<double>(h) / g.padded_h) *
+                                g.object_h;
     for (int k = 0; k < share; ++k) {
       for (int draw = 0; draw < (accept ? kMaxDrawsPerWindow : 1); ++draw) {
         const double oh = g.object_h * std::exp(u(rng) * std::log(max_object_h / g.object_h));

@@ -77,7 +77,7 @@ bool positive_jobs(const std::vector<std::string>& paths, int image_offset, cons
                    bool mirror, WindowShape shape, const WindowGeometry& g, std::vector<WindowJob>* jobs,
                    std::string* error);
 struct PartOptions {
-  bool nested = true;     // the six nested/shifted squares (upper body)
+  bool nested = true;  // the six nested/shifted squares (upper body)
   bool near_miss = false;
 };
 void person_part_jobs(const std::vector<std::string>& paths, int image_offset, WindowShape shape,

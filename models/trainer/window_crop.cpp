@@ -27,7 +27,8 @@ cv::Mat cut_window(const cv::Mat& image, const Box& object, const WindowGeometry
   } else if (s > kAreaResampleAbove && angle_deg == 0.0) {
     // Integer region around the centre, replicated where it leaves the image, then averaged.
     const double side_w = cw * s, side_h = ch * s;
-    const int x0 = static_cast<int>(std::lround(cx - 0.5 * side_w)), y0 = static_cast<int>(std::lround(cy - 0.5 * side_h));
+    const int x0 = static_cast<int>(std::lround(cx - 0.5 * side_w)),
+              y0 = static_cast<int>(std::lround(cy - 0.5 * side_h));
     const int nw = static_cast<int>(std::lround(side_w)), nh = static_cast<int>(std::lround(side_h));
     const int l = std::max(0, -x0), t = std::max(0, -y0);
     const int r = std::max(0, x0 + nw - image.cols), b = std::max(0, y0 + nh - image.rows);

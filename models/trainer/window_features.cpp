@@ -78,7 +78,7 @@ bool WindowFeatures::compute_cut(const cv::Mat& crop, int cut_bottom, int cut_ri
     for (int r = 0; r < cells_h; ++r)
       for (int c = 0; c < cells_w; ++c) {
         const bool outside = r >= keep_h || c >= keep_w;
-        *o++ = !outside ? ch.at(k, r + m, c + m)
+        *o++ = !outside    ? ch.at(k, r + m, c + m)
                : replicate ? ch.at(k, std::min(r, keep_h - 1) + m, std::min(c, keep_w - 1) + m)
                            : 0.f;
       }

@@ -47,8 +47,8 @@ struct WindowGeometry {
   bool square() const { return object_h == object_w && padded_h == padded_w; }
   double pad_h() const { return (padded_h - object_h) / 2.0; }  // pixels of context above and below
   double pad_w() const { return (padded_w - object_w) / 2.0; }
-  int cells_h() const { return padded_h / shrink; }             // 16 (upper body), 32 (full body)
-  int cells_w() const { return padded_w / shrink; }             // 16, 16
+  int cells_h() const { return padded_h / shrink; }                    // 16 (upper body), 32 (full body)
+  int cells_w() const { return padded_w / shrink; }                    // 16, 16
   int crop_h() const { return padded_h + 2 * margin_cells * shrink; }  // pixels of the feature crop
   int crop_w() const { return padded_w + 2 * margin_cells * shrink; }
 };

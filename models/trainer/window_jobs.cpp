@@ -55,7 +55,8 @@ bool compute_window_features(const std::vector<std::string>& images, const std::
   // Group jobs by image (stable: job order inside an image is kept).
   std::vector<std::size_t> order(jobs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].image < jobs[b].image; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return jobs[a].image < jobs[b].image; });
   std::vector<std::size_t> group_start;
   for (std::size_t k = 0; k < order.size(); ++k)
     if (k == 0 || jobs[order[k]].image != jobs[order[k - 1]].image) group_start.push_back(k);
@@ -86,7 +87,8 @@ bool compute_window_features(const std::vector<std::string>& images, const std::
         cv::Mat crop = cut_window(image, job.object, setup.geometry, job.angle_deg, job.mirror);
         if (crop.empty()) {
           std::lock_guard<std::mutex> lock(error_mutex);
-          failed = true, *error = "training window lies wholly outside image " + images[static_cast<std::size_t>(image_index)];
+          failed = true,
+          *error = "training window lies wholly outside image " + images[static_cast<std::size_t>(image_index)];
           return;
         }
         float* out = features->data() + (first_row + order[k]) * nf;

@@ -52,8 +52,8 @@ int main(int argc, char** argv) {
   ubd::Status s = detector.init(model, w, h, arena.data(), arena.size());
   ubd::Detections found;
   if (s == ubd::Status::kOk)
-    s = detector.detect(ubd::ImageView{pixels.data(), w, h, static_cast<std::ptrdiff_t>(w) * 3, ubd::PixelFormat::kRgb8},
-                        &found);
+    s = detector.detect(
+        ubd::ImageView{pixels.data(), w, h, static_cast<std::ptrdiff_t>(w) * 3, ubd::PixelFormat::kRgb8}, &found);
   if (s != ubd::Status::kOk) {
     std::fprintf(stderr, "detect: %s\n", ubd::status_message(s));
     return 1;

@@ -57,8 +57,7 @@ int main(int argc, char** argv) {
     const ubd_detection* d = &found[i];
     if (with_pose)
       printf("%.3f %.3f %.3f %.3f %.4f %s\n", d->box.x, d->box.y, d->box.w, d->box.h, d->score, ubd_pose_name(d->pose));
-    else
-      printf("%.3f %.3f %.3f %.3f %.4f\n", d->box.x, d->box.y, d->box.w, d->box.h, d->score);
+    else printf("%.3f %.3f %.3f %.3f %.4f\n", d->box.x, d->box.y, d->box.w, d->box.h, d->score);
   }
   ubd_detector_destroy(det);
   ubd_model_close(pose);

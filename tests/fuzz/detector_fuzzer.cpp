@@ -18,7 +18,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 4 + ubd::blob::kHeaderBytes) return 0;
-  const int width = 32 + data[0];        // 32..287
+  const int width = 32 + data[0];         // 32..287
   const int height = 32 + data[1] % 224;  // 32..255
   std::uint32_t seed = data[2] * 2654435761u + 1;
   static const ubd::Isa kIsas[] = {ubd::Isa::Scalar, ubd::Isa::Sse41, ubd::Isa::Avx2, ubd::Isa::Avx512};
@@ -51,8 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (s == ubd::Status::kOk) {
     for (int i = 0; i < found.count; ++i) {
       const ubd::Detection& d = found.items[i];
-      if (!std::isfinite(d.score) || !std::isfinite(d.box.x) || !std::isfinite(d.box.w) || !(d.box.w > 0))
-        std::abort();
+      if (!std::isfinite(d.score) || !std::isfinite(d.box.x) || !std::isfinite(d.box.w) || !(d.box.w > 0)) std::abort();
     }
   }
   return 0;

@@ -32,7 +32,8 @@ for blob in "$here"/seeds/*.ubm "$repo"/models/shipped/*.ubm; do
   fi
   { printf '\x00'; cat "$blob"; } > "$fuzz_dir/corpus_blob_reader/$name.plain"
   { printf '\x01'; cat "$blob"; } > "$fuzz_dir/corpus_blob_reader/$name.reseal"
-  { printf '\x03'; cat "$blob"; } > "$fuzz_dir/corpus_blob_reader/$name.reseal_members"  # bundles: the members' CRCs too
+  # bundles: the members' CRCs too
+  { printf '\x03'; cat "$blob"; } > "$fuzz_dir/corpus_blob_reader/$name.reseal_members"
   { printf '\x60\xa0\x01\x00'; cat "$blob"; } > "$fuzz_dir/corpus_detector/$name.scalar"
   { printf '\x40\x80\x02\x02'; cat "$blob"; } > "$fuzz_dir/corpus_detector/$name.avx2"
 done

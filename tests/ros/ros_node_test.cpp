@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
                                          nodelay ? ros::TransportHints().tcpNoDelay() : ros::TransportHints());
   image_transport::Subscriber annotated = it.subscribe("image_annotated", 1, &on_annotated);
   const double connect_deadline = ubd::monotonic_ms() + 30000;
-  while (ros::ok() && (images.getNumSubscribers() == 0 || results.getNumPublishers() == 0 ||
-                       annotated.getNumPublishers() == 0)) {
+  while (ros::ok() &&
+         (images.getNumSubscribers() == 0 || results.getNumPublishers() == 0 || annotated.getNumPublishers() == 0)) {
     if (ubd::monotonic_ms() > connect_deadline) {
       std::fprintf(stderr, "ubd_node did not connect within 30 s (subscribers %u, publishers %u)\n",
                    images.getNumSubscribers(), results.getNumPublishers());
@@ -164,13 +164,15 @@ int main(int argc, char** argv) {
     ros::spinOnce();
     ros::WallDuration(0.01).sleep();
   }
-  std::printf("ros_node_test: %d frames (%dx%d) published, %d answered, %d differ from the C++ API; %d upper bodies, "
-              "%d with an orientation; %d annotated images\n",
-              frames, w, h, answered, mismatched, total_boxes, oriented, g_annotated);
-  std::printf("latency image -> detections: median %.2f ms, p95 %.2f ms, max %.2f ms (medians: image to the node's "
-              "callback %.2f ms, detection %.2f ms, orientation %.2f ms)\n",
-              percentile(latency, 0.5), percentile(latency, 0.95), percentile(latency, 1.0),
-              percentile(transport_in, 0.5), percentile(detect_ms, 0.5), percentile(pose_ms, 0.5));
+  std::printf(
+      "ros_node_test: %d frames (%dx%d) published, %d answered, %d differ from the C++ API; %d upper bodies, "
+      "%d with an orientation; %d annotated images\n",
+      frames, w, h, answered, mismatched, total_boxes, oriented, g_annotated);
+  std::printf(
+      "latency image -> detections: median %.2f ms, p95 %.2f ms, max %.2f ms (medians: image to the node's "
+      "callback %.2f ms, detection %.2f ms, orientation %.2f ms)\n",
+      percentile(latency, 0.5), percentile(latency, 0.95), percentile(latency, 1.0), percentile(transport_in, 0.5),
+      percentile(detect_ms, 0.5), percentile(pose_ms, 0.5));
   bool ok = frames > 0 && answered == frames && mismatched == 0 && total_boxes > 0 && oriented > 0 && g_annotated > 0;
   if (g_annotated > 0 && (g_annotated_last.width != static_cast<std::uint32_t>(w) ||
                           g_annotated_last.height != static_cast<std::uint32_t>(h))) {

@@ -69,14 +69,16 @@ if [ -n "$pymsgs" ]; then
     sleep 0.1
   done
   if grep -q orientation_name "$work/echo.log"; then
-    echo "rostopic echo decoded an UpperBodies message (genpy messages): $(grep -c orientation_name "$work/echo.log") bodies"
+    bodies=$(grep -c orientation_name "$work/echo.log")
+    echo "rostopic echo decoded an UpperBodies message (genpy messages): $bodies bodies"
   else
     echo "FAILED: rostopic echo /upper_bodies printed:"
     cat "$work/echo.log"
     rc=1
   fi
 fi
-if grep -q "allocations on the callback thread" "$work/node.log" && ! grep -q " 0 during ubd_detect" "$work/node.log"; then
+if grep -q "allocations on the callback thread" "$work/node.log" &&
+  ! grep -q " 0 during ubd_detect" "$work/node.log"; then
   echo "FAILED: ubd_detect allocated in the node"
   rc=1
 fi

@@ -60,12 +60,12 @@ inline double iou(const Box& a, const Box& b) {
 
 struct GoldenMatch {
   int references = 0;
-  int found = 0;                  // references matched within both tolerances
-  int box_found = 0;              // references with a detection at IoU >= kMinIou (any score)
+  int found = 0;      // references matched within both tolerances
+  int box_found = 0;  // references with a detection at IoU >= kMinIou (any score)
   int detections = 0;
-  int extra_above_lowest = 0;     // unmatched detections scoring above the lowest reference
-  double worst_iou = 1.0;         // over matched references
-  double worst_score_rel = 0.0;   // over matched references
+  int extra_above_lowest = 0;    // unmatched detections scoring above the lowest reference
+  double worst_iou = 1.0;        // over matched references
+  double worst_score_rel = 0.0;  // over matched references
   std::vector<std::string> problems;
   bool ok() const { return found == references && extra_above_lowest == 0; }
 };
@@ -137,24 +137,24 @@ struct MatchTotals {
   double found_share() const { return references > 0 ? double(found) / references : 1.0; }
   double box_share() const { return references > 0 ? double(box_found) / references : 1.0; }
   double extra_share() const { return references > 0 ? double(extra_above_lowest) / references : 0.0; }
-  bool within_portable_rule() const {
-    return found_share() >= kPortableMinFound && extra_share() <= kPortableMaxExtra;
-  }
+  bool within_portable_rule() const { return found_share() >= kPortableMinFound && extra_share() <= kPortableMaxExtra; }
 };
 
 inline std::string describe(const MatchTotals& t) {
   char buf[260];
-  std::snprintf(buf, sizeof buf, "%d images: %d/%d reference boxes found (%.2f%%; %.2f%% at IoU >= 0.95 whatever "
-                "the score), %d extra above the lowest reference (%.2f%%)", t.images, t.found, t.references,
-                100 * t.found_share(), 100 * t.box_share(), t.extra_above_lowest, 100 * t.extra_share());
+  std::snprintf(buf, sizeof buf,
+                "%d images: %d/%d reference boxes found (%.2f%%; %.2f%% at IoU >= 0.95 whatever "
+                "the score), %d extra above the lowest reference (%.2f%%)",
+                t.images, t.found, t.references, 100 * t.found_share(), 100 * t.box_share(), t.extra_above_lowest,
+                100 * t.extra_share());
   return buf;
 }
 
 inline std::string describe(const GoldenMatch& m) {
   std::ostringstream s;
   s << m.found << "/" << m.references << " reference boxes found, " << m.detections << " detections, "
-    << m.extra_above_lowest << " extra above the lowest reference; worst IoU " << m.worst_iou
-    << ", worst score error " << m.worst_score_rel * 100 << "%";
+    << m.extra_above_lowest << " extra above the lowest reference; worst IoU " << m.worst_iou << ", worst score error "
+    << m.worst_score_rel * 100 << "%";
   for (const std::string& p : m.problems) s << "\n    " << p;
   return s.str();
 }

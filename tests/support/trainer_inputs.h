@@ -24,7 +24,8 @@ inline cv::Mat noise_image(int w, int h, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()), static_cast<uchar>(rng()));
+      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()),
+                                          static_cast<uchar>(rng()));
   return img;
 }
 

@@ -56,7 +56,7 @@ void reseal(AlignedBytes& b) {
 TEST(Crc32, MatchesTheStandardCheckValue) {
   // "123456789" -> 0xCBF43926 is the published check value of CRC-32/IEEE.
   EXPECT_EQ(crc32("123456789", 9), 0xCBF43926u);
-  EXPECT_EQ(crc32("12345", 5, 0) , crc32("12345", 5));
+  EXPECT_EQ(crc32("12345", 5, 0), crc32("12345", 5));
   EXPECT_EQ(crc32("6789", 4, crc32("12345", 5)), 0xCBF43926u);
 }
 

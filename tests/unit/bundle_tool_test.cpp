@@ -79,7 +79,8 @@ TEST(BundleWriter, WritesWhatTheEngineReadsInPlace) {
   ASSERT_EQ(plain.open(ub.blob), Status::kOk);
   test::RgbImage frame;
   ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &frame));
-  std::vector<std::uint8_t> a1(Detector::arena_bytes(single.model, 640, 480)), a2(Detector::arena_bytes(plain.model, 640, 480));
+  std::vector<std::uint8_t> a1(Detector::arena_bytes(single.model, 640, 480)),
+      a2(Detector::arena_bytes(plain.model, 640, 480));
   Detector d1, d2;
   ASSERT_EQ(d1.init(single.model, 640, 480, a1.data(), a1.size()), Status::kOk);
   ASSERT_EQ(d2.init(plain.model, 640, 480, a2.data(), a2.size()), Status::kOk);
@@ -224,8 +225,8 @@ TEST_F(BundleCommand, BuildsACalibratedBundleThatDetectEmitsWithMembersAndFullBo
   EXPECT_NE(text.find("\"member\": 0"), std::string::npos) << text;
   EXPECT_NE(text.find("\"member\": 1, \"full_body\": {\"x\": "), std::string::npos) << text;
   // A plain blob's JSON has neither.
-  ASSERT_EQ(run(ubd_ + " detect --no-pose --model " + shipped_ + "acfinria.ubm --json " + json + " " + image_, &out, &err),
-            0)
+  ASSERT_EQ(
+      run(ubd_ + " detect --no-pose --model " + shipped_ + "acfinria.ubm --json " + json + " " + image_, &out, &err), 0)
       << err;
   EXPECT_EQ(slurp(json).find("\"member\""), std::string::npos);
 }

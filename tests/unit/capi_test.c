@@ -11,21 +11,21 @@
 #include "tests/support/alloc_counter_c.h"
 
 static int g_failures = 0;
-#define CHECK(cond)                                                    \
-  do {                                                                 \
-    if (!(cond)) {                                                     \
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    if (!(cond)) {                                                             \
       fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++g_failures;                                                    \
-    }                                                                  \
+      ++g_failures;                                                            \
+    }                                                                          \
   } while (0)
-#define CHECK_STATUS(expr, want)                                                                  \
-  do {                                                                                            \
-    ubd_status got_ = (expr);                                                                     \
-    if (got_ != (want)) {                                                                         \
-      fprintf(stderr, "%s:%d: %s gave %d (%s), want %d\n", __FILE__, __LINE__, #expr, (int)got_,  \
-              ubd_status_message(got_), (int)(want));                                             \
-      ++g_failures;                                                                               \
-    }                                                                                             \
+#define CHECK_STATUS(expr, want)                                                                 \
+  do {                                                                                           \
+    ubd_status got_ = (expr);                                                                    \
+    if (got_ != (want)) {                                                                        \
+      fprintf(stderr, "%s:%d: %s gave %d (%s), want %d\n", __FILE__, __LINE__, #expr, (int)got_, \
+              ubd_status_message(got_), (int)(want));                                            \
+      ++g_failures;                                                                              \
+    }                                                                                            \
   } while (0)
 
 typedef struct {
@@ -89,10 +89,10 @@ static ubd_model* g_pose = NULL;
 static void test_status_and_version(void) {
   CHECK(strcmp(ubd_version(), "0.1.0") == 0);
   CHECK(strcmp(ubd_status_message(UBD_OK), "ok") == 0);
-  const ubd_status all[] = {UBD_NULL_POINTER, UBD_BAD_IMAGE_SIZE, UBD_BAD_STRIDE, UBD_BAD_PIXEL_FORMAT,
+  const ubd_status all[] = {UBD_NULL_POINTER,    UBD_BAD_IMAGE_SIZE,  UBD_BAD_STRIDE,      UBD_BAD_PIXEL_FORMAT,
                             UBD_FRAME_TOO_LARGE, UBD_FRAME_TOO_SMALL, UBD_ARENA_TOO_SMALL, UBD_NOT_INITIALISED,
-                            UBD_BAD_CONFIG, UBD_BAD_MODEL, UBD_BAD_BOX, UBD_OUTPUT_TOO_SMALL, UBD_INTERNAL_ERROR,
-                            UBD_FILE_ERROR, UBD_OUT_OF_MEMORY, UBD_BAD_ARGUMENT};
+                            UBD_BAD_CONFIG,      UBD_BAD_MODEL,       UBD_BAD_BOX,         UBD_OUTPUT_TOO_SMALL,
+                            UBD_INTERNAL_ERROR,  UBD_FILE_ERROR,      UBD_OUT_OF_MEMORY,   UBD_BAD_ARGUMENT};
   for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i) {
     const char* m = ubd_status_message(all[i]);
     CHECK(m != NULL && strlen(m) > 3 && strcmp(m, "unknown status") != 0);
@@ -149,8 +149,8 @@ static void test_golden_detections(void) {
   ubd_box ref[8];
   float ref_score[8];
   int refs = 0;
-  while (refs < 8 && fscanf(f, "%f %f %f %f %f", &ref[refs].x, &ref[refs].y, &ref[refs].w, &ref[refs].h,
-                            &ref_score[refs]) == 5)
+  while (refs < 8 &&
+         fscanf(f, "%f %f %f %f %f", &ref[refs].x, &ref[refs].y, &ref[refs].w, &ref[refs].h, &ref_score[refs]) == 5)
     ++refs;
   fclose(f);
   CHECK(refs == 4);
@@ -223,8 +223,8 @@ static void test_sample_with_pose_no_allocation(void) {
   CHECK(count >= 1);
   int posed = 0;
   for (int i = 0; i < count && i < 32; ++i) {
-    printf("sample: %.1f %.1f %.1f %.1f score %.2f pose %s\n", out[i].box.x, out[i].box.y, out[i].box.w,
-           out[i].box.h, out[i].score, ubd_pose_name(out[i].pose));
+    printf("sample: %.1f %.1f %.1f %.1f score %.2f pose %s\n", out[i].box.x, out[i].box.y, out[i].box.w, out[i].box.h,
+           out[i].score, ubd_pose_name(out[i].pose));
     CHECK(i == 0 || out[i].score <= out[i - 1].score);
     if (out[i].pose != UBD_POSE_NONE) {
       ++posed;
@@ -299,8 +299,8 @@ static void test_bad_detector_arguments(void) {
   ubd_detector* det = NULL;
   uint8_t small[256];
   CHECK(ubd_detector_arena_bytes(NULL, NULL, 640, 480) == 0);
-  CHECK(ubd_detector_arena_bytes(g_pose, NULL, 640, 480) == 0);   /* wrong kind */
-  CHECK(ubd_detector_arena_bytes(g_det, g_det, 640, 480) == 0);   /* wrong kind */
+  CHECK(ubd_detector_arena_bytes(g_pose, NULL, 640, 480) == 0); /* wrong kind */
+  CHECK(ubd_detector_arena_bytes(g_det, g_det, 640, 480) == 0); /* wrong kind */
   CHECK(ubd_detector_arena_bytes(g_det, NULL, 0, 480) == 0);
   CHECK(ubd_detector_arena_bytes(g_det, NULL, 1 << 30, 1 << 30) == 0);
   CHECK_STATUS(ubd_detector_create(g_pose, NULL, 640, 480, &det), UBD_BAD_ARGUMENT);

@@ -156,8 +156,8 @@ TEST(CascadeScalar, Depth2PathEqualsGeneralWalk) {
       m.tree_count = static_cast<int>(s.trees.size());
       m.nodes_per_tree = 7;
       std::vector<CascadeHit> general(static_cast<std::size_t>(g.rows) * g.cols);
-      general.resize(static_cast<std::size_t>(
-          scalar::cascade_general(m, g, general.data(), static_cast<int>(general.size()))));
+      general.resize(
+          static_cast<std::size_t>(scalar::cascade_general(m, g, general.data(), static_cast<int>(general.size()))));
       const std::vector<CascadeHit> fast = run(scalar::cascade_depth2, s, g);
       expect_same(fast, general, "depth2 vs general");
       EXPECT_GT(fast.size(), 0u) << "seed " << seed << ": test scene rejects everything";
@@ -251,10 +251,8 @@ TEST(CascadeIsa, CascadesShorterThanTheVectorStages) {
     Scene s = make_scene(30 + static_cast<unsigned>(trees), trees, 0.1f);
     for (CascadeDepth2Tree& t : s.trees) t.stage_threshold = -0.2f;  // short cascades reject early too
     const Outcome o = expect_every_isa_matches(s, {1, 2}, "short cascade");
-    if (trees == 0)
-      EXPECT_EQ(o.hits, o.windows);
-    else if (trees >= 3)
-      expect_both_outcomes(o, "short cascade");
+    if (trees == 0) EXPECT_EQ(o.hits, o.windows);
+    else if (trees >= 3) expect_both_outcomes(o, "short cascade");
   }
 }
 

@@ -118,9 +118,9 @@ struct Plane {
   for (int y = 0; y < ref.height; ++y)
     for (int x = 0; x < ref.width; ++x)
       if (bits(ref.at(x, y)) != bits(got.at(x, y)))
-        return ::testing::AssertionFailure() << what << ": (" << x << "," << y << ") scalar " << ref.at(x, y)
-                                             << " simd " << got.at(x, y) << " (" << ref.width << "x" << ref.height
-                                             << ")";
+        return ::testing::AssertionFailure()
+               << what << ": (" << x << "," << y << ") scalar " << ref.at(x, y) << " simd " << got.at(x, y) << " ("
+               << ref.width << "x" << ref.height << ")";
   for (std::size_t i = 0; i < got.storage.size(); ++i) {
     const std::ptrdiff_t e = static_cast<std::ptrdiff_t>(i) - got.offset;
     const bool inside = e >= 0 && e / got.stride < got.height && e % got.stride < got.width;
@@ -156,8 +156,8 @@ struct Layout {
 };
 // Two bytes per pixel (grey and alpha, and two components spread over R, G, B) as well:
 // the AVX kernels load them through their own paths (pixel_bytes.h, PixelBytes16).
-const Layout kLayouts[] = {{"rgb", {3, 0, 1, 2}},  {"bgr", {3, 2, 1, 0}},        {"rgba", {4, 0, 1, 2}},
-                           {"bgra", {4, 2, 1, 0}}, {"grey", {1, 0, 0, 0}},       {"grey+alpha", {2, 0, 0, 0}},
+const Layout kLayouts[] = {{"rgb", {3, 0, 1, 2}},    {"bgr", {3, 2, 1, 0}},  {"rgba", {4, 0, 1, 2}},
+                           {"bgra", {4, 2, 1, 0}},   {"grey", {1, 0, 0, 0}}, {"grey+alpha", {2, 0, 0, 0}},
                            {"2 bytes", {2, 1, 0, 1}}};
 
 struct Bytes {
@@ -211,8 +211,8 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   if (auto res = same_plane(r, g, what); !res) return res;
   // In place (dst == src), as the contract allows.
   Plane in_place = src;
-  kernels(isa).conv_tri(in_place.data(), in_place.stride, in_place.data(), in_place.stride, w, h,
-                                    radius, scratch.data());
+  kernels(isa).conv_tri(in_place.data(), in_place.stride, in_place.data(), in_place.stride, w, h, radius,
+                        scratch.data());
   return same_plane(r, in_place, what + " in place");
 }
 
@@ -224,8 +224,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   Plane rm(w, h, 5, 3), ro(w, h, 5, 3), gm(w, h, 5, 3), go(w, h, 5, 3);
   const int n = static_cast<int>(planes.size());
   scalar_k().grad_mag(ptrs, n, planes[0]->stride, w, h, rm.data(), with_ori ? ro.data() : nullptr, rm.stride);
-  kernels(isa).grad_mag(ptrs, n, planes[0]->stride, w, h, gm.data(), with_ori ? go.data() : nullptr,
-                                    gm.stride);
+  kernels(isa).grad_mag(ptrs, n, planes[0]->stride, w, h, gm.data(), with_ori ? go.data() : nullptr, gm.stride);
   if (auto r = same_plane(rm, gm, what + " mag"); !r) return r;
   return same_plane(ro, go, what + " ori");
 }
@@ -233,8 +232,7 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
 // grad_mag_band on `rows` rows starting at plane row 1 (so that both neighbour rows are
 // readable whatever the flags say), against scalar.
 ::testing::AssertionResult check_grad_mag_band(Isa isa, const std::vector<const Plane*>& planes, int rows,
-                                               bool row_above, bool row_below, bool with_ori,
-                                               const std::string& what) {
+                                               bool row_above, bool row_below, bool with_ori, const std::string& what) {
   const int w = planes[0]->width;
   const std::ptrdiff_t stride = planes[0]->stride;
   const float* ptrs[3];
@@ -243,8 +241,8 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   const int n = static_cast<int>(planes.size());
   scalar_k().grad_mag_band(ptrs, n, stride, w, rows, row_above, row_below, rm.data(), with_ori ? ro.data() : nullptr,
                            rm.stride);
-  kernels(isa).grad_mag_band(ptrs, n, stride, w, rows, row_above, row_below, gm.data(),
-                                         with_ori ? go.data() : nullptr, gm.stride);
+  kernels(isa).grad_mag_band(ptrs, n, stride, w, rows, row_above, row_below, gm.data(), with_ori ? go.data() : nullptr,
+                             gm.stride);
   const std::string flags = std::string(row_above ? " above" : "") + (row_below ? " below" : "");
   if (auto r = same_plane(rm, gm, what + flags + " mag"); !r) return r;
   if (auto r = same_plane(ro, go, what + flags + " ori"); !r) return r;
@@ -252,10 +250,9 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   // The acos-index form: the same magnitudes, and the indices of the scalar kernel's.
   std::vector<std::int32_t> ri(static_cast<std::size_t>(rm.stride) * rows, -1), gi = ri;
   Plane rm2(w, rows, 5, 3), gm2(w, rows, 5, 3);
-  scalar_k().grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, rm2.data(), ri.data(),
-                                      rm.stride);
-  kernels(isa).grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, gm2.data(),
-                                                    gi.data(), gm.stride);
+  scalar_k().grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, rm2.data(), ri.data(), rm.stride);
+  kernels(isa).grad_mag_band_acos_index(ptrs, n, stride, w, rows, row_above, row_below, gm2.data(), gi.data(),
+                                        gm.stride);
   if (auto r = same_plane(rm, gm2, what + flags + " mag (acos index form)"); !r) return r;
   for (int y = 0; y < rows; ++y)
     for (int x = 0; x < w; ++x) {
@@ -267,8 +264,8 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   return ::testing::AssertionSuccess();
 }
 
-::testing::AssertionResult check_grad_mag_norm(Isa isa, const Plane& mag, const Plane& smooth,
-                                               const std::string& what, float norm_const = 0.005f) {
+::testing::AssertionResult check_grad_mag_norm(Isa isa, const Plane& mag, const Plane& smooth, const std::string& what,
+                                               float norm_const = 0.005f) {
   Plane r = mag, g = mag;
   scalar_k().grad_mag_norm(r.data(), smooth.data(), r.stride, r.width, r.height, norm_const);
   kernels(isa).grad_mag_norm(g.data(), smooth.data(), g.stride, g.width, g.height, norm_const);
@@ -285,8 +282,8 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
   std::vector<float> r(channel_stride * orients + 9, kSentinel), g = r;
   scalar_k().grad_hist(mag.data(), ori.data(), mag.stride, mag.width, mag.height, bin, orients, r.data() + 1,
                        hist_stride, channel_stride);
-  kernels(isa).grad_hist(mag.data(), ori.data(), mag.stride, mag.width, mag.height, bin, orients,
-                                     g.data() + 1, hist_stride, channel_stride);
+  kernels(isa).grad_hist(mag.data(), ori.data(), mag.stride, mag.width, mag.height, bin, orients, g.data() + 1,
+                         hist_stride, channel_stride);
   // Compare the whole storage: cells, and untouched padding between rows and planes.
   for (std::size_t i = 0; i < r.size(); ++i)
     if (bits(r[i]) != bits(g[i]))
@@ -309,12 +306,12 @@ Bytes random_bytes(int w, int h, int bpp, std::mt19937* rng) {
                        hist_stride, channel_stride);
   scalar_k().grad_hist_acos_index(mag.data(), index.data(), mag.stride, mag.width, mag.height, bin, orients,
                                   r.data() + 1, hist_stride, channel_stride);
-  kernels(isa).grad_hist_acos_index(mag.data(), index.data(), mag.stride, mag.width, mag.height, bin,
-                                                orients, g.data() + 1, hist_stride, channel_stride);
+  kernels(isa).grad_hist_acos_index(mag.data(), index.data(), mag.stride, mag.width, mag.height, bin, orients,
+                                    g.data() + 1, hist_stride, channel_stride);
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (bits(a[i]) != bits(r[i]))
-      return ::testing::AssertionFailure() << what << ": element " << i << " scalar from angles " << a[i]
-                                           << " scalar from indices " << r[i];
+      return ::testing::AssertionFailure()
+             << what << ": element " << i << " scalar from angles " << a[i] << " scalar from indices " << r[i];
     if (bits(r[i]) != bits(g[i]))
       return ::testing::AssertionFailure() << what << ": element " << i << " scalar " << r[i] << " simd " << g[i];
   }
@@ -346,8 +343,7 @@ using test::Axis;
   std::vector<float> scratch(resample_scratch_floats(ax.axis, ay.axis) + 8, kSentinel);
   Plane r(dw, dh), g(dw, dh);
   scalar_k().resample(src.data(), src.stride, r.data(), r.stride, ax.axis, ay.axis, ratio, scratch.data());
-  kernels(isa).resample(src.data(), src.stride, g.data(), g.stride, ax.axis, ay.axis, ratio,
-                                    scratch.data());
+  kernels(isa).resample(src.data(), src.stride, g.data(), g.stride, ax.axis, ay.axis, ratio, scratch.data());
   return same_plane(r, g, what);
 }
 
@@ -388,12 +384,12 @@ TEST(ChannelKernelsIsa, LuvAndGrayOnRandomImages) {
   std::mt19937 rng(1);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes)
-      for (const Layout& l : kLayouts) {
-        const Bytes img = random_bytes(s.w, s.h, l.layout.bytes_per_pixel, &rng);
-        EXPECT_TRUE(check_luv(isa, img, l.layout, tag(isa, "luv", s.w, s.h, l.name)));
-        EXPECT_TRUE(check_gray(isa, img, l.layout, tag(isa, "gray", s.w, s.h, l.name)));
-      }
+      for (const Size& s : kSizes)
+        for (const Layout& l : kLayouts) {
+          const Bytes img = random_bytes(s.w, s.h, l.layout.bytes_per_pixel, &rng);
+          EXPECT_TRUE(check_luv(isa, img, l.layout, tag(isa, "luv", s.w, s.h, l.name)));
+          EXPECT_TRUE(check_gray(isa, img, l.layout, tag(isa, "gray", s.w, s.h, l.name)));
+        }
 }
 
 TEST(ChannelKernelsIsa, LuvOnEveryColour) {
@@ -415,9 +411,9 @@ TEST(ChannelKernelsIsa, LuvOnEveryColour) {
       }
     for (const Variant& var : variants())
       for (Isa isa : var.enter()) {
-      EXPECT_TRUE(check_luv(isa, img, PixelLayout{3, 0, 1, 2}, tag(isa, "luv", 256, 256, "all colours")));
-      EXPECT_TRUE(check_gray(isa, img, PixelLayout{3, 0, 1, 2}, tag(isa, "gray", 256, 256, "all colours")));
-    }
+        EXPECT_TRUE(check_luv(isa, img, PixelLayout{3, 0, 1, 2}, tag(isa, "luv", 256, 256, "all colours")));
+        EXPECT_TRUE(check_gray(isa, img, PixelLayout{3, 0, 1, 2}, tag(isa, "gray", 256, 256, "all colours")));
+      }
   }
 }
 
@@ -431,11 +427,10 @@ TEST(ChannelKernelsIsa, LuvOnExtremeColoursInEveryLane) {
   // ends at the last pixel, for ASan).
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(13);
-  const std::uint8_t colours[][3] = {{0, 0, 0},     {255, 255, 255}, {255, 0, 0},     {0, 255, 0},
-                                     {0, 0, 255},   {255, 255, 0},   {255, 0, 255},   {0, 255, 255},
-                                     {1, 0, 0},     {0, 1, 0},       {0, 0, 1},       {1, 1, 1},
-                                     {254, 255, 255}, {255, 254, 255}, {255, 255, 254}, {128, 128, 128},
-                                     {0, 0, 3}};
+  const std::uint8_t colours[][3] = {
+      {0, 0, 0},       {255, 255, 255}, {255, 0, 0},     {0, 255, 0},     {0, 0, 255}, {255, 255, 0},
+      {255, 0, 255},   {0, 255, 255},   {1, 0, 0},       {0, 1, 0},       {0, 0, 1},   {1, 1, 1},
+      {254, 255, 255}, {255, 254, 255}, {255, 255, 254}, {128, 128, 128}, {0, 0, 3}};
   constexpr int kColours = sizeof colours / sizeof colours[0];
   for (const Layout& l : kLayouts)
     for (int w : {16, 17, 31, 33, 37, 38, 48, 79, 80, 16 * kColours + 7}) {
@@ -462,11 +457,11 @@ TEST(ChannelKernelsIsa, ConvTriOnRandomPlanes) {
   std::mt19937 rng(2);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes) {
-      const Plane src = random_plane(s.w, s.h, &rng);
-      for (int radius = 0; radius <= 8; ++radius)  // every radius to past the 4- and 8-lane ring sizes
-        EXPECT_TRUE(check_conv_tri(isa, src, radius, tag(isa, "conv_tri", s.w, s.h, "r" + std::to_string(radius))));
-    }
+      for (const Size& s : kSizes) {
+        const Plane src = random_plane(s.w, s.h, &rng);
+        for (int radius = 0; radius <= 8; ++radius)  // every radius to past the 4- and 8-lane ring sizes
+          EXPECT_TRUE(check_conv_tri(isa, src, radius, tag(isa, "conv_tri", s.w, s.h, "r" + std::to_string(radius))));
+      }
 }
 
 TEST(ChannelKernelsIsa, ConvTriOnNarrowTallAndFlatPlanes) {
@@ -474,8 +469,8 @@ TEST(ChannelKernelsIsa, ConvTriOnNarrowTallAndFlatPlanes) {
   // kernel): narrow planes taller than that reach its vector path with rows shorter than a
   // vector, flat ones its fallback; integer-valued planes give exact ties.
   UBD_REQUIRE_VECTOR_ISA();
-  const Size sizes[] = {{1, 80}, {2, 70}, {3, 60}, {5, 90}, {7, 41}, {9, 50}, {13, 64}, {41, 23},
-                        {129, 37}, {300, 2}, {100, 7}, {250, 11}};
+  const Size sizes[] = {{1, 80},  {2, 70},  {3, 60},   {5, 90},  {7, 41},  {9, 50},
+                        {13, 64}, {41, 23}, {129, 37}, {300, 2}, {100, 7}, {250, 11}};
   std::mt19937 rng(12);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
@@ -483,8 +478,7 @@ TEST(ChannelKernelsIsa, ConvTriOnNarrowTallAndFlatPlanes) {
         for (int levels : {0, 4}) {
           const Plane src = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
           for (int radius = 1; radius <= 8; ++radius)
-            EXPECT_TRUE(check_conv_tri(isa, src, radius,
-                                       tag(isa, "conv_tri", s.w, s.h, "r" + std::to_string(radius))));
+            EXPECT_TRUE(check_conv_tri(isa, src, radius, tag(isa, "conv_tri", s.w, s.h, "r" + std::to_string(radius))));
         }
   // A radius beyond the scalar kernel's rings (it recomputes every box there).
   const Plane big = random_plane(100, 300, &rng);  // tall enough for the vector schedule
@@ -503,8 +497,8 @@ TEST(ChannelKernelsIsa, ConvTriOnEmptyPlanesWritesNothing) {
       for (const Size& s : {Size{0, 4}, Size{8, 0}, Size{0, 0}}) {
         std::vector<float> src(kStride * kRows, 1.0f), dst(kStride * kRows, kSentinel), scratch(64, kSentinel);
         // The destination's first row is row 1, so a write to "row -1" lands in row 0.
-        kernels(isa).conv_tri(src.data() + kStride, kStride, dst.data() + kStride, kStride, s.w, s.h,
-                                          radius, scratch.data());
+        kernels(isa).conv_tri(src.data() + kStride, kStride, dst.data() + kStride, kStride, s.w, s.h, radius,
+                              scratch.data());
         for (float v : dst) ASSERT_EQ(bits(v), bits(kSentinel)) << tag(isa, "conv_tri", s.w, s.h, "dst");
         for (float v : scratch) ASSERT_EQ(bits(v), bits(kSentinel)) << tag(isa, "conv_tri", s.w, s.h, "scratch");
       }
@@ -515,27 +509,27 @@ TEST(ChannelKernelsIsa, GradMagOnRandomPlanes) {
   std::mt19937 rng(3);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes) {
-      // Quantised values give flat pixels (zero gradient), ties between planes and exact
-      // +-x/y gradients (orientation table edges); continuous values everything else.
-      for (int levels : {0, 4}) {
-        const Plane a = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
-        const Plane b = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
-        const Plane c = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
-        const std::string q = levels ? "quantised" : "continuous";
-        EXPECT_TRUE(check_grad_mag(isa, {&a}, true, tag(isa, "grad_mag", s.w, s.h, "1 plane " + q)));
-        EXPECT_TRUE(check_grad_mag(isa, {&a, &b, &c}, true, tag(isa, "grad_mag", s.w, s.h, "3 planes " + q)));
-        EXPECT_TRUE(check_grad_mag(isa, {&a, &b}, false, tag(isa, "grad_mag", s.w, s.h, "2 planes, no ori " + q)));
+      for (const Size& s : kSizes) {
+        // Quantised values give flat pixels (zero gradient), ties between planes and exact
+        // +-x/y gradients (orientation table edges); continuous values everything else.
+        for (int levels : {0, 4}) {
+          const Plane a = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
+          const Plane b = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
+          const Plane c = random_plane(s.w, s.h, &rng, 0.f, 1.f, levels);
+          const std::string q = levels ? "quantised" : "continuous";
+          EXPECT_TRUE(check_grad_mag(isa, {&a}, true, tag(isa, "grad_mag", s.w, s.h, "1 plane " + q)));
+          EXPECT_TRUE(check_grad_mag(isa, {&a, &b, &c}, true, tag(isa, "grad_mag", s.w, s.h, "3 planes " + q)));
+          EXPECT_TRUE(check_grad_mag(isa, {&a, &b}, false, tag(isa, "grad_mag", s.w, s.h, "2 planes, no ori " + q)));
+        }
+        Plane flat(s.w, s.h);
+        for (int y = 0; y < s.h; ++y)
+          for (int x = 0; x < s.w; ++x) flat.at(x, y) = 0.25f;
+        EXPECT_TRUE(check_grad_mag(isa, {&flat}, true, tag(isa, "grad_mag", s.w, s.h, "flat")));
+        // Very small and very large values: exponent handling of the rsqrt/rcp emulation.
+        const Plane tiny = random_plane(s.w, s.h, &rng, 0.f, 1e-18f);
+        const Plane huge = random_plane(s.w, s.h, &rng, -1e18f, 1e18f);
+        EXPECT_TRUE(check_grad_mag(isa, {&tiny, &huge}, true, tag(isa, "grad_mag", s.w, s.h, "tiny/huge")));
       }
-      Plane flat(s.w, s.h);
-      for (int y = 0; y < s.h; ++y)
-        for (int x = 0; x < s.w; ++x) flat.at(x, y) = 0.25f;
-      EXPECT_TRUE(check_grad_mag(isa, {&flat}, true, tag(isa, "grad_mag", s.w, s.h, "flat")));
-      // Very small and very large values: exponent handling of the rsqrt/rcp emulation.
-      const Plane tiny = random_plane(s.w, s.h, &rng, 0.f, 1e-18f);
-      const Plane huge = random_plane(s.w, s.h, &rng, -1e18f, 1e18f);
-      EXPECT_TRUE(check_grad_mag(isa, {&tiny, &huge}, true, tag(isa, "grad_mag", s.w, s.h, "tiny/huge")));
-    }
 }
 
 // Every width up to 40 (the vector kernels switch between a scalar fallback, border-only
@@ -603,8 +597,8 @@ TEST(ChannelKernelsIsa, GradMagNanAndInfinitePixelsGiveTableIndices) {
           std::vector<std::int32_t> ri(static_cast<std::size_t>(w) * rows), gi(ri.size());
           Plane rm(w, rows, 0, 0), gm(w, rows, 0, 0);
           scalar_k().grad_mag_band_acos_index(ptrs, n, a.stride, w, rows, true, true, rm.data(), ri.data(), rm.stride);
-          kernels(isa).grad_mag_band_acos_index(ptrs, n, a.stride, w, rows, true, true, gm.data(),
-                                                            gi.data(), gm.stride);
+          kernels(isa).grad_mag_band_acos_index(ptrs, n, a.stride, w, rows, true, true, gm.data(), gi.data(),
+                                                gm.stride);
           for (std::size_t i = 0; i < ri.size(); ++i) {
             EXPECT_EQ(ri[i], gi[i]) << tag(isa, "grad_mag_band_acos_index", w, rows, std::to_string(n) + " planes")
                                     << " at " << i;
@@ -625,8 +619,10 @@ TEST(ChannelKernelsIsa, GradMagTinyDenormalHugeAndNonFinitePixels) {
     const char* name;
     float lo, hi;
   };
-  const Range ranges[] = {{"tiny", 0.f, 1e-12f},          {"denormal", 0.f, 1e-39f},
-                          {"smallest normal", 0.f, 3e-19f}, {"huge", -3e38f, 3e38f},
+  const Range ranges[] = {{"tiny", 0.f, 1e-12f},
+                          {"denormal", 0.f, 1e-39f},
+                          {"smallest normal", 0.f, 3e-19f},
+                          {"huge", -3e38f, 3e38f},
                           {"mixed sign tiny", -1e-30f, 1e-30f}};
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
@@ -634,7 +630,8 @@ TEST(ChannelKernelsIsa, GradMagTinyDenormalHugeAndNonFinitePixels) {
         const int rows = 5;
         for (const Range& r : ranges) {
           const Plane a = random_plane(w, rows + 2, &rng, r.lo, r.hi);
-          EXPECT_TRUE(check_grad_mag_band(isa, {&a}, rows, true, true, true, tag(isa, "grad_mag_band", w, rows, r.name)));
+          EXPECT_TRUE(
+              check_grad_mag_band(isa, {&a}, rows, true, true, true, tag(isa, "grad_mag_band", w, rows, r.name)));
           Plane b = random_plane(w, rows + 2, &rng, r.lo, r.hi), c = random_plane(w, rows + 2, &rng, r.lo, r.hi);
           for (int k = 0; k < 5; ++k) c.at((k * 11 + 3) % w, 1 + k) = k % 3 == 0 ? nan : k % 3 == 1 ? inf : -inf;
           EXPECT_TRUE(check_grad_mag_band(isa, {&a, &b, &c}, rows, true, false, true,
@@ -649,13 +646,13 @@ TEST(ChannelKernelsIsa, GradMagNormOnRandomPlanes) {
   std::mt19937 rng(4);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes) {
-      const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
-      const Plane sm = random_plane(s.w, s.h, &rng, 0.f, 0.5f);
-      EXPECT_TRUE(check_grad_mag_norm(isa, m, sm, tag(isa, "grad_mag_norm", s.w, s.h)));
-      const Plane big = random_plane(s.w, s.h, &rng, 0.f, 1e30f);
-      EXPECT_TRUE(check_grad_mag_norm(isa, m, big, tag(isa, "grad_mag_norm", s.w, s.h, "large")));
-    }
+      for (const Size& s : kSizes) {
+        const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
+        const Plane sm = random_plane(s.w, s.h, &rng, 0.f, 0.5f);
+        EXPECT_TRUE(check_grad_mag_norm(isa, m, sm, tag(isa, "grad_mag_norm", s.w, s.h)));
+        const Plane big = random_plane(s.w, s.h, &rng, 0.f, 1e30f);
+        EXPECT_TRUE(check_grad_mag_norm(isa, m, big, tag(isa, "grad_mag_norm", s.w, s.h, "large")));
+      }
 }
 
 // Denominators smooth + c on the reciprocal's special lanes (zero, denormal, negative
@@ -664,9 +661,14 @@ TEST(ChannelKernelsIsa, GradMagNormOnRandomPlanes) {
 TEST(ChannelKernelsIsa, GradMagNormSpecialDenominators) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(44);
-  std::vector<float> specials = {0.f, -0.f, std::numeric_limits<float>::infinity(),
-                                 -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
-                                 1e38f, -1e38f, -0.005f};
+  std::vector<float> specials = {0.f,
+                                 -0.f,
+                                 std::numeric_limits<float>::infinity(),
+                                 -std::numeric_limits<float>::infinity(),
+                                 std::numeric_limits<float>::quiet_NaN(),
+                                 1e38f,
+                                 -1e38f,
+                                 -0.005f};
 #if !defined(__arm__)
   // Not on ARMv7, whose NEON flushes denormal inputs to zero (out of scope, see the top).
   specials.insert(specials.end(), {1e-40f, -1e-40f});
@@ -680,8 +682,10 @@ TEST(ChannelKernelsIsa, GradMagNormSpecialDenominators) {
           const Plane m = random_plane(w, h, &rng, 0.f, 1.f);
           Plane sm = random_plane(w, h, &rng, 0.f, 0.5f);
           for (int y = 0; y < h; ++y)
-            for (int x = (y * 3) % 7; x < w; x += 7) sm.at(x, y) = specials[static_cast<std::size_t>((x + y) % special_count)];
-          EXPECT_TRUE(check_grad_mag_norm(isa, m, sm, tag(isa, "grad_mag_norm", w, h, "specials c=" + std::to_string(c)), c));
+            for (int x = (y * 3) % 7; x < w; x += 7)
+              sm.at(x, y) = specials[static_cast<std::size_t>((x + y) % special_count)];
+          EXPECT_TRUE(
+              check_grad_mag_norm(isa, m, sm, tag(isa, "grad_mag_norm", w, h, "specials c=" + std::to_string(c)), c));
         }
 }
 
@@ -691,17 +695,17 @@ TEST(ChannelKernelsIsa, GradHistOnRandomPlanes) {
   const float kPi = 3.14159265f;
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes) {
-      const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
-      Plane o = random_plane(s.w, s.h, &rng, 0.f, kPi - 1e-6f);
-      // Bin centres and the top end (wrapping) exactly.
-      for (int x = 0; x < s.w; x += 3) o.at(x, 0) = x % 2 ? kPi - 1e-6f : kPi / 6 * static_cast<float>(x % 6);
-      for (int bin : {4, 2, 3, 8})
-        for (int orients : {6, 2, 4, 9})
-          EXPECT_TRUE(check_grad_hist(isa, m, o, bin, orients,
-                                      tag(isa, "grad_hist", s.w, s.h,
-                                          "bin " + std::to_string(bin) + " orients " + std::to_string(orients))));
-    }
+      for (const Size& s : kSizes) {
+        const Plane m = random_plane(s.w, s.h, &rng, 0.f, 1.f);
+        Plane o = random_plane(s.w, s.h, &rng, 0.f, kPi - 1e-6f);
+        // Bin centres and the top end (wrapping) exactly.
+        for (int x = 0; x < s.w; x += 3) o.at(x, 0) = x % 2 ? kPi - 1e-6f : kPi / 6 * static_cast<float>(x % 6);
+        for (int bin : {4, 2, 3, 8})
+          for (int orients : {6, 2, 4, 9})
+            EXPECT_TRUE(check_grad_hist(
+                isa, m, o, bin, orients,
+                tag(isa, "grad_hist", s.w, s.h, "bin " + std::to_string(bin) + " orients " + std::to_string(orients))));
+      }
 }
 
 // Indices over the whole table: both clamped ends (pi - 1e-6 and 0), the exact +-1 steps
@@ -710,8 +714,8 @@ TEST(ChannelKernelsIsa, GradHistAcosIndexOnRandomPlanes) {
   UBD_REQUIRE_VECTOR_ISA();
   std::mt19937 rng(6);
   std::uniform_int_distribution<int> any_index(-kAcosTableSpan, kAcosTableSpan - 1);
-  const int edges[] = {-kAcosTableSpan, -kAcosTableSteps - 1, -kAcosTableSteps, 0, kAcosTableSteps - 1,
-                       kAcosTableSteps, kAcosTableSpan - 1};
+  const int edges[] = {-kAcosTableSpan,     -kAcosTableSteps - 1, -kAcosTableSteps,  0,
+                       kAcosTableSteps - 1, kAcosTableSteps,      kAcosTableSpan - 1};
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
       for (const Size& s : kSizes) {
@@ -720,10 +724,10 @@ TEST(ChannelKernelsIsa, GradHistAcosIndexOnRandomPlanes) {
         for (std::size_t i = 0; i < index.size(); ++i) index[i] = i % 5 == 0 ? edges[i / 5 % 7] : any_index(rng);
         for (int bin : {4, 2, 3})
           for (int orients : {6, 2, 9})
-            EXPECT_TRUE(check_grad_hist_acos_index(
-                isa, m, index, bin, orients,
-                tag(isa, "grad_hist_acos_index", s.w, s.h,
-                    "bin " + std::to_string(bin) + " orients " + std::to_string(orients))));
+            EXPECT_TRUE(
+                check_grad_hist_acos_index(isa, m, index, bin, orients,
+                                           tag(isa, "grad_hist_acos_index", s.w, s.h,
+                                               "bin " + std::to_string(bin) + " orients " + std::to_string(orients))));
       }
 }
 
@@ -754,10 +758,10 @@ TEST(ChannelKernelsIsa, LbpOnRandomPlanes) {
   std::mt19937 rng(6);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes) {
-      EXPECT_TRUE(check_lbp(isa, random_plane(s.w, s.h, &rng), tag(isa, "lbp", s.w, s.h, "continuous")));
-      EXPECT_TRUE(check_lbp(isa, random_plane(s.w, s.h, &rng, 0.f, 1.f, 2), tag(isa, "lbp", s.w, s.h, "ties")));
-    }
+      for (const Size& s : kSizes) {
+        EXPECT_TRUE(check_lbp(isa, random_plane(s.w, s.h, &rng), tag(isa, "lbp", s.w, s.h, "continuous")));
+        EXPECT_TRUE(check_lbp(isa, random_plane(s.w, s.h, &rng, 0.f, 1.f, 2), tag(isa, "lbp", s.w, s.h, "ties")));
+      }
 }
 
 TEST(ChannelKernelsIsa, AggregateOnRandomPlanes) {
@@ -765,11 +769,12 @@ TEST(ChannelKernelsIsa, AggregateOnRandomPlanes) {
   std::mt19937 rng(7);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes) {
-      const Plane src = random_plane(s.w, s.h, &rng);
-      for (int shrink : {1, 2, 3, 4, 8})
-        EXPECT_TRUE(check_aggregate(isa, src, shrink, tag(isa, "aggregate", s.w, s.h, "shrink " + std::to_string(shrink))));
-    }
+      for (const Size& s : kSizes) {
+        const Plane src = random_plane(s.w, s.h, &rng);
+        for (int shrink : {1, 2, 3, 4, 8})
+          EXPECT_TRUE(
+              check_aggregate(isa, src, shrink, tag(isa, "aggregate", s.w, s.h, "shrink " + std::to_string(shrink))));
+      }
 }
 
 TEST(ChannelKernelsIsa, ResampleOnRandomPlanes) {
@@ -777,21 +782,22 @@ TEST(ChannelKernelsIsa, ResampleOnRandomPlanes) {
   std::mt19937 rng(8);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes) {
-      const Plane src = random_plane(s.w, s.h, &rng);
-      const int targets[][2] = {{1, 1},
-                                {s.w, s.h},
-                                {std::max(1, s.w / 2), std::max(1, s.h / 2)},
-                                {std::max(1, s.w * 27 / 32), std::max(1, s.h * 27 / 32)},
-                                {std::max(1, s.w * 3 / 7), std::max(1, s.h * 5 / 9)},
-                                {s.w * 2 + 1, s.h + 3},
-                                {std::max(1, s.w - 1), s.h * 3 / 2 + 1}};
-      for (const auto& t : targets) {
-        if (t[0] > 1400 || t[1] > 1400) continue;
-        EXPECT_TRUE(check_resample(isa, src, t[0], t[1], 0.87f,
-                                   tag(isa, "resample", s.w, s.h, "to " + std::to_string(t[0]) + "x" + std::to_string(t[1]))));
+      for (const Size& s : kSizes) {
+        const Plane src = random_plane(s.w, s.h, &rng);
+        const int targets[][2] = {{1, 1},
+                                  {s.w, s.h},
+                                  {std::max(1, s.w / 2), std::max(1, s.h / 2)},
+                                  {std::max(1, s.w * 27 / 32), std::max(1, s.h * 27 / 32)},
+                                  {std::max(1, s.w * 3 / 7), std::max(1, s.h * 5 / 9)},
+                                  {s.w * 2 + 1, s.h + 3},
+                                  {std::max(1, s.w - 1), s.h * 3 / 2 + 1}};
+        for (const auto& t : targets) {
+          if (t[0] > 1400 || t[1] > 1400) continue;
+          EXPECT_TRUE(check_resample(
+              isa, src, t[0], t[1], 0.87f,
+              tag(isa, "resample", s.w, s.h, "to " + std::to_string(t[0]) + "x" + std::to_string(t[1]))));
+        }
       }
-    }
 }
 
 // The ratios the pyramid uses (approximated levels 2^(-i/8) of an exact level, the octave
@@ -808,7 +814,8 @@ TEST(ChannelKernelsIsa, ResamplePyramidRatiosAndRunLimits) {
         for (int i = 1; i <= 8; ++i) {
           const int dw = static_cast<int>(std::lround(160 * std::pow(2.0, -i / 8.0)));
           const int dh = std::max(1, static_cast<int>(std::lround(h * std::pow(2.0, -i / 8.0))));
-          EXPECT_TRUE(check_resample(isa, src, dw, dh, 0.93f, tag(isa, "resample", 160, h, "level " + std::to_string(i))));
+          EXPECT_TRUE(
+              check_resample(isa, src, dw, dh, 0.93f, tag(isa, "resample", 160, h, "level " + std::to_string(i))));
         }
         EXPECT_TRUE(check_resample(isa, src, 320, 2 * h, 1.f, tag(isa, "resample", 160, h, "octave up")));
       }
@@ -826,8 +833,9 @@ TEST(ChannelKernelsIsa, MultiplyOnRandomPlanes) {
   std::mt19937 rng(9);
   for (const Variant& var : variants())
     for (Isa isa : var.enter())
-    for (const Size& s : kSizes)
-      EXPECT_TRUE(check_multiply(isa, random_plane(s.w, s.h, &rng, -2.f, 2.f), 0.8123f, tag(isa, "multiply", s.w, s.h)));
+      for (const Size& s : kSizes)
+        EXPECT_TRUE(
+            check_multiply(isa, random_plane(s.w, s.h, &rng, -2.f, 2.f), 0.8123f, tag(isa, "multiply", s.w, s.h)));
 }
 
 // ---- real images: the channel chain, every stage fed the scalar output of the previous ----
@@ -851,32 +859,33 @@ void run_chain_on(const Bytes& img, const std::string& name) {
   scalar_k().grad_mag_norm(mag_n.data(), norm.data(), mag_n.stride, w, h, 0.005f);
   Plane mag_again(w, h);
   std::vector<std::int32_t> acos_index(static_cast<std::size_t>(mag.stride) * h);
-  scalar_k().grad_mag_band_acos_index(src, 3, smooth[0].stride, w, h, false, false, mag_again.data(),
-                                      acos_index.data(), mag.stride);
+  scalar_k().grad_mag_band_acos_index(src, 3, smooth[0].stride, w, h, false, false, mag_again.data(), acos_index.data(),
+                                      mag.stride);
 
   for (const Variant& var : variants())
     for (Isa isa : var.enter()) {
-    const std::string t = std::string(isa_name(isa)) + g_variant + " " + name + " ";
-    EXPECT_TRUE(check_luv(isa, img, rgb, t + "luv"));
-    EXPECT_TRUE(check_gray(isa, img, rgb, t + "gray"));
-    for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_conv_tri(isa, luv[i], 1, t + "conv_tri r1"));
-    EXPECT_TRUE(check_grad_mag(isa, {&smooth[0], &smooth[1], &smooth[2]}, true, t + "grad_mag"));
-    EXPECT_TRUE(check_conv_tri(isa, mag, 5, t + "conv_tri r5"));
-    for (int radius : {2, 3, 4, 6}) EXPECT_TRUE(check_conv_tri(isa, luv[1], radius, t + "conv_tri r" + std::to_string(radius)));
-    EXPECT_TRUE(check_grad_mag_norm(isa, mag, norm, t + "grad_mag_norm"));
-    EXPECT_TRUE(check_grad_hist(isa, mag_n, ori, 4, 6, t + "grad_hist"));
-    EXPECT_TRUE(check_grad_hist_acos_index(isa, mag_n, acos_index, 4, 6, t + "grad_hist_acos_index"));
-    EXPECT_TRUE(check_lbp(isa, gray, t + "lbp"));
-    for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_aggregate(isa, smooth[i], 4, t + "aggregate luv"));
-    EXPECT_TRUE(check_aggregate(isa, mag_n, 4, t + "aggregate mag"));
-    // Resampling as the pyramid does: the image to the next octave, channels to the
-    // approximated scales in between (and an enlargement).
-    EXPECT_TRUE(check_resample(isa, luv[0], std::max(1, w / 2), std::max(1, h / 2), 1.f, t + "resample octave"));
-    EXPECT_TRUE(check_resample(isa, mag_n, std::max(1, w * 27 / 32), std::max(1, h * 27 / 32), 0.93f,
-                               t + "resample approx"));
-    EXPECT_TRUE(check_resample(isa, mag_n, w + w / 3, h + h / 5, 1.07f, t + "resample enlarge"));
-    EXPECT_TRUE(check_multiply(isa, mag_n, 0.917f, t + "multiply"));
-  }
+      const std::string t = std::string(isa_name(isa)) + g_variant + " " + name + " ";
+      EXPECT_TRUE(check_luv(isa, img, rgb, t + "luv"));
+      EXPECT_TRUE(check_gray(isa, img, rgb, t + "gray"));
+      for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_conv_tri(isa, luv[i], 1, t + "conv_tri r1"));
+      EXPECT_TRUE(check_grad_mag(isa, {&smooth[0], &smooth[1], &smooth[2]}, true, t + "grad_mag"));
+      EXPECT_TRUE(check_conv_tri(isa, mag, 5, t + "conv_tri r5"));
+      for (int radius : {2, 3, 4, 6})
+        EXPECT_TRUE(check_conv_tri(isa, luv[1], radius, t + "conv_tri r" + std::to_string(radius)));
+      EXPECT_TRUE(check_grad_mag_norm(isa, mag, norm, t + "grad_mag_norm"));
+      EXPECT_TRUE(check_grad_hist(isa, mag_n, ori, 4, 6, t + "grad_hist"));
+      EXPECT_TRUE(check_grad_hist_acos_index(isa, mag_n, acos_index, 4, 6, t + "grad_hist_acos_index"));
+      EXPECT_TRUE(check_lbp(isa, gray, t + "lbp"));
+      for (int i = 0; i < 3; ++i) EXPECT_TRUE(check_aggregate(isa, smooth[i], 4, t + "aggregate luv"));
+      EXPECT_TRUE(check_aggregate(isa, mag_n, 4, t + "aggregate mag"));
+      // Resampling as the pyramid does: the image to the next octave, channels to the
+      // approximated scales in between (and an enlargement).
+      EXPECT_TRUE(check_resample(isa, luv[0], std::max(1, w / 2), std::max(1, h / 2), 1.f, t + "resample octave"));
+      EXPECT_TRUE(
+          check_resample(isa, mag_n, std::max(1, w * 27 / 32), std::max(1, h * 27 / 32), 0.93f, t + "resample approx"));
+      EXPECT_TRUE(check_resample(isa, mag_n, w + w / 3, h + h / 5, 1.07f, t + "resample enlarge"));
+      EXPECT_TRUE(check_multiply(isa, mag_n, 0.917f, t + "multiply"));
+    }
 }
 
 TEST(ChannelKernelsIsa, RealImage640x480) {

@@ -129,8 +129,8 @@ TEST(ChannelsInit, BadConfigAndArenaAreRejected) {
   bad.arithmetic = Arithmetic::kPortable;
   EXPECT_EQ(chn.init(bad, 64, 48, a1), Status::kOk);
   EXPECT_EQ(chn.init(ChannelConfig{}, 0, 48, a1), Status::kBadImageSize);
-  EXPECT_EQ(chn.init(ChannelConfig{}, 1 << 15, 8, a1), Status::kBadImageSize);   // side limit
-  EXPECT_EQ(chn.init(ChannelConfig{}, 8000, 8000, a1), Status::kBadImageSize);   // pixel limit
+  EXPECT_EQ(chn.init(ChannelConfig{}, 1 << 15, 8, a1), Status::kBadImageSize);  // side limit
+  EXPECT_EQ(chn.init(ChannelConfig{}, 8000, 8000, a1), Status::kBadImageSize);  // pixel limit
   EXPECT_EQ(ChannelComputer::arena_bytes(ChannelConfig{}, 8000, 8000), 0u);
   EXPECT_EQ(Pyramid::arena_bytes(ChannelConfig{}, PyramidConfig{}, 100000, 100000), 0u);
   Arena measuring;
@@ -158,7 +158,8 @@ std::vector<float> channels_of(ChannelComputer& chn, const ImageView& v) {
 TEST_F(ChannelsBadInput, PixelOrdersAndStridesGiveTheSameChannels) {
   const std::vector<float> ref = channels_of(chn_, view(kMaxW, kMaxH));
   const int n = kMaxW * kMaxH;
-  std::vector<std::uint8_t> bgr(n * 3), rgba(n * 4), bgra(n * 4), padded(static_cast<std::size_t>(kMaxH) * (kMaxW * 3 + 13));
+  std::vector<std::uint8_t> bgr(n * 3), rgba(n * 4), bgra(n * 4),
+      padded(static_cast<std::size_t>(kMaxH) * (kMaxW * 3 + 13));
   for (int i = 0; i < n; ++i) {
     const std::uint8_t* p = &rgb_[i * 3];
     bgr[i * 3] = p[2], bgr[i * 3 + 1] = p[1], bgr[i * 3 + 2] = p[0];
@@ -273,9 +274,9 @@ TEST(PyramidChannelSets, EverySetComputesAndPadsByKind) {
   pc.min_h = 32;
   pc.min_w = 32;
   ChannelConfig sets[3];
-  sets[0].lbp = true;                 // L U V M H0..H5 LBP
-  sets[1].color = ColorMode::kGray;   // grey M H0..H5
-  sets[2].color = ColorMode::kNone;   // M H0..H5 LBP
+  sets[0].lbp = true;                // L U V M H0..H5 LBP
+  sets[1].color = ColorMode::kGray;  // grey M H0..H5
+  sets[2].color = ColorMode::kNone;  // M H0..H5 LBP
   sets[2].lbp = true;
   for (const ChannelConfig& cc : sets) {
     GuardedArena guarded(Pyramid::arena_bytes(cc, pc, kW, kH));

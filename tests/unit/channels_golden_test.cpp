@@ -146,8 +146,8 @@ TEST_F(ChannelsGoldenSmall, Orientation) {
       if (d > 1e-6f) ++off_by_table_step;
     }
   std::printf("orientation max error %.3g rad, %d of %d pixels differ\n", worst, off_by_table_step, kH * kW);
-  EXPECT_LE(worst, 0.02f);                     // one acos-table step at most
-  EXPECT_LE(off_by_table_step, kH * kW / 100); // and for hardly any pixel (measured: none)
+  EXPECT_LE(worst, 0.02f);                      // one acos-table step at most
+  EXPECT_LE(off_by_table_step, kH * kW / 100);  // and for hardly any pixel (measured: none)
 }
 
 TEST_F(ChannelsGoldenSmall, NormalisedMagnitude) {
@@ -387,7 +387,7 @@ TEST_F(ChannelSets, LuvFollowsTheReferencesPixelCountRule) {
   };
   ChannelConfig cfg;
   cfg.arithmetic = Arithmetic::kReference;  // the rule is the reference arithmetic's
-  for (const int h : {48, 47}) {  // 61 x 48: a multiple of 4 pixels; 61 x 47: not
+  for (const int h : {48, 47}) {            // 61 x 48: a multiple of 4 pixels; 61 x 47: not
     const int w = 61;
     const std::vector<std::uint8_t> px = crop(w, h);
     const std::size_t plane = static_cast<std::size_t>(w) * h;
@@ -396,8 +396,7 @@ TEST_F(ChannelSets, LuvFollowsTheReferencesPixelCountRule) {
     ChannelComputer::convert(ImageView{px.data(), w, h, w * 3, PixelFormat::kRgb8}, cfg, planes, nullptr, w);
     if ((w * h) % 4 == 0)
       scalar::luv(px.data(), w * 3, PixelLayout{}, w, h, &want[0], &want[plane], &want[2 * plane], w);
-    else
-      scalar::luv_exact_division(px.data(), w * 3, PixelLayout{}, w, h, &want[0], &want[plane], &want[2 * plane], w);
+    else scalar::luv_exact_division(px.data(), w * 3, PixelLayout{}, w, h, &want[0], &want[plane], &want[2 * plane], w);
     EXPECT_EQ(got, want) << h;
   }
   // compute() on 61 x 47: the colour channels of the 60 x 44 crop converted the approximate way.

@@ -196,7 +196,7 @@ TEST(GradMagKernel, RampsFlatAndMaxOverChannels) {
   const float* px[1] = {ramp_x.data()};
   scalar::grad_mag(px, 1, w, w, h, mag.data(), ori.data(), w);
   for (int i = 0; i < w * h; ++i) {
-    EXPECT_NEAR(mag[i], 0.1f, 0.1f * 2 * kApproxRel) << i;  // one-sided at borders: same slope
+    EXPECT_NEAR(mag[i], 0.1f, 0.1f * 2 * kApproxRel) << i;     // one-sided at borders: same slope
     EXPECT_TRUE(ori[i] < 0.03f || ori[i] > kPi - 0.03f) << i;  // horizontal gradient: angle ~0
   }
   const float* py[1] = {ramp_y.data()};
@@ -309,8 +309,8 @@ TEST(GradHistKernel, LinearOrientationSplitAndWrap) {
   const int bin = 2, bins = 6, w = 4, h = 2;  // two cells side by side
   std::vector<float> mag(w * h, 1.0f), ori(w * h);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < 2; ++x) ori[y * w + x] = kPi / 12;          // halfway between bins 0 and 1
-    for (int x = 2; x < 4; ++x) ori[y * w + x] = kPi - 1e-6f;      // just below pi: wraps to bin 0
+    for (int x = 0; x < 2; ++x) ori[y * w + x] = kPi / 12;     // halfway between bins 0 and 1
+    for (int x = 2; x < 4; ++x) ori[y * w + x] = kPi - 1e-6f;  // just below pi: wraps to bin 0
   }
   std::vector<float> hist(bins * 2, -1.0f);  // the kernel overwrites
   scalar::grad_hist(mag.data(), ori.data(), w, w, h, bin, bins, hist.data(), 2, 2);

@@ -54,8 +54,8 @@ std::string slurp(const std::string& p) {
 void spit(const std::string& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
 struct Result {
-  int status = -1;     // exit status; 128 + N when killed by signal N
-  std::string err;     // stderr
+  int status = -1;  // exit status; 128 + N when killed by signal N
+  std::string err;  // stderr
   double seconds = 0;
 };
 
@@ -288,7 +288,8 @@ TEST_F(HostileInput, ArenaThatDoesNotFitIsReportedWithItsSize) {
   // main when the 244 libraries do not fit), never an abort or a hang.
   for (const char* kb : {"500000", "400000", "300000"}) {
     const Result t = run(std::string("ulimit -v ") + kb + "; exec " + ubd_ + " detect --json " + json + " " + good_);
-    EXPECT_TRUE(t.status == 0 || t.status == 1 || t.status == 2 || t.status == 127) << kb << ": " << t.status << " " << t.err;
+    EXPECT_TRUE(t.status == 0 || t.status == 1 || t.status == 2 || t.status == 127)
+        << kb << ": " << t.status << " " << t.err;
     EXPECT_LT(t.seconds, 60.0) << kb;
   }
 }
@@ -320,7 +321,8 @@ TEST_F(HostileInput, SameFileNameFromTwoFoldersKeepsBothOutputs) {
   cv::flip(cv::imread(good_), flipped, 1);
   ASSERT_TRUE(cv::imwrite(dir_ + "/b/x.jpg", flipped));
   const std::string json = dir_ + "/two.json";
-  const Result r = run(ubd_ + " detect --json " + json + " --out " + dir_ + "/D " + dir_ + "/a/x.jpg " + dir_ + "/b/x.jpg");
+  const Result r = run(ubd_ + " detect --json " + json + " --out " + dir_ + "/D " + dir_ + "/a/x.jpg " + dir_ +
+                       "/b/x.jpg");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(exists(dir_ + "/D/x.jpg"));
   EXPECT_TRUE(exists(dir_ + "/D/x-2.jpg"));

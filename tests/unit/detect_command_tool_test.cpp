@@ -75,8 +75,6 @@ class DetectCommand : public ::testing::Test {
   cv::Mat frame_;
 };
 
-
-
 TEST_F(DetectCommand, DefaultModelIsTheBundleAndGivesUpperBodySquares) {
   std::string err;
   const std::string json = dir_ + "/default.json";
@@ -121,16 +119,16 @@ TEST_F(DetectCommand, ImageWithAcfInriaWritesJsonAndAnnotatedImage) {
   std::string err;
   const std::string json = dir_ + "/one.json";
   const std::string acf = ubd::test::data_path("../models/shipped/acfinria.ubm");
-  ASSERT_EQ(run(ubd_ + " detect --model " + acf + " --json " + json + " --out " + dir_ + "/out " + dir_ +
-                    "/images/a.png",
-                &err),
-            0)
+  ASSERT_EQ(
+      run(ubd_ + " detect --model " + acf + " --json " + json + " --out " + dir_ + "/out " + dir_ + "/images/a.png",
+          &err),
+      0)
       << err;
   const std::string text = slurp(json);
   EXPECT_EQ(text.front(), '[');
   EXPECT_NE(text.find("\"image\": \"" + dir_ + "/images/a.png\""), std::string::npos) << text;
   EXPECT_NE(text.find("\"width\": 640, \"height\": 480, \"ms\": "), std::string::npos) << text;
-  EXPECT_EQ(count(text, "\"score\""), 4) << text;  // the four golden detections
+  EXPECT_EQ(count(text, "\"score\""), 4) << text;                   // the four golden detections
   EXPECT_NE(text.find("\"x\": 577.7"), std::string::npos) << text;  // toolbox: 577.777778
   EXPECT_TRUE(exists(dir_ + "/out/a.png"));
 }
@@ -265,8 +263,9 @@ TEST_F(ClassifyCommand, LongImagePathsGiveCompleteRecords) {
   std::string err;
   ASSERT_EQ(run(ubd_ + " classify --boxes " + csv + " --json " + json, &err), 0) << err;
   const std::string text = slurp(json);
-  EXPECT_NE(text.find("{\"image\": \"" + image + "\", \"x\": 100.00, \"y\": 50.00, \"w\": 80.00, \"h\": 80.00, \"label\": "),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("{\"image\": \"" + image + "\", \"x\": 100.00, \"y\": 50.00, \"w\": 80.00, \"h\": 80.00, \"label\": "),
+      std::string::npos)
       << text;
   EXPECT_EQ(count(text, "\"scores\""), 1) << text;
 }

@@ -234,7 +234,8 @@ TEST_F(DetectorApi, GeneralDepthPathGivesTheSameDetections) {
   DetectorModel general_model;
   ASSERT_EQ(general_model.open(bytes, size_), Status::kOk) << general_model.error();
 
-  std::vector<std::uint8_t> b1(Detector::arena_bytes(model_, 640, 480)), b2(Detector::arena_bytes(general_model, 640, 480));
+  std::vector<std::uint8_t> b1(Detector::arena_bytes(model_, 640, 480)),
+      b2(Detector::arena_bytes(general_model, 640, 480));
   Detector fast, slow;
   ASSERT_EQ(fast.init(model_, 640, 480, b1.data(), b1.size()), Status::kOk);
   ASSERT_EQ(slow.init(general_model, 640, 480, b2.data(), b2.size()), Status::kOk);

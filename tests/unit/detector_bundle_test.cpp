@@ -175,9 +175,8 @@ bool same_box(const Box& a, const Box& b) { return std::memcmp(&a, &b, sizeof a)
 void expect_identical(const std::vector<Detection>& got, const std::vector<Detection>& want, const char* what) {
   ASSERT_EQ(got.size(), want.size()) << what;
   for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_TRUE(same_box(got[i].box, want[i].box))
-        << what << " " << i << ": " << got[i].box.x << "," << got[i].box.y << " vs " << want[i].box.x << ","
-        << want[i].box.y;
+    EXPECT_TRUE(same_box(got[i].box, want[i].box)) << what << " " << i << ": " << got[i].box.x << "," << got[i].box.y
+                                                   << " vs " << want[i].box.x << "," << want[i].box.y;
     EXPECT_EQ(got[i].score, want[i].score) << what << " " << i;
     EXPECT_EQ(got[i].member, want[i].member) << what << " " << i;
     EXPECT_TRUE(same_box(got[i].source, want[i].source)) << what << " " << i;
@@ -380,7 +379,8 @@ TEST_F(DetectorBundle, AgreementFusionIsTheFusedWindowsThenTheBundleNms) {
   for (const test::RgbImage* image : {&frame_, &crop_}) {
     const std::vector<Detection> raw = run(m, image->view(), false);
     std::vector<Candidate> c;
-    for (std::size_t i = 0; i < raw.size(); ++i) c.push_back(Candidate{raw[i], (std::uint64_t(raw[i].member) << 32) | i});
+    for (std::size_t i = 0; i < raw.size(); ++i)
+      c.push_back(Candidate{raw[i], (std::uint64_t(raw[i].member) << 32) | i});
     std::vector<std::uint8_t> scratch(c.size());
     const NmsParams own[2] = {m.member_nms_params(0), m.member_nms_params(1)};
     int n = fuse_by_agreement(c.data(), static_cast<int>(c.size()), own, 2, m.agreement(), scratch.data());
@@ -523,12 +523,14 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
     const char* message;
   };
   const Case cases[] = {
-      {"scale NaN", [](BundleMember* e, float n, float) { e->score_scale = n; }, "member 1: score calibration (scale nan"},
+      {"scale NaN", [](BundleMember* e, float n, float) { e->score_scale = n; },
+       "member 1: score calibration (scale nan"},
       {"offset inf", [](BundleMember* e, float, float i) { e->score_offset = i; }, "offset inf) is not finite"},
       {"offset -inf", [](BundleMember* e, float, float i) { e->score_offset = -i; }, "is not finite"},
       {"scale 0", [](BundleMember* e, float, float) { e->score_scale = 0; }, "scale must be > 0"},
       {"scale < 0", [](BundleMember* e, float, float) { e->score_scale = -1; }, "scale must be > 0"},
-      {"side NaN", [](BundleMember* e, float n, float) { e->side_per_h = n; }, "box mapping (nan, 0.1, 0) is not finite"},
+      {"side NaN", [](BundleMember* e, float n, float) { e->side_per_h = n; },
+       "box mapping (nan, 0.1, 0) is not finite"},
       {"top inf", [](BundleMember* e, float, float i) { e->top_per_h = i; }, "is not finite"},
       {"dx NaN", [](BundleMember* e, float n, float) { e->dx_per_w = n; }, "is not finite"},
       {"side 0", [](BundleMember* e, float, float) { e->side_per_h = 0; }, "out of range"},
@@ -586,7 +588,8 @@ TEST_F(BadBundle, PlainBlobMessagesAreUnchanged) {
   std::vector<std::uint8_t> wrong_kind = tiny_;
   wrong_kind[12] = 2;
   EXPECT_ERROR_HAS(open_error(wrong_kind), "blob: model kind 2, expected 1");
-  EXPECT_ERROR_HAS(open_error(std::vector<std::uint8_t>(tiny_.begin(), tiny_.begin() + 10)), "smaller than the 64-byte header");
+  EXPECT_ERROR_HAS(open_error(std::vector<std::uint8_t>(tiny_.begin(), tiny_.begin() + 10)),
+                   "smaller than the 64-byte header");
 }
 
 }  // namespace

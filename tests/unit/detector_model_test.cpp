@@ -192,8 +192,8 @@ TEST_F(DetectorModelTest, OutOfRangeFeatureIdsAreRejected) {
     FeatureRef ref;
     const char* what;
   };
-  for (const Case& c : {Case{{10, 0, 0, 0}, "channel 10"}, Case{{0, 32, 0, 0}, "row 32"},
-                        Case{{0, 0, 16, 0}, "col 16"}, Case{{65535, 65535, 65535, 0}, "channel 65535"}}) {
+  for (const Case& c : {Case{{10, 0, 0, 0}, "channel 10"}, Case{{0, 32, 0, 0}, "row 32"}, Case{{0, 0, 16, 0}, "col 16"},
+                        Case{{65535, 65535, 65535, 0}, "channel 65535"}}) {
     BlobCopy b(bytes_);
     b.section<FeatureRef>(detector_blob::kFeatures)[7 * 100 + 1] = c.ref;  // tree 100, node 1 (a split)
     b.reseal();
@@ -226,7 +226,8 @@ TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
   expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->orient_bins = -1; }, "channel set");
   // The pyramid supports at most two octaves up: a blob asking for more would load, then
   // fail every frame with kBadConfig.
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->octave_up = 3; }, "not supported by the pyramid");
+  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->octave_up = 3; },
+         "not supported by the pyramid");
   // With the depth-2 flag cleared the same trees are valid general trees.
   BlobCopy g(bytes_);
   g.section<DetectorParams>(detector_blob::kParams)->tree_depth = 0;

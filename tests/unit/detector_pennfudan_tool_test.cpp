@@ -58,9 +58,10 @@ TEST(DetectorPennFudan, EveryDevImageMatchesTheToolbox) {
     std::printf("[golden] %s %dx%d: %s\n", name.c_str(), bgr.cols, bgr.rows, test::describe(m).c_str());
     EXPECT_TRUE(m.ok()) << name << " (" << bgr.cols << "x" << bgr.rows << "): " << test::describe(m);
   }
-  std::printf("[golden] Penn-Fudan dev: %d/%d images match, %d/%d reference boxes found; worst IoU %.6f, worst "
-              "score error %.4f%% (matched boxes)\n",
-              matched, images, found, refs, worst_iou, worst_rel * 100);
+  std::printf(
+      "[golden] Penn-Fudan dev: %d/%d images match, %d/%d reference boxes found; worst IoU %.6f, worst "
+      "score error %.4f%% (matched boxes)\n",
+      matched, images, found, refs, worst_iou, worst_rel * 100);
 }
 
 // The portable arithmetic on the golden images and every Penn-Fudan dev image with
@@ -99,9 +100,8 @@ TEST(DetectorPennFudan, DISABLED_PortableArithmeticKeeps99PercentOfTheToolboxBox
   for (const auto& c : golden) {
     test::RgbImage img;
     ASSERT_TRUE(test::read_ppm(test::data_path(std::string("golden/") + c.image), &img));
-    const test::GoldenMatch m =
-        test::match_golden(test::read_reference_txt(test::data_path(std::string("golden/") + c.reference)),
-                           run(img.view(), c.nms));
+    const test::GoldenMatch m = test::match_golden(
+        test::read_reference_txt(test::data_path(std::string("golden/") + c.reference)), run(img.view(), c.nms));
     std::printf("[portable] %s %s: %s\n", c.image, c.nms ? "nms" : "no-nms", test::describe(m).c_str());
     totals.add(m);
   }

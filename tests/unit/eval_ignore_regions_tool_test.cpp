@@ -27,8 +27,8 @@ TEST(IgnoreRegions, CoverageIsByTheDetectionsOwnArea) {
 TEST(IgnoreRegions, HalfInsideIsDroppedJustUnderHalfStaysAFalsePositive) {
   const std::vector<Box> truth = {Box{0, 0, 20, 20}};
   const std::vector<Detection> dets = {
-      Detection{Box{90, 0, 20, 20}, 0.9f},    // coverage 0.5: dropped
-      Detection{Box{89.8f, 0, 20, 20}, 0.8f}, // coverage 9.8 * 20 / 400 = 0.49: a false positive
+      Detection{Box{90, 0, 20, 20}, 0.9f},     // coverage 0.5: dropped
+      Detection{Box{89.8f, 0, 20, 20}, 0.8f},  // coverage 9.8 * 20 / 400 = 0.49: a false positive
   };
   auto m = match_detections(dets, truth);
   mark_ignored(dets, kRegion, &m);
@@ -78,11 +78,10 @@ TEST(IgnoreRegions, LamrWithAndWithoutOnAConstructedSet) {
   const Box a{10, 10, 20, 20}, b{50, 10, 20, 20}, c{10, 50, 20, 20};
   const std::vector<std::vector<Box>> truth = {{a}, {b}, {}, {c}};
   const std::vector<std::vector<Box>> ignore = {{Box{0, 0, 100, 40}}, {}, {Box{200, 200, 30, 30}}, {}};
-  const std::vector<std::vector<Detection>> dets = {
-      {Detection{a, 0.9f}, Detection{Box{60, 0, 20, 20}, 0.8f}},
-      {Detection{Box{150, 150, 20, 20}, 0.7f}, Detection{b, 0.6f}},
-      {Detection{Box{205, 205, 20, 20}, 0.5f}},
-      {}};
+  const std::vector<std::vector<Detection>> dets = {{Detection{a, 0.9f}, Detection{Box{60, 0, 20, 20}, 0.8f}},
+                                                    {Detection{Box{150, 150, 20, 20}, 0.7f}, Detection{b, 0.6f}},
+                                                    {Detection{Box{205, 205, 20, 20}, 0.5f}},
+                                                    {}};
   const DetectorScore s = score_detector("constructed", dets, truth, ignore);
   EXPECT_EQ(s.detections, 5);
   EXPECT_EQ(s.ignored, 2);

@@ -66,8 +66,9 @@ TEST(Localisation, MatchesCsvHasOneLinePerPersonAndView) {
   EXPECT_EQ(lines[0],
             "detector,view,image,object,cut_row,gt_x,gt_y,gt_side,found,det_x,det_y,det_w,det_h,score,iou,at_1fppi,"
             "dx,dy,log_side");
-  EXPECT_EQ(lines[1], "\"my, model\",full,a.png,1,,11.80,10.00,16.40,1,11.80,10.00,16.40,16.40,2.5,1.0000,1,"
-                      "0.0000,0.0000,0.0000");
+  EXPECT_EQ(lines[1],
+            "\"my, model\",full,a.png,1,,11.80,10.00,16.40,1,11.80,10.00,16.40,16.40,2.5,1.0000,1,"
+            "0.0000,0.0000,0.0000");
   EXPECT_EQ(lines[2], "\"my, model\",full,a.png,2,,61.80,20.00,16.40,0,,,,,,,0,,,");
   EXPECT_EQ(lines[4].substr(0, 33), "\"my, model\",robot,a.png,2,40,61.8");
 }

@@ -103,7 +103,8 @@ TEST(BoxMapping, FitRecoversAKnownMapping) {
     const Box person{10.f + 50 * i, 20.f, 40.f + 10 * i, 100.f + 20 * i};
     truth[i].push_back(person_upper_body(person));
     const float w = person.w * 1.1f, h = person.h * 1.1f;
-    dets[i].push_back(Detection{Box{person.x + person.w / 2 - w / 2, person.y - 0.05f * person.h + 0.02f * h, w, h}, 1.f});
+    dets[i].push_back(
+        Detection{Box{person.x + person.w / 2 - w / 2, person.y - 0.05f * person.h + 0.02f * h, w, h}, 1.f});
   }
   int votes = 0;
   const BoxMapping m = fit_box_mapping(dets, truth, full_body_mapping(), &votes);

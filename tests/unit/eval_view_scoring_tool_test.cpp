@@ -24,7 +24,9 @@ TEST(ViewScoring, MappingFittedOnTheFullViewIsKeptForTheRobotView) {
   int runs_full = 0, runs_robot = 0;
   // A full-body detector: the whole person in the full view; in the robot view it only sees the
   // person down to the cut and returns that box (height 50 instead of 100).
-  DetectorSource src{"peer", BoxKind::kPedestrian, {View::kFull, View::kRobot},
+  DetectorSource src{"peer",
+                     BoxKind::kPedestrian,
+                     {View::kFull, View::kRobot},
                      [&](View v, PerImage* out, double* ms, std::string*) {
                        (v == View::kFull ? runs_full : runs_robot) += 1;
                        out->assign(set.size(), {});

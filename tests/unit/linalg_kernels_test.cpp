@@ -67,8 +67,10 @@ TEST(LinalgKernels, DotMatchesScalarOnEveryIsa) {
 TEST(LinalgKernels, MatvecMatchesScalarOnEveryIsa) {
   std::mt19937 rng(11);
   if (vector_isas().empty()) GTEST_SKIP() << "only the scalar kernels are compiled in";
-  struct Shape { std::size_t rows, cols, stride; };
-  const Shape shapes[] = {{1, 1, 1},   {3, 5, 7},     {4, 8, 8},      {5, 9, 13},    {7, 17, 17},
+  struct Shape {
+    std::size_t rows, cols, stride;
+  };
+  const Shape shapes[] = {{1, 1, 1},   {3, 5, 7},      {4, 8, 8},      {5, 9, 13},        {7, 17, 17},
                           {8, 63, 64}, {13, 255, 259}, {33, 756, 756}, {256, 2048, 2048}, {9, 3024, 3025}};
   for (Isa isa : vector_isas()) {
     double worst = 0;

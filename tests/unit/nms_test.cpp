@@ -28,8 +28,8 @@ TEST(BoxOverlap, MinAreaAndUnionDenominators) {
 
 TEST(Nms, HigherScoreSuppressesOverlapAboveThreshold) {
   // b overlaps a by 0.7 of the smaller box (> .65): a is suppressed; d and c overlap b little.
-  const auto kept = run({cand(0, 0, 10, 10, 1.f), cand(3, 0, 10, 10, 2.f), cand(-4, 20, 10, 10, 0.5f),
-                         cand(-4, 0, 10, 10, 0.9f)});
+  const auto kept = run(
+      {cand(0, 0, 10, 10, 1.f), cand(3, 0, 10, 10, 2.f), cand(-4, 20, 10, 10, 0.5f), cand(-4, 0, 10, 10, 0.9f)});
   // Sorted: b(2.0) a(1.0) d(0.9) c(0.5). a vs b: iw 7 -> 0.7 -> a suppressed.
   // d vs b: iw = 6-3 = 3 -> 0.3 kept. c is far away: kept.
   ASSERT_EQ(kept.size(), 3u);

@@ -111,11 +111,11 @@ TEST(PoseBlobReseal, EveryFlippedSmallBlobIsRejectedOrGivesFiniteResults) {
   const std::vector<std::uint8_t> blob = small_trained_blob();
   ASSERT_FALSE(blob.empty());
   if (const char* seed = std::getenv("UBD_WRITE_POSE_SEED"))
-    std::ofstream(seed, std::ios::binary).write(reinterpret_cast<const char*>(blob.data()),
-                                                static_cast<std::streamsize>(blob.size()));
+    std::ofstream(seed, std::ios::binary)
+        .write(reinterpret_cast<const char*>(blob.data()), static_cast<std::streamsize>(blob.size()));
   const Tally t = flip_and_reseal(blob, 1);
-  std::printf("small blob (%zu bytes): %d flips re-sealed, %d accepted, %d of them change the result\n",
-              blob.size(), t.flips, t.accepted, t.changed);
+  std::printf("small blob (%zu bytes): %d flips re-sealed, %d accepted, %d of them change the result\n", blob.size(),
+              t.flips, t.accepted, t.changed);
   EXPECT_GT(t.flips, 0);
   // The flips still accepted sit in low mantissa bits; a small share at most changes anything.
   EXPECT_LE(t.changed, t.flips / 20);
@@ -129,8 +129,8 @@ TEST(PoseBlobReseal, FlippedShippedBlobIsRejectedOrGivesFiniteResults) {
   ASSERT_FALSE(s.empty());
   const std::vector<std::uint8_t> blob(s.begin(), s.end());
   const Tally t = flip_and_reseal(blob, 4001);  // ~400 positions across every section
-  std::printf("shipped pose.ubm: %d flips re-sealed, %d accepted, %d of them change the result\n", t.flips,
-              t.accepted, t.changed);
+  std::printf("shipped pose.ubm: %d flips re-sealed, %d accepted, %d of them change the result\n", t.flips, t.accepted,
+              t.changed);
   EXPECT_GT(t.flips, 20);
   // The shipped blob is a linear model: its weights carry no redundancy that a check could test
   // (unlike SRC's orthonormal factors), so a re-sealed flip in a weight's sign or top bits may

@@ -61,8 +61,8 @@ Trained train_random(const PoseFeatureSpec& spec, int atoms, int rank, bool mirr
 }
 
 TEST(PoseClassifier, EngineMatchesOfflineSrcWithoutAllocation) {
-  for (const PoseFeatureSpec spec : {PoseFeatureSpec{PoseFeatureKind::kHog, false},
-                                     PoseFeatureSpec{PoseFeatureKind::kGmHogLbp, true}}) {
+  for (const PoseFeatureSpec spec :
+       {PoseFeatureSpec{PoseFeatureKind::kHog, false}, PoseFeatureSpec{PoseFeatureKind::kGmHogLbp, true}}) {
     const Trained t = train_random(spec, 40, 0);
     PoseModel model;
     ASSERT_EQ(model.open(t.blob.data(), t.blob.size()), Status::kOk) << model.error();

@@ -87,8 +87,8 @@ std::vector<std::uint8_t> linear_blob(const PoseFeatureSpec& spec, bool mirror, 
 
 TEST(PoseLinear, EngineScoresMatchScalarAndOfflineOnEveryIsaWithoutAllocation) {
   test::RestoreIsa restore;
-  for (const PoseFeatureSpec spec : {PoseFeatureSpec{PoseFeatureKind::kGmHog, true},
-                                     PoseFeatureSpec{PoseFeatureKind::kGreyGmHogLbp, false}}) {
+  for (const PoseFeatureSpec spec :
+       {PoseFeatureSpec{PoseFeatureKind::kGmHog, true}, PoseFeatureSpec{PoseFeatureKind::kGreyGmHogLbp, false}}) {
     pose::LinearModel offline;
     const std::vector<std::uint8_t> blob = linear_blob(spec, false, &offline);
     PoseModel model;
@@ -156,7 +156,8 @@ TEST(PoseLinear, MirrorAveragedClassifyIsSymmetricAndAllocationFree) {
   for (auto& p : px) p = static_cast<std::uint8_t>(rng() & 255);
   for (int y = 0; y < 120; ++y)
     for (int x = 0; x < 160; ++x) flipped[y * 160 + x] = px[y * 160 + 159 - x];
-  const ImageView a{px.data(), 160, 120, 160, PixelFormat::kGray8}, b{flipped.data(), 160, 120, 160, PixelFormat::kGray8};
+  const ImageView a{px.data(), 160, 120, 160, PixelFormat::kGray8},
+      b{flipped.data(), 160, 120, 160, PixelFormat::kGray8};
   std::vector<Isa> isas = test::available_vector_isas();
   isas.insert(isas.begin(), Isa::Scalar);
   for (Isa isa : isas) {
@@ -200,14 +201,16 @@ TEST(PoseLinear, InconsistentLinearBlobsAreRefused) {
   };
   auto params = [&](void (*edit)(std::uint8_t*, std::size_t)) { return edit_section(good, kPoseSectionParams, edit); };
   std::vector<Case> cases;
-  cases.push_back({"rank", params([](std::uint8_t* d, std::size_t) { reinterpret_cast<PoseModelParams*>(d)->rank = 3; }),
-                   "rank"});
-  cases.push_back({"atoms", params([](std::uint8_t* d, std::size_t) { reinterpret_cast<PoseModelParams*>(d)->atoms = 8; }),
+  cases.push_back(
+      {"rank", params([](std::uint8_t* d, std::size_t) { reinterpret_cast<PoseModelParams*>(d)->rank = 3; }), "rank"});
+  cases.push_back({"atoms",
+                   params([](std::uint8_t* d, std::size_t) { reinterpret_cast<PoseModelParams*>(d)->atoms = 8; }),
                    "atoms"});
   cases.push_back({"decision",
                    params([](std::uint8_t* d, std::size_t) { reinterpret_cast<PoseModelParams*>(d)->decision = 2; }),
                    "decision"});
-  cases.push_back({"dims", params([](std::uint8_t* d, std::size_t) { reinterpret_cast<PoseModelParams*>(d)->dims = 2048; }),
+  cases.push_back({"dims",
+                   params([](std::uint8_t* d, std::size_t) { reinterpret_cast<PoseModelParams*>(d)->dims = 2048; }),
                    "dims"});
   cases.push_back({"non-finite weight",
                    edit_section(good, kPoseSectionLinearWeights,
@@ -220,8 +223,9 @@ TEST(PoseLinear, InconsistentLinearBlobsAreRefused) {
   {
     // Weights of the wrong size, bias missing, an SRC section beside the linear ones.
     PoseModelParams p;
-    std::memcpy(&p, good.data() + reinterpret_cast<const blob::BlobSectionEntry*>(good.data() + blob::kHeaderBytes)[0].offset,
-                sizeof p);
+    std::memcpy(
+        &p, good.data() + reinterpret_cast<const blob::BlobSectionEntry*>(good.data() + blob::kHeaderBytes)[0].offset,
+        sizeof p);
     const std::vector<float> w(static_cast<std::size_t>(m.weights.size()), 0.1f), bias(8, 0.0f);
     BlobWriter short_w(blob::kKindPoseClassifier);
     short_w.add_struct(kPoseSectionParams, p);

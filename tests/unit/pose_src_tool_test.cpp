@@ -89,8 +89,8 @@ TEST(Src, FactoredPseudoinverseIsTheMinimumNormSolution) {
     const PinvFactors f = pseudoinverse_factors(d, 0);
     const Eigen::MatrixXf y = random_unit_columns(dims, 2, 11);
     const Eigen::MatrixXf a = solve_pinv(f, y);
-    const Eigen::MatrixXd ref =
-        d.atoms.cast<double>().completeOrthogonalDecomposition().pseudoInverse() * y.cast<double>();
+    const Eigen::MatrixXd ref = d.atoms.cast<double>().completeOrthogonalDecomposition().pseudoInverse() *
+                                y.cast<double>();
     EXPECT_LT((a.cast<double>() - ref).norm(), 1e-3 * ref.norm()) << dims;
     EXPECT_EQ(f.rank(), std::min(dims, d.size()));
   }
@@ -118,8 +118,9 @@ TEST(Src, RidgeFactorsAreTheRegularisedLeastSquaresSolution) {
     for (double lambda : {0.01, 0.5}) {
       const PinvFactors f = src_factors(dictionary_svd(d), 0, lambda);
       const Eigen::MatrixXd F = d.atoms.cast<double>();
-      const Eigen::MatrixXd ref =
-          (F.transpose() * F + lambda * Eigen::MatrixXd::Identity(F.cols(), F.cols())).ldlt().solve(F.transpose() * y.cast<double>());
+      const Eigen::MatrixXd ref = (F.transpose() * F + lambda * Eigen::MatrixXd::Identity(F.cols(), F.cols()))
+                                      .ldlt()
+                                      .solve(F.transpose() * y.cast<double>());
       EXPECT_LT((solve_pinv(f, y).cast<double>() - ref).norm(), 1e-3 * ref.norm()) << dims << " " << lambda;
       EXPECT_EQ(f.ridge, lambda);
       // C has orthonormal rows (the residual rules rely on it) and W = C F.
@@ -182,7 +183,7 @@ TEST(Src, BalancedShareDividesByClassSizeAndZeroQueriesScoreZero) {
   Eigen::MatrixXf f = random_unit_columns(12, 4, 2);
   const Dictionary d = build_dictionary(f, {0, 1, 1, 1}, {0, 1, 2, 3});
   Eigen::VectorXf a = Eigen::VectorXf::Zero(4);
-  a(0) = 0.3f;                          // N, 1 atom
+  a(0) = 0.3f;                            // N, 1 atom
   a(1) = 0.1f, a(2) = 0.1f, a(3) = 0.1f;  // NE, 3 atoms
   std::array<std::uint32_t, kPoseClassCount + 1> ranges{};
   for (int k = 0; k <= kPoseClassCount; ++k) ranges[k] = static_cast<std::uint32_t>(d.ranges[k]);

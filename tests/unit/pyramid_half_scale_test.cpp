@@ -102,8 +102,9 @@ void expect_exact_levels_equal_whole_image_computation(const Case& tc, const tes
     const int w1 = cols * shrink, h1 = rows * shrink;
     ASSERT_EQ(h1, round_cells(tc.height * scales[i].scale, shrink) * shrink) << tc.name << " level " << i;
     const bool resampled = w1 != tc.width || h1 != tc.height;
-    const test::Converted image =
-        !resampled ? frame : resample_whole(spec, from_half && scales[i].scale < 0.5 ? half : frame, w1, h1);
+    const test::Converted image = !resampled
+                                      ? frame
+                                      : resample_whole(spec, from_half && scales[i].scale < 0.5 ? half : frame, w1, h1);
     if (scales[i].scale == 0.5) {
       has_half = true;
       if (pc.approx > 0 || pc.per_octave == 1) {
@@ -116,11 +117,10 @@ void expect_exact_levels_equal_whole_image_computation(const Case& tc, const tes
     const std::size_t cells = static_cast<std::size_t>(rows) * cols;
     ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
     for (int ch = 0; ch < got.channels; ++ch) {
-      const int differ =
-          test::differing_after_post_smoothing(spec, channels, ch, cols, rows, cc.post_smooth_radius, got,
-                                               pad_h, pad_w);
-      EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale "
-                           << scales[i].scale << ") channel " << ch;
+      const int differ = test::differing_after_post_smoothing(spec, channels, ch, cols, rows, cc.post_smooth_radius,
+                                                              got, pad_h, pad_w);
+      EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale " << scales[i].scale
+                           << ") channel " << ch;
     }
     ++checked;
   }

@@ -72,7 +72,8 @@ TEST(PyramidNoAlloc, ArenaBytesIsExactlyWhatInitUses) {
   std::printf("pyramid arena for 640x480: %zu bytes\n", bytes);
   std::vector<std::uint8_t> buf(bytes + Arena::kAlign);
   // An aligned start: the alignment slack inside arena_bytes() is then unused.
-  const std::size_t skip = (Arena::kAlign - reinterpret_cast<std::uintptr_t>(buf.data()) % Arena::kAlign) % Arena::kAlign;
+  const std::size_t skip = (Arena::kAlign - reinterpret_cast<std::uintptr_t>(buf.data()) % Arena::kAlign) %
+                           Arena::kAlign;
   Arena arena(buf.data() + skip, bytes);
   Pyramid pyr;
   ASSERT_EQ(pyr.init(cc, pc, 640, 480, arena), Status::kOk);

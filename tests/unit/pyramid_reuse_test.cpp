@@ -58,8 +58,9 @@ struct Pyr {
   std::vector<std::uint8_t> memory;
   Arena arena;
   Pyramid pyramid;
-  Pyr() : memory(Pyramid::arena_bytes(ChannelConfig{}, PyramidConfig{}, kMaxW, kMaxH), 0xFF),
-          arena(memory.data(), memory.size()) {
+  Pyr()
+      : memory(Pyramid::arena_bytes(ChannelConfig{}, PyramidConfig{}, kMaxW, kMaxH), 0xFF),
+        arena(memory.data(), memory.size()) {
     EXPECT_EQ(pyramid.init(ChannelConfig{}, PyramidConfig{}, kMaxW, kMaxH, arena), Status::kOk);
   }
 };
@@ -92,9 +93,9 @@ class PyramidReuse : public ::testing::TestWithParam<Isa> {
 
 TEST_P(PyramidReuse, SequenceOfFramesEqualsFreshPyramids) {
   const Frame frames[] = {
-      crop_of_sample(640, 480, 0), crop_of_sample(640, 480, 7),  // same size, new content
-      crop_of_sample(501, 373, 0),                               // smaller, not multiples of shrink
-      crop_of_sample(640, 480, 11),                              // back to the first size
+      crop_of_sample(640, 480, 0),  crop_of_sample(640, 480, 7),  // same size, new content
+      crop_of_sample(501, 373, 0),                                // smaller, not multiples of shrink
+      crop_of_sample(640, 480, 11),                               // back to the first size
       crop_of_sample(640, 480, 0),
   };
   Pyr streaming;

@@ -82,11 +82,10 @@ TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation
         const std::size_t cells = static_cast<std::size_t>(rows) * cols;
         ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
         for (int ch = 0; ch < got.channels; ++ch) {
-          const int differ =
-              test::differing_after_post_smoothing(spec, channels, ch, cols, rows, cc.post_smooth_radius, got,
-                                                   pad_h, pad_w);
-          EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale "
-                               << level.scale << ") channel " << ch;
+          const int differ = test::differing_after_post_smoothing(spec, channels, ch, cols, rows, cc.post_smooth_radius,
+                                                                  got, pad_h, pad_w);
+          EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale " << level.scale
+                               << ") channel " << ch;
         }
         ++checked;
         streamed += resampled ? 1 : 0;

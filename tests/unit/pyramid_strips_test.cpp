@@ -96,8 +96,8 @@ test::RgbImage random_image(int width, int height, unsigned seed) {
     for (int x = 0; x < width; ++x)
       for (int k = 0; k < 3; ++k) {
         const int base = (x * (3 + k) + y * (5 - k)) % 256;
-        img.pixels[(static_cast<std::size_t>(y) * width + x) * 3 + k] =
-            static_cast<std::uint8_t>((base + static_cast<int>(rng() % 64)) % 256);
+        img.pixels[(static_cast<std::size_t>(y) * width + x) * 3 + k] = static_cast<std::uint8_t>(
+            (base + static_cast<int>(rng() % 64)) % 256);
       }
   return img;
 }
@@ -139,7 +139,7 @@ TEST(PyramidStrips, RealFrameEqualsWholeFrameBitForBit) {
 TEST(PyramidStrips, AwkwardSizesEqualWholeFrameBitForBit) {
   // One strip, two strips, many strips, heights and widths that are not multiples of the
   // strip or of shrink, thin frames whose windows reach both borders.
-  const int sizes[][2] = {{4, 4},    {9, 7},     {37, 29},  {64, 69},  {100, 300},
+  const int sizes[][2] = {{4, 4},     {9, 7},     {37, 29},  {64, 69},  {100, 300},
                           {333, 143}, {257, 260}, {16, 517}, {641, 83}, {50, 131}};
   unsigned seed = 1;
   for (const auto& s : sizes) {

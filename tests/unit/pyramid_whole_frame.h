@@ -158,9 +158,8 @@ inline Converted resample_whole(const ChannelKernels& k, const test::Converted& 
 
 // Elements of channel `ch` of a pyramid level whose interior differs (bitwise) from
 // `channels` (whole-frame channels, cols x rows cells each) post-smoothed with k.conv_tri.
-inline int differing_after_post_smoothing(const ChannelKernels& k, const std::vector<float>& channels, int ch,
-                                          int cols, int rows, int radius, const ConstChannelPlanes& level,
-                                          int pad_h, int pad_w) {
+inline int differing_after_post_smoothing(const ChannelKernels& k, const std::vector<float>& channels, int ch, int cols,
+                                          int rows, int radius, const ConstChannelPlanes& level, int pad_h, int pad_w) {
   const std::size_t cells = static_cast<std::size_t>(rows) * cols;
   std::vector<float> smoothed(cells), scratch(conv_tri_scratch_floats(cols, rows));
   k.conv_tri(channels.data() + ch * cells, cols, smoothed.data(), cols, cols, rows, radius, scratch.data());

@@ -34,8 +34,8 @@ constexpr float kSentinel = -12345.5f;
 
 std::uint32_t bits(float f) { return test::float_bits(f); }
 
-using test::Axis;
 using resample_vector::plane_floats;  // floats from a plane's first sample to its last
+using test::Axis;
 
 // Values in [-1, 1] with zeros of both signs and infinities of both signs mixed in. A sum of
 // opposite infinities gives the same default NaN in any operand order, so the outputs stay
@@ -79,11 +79,11 @@ std::string describe(const Case& c) {
       .resample(src.data(), c.src_stride, table.data(), c.dst_stride, x.axis, y.axis, c.ratio, scratch.data());
   for (std::size_t i = 0; i < dst_floats; ++i) {
     if (bits(ref[i]) != bits(half[i]))
-      return ::testing::AssertionFailure() << describe(c) << ": element " << i << " scalar " << ref[i] << " half "
-                                           << half[i];
+      return ::testing::AssertionFailure()
+             << describe(c) << ": element " << i << " scalar " << ref[i] << " half " << half[i];
     if (bits(ref[i]) != bits(table[i]))
-      return ::testing::AssertionFailure() << describe(c) << ": element " << i << " scalar " << ref[i] << " table "
-                                           << table[i];
+      return ::testing::AssertionFailure()
+             << describe(c) << ": element " << i << " scalar " << ref[i] << " table " << table[i];
   }
   return ::testing::AssertionSuccess();
 }
@@ -138,8 +138,8 @@ TEST(ResampleHalfAvx512, PyramidOctaveSizes) {
       .resample(table.data(), src_stride, table.data() + dst_offset, dst_stride, x.axis, y.axis, 0.9f, scratch.data());
   for (std::size_t i = 0; i < floats; ++i)
     if (bits(table[i]) != bits(ref[i]))
-      return ::testing::AssertionFailure() << what << ": table element " << i << " scalar " << ref[i] << " avx512 "
-                                           << table[i];
+      return ::testing::AssertionFailure()
+             << what << ": table element " << i << " scalar " << ref[i] << " avx512 " << table[i];
   return ::testing::AssertionSuccess();
 }
 

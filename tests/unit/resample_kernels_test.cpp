@@ -47,7 +47,8 @@ struct Plane {
   int width, height;
   std::ptrdiff_t stride;
   std::vector<float> storage;
-  Plane(int w, int h) : width(w), height(h), stride(w + 3), storage(static_cast<std::size_t>(stride) * h + 8, kSentinel) {}
+  Plane(int w, int h)
+      : width(w), height(h), stride(w + 3), storage(static_cast<std::size_t>(stride) * h + 8, kSentinel) {}
   float* data() { return storage.data() + 1; }
   const float* data() const { return storage.data() + 1; }
   float& at(int x, int y) { return data()[y * stride + x]; }
@@ -83,18 +84,20 @@ bool same_value(float a, float b, Match m) {
   const std::size_t need = resample_scratch_floats(x, y);
   std::vector<float> scratch(need + 64, kSentinel);
   Plane ref(x.dst_len, y.dst_len), got(x.dst_len, y.dst_len);
-  channel_kernels_for(Isa::Scalar).resample(src.data(), src.stride, ref.data(), ref.stride, x, y, ratio, scratch.data());
+  channel_kernels_for(Isa::Scalar)
+      .resample(src.data(), src.stride, ref.data(), ref.stride, x, y, ratio, scratch.data());
   std::fill(scratch.begin(), scratch.end(), kSentinel);
   channel_kernels_for(isa).resample(src.data(), src.stride, got.data(), got.stride, x, y, ratio, scratch.data());
   const std::string tag = std::string(isa_name(isa)) + " " + what + " (" + std::to_string(x.src_len) + "x" +
                           std::to_string(y.src_len) + " -> " + std::to_string(x.dst_len) + "x" +
                           std::to_string(y.dst_len) + ")";
   for (std::size_t i = need; i < scratch.size(); ++i)
-    if (bits(scratch[i]) != bits(kSentinel)) return ::testing::AssertionFailure() << tag << ": scratch overrun at " << i;
+    if (bits(scratch[i]) != bits(kSentinel))
+      return ::testing::AssertionFailure() << tag << ": scratch overrun at " << i;
   for (std::size_t i = 0; i < got.storage.size(); ++i)
     if (!same_value(ref.storage[i], got.storage[i], match))
-      return ::testing::AssertionFailure() << tag << ": storage element " << i << " scalar " << ref.storage[i]
-                                           << " simd " << got.storage[i];
+      return ::testing::AssertionFailure()
+             << tag << ": storage element " << i << " scalar " << ref.storage[i] << " simd " << got.storage[i];
   return ::testing::AssertionSuccess();
 }
 
@@ -195,10 +198,24 @@ void expect_shapes(std::initializer_list<Shape> shapes, unsigned seed, float rat
 
 TEST(ResampleKernels, SingleRowsColumnsAndNarrowPlanes) {
   REQUIRE_VECTOR_ISA();
-  expect_shapes({{1, 1, 1, 1},     {1, 9, 1, 4},     {9, 1, 4, 1},    {1, 17, 1, 40}, {17, 1, 40, 1},
-                 {1, 5, 3, 5},     {5, 1, 5, 3},     {3, 3, 7, 7},    {7, 7, 3, 3},   {8, 8, 8, 8},
-                 {4, 33, 3, 31},   {33, 4, 31, 3},   {6, 6, 12, 12},  {9, 9, 2, 2},   {640, 1, 320, 1},
-                 {1, 480, 1, 240}, {300, 2, 37, 1},  {2, 300, 1, 37}},
+  expect_shapes({{1, 1, 1, 1},
+                 {1, 9, 1, 4},
+                 {9, 1, 4, 1},
+                 {1, 17, 1, 40},
+                 {17, 1, 40, 1},
+                 {1, 5, 3, 5},
+                 {5, 1, 5, 3},
+                 {3, 3, 7, 7},
+                 {7, 7, 3, 3},
+                 {8, 8, 8, 8},
+                 {4, 33, 3, 31},
+                 {33, 4, 31, 3},
+                 {6, 6, 12, 12},
+                 {9, 9, 2, 2},
+                 {640, 1, 320, 1},
+                 {1, 480, 1, 240},
+                 {300, 2, 37, 1},
+                 {2, 300, 1, 37}},
                 15, 0.87f, "narrow");
 }
 
@@ -206,8 +223,13 @@ TEST(ResampleKernels, EnlargementsAndWideRows) {
   // Octave up (2x, 4x), mild enlargements, a row wider than one window of the row pass
   // with enough outputs to overflow its padded tap table, and a large shrink.
   REQUIRE_VECTOR_ISA();
-  expect_shapes({{160, 9, 320, 18}, {80, 6, 320, 24}, {80, 13, 104, 17}, {40, 11, 52, 14}, {700, 9, 2800, 5},
-                 {1500, 5, 1499, 4}, {1100, 6, 3, 2}},
+  expect_shapes({{160, 9, 320, 18},
+                 {80, 6, 320, 24},
+                 {80, 13, 104, 17},
+                 {40, 11, 52, 14},
+                 {700, 9, 2800, 5},
+                 {1500, 5, 1499, 4},
+                 {1100, 6, 3, 2}},
                 16, 1.f, "enlarge/wide");
 }
 
@@ -223,8 +245,8 @@ TEST(ResampleKernels, InPlaceShrinkMatchesScalar) {
       const Plane src = random_plane(sw, sh, &rng);
       Plane ref = src, got = src;
       std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis));
-      channel_kernels_for(Isa::Scalar).resample(ref.data(), ref.stride, ref.data(), ref.stride, x.axis, y.axis, 1.f,
-                                                scratch.data());
+      channel_kernels_for(Isa::Scalar)
+          .resample(ref.data(), ref.stride, ref.data(), ref.stride, x.axis, y.axis, 1.f, scratch.data());
       channel_kernels_for(isa).resample(got.data(), got.stride, got.data(), got.stride, x.axis, y.axis, 1.f,
                                         scratch.data());
       for (std::size_t i = 0; i < ref.storage.size(); ++i)
@@ -266,8 +288,8 @@ TEST(ResampleKernels, InfinitiesAndNaNsPropagateAsInScalar) {
     int sw, sh, dw, dh;
   };
   for (Isa isa : vector_isas())
-    for (const Level& l : {Level{160, 12, 147, 11}, Level{160, 12, 113, 9}, Level{80, 10, 104, 13},
-                           Level{40, 9, 33, 7}, Level{37, 9, 20, 5}}) {
+    for (const Level& l : {Level{160, 12, 147, 11}, Level{160, 12, 113, 9}, Level{80, 10, 104, 13}, Level{40, 9, 33, 7},
+                           Level{37, 9, 20, 5}}) {
       Plane src = random_plane(l.sw, l.sh, &rng);
       std::uniform_int_distribution<int> pick(0, 4);
       for (int y = 0; y < l.sh; ++y)
@@ -293,8 +315,8 @@ TEST(ResampleKernels, AxesThePermutePassRefuses) {
       EXPECT_EQ(plan_resample_permute(Axis(v.src, v.dst).axis, lanes, &plan), v.planned)
           << v.src << " -> " << v.dst << ", " << lanes << " lanes";
     }
-  expect_shapes({{100, 9, 20, 4}, {100, 9, 30, 4}, {160, 7, 70, 3}, {3000, 3, 2900, 2}, {2600, 2, 1700, 2}}, 20,
-                0.9f, "refused or wide");
+  expect_shapes({{100, 9, 20, 4}, {100, 9, 30, 4}, {160, 7, 70, 3}, {3000, 3, 2900, 2}, {2600, 2, 1700, 2}}, 20, 0.9f,
+                "refused or wide");
   std::mt19937 rng(21);
   const int dw = 40, sw = 60;
   const Axis base(sw, dw);
@@ -335,14 +357,14 @@ TEST(ResampleKernels, SourceEndingAtItsLastSample) {
       const Axis x(c.sw, c.dw), y(c.sh, c.dh);
       std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis));
       std::vector<float> ref(static_cast<std::size_t>(c.dw) * c.dh), got(ref.size());
-      channel_kernels_for(Isa::Scalar).resample(src.data(), stride, ref.data(), c.dw, x.axis, y.axis, 0.9f,
-                                                scratch.data());
+      channel_kernels_for(Isa::Scalar)
+          .resample(src.data(), stride, ref.data(), c.dw, x.axis, y.axis, 0.9f, scratch.data());
       for (Isa isa : vector_isas()) {
         std::fill(got.begin(), got.end(), kSentinel);
         channel_kernels_for(isa).resample(src.data(), stride, got.data(), c.dw, x.axis, y.axis, 0.9f, scratch.data());
         for (std::size_t i = 0; i < ref.size(); ++i)
-          ASSERT_EQ(bits(ref[i]), bits(got[i])) << isa_name(isa) << " " << c.sw << "x" << c.sh << " -> " << c.dw
-                                                << "x" << c.dh << " stride " << stride << " element " << i;
+          ASSERT_EQ(bits(ref[i]), bits(got[i])) << isa_name(isa) << " " << c.sw << "x" << c.sh << " -> " << c.dw << "x"
+                                                << c.dh << " stride " << stride << " element " << i;
       }
     }
 }
@@ -353,13 +375,14 @@ TEST(ResampleKernels, InPlaceAtTheLevelScales) {
   REQUIRE_VECTOR_ISA();
   std::mt19937 rng(22);
   for (Isa isa : vector_isas())
-    for (const Shape& c : {Shape{160, 120, 147, 110}, Shape{160, 40, 113, 29}, Shape{80, 30, 61, 23}, Shape{40, 30, 33, 25}}) {
+    for (const Shape& c :
+         {Shape{160, 120, 147, 110}, Shape{160, 40, 113, 29}, Shape{80, 30, 61, 23}, Shape{40, 30, 33, 25}}) {
       const Axis x(c.sw, c.dw), y(c.sh, c.dh);
       const Plane src = random_plane(c.sw, c.sh, &rng);
       Plane ref = src, got = src;
       std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis));
-      channel_kernels_for(Isa::Scalar).resample(ref.data(), ref.stride, ref.data(), ref.stride, x.axis, y.axis, 0.9f,
-                                                scratch.data());
+      channel_kernels_for(Isa::Scalar)
+          .resample(ref.data(), ref.stride, ref.data(), ref.stride, x.axis, y.axis, 0.9f, scratch.data());
       channel_kernels_for(isa).resample(got.data(), got.stride, got.data(), got.stride, x.axis, y.axis, 0.9f,
                                         scratch.data());
       for (std::size_t i = 0; i < ref.storage.size(); ++i)
@@ -415,7 +438,8 @@ TEST(ResamplePermutePlan, TakesEveryPyramidScaleAndReproducesItsTaps) {
         g.taps != h.taps || g.first_tap != h.first_tap)
       return ::testing::AssertionFailure() << "group " << i;
     for (int t = 0; t < g.taps; ++t) {
-      if (g.tap_lanes[t] != h.tap_lanes[t]) return ::testing::AssertionFailure() << "group " << i << " lanes of tap " << t;
+      if (g.tap_lanes[t] != h.tap_lanes[t])
+        return ::testing::AssertionFailure() << "group " << i << " lanes of tap " << t;
       const ResamplePermuteTap &p = a.tap[g.first_tap + t], &q = b.tap[h.first_tap + t];
       for (int k = 0; k < lanes; ++k)
         if (p.index[k] != q.index[k] || bits(p.weight[k]) != bits(q.weight[k]))
@@ -454,7 +478,8 @@ TEST(ResamplePermutePlan, VectorPlannersBuildTheScalarPlan) {
     int lanes;
     bool (*plan)(const ResampleAxis&, ResamplePermutePlan*);
   };
-  const Planner planners[] = {{Isa::Avx2, 8, avx2::plan_resample_permute}, {Isa::Avx512, 16, avx512::plan_resample_permute}};
+  const Planner planners[] = {{Isa::Avx2, 8, avx2::plan_resample_permute},
+                              {Isa::Avx512, 16, avx512::plan_resample_permute}};
   for (const Planner& p : planners) {
     if (!isa_available(p.isa)) continue;
     for_each_planner_axis([&](const ResampleAxis& x, const std::string& what) {

@@ -45,8 +45,7 @@ struct Level {
   std::vector<float> storage;
   Level(int w, int h, int n)
       : width(w), height(h), count(n), stride(w + 2 * kPad),
-        plane_floats(static_cast<std::size_t>(stride) * (h + 2 * kPad)),
-        storage(plane_floats * n, kSentinel) {}
+        plane_floats(static_cast<std::size_t>(stride) * (h + 2 * kPad)), storage(plane_floats * n, kSentinel) {}
   float* interior(int p) { return storage.data() + p * plane_floats + kPad * stride + kPad; }
 };
 
@@ -121,9 +120,9 @@ Level composition(const Sources& s, const Axis& x, const Axis& y, const std::vec
   for (std::size_t i = 0; i < want.storage.size(); ++i)
     if (test::float_bits(want.storage[i]) != test::float_bits(got.storage[i])) {
       const std::size_t p = i / want.plane_floats, in = i % want.plane_floats;
-      return ::testing::AssertionFailure() << tag << ": plane " << p << " row " << in / want.stride - kPad
-                                           << " column " << static_cast<long>(in % want.stride) - kPad << " want "
-                                           << want.storage[i] << " got " << got.storage[i];
+      return ::testing::AssertionFailure()
+             << tag << ": plane " << p << " row " << in / want.stride - kPad << " column "
+             << static_cast<long>(in % want.stride) - kPad << " want " << want.storage[i] << " got " << got.storage[i];
     }
   return ::testing::AssertionSuccess();
 }
@@ -168,8 +167,8 @@ TEST(ResampleSmooth, ThePyramidsLevels) {
   struct Shape {
     int sw, sh, dw, dh;
   };
-  const Shape shapes[] = {{160, 120, 147, 110}, {160, 120, 113, 85}, {80, 60, 104, 78}, {80, 60, 56, 42},
-                          {40, 30, 52, 39},     {40, 30, 33, 25}};
+  const Shape shapes[] = {{160, 120, 147, 110}, {160, 120, 113, 85}, {80, 60, 104, 78},
+                          {80, 60, 56, 42},     {40, 30, 52, 39},    {40, 30, 33, 25}};
   std::mt19937 rng(3);
   for (const Shape& s : shapes) check_shape(s.sw, s.sh, s.dw, s.dh, 1, 10, &rng);
 }
@@ -247,8 +246,8 @@ TEST(ResampleSmooth, DstOverlappingSrcGivesTheComposition) {
 }
 
 #if defined(UBD_HAVE_AVX2)
-using FusedPass = bool (*)(const float* const*, std::ptrdiff_t, float* const*, std::ptrdiff_t, int,
-                           const ResampleAxis&, const ResampleAxis&, const float*, int, float*);
+using FusedPass = bool (*)(const float* const*, std::ptrdiff_t, float* const*, std::ptrdiff_t, int, const ResampleAxis&,
+                           const ResampleAxis&, const float*, int, float*);
 
 struct NamedFusedPass {
   Isa isa;
@@ -278,9 +277,8 @@ bool fused_takes(const NamedFusedPass& pass, int sw, int sh, int dw, int dh, int
   for (int p = 0; p < planes; ++p) dst.push_back(out.interior(p));
   std::vector<float> scratch(resample_scratch_floats(x.axis, y.axis), kSentinel);
   const std::string tag = std::string(isa_name(pass.isa)) + " " + shape(s, dw, dh, radius);
-  const bool taken =
-      pass.run(s.pointers.data(), s.stride, dst.data(), out.stride, planes, x.axis, y.axis, ratio.data(), radius,
-               scratch.data());
+  const bool taken = pass.run(s.pointers.data(), s.stride, dst.data(), out.stride, planes, x.axis, y.axis, ratio.data(),
+                              radius, scratch.data());
   if (taken) {
     EXPECT_TRUE(same_bits(composition(s, x, y, ratio, radius), out, tag));
   } else {
@@ -298,8 +296,8 @@ TEST(ResampleSmooth, FusedPassTakesThePyramidsLevels) {
   struct Shape {
     int sw, sh, dw, dh;
   };
-  const Shape shapes[] = {{160, 120, 147, 110}, {160, 120, 113, 85}, {80, 60, 104, 78}, {80, 60, 56, 42},
-                          {40, 30, 52, 39},     {40, 30, 33, 25}};
+  const Shape shapes[] = {{160, 120, 147, 110}, {160, 120, 113, 85}, {80, 60, 104, 78},
+                          {80, 60, 56, 42},     {40, 30, 52, 39},    {40, 30, 33, 25}};
   std::mt19937 rng(9);
   for (const NamedFusedPass& pass : passes)
     for (const Shape& sh : shapes)

@@ -66,7 +66,8 @@ std::vector<Det> detections(const std::string& text) {
       const std::size_t l = pose + 19;
       d.pose = text.substr(l, text.find('"', l) - l);
       e = l;
-      for (const char* k : {"N", "NE", "E", "SE", "S", "SW", "W", "NW"}) d.pose_scores.push_back(number_after(text, e, k, &e));
+      for (const char* k : {"N", "NE", "E", "SE", "S", "SW", "W", "NW"})
+        d.pose_scores.push_back(number_after(text, e, k, &e));
     }
     out.push_back(d);
     at = e;

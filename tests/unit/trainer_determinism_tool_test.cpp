@@ -18,7 +18,7 @@ TrainerConfig tiny(const std::string& pos, const std::string& neg, int threads, 
   variant_channels('c', &c.channels);  // every channel kind: LUV, M, H, LBP
   c.max_positive_images = 24;          // x 6 augmentations = 144 positives
   c.max_negative_images = 10;
-  c.rounds = {4, 16};                  // one bootstrapping round
+  c.rounds = {4, 16};  // one bootstrapping round
   c.initial_negatives = 300;
   c.negatives_per_image = 10;
   c.min_positives = 100;

@@ -67,7 +67,7 @@ TEST(TrainingWindows, NestedPartSquaresAreWrongButInside) {
   for (const Box& p : parts) {
     const double iou = eval::intersection_over_union(p, ub);
     EXPECT_LT(iou, kPartMaxIou) << p.x << "," << p.y << " " << p.w;  // mined as a mistake too
-    EXPECT_GT(iou, 0.2);  // but close to the truth
+    EXPECT_GT(iou, 0.2);                                             // but close to the truth
     EXPECT_EQ(p.w, p.h);
     if (p.w < ub.w) {
       ++smaller;

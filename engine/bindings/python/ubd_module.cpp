@@ -49,8 +49,7 @@ ModelPtr open_model(const std::string& path, int kind, const char* what) {
   const ubd_status s = ubd_model_open_file(path.c_str(), &m, why, sizeof why);
   if (s != UBD_OK) raise(s, std::string(what) + " " + path + (why[0] != 0 ? std::string(" (") + why + ")" : ""));
   ModelPtr p(m);
-  if (ubd_model_kind_of(m) != kind)
-    raise(UBD_BAD_ARGUMENT, path + " is not a " + what);
+  if (ubd_model_kind_of(m) != kind) raise(UBD_BAD_ARGUMENT, path + " is not a " + what);
   return p;
 }
 
@@ -77,9 +76,7 @@ class PyDetector {
     const ubd_status s = fit(max_width, max_height, &error);
     if (s != UBD_OK) raise(s, error);
   }
-  ~PyDetector() {
-    ubd_detector_destroy(detector_);
-  }
+  ~PyDetector() { ubd_detector_destroy(detector_); }
   PyDetector(const PyDetector&) = delete;
   PyDetector& operator=(const PyDetector&) = delete;
 
@@ -91,16 +88,17 @@ class PyDetector {
       raise(UBD_BAD_PIXEL_FORMAT, "frame dtype is " + py::str(frame.dtype()).cast<std::string>() + ", not uint8");
     const bool gray_2d = want_channels == 1 && frame.ndim() == 2;
     if (!gray_2d && (frame.ndim() != 3 || frame.shape(2) != want_channels))
-      raise(UBD_BAD_PIXEL_FORMAT, "frame shape must be (H, W, " + std::to_string(want_channels) + ") for '" + format +
-                                      "', got " + py::str(py::cast(std::vector<py::ssize_t>(
-                                                      frame.shape(), frame.shape() + frame.ndim()))).cast<std::string>());
+      raise(UBD_BAD_PIXEL_FORMAT,
+            "frame shape must be (H, W, " + std::to_string(want_channels) + ") for '" + format + "', got " +
+                py::str(py::cast(std::vector<py::ssize_t>(frame.shape(), frame.shape() + frame.ndim())))
+                    .cast<std::string>());
     if (frame.shape(0) <= 0 || frame.shape(1) <= 0) raise(UBD_BAD_IMAGE_SIZE, "empty frame");
     if (frame.shape(0) > (1 << 30) || frame.shape(1) > (1 << 30)) raise(UBD_BAD_IMAGE_SIZE, "frame too large");
     image.height = static_cast<int>(frame.shape(0));
     image.width = static_cast<int>(frame.shape(1));
     if ((!gray_2d && frame.strides(2) != 1) || frame.strides(1) != want_channels)
       raise(UBD_BAD_PIXEL_FORMAT, "the pixels of a row must be packed (strides[1] == " + std::to_string(want_channels) +
-                                ", strides[2] == 1; np.ascontiguousarray(frame) makes such a copy)");
+                                      ", strides[2] == 1; np.ascontiguousarray(frame) makes such a copy)");
     if (frame.strides(0) < 0) raise(UBD_BAD_STRIDE, "negative row stride (a flipped view)");
     image.stride = frame.strides(0);
     image.data = static_cast<const std::uint8_t*>(frame.data());
@@ -211,9 +209,8 @@ PYBIND11_MODULE(ubd, m) {
       .def_readonly("detect_ms", &Result::detect_ms)
       .def_readonly("pose_ms", &Result::pose_ms)
       .def("__len__", [](const Result& r) { return py::len(r.poses); })
-      .def("__repr__", [](const Result& r) {
-        return "<ubd.Result " + std::to_string(py::len(r.poses)) + " detections>";
-      });
+      .def("__repr__",
+           [](const Result& r) { return "<ubd.Result " + std::to_string(py::len(r.poses)) + " detections>"; });
 
   py::class_<PyDetector>(m, "Detector")
       .def(py::init<const std::string&, const py::object&, int, int, const py::object&>(), py::arg("model_path"),

@@ -45,7 +45,7 @@ extern "C" std::size_t ubd_test_thread_allocation_count(void) __attribute__((wea
 namespace {
 
 // Colour per orientation (N..NW), and grey for unknown.
-const std::uint8_t kColours[9][3] = {{255, 0, 0},   {255, 128, 0}, {255, 255, 0}, {0, 255, 0},  {0, 255, 255},
+const std::uint8_t kColours[9][3] = {{255, 0, 0},   {255, 128, 0}, {255, 255, 0}, {0, 255, 0},    {0, 255, 255},
                                      {0, 128, 255}, {0, 0, 255},   {255, 0, 255}, {160, 160, 160}};
 
 class UbdNode {
@@ -92,8 +92,8 @@ class UbdNode {
     // each image back until the previous one is acknowledged.
     bool nodelay = true;
     pnh.param("tcp_nodelay", nodelay, true);
-    const image_transport::TransportHints hints("raw", nodelay ? ros::TransportHints().tcpNoDelay()
-                                                               : ros::TransportHints());
+    const image_transport::TransportHints hints("raw",
+                                                nodelay ? ros::TransportHints().tcpNoDelay() : ros::TransportHints());
     subscriber_ = it_.subscribe("image", static_cast<std::uint32_t>(std::max(queue, 1)), &UbdNode::on_image, this,
                                 hints);
     ROS_INFO("ubd: %s%s%s, isa %s, %dx%d, queue %d", model_path.c_str(), pose_ == nullptr ? "" : " + ",
@@ -101,10 +101,11 @@ class UbdNode {
   }
   ~UbdNode() {
     if (ubd_test_thread_allocation_count != nullptr)
-      std::printf("ubd_node allocations on the callback thread over %d images: %zu during ubd_detect, %zu in the whole "
-                  "callbacks (%.1f per image: message filling, publishing)\n",
-                  counted_images_, detect_allocations_, callback_allocations_,
-                  counted_images_ > 0 ? static_cast<double>(callback_allocations_) / counted_images_ : 0.0);
+      std::printf(
+          "ubd_node allocations on the callback thread over %d images: %zu during ubd_detect, %zu in the whole "
+          "callbacks (%.1f per image: message filling, publishing)\n",
+          counted_images_, detect_allocations_, callback_allocations_,
+          counted_images_ > 0 ? static_cast<double>(callback_allocations_) / counted_images_ : 0.0);
     ubd_detector_destroy(detector_);
     ubd_model_close(pose_);
     ubd_model_close(model_);
@@ -178,8 +179,8 @@ class UbdNode {
       image.format = UBD_PIXEL_BGR8;
     }
     if (image.width > max_width_ || image.height > max_height_) {
-      ROS_WARN("ubd: %dx%d image larger than the detector's %dx%d: re-sizing it", image.width, image.height,
-               max_width_, max_height_);
+      ROS_WARN("ubd: %dx%d image larger than the detector's %dx%d: re-sizing it", image.width, image.height, max_width_,
+               max_height_);
       if (!fit(std::max(image.width, max_width_), std::max(image.height, max_height_))) return;
     }
     int count = 0;
@@ -219,8 +220,8 @@ class UbdNode {
     annotated_.header = in.header;
     annotated_.width = static_cast<std::uint32_t>(image.width);
     annotated_.height = static_cast<std::uint32_t>(image.height);
-    annotated_.encoding = bpp == 1 ? sensor_msgs::image_encodings::MONO8
-                          : image.format == UBD_PIXEL_RGB8 ? sensor_msgs::image_encodings::RGB8
+    annotated_.encoding = bpp == 1                          ? sensor_msgs::image_encodings::MONO8
+                          : image.format == UBD_PIXEL_RGB8  ? sensor_msgs::image_encodings::RGB8
                           : image.format == UBD_PIXEL_RGBA8 ? sensor_msgs::image_encodings::RGBA8
                           : image.format == UBD_PIXEL_BGRA8 ? sensor_msgs::image_encodings::BGRA8
                                                             : sensor_msgs::image_encodings::BGR8;

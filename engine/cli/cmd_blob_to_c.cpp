@@ -2,7 +2,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <new>
 #include <string>
 #include <vector>
 
@@ -83,14 +82,7 @@ int run_blob_to_c_checked(int argc, char** argv) {
 }
 
 int run_blob_to_c(int argc, char** argv) {
-  try {
-    return run_blob_to_c_checked(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "ubd blob-to-c: out of memory\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ubd blob-to-c: %s\n", e.what());
-  }
-  return 2;
+  return ubd::cli::run_guarded("ubd blob-to-c", run_blob_to_c_checked, argc, argv);
 }
 
 }  // namespace

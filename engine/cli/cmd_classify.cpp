@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,14 +24,6 @@
 
 namespace ubd::cli {
 namespace {
-
-// One line from an exception's text.
-std::string one_line(const char* what) {
-  std::string s = what;
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
 
 // Exit status: 0 every row classified, 1 some rows failed (each has an "error" record),
 // 2 nothing could run (usage, model, CSV, output).
@@ -133,16 +124,7 @@ int run_classify_checked(int argc, char** argv) {
   return failures ? 1 : 0;
 }
 
-int run_classify(int argc, char** argv) {
-  try {
-    return run_classify_checked(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "ubd classify: out of memory\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ubd classify: %s\n", one_line(e.what()).c_str());
-  }
-  return 2;
-}
+int run_classify(int argc, char** argv) { return run_guarded("ubd classify", run_classify_checked, argc, argv); }
 
 }  // namespace
 

@@ -187,15 +187,6 @@ std::string extension(const std::string& name) {
   return dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
 }
 
-// One line from an exception's text (OpenCV's span several).
-std::string one_line(const char* what) {
-  std::string s = what;
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
-
 // Where each input's annotated copy goes (--out), decided before anything runs: never over an
 // input (or the models or the JSON), and files of the same name from different folders apart.
 class OutputPlan {
@@ -647,16 +638,7 @@ int run_detect_checked(int argc, char** argv) {
   return run.finish();
 }
 
-int run_detect(int argc, char** argv) {
-  try {
-    return run_detect_checked(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "ubd detect: out of memory\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ubd detect: %s\n", one_line(e.what()).c_str());
-  }
-  return 2;
-}
+int run_detect(int argc, char** argv) { return run_guarded("ubd detect", run_detect_checked, argc, argv); }
 
 }  // namespace
 }  // namespace ubd::cli

@@ -64,4 +64,23 @@ int command_main(const char* program, const char* other_hint, int argc, char** a
   return 2;
 }
 
+int run_guarded(const char* label, CommandFn run, int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: out of memory\n", label);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", label, one_line(e.what()).c_str());
+  }
+  return 2;
+}
+
+std::string one_line(const char* what) {
+  std::string s = what;
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
 }  // namespace ubd::cli

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "engine/cli/command.h"
 #include "engine/cli/image_header.h"
 #include "engine/cli/pnm_image.h"
 
@@ -77,15 +78,6 @@ class StderrCapture {
   std::string text_;
 };
 #endif
-
-// One line from an exception's text (OpenCV's span several).
-std::string one_line(const char* what) {
-  std::string s = what;
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
 
 }  // namespace
 

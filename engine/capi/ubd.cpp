@@ -11,6 +11,7 @@
 
 #include "engine/blob/blob_format.h"
 #include "engine/core/status.h"
+#include "engine/core/upper_body.h"
 #include "engine/detect/detector.h"
 #include "engine/pose/pose_classifier.h"
 #include "platform/arena.h"
@@ -121,10 +122,6 @@ bool layout(const ubd_model* model, const ubd_model* pose_model, int w, int h, L
   return true;
 }
 
-// The upper-body square of a detection (the rule `ubd detect` uses): the top w x w of a
-// pedestrian-shaped box, else the box itself.
-ubd::Box upper_body(const ubd::Box& b) { return b.h > 1.5f * b.w ? ubd::Box{b.x, b.y, b.w, b.w} : b; }
-
 ubd_status init_detector(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
                          void* arena, std::size_t arena_bytes, ubd_detector** out) {
   if (out == nullptr) return UBD_NULL_POINTER;
@@ -230,8 +227,7 @@ ubd_status ubd_model_open_file(const char* path, ubd_model** out, char* message,
   }
 }
 
-ubd_status ubd_model_open_memory(const void* data, size_t size, ubd_model** out, char* message,
-                                 size_t message_bytes) {
+ubd_status ubd_model_open_memory(const void* data, size_t size, ubd_model** out, char* message, size_t message_bytes) {
   try {
     write_message(message, message_bytes, "");
     if (out == nullptr) return UBD_NULL_POINTER;
@@ -254,8 +250,7 @@ int ubd_model_kind_of(const ubd_model* model) { return model == nullptr ? 0 : mo
 
 void ubd_model_close(ubd_model* model) { delete model; }
 
-size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width,
-                                int max_height) {
+size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height) {
   try {
     Layout l;
     return layout(model, pose_model, max_width, max_height, &l) ? l.total : 0;
@@ -308,8 +303,7 @@ int ubd_detector_max_detections(const ubd_detector* detector) {
   return detector == nullptr ? 0 : detector->max_detections;
 }
 
-ubd_status ubd_detect(ubd_detector* detector, const ubd_image* frame, ubd_detection* out, int capacity,
-                      int* count) {
+ubd_status ubd_detect(ubd_detector* detector, const ubd_image* frame, ubd_detection* out, int capacity, int* count) {
   try {
     if (count != nullptr) *count = 0;
     if (detector == nullptr || frame == nullptr || count == nullptr) return UBD_NULL_POINTER;
@@ -334,7 +328,7 @@ ubd_status ubd_detect(ubd_detector* detector, const ubd_image* frame, ubd_detect
       ubd_detection& r = out[i];
       r.box = ubd_box{d.box.x, d.box.y, d.box.w, d.box.h};
       r.score = d.score;
-      const ubd::Box ub = upper_body(d.box);
+      const ubd::Box ub = ubd::pose_square(d.box);
       r.upper_body = ubd_box{ub.x, ub.y, ub.w, ub.h};
       fill_pose(detector, view, &r);
     }

@@ -25,6 +25,7 @@
 #include "engine/cli/command.h"
 #include "engine/cli/detection_annotation.h"
 #include "engine/cli/detection_drawing.h"
+#include "engine/cli/pose_step.h"
 #include "engine/cli/detection_json.h"
 #include "engine/cli/detector_session.h"
 #include "engine/cli/frame_source.h"
@@ -44,7 +45,8 @@ constexpr const char* kUsage =
     "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N]\n"
     "                  INPUT...\n"
     "  INPUT      an image file, a directory of images, a video file, or camera:N\n"
-    "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME ",\n"
+    "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME
+    ",\n"
     "             else the first detector blob there\n"
     "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention; with a\n"
     "             bundle, x/y/w/h is the upper-body square, \"member\" the member that found it and a\n"
@@ -185,15 +187,6 @@ std::string extension(const std::string& name) {
   return dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
 }
 
-// One line from an exception's text (OpenCV's span several).
-std::string one_line(const char* what) {
-  std::string s = what;
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
-
 // Where each input's annotated copy goes (--out), decided before anything runs: never over an
 // input (or the models or the JSON), and files of the same name from different folders apart.
 class OutputPlan {
@@ -251,8 +244,8 @@ class OutputPlan {
         return false;
       }
       if (candidate != name)
-        std::fprintf(stderr, "ubd detect: %s: another input has the name %s; its annotated copy is %s\n",
-                     input.c_str(), name.c_str(), path.c_str());
+        std::fprintf(stderr, "ubd detect: %s: another input has the name %s; its annotated copy is %s\n", input.c_str(),
+                     name.c_str(), path.c_str());
       taken.insert(candidate);
       outputs_[input] = path;
     }
@@ -266,13 +259,6 @@ class OutputPlan {
  private:
   std::map<std::string, std::string> outputs_;
 };
-
-}  // namespace
-
-// Pose orientation per detection (engine/cli/cmd_classify.cpp).
-std::unique_ptr<DetectionAnnotator> make_pose_annotator(const std::string& path, std::string* error);
-
-namespace {
 
 // The annotation seam: detection-describing steps (e.g. pose) are created here. A pose model
 // named on the command line that cannot be used is an error; the default one missing is a note.
@@ -299,8 +285,8 @@ std::string bundle_json_fields(const DetectorModel& model, const Detection& d) {
   const MemberMapping& m = model.mapping(d.member);
   if (!m.identity_box())
     std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n),
-                  ", \"%s\": {\"x\": %.3f, \"y\": %.3f, \"w\": %.3f, \"h\": %.3f}",
-                  m.label[0] ? m.label : "member_box", d.source.x, d.source.y, d.source.w, d.source.h);
+                  ", \"%s\": {\"x\": %.3f, \"y\": %.3f, \"w\": %.3f, \"h\": %.3f}", m.label[0] ? m.label : "member_box",
+                  d.source.x, d.source.y, d.source.w, d.source.h);
   return buf;
 }
 
@@ -652,16 +638,7 @@ int run_detect_checked(int argc, char** argv) {
   return run.finish();
 }
 
-int run_detect(int argc, char** argv) {
-  try {
-    return run_detect_checked(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "ubd detect: out of memory\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ubd detect: %s\n", one_line(e.what()).c_str());
-  }
-  return 2;
-}
+int run_detect(int argc, char** argv) { return run_guarded("ubd detect", run_detect_checked, argc, argv); }
 
 }  // namespace
 }  // namespace ubd::cli

@@ -7,7 +7,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "models/eval/annotation.h"
+#include "engine/core/upper_body.h"
 
 namespace ubd::train {
 namespace {
@@ -20,9 +20,9 @@ struct PartLayout {
   double side, top, dx;
 };
 constexpr PartLayout kNestedLayouts[] = {
-    {0.5, 0.25, 0.0},  {0.6, 0.12, 0.0},  {0.7, 0.12, 0.0},  // head-to-chest, as mistaken on side views
-    {0.6, 0.40, 0.0},                                        // over the chest
-    {1.0, 0.0, -0.45}, {1.0, 0.0, 0.45},                     // shifted sideways
+    {0.5, 0.25, 0.0},  {0.6, 0.12, 0.0}, {0.7, 0.12, 0.0},  // head-to-chest, as mistaken on side views
+    {0.6, 0.40, 0.0},                                       // over the chest
+    {1.0, 0.0, -0.45}, {1.0, 0.0, 0.45},                    // shifted sideways
 };
 
 // Size of an image without decoding all of it when the codec allows; decodes otherwise.
@@ -43,8 +43,9 @@ constexpr PartLayout kNearMissLayouts[] = {{1.45, -0.1, 0.0}, {1.0, -0.4, 0.0}, 
 
 Box person_box(int width, int height) {
   const double top = (height - kInriaWindowHeight) / 2 + kInriaTopMargin;
-  return Box{static_cast<float>(width / 2.0 - kInriaPersonHeight * eval::kUpperBodySidePerHeight / 2), static_cast<float>(top),
-             static_cast<float>(kInriaPersonHeight * eval::kUpperBodySidePerHeight), static_cast<float>(kInriaPersonHeight)};
+  const double width_px = kInriaPersonHeight * kUpperBodySidePerHeight;
+  return Box{static_cast<float>(width / 2.0 - width_px / 2), static_cast<float>(top), static_cast<float>(width_px),
+             static_cast<float>(kInriaPersonHeight)};
 }
 
 std::vector<Box> layout_boxes(const Box& ref, const PartLayout* layouts, std::size_t n) {
@@ -79,11 +80,7 @@ Box object_box(WindowShape shape, const WindowGeometry& g, int width, int height
              static_cast<float>(w), static_cast<float>(h)};
 }
 
-Box upper_body_of_person(const Box& p) {
-  const double side = eval::kUpperBodySidePerHeight * static_cast<double>(p.h);
-  const double cx = p.x + 0.5 * static_cast<double>(p.w);
-  return Box{static_cast<float>(cx - 0.5 * side), p.y, static_cast<float>(side), static_cast<float>(side)};
-}
+Box upper_body_of_person(const Box& p) { return map_to_upper_body(p, UpperBodyMapping{}); }
 
 Box object_box_of_person(WindowShape shape, const WindowGeometry& g, const Box& p) {
   const Box ub = upper_body_of_person(p);
@@ -96,23 +93,19 @@ Box object_box_of_person(WindowShape shape, const WindowGeometry& g, const Box& 
 }
 
 Box full_body_to_upper_body(const Box& d) {
-  const double side = eval::kUpperBodySidePerHeight * kFullBodyPersonPerObject * d.h;
-  const double cx = d.x + 0.5 * d.w;
-  return Box{static_cast<float>(cx - 0.5 * side), static_cast<float>(d.y + kFullBodyHeadTopInObject * d.h),
-             static_cast<float>(side), static_cast<float>(side)};
+  return map_to_upper_body(
+      d, UpperBodyMapping{kUpperBodySidePerHeight * kFullBodyPersonPerObject, kFullBodyHeadTopInObject, 0.0});
 }
 
 Box upper_body_to_half_body(const Box& square, const WindowGeometry& g) {
-  const double h = square.w / eval::kUpperBodySidePerHeight * kHalfBodyObjectPerPerson;
+  const double h = square.w / kUpperBodySidePerHeight * kHalfBodyObjectPerPerson;
   const double w = h * g.object_w / g.object_h;
   const double cx = square.x + 0.5 * square.w;
   return Box{static_cast<float>(cx - 0.5 * w), square.y, static_cast<float>(w), static_cast<float>(h)};
 }
 
 Box half_body_to_upper_body(const Box& d) {
-  const double side = eval::kUpperBodySidePerHeight / kHalfBodyObjectPerPerson * d.h;
-  const double cx = d.x + 0.5 * d.w;
-  return Box{static_cast<float>(cx - 0.5 * side), d.y, static_cast<float>(side), static_cast<float>(side)};
+  return map_to_upper_body(d, UpperBodyMapping{kUpperBodySidePerHeight / kHalfBodyObjectPerPerson, 0.0, 0.0});
 }
 
 Box padded_window(const Box& o, const WindowGeometry& g) {
@@ -201,10 +194,8 @@ void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, con
     const double take = u(rng), kind = u(rng);
     if (take >= fraction) continue;
     WindowJob j = p;
-    if ((kind < 2.0 / 3.0 && max_bottom > 0) || max_side < 1)
-      j.cut_bottom = pick(max_bottom);
-    else
-      j.cut_right = pick(max_side);  // on a mirrored copy: the person's other side
+    if ((kind < 2.0 / 3.0 && max_bottom > 0) || max_side < 1) j.cut_bottom = pick(max_bottom);
+    else j.cut_right = pick(max_side);  // on a mirrored copy: the person's other side
     jobs->push_back(j);
   }
 }
@@ -226,7 +217,8 @@ bool random_negative_jobs(const std::vector<std::string>& paths, int image_offse
     const int share = static_cast<int>(count / n + (i < count % n ? 1 : 0));
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + i);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double max_object_h = std::min(static_cast<double>(w) / g.padded_w, static_cast<double>(h) / g.padded_h) * g.object_h;
+    const double max_object_h = std::min(static_cast<double>(w) / g.padded_w, static_cast<double>(h) / g.padded_h) *
+                                g.object_h;
     for (int k = 0; k < share; ++k) {
       for (int draw = 0; draw < (accept ? kMaxDrawsPerWindow : 1); ++draw) {
         const double oh = g.object_h * std::exp(u(rng) * std::log(max_object_h / g.object_h));

@@ -31,10 +31,10 @@
 // frame border: 2/3 of them at the bottom, 1/3 on the right or (mirrored copies) the left,
 // by 1 up to frame_pad / shrink cells (uniform). The detector scans only windows that
 // overhang the frame by at most its padding (12 px = 3 cells), so these are all the cuts
-// it can meet: for the upper body, 1-3 of the 3 context cells below the square (DESIGN's
-// robot view cuts every person at or below top + 0.5 h, i.e. at most the window's last cell;
-// a frame edge higher up, through the square, hides the person from the model at every
-// scale where the square is cut), for the full body the 3 cells below the feet. Larger caps
+// it can meet: for the upper body, 1-3 of the 3 context cells below the square (the robot
+// view, DESIGN.md section 6, cuts every person at or below top + 0.5 h, i.e. at most the
+// window's last cell; a frame edge higher up, through the square, hides the person from the
+// model at every scale where the square is cut), for the full body the 3 cells below the feet. Larger caps
 // (EdgeCutCells) add cuts the detector never meets (the shipped upper-body b recipe was
 // measured with bottom 6, side 4).
 //
@@ -83,7 +83,7 @@ bool positive_jobs(const std::vector<std::string>& paths, int image_offset, cons
                    bool mirror, WindowShape shape, const WindowGeometry& g, std::vector<WindowJob>* jobs,
                    std::string* error);
 struct PartOptions {
-  bool nested = true;     // the six nested/shifted squares (upper body)
+  bool nested = true;  // the six nested/shifted squares (upper body)
   bool near_miss = false;
 };
 void person_part_jobs(const std::vector<std::string>& paths, int image_offset, WindowShape shape,

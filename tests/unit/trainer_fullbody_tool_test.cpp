@@ -1,5 +1,5 @@
 // Full-body window (--shape fullbody): the geometry of a full-body crop, the mapping of its
-// detection boxes to the DESIGN section-6 upper-body square, and a tiny real training run
+// detection boxes to the upper-body square (DESIGN.md section 6), and a tiny real training run
 // whose blob the engine accepts with that geometry (same bytes for any thread count).
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "engine/core/upper_body.h"
 #include "engine/detect/detector_model.h"
 #include "models/eval/annotation.h"
 #include "models/format/detector_blob.h"
@@ -15,18 +16,12 @@
 #include "models/trainer/training_windows.h"
 #include "models/trainer/window_crop.h"
 #include "tests/support/test_data.h"
+#include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
 
-cv::Mat noise_image(int w, int h, std::uint64_t seed) {
-  cv::Mat img(h, w, CV_8UC3);
-  std::mt19937_64 rng(seed);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()), static_cast<uchar>(rng()));
-  return img;
-}
+using test::noise_image;
 
 TEST(FullBodyWindow, Geometry) {
   const WindowGeometry g = window_geometry(WindowShape::kFullBody);
@@ -84,7 +79,7 @@ TEST(FullBodyWindow, DetectionMapsToTheUpperBodySquare) {
   }
   // A detection of height 250: side 0.41 * 0.96 * 250, top 5 px below, same centre.
   const Box ub = full_body_to_upper_body(Box{100.f, 50.f, 102.5f, 250.f});
-  EXPECT_NEAR(ub.w, eval::kUpperBodySidePerHeight * 0.96 * 250, 1e-3);
+  EXPECT_NEAR(ub.w, kUpperBodySidePerHeight * 0.96 * 250, 1e-3);
   EXPECT_NEAR(ub.h, ub.w, 1e-6);
   EXPECT_NEAR(ub.y, 55.0, 1e-4);
   EXPECT_NEAR(ub.x + ub.w / 2, 151.25, 1e-4);

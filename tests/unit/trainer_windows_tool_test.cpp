@@ -11,18 +11,12 @@
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/window_crop.h"
+#include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
 
-cv::Mat noise_image(int w, int h, std::uint64_t seed) {
-  cv::Mat img(h, w, CV_8UC3);
-  std::mt19937_64 rng(seed);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()), static_cast<uchar>(rng()));
-  return img;
-}
+using test::noise_image;
 
 TEST(TrainingWindows, PositiveCutPixelForPixel) {
   // The INRIA upper body (39.4 px, at a fractional row) is within 3% of the 40 px object: the
@@ -73,7 +67,7 @@ TEST(TrainingWindows, NestedPartSquaresAreWrongButInside) {
   for (const Box& p : parts) {
     const double iou = eval::intersection_over_union(p, ub);
     EXPECT_LT(iou, kPartMaxIou) << p.x << "," << p.y << " " << p.w;  // mined as a mistake too
-    EXPECT_GT(iou, 0.2);  // but close to the truth
+    EXPECT_GT(iou, 0.2);                                             // but close to the truth
     EXPECT_EQ(p.w, p.h);
     if (p.w < ub.w) {
       ++smaller;

@@ -18,10 +18,10 @@
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
 #ifdef UBD_HAVE_AVX2
-#include "simd/avx2/channel_approx_control.h"
+#include "simd/channels/approx/approx_control_avx2.h"
 #endif
 #ifdef UBD_HAVE_SSE41
-#include "simd/sse41/channel_approx_control.h"
+#include "simd/channels/approx/approx_control_sse41.h"
 #endif
 
 namespace ubd {
@@ -266,7 +266,7 @@ void run_pyramid(benchmark::State& state, Isa isa, Arithmetic arith) {
 // Refuses (or allows again) the x86 kernels' rcpps/rsqrtps: they then gather from the tables.
 void refuse_approx_hardware(bool refuse) {
 #ifdef UBD_HAVE_AVX2
-  avx2::allow_approx_hardware(!refuse);  // also AVX-512's switch (simd/avx2/channel_approx_state.h)
+  avx2::allow_approx_hardware(!refuse);  // also AVX-512's switch (simd/channels/approx/approx_state_x86.h)
 #endif
 #ifdef UBD_HAVE_SSE41
   sse41::allow_approx_hardware(!refuse);

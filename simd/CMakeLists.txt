@@ -1,14 +1,21 @@
-# One scalar reference per kernel (simd/scalar) and one file per kernel per ISA.
-# New kernel files are picked up by the globs; the ISA flags are set per directory.
-file(GLOB UBD_SIMD_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB UBD_SIMD_SCALAR CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scalar/*.cpp)
-set(UBD_SIMD_SOURCES ${UBD_SIMD_COMMON} ${UBD_SIMD_SCALAR})
+# One folder per kernel family (simd/README.md). A kernel's scalar specification and its
+# portable helpers are plain files; a file ending in _<isa>.cpp is that ISA's thin
+# instantiation and is compiled with that ISA's flags (runtime dispatch picks it only on a
+# CPU that has the ISA: simd/isa.h). New files are picked up by the globs.
+file(GLOB_RECURSE UBD_SIMD_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(UBD_SIMD_SSE41 ${UBD_SIMD_ALL})
+list(FILTER UBD_SIMD_SSE41 INCLUDE REGEX "_sse41\\.cpp$")
+set(UBD_SIMD_AVX2 ${UBD_SIMD_ALL})
+list(FILTER UBD_SIMD_AVX2 INCLUDE REGEX "_avx2\\.cpp$")
+set(UBD_SIMD_AVX512 ${UBD_SIMD_ALL})
+list(FILTER UBD_SIMD_AVX512 INCLUDE REGEX "_avx512\\.cpp$")
+set(UBD_SIMD_NEON ${UBD_SIMD_ALL})
+list(FILTER UBD_SIMD_NEON INCLUDE REGEX "_neon\\.cpp$")
+set(UBD_SIMD_SOURCES ${UBD_SIMD_ALL})
+list(FILTER UBD_SIMD_SOURCES EXCLUDE REGEX "_(sse41|avx2|avx512|neon)\\.cpp$")
 set(UBD_SIMD_DEFS "")
 
 if(UBD_SIMD AND UBD_ARCH_X86)
-  file(GLOB UBD_SIMD_SSE41 CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sse41/*.cpp)
-  file(GLOB UBD_SIMD_AVX2 CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/avx2/*.cpp)
-  file(GLOB UBD_SIMD_AVX512 CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/avx512/*.cpp)
   set_source_files_properties(${UBD_SIMD_SSE41} PROPERTIES COMPILE_OPTIONS "-msse4.1")
   set_source_files_properties(${UBD_SIMD_AVX2} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(${UBD_SIMD_AVX512} PROPERTIES
@@ -16,7 +23,6 @@ if(UBD_SIMD AND UBD_ARCH_X86)
   list(APPEND UBD_SIMD_SOURCES ${UBD_SIMD_SSE41} ${UBD_SIMD_AVX2} ${UBD_SIMD_AVX512})
   list(APPEND UBD_SIMD_DEFS UBD_HAVE_SSE41=1 UBD_HAVE_AVX2=1 UBD_HAVE_AVX512=1)
 elseif(UBD_SIMD AND UBD_ARCH_ARM)
-  file(GLOB UBD_SIMD_NEON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/neon/*.cpp)
   list(APPEND UBD_SIMD_SOURCES ${UBD_SIMD_NEON})
   list(APPEND UBD_SIMD_DEFS UBD_HAVE_NEON=1)
 endif()

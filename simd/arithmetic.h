@@ -3,7 +3,7 @@
 // normalisation); every other kernel is the same in both.
 //
 //  - kReference (the default): the toolbox's approximate rcpps/rsqrtps, reproduced bit for
-//    bit from the AMD CPU its golden outputs were made on (simd/scalar/reference_approx.cpp).
+//    bit from the AMD CPU its golden outputs were made on (simd/channels/approx/reference_approx.cpp).
 //    CPUs whose instructions differ (Intel's, ARM's) gather from tables.
 //  - kPortable: correctly rounded IEEE division and square root, which every ISA has (ARMv7
 //    NEON through its VFP unit), so scalar, SSE4.1, AVX2, AVX-512 and NEON give the same bits

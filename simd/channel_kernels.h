@@ -3,8 +3,8 @@
 //
 // One table of function pointers per ISA (and arithmetic); channel_kernels() returns the table of
 // active_isa(), channel_kernels_for(isa) a given one (the scalar table when that ISA has no
-// channel kernels compiled in). The scalar kernels (simd/scalar/, declared in
-// simd/scalar/channel_scalar.h) are the specification; every other table is tested against
+// channel kernels compiled in). The scalar kernels (simd/channels/*/*_scalar.cpp,
+// declared in simd/channels/table/channel_scalar.h) are the specification; every other table is tested against
 // them (tests/unit/channels_kernels_test.cpp and the SIMD equality tests).
 //
 // Conventions shared by every kernel:
@@ -46,7 +46,7 @@ struct ChannelKernels {
   // Interleaved uint8 pixels -> L, U, V planes (DESIGN.md section 2; cube-root LUT of
   // luv_cube_root_table(), indexed (int)(Y * 1024); 1/(X + 15Y + 3Z) with reference_rcp, or
   // correctly rounded in the portable table, in the reference's SSE operation order: see
-  // simd/scalar/luv.cpp). src_stride in bytes.
+  // simd/channels/color/luv_scalar.cpp). src_stride in bytes.
   void (*luv)(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
               float* l, float* u, float* v, std::ptrdiff_t dst_stride);
   // Interleaved uint8 pixels -> grey in [0,1]: (.2989360213 R + .5870430745 G + .1140209043 B) / 255
@@ -66,14 +66,14 @@ struct ChannelKernels {
   // orientation in [0, pi) is grad_acos_table()[(int)(Gx * q * 10000) with the sign of Gy
   // xor-ed in]. `ori` may be null (magnitude only). A flat pixel gets mag 1e-10 and
   // orientation pi/2. Portable table: mag = max(sqrt(Gx^2 + Gy^2), 1e-10) and the index
-  // (int)((Gx * 10000) / mag), both correctly rounded (simd/scalar/grad_mag.cpp).
+  // (int)((Gx * 10000) / mag), both correctly rounded (simd/channels/gradient/grad_mag_scalar.cpp).
   void (*grad_mag)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                    float* mag, float* ori, std::ptrdiff_t dst_stride);
   // grad_mag of a band of `rows` rows starting at `planes` (and at mag / ori), told whether
   // the row before its first row (row_above) and the row after its last (row_below) are
   // valid input: where they are, Gy takes central differences instead of the one-sided
   // border rule, so a band equals the same rows of the whole-plane grad_mag bit for bit and
-  // a strip can be computed without halo rows (simd/grad_mag_rows.h). grad_mag(..., height,
+  // a strip can be computed without halo rows (simd/channels/gradient/grad_mag_rows.h). grad_mag(..., height,
   // ...) is grad_mag_band(..., height, false, false, ...).
   void (*grad_mag_band)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
                         int rows, bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
@@ -102,7 +102,7 @@ struct ChannelKernels {
                                int width, int height, int bin, int orient_count, float* hist,
                                std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
   // Rotation-invariant uniform LBP (P=8, R=1) of a grey plane, code/9 in [0,1]: the exact
-  // definition (neighbours, comparison, borders) is in simd/scalar/lbp.cpp.
+  // definition (neighbours, comparison, borders) is in simd/channels/lbp/lbp_scalar.cpp.
   void (*lbp)(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
               std::ptrdiff_t dst_stride);
   // dst cell (cy, cx) = multiplier * sum of the shrink x shrink block of src at
@@ -124,7 +124,7 @@ struct ChannelKernels {
   // conv_tri kernels: the fused forms also compute a + 2b as one FMA, which differs only
   // where 2b overflows (|b| >= 2^127). The planes share the axes, so a vector kernel plans
   // its row pass once per call, not once per plane, and smooths each resampled vector as it
-  // is made, in registers (simd/resample_smooth_vector.h). No dst plane may overlap a src
+  // is made, in registers (simd/resample/resample_smooth_vector.h). No dst plane may overlap a src
   // plane (the fused forms detect it and run the composition, which gives the scalar
   // in-place result). resample_scratch: resample_scratch_floats(x, y);
   // smooth_scratch: conv_tri_scratch_floats(x.dst_len, y.dst_len) (for the composition).
@@ -143,8 +143,8 @@ const ChannelKernels& channel_kernels_for(Isa isa, Arithmetic arithmetic);
 // scalar::portable name).
 const ChannelKernels& channel_kernels_for(Isa isa);
 // One-time set-up of every available ISA's kernels (the x86 kernels build rcp/rsqrt tables
-// and check rcpps/rsqrtps against them: 5-80 ms; the vector LBP kernels' pattern table). Idempotent, no heap; ChannelComputer::init
-// calls it so that the cost never lands in the first frame.
+// and check rcpps/rsqrtps against them: 5-80 ms; the vector LBP kernels' pattern table). Idempotent, no heap;
+// ChannelComputer::init calls it so that the cost never lands in the first frame.
 void prepare_channel_kernels();
 
 // ---- Shared constants, tables and set-up helpers (not per ISA) ----
@@ -163,14 +163,14 @@ constexpr int kAcosTableSpan = 10010;
 const float* grad_acos_table();  // points at the entry for 0
 
 // The reference's approximate 1/x and 1/sqrt(x) (its _mm_rcp_ps / _mm_rsqrt_ps, reproduced
-// bit for bit from tables, see simd/scalar/reference_approx.cpp). Used by luv (1/(X+15Y+3Z)),
+// bit for bit from tables, see simd/channels/approx/reference_approx.cpp). Used by luv (1/(X+15Y+3Z)),
 // grad_mag (1/|G| and |G|) and grad_mag_norm (1/(S+c)), so that our channels match the
 // golden outputs; a vector kernel must produce the same values (a table gather, or the
 // hardware instruction where it has been checked to agree with the tables).
 float reference_rcp(float x);
 float reference_rsqrt(float x);
 
-// The size helpers below are defined in channel_kernels.cpp, not inline here: this header is
+// The size helpers below are defined in simd/channels/table/channel_kernels.cpp, not inline here: this header is
 // included by files built with ISA flags, and an inline function's copy from such a file may
 // be the one the linker keeps for every caller.
 // Scratch floats conv_tri needs for a width x height plane.

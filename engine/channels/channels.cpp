@@ -18,7 +18,7 @@
 
 #include "engine/channels/rolling_rows.h"
 #include "simd/channel_kernels.h"
-#include "simd/scalar/channel_scalar.h"
+#include "simd/channels/table/channel_scalar.h"
 
 namespace ubd {
 namespace {

@@ -112,7 +112,7 @@ class ChannelComputer {
   // Colour conversion of a frame into float planes of `stride` floats per row: the colour
   // planes of `config` (LUV: 3, grey: 1) and, when gray != null, the grey plane. Grey
   // frames feed LUV as R = G = B. Frames whose pixel count is not a multiple of 4 take the
-  // reference's exact-division LUV (scalar; see simd/scalar/luv.cpp): that happens in the
+  // reference's exact-division LUV (scalar; see simd/channels/color/luv_scalar.cpp): that happens in the
   // pyramid, which converts whole frames (chnsPyramid), not in compute(), which crops to
   // multiples of shrink first (chnsCompute). The frame must have passed validate().
   static void convert(const ImageView& frame, const ChannelConfig& config, float* const colour[3], float* gray,

@@ -24,7 +24,7 @@ install(TARGETS ubd_engine ubd_simd ubd_platform ubd_capi EXPORT ubdTargets
 install(EXPORT ubdTargets NAMESPACE ubd:: DESTINATION ${UBD_INSTALL_CMAKE} COMPONENT ubd)
 
 foreach(dir engine/core engine/channels engine/blob engine/detect engine/pose engine/capi
-            simd simd/scalar platform)
+            simd simd/channels/table platform)
   file(GLOB headers ${CMAKE_SOURCE_DIR}/${dir}/*.h)
   install(FILES ${headers} DESTINATION ${UBD_INSTALL_INCLUDE}/${dir} COMPONENT ubd)
 endforeach()

@@ -1,7 +1,7 @@
 // The soft-cascade kernels: scalar depth-2 against the general-depth walk and a hand-worked
 // case, and every compiled ISA against the scalar reference, bit-exact, on random planes
 // and trees with awkward grid widths and both contiguous and strided windows; rows wider
-// than one batch of the vector kernels (simd/cascade_batch.h, simd/cascade_vector.h),
+// than one batch of the vector kernels (simd/cascade/cascade_batch.h, simd/cascade/cascade_vector.h),
 // cascades shorter than their first-tree and list stages, NaN features and thresholds, and
 // the capacity contract.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Every compiled-in ISA's channel kernels against the scalar reference (the specification,
-// simd/scalar/), on random inputs of awkward sizes and on the real images of tests/golden.
+// simd/channels/*/*_scalar.cpp), on random inputs of awkward sizes and on the real images of tests/golden.
 //
 // Equality: every kernel is asserted BIT-EXACT (float bit patterns compared); no kernel
 // needs a tolerance. The vector kernels keep the scalar operation order (separate
@@ -36,10 +36,10 @@
 #include "tests/support/resample_axis.h"
 #include "tests/support/test_data.h"
 #ifdef UBD_HAVE_AVX2
-#include "simd/avx2/channel_approx_control.h"
+#include "simd/channels/approx/approx_control_avx2.h"
 #endif
 #ifdef UBD_HAVE_SSE41
-#include "simd/sse41/channel_approx_control.h"
+#include "simd/channels/approx/approx_control_sse41.h"
 #endif
 
 namespace ubd {
@@ -77,7 +77,7 @@ std::vector<Variant> variants() {
     out.push_back({isa, false, Arithmetic::kPortable});
     // Tables next, so that the default (reference, instruction allowed) is what remains.
 #ifdef UBD_HAVE_AVX2
-    // AVX-512 shares the AVX2 state (simd/avx2/channel_approx_state.h) and its switch.
+    // AVX-512 shares the AVX2 state (simd/channels/approx/approx_state_x86.h) and its switch.
     if ((isa == Isa::Avx2 || isa == Isa::Avx512) && avx2::approx_hardware_agrees())
       out.push_back({isa, true, Arithmetic::kReference});
 #endif
@@ -729,7 +729,7 @@ TEST(ChannelKernelsIsa, GradHistAcosIndexOnRandomPlanes) {
 
 // Every one of the 256 neighbour patterns at least once, inside the vector path: a 3 x (3 * 256)
 // plane of 3 x 3 blocks, block k's centre 0.5 and its neighbour p 1 or 0 by bit p of k (the
-// order of simd/scalar/lbp.cpp), so the pixel at column 3k + 1 of row 1 sees pattern k.
+// order of simd/channels/lbp/lbp_scalar.cpp), so the pixel at column 3k + 1 of row 1 sees pattern k.
 TEST(ChannelKernelsIsa, LbpEveryPattern) {
   UBD_REQUIRE_VECTOR_ISA();
   const int dy[8] = {0, -1, -1, -1, 0, 1, 1, 1}, dx[8] = {1, 1, 0, -1, -1, -1, 0, 1};

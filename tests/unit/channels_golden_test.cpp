@@ -5,7 +5,7 @@
 // (unpadded, not post-smoothed) channels of a full frame.
 //
 // The scalar kernels reproduce the reference's approximate reciprocal / rsqrt (see
-// simd/scalar/reference_approx.cpp), so most stages agree to the bit. Measured maximum
+// simd/channels/approx/reference_approx.cpp), so most stages agree to the bit. Measured maximum
 // absolute errors (scalar path, x86-64):
 //   LUV 0, smoothed LUV 6e-8, raw magnitude 0, orientation 0 (no pixel differs),
 //   normalised magnitude 2.2e-4: our radius-5 triangle sum rounds differently from the
@@ -32,7 +32,7 @@
 
 #include "engine/channels/channels.h"
 #include "simd/channel_kernels.h"
-#include "simd/scalar/channel_scalar.h"
+#include "simd/channels/table/channel_scalar.h"
 #include "simd/isa.h"
 #include "tests/support/test_data.h"
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "simd/channel_kernels.h"
-#include "simd/scalar/channel_scalar.h"
+#include "simd/channels/table/channel_scalar.h"
 #include "tests/support/resample_axis.h"
 
 namespace ubd {

@@ -1,4 +1,4 @@
-// The AVX-512 exact 2:1 resample (simd/avx512/resample_half.h) against the scalar
+// The AVX-512 exact 2:1 resample (simd/resample/resample_half_avx512.h) against the scalar
 // specification, bit for bit: every output width 1..40 (whole vectors, a masked tail, only a
 // tail) on heights 1..9, with row strides that are no multiple of a vector, sources and
 // outputs that end exactly at their last sample (GCC's ASan does not instrument masked
@@ -18,9 +18,9 @@
 
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
-#include "simd/resample_axis_checks.h"
+#include "simd/resample/resample_axis_checks.h"
 #if defined(UBD_HAVE_AVX512)
-#include "simd/avx512/resample_half.h"
+#include "simd/resample/resample_half_avx512.h"
 #endif
 #include "tests/support/isa_under_test.h"
 #include "tests/support/resample_axis.h"

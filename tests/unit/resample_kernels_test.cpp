@@ -1,5 +1,5 @@
-// The vector resample kernels (simd/resample_vector.h, and AVX-512's permute row pass,
-// simd/resample_permute_plan.h) against the scalar specification, bit for bit, on the paths
+// The vector resample kernels (simd/resample/resample_vector.h, and AVX-512's permute row pass,
+// simd/resample/resample_permute_plan.h) against the scalar specification, bit for bit, on the paths
 // of their schedule: the exact 2:1 row path (odd output widths, widths below a vector, axes
 // that look like it but are not), the transposed row pass (row counts that are no multiple
 // of a vector, the pyramid's approximated-level sizes, enlargements, single rows and
@@ -21,12 +21,12 @@
 
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
-#include "simd/resample_permute_plan.h"
+#include "simd/resample/resample_permute_plan.h"
 #if defined(UBD_HAVE_AVX2)
-#include "simd/avx2/resample_plan.h"
+#include "simd/resample/resample_plan_avx2.h"
 #endif
 #if defined(UBD_HAVE_AVX512)
-#include "simd/avx512/resample_plan.h"
+#include "simd/resample/resample_plan_avx512.h"
 #endif
 #include "tests/support/isa_under_test.h"
 #include "tests/support/resample_axis.h"

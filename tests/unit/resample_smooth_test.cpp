@@ -20,10 +20,10 @@
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
 #if defined(UBD_HAVE_AVX2)
-#include "simd/avx2/resample_smooth_fused.h"
+#include "simd/resample/resample_smooth_fused_avx2.h"
 #endif
 #if defined(UBD_HAVE_AVX512)
-#include "simd/avx512/resample_smooth_fused.h"
+#include "simd/resample/resample_smooth_fused_avx512.h"
 #endif
 #include "tests/support/isa_under_test.h"
 #include "tests/support/resample_axis.h"

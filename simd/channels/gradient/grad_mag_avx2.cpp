@@ -1,0 +1,123 @@
+// AVX2 gradient magnitude and orientation: the schedule of simd/channels/gradient/grad_mag_vector.h, 8 pixels
+// of a row at a time, bit-exact with simd/channels/gradient/grad_mag_scalar.cpp (see there for the
+// operations). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the
+// reference table values, else table gathers (simd/channels/approx/approx_avx2.h).
+#include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
+
+#include <immintrin.h>
+
+#include "simd/channels/approx/approx_avx2.h"
+#include "simd/channels/table/channel_kernels_avx2.h"
+#include "simd/channels/gradient/grad_mag_vector.h"
+
+namespace ubd::avx2 {
+namespace {
+
+struct Lanes {
+  using V = __m256;
+  using I = __m256i;
+  using M = __m256;
+  using Approx = avx2::Approx;
+  static constexpr int kLanes = 8;
+  static V load(const float* p) { return _mm256_loadu_ps(p); }
+  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  static void store_index(std::int32_t* p, I v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
+  static V splat(float f) { return _mm256_set1_ps(f); }
+  static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+  static V add(V a, V b) { return _mm256_add_ps(a, b); }
+  static V min(V a, V b) { return _mm256_min_ps(a, b); }
+  static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+  static M less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static V select(M m, V if_set, V if_clear) { return _mm256_blendv_ps(if_clear, if_set, m); }
+  // maxps returns its second operand unless the first is strictly greater (also for a NaN):
+  // the blend, in one instruction that is cheaper than blendv on Intel cores.
+  static V keep_larger(V candidate, V best, M) { return _mm256_max_ps(candidate, best); }
+  static V previous_or_self(V v) { return _mm256_permutevar8x32_ps(v, _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6)); }
+  static V next_or_self(V v) { return _mm256_permutevar8x32_ps(v, _mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 7)); }
+  static I truncate(V v) { return _mm256_cvttps_epi32(v); }
+  static V xor_sign_of(V v, V s) {
+    return _mm256_xor_ps(v, _mm256_and_ps(s, _mm256_castsi256_ps(_mm256_set1_epi32(static_cast<int>(0x80000000u)))));
+  }
+  static I clamp(I v, int lo, int hi) {
+    return _mm256_min_epi32(_mm256_max_epi32(v, _mm256_set1_epi32(lo)), _mm256_set1_epi32(hi));
+  }
+  static Approx approx() { return approx_state(); }
+  static bool any_inf_or_nan(V m2) {
+    const __m256i u = _mm256_castps_si256(m2);
+    const __m256i special = _mm256_cmpeq_epi32(_mm256_max_epu32(u, _mm256_set1_epi32(0x7f800000)), u);
+    return !_mm256_testz_si256(special, special);
+  }
+  static M below_smallest_normal(V m2) {
+    return _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(0x00800000), _mm256_castps_si256(m2)));
+  }
+  static V reference_rsqrt(V x, const Approx& a) { return reference_rsqrt8(x, a); }
+  static V reference_rcp(V x, const Approx& a) { return reference_rcp8(x, a); }
+  // reference_rsqrt8's fast path without its special-case checks.
+  static V rsqrt_positive_normal(V x, const Approx& a) {
+    if (a.hardware) return _mm256_rsqrt_ps(x);
+    const __m256i u = _mm256_castps_si256(x);
+    const __m256i unbiased = _mm256_sub_epi32(_mm256_srli_epi32(u, 23), _mm256_set1_epi32(127));
+    const __m256i parity = _mm256_and_si256(unbiased, _mm256_set1_epi32(1));
+    const __m256i k = _mm256_or_si256(_mm256_slli_epi32(parity, 12),
+                                      _mm256_and_si256(_mm256_srli_epi32(u, 11), _mm256_set1_epi32(0xfff)));
+    const __m256i t = _mm256_i32gather_epi32(a.rsqrt, k, 4);
+    const __m256i half = _mm256_srai_epi32(_mm256_sub_epi32(unbiased, parity), 1);
+    return _mm256_castsi256_ps(_mm256_sub_epi32(t, _mm256_slli_epi32(half, 23)));
+  }
+  // reference_rcp8's fast path for a positive input (no sign to restore).
+  static V rcp_normal(V x, const Approx& a) {
+    if (a.hardware) return _mm256_rcp_ps(x);
+    const __m256i v = _mm256_castps_si256(x);
+    const __m256i t = _mm256_i32gather_epi32(a.rcp, _mm256_and_si256(_mm256_srli_epi32(v, 11), _mm256_set1_epi32(0xfff)), 4);
+    const __m256i shift = _mm256_sub_epi32(_mm256_and_si256(v, _mm256_set1_epi32(0x7f800000)), _mm256_set1_epi32(127 << 23));
+    return _mm256_castsi256_ps(_mm256_sub_epi32(t, shift));
+  }
+  // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
+  static V sqrt(V x) { return _mm256_sqrt_ps(x); }
+  static V div(V a, V b) { return _mm256_div_ps(a, b); }
+};
+
+}  // namespace
+
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
+                                        dst_stride);
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band_acos_index<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below,
+                                                   mag, acos_index, dst_stride);
+}
+
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
+}
+
+namespace portable {
+
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
+                                              ori, dst_stride);
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band_acos_index<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above,
+                                                         row_below, mag, acos_index, dst_stride);
+}
+
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
+}
+
+}  // namespace portable
+
+}  // namespace ubd::avx2

@@ -1,0 +1,147 @@
+// NEON gradient magnitude and orientation: the schedule of simd/channels/gradient/grad_mag_vector.h, 4 pixels
+// of a row at a time, bit-exact with simd/channels/gradient/grad_mag_scalar.cpp (see there for the
+// operations). rsqrt/rcp come from the reference tables by four loads each
+// (simd/channels/approx/approx_neon.h: vrsqrte/vrecpe give other values).
+#include "simd/lanes/fp_contract_off_neon.h"  // first: see there
+
+#include <arm_neon.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include "simd/channels/gradient/grad_mag_vector.h"
+#include "simd/channels/approx/approx_neon.h"
+#include "simd/channels/table/channel_kernels_neon.h"
+
+namespace ubd::neon {
+namespace {
+
+struct Tables {
+  const std::uint32_t* rcp;
+  const std::uint32_t* rsqrt;
+};
+
+struct Lanes {
+  using V = float32x4_t;
+  using I = int32x4_t;
+  using M = uint32x4_t;
+  using Approx = Tables;
+  static constexpr int kLanes = 4;
+  static V load(const float* p) { return vld1q_f32(p); }
+  static void store(float* p, V v) { vst1q_f32(p, v); }
+  // memcpy: the angle mode stores the indices into the float orientation row (no aliasing
+  // question for the optimiser); compiles to one vector store.
+  static void store_index(std::int32_t* p, I v) { std::memcpy(p, &v, sizeof v); }
+  static V splat(float f) { return vdupq_n_f32(f); }
+  static V sub(V a, V b) { return vsubq_f32(a, b); }
+  static V mul(V a, V b) { return vmulq_f32(a, b); }
+  static V add(V a, V b) { return vaddq_f32(a, b); }
+  static V min(V a, V b) { return vminq_f32(a, b); }
+  static M greater(V a, V b) { return vcgtq_f32(a, b); }
+  static M less(V a, V b) { return vcltq_f32(a, b); }
+  static V select(M m, V if_set, V if_clear) { return vbslq_f32(m, if_set, if_clear); }
+  // The blend itself: vmaxq would return a NaN candidate where the blend keeps `best`.
+  static V keep_larger(V candidate, V best, M wins) { return vbslq_f32(wins, candidate, best); }
+  static V previous_or_self(V v) { return vextq_f32(vdupq_lane_f32(vget_low_f32(v), 0), v, 3); }
+  static V next_or_self(V v) { return vextq_f32(v, vdupq_lane_f32(vget_high_f32(v), 1), 1); }
+  // (int) conversion as x86's cvttps (the scalar rule): NaN and |v| >= 2^31 give INT_MIN
+  // (vcvtq alone saturates, and gives 0 for NaN).
+  static I truncate(V v) {
+    const uint32x4_t in_range = vcagtq_f32(vdupq_n_f32(2147483648.0f), v);  // |v| < 2^31, false for NaN
+    return vbslq_s32(in_range, vcvtq_s32_f32(v), vdupq_n_s32(std::numeric_limits<std::int32_t>::min()));
+  }
+  static V xor_sign_of(V v, V s) {
+    return vreinterpretq_f32_u32(
+        veorq_u32(vreinterpretq_u32_f32(v), vandq_u32(vreinterpretq_u32_f32(s), vdupq_n_u32(0x80000000u))));
+  }
+  static I clamp(I v, int lo, int hi) { return vminq_s32(vmaxq_s32(v, vdupq_n_s32(lo)), vdupq_n_s32(hi)); }
+  static Approx approx() { return {rcp_mantissa_table(), rsqrt_mantissa_table()}; }
+  static bool any_inf_or_nan(V m2) { return any_lane(vcgeq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x7f800000u))); }
+  static M below_smallest_normal(V m2) { return vcltq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x00800000u)); }
+  static V reference_rsqrt(V x, const Approx& a) { return reference_rsqrt4(x, a.rsqrt); }
+  static V reference_rcp(V x, const Approx& a) { return reference_rcp4(x, a.rcp); }
+  // reference_rsqrt4's table path without its special-case checks.
+  static V rsqrt_positive_normal(V x, const Approx& a) {
+    const uint32x4_t u = vreinterpretq_u32_f32(x);
+    const int32x4_t unbiased = vsubq_s32(vreinterpretq_s32_u32(vshrq_n_u32(u, 23)), vdupq_n_s32(127));
+    const int32x4_t parity = vandq_s32(unbiased, vdupq_n_s32(1));
+    const int32x4_t k = vorrq_s32(vshlq_n_s32(parity, 12),
+                                  vreinterpretq_s32_u32(vandq_u32(vshrq_n_u32(u, 11), vdupq_n_u32(0xfff))));
+    const int32x4_t half = vshrq_n_s32(vsubq_s32(unbiased, parity), 1);
+    return vreinterpretq_f32_u32(vsubq_u32(lookup4(a.rsqrt, k), vreinterpretq_u32_s32(vshlq_n_s32(half, 23))));
+  }
+  // reference_rcp4's table path for a positive input (no sign to restore).
+  static V rcp_normal(V x, const Approx& a) {
+    const uint32x4_t v = vreinterpretq_u32_f32(x);
+    const uint32x4_t t = lookup4(a.rcp, vreinterpretq_s32_u32(vandq_u32(vshrq_n_u32(v, 11), vdupq_n_u32(0xfff))));
+    const uint32x4_t shift = vsubq_u32(vandq_u32(v, vdupq_n_u32(0x7f800000u)), vdupq_n_u32(127u << 23));
+    return vreinterpretq_f32_u32(vsubq_u32(t, shift));
+  }
+#if defined(__aarch64__)
+  // Correctly rounded (IEEE) on AArch64, as on x86 (portable arithmetic).
+  static V sqrt(V x) { return vsqrtq_f32(x); }
+  static V div(V a, V b) { return vdivq_f32(a, b); }
+#else
+  // ARMv7 NEON has neither instruction (and flushes denormals): the VFP unit's IEEE sqrt and
+  // division, lane by lane.
+  static V sqrt(V x) {
+    float v[4];
+    vst1q_f32(v, x);
+    for (float& e : v) e = std::sqrt(e);
+    return vld1q_f32(v);
+  }
+  static V div(V a, V b) {
+    float n[4], d[4];
+    vst1q_f32(n, a);
+    vst1q_f32(d, b);
+    for (int i = 0; i < 4; ++i) n[i] /= d[i];
+    return vld1q_f32(n);
+  }
+#endif
+};
+
+}  // namespace
+
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
+                                        dst_stride);
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band_acos_index<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below,
+                                                   mag, acos_index, dst_stride);
+}
+
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
+}
+
+namespace portable {
+
+void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
+                                              ori, dst_stride);
+}
+
+void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                              std::ptrdiff_t dst_stride) {
+  grad_mag_vector::grad_mag_band_acos_index<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above,
+                                                         row_below, mag, acos_index, dst_stride);
+}
+
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
+}
+
+}  // namespace portable
+
+}  // namespace ubd::neon

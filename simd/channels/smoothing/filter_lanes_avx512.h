@@ -1,0 +1,30 @@
+// The AVX-512 lane arithmetic the triangle filters share: simd/channels/smoothing/conv_tri_vector.h
+// (conv_tri_avx512.cpp) and the fused level pass, simd/resample/resample_smooth_vector.h
+// (simd/resample/resample_smooth_avx512.cpp) both bind it, so that the two filters round every sum the same way.
+// Internal linkage: only AVX-512-flagged files include it (after simd/lanes/fp_contract_off_avx2.h).
+#pragma once
+
+#include "simd/lanes/intrinsics_avx512.h"
+
+namespace ubd::avx512 {
+namespace {
+
+struct FilterLanes {
+  using V = __m512;
+  static constexpr int kLanes = 16;
+  static V load(const float* p) { return _mm512_loadu_ps(p); }
+  static void store(float* p, V v) { _mm512_storeu_ps(p, v); }
+  static V add(V a, V b) { return _mm512_add_ps(a, b); }
+  static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
+  static V splat(float f) { return _mm512_set1_ps(f); }
+  // a + 2b in one fused multiply-add: 2b is exact (a power-of-two scaling), so rounding
+  // a + 2b once is what the separate multiply and add give (unless 2b overflows, |b| >= 2^127).
+  static V add_twice(V a, V b) { return _mm512_fmadd_ps(_mm512_set1_ps(2.0f), b, a); }
+  template <int K>
+  static V shift(V a, V b) {  // lanes K .. K + 15 of a:b, 0 < K < 16
+    return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(b), _mm512_castps_si512(a), K));
+  }
+};
+
+}  // namespace
+}  // namespace ubd::avx512

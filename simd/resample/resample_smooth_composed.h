@@ -1,0 +1,30 @@
+// ChannelKernels::resample_smooth as the composition of an ISA's resample and conv_tri
+// kernels: the specification (the scalar table's entry, simd/resample/resample_smooth_scalar.cpp),
+// the entry of the tables without a fused form, and the fallback of the fused ones for what
+// they do not take (radii other than 1, axes their row pass refuses).
+#pragma once
+
+#include <cstddef>
+
+#include "simd/channel_kernels.h"
+
+namespace ubd {
+namespace {  // internal linkage: each ISA's file instantiates it with its own kernels
+
+using ResampleKernel = void (*)(const float*, std::ptrdiff_t, float*, std::ptrdiff_t, const ResampleAxis&,
+                                const ResampleAxis&, float, float*);
+using ConvTriKernel = void (*)(const float*, std::ptrdiff_t, float*, std::ptrdiff_t, int, int, int, float*);
+
+// Per plane: resample into dst, then smooth dst in place.
+template <ResampleKernel kResample, ConvTriKernel kConvTri>
+void resample_smooth_composed(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                              std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
+                              const float* ratio, int radius, float* resample_scratch, float* smooth_scratch) {
+  for (int p = 0; p < planes; ++p) {
+    kResample(src[p], src_stride, dst[p], dst_stride, x, y, ratio[p], resample_scratch);
+    kConvTri(dst[p], dst_stride, dst[p], dst_stride, x.dst_len, y.dst_len, radius, smooth_scratch);
+  }
+}
+
+}  // namespace
+}  // namespace ubd

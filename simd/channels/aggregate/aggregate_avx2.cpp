@@ -1,48 +1,21 @@
-// AVX2 block sums for shrink = 4 (the engine's), 8 cells at a time with one cell per lane
-// (simd/channels/histogram/transpose4_avx2.h); other shrink factors go to scalar.
-// Bit-exact with scalar: each block row is summed left to right (((p0 + p1) + p2) + p3),
-// the block rows top to bottom, then one multiply.
+// The AVX2 block sums and in-place scaling: simd/channels/aggregate/aggregate_vector.h bound
+// to the AVX2 lanes, cells in their natural lane order.
 #include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
 
-#include <immintrin.h>
-
+#include "simd/channels/aggregate/aggregate_vector.h"
 #include "simd/channels/table/channel_kernels_avx2.h"
-#include "simd/channels/histogram/transpose4_avx2.h"
-#include "simd/channels/table/channel_scalar.h"
+#include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
 
 void aggregate(const float* src, std::ptrdiff_t src_stride, int cells_w, int cells_h, int shrink,
                float multiplier, float* dst, std::ptrdiff_t dst_stride) {
-  if (shrink != 4) {
-    scalar::aggregate(src, src_stride, cells_w, cells_h, shrink, multiplier, dst, dst_stride);
-    return;
-  }
-  const __m256 mult = _mm256_set1_ps(multiplier);
-  for (int cy = 0; cy < cells_h; ++cy) {
-    float* out = dst + cy * dst_stride;
-    const float* block_rows = src + static_cast<std::ptrdiff_t>(cy) * 4 * src_stride;
-    int cx = 0;
-    for (; cx + 8 <= cells_w; cx += 8) {
-      __m256 acc = _mm256_setzero_ps();
-      for (int r = 0; r < 4; ++r) {
-        __m256 p[4];
-        load_cells_transposed(block_rows + r * src_stride + cx * 4, p);
-        const __m256 row_sum = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(p[0], p[1]), p[2]), p[3]);
-        acc = r == 0 ? row_sum : _mm256_add_ps(acc, row_sum);
-      }
-      _mm256_storeu_ps(out + cx, _mm256_mul_ps(acc, mult));
-    }
-    for (; cx < cells_w; ++cx) {
-      float sum = 0;
-      for (int r = 0; r < 4; ++r) {
-        const float* b = block_rows + r * src_stride + cx * 4;
-        const float row_sum = b[0] + b[1] + b[2] + b[3];
-        sum = r == 0 ? row_sum : sum + row_sum;
-      }
-      out[cx] = sum * multiplier;
-    }
-  }
+  aggregate_vector::aggregate<aggregate_vector::NaturalCellOrder<Lanes>>(src, src_stride, cells_w, cells_h, shrink,
+                                                                         multiplier, dst, dst_stride);
+}
+
+void multiply(float* data, std::ptrdiff_t stride, int width, int height, float factor) {
+  aggregate_vector::multiply<Lanes>(data, stride, width, height, factor);
 }
 
 }  // namespace ubd::avx2

@@ -76,4 +76,27 @@ inline __m256 reference_rsqrt8(__m256 x, const Approx& a) {
   return _mm256_castsi256_ps(_mm256_blendv_epi8(r, inf, zero_or_denormal));
 }
 
+// reference_rcp for positive x whose exponent field is in [1, 252] (input and reciprocal
+// normal: reference_rcp8's special-case test could never fire), e.g. the LUV denominator.
+inline __m256 rcp_positive_normal8(__m256 x, const Approx& a) {
+  if (a.hardware) return _mm256_rcp_ps(x);
+  const __m256i u = _mm256_castps_si256(x);
+  const __m256i index = _mm256_and_si256(_mm256_srli_epi32(u, 11), _mm256_set1_epi32(0xfff));
+  const __m256i t = _mm256_i32gather_epi32(a.rcp, index, 4);
+  // The table result is for an input in [1, 2): lower its exponent by the input's.
+  const __m256i exponent = _mm256_and_si256(u, _mm256_set1_epi32(0x7f800000));
+  const __m256i shift = _mm256_sub_epi32(exponent, _mm256_set1_epi32(127 << 23));
+  return _mm256_castsi256_ps(_mm256_sub_epi32(t, shift));
+}
+
+// The two as functors for the family templates (the state fetched once per kernel call).
+struct ReferenceRcp {
+  Approx approx = approx_state();
+  __m256 operator()(__m256 x) const { return reference_rcp8(x, approx); }
+};
+struct ReferenceRcpPositiveNormal {
+  Approx approx = approx_state();
+  __m256 operator()(__m256 x) const { return rcp_positive_normal8(x, approx); }
+};
+
 }  // namespace ubd::avx2

@@ -102,4 +102,14 @@ inline __m512 reference_rsqrt16(__m512 x, const Approx& a) {
 }
 
 }  // namespace
+// The two as functors for the family templates (the state fetched once per kernel call).
+struct ReferenceRcp {
+  Approx approx = approx_state();
+  __m512 operator()(__m512 x) const { return reference_rcp16(x, approx); }
+};
+struct ReferenceRcpPositiveNormal {
+  Approx approx = approx_state();
+  __m512 operator()(__m512 x) const { return rcp_positive_normal16(x, approx); }
+};
+
 }  // namespace ubd::avx512

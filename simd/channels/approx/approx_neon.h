@@ -70,4 +70,24 @@ inline float32x4_t reference_rsqrt4(float32x4_t x, const std::uint32_t* table) {
   return vreinterpretq_f32_u32(vbslq_u32(zero_or_denormal, inf, r));
 }
 
+// reference_rcp for positive x whose exponent field is in [1, 252] (input and reciprocal
+// normal: reference_rcp4's special-case test could never fire), e.g. the LUV denominator.
+inline float32x4_t rcp_positive_normal4(float32x4_t x, const std::uint32_t* table) {
+  const uint32x4_t u = vreinterpretq_u32_f32(x);
+  const uint32x4_t t = lookup4(table, vreinterpretq_s32_u32(vandq_u32(vshrq_n_u32(u, 11), vdupq_n_u32(0xfff))));
+  // The table result is for an input in [1, 2): lower its exponent by the input's.
+  const uint32x4_t shift = vsubq_u32(vandq_u32(u, vdupq_n_u32(0x7f800000u)), vdupq_n_u32(127u << 23));
+  return vreinterpretq_f32_u32(vsubq_u32(t, shift));
+}
+
+// The two as functors for the family templates.
+struct ReferenceRcp {
+  const std::uint32_t* table = rcp_mantissa_table();
+  float32x4_t operator()(float32x4_t x) const { return reference_rcp4(x, table); }
+};
+struct ReferenceRcpPositiveNormal {
+  const std::uint32_t* table = rcp_mantissa_table();
+  float32x4_t operator()(float32x4_t x) const { return rcp_positive_normal4(x, table); }
+};
+
 }  // namespace ubd::neon

@@ -93,4 +93,25 @@ inline __m128 reference_rsqrt4(__m128 x, const Approx& a) {
   return _mm_castsi128_ps(_mm_blendv_epi8(r, inf, zero_or_denormal));
 }
 
+// reference_rcp for positive x whose exponent field is in [1, 252] (input and reciprocal
+// normal: reference_rcp4's special-case test could never fire), e.g. the LUV denominator.
+inline __m128 rcp_positive_normal4(__m128 x, const Approx& a) {
+  if (a.hardware) return _mm_rcp_ps(x);
+  const __m128i u = _mm_castps_si128(x);
+  const __m128i t = lookup4(a.rcp, _mm_and_si128(_mm_srli_epi32(u, 11), _mm_set1_epi32(0xfff)));
+  // The table result is for an input in [1, 2): lower its exponent by the input's.
+  const __m128i shift = _mm_sub_epi32(_mm_and_si128(u, _mm_set1_epi32(0x7f800000)), _mm_set1_epi32(127 << 23));
+  return _mm_castsi128_ps(_mm_sub_epi32(t, shift));
+}
+
+// The two as functors for the family templates (the state fetched once per kernel call).
+struct ReferenceRcp {
+  Approx approx = approx_state();
+  __m128 operator()(__m128 x) const { return reference_rcp4(x, approx); }
+};
+struct ReferenceRcpPositiveNormal {
+  Approx approx = approx_state();
+  __m128 operator()(__m128 x) const { return rcp_positive_normal4(x, approx); }
+};
+
 }  // namespace ubd::sse41

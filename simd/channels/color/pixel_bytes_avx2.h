@@ -7,8 +7,11 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
+
+#include "simd/channel_kernels.h"
 
 namespace ubd::avx2 {
 
@@ -45,5 +48,29 @@ inline __m256i load_8_pixels(const std::uint8_t* p, int bpp) {
 inline __m256 component(__m256i pixels, __m256i mask) {
   return _mm256_cvtepi32_ps(_mm256_shuffle_epi8(pixels, mask));
 }
+
+
+// The colour kernels' pixel reader (simd/channels/color/color_vector.h): R, G and B of 8
+// pixels as one float vector each. bpp in [1, 4]; layout.r/g/b < bpp.
+class Pixels {
+ public:
+  static constexpr int kVectors = 1;  // vectors per component and load
+  explicit Pixels(PixelLayout layout)
+      : bpp_(layout.bytes_per_pixel),
+        r_(component_mask(bpp_, layout.r)),
+        g_(component_mask(bpp_, layout.g)),
+        b_(component_mask(bpp_, layout.b)) {}
+  // Pixels [x, x + 8) of the row (inside it).
+  void load(const std::uint8_t* row, int x, int /*width*/, __m256 r[1], __m256 g[1], __m256 b[1]) const {
+    const __m256i px = load_8_pixels(row + static_cast<std::ptrdiff_t>(x) * bpp_, bpp_);
+    r[0] = component(px, r_);
+    g[0] = component(px, g_);
+    b[0] = component(px, b_);
+  }
+
+ private:
+  int bpp_;
+  __m256i r_, g_, b_;
+};
 
 }  // namespace ubd::avx2

@@ -7,9 +7,11 @@
 // component `offset` of each pixel.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "simd/lanes/intrinsics_avx512.h"
+#include "simd/channel_kernels.h"
 
 namespace ubd::avx512 {
 namespace {
@@ -56,6 +58,52 @@ class PixelBytes16 {
 inline __m512 component(__m512i pixels, __m512i mask) {
   return _mm512_cvtepi32_ps(_mm512_shuffle_epi8(pixels, mask));
 }
+
+// The colour kernels' pixel reader (simd/channels/color/color_vector.h): R, G and B of 16
+// pixels as one float vector each, and of the row's last 1..15 (load_first). Grey input
+// (1 byte per pixel) widens 16 bytes instead (a PixelBytes16 load would read 64).
+class Pixels {
+ public:
+  static constexpr int kVectors = 1;  // vectors per component and load
+  explicit Pixels(PixelLayout layout)
+      : bpp_(layout.bytes_per_pixel),
+        plain_load_pixels_((64 + bpp_ - 1) / bpp_),
+        bytes_(bpp_),
+        r_(bytes_.component_mask(layout.r)),
+        g_(bytes_.component_mask(layout.g)),
+        b_(bytes_.component_mask(layout.b)) {}
+  // Pixels [x, x + 16) of a row of `width` pixels (inside it).
+  void load(const std::uint8_t* row, int x, int width, __m512 r[1], __m512 g[1], __m512 b[1]) const {
+    if (bpp_ == 1) {
+      r[0] = g[0] = b[0] = widen(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x)));
+      return;
+    }
+    const std::uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * bpp_;
+    // A masked load measured slower than a plain one (48 bytes crossing cache lines).
+    split(x + plain_load_pixels_ <= width ? bytes_.load_within(p) : bytes_.load_first(p, 16), r, g, b);
+  }
+  // Pixels [x, x + n) of the row, n in [1, 16); the other lanes hold black pixels.
+  void load_first(const std::uint8_t* row, int x, int n, __m512 r[1], __m512 g[1], __m512 b[1]) const {
+    if (bpp_ == 1) {
+      r[0] = g[0] = b[0] = widen(_mm_maskz_loadu_epi8(static_cast<__mmask16>((1u << n) - 1), row + x));
+      return;
+    }
+    split(bytes_.load_first(row + static_cast<std::ptrdiff_t>(x) * bpp_, n), r, g, b);
+  }
+
+ private:
+  static __m512 widen(__m128i bytes) { return _mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(bytes)); }
+  void split(__m512i px, __m512 r[1], __m512 g[1], __m512 b[1]) const {
+    r[0] = component(px, r_);
+    g[0] = component(px, g_);
+    b[0] = component(px, b_);
+  }
+
+  int bpp_;
+  int plain_load_pixels_;  // pixels holding the 64 bytes of a plain load
+  PixelBytes16 bytes_;
+  __m512i r_, g_, b_;
+};
 
 }  // namespace
 }  // namespace ubd::avx512

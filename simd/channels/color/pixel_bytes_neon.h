@@ -55,4 +55,25 @@ inline Components8 load_8_pixels(const std::uint8_t* p, const PixelLayout& layou
   return c;
 }
 
+// The colour kernels' pixel reader (simd/channels/color/color_vector.h): R, G and B of 8
+// pixels as two float vectors each (the structure loads take 8 pixels).
+class Pixels {
+ public:
+  static constexpr int kVectors = 2;  // vectors per component and load
+  explicit Pixels(PixelLayout layout) : layout_(layout) {}
+  // Pixels [x, x + 8) of the row (inside it).
+  void load(const std::uint8_t* row, int x, int /*width*/, float32x4_t r[2], float32x4_t g[2],
+            float32x4_t b[2]) const {
+    const Components8 c = load_8_pixels(row + static_cast<std::ptrdiff_t>(x) * layout_.bytes_per_pixel, layout_);
+    for (int h = 0; h < 2; ++h) {
+      r[h] = c.r[h];
+      g[h] = c.g[h];
+      b[h] = c.b[h];
+    }
+  }
+
+ private:
+  PixelLayout layout_;
+};
+
 }  // namespace ubd::neon

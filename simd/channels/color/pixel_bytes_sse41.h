@@ -5,8 +5,11 @@
 
 #include <smmintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
+
+#include "simd/channel_kernels.h"
 
 namespace ubd::sse41 {
 
@@ -35,5 +38,29 @@ inline __m128i load_4_pixels(const std::uint8_t* p, int bpp) {
 }
 
 inline __m128 component(__m128i pixels, __m128i mask) { return _mm_cvtepi32_ps(_mm_shuffle_epi8(pixels, mask)); }
+
+
+// The colour kernels' pixel reader (simd/channels/color/color_vector.h): R, G and B of 4
+// pixels as one float vector each. bpp in [1, 4]; layout.r/g/b < bpp.
+class Pixels {
+ public:
+  static constexpr int kVectors = 1;  // vectors per component and load
+  explicit Pixels(PixelLayout layout)
+      : bpp_(layout.bytes_per_pixel),
+        r_(component_mask(bpp_, layout.r)),
+        g_(component_mask(bpp_, layout.g)),
+        b_(component_mask(bpp_, layout.b)) {}
+  // Pixels [x, x + 4) of the row (inside it).
+  void load(const std::uint8_t* row, int x, int /*width*/, __m128 r[1], __m128 g[1], __m128 b[1]) const {
+    const __m128i px = load_4_pixels(row + static_cast<std::ptrdiff_t>(x) * bpp_, bpp_);
+    r[0] = component(px, r_);
+    g[0] = component(px, g_);
+    b[0] = component(px, b_);
+  }
+
+ private:
+  int bpp_;
+  __m128i r_, g_, b_;
+};
 
 }  // namespace ubd::sse41

@@ -1,36 +1,17 @@
-// AVX2 orientation histograms: the schedule of simd/channels/histogram/grad_hist_vector.h, 8 cells at a time
-// (one per lane, transpose4_avx2.h), bit-exact with simd/channels/histogram/grad_hist_scalar.cpp.
+// The AVX2 orientation histograms: simd/channels/histogram/grad_hist_vector.h bound to the
+// AVX2 lanes, 8 cells at a time (one per lane, two in-lane 4 x 4 transposes).
 #include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
 
-#include <immintrin.h>
-
-#include "simd/channels/table/channel_kernels_avx2.h"
-#include "simd/channels/histogram/transpose4_avx2.h"
 #include "simd/channels/histogram/grad_hist_vector.h"
+#include "simd/channels/table/channel_kernels_avx2.h"
+#include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
 namespace {
 
-struct Lanes {
-  using V = __m256;
-  using I = __m256i;
+// The lane selections of the histogram (see grad_hist_vector.h).
+struct GradHistLanes : Lanes {
   using M = __m256;
-  static constexpr int kLanes = 8;
-  static void load_cells_transposed(const float* p, V out[4]) { avx2::load_cells_transposed(p, out); }
-  static void lookup_cells_transposed(const std::int32_t* i, const float* t, V out[4]) {
-    for (int j = 0; j < 4; ++j)
-      out[j] = _mm256_setr_ps(t[i[j]], t[i[4 + j]], t[i[8 + j]], t[i[12 + j]], t[i[16 + j]], t[i[20 + j]],
-                              t[i[24 + j]], t[i[28 + j]]);
-  }
-  static V zero() { return _mm256_setzero_ps(); }
-  static V splat(float f) { return _mm256_set1_ps(f); }
-  static I splat_int(int v) { return _mm256_set1_epi32(v); }
-  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
-  static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
-  static V add(V a, V b) { return _mm256_add_ps(a, b); }
-  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
-  static I truncate(V v) { return _mm256_cvttps_epi32(v); }
-  static V to_float(I v) { return _mm256_cvtepi32_ps(v); }
   static I zero_above(I b, I last) { return _mm256_andnot_si256(_mm256_cmpgt_epi32(b, last), b); }
   static M equal(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a, b)); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm256_blendv_ps(_mm256_and_ps(in1, m1), m0, in0); }
@@ -40,15 +21,15 @@ struct Lanes {
 
 void grad_hist(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,
                int orient_count, float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride) {
-  grad_hist_vector::grad_hist<Lanes>(mag, ori, src_stride, width, height, bin, orient_count, hist, hist_stride,
-                                     hist_channel_stride);
+  grad_hist_vector::grad_hist<GradHistLanes>(mag, ori, src_stride, width, height, bin, orient_count, hist,
+                                             hist_stride, hist_channel_stride);
 }
 
 void grad_hist_acos_index(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride, int width,
                           int height, int bin, int orient_count, float* hist, std::ptrdiff_t hist_stride,
                           std::size_t hist_channel_stride) {
-  grad_hist_vector::grad_hist_acos_index<Lanes>(mag, acos_index, src_stride, width, height, bin, orient_count, hist,
-                                                hist_stride, hist_channel_stride);
+  grad_hist_vector::grad_hist_acos_index<GradHistLanes>(mag, acos_index, src_stride, width, height, bin,
+                                                        orient_count, hist, hist_stride, hist_channel_stride);
 }
 
 }  // namespace ubd::avx2

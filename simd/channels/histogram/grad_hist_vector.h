@@ -1,8 +1,8 @@
 // Orientation histograms for the vector ISAs, bin = 4 (the engine's shrink) and 2..16
-// orientations: one schedule, instantiated by the SSE4.1, AVX2 and NEON grad_hist.cpp files
-// with their lane type. kLanes cells at a time, one cell per lane (4 consecutive cells of a
+// orientations: one schedule, bound per ISA by grad_hist_<isa>.cpp (SSE4.1, AVX2, AVX-512,
+// NEON). kLanes cells at a time, one cell per lane (4 consecutive cells of a
 // row read as "pixel j of cells 0..kLanes-1"); other bin sizes go to scalar. Include it
-// after the ISA's fp_contract_off.h (no FMA contraction), and only from those files.
+// after the ISA's simd/lanes/fp_contract_off_<isa>.h (no FMA contraction), and only from those files.
 //
 // Bit-exact with simd/channels/histogram/grad_hist_scalar.cpp: per pixel the quantisation of
 // simd/channels/histogram/grad_hist_pixel.h; every (cell, bin) accumulator receives the pixel contributions in
@@ -15,14 +15,8 @@
 // (grad_hist_acos_index), looked up here by plain loads straight into the transposed layout
 // (no gather: slower than loads on the CPUs measured).
 //
-// The lane policy L provides (V: float vector, I: int32 vector, M: lane mask):
-//   static constexpr int kLanes;  // cells per vector
-//   static void load_cells_transposed(const float* p, V out[4]);  // out[j] lane c = p[4c + j]
-//   static void lookup_cells_transposed(const std::int32_t* index, const float* table, V out[4]);
-//                                    // out[j] lane c = table[index[4c + j]]
-//   static V zero();  static V splat(float);  static I splat_int(int);
-//   static V mul(V, V);  static V sub(V, V);  static V add(V, V);  static void store(float*, V);
-//   static I truncate(V);  static V to_float(I);
+// The lane policy L: simd/lanes/lanes_<isa>.h (kLanes cells per vector, load_cells_transposed,
+// lookup_cells_transposed and the arithmetic), plus (M: lane mask)
 //   static I zero_above(I b, I last);   // b > last ? 0 : b
 //   static M equal(I, I);
 //   static V bin_value(M in0, V m0, M in1, V m1);  // m0 where in0, else m1 where in1, else +0

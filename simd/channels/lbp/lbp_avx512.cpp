@@ -1,28 +1,22 @@
-// AVX-512 rotation-invariant uniform LBP: 16 interior pixels of a row at a time (the border
-// columns and the row tail through the scalar span).
-//
-// The pattern -> code/9 table is the scalar kernel's own (simd/channels/lbp/lbp_patterns.h), held in 16
-// registers and looked up by permutes instead of a gather (the AVX2 kernel's gather was most
-// of its time): vpermt2ps picks from 32 entries by the pattern's low 5 bits, and bits 5, 6, 7
-// choose among the eight results by masked blends. Comparisons are the scalar's (neighbour >=
-// centre, false for NaN), so the output is bit-exact.
+// The AVX-512 LBP: simd/channels/lbp/lbp_vector.h bound to the AVX-512 lanes, 16 pixels at a
+// time. The 256 pattern values are held in 16 registers and looked up by permutes instead of
+// a gather (the AVX2 kernel's gather was most of its time): vpermt2ps picks from 32 entries
+// by the pattern's low 5 bits, and bits 5, 6, 7 choose among the eight results by masked
+// blends.
 #include "simd/lanes/fp_contract_off_avx2.h"  // first: the same rule as the AVX2 files (see there)
 
+#include "simd/channels/lbp/lbp_vector.h"
 #include "simd/channels/table/channel_kernels_avx512.h"
-#include "simd/lanes/intrinsics_avx512.h"
-#include "simd/channels/lbp/lbp_patterns.h"
-#include "simd/channels/table/channel_scalar.h"
+#include "simd/lanes/lanes_avx512.h"
 
 namespace ubd::avx512 {
 namespace {
 
-constexpr int kLanes = 16;
-
 // The 256 table values as 16 vectors of 16, resident in registers across a plane.
 struct PatternRegisters {
-  __m512 part[kLbpPatterns / kLanes];
+  __m512 part[kLbpPatterns / Lanes::kLanes];
   explicit PatternRegisters(const float* values) {
-    for (int i = 0; i < kLbpPatterns / kLanes; ++i) part[i] = _mm512_loadu_ps(values + i * kLanes);
+    for (int i = 0; i < kLbpPatterns / Lanes::kLanes; ++i) part[i] = _mm512_loadu_ps(values + i * Lanes::kLanes);
   }
   // table[pattern] per lane, pattern in [0, 256).
   __m512 lookup(__m512i pattern) const {
@@ -38,43 +32,11 @@ struct PatternRegisters {
   }
 };
 
-// Pattern of the 16 pixels at x: bit p set where neighbour p >= the centre.
-inline __m512i patterns(const float* up, const float* mid, const float* down, int x) {
-  const __m512 c = _mm512_loadu_ps(mid + x);
-  const float* neighbour[8] = {mid + x + 1,  up + x + 1,   up + x,   up + x - 1,
-                               mid + x - 1,  down + x - 1, down + x, down + x + 1};
-  __m512i pattern = _mm512_setzero_si512();
-  for (int p = 0; p < 8; ++p) {
-    const __mmask16 set = _mm512_cmp_ps_mask(_mm512_loadu_ps(neighbour[p]), c, _CMP_GE_OQ);
-    pattern = _mm512_mask_or_epi32(pattern, set, pattern, _mm512_set1_epi32(1 << p));
-  }
-  return pattern;
-}
-
 }  // namespace
 
 void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
          std::ptrdiff_t dst_stride) {
-  const PatternRegisters table(lbp_pattern_values());
-  for (int y = 0; y < height; ++y) {
-    const float* mid = gray + y * src_stride;
-    const float* up = y > 0 ? mid - src_stride : mid;
-    const float* down = y < height - 1 ? mid + src_stride : mid;
-    float* out = dst + y * dst_stride;
-    int x = 0;
-    if (width >= kLanes + 2) {
-      scalar::lbp_span(gray, src_stride, width, height, y, 0, 1, out);
-      // Interior pixels [1, width - 1) in vectors of 16; the last vector is moved back to
-      // end at width - 1 (recomputing up to 15 pixels, identically): only the border is scalar.
-      const int last = width - 1 - kLanes;
-      for (x = 1; x <= last + kLanes - 1; x += kLanes) {
-        if (x > last) x = last;
-        _mm512_storeu_ps(out + x, table.lookup(patterns(up, mid, down, x)));
-      }
-      x = width - 1;
-    }
-    scalar::lbp_span(gray, src_stride, width, height, y, x, width, out);
-  }
+  lbp_vector::lbp<Lanes, PatternRegisters>(gray, src_stride, width, height, dst, dst_stride);
 }
 
 }  // namespace ubd::avx512

@@ -1,0 +1,62 @@
+// The AVX2 lanes: 8 floats (or int32) per vector and the operations the family templates
+// (simd/channels/*/*_vector.h) are written in; see simd/lanes/lanes_sse41.h for the contract.
+//
+// Include simd/lanes/fp_contract_off_avx2.h first in every file that includes this one.
+#pragma once
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace ubd::avx2 {
+// Internal linkage: see simd/lanes/lanes_sse41.h.
+namespace {
+
+struct Lanes {
+  using V = __m256;
+  using I = __m256i;
+  static constexpr int kLanes = 8;
+  static constexpr bool kMaskedTail = false;
+
+  static V load(const float* p) { return _mm256_loadu_ps(p); }
+  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  static V splat(float f) { return _mm256_set1_ps(f); }
+  static V zero() { return _mm256_setzero_ps(); }
+  static V add(V a, V b) { return _mm256_add_ps(a, b); }
+  static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+  static V div(V a, V b) { return _mm256_div_ps(a, b); }
+  static I splat_int(int v) { return _mm256_set1_epi32(v); }
+  static I truncate(V v) { return _mm256_cvttps_epi32(v); }
+  static V to_float(I v) { return _mm256_cvtepi32_ps(v); }
+
+  static I or_where_greater_equal(I pattern, V a, V b, int bit) {
+    const I set = _mm256_castps_si256(_mm256_cmp_ps(a, b, _CMP_GE_OQ));
+    return _mm256_or_si256(pattern, _mm256_and_si256(set, _mm256_set1_epi32(bit)));
+  }
+  static V lookup(const float* table, I index) { return _mm256_i32gather_ps(table, index, 4); }
+
+  // 8 consecutive 4-float cells: out[j] lane c = p[4c + j], c = 0..7.
+  static void load_cells_transposed(const float* p, V out[4]) {
+    // Row i of each 128-bit lane: cell i (low lane) and cell i + 4 (high lane), so that the
+    // in-lane 4 x 4 transpose leaves cells 0..3 in the low lane and 4..7 in the high one.
+    __m256 r[4];
+    for (int i = 0; i < 4; ++i)
+      r[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 4 * i)), _mm_loadu_ps(p + 16 + 4 * i), 1);
+    const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+    const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    out[0] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
+    out[1] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
+    out[2] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
+    out[3] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
+  }
+  // out[j] lane c = table[index[4c + j]] (plain loads: a gather was slower on the CPUs measured).
+  static void lookup_cells_transposed(const std::int32_t* i, const float* t, V out[4]) {
+    for (int j = 0; j < 4; ++j)
+      out[j] = _mm256_setr_ps(t[i[j]], t[i[4 + j]], t[i[8 + j]], t[i[12 + j]], t[i[16 + j]], t[i[20 + j]],
+                              t[i[24 + j]], t[i[28 + j]]);
+  }
+};
+
+}  // namespace
+}  // namespace ubd::avx2

@@ -1,0 +1,75 @@
+// The NEON lanes (AArch64 and ARMv7): 4 floats (or int32) per vector and the operations the
+// family templates (simd/channels/*/*_vector.h) are written in; see simd/lanes/lanes_sse41.h
+// for the contract. Only intrinsics that exist on both architectures, except div, which
+// ARMv7 NEON lacks and which goes through the VFP unit's IEEE division there.
+//
+// Include simd/lanes/fp_contract_off_neon.h first in every file that includes this one.
+#pragma once
+
+#include <arm_neon.h>
+
+#include <cstdint>
+
+namespace ubd::neon {
+// Internal linkage: see simd/lanes/lanes_sse41.h.
+namespace {
+
+struct Lanes {
+  using V = float32x4_t;
+  using I = int32x4_t;
+  static constexpr int kLanes = 4;
+  static constexpr bool kMaskedTail = false;
+
+  static V load(const float* p) { return vld1q_f32(p); }
+  static void store(float* p, V v) { vst1q_f32(p, v); }
+  static V splat(float f) { return vdupq_n_f32(f); }
+  static V zero() { return vdupq_n_f32(0); }
+  static V add(V a, V b) { return vaddq_f32(a, b); }
+  static V sub(V a, V b) { return vsubq_f32(a, b); }
+  static V mul(V a, V b) { return vmulq_f32(a, b); }
+  static V div(V a, V b) {
+#if defined(__aarch64__)
+    return vdivq_f32(a, b);
+#else
+    float n[4], d[4];
+    vst1q_f32(n, a);
+    vst1q_f32(d, b);
+    for (int i = 0; i < 4; ++i) n[i] = n[i] / d[i];
+    return vld1q_f32(n);
+#endif
+  }
+  static I splat_int(int v) { return vdupq_n_s32(v); }
+  static I truncate(V v) { return vcvtq_s32_f32(v); }
+  static V to_float(I v) { return vcvtq_f32_s32(v); }
+
+  static I or_where_greater_equal(I pattern, V a, V b, int bit) {
+    const uint32x4_t set = vandq_u32(vcgeq_f32(a, b), vdupq_n_u32(static_cast<std::uint32_t>(bit)));
+    return vreinterpretq_s32_u32(vorrq_u32(vreinterpretq_u32_s32(pattern), set));
+  }
+  // table[index] per lane (NEON has no gather: four scalar loads).
+  static V lookup(const float* table, I index) {
+    float32x4_t r = vdupq_n_f32(table[vgetq_lane_s32(index, 0)]);
+    r = vsetq_lane_f32(table[vgetq_lane_s32(index, 1)], r, 1);
+    r = vsetq_lane_f32(table[vgetq_lane_s32(index, 2)], r, 2);
+    r = vsetq_lane_f32(table[vgetq_lane_s32(index, 3)], r, 3);
+    return r;
+  }
+
+  // 4 consecutive 4-float cells: out[j] lane c = p[4c + j] (one de-interleaving load).
+  static void load_cells_transposed(const float* p, V out[4]) {
+    const float32x4x4_t v = vld4q_f32(p);
+    for (int j = 0; j < 4; ++j) out[j] = v.val[j];
+  }
+  // out[j] lane c = table[index[4c + j]].
+  static void lookup_cells_transposed(const std::int32_t* i, const float* t, V out[4]) {
+    for (int j = 0; j < 4; ++j) {
+      V r = vdupq_n_f32(t[i[j]]);
+      r = vsetq_lane_f32(t[i[4 + j]], r, 1);
+      r = vsetq_lane_f32(t[i[8 + j]], r, 2);
+      out[j] = vsetq_lane_f32(t[i[12 + j]], r, 3);
+    }
+  }
+};
+
+}  // namespace
+}  // namespace ubd::neon

@@ -56,6 +56,17 @@ struct Lanes {
       out[j] = _mm256_setr_ps(t[i[j]], t[i[4 + j]], t[i[8 + j]], t[i[12 + j]], t[i[16 + j]], t[i[20 + j]],
                               t[i[24 + j]], t[i[28 + j]]);
   }
+
+  // The cells of load_cells_transposed in whatever lane order cells_in_order() undoes (the
+  // block sums, simd/channels/aggregate/aggregate_vector.h): here the natural order.
+  static void load_cells(const float* p, V out[4]) { load_cells_transposed(p, out); }
+  static V cells_in_order(V v) { return v; }
+
+  // Lane masks and selections (the orientation histograms); see simd/lanes/lanes_sse41.h.
+  using M = __m256;
+  static I zero_above(I b, I last) { return _mm256_andnot_si256(_mm256_cmpgt_epi32(b, last), b); }
+  static M equal(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a, b)); }
+  static V bin_value(M in0, V m0, M in1, V m1) { return _mm256_blendv_ps(_mm256_and_ps(in1, m1), m0, in0); }
 };
 
 }  // namespace

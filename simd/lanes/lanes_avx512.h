@@ -62,6 +62,63 @@ struct Lanes {
                               t[i[24 + j]], t[i[28 + j]], t[i[32 + j]], t[i[36 + j]], t[i[40 + j]], t[i[44 + j]],
                               t[i[48 + j]], t[i[52 + j]], t[i[56 + j]], t[i[60 + j]]);
   }
+
+  // The cells of load_cells_transposed in the order of an in-lane 4 x 4 transpose (the block
+  // sums, simd/channels/aggregate/aggregate_vector.h): element 4L + i of out[j] is float j of
+  // cell 4i + L (128-bit lane L of load k holds cell 4k + L). In-lane shuffles only (8 per 16
+  // cells, against 8 two-source cross-lane permutes for the natural order); sums are per
+  // lane, so one permute per output vector restores the order (cells_in_order).
+  static void load_cells(const float* p, V out[4]) { load_cells_lane_transposed<true>(p, 16, out); }
+  // The first `cells` (1..16) cells; floats past them are not read and count as 0.
+  static void load_first_cells(const float* p, int cells, V out[4]) {
+    load_cells_lane_transposed<false>(p, cells, out);
+  }
+  static V cells_in_order(V v) {
+    return _mm512_permutexvar_ps(_mm512_setr_epi32(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15), v);
+  }
+  template <bool kAllCells>
+  static void load_cells_lane_transposed(const float* p, int cells, V out[4]) {
+    V a[4];
+    for (int k = 0; k < 4; ++k) {
+      const int floats = kAllCells ? 16 : cells * 4 - 16 * k;
+      a[k] = floats >= 16 ? load(p + 16 * k) : floats <= 0 ? zero() : load_first(p + 16 * k, floats);
+    }
+    const V t0 = _mm512_unpacklo_ps(a[0], a[1]), t1 = _mm512_unpackhi_ps(a[0], a[1]);
+    const V t2 = _mm512_unpacklo_ps(a[2], a[3]), t3 = _mm512_unpackhi_ps(a[2], a[3]);
+    out[0] = _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+    out[1] = _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+    out[2] = _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+    out[3] = _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+  }
+
+  // Lane masks and selections (the orientation histograms); see simd/lanes/lanes_sse41.h.
+  using M = __mmask16;
+  static I zero_above(I b, I last) { return _mm512_maskz_mov_epi32(_mm512_cmple_epi32_mask(b, last), b); }
+  static M equal(I a, I b) { return _mm512_cmpeq_epi32_mask(a, b); }
+  static V bin_value(M in0, V m0, M in1, V m1) { return _mm512_mask_blend_ps(in0, _mm512_maskz_mov_ps(in1, m1), m0); }
+};
+
+// A 256-entry float table (the LBP pattern values) held in 16 registers and looked up by
+// permutes instead of a gather (a gather was most of the AVX2 LBP kernel's time): vpermt2ps
+// picks from 32 entries by the index's low 5 bits, and bits 5, 6, 7 choose among the eight
+// results by masked blends.
+struct Table256InRegisters {
+  __m512 part[16];
+  explicit Table256InRegisters(const float* values) {
+    for (int i = 0; i < 16; ++i) part[i] = _mm512_loadu_ps(values + i * 16);
+  }
+  // table[index] per lane, index in [0, 256).
+  __m512 lookup(__m512i index) const {
+    __m512 by_low5[8];
+    for (int i = 0; i < 8; ++i) by_low5[i] = _mm512_permutex2var_ps(part[2 * i], index, part[2 * i + 1]);
+    const __mmask16 bit5 = _mm512_test_epi32_mask(index, _mm512_set1_epi32(1 << 5));
+    const __mmask16 bit6 = _mm512_test_epi32_mask(index, _mm512_set1_epi32(1 << 6));
+    const __mmask16 bit7 = _mm512_test_epi32_mask(index, _mm512_set1_epi32(1 << 7));
+    __m512 by_low6[4], by_low7[2];
+    for (int i = 0; i < 4; ++i) by_low6[i] = _mm512_mask_blend_ps(bit5, by_low5[2 * i], by_low5[2 * i + 1]);
+    for (int i = 0; i < 2; ++i) by_low7[i] = _mm512_mask_blend_ps(bit6, by_low6[2 * i], by_low6[2 * i + 1]);
+    return _mm512_mask_blend_ps(bit7, by_low7[0], by_low7[1]);
+  }
 };
 
 }  // namespace

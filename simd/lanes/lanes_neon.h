@@ -69,6 +69,20 @@ struct Lanes {
       out[j] = vsetq_lane_f32(t[i[12 + j]], r, 3);
     }
   }
+
+  // The cells of load_cells_transposed in whatever lane order cells_in_order() undoes (the
+  // block sums, simd/channels/aggregate/aggregate_vector.h): here the natural order.
+  static void load_cells(const float* p, V out[4]) { load_cells_transposed(p, out); }
+  static V cells_in_order(V v) { return v; }
+
+  // Lane masks and selections (the orientation histograms); see simd/lanes/lanes_sse41.h.
+  using M = uint32x4_t;
+  static I zero_above(I b, I last) { return vbslq_s32(vcgtq_s32(b, last), vdupq_n_s32(0), b); }
+  static M equal(I a, I b) { return vceqq_s32(a, b); }
+  static V bin_value(M in0, V m0, M in1, V m1) {
+    const uint32x4_t m1_bits = vandq_u32(in1, vreinterpretq_u32_f32(m1));
+    return vreinterpretq_f32_u32(vbslq_u32(in0, vreinterpretq_u32_f32(m0), m1_bits));
+  }
 };
 
 }  // namespace

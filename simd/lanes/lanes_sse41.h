@@ -59,6 +59,18 @@ struct Lanes {
   static void lookup_cells_transposed(const std::int32_t* i, const float* t, V out[4]) {
     for (int j = 0; j < 4; ++j) out[j] = _mm_setr_ps(t[i[j]], t[i[4 + j]], t[i[8 + j]], t[i[12 + j]]);
   }
+
+  // The cells of load_cells_transposed in whatever lane order cells_in_order() undoes (the
+  // block sums, simd/channels/aggregate/aggregate_vector.h): here the natural order.
+  static void load_cells(const float* p, V out[4]) { load_cells_transposed(p, out); }
+  static V cells_in_order(V v) { return v; }
+
+  // Lane masks and selections (the orientation histograms).
+  using M = __m128;
+  static I zero_above(I b, I last) { return _mm_andnot_si128(_mm_cmpgt_epi32(b, last), b); }  // b > last ? 0 : b
+  static M equal(I a, I b) { return _mm_castsi128_ps(_mm_cmpeq_epi32(a, b)); }
+  // m0 where in0, else m1 where in1, else +0.
+  static V bin_value(M in0, V m0, M in1, V m1) { return _mm_blendv_ps(_mm_and_ps(in1, m1), m0, in0); }
 };
 
 }  // namespace

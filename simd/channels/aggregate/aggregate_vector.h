@@ -15,21 +15,8 @@ namespace ubd::aggregate_vector {
 // Internal linkage: each ISA's file compiles its own copy with its own instruction set flags.
 namespace {
 
-// The policy L: simd/lanes/lanes_<isa>.h, plus
-//   static void load_cells(const float* p, V out[4]);
-//       // kLanes cells of 4 floats at p, out[j] = float j of each cell, the cells in
-//       // whatever lane order cells_in_order() undoes;
-//   static V cells_in_order(V v);
-//   static void load_first_cells(const float* p, int cells, V out[4]);   (kMaskedTail only)
-//       // the first `cells` cells as load_cells; floats past them are not read and count 0.
-
-// load_cells in the natural order: load_cells_transposed of the lanes.
-template <class Lanes>
-struct NaturalCellOrder : Lanes {
-  using V = typename Lanes::V;
-  static void load_cells(const float* p, V out[4]) { Lanes::load_cells_transposed(p, out); }
-  static V cells_in_order(V v) { return v; }
-};
+// The policy L: simd/lanes/lanes_<isa>.h (load_cells, cells_in_order, and load_first_cells
+// where kMaskedTail).
 
 // multiplier * the 4 x 4 block sums of the cells whose top block row starts at p.
 template <class L, bool kAllCells>

@@ -16,10 +16,7 @@
 // (no gather: slower than loads on the CPUs measured).
 //
 // The lane policy L: simd/lanes/lanes_<isa>.h (kLanes cells per vector, load_cells_transposed,
-// lookup_cells_transposed and the arithmetic), plus (M: lane mask)
-//   static I zero_above(I b, I last);   // b > last ? 0 : b
-//   static M equal(I, I);
-//   static V bin_value(M in0, V m0, M in1, V m1);  // m0 where in0, else m1 where in1, else +0
+// lookup_cells_transposed, the arithmetic, and the lane masks M: zero_above, equal, bin_value).
 #pragma once
 
 #include <cstddef>

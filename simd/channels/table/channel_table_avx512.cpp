@@ -1,49 +1,42 @@
-// The AVX-512 channel kernel table: the AVX2 kernels, with the AVX-512 ones where they were
-// measured faster (channel_kernels_avx512.h). Only function addresses: constant-initialised,
-// so building the table runs no AVX-512 instruction on a CPU without it.
-#include "simd/channels/table/channel_kernels_avx2.h"
-#include "simd/channels/table/channel_kernels_avx512.h"
+// The AVX-512 channel kernel tables (both arithmetics): simd/channels/table/channel_table_vector.h
+// bound to the AVX-512 lanes, approximations and named kernels.
+#include "simd/lanes/fp_contract_off_avx2.h"  // first: the same rule as the AVX2 files (see there)
+
+#include "simd/channels/approx/approx_avx512.h"
+#include "simd/channels/color/pixel_bytes_avx512.h"
 #include "simd/channels/table/channel_kernel_tables.h"
+#include "simd/channels/table/channel_kernels_avx512.h"
+#include "simd/channels/table/channel_table_vector.h"
+#include "simd/lanes/lanes_avx512.h"
 
 namespace ubd {
+namespace {
+
+struct Avx512Kernels {
+  using Lanes = avx512::Lanes;
+  using Pixels = avx512::Pixels;
+  using Rcp = avx512::ReferenceRcp;
+  using RcpPositiveNormal = avx512::ReferenceRcpPositiveNormal;
+  using LbpTable = avx512::Table256InRegisters;
+  static constexpr auto conv_tri = avx512::conv_tri;
+  static constexpr auto grad_mag = avx512::grad_mag;
+  static constexpr auto grad_mag_band = avx512::grad_mag_band;
+  static constexpr auto grad_mag_band_acos_index = avx512::grad_mag_band_acos_index;
+  static constexpr auto portable_grad_mag = avx512::portable::grad_mag;
+  static constexpr auto portable_grad_mag_band = avx512::portable::grad_mag_band;
+  static constexpr auto portable_grad_mag_band_acos_index = avx512::portable::grad_mag_band_acos_index;
+  static constexpr auto resample = avx512::resample;
+  // Fused resample + smooth (simd/resample/resample_smooth_avx512.cpp).
+  static constexpr auto resample_smooth = avx512::resample_smooth;
+};
+
+}  // namespace
 
 const ChannelKernels& avx512_channel_kernels(Arithmetic arithmetic) {
-  static const ChannelKernels table = {
-      avx512::luv,
-      avx512::gray,
-      avx512::conv_tri,
-      avx512::grad_mag,
-      avx512::grad_mag_band,
-      avx512::grad_mag_band_acos_index,
-      avx512::grad_mag_norm,
-      avx512::grad_hist,
-      avx512::grad_hist_acos_index,
-      avx512::lbp,
-      avx512::aggregate,
-      avx512::resample,
-      avx2::multiply,
-      avx512::resample_smooth,
-  };
-  // The same with the portable arithmetic's entries (simd/arithmetic.h); written out, not
-  // copied at run time, so that both tables are constant-initialised (no code of this
-  // file's ISA runs before its CPU check).
-  static const ChannelKernels portable = {
-      avx512::portable::luv,
-      avx512::gray,
-      avx512::conv_tri,
-      avx512::portable::grad_mag,
-      avx512::portable::grad_mag_band,
-      avx512::portable::grad_mag_band_acos_index,
-      avx512::portable::grad_mag_norm,
-      avx512::grad_hist,
-      avx512::grad_hist_acos_index,
-      avx512::lbp,
-      avx512::aggregate,
-      avx512::resample,
-      avx2::multiply,
-      avx512::resample_smooth,
-  };
-  return arithmetic == Arithmetic::kPortable ? portable : table;
+  using Kernels = Avx512Kernels;
+  static constexpr ChannelKernels reference = channel_table_vector::table<Kernels, false>();
+  static constexpr ChannelKernels portable = channel_table_vector::table<Kernels, true>();
+  return arithmetic == Arithmetic::kPortable ? portable : reference;
 }
 
 }  // namespace ubd

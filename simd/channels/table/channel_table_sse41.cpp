@@ -1,53 +1,44 @@
-// The SSE4.1 channel kernel table: every entry has an SSE4.1 version (one file per kernel in
-// this directory), each bit-exact with the scalar reference; parameters outside their
-// vector paths (e.g. shrink != 4, > 4 bytes per pixel) fall back to scalar inside them.
-#include "simd/channels/table/channel_kernels_sse41.h"
+// The SSE4.1 channel kernel tables (both arithmetics): simd/channels/table/channel_table_vector.h
+// bound to the SSE4.1 lanes, approximations and named kernels.
+#include "simd/lanes/fp_contract_off_sse41.h"  // first: see there
+
+#include "simd/channels/approx/approx_sse41.h"
+#include "simd/channels/color/pixel_bytes_sse41.h"
 #include "simd/channels/table/channel_kernel_tables.h"
+#include "simd/channels/table/channel_kernels_sse41.h"
+#include "simd/channels/table/channel_table_vector.h"
+#include "simd/lanes/lanes_sse41.h"
 #include "simd/resample/resample_smooth_composed.h"
 
 namespace ubd {
+namespace {
+
+struct Sse41Kernels {
+  using Lanes = sse41::Lanes;
+  using Pixels = sse41::Pixels;
+  using Rcp = sse41::ReferenceRcp;
+  using RcpPositiveNormal = sse41::ReferenceRcpPositiveNormal;
+  using LbpTable = lbp_vector::LookupTable<sse41::Lanes>;
+  static constexpr auto conv_tri = sse41::conv_tri;
+  static constexpr auto grad_mag = sse41::grad_mag;
+  static constexpr auto grad_mag_band = sse41::grad_mag_band;
+  static constexpr auto grad_mag_band_acos_index = sse41::grad_mag_band_acos_index;
+  static constexpr auto portable_grad_mag = sse41::portable::grad_mag;
+  static constexpr auto portable_grad_mag_band = sse41::portable::grad_mag_band;
+  static constexpr auto portable_grad_mag_band_acos_index = sse41::portable::grad_mag_band_acos_index;
+  static constexpr auto resample = sse41::resample;
+  // No fused form: the composition of this ISA's resample and conv_tri
+  // (simd/resample/resample_smooth_composed.h).
+  static constexpr auto resample_smooth = resample_smooth_composed<sse41::resample, sse41::conv_tri>;
+};
+
+}  // namespace
 
 const ChannelKernels& sse41_channel_kernels(Arithmetic arithmetic) {
-  static const ChannelKernels table = {
-      sse41::luv,
-      sse41::gray,
-      sse41::conv_tri,
-      sse41::grad_mag,
-      sse41::grad_mag_band,
-      sse41::grad_mag_band_acos_index,
-      sse41::grad_mag_norm,
-      sse41::grad_hist,
-      sse41::grad_hist_acos_index,
-      sse41::lbp,
-      sse41::aggregate,
-      sse41::resample,
-      sse41::multiply,
-      // No fused form: the composition of this ISA's resample and conv_tri, a template of
-      // simd/resample/resample_smooth_composed.h instantiated here (no kernel file of its own).
-      resample_smooth_composed<sse41::resample, sse41::conv_tri>,
-  };
-  // The same with the portable arithmetic's entries (simd/arithmetic.h); written out, not
-  // copied at run time, so that both tables are constant-initialised (no code of this
-  // file's ISA runs before its CPU check).
-  static const ChannelKernels portable = {
-      sse41::portable::luv,
-      sse41::gray,
-      sse41::conv_tri,
-      sse41::portable::grad_mag,
-      sse41::portable::grad_mag_band,
-      sse41::portable::grad_mag_band_acos_index,
-      sse41::portable::grad_mag_norm,
-      sse41::grad_hist,
-      sse41::grad_hist_acos_index,
-      sse41::lbp,
-      sse41::aggregate,
-      sse41::resample,
-      sse41::multiply,
-      // No fused form: the composition of this ISA's resample and conv_tri, a template of
-      // simd/resample/resample_smooth_composed.h instantiated here (no kernel file of its own).
-      resample_smooth_composed<sse41::resample, sse41::conv_tri>,
-  };
-  return arithmetic == Arithmetic::kPortable ? portable : table;
+  using Kernels = Sse41Kernels;
+  static constexpr ChannelKernels reference = channel_table_vector::table<Kernels, false>();
+  static constexpr ChannelKernels portable = channel_table_vector::table<Kernels, true>();
+  return arithmetic == Arithmetic::kPortable ? portable : reference;
 }
 
 }  // namespace ubd

@@ -1,0 +1,50 @@
+// One vector ISA's ChannelKernels table, written once: the family templates bound to the
+// ISA's lanes, plus the kernels an ISA still provides as named functions (its own
+// schedules: triangle filter, gradients, resampling). Instantiated by channel_table_<isa>.cpp,
+// compiled with that ISA's flags; parameters outside a kernel's vector path (e.g. shrink != 4,
+// > 4 bytes per pixel) fall back to scalar inside it.
+//
+// The tables are constexpr, hence constant-initialised: no code of an ISA runs before its CPU
+// check (simd/isa.h).
+#pragma once
+
+#include "simd/channel_kernels.h"
+#include "simd/channels/aggregate/aggregate_vector.h"
+#include "simd/channels/color/color_vector.h"
+#include "simd/channels/gradient/grad_mag_norm_vector.h"
+#include "simd/channels/histogram/grad_hist_vector.h"
+#include "simd/channels/lbp/lbp_vector.h"
+
+namespace ubd::channel_table_vector {
+// Internal linkage: each ISA's file compiles its own copy with its own instruction set flags.
+namespace {
+
+// Isa provides: Lanes (simd/lanes/lanes_<isa>.h), Pixels (simd/channels/color/pixel_bytes_<isa>.h),
+// Rcp and RcpPositiveNormal (simd/channels/approx/approx_<isa>.h), LbpTable (the 256 pattern
+// values' lookup), and the named kernels: conv_tri, grad_mag, grad_mag_band,
+// grad_mag_band_acos_index, their portable_ forms, resample and resample_smooth.
+template <class Isa, bool kPortable>
+constexpr ChannelKernels table() {
+  using L = typename Isa::Lanes;
+  using Divide = std::conditional_t<kPortable, grad_mag_norm_vector::CorrectlyRoundedDivide<L>,
+                                    grad_mag_norm_vector::ReferenceDivide<L, typename Isa::Rcp>>;
+  ChannelKernels k{};
+  k.luv = color_vector::luv<L, typename Isa::Pixels, typename Isa::RcpPositiveNormal, kPortable>;
+  k.gray = color_vector::gray<L, typename Isa::Pixels>;
+  k.conv_tri = Isa::conv_tri;
+  k.grad_mag = kPortable ? Isa::portable_grad_mag : Isa::grad_mag;
+  k.grad_mag_band = kPortable ? Isa::portable_grad_mag_band : Isa::grad_mag_band;
+  k.grad_mag_band_acos_index = kPortable ? Isa::portable_grad_mag_band_acos_index : Isa::grad_mag_band_acos_index;
+  k.grad_mag_norm = grad_mag_norm_vector::grad_mag_norm<L, Divide>;
+  k.grad_hist = grad_hist_vector::grad_hist<L>;
+  k.grad_hist_acos_index = grad_hist_vector::grad_hist_acos_index<L>;
+  k.lbp = lbp_vector::lbp<L, typename Isa::LbpTable>;
+  k.aggregate = aggregate_vector::aggregate<L>;
+  k.resample = Isa::resample;
+  k.multiply = aggregate_vector::multiply<L>;
+  k.resample_smooth = Isa::resample_smooth;
+  return k;
+}
+
+}  // namespace
+}  // namespace ubd::channel_table_vector

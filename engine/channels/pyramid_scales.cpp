@@ -1,6 +1,6 @@
 // Scale list of the fast feature pyramid, in double precision as the toolbox computes it
 // (chnsPyramid.m, getScales), so that the nudged scales and level sizes match it exactly.
-#include "simd/lanes/exact_float.h"  // first: Matlab's double arithmetic has no fused multiply-add
+#include "simd/lanes/fp_contract_off.h"  // first: Matlab's double arithmetic has no fused multiply-add
 #include "engine/channels/pyramid_scales.h"
 
 #include <algorithm>

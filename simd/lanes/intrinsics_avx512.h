@@ -1,4 +1,4 @@
-// <immintrin.h> for the AVX-512 files (include it after simd/lanes/fp_contract_off_avx2.h).
+// <immintrin.h> for the AVX-512 files (include it after simd/lanes/fp_contract_off.h).
 //
 // GCC 12 reports the deliberately undefined pass-through operands inside its own AVX-512
 // intrinsics (_mm512_undefined_*, unused under an all-ones mask) as uninitialised: a false

@@ -1,7 +1,7 @@
 // The AVX2 lanes: 8 floats (or int32) per vector and the operations the family templates
 // (simd/channels/*/*_vector.h) are written in; see simd/lanes/lanes_sse41.h for the contract.
 //
-// Include simd/lanes/fp_contract_off_avx2.h first in every file that includes this one.
+// Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
 
 #include <immintrin.h>

@@ -3,7 +3,7 @@
 // the contract. Rows end in one masked vector (kMaskedTail): masked loads read nothing past
 // the row and masked stores write nothing past it.
 //
-// Include simd/lanes/fp_contract_off_avx2.h first in every file that includes this one.
+// Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
 
 #include <cstdint>

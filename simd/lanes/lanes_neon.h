@@ -3,7 +3,7 @@
 // for the contract. Only intrinsics that exist on both architectures, except div, which
 // ARMv7 NEON lacks and which goes through the VFP unit's IEEE division there.
 //
-// Include simd/lanes/fp_contract_off_neon.h first in every file that includes this one.
+// Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
 
 #include <arm_neon.h>

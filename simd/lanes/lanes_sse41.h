@@ -2,7 +2,7 @@
 // (simd/channels/*/*_vector.h) are written in. A family that needs more (shifts, transposes
 // of its own, fused steps) derives its policy from this one in its _sse41.cpp file.
 //
-// Include simd/lanes/fp_contract_off_sse41.h first in every file that includes this one.
+// Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
 
 #include <smmintrin.h>

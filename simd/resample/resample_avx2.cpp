@@ -8,7 +8,7 @@
 //
 // Stack: the permute plan (36 KB) or the transposed pass' plan and window (about 50 KB), never
 // both (each schedule runs in a function of its own).
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
 

@@ -13,7 +13,7 @@
 // the AVX2 one's time: plan 0.03 ms, row pass 0.12, column pass 0.09 of 0.28.
 //
 // Stack: the plan, 36 KB; on a fallback, the AVX2 kernel's (at most about 50 KB) instead.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: the same rule as the AVX2 files (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_kernels_avx2.h"
 #include "simd/channels/table/channel_kernels_avx512.h"

@@ -10,7 +10,7 @@
 // general schedule writes and re-reads a row-resampled intermediate; here it stays in
 // registers). A row's last outputs (fewer than 16) use masked loads and stores, which read
 // and write nothing outside the plane.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: the same rule as the AVX2 files (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/resample/resample_half_avx512.h"
 

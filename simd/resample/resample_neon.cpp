@@ -1,6 +1,6 @@
 // NEON separable resampling: the schedule of simd/resample/resample_vector.h, 4 lanes, bit-exact with
 // simd/resample/resample_scalar.cpp (see there for the operations). ARMv7 and AArch64 alike.
-#include "simd/lanes/fp_contract_off_neon.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <arm_neon.h>
 

@@ -1,7 +1,7 @@
 // See simd/resample/resample_plan_avx2.h; the steps of simd/resample/resample_plan_avx512.cpp with 8 lanes:
 // the first and last taps of the next 8 outputs give the group's size (the outputs before
 // the first one whose window leaves [base, base + 16)), then each slot k is two gathers.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/resample/resample_plan_avx2.h"
 

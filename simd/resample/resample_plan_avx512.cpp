@@ -3,7 +3,7 @@
 // outputs before the first one whose window leaves [base, base + 32), base being the first
 // output's first tap -- then each slot k is two gathers (index and weight of tap
 // min(k, n - 1)), as the scalar planner fills it.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: the same rule as the AVX2 files (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/resample/resample_plan_avx512.h"
 

@@ -9,7 +9,7 @@
 //    neighbouring samples, clamped to the first/last sample outside the interior.
 // The plane is resampled along rows first (into scratch), then along columns, and the
 // column weights carry the caller's ratio.
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <cmath>
 

@@ -8,7 +8,7 @@
 // outputs, outputs of more than 64 column taps, overlap.
 //
 // Stack: the permute plan and the filter's ring, 49 KB.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
 

@@ -9,7 +9,7 @@
 // taps, overlap.
 //
 // Stack: the permute plan and the filter's ring, 49 KB.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: the same rule as the AVX2 files (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <cstdint>
 

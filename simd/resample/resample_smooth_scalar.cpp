@@ -1,6 +1,6 @@
 // The scalar level pass, the specification of ChannelKernels::resample_smooth: the scalar
 // resample, then the scalar triangle filter in place (simd/resample/resample_smooth_composed.h).
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/resample/resample_smooth_composed.h"
 #include "simd/channels/table/channel_scalar.h"

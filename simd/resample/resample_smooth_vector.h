@@ -1,7 +1,7 @@
 // The fused level pass of the vector ISAs (ChannelKernels::resample_smooth, radius 1): one
 // plane resampled and post-smoothed in one sweep down its rows, the resampled samples never
 // stored. Instantiated by the AVX2 and AVX-512 resample_smooth.cpp files with their lane
-// policy; include it after the ISA's fp_contract_off.h, and only from those files.
+// policy; include it after simd/lanes/fp_contract_off.h, and only from those files.
 //
 // Bit-exact with the composition that specifies the entry (resample, then conv_tri radius 1;
 // see simd/resample/resample_scalar.cpp and simd/channels/smoothing/conv_tri_scalar.cpp): per element the same

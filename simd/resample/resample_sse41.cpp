@@ -1,6 +1,6 @@
 // SSE4.1 separable resampling: the schedule of simd/resample/resample_vector.h, 4 lanes, bit-exact
 // with simd/resample/resample_scalar.cpp (see there for the operations).
-#include "simd/lanes/fp_contract_off_sse41.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <smmintrin.h>
 

@@ -1,7 +1,7 @@
 // Block aggregation: multiplier * sum of each shrink x shrink block. Sums go along the row
 // first, then down the block's rows (the operation order of imResampleMex's integer-factor
 // path, which is what chnsCompute uses for this step).
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_scalar.h"
 

@@ -1,5 +1,5 @@
 // In-place scaling of a plane (the pyramid's power-law correction (s / s_exact)^-lambda).
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_scalar.h"
 

@@ -1,6 +1,6 @@
 // Tables behind simd/channels/approx/approx_avx2.h (the shared mantissa tables of
 // simd/channels/approx/approx_mantissa_tables.h) and the check of the hardware rcpps / rsqrtps against them.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <atomic>
 

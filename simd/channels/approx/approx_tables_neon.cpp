@@ -1,6 +1,6 @@
 // Tables behind simd/channels/approx/approx_neon.h: the shared mantissa tables of
 // simd/channels/approx/approx_mantissa_tables.h (built from the scalar reference functions).
-#include "simd/lanes/fp_contract_off_neon.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/approx/approx_mantissa_tables.h"
 #include "simd/channels/approx/approx_neon.h"

@@ -13,7 +13,7 @@
 // 1 + k/4096, and 2 * (1 + k/4096) for rsqrt), reproduces them for every normal input.
 // Entry v encodes the result for the input in [1,2) (rsqrt: [1,2) then [2,4)) as the float
 // with bits ((v + (126 << 12)) << 11).
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/approx/reference_approx.h"
 

@@ -6,7 +6,7 @@
 //
 // Bit-exact with simd/channels/color/gray_scalar.cpp and luv_scalar.cpp: the same
 // pre-scaled weights, the products summed left to right as in the scalar expressions (no
-// FMA: include the ISA's simd/lanes/fp_contract_off_<isa>.h first), the cube-root table
+// FMA: include simd/lanes/fp_contract_off.h first), the cube-root table
 // read at the truncated index, and the reciprocal given by the caller: the reference's
 // (simd/channels/approx/approx_<isa>.h) or, portable arithmetic, the correctly rounded 1 / d.
 #pragma once

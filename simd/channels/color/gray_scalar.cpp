@@ -1,6 +1,6 @@
 // RGB (any byte order) or grey -> grey float in [0,1], the toolbox's rgbConvert 'gray'
 // weights (those of rgb2gray). Used by the grey channel (pose models) and the LBP channel.
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_scalar.h"
 

@@ -10,7 +10,7 @@
 //    images whose pixel count is a multiple of 4; for the others it divides exactly
 //    (luv_exact_division below, which the engine then calls);
 //  - portable arithmetic (portable::luv): the correctly rounded 1 / d, for every image.
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 // caller with conv_tri): reference arithmetic computes it as the reference does, M * rcp(S + c)
 // with its approximate reciprocal (reference_rcp); portable arithmetic divides, correctly
 // rounded.
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_scalar.h"
 #include "simd/channels/approx/reference_approx.h"

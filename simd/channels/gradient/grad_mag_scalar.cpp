@@ -13,7 +13,7 @@
 // the index (int)((Gx * 10000) / |G|) with a correctly rounded division. |G| >= |Gx| (the
 // rounded sum of squares is at least Gx^2, and sqrt(Gx^2) rounds back to |Gx|), so the
 // index stays within [-10000, 10000] for finite input.
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <cmath>
 #include <cstdint>

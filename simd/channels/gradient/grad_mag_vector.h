@@ -260,5 +260,12 @@ void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::
                      dst_stride);
 }
 
+// The whole plane: a band with no neighbour rows.
+template <class L, bool kPortable = false>
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  grad_mag_band<L, kPortable>(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
+}
+
 }  // namespace
 }  // namespace ubd::grad_mag_vector

@@ -1,7 +1,7 @@
 // One pixel's contribution to its cell's orientation histogram (gradHist, softBin = 0), the
 // definition shared by the scalar kernel and the vector kernels' leftover cells. Include it
-// after the file's no-contraction header (simd/lanes/exact_float.h or an ISA's
-// fp_contract_off.h): the products must not fuse into the subtraction.
+// after the no-contraction header (simd/lanes/fp_contract_off.h): the products must not
+// fuse into the subtraction.
 //
 // o = ori * n / pi, b0 = (int)o (truncation), f = o - b0; b0 wraps to 0 when it reaches n,
 // b1 = b0 + 1 wraps to 0 at n; with m = mag / bin^2 the pixel adds m - f*m to bin b0 and

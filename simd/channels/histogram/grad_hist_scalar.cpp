@@ -1,7 +1,7 @@
 // Orientation histograms over bin x bin cells (the toolbox's gradHist with softBin = 0:
 // linear interpolation between orientation bins, none between cells). The per-pixel rule is
 // simd/channels/histogram/grad_hist_pixel.h; the acos-index form looks the angle up in grad_acos_table() first.
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/histogram/grad_hist_pixel.h"
 #include "simd/channels/table/channel_scalar.h"

@@ -2,7 +2,7 @@
 // orientations: one schedule, bound per ISA by grad_hist_<isa>.cpp (SSE4.1, AVX2, AVX-512,
 // NEON). kLanes cells at a time, one cell per lane (4 consecutive cells of a
 // row read as "pixel j of cells 0..kLanes-1"); other bin sizes go to scalar. Include it
-// after the ISA's simd/lanes/fp_contract_off_<isa>.h (no FMA contraction), and only from those files.
+// after simd/lanes/fp_contract_off.h (no FMA contraction), and only from those files.
 //
 // Bit-exact with simd/channels/histogram/grad_hist_scalar.cpp: per pixel the quantisation of
 // simd/channels/histogram/grad_hist_pixel.h; every (cell, bin) accumulator receives the pixel contributions in

@@ -7,7 +7,7 @@
 //  - borders: coordinates are clamped to the plane (replicated edge pixels);
 //  - code: the number of 1 bits when the circular pattern has at most 2 transitions
 //    (uniform, codes 0..8), 9 otherwise; the channel holds code / 9.
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_scalar.h"
 

@@ -1,6 +1,6 @@
 // AVX2 triangle filter: the schedule of simd/channels/smoothing/conv_tri_vector.h, 8 columns at a time,
 // bit-exact with simd/channels/smoothing/conv_tri_scalar.cpp (see there for the operations).
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
 

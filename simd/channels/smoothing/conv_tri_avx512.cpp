@@ -1,7 +1,7 @@
 // AVX-512 triangle filter: the schedule of simd/channels/smoothing/conv_tri_vector.h, 16 columns at a time,
 // bit-exact with simd/channels/smoothing/conv_tri_scalar.cpp (see there for the operations). Against AVX2 the
 // gain is the lane shift: one valignd, so the radius >= 2 row pass runs in registers.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: the same rule as the AVX2 files (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_kernels_avx512.h"
 #include "simd/channels/smoothing/filter_lanes_avx512.h"

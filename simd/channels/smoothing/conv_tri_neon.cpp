@@ -1,6 +1,6 @@
 // NEON triangle filter: the schedule of simd/channels/smoothing/conv_tri_vector.h, 4 columns at a time,
 // bit-exact with simd/channels/smoothing/conv_tri_scalar.cpp (see there for the operations).
-#include "simd/lanes/fp_contract_off_neon.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <arm_neon.h>
 

@@ -20,7 +20,7 @@
 // these sums unscaled; the column pass applies them to the columns of that and multiplies
 // once by 1 / n^4 (a float constant). The vector kernels compute the same expressions,
 // sharing the pair sums between neighbouring outputs (simd/channels/smoothing/conv_tri_vector.h).
-#include "simd/lanes/exact_float.h"  // first: no FMA contraction (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <utility>
 

@@ -1,7 +1,7 @@
 // The AVX-512 lane arithmetic the triangle filters share: simd/channels/smoothing/conv_tri_vector.h
 // (conv_tri_avx512.cpp) and the fused level pass, simd/resample/resample_smooth_vector.h
 // (simd/resample/resample_smooth_avx512.cpp) both bind it, so that the two filters round every sum the same way.
-// Internal linkage: only AVX-512-flagged files include it (after simd/lanes/fp_contract_off_avx2.h).
+// Internal linkage: only AVX-512-flagged files include it (after simd/lanes/fp_contract_off.h).
 #pragma once
 
 #include "simd/lanes/intrinsics_avx512.h"

@@ -11,13 +11,6 @@
 
 namespace ubd::avx512 {
 
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride);
-void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
-void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
-                              std::ptrdiff_t dst_stride);
 void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
               int height, int radius, float* scratch);
 void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
@@ -25,16 +18,5 @@ void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
 void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
                      int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
                      float* resample_scratch, float* smooth_scratch);
-
-// Portable arithmetic (simd/arithmetic.h): bit-exact with scalar::portable's kernels.
-namespace portable {
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride);
-void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
-void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
-                              std::ptrdiff_t dst_stride);
-}  // namespace portable
 
 }  // namespace ubd::avx512

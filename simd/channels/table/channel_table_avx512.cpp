@@ -1,9 +1,10 @@
 // The AVX-512 channel kernel tables (both arithmetics): simd/channels/table/channel_table_vector.h
 // bound to the AVX-512 lanes, approximations and named kernels.
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: the same rule as the AVX2 files (see there)
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/approx/approx_avx512.h"
 #include "simd/channels/color/pixel_bytes_avx512.h"
+#include "simd/channels/gradient/grad_mag_lanes_avx512.h"
 #include "simd/channels/table/channel_kernel_tables.h"
 #include "simd/channels/table/channel_kernels_avx512.h"
 #include "simd/channels/table/channel_table_vector.h"
@@ -15,16 +16,11 @@ namespace {
 struct Avx512Kernels {
   using Lanes = avx512::Lanes;
   using Pixels = avx512::Pixels;
+  using GradMagLanes = avx512::GradMagLanes;
   using Rcp = avx512::ReferenceRcp;
   using RcpPositiveNormal = avx512::ReferenceRcpPositiveNormal;
   using LbpTable = avx512::Table256InRegisters;
   static constexpr auto conv_tri = avx512::conv_tri;
-  static constexpr auto grad_mag = avx512::grad_mag;
-  static constexpr auto grad_mag_band = avx512::grad_mag_band;
-  static constexpr auto grad_mag_band_acos_index = avx512::grad_mag_band_acos_index;
-  static constexpr auto portable_grad_mag = avx512::portable::grad_mag;
-  static constexpr auto portable_grad_mag_band = avx512::portable::grad_mag_band;
-  static constexpr auto portable_grad_mag_band_acos_index = avx512::portable::grad_mag_band_acos_index;
   static constexpr auto resample = avx512::resample;
   // Fused resample + smooth (simd/resample/resample_smooth_avx512.cpp).
   static constexpr auto resample_smooth = avx512::resample_smooth;

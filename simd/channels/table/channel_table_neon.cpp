@@ -1,9 +1,10 @@
 // The NEON channel kernel tables (both arithmetics): simd/channels/table/channel_table_vector.h
 // bound to the NEON lanes, approximations and named kernels.
-#include "simd/lanes/fp_contract_off_neon.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/approx/approx_neon.h"
 #include "simd/channels/color/pixel_bytes_neon.h"
+#include "simd/channels/gradient/grad_mag_lanes_neon.h"
 #include "simd/channels/table/channel_kernel_tables.h"
 #include "simd/channels/table/channel_kernels_neon.h"
 #include "simd/channels/table/channel_table_vector.h"
@@ -16,16 +17,11 @@ namespace {
 struct NeonKernels {
   using Lanes = neon::Lanes;
   using Pixels = neon::Pixels;
+  using GradMagLanes = neon::GradMagLanes;
   using Rcp = neon::ReferenceRcp;
   using RcpPositiveNormal = neon::ReferenceRcpPositiveNormal;
   using LbpTable = lbp_vector::LookupTable<neon::Lanes>;
   static constexpr auto conv_tri = neon::conv_tri;
-  static constexpr auto grad_mag = neon::grad_mag;
-  static constexpr auto grad_mag_band = neon::grad_mag_band;
-  static constexpr auto grad_mag_band_acos_index = neon::grad_mag_band_acos_index;
-  static constexpr auto portable_grad_mag = neon::portable::grad_mag;
-  static constexpr auto portable_grad_mag_band = neon::portable::grad_mag_band;
-  static constexpr auto portable_grad_mag_band_acos_index = neon::portable::grad_mag_band_acos_index;
   static constexpr auto resample = neon::resample;
   // No fused form: the composition of this ISA's resample and conv_tri
   // (simd/resample/resample_smooth_composed.h).

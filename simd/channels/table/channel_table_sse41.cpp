@@ -1,9 +1,10 @@
 // The SSE4.1 channel kernel tables (both arithmetics): simd/channels/table/channel_table_vector.h
 // bound to the SSE4.1 lanes, approximations and named kernels.
-#include "simd/lanes/fp_contract_off_sse41.h"  // first: see there
+#include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/approx/approx_sse41.h"
 #include "simd/channels/color/pixel_bytes_sse41.h"
+#include "simd/channels/gradient/grad_mag_lanes_sse41.h"
 #include "simd/channels/table/channel_kernel_tables.h"
 #include "simd/channels/table/channel_kernels_sse41.h"
 #include "simd/channels/table/channel_table_vector.h"
@@ -16,16 +17,11 @@ namespace {
 struct Sse41Kernels {
   using Lanes = sse41::Lanes;
   using Pixels = sse41::Pixels;
+  using GradMagLanes = sse41::GradMagLanes;
   using Rcp = sse41::ReferenceRcp;
   using RcpPositiveNormal = sse41::ReferenceRcpPositiveNormal;
   using LbpTable = lbp_vector::LookupTable<sse41::Lanes>;
   static constexpr auto conv_tri = sse41::conv_tri;
-  static constexpr auto grad_mag = sse41::grad_mag;
-  static constexpr auto grad_mag_band = sse41::grad_mag_band;
-  static constexpr auto grad_mag_band_acos_index = sse41::grad_mag_band_acos_index;
-  static constexpr auto portable_grad_mag = sse41::portable::grad_mag;
-  static constexpr auto portable_grad_mag_band = sse41::portable::grad_mag_band;
-  static constexpr auto portable_grad_mag_band_acos_index = sse41::portable::grad_mag_band_acos_index;
   static constexpr auto resample = sse41::resample;
   // No fused form: the composition of this ISA's resample and conv_tri
   // (simd/resample/resample_smooth_composed.h).

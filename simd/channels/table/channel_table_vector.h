@@ -1,6 +1,6 @@
 // One vector ISA's ChannelKernels table, written once: the family templates bound to the
-// ISA's lanes, plus the kernels an ISA still provides as named functions (its own
-// schedules: triangle filter, gradients, resampling). Instantiated by channel_table_<isa>.cpp,
+// ISA's lanes, plus the kernels an ISA provides as named functions (schedules of its own:
+// triangle filter, resampling). Instantiated by channel_table_<isa>.cpp,
 // compiled with that ISA's flags; parameters outside a kernel's vector path (e.g. shrink != 4,
 // > 4 bytes per pixel) fall back to scalar inside it.
 //
@@ -12,6 +12,7 @@
 #include "simd/channels/aggregate/aggregate_vector.h"
 #include "simd/channels/color/color_vector.h"
 #include "simd/channels/gradient/grad_mag_norm_vector.h"
+#include "simd/channels/gradient/grad_mag_vector.h"
 #include "simd/channels/histogram/grad_hist_vector.h"
 #include "simd/channels/lbp/lbp_vector.h"
 
@@ -20,9 +21,9 @@ namespace ubd::channel_table_vector {
 namespace {
 
 // Isa provides: Lanes (simd/lanes/lanes_<isa>.h), Pixels (simd/channels/color/pixel_bytes_<isa>.h),
-// Rcp and RcpPositiveNormal (simd/channels/approx/approx_<isa>.h), LbpTable (the 256 pattern
-// values' lookup), and the named kernels: conv_tri, grad_mag, grad_mag_band,
-// grad_mag_band_acos_index, their portable_ forms, resample and resample_smooth.
+// GradMagLanes (simd/channels/gradient/grad_mag_lanes_<isa>.h), Rcp and RcpPositiveNormal
+// (simd/channels/approx/approx_<isa>.h), LbpTable (the 256 pattern values' lookup), and the
+// named kernels conv_tri, resample and resample_smooth.
 template <class Isa, bool kPortable>
 constexpr ChannelKernels table() {
   using L = typename Isa::Lanes;
@@ -32,9 +33,9 @@ constexpr ChannelKernels table() {
   k.luv = color_vector::luv<L, typename Isa::Pixels, typename Isa::RcpPositiveNormal, kPortable>;
   k.gray = color_vector::gray<L, typename Isa::Pixels>;
   k.conv_tri = Isa::conv_tri;
-  k.grad_mag = kPortable ? Isa::portable_grad_mag : Isa::grad_mag;
-  k.grad_mag_band = kPortable ? Isa::portable_grad_mag_band : Isa::grad_mag_band;
-  k.grad_mag_band_acos_index = kPortable ? Isa::portable_grad_mag_band_acos_index : Isa::grad_mag_band_acos_index;
+  k.grad_mag = grad_mag_vector::grad_mag<typename Isa::GradMagLanes, kPortable>;
+  k.grad_mag_band = grad_mag_vector::grad_mag_band<typename Isa::GradMagLanes, kPortable>;
+  k.grad_mag_band_acos_index = grad_mag_vector::grad_mag_band_acos_index<typename Isa::GradMagLanes, kPortable>;
   k.grad_mag_norm = grad_mag_norm_vector::grad_mag_norm<L, Divide>;
   k.grad_hist = grad_hist_vector::grad_hist<L>;
   k.grad_hist_acos_index = grad_hist_vector::grad_hist_acos_index<L>;

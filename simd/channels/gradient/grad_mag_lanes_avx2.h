@@ -1,31 +1,26 @@
-// AVX2 gradient magnitude and orientation: the schedule of simd/channels/gradient/grad_mag_vector.h, 8 pixels
-// of a row at a time, bit-exact with simd/channels/gradient/grad_mag_scalar.cpp (see there for the
-// operations). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the
-// reference table values, else table gathers (simd/channels/approx/approx_avx2.h).
-#include "simd/lanes/fp_contract_off_avx2.h"  // first: see there
+// The AVX2 operations of the gradient magnitude and orientation schedule
+// (simd/channels/gradient/grad_mag_vector.h: 8 pixels of a row at a time, bit-exact with
+// simd/channels/gradient/grad_mag_scalar.cpp), bound in the AVX2 channel tables
+// (simd/channels/table/channel_table_avx2.cpp). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the reference table
+// values, else table gathers (simd/channels/approx/approx_avx2.h).
+//
+// Include simd/lanes/fp_contract_off.h first in every file that includes this one.
+#pragma once
 
+#include <cstdint>
 #include <immintrin.h>
 
 #include "simd/channels/approx/approx_avx2.h"
-#include "simd/channels/table/channel_kernels_avx2.h"
-#include "simd/channels/gradient/grad_mag_vector.h"
+#include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
+// Internal linkage: see simd/lanes/lanes_sse41.h.
 namespace {
 
-struct Lanes {
-  using V = __m256;
-  using I = __m256i;
-  using M = __m256;
+// The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
+struct GradMagLanes : Lanes {
   using Approx = avx2::Approx;
-  static constexpr int kLanes = 8;
-  static V load(const float* p) { return _mm256_loadu_ps(p); }
-  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
   static void store_index(std::int32_t* p, I v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
-  static V splat(float f) { return _mm256_set1_ps(f); }
-  static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
-  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
-  static V add(V a, V b) { return _mm256_add_ps(a, b); }
   static V min(V a, V b) { return _mm256_min_ps(a, b); }
   static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
   static M less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
@@ -75,49 +70,7 @@ struct Lanes {
   }
   // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
   static V sqrt(V x) { return _mm256_sqrt_ps(x); }
-  static V div(V a, V b) { return _mm256_div_ps(a, b); }
 };
 
 }  // namespace
-
-void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_vector::grad_mag_band<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
-                                        dst_stride);
-}
-
-void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
-                              std::ptrdiff_t dst_stride) {
-  grad_mag_vector::grad_mag_band_acos_index<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below,
-                                                   mag, acos_index, dst_stride);
-}
-
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
-}
-
-namespace portable {
-
-void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_vector::grad_mag_band<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
-                                              ori, dst_stride);
-}
-
-void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
-                              std::ptrdiff_t dst_stride) {
-  grad_mag_vector::grad_mag_band_acos_index<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above,
-                                                         row_below, mag, acos_index, dst_stride);
-}
-
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
-}
-
-}  // namespace portable
-
 }  // namespace ubd::avx2

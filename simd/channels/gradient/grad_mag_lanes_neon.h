@@ -1,21 +1,23 @@
-// NEON gradient magnitude and orientation: the schedule of simd/channels/gradient/grad_mag_vector.h, 4 pixels
-// of a row at a time, bit-exact with simd/channels/gradient/grad_mag_scalar.cpp (see there for the
-// operations). rsqrt/rcp come from the reference tables by four loads each
+// The NEON operations of the gradient magnitude and orientation schedule
+// (simd/channels/gradient/grad_mag_vector.h: 4 pixels of a row at a time, bit-exact with
+// simd/channels/gradient/grad_mag_scalar.cpp), bound in the NEON channel tables
+// (simd/channels/table/channel_table_neon.cpp). rsqrt/rcp come from the reference tables by four loads each
 // (simd/channels/approx/approx_neon.h: vrsqrte/vrecpe give other values).
-#include "simd/lanes/fp_contract_off_neon.h"  // first: see there
+//
+// Include simd/lanes/fp_contract_off.h first in every file that includes this one.
+#pragma once
 
 #include <arm_neon.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 
-#include "simd/channels/gradient/grad_mag_vector.h"
 #include "simd/channels/approx/approx_neon.h"
-#include "simd/channels/table/channel_kernels_neon.h"
+#include "simd/lanes/lanes_neon.h"
 
 namespace ubd::neon {
+// Internal linkage: see simd/lanes/lanes_sse41.h.
 namespace {
 
 struct Tables {
@@ -23,21 +25,12 @@ struct Tables {
   const std::uint32_t* rsqrt;
 };
 
-struct Lanes {
-  using V = float32x4_t;
-  using I = int32x4_t;
-  using M = uint32x4_t;
+// The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
+struct GradMagLanes : Lanes {
   using Approx = Tables;
-  static constexpr int kLanes = 4;
-  static V load(const float* p) { return vld1q_f32(p); }
-  static void store(float* p, V v) { vst1q_f32(p, v); }
   // memcpy: the angle mode stores the indices into the float orientation row (no aliasing
   // question for the optimiser); compiles to one vector store.
   static void store_index(std::int32_t* p, I v) { std::memcpy(p, &v, sizeof v); }
-  static V splat(float f) { return vdupq_n_f32(f); }
-  static V sub(V a, V b) { return vsubq_f32(a, b); }
-  static V mul(V a, V b) { return vmulq_f32(a, b); }
-  static V add(V a, V b) { return vaddq_f32(a, b); }
   static V min(V a, V b) { return vminq_f32(a, b); }
   static M greater(V a, V b) { return vcgtq_f32(a, b); }
   static M less(V a, V b) { return vcltq_f32(a, b); }
@@ -103,45 +96,4 @@ struct Lanes {
 };
 
 }  // namespace
-
-void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_vector::grad_mag_band<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
-                                        dst_stride);
-}
-
-void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
-                              std::ptrdiff_t dst_stride) {
-  grad_mag_vector::grad_mag_band_acos_index<Lanes>(planes, plane_count, src_stride, width, rows, row_above, row_below,
-                                                   mag, acos_index, dst_stride);
-}
-
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
-}
-
-namespace portable {
-
-void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_vector::grad_mag_band<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
-                                              ori, dst_stride);
-}
-
-void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
-                              std::ptrdiff_t dst_stride) {
-  grad_mag_vector::grad_mag_band_acos_index<Lanes, true>(planes, plane_count, src_stride, width, rows, row_above,
-                                                         row_below, mag, acos_index, dst_stride);
-}
-
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
-}
-
-}  // namespace portable
-
 }  // namespace ubd::neon

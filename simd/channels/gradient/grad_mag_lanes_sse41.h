@@ -1,0 +1,73 @@
+// The SSE4.1 operations of the gradient magnitude and orientation schedule
+// (simd/channels/gradient/grad_mag_vector.h: 4 pixels of a row at a time, bit-exact with
+// simd/channels/gradient/grad_mag_scalar.cpp), bound in the SSE4.1 channel tables
+// (simd/channels/table/channel_table_sse41.cpp). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the reference table
+// values, else four table loads (simd/channels/approx/approx_sse41.h; SSE has no gather).
+//
+// Include simd/lanes/fp_contract_off.h first in every file that includes this one.
+#pragma once
+
+#include <cstdint>
+#include <smmintrin.h>
+
+#include "simd/channels/approx/approx_sse41.h"
+#include "simd/lanes/lanes_sse41.h"
+
+namespace ubd::sse41 {
+// Internal linkage: see simd/lanes/lanes_sse41.h.
+namespace {
+
+// The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
+struct GradMagLanes : Lanes {
+  using Approx = sse41::Approx;
+  static void store_index(std::int32_t* p, I v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); }
+  static V min(V a, V b) { return _mm_min_ps(a, b); }
+  static M greater(V a, V b) { return _mm_cmpgt_ps(a, b); }
+  static M less(V a, V b) { return _mm_cmplt_ps(a, b); }
+  static V select(M m, V if_set, V if_clear) { return _mm_blendv_ps(if_clear, if_set, m); }
+  // maxps returns its second operand unless the first is strictly greater (also for a NaN):
+  // the blend, in one instruction.
+  static V keep_larger(V candidate, V best, M) { return _mm_max_ps(candidate, best); }
+  static V previous_or_self(V v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 1, 0, 0)); }
+  static V next_or_self(V v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 2, 1)); }
+  static I truncate(V v) { return _mm_cvttps_epi32(v); }
+  static V xor_sign_of(V v, V s) {
+    return _mm_xor_ps(v, _mm_and_ps(s, _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u)))));
+  }
+  static I clamp(I v, int lo, int hi) { return _mm_min_epi32(_mm_max_epi32(v, _mm_set1_epi32(lo)), _mm_set1_epi32(hi)); }
+  static Approx approx() { return approx_state(); }
+  static bool any_inf_or_nan(V m2) {
+    const __m128i u = _mm_castps_si128(m2);
+    const __m128i special = _mm_cmpeq_epi32(_mm_max_epu32(u, _mm_set1_epi32(0x7f800000)), u);
+    return !_mm_testz_si128(special, special);
+  }
+  static M below_smallest_normal(V m2) {
+    return _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(0x00800000), _mm_castps_si128(m2)));
+  }
+  static V reference_rsqrt(V x, const Approx& a) { return reference_rsqrt4(x, a); }
+  static V reference_rcp(V x, const Approx& a) { return reference_rcp4(x, a); }
+  // reference_rsqrt4's fast path without its special-case checks.
+  static V rsqrt_positive_normal(V x, const Approx& a) {
+    if (a.hardware) return _mm_rsqrt_ps(x);
+    const __m128i u = _mm_castps_si128(x);
+    const __m128i unbiased = _mm_sub_epi32(_mm_srli_epi32(u, 23), _mm_set1_epi32(127));
+    const __m128i parity = _mm_and_si128(unbiased, _mm_set1_epi32(1));
+    const __m128i k =
+        _mm_or_si128(_mm_slli_epi32(parity, 12), _mm_and_si128(_mm_srli_epi32(u, 11), _mm_set1_epi32(0xfff)));
+    const __m128i half = _mm_srai_epi32(_mm_sub_epi32(unbiased, parity), 1);
+    return _mm_castsi128_ps(_mm_sub_epi32(lookup4(a.rsqrt, k), _mm_slli_epi32(half, 23)));
+  }
+  // reference_rcp4's fast path for a positive input (no sign to restore).
+  static V rcp_normal(V x, const Approx& a) {
+    if (a.hardware) return _mm_rcp_ps(x);
+    const __m128i v = _mm_castps_si128(x);
+    const __m128i t = lookup4(a.rcp, _mm_and_si128(_mm_srli_epi32(v, 11), _mm_set1_epi32(0xfff)));
+    const __m128i shift = _mm_sub_epi32(_mm_and_si128(v, _mm_set1_epi32(0x7f800000)), _mm_set1_epi32(127 << 23));
+    return _mm_castsi128_ps(_mm_sub_epi32(t, shift));
+  }
+  // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
+  static V sqrt(V x) { return _mm_sqrt_ps(x); }
+};
+
+}  // namespace
+}  // namespace ubd::sse41

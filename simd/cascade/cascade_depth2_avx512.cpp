@@ -9,28 +9,22 @@
 
 #include "simd/cascade/cascade_lanes_avx2.h"
 #include "simd/cascade/cascade_vector.h"
+#include "simd/lanes/lanes_avx512.h"
 
 namespace ubd::avx512 {
 namespace {
 
-struct Lanes {
-  using V = __m512;
+struct CascadeLanes : Lanes {
   using M = __mmask16;
   using I = __m512i;
   // Survivors past the list stage are few and spatially clustered: 16 adjacent windows run
   // mostly dead lanes (with a 16-lane last stage the cascade was ~10% slower than AVX2).
   using Last = avx2::CascadeLanes;
-  static constexpr int kLanes = 16;
   // Gathers, as on AVX2: the list pays off only once few windows are left (test640x480:
   // 1/8 best, 1/4 and 1/16 2-5% slower), and a listed window loads only the child it goes to.
   static constexpr int kListRarity = 8;
   static constexpr bool kGatherChild = true;
 
-  static V zero() { return _mm512_setzero_ps(); }
-  static V splat(float f) { return _mm512_set1_ps(f); }
-  static V add(V a, V b) { return _mm512_add_ps(a, b); }
-  static V load(const float* p) { return _mm512_loadu_ps(p); }
-  static void store(float* p, V v) { _mm512_storeu_ps(p, v); }
   static M less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
   static M above(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_NLE_UQ); }
   static V select(M m, V if_set, V if_clear) { return _mm512_mask_blend_ps(m, if_clear, if_set); }
@@ -63,7 +57,7 @@ struct Lanes {
 }  // namespace
 
 int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  return cascade_vector::cascade_depth2<Lanes>(model, grid, hits, capacity);
+  return cascade_vector::cascade_depth2<CascadeLanes>(model, grid, hits, capacity);
 }
 
 }  // namespace ubd::avx512

@@ -6,6 +6,7 @@
 #include <arm_neon.h>
 
 #include "simd/cascade/cascade_vector.h"
+#include "simd/lanes/lanes_neon.h"
 
 namespace ubd::neon {
 namespace {
@@ -15,21 +16,14 @@ struct Lanes4 {
   std::int32_t lane[4];
 };
 
-struct Lanes {
-  using V = float32x4_t;
+struct CascadeLanes : Lanes {
   using M = uint32x4_t;
   using I = Lanes4;
-  using Last = Lanes;
-  static constexpr int kLanes = 4;
+  using Last = CascadeLanes;
   // Listed lanes cost a scalar load each, as with SSE4.1, whose measured best this is.
   static constexpr int kListRarity = 4;
   static constexpr bool kGatherChild = false;
 
-  static V zero() { return vdupq_n_f32(0.f); }
-  static V splat(float f) { return vdupq_n_f32(f); }
-  static V add(V a, V b) { return vaddq_f32(a, b); }
-  static V load(const float* p) { return vld1q_f32(p); }
-  static void store(float* p, V v) { vst1q_f32(p, v); }
   static M less(V a, V b) { return vcltq_f32(a, b); }
   static M above(V a, V b) { return vmvnq_u32(vcleq_f32(a, b)); }
   static V select(M m, V if_set, V if_clear) { return vbslq_f32(m, if_set, if_clear); }
@@ -84,7 +78,7 @@ struct Lanes {
 }  // namespace
 
 int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  return cascade_vector::cascade_depth2<Lanes>(model, grid, hits, capacity);
+  return cascade_vector::cascade_depth2<CascadeLanes>(model, grid, hits, capacity);
 }
 
 }  // namespace ubd::neon

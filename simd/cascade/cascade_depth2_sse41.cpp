@@ -5,6 +5,7 @@
 #include <smmintrin.h>
 
 #include "simd/cascade/cascade_vector.h"
+#include "simd/lanes/lanes_sse41.h"
 
 namespace ubd::sse41 {
 namespace {
@@ -30,22 +31,15 @@ constexpr CompressTable make_compress_table() {
 }
 constexpr CompressTable kCompress = make_compress_table();
 
-struct Lanes {
-  using V = __m128;
+struct CascadeLanes : Lanes {
   using M = __m128;
   using I = __m128i;
-  using Last = Lanes;
-  static constexpr int kLanes = 4;
+  using Last = CascadeLanes;
   // Listed lanes cost a scalar load each (peds30: 1/4 best; 1/8 was 10% slower on AcfInria),
   // so they load all three nodes rather than select a child first.
   static constexpr int kListRarity = 4;
   static constexpr bool kGatherChild = false;
 
-  static V zero() { return _mm_setzero_ps(); }
-  static V splat(float f) { return _mm_set1_ps(f); }
-  static V add(V a, V b) { return _mm_add_ps(a, b); }
-  static V load(const float* p) { return _mm_loadu_ps(p); }
-  static void store(float* p, V v) { _mm_storeu_ps(p, v); }
   static M less(V a, V b) { return _mm_cmplt_ps(a, b); }
   static M above(V a, V b) { return _mm_cmpnle_ps(a, b); }
   static V select(M m, V if_set, V if_clear) { return _mm_blendv_ps(if_clear, if_set, m); }
@@ -86,7 +80,7 @@ struct Lanes {
 }  // namespace
 
 int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  return cascade_vector::cascade_depth2<Lanes>(model, grid, hits, capacity);
+  return cascade_vector::cascade_depth2<CascadeLanes>(model, grid, hits, capacity);
 }
 
 }  // namespace ubd::sse41

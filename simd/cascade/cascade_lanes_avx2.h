@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "simd/cascade/cascade_batch.h"
+#include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
 namespace {
@@ -30,23 +31,16 @@ constexpr CompressTable make_compress_table() {
 }
 constexpr CompressTable kCompress = make_compress_table();
 
-struct CascadeLanes {
-  using V = __m256;
+struct CascadeLanes : Lanes {
   using M = __m256;
   using I = __m256i;
   using Last = CascadeLanes;  // the last trees too run 8 adjacent windows per vector
-  static constexpr int kLanes = 8;
   // A hardware gather costs about as much as 8 scalar loads here, so the list pays off only
   // once few windows are left (peds30: 1/2 was 10% slower on AcfInria, 1/16 on the trained
   // models), and a listed window loads only the child it goes to.
   static constexpr int kListRarity = 8;
   static constexpr bool kGatherChild = true;
 
-  static V zero() { return _mm256_setzero_ps(); }
-  static V splat(float f) { return _mm256_set1_ps(f); }
-  static V add(V a, V b) { return _mm256_add_ps(a, b); }
-  static V load(const float* p) { return _mm256_loadu_ps(p); }
-  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
   static M less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
   static M above(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NLE_UQ); }
   // blendv picks its second operand where the mask is set.

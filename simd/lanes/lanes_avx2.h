@@ -67,6 +67,16 @@ struct Lanes {
   static I zero_above(I b, I last) { return _mm256_andnot_si256(_mm256_cmpgt_epi32(b, last), b); }
   static M equal(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a, b)); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm256_blendv_ps(_mm256_and_ps(in1, m1), m0, in0); }
+
+  // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
+  // fused, and the sum of the lanes.
+  static V mul_add(V acc, V a, V b) { return _mm256_fmadd_ps(a, b, acc); }
+  static float reduce_add(V v) {
+    __m128 h = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    h = _mm_hadd_ps(h, h);
+    h = _mm_hadd_ps(h, h);
+    return _mm_cvtss_f32(h);
+  }
 };
 
 }  // namespace

@@ -83,6 +83,14 @@ struct Lanes {
     const uint32x4_t m1_bits = vandq_u32(in1, vreinterpretq_u32_f32(m1));
     return vreinterpretq_f32_u32(vbslq_u32(in0, vreinterpretq_u32_f32(m0), m1_bits));
   }
+
+  // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
+  // (vmla, on both targets), and the sum of the lanes (by hand: ARMv7 has no vaddvq).
+  static V mul_add(V acc, V a, V b) { return vmlaq_f32(acc, a, b); }
+  static float reduce_add(V v) {
+    const float32x2_t p = vadd_f32(vget_low_f32(v), vget_high_f32(v));
+    return vget_lane_f32(vpadd_f32(p, p), 0);
+  }
 };
 
 }  // namespace

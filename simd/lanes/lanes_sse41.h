@@ -71,6 +71,15 @@ struct Lanes {
   static M equal(I a, I b) { return _mm_castsi128_ps(_mm_cmpeq_epi32(a, b)); }
   // m0 where in0, else m1 where in1, else +0.
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm_blendv_ps(_mm_and_ps(in1, m1), m0, in0); }
+
+  // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
+  // (fused where the ISA has FMA), and the sum of the lanes.
+  static V mul_add(V acc, V a, V b) { return _mm_add_ps(acc, _mm_mul_ps(a, b)); }
+  static float reduce_add(V v) {
+    v = _mm_hadd_ps(v, v);
+    v = _mm_hadd_ps(v, v);
+    return _mm_cvtss_f32(v);
+  }
 };
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "simd/resample/resample_permute_rows_avx2.h"
 #include "simd/resample/resample_plan_avx2.h"
 #include "simd/resample/resample_vector.h"
+#include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
 namespace {
@@ -30,14 +31,7 @@ inline void transpose_halves(const __m256* in, __m256* out) {
   out[3] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
 }
 
-struct Lanes {
-  using V = __m256;
-  static constexpr int kLanes = 8;
-  static V load(const float* p) { return _mm256_loadu_ps(p); }
-  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm256_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
-  static V splat(float f) { return _mm256_set1_ps(f); }
+struct ResampleLanes : Lanes {
   // Loading, the 8 x 8 transpose does its 128-bit half in the loads (two-register loads
   // of 4 samples), leaving 16 in-lane shuffles instead of 24. Storing, it keeps whole-vector
   // stores: the column pass soon loads each scratch vector, and a load that spans two
@@ -78,7 +72,7 @@ __attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t
   ResamplePermutePlan plan;
   if (!plan_resample_permute(x, &plan)) return false;
   const int mid_w = x.dst_len, rows = y.src_len;
-  resample_vector::fused_passes<Lanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch, [&](int done, int need) {
+  resample_vector::fused_passes<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch, [&](int done, int need) {
     const int count = permute_rows_next(done, need, rows, kRowBatch);
     permute_rows(src + done * src_stride, src_stride, x.src_len, count, plan,
                  scratch + static_cast<std::ptrdiff_t>(done) * mid_w, mid_w);
@@ -93,7 +87,7 @@ __attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t
 __attribute__((noinline)) void transposed_resample(const float* src, std::ptrdiff_t src_stride, float* dst,
                                                    std::ptrdiff_t dst_stride, const ResampleAxis& x,
                                                    const ResampleAxis& y, float ratio, float* scratch) {
-  resample_vector::resample<Lanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
+  resample_vector::resample<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
 }
 
 }  // namespace

@@ -22,20 +22,11 @@
 #include "simd/resample/resample_permute_rows_avx512.h"
 #include "simd/resample/resample_plan_avx512.h"
 #include "simd/resample/resample_vector.h"
+#include "simd/lanes/lanes_avx512.h"
 
 namespace ubd::avx512 {
 namespace {
 
-// The lane policy of the column pass (simd/resample/resample_columns.h).
-struct Lanes {
-  using V = __m512;
-  static constexpr int kLanes = 16;
-  static V load(const float* p) { return _mm512_loadu_ps(p); }
-  static void store(float* p, V v) { _mm512_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm512_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
-  static V splat(float f) { return _mm512_set1_ps(f); }
-};
 
 // The permute schedule; false (nothing written) when x does not fit its plan. Not inlined:
 // its plan (36 KB) leaves the stack before a fallback to AVX2 puts that kernel's 50 KB on it.

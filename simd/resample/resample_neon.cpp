@@ -6,18 +6,12 @@
 
 #include "simd/channels/table/channel_kernels_neon.h"
 #include "simd/resample/resample_vector.h"
+#include "simd/lanes/lanes_neon.h"
 
 namespace ubd::neon {
 namespace {
 
-struct Lanes {
-  using V = float32x4_t;
-  static constexpr int kLanes = 4;
-  static V load(const float* p) { return vld1q_f32(p); }
-  static void store(float* p, V v) { vst1q_f32(p, v); }
-  static V add(V a, V b) { return vaddq_f32(a, b); }
-  static V mul(V a, V b) { return vmulq_f32(a, b); }
-  static V splat(float f) { return vdupq_n_f32(f); }
+struct ResampleLanes : Lanes {
   static void load_transposed(const float* const (&rows)[4], int j, V (&v)[4]) {
     for (int k = 0; k < 4; ++k) v[k] = vld1q_f32(rows[k] + j);
     transpose(v);
@@ -44,7 +38,7 @@ struct Lanes {
 
 void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
               const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
-  resample_vector::resample<Lanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
+  resample_vector::resample<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
 }
 
 }  // namespace ubd::neon

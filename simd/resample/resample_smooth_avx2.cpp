@@ -29,7 +29,7 @@ namespace {
 
 // The lane policy of simd/resample/resample_smooth_vector.h: the filters' shared arithmetic
 // (simd/channels/smoothing/filter_lanes_avx2.h), plus the permutes and masked tails of the fused pass.
-struct Lanes : FilterLanes {
+struct SmoothLanes : FilterLanes {
   using Index = __m256i;
   static Index indices(const std::int32_t* lanes) {
     return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
@@ -50,7 +50,7 @@ __attribute__((noinline)) bool fused_planes(const float* const* src, std::ptrdif
   ResamplePermutePlan plan;
   if (!plan_resample_permute(x, &plan)) return false;
   const int src_len = x.src_len, mid_w = x.dst_len;  // by value, as the AVX-512 twin
-  resample_smooth_vector::resample_smooth_planes<Lanes>(
+  resample_smooth_vector::resample_smooth_planes<SmoothLanes>(
       src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, kRowBatch,
       [&plan, src_stride, src_len, mid_w](const float* in, int count, float* out) {
         permute_rows(in, src_stride, src_len, count, plan, out, mid_w);

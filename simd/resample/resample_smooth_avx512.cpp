@@ -29,7 +29,7 @@ namespace {
 
 // The lane policy of simd/resample/resample_smooth_vector.h: the filters' shared arithmetic
 // (simd/channels/smoothing/filter_lanes_avx512.h), plus the permutes and masked tails of the fused pass.
-struct Lanes : FilterLanes {
+struct SmoothLanes : FilterLanes {
   using Index = __m512i;
   static Index indices(const std::int32_t* lanes) { return _mm512_loadu_si512(lanes); }
   static V permute(V v, Index i) { return _mm512_permutexvar_ps(i, v); }
@@ -48,7 +48,7 @@ __attribute__((noinline)) bool fused_planes(const float* const* src, std::ptrdif
   ResamplePermutePlan plan;
   if (!plan_resample_permute(x, &plan)) return false;
   const int mid_w = x.dst_len;  // by value: read through x, the pass was 4% slower (BM_LevelPass)
-  resample_smooth_vector::resample_smooth_planes<Lanes>(
+  resample_smooth_vector::resample_smooth_planes<SmoothLanes>(
       src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, kRowBatch,
       [&plan, src_stride, mid_w](const float* in, int count, float* out) {
         permute_rows(in, src_stride, count, plan, out, mid_w);

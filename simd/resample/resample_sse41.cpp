@@ -6,18 +6,12 @@
 
 #include "simd/resample/resample_vector.h"
 #include "simd/channels/table/channel_kernels_sse41.h"
+#include "simd/lanes/lanes_sse41.h"
 
 namespace ubd::sse41 {
 namespace {
 
-struct Lanes {
-  using V = __m128;
-  static constexpr int kLanes = 4;
-  static V load(const float* p) { return _mm_loadu_ps(p); }
-  static void store(float* p, V v) { _mm_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm_mul_ps(a, b); }
-  static V splat(float f) { return _mm_set1_ps(f); }
+struct ResampleLanes : Lanes {
   static void load_transposed(const float* const (&rows)[4], int j, V (&v)[4]) {
     for (int k = 0; k < 4; ++k) v[k] = _mm_loadu_ps(rows[k] + j);
     _MM_TRANSPOSE4_PS(v[0], v[1], v[2], v[3]);
@@ -37,7 +31,7 @@ struct Lanes {
 
 void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
               const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
-  resample_vector::resample<Lanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
+  resample_vector::resample<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
 }
 
 }  // namespace ubd::sse41

@@ -11,7 +11,7 @@
 namespace ubd::avx512 {
 namespace {
 
-struct Lanes : FilterLanes {
+struct ConvTriLanes : FilterLanes {
   static constexpr bool kCheapShifts = true;
 };
 
@@ -19,7 +19,7 @@ struct Lanes : FilterLanes {
 
 void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
               int height, int radius, float* scratch) {
-  conv_tri_vector::conv_tri<Lanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
+  conv_tri_vector::conv_tri<ConvTriLanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
 }
 
 }  // namespace ubd::avx512

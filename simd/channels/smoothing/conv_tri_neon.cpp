@@ -6,20 +6,14 @@
 
 #include "simd/channels/smoothing/conv_tri_vector.h"
 #include "simd/channels/table/channel_kernels_neon.h"
+#include "simd/lanes/lanes_neon.h"
 
 namespace ubd::neon {
 namespace {
 
-struct Lanes {
-  using V = float32x4_t;
+struct ConvTriLanes : Lanes {
   // vext: one instruction
   static constexpr bool kCheapShifts = true;
-  static constexpr int kLanes = 4;
-  static V load(const float* p) { return vld1q_f32(p); }
-  static void store(float* p, V v) { vst1q_f32(p, v); }
-  static V add(V a, V b) { return vaddq_f32(a, b); }
-  static V mul(V a, V b) { return vmulq_f32(a, b); }
-  static V splat(float f) { return vdupq_n_f32(f); }
   // a + 2b. 2b is exact (a power-of-two scaling), so one rounding of a + 2b is what the
   // separate multiply and add give (unless 2b overflows, |b| >= 2^127): AArch64 fuses it.
 #if defined(__aarch64__)
@@ -37,7 +31,7 @@ struct Lanes {
 
 void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
               int height, int radius, float* scratch) {
-  conv_tri_vector::conv_tri<Lanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
+  conv_tri_vector::conv_tri<ConvTriLanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
 }
 
 }  // namespace ubd::neon

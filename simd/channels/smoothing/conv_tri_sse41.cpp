@@ -6,20 +6,14 @@
 
 #include "simd/channels/smoothing/conv_tri_vector.h"
 #include "simd/channels/table/channel_kernels_sse41.h"
+#include "simd/lanes/lanes_sse41.h"
 
 namespace ubd::sse41 {
 namespace {
 
-struct Lanes {
-  using V = __m128;
+struct ConvTriLanes : Lanes {
   // palignr: the row pass of radius >= 2 is 16% faster with shifts than with unaligned loads
   static constexpr bool kCheapShifts = true;
-  static constexpr int kLanes = 4;
-  static V load(const float* p) { return _mm_loadu_ps(p); }
-  static void store(float* p, V v) { _mm_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm_mul_ps(a, b); }
-  static V splat(float f) { return _mm_set1_ps(f); }
   static V add_twice(V a, V b) { return _mm_add_ps(a, _mm_add_ps(b, b)); }  // b + b = 2b exactly
   template <int K>
   static V shift(V a, V b) {  // lanes K .. K + 3 of a:b, 0 < K < 4
@@ -31,7 +25,7 @@ struct Lanes {
 
 void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
               int height, int radius, float* scratch) {
-  conv_tri_vector::conv_tri<Lanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
+  conv_tri_vector::conv_tri<ConvTriLanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
 }
 
 }  // namespace ubd::sse41

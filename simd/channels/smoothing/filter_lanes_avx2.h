@@ -6,17 +6,12 @@
 
 #include <immintrin.h>
 
+#include "simd/lanes/lanes_avx2.h"
+
 namespace ubd::avx2 {
 namespace {
 
-struct FilterLanes {
-  using V = __m256;
-  static constexpr int kLanes = 8;
-  static V load(const float* p) { return _mm256_loadu_ps(p); }
-  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm256_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
-  static V splat(float f) { return _mm256_set1_ps(f); }
+struct FilterLanes : Lanes {
   // a + 2b in one fused multiply-add: 2b is exact (a power-of-two scaling), so rounding
   // a + 2b once is what the separate multiply and add give (unless 2b overflows, |b| >= 2^127).
   static V add_twice(V a, V b) { return _mm256_fmadd_ps(_mm256_set1_ps(2.0f), b, a); }

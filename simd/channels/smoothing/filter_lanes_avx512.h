@@ -5,18 +5,12 @@
 #pragma once
 
 #include "simd/lanes/intrinsics_avx512.h"
+#include "simd/lanes/lanes_avx512.h"
 
 namespace ubd::avx512 {
 namespace {
 
-struct FilterLanes {
-  using V = __m512;
-  static constexpr int kLanes = 16;
-  static V load(const float* p) { return _mm512_loadu_ps(p); }
-  static void store(float* p, V v) { _mm512_storeu_ps(p, v); }
-  static V add(V a, V b) { return _mm512_add_ps(a, b); }
-  static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
-  static V splat(float f) { return _mm512_set1_ps(f); }
+struct FilterLanes : Lanes {
   // a + 2b in one fused multiply-add: 2b is exact (a power-of-two scaling), so rounding
   // a + 2b once is what the separate multiply and add give (unless 2b overflows, |b| >= 2^127).
   static V add_twice(V a, V b) { return _mm512_fmadd_ps(_mm512_set1_ps(2.0f), b, a); }

@@ -41,8 +41,8 @@ struct ResampleLanes : Lanes {
     V a[4], b[4];  // a[k]: samples j .. j+3 of rows k (low half) and k+4 (high); b: j+4 .. j+7
     for (int k = 0; k < 4; ++k) {
       a[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(rows[k] + j)), _mm_loadu_ps(rows[k + 4] + j), 1);
-      b[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(rows[k] + j + 4)), _mm_loadu_ps(rows[k + 4] + j + 4),
-                                  1);
+      b[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(rows[k] + j + 4)),
+                                  _mm_loadu_ps(rows[k + 4] + j + 4), 1);
     }
     transpose_halves(a, v);
     transpose_halves(b, v + 4);
@@ -60,7 +60,8 @@ struct ResampleLanes : Lanes {
   // permute of the sum (rather than of both halves) puts them back.
   static V halve(const float* p, V w0, V w1) {
     const V a = _mm256_loadu_ps(p), b = _mm256_loadu_ps(p + 8);
-    const V even = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0)), odd = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1));
+    const V even = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0));
+    const V odd = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1));
     const V sum = _mm256_add_ps(_mm256_mul_ps(even, w0), _mm256_mul_ps(odd, w1));
     return _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(sum), _MM_SHUFFLE(3, 1, 2, 0)));
   }
@@ -72,12 +73,13 @@ __attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t
   ResamplePermutePlan plan;
   if (!plan_resample_permute(x, &plan)) return false;
   const int mid_w = x.dst_len, rows = y.src_len;
-  resample_vector::fused_passes<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch, [&](int done, int need) {
+  auto produce_rows = [&](int done, int need) {
     const int count = permute_rows_next(done, need, rows, kRowBatch);
     permute_rows(src + done * src_stride, src_stride, x.src_len, count, plan,
                  scratch + static_cast<std::ptrdiff_t>(done) * mid_w, mid_w);
     return done + count;
-  });
+  };
+  resample_vector::fused_passes<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch, produce_rows);
   return true;
 }
 

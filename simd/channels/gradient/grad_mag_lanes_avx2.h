@@ -1,8 +1,8 @@
 // The AVX2 operations of the gradient magnitude and orientation schedule
 // (simd/channels/gradient/grad_mag_vector.h: 8 pixels of a row at a time, bit-exact with
 // simd/channels/gradient/grad_mag_scalar.cpp), bound in the AVX2 channel tables
-// (simd/channels/table/channel_table_avx2.cpp). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the reference table
-// values, else table gathers (simd/channels/approx/approx_avx2.h).
+// (simd/channels/table/channel_table_avx2.cpp). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the
+// reference table values, else table gathers (simd/channels/approx/approx_avx2.h).
 //
 // Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
@@ -60,14 +60,8 @@ struct GradMagLanes : Lanes {
     const __m256i half = _mm256_srai_epi32(_mm256_sub_epi32(unbiased, parity), 1);
     return _mm256_castsi256_ps(_mm256_sub_epi32(t, _mm256_slli_epi32(half, 23)));
   }
-  // reference_rcp8's fast path for a positive input (no sign to restore).
-  static V rcp_normal(V x, const Approx& a) {
-    if (a.hardware) return _mm256_rcp_ps(x);
-    const __m256i v = _mm256_castps_si256(x);
-    const __m256i t = _mm256_i32gather_epi32(a.rcp, _mm256_and_si256(_mm256_srli_epi32(v, 11), _mm256_set1_epi32(0xfff)), 4);
-    const __m256i shift = _mm256_sub_epi32(_mm256_and_si256(v, _mm256_set1_epi32(0x7f800000)), _mm256_set1_epi32(127 << 23));
-    return _mm256_castsi256_ps(_mm256_sub_epi32(t, shift));
-  }
+  // reference_rcp for a positive normal input (no sign to restore).
+  static V rcp_normal(V x, const Approx& a) { return rcp_positive_normal8(x, a); }
   // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
   static V sqrt(V x) { return _mm256_sqrt_ps(x); }
 };

@@ -1,8 +1,8 @@
 // The AVX-512 operations of the gradient magnitude and orientation schedule
 // (simd/channels/gradient/grad_mag_vector.h: 16 pixels of a row at a time, bit-exact with
 // simd/channels/gradient/grad_mag_scalar.cpp), bound in the AVX-512 channel tables
-// (simd/channels/table/channel_table_avx512.cpp). opmask registers for the lane selections; rsqrt/rcp are rsqrtps/rcpps where this CPU's
-// were checked to give the reference table values, else table gathers
+// (simd/channels/table/channel_table_avx512.cpp). opmask registers for the lane selections; rsqrt/rcp are rsqrtps/rcpps
+// where this CPU's were checked to give the reference table values, else table gathers
 // (simd/channels/approx/approx_avx512.h).
 //
 // Include simd/lanes/fp_contract_off.h first in every file that includes this one.

@@ -65,13 +65,8 @@ struct GradMagLanes : Lanes {
     const int32x4_t half = vshrq_n_s32(vsubq_s32(unbiased, parity), 1);
     return vreinterpretq_f32_u32(vsubq_u32(lookup4(a.rsqrt, k), vreinterpretq_u32_s32(vshlq_n_s32(half, 23))));
   }
-  // reference_rcp4's table path for a positive input (no sign to restore).
-  static V rcp_normal(V x, const Approx& a) {
-    const uint32x4_t v = vreinterpretq_u32_f32(x);
-    const uint32x4_t t = lookup4(a.rcp, vreinterpretq_s32_u32(vandq_u32(vshrq_n_u32(v, 11), vdupq_n_u32(0xfff))));
-    const uint32x4_t shift = vsubq_u32(vandq_u32(v, vdupq_n_u32(0x7f800000u)), vdupq_n_u32(127u << 23));
-    return vreinterpretq_f32_u32(vsubq_u32(t, shift));
-  }
+  // reference_rcp for a positive normal input (no sign to restore).
+  static V rcp_normal(V x, const Approx& a) { return rcp_positive_normal4(x, a.rcp); }
 #if defined(__aarch64__)
   // Correctly rounded (IEEE) on AArch64, as on x86 (portable arithmetic).
   static V sqrt(V x) { return vsqrtq_f32(x); }

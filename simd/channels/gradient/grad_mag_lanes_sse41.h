@@ -1,8 +1,8 @@
 // The SSE4.1 operations of the gradient magnitude and orientation schedule
 // (simd/channels/gradient/grad_mag_vector.h: 4 pixels of a row at a time, bit-exact with
 // simd/channels/gradient/grad_mag_scalar.cpp), bound in the SSE4.1 channel tables
-// (simd/channels/table/channel_table_sse41.cpp). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the reference table
-// values, else four table loads (simd/channels/approx/approx_sse41.h; SSE has no gather).
+// (simd/channels/table/channel_table_sse41.cpp). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the
+// reference table values, else four table loads (simd/channels/approx/approx_sse41.h; SSE has no gather).
 //
 // Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
@@ -34,7 +34,9 @@ struct GradMagLanes : Lanes {
   static V xor_sign_of(V v, V s) {
     return _mm_xor_ps(v, _mm_and_ps(s, _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u)))));
   }
-  static I clamp(I v, int lo, int hi) { return _mm_min_epi32(_mm_max_epi32(v, _mm_set1_epi32(lo)), _mm_set1_epi32(hi)); }
+  static I clamp(I v, int lo, int hi) {
+    return _mm_min_epi32(_mm_max_epi32(v, _mm_set1_epi32(lo)), _mm_set1_epi32(hi));
+  }
   static Approx approx() { return approx_state(); }
   static bool any_inf_or_nan(V m2) {
     const __m128i u = _mm_castps_si128(m2);
@@ -57,14 +59,8 @@ struct GradMagLanes : Lanes {
     const __m128i half = _mm_srai_epi32(_mm_sub_epi32(unbiased, parity), 1);
     return _mm_castsi128_ps(_mm_sub_epi32(lookup4(a.rsqrt, k), _mm_slli_epi32(half, 23)));
   }
-  // reference_rcp4's fast path for a positive input (no sign to restore).
-  static V rcp_normal(V x, const Approx& a) {
-    if (a.hardware) return _mm_rcp_ps(x);
-    const __m128i v = _mm_castps_si128(x);
-    const __m128i t = lookup4(a.rcp, _mm_and_si128(_mm_srli_epi32(v, 11), _mm_set1_epi32(0xfff)));
-    const __m128i shift = _mm_sub_epi32(_mm_and_si128(v, _mm_set1_epi32(0x7f800000)), _mm_set1_epi32(127 << 23));
-    return _mm_castsi128_ps(_mm_sub_epi32(t, shift));
-  }
+  // reference_rcp for a positive normal input (no sign to restore).
+  static V rcp_normal(V x, const Approx& a) { return rcp_positive_normal4(x, a); }
   // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
   static V sqrt(V x) { return _mm_sqrt_ps(x); }
 };

@@ -19,8 +19,8 @@
 // samples each side, never materialised), box[k] = P[k] + P[k+2] + ... (+ e[k+r] for odd
 // n), Q[k] = box[k] + box[k+1] and X[i] = Q[i] + Q[i+2] + ... (+ box[i+r]) are whole-row
 // passes over two short buffers, or, where a lane shift is one instruction (kCheapShifts)
-// and the radius small enough, one pass in registers (RowInRegisters); down the columns the same four sums are taken over rows
-// kept in rings (row-filtered rows X, P, box and Q rows), fused in one pass per output row,
+// and the radius small enough, one pass in registers (RowInRegisters); down the columns the same four sums are taken
+// over rows kept in rings (row-filtered rows X, P, box and Q rows), fused in one pass per output row,
 // which is emitted as soon as its last input row is in. Plane row j is row-filtered once,
 // when first needed; at the borders the reflected rows are served from the X ring (it keeps
 // the last min(height, r) filtered rows: the rows a border reflects onto are among them).

@@ -1,0 +1,20 @@
+// The AVX2 channel kernels that have schedules of their own (conv_tri, resample:
+// simd/channels/smoothing/conv_tri_avx2.cpp, simd/resample/), named entries of the AVX2 tables
+// (channel_table_avx2.cpp); the other entries are family templates bound there. Same contracts
+// as simd/channel_kernels.h and bit-exact with the scalar reference
+// (tests/unit/channel_kernels_isa_test.cpp).
+#pragma once
+
+#include "simd/channel_kernels.h"
+
+namespace ubd::avx2 {
+
+void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
+              int height, int radius, float* scratch);
+void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
+              const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch);
+void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
+                     int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
+                     float* resample_scratch, float* smooth_scratch);
+
+}  // namespace ubd::avx2

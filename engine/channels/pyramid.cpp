@@ -2,6 +2,7 @@
 #include "engine/channels/pyramid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <new>
 
@@ -77,22 +78,17 @@ bool plan_level(const PyramidConfig& p, int w, int h, int cols, int rows, double
 
 }  // namespace
 
-struct Pyramid::Buffers {
-  ChannelComputer channels;
-  int colour_planes = 0;
-  int gray_plane = -1;  // index of the grey plane in SourceImage::plane, -1 when none
-  SourceImage full;     // the converted frame
-  SourceImage half;     // the scale-1/2 image (resampled from `full`), base of the smaller octaves
-  SourceImage small;    // exact-level images resampled from the scale-1/2 image
+// What one lane of work (the calling thread alone, or one task of the worker pool) writes:
+// its exact-level channels, its streamed rows and every scratch buffer of resampling and
+// smoothing. Lanes share only the frame's images and the level pool, and write disjoint parts.
+struct Pyramid::Lane {
+  ChannelComputer channels;  // the exact level's aggregated channels (kept until its levels are done)
   // Every other resampled exact level (scale 1 of frames that are not multiples of shrink,
   // the upsampled octaves, all levels when approx = 0) is streamed: the channel computer
   // asks for a strip of rows, resampled from `full` into `rows`, one strip at a time.
-  SourceImage rows;     // window_rows rows of a streamed image
-  int stream_max_w = 0, stream_max_h = 0;  // largest streamed image
-  int window_rows = 0;
+  SourceImage rows;          // window_rows rows of a streamed image
   int* sub_begin = nullptr;  // the row taps of one strip, rebased to the strip's first input row
   int* sub_index = nullptr;
-  int axis_capacity = 0;
   int* x_begin = nullptr;
   int* x_index = nullptr;
   float* x_weight = nullptr;
@@ -102,9 +98,24 @@ struct Pyramid::Buffers {
   float* resample_scratch = nullptr;
   std::size_t resample_scratch_floats = 0;
   float* smooth_scratch = nullptr;
+};
+
+struct Pyramid::Buffers {
+  int colour_planes = 0;
+  int gray_plane = -1;  // index of the grey plane in SourceImage::plane, -1 when none
+  SourceImage full;     // the converted frame
+  SourceImage half;     // the scale-1/2 image (resampled from `full`), base of the smaller octaves
+  SourceImage small;    // exact-level images resampled from the scale-1/2 image
+  int stream_max_w = 0, stream_max_h = 0;  // largest streamed image
+  int window_rows = 0;
+  int axis_capacity = 0;
   std::size_t level0_cells = 0;  // cells of the largest level (the smoothing scratch's size)
   float* pool = nullptr;    // every level's padded channels
   std::size_t pool_floats = 0;
+  // Lane 0 runs the first exact level (and, alone, everything); with two lanes, lane 1 runs
+  // every other exact level and its levels meanwhile (see compute_in_lanes).
+  Lane lanes[Pyramid::kMaxLanes];
+  int lane_count = 1;
   PyramidScale scales[PyramidConfig::kMaxLevels];
   // The plan of the last frame size, reused while frames keep that size: its scale list,
   // each approximated level's axes and factors (level_plan.h), and whether the zero
@@ -114,6 +125,14 @@ struct Pyramid::Buffers {
   bool zero_borders_written = false;
   LevelPlan plans[PyramidConfig::kMaxLevels];
   ChannelPlanes level_planes[PyramidConfig::kMaxLevels];  // what levels_[i].channels shows read only
+  ChannelPlanes first_exact;  // the first exact level's channels while lanes finish its levels
+};
+
+// Where the next exact level's image comes from: `image` (the frame, then the scale-1/2
+// image once made), and the frame's converter while some of its rows are not converted yet.
+struct Pyramid::OctaveBase {
+  const SourceImage* image = nullptr;
+  FrameRows* pending_frame = nullptr;
 };
 
 Status Pyramid::check_config(const ChannelConfig& c, const PyramidConfig& p) {
@@ -124,10 +143,11 @@ Status Pyramid::check_config(const ChannelConfig& c, const PyramidConfig& p) {
   return Status::kOk;
 }
 
-void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h, Arena& arena,
+void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h, int lanes, Arena& arena,
                       Buffers* b) {
   const int up = 1 << p.octave_up;
   const int shrink = c.shrink;
+  b->lane_count = lanes;
   b->colour_planes = c.color_channels();
   b->gray_plane = ChannelComputer::needs_gray_plane(c) ? b->colour_planes : -1;
   const int planes = b->colour_planes + (b->gray_plane >= 0 ? 1 : 0);
@@ -143,10 +163,11 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
   carve(&b->full, max_w, max_h);
   carve(&b->half, max_w / 2 + shrink, max_h / 2 + shrink);
   // `small` is written only once the base has moved to the scale-1/2 image, when the
-  // converted frame is read no more: it lives in the frame's planes when it fits there.
+  // converted frame is read no more: it lives in the frame's planes when it fits there. With
+  // two lanes, lane 0 still reads the frame meanwhile.
   const int small_w = max_w / 2 + shrink, small_h = max_h / 2 + shrink;
   const std::size_t small_floats = static_cast<std::size_t>(aligned_stride(small_w)) * static_cast<std::size_t>(small_h);
-  if (small_floats <= static_cast<std::size_t>(b->full.stride) * static_cast<std::size_t>(max_h)) {
+  if (lanes == 1 && small_floats <= static_cast<std::size_t>(b->full.stride) * static_cast<std::size_t>(max_h)) {
     b->small.max_width = small_w;
     b->small.max_height = small_h;
     b->small.stride = aligned_stride(small_w);
@@ -157,40 +178,44 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
   b->stream_max_w = big_w;
   b->stream_max_h = big_h;
   b->window_rows = ChannelComputer::strip_window_rows(c, big_h);
-  // Images are streamed only while the scale-1/2 image is not live (before it is made, and
-  // after it when it is not the base): the strip lives in its planes when it fits there.
-  const std::size_t rows_floats = static_cast<std::size_t>(aligned_stride(big_w)) * static_cast<std::size_t>(b->window_rows);
-  if (rows_floats <= static_cast<std::size_t>(b->half.stride) * static_cast<std::size_t>(b->half.max_height)) {
-    b->rows.max_width = big_w;
-    b->rows.max_height = b->window_rows;
-    b->rows.stride = aligned_stride(big_w);
-    for (int i = 0; i < planes; ++i) b->rows.plane[i] = b->half.plane[i];
-  } else {
-    carve(&b->rows, big_w, b->window_rows);
-  }
-
   const int longest = std::max(big_w, big_h);
   b->axis_capacity = static_cast<int>(resample_axis_capacity(longest, longest));
-  b->x_begin = arena.allocate<int>(static_cast<std::size_t>(longest) + 1);
-  b->y_begin = arena.allocate<int>(static_cast<std::size_t>(longest) + 1);
-  b->x_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
-  b->y_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
-  b->x_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
-  b->y_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
-  b->sub_begin = arena.allocate<int>(static_cast<std::size_t>(b->window_rows) + 1);
-  b->sub_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
+  b->level0_cells = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, 0)) *
+                    static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, 0));
+  for (int l = 0; l < lanes; ++l) {
+    Lane& lane = b->lanes[l];
+    // Images are streamed only while the scale-1/2 image is not live (before it is made, and
+    // after it when it is not the base): the strip lives in its planes when it fits there, in
+    // the lane that makes that image (the last one).
+    const std::size_t rows_floats =
+        static_cast<std::size_t>(aligned_stride(big_w)) * static_cast<std::size_t>(b->window_rows);
+    if (l == lanes - 1 && rows_floats <= static_cast<std::size_t>(b->half.stride) * b->half.max_height) {
+      lane.rows.max_width = big_w;
+      lane.rows.max_height = b->window_rows;
+      lane.rows.stride = aligned_stride(big_w);
+      for (int i = 0; i < planes; ++i) lane.rows.plane[i] = b->half.plane[i];
+    } else {
+      carve(&lane.rows, big_w, b->window_rows);
+    }
+    lane.x_begin = arena.allocate<int>(static_cast<std::size_t>(longest) + 1);
+    lane.y_begin = arena.allocate<int>(static_cast<std::size_t>(longest) + 1);
+    lane.x_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
+    lane.y_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
+    lane.x_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
+    lane.y_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
+    lane.sub_begin = arena.allocate<int>(static_cast<std::size_t>(b->window_rows) + 1);
+    lane.sub_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
+    lane.smooth_scratch = arena.allocate<float>(b->level0_cells);
+    // Resampling scratch (the row-resampled intermediate): a strip of an image resample reads
+    // at most about 2 input rows per output row below scale 1 (where its rows are at most as
+    // wide as the frame's) and fewer above; the approximations need their exact level's cells.
+    lane.resample_scratch_floats = std::max(b->level0_cells, static_cast<std::size_t>(2 * b->window_rows + 4) *
+                                                                 static_cast<std::size_t>(big_w));
+    lane.resample_scratch = arena.allocate<float>(lane.resample_scratch_floats);
+  }
 
   const int levels = std::min(pyramid_nominal_scale_count(max_h, max_w, shrink, p), PyramidConfig::kMaxLevels);
   const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
-  b->level0_cells = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, 0)) *
-                     static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, 0));
-  b->smooth_scratch = arena.allocate<float>(b->level0_cells);
-  // Resampling scratch (the row-resampled intermediate): a strip of an image resample reads
-  // at most about 2 input rows per output row below scale 1 (where its rows are at most as
-  // wide as the frame's) and fewer above; the approximations need their exact level's cells.
-  b->resample_scratch_floats = std::max(b->level0_cells, static_cast<std::size_t>(2 * b->window_rows + 4) *
-                                                              static_cast<std::size_t>(big_w));
-  b->resample_scratch = arena.allocate<float>(b->resample_scratch_floats);
   // Room for the axes of every level (exact ones never use theirs: kept simple so that no
   // rule of pyramid_scales() is repeated here), from at most level 0's cells.
   const int src_w = level_cells_bound(max_w, shrink, p, 0), src_h = level_cells_bound(max_h, shrink, p, 0);
@@ -204,39 +229,43 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
     b->pool_floats += rows * cols * static_cast<std::size_t>(c.channel_count());
   }
   b->pool = arena.allocate<float>(b->pool_floats);
-  b->channels.init(c, big_w, big_h, arena, ChannelComputer::Input::kConvertedOnly);
+  for (int l = 0; l < lanes; ++l)
+    b->lanes[l].channels.init(c, big_w, big_h, arena, ChannelComputer::Input::kConvertedOnly);
 }
 
 std::size_t Pyramid::arena_bytes(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width,
-                                 int max_height) {
+                                 int max_height, int lanes) {
   if (check_config(channels, pyramid) != Status::kOk || !supported_size(pyramid, max_width, max_height) ||
-      !level_count_supported(channels, pyramid, max_width, max_height))
+      !level_count_supported(channels, pyramid, max_width, max_height) || lanes < 1 || lanes > kMaxLanes)
     return 0;
   Arena measuring;
   measuring.allocate<Buffers>(1);
   Buffers layout;
-  lay_out(channels, pyramid, max_width, max_height, measuring, &layout);
+  lay_out(channels, pyramid, max_width, max_height, lanes, measuring, &layout);
   // The nested ChannelComputer::init() refuses a measuring arena, so add its bytes here.
   const int up = 1 << pyramid.octave_up;
   const std::size_t nested = ChannelComputer::layout_bytes(channels, max_width * up + channels.shrink,
                                                            max_height * up + channels.shrink,
                                                            ChannelComputer::Input::kConvertedOnly);
-  const std::size_t total = Arena::with_alignment_slack(Arena::add(measuring.used(), nested));
+  std::size_t total = measuring.used();
+  for (int l = 0; l < lanes; ++l) total = Arena::add(total, nested);
+  total = Arena::with_alignment_slack(total);
   return total == Arena::kImpossible ? 0 : total;
 }
 
 Status Pyramid::init(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
-                     Arena& arena) {
+                     Arena& arena, int lanes) {
   ready_ = false;
   level_count_ = 0;
   if (const Status s = check_config(channels, pyramid); s != Status::kOk) return s;
+  if (lanes < 1 || lanes > kMaxLanes) return Status::kBadConfig;
   if (!supported_size(pyramid, max_width, max_height)) return Status::kBadImageSize;
   if (!level_count_supported(channels, pyramid, max_width, max_height)) return Status::kBadConfig;
   if (arena.measuring()) return Status::kNullPointer;
   void* slot = arena.allocate<Buffers>(1);
   if (slot == nullptr) return Status::kArenaTooSmall;
   Buffers* b = new (slot) Buffers();
-  lay_out(channels, pyramid, max_width, max_height, arena, b);
+  lay_out(channels, pyramid, max_width, max_height, lanes, arena, b);
   if (arena.exhausted()) return Status::kArenaTooSmall;
   buffers_ = b;
   channel_config_ = channels;
@@ -247,7 +276,7 @@ Status Pyramid::init(const ChannelConfig& channels, const PyramidConfig& pyramid
   return Status::kOk;
 }
 
-Status Pyramid::compute(const ImageView& frame) {
+Status Pyramid::compute(const ImageView& frame, const WorkerPool& pool) {
   level_count_ = 0;
   if (!ready_) return Status::kNotInitialised;
   if (const Status s = validate(frame); s != Status::kOk) return s;
@@ -264,13 +293,21 @@ Status Pyramid::compute(const ImageView& frame) {
     b.planned_h = frame.height;
   }
   const int n = b.planned_levels;
-  float* colour[3] = {b.full.plane[0], b.full.plane[1], b.full.plane[2]};
-  // Converted as the first exact level's strips ask for the rows (see compute_levels).
-  FrameRows converting(frame, channel_config_, colour, b.gray_plane >= 0 ? b.full.plane[b.gray_plane] : nullptr,
-                       b.full.stride);
   b.full.width = frame.width;
   b.full.height = frame.height;
-  const Status s = compute_levels(frame.height, frame.width, n, converting);
+  Status s = carve_levels(frame.height, frame.width, n);
+  if (s == Status::kOk) {
+    if (pool.parallel_for != nullptr && b.lane_count > 1 && lanes_can_split(n)) {
+      s = compute_in_lanes(frame, n, pool);
+    } else {
+      float* colour[3] = {b.full.plane[0], b.full.plane[1], b.full.plane[2]};
+      // Converted as the first exact level's strips ask for the rows (see compute_exact).
+      FrameRows converting(frame, channel_config_, colour, b.gray_plane >= 0 ? b.full.plane[b.gray_plane] : nullptr,
+                           b.full.stride);
+      OctaveBase base{&b.full, &converting};
+      s = compute_octaves(b.lanes[0], 0, frame.height, frame.width, n, &base);
+    }
+  }
   level_count_ = s == Status::kOk ? n : 0;
   b.zero_borders_written = s == Status::kOk;
   return s;
@@ -322,31 +359,34 @@ bool resample_rows(const SourceImage& from, int planes, const ResampleAxis& ax, 
 
 }  // namespace
 
-// Rows of an exact-level image resampled from `from` on request (ChannelComputer's strips).
+// Rows of an exact-level image resampled from `from` on request (ChannelComputer's strips),
+// through the lane's strip and scratch.
 class Pyramid::StreamedImage final : public ConvertedRows {
  public:
-  StreamedImage(Buffers& b, const SourceImage& from, int planes, int w, int h) : b_(b), from_(from), planes_(planes) {
-    build_resample_axis(from.width, w, b.x_begin, b.x_index, b.x_weight, &ax_);
-    build_resample_axis(from.height, h, b.y_begin, b.y_index, b.y_weight, &ay_);
+  StreamedImage(const Buffers& b, Lane& lane, const SourceImage& from, int planes, int w, int h)
+      : b_(b), lane_(lane), from_(from), planes_(planes) {
+    build_resample_axis(from.width, w, lane.x_begin, lane.x_index, lane.x_weight, &ax_);
+    build_resample_axis(from.height, h, lane.y_begin, lane.y_index, lane.y_weight, &ay_);
     width_ = w;
     height_ = h;
   }
   bool rows(int begin, int end, ConvertedImage* out) override {
-    if (begin < 0 || end > height_ || end - begin > b_.rows.max_height) return false;
-    if (!resample_rows(from_, planes_, ax_, ay_, begin, end, b_.rows.plane, b_.rows.stride, b_.sub_begin,
-                       b_.sub_index, b_.resample_scratch, b_.resample_scratch_floats))
+    if (begin < 0 || end > height_ || end - begin > lane_.rows.max_height) return false;
+    if (!resample_rows(from_, planes_, ax_, ay_, begin, end, lane_.rows.plane, lane_.rows.stride, lane_.sub_begin,
+                       lane_.sub_index, lane_.resample_scratch, lane_.resample_scratch_floats))
       return false;
     *out = ConvertedImage{};
-    for (int i = 0; i < b_.colour_planes; ++i) out->colour[i] = b_.rows.plane[i];
-    out->gray = b_.gray_plane >= 0 ? b_.rows.plane[b_.gray_plane] : nullptr;
+    for (int i = 0; i < b_.colour_planes; ++i) out->colour[i] = lane_.rows.plane[i];
+    out->gray = b_.gray_plane >= 0 ? lane_.rows.plane[b_.gray_plane] : nullptr;
     out->width = width_;
     out->height = height_;
-    out->stride = b_.rows.stride;
+    out->stride = lane_.rows.stride;
     return true;
   }
 
  private:
-  Buffers& b_;
+  const Buffers& b_;
+  Lane& lane_;
   const SourceImage& from_;
   int planes_;
   int width_ = 0, height_ = 0;
@@ -354,22 +394,23 @@ class Pyramid::StreamedImage final : public ConvertedRows {
 };
 
 // Resamples every plane of `from` to w x h into `to` (ratio 1, as chnsPyramid does), a strip
-// of rows at a time (bounded scratch).
+// of rows at a time (bounded scratch: the lane's).
 class Pyramid::ImageResampler {
  public:
-  static bool resample(Buffers& b, const SourceImage& from, SourceImage* to, int w, int h);
+  static bool resample(const Buffers& b, Lane& lane, const SourceImage& from, SourceImage* to, int w, int h);
 };
 
-bool Pyramid::ImageResampler::resample(Buffers& b, const SourceImage& from, SourceImage* to, int w, int h) {
+bool Pyramid::ImageResampler::resample(const Buffers& b, Lane& lane, const SourceImage& from, SourceImage* to, int w,
+                                       int h) {
   const int planes = b.colour_planes + (b.gray_plane >= 0 ? 1 : 0);
   ResampleAxis ax, ay;
-  build_resample_axis(from.width, w, b.x_begin, b.x_index, b.x_weight, &ax);
-  build_resample_axis(from.height, h, b.y_begin, b.y_index, b.y_weight, &ay);
+  build_resample_axis(from.width, w, lane.x_begin, lane.x_index, lane.x_weight, &ax);
+  build_resample_axis(from.height, h, lane.y_begin, lane.y_index, lane.y_weight, &ay);
   for (int y = 0; y < h; y += b.window_rows) {
     float* to_rows[kMaxSourcePlanes] = {nullptr, nullptr, nullptr, nullptr};
     for (int i = 0; i < planes; ++i) to_rows[i] = to->plane[i] + static_cast<std::ptrdiff_t>(y) * to->stride;
-    if (!resample_rows(from, planes, ax, ay, y, std::min(h, y + b.window_rows), to_rows, to->stride, b.sub_begin,
-                       b.sub_index, b.resample_scratch, b.resample_scratch_floats))
+    if (!resample_rows(from, planes, ax, ay, y, std::min(h, y + b.window_rows), to_rows, to->stride, lane.sub_begin,
+                       lane.sub_index, lane.resample_scratch, lane.resample_scratch_floats))
       return false;
   }
   to->width = w;
@@ -400,19 +441,11 @@ void approximate_level(const ChannelKernels& k, const ChannelConfig& c, const Le
 
 }  // namespace
 
-// `frame` fills b.full: the first exact level, when it is the frame itself, converts it strip
-// by strip; every other use of b.full comes after the rest is converted.
-Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
+Status Pyramid::carve_levels(int height, int width, int n) {
   Buffers& b = *buffers_;
-  const ChannelConfig& c = channel_config_;
-  const PyramidConfig& p = pyramid_config_;
-  const ChannelKernels& k = channel_kernels(c.arithmetic);
-  const int shrink = c.shrink;
-  const int channels = c.channel_count();
-  const int planes = b.colour_planes + (b.gray_plane >= 0 ? 1 : 0);
-  const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
-
-  // Storage of every level, carved from the pool in order.
+  const int shrink = channel_config_.shrink;
+  const int channels = channel_config_.channel_count();
+  const int pad_h = round_cells(pyramid_config_.pad_h, shrink), pad_w = round_cells(pyramid_config_.pad_w, shrink);
   std::size_t used = 0;
   for (int i = 0; i < n; ++i) {
     const PyramidScale& sc = b.scales[i];
@@ -436,82 +469,186 @@ Status Pyramid::compute_levels(int height, int width, int n, FrameRows& frame) {
     lvl.channels = planes_i;
     used += need;
   }
+  return Status::kOk;
+}
 
-  const SourceImage* base = &b.full;
-  bool frame_pending = true;  // b.full not yet wholly converted
-  for (int e = 0; e < n; ++e) {
-    if (!b.scales[e].exact) continue;
-    const double s = b.scales[e].scale;
-    const int h1 = round_cells(height * s, shrink) * shrink, w1 = round_cells(width * s, shrink) * shrink;
-    if (frame_pending && (h1 != height || w1 != width)) {
-      frame.convert_rest();
-      frame_pending = false;
+// The channels of exact level e into the lane's channel computer. A pending frame is
+// converted as the strips of the level that is the frame itself ask for its rows; every other
+// use of b.full comes after the rest is converted.
+Status Pyramid::compute_exact(Lane& lane, int e, int height, int width, OctaveBase* base, ChannelPlanes* exact) {
+  Buffers& b = *buffers_;
+  const PyramidConfig& p = pyramid_config_;
+  const int shrink = channel_config_.shrink;
+  const int planes = b.colour_planes + (b.gray_plane >= 0 ? 1 : 0);
+  const double s = b.scales[e].scale;
+  const int h1 = round_cells(height * s, shrink) * shrink, w1 = round_cells(width * s, shrink) * shrink;
+  const bool is_frame = h1 == height && w1 == width;
+  if (base->pending_frame != nullptr && !is_frame) {
+    base->pending_frame->convert_rest();
+    base->pending_frame = nullptr;
+  }
+  const SourceImage* img = base->image;  // the level's image when held whole, null when streamed
+  if (!is_frame) {
+    if (w1 < 1 || h1 < 1) return Status::kInternalError;  // cannot happen: levels are >= 4 cells
+    // The scale-1/2 image is kept whole (the smaller octaves are resampled from it), and so
+    // are those smaller octaves' images (in `small`, memory the frame no longer needs);
+    // the others are streamed from the frame.
+    SourceImage* target = s == 0.5 ? &b.half : base->image == &b.half ? &b.small : nullptr;
+    if (target != nullptr) {
+      // Cannot happen for frames within the init size (lay_out sized both images for them).
+      if (w1 > target->max_width || h1 > target->max_height) return Status::kInternalError;
+      if (!ImageResampler::resample(b, lane, *base->image, target, w1, h1)) return Status::kInternalError;
+    } else if (w1 > b.stream_max_w || h1 > b.stream_max_h || base->image == &b.half) {
+      return Status::kInternalError;  // cannot happen (nor streaming from the scale-1/2 image: see lay_out)
     }
-    const SourceImage* img = base;  // the level's image when held whole, null when streamed
-    if (h1 != height || w1 != width) {
-      if (w1 < 1 || h1 < 1) return Status::kInternalError;  // cannot happen: levels are >= 4 cells
-      // The scale-1/2 image is kept whole (the smaller octaves are resampled from it), and so
-      // are those smaller octaves' images (in `small`, memory the frame no longer needs);
-      // the others are streamed from the frame.
-      SourceImage* target = s == 0.5 ? &b.half : base == &b.half ? &b.small : nullptr;
-      if (target != nullptr) {
-        // Cannot happen for frames within the init size (lay_out sized both images for them).
-        if (w1 > target->max_width || h1 > target->max_height) return Status::kInternalError;
-        if (!ImageResampler::resample(b, *base, target, w1, h1)) return Status::kInternalError;
-      } else if (w1 > b.stream_max_w || h1 > b.stream_max_h || base == &b.half) {
-        return Status::kInternalError;  // cannot happen (nor streaming from the scale-1/2 image: see lay_out)
-      }
-      img = target;
-    }
-    // The toolbox resamples the scales below 1/2 from the scale-1/2 image.
-    if (s == 0.5 && img != nullptr && (p.approx > 0 || p.per_octave == 1)) base = img;
+    img = target;
+  }
+  // The toolbox resamples the scales below 1/2 from the scale-1/2 image.
+  if (s == 0.5 && img != nullptr && (p.approx > 0 || p.per_octave == 1)) base->image = img;
 
-    ChannelPlanes exact;
-    if (img == &b.full && frame_pending) {
-      if (const Status st = b.channels.compute_rows(frame, img->width, img->height, &exact); st != Status::kOk)
-        return st;
-      frame.convert_rest();  // the rows below the last multiple of shrink, for later resampling
-      frame_pending = false;
-    } else if (img != nullptr) {
-      ConvertedImage converted;
-      for (int i = 0; i < b.colour_planes; ++i) converted.colour[i] = img->plane[i];
-      converted.gray = b.gray_plane >= 0 ? img->plane[b.gray_plane] : nullptr;
-      converted.width = img->width;
-      converted.height = img->height;
-      converted.stride = img->stride;
-      if (const Status st = b.channels.compute_converted(converted, &exact); st != Status::kOk) return st;
-    } else {
-      StreamedImage streamed(b, *base, planes, w1, h1);
-      if (const Status st = b.channels.compute_rows(streamed, w1, h1, &exact); st != Status::kOk)
-        // The streamed sizes were checked against lay_out's above: a size or source failure
-        // here is a sizing bug, not the caller's frame.
-        return st == Status::kFrameTooLarge ? Status::kInternalError : st;
-    }
-
-    for (int i = 0; i < n; ++i) {
-      if (b.scales[i].reference != e) continue;
-      ChannelPlanes& out = b.level_planes[i];
-      const int rows = out.height - 2 * pad_h, cols = out.width - 2 * pad_w;
-      const LevelPlan* plan = nullptr;
-      if (i != e) {
-        LevelPlan& kept = b.plans[i];
-        if (!kept.ready() && !plan_level(p, exact.width, exact.height, cols, rows, b.scales[i].scale / s, &kept))
-          return Status::kInternalError;  // cannot happen for frames within the init size (see lay_out)
-        plan = &kept;
-      }
-      if (plan != nullptr)
-        approximate_level(k, c, *plan, exact, out, pad_h, pad_w, b.resample_scratch, b.smooth_scratch);
-      for (int ch = 0; ch < channels; ++ch) {
-        float* interior = out.plane(ch) + static_cast<std::ptrdiff_t>(pad_h) * out.row_stride + pad_w;
-        if (plan == nullptr)
-          k.conv_tri(exact.plane(ch), exact.row_stride, interior, out.row_stride, cols, rows, c.post_smooth_radius,
-                     b.smooth_scratch);
-        const bool replicate = channel_kind(c, ch) == ChannelKind::kColor;
-        if (replicate || !b.zero_borders_written) pad_plane(out.plane(ch), out.row_stride, rows, cols, pad_h, pad_w, replicate);
-      }
-    }
+  if (img == &b.full && base->pending_frame != nullptr) {
+    FrameRows& frame = *base->pending_frame;
+    if (const Status st = lane.channels.compute_rows(frame, img->width, img->height, exact); st != Status::kOk)
+      return st;
+    frame.convert_rest();  // the rows below the last multiple of shrink, for later resampling
+    base->pending_frame = nullptr;
+  } else if (img != nullptr) {
+    ConvertedImage converted;
+    for (int i = 0; i < b.colour_planes; ++i) converted.colour[i] = img->plane[i];
+    converted.gray = b.gray_plane >= 0 ? img->plane[b.gray_plane] : nullptr;
+    converted.width = img->width;
+    converted.height = img->height;
+    converted.stride = img->stride;
+    if (const Status st = lane.channels.compute_converted(converted, exact); st != Status::kOk) return st;
+  } else {
+    StreamedImage streamed(b, lane, *base->image, planes, w1, h1);
+    if (const Status st = lane.channels.compute_rows(streamed, w1, h1, exact); st != Status::kOk)
+      // The streamed sizes were checked against lay_out's above: a size or source failure
+      // here is a sizing bug, not the caller's frame.
+      return st == Status::kFrameTooLarge ? Status::kInternalError : st;
   }
   return Status::kOk;
+}
+
+// Level i (whose reference is exact level e, with channels `exact`): its interior
+// approximated from them, or post-smoothed when i is e itself, then its borders.
+Status Pyramid::finish_level(Lane& lane, int i, int e, const ChannelPlanes& exact) {
+  Buffers& b = *buffers_;
+  const ChannelConfig& c = channel_config_;
+  const PyramidConfig& p = pyramid_config_;
+  const ChannelKernels& k = channel_kernels(c.arithmetic);
+  const int pad_h = round_cells(p.pad_h, c.shrink), pad_w = round_cells(p.pad_w, c.shrink);
+  ChannelPlanes& out = b.level_planes[i];
+  const int rows = out.height - 2 * pad_h, cols = out.width - 2 * pad_w;
+  const LevelPlan* plan = nullptr;
+  if (i != e) {
+    // Each level is finished by one lane per frame: its plan is only ever built by that lane.
+    LevelPlan& kept = b.plans[i];
+    if (!kept.ready() &&
+        !plan_level(p, exact.width, exact.height, cols, rows, b.scales[i].scale / b.scales[e].scale, &kept))
+      return Status::kInternalError;  // cannot happen for frames within the init size (see lay_out)
+    plan = &kept;
+  }
+  if (plan != nullptr)
+    approximate_level(k, c, *plan, exact, out, pad_h, pad_w, lane.resample_scratch, lane.smooth_scratch);
+  for (int ch = 0; ch < c.channel_count(); ++ch) {
+    float* interior = out.plane(ch) + static_cast<std::ptrdiff_t>(pad_h) * out.row_stride + pad_w;
+    if (plan == nullptr)
+      k.conv_tri(exact.plane(ch), exact.row_stride, interior, out.row_stride, cols, rows, c.post_smooth_radius,
+                 lane.smooth_scratch);
+    const bool replicate = channel_kind(c, ch) == ChannelKind::kColor;
+    if (replicate || !b.zero_borders_written) pad_plane(out.plane(ch), out.row_stride, rows, cols, pad_h, pad_w, replicate);
+  }
+  return Status::kOk;
+}
+
+// Exact levels first..n-1 in order, each followed by the levels that reference it.
+Status Pyramid::compute_octaves(Lane& lane, int first, int height, int width, int n, OctaveBase* base) {
+  const Buffers& b = *buffers_;
+  for (int e = first; e < n; ++e) {
+    if (!b.scales[e].exact) continue;
+    ChannelPlanes exact;
+    if (const Status s = compute_exact(lane, e, height, width, base, &exact); s != Status::kOk) return s;
+    for (int i = 0; i < n; ++i)
+      if (b.scales[i].reference == e)
+        if (const Status s = finish_level(lane, i, e, exact); s != Status::kOk) return s;
+  }
+  return Status::kOk;
+}
+
+// Two lanes split the pyramid at its first exact level, which nothing else reads: the
+// octaves below it start from the converted frame (the scale-1/2 image, resampled from it),
+// not from its channels. It needs another exact level, and must not be the scale-1/2 image.
+bool Pyramid::lanes_can_split(int n) const {
+  const Buffers& b = *buffers_;
+  if (n < 2 || !b.scales[0].exact || b.scales[0].scale == 0.5) return false;
+  for (int e = 1; e < n; ++e)
+    if (b.scales[e].exact) return true;
+  return false;
+}
+
+// The pyramid on two lanes, in three rounds of pool tasks (each round's tasks write disjoint
+// memory; a round starts when the previous one has returned):
+//   1. the frame converted, one band of rows per lane;
+//   2. lane 0: the first exact level's channels;  lane 1: every other exact level, each with
+//      its levels (the scale-1/2 image from the frame, the smaller octaves from it);
+//   3. the first exact level's own levels, shared out level by level over the lanes.
+// Every level is computed by the same arithmetic as on one lane, so the pyramid is identical.
+Status Pyramid::compute_in_lanes(const ImageView& frame, int n, const WorkerPool& pool) {
+  struct Round {
+    Pyramid* pyramid;
+    const ImageView* frame;
+    int n;
+    std::atomic<int> next_level{0};
+    Status status[kMaxLanes];
+  };
+  Round round;
+  round.pyramid = this;
+  round.frame = &frame;
+  round.n = n;
+  Buffers& b = *buffers_;
+  const int lanes = b.lane_count;
+  auto first_failure = [&]() {
+    for (int l = 0; l < lanes; ++l)
+      if (round.status[l] != Status::kOk) return round.status[l];
+    return Status::kOk;
+  };
+
+  run_tasks(pool, lanes, [](void* context, int lane) {
+    Round& r = *static_cast<Round*>(context);
+    Buffers& buf = *r.pyramid->buffers_;
+    const int lane_count = buf.lane_count;
+    const int begin = static_cast<int>(static_cast<long long>(r.frame->height) * lane / lane_count);
+    const int end = static_cast<int>(static_cast<long long>(r.frame->height) * (lane + 1) / lane_count);
+    float* colour[3] = {buf.full.plane[0], buf.full.plane[1], buf.full.plane[2]};
+    ChannelComputer::convert_rows(*r.frame, r.pyramid->channel_config_, colour,
+                                  buf.gray_plane >= 0 ? buf.full.plane[buf.gray_plane] : nullptr, buf.full.stride,
+                                  begin, end);
+  }, &round);
+
+  for (Status& s : round.status) s = Status::kOk;
+  run_tasks(pool, 2, [](void* context, int lane) {
+    Round& r = *static_cast<Round*>(context);
+    Pyramid& pyr = *r.pyramid;
+    Buffers& buf = *pyr.buffers_;
+    OctaveBase base{&buf.full, nullptr};
+    const int h = r.frame->height, w = r.frame->width;
+    r.status[lane] = lane == 0 ? pyr.compute_exact(buf.lanes[0], 0, h, w, &base, &buf.first_exact)
+                               : pyr.compute_octaves(buf.lanes[1], 1, h, w, r.n, &base);
+  }, &round);
+  if (const Status s = first_failure(); s != Status::kOk) return s;
+
+  run_tasks(pool, lanes, [](void* context, int lane) {
+    Round& r = *static_cast<Round*>(context);
+    Pyramid& pyr = *r.pyramid;
+    Buffers& buf = *pyr.buffers_;
+    for (int i = r.next_level.fetch_add(1); i < r.n; i = r.next_level.fetch_add(1)) {
+      if (buf.scales[i].reference != 0) continue;
+      const Status s = pyr.finish_level(buf.lanes[lane], i, 0, buf.first_exact);
+      if (s != Status::kOk) r.status[lane] = s;
+    }
+  }, &round);
+  return first_failure();
 }
 
 }  // namespace ubd

@@ -9,6 +9,7 @@
 #include "engine/channels/channel_planes.h"
 #include "engine/core/image_view.h"
 #include "engine/core/status.h"
+#include "engine/core/worker_pool.h"
 #include "platform/arena.h"
 
 namespace ubd {
@@ -54,6 +55,12 @@ struct PyramidLevel {
 // level's image is resampled from the converted frame (or, below scale 1/2, from the
 // scale-1/2 image), approximated levels resample the nearest exact level's aggregated
 // channels times (s / s_exact)^-lambda, then every level is triangle-smoothed and padded.
+//
+// LANES: init(..., lanes = 2) sizes a second set of working buffers (a second channel computer
+// and resampling scratch, and images that no longer share memory: about +3 MB at 640x480), so
+// that compute(frame, pool) can run the first exact level (the largest) and the rest of the
+// pyramid at the same time on a caller's worker pool (worker_pool.h): the same levels, bit for
+// bit, as on one thread. Without a pool, or with one lane, compute() runs on the calling thread.
 class Pyramid {
  public:
   // Not copyable: a copy would share the arena blocks (a data race across threads).
@@ -61,18 +68,24 @@ class Pyramid {
   Pyramid(const Pyramid&) = delete;
   Pyramid& operator=(const Pyramid&) = delete;
 
+  // Most lanes the pyramid's work splits into (its first exact level, and the rest).
+  static constexpr int kMaxLanes = 2;
+
+  // 0 for a bad configuration, unsupported size or lanes outside [1, kMaxLanes].
   static std::size_t arena_bytes(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width,
-                                 int max_height);
+                                 int max_height, int lanes = 1);
 
   // Errors: kBadConfig (channel or pyramid configuration, or more than kMaxLevels scales for
-  // the maximum frame), kBadImageSize, kArenaTooSmall,
+  // the maximum frame, or lanes outside [1, kMaxLanes]), kBadImageSize, kArenaTooSmall,
   // kNullPointer (a measuring arena).
   Status init(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
-              Arena& arena);
+              Arena& arena, int lanes = 1);
   // Errors: kNotInitialised, validate()'s codes, kFrameTooLarge (beyond the init size),
   // kFrameTooSmall (smaller than the model: no level), kInternalError (a bug: an init-time
   // buffer too small for a frame within the init size). On error level_count() is 0.
-  Status compute(const ImageView& frame);
+  // With a pool and two lanes, compute() calls pool.parallel_for with at most 2 tasks, three
+  // times per frame, from the calling thread.
+  Status compute(const ImageView& frame, const WorkerPool& pool = WorkerPool());
   // Checks a pyramid configuration; kOk or kBadConfig.
   static Status check_config(const ChannelConfig& channels, const PyramidConfig& pyramid);
 
@@ -90,12 +103,19 @@ class Pyramid {
   int max_height_ = 0;
   bool ready_ = false;
   struct Buffers;
-  class StreamedImage;   // pyramid.cpp: exact-level rows resampled on request
-  class ImageResampler;  // pyramid.cpp: whole exact-level images, a strip at a time
+  struct Lane;            // pyramid.cpp: what one lane of work writes
+  struct OctaveBase;      // pyramid.cpp: where the next exact level's image comes from
+  class StreamedImage;    // pyramid.cpp: exact-level rows resampled on request
+  class ImageResampler;   // pyramid.cpp: whole exact-level images, a strip at a time
   Buffers* buffers_ = nullptr;
   static void lay_out(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
-                      Arena& arena, Buffers* buffers);
-  Status compute_levels(int height, int width, int level_count, FrameRows& frame);
+                      int lanes, Arena& arena, Buffers* buffers);
+  Status carve_levels(int height, int width, int level_count);
+  Status compute_exact(Lane& lane, int e, int height, int width, OctaveBase* base, ChannelPlanes* exact);
+  Status finish_level(Lane& lane, int i, int e, const ChannelPlanes& exact);
+  Status compute_octaves(Lane& lane, int first, int height, int width, int level_count, OctaveBase* base);
+  bool lanes_can_split(int level_count) const;
+  Status compute_in_lanes(const ImageView& frame, int level_count, const WorkerPool& pool);
 };
 
 }  // namespace ubd

@@ -2,7 +2,7 @@
 # I/O (core, imgproc, imgcodecs, videoio), nothing from models/. Each cmd_*.cpp registers one
 # sub-command (command.h); main.cpp dispatches. The registry, the progress bar and the C-array
 # writer are ubd_cli_common (no OpenCV), which the offline command `ubd-offline` (models/cli) shares.
-add_library(ubd_cli_common STATIC command.cpp progress.cpp blob_c_array.cpp output_file.cpp image_header.cpp pnm_image.cpp box_csv.cpp)
+add_library(ubd_cli_common STATIC command.cpp progress.cpp worker_threads.cpp blob_c_array.cpp output_file.cpp image_header.cpp pnm_image.cpp box_csv.cpp)
 target_link_libraries(ubd_cli_common PUBLIC ubd_engine)
 
 if(NOT UBD_BUILD_CLI)
@@ -25,7 +25,7 @@ else()
 endif()
 file(GLOB UBD_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 file(GLOB UBD_CLI_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(cmd_[^/]*|main|command|progress|blob_c_array|output_file|image_header|pnm_image|box_csv)\\.cpp$")
+list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(cmd_[^/]*|main|command|progress|worker_threads|blob_c_array|output_file|image_header|pnm_image|box_csv)\\.cpp$")
 add_library(ubd_cli_support STATIC ${UBD_CLI_SUPPORT})
 target_compile_definitions(ubd_cli_support PUBLIC UBD_CLI_OPENCV=${UBD_CLI_IO_OPENCV})
 target_link_libraries(ubd_cli_support PUBLIC ubd_cli_common ubd_engine)

@@ -1,6 +1,7 @@
 #include "engine/detect/detector.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -41,6 +42,8 @@ Headroom pyramid_headroom(const DetectorModel& model, int max_w, int max_h) {
                   shrink + static_cast<int>(std::ceil(nudge * aspect_h))};
 }
 
+int pyramid_lanes(const DetectorLimits& limits) { return std::min(limits.max_workers, Pyramid::kMaxLanes); }
+
 int windows_along(int cells, int shrink, int window, int stride) {
   const int room = cells * shrink - window + 1;
   return room <= 0 ? 0 : (room + stride - 1) / stride;
@@ -50,12 +53,15 @@ int windows_along(int cells, int shrink, int window, int stride) {
 
 std::size_t Detector::arena_bytes(const DetectorModel& model, int max_width, int max_height,
                                   const DetectorLimits& limits) {
-  if (!model.valid() || max_width <= 0 || max_height <= 0 || limits.max_candidates <= 0) return 0;
+  if (!model.valid() || max_width <= 0 || max_height <= 0 || limits.max_candidates <= 0 || limits.max_workers < 1 ||
+      limits.max_workers > DetectorLimits::kMaxWorkers)
+    return 0;
   const Headroom room = pyramid_headroom(model, max_width, max_height);
   if (max_width > std::numeric_limits<int>::max() - room.w || max_height > std::numeric_limits<int>::max() - room.h)
     return 0;
   const std::size_t pyramid_bytes = Pyramid::arena_bytes(model.channel_config(), model.pyramid_config(),
-                                                         max_width + room.w, max_height + room.h);
+                                                         max_width + room.w, max_height + room.h,
+                                                         pyramid_lanes(limits));
   if (pyramid_bytes == 0) return 0;
   // Our own blocks, laid out by the same code init() runs, on a measuring arena.
   Detector probe;
@@ -94,9 +100,17 @@ void Detector::layout_own(Arena& arena) {
   const std::size_t cells = max_level_cells(model_.pyramid_config(), shrink, max_width_ + room.w, max_height_ + room.h);
   hit_capacity_ = cells > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
                                                                                      : static_cast<int>(cells);
-  hits_ = arena.allocate<CascadeHit>(static_cast<std::size_t>(hit_capacity_));
   const std::size_t m = static_cast<std::size_t>(limits_.max_candidates);
   candidates_ = arena.allocate<Candidate>(m);
+  // One lane scans straight into the frame's list; several each fill their own, merged after.
+  lane_count_ = limits_.max_workers;
+  for (int l = 0; l < lane_count_; ++l) {
+    lanes_[l].hits = arena.allocate<CascadeHit>(static_cast<std::size_t>(hit_capacity_));
+    lanes_[l].candidates = lane_count_ == 1 ? candidates_ : arena.allocate<Candidate>(m);
+  }
+  scan_results_ = lane_count_ == 1 ? nullptr
+                                   : arena.allocate<ScanResult>(static_cast<std::size_t>(DetectorModel::kMaxMembers) *
+                                                                PyramidConfig::kMaxLevels);
   detections_ = arena.allocate<Detection>(m);
   suppressed_ = arena.allocate<std::uint8_t>(m);
 }
@@ -106,7 +120,8 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   ready_ = false;
   if (!model.valid()) return Status::kBadModel;
   if (max_width <= 0 || max_height <= 0) return Status::kBadImageSize;
-  if (limits.max_candidates <= 0) return Status::kBadConfig;
+  if (limits.max_candidates <= 0 || limits.max_workers < 1 || limits.max_workers > DetectorLimits::kMaxWorkers)
+    return Status::kBadConfig;
   if (arena.measuring()) return Status::kNullPointer;
   model_ = model;
   limits_ = limits;
@@ -116,7 +131,8 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   if (max_width > std::numeric_limits<int>::max() - room.w || max_height > std::numeric_limits<int>::max() - room.h)
     return Status::kBadImageSize;
   const Status s =
-      pyramid_.init(model.channel_config(), model.pyramid_config(), max_width + room.w, max_height + room.h, arena);
+      pyramid_.init(model.channel_config(), model.pyramid_config(), max_width + room.w, max_height + room.h, arena,
+                    pyramid_lanes(limits));
   if (s != Status::kOk) return s;
   layout_own(arena);
   if (arena.exhausted()) return Status::kArenaTooSmall;
@@ -202,7 +218,8 @@ Status Detector::compile_general(int member, const ConstChannelPlanes& planes) {
   return Status::kOk;
 }
 
-Status Detector::scan_level(int member, int level_index, int* candidate_count) {
+Status Detector::scan_level(int member, int level_index, CascadeHit* hits, Candidate* out, int capacity,
+                            int* candidate_count) {
   const CascadeModel& cascade = model_.member(member);
   const detector_blob::DetectorParams& p = cascade.params();
   const PyramidLevel& level = pyramid_.level(level_index);
@@ -240,7 +257,7 @@ Status Detector::scan_level(int member, int level_index, int* candidate_count) {
     m.offsets = depth2_offsets(member, level_index, planes);
     m.tree_count = p.tree_count;
     if (m.offsets == nullptr) return Status::kFrameTooLarge;
-    found = kernels.depth2(m, grid, hits_, hit_capacity_);
+    found = kernels.depth2(m, grid, hits, hit_capacity_);
   } else {
     if (const Status s = compile_general(member, planes); s != Status::kOk) return s;
     CascadeGeneralModel m;
@@ -251,7 +268,7 @@ Status Detector::scan_level(int member, int level_index, int* candidate_count) {
     m.stage_thresholds = cascade.stage_thresholds();
     m.tree_count = p.tree_count;
     m.nodes_per_tree = p.nodes_per_tree;
-    found = kernels.general(m, grid, hits_, hit_capacity_);
+    found = kernels.general(m, grid, hits, hit_capacity_);
   }
 
   // Window (r, c) -> box in frame pixels, the toolbox's way: shift = (padded - model)/2 - pad,
@@ -263,9 +280,9 @@ Status Detector::scan_level(int member, int level_index, int* candidate_count) {
   const bool bundle = model_.is_bundle();
   const MemberMapping& mapping = model_.mapping(member);
   for (int i = 0; i < found; ++i) {
-    if (*candidate_count >= limits_.max_candidates) return Status::kOutputTooSmall;
-    const CascadeHit& hit = hits_[i];
-    Candidate& c = candidates_[(*candidate_count)++];
+    if (*candidate_count >= capacity) return Status::kOutputTooSmall;
+    const CascadeHit& hit = hits[i];
+    Candidate& c = out[(*candidate_count)++];
     Box own;
     own.x = static_cast<float>((hit.col * static_cast<double>(p.stride) + shift_w) / level.scale_w);
     own.y = static_cast<float>((hit.row * static_cast<double>(p.stride) + shift_h) / level.scale_h);
@@ -295,7 +312,7 @@ Status Detector::detect(const ImageView& frame, Detections* out, const DetectOpt
 
   const double t0 = monotonic_ms();
   have_pyramid_ = false;
-  s = pyramid_.compute(frame);
+  s = pyramid_.compute(frame, pool_);
   last_pyramid_ms_ = monotonic_ms() - t0;
   if (s != Status::kOk) return s;
   have_pyramid_ = true;
@@ -313,9 +330,15 @@ Status Detector::rescan(Detections* out, const DetectOptions& options) {
 Status Detector::scan_pyramid(Detections* out, const DetectOptions& options) {
   const double t0 = monotonic_ms();
   int candidates = 0;
-  for (int m = 0; m < model_.member_count(); ++m)
-    for (int i = 0; i < pyramid_.level_count(); ++i)
-      if (const Status s = scan_level(m, i, &candidates); s != Status::kOk) return s;
+  if (pool_.parallel_for != nullptr && lane_count_ > 1 && scans_can_split()) {
+    if (const Status s = scan_in_lanes(&candidates); s != Status::kOk) return s;
+  } else {
+    for (int m = 0; m < model_.member_count(); ++m)
+      for (int i = 0; i < pyramid_.level_count(); ++i)
+        if (const Status s = scan_level(m, i, lanes_[0].hits, candidates_, limits_.max_candidates, &candidates);
+            s != Status::kOk)
+          return s;
+  }
   NmsParams nms = nms_;
   if (!options.nms) nms.type = detector_blob::NmsType::kNone;
   // Without NMS every member's raw windows are the output, whatever the fusion.
@@ -328,6 +351,61 @@ Status Detector::scan_pyramid(Detections* out, const DetectOptions& options) {
   for (int i = 0; i < kept; ++i) detections_[i] = candidates_[i].detection;
   out->count = kept;
   last_cascade_ms_ = monotonic_ms() - t0;
+  return Status::kOk;
+}
+
+// Scans write their member's offset table for their level: lanes may share them out when every
+// (member, level) has a table of its own (depth-2 trees, a slot per level).
+bool Detector::scans_can_split() const {
+  for (int m = 0; m < model_.member_count(); ++m)
+    if (scans_[m].depth2_trees == nullptr || pyramid_.level_count() > scans_[m].offset_slot_count) return false;
+  return true;
+}
+
+Status Detector::scan_in_lanes(int* candidate_count) {
+  struct Round {
+    Detector* detector;
+    int levels;
+    int scans;
+    std::atomic<int> next_scan{0};
+    Status status[DetectorLimits::kMaxWorkers];
+  };
+  Round round;
+  round.detector = this;
+  round.levels = pyramid_.level_count();
+  round.scans = model_.member_count() * round.levels;
+  for (int l = 0; l < lane_count_; ++l) round.status[l] = Status::kOk;
+  run_tasks(pool_, lane_count_, [](void* context, int lane) {
+    Round& r = *static_cast<Round*>(context);
+    Detector& d = *r.detector;
+    ScanLane& own = d.lanes_[lane];
+    int filled = 0;
+    // Scans are taken in the one-thread order, the largest levels of each member first.
+    for (int k = r.next_scan.fetch_add(1); k < r.scans; k = r.next_scan.fetch_add(1)) {
+      ScanResult& result = d.scan_results_[k];
+      result.lane = lane;
+      result.begin = filled;
+      const Status s = d.scan_level(k / r.levels, k % r.levels, own.hits, own.candidates, d.limits_.max_candidates,
+                                    &filled);
+      result.count = filled - result.begin;
+      if (s != Status::kOk) {
+        r.status[lane] = s;
+        return;
+      }
+    }
+  }, &round);
+  for (int l = 0; l < lane_count_; ++l)
+    if (round.status[l] != Status::kOk) return round.status[l];
+  // A lane's list overflows only when the frame's does: the merged count decides, as on one thread.
+  int total = 0;
+  for (int k = 0; k < round.scans; ++k) {
+    const ScanResult& result = scan_results_[k];
+    if (result.count > limits_.max_candidates - total) return Status::kOutputTooSmall;
+    std::memcpy(candidates_ + total, lanes_[result.lane].candidates + result.begin,
+                sizeof(Candidate) * static_cast<std::size_t>(result.count));
+    total += result.count;
+  }
+  *candidate_count = total;
   return Status::kOk;
 }
 

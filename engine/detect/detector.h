@@ -22,6 +22,17 @@
 // object must be used by one thread at a time. To detect on several threads, give each its own
 // Detector (and arena); they may share one DetectorModel and blob, which are read-only.
 // The kernels' ISA is the one active (simd/isa.h) when detect() runs.
+//
+// WORKER POOL: the engine owns no threads, but one detect() can use the caller's. Size the
+// detector for it (DetectorLimits::max_workers = the pool's concurrency, at arena_bytes() and
+// init()) and hand it the hook (set_worker_pool(), worker_pool.h). detect() then splits the
+// pyramid in two (its first exact octave with its levels, and the rest: Pyramid's LANES) and the
+// cascade scans of every (member, level) over max_workers lanes, and merges the candidates in
+// the one-thread order: the detections are identical, in the same order, to a detector without
+// a pool. Each lane has its own scratch in the arena (per extra lane about 3 MB of pyramid, for
+// the second pyramid lane only, plus hit and candidate lists: ~0.7 MB at 640x480 with the
+// default max_candidates). Models whose trees are not depth 2 scan their levels on the calling
+// thread (their feature offsets are compiled per level into one table).
 #pragma once
 
 #include <cstddef>
@@ -31,6 +42,7 @@
 #include "engine/core/box.h"
 #include "engine/core/image_view.h"
 #include "engine/core/status.h"
+#include "engine/core/worker_pool.h"
 #include "engine/detect/detector_model.h"
 #include "engine/detect/nms.h"
 #include "platform/arena.h"
@@ -42,6 +54,10 @@ struct DetectorLimits {
   // Windows that may pass the cascade in one frame (before NMS). A realistic model passes a
   // few hundred on a busy frame; exceeding the limit makes detect() return kOutputTooSmall.
   int max_candidates = 8192;
+  // Most tasks detect() hands a worker pool at once (each needs its own scratch): 1 = the
+  // calling thread only. At most kMaxWorkers. The pyramid uses at most 2 of them.
+  int max_workers = 1;
+  static constexpr int kMaxWorkers = 64;
 };
 
 struct DetectOptions {
@@ -79,6 +95,11 @@ class Detector {
   // found) when it holds fewer than found.
   Status detect(const ImageView& frame, Detection* out, int capacity, int* count,
                 const DetectOptions& options = DetectOptions());
+
+  // The worker pool detect() and rescan() hand their independent work to (worker_pool.h);
+  // a pool with a null hook (the default) runs everything on the calling thread. The pool is
+  // called with at most DetectorLimits::max_workers tasks. Takes effect at the next call.
+  void set_worker_pool(const WorkerPool& pool) { pool_ = pool; }
 
   // Cascade and NMS again over the pyramid of the last successful detect() (same frame), e.g.
   // to time or compare the cascade kernels of several ISAs on identical channels.
@@ -119,7 +140,23 @@ class Detector {
   // slot (compiled only when the slot last held other strides); nullptr when they do not fit 32 bits.
   const std::uint32_t* depth2_offsets(int member, int level_index, const ConstChannelPlanes& planes);
   Status compile_general(int member, const ConstChannelPlanes& planes);
-  Status scan_level(int member, int level_index, int* candidate_count);
+  // Scratch and output of one lane's cascade scans.
+  struct ScanLane {
+    CascadeHit* hits = nullptr;       // [hit_capacity_]
+    Candidate* candidates = nullptr;  // [max_candidates] (lane 0 of a one-lane detector: candidates_)
+  };
+  // Where one (member, level) scan left its candidates when lanes share the scans out.
+  struct ScanResult {
+    int lane = 0;
+    int begin = 0;
+    int count = 0;
+  };
+  // Candidates of `member`'s windows on level level_index appended to out[*count...] (at most
+  // `capacity`), using `hits` as scratch.
+  Status scan_level(int member, int level_index, CascadeHit* hits, Candidate* out, int capacity, int* count);
+  bool scans_can_split() const;
+  // Every (member, level) scan over the pool's lanes, merged in the one-thread order.
+  Status scan_in_lanes(int* candidate_count);
   Status scan_pyramid(Detections* out, const DetectOptions& options);
 
   DetectorModel model_;
@@ -132,7 +169,10 @@ class Detector {
   // Working memory (arena): per-member tree tables, the level's hits, the frame's candidates.
   MemberScan scans_[DetectorModel::kMaxMembers];
   int hit_capacity_ = 0;
-  CascadeHit* hits_ = nullptr;
+  int lane_count_ = 1;
+  ScanLane lanes_[DetectorLimits::kMaxWorkers];
+  ScanResult* scan_results_ = nullptr;  // [kMaxMembers * kMaxLevels] when lane_count_ > 1
+  WorkerPool pool_;
   Candidate* candidates_ = nullptr;
   Detection* detections_ = nullptr;
   std::uint8_t* suppressed_ = nullptr;

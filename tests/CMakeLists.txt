@@ -37,6 +37,8 @@ foreach(src ${UBD_TESTS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
+# The worker-pool tests run the engine on the runtime command's thread pool (engine/cli).
+target_link_libraries(detector_pool_test PRIVATE ubd_cli_common)
 
 
 # The runtime stays apart from the offline side: nothing under engine/ includes models/, and the

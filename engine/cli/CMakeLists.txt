@@ -3,7 +3,8 @@
 # sub-command (command.h); main.cpp dispatches. The registry, the progress bar and the C-array
 # writer are ubd_cli_common (no OpenCV), which the offline command `ubd-offline` (models/cli) shares.
 add_library(ubd_cli_common STATIC command.cpp progress.cpp worker_threads.cpp blob_c_array.cpp output_file.cpp image_header.cpp pnm_image.cpp box_csv.cpp)
-target_link_libraries(ubd_cli_common PUBLIC ubd_engine)
+find_package(Threads REQUIRED)  # worker_threads: the thread pool `ubd detect --threads` owns
+target_link_libraries(ubd_cli_common PUBLIC ubd_engine Threads::Threads)
 
 if(NOT UBD_BUILD_CLI)
   return()

@@ -64,7 +64,8 @@ endif()
 
 # The C API from C11 (not GoogleTest): libubd plus the allocation counter.
 add_executable(capi_test unit/capi_test.c support/alloc_counter.cpp)
-target_link_libraries(capi_test PRIVATE ubd_capi m)
+find_package(Threads REQUIRED)  # the test's function-pointer worker pool
+target_link_libraries(capi_test PRIVATE ubd_capi m Threads::Threads)
 target_compile_definitions(capi_test PRIVATE UBD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(capi_test PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                                            RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -55,6 +55,8 @@ struct ubd_detector {
   int max_detections = 0;
   double detect_ms = 0;
   double pose_ms = 0;
+  ubd_parallel_for_fn parallel_for = nullptr;  // the caller's pool (ubd_detector_set_parallel_for)
+  void* pool_context = nullptr;
 };
 
 namespace {
@@ -104,9 +106,15 @@ struct Layout {
   std::size_t total = 0;
 };
 
-bool layout(const ubd_model* model, const ubd_model* pose_model, int w, int h, Layout* out) {
+ubd::DetectorLimits limits_for(int max_workers) {
+  ubd::DetectorLimits limits;
+  limits.max_workers = max_workers;
+  return limits;
+}
+
+bool layout(const ubd_model* model, const ubd_model* pose_model, int w, int h, int max_workers, Layout* out) {
   if (!detector_model(model) || !pose_model_ok(pose_model)) return false;
-  out->detector = ubd::Detector::arena_bytes(model->detector, w, h);
+  out->detector = ubd::Detector::arena_bytes(model->detector, w, h, limits_for(max_workers));
   if (out->detector == 0) return false;
   out->pose = 0;
   if (pose_model != nullptr) {
@@ -126,20 +134,20 @@ bool layout(const ubd_model* model, const ubd_model* pose_model, int w, int h, L
 ubd::Box upper_body(const ubd::Box& b) { return b.h > 1.5f * b.w ? ubd::Box{b.x, b.y, b.w, b.w} : b; }
 
 ubd_status init_detector(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
-                         void* arena, std::size_t arena_bytes, ubd_detector** out) {
+                         int max_workers, void* arena, std::size_t arena_bytes, ubd_detector** out) {
   if (out == nullptr) return UBD_NULL_POINTER;
   *out = nullptr;
   if (model == nullptr || arena == nullptr) return UBD_NULL_POINTER;
   if (!detector_model(model) || !pose_model_ok(pose_model)) return UBD_BAD_ARGUMENT;
   if (max_width <= 0 || max_height <= 0) return UBD_BAD_IMAGE_SIZE;
   Layout l;
-  if (!layout(model, pose_model, max_width, max_height, &l)) return UBD_BAD_CONFIG;
+  if (!layout(model, pose_model, max_width, max_height, max_workers, &l)) return UBD_BAD_CONFIG;
   if (arena_bytes < l.total) return UBD_ARENA_TOO_SMALL;
   auto base = reinterpret_cast<std::uintptr_t>(arena);
   auto* p = reinterpret_cast<std::uint8_t*>((base + kAlign - 1) / kAlign * kAlign);
   auto* d = new (p) ubd_detector();
   p += kHandleBytes;
-  ubd::Status s = d->detector.init(model->detector, max_width, max_height, p, l.detector);
+  ubd::Status s = d->detector.init(model->detector, max_width, max_height, p, l.detector, limits_for(max_workers));
   p += l.detector;
   if (s == ubd::Status::kOk && pose_model != nullptr) {
     ubd::Arena pose_arena(p, l.pose);
@@ -153,6 +161,12 @@ ubd_status init_detector(const ubd_model* model, const ubd_model* pose_model, in
   d->max_detections = ubd::DetectorLimits().max_candidates;
   *out = d;
   return UBD_OK;
+}
+
+// The engine's hook over the caller's C function pointer (the same shape: worker_pool.h).
+void call_parallel_for(void* detector, int task_count, ubd::WorkerTask task, void* task_context) {
+  const ubd_detector* d = static_cast<const ubd_detector*>(detector);
+  d->parallel_for(d->pool_context, task_count, task, task_context);
 }
 
 void fill_pose(ubd_detector* d, const ubd::ImageView& frame, ubd_detection* r) {
@@ -254,38 +268,49 @@ int ubd_model_kind_of(const ubd_model* model) { return model == nullptr ? 0 : mo
 
 void ubd_model_close(ubd_model* model) { delete model; }
 
-size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width,
-                                int max_height) {
+size_t ubd_detector_arena_bytes_workers(const ubd_model* model, const ubd_model* pose_model, int max_width,
+                                        int max_height, int max_workers) {
   try {
     Layout l;
-    return layout(model, pose_model, max_width, max_height, &l) ? l.total : 0;
+    return layout(model, pose_model, max_width, max_height, max_workers, &l) ? l.total : 0;
   } catch (...) {
     return 0;
   }
 }
 
-ubd_status ubd_detector_init(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
-                             void* arena, size_t arena_bytes, ubd_detector** out) {
+size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width,
+                                int max_height) {
+  return ubd_detector_arena_bytes_workers(model, pose_model, max_width, max_height, 1);
+}
+
+ubd_status ubd_detector_init_workers(const ubd_model* model, const ubd_model* pose_model, int max_width,
+                                     int max_height, int max_workers, void* arena, size_t arena_bytes,
+                                     ubd_detector** out) {
   try {
-    return init_detector(model, pose_model, max_width, max_height, arena, arena_bytes, out);
+    return init_detector(model, pose_model, max_width, max_height, max_workers, arena, arena_bytes, out);
   } catch (...) {
     return UBD_INTERNAL_ERROR;
   }
 }
 
-ubd_status ubd_detector_create(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
-                               ubd_detector** out) {
+ubd_status ubd_detector_init(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
+                             void* arena, size_t arena_bytes, ubd_detector** out) {
+  return ubd_detector_init_workers(model, pose_model, max_width, max_height, 1, arena, arena_bytes, out);
+}
+
+ubd_status ubd_detector_create_workers(const ubd_model* model, const ubd_model* pose_model, int max_width,
+                                       int max_height, int max_workers, ubd_detector** out) {
   try {
     if (out == nullptr) return UBD_NULL_POINTER;
     *out = nullptr;
     if (model == nullptr) return UBD_NULL_POINTER;
     if (!detector_model(model) || !pose_model_ok(pose_model)) return UBD_BAD_ARGUMENT;
     if (max_width <= 0 || max_height <= 0) return UBD_BAD_IMAGE_SIZE;
-    const std::size_t bytes = ubd_detector_arena_bytes(model, pose_model, max_width, max_height);
+    const std::size_t bytes = ubd_detector_arena_bytes_workers(model, pose_model, max_width, max_height, max_workers);
     if (bytes == 0) return UBD_BAD_CONFIG;
     void* arena = std::malloc(bytes);
     if (arena == nullptr) return UBD_OUT_OF_MEMORY;
-    const ubd_status s = init_detector(model, pose_model, max_width, max_height, arena, bytes, out);
+    const ubd_status s = init_detector(model, pose_model, max_width, max_height, max_workers, arena, bytes, out);
     if (s != UBD_OK) {
       std::free(arena);
       return s;
@@ -295,6 +320,21 @@ ubd_status ubd_detector_create(const ubd_model* model, const ubd_model* pose_mod
   } catch (...) {
     return UBD_INTERNAL_ERROR;
   }
+}
+
+ubd_status ubd_detector_create(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
+                               ubd_detector** out) {
+  return ubd_detector_create_workers(model, pose_model, max_width, max_height, 1, out);
+}
+
+ubd_status ubd_detector_set_parallel_for(ubd_detector* detector, ubd_parallel_for_fn parallel_for,
+                                         void* pool_context) {
+  if (detector == nullptr) return UBD_NULL_POINTER;
+  detector->parallel_for = parallel_for;
+  detector->pool_context = pool_context;
+  detector->detector.set_worker_pool(parallel_for == nullptr ? ubd::WorkerPool()
+                                                             : ubd::WorkerPool{&call_parallel_for, detector});
+  return UBD_OK;
 }
 
 void ubd_detector_destroy(ubd_detector* detector) {

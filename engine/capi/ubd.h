@@ -39,6 +39,11 @@
  *   - Models are read-only after open: any number of threads and detectors may share one.
  *   - A detector holds mutable working memory: one thread at a time per detector. To detect on
  *     several threads, give each thread its own detector (they may share the models).
+ *   - One ubd_detect() may also use the caller's worker pool (the library never starts a thread):
+ *     size the detector for its concurrency (ubd_detector_arena_bytes_workers() and
+ *     ubd_detector_init_workers() / ubd_detector_create_workers() with max_workers), then give it
+ *     the pool's parallel_for (ubd_detector_set_parallel_for()). Detections are identical, in the
+ *     same order, with or without the pool.
  *   - ubd_set_isa() changes a process-wide setting: call it at start-up, never while another
  *     thread is inside ubd_detect(). Every other function is reentrant.
  *
@@ -181,6 +186,31 @@ UBD_API ubd_status ubd_detector_create(const ubd_model* model, const ubd_model* 
                                        int max_height, ubd_detector** out);
 /* Ends the detector (frees its arena if ubd_detector_create() allocated it). NULL is allowed. */
 UBD_API void ubd_detector_destroy(ubd_detector* detector);
+
+/* ---- Worker pool (optional) ----
+ * parallel_for(pool_context, task_count, task, task_context) must call task(task_context, i)
+ * once for every i in [0, task_count), on any threads, in any order, any number at once (one
+ * thread calling them in turn is valid), and return when all have returned. ubd_detect() calls
+ * it from its own thread, several times per frame, with task_count <= max_workers; task i owns
+ * its own scratch in the detector's arena, and tasks never wait for each other. */
+typedef void (*ubd_task_fn)(void* task_context, int index);
+typedef void (*ubd_parallel_for_fn)(void* pool_context, int task_count, ubd_task_fn task, void* task_context);
+
+/* The ubd_detector_arena_bytes / _init / _create of a detector that hands its work to a pool of
+ * up to max_workers threads (1..64; 1 = the plain functions). Each worker beyond the first adds
+ * its own scratch (at 640x480 about 3.5 MB for the second, 0.7 MB for each further one).
+ * 0 / UBD_BAD_CONFIG for max_workers outside 1..64. */
+UBD_API size_t ubd_detector_arena_bytes_workers(const ubd_model* model, const ubd_model* pose_model, int max_width,
+                                                int max_height, int max_workers);
+UBD_API ubd_status ubd_detector_init_workers(const ubd_model* model, const ubd_model* pose_model, int max_width,
+                                             int max_height, int max_workers, void* arena, size_t arena_bytes,
+                                             ubd_detector** out);
+UBD_API ubd_status ubd_detector_create_workers(const ubd_model* model, const ubd_model* pose_model, int max_width,
+                                               int max_height, int max_workers, ubd_detector** out);
+/* The pool the next ubd_detect() calls use; parallel_for NULL: the calling thread alone (the
+ * default). Orientation (pose) is classified on the calling thread. */
+UBD_API ubd_status ubd_detector_set_parallel_for(ubd_detector* detector, ubd_parallel_for_fn parallel_for,
+                                                 void* pool_context);
 
 /* The most detections one frame can produce (the candidate limit): an array this long never
  * gets UBD_OUTPUT_TOO_SMALL. */

@@ -1,4 +1,5 @@
-// `ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N] INPUT...`
+// `ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--threads N]
+//             [--max-frames N] INPUT...`
 // Detects upper bodies (or whatever the model was trained on) in image files, directories of
 // images, video files or cameras (camera:N). Single-threaded. OpenCV decodes and draws only.
 #include <signal.h>
@@ -42,7 +43,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N]\n"
-    "                  INPUT...\n"
+    "                  [--threads N] INPUT...\n"
     "  INPUT      an image file, a directory of images, a video file, or camera:N\n"
     "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME ",\n"
     "             else the first detector blob there\n"
@@ -53,6 +54,8 @@ constexpr const char* kUsage =
     "  --isa      force an instruction set: scalar, sse41, avx2, avx512, neon (default: best available)\n"
     "  --arith    channel arithmetic: reference (the toolbox's rcp/rsqrt, default) or portable (correctly\n"
     "             rounded division and sqrt: the same detections on every CPU and ISA, no tables)\n"
+    "  --threads N  detect each frame on N threads (default 1; at most 64): the same detections, in\n"
+    "             the same order; the pyramid splits in two, the cascade scans N ways\n"
     "  --max-frames  stop each video/camera input after N frames\n"
     "  --every-frame  process every frame of a video or camera; by default they run in real time:\n"
     "             frames that went by while the detector was busy are dropped (counted on stderr,\n"
@@ -79,6 +82,7 @@ struct Options {
   std::string isa;
   std::string arith;
   long max_frames = 0;
+  int threads = 1;
   // Detections scoring below this are left out of every output (the engine's own threshold is
   // the cascade's; its weakest boxes are mostly false positives).
   double min_score = -std::numeric_limits<double>::infinity();
@@ -129,6 +133,16 @@ int parse(int argc, char** argv, Options* o) {
         std::fprintf(stderr, "ubd detect: --max-frames needs a positive number\n");
         return 2;
       }
+    } else if (a == "--threads") {
+      std::string n;
+      if (!value(&n)) return 2;
+      char* end = nullptr;
+      const long t = std::strtol(n.c_str(), &end, 10);
+      if (end == n.c_str() || *end != '\0' || t < 1 || t > DetectorLimits::kMaxWorkers) {
+        std::fprintf(stderr, "ubd detect: --threads needs a number from 1 to %d\n", DetectorLimits::kMaxWorkers);
+        return 2;
+      }
+      o->threads = static_cast<int>(t);
     } else if (a == "--min-score") {
       std::string v;
       if (!value(&v)) return 2;
@@ -308,7 +322,7 @@ class DetectRun {
  public:
   DetectRun(const Options& o, const DetectorModel& model, const OutputPlan& plan,
             std::vector<std::unique_ptr<DetectionAnnotator>> annotators)
-      : options_(o), model_(model), plan_(plan), session_(model), annotators_(std::move(annotators)) {
+      : options_(o), model_(model), plan_(plan), session_(model, o.threads), annotators_(std::move(annotators)) {
     for (const auto& a : annotators_) annotator_views_.push_back(a.get());
   }
   bool open_outputs();

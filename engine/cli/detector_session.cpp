@@ -9,16 +9,24 @@
 
 namespace ubd::cli {
 
+DetectorSession::DetectorSession(const DetectorModel& model, int threads) : model_(model) {
+  limits_.max_workers = std::max(1, std::min(threads, DetectorLimits::kMaxWorkers));
+  if (limits_.max_workers > 1) {
+    threads_ = std::make_unique<WorkerThreads>(limits_.max_workers);
+    detector_.set_worker_pool(threads_->pool());
+  }
+}
+
 Status DetectorSession::fit(int width, int height) {
   if (detector_.ready() && width <= max_width_ && height <= max_height_) return Status::kOk;
   int w = std::max(width, max_width_), h = std::max(height, max_height_);
-  std::size_t bytes = Detector::arena_bytes(model_, w, h);
+  std::size_t bytes = Detector::arena_bytes(model_, w, h, limits_);
   if (bytes == 0 && (w != width || h != height)) {
     // The union of this frame and earlier ones is too large (4100x1000 then 1000x4100):
     // size for this frame alone.
     w = width;
     h = height;
-    bytes = Detector::arena_bytes(model_, w, h);
+    bytes = Detector::arena_bytes(model_, w, h, limits_);
   }
   if (bytes == 0) {
     // Name the limit: the largest frame of this aspect the model's pyramid supports
@@ -27,7 +35,7 @@ Status DetectorSession::fit(int width, int height) {
     for (int i = 0; i < 30; ++i) {
       const double mid = (lo + hi) / 2;
       const int mw = static_cast<int>(width * mid), mh = static_cast<int>(height * mid);
-      (mw > 0 && mh > 0 && Detector::arena_bytes(model_, mw, mh) > 0 ? lo : hi) = mid;
+      (mw > 0 && mh > 0 && Detector::arena_bytes(model_, mw, mh, limits_) > 0 ? lo : hi) = mid;
     }
     char b[220];
     std::snprintf(b, sizeof b,
@@ -50,7 +58,7 @@ Status DetectorSession::fit(int width, int height) {
     error_ = b;
     return Status::kArenaTooSmall;
   }
-  const Status s = detector_.init(model_, w, h, arena_.data(), arena_.size());
+  const Status s = detector_.init(model_, w, h, arena_.data(), arena_.size(), limits_);
   if (s != Status::kOk) {
     error_ = status_message(s);
     return s;

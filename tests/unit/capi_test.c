@@ -1,7 +1,9 @@
 /* The C API (engine/capi/ubd.h) from C11: real detections of the shipped AcfInria model against
  * the toolbox's on test640x480, orientations on the Penn-Fudan sample, caller and library
- * arenas, zero heap allocations in ubd_detect(), and every bad input answered by a status. */
+ * arenas, zero heap allocations in ubd_detect(), and every bad input answered by a status; a
+ * function-pointer worker pool gives the detections of a detector without one. */
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -316,6 +318,100 @@ static void test_bad_detector_arguments(void) {
   CHECK(ubd_detector_max_detections(NULL) == 0);
 }
 
+/* A worker pool in C: task 0 on the calling thread, every other task on a thread of its own
+ * (started per call: simple, and the pool's own cost, not the library's). */
+typedef struct {
+  ubd_task_fn task;
+  void* context;
+  int index;
+} pool_job;
+
+static void* run_pool_job(void* arg) {
+  pool_job* job = arg;
+  job->task(job->context, job->index);
+  return NULL;
+}
+
+static void pthread_pool(void* pool_context, int task_count, ubd_task_fn task, void* task_context) {
+  (void)pool_context;
+  pthread_t threads[64];
+  pool_job jobs[64];
+  for (int i = 1; i < task_count; ++i) {
+    jobs[i] = (pool_job){task, task_context, i};
+    if (pthread_create(&threads[i], NULL, run_pool_job, &jobs[i]) != 0) {
+      threads[i] = 0;
+      task(task_context, i); /* no thread: run it here, still once */
+    }
+  }
+  task(task_context, 0);
+  for (int i = 1; i < task_count; ++i)
+    if (threads[i] != 0) pthread_join(threads[i], NULL);
+}
+
+/* Every task on the calling thread, last first; counts its calls. */
+static void reversed_pool(void* pool_context, int task_count, ubd_task_fn task, void* task_context) {
+  ++*(int*)pool_context;
+  for (int i = task_count - 1; i >= 0; --i) task(task_context, i);
+}
+
+static int same_detections(const ubd_detection* a, int na, const ubd_detection* b, int nb) {
+  if (na != nb) return 0;
+  for (int i = 0; i < na; ++i)
+    if (memcmp(&a[i].box, &b[i].box, sizeof a[i].box) != 0 || a[i].score != b[i].score || a[i].pose != b[i].pose)
+      return 0;
+  return 1;
+}
+
+static void test_worker_pool(void) {
+  image im;
+  CHECK(read_ppm(path_of("golden/test640x480.ppm"), &im));
+  ubd_image v = view_of(&im);
+  ubd_detector* plain = NULL;
+  CHECK_STATUS(ubd_detector_create(g_det, g_pose, 640, 480, &plain), UBD_OK);
+  ubd_detection want[64], got[64];
+  int want_count = 0, got_count = 0;
+  CHECK_STATUS(ubd_detect(plain, &v, want, 64, &want_count), UBD_OK);
+  CHECK(want_count >= 1);
+  CHECK(ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 1) == ubd_detector_arena_bytes(g_det, g_pose, 640, 480));
+  CHECK(ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 2) >
+        ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 1));
+  CHECK(ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 0) == 0);
+  CHECK(ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 65) == 0);
+  ubd_detector* bad = NULL;
+  CHECK_STATUS(ubd_detector_create_workers(g_det, g_pose, 640, 480, 0, &bad), UBD_BAD_CONFIG);
+  CHECK_STATUS(ubd_detector_set_parallel_for(NULL, pthread_pool, NULL), UBD_NULL_POINTER);
+
+  for (int workers = 1; workers <= 4; ++workers) {
+    const size_t bytes = ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, workers);
+    uint8_t* buffer = malloc(bytes);
+    ubd_detector* det = NULL;
+    CHECK_STATUS(ubd_detector_init_workers(g_det, g_pose, 640, 480, workers, buffer, bytes, &det), UBD_OK);
+    if (det == NULL) {
+      free(buffer);
+      continue;
+    }
+    CHECK_STATUS(ubd_detector_set_parallel_for(det, pthread_pool, NULL), UBD_OK);
+    for (int round = 0; round < 2; ++round) {
+      CHECK_STATUS(ubd_detect(det, &v, got, 64, &got_count), UBD_OK);
+      CHECK(same_detections(want, want_count, got, got_count));
+    }
+    int calls = 0;
+    CHECK_STATUS(ubd_detector_set_parallel_for(det, reversed_pool, &calls), UBD_OK);
+    const size_t before = ubd_test_allocation_count();
+    CHECK_STATUS(ubd_detect(det, &v, got, 64, &got_count), UBD_OK);
+    CHECK(ubd_test_allocation_count() == before);
+    CHECK(same_detections(want, want_count, got, got_count));
+    CHECK(workers == 1 ? calls == 0 : calls > 0); /* one lane: nothing to hand out */
+    CHECK_STATUS(ubd_detector_set_parallel_for(det, NULL, NULL), UBD_OK);
+    CHECK_STATUS(ubd_detect(det, &v, got, 64, &got_count), UBD_OK);
+    CHECK(same_detections(want, want_count, got, got_count));
+    ubd_detector_destroy(det);
+    free(buffer);
+  }
+  ubd_detector_destroy(plain);
+  free(im.pixels);
+}
+
 int main(void) {
   test_status_and_version();
   test_models();
@@ -323,6 +419,7 @@ int main(void) {
     test_golden_detections();
     test_sample_with_pose_no_allocation();
     test_bad_detector_arguments();
+    test_worker_pool();
   }
   ubd_model_close(g_pose);
   ubd_model_close(g_det);

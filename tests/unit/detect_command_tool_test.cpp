@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -115,6 +116,30 @@ TEST_F(DetectCommand, MinScoreLeavesOutTheWeakerDetections) {
   EXPECT_EQ(count(s, "\"score\""), strong_in_all);
   EXPECT_LT(strong_in_all, count(a, "\"score\"")) << "the test image should hold weak boxes too";
   EXPECT_EQ(run(ubd_ + " detect --min-score nan " + image, &err), 2);
+}
+
+// The JSON without its timings ("ms" fields), which differ from run to run.
+std::string without_timings(const std::string& json) {
+  return std::regex_replace(json, std::regex("\"(pose_)?ms\": [-0-9.eE+]+"), "\"ms\": _");
+}
+
+TEST_F(DetectCommand, TwoThreadsGiveTheJsonOfOne) {
+  const std::string images = dir_ + "/images/a.png " + dir_ + "/images/b.png";
+  const std::string acf = ubd::test::data_path("../models/shipped/acfinria.ubm");
+  for (const std::string& model : {std::string(), " --model " + acf}) {
+    std::string err;
+    const std::string one = dir_ + "/threads1.json", two = dir_ + "/threads2.json";
+    ASSERT_EQ(run(ubd_ + " detect" + model + " --threads 1 --json " + one + " " + images, &err), 0) << err;
+    ASSERT_EQ(run(ubd_ + " detect" + model + " --threads 2 --json " + two + " " + images, &err), 0) << err;
+    const std::string a = without_timings(slurp(one)), b = without_timings(slurp(two));
+    EXPECT_GT(count(a, "\"score\""), 0) << a;
+    EXPECT_EQ(a, b) << model;
+  }
+  std::string err;
+  EXPECT_EQ(run(ubd_ + " detect --threads 0 " + images, &err), 2);
+  EXPECT_NE(err.find("--threads"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + " detect --threads 65 " + images, &err), 2);
+  EXPECT_EQ(run(ubd_ + " detect --threads 2x " + images, &err), 2);
 }
 
 TEST_F(DetectCommand, ImageWithAcfInriaWritesJsonAndAnnotatedImage) {

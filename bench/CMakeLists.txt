@@ -14,7 +14,7 @@ foreach(src ${UBD_BENCHES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ubd_engine benchmark::benchmark)
   if(name MATCHES "_tool_bench$")
-    target_link_libraries(${name} PRIVATE ubd_offline)
+    target_link_libraries(${name} PRIVATE ubd_offline ubd_cli_common)  # ubd_cli_common: the thread pool
   endif()
   target_compile_definitions(${name} PRIVATE UBD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -9,6 +9,7 @@ file(GLOB UBD_ENGINE_SOURCES CONFIGURE_DEPENDS
 add_library(ubd_engine STATIC ${UBD_ENGINE_SOURCES})
 target_link_libraries(ubd_engine PUBLIC ubd_simd ubd_platform)
 
-if(UBD_BUILD_CLI OR UBD_BUILD_TOOLS OR UBD_FUZZ)
+# The tests need cli/'s ubd_cli_common too (its thread pool runs detector_pool_test).
+if(UBD_BUILD_CLI OR UBD_BUILD_TOOLS OR UBD_FUZZ OR UBD_BUILD_TESTS)
   add_subdirectory(cli)
 endif()

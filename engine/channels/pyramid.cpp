@@ -143,68 +143,60 @@ Status Pyramid::check_config(const ChannelConfig& c, const PyramidConfig& p) {
   return Status::kOk;
 }
 
-void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h, int lanes, Arena& arena,
-                      Buffers* b) {
-  const int up = 1 << p.octave_up;
-  const int shrink = c.shrink;
-  b->lane_count = lanes;
-  b->colour_planes = c.color_channels();
-  b->gray_plane = ChannelComputer::needs_gray_plane(c) ? b->colour_planes : -1;
-  const int planes = b->colour_planes + (b->gray_plane >= 0 ? 1 : 0);
-  auto carve = [&](SourceImage* img, int w, int h) {
-    img->max_width = w;
-    img->max_height = h;
-    img->stride = aligned_stride(w);
-    for (int i = 0; i < planes; ++i)
-      img->plane[i] = arena.allocate<float>(static_cast<std::size_t>(img->stride) * static_cast<std::size_t>(h));
-  };
-  // Exact levels are rounded to multiples of shrink, which may exceed the frame a little.
-  const int big_w = max_w * up + shrink, big_h = max_h * up + shrink;
-  carve(&b->full, max_w, max_h);
-  carve(&b->half, max_w / 2 + shrink, max_h / 2 + shrink);
-  // `small` is written only once the base has moved to the scale-1/2 image, when the
-  // converted frame is read no more: it lives in the frame's planes when it fits there. With
-  // two lanes, lane 0 still reads the frame meanwhile.
-  const int small_w = max_w / 2 + shrink, small_h = max_h / 2 + shrink;
-  const std::size_t small_floats = static_cast<std::size_t>(aligned_stride(small_w)) * static_cast<std::size_t>(small_h);
-  if (lanes == 1 && small_floats <= static_cast<std::size_t>(b->full.stride) * static_cast<std::size_t>(max_h)) {
-    b->small.max_width = small_w;
-    b->small.max_height = small_h;
-    b->small.stride = aligned_stride(small_w);
-    for (int i = 0; i < planes; ++i) b->small.plane[i] = b->full.plane[i];
-  } else {
-    carve(&b->small, small_w, small_h);
+namespace {
+
+// Room for an image of w x h in `planes` planes, or in `alias`'s planes (same count) when given.
+void carve_image(Arena& arena, int planes, int w, int h, SourceImage* img, const SourceImage* alias = nullptr) {
+  img->max_width = w;
+  img->max_height = h;
+  img->stride = aligned_stride(w);
+  for (int i = 0; i < planes; ++i)
+    img->plane[i] = alias != nullptr
+                        ? alias->plane[i]
+                        : arena.allocate<float>(static_cast<std::size_t>(img->stride) * static_cast<std::size_t>(h));
+}
+
+// Whether an image of w x h fits in `host`'s planes.
+bool fits_in(const SourceImage& host, int w, int h) {
+  return static_cast<std::size_t>(aligned_stride(w)) * static_cast<std::size_t>(h) <=
+         static_cast<std::size_t>(host.stride) * static_cast<std::size_t>(host.max_height);
+}
+
+}  // namespace
+
+// The parts of lay_out(), in the order they take the arena (see BUFFERS and ALIASING in pyramid.h).
+struct Pyramid::Layout {
+  // full, half and small.
+  static void images(const ChannelConfig& c, int max_w, int max_h, Arena& arena, Buffers* b) {
+    const int shrink = c.shrink;
+    const int planes = b->colour_planes + (b->gray_plane >= 0 ? 1 : 0);
+    carve_image(arena, planes, max_w, max_h, &b->full);
+    carve_image(arena, planes, max_w / 2 + shrink, max_h / 2 + shrink, &b->half);
+    // `small` is written only once the base has moved to the scale-1/2 image, when the
+    // converted frame is read no more: it lives in the frame's planes when it fits there. With
+    // two lanes, lane 0 still reads the frame meanwhile.
+    const int small_w = max_w / 2 + shrink, small_h = max_h / 2 + shrink;
+    const bool share = b->lane_count == 1 && fits_in(b->full, small_w, small_h);
+    carve_image(arena, planes, small_w, small_h, &b->small, share ? &b->full : nullptr);
   }
-  b->stream_max_w = big_w;
-  b->stream_max_h = big_h;
-  b->window_rows = ChannelComputer::strip_window_rows(c, big_h);
-  const int longest = std::max(big_w, big_h);
-  b->axis_capacity = static_cast<int>(resample_axis_capacity(longest, longest));
-  b->level0_cells = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, 0)) *
-                    static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, 0));
-  for (int l = 0; l < lanes; ++l) {
+  // Lane l's strip and scratch (its channel computer comes last, see lay_out).
+  static void lane(int l, int big_w, int longest, Arena& arena, Buffers* b) {
     Lane& lane = b->lanes[l];
+    const int planes = b->colour_planes + (b->gray_plane >= 0 ? 1 : 0);
     // Images are streamed only while the scale-1/2 image is not live (before it is made, and
     // after it when it is not the base): the strip lives in its planes when it fits there, in
     // the lane that makes that image (the last one).
-    const std::size_t rows_floats =
-        static_cast<std::size_t>(aligned_stride(big_w)) * static_cast<std::size_t>(b->window_rows);
-    if (l == lanes - 1 && rows_floats <= static_cast<std::size_t>(b->half.stride) * b->half.max_height) {
-      lane.rows.max_width = big_w;
-      lane.rows.max_height = b->window_rows;
-      lane.rows.stride = aligned_stride(big_w);
-      for (int i = 0; i < planes; ++i) lane.rows.plane[i] = b->half.plane[i];
-    } else {
-      carve(&lane.rows, big_w, b->window_rows);
-    }
+    const bool share = l == b->lane_count - 1 && fits_in(b->half, big_w, b->window_rows);
+    carve_image(arena, planes, big_w, b->window_rows, &lane.rows, share ? &b->half : nullptr);
+    const std::size_t axis = static_cast<std::size_t>(b->axis_capacity);
     lane.x_begin = arena.allocate<int>(static_cast<std::size_t>(longest) + 1);
     lane.y_begin = arena.allocate<int>(static_cast<std::size_t>(longest) + 1);
-    lane.x_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
-    lane.y_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
-    lane.x_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
-    lane.y_weight = arena.allocate<float>(static_cast<std::size_t>(b->axis_capacity));
+    lane.x_index = arena.allocate<int>(axis);
+    lane.y_index = arena.allocate<int>(axis);
+    lane.x_weight = arena.allocate<float>(axis);
+    lane.y_weight = arena.allocate<float>(axis);
     lane.sub_begin = arena.allocate<int>(static_cast<std::size_t>(b->window_rows) + 1);
-    lane.sub_index = arena.allocate<int>(static_cast<std::size_t>(b->axis_capacity));
+    lane.sub_index = arena.allocate<int>(axis);
     lane.smooth_scratch = arena.allocate<float>(b->level0_cells);
     // Resampling scratch (the row-resampled intermediate): a strip of an image resample reads
     // at most about 2 input rows per output row below scale 1 (where its rows are at most as
@@ -213,22 +205,48 @@ void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w,
                                                                  static_cast<std::size_t>(big_w));
     lane.resample_scratch = arena.allocate<float>(lane.resample_scratch_floats);
   }
-
-  const int levels = std::min(pyramid_nominal_scale_count(max_h, max_w, shrink, p), PyramidConfig::kMaxLevels);
-  const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
-  // Room for the axes of every level (exact ones never use theirs: kept simple so that no
-  // rule of pyramid_scales() is repeated here), from at most level 0's cells.
-  const int src_w = level_cells_bound(max_w, shrink, p, 0), src_h = level_cells_bound(max_h, shrink, p, 0);
-  for (int i = 0; i < levels; ++i)
-    b->plans[i].carve(src_w, src_h, level_cells_bound(max_w, shrink, p, i), level_cells_bound(max_h, shrink, p, i),
-                      arena);
-  b->pool_floats = 0;
-  for (int i = 0; i < levels; ++i) {
-    const std::size_t rows = static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, i) + 2 * pad_h);
-    const std::size_t cols = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, i) + 2 * pad_w);
-    b->pool_floats += rows * cols * static_cast<std::size_t>(c.channel_count());
+  // Every level's approximation plan and padded channels.
+  static void levels(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h, Arena& arena,
+                     Buffers* b) {
+    const int shrink = c.shrink;
+    const int levels = std::min(pyramid_nominal_scale_count(max_h, max_w, shrink, p), PyramidConfig::kMaxLevels);
+    const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
+    // Room for the axes of every level (exact ones never use theirs: kept simple so that no
+    // rule of pyramid_scales() is repeated here), from at most level 0's cells.
+    const int src_w = level_cells_bound(max_w, shrink, p, 0), src_h = level_cells_bound(max_h, shrink, p, 0);
+    for (int i = 0; i < levels; ++i)
+      b->plans[i].carve(src_w, src_h, level_cells_bound(max_w, shrink, p, i), level_cells_bound(max_h, shrink, p, i),
+                        arena);
+    b->pool_floats = 0;
+    for (int i = 0; i < levels; ++i) {
+      const std::size_t rows = static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, i) + 2 * pad_h);
+      const std::size_t cols = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, i) + 2 * pad_w);
+      b->pool_floats += rows * cols * static_cast<std::size_t>(c.channel_count());
+    }
+    b->pool = arena.allocate<float>(b->pool_floats);
   }
-  b->pool = arena.allocate<float>(b->pool_floats);
+};
+
+void Pyramid::lay_out(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h, int lanes, Arena& arena,
+                      Buffers* b) {
+  const int up = 1 << p.octave_up;
+  const int shrink = c.shrink;
+  b->lane_count = lanes;
+  b->colour_planes = c.color_channels();
+  b->gray_plane = ChannelComputer::needs_gray_plane(c) ? b->colour_planes : -1;
+  // Exact levels are rounded to multiples of shrink, which may exceed the frame a little.
+  const int big_w = max_w * up + shrink, big_h = max_h * up + shrink;
+  b->stream_max_w = big_w;
+  b->stream_max_h = big_h;
+  b->window_rows = ChannelComputer::strip_window_rows(c, big_h);
+  const int longest = std::max(big_w, big_h);
+  b->axis_capacity = static_cast<int>(resample_axis_capacity(longest, longest));
+  b->level0_cells = static_cast<std::size_t>(level_cells_bound(max_w, shrink, p, 0)) *
+                    static_cast<std::size_t>(level_cells_bound(max_h, shrink, p, 0));
+  Layout::images(c, max_w, max_h, arena, b);
+  for (int l = 0; l < lanes; ++l) Layout::lane(l, big_w, longest, arena, b);
+  Layout::levels(c, p, max_w, max_h, arena, b);
+  // Nested last: arena_bytes() adds their bytes (a measuring arena does not take them).
   for (int l = 0; l < lanes; ++l)
     b->lanes[l].channels.init(c, big_w, big_h, arena, ChannelComputer::Input::kConvertedOnly);
 }

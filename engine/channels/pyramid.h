@@ -56,6 +56,32 @@ struct PyramidLevel {
 // scale-1/2 image), approximated levels resample the nearest exact level's aggregated
 // channels times (s / s_exact)^-lambda, then every level is triangle-smoothed and padded.
 //
+// BUFFERS (Pyramid::Buffers and Pyramid::Lane, pyramid.cpp), for frames up to W x H, shrink s:
+//
+//   frame --convert--> full [W x H]  --resample--> half [W/2+s x H/2+s] --resample--> small [same]
+//   (uint8)            converted        (whole)      the scale-1/2 image   (whole)     images below 1/2
+//                        |
+//                        +--resample a strip at a time--> lane.rows [(W+s) x window rows]  (streamed
+//                                                         images: scale 1 of odd sizes, octave_up)
+//   image or strips --ChannelComputer (channels.cpp, strips of 64 rows)--> lane.channels: the exact
+//   level's aggregated channels --conv_tri, or resample_smooth for an approximated level, + pad-->
+//   pool: every level's padded channels, level after level (what level(i).channels shows)
+//
+// ALIASING with one lane: `small` lives in full's planes (written only once the base is the
+// scale-1/2 image, when full is read no more); lane 0's rows live in half's planes (images are
+// streamed only while half is not live). With two lanes, lane 0 keeps reading full while lane 1
+// writes half and small: small and lane 0's rows get memory of their own; lane 1's rows still
+// live in half's planes (lane 1 streams only while half is not live).
+//
+// SCHEDULE, one lane, for each exact level e in scale order:
+//   e's image: the frame itself (converted as the channel computer's strips ask: FrameRows), or
+//   resampled whole (half from full; small from half), or streamed from full into rows
+//   -> its channels, strip by strip -> every level whose reference is e: approximated from them
+//   (or post-smoothed, e itself) and padded.
+// Two lanes (compute_in_lanes): 1. full converted, one band of rows per lane; 2. lane 0: the
+// first exact level's channels | lane 1: the schedule above from the next exact level on;
+// 3. the first exact level's own levels, level by level over both lanes.
+//
 // LANES: init(..., lanes = 2) sizes a second set of working buffers (a second channel computer
 // and resampling scratch, and images that no longer share memory: about +3 MB at 640x480), so
 // that compute(frame, pool) can run the first exact level (the largest) and the rest of the
@@ -105,6 +131,7 @@ class Pyramid {
   struct Buffers;
   struct Lane;            // pyramid.cpp: what one lane of work writes
   struct OctaveBase;      // pyramid.cpp: where the next exact level's image comes from
+  struct Layout;          // pyramid.cpp: the parts of lay_out()
   class StreamedImage;    // pyramid.cpp: exact-level rows resampled on request
   class ImageResampler;   // pyramid.cpp: whole exact-level images, a strip at a time
   Buffers* buffers_ = nullptr;

@@ -47,12 +47,14 @@ void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__has_feature)
-#define UBD_COUNT_MALLOC 1
+// Not under ASan or TSan: their runtimes own malloc (and call it before this file's statics exist).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #elif defined(__has_feature)
-#if !__has_feature(address_sanitizer)
+#if !__has_feature(address_sanitizer) && !__has_feature(thread_sanitizer)
 #define UBD_COUNT_MALLOC 1
 #endif
+#else
+#define UBD_COUNT_MALLOC 1
 #endif
 
 #if defined(UBD_COUNT_MALLOC) && defined(__GLIBC__)

@@ -198,7 +198,7 @@ typedef void (*ubd_parallel_for_fn)(void* pool_context, int task_count, ubd_task
 
 /* The ubd_detector_arena_bytes / _init / _create of a detector that hands its work to a pool of
  * up to max_workers threads (1..64; 1 = the plain functions). Each worker beyond the first adds
- * its own scratch (at 640x480 about 3.5 MB for the second, 0.7 MB for each further one).
+ * its own scratch (at 640x480: +5.4 MB for the second, +0.65 MB for each further one).
  * 0 / UBD_BAD_CONFIG for max_workers outside 1..64. */
 UBD_API size_t ubd_detector_arena_bytes_workers(const ubd_model* model, const ubd_model* pose_model, int max_width,
                                                 int max_height, int max_workers);

@@ -575,7 +575,8 @@ Status Pyramid::finish_level(Lane& lane, int i, int e, const ChannelPlanes& exac
       k.conv_tri(exact.plane(ch), exact.row_stride, interior, out.row_stride, cols, rows, c.post_smooth_radius,
                  lane.smooth_scratch);
     const bool replicate = channel_kind(c, ch) == ChannelKind::kColor;
-    if (replicate || !b.zero_borders_written) pad_plane(out.plane(ch), out.row_stride, rows, cols, pad_h, pad_w, replicate);
+    if (replicate || !b.zero_borders_written)
+      pad_plane(out.plane(ch), out.row_stride, rows, cols, pad_h, pad_w, replicate);
   }
   return Status::kOk;
 }

@@ -83,7 +83,7 @@ struct PyramidLevel {
 // 3. the first exact level's own levels, level by level over both lanes.
 //
 // LANES: init(..., lanes = 2) sizes a second set of working buffers (a second channel computer
-// and resampling scratch, and images that no longer share memory: about +3 MB at 640x480), so
+// and resampling scratch, and images that no longer share memory: +4.8 MB at 640x480), so
 // that compute(frame, pool) can run the first exact level (the largest) and the rest of the
 // pyramid at the same time on a caller's worker pool (worker_pool.h): the same levels, bit for
 // bit, as on one thread. Without a pool, or with one lane, compute() runs on the calling thread.

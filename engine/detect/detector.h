@@ -29,10 +29,11 @@
 // pyramid in two (its first exact octave with its levels, and the rest: Pyramid's LANES) and the
 // cascade scans of every (member, level) over max_workers lanes, and merges the candidates in
 // the one-thread order: the detections are identical, in the same order, to a detector without
-// a pool. Each lane has its own scratch in the arena (per extra lane about 3 MB of pyramid, for
-// the second pyramid lane only, plus hit and candidate lists: ~0.7 MB at 640x480 with the
-// default max_candidates). Models whose trees are not depth 2 scan their levels on the calling
-// thread (their feature offsets are compiled per level into one table).
+// a pool. Each lane has its own scratch in the arena: at 640x480 with the default max_candidates,
+// +5.4 MB for the second worker (4.8 MB of it the pyramid's second lane) and +0.65 MB (hit and
+// candidate lists) for each further one, on AcfInria's 15.5 MB. Models whose trees are not
+// depth 2 scan their levels on the calling thread (their feature offsets are compiled per level
+// into one table). Pose classification (engine/pose) stays on the caller's thread.
 #pragma once
 
 #include <cstddef>

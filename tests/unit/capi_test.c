@@ -372,7 +372,8 @@ static void test_worker_pool(void) {
   int want_count = 0, got_count = 0;
   CHECK_STATUS(ubd_detect(plain, &v, want, 64, &want_count), UBD_OK);
   CHECK(want_count >= 1);
-  CHECK(ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 1) == ubd_detector_arena_bytes(g_det, g_pose, 640, 480));
+  CHECK(ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 1) ==
+        ubd_detector_arena_bytes(g_det, g_pose, 640, 480));
   CHECK(ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 2) >
         ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 1));
   CHECK(ubd_detector_arena_bytes_workers(g_det, g_pose, 640, 480, 0) == 0);

@@ -11,14 +11,7 @@
 // threads in one interleaved run:
 //   bench/bundle_tool_bench --benchmark_filter=BM_Threads --benchmark_repetitions=9
 //       --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
-// BM_Threads/<model>/640x480/critical_path: the 2-lane split run on one thread by a pool that
-// times each task in thread CPU time; counters per frame: cpu_ms (all of detect), tasks_ms (the
-// tasks' sum) and critical_ms = cpu_ms - tasks_ms + the longest task of each round, i.e. the
-// CPU time 2 threads would need without any synchronisation cost or other load. A bound that
-// a loaded machine does not disturb much, next to the wall-clock figures it does.
 #include <benchmark/benchmark.h>
-
-#include <time.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -100,62 +93,6 @@ void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m
   state.counters["arena_KB"] = benchmark::Counter(static_cast<double>(arena.size()) / 1024);
 }
 
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-}
-
-// A serial pool that times every task (thread CPU time) and keeps each round's longest.
-struct TimingPool {
-  double tasks_ms = 0;
-  double longest_ms = 0;  // summed over rounds
-  static void parallel_for(void* self, int count, ubd::WorkerTask task, void* context) {
-    TimingPool& p = *static_cast<TimingPool*>(self);
-    double longest = 0;
-    for (int i = 0; i < count; ++i) {
-      const double t0 = thread_cpu_ms();
-      task(context, i);
-      const double t = thread_cpu_ms() - t0;
-      p.tasks_ms += t;
-      longest = std::max(longest, t);
-    }
-    p.longest_ms += longest;
-  }
-};
-
-void run_critical_path(benchmark::State& state, const std::shared_ptr<LoadedModel>& m,
-                       const std::shared_ptr<std::vector<cv::Mat>>& frames) {
-  ubd::DetectorLimits limits;
-  limits.max_workers = 2;
-  std::vector<std::uint8_t> arena(ubd::Detector::arena_bytes(m->model, kWidth, kHeight, limits));
-  ubd::Detector det;
-  if (det.init(m->model, kWidth, kHeight, arena.data(), arena.size(), limits) != ubd::Status::kOk) {
-    state.SkipWithError("detector init failed");
-    return;
-  }
-  TimingPool pool;
-  det.set_worker_pool(ubd::WorkerPool{&TimingPool::parallel_for, &pool});
-  std::size_t i = 0;
-  double cpu_ms = 0;
-  for (auto _ : state) {
-    const cv::Mat& f = (*frames)[i++ % frames->size()];
-    const ubd::ImageView v{f.data, f.cols, f.rows, static_cast<std::ptrdiff_t>(f.step[0]), ubd::PixelFormat::kBgr8};
-    ubd::Detections out;
-    const double t0 = thread_cpu_ms();
-    if (det.detect(v, &out) != ubd::Status::kOk) {
-      state.SkipWithError("detect failed");
-      return;
-    }
-    cpu_ms += thread_cpu_ms() - t0;
-    benchmark::DoNotOptimize(out.items);
-  }
-  const double n = static_cast<double>(state.iterations());
-  state.counters["cpu_ms"] = benchmark::Counter(cpu_ms / n);
-  state.counters["tasks_ms"] = benchmark::Counter(pool.tasks_ms / n);
-  state.counters["critical_ms"] = benchmark::Counter((cpu_ms - pool.tasks_ms + pool.longest_ms) / n);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -211,10 +148,6 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
       }
-    if (name == "acfinria" || name == "ubd_default")
-      benchmark::RegisterBenchmark(("BM_Threads/" + name + "/640x480/critical_path").c_str(),
-                                   [m, frames](benchmark::State& s) { run_critical_path(s, m, frames); })
-          ->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&n_args, args.data());
   benchmark::RunSpecifiedBenchmarks();

@@ -6,6 +6,11 @@
 //       [--benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true]
 // Counters: pyramid_ms and cascade_ms (cascades of every member + NMS) per frame, so the
 // second cascade's cost can be read off against the one pyramid both share.
+// BM_Threads/<model>/640x480/threads:N: AcfInria and the default bundle with N threads (the
+// runtime command's pool, engine/cli/worker_threads.h); wall-clock times, so compare 1 and 2
+// threads in one interleaved run:
+//   bench/bundle_tool_bench --benchmark_filter=BM_Threads --benchmark_repetitions=9
+//       --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -22,6 +27,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "bench/sequence_frames.h"
+#include "engine/cli/worker_threads.h"
 #include "engine/detect/detector.h"
 #include "models/format/bundle_blob.h"
 
@@ -50,12 +56,19 @@ struct LoadedModel {
 };
 
 void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m,
-                  const std::shared_ptr<std::vector<cv::Mat>>& frames) {
-  std::vector<std::uint8_t> arena(ubd::Detector::arena_bytes(m->model, kWidth, kHeight));
+                  const std::shared_ptr<std::vector<cv::Mat>>& frames, int threads = 1) {
+  ubd::DetectorLimits limits;
+  limits.max_workers = threads;
+  std::vector<std::uint8_t> arena(ubd::Detector::arena_bytes(m->model, kWidth, kHeight, limits));
   ubd::Detector det;
-  if (det.init(m->model, kWidth, kHeight, arena.data(), arena.size()) != ubd::Status::kOk) {
+  if (det.init(m->model, kWidth, kHeight, arena.data(), arena.size(), limits) != ubd::Status::kOk) {
     state.SkipWithError("detector init failed");
     return;
+  }
+  std::unique_ptr<ubd::WorkerThreads> pool;
+  if (threads > 1) {
+    pool = std::make_unique<ubd::WorkerThreads>(threads);
+    det.set_worker_pool(pool->pool());
   }
   std::size_t i = 0;
   long boxes = 0;
@@ -127,6 +140,14 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(bench.c_str(), [m, frames](benchmark::State& s) { run_detector(s, m, frames); })
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    if (name == "acfinria" || name == "ubd_default")
+      for (int threads : {1, 2}) {
+        const std::string threaded = "BM_Threads/" + name + "/640x480/threads:" + std::to_string(threads);
+        benchmark::RegisterBenchmark(threaded.c_str(),
+                                     [m, frames, threads](benchmark::State& s) { run_detector(s, m, frames, threads); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+      }
   }
   benchmark::Initialize(&n_args, args.data());
   benchmark::RunSpecifiedBenchmarks();

@@ -7,12 +7,10 @@
 // zeroes the non-colour channels of the cells outside it: the pyramid's padding at a frame
 // border (window_jobs.h), the only border treatment the runtime has.
 //
-// CSV: one box a line; blank lines, lines starting with '#' and a first line `file,x,y,w,h`
-// are skipped. A relative file name is taken from `root` (the shipped CSVs name files below
-// shared/data). Refused, naming the CSV and line: an unreadable CSV or image, a line without
-// five fields, a number that does not parse or is not finite, w or h below 1, and a box whose
-// edge lies outside the image by more than kBoxOverhang of its height (a box that far out
-// belongs to another crop or another convention).
+// CSV: one box a line (positive_box_csv.h). A relative file name is taken from `root` (the
+// shipped CSVs name files below shared/data). Refused, naming the CSV and line: what the line
+// reader refuses, an unreadable CSV or image, and a box whose edge lies outside the image by more
+// than kBoxOverhang of its height (a box that far out belongs to another crop or another convention).
 //
 // Person-part negatives of these crops are kept only where the part's object box lies within
 // the crop to kPartOverhang of its size on every side: the torso, legs and nested squares
@@ -26,6 +24,7 @@
 #include <vector>
 
 #include "engine/core/box.h"
+#include "models/trainer/positive_box_csv.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/window_jobs.h"
 
@@ -33,12 +32,6 @@ namespace ubd::train {
 
 constexpr double kBoxOverhang = 0.05;   // of the person box's height, per side
 constexpr double kPartOverhang = 0.10;  // of the part's object box size, per side
-
-struct PositiveBox {
-  std::string path;   // image file (root applied)
-  Box person;         // head top to feet
-  int width = 0, height = 0;  // of the image
-};
 
 // Reads the CSVs in order, stopping after max_boxes lines in all (0 = all), and checks every
 // image and box (see above).

@@ -7,6 +7,7 @@
 #   pose_blob_fuzzer     pose blob -> PoseModel, PoseClassifier init + classify
 #   image_header_fuzzer  the image header check before decoding + the PNM decoder
 #   box_csv_fuzzer       the CSV reader of `ubd classify --boxes`
+#   pos_boxes_csv_fuzzer the positive-box CSV line reader of `train-detector --pos-boxes`
 #   mat_importer_fuzzer  MAT pre-check + libmatio + toolbox importer (when matio is installed)
 # tests/fuzz/run_fuzzers.sh runs each for a bounded time.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -30,6 +31,9 @@ ubd_fuzzer(image_header_fuzzer)
 target_link_libraries(image_header_fuzzer PRIVATE ubd_cli_common)
 ubd_fuzzer(box_csv_fuzzer)
 target_link_libraries(box_csv_fuzzer PRIVATE ubd_cli_common)
+# The trainer is not built in the fuzz preset: its OpenCV-free CSV reader is compiled in directly.
+ubd_fuzzer(pos_boxes_csv_fuzzer ${CMAKE_SOURCE_DIR}/models/trainer/positive_box_csv.cpp)
+target_link_libraries(pos_boxes_csv_fuzzer PRIVATE ubd_engine)
 
 find_library(UBD_FUZZ_MATIO matio)
 find_path(UBD_FUZZ_MATIO_INCLUDE matio.h)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of a `fuzz` build for a bounded time each, from small seed corpora
-# (tests/fuzz/seeds/ and the shipped blobs). Total time: about <seconds> x 6 targets plus start-up;
-# tests/run_all.sh uses 15 s each: 6 x 15 s plus about 1 s of start-up each, under 2 minutes
+# (tests/fuzz/seeds/ and the shipped blobs). Total time: about <seconds> x 7 targets plus start-up;
+# tests/run_all.sh uses 15 s each: 7 x 15 s plus about 1 s of start-up each, about 2 minutes
 # (UBD_FUZZ_SECONDS overrides). The fuzz build itself took 2 min 20 s cold on the 2 shared cores
 # here, seconds with a warm ccache.
 # Usage: tests/fuzz/run_fuzzers.sh <build dir> <seconds per fuzzer>
@@ -19,7 +19,7 @@ fuzz_dir="$build/fuzz"
 # Seed corpora. Blob targets take a leading mode byte (bit 0: recompute the CRC); the detector
 # target takes 4 bytes of frame parameters (width, height, pixel seed, ISA) before the blob.
 seed() { mkdir -p "$fuzz_dir/corpus_$1"; }
-seed blob_reader; seed detector; seed pose_blob; seed image_header; seed mat_importer; seed box_csv
+seed blob_reader; seed detector; seed pose_blob; seed image_header; seed mat_importer; seed box_csv; seed pos_boxes_csv
 for blob in "$here"/seeds/*.ubm "$repo"/models/shipped/*.ubm; do
   [ -f "$blob" ] || continue
   name=$(basename "$blob" .ubm)
@@ -39,6 +39,7 @@ done
 cp "$here"/seeds/images/* "$fuzz_dir/corpus_image_header/"
 cp "$repo"/tests/golden/AcfInriaDetector.mat "$fuzz_dir/corpus_mat_importer/"
 printf 'image,x,y,w,h\na.png,10,20.5,64,64\n/abs/b.jpg,-1e3,0,1e-3,7\r\n\n' > "$fuzz_dir/corpus_box_csv/rows.csv"
+cp "$here"/seeds/pos_boxes/* "$fuzz_dir/corpus_pos_boxes_csv/"  # leading byte: the box limit
 
 status=0
 for fuzzer in "$fuzz_dir"/*_fuzzer; do

@@ -14,6 +14,14 @@ constexpr int kMaxShrink = 16;
 constexpr int kMaxTrees = 1 << 16;
 constexpr int kMaxNodesPerTree = 1 << 10;
 constexpr int kMaxPad = 1024;
+// Boosted leaves are half log-odds, a few units in any trained model. The bound keeps every
+// cascade sum finite: kMaxTrees leaves of this size, times a bundle's largest score scale
+// (1e6, detector_model.cpp), stay far below FLT_MAX, so no score can become infinite.
+constexpr float kMaxLeafMagnitude = 1e4f;
+// Power-law exponents of the channel approximation: measured ones are 0 (colour) to about 0.2
+// (gradients); beyond a few units pow(scale ratio, -lambda) overflows and the channels of the
+// approximated levels would be infinite.
+constexpr float kMaxLambdaMagnitude = 4.f;
 
 bool in_range(int v, int lo, int hi) { return v >= lo && v <= hi; }
 
@@ -66,9 +74,13 @@ Status CascadeModel::check_params() {
   if (!in_range(p.per_octave, 1, 64) || !in_range(p.octave_up, 0, 4) || !in_range(p.approx, 0, 64))
     return reader_.fail("detector: pyramid (%d per octave, %d up, %d approximated) out of range", p.per_octave,
                         p.octave_up, p.approx);
-  if (!std::isfinite(p.lambda_color) || !std::isfinite(p.lambda_magnitude) || !std::isfinite(p.lambda_histogram) ||
-      !std::isfinite(p.lambda_lbp))
-    return reader_.fail("detector: pyramid lambdas are not finite");
+  const float lambdas[] = {p.lambda_color, p.lambda_magnitude, p.lambda_histogram, p.lambda_lbp};
+  for (float lambda : lambdas)
+    if (!(std::fabs(lambda) <= kMaxLambdaMagnitude))  // false for NaN too
+      return reader_.fail("detector: pyramid lambdas (%g, %g, %g, %g) not finite within +-%g",
+                          static_cast<double>(p.lambda_color), static_cast<double>(p.lambda_magnitude),
+                          static_cast<double>(p.lambda_histogram), static_cast<double>(p.lambda_lbp),
+                          static_cast<double>(kMaxLambdaMagnitude));
   if (!in_range(p.pad_h, 0, kMaxPad) || !in_range(p.pad_w, 0, kMaxPad) || p.pad_h % p.shrink != 0 ||
       p.pad_w % p.shrink != 0)
     return reader_.fail("detector: padding %dx%d must be multiples of shrink in [0, %d]", p.pad_h, p.pad_w, kMaxPad);
@@ -111,14 +123,20 @@ Status CascadeModel::check_trees() {
     for (std::uint32_t node = 0; node < k; ++node) {
       const std::size_t i = base + node;
       const std::uint32_t left = children_[i];
+      const detector_blob::FeatureRef& f = features_[i];
+      if (f.reserved != 0) return reader_.fail("detector: tree %d node %u: reserved feature field not zero", t, node);
       if (left == 0) {
-        if (!std::isfinite(values_[i])) return reader_.fail("detector: tree %d leaf %u: value not finite", t, node);
+        if (!(std::fabs(values_[i]) <= kMaxLeafMagnitude))  // false for NaN too
+          return reader_.fail("detector: tree %d leaf %u: value %g not finite within +-%g", t, node,
+                              static_cast<double>(values_[i]), static_cast<double>(kMaxLeafMagnitude));
+        // Leaves have no feature and no threshold: the format stores zeros there.
+        if (f.channel != 0 || f.row != 0 || f.col != 0 || thresholds_[i] != 0.f)
+          return reader_.fail("detector: tree %d leaf %u: feature or threshold not zero", t, node);
         continue;
       }
       // Children strictly after their parent and both inside the tree: every walk ends.
       if (left <= node || left >= k - 1)
         return reader_.fail("detector: tree %d node %u: child index %u out of range", t, node, left);
-      const detector_blob::FeatureRef& f = features_[i];
       if (f.channel >= channels || f.row >= cells_h || f.col >= cells_w)
         return reader_.fail("detector: tree %d node %u: feature (channel %u, row %u, col %u) outside %d x %d x %d", t,
                             node, f.channel, f.row, f.col, channels, cells_h, cells_w);

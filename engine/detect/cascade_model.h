@@ -6,7 +6,8 @@
 // (sizes, shrink, stride, channel and pyramid settings), that every array has T*K entries,
 // every split node's feature lies inside the padded window and the channel set, children
 // point forward inside their tree (so every walk ends), the depth-2 flag matches the tree
-// layout, and values are finite. A model that passes cannot make evaluation read out of bounds.
+// layout, leaf values are bounded (so scores stay finite) and the fields the format declares
+// zero are zero. A model that passes cannot make evaluation read out of bounds.
 #pragma once
 
 #include <cstddef>

@@ -211,13 +211,33 @@ TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
     const std::string e = open_error(b, b.size());
     EXPECT_NE(e.find(message), std::string::npos) << message << " <- " << e;
   };
-  expect([](BlobCopy& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5] = 0; },
-         "not a complete depth-2 tree");
+  // Tree 5's root made a well-formed leaf (no feature, no threshold): valid as a general tree only.
+  expect(
+      [](BlobCopy& b) {
+        b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5] = 0;
+        b.reseal();  // section() reads through the container, which checks the CRC
+        b.section<FeatureRef>(detector_blob::kFeatures)[7 * 5] = FeatureRef{0, 0, 0, 0};
+        b.reseal();
+        b.section<float>(detector_blob::kThresholds)[7 * 5] = 0.f;
+      },
+      "not a complete depth-2 tree");
   expect([](BlobCopy& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 1] = 6; }, "child index 6");
   expect([](BlobCopy& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 2] = 1; }, "child index 1");
   expect([](BlobCopy& b) { b.section<float>(detector_blob::kThresholds)[7 * 9] = NAN; }, "threshold not finite");
-  expect([](BlobCopy& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = INFINITY; }, "value not finite");
+  expect([](BlobCopy& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = INFINITY; }, "value inf not finite");
   expect([](BlobCopy& b) { b.section<float>(detector_blob::kStageThresholds)[3] = NAN; }, "cascade threshold is NaN");
+  // Finite but beyond any boosted leaf: a few of them would sum to an infinite score.
+  expect([](BlobCopy& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = 3e38f; }, "not finite within +-10000");
+  expect([](BlobCopy& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 6] = -2e4f; }, "leaf 6: value -20000");
+  // Leaves carry no feature and no threshold; every feature's reserved field is zero.
+  expect([](BlobCopy& b) { b.section<float>(detector_blob::kThresholds)[7 * 9 + 3] = 0.5f; },
+         "leaf 3: feature or threshold not zero");
+  expect([](BlobCopy& b) { b.section<FeatureRef>(detector_blob::kFeatures)[7 * 9 + 5].row = 1; },
+         "leaf 5: feature or threshold not zero");
+  expect([](BlobCopy& b) { b.section<FeatureRef>(detector_blob::kFeatures)[7 * 9 + 1].reserved = 2; },
+         "tree 9 node 1: reserved feature field");
+  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->lambda_histogram = 3.9e37f; },
+         "lambdas (0, 0.11579, 3.9e+37, 0.11579) not finite within +-4");
   expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->stride = 6; }, "stride 6");
   expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->shrink = 0; }, "shrink 0");
   expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->padded_h = 90; }, "padded window");

@@ -2,7 +2,10 @@
 // parameters (width, height, pixel seed, ISA) then a detector blob (its CRC recomputed, so
 // mutations reach the model checks). A blob the model view accepts is sized
 // (Detector::arena_bytes), initialised and run on a small synthetic frame: pyramid, channel
-// kernels, cascade and NMS under ASan/UBSan, with the ISA chosen by the input.
+// kernels, cascade and NMS under ASan/UBSan, with the ISA chosen by the input. Every detection
+// must be finite, of positive size and from an existing member, and their count within the limit.
+// Regression seed: seeds/regression_bundle_leaf_overflow.ubm (a leaf near FLT_MAX in a bundle
+// member, both CRCs valid: infinite scores until leaf values were bounded).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +18,14 @@
 #include "engine/detect/detector.h"
 #include "engine/detect/detector_model.h"
 #include "simd/isa.h"
+
+namespace {
+
+bool box_ok(const ubd::Box& b) {
+  return std::isfinite(b.x) && std::isfinite(b.y) && std::isfinite(b.w) && std::isfinite(b.h) && b.w > 0 && b.h > 0;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 4 + ubd::blob::kHeaderBytes) return 0;
@@ -48,11 +59,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const ubd::ImageView frame{pixels.data(), width, height, width * 3, ubd::PixelFormat::kRgb8};
   ubd::Detections found;
   const ubd::Status s = det.detect(frame, &found);
+  if (s == ubd::Status::kInternalError) std::abort();  // an arena sized at init did not hold the frame
   if (s == ubd::Status::kOk) {
+    if (found.count < 0 || found.count > ubd::DetectorLimits().max_candidates) std::abort();
     for (int i = 0; i < found.count; ++i) {
       const ubd::Detection& d = found.items[i];
-      if (!std::isfinite(d.score) || !std::isfinite(d.box.x) || !std::isfinite(d.box.w) || !(d.box.w > 0))
-        std::abort();
+      if (!std::isfinite(d.score) || !box_ok(d.box) || !box_ok(d.source)) std::abort();
+      if (d.member < 0 || d.member >= model.member_count()) std::abort();
     }
   }
   return 0;

@@ -38,6 +38,11 @@ foreach(src ${UBD_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
 
+# Under qemu-user a re-sealed trial costs about ten times more: a smaller sample of positions
+# keeps the test far inside its timeout (the native run samples 1000).
+if(CMAKE_CROSSCOMPILING)
+  set_tests_properties(detector_blob_reseal_test PROPERTIES ENVIRONMENT "UBD_RESEAL_POSITIONS=150")
+endif()
 
 # The runtime stays apart from the offline side: nothing under engine/ includes models/, and the
 # runtime command links none of the offline libraries.

@@ -7,11 +7,13 @@
 // Blobs: the fuzz seeds (3-tree detector, 2-member bundle of them) at every byte with every
 // single-bit flip, and the shipped ubd_upperbody_b.ubm (detector) and ubd_default.ubm (3-member
 // bundle) at a seeded sample of positions, each with three patterns (one bit, the top bit, the
-// whole byte). The tallies are printed for the README's reliability table.
+// whole byte). The tallies are printed for the README's reliability table. UBD_RESEAL_POSITIONS
+// sets the sample size (default 1000; the cross builds, under qemu, use fewer: tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <string>
@@ -218,6 +220,12 @@ Tally sampled(const std::vector<std::uint8_t>& blob, int positions, unsigned see
   return t;
 }
 
+int sample_positions() {
+  const char* env = std::getenv("UBD_RESEAL_POSITIONS");
+  const int n = env ? std::atoi(env) : 1000;
+  return n > 0 ? n : 1000;
+}
+
 TEST(DetectorBlobReseal, EveryBitOfTheTinyDetector) {
   const std::vector<std::uint8_t> blob = load("fuzz/seeds/detector_3_trees.ubm");
   const Tally t = every_bit(blob);
@@ -241,17 +249,19 @@ TEST(DetectorBlobReseal, EveryBitOfTheTinyBundle) {
 
 TEST(DetectorBlobReseal, SampledShippedDetector) {
   const std::vector<std::uint8_t> blob = load("../models/shipped/ubd_upperbody_b.ubm");
-  const Tally t = sampled(blob, 1000, 13);
+  const int positions = sample_positions();
+  const Tally t = sampled(blob, positions, 13);
   report("ubd_upperbody_b.ubm", blob.size(), t);
-  EXPECT_EQ(t.trials, 3000);
+  EXPECT_EQ(t.trials, 3 * positions);
   EXPECT_GT(t.rejected_open, 0);
 }
 
 TEST(DetectorBlobReseal, SampledShippedBundle) {
   const std::vector<std::uint8_t> blob = load("../models/shipped/ubd_default.ubm");
-  const Tally t = sampled(blob, 1000, 17);
+  const int positions = sample_positions();
+  const Tally t = sampled(blob, positions, 17);
   report("ubd_default.ubm", blob.size(), t);
-  EXPECT_EQ(t.trials, 3000);
+  EXPECT_EQ(t.trials, 3 * positions);
   EXPECT_GT(t.rejected_open, 0);
 }
 

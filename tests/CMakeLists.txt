@@ -40,6 +40,11 @@ endforeach()
 # The worker-pool tests run the engine on the runtime command's thread pool (engine/cli).
 target_link_libraries(detector_pool_test PRIVATE ubd_cli_common)
 
+# Under qemu-user a re-sealed trial costs about ten times more: a smaller sample of positions
+# keeps the test far inside its timeout (the native run samples 1000).
+if(CMAKE_CROSSCOMPILING)
+  set_tests_properties(detector_blob_reseal_test PROPERTIES ENVIRONMENT "UBD_RESEAL_POSITIONS=150")
+endif()
 
 # The runtime stays apart from the offline side: nothing under engine/ includes models/, and the
 # runtime command links none of the offline libraries.

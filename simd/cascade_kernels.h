@@ -13,8 +13,9 @@
 // windows for the first trees, then the survivors compacted into full vectors (schedule in
 // simd/cascade/cascade_batch.h and simd/cascade/cascade_vector.h); they perform the same float additions in
 // the same order per window as the scalar reference, so results are bit-exact (asserted in
-// tests/unit/cascade_kernels_test.cpp and, on real pyramids, tests/unit/detector_golden_test.cpp). The general-depth path is scalar in
-// every table: variable-depth models are rare and it is the reference for them.
+// tests/unit/cascade_kernels_test.cpp and, on real pyramids, tests/unit/detector_golden_test.cpp).
+// The general-depth path is scalar in every table: variable-depth models are rare and it is the
+// reference for them.
 #pragma once
 
 #include <cstddef>

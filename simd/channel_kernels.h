@@ -37,8 +37,8 @@ struct PixelLayout {
 struct ResampleAxis {
   int src_len = 0;
   int dst_len = 0;
-  const int* begin = nullptr;    // dst_len + 1 offsets into index / weight
-  const int* index = nullptr;    // input sample of each tap, in [0, src_len)
+  const int* begin = nullptr;  // dst_len + 1 offsets into index / weight
+  const int* index = nullptr;  // input sample of each tap, in [0, src_len)
   const float* weight = nullptr;
 };
 
@@ -47,8 +47,8 @@ struct ChannelKernels {
   // luv_cube_root_table(), indexed (int)(Y * 1024); 1/(X + 15Y + 3Z) with reference_rcp, or
   // correctly rounded in the portable table, in the reference's SSE operation order: see
   // simd/channels/color/luv_scalar.cpp). src_stride in bytes.
-  void (*luv)(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
-              float* l, float* u, float* v, std::ptrdiff_t dst_stride);
+  void (*luv)(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+              float* u, float* v, std::ptrdiff_t dst_stride);
   // Interleaved uint8 pixels -> grey in [0,1]: (.2989360213 R + .5870430745 G + .1140209043 B) / 255
   // (the toolbox's rgbConvert 'gray'); grey input is just divided by 255.
   void (*gray)(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
@@ -75,16 +75,16 @@ struct ChannelKernels {
   // border rule, so a band equals the same rows of the whole-plane grad_mag bit for bit and
   // a strip can be computed without halo rows (simd/channels/gradient/grad_mag_rows.h). grad_mag(..., height,
   // ...) is grad_mag_band(..., height, false, false, ...).
-  void (*grad_mag_band)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                        int rows, bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
+  void (*grad_mag_band)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
+                        bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
   // grad_mag_band that leaves each pixel's acos table index (the orientation is
   // grad_acos_table()[acos_index]) instead of the angle, for grad_hist_acos_index: the table
   // lookups then happen inside the histogram kernel, which saves a pass over the
   // orientation plane (grad_mag's angle lookups after each row are ~30% of its time).
   // acos_index must not be null.
-  void (*grad_mag_band_acos_index)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride,
-                                   int width, int rows, bool row_above, bool row_below, float* mag,
-                                   std::int32_t* acos_index, std::ptrdiff_t dst_stride);
+  void (*grad_mag_band_acos_index)(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                                   int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
+                                   std::ptrdiff_t dst_stride);
   // mag = mag * reference_rcp(smooth + norm_const), element-wise, in place; portable table:
   // mag = mag / (smooth + norm_const).
   void (*grad_mag_norm)(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
@@ -98,17 +98,17 @@ struct ChannelKernels {
                     int orient_count, float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
   // grad_hist with the orientation given as acos table indices (grad_mag_band_acos_index):
   // the same output as grad_hist with ori[x] = grad_acos_table()[acos_index[x]], bit for bit.
-  void (*grad_hist_acos_index)(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride,
-                               int width, int height, int bin, int orient_count, float* hist,
-                               std::ptrdiff_t hist_stride, std::size_t hist_channel_stride);
+  void (*grad_hist_acos_index)(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride, int width,
+                               int height, int bin, int orient_count, float* hist, std::ptrdiff_t hist_stride,
+                               std::size_t hist_channel_stride);
   // Rotation-invariant uniform LBP (P=8, R=1) of a grey plane, code/9 in [0,1]: the exact
   // definition (neighbours, comparison, borders) is in simd/channels/lbp/lbp_scalar.cpp.
   void (*lbp)(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
               std::ptrdiff_t dst_stride);
   // dst cell (cy, cx) = multiplier * sum of the shrink x shrink block of src at
   // (cy*shrink, cx*shrink), for cells_w x cells_h cells (src holds at least cells*shrink).
-  void (*aggregate)(const float* src, std::ptrdiff_t src_stride, int cells_w, int cells_h, int shrink,
-                    float multiplier, float* dst, std::ptrdiff_t dst_stride);
+  void (*aggregate)(const float* src, std::ptrdiff_t src_stride, int cells_w, int cells_h, int shrink, float multiplier,
+                    float* dst, std::ptrdiff_t dst_stride);
   // dst = ratio * resample(src): first along rows with `x` (src rows of x.src_len ->
   // x.dst_len), then along columns with `y`. scratch: resample_scratch_floats().
   void (*resample)(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
@@ -136,7 +136,7 @@ struct ChannelKernels {
 // Two tables per ISA, one per arithmetic (simd/arithmetic.h): they differ only in luv, the
 // grad_mag entries and grad_mag_norm. The reference table's entries are specified by
 // scalar::luv, scalar::grad_mag, ..., the portable table's by scalar::portable::luv, ...
-const ChannelKernels& channel_kernels(Arithmetic arithmetic);               // active_isa()'s
+const ChannelKernels& channel_kernels(Arithmetic arithmetic);  // active_isa()'s
 // `isa`'s table for `arithmetic` (the scalar one when that ISA has no channel kernels).
 const ChannelKernels& channel_kernels_for(Isa isa, Arithmetic arithmetic);
 // The reference arithmetic's table of `isa` (what the scalar specification functions outside

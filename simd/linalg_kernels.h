@@ -18,12 +18,11 @@ struct LinalgKernels {
   float (*dot)(const float* a, const float* b, std::size_t n);
   // y[r] = sum_c A[r * row_stride + c] * x[c] for r < rows; row_stride >= cols (floats).
   // y must not alias A or x.
-  void (*matvec)(const float* A, std::size_t rows, std::size_t cols, std::size_t row_stride, const float* x,
-                 float* y);
+  void (*matvec)(const float* A, std::size_t rows, std::size_t cols, std::size_t row_stride, const float* x, float* y);
 };
 
-const LinalgKernels& linalg_kernels();               // table of active_isa()
-const LinalgKernels& linalg_kernels_for(Isa isa);    // a given ISA (scalar when not compiled in)
+const LinalgKernels& linalg_kernels();             // table of active_isa()
+const LinalgKernels& linalg_kernels_for(Isa isa);  // a given ISA (scalar when not compiled in)
 
 namespace scalar {
 float dot(const float* a, const float* b, std::size_t n);

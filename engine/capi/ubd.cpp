@@ -274,14 +274,12 @@ size_t ubd_detector_arena_bytes_workers(const ubd_model* model, const ubd_model*
   }
 }
 
-size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width,
-                                int max_height) {
+size_t ubd_detector_arena_bytes(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height) {
   return ubd_detector_arena_bytes_workers(model, pose_model, max_width, max_height, 1);
 }
 
-ubd_status ubd_detector_init_workers(const ubd_model* model, const ubd_model* pose_model, int max_width,
-                                     int max_height, int max_workers, void* arena, size_t arena_bytes,
-                                     ubd_detector** out) {
+ubd_status ubd_detector_init_workers(const ubd_model* model, const ubd_model* pose_model, int max_width, int max_height,
+                                     int max_workers, void* arena, size_t arena_bytes, ubd_detector** out) {
   try {
     return init_detector(model, pose_model, max_width, max_height, max_workers, arena, arena_bytes, out);
   } catch (...) {
@@ -323,8 +321,7 @@ ubd_status ubd_detector_create(const ubd_model* model, const ubd_model* pose_mod
   return ubd_detector_create_workers(model, pose_model, max_width, max_height, 1, out);
 }
 
-ubd_status ubd_detector_set_parallel_for(ubd_detector* detector, ubd_parallel_for_fn parallel_for,
-                                         void* pool_context) {
+ubd_status ubd_detector_set_parallel_for(ubd_detector* detector, ubd_parallel_for_fn parallel_for, void* pool_context) {
   if (detector == nullptr) return UBD_NULL_POINTER;
   detector->parallel_for = parallel_for;
   detector->pool_context = pool_context;

@@ -21,13 +21,13 @@ struct ChannelConfig {
 
   ColorMode color = ColorMode::kLuv;
   bool grad_mag = true;
-  int orient_bins = 6;          // 0 disables the histogram channels
-  bool lbp = false;             // rotation-invariant uniform LBP (P=8, R=1), code/9 in [0,1]
-  int shrink = 4;               // aggregation block side in pixels
-  int pre_smooth_radius = 1;    // triangle filter on the colour image before gradients
-  int norm_radius = 5;          // triangle filter radius of the magnitude normalisation
-  float norm_const = 0.005f;    // M / (S + norm_const)
-  int post_smooth_radius = 1;   // triangle filter on every aggregated channel (pyramid step)
+  int orient_bins = 6;         // 0 disables the histogram channels
+  bool lbp = false;            // rotation-invariant uniform LBP (P=8, R=1), code/9 in [0,1]
+  int shrink = 4;              // aggregation block side in pixels
+  int pre_smooth_radius = 1;   // triangle filter on the colour image before gradients
+  int norm_radius = 5;         // triangle filter radius of the magnitude normalisation
+  float norm_const = 0.005f;   // M / (S + norm_const)
+  int post_smooth_radius = 1;  // triangle filter on every aggregated channel (pyramid step)
   // How the kernels take reciprocals and square roots (simd/arithmetic.h): the toolbox's own
   // approximations (bit-exact golden outputs) or portable (the same bits on every CPU and
   // ISA, no tables). Not stored in blobs: a run-time choice of the caller at init

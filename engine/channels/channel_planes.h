@@ -11,7 +11,7 @@ namespace ubd {
 template <typename Float>
 struct BasicChannelPlanes {
   Float* data = nullptr;
-  int width = 0;    // cells (or pixels, for full-resolution planes)
+  int width = 0;  // cells (or pixels, for full-resolution planes)
   int height = 0;
   int channels = 0;
   int row_stride = 0;              // floats from one row to the next (>= width)

@@ -56,20 +56,20 @@ float block_mean_multiplier(int shrink) {
 }  // namespace
 
 struct ChannelComputer::Buffers {
-  std::ptrdiff_t stride = 0;  // floats per row of every plane below
+  std::ptrdiff_t stride = 0;                       // floats per row of every plane below
   float* colour[3] = {nullptr, nullptr, nullptr};  // converted frame (Input::kFrames), whole frame
   float* gray = nullptr;                           // converted grey plane (Input::kFrames), whole frame
   // The rest holds a few strips' rows at a time (window_rows rows), see kStripRows below.
   int window_rows = 0;
-  RollingRows smooth;  // pre-smoothed gradient input (colour planes, or the grey plane)
-  RollingRows grad;    // plane 0: magnitude (raw below the strip, normalised in it),
-                       // 1: orientation as acos table indices (int32, grad_hist_acos_index)
-  RowStash smooth_stash;  // pre-smoothed rows a smoothing run would spoil (pre_smooth_radius rows)
-  RowStash raw_mag;       // raw magnitude rows the next strip's normalisation filter reads
-  int smooth_done = 0;    // frame rows [0, smooth_done) of the current image are pre-smoothed
-  int grad_done = 0;      // ... and [0, grad_done) have their (raw) gradients
-  float* norm = nullptr;  // triangle-filtered magnitude of one strip
-  float* lbp = nullptr;   // LBP codes of one strip
+  RollingRows smooth;        // pre-smoothed gradient input (colour planes, or the grey plane)
+  RollingRows grad;          // plane 0: magnitude (raw below the strip, normalised in it),
+                             // 1: orientation as acos table indices (int32, grad_hist_acos_index)
+  RowStash smooth_stash;     // pre-smoothed rows a smoothing run would spoil (pre_smooth_radius rows)
+  RowStash raw_mag;          // raw magnitude rows the next strip's normalisation filter reads
+  int smooth_done = 0;       // frame rows [0, smooth_done) of the current image are pre-smoothed
+  int grad_done = 0;         // ... and [0, grad_done) have their (raw) gradients
+  float* norm = nullptr;     // triangle-filtered magnitude of one strip
+  float* lbp = nullptr;      // LBP codes of one strip
   float* scratch = nullptr;  // conv_tri's row pass
   float* out = nullptr;      // aggregated channels, whole frame
 };
@@ -124,8 +124,7 @@ RowSpan cover(const RowSpan& a, const RowSpan& b) {
 }  // namespace
 
 // Runs on a measuring arena (sizes) and on the real one (pointers): one code path for both.
-void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Input input, Arena& arena,
-                              Buffers* b) {
+void ChannelComputer::lay_out(const ChannelConfig& c, int max_w, int max_h, Input input, Arena& arena, Buffers* b) {
   b->stride = aligned_stride(max_w);
   const std::size_t plane = static_cast<std::size_t>(b->stride) * static_cast<std::size_t>(max_h);
   const bool gray_plane = needs_gray_plane(c);
@@ -211,8 +210,7 @@ Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max
   return init(config, max_width, max_height, arena, Input::kFrames);
 }
 
-Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max_height, Arena& arena,
-                             Input input) {
+Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max_height, Arena& arena, Input input) {
   ready_ = false;
   if (const Status s = check_config(config); s != Status::kOk) return s;
   if (!frame_size_supported(max_width, max_height)) return Status::kBadImageSize;
@@ -232,8 +230,8 @@ Status ChannelComputer::init(const ChannelConfig& config, int max_width, int max
   return Status::kOk;
 }
 
-void ChannelComputer::convert(const ImageView& frame, const ChannelConfig& config, float* const colour[3],
-                              float* gray, std::ptrdiff_t stride) {
+void ChannelComputer::convert(const ImageView& frame, const ChannelConfig& config, float* const colour[3], float* gray,
+                              std::ptrdiff_t stride) {
   convert_rows(frame, config, colour, gray, stride, 0, frame.height);
 }
 
@@ -257,8 +255,7 @@ void ChannelComputer::convert_rows(const ImageView& frame, const ChannelConfig& 
     k.luv(src, frame.stride, layout, frame.width, rows, out[0], out[1], out[2], stride);
   else if (config.color == ColorMode::kLuv)
     scalar::luv_exact_division(src, frame.stride, layout, frame.width, rows, out[0], out[1], out[2], stride);
-  else if (config.color == ColorMode::kGray)
-    k.gray(src, frame.stride, layout, frame.width, rows, out[0], stride);
+  else if (config.color == ColorMode::kGray) k.gray(src, frame.stride, layout, frame.width, rows, out[0], stride);
   if (gray != nullptr) k.gray(src, frame.stride, layout, frame.width, rows, gray + offset, stride);
 }
 
@@ -410,9 +407,9 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
   // Rows each stage must have made by the end of this strip, and the bands its kernel runs on.
   const int grad_need = gradients ? std::min(h, y1 + norm) : 0;
   const int smooth_need = std::max(c.color_channels() > 0 ? y1 : 0, gradients ? std::min(h, grad_need + 1) : 0);
-  const RowSpan grad_new{b.grad_done, grad_need};                 // gradient rows to make
+  const RowSpan grad_new{b.grad_done, grad_need};  // gradient rows to make
   const RowSpan grad_in = grad_new.empty() ? RowSpan{} : widen(grad_new.begin, grad_new.end, 1, h);
-  const RowSpan smooth_new{b.smooth_done, smooth_need};           // pre-smoothed rows to make
+  const RowSpan smooth_new{b.smooth_done, smooth_need};  // pre-smoothed rows to make
   const RowSpan smooth_in = smooth_new.empty() ? RowSpan{} : widen(smooth_new.begin, smooth_new.end, pre, h);
   const RowSpan colour_rows = c.color_channels() > 0 ? RowSpan{y0, y1} : RowSpan{};
   const RowSpan lbp_rows = c.lbp ? widen(y0, y1, 1, h) : RowSpan{};  // LBP compares with the rows above/below
@@ -435,16 +432,16 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
 
   // Pre-smoothing: keep the rows still read, then smooth the new rows' band.
   if (smoothing) {
-    const int first_read = std::min({colour_rows.empty() ? h : y0, grad_in.empty() ? h : grad_in.begin,
-                                     smooth_in.empty() ? h : smooth_in.begin});
+    const int first_read = std::min(
+        {colour_rows.empty() ? h : y0, grad_in.empty() ? h : grad_in.begin, smooth_in.empty() ? h : smooth_in.begin});
     b.smooth.drop_rows_before(std::min(first_read, b.smooth_done), b.smooth_done);
     if (!smooth_new.empty()) {
       if (!b.smooth.holds(smooth_in.begin, smooth_in.end) ||
           !b.smooth_stash.keep(b.smooth, smooth_in.begin, smooth_new.begin))
         return Status::kInternalError;  // cannot happen: the window is sized for a strip's reach
       for (int i = 0; i < sources; ++i)
-        k.conv_tri(image_row(raw_plane(i), smooth_in.begin), image.stride, b.smooth.row(i, smooth_in.begin),
-                   b.stride, w, smooth_in.rows(), pre, b.scratch);
+        k.conv_tri(image_row(raw_plane(i), smooth_in.begin), image.stride, b.smooth.row(i, smooth_in.begin), b.stride,
+                   w, smooth_in.rows(), pre, b.scratch);
       b.smooth_stash.put_back(b.smooth);
       b.smooth_done = smooth_need;
     }
@@ -497,7 +494,7 @@ Status ChannelComputer::compute_strip(ConvertedRows& rows, ChannelPlanes& planes
   if (c.grad_mag) k.aggregate(mag, b.stride, cells_w, cell_rows, shrink, mean, cells_of(ch++), cells_w);
   if (c.orient_bins > 0) {
     k.grad_hist_acos_index(mag, ori, b.stride, w, y1 - y0, shrink, c.orient_bins, cells_of(ch), cells_w,
-                planes.channel_stride);
+                           planes.channel_stride);
     ch += c.orient_bins;
   }
   if (gradients && norm > 0) {

@@ -102,15 +102,15 @@ struct Pyramid::Lane {
 
 struct Pyramid::Buffers {
   int colour_planes = 0;
-  int gray_plane = -1;  // index of the grey plane in SourceImage::plane, -1 when none
-  SourceImage full;     // the converted frame
-  SourceImage half;     // the scale-1/2 image (resampled from `full`), base of the smaller octaves
-  SourceImage small;    // exact-level images resampled from the scale-1/2 image
+  int gray_plane = -1;                     // index of the grey plane in SourceImage::plane, -1 when none
+  SourceImage full;                        // the converted frame
+  SourceImage half;                        // the scale-1/2 image (resampled from `full`), base of the smaller octaves
+  SourceImage small;                       // exact-level images resampled from the scale-1/2 image
   int stream_max_w = 0, stream_max_h = 0;  // largest streamed image
   int window_rows = 0;
   int axis_capacity = 0;
   std::size_t level0_cells = 0;  // cells of the largest level (the smoothing scratch's size)
-  float* pool = nullptr;    // every level's padded channels
+  float* pool = nullptr;         // every level's padded channels
   std::size_t pool_floats = 0;
   // Lane 0 runs the first exact level (and, alone, everything); with two lanes, lane 1 runs
   // every other exact level and its levels meanwhile (see compute_in_lanes).
@@ -201,13 +201,12 @@ struct Pyramid::Layout {
     // Resampling scratch (the row-resampled intermediate): a strip of an image resample reads
     // at most about 2 input rows per output row below scale 1 (where its rows are at most as
     // wide as the frame's) and fewer above; the approximations need their exact level's cells.
-    lane.resample_scratch_floats = std::max(b->level0_cells, static_cast<std::size_t>(2 * b->window_rows + 4) *
-                                                                 static_cast<std::size_t>(big_w));
+    lane.resample_scratch_floats = std::max(
+        b->level0_cells, static_cast<std::size_t>(2 * b->window_rows + 4) * static_cast<std::size_t>(big_w));
     lane.resample_scratch = arena.allocate<float>(lane.resample_scratch_floats);
   }
   // Every level's approximation plan and padded channels.
-  static void levels(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h, Arena& arena,
-                     Buffers* b) {
+  static void levels(const ChannelConfig& c, const PyramidConfig& p, int max_w, int max_h, Arena& arena, Buffers* b) {
     const int shrink = c.shrink;
     const int levels = std::min(pyramid_nominal_scale_count(max_h, max_w, shrink, p), PyramidConfig::kMaxLevels);
     const int pad_h = round_cells(p.pad_h, shrink), pad_w = round_cells(p.pad_w, shrink);
@@ -339,8 +338,8 @@ namespace {
 // arithmetic for each output element as on the whole plane. A strip whose row-resampled
 // intermediate exceeds the scratch is done in smaller pieces; false when one row exceeds it.
 bool resample_rows(const SourceImage& from, int planes, const ResampleAxis& ax, const ResampleAxis& ay, int begin,
-                   int end, float* const* to, std::ptrdiff_t to_stride, int* sub_begin, int* sub_index,
-                   float* scratch, std::size_t scratch_floats) {
+                   int end, float* const* to, std::ptrdiff_t to_stride, int* sub_begin, int* sub_index, float* scratch,
+                   std::size_t scratch_floats) {
   // resample is the same in both arithmetics' tables.
   const ChannelKernels& k = channel_kernels(Arithmetic::kPortable);
   const float ratio = 1.0f / kToolboxResampleBias;
@@ -633,40 +632,49 @@ Status Pyramid::compute_in_lanes(const ImageView& frame, int n, const WorkerPool
     return Status::kOk;
   };
 
-  run_tasks(pool, lanes, [](void* context, int lane) {
-    Round& r = *static_cast<Round*>(context);
-    Buffers& buf = *r.pyramid->buffers_;
-    const int lane_count = buf.lane_count;
-    const int begin = static_cast<int>(static_cast<long long>(r.frame->height) * lane / lane_count);
-    const int end = static_cast<int>(static_cast<long long>(r.frame->height) * (lane + 1) / lane_count);
-    float* colour[3] = {buf.full.plane[0], buf.full.plane[1], buf.full.plane[2]};
-    ChannelComputer::convert_rows(*r.frame, r.pyramid->channel_config_, colour,
-                                  buf.gray_plane >= 0 ? buf.full.plane[buf.gray_plane] : nullptr, buf.full.stride,
-                                  begin, end);
-  }, &round);
+  run_tasks(
+      pool, lanes,
+      [](void* context, int lane) {
+        Round& r = *static_cast<Round*>(context);
+        Buffers& buf = *r.pyramid->buffers_;
+        const int lane_count = buf.lane_count;
+        const int begin = static_cast<int>(static_cast<long long>(r.frame->height) * lane / lane_count);
+        const int end = static_cast<int>(static_cast<long long>(r.frame->height) * (lane + 1) / lane_count);
+        float* colour[3] = {buf.full.plane[0], buf.full.plane[1], buf.full.plane[2]};
+        ChannelComputer::convert_rows(*r.frame, r.pyramid->channel_config_, colour,
+                                      buf.gray_plane >= 0 ? buf.full.plane[buf.gray_plane] : nullptr, buf.full.stride,
+                                      begin, end);
+      },
+      &round);
 
   for (Status& s : round.status) s = Status::kOk;
-  run_tasks(pool, 2, [](void* context, int lane) {
-    Round& r = *static_cast<Round*>(context);
-    Pyramid& pyr = *r.pyramid;
-    Buffers& buf = *pyr.buffers_;
-    OctaveBase base{&buf.full, nullptr};
-    const int h = r.frame->height, w = r.frame->width;
-    r.status[lane] = lane == 0 ? pyr.compute_exact(buf.lanes[0], 0, h, w, &base, &buf.first_exact)
-                               : pyr.compute_octaves(buf.lanes[1], 1, h, w, r.n, &base);
-  }, &round);
+  run_tasks(
+      pool, 2,
+      [](void* context, int lane) {
+        Round& r = *static_cast<Round*>(context);
+        Pyramid& pyr = *r.pyramid;
+        Buffers& buf = *pyr.buffers_;
+        OctaveBase base{&buf.full, nullptr};
+        const int h = r.frame->height, w = r.frame->width;
+        r.status[lane] = lane == 0 ? pyr.compute_exact(buf.lanes[0], 0, h, w, &base, &buf.first_exact)
+                                   : pyr.compute_octaves(buf.lanes[1], 1, h, w, r.n, &base);
+      },
+      &round);
   if (const Status s = first_failure(); s != Status::kOk) return s;
 
-  run_tasks(pool, lanes, [](void* context, int lane) {
-    Round& r = *static_cast<Round*>(context);
-    Pyramid& pyr = *r.pyramid;
-    Buffers& buf = *pyr.buffers_;
-    for (int i = r.next_level.fetch_add(1); i < r.n; i = r.next_level.fetch_add(1)) {
-      if (buf.scales[i].reference != 0) continue;
-      const Status s = pyr.finish_level(buf.lanes[lane], i, 0, buf.first_exact);
-      if (s != Status::kOk) r.status[lane] = s;
-    }
-  }, &round);
+  run_tasks(
+      pool, lanes,
+      [](void* context, int lane) {
+        Round& r = *static_cast<Round*>(context);
+        Pyramid& pyr = *r.pyramid;
+        Buffers& buf = *pyr.buffers_;
+        for (int i = r.next_level.fetch_add(1); i < r.n; i = r.next_level.fetch_add(1)) {
+          if (buf.scales[i].reference != 0) continue;
+          const Status s = pyr.finish_level(buf.lanes[lane], i, 0, buf.first_exact);
+          if (s != Status::kOk) r.status[lane] = s;
+        }
+      },
+      &round);
   return first_failure();
 }
 

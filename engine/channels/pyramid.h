@@ -17,25 +17,25 @@ namespace ubd {
 class FrameRows;
 
 struct PyramidConfig {
-  int per_octave = 8;     // scales per octave
-  int octave_up = 0;      // octaves above the original resolution
-  int approx = 7;         // approximated scales between two exact ones
+  int per_octave = 8;  // scales per octave
+  int octave_up = 0;   // octaves above the original resolution
+  int approx = 7;      // approximated scales between two exact ones
   float lambda_color = 0.0f;
   float lambda_magnitude = 0.11579f;
   float lambda_histogram = 0.11579f;
   float lambda_lbp = 0.11579f;
-  int pad_h = 16;         // padding in pixels above/below (replicate for colour, zero otherwise)
-  int pad_w = 12;         // padding in pixels left/right
-  int min_h = 100;        // smallest image (pixels) a level may have: the model's object size
+  int pad_h = 16;   // padding in pixels above/below (replicate for colour, zero otherwise)
+  int pad_w = 12;   // padding in pixels left/right
+  int min_h = 100;  // smallest image (pixels) a level may have: the model's object size
   int min_w = 41;
   static constexpr int kMaxLevels = 64;
 };
 
 struct PyramidLevel {
-  float scale = 1.0f;     // nominal scale
-  float scale_h = 1.0f;   // per-axis scale: (rows at this scale, multiple of shrink) / rows
+  float scale = 1.0f;    // nominal scale
+  float scale_h = 1.0f;  // per-axis scale: (rows at this scale, multiple of shrink) / rows
   float scale_w = 1.0f;
-  bool exact = false;     // computed (true) or approximated (false)
+  bool exact = false;           // computed (true) or approximated (false)
   ConstChannelPlanes channels;  // padded, post-smoothed aggregated channels (the pyramid's: read only)
 };
 
@@ -104,8 +104,8 @@ class Pyramid {
   // Errors: kBadConfig (channel or pyramid configuration, or more than kMaxLevels scales for
   // the maximum frame, or lanes outside [1, kMaxLanes]), kBadImageSize, kArenaTooSmall,
   // kNullPointer (a measuring arena).
-  Status init(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
-              Arena& arena, int lanes = 1);
+  Status init(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height, Arena& arena,
+              int lanes = 1);
   // Errors: kNotInitialised, validate()'s codes, kFrameTooLarge (beyond the init size),
   // kFrameTooSmall (smaller than the model: no level), kInternalError (a bug: an init-time
   // buffer too small for a frame within the init size). On error level_count() is 0.
@@ -129,11 +129,11 @@ class Pyramid {
   int max_height_ = 0;
   bool ready_ = false;
   struct Buffers;
-  struct Lane;            // pyramid.cpp: what one lane of work writes
-  struct OctaveBase;      // pyramid.cpp: where the next exact level's image comes from
-  struct Layout;          // pyramid.cpp: the parts of lay_out()
-  class StreamedImage;    // pyramid.cpp: exact-level rows resampled on request
-  class ImageResampler;   // pyramid.cpp: whole exact-level images, a strip at a time
+  struct Lane;           // pyramid.cpp: what one lane of work writes
+  struct OctaveBase;     // pyramid.cpp: where the next exact level's image comes from
+  struct Layout;         // pyramid.cpp: the parts of lay_out()
+  class StreamedImage;   // pyramid.cpp: exact-level rows resampled on request
+  class ImageResampler;  // pyramid.cpp: whole exact-level images, a strip at a time
   Buffers* buffers_ = nullptr;
   static void lay_out(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
                       int lanes, Arena& arena, Buffers* buffers);

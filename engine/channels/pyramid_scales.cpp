@@ -9,7 +9,7 @@
 namespace ubd {
 namespace {
 
-constexpr int kNudgeCandidates = 100;     // candidates 0, .01, ..., .99 across the nudge range
+constexpr int kNudgeCandidates = 100;  // candidates 0, .01, ..., .99 across the nudge range
 constexpr double kNudgeStep = 0.01;
 constexpr double kNudgeHalfRange = 0.25;  // in units of shrink, around the rounded size
 constexpr int kMinSizeInCells = 4;        // the toolbox raises minDs to at least 4 * shrink
@@ -18,9 +18,7 @@ constexpr int kMinSizeInCells = 4;        // the toolbox raises minDs to at leas
 double matlab_round(double v) { return std::round(v); }
 
 // Distance of `pixels` from the nearest multiple of shrink.
-double off_grid(double pixels, int shrink) {
-  return std::fabs(pixels - matlab_round(pixels / shrink) * shrink);
-}
+double off_grid(double pixels, int shrink) { return std::fabs(pixels - matlab_round(pixels / shrink) * shrink); }
 
 double nudge(double s, int small_side, int large_side, int shrink) {
   const double rounded = matlab_round(small_side * s / shrink) * shrink;
@@ -49,8 +47,7 @@ int pyramid_nominal_scale_count(int height, int width, int shrink, const Pyramid
   return n < 1 ? 0 : static_cast<int>(std::min(n, 1e6));
 }
 
-int pyramid_scales(int height, int width, int shrink, const PyramidConfig& config, PyramidScale* out,
-                   int capacity) {
+int pyramid_scales(int height, int width, int shrink, const PyramidConfig& config, PyramidScale* out, int capacity) {
   const int nominal = pyramid_nominal_scale_count(height, width, shrink, config);
   const int small_side = std::min(height, width), large_side = std::max(height, width);
   int n = 0;

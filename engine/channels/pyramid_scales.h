@@ -24,7 +24,6 @@ int pyramid_nominal_scale_count(int height, int width, int shrink, const Pyramid
 // that scale are as close as possible to multiples of shrink (first best of 100 candidates),
 // consecutive duplicates are dropped, then every (approx+1)-th level from the first is exact
 // and each other level refers to the nearest exact level (ties to the larger scale).
-int pyramid_scales(int height, int width, int shrink, const PyramidConfig& config, PyramidScale* out,
-                   int capacity);
+int pyramid_scales(int height, int width, int shrink, const PyramidConfig& config, PyramidScale* out, int capacity);
 
 }  // namespace ubd

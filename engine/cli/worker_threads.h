@@ -39,7 +39,7 @@ class WorkerThreads {
   void take_tasks(WorkerTask task, void* context, int count);
 
   std::vector<std::thread> workers_;
-  std::mutex mutex_;                 // guards the round's parameters, sleepers_, stop_
+  std::mutex mutex_;  // guards the round's parameters, sleepers_, stop_
   std::condition_variable wake_;
   WorkerTask task_ = nullptr;
   void* context_ = nullptr;

@@ -61,8 +61,8 @@ int fuse_by_agreement(Candidate* candidates, int count, const NmsParams* member_
       double best_iou = 0;
       for (int i = 0; i < begin[m]; ++i) {
         if (scratch[i] & (kDropped | bit)) continue;
-        const double iou =
-            box_overlap(candidates[i].detection.box, candidates[j].detection.box, detector_blob::NmsOverlap::kUnion);
+        const double iou = box_overlap(candidates[i].detection.box, candidates[j].detection.box,
+                                       detector_blob::NmsOverlap::kUnion);
         if (iou >= params.iou && iou > best_iou) best = i, best_iou = iou;
       }
       if (best < 0) continue;

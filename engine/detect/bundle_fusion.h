@@ -35,8 +35,8 @@ namespace ubd {
 constexpr int kMaxFusedMembers = 4;
 
 struct AgreementParams {
-  float iou = 0.3f;     // IoU of two mapped squares that makes them the same person
-  float weight = 0.5f;  // share of the later member's score added to the earlier box
+  float iou = 0.3f;       // IoU of two mapped squares that makes them the same person
+  float weight = 0.5f;    // share of the later member's score added to the earlier box
   bool box_vote = false;  // see "Box voting" above
 };
 

@@ -140,7 +140,8 @@ Status CascadeModel::check_trees() {
       if (f.channel >= channels || f.row >= cells_h || f.col >= cells_w)
         return reader_.fail("detector: tree %d node %u: feature (channel %u, row %u, col %u) outside %d x %d x %d", t,
                             node, f.channel, f.row, f.col, channels, cells_h, cells_w);
-      if (!std::isfinite(thresholds_[i])) return reader_.fail("detector: tree %d node %u: threshold not finite", t, node);
+      if (!std::isfinite(thresholds_[i]))
+        return reader_.fail("detector: tree %d node %u: threshold not finite", t, node);
     }
     if (p.tree_depth == 2) {
       const std::uint32_t* c = children_ + base;

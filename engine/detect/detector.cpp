@@ -59,9 +59,8 @@ std::size_t Detector::arena_bytes(const DetectorModel& model, int max_width, int
   const Headroom room = pyramid_headroom(model, max_width, max_height);
   if (max_width > std::numeric_limits<int>::max() - room.w || max_height > std::numeric_limits<int>::max() - room.h)
     return 0;
-  const std::size_t pyramid_bytes = Pyramid::arena_bytes(model.channel_config(), model.pyramid_config(),
-                                                         max_width + room.w, max_height + room.h,
-                                                         pyramid_lanes(limits));
+  const std::size_t pyramid_bytes = Pyramid::arena_bytes(
+      model.channel_config(), model.pyramid_config(), max_width + room.w, max_height + room.h, pyramid_lanes(limits));
   if (pyramid_bytes == 0) return 0;
   // Our own blocks, laid out by the same code init() runs, on a measuring arena.
   Detector probe;
@@ -89,8 +88,8 @@ void Detector::layout_own(Arena& arena) {
       scan.offset_slot_count = std::max(1, std::min(levels, PyramidConfig::kMaxLevels));
       scan.depth2_trees = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
       scan.offset_slots = arena.allocate<OffsetSlot>(static_cast<std::size_t>(scan.offset_slot_count));
-      scan.depth2_offsets =
-          arena.allocate<std::uint32_t>(static_cast<std::size_t>(scan.offset_slot_count) * 3 * p.tree_count);
+      scan.depth2_offsets = arena.allocate<std::uint32_t>(static_cast<std::size_t>(scan.offset_slot_count) * 3 *
+                                                          p.tree_count);
     } else {
       scan.node_offsets = arena.allocate<std::uint32_t>(static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree);
     }
@@ -99,7 +98,7 @@ void Detector::layout_own(Arena& arena) {
   // the whole level bounds every member's window grid.
   const std::size_t cells = max_level_cells(model_.pyramid_config(), shrink, max_width_ + room.w, max_height_ + room.h);
   hit_capacity_ = cells > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
-                                                                                     : static_cast<int>(cells);
+                                                                                    : static_cast<int>(cells);
   const std::size_t m = static_cast<std::size_t>(limits_.max_candidates);
   candidates_ = arena.allocate<Candidate>(m);
   // One lane scans straight into the frame's list; several each fill their own, merged after.
@@ -130,9 +129,8 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   const Headroom room = pyramid_headroom(model, max_width, max_height);
   if (max_width > std::numeric_limits<int>::max() - room.w || max_height > std::numeric_limits<int>::max() - room.h)
     return Status::kBadImageSize;
-  const Status s =
-      pyramid_.init(model.channel_config(), model.pyramid_config(), max_width + room.w, max_height + room.h, arena,
-                    pyramid_lanes(limits));
+  const Status s = pyramid_.init(model.channel_config(), model.pyramid_config(), max_width + room.w,
+                                 max_height + room.h, arena, pyramid_lanes(limits));
   if (s != Status::kOk) return s;
   layout_own(arena);
   if (arena.exhausted()) return Status::kArenaTooSmall;
@@ -375,25 +373,28 @@ Status Detector::scan_in_lanes(int* candidate_count) {
   round.levels = pyramid_.level_count();
   round.scans = model_.member_count() * round.levels;
   for (int l = 0; l < lane_count_; ++l) round.status[l] = Status::kOk;
-  run_tasks(pool_, lane_count_, [](void* context, int lane) {
-    Round& r = *static_cast<Round*>(context);
-    Detector& d = *r.detector;
-    ScanLane& own = d.lanes_[lane];
-    int filled = 0;
-    // Scans are taken in the one-thread order, the largest levels of each member first.
-    for (int k = r.next_scan.fetch_add(1); k < r.scans; k = r.next_scan.fetch_add(1)) {
-      ScanResult& result = d.scan_results_[k];
-      result.lane = lane;
-      result.begin = filled;
-      const Status s = d.scan_level(k / r.levels, k % r.levels, own.hits, own.candidates, d.limits_.max_candidates,
-                                    &filled);
-      result.count = filled - result.begin;
-      if (s != Status::kOk) {
-        r.status[lane] = s;
-        return;
-      }
-    }
-  }, &round);
+  run_tasks(
+      pool_, lane_count_,
+      [](void* context, int lane) {
+        Round& r = *static_cast<Round*>(context);
+        Detector& d = *r.detector;
+        ScanLane& own = d.lanes_[lane];
+        int filled = 0;
+        // Scans are taken in the one-thread order, the largest levels of each member first.
+        for (int k = r.next_scan.fetch_add(1); k < r.scans; k = r.next_scan.fetch_add(1)) {
+          ScanResult& result = d.scan_results_[k];
+          result.lane = lane;
+          result.begin = filled;
+          const Status s = d.scan_level(k / r.levels, k % r.levels, own.hits, own.candidates, d.limits_.max_candidates,
+                                        &filled);
+          result.count = filled - result.begin;
+          if (s != Status::kOk) {
+            r.status[lane] = s;
+            return;
+          }
+        }
+      },
+      &round);
   for (int l = 0; l < lane_count_; ++l)
     if (round.status[l] != Status::kOk) return round.status[l];
   // A lane's list overflows only when the frame's does: the merged count decides, as on one thread.

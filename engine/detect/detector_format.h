@@ -22,8 +22,8 @@ enum SectionId : std::uint32_t {
 // A lookup inside the padded model window, on the aggregated (shrunk) grid.
 struct FeatureRef {
   std::uint16_t channel;
-  std::uint16_t row;     // 0 .. padded_h/shrink - 1
-  std::uint16_t col;     // 0 .. padded_w/shrink - 1
+  std::uint16_t row;  // 0 .. padded_h/shrink - 1
+  std::uint16_t col;  // 0 .. padded_w/shrink - 1
   std::uint16_t reserved;
 };
 static_assert(sizeof(FeatureRef) == 8, "FeatureRef layout");
@@ -34,20 +34,20 @@ enum class NmsOverlap : std::int32_t { kUnion = 0, kMin = 1 };
 // Everything detection needs besides the trees. Only 4-byte fields: no padding surprises.
 struct DetectorParams {
   // Window geometry (pixels).
-  std::int32_t model_h, model_w;     // object size (toolbox modelDs)
-  std::int32_t padded_h, padded_w;   // classifier window incl. context (modelDsPad)
-  std::int32_t stride;               // pixels between windows; multiple of shrink
+  std::int32_t model_h, model_w;    // object size (toolbox modelDs)
+  std::int32_t padded_h, padded_w;  // classifier window incl. context (modelDsPad)
+  std::int32_t stride;              // pixels between windows; multiple of shrink
 
   // Trees.
   std::int32_t tree_count;
   std::int32_t nodes_per_tree;
-  std::int32_t tree_depth;           // 2: every tree is a complete depth-2 tree (fast path); 0: any
+  std::int32_t tree_depth;  // 2: every tree is a complete depth-2 tree (fast path); 0: any
 
   // Channels (ChannelConfig).
-  std::int32_t color_mode;           // ColorMode
-  std::int32_t grad_mag;             // 0/1
+  std::int32_t color_mode;  // ColorMode
+  std::int32_t grad_mag;    // 0/1
   std::int32_t orient_bins;
-  std::int32_t lbp;                  // 0/1
+  std::int32_t lbp;  // 0/1
   std::int32_t shrink;
   std::int32_t pre_smooth_radius;
   std::int32_t norm_radius;
@@ -59,16 +59,16 @@ struct DetectorParams {
   std::int32_t octave_up;
   std::int32_t approx;
   float lambda_color, lambda_magnitude, lambda_histogram, lambda_lbp;
-  std::int32_t pad_h, pad_w;         // pixels of channel padding per side
-  std::int32_t min_h, min_w;         // smallest image a level may have (pixels)
+  std::int32_t pad_h, pad_w;  // pixels of channel padding per side
+  std::int32_t min_h, min_w;  // smallest image a level may have (pixels)
 
   // Non-maximum suppression.
-  std::int32_t nms_type;             // NmsType
-  std::int32_t nms_overlap_kind;     // NmsOverlap: denominator of the overlap
-  float nms_overlap;                 // suppress when overlap > this
-  float nms_score_threshold;         // drop boxes scoring <= this before NMS (-inf: keep all)
+  std::int32_t nms_type;          // NmsType
+  std::int32_t nms_overlap_kind;  // NmsOverlap: denominator of the overlap
+  float nms_overlap;              // suppress when overlap > this
+  float nms_score_threshold;      // drop boxes scoring <= this before NMS (-inf: keep all)
 
-  std::int32_t reserved[8];          // zero
+  std::int32_t reserved[8];  // zero
 };
 static_assert(sizeof(DetectorParams) == 4 * 40, "DetectorParams layout");
 

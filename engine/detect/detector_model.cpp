@@ -137,8 +137,8 @@ Status DetectorModel::open_bundle(const void* data, std::size_t size) {
       if (r != 0) return fail("bundle: member %u: reserved fields are not zero", i);
     if (!label_ok(e.label)) return fail("bundle: member %u: label is not [a-z0-9_]* NUL-padded within 16 bytes", i);
     if (e.offset % blob::kAlignment != 0)
-      return fail("bundle: member %u: offset %llu is not a multiple of %u", i, static_cast<unsigned long long>(e.offset),
-                  blob::kAlignment);
+      return fail("bundle: member %u: offset %llu is not a multiple of %u", i,
+                  static_cast<unsigned long long>(e.offset), blob::kAlignment);
     if (e.offset < previous_end)
       return fail("bundle: member %u: offset %llu overlaps the previous member (members are stored in order)", i,
                   static_cast<unsigned long long>(e.offset));
@@ -153,8 +153,7 @@ Status DetectorModel::open_bundle(const void* data, std::size_t size) {
     if (!(e.side_per_h >= kMinSidePerH && e.side_per_h <= kMaxSidePerH) || std::fabs(e.top_per_h) > kMaxShift ||
         std::fabs(e.dx_per_w) > kMaxShift)
       return fail("bundle: member %u: box mapping side %gh, top %+gh, centre %+gw out of range", i,
-                  static_cast<double>(e.side_per_h), static_cast<double>(e.top_per_h),
-                  static_cast<double>(e.dx_per_w));
+                  static_cast<double>(e.side_per_h), static_cast<double>(e.top_per_h), static_cast<double>(e.dx_per_w));
     if (!std::isfinite(e.score_scale) || !std::isfinite(e.score_offset))
       return fail("bundle: member %u: score calibration (scale %g, offset %g) is not finite", i,
                   static_cast<double>(e.score_scale), static_cast<double>(e.score_offset));

@@ -12,8 +12,8 @@ double box_overlap(const Box& a, const Box& b, detector_blob::NmsOverlap kind) {
   if (ih <= 0) return 0;
   const double inter = iw * ih;
   const double area_a = double(a.w) * a.h, area_b = double(b.w) * b.h;
-  const double denominator =
-      kind == detector_blob::NmsOverlap::kMin ? std::min(area_a, area_b) : area_a + area_b - inter;
+  const double denominator = kind == detector_blob::NmsOverlap::kMin ? std::min(area_a, area_b)
+                                                                     : area_a + area_b - inter;
   return denominator > 0 ? inter / denominator : 0;
 }
 

@@ -43,10 +43,8 @@ struct SetGeometry {
   double top, height, centre, width;
 };
 constexpr SetGeometry kSets[] = {
-    {"viper", "viper", 0.025, 0.96, 0.5, 0.34},
-    {"TownCentre", "peta", 0.04, 0.93, 0.5, 0.36},
-    {"GRID", "peta", 0.01, 0.97, 0.5, 0.27},
-    {"CUHK", "peta", 0.05, 0.90, 0.5, 0.29},
+    {"viper", "viper", 0.025, 0.96, 0.5, 0.34}, {"TownCentre", "peta", 0.04, 0.93, 0.5, 0.36},
+    {"GRID", "peta", 0.01, 0.97, 0.5, 0.27},    {"CUHK", "peta", 0.05, 0.90, 0.5, 0.29},
     {"3DPeS", "peta", 0.02, 0.94, 0.5, 0.23},
 };
 
@@ -203,8 +201,9 @@ bool measure(const std::string& data, const SetGeometry& s, const std::vector<Cr
     auto shifted = [&](ubd::Box b) { return ubd::Box{b.x + static_cast<float>(x0 / sc), b.y, b.w, b.h}; };
     const ubd::common::PersonExtent e = ubd::common::measure_person_extent(img);
     if (e.found)
-      draw_box(&tile, shifted(ubd::Box{static_cast<float>(e.left), static_cast<float>(e.top),
-                                       static_cast<float>(e.right - e.left), static_cast<float>(e.bottom - e.top)}),
+      draw_box(&tile,
+               shifted(ubd::Box{static_cast<float>(e.left), static_cast<float>(e.top),
+                                static_cast<float>(e.right - e.left), static_cast<float>(e.bottom - e.top)}),
                sc, cv::Scalar(255, 0, 0));
     draw_box(&tile, shifted(p), sc, cv::Scalar(0, 200, 0));
     draw_box(&tile, shifted(ubd::train::upper_body_of_person(p)), sc, cv::Scalar(0, 0, 255));

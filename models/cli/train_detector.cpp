@@ -116,10 +116,10 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
     << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop " << c.parts_per_crop << "\nboost "
     << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
-    << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir
-    << "\npositive_box_csvs " << join(c.positive_box_csvs) << "\nmax_positive_boxes " << c.max_positive_boxes
-    << "\npositive_boxes " << r.positive_boxes << "\nseed " << c.seed << "\nthreads " << c.threads
-    << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
+    << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives "
+    << c.extra_positives_dir << "\npositive_box_csvs " << join(c.positive_box_csvs) << "\nmax_positive_boxes "
+    << c.max_positive_boxes << "\npositive_boxes " << r.positive_boxes << "\nseed " << c.seed << "\nthreads "
+    << c.threads << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
     << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
     << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
     << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall

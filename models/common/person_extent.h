@@ -16,8 +16,8 @@ namespace ubd::common {
 
 struct PersonExtent {
   bool found = false;
-  double top = 0, bottom = 0;   // rows, continuous (bottom exclusive)
-  double left = 0, right = 0;   // torso columns, continuous
+  double top = 0, bottom = 0;  // rows, continuous (bottom exclusive)
+  double left = 0, right = 0;  // torso columns, continuous
 };
 
 // `bgr`: 8-bit, 3 channels. `fg_row_profile` (optional) receives, per row, the foreground

@@ -137,8 +137,8 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
 }
 
 bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
-                       const BoostedModel& model, const TrainerConfig& cfg, int per_image,
-                       std::vector<WindowJob>* jobs, std::string* error) {
+                       const BoostedModel& model, const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs,
+                       std::string* error) {
   const int count = static_cast<int>(truth.size());
   auto wrong_part_of_person = [&](std::size_t i, const cv::Mat&, std::vector<Detection> found, int n) {
     std::vector<Detection> out;

@@ -40,7 +40,7 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
                         std::vector<WindowJob>* jobs, std::string* error);
 // truth[i]: the object box of images[first + i] (the positive crop's upper-body square or full-body box).
 bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
-                       const BoostedModel& model, const TrainerConfig& cfg, int per_image,
-                       std::vector<WindowJob>* jobs, std::string* error);
+                       const BoostedModel& model, const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs,
+                       std::string* error);
 
 }  // namespace ubd::train

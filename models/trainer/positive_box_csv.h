@@ -18,8 +18,8 @@
 namespace ubd::train {
 
 struct PositiveBox {
-  std::string path;   // image file (root applied)
-  Box person;         // head top to feet
+  std::string path;           // image file (root applied)
+  Box person;                 // head top to feet
   int width = 0, height = 0;  // of the image (set by the image check)
 };
 

@@ -19,8 +19,8 @@ bool check_box(PositiveBox* box, std::string* why) {
   if (p.x < -slack || p.y < -slack || p.x + p.w > m.cols + slack || p.y + p.h > m.rows + slack) {
     char buf[400];
     std::snprintf(buf, sizeof buf,
-                  "box %.1f,%.1f %.1fx%.1f lies outside image %s (%dx%d) by more than %.0f%% of its height",
-                  p.x, p.y, p.w, p.h, box->path.c_str(), m.cols, m.rows, 100 * kBoxOverhang);
+                  "box %.1f,%.1f %.1fx%.1f lies outside image %s (%dx%d) by more than %.0f%% of its height", p.x, p.y,
+                  p.w, p.h, box->path.c_str(), m.cols, m.rows, 100 * kBoxOverhang);
     *why = buf;
     return false;
   }

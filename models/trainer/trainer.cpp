@@ -84,7 +84,8 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     return *error = "no positives: give a crop folder or positive-box CSVs", false;
   if (!cfg.positives_dir.empty() && !list_limited(cfg.positives_dir, cfg.max_positive_images, &pos, error))
     return false;
-  if (!cfg.extra_positives_dir.empty() && !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
+  if (!cfg.extra_positives_dir.empty() &&
+      !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
     return false;
   if (!list_limited(cfg.negatives_dir, cfg.max_negative_images, &neg, error)) return false;
   std::vector<std::string> street;

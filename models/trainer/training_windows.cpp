@@ -148,8 +148,8 @@ std::vector<Box> near_miss_squares(const Box& ub) {
   return layout_boxes(ub, kNearMissLayouts, sizeof kNearMissLayouts / sizeof kNearMissLayouts[0]);
 }
 
-std::vector<Box> person_part_boxes(WindowShape shape, const WindowGeometry& g, const PartOptions& parts,
-                                   const Box& p, const Box& ub, const Box& object) {
+std::vector<Box> person_part_boxes(WindowShape shape, const WindowGeometry& g, const PartOptions& parts, const Box& p,
+                                   const Box& ub, const Box& object) {
   if (shape == WindowShape::kFullBody)
     return layout_boxes(object, kFullBodyParts, sizeof kFullBodyParts / sizeof kFullBodyParts[0]);
   // Half-body parts are the upper-body parts' squares, each grown to the half body it would
@@ -174,8 +174,8 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, W
     std::string ignored;
     if (!image_size(paths[i], &w, &h, &ignored)) continue;
     const int image = image_offset + static_cast<int>(i);
-    for (const Box& b : person_part_boxes(shape, g, parts, person_box(w, h), inria_upper_body(w, h),
-                                          object_box(shape, g, w, h)))
+    for (const Box& b :
+         person_part_boxes(shape, g, parts, person_box(w, h), inria_upper_body(w, h), object_box(shape, g, w, h)))
       jobs->push_back(WindowJob{image, b, 0.0, false});
   }
 }

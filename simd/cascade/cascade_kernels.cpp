@@ -16,7 +16,7 @@ const CascadeKernels kAvx512 = {avx512::cascade_depth2, scalar::cascade_general}
 const CascadeKernels kNeon = {neon::cascade_depth2, scalar::cascade_general};
 #endif
 const IsaTables<CascadeKernels> kTables{&kScalar, UBD_IF_SSE41(&kSse41), UBD_IF_AVX2(&kAvx2), UBD_IF_NEON(&kNeon),
-                                         UBD_IF_AVX512(&kAvx512)};
+                                        UBD_IF_AVX512(&kAvx512)};
 }  // namespace
 
 const CascadeKernels& cascade_kernels_for(Isa isa) { return kTables.for_isa(isa); }

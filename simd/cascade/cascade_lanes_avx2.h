@@ -57,8 +57,7 @@ struct CascadeLanes : Lanes {
   static I iota(int start) { return _mm256_add_epi32(_mm256_set1_epi32(start), lane()); }
   static I strided(int start, int step, int used) {
     const __m256i steps = _mm256_mullo_epi32(lane(), _mm256_set1_epi32(step));
-    return _mm256_add_epi32(_mm256_set1_epi32(start),
-                            _mm256_and_si256(steps, _mm256_castps_si256(first_lanes(used))));
+    return _mm256_add_epi32(_mm256_set1_epi32(start), _mm256_and_si256(steps, _mm256_castps_si256(first_lanes(used))));
   }
   static I load_offsets(const std::int32_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
   static I listed_offsets(const std::int32_t* p, M valid) {
@@ -70,8 +69,7 @@ struct CascadeLanes : Lanes {
   }
   static int append_live(cascade_batch::SurvivorList<kLanes>& list, int at, M live, I offset, V score, I index) {
     const int mask = _mm256_movemask_ps(live);
-    const __m256i order =
-        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(kCompress.lanes[mask])));
+    const __m256i order = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(kCompress.lanes[mask])));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(list.offset + at), _mm256_permutevar8x32_epi32(offset, order));
     _mm256_storeu_ps(list.score + at, _mm256_permutevar8x32_ps(score, order));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(list.index + at), _mm256_permutevar8x32_epi32(index, order));

@@ -57,8 +57,7 @@ inline const std::uint32_t* node_offsets(const CascadeDepth2Model& model, int t)
 
 // The leaf each lane reaches, given its features at the tree's three split nodes.
 template <class L>
-inline typename L::V leaf_value(const CascadeDepth2Tree& tree, typename L::V f0, typename L::V f1,
-                                typename L::V f2) {
+inline typename L::V leaf_value(const CascadeDepth2Tree& tree, typename L::V f0, typename L::V f1, typename L::V f2) {
   const auto left0 = L::less(f0, L::splat(tree.threshold[0]));
   const auto left1 = L::less(f1, L::splat(tree.threshold[1]));
   const auto left2 = L::less(f2, L::splat(tree.threshold[2]));
@@ -76,8 +75,8 @@ inline typename L::M passes(const CascadeDepth2Tree& tree, typename L::V h) {
 // The first `first` trees of kLanes windows at grid offsets `offsets` (lanes outside `valid`
 // are dropped; their offsets must still be windows of the grid), survivors appended to the list.
 template <class L>
-inline void gathered_first_trees(const CascadeDepth2Model& model, int first, const float* origin,
-                                 typename L::I offsets, typename L::M valid, typename L::I index, List<L>& list) {
+inline void gathered_first_trees(const CascadeDepth2Model& model, int first, const float* origin, typename L::I offsets,
+                                 typename L::M valid, typename L::I index, List<L>& list) {
   auto h = L::zero();
   auto alive = valid;
   for (int t = 0; t < first; ++t) {
@@ -216,8 +215,8 @@ int last_trees(const CascadeDepth2Model& model, int first, const float* window, 
     if ((mask & (mask - 1)) == 0) {
       L::store(scores, h);
       const int lane = __builtin_ctz(static_cast<unsigned>(mask));
-      const bool passed =
-          scalar::cascade_depth2_resume(model, t, window + lane * col_step, scores[lane], &scores[lane]);
+      const bool passed = scalar::cascade_depth2_resume(model, t, window + lane * col_step, scores[lane],
+                                                        &scores[lane]);
       return passed ? mask : 0;
     }
     const CascadeDepth2Tree& tree = model.trees[t];

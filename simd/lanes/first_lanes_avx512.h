@@ -8,9 +8,7 @@
 namespace ubd::avx512 {
 namespace {
 
-inline __mmask16 first_lanes(int n) {
-  return static_cast<__mmask16>(n >= 16 ? 0xFFFFu : n <= 0 ? 0u : (1u << n) - 1);
-}
+inline __mmask16 first_lanes(int n) { return static_cast<__mmask16>(n >= 16 ? 0xFFFFu : n <= 0 ? 0u : (1u << n) - 1); }
 
 }  // namespace
 }  // namespace ubd::avx512

@@ -53,8 +53,8 @@ struct Lanes {
   // out[j] lane c = table[index[4c + j]] (plain loads: a gather was slower on the CPUs measured).
   static void lookup_cells_transposed(const std::int32_t* i, const float* t, V out[4]) {
     for (int j = 0; j < 4; ++j)
-      out[j] = _mm256_setr_ps(t[i[j]], t[i[4 + j]], t[i[8 + j]], t[i[12 + j]], t[i[16 + j]], t[i[20 + j]],
-                              t[i[24 + j]], t[i[28 + j]]);
+      out[j] = _mm256_setr_ps(t[i[j]], t[i[4 + j]], t[i[8 + j]], t[i[12 + j]], t[i[16 + j]], t[i[20 + j]], t[i[24 + j]],
+                              t[i[28 + j]]);
   }
 
   // The cells of load_cells_transposed in whatever lane order cells_in_order() undoes (the

@@ -58,9 +58,9 @@ struct Lanes {
   // out[j] lane c = table[index[4c + j]] (plain loads: a gather was slower on the CPUs measured).
   static void lookup_cells_transposed(const std::int32_t* i, const float* t, V out[4]) {
     for (int j = 0; j < 4; ++j)
-      out[j] = _mm512_setr_ps(t[i[j]], t[i[4 + j]], t[i[8 + j]], t[i[12 + j]], t[i[16 + j]], t[i[20 + j]],
-                              t[i[24 + j]], t[i[28 + j]], t[i[32 + j]], t[i[36 + j]], t[i[40 + j]], t[i[44 + j]],
-                              t[i[48 + j]], t[i[52 + j]], t[i[56 + j]], t[i[60 + j]]);
+      out[j] = _mm512_setr_ps(t[i[j]], t[i[4 + j]], t[i[8 + j]], t[i[12 + j]], t[i[16 + j]], t[i[20 + j]], t[i[24 + j]],
+                              t[i[28 + j]], t[i[32 + j]], t[i[36 + j]], t[i[40 + j]], t[i[44 + j]], t[i[48 + j]],
+                              t[i[52 + j]], t[i[56 + j]], t[i[60 + j]]);
   }
 
   // The cells of load_cells_transposed in the order of an in-lane 4 x 4 transpose (the block

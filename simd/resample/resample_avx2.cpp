@@ -94,8 +94,8 @@ __attribute__((noinline)) void transposed_resample(const float* src, std::ptrdif
 
 }  // namespace
 
-void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
-              const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
+void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, const ResampleAxis& x,
+              const ResampleAxis& y, float ratio, float* scratch) {
   if (resample_vector::has_no_output(x, y)) return;
   if (resample_vector::is_exact_halving(x) || !permute_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch))
     transposed_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch);

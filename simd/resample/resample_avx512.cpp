@@ -27,7 +27,6 @@
 namespace ubd::avx512 {
 namespace {
 
-
 // The permute schedule; false (nothing written) when x does not fit its plan. Not inlined:
 // its plan (36 KB) leaves the stack before a fallback to AVX2 puts that kernel's 50 KB on it.
 __attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t src_stride, float* dst,
@@ -47,8 +46,8 @@ __attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t
 
 }  // namespace
 
-void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
-              const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
+void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, const ResampleAxis& x,
+              const ResampleAxis& y, float ratio, float* scratch) {
   // Both axes exact 2:1 (and no overlap): resample_half_avx512.cpp; exact 2:1 in x alone: AVX2, below.
   if (resample_vector::has_no_output(x, y) || resample_half(src, src_stride, dst, dst_stride, x, y, ratio)) return;
   if (resample_vector::is_exact_halving(x) || !permute_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch))

@@ -39,8 +39,7 @@ inline __m512 halve_row(const float* p, __mmask16 lo, __mmask16 hi, const Halvin
 }
 
 // Outputs [d, d + 16) of one output row from input rows `upper` and `lower`.
-inline __m512 halve_block(const float* upper, const float* lower, __mmask16 lo, __mmask16 hi,
-                          const HalvingWeights& w) {
+inline __m512 halve_block(const float* upper, const float* lower, __mmask16 lo, __mmask16 hi, const HalvingWeights& w) {
   const __m512 r0 = halve_row(upper, lo, hi, w), r1 = halve_row(lower, lo, hi, w);
   return _mm512_add_ps(_mm512_mul_ps(r0, w.y0), _mm512_mul_ps(r1, w.y1));
 }

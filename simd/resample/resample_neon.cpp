@@ -36,8 +36,8 @@ struct ResampleLanes : Lanes {
 
 }  // namespace
 
-void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
-              const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
+void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, const ResampleAxis& x,
+              const ResampleAxis& y, float ratio, float* scratch) {
   resample_vector::resample<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
 }
 

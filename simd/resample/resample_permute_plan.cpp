@@ -59,8 +59,8 @@ bool plan_groups(const ResampleAxis& x, int lanes, ResamplePermutePlan* plan) {
     const int o_lo = index[first], o_hi = index[last];
     if (count == lanes || (count > 0 && (std::max(hi, o_hi) - base + 1 > window || o_lo < base))) {  // d starts a group
       if (groups + 1 == ResamplePermutePlan::kMaxGroups) return false;
-      plan->group[groups++] =
-          finish_group(d_begin, count, base, hi, first_tap, lanes, slots, masks, plan->tap + first_tap);
+      plan->group[groups++] = finish_group(d_begin, count, base, hi, first_tap, lanes, slots, masks,
+                                           plan->tap + first_tap);
       first_tap += slots;
       d_begin = d;
       count = 0;

@@ -54,10 +54,8 @@ void group_rows(const ResamplePermuteGroup& g, const ResamplePermuteTap* tap, bo
     __m256 acc = _mm256_mul_ps(samples(0), weight[0]);
     for (int t = 1; t < kTaps; ++t)
       acc = _mm256_blendv_ps(acc, _mm256_add_ps(acc, _mm256_mul_ps(samples(t), weight[t])), lanes[t]);
-    if (g.count == 8)
-      _mm256_storeu_ps(out, acc);
-    else
-      _mm256_maskstore_ps(out, out_lanes, acc);
+    if (g.count == 8) _mm256_storeu_ps(out, acc);
+    else _mm256_maskstore_ps(out, out_lanes, acc);
   }
 }
 

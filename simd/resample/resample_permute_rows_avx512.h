@@ -22,8 +22,8 @@ constexpr int kRowBatch = 16;
 // permute indices, weights and masks stay in registers across the rows (loading them per
 // row made the pass slower than the transposes it replaces: loads were the bottleneck).
 template <int kTaps>
-void group_rows(const ResamplePermuteGroup& g, const ResamplePermuteTap* tap, const float* in,
-                std::ptrdiff_t in_stride, int rows, float* out, std::ptrdiff_t out_stride) {
+void group_rows(const ResamplePermuteGroup& g, const ResamplePermuteTap* tap, const float* in, std::ptrdiff_t in_stride,
+                int rows, float* out, std::ptrdiff_t out_stride) {
   __m512i index[kTaps];
   __m512 weight[kTaps];
   __mmask16 lanes[kTaps];
@@ -41,10 +41,8 @@ void group_rows(const ResamplePermuteGroup& g, const ResamplePermuteTap* tap, co
     __m512 acc = _mm512_mul_ps(_mm512_permutex2var_ps(lo, index[0], hi), weight[0]);
     for (int t = 1; t < kTaps; ++t)
       acc = _mm512_mask_add_ps(acc, lanes[t], acc, _mm512_mul_ps(_mm512_permutex2var_ps(lo, index[t], hi), weight[t]));
-    if (g.count == 16)
-      _mm512_storeu_ps(out, acc);
-    else
-      _mm512_mask_storeu_ps(out, out_lanes, acc);
+    if (g.count == 16) _mm512_storeu_ps(out, acc);
+    else _mm512_mask_storeu_ps(out, out_lanes, acc);
   }
 }
 

@@ -38,7 +38,7 @@ bool plan_groups(const ResampleAxis& x, ResamplePermutePlan* plan) {
         valid, _mm256_andnot_si256(_mm256_cmpgt_epi32(vbase, lo),
                                    _mm256_cmpgt_epi32(_mm256_set1_epi32(kWindow), _mm256_sub_epi32(hi, vbase))));
     const int count = __builtin_ctz(~lane_bits(fits));  // bit 8 is clear: at most 8
-    if (count == 0) return false;  // output d alone reads more than the window
+    if (count == 0) return false;                       // output d alone reads more than the window
     const __m256i group = first_lanes(count);
     alignas(32) int his[kLanes];
     _mm256_store_si256(reinterpret_cast<__m256i*>(his), hi);
@@ -61,8 +61,10 @@ bool plan_groups(const ResampleAxis& x, ResamplePermutePlan* plan) {
       const __m256i off = _mm256_andnot_si256(_mm256_cmpeq_epi32(index, _mm256_add_epi32(lo, kk)), real);
       if (lane_bits(off) != 0) return false;  // not consecutive
       ResamplePermuteTap& tap = plan->tap[used + k];
-      _mm256_store_si256(reinterpret_cast<__m256i*>(tap.index), _mm256_and_si256(_mm256_sub_epi32(index, vbase), group));
-      _mm256_store_ps(tap.weight, _mm256_mask_i32gather_ps(_mm256_setzero_ps(), x.weight, t, _mm256_castsi256_ps(real), 4));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(tap.index),
+                         _mm256_and_si256(_mm256_sub_epi32(index, vbase), group));
+      _mm256_store_ps(tap.weight,
+                      _mm256_mask_i32gather_ps(_mm256_setzero_ps(), x.weight, t, _mm256_castsi256_ps(real), 4));
       g.tap_lanes[k] = lane_bits(real);
     }
     used += kSlots;

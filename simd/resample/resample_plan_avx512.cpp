@@ -30,9 +30,10 @@ bool plan_groups(const ResampleAxis& x, ResamplePermutePlan* plan) {
     const __m512i hi = _mm512_mask_i32gather_epi32(zero, valid, last, x.index, 4);
     const int base = _mm_cvtsi128_si32(_mm512_castsi512_si128(lo));
     const __mmask16 fits = _mm512_mask_cmpge_epi32_mask(valid, lo, _mm512_set1_epi32(base)) &
-                           _mm512_cmplt_epi32_mask(_mm512_sub_epi32(hi, _mm512_set1_epi32(base)), _mm512_set1_epi32(kWindow));
+                           _mm512_cmplt_epi32_mask(_mm512_sub_epi32(hi, _mm512_set1_epi32(base)),
+                                                   _mm512_set1_epi32(kWindow));
     const int count = __builtin_ctz(~static_cast<std::uint32_t>(fits));  // bit 16 is clear: at most 16
-    if (count == 0) return false;  // output d alone reads more than the window
+    if (count == 0) return false;                                        // output d alone reads more than the window
     const __mmask16 group = first_lanes(count);
     ResamplePermuteGroup& g = plan->group[groups++];
     g.d_begin = d;

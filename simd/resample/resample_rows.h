@@ -31,10 +31,10 @@
 namespace ubd::resample_vector {
 namespace {  // internal linkage, see resample_lanes.h
 
-constexpr int kWindow = 512;       // input samples one run reads (transposed: 16 KB for 8 lanes)
-constexpr int kMaxRuns = 64;       // runs of one plan (beyond: the rest of the axis is scalar)
+constexpr int kWindow = 512;        // input samples one run reads (transposed: 16 KB for 8 lanes)
+constexpr int kMaxRuns = 64;        // runs of one plan (beyond: the rest of the axis is scalar)
 constexpr int kTableBytes = 32768;  // padded taps of one plan
-constexpr int kMaxPadded = 4;      // outputs with at most this many taps take the padded path
+constexpr int kMaxPadded = 4;       // outputs with at most this many taps take the padded path
 
 struct RowRun {
   int d_begin = 0, d_end = 0;
@@ -80,7 +80,8 @@ inline void plan_rows(const ResampleAxis& x, int lanes, RowPlan* p) {
       r = RowRun{d, x.dst_len, 0, 0, 0, 0};
       break;
     }
-    const ResampleRowChunk c = d == 0 && whole.d_end > 0 ? whole : resample_row_chunk(x, d, kWindow, x.begin[x.dst_len] + 1);
+    const ResampleRowChunk c = d == 0 && whole.d_end > 0 ? whole
+                                                         : resample_row_chunk(x, d, kWindow, x.begin[x.dst_len] + 1);
     if (c.d_end == d) {  // one output reading more than a window
       r = RowRun{d, d + 1, 0, 0, 0, 0};
       ++d;
@@ -123,7 +124,8 @@ struct RowPass {
   static V padded_output(const RowPlan& p, const RowRun& run, int o, const float* window) {
     const int s = run.table + o * kSlots;
     V acc = L::mul(L::load(window + p.offset[s]), L::splat(p.weight[s]));
-    for (int k = 1; k < kSlots; ++k) acc = L::add(acc, L::mul(L::load(window + p.offset[s + k]), L::splat(p.weight[s + k])));
+    for (int k = 1; k < kSlots; ++k)
+      acc = L::add(acc, L::mul(L::load(window + p.offset[s + k]), L::splat(p.weight[s + k])));
     return acc;
   }
   // Output o of an unpadded run: the axis' taps.
@@ -152,7 +154,9 @@ struct RowPass {
   template <int kSlots>
   static void run_rows(const ResampleAxis& x, const RowPlan& p, const RowRun& run, const float* window,
                        float* const (&out)[N]) {
-    auto output = [&](int o) { return kSlots > 0 ? padded_output<kSlots>(p, run, o, window) : axis_output(x, run, o, window); };
+    auto output = [&](int o) {
+      return kSlots > 0 ? padded_output<kSlots>(p, run, o, window) : axis_output(x, run, o, window);
+    };
     const int count = run.d_end - run.d_begin;
     if (count < N) {
       for (int o = 0; o < count; ++o) {
@@ -214,8 +218,8 @@ struct RowPass {
 
   // Resamples rows from `done` until at least `need` (of `rows` input rows) are in scratch;
   // returns the new count of rows done.
-  static int advance(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, const RowPlan& p,
-                     int rows, int done, int need, Window& w, float* scratch) {
+  static int advance(const float* src, std::ptrdiff_t src_stride, const ResampleAxis& x, const RowPlan& p, int rows,
+                     int done, int need, Window& w, float* scratch) {
     const int mid_w = x.dst_len;
     if (p.halve) {
       for (; done < need; ++done)

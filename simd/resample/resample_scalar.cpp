@@ -32,10 +32,8 @@ void build_resample_axis(int src_len, int dst_len, int* begin, int* index, float
       float total = 0;
       for (int a = a0 - 1; a < a1 + 1; ++a) {
         float w = s;
-        if (a == a0 - 1)
-          w = (static_cast<float>(a0) - a0f) * s;
-        else if (a == a1)
-          w = (a1f - static_cast<float>(a1)) * s;
+        if (a == a0 - 1) w = (static_cast<float>(a0) - a0f) * s;
+        else if (a == a1) w = (a1f - static_cast<float>(a1)) * s;
         if (w > min_weight && a >= 0 && a < src_len) {
           index[n] = a;
           weight[n] = w;
@@ -78,8 +76,8 @@ void build_resample_axis(int src_len, int dst_len, int* begin, int* index, float
 
 namespace scalar {
 
-void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
-              const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
+void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, const ResampleAxis& x,
+              const ResampleAxis& y, float ratio, float* scratch) {
   const int mid_w = x.dst_len;
   // Along rows: every input row -> scratch row of x.dst_len samples.
   for (int r = 0; r < y.src_len; ++r) {

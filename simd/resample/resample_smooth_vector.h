@@ -125,10 +125,8 @@ struct Fused {
       L::store(t + x, filtered);
       if (out == nullptr) return;
       const V o = L::add(L::add_twice(L::load(prev + x), L::load(cur + x)), filtered);
-      if (v == last)
-        L::store_first(out + x, o, shape.last);
-      else
-        L::store(out + x, o);
+      if (v == last) L::store_first(out + x, o, shape.last);
+      else L::store(out + x, o);
     };
     V centre = samples(0);
     V left = L::permute(centre, shape.left);
@@ -147,10 +145,8 @@ struct Fused {
       const int x = v * N;
       const V c = L::load(cur + x);
       const V o = L::add(L::add_twice(L::load(prev + x), c), c);
-      if (v == shape.vectors - 1)
-        L::store_first(out + x, o, shape.last);
-      else
-        L::store(out + x, o);
+      if (v == shape.vectors - 1) L::store_first(out + x, o, shape.last);
+      else L::store(out + x, o);
     }
   }
 };

@@ -55,8 +55,8 @@ void fused_passes(const float* src, std::ptrdiff_t src_stride, float* dst, std::
 }
 
 template <class L>
-void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
-              const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch) {
+void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, const ResampleAxis& x,
+              const ResampleAxis& y, float ratio, float* scratch) {
   if (has_no_output(x, y)) return;
   RowPlan plan;
   plan_rows(x, L::kLanes, &plan);

@@ -29,7 +29,7 @@
 namespace ubd {
 namespace {
 
-constexpr int kFrameSide = 160;  // fits the 128x64 windows of the shipped members
+constexpr int kFrameSide = 160;        // fits the 128x64 windows of the shipped members
 constexpr std::size_t kCrcField = 24;  // header offset of payload_crc32 (BLOB_FORMAT.md)
 
 struct Frame {
@@ -45,8 +45,8 @@ Frame test_frame() {
   for (int y = 0; y < kFrameSide; ++y)
     for (int x = 0; x < kFrameSide; ++x)
       for (int c = 0; c < 3; ++c)
-        f.px[(static_cast<std::size_t>(y) * kFrameSide + x) * 3 + c] =
-            static_cast<std::uint8_t>(((x * (c + 1) + y * (3 - c)) & 255) / 2 + (rng() & 63));
+        f.px[(static_cast<std::size_t>(y) * kFrameSide + x) * 3 + c] = static_cast<std::uint8_t>(
+            ((x * (c + 1) + y * (3 - c)) & 255) / 2 + (rng() & 63));
   f.view = ImageView{f.px.data(), kFrameSide, kFrameSide, kFrameSide * 3, PixelFormat::kRgb8};
   return f;
 }
@@ -182,9 +182,10 @@ class Runner {
 };
 
 void report(const char* name, std::size_t size, const Tally& t) {
-  std::printf("%s (%zu bytes): %d re-sealed changes, %d rejected at open, %d at init, %d detect() statuses, "
-              "%d accepted (%d of them change the detections)\n",
-              name, size, t.trials, t.rejected_open, t.rejected_init, t.detect_status, t.accepted, t.changed);
+  std::printf(
+      "%s (%zu bytes): %d re-sealed changes, %d rejected at open, %d at init, %d detect() statuses, "
+      "%d accepted (%d of them change the detections)\n",
+      name, size, t.trials, t.rejected_open, t.rejected_init, t.detect_status, t.accepted, t.changed);
 }
 
 std::vector<std::uint8_t> load(const std::string& relative) {

@@ -40,8 +40,8 @@ cv::Mat noise_crop(int w, int h, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      img.at<cv::Vec3b>(y, x) =
-          cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()), static_cast<uchar>(rng()));
+      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()),
+                                          static_cast<uchar>(rng()));
   return img;
 }
 
@@ -131,8 +131,8 @@ TEST(PositiveBoxes, RefusesEveryBadInputNamingTheLine) {
       {"c.png,4,3,40,inf", "h is not a finite number"},
       {"c.png,4,3,0,120", "at least 1 pixel"},
       {",4,3,40,120", "empty file name"},
-      {"c.png,-10,3,40,120", "outside image"},    // 10 px left of the crop > 5% of 120
-      {"c.png,4,3,40,140", "outside image"},      // feet 15 px below the crop
+      {"c.png,-10,3,40,120", "outside image"},  // 10 px left of the crop > 5% of 120
+      {"c.png,4,3,40,140", "outside image"},    // feet 15 px below the crop
       {"c.png,4,-6.5,40,120", "outside image"},
   };
   for (const Case& c : cases) {
@@ -150,8 +150,8 @@ TEST(PositiveBoxes, WindowPastATightCropReplicatesTheBorderAndIsPaddedLikeAFrame
   const WindowGeometry g = window_geometry(WindowShape::kUpperBody);
   const int w = 40, h = 110;
   const std::string path = write_crop("tight.png", w, h, 4);
-  const std::string csv = write_csv("tight.csv", "tight.png,0,6," + std::to_string(w) + "," +
-                                                     std::to_string(kNativeHeight) + "\n");
+  const std::string csv = write_csv("tight.csv",
+                                    "tight.png,0,6," + std::to_string(w) + "," + std::to_string(kNativeHeight) + "\n");
   std::vector<PositiveBox> boxes;
   std::string err;
   ASSERT_TRUE(read(csv, &boxes, &err)) << err;

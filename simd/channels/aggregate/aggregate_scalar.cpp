@@ -7,8 +7,8 @@
 
 namespace ubd::scalar {
 
-void aggregate(const float* src, std::ptrdiff_t src_stride, int cells_w, int cells_h, int shrink,
-               float multiplier, float* dst, std::ptrdiff_t dst_stride) {
+void aggregate(const float* src, std::ptrdiff_t src_stride, int cells_w, int cells_h, int shrink, float multiplier,
+               float* dst, std::ptrdiff_t dst_stride) {
   for (int cy = 0; cy < cells_h; ++cy) {
     float* out = dst + cy * dst_stride;
     for (int r = 0; r < shrink; ++r) {

@@ -64,7 +64,8 @@ inline __m256 reference_rsqrt8(__m256 x, const Approx& a) {
   if (!_mm256_testz_si256(bad, bad)) return detail::scalar_lanes(x, reference_rsqrt);
   const __m256i inf = _mm256_or_si256(_mm256_set1_epi32(0x7f800000),
                                       _mm256_and_si256(u, _mm256_set1_epi32(static_cast<int>(0x80000000u))));
-  if (a.hardware) return _mm256_castsi256_ps(_mm256_blendv_epi8(_mm256_castps_si256(_mm256_rsqrt_ps(x)), inf, zero_or_denormal));
+  if (a.hardware)
+    return _mm256_castsi256_ps(_mm256_blendv_epi8(_mm256_castps_si256(_mm256_rsqrt_ps(x)), inf, zero_or_denormal));
   const __m256i unbiased = _mm256_sub_epi32(e, _mm256_set1_epi32(127));
   const __m256i parity = _mm256_and_si256(unbiased, _mm256_set1_epi32(1));
   const __m256i k = _mm256_or_si256(_mm256_slli_epi32(parity, 12),

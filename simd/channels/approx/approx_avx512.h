@@ -47,7 +47,9 @@ inline __m512 rsqrtps16(__m512 x) {
 }
 
 inline __m512i exponent_field(__m512i u) { return _mm512_and_si512(_mm512_srli_epi32(u, 23), _mm512_set1_epi32(0xff)); }
-inline __m512i mantissa_index(__m512i u) { return _mm512_and_si512(_mm512_srli_epi32(u, 11), _mm512_set1_epi32(0xfff)); }
+inline __m512i mantissa_index(__m512i u) {
+  return _mm512_and_si512(_mm512_srli_epi32(u, 11), _mm512_set1_epi32(0xfff));
+}
 
 // reference_rcp for positive x whose exponent field is in [1, 252] (no special case, no sign).
 inline __m512 rcp_positive_normal16(__m512 x, const Approx& a) {
@@ -55,7 +57,8 @@ inline __m512 rcp_positive_normal16(__m512 x, const Approx& a) {
   const __m512i u = _mm512_castps_si512(x);
   const __m512i t = _mm512_i32gather_epi32(mantissa_index(u), a.rcp, 4);
   // The table result is for an input in [1, 2): lower its exponent by the input's.
-  const __m512i shift = _mm512_sub_epi32(_mm512_and_si512(u, _mm512_set1_epi32(0x7f800000)), _mm512_set1_epi32(127 << 23));
+  const __m512i shift = _mm512_sub_epi32(_mm512_and_si512(u, _mm512_set1_epi32(0x7f800000)),
+                                         _mm512_set1_epi32(127 << 23));
   return _mm512_castsi512_ps(_mm512_sub_epi32(t, shift));
 }
 
@@ -76,8 +79,8 @@ inline __m512 rsqrt_positive_normal16(__m512 x, const Approx& a) {
 inline __m512 reference_rcp16(__m512 x, const Approx& a) {
   const __m512i u = _mm512_castps_si512(x);
   // Fast path: exponent in [1, 252] (normal input, result neither infinite nor flushed).
-  const __mmask16 special =
-      _mm512_cmpge_epu32_mask(_mm512_sub_epi32(exponent_field(u), _mm512_set1_epi32(1)), _mm512_set1_epi32(252));
+  const __mmask16 special = _mm512_cmpge_epu32_mask(_mm512_sub_epi32(exponent_field(u), _mm512_set1_epi32(1)),
+                                                    _mm512_set1_epi32(252));
   if (special != 0) return scalar_lanes16(x, reference_rcp);
   if (a.hardware) return rcpps16(x);
   const __m512i sign = _mm512_and_si512(u, _mm512_set1_epi32(static_cast<int>(0x80000000u)));

@@ -76,16 +76,16 @@ inline __m128 reference_rsqrt4(__m128 x, const Approx& a) {
   // Fast path: positive normal finite inputs, plus +-0 / denormals (-> +-inf, handled
   // below because flat image regions produce them all the time).
   const __m128i negative = _mm_cmpgt_epi32(_mm_setzero_si128(), u);
-  const __m128i bad =
-      _mm_or_si128(_mm_andnot_si128(zero_or_denormal, negative), _mm_cmpeq_epi32(e, _mm_set1_epi32(0xff)));
+  const __m128i bad = _mm_or_si128(_mm_andnot_si128(zero_or_denormal, negative),
+                                   _mm_cmpeq_epi32(e, _mm_set1_epi32(0xff)));
   if (!_mm_testz_si128(bad, bad)) return detail::scalar_lanes(x, reference_rsqrt);
-  const __m128i inf =
-      _mm_or_si128(_mm_set1_epi32(0x7f800000), _mm_and_si128(u, _mm_set1_epi32(static_cast<int>(0x80000000u))));
+  const __m128i inf = _mm_or_si128(_mm_set1_epi32(0x7f800000),
+                                   _mm_and_si128(u, _mm_set1_epi32(static_cast<int>(0x80000000u))));
   if (a.hardware) return _mm_castsi128_ps(_mm_blendv_epi8(_mm_castps_si128(_mm_rsqrt_ps(x)), inf, zero_or_denormal));
   const __m128i unbiased = _mm_sub_epi32(e, _mm_set1_epi32(127));
   const __m128i parity = _mm_and_si128(unbiased, _mm_set1_epi32(1));
-  const __m128i k =
-      _mm_or_si128(_mm_slli_epi32(parity, 12), _mm_and_si128(_mm_srli_epi32(u, 11), _mm_set1_epi32(0xfff)));
+  const __m128i k = _mm_or_si128(_mm_slli_epi32(parity, 12),
+                                 _mm_and_si128(_mm_srli_epi32(u, 11), _mm_set1_epi32(0xfff)));
   const __m128i t = lookup4(a.rsqrt, k);
   // (unbiased - parity) is even: halving it is exact (arithmetic shift keeps the sign).
   const __m128i half = _mm_srai_epi32(_mm_sub_epi32(unbiased, parity), 1);

@@ -26,9 +26,9 @@ const ApproxTables& tables() {
 // Hardware vs table path on 8 inputs with the given exponent and mantissas m .. m + 7*step.
 bool agrees(int exponent, std::int32_t mantissa, std::int32_t step, const Approx& gather, bool rsqrt) {
   const __m256i lanes = _mm256_mullo_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(step));
-  const __m256i bits = _mm256_or_si256(_mm256_set1_epi32(exponent << 23),
-                                       _mm256_and_si256(_mm256_add_epi32(_mm256_set1_epi32(mantissa), lanes),
-                                                        _mm256_set1_epi32(0x7fffff)));
+  const __m256i bits = _mm256_or_si256(
+      _mm256_set1_epi32(exponent << 23),
+      _mm256_and_si256(_mm256_add_epi32(_mm256_set1_epi32(mantissa), lanes), _mm256_set1_epi32(0x7fffff)));
   const __m256 x = _mm256_castsi256_ps(bits);
   const Approx hardware{gather.rcp, gather.rsqrt, true};
   const __m256 a = rsqrt ? reference_rsqrt8(x, hardware) : reference_rcp8(x, hardware);

@@ -26,8 +26,9 @@ const ApproxTables& tables() {
 // Hardware vs table path on 8 inputs with the given exponent and mantissas m .. m + 7*step.
 bool agrees(int exponent, std::int32_t mantissa, std::int32_t step, const Approx& gather, bool rsqrt) {
   const __m128i lanes = _mm_mullo_epi32(_mm_setr_epi32(0, 1, 2, 3), _mm_set1_epi32(step));
-  const __m128i bits = _mm_or_si128(_mm_set1_epi32(exponent << 23),
-                                    _mm_and_si128(_mm_add_epi32(_mm_set1_epi32(mantissa), lanes), _mm_set1_epi32(0x7fffff)));
+  const __m128i bits = _mm_or_si128(
+      _mm_set1_epi32(exponent << 23),
+      _mm_and_si128(_mm_add_epi32(_mm_set1_epi32(mantissa), lanes), _mm_set1_epi32(0x7fffff)));
   const __m128 x = _mm_castsi128_ps(bits);
   const Approx hardware{gather.rcp, gather.rsqrt, true};
   const __m128 a = rsqrt ? reference_rsqrt4(x, hardware) : reference_rcp4(x, hardware);

@@ -7,8 +7,8 @@
 
 namespace ubd::detail {
 
-constexpr int kReferenceRcpEntries = 4096;     // one per 12-bit mantissa
-constexpr int kReferenceRsqrtEntries = 8192;   // per 12-bit mantissa, even and odd exponent
+constexpr int kReferenceRcpEntries = 4096;    // one per 12-bit mantissa
+constexpr int kReferenceRsqrtEntries = 8192;  // per 12-bit mantissa, even and odd exponent
 extern const std::uint16_t kReferenceRcpTable[kReferenceRcpEntries];
 extern const std::uint16_t kReferenceRsqrtTable[kReferenceRsqrtEntries];
 
@@ -55,8 +55,7 @@ inline float reference_rsqrt_inline(float x) {
   const int unbiased = static_cast<int>(exponent) - 127;
   const int parity = unbiased & 1;
   const std::uint32_t r =
-      (kReferenceRsqrtTable[(parity << kTableBits) | ((u & 0x7fffffu) >> kDroppedBits)] + kResultBase)
-      << kDroppedBits;
+      (kReferenceRsqrtTable[(parity << kTableBits) | ((u & 0x7fffffu) >> kDroppedBits)] + kResultBase) << kDroppedBits;
   // (unbiased - parity) / 2 == floor(unbiased / 2): an arithmetic shift.
   return float_of(r - static_cast<std::uint32_t>((unbiased >> 1) * (1 << kMantissaBits)));
 }

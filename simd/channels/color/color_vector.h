@@ -85,8 +85,8 @@ struct GrayConvert {
 };
 
 template <class L, class Pixels>
-void gray(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
-          float* dst, std::ptrdiff_t dst_stride) {
+void gray(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* dst,
+          std::ptrdiff_t dst_stride) {
   if (!vector_layout(layout)) {
     scalar::gray(src, src_stride, layout, width, height, dst, dst_stride);
     return;
@@ -152,9 +152,8 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
   float* const planes[3] = {l, u, v};
   convert_rows<L, Pixels, 3>(src, src_stride, layout, width, height, planes, dst_stride, convert,
                              [layout](const std::uint8_t* row, int x_begin, int x_end, float* const* out) {
-                               (kPortable ? scalar::portable::luv_span : scalar::luv_span)(row, layout, x_begin,
-                                                                                           x_end, out[0], out[1],
-                                                                                           out[2]);
+                               (kPortable ? scalar::portable::luv_span : scalar::luv_span)(row, layout, x_begin, x_end,
+                                                                                           out[0], out[1], out[2]);
                              });
 }
 

@@ -20,8 +20,8 @@ void gray_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_e
   }
 }
 
-void gray(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
-          float* dst, std::ptrdiff_t dst_stride) {
+void gray(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* dst,
+          std::ptrdiff_t dst_stride) {
   for (int y = 0; y < height; ++y) gray_span(src + y * src_stride, layout, 0, width, dst + y * dst_stride);
 }
 

@@ -22,8 +22,8 @@ namespace {
 
 constexpr double kLabEpsilon = (6.0 / 29) * (6.0 / 29) * (6.0 / 29);  // Y threshold of the cube-root branch
 constexpr double kLabKappa = (29.0 / 3) * (29.0 / 3) * (29.0 / 3);    // slope of the linear branch
-constexpr float kLuvScale = 1.0f / 270;                                 // maps L~[0,100] into ~[0,.37]
-constexpr int kTableSteps = 1024;                                        // table resolution in Y
+constexpr float kLuvScale = 1.0f / 270;                               // maps L~[0,100] into ~[0,.37]
+constexpr int kTableSteps = 1024;                                     // table resolution in Y
 
 struct CubeRootTable {
   float value[kLuvTableSize];
@@ -79,8 +79,8 @@ float reference_reciprocal(float d) { return detail::reference_rcp_inline(d); }
 float exact_reciprocal(float d) { return 1.0f / d; }
 
 template <float (*reciprocal)(float)>
-void luv_plane(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
-               float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
+void luv_plane(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
+               float* u, float* v, std::ptrdiff_t dst_stride) {
   for (int y = 0; y < height; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
     luv_pixels<reciprocal>(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);
@@ -111,8 +111,8 @@ void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout,
 
 }  // namespace portable
 
-void luv_exact_division_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l,
-                             float* u, float* v) {
+void luv_exact_division_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u,
+                             float* v) {
   constexpr float kNorm = 1.0f / 255;
   const float xr = 0.430574f * kNorm, xg = 0.341550f * kNorm, xb = 0.178325f * kNorm;
   const float yr = 0.222015f * kNorm, yg = 0.706655f * kNorm, yb = 0.071330f * kNorm;
@@ -135,8 +135,8 @@ void luv_exact_division_span(const std::uint8_t* row, PixelLayout layout, int x_
   }
 }
 
-void luv_exact_division(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width,
-                        int height, float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
+void luv_exact_division(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
+                        float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
   for (int y = 0; y < height; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
     luv_exact_division_span(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);

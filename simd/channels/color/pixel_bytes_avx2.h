@@ -45,10 +45,7 @@ inline __m256i load_8_pixels(const std::uint8_t* p, int bpp) {
   return _mm256_inserti128_si256(_mm256_castsi128_si256(load_4_pixels(p, bpp)), load_4_pixels(p + 4 * bpp, bpp), 1);
 }
 
-inline __m256 component(__m256i pixels, __m256i mask) {
-  return _mm256_cvtepi32_ps(_mm256_shuffle_epi8(pixels, mask));
-}
-
+inline __m256 component(__m256i pixels, __m256i mask) { return _mm256_cvtepi32_ps(_mm256_shuffle_epi8(pixels, mask)); }
 
 // The colour kernels' pixel reader (simd/channels/color/color_vector.h): R, G and B of 8
 // pixels as one float vector each. bpp in [1, 4]; layout.r/g/b < bpp.
@@ -56,9 +53,7 @@ class Pixels {
  public:
   static constexpr int kVectors = 1;  // vectors per component and load
   explicit Pixels(PixelLayout layout)
-      : bpp_(layout.bytes_per_pixel),
-        r_(component_mask(bpp_, layout.r)),
-        g_(component_mask(bpp_, layout.g)),
+      : bpp_(layout.bytes_per_pixel), r_(component_mask(bpp_, layout.r)), g_(component_mask(bpp_, layout.g)),
         b_(component_mask(bpp_, layout.b)) {}
   // Pixels [x, x + 8) of the row (inside it).
   void load(const std::uint8_t* row, int x, int /*width*/, __m256 r[1], __m256 g[1], __m256 b[1]) const {

@@ -39,9 +39,7 @@ class PixelBytes16 {
 
   // The 16 pixels at p, through a plain 64-byte load (also reading the next pixels of the
   // row when bpp < 4): only where at least 64 bytes of the row start at p.
-  __m512i load_within(const std::uint8_t* p) const {
-    return _mm512_permutexvar_epi32(spread_, _mm512_loadu_si512(p));
-  }
+  __m512i load_within(const std::uint8_t* p) const { return _mm512_permutexvar_epi32(spread_, _mm512_loadu_si512(p)); }
 
   // The first n (1..16) pixels at p; the bytes of the others are zero.
   __m512i load_first(const std::uint8_t* p, int n) const {
@@ -55,9 +53,7 @@ class PixelBytes16 {
   __m512i spread_;
 };
 
-inline __m512 component(__m512i pixels, __m512i mask) {
-  return _mm512_cvtepi32_ps(_mm512_shuffle_epi8(pixels, mask));
-}
+inline __m512 component(__m512i pixels, __m512i mask) { return _mm512_cvtepi32_ps(_mm512_shuffle_epi8(pixels, mask)); }
 
 // The colour kernels' pixel reader (simd/channels/color/color_vector.h): R, G and B of 16
 // pixels as one float vector each, and of the row's last 1..15 (load_first). Grey input
@@ -66,12 +62,8 @@ class Pixels {
  public:
   static constexpr int kVectors = 1;  // vectors per component and load
   explicit Pixels(PixelLayout layout)
-      : bpp_(layout.bytes_per_pixel),
-        plain_load_pixels_((64 + bpp_ - 1) / bpp_),
-        bytes_(bpp_),
-        r_(bytes_.component_mask(layout.r)),
-        g_(bytes_.component_mask(layout.g)),
-        b_(bytes_.component_mask(layout.b)) {}
+      : bpp_(layout.bytes_per_pixel), plain_load_pixels_((64 + bpp_ - 1) / bpp_), bytes_(bpp_),
+        r_(bytes_.component_mask(layout.r)), g_(bytes_.component_mask(layout.g)), b_(bytes_.component_mask(layout.b)) {}
   // Pixels [x, x + 16) of a row of `width` pixels (inside it).
   void load(const std::uint8_t* row, int x, int width, __m512 r[1], __m512 g[1], __m512 b[1]) const {
     if (bpp_ == 1) {

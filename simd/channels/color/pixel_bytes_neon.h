@@ -62,8 +62,7 @@ class Pixels {
   static constexpr int kVectors = 2;  // vectors per component and load
   explicit Pixels(PixelLayout layout) : layout_(layout) {}
   // Pixels [x, x + 8) of the row (inside it).
-  void load(const std::uint8_t* row, int x, int /*width*/, float32x4_t r[2], float32x4_t g[2],
-            float32x4_t b[2]) const {
+  void load(const std::uint8_t* row, int x, int /*width*/, float32x4_t r[2], float32x4_t g[2], float32x4_t b[2]) const {
     const Components8 c = load_8_pixels(row + static_cast<std::ptrdiff_t>(x) * layout_.bytes_per_pixel, layout_);
     for (int h = 0; h < 2; ++h) {
       r[h] = c.r[h];

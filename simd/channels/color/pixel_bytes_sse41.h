@@ -39,16 +39,13 @@ inline __m128i load_4_pixels(const std::uint8_t* p, int bpp) {
 
 inline __m128 component(__m128i pixels, __m128i mask) { return _mm_cvtepi32_ps(_mm_shuffle_epi8(pixels, mask)); }
 
-
 // The colour kernels' pixel reader (simd/channels/color/color_vector.h): R, G and B of 4
 // pixels as one float vector each. bpp in [1, 4]; layout.r/g/b < bpp.
 class Pixels {
  public:
   static constexpr int kVectors = 1;  // vectors per component and load
   explicit Pixels(PixelLayout layout)
-      : bpp_(layout.bytes_per_pixel),
-        r_(component_mask(bpp_, layout.r)),
-        g_(component_mask(bpp_, layout.g)),
+      : bpp_(layout.bytes_per_pixel), r_(component_mask(bpp_, layout.r)), g_(component_mask(bpp_, layout.g)),
         b_(component_mask(bpp_, layout.b)) {}
   // Pixels [x, x + 4) of the row (inside it).
   void load(const std::uint8_t* row, int x, int /*width*/, __m128 r[1], __m128 g[1], __m128 b[1]) const {

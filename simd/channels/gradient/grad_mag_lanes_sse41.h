@@ -54,8 +54,8 @@ struct GradMagLanes : Lanes {
     const __m128i u = _mm_castps_si128(x);
     const __m128i unbiased = _mm_sub_epi32(_mm_srli_epi32(u, 23), _mm_set1_epi32(127));
     const __m128i parity = _mm_and_si128(unbiased, _mm_set1_epi32(1));
-    const __m128i k =
-        _mm_or_si128(_mm_slli_epi32(parity, 12), _mm_and_si128(_mm_srli_epi32(u, 11), _mm_set1_epi32(0xfff)));
+    const __m128i k = _mm_or_si128(_mm_slli_epi32(parity, 12),
+                                   _mm_and_si128(_mm_srli_epi32(u, 11), _mm_set1_epi32(0xfff)));
     const __m128i half = _mm_srai_epi32(_mm_sub_epi32(unbiased, parity), 1);
     return _mm_castsi128_ps(_mm_sub_epi32(lookup4(a.rsqrt, k), _mm_slli_epi32(half, 23)));
   }

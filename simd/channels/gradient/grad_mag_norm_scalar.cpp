@@ -9,8 +9,7 @@
 
 namespace ubd::scalar {
 
-void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
-                   float norm_const) {
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height, float norm_const) {
   for (int y = 0; y < height; ++y) {
     float* m = mag + y * stride;
     const float* s = smooth + y * stride;
@@ -20,8 +19,7 @@ void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int w
 
 namespace portable {
 
-void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height,
-                   float norm_const) {
+void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height, float norm_const) {
   for (int y = 0; y < height; ++y) {
     float* m = mag + y * stride;
     const float* s = smooth + y * stride;

@@ -27,7 +27,7 @@
 namespace ubd {
 namespace {
 
-constexpr float kPi = 3.14159265f;  // the reference's PI (float)
+constexpr float kPi = 3.14159265f;             // the reference's PI (float)
 constexpr float kMaxInverseMagnitude = 1e10f;  // 1/|G| clamp: flat pixels get |G| = 1e-10
 constexpr float kMinMagnitude = 1e-10f;        // the same clamp, for the portable |G|
 
@@ -127,8 +127,8 @@ void border_pixel(const float* const* planes, int plane_count, std::ptrdiff_t ro
 namespace {
 
 template <bool kPortable>
-void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-          bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, OriOut out) {
+void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows, bool row_above,
+          bool row_below, int y, int x_begin, int x_end, float* mag_row, OriOut out) {
   // Row offsets and scale of the vertical difference for this row.
   const grad_mag_rows::RowRule rule = grad_mag_rows::row_rule(y, rows, row_above, row_below, src_stride);
   const std::ptrdiff_t up = rule.up, down = rule.down;
@@ -170,7 +170,8 @@ void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
     }
     float* mag = mag_row + x0;
     if (!out.wanted()) {
-      for (int i = 0; i < n; ++i) finish_pixel<kPortable>(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, OriOut{});
+      for (int i = 0; i < n; ++i)
+        finish_pixel<kPortable>(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, OriOut{});
     } else {
       for (int i = 0; i < n; ++i)
         finish_pixel<kPortable>(best_gx[i], best_gy[i], best_m2[i], acos_table, mag + i, out.at(x0 + i));
@@ -208,8 +209,8 @@ void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::
   }
 }
 
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height, float* mag,
+              float* ori, std::ptrdiff_t dst_stride) {
   grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
 }
 
@@ -260,8 +261,8 @@ void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::
   }
 }
 
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height, float* mag,
+              float* ori, std::ptrdiff_t dst_stride) {
   grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
 }
 

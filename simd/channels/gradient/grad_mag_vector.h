@@ -80,7 +80,7 @@ template <class L>
 struct Finish {
   using V = typename L::V;
   typename L::Approx approx = L::approx();
-  V max_inv = L::splat(1e10f);  // 1/|G| clamp: flat pixels get |G| = 1e-10
+  V max_inv = L::splat(1e10f);   // 1/|G| clamp: flat pixels get |G| = 1e-10
   V min_mag = L::splat(1e-10f);  // the same clamp on the portable |G|
   V steps = L::splat(static_cast<float>(kAcosTableSteps));
 };
@@ -162,14 +162,12 @@ inline void finish_portable(const Winner<L>& w, const Finish<L>& f, float* mag, 
 }
 
 template <class L, bool kPortable, Edge kEdge, int kPlanes>
-inline void pixels(const Row<L>& r, int plane_count, int x, typename L::V gx_scale, const Finish<L>& f,
-                   float* mag_row, std::int32_t* index_row) {
+inline void pixels(const Row<L>& r, int plane_count, int x, typename L::V gx_scale, const Finish<L>& f, float* mag_row,
+                   std::int32_t* index_row) {
   const Winner<L> w = strongest<L, kEdge, kPlanes>(r, plane_count, x, gx_scale);
   std::int32_t* index = index_row != nullptr ? index_row + x : nullptr;
-  if (kPortable)
-    finish_portable(w, f, mag_row + x, index);
-  else
-    finish(w, f, mag_row + x, index);
+  if (kPortable) finish_portable(w, f, mag_row + x, index);
+  else finish(w, f, mag_row + x, index);
 }
 
 // Rows of a band at least kLanes + 1 pixels wide; orientation as angles (ori), as acos
@@ -207,19 +205,18 @@ void band_rows(const float* const* planes, int plane_count, std::ptrdiff_t src_s
 }
 
 template <class L, bool kPortable>
-void band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-          bool row_above, bool row_below, float* mag, float* ori, std::int32_t* acos_index,
-          std::ptrdiff_t dst_stride) {
+void band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows, bool row_above,
+          bool row_below, float* mag, float* ori, std::int32_t* acos_index, std::ptrdiff_t dst_stride) {
   // The usual stacks (LUV, grey) get a fixed plane loop.
   if (plane_count == 3)
-    band_rows<L, kPortable, 3>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
-                               acos_index, dst_stride);
+    band_rows<L, kPortable, 3>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+                               dst_stride);
   else if (plane_count == 1)
-    band_rows<L, kPortable, 1>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
-                               acos_index, dst_stride);
+    band_rows<L, kPortable, 1>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+                               dst_stride);
   else
-    band_rows<L, kPortable, 0>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori,
-                               acos_index, dst_stride);
+    band_rows<L, kPortable, 0>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, acos_index,
+                               dst_stride);
 }
 
 template <class L>
@@ -239,8 +236,7 @@ void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t s
       scalar::grad_mag_band(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, dst_stride);
     return;
   }
-  band<L, kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, nullptr,
-                     dst_stride);
+  band<L, kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, ori, nullptr, dst_stride);
 }
 
 template <class L, bool kPortable = false>
@@ -262,8 +258,8 @@ void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::
 
 // The whole plane: a band with no neighbour rows.
 template <class L, bool kPortable = false>
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
-              float* mag, float* ori, std::ptrdiff_t dst_stride) {
+void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height, float* mag,
+              float* ori, std::ptrdiff_t dst_stride) {
   grad_mag_band<L, kPortable>(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
 }
 

@@ -21,8 +21,7 @@ struct Quantiser {
   float orient_scale;  // orient_count / pi
   float norm;          // 1 / bin / bin
   Quantiser(int orients, int bin)
-      : orient_count(orients),
-        orient_scale(static_cast<float>(orients) / kPi),
+      : orient_count(orients), orient_scale(static_cast<float>(orients) / kPi),
         norm(1 / static_cast<float>(bin) / static_cast<float>(bin)) {}
 
   // cell points at the cell's bin-0 accumulator; bins are channel_stride apart.

@@ -33,16 +33,18 @@ void hist(const float* mag, AngleAt angle_at, std::ptrdiff_t src_stride, int wid
 
 void grad_hist(const float* mag, const float* ori, std::ptrdiff_t src_stride, int width, int height, int bin,
                int orient_count, float* hist_out, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride) {
-  hist(mag, [ori](std::ptrdiff_t i) { return ori[i]; }, src_stride, width, height, bin, orient_count, hist_out,
-       hist_stride, hist_channel_stride);
+  hist(
+      mag, [ori](std::ptrdiff_t i) { return ori[i]; }, src_stride, width, height, bin, orient_count, hist_out,
+      hist_stride, hist_channel_stride);
 }
 
 void grad_hist_acos_index(const float* mag, const std::int32_t* acos_index, std::ptrdiff_t src_stride, int width,
                           int height, int bin, int orient_count, float* hist_out, std::ptrdiff_t hist_stride,
                           std::size_t hist_channel_stride) {
   const float* acos_table = grad_acos_table();
-  hist(mag, [acos_index, acos_table](std::ptrdiff_t i) { return acos_table[acos_index[i]]; }, src_stride, width,
-       height, bin, orient_count, hist_out, hist_stride, hist_channel_stride);
+  hist(
+      mag, [acos_index, acos_table](std::ptrdiff_t i) { return acos_table[acos_index[i]]; }, src_stride, width, height,
+      bin, orient_count, hist_out, hist_stride, hist_channel_stride);
 }
 
 }  // namespace ubd::scalar

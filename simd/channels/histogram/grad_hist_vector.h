@@ -112,12 +112,11 @@ inline bool vector_path(int bin, int orient_count) {
 }
 
 template <class L, class Source>
-void hist(const float* mag, const Source& source, std::ptrdiff_t src_stride, int width, int height,
-          int orient_count, float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride) {
+void hist(const float* mag, const Source& source, std::ptrdiff_t src_stride, int width, int height, int orient_count,
+          float* hist, std::ptrdiff_t hist_stride, std::size_t hist_channel_stride) {
   if (orient_count == 6)  // the engine's (and the toolbox's) default
     hist_bin4<L, 6>(mag, source, src_stride, width, height, 6, hist, hist_stride, hist_channel_stride);
-  else
-    hist_bin4<L, 0>(mag, source, src_stride, width, height, orient_count, hist, hist_stride, hist_channel_stride);
+  else hist_bin4<L, 0>(mag, source, src_stride, width, height, orient_count, hist, hist_stride, hist_channel_stride);
 }
 
 template <class L>
@@ -136,8 +135,8 @@ void grad_hist_acos_index(const float* mag, const std::int32_t* acos_index, std:
                           int height, int bin, int orient_count, float* hist_out, std::ptrdiff_t hist_stride,
                           std::size_t hist_channel_stride) {
   if (!vector_path(bin, orient_count)) {
-    scalar::grad_hist_acos_index(mag, acos_index, src_stride, width, height, bin, orient_count, hist_out,
-                                 hist_stride, hist_channel_stride);
+    scalar::grad_hist_acos_index(mag, acos_index, src_stride, width, height, bin, orient_count, hist_out, hist_stride,
+                                 hist_channel_stride);
     return;
   }
   hist<L>(mag, AcosIndices{acos_index, grad_acos_table()}, src_stride, width, height, orient_count, hist_out,

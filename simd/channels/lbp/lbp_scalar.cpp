@@ -53,14 +53,13 @@ void lbp_span(const float* gray, std::ptrdiff_t src_stride, int width, int heigh
     const int l = x > 0 ? x - 1 : x;
     const int r = x < width - 1 ? x + 1 : x;
     const float c = mid[x];
-    const int pattern = (mid[r] >= c) | (up[r] >= c) << 1 | (up[x] >= c) << 2 | (up[l] >= c) << 3 |
-                        (mid[l] >= c) << 4 | (down[l] >= c) << 5 | (down[x] >= c) << 6 | (down[r] >= c) << 7;
+    const int pattern = (mid[r] >= c) | (up[r] >= c) << 1 | (up[x] >= c) << 2 | (up[l] >= c) << 3 | (mid[l] >= c) << 4 |
+                        (down[l] >= c) << 5 | (down[x] >= c) << 6 | (down[r] >= c) << 7;
     dst_row[x] = table[pattern];
   }
 }
 
-void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst,
-         std::ptrdiff_t dst_stride) {
+void lbp(const float* gray, std::ptrdiff_t src_stride, int width, int height, float* dst, std::ptrdiff_t dst_stride) {
   for (int y = 0; y < height; ++y) lbp_span(gray, src_stride, width, height, y, 0, width, dst + y * dst_stride);
 }
 

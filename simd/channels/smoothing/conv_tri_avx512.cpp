@@ -17,8 +17,8 @@ struct ConvTriLanes : FilterLanes {
 
 }  // namespace
 
-void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
-              int height, int radius, float* scratch) {
+void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width, int height,
+              int radius, float* scratch) {
   conv_tri_vector::conv_tri<ConvTriLanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
 }
 

@@ -158,7 +158,8 @@ struct Tree {
   // X = the row pass of the specification for row s (unscaled); t1, t2 hold width + 2r
   // floats each. e[k] = s[reflect(k - r)] is not materialised: inside the row it is s.
   // (noinline, as fused_step: inlined into run() both compile to slower loops, -15%.)
-  __attribute__((noinline)) static void filter_row(const float* s, int width, int r, float* t1, float* t2, float* x_out) {
+  __attribute__((noinline)) static void filter_row(const float* s, int width, int r, float* t1, float* t2,
+                                                   float* x_out) {
     const int n = r + 1;
     auto e = [&](int k) { return s[reflect(k - r, width)]; };
     // P[k] = e[k] + e[k+1], k in [0, width + 2r - 1): reflected taps at both ends.
@@ -299,8 +300,8 @@ struct Tree {
     float* ring_box = ring_p + static_cast<std::ptrdiff_t>(r) * w;  // 2 rows: box[k] in slot k % 2
     float* ring_q = ring_box + 2 * w;                               // r rows: Q[k] in slot k % r
     const RowPass row_pass = row_pass_for(r);
-    int filtered = 0;                                               // rows [0, filtered) are row-filtered
-    auto x_row = [&](int j) {                                       // plane row j, row-filtered
+    int filtered = 0;          // rows [0, filtered) are row-filtered
+    auto x_row = [&](int j) {  // plane row j, row-filtered
       for (; filtered <= j; ++filtered)
         row_pass(src + filtered * src_stride, width, r, t1, t2, ring_x + (filtered % layout.ring_x) * w);
       return ring_x + (j % layout.ring_x) * w;
@@ -331,10 +332,8 @@ struct Tree {
         for (int m = 0; m + 1 < n; m += 2)
           if (odd || y + m != j - 1) st.q[st.q_count++] = q_row(y + m);
         st.out = dst + y * dst_stride;
-        if (odd)
-          fused_step_any<true>(st, width, norm);
-        else
-          fused_step_any<false>(st, width, norm);
+        if (odd) fused_step_any<true>(st, width, norm);
+        else fused_step_any<false>(st, width, norm);
         continue;
       }
       // The first 2r steps: the same sums, one at a time, as far as they exist.

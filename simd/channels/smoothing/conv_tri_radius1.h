@@ -83,8 +83,7 @@ struct Radius1 {
   }
 
   // next = t of source row s; o = column sum of prev, cur, next (three different rows).
-  static void fused(const float* s, const float* prev, const float* cur, float* next, float* o, int width,
-                    int tail) {
+  static void fused(const float* s, const float* prev, const float* cur, float* next, float* o, int width, int tail) {
     const V norm = L::splat(kNorm);
     auto one = [&](int x) {
       const float t = row_at(s, x, width);
@@ -109,8 +108,7 @@ struct Radius1 {
     constexpr int kA = ScratchAlign::kFloats;
     const int rows = height < 3 ? height : 3;
     const std::ptrdiff_t padded = ScratchAlign::round_up(width) + 2 * kA;  // row, then the tail area
-    const bool room =
-        static_cast<std::size_t>(2 * kA + rows * padded) <= conv_tri_scratch_floats(width, height);
+    const bool room = static_cast<std::size_t>(2 * kA + rows * padded) <= conv_tri_scratch_floats(width, height);
     float* base = room ? ScratchAlign::aligned(scratch) + kA - 1 : scratch;
     const std::ptrdiff_t stride = room ? padded : width;
     const int tail = room ? static_cast<int>(ScratchAlign::round_up(width)) + 1 : width - 1 - L::kLanes;

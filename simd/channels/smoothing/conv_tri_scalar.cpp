@@ -135,11 +135,11 @@ void triangle_lines_n(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in
   float p_ring[2 * kMaxRing][kLines], q_ring[2 * kMaxRing][kLines];
   float e_rows[2][kLines], box_rows[2][kLines], v[kLines];
   float *e_prev = e_rows[0], *e_cur = e_rows[1], *box_prev = box_rows[0], *box_cur = box_rows[1];
-  auto keep = [&](float (*ring)[kLines], int slot, const float* a, const float* b) {  // a + b at slot, slot + r
+  auto keep = [&](float(*ring)[kLines], int slot, const float* a, const float* b) {  // a + b at slot, slot + r
     for (int c = 0; c < lines; ++c) ring[slot][c] = ring[slot + r][c] = a[c] + b[c];
   };
   // sums[c] = ring[first] + ring[first + 2] + ... (half terms), + last[c] for odd n.
-  auto pair_sums = [&](float (*ring)[kLines], int first, const float* last, float* sums) {
+  auto pair_sums = [&](float(*ring)[kLines], int first, const float* last, float* sums) {
     for (int c = 0; c < lines; ++c) sums[c] = ring[first][c];
     for (int m = 1; m < half; ++m)
       for (int c = 0; c < lines; ++c) sums[c] = sums[c] + ring[first + 2 * m][c];
@@ -173,12 +173,11 @@ void triangle_lines(const float* in, std::ptrdiff_t in_line, std::ptrdiff_t in_a
                     float scale) {
   if (lines == kLines)
     triangle_lines_n<kLines>(in, in_line, in_along, out, out_line, out_along, lines, len, r, scaled, scale);
-  else
-    triangle_lines_n<0>(in, in_line, in_along, out, out_line, out_along, lines, len, r, scaled, scale);
+  else triangle_lines_n<0>(in, in_line, in_along, out, out_line, out_along, lines, len, r, scaled, scale);
 }
 
-void triangle_general(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
-                      int width, int height, int r, float* scratch) {
+void triangle_general(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
+                      int height, int r, float* scratch) {
   const int n = r + 1;
   const float norm = 1.0f / static_cast<float>(n * n * n * n);
   const std::ptrdiff_t w = width;
@@ -194,8 +193,8 @@ void triangle_general(const float* src, std::ptrdiff_t src_stride, float* dst, s
 
 }  // namespace
 
-void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
-              int height, int radius, float* scratch) {
+void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width, int height,
+              int radius, float* scratch) {
   // An empty plane is nothing to filter (the passes below assume at least one sample per line).
   if (width <= 0 || height <= 0) return;
   if (radius <= 0) {  // identity (copy when not in place)

@@ -49,8 +49,8 @@ namespace ubd::conv_tri_vector {
 namespace {  // internal linkage, see conv_tri_lanes.h
 
 template <class L>
-void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
-              int height, int radius, float* scratch) {
+void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width, int height,
+              int radius, float* scratch) {
   if (width <= 0 || height <= 0) return;  // nothing to filter (the vector schedules assume a row)
   const bool odd_alias = src == dst && src_stride != dst_stride;
   if (radius <= 0 || odd_alias) {

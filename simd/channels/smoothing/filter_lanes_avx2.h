@@ -16,7 +16,7 @@ struct FilterLanes : Lanes {
   // a + 2b once is what the separate multiply and add give (unless 2b overflows, |b| >= 2^127).
   static V add_twice(V a, V b) { return _mm256_fmadd_ps(_mm256_set1_ps(2.0f), b, a); }
   template <int K>
-  static V shift(V a, V b) {  // lanes K .. K + 7 of a:b, 0 < K < 8
+  static V shift(V a, V b) {                                                      // lanes K .. K + 7 of a:b, 0 < K < 8
     const __m256i mid = _mm256_castps_si256(_mm256_permute2f128_ps(a, b, 0x21));  // lanes 4 .. 11
     if constexpr (K == 4) return _mm256_castsi256_ps(mid);
     if constexpr (K < 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(mid, _mm256_castps_si256(a), 4 * K));

@@ -49,16 +49,16 @@ const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic) {
 
 namespace {
 const IsaTables<ChannelKernels>& tables(Arithmetic a) {
-  static const IsaTables<ChannelKernels> reference{
-      &scalar_channel_kernels(Arithmetic::kReference), UBD_IF_SSE41(&sse41_channel_kernels(Arithmetic::kReference)),
-      UBD_IF_AVX2(&avx2_channel_kernels(Arithmetic::kReference)),
-      UBD_IF_NEON(&neon_channel_kernels(Arithmetic::kReference)),
-      UBD_IF_AVX512(&avx512_channel_kernels(Arithmetic::kReference))};
-  static const IsaTables<ChannelKernels> portable{
-      &scalar_channel_kernels(Arithmetic::kPortable), UBD_IF_SSE41(&sse41_channel_kernels(Arithmetic::kPortable)),
-      UBD_IF_AVX2(&avx2_channel_kernels(Arithmetic::kPortable)),
-      UBD_IF_NEON(&neon_channel_kernels(Arithmetic::kPortable)),
-      UBD_IF_AVX512(&avx512_channel_kernels(Arithmetic::kPortable))};
+  static const IsaTables<ChannelKernels> reference{&scalar_channel_kernels(Arithmetic::kReference),
+                                                   UBD_IF_SSE41(&sse41_channel_kernels(Arithmetic::kReference)),
+                                                   UBD_IF_AVX2(&avx2_channel_kernels(Arithmetic::kReference)),
+                                                   UBD_IF_NEON(&neon_channel_kernels(Arithmetic::kReference)),
+                                                   UBD_IF_AVX512(&avx512_channel_kernels(Arithmetic::kReference))};
+  static const IsaTables<ChannelKernels> portable{&scalar_channel_kernels(Arithmetic::kPortable),
+                                                  UBD_IF_SSE41(&sse41_channel_kernels(Arithmetic::kPortable)),
+                                                  UBD_IF_AVX2(&avx2_channel_kernels(Arithmetic::kPortable)),
+                                                  UBD_IF_NEON(&neon_channel_kernels(Arithmetic::kPortable)),
+                                                  UBD_IF_AVX512(&avx512_channel_kernels(Arithmetic::kPortable))};
   return a == Arithmetic::kPortable ? portable : reference;
 }
 }  // namespace

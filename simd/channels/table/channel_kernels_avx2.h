@@ -9,10 +9,10 @@
 
 namespace ubd::avx2 {
 
-void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width,
-              int height, int radius, float* scratch);
-void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride,
-              const ResampleAxis& x, const ResampleAxis& y, float ratio, float* scratch);
+void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width, int height,
+              int radius, float* scratch);
+void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, const ResampleAxis& x,
+              const ResampleAxis& y, float ratio, float* scratch);
 void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
                      int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
                      float* resample_scratch, float* smooth_scratch);

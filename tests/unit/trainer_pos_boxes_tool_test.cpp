@@ -19,6 +19,7 @@
 #include "models/trainer/window_crop.h"
 #include "models/trainer/window_jobs.h"
 #include "tests/support/test_data.h"
+#include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
@@ -35,19 +36,9 @@ std::string temp_dir() {
   return dir;
 }
 
-cv::Mat noise_crop(int w, int h, std::uint64_t seed) {
-  cv::Mat img(h, w, CV_8UC3);
-  std::mt19937_64 rng(seed);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(rng()), static_cast<uchar>(rng()),
-                                          static_cast<uchar>(rng()));
-  return img;
-}
-
 std::string write_crop(const std::string& name, int w, int h, std::uint64_t seed) {
   const std::string path = temp_dir() + "/" + name;
-  EXPECT_TRUE(cv::imwrite(path, noise_crop(w, h, seed)));
+  EXPECT_TRUE(cv::imwrite(path, test::noise_image(w, h, seed)));
   return path;
 }
 

@@ -42,6 +42,8 @@ constexpr const char* kUsage =
     "  --rotations LIST     positive augmentation angles in degrees (default -3,0,3)\n"
     "  --no-nested-parts    no nested/shifted person-part squares (training_windows.h)\n"
     "  --mining-margin X    mine windows scoring up to X below every stage threshold (default 0)\n"
+    "  --neg-upscales LIST  scales at which the person-free images are mined (1 to 4; default 1)\n"
+    "  --neg-mirror         also mine the person-free images' mirror images\n"
     "  --parts-per-crop N   person-part mistakes mined per positive crop and round (default 3, 0 = off)\n"
     "  --shape upperbody|halfbody|fullbody  model window (default upperbody: 40 px square in 64;\n"
     "                       halfbody: head top to waist, 48x40 (h x w) in 72x64, mapped to the upper-body\n"
@@ -104,6 +106,12 @@ std::string join(const std::vector<std::string>& v) {
   return out;
 }
 
+std::string join_numbers(const std::vector<double>& v) {
+  std::ostringstream o;
+  for (std::size_t i = 0; i < v.size(); ++i) o << (i ? "," : "") << v[i];
+  return o.str();
+}
+
 std::string report_text(const TrainerConfig& c, const TrainReport& r, char variant) {
   std::ostringstream o;
   const WindowGeometry& g = c.geometry;
@@ -116,14 +124,15 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
     << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop " << c.parts_per_crop << "\nboost "
     << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
-    << "\nmining_margin " << c.mining_margin << "\nrotations " << c.rotations_deg.size() << "\nextra_positives "
-    << c.extra_positives_dir << "\npositive_box_csvs " << join(c.positive_box_csvs) << "\nmax_positive_boxes "
-    << c.max_positive_boxes << "\npositive_boxes " << r.positive_boxes << "\nseed " << c.seed << "\nthreads "
-    << c.threads << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
-    << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
-    << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
-    << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall
-    << "\nsample_seconds " << r.sample_seconds << "\n";
+    << "\nmining_margin " << c.mining_margin << "\nnegative_upscales " << join_numbers(c.negative_upscales)
+    << "\nmirror_negative_images " << c.mirror_negative_images << "\nrotations " << c.rotations_deg.size()
+    << "\nextra_positives " << c.extra_positives_dir << "\npositive_box_csvs " << join(c.positive_box_csvs)
+    << "\nmax_positive_boxes " << c.max_positive_boxes << "\npositive_boxes " << r.positive_boxes << "\nseed " << c.seed
+    << "\nthreads " << c.threads << "\npositive_images " << r.positive_images << "\npositives " << r.positives
+    << "\npart_negatives " << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images "
+    << r.negative_images << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages "
+    << r.relaxed_stages << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall "
+    << r.training_positive_recall << "\nsample_seconds " << r.sample_seconds << "\n";
   for (std::size_t i = 0; i < r.rounds.size(); ++i) {
     const RoundReport& rr = r.rounds[i];
     o << "round " << i + 1 << " trees " << rr.trees << " negatives " << rr.negatives << " boost_s " << rr.boost_seconds
@@ -200,6 +209,13 @@ int run_train_detector(int argc, char** argv) {
         std::fprintf(stderr, "train-detector: --rotations expects a comma list of angles within +-45 degrees\n");
         return 2;
       }
+    } else if (a == "--neg-upscales") {
+      if (!parse_double_list(value(), &cfg.negative_upscales)) {
+        std::fprintf(stderr, "train-detector: --neg-upscales expects a comma list of factors within [1, 4]\n");
+        return 2;
+      }
+    } else if (a == "--neg-mirror") {
+      cfg.mirror_negative_images = true;
     } else if (a == "--boost") {
       const std::string v = value();
       if (v == "discrete") cfg.boost = BoostKind::kDiscrete;

@@ -25,14 +25,30 @@ constexpr int kMaxCandidates = 1 << 18;
 constexpr int kSizeHeadroom = 8;
 const double kPartUpscales[] = {1.0, 2.0, 3.0};
 
-// Per image: `select` turns the detections (in original coordinates, all scans pooled, sorted
-// by score) into the windows to keep.
-using Selector = std::function<std::vector<Detection>(std::size_t i, const cv::Mat& image, std::vector<Detection> found,
-                                                      int per_image)>;
+// A detection in original image coordinates; `mirrored` when it was found on the mirror image
+// (the box is then mapped back, and the window is cut from the original and flipped).
+struct Candidate {
+  Box box;
+  float score = 0;
+  bool mirrored = false;
+};
+
+// Per image: `select` turns the candidates (all scans pooled, sorted by score) into the windows
+// to keep.
+using Selector = std::function<std::vector<Candidate>(std::size_t i, std::vector<Candidate> found, int per_image)>;
+
+// The scans of one image: each upscale, and each of those mirrored too when `mirror`.
+struct ScanPlan {
+  const double* upscales;
+  int n_upscales;
+  bool mirror;
+};
 
 bool mine(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
-          const TrainerConfig& cfg, int per_image, const double* upscales, int n_upscales, const Selector& select,
-          const char* label, std::vector<WindowJob>* jobs, std::string* error) {
+          const TrainerConfig& cfg, int per_image, const ScanPlan& plan, const Selector& select, const char* label,
+          std::vector<WindowJob>* jobs, std::string* error) {
+  const double* upscales = plan.upscales;
+  const int n_upscales = plan.n_upscales;
   BoostedModel lenient = model;
   lenient.stage_thresholds.resize(model.trees.size(), model.stage_threshold(model.trees.size()));
   for (std::size_t t = 0; t < model.trees.size(); ++t)
@@ -56,7 +72,7 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
   }
   max_w += kSizeHeadroom, max_h += kSizeHeadroom;
 
-  std::vector<std::vector<Detection>> kept(static_cast<std::size_t>(count));
+  std::vector<std::vector<Candidate>> kept(static_cast<std::size_t>(count));
   std::mutex m;
   bool failed = false;
   Progress progress(label, static_cast<std::size_t>(count));
@@ -67,29 +83,33 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
     Detector det;
     Status s = det.init(dm, max_w, max_h, arena.data(), arena.size(), limits);
     for (std::size_t i = b; i < e && s == Status::kOk && !failed; ++i) {
-      std::vector<Detection> found;
+      std::vector<Candidate> found;
       for (int u = 0; u < n_upscales && s == Status::kOk; ++u) {
-        cv::Mat img = decoded[i];
-        if (upscales[u] != 1.0) cv::resize(img, img, cv::Size(), upscales[u], upscales[u], cv::INTER_LINEAR);
-        const ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step[0]),
-                             PixelFormat::kBgr8};
-        Detections d;
-        s = det.detect(view, &d);
-        if (s == Status::kFrameTooSmall) {
-          s = Status::kOk;
-          continue;
-        }
-        for (int k = 0; s == Status::kOk && k < d.count; ++k) {
-          Detection x = d.items[k];
+        cv::Mat scaled = decoded[i];
+        if (upscales[u] != 1.0) cv::resize(scaled, scaled, cv::Size(), upscales[u], upscales[u], cv::INTER_LINEAR);
+        for (int m = 0; m < (plan.mirror ? 2 : 1) && s == Status::kOk; ++m) {
+          cv::Mat img = scaled;
+          if (m) cv::flip(scaled, img, 1);
+          const ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step[0]),
+                               PixelFormat::kBgr8};
+          Detections d;
+          s = det.detect(view, &d);
+          if (s == Status::kFrameTooSmall) {
+            s = Status::kOk;
+            continue;
+          }
           const float inv = static_cast<float>(1.0 / upscales[u]);
-          x.box = Box{x.box.x * inv, x.box.y * inv, x.box.w * inv, x.box.h * inv};
-          found.push_back(x);
+          for (int k = 0; s == Status::kOk && k < d.count; ++k) {
+            Box b = d.items[k].box;
+            if (m) b.x = static_cast<float>(img.cols) - b.x - b.w;  // back to the unflipped image
+            found.push_back(Candidate{Box{b.x * inv, b.y * inv, b.w * inv, b.h * inv}, d.items[k].score, m == 1});
+          }
         }
       }
       if (s != Status::kOk) break;
       std::stable_sort(found.begin(), found.end(),
-                       [](const Detection& a, const Detection& c) { return a.score > c.score; });
-      kept[i] = select(i, decoded[i], std::move(found), per_image);
+                       [](const Candidate& a, const Candidate& c) { return a.score > c.score; });
+      kept[i] = select(i, std::move(found), per_image);
       progress.tick();
     }
     if (s != Status::kOk) {
@@ -100,11 +120,12 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
   progress.done();
   if (failed) return false;
   for (int i = 0; i < count; ++i)
-    for (const auto& d : kept[static_cast<std::size_t>(i)]) jobs->push_back(WindowJob{first + i, d.box, 0.0, false});
+    for (const Candidate& c : kept[static_cast<std::size_t>(i)])
+      jobs->push_back(WindowJob{first + i, c.box, 0.0, c.mirrored});
   return true;
 }
 
-std::vector<Detection> best_of_image(std::size_t, const cv::Mat&, std::vector<Detection> found, int per_image) {
+std::vector<Candidate> best_of_image(std::size_t, std::vector<Candidate> found, int per_image) {
   if (static_cast<int>(found.size()) > per_image) found.resize(static_cast<std::size_t>(per_image));
   return found;
 }
@@ -113,8 +134,9 @@ std::vector<Detection> best_of_image(std::size_t, const cv::Mat&, std::vector<De
 
 bool mine_negative_images(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
                           const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs, std::string* error) {
-  const double one = 1.0;
-  return mine(images, first, count, model, cfg, per_image, &one, 1, best_of_image, "  mining false positives", jobs,
+  const ScanPlan plan{cfg.negative_upscales.data(), static_cast<int>(cfg.negative_upscales.size()),
+                      cfg.mirror_negative_images};
+  return mine(images, first, count, model, cfg, per_image, plan, best_of_image, "  mining false positives", jobs,
               error);
 }
 
@@ -123,8 +145,8 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
                         std::vector<WindowJob>* jobs, std::string* error) {
   const double one = 1.0;
   const WindowGeometry& g = cfg.geometry;
-  auto clear_of_people = [&](std::size_t i, const cv::Mat&, std::vector<Detection> found, int n) {
-    std::vector<Detection> out;
+  auto clear_of_people = [&](std::size_t i, std::vector<Candidate> found, int n) {
+    std::vector<Candidate> out;
     for (const auto& d : found) {
       if (!masks.clear(i, padded_window(d.box, g))) continue;
       out.push_back(d);
@@ -132,16 +154,16 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
     }
     return out;
   };
-  return mine(images, first, static_cast<int>(masks.size()), model, cfg, per_image, &one, 1, clear_of_people,
-              "  mining street false positives", jobs, error);
+  return mine(images, first, static_cast<int>(masks.size()), model, cfg, per_image, ScanPlan{&one, 1, false},
+              clear_of_people, "  mining street false positives", jobs, error);
 }
 
 bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
                        const BoostedModel& model, const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs,
                        std::string* error) {
   const int count = static_cast<int>(truth.size());
-  auto wrong_part_of_person = [&](std::size_t i, const cv::Mat&, std::vector<Detection> found, int n) {
-    std::vector<Detection> out;
+  auto wrong_part_of_person = [&](std::size_t i, std::vector<Candidate> found, int n) {
+    std::vector<Candidate> out;
     for (const auto& d : found) {
       if (eval::intersection_over_union(d.box, truth[i]) >= kPartMaxIou) continue;
       out.push_back(d);
@@ -149,9 +171,9 @@ bool mine_person_parts(const std::vector<std::string>& images, int first, const 
     }
     return out;
   };
-  return mine(images, first, count, model, cfg, per_image, kPartUpscales,
-              static_cast<int>(sizeof kPartUpscales / sizeof kPartUpscales[0]), wrong_part_of_person,
-              "  mining person parts", jobs, error);
+  const ScanPlan plan{kPartUpscales, static_cast<int>(sizeof kPartUpscales / sizeof kPartUpscales[0]), false};
+  return mine(images, first, count, model, cfg, per_image, plan, wrong_part_of_person, "  mining person parts", jobs,
+              error);
 }
 
 }  // namespace ubd::train

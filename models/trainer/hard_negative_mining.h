@@ -1,6 +1,8 @@
 // Bootstrapping: the current model's mistakes, found by the engine's own Detector on the
 // exported blob (so training sees exactly what the runtime reports, NMS included).
-//  - false positives on the person-free images: the best `per_image` of each image;
+//  - false positives on the person-free images: the best `per_image` of each image, pooled
+//    over its scans at TrainerConfig::negative_upscales and, if mirror_negative_images, over
+//    their mirror images (a mirrored window is cut from the original and flipped);
 //  - person-part mistakes on the positive crops, each also scanned upscaled 2x and 3x so
 //    that heads, necks, torsos and legs appear at the object size: detections whose IoU with
 //    the crop's object box (upper-body square or full-body box) is below kPartMaxIou are

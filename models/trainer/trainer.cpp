@@ -47,6 +47,9 @@ bool check_config(const TrainerConfig& c, std::string* error) {
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
   if (!(c.mining_margin >= 0.f) || !std::isfinite(c.mining_margin))
     return *error = "mining margin must be a finite number >= 0", false;
+  if (c.negative_upscales.empty()) return *error = "no negative upscales (1 alone mines the images as they are)", false;
+  for (double u : c.negative_upscales)
+    if (!(u >= 1.0 && u <= 4.0)) return *error = "negative upscales must be within [1, 4]", false;
   return true;
 }
 

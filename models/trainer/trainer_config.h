@@ -60,6 +60,11 @@ struct TrainerConfig {
   // cascade narrowly rejects are mined too (the person-free images run out of false
   // positives that pass the full cascade after a few rounds). 0 = the model as exported.
   float mining_margin = 0.f;
+  // Hard negatives are also mined on these upscaled copies of the person-free images and, with
+  // mirror_negative_images, on their mirror images: more distinct windows from the same images
+  // once the originals run out of false positives. {1} and false mine as the toolbox does.
+  std::vector<double> negative_upscales = {1.0};
+  bool mirror_negative_images = false;
   int min_positives = 100;  // refuse to train on fewer (after augmentation)
 
   // Calibration: per-stage thresholds that reject at most this fraction of the training

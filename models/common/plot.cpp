@@ -7,6 +7,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/cli/command.h"
+#include "engine/cli/output_file.h"
+
 namespace ubd::plot {
 namespace {
 
@@ -56,16 +59,21 @@ void centred_text(cv::Mat& img, const std::string& s, cv::Point centre, double s
               cv::LINE_AA);
 }
 
+// Encoded in memory and written through an OutputFile, so that a plot is complete or absent.
 bool save(const cv::Mat& img, const std::string& path, std::string* error) {
-  bool ok = false;
+  const std::size_t dot = path.find_last_of('.');
+  const std::string ext = dot == std::string::npos ? std::string(".png") : path.substr(dot);
+  std::vector<unsigned char> bytes;
+  std::string why;
   try {
-    ok = cv::imwrite(path, img);
+    if (!cv::imencode(ext, img, bytes)) why = "cannot encode '" + path + "'";
   } catch (const cv::Exception& e) {
-    if (error) *error = e.what();
-    return false;
+    why = cli::one_line(e.what());
   }
-  if (!ok && error) *error = "cannot write '" + path + "'";
-  return ok;
+  if (why.empty() && !cli::write_file_atomically(path, std::string(bytes.begin(), bytes.end()), &why) && why.empty())
+    why = "cannot write '" + path + "'";
+  if (!why.empty() && error) *error = why;
+  return why.empty();
 }
 
 // Length of the curves' polylines (image pixels) inside `r`, sampled every pixel or so.

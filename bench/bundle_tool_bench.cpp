@@ -1,8 +1,9 @@
 // What a detector bundle costs next to its members alone, in the same run: AcfInria, the
 // shipped upper-body model (b), a bundle of (b) alone, the bundle of (b) + AcfInria (mapped
 // to the upper-body square) and the shipped default bundle, at 640x480, single thread, on the 30 real frames of
-// shared/data/sequences/peds30 (cycled; decoded beforehand, detection only).
-//   bench/bundle_tool_bench [--frames DIR] --benchmark_repetitions=5
+// shared/data/sequences/peds30 (cycled; decoded beforehand, detection only). --model NAME=BLOB
+// (repeatable) adds a blob or bundle of one's own, e.g. a candidate default, to the same run.
+//   bench/bundle_tool_bench [--frames DIR] [--model NAME=BLOB ...] --benchmark_repetitions=5
 //       [--benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true]
 // Counters: pyramid_ms and cascade_ms (cascades of every member + NMS) per frame, so the
 // second cascade's cost can be read off against the one pyramid both share.
@@ -40,10 +41,12 @@ const char* const kShipped = UBD_SOURCE_DIR "/models/shipped/";
 // `ubd-offline bundle --calibrate-neg ../shared/data/negatives` chose for it (no effect on speed).
 constexpr float kAcfSide = 0.415f, kAcfTop = 0.003f, kAcfDx = 0.002f, kAcfScale = 0.120744f, kAcfOffset = 0.85598f;
 
-std::vector<std::uint8_t> read(const char* name) {
-  std::ifstream in(std::string(kShipped) + name, std::ios::binary);
+std::vector<std::uint8_t> read_path(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
+
+std::vector<std::uint8_t> read(const char* name) { return read_path(std::string(kShipped) + name); }
 
 struct LoadedModel {
   std::vector<std::uint64_t> storage;  // aligned copy: blobs are used in place
@@ -98,9 +101,20 @@ void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m
 int main(int argc, char** argv) {
   std::string frames_dir = ubd::bench::peds30_dir();
   std::vector<char*> args;
+  std::vector<std::pair<std::string, std::string>> extra_models;  // --model NAME=BLOB
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
       frames_dir = argv[++i];
+      continue;
+    }
+    if (std::strcmp(argv[i], "--model") == 0 && i + 1 < argc) {
+      const std::string spec = argv[++i];
+      const std::size_t eq = spec.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) {
+        std::fprintf(stderr, "--model expects NAME=BLOB, got '%s'\n", spec.c_str());
+        return 2;
+      }
+      extra_models.emplace_back(spec.substr(0, eq), spec.substr(eq + 1));
       continue;
     }
     args.push_back(argv[i]);
@@ -122,7 +136,7 @@ int main(int argc, char** argv) {
   one.members = {ub_member};
   two.members = {ub_member, acf_member};
   std::string error;
-  const std::vector<std::pair<std::string, std::vector<std::uint8_t>>> models = {
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> models = {
       {"acfinria", acf},
       {"ubd_upperbody_b", ub},
       {"bundle_b", ubd::build_bundle_blob(one, &error)},
@@ -130,6 +144,7 @@ int main(int argc, char** argv) {
       {"ubd_default", read("ubd_default.ubm")},  // the shipped default of `ubd detect`
       {"ubd_fast", read("ubd_fast.ubm")},
   };
+  for (const auto& [name, path] : extra_models) models.emplace_back(name, read_path(path));
   for (const auto& [name, bytes] : models) {
     auto m = std::make_shared<LoadedModel>();
     if (!m->open(bytes)) {

@@ -58,6 +58,10 @@ constexpr const char* kUsage =
     "  --near-miss          add near-miss squares (IoU 0.43-0.46) to the person-part negatives\n"
     "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
     "  --min-pos N          refuse fewer positive windows (default 100)\n"
+    "  --cascade toolbox|tight  stage thresholds: the toolbox's -1, relaxed to keep 99% of the\n"
+    "                       positives (default), or raised to the kept positives' lowest running\n"
+    "                       score (direct backward pruning; ubd-offline tighten-cascade does it to a blob)\n"
+    "  --cascade-keep F     tight: fraction of the passing positives kept, highest scores (default 1)\n"
     "  --seed N --threads N (default 1, all cores)\n";
 
 bool parse_int_list(const std::string& s, std::vector<int>* out) {
@@ -124,6 +128,7 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
     << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall
     << "\nsample_seconds " << r.sample_seconds << "\n";
+  if (c.cascade_rule == CascadeRule::kTight) o << "cascade tight\ncascade_keep " << c.cascade_keep << "\n";
   for (std::size_t i = 0; i < r.rounds.size(); ++i) {
     const RoundReport& rr = r.rounds[i];
     o << "round " << i + 1 << " trees " << rr.trees << " negatives " << rr.negatives << " boost_s " << rr.boost_seconds
@@ -251,6 +256,22 @@ int run_train_detector(int argc, char** argv) {
       cfg.edge_cut_fraction = std::strtod(v, &end);
       if (end == v || *end != '\0' || !(cfg.edge_cut_fraction >= 0.0 && cfg.edge_cut_fraction <= 1.0)) {
         std::fprintf(stderr, "train-detector: --edge-cut expects a fraction in [0, 1], got '%s'\n", v);
+        return 2;
+      }
+    } else if (a == "--cascade") {
+      const std::string v = value();
+      if (v == "toolbox") cfg.cascade_rule = CascadeRule::kToolbox;
+      else if (v == "tight") cfg.cascade_rule = CascadeRule::kTight;
+      else {
+        std::fprintf(stderr, "train-detector: --cascade is toolbox or tight\n");
+        return 2;
+      }
+    } else if (a == "--cascade-keep") {
+      const char* v = value();
+      char* end = nullptr;
+      cfg.cascade_keep = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !(cfg.cascade_keep > 0.0 && cfg.cascade_keep <= 1.0)) {
+        std::fprintf(stderr, "train-detector: --cascade-keep expects a fraction in (0, 1], got '%s'\n", v);
         return 2;
       }
     } else if (a == "--max-pos-images") int_value(&cfg.max_positive_images);

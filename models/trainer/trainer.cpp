@@ -14,6 +14,7 @@
 #include "models/trainer/parallel.h"
 #include "models/trainer/positive_boxes.h"
 #include "models/trainer/quantized_features.h"
+#include "models/trainer/training_positives.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/hard_negative_mining.h"
 #include "platform/clock.h"
@@ -45,6 +46,7 @@ bool check_config(const TrainerConfig& c, std::string* error) {
   if (c.threads < 1) return *error = "threads must be >= 1", false;
   if (c.rotations_deg.empty()) return *error = "no positive rotations (0 alone keeps the crops as they are)", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
+  if (!(c.cascade_keep > 0.0 && c.cascade_keep <= 1.0)) return *error = "cascade keep must be within (0, 1]", false;
   if (!(c.mining_margin >= 0.f) || !std::isfinite(c.mining_margin))
     return *error = "mining margin must be a finite number >= 0", false;
   return true;
@@ -78,29 +80,20 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
   *report = TrainReport{};
   if (!check_config(cfg, error)) return false;
 
-  // Images: positives, extra positives, negatives, in one indexed list.
-  std::vector<std::string> pos, extra, neg;
-  if (cfg.positives_dir.empty() && cfg.positive_box_csvs.empty())
-    return *error = "no positives: give a crop folder or positive-box CSVs", false;
-  if (!cfg.positives_dir.empty() && !list_limited(cfg.positives_dir, cfg.max_positive_images, &pos, error))
-    return false;
-  if (!cfg.extra_positives_dir.empty() &&
-      !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
-    return false;
+  // Images: positives (crops, then one entry per positive box), negatives, street frames, in one indexed list.
+  TrainingPositives positives;
+  if (!collect_training_positives(cfg, &positives, error)) return false;
+  std::vector<std::string> neg;
   if (!list_limited(cfg.negatives_dir, cfg.max_negative_images, &neg, error)) return false;
   std::vector<std::string> street;
   StreetMasks masks;
   if (!cfg.street_negatives_dir.empty() &&
       !masks.load(cfg.street_negatives_dir, cfg.max_street_images, cfg.street_mask_margin, &street, error))
     return false;
-  std::vector<PositiveBox> boxes;
-  if (!read_positive_boxes(cfg.positive_box_csvs, cfg.positive_box_root, cfg.max_positive_boxes, &boxes, error))
-    return false;
-  pos.insert(pos.end(), extra.begin(), extra.end());
-  // Image list: convention crops, then one entry per positive box, then negatives.
+  const std::vector<std::string>& pos = positives.crops;
+  const std::vector<PositiveBox>& boxes = positives.boxes;
   const int first_box = static_cast<int>(pos.size());
-  std::vector<std::string> images = pos;
-  for (const PositiveBox& b : boxes) images.push_back(b.path);
+  std::vector<std::string> images = positives.images;
   const int first_negative = static_cast<int>(images.size());
   images.insert(images.end(), neg.begin(), neg.end());
   const int first_street = static_cast<int>(images.size());
@@ -110,21 +103,12 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
   report->negative_images = static_cast<int>(neg.size());
   report->street_images = static_cast<int>(street.size());
 
-  std::vector<WindowJob> pos_jobs, part_jobs, neg_jobs;
-  if (!positive_jobs(pos, 0, cfg.rotations_deg, cfg.mirror, cfg.shape, cfg.geometry, &pos_jobs, error)) return false;
-  positive_box_jobs(boxes, first_box, cfg.rotations_deg, cfg.mirror, cfg.shape, cfg.geometry, &pos_jobs);
-  if (static_cast<int>(pos_jobs.size()) < cfg.min_positives) {
-    *error = "too few positives: " + std::to_string(pos_jobs.size()) + " windows from " +
-             std::to_string(first_negative) + " images, at least " + std::to_string(cfg.min_positives) + " needed";
-    return false;
-  }
+  std::vector<WindowJob> pos_jobs = std::move(positives.jobs), part_jobs, neg_jobs;
   // Each positive image's object box, for the person-part mining (rotation does not move it).
   std::vector<Box> part_truth(static_cast<std::size_t>(first_negative));
-  for (const WindowJob& j : pos_jobs) part_truth[static_cast<std::size_t>(j.image)] = j.object;
-  const std::size_t uncut_positives = pos_jobs.size();
-  edge_cut_jobs(std::vector<WindowJob>(pos_jobs), cfg.edge_cut_fraction,
-                EdgeCutCells{cfg.edge_cut_max_bottom, cfg.edge_cut_max_side}, cfg.geometry, cfg.seed, &pos_jobs);
-  report->edge_cut_positives = static_cast<int>(pos_jobs.size() - uncut_positives);
+  for (std::size_t i = 0; i < positives.uncut; ++i)
+    part_truth[static_cast<std::size_t>(pos_jobs[i].image)] = pos_jobs[i].object;
+  report->edge_cut_positives = static_cast<int>(pos_jobs.size() - positives.uncut);
   if (cfg.person_part_negatives) {
     const PartOptions parts{cfg.nested_part_negatives, cfg.near_miss_negatives};
     person_part_jobs(pos, 0, cfg.shape, cfg.geometry, parts, &part_jobs);
@@ -184,6 +168,10 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     rr.first_error = stats.first_error;
     rr.last_error = stats.last_error;
     const CalibrationResult cal = calibrate_cascade(&model, xp, cfg.max_positive_rejection, cfg.threads);
+    if (cfg.cascade_rule == CascadeRule::kTight) {
+      const std::vector<float> base = model.stage_thresholds;
+      tighten_stage_thresholds(ModelTraces(model, xp), base, cfg.cascade_keep, cfg.threads, &model.stage_thresholds);
+    }
     report->lowest_stage_threshold = cal.lowest_threshold;
     report->relaxed_stages = cal.relaxed_stages;
     report->positive_rejection = cal.positive_rejection;

@@ -8,6 +8,7 @@
 #include "engine/channels/channel_config.h"
 #include "engine/channels/pyramid.h"
 #include "models/trainer/adaboost.h"
+#include "models/trainer/cascade_calibration.h"
 #include "models/trainer/window_geometry.h"
 
 namespace ubd::train {
@@ -65,6 +66,10 @@ struct TrainerConfig {
   // Calibration: per-stage thresholds that reject at most this fraction of the training
   // positives (cascade_calibration.h).
   double max_positive_rejection = 0.01;
+  // kTight then raises every stage to the kept positives' lowest running score
+  // (cascade_calibration.h): cascade_keep of the positives the calibrated cascade passes.
+  CascadeRule cascade_rule = CascadeRule::kToolbox;
+  double cascade_keep = 1.0;
 
   std::uint64_t seed = 1;
   int threads = 2;

@@ -1,0 +1,315 @@
+// `ubd-offline tighten-cascade`: raises an existing detector blob's soft-cascade thresholds
+// by direct backward pruning (CascadeRule::kTight, models/trainer/cascade_calibration.h)
+// without retraining. The training positives are recomputed exactly as train-detector makes
+// them for the blob's shape (same crops, rotations, mirrors and seeded edge cuts: give the
+// training run's options), traced through the blob's trees, and only the stage thresholds
+// (and the CRC) of the output differ from the input. --cv prints the two-fold table that the
+// kept fraction is chosen from (models/trainer/tighten_folds.h).
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/blob/blob_format.h"
+#include "engine/cli/command.h"
+#include "engine/cli/output_file.h"
+#include "models/common/plot.h"
+#include "models/trainer/blob_cascade.h"
+#include "models/trainer/image_folder.h"
+#include "models/trainer/parallel.h"
+#include "models/trainer/tighten_folds.h"
+#include "models/trainer/training_positives.h"
+#include "models/trainer/training_windows.h"
+
+namespace {
+using namespace ubd::train;
+
+constexpr const char* kUsage =
+    "usage: ubd-offline tighten-cascade --model BLOB --shape upperbody|halfbody|fullbody --pos DIR|--pos-boxes CSV\n"
+    "                                   [--out BLOB] [options]\n"
+    "  Raises each stage threshold of BLOB's soft cascade to the lowest running score of the kept\n"
+    "  training positives (direct backward pruning); trees, leaves and parameters stay byte for byte.\n"
+    "  The positives must be given as the blob was trained (train-detector's options below).\n"
+    "  --keep F             fraction of the positives the blob passes that must still pass, those\n"
+    "                       with the highest final scores (0 < F <= 1, default 0.99)\n"
+    "  --out BLOB           write the tightened blob (without it: report only)\n"
+    "  --pos DIR --extra-pos DIR --pos-boxes CSV (repeatable) --pos-root DIR --max-pos-boxes N\n"
+    "  --max-pos-images N --rotations LIST --edge-cut F --edge-cut-cells B,S --seed N\n"
+    "                       the positives, as for train-detector (the edge cuts depend on --seed)\n"
+    "  --neg DIR            person-free images: report the stages run per random negative window\n"
+    "  --neg-windows N      random negative windows (default 5000)   --max-neg-images N\n"
+    "  --cv LIST            two-fold table over the positive crops for these kept fractions\n"
+    "                       (e.g. 0.95,0.98,0.99,0.995,1); --plot PNG draws it\n"
+    "  --min-pos N          refuse fewer positive windows (default 1)   --threads N (default: all cores)\n";
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::fprintf(stderr, "tighten-cascade: %s\n", message.c_str());
+  std::exit(2);
+}
+
+bool parse_number(const std::string& s, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(s.c_str(), &end);
+  return !s.empty() && end != s.c_str() && *end == '\0';
+}
+
+bool parse_list(const std::string& s, std::vector<double>* out) {
+  out->clear();
+  std::stringstream ss(s);
+  std::string item;
+  double v = 0;
+  while (std::getline(ss, item, ','))
+    if (parse_number(item, &v)) out->push_back(v);
+    else return false;
+  return !out->empty();
+}
+
+int whole(const std::string& option, const char* text) {
+  double v = 0;
+  if (!parse_number(text, &v) || v != static_cast<int>(v))
+    usage_error(option + " expects an integer, got '" + text + "'");
+  return static_cast<int>(v);
+}
+
+bool read_blob(const std::string& path, std::vector<std::uint8_t>* out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  out->assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  return !f.bad();
+}
+
+std::uint32_t model_kind(const std::vector<std::uint8_t>& blob) {
+  std::uint32_t kind = 0;
+  if (blob.size() >= ubd::blob::kHeaderBytes) std::memcpy(&kind, blob.data() + 12, sizeof kind);
+  return kind;
+}
+
+double fraction(std::size_t part, std::size_t whole_count) {
+  return whole_count ? static_cast<double>(part) / static_cast<double>(whole_count) : 0.0;
+}
+
+bool write_cv_plot(const std::vector<FoldFigures>& rows, const std::string& png, std::string* error) {
+  ubd::plot::LineChart chart;
+  chart.title = "two-fold tightening: held-out positive loss against negative cost";
+  chart.x_label = "held-out positive windows rejected (%)";
+  chart.y_label = "stages per negative window";
+  ubd::plot::Series s;
+  s.label = "keep 0.95 .. 1";
+  double x_max = 1, y_max = 1;
+  for (const FoldFigures& r : rows) {
+    s.x.push_back(100 * r.held_out_rejection);
+    s.y.push_back(r.negative_mean_stages);
+    x_max = std::max(x_max, 100 * r.held_out_rejection * 1.1);
+    y_max = std::max(y_max, r.negative_mean_stages * 1.1);
+  }
+  chart.series.push_back(s);
+  chart.x_max = x_max;
+  chart.y_max = y_max;
+  return ubd::plot::write_line_chart(chart, png, error);
+}
+
+int run_tighten_cascade(int argc, char** argv) {
+  TrainerConfig cfg;
+  cfg.threads = default_thread_count();
+  cfg.min_positives = 1;
+  std::string model_path, out_path, neg_dir, plot_path, shape;
+  double keep = 0.99;
+  int neg_windows = 5000, max_neg_images = 0;
+  std::vector<double> cv_keeps;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) usage_error(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::printf("%s", kUsage);
+      return 0;
+    } else if (a == "--model") model_path = value();
+    else if (a == "--out") out_path = value();
+    else if (a == "--shape") shape = value();
+    else if (a == "--pos") cfg.positives_dir = value();
+    else if (a == "--extra-pos") cfg.extra_positives_dir = value();
+    else if (a == "--pos-boxes") cfg.positive_box_csvs.push_back(value());
+    else if (a == "--pos-root") cfg.positive_box_root = value();
+    else if (a == "--max-pos-boxes") cfg.max_positive_boxes = whole(a, value());
+    else if (a == "--max-pos-images") cfg.max_positive_images = whole(a, value());
+    else if (a == "--neg") neg_dir = value();
+    else if (a == "--neg-windows") neg_windows = whole(a, value());
+    else if (a == "--max-neg-images") max_neg_images = whole(a, value());
+    else if (a == "--min-pos") cfg.min_positives = whole(a, value());
+    else if (a == "--threads") cfg.threads = whole(a, value());
+    else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(whole(a, value()));
+    else if (a == "--plot") plot_path = value();
+    else if (a == "--keep") {
+      const char* v = value();
+      if (!parse_number(v, &keep) || !(keep > 0 && keep <= 1)) usage_error("--keep expects a fraction in (0, 1]");
+    } else if (a == "--cv") {
+      if (!parse_list(value(), &cv_keeps)) usage_error("--cv expects a comma list of fractions in (0, 1]");
+      for (double k : cv_keeps)
+        if (!(k > 0 && k <= 1)) usage_error("--cv expects a comma list of fractions in (0, 1]");
+    } else if (a == "--rotations") {
+      if (!parse_list(value(), &cfg.rotations_deg)) usage_error("--rotations expects a comma list of angles");
+      for (double r : cfg.rotations_deg)
+        if (!(std::abs(r) <= 45)) usage_error("--rotations expects angles within +-45 degrees");
+    } else if (a == "--edge-cut") {
+      const char* v = value();
+      if (!parse_number(v, &cfg.edge_cut_fraction) || !(cfg.edge_cut_fraction >= 0 && cfg.edge_cut_fraction <= 1))
+        usage_error(std::string("--edge-cut expects a fraction in [0, 1], got '") + v + "'");
+    } else if (a == "--edge-cut-cells") {
+      std::vector<double> v;
+      if (!parse_list(value(), &v) || v.size() != 2 || v[0] < 0 || v[1] < 0 || v[0] != static_cast<int>(v[0]) ||
+          v[1] != static_cast<int>(v[1]))
+        usage_error("--edge-cut-cells expects BOTTOM,SIDE cell counts >= 0");
+      cfg.edge_cut_max_bottom = static_cast<int>(v[0]), cfg.edge_cut_max_side = static_cast<int>(v[1]);
+    } else {
+      std::fprintf(stderr, "tighten-cascade: unknown option %s\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (model_path.empty() || shape.empty() || (cfg.positives_dir.empty() && cfg.positive_box_csvs.empty())) {
+    std::fprintf(stderr, "%s", kUsage);
+    return 2;
+  }
+  if (shape == "upperbody") cfg.shape = WindowShape::kUpperBody;
+  else if (shape == "halfbody") cfg.shape = WindowShape::kHalfBody;
+  else if (shape == "fullbody") cfg.shape = WindowShape::kFullBody;
+  else usage_error("--shape is upperbody, halfbody or fullbody");
+  if (cfg.threads < 1) usage_error("--threads must be >= 1");
+  if (neg_windows < 1) usage_error("--neg-windows must be >= 1");
+  if (cfg.max_positive_boxes < 0 || cfg.max_positive_images < 0 || max_neg_images < 0)
+    usage_error("--max-* limits must be >= 0");
+  if (!plot_path.empty() && cv_keeps.empty()) usage_error("--plot draws the --cv table: give --cv");
+
+  // The output folder is checked before the minutes of feature computation.
+  const std::filesystem::path out_dir = std::filesystem::path(out_path).parent_path();
+  if (!out_path.empty() && !out_dir.empty() && !std::filesystem::is_directory(out_dir)) {
+    std::fprintf(stderr, "tighten-cascade: %s: no such folder for the output\n", out_dir.string().c_str());
+    return 1;
+  }
+  std::vector<std::uint8_t> blob;
+  if (!read_blob(model_path, &blob)) {
+    std::fprintf(stderr, "tighten-cascade: %s: cannot read the file\n", model_path.c_str());
+    return 1;
+  }
+  if (model_kind(blob) == ubd::blob::kKindDetectorBundle) {
+    std::fprintf(stderr, "tighten-cascade: %s: a detector bundle; tighten its member blobs, then bundle them\n",
+                 model_path.c_str());
+    return 1;
+  }
+  // A copy the model views point into, aligned for every section type.
+  std::vector<std::uint8_t> view(blob);
+  ubd::CascadeModel model;
+  if (model.open(view.data(), view.size()) != ubd::Status::kOk) {
+    std::fprintf(stderr, "tighten-cascade: %s: %s\n", model_path.c_str(), model.error());
+    return 1;
+  }
+  cfg.geometry = window_geometry(cfg.shape);
+  cfg.channels = model.channel_config();
+  std::string error;
+  if (!check_blob_geometry(model, cfg.geometry, &error)) {
+    std::fprintf(stderr, "tighten-cascade: %s: not a %s blob: %s\n", model_path.c_str(), shape.c_str(), error.c_str());
+    return 1;
+  }
+
+  TrainingPositives positives;
+  if (!collect_training_positives(cfg, &positives, &error)) {
+    std::fprintf(stderr, "tighten-cascade: %s\n", error.c_str());
+    return 1;
+  }
+  const FeatureSetup setup{cfg.channels, detector_pyramid(cfg.geometry), cfg.geometry};
+  std::vector<float> xp, xn;
+  if (!compute_window_features(positives.images, positives.jobs, setup, cfg.threads, "positive windows", &xp, &error)) {
+    std::fprintf(stderr, "tighten-cascade: %s\n", error.c_str());
+    return 1;
+  }
+  if (!neg_dir.empty()) {
+    std::vector<std::string> neg;
+    std::vector<WindowJob> jobs;
+    bool listed = list_images(neg_dir, &neg, &error);
+    if (listed && max_neg_images > 0 && static_cast<int>(neg.size()) > max_neg_images)
+      neg.resize(static_cast<std::size_t>(max_neg_images));
+    if (!listed || !random_negative_jobs(neg, 0, neg_windows, cfg.seed, cfg.geometry, &jobs, &error)) {
+      std::fprintf(stderr, "tighten-cascade: %s\n", error.c_str());
+      return 1;
+    }
+    if (!compute_window_features(neg, jobs, setup, cfg.threads, "negative windows", &xn, &error)) {
+      std::fprintf(stderr, "tighten-cascade: %s\n", error.c_str());
+      return 1;
+    }
+  }
+
+  const BlobCascadeTraces pos_traces(model, cfg.geometry, xp), neg_traces(model, cfg.geometry, xn);
+  const ScoreTraces* negatives = neg_dir.empty() ? nullptr : &neg_traces;
+  const std::vector<float> base(model.stage_thresholds(), model.stage_thresholds() + model.tree_count());
+  const CascadeCost base_pos = cascade_cost(pos_traces, base, cfg.threads);
+  std::printf("%s: %d trees, %zu positive windows from %zu images; the blob rejects %.2f%% of them\n",
+              model_path.c_str(), model.tree_count(), base_pos.samples, positives.images.size(),
+              100 * fraction(base_pos.rejected, base_pos.samples));
+  CascadeCost base_neg;
+  if (negatives) {
+    base_neg = cascade_cost(*negatives, base, cfg.threads);
+    std::printf("negative windows: %zu, the blob passes %.3f%% after %.2f stages per window on average\n",
+                base_neg.samples, 100 * (1 - fraction(base_neg.rejected, base_neg.samples)), base_neg.mean_stages);
+  }
+
+  if (!cv_keeps.empty()) {
+    std::vector<int> image_of(positives.jobs.size());
+    for (std::size_t i = 0; i < positives.jobs.size(); ++i) image_of[i] = positives.jobs[i].image;
+    const std::vector<FoldFigures> rows = two_fold_tightening(pos_traces, image_of, negatives, base, cv_keeps,
+                                                              cfg.threads);
+    std::printf("\ntwo-fold over the positive crops (blocks of %d images):\n", kFoldBlock);
+    std::printf(
+        "| keep | held-out positives rejected | by the blob's thresholds | negatives passing |"
+        " stages per negative | stages raised |\n|---|---|---|---|---|---|\n");
+    for (const FoldFigures& r : rows)
+      std::printf("| %g | %.2f%% | %.2f%% | %.3f%% | %.2f | %.0f |\n", r.keep, 100 * r.held_out_rejection,
+                  100 * r.base_held_out_rejection, 100 * r.negative_pass, r.negative_mean_stages, r.raised_stages);
+    if (negatives)
+      std::printf("| blob | - | - | %.3f%% | %.2f | 0 |\n", 100 * (1 - fraction(base_neg.rejected, base_neg.samples)),
+                  base_neg.mean_stages);
+    if (!plot_path.empty() && !write_cv_plot(rows, plot_path, &error)) {
+      std::fprintf(stderr, "tighten-cascade: %s\n", error.c_str());
+      return 1;
+    }
+  }
+
+  std::vector<float> tight;
+  const TightenResult t = tighten_stage_thresholds(pos_traces, base, keep, cfg.threads, &tight);
+  const CascadeCost tight_pos = cascade_cost(pos_traces, tight, cfg.threads);
+  std::printf(
+      "\nkeep %g: %zu of the %zu passing positives kept, %d of %d stages raised; rejects %.2f%% of the "
+      "training positive windows",
+      keep, t.kept, t.passing, t.raised_stages, model.tree_count(),
+      100 * fraction(tight_pos.rejected, tight_pos.samples));
+  if (negatives) {
+    const CascadeCost n = cascade_cost(*negatives, tight, cfg.threads);
+    std::printf("; negatives: %.3f%% pass, %.2f stages per window", 100 * (1 - fraction(n.rejected, n.samples)),
+                n.mean_stages);
+  }
+  std::printf("\n");
+  if (out_path.empty()) return 0;
+  if (!replace_stage_thresholds(&blob, tight, &error)) {
+    std::fprintf(stderr, "tighten-cascade: %s: %s\n", model_path.c_str(), error.c_str());
+    return 1;
+  }
+  if (!ubd::cli::write_file_atomically(out_path, std::string(blob.begin(), blob.end()), &error)) {
+    std::fprintf(stderr, "tighten-cascade: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("wrote %s (%zu bytes)\n", out_path.c_str(), blob.size());
+  return 0;
+}
+
+}  // namespace
+
+// Registered by hand: UBD_COMMAND stringifies an identifier and the name has a hyphen.
+static const int kTightenCascadeRegistered = ubd::cli::register_command(
+    "tighten-cascade", "raise a detector blob's soft-cascade thresholds to its training positives (no retraining)",
+    run_tighten_cascade);

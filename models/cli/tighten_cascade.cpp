@@ -3,8 +3,10 @@
 // without retraining. The training positives are recomputed exactly as train-detector makes
 // them for the blob's shape (same crops, rotations, mirrors and seeded edge cuts: give the
 // training run's options), traced through the blob's trees, and only the stage thresholds
-// (and the CRC) of the output differ from the input. --cv prints the two-fold table that the
-// kept fraction is chosen from (models/trainer/tighten_folds.h).
+// (and the CRC) of the output differ from the input. --rule toolbox re-derives the trainer's
+// own thresholds with another rejected fraction instead (with 0.01, the trainer's, it gives
+// the input back byte for byte). --cv prints the two-fold table that the parameter is chosen
+// from (models/trainer/tighten_folds.h).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -38,14 +40,16 @@ constexpr const char* kUsage =
     "  The positives must be given as the blob was trained (train-detector's options below).\n"
     "  --keep F             fraction of the positives the blob passes that must still pass, those\n"
     "                       with the highest final scores (0 < F <= 1, default 0.99)\n"
+    "  --rule tight|toolbox tight (default): the above; toolbox: the trainer's rule (-1, relaxed to\n"
+    "                       keep all but --reject F of the positives, those dipping lowest; default 0.01)\n"
     "  --out BLOB           write the tightened blob (without it: report only)\n"
     "  --pos DIR --extra-pos DIR --pos-boxes CSV (repeatable) --pos-root DIR --max-pos-boxes N\n"
     "  --max-pos-images N --rotations LIST --edge-cut F --edge-cut-cells B,S --seed N\n"
     "                       the positives, as for train-detector (the edge cuts depend on --seed)\n"
     "  --neg DIR            person-free images: report the stages run per random negative window\n"
     "  --neg-windows N      random negative windows (default 5000)   --max-neg-images N\n"
-    "  --cv LIST            two-fold table over the positive crops for these kept fractions\n"
-    "                       (e.g. 0.95,0.98,0.99,0.995,1); --plot PNG draws it\n"
+    "  --cv LIST            two-fold table over the positive crops for these --keep (or --reject)\n"
+    "                       values (e.g. 0.95,0.98,0.99,0.995,1); --plot PNG draws it\n"
     "  --min-pos N          refuse fewer positive windows (default 1)   --threads N (default: all cores)\n";
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -94,13 +98,16 @@ double fraction(std::size_t part, std::size_t whole_count) {
   return whole_count ? static_cast<double>(part) / static_cast<double>(whole_count) : 0.0;
 }
 
-bool write_cv_plot(const std::vector<FoldFigures>& rows, const std::string& png, std::string* error) {
+bool write_cv_plot(const std::vector<FoldFigures>& rows, const char* parameter, const std::string& png,
+                   std::string* error) {
   ubd::plot::LineChart chart;
-  chart.title = "two-fold tightening: held-out positive loss against negative cost";
+  chart.title = "two-fold: held-out positive loss against negative cost";
   chart.x_label = "held-out positive windows rejected (%)";
   chart.y_label = "stages per negative window";
   ubd::plot::Series s;
-  s.label = "keep 0.95 .. 1";
+  char label[96];
+  std::snprintf(label, sizeof label, "%s %g .. %g", parameter, rows.front().parameter, rows.back().parameter);
+  s.label = label;
   double x_max = 1, y_max = 1;
   for (const FoldFigures& r : rows) {
     s.x.push_back(100 * r.held_out_rejection);
@@ -119,7 +126,8 @@ int run_tighten_cascade(int argc, char** argv) {
   cfg.threads = default_thread_count();
   cfg.min_positives = 1;
   std::string model_path, out_path, neg_dir, plot_path, shape;
-  double keep = 0.99;
+  double keep = 0.99, reject = 0.01;
+  bool toolbox = false;
   int neg_windows = 5000, max_neg_images = 0;
   std::vector<double> cv_keeps;
   for (int i = 1; i < argc; ++i) {
@@ -150,10 +158,18 @@ int run_tighten_cascade(int argc, char** argv) {
     else if (a == "--keep") {
       const char* v = value();
       if (!parse_number(v, &keep) || !(keep > 0 && keep <= 1)) usage_error("--keep expects a fraction in (0, 1]");
+    } else if (a == "--reject") {
+      const char* v = value();
+      if (!parse_number(v, &reject) || !(reject >= 0 && reject < 1))
+        usage_error("--reject expects a fraction in [0, 1)");
+    } else if (a == "--rule") {
+      const std::string v = value();
+      if (v != "tight" && v != "toolbox") usage_error("--rule is tight or toolbox");
+      toolbox = v == "toolbox";
     } else if (a == "--cv") {
-      if (!parse_list(value(), &cv_keeps)) usage_error("--cv expects a comma list of fractions in (0, 1]");
+      if (!parse_list(value(), &cv_keeps)) usage_error("--cv expects a comma list of fractions in [0, 1]");
       for (double k : cv_keeps)
-        if (!(k > 0 && k <= 1)) usage_error("--cv expects a comma list of fractions in (0, 1]");
+        if (!(k >= 0 && k <= 1)) usage_error("--cv expects a comma list of fractions in [0, 1]");
     } else if (a == "--rotations") {
       if (!parse_list(value(), &cfg.rotations_deg)) usage_error("--rotations expects a comma list of angles");
       for (double r : cfg.rotations_deg)
@@ -259,34 +275,60 @@ int run_tighten_cascade(int argc, char** argv) {
                 base_neg.samples, 100 * (1 - fraction(base_neg.rejected, base_neg.samples)), base_neg.mean_stages);
   }
 
+  const char* parameter = toolbox ? "reject" : "keep";
+  // The thresholds of the chosen rule for one parameter value, fitted on `fit` (all positives when null).
+  auto fit_thresholds = [&](double value, const std::vector<std::size_t>* fit, std::string* summary) {
+    std::vector<float> out;
+    char buf[200];
+    if (toolbox) {
+      const ToolboxResult r = toolbox_stage_thresholds(pos_traces, value, cfg.threads, &out, fit);
+      std::snprintf(buf, sizeof buf, "%d stages relaxed below -1, the lowest %.3f", r.relaxed_stages,
+                    r.lowest_threshold);
+    } else {
+      const TightenResult r = tighten_stage_thresholds(pos_traces, base, value, cfg.threads, &out, fit);
+      std::snprintf(buf, sizeof buf, "%zu of the %zu passing positives kept, %d stages raised", r.kept, r.passing,
+                    r.raised_stages);
+    }
+    if (summary) *summary = buf;
+    return out;
+  };
+
   if (!cv_keeps.empty()) {
     std::vector<int> image_of(positives.jobs.size());
     for (std::size_t i = 0; i < positives.jobs.size(); ++i) image_of[i] = positives.jobs[i].image;
-    const std::vector<FoldFigures> rows = two_fold_tightening(pos_traces, image_of, negatives, base, cv_keeps,
-                                                              cfg.threads);
-    std::printf("\ntwo-fold over the positive crops (blocks of %d images):\n", kFoldBlock);
+    const ThresholdFit fit = [&](double value, const std::vector<std::size_t>& samples) {
+      return fit_thresholds(value, &samples, nullptr);
+    };
+    const std::vector<FoldFigures> rows = two_fold_figures(pos_traces, image_of, negatives, base, cv_keeps, fit,
+                                                           cfg.threads);
+    std::printf("\ntwo-fold over the positive crops (blocks of %d images), rule %s:\n", kFoldBlock,
+                toolbox ? "toolbox" : "tight");
     std::printf(
-        "| keep | held-out positives rejected | by the blob's thresholds | negatives passing |"
-        " stages per negative | stages raised |\n|---|---|---|---|---|---|\n");
+        "| %s | held-out positives rejected | by the blob's thresholds | negatives passing |"
+        " stages per negative |\n|---|---|---|---|---|\n",
+        parameter);
     for (const FoldFigures& r : rows)
-      std::printf("| %g | %.2f%% | %.2f%% | %.3f%% | %.2f | %.0f |\n", r.keep, 100 * r.held_out_rejection,
-                  100 * r.base_held_out_rejection, 100 * r.negative_pass, r.negative_mean_stages, r.raised_stages);
+      std::printf("| %g | %.2f%% | %.2f%% | %.3f%% | %.2f |\n", r.parameter, 100 * r.held_out_rejection,
+                  100 * r.base_held_out_rejection, 100 * r.negative_pass, r.negative_mean_stages);
     if (negatives)
-      std::printf("| blob | - | - | %.3f%% | %.2f | 0 |\n", 100 * (1 - fraction(base_neg.rejected, base_neg.samples)),
+      std::printf("| blob | - | - | %.3f%% | %.2f |\n", 100 * (1 - fraction(base_neg.rejected, base_neg.samples)),
                   base_neg.mean_stages);
-    if (!plot_path.empty() && !write_cv_plot(rows, plot_path, &error)) {
+    if (!plot_path.empty() && !write_cv_plot(rows, parameter, plot_path, &error)) {
       std::fprintf(stderr, "tighten-cascade: %s\n", error.c_str());
       return 1;
     }
   }
 
-  std::vector<float> tight;
-  const TightenResult t = tighten_stage_thresholds(pos_traces, base, keep, cfg.threads, &tight);
+  std::string summary;
+  const double value = toolbox ? reject : keep;
+  const std::vector<float> tight = fit_thresholds(value, nullptr, &summary);
+  int raised = 0, lowered = 0;
+  for (std::size_t t = 0; t < tight.size(); ++t) raised += tight[t] > base[t], lowered += tight[t] < base[t];
   const CascadeCost tight_pos = cascade_cost(pos_traces, tight, cfg.threads);
   std::printf(
-      "\nkeep %g: %zu of the %zu passing positives kept, %d of %d stages raised; rejects %.2f%% of the "
-      "training positive windows",
-      keep, t.kept, t.passing, t.raised_stages, model.tree_count(),
+      "\n%s %g: %s; against the blob %d of %d stages raised, %d lowered; rejects %.2f%% of the training "
+      "positive windows",
+      parameter, value, summary.c_str(), raised, model.tree_count(), lowered,
       100 * fraction(tight_pos.rejected, tight_pos.samples));
   if (negatives) {
     const CascadeCost n = cascade_cost(*negatives, tight, cfg.threads);
@@ -311,5 +353,6 @@ int run_tighten_cascade(int argc, char** argv) {
 
 // Registered by hand: UBD_COMMAND stringifies an identifier and the name has a hyphen.
 static const int kTightenCascadeRegistered = ubd::cli::register_command(
-    "tighten-cascade", "raise a detector blob's soft-cascade thresholds to its training positives (no retraining)",
+    "tighten-cascade",
+    "re-derive a detector blob's soft-cascade thresholds from its training positives (no retraining)",
     run_tighten_cascade);

@@ -13,27 +13,21 @@ constexpr float kMargin = 1e-3f;         // keeps float re-summation from landin
 
 }  // namespace
 
-CalibrationResult calibrate_cascade(BoostedModel* model, const std::vector<float>& positives, double max_rejection,
-                                    int threads) {
-  const std::size_t nf = static_cast<std::size_t>(model->feature_count);
-  const std::size_t n = nf ? positives.size() / nf : 0;
-  const std::size_t T = model->trees.size();
+ToolboxResult toolbox_stage_thresholds(const ScoreTraces& traces, double max_rejection, int threads,
+                                       std::vector<float>* thresholds, const std::vector<std::size_t>* samples) {
+  const std::size_t n = samples ? samples->size() : traces.samples();
+  const std::size_t T = traces.stages();
+  const int workers = std::max(1, threads);
   // Running scores of every positive after every tree (T x n would be large: keep per
   // positive its trace minimum first, choose the kept set, then a second pass for minima).
   std::vector<float> lowest(n);
-  auto trace = [&](std::size_t i, auto&& per_stage) {
-    const float* row = positives.data() + i * nf;
-    float h = 0;
-    for (std::size_t t = 0; t < T; ++t) {
-      h += model->trees[t].leaf[leaf_index(model->trees[t], row)];
-      per_stage(t, h);
-    }
-  };
-  parallel_for(threads, n, [&](std::size_t b, std::size_t e, int) {
-    for (std::size_t i = b; i < e; ++i) {
+  parallel_for(workers, n, [&](std::size_t b, std::size_t e, int) {
+    std::vector<float> h(T);
+    for (std::size_t k = b; k < e; ++k) {
+      traces.trace(samples ? (*samples)[k] : k, h.data());
       float m = INFINITY;
-      trace(i, [&](std::size_t, float h) { m = std::min(m, h); });
-      lowest[i] = m;
+      for (float v : h) m = std::min(m, v);
+      lowest[k] = m;
     }
   });
   // Drop the floor(max_rejection * n) positives with the lowest trace minimum.
@@ -42,25 +36,39 @@ CalibrationResult calibrate_cascade(BoostedModel* model, const std::vector<float
   const std::size_t drop = static_cast<std::size_t>(std::floor(max_rejection * static_cast<double>(n)));
   const float keep_from = n ? sorted[std::min(drop, n - 1)] : 0.f;
 
-  const int workers = std::max(1, threads);
   std::vector<std::vector<float>> stage_min(static_cast<std::size_t>(workers), std::vector<float>(T, INFINITY));
   parallel_for(workers, n, [&](std::size_t b, std::size_t e, int w) {
     std::vector<float>& sm = stage_min[static_cast<std::size_t>(w)];
-    for (std::size_t i = b; i < e; ++i) {
-      if (lowest[i] < keep_from) continue;
-      trace(i, [&](std::size_t t, float h) { sm[t] = std::min(sm[t], h); });
+    std::vector<float> h(T);
+    for (std::size_t k = b; k < e; ++k) {
+      if (lowest[k] < keep_from) continue;
+      traces.trace(samples ? (*samples)[k] : k, h.data());
+      for (std::size_t t = 0; t < T; ++t) sm[t] = std::min(sm[t], h[t]);
     }
   });
-  model->stage_thresholds.assign(T, kBaseThreshold);
-  CalibrationResult r;
+  thresholds->assign(T, kBaseThreshold);
+  ToolboxResult r;
   r.lowest_threshold = kBaseThreshold;
   for (std::size_t t = 0; t < T; ++t) {
     float m = INFINITY;
     for (const auto& sm : stage_min) m = std::min(m, sm[t]);
-    if (std::isfinite(m)) model->stage_thresholds[t] = std::min(kBaseThreshold, m - kMargin);
-    r.relaxed_stages += model->stage_thresholds[t] < kBaseThreshold;
-    r.lowest_threshold = std::min(r.lowest_threshold, model->stage_thresholds[t]);
+    if (std::isfinite(m)) (*thresholds)[t] = std::min(kBaseThreshold, m - kMargin);
+    r.relaxed_stages += (*thresholds)[t] < kBaseThreshold;
+    r.lowest_threshold = std::min(r.lowest_threshold, (*thresholds)[t]);
   }
+  return r;
+}
+
+CalibrationResult calibrate_cascade(BoostedModel* model, const std::vector<float>& positives, double max_rejection,
+                                    int threads) {
+  const std::size_t nf = static_cast<std::size_t>(model->feature_count);
+  const std::size_t n = nf ? positives.size() / nf : 0;
+  std::vector<float> thresholds;
+  const ToolboxResult t = toolbox_stage_thresholds(ModelTraces(*model, positives), max_rejection, threads, &thresholds);
+  model->stage_thresholds = thresholds;
+  CalibrationResult r;
+  r.lowest_threshold = t.lowest_threshold;
+  r.relaxed_stages = t.relaxed_stages;
   std::size_t rejected = 0;
   for (std::size_t i = 0; i < n; ++i) {
     bool rej = false;
@@ -71,12 +79,7 @@ CalibrationResult calibrate_cascade(BoostedModel* model, const std::vector<float
   return r;
 }
 
-}  // namespace ubd::train
-
-namespace ubd::train {
 namespace {
-
-constexpr float kTightMargin = 1e-3f;  // as kMargin: the engine re-sums in float too
 
 std::size_t sample_at(const std::vector<std::size_t>* samples, std::size_t k) { return samples ? (*samples)[k] : k; }
 
@@ -146,7 +149,7 @@ TightenResult tighten_stage_thresholds(const ScoreTraces& traces, const std::vec
     float m = INFINITY;
     for (const auto& sm : stage_min) m = std::min(m, sm[t]);
     // Every kept sample passed base, so m > base[t]; the max only guards the margin.
-    const float tight = std::max(base[t], m - kTightMargin);
+    const float tight = std::max(base[t], m - kMargin);
     r.raised_stages += tight > base[t];
     (*thresholds)[t] = tight;
   }

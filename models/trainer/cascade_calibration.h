@@ -56,6 +56,17 @@ class ModelTraces : public ScoreTraces {
   const std::vector<float>& rows_;
 };
 
+struct ToolboxResult {
+  float lowest_threshold = 0;  // the most lenient stage threshold
+  int relaxed_stages = 0;      // stages below -1
+};
+
+// The CascadeRule::kToolbox thresholds (above) from any cascade's traces; `samples` (optional)
+// restricts the fit to these sample indices.
+ToolboxResult toolbox_stage_thresholds(const ScoreTraces& traces, double max_rejection, int threads,
+                                       std::vector<float>* thresholds,
+                                       const std::vector<std::size_t>* samples = nullptr);
+
 struct TightenResult {
   std::size_t passing = 0;  // positives the base thresholds pass
   std::size_t kept = 0;     // of those, the kept ones (every one of them passes the result)

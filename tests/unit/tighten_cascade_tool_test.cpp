@@ -183,6 +183,24 @@ TEST_F(TightenCascade, KeepOneLosesNoPositiveAndTheThreadCountDoesNotMatter) {
   EXPECT_DOUBLE_EQ(rej_before, rej_after) << out;
 }
 
+TEST_F(TightenCascade, ToolboxRuleWithTheTrainersFractionGivesTheBlobBack) {
+  std::string out, err;
+  const std::string same = dir_ + "/same.ubm", looser = dir_ + "/looser.ubm";
+  ASSERT_EQ(
+      run("--model " + model_ + " " + positives_args() + " --rule toolbox --reject 0.01 --out " + same, &out, &err), 0)
+      << err;
+  EXPECT_EQ(bytes_of(same), blob_) << "the trainer's own calibration, re-derived from the recomputed positives";
+  ASSERT_EQ(
+      run("--model " + model_ + " " + positives_args() + " --rule toolbox --reject 0.2 --out " + looser, &out, &err), 0)
+      << err;
+  const std::vector<float> before = stage_thresholds(blob_), after = stage_thresholds(bytes_of(looser));
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t t = 0; t < before.size(); ++t) {
+    EXPECT_GE(after[t], before[t]) << "rejecting more positives never lowers a stage";
+    EXPECT_LE(after[t], -1.f) << "and never raises one above the toolbox's -1";
+  }
+}
+
 TEST_F(TightenCascade, TwoFoldTableAndNegativeCost) {
   std::string out, err;
   const std::string png = dir_ + "/cv.png";
@@ -258,6 +276,8 @@ TEST_F(TightenCascade, BadInputGetsOneLineNamingTheFile) {
   refused("--model " + model_ + " " + positives_args() + " --keep 0 --out " + out_path, 2, "--keep");
   refused("--model " + model_ + " " + positives_args() + " --keep x --out " + out_path, 2, "--keep");
   refused("--model " + model_ + " " + positives_args() + " --cv 0.9,2 --out " + out_path, 2, "--cv");
+  refused("--model " + model_ + " " + positives_args() + " --rule dbp --out " + out_path, 2, "--rule");
+  refused("--model " + model_ + " " + positives_args() + " --reject 1 --out " + out_path, 2, "--reject");
   refused("--model " + model_ + " --shape torso --pos " + pos_ + " --out " + out_path, 2, "--shape");
   refused("--model " + model_ + " " + positives_args() + " --threads 0 --out " + out_path, 2, "--threads");
   const std::string empty = test::image_folder("ubd_tighten_empty", 0, 8, 8, nullptr);

@@ -62,6 +62,8 @@ constexpr const char* kUsage =
     "                       positives (default), or raised to the kept positives' lowest running\n"
     "                       score (direct backward pruning; ubd-offline tighten-cascade does it to a blob)\n"
     "  --cascade-keep F     tight: fraction of the passing positives kept, highest scores (default 1)\n"
+    "  --cascade-reject F   fraction of the training positives the cascade may reject, those whose\n"
+    "                       running scores dip lowest (default 0.01; models/trainer/CASCADE_RULES.md)\n"
     "  --seed N --threads N (default 1, all cores)\n";
 
 bool parse_int_list(const std::string& s, std::vector<int>* out) {
@@ -129,6 +131,8 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall
     << "\nsample_seconds " << r.sample_seconds << "\n";
   if (c.cascade_rule == CascadeRule::kTight) o << "cascade tight\ncascade_keep " << c.cascade_keep << "\n";
+  if (c.max_positive_rejection != TrainerConfig{}.max_positive_rejection)
+    o << "cascade_reject " << c.max_positive_rejection << "\n";
   for (std::size_t i = 0; i < r.rounds.size(); ++i) {
     const RoundReport& rr = r.rounds[i];
     o << "round " << i + 1 << " trees " << rr.trees << " negatives " << rr.negatives << " boost_s " << rr.boost_seconds
@@ -272,6 +276,14 @@ int run_train_detector(int argc, char** argv) {
       cfg.cascade_keep = std::strtod(v, &end);
       if (end == v || *end != '\0' || !(cfg.cascade_keep > 0.0 && cfg.cascade_keep <= 1.0)) {
         std::fprintf(stderr, "train-detector: --cascade-keep expects a fraction in (0, 1], got '%s'\n", v);
+        return 2;
+      }
+    } else if (a == "--cascade-reject") {
+      const char* v = value();
+      char* end = nullptr;
+      cfg.max_positive_rejection = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !(cfg.max_positive_rejection >= 0.0 && cfg.max_positive_rejection < 1.0)) {
+        std::fprintf(stderr, "train-detector: --cascade-reject expects a fraction in [0, 1), got '%s'\n", v);
         return 2;
       }
     } else if (a == "--max-pos-images") int_value(&cfg.max_positive_images);

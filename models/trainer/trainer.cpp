@@ -46,6 +46,8 @@ bool check_config(const TrainerConfig& c, std::string* error) {
   if (c.threads < 1) return *error = "threads must be >= 1", false;
   if (c.rotations_deg.empty()) return *error = "no positive rotations (0 alone keeps the crops as they are)", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
+  if (!(c.max_positive_rejection >= 0.0 && c.max_positive_rejection < 1.0))
+    return *error = "cascade reject must be within [0, 1)", false;
   if (!(c.cascade_keep > 0.0 && c.cascade_keep <= 1.0)) return *error = "cascade keep must be within (0, 1]", false;
   if (!(c.mining_margin >= 0.f) || !std::isfinite(c.mining_margin))
     return *error = "mining margin must be a finite number >= 0", false;

@@ -1,8 +1,8 @@
 // Direct backward pruning (CascadeRule::kTight): `ubd-offline tighten-cascade` on a tiny blob
 // trained here raises stage thresholds only, the kept positives all survive, every byte but
 // the thresholds and the CRC stays, the result does not depend on the thread count, and bad
-// input gets a one-line error naming the file. The trainer's --cascade tight gives the same
-// thresholds as the tool applied to its toolbox-rule blob.
+// input gets a one-line error naming the file. The trainer's --cascade tight and --cascade-reject
+// give the same thresholds as the tool applied to its default blob.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -216,7 +216,7 @@ TEST_F(TightenCascade, TwoFoldTableAndNegativeCost) {
   EXPECT_NE(err.find("positive windows"), std::string::npos) << "progress on stderr";
 }
 
-TEST_F(TightenCascade, TrainerTightRuleEqualsTheToolOnItsBlob) {
+TEST_F(TightenCascade, TrainerRulesEqualTheToolOnItsBlob) {
   TrainerConfig cfg = tiny_config(pos_, neg_);
   cfg.cascade_rule = CascadeRule::kTight;
   cfg.cascade_keep = 0.95;
@@ -230,6 +230,17 @@ TEST_F(TightenCascade, TrainerTightRuleEqualsTheToolOnItsBlob) {
   ASSERT_EQ(run("--model " + model_ + " " + positives_args() + " --keep 0.95 --out " + tool_path, &out, &err), 0)
       << err;
   EXPECT_EQ(trained, bytes_of(tool_path));
+
+  // The same for the toolbox rule with another rejected fraction (train-detector --cascade-reject).
+  TrainerConfig looser = tiny_config(pos_, neg_);
+  looser.max_positive_rejection = 0.1;
+  ASSERT_TRUE(train_detector(looser, &model, &report, &err)) << err;
+  const std::vector<std::uint8_t> looser_blob = build_detector_blob(model, &err);
+  ASSERT_EQ(
+      run("--model " + model_ + " " + positives_args() + " --rule toolbox --reject 0.1 --out " + tool_path, &out, &err),
+      0)
+      << err;
+  EXPECT_EQ(looser_blob, bytes_of(tool_path));
 }
 
 TEST_F(TightenCascade, BadInputGetsOneLineNamingTheFile) {

@@ -1,6 +1,9 @@
 #include "tests/support/test_data.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sys/stat.h>
@@ -53,6 +56,19 @@ bool read_ppm(const std::string& path, RgbImage* out) {
   const bool ok = std::fread(out->pixels.data(), 1, out->pixels.size(), f) == out->pixels.size();
   std::fclose(f);
   return ok;
+}
+
+RgbImage sample_crop(int w, int h) {
+  RgbImage img;
+  EXPECT_TRUE(read_ppm(data_path("golden/test640x480.ppm"), &img));
+  RgbImage crop;
+  crop.width = w;
+  crop.height = h;
+  crop.pixels.resize(static_cast<std::size_t>(w) * h * 3);
+  for (int y = 0; y < h && !img.pixels.empty(); ++y)
+    std::memcpy(&crop.pixels[static_cast<std::size_t>(y) * w * 3],
+                &img.pixels[static_cast<std::size_t>(y) * img.width * 3], static_cast<std::size_t>(w) * 3);
+  return crop;
 }
 
 }  // namespace ubd::test

@@ -28,6 +28,9 @@ struct RgbImage {
   }
 };
 bool read_ppm(const std::string& path, RgbImage* out);
+// The top-left w x h of the checked-in 640x480 image (golden/test640x480.ppm); a gtest failure
+// (and zero pixels) when it cannot be read.
+RgbImage sample_crop(int w, int h);
 
 // Element (r, c, k) of a Matlab column-major H x W x C array.
 inline float matlab_at(const std::vector<float>& a, int h, int w, int r, int c, int k) {

@@ -34,6 +34,7 @@
 #include "simd/channel_kernels.h"
 #include "simd/channels/table/channel_scalar.h"
 #include "simd/isa.h"
+#include "tests/support/forced_isa_test.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -189,15 +190,7 @@ TEST_F(ChannelsGoldenSmall, FinalChannelsThroughChannelComputer) {
 }
 
 // Runs a test body with one ISA forced (every ISA this binary and CPU have; others skip).
-class ChannelsGolden640x480 : public ::testing::TestWithParam<Isa> {
- protected:
-  void SetUp() override {
-    saved_ = active_isa();
-    if (!force_isa(GetParam())) GTEST_SKIP() << isa_name(GetParam()) << " not available";
-  }
-  void TearDown() override { force_isa(saved_); }
-  Isa saved_ = Isa::Scalar;
-};
+class ChannelsGolden640x480 : public test::ForcedIsaTest {};
 
 // Final channels of test640x480 in `arithmetic`, as 10 row-major 120 x 160 planes.
 std::vector<float> final_640x480(Arithmetic arithmetic) {
@@ -281,8 +274,7 @@ TEST_F(ChannelsGoldenSmall, PortableFinalChannelsThroughChannelComputer) {
   EXPECT_LE(err_all, 0.03f);     // measured 0.0155: regression guard (see the top)
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, ChannelsGolden640x480, ::testing::ValuesIn(kAllIsas),
-                         [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isa_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(EveryIsa, ChannelsGolden640x480, ::testing::ValuesIn(kAllIsas), test::isa_test_name);
 
 }  // namespace
 }  // namespace ubd

@@ -20,6 +20,7 @@
 #include "engine/channels/pyramid.h"
 #include "engine/channels/pyramid_scales.h"
 #include "simd/isa.h"
+#include "tests/support/forced_isa_test.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -75,15 +76,7 @@ TEST(PyramidGolden, ScaleListMatchesToolbox) {
 }
 
 // Runs a test body with one ISA forced (every ISA this binary and CPU have; others skip).
-class PyramidGoldenPerIsa : public ::testing::TestWithParam<Isa> {
- protected:
-  void SetUp() override {
-    saved_ = active_isa();
-    if (!force_isa(GetParam())) GTEST_SKIP() << isa_name(GetParam()) << " not available";
-  }
-  void TearDown() override { force_isa(saved_); }
-  Isa saved_ = Isa::Scalar;
-};
+class PyramidGoldenPerIsa : public test::ForcedIsaTest {};
 
 TEST_P(PyramidGoldenPerIsa, LevelsSizesAndSumsMatchToolbox) {
   const std::vector<GoldenLevel> g = read_golden_levels();
@@ -166,8 +159,7 @@ TEST_P(PyramidGoldenPerIsa, PortableLevelSumsMatchToolboxAndScalar) {
   EXPECT_EQ(std::memcmp(values.data(), scalar.data(), values.size() * sizeof(float)), 0) << isa_name(GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, PyramidGoldenPerIsa, ::testing::ValuesIn(kAllIsas),
-                         [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isa_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(EveryIsa, PyramidGoldenPerIsa, ::testing::ValuesIn(kAllIsas), test::isa_test_name);
 
 }  // namespace
 }  // namespace ubd

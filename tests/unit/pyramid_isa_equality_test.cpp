@@ -21,27 +21,7 @@
 namespace ubd {
 namespace {
 
-struct Frame {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
-  ImageView view() const {
-    return ImageView{rgb.data(), width, height, static_cast<std::ptrdiff_t>(width) * 3, PixelFormat::kRgb8};
-  }
-};
-
-// The top-left w x h of the checked-in 640x480 image.
-Frame crop_of_sample(int w, int h) {
-  test::RgbImage img;
-  EXPECT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
-  Frame f;
-  f.width = w;
-  f.height = h;
-  f.rgb.resize(static_cast<std::size_t>(w) * h * 3);
-  for (int y = 0; y < h && !img.pixels.empty(); ++y)
-    std::memcpy(&f.rgb[static_cast<std::size_t>(y) * w * 3], &img.pixels[static_cast<std::size_t>(y) * img.width * 3],
-                static_cast<std::size_t>(w) * 3);
-  return f;
-}
+using Frame = test::RgbImage;
 
 // One pyramid's levels, copied out (the next ISA's pyramid reuses nothing of it).
 struct Levels {
@@ -80,54 +60,53 @@ void expect_every_isa_equals_scalar(const ChannelConfig& c, const Frame& f, cons
   }
 }
 
-TEST(PyramidIsaEquality, SampleFrame) {
-  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
-  expect_every_isa_equals_scalar(ChannelConfig{}, crop_of_sample(640, 480), "640x480");
-}
+// One frame and channel configuration of the comparison; `name` names the gtest case.
+struct EqualityCase {
+  const char* name;
+  ChannelConfig config;
+  int channels;  // the configuration's channel count, checked before the comparison
+  int width, height;
+  const char* what;
+};
 
-TEST(PyramidIsaEquality, OddSizedFrame) {
-  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
-  expect_every_isa_equals_scalar(ChannelConfig{}, crop_of_sample(333, 251), "333x251");
-}
-
-TEST(PyramidIsaEquality, PostSmoothingRadius2) {
-  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
+ChannelConfig with_post_smooth_radius(int radius) {
   ChannelConfig c;
-  c.post_smooth_radius = 2;
-  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, radius 2");
+  c.post_smooth_radius = radius;
+  return c;
 }
 
-TEST(PyramidIsaEquality, LuvWithLbp) {
-  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
+ChannelConfig with_lbp(ColorMode color, int orient_bins = ChannelConfig{}.orient_bins) {
   ChannelConfig c;
-  c.lbp = true;  // L, U, V, M, H0..H5, LBP: 11 channels
-  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, LUV + LBP");
-}
-
-TEST(PyramidIsaEquality, GrayWithLbp) {
-  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
-  ChannelConfig c;
-  c.color = ColorMode::kGray;
+  c.color = color;
+  c.orient_bins = orient_bins;
   c.lbp = true;
-  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, grey + LBP");
+  return c;
 }
 
-TEST(PyramidIsaEquality, GradientsOnGreyWithLbp) {
+const EqualityCase kCases[] = {
+    {"SampleFrame", ChannelConfig{}, 10, 640, 480, "640x480"},
+    {"OddSizedFrame", ChannelConfig{}, 10, 333, 251, "333x251"},
+    {"PostSmoothingRadius2", with_post_smooth_radius(2), 10, 333, 251, "333x251, radius 2"},
+    {"LuvWithLbp", with_lbp(ColorMode::kLuv), 11, 333, 251, "333x251, LUV + LBP"},  // L, U, V, M, H0..H5, LBP
+    {"GrayWithLbp", with_lbp(ColorMode::kGray), 9, 333, 251, "333x251, grey + LBP"},
+    // No colour channels: the gradients of the grey plane.
+    {"GradientsOnGreyWithLbp", with_lbp(ColorMode::kNone), 8, 333, 251, "333x251, no colour + LBP"},
+    // All in one level-pass call.
+    {"TheMostChannels", with_lbp(ColorMode::kLuv, ChannelConfig::kMaxOrientBins), ChannelConfig::kMaxChannels, 333,
+     251, "333x251, 37 channels"},
+};
+
+class PyramidIsaEquality : public ::testing::TestWithParam<EqualityCase> {};
+
+TEST_P(PyramidIsaEquality, EveryIsaEqualsScalar) {
   if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
-  ChannelConfig c;
-  c.color = ColorMode::kNone;  // no colour channels: the gradients of the grey plane
-  c.lbp = true;
-  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, no colour + LBP");
+  const EqualityCase& c = GetParam();
+  ASSERT_EQ(c.config.channel_count(), c.channels);
+  expect_every_isa_equals_scalar(c.config, test::sample_crop(c.width, c.height), c.what);
 }
 
-TEST(PyramidIsaEquality, TheMostChannels) {
-  if (test::available_vector_isas().empty()) GTEST_SKIP() << "only the scalar channel kernels are compiled in";
-  ChannelConfig c;
-  c.orient_bins = ChannelConfig::kMaxOrientBins;
-  c.lbp = true;
-  ASSERT_EQ(c.channel_count(), ChannelConfig::kMaxChannels);  // all in one level-pass call
-  expect_every_isa_equals_scalar(c, crop_of_sample(333, 251), "333x251, 37 channels");
-}
+INSTANTIATE_TEST_SUITE_P(Cases, PyramidIsaEquality, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<EqualityCase>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace ubd

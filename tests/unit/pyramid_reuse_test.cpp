@@ -16,6 +16,7 @@
 
 #include "engine/channels/pyramid.h"
 #include "simd/isa.h"
+#include "tests/support/forced_isa_test.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -27,29 +28,15 @@ constexpr int kMaxW = 640, kMaxH = 480;
 static_assert(std::is_same_v<decltype(std::declval<const PyramidLevel&>().channels.data), const float*>,
               "the pyramid hands out its level planes read only");
 
-struct Frame {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
-  ImageView view() const {
-    return ImageView{rgb.data(), width, height, static_cast<std::ptrdiff_t>(width) * 3, PixelFormat::kRgb8};
-  }
-};
+using Frame = test::RgbImage;
 
 // The top-left w x h of the checked-in 640x480 image, its pixels optionally scrambled
 // (other content, same size).
 Frame crop_of_sample(int w, int h, unsigned scramble_seed) {
-  test::RgbImage img;
-  EXPECT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
-  Frame f;
-  f.width = w;
-  f.height = h;
-  f.rgb.resize(static_cast<std::size_t>(w) * h * 3);
-  for (int y = 0; y < h && !img.pixels.empty(); ++y)
-    std::memcpy(&f.rgb[static_cast<std::size_t>(y) * w * 3], &img.pixels[static_cast<std::size_t>(y) * img.width * 3],
-                static_cast<std::size_t>(w) * 3);
+  Frame f = test::sample_crop(w, h);
   if (scramble_seed != 0) {
     std::mt19937 rng(scramble_seed);
-    for (std::uint8_t& p : f.rgb) p = static_cast<std::uint8_t>(p ^ (rng() & 0x3f));
+    for (std::uint8_t& p : f.pixels) p = static_cast<std::uint8_t>(p ^ (rng() & 0x3f));
   }
   return f;
 }
@@ -79,17 +66,7 @@ void expect_same_levels(const Pyramid& got, const Pyramid& want, const std::stri
   }
 }
 
-class PyramidReuse : public ::testing::TestWithParam<Isa> {
- protected:
-  void SetUp() override {
-    saved_ = active_isa();
-    if (!force_isa(GetParam())) GTEST_SKIP() << isa_name(GetParam()) << " not available";
-  }
-  void TearDown() override { force_isa(saved_); }
-
- private:
-  Isa saved_ = Isa::Scalar;
-};
+class PyramidReuse : public test::ForcedIsaTest {};
 
 TEST_P(PyramidReuse, SequenceOfFramesEqualsFreshPyramids) {
   const Frame frames[] = {
@@ -127,8 +104,7 @@ TEST_P(PyramidReuse, FailedFramesInBetween) {
   expect_same_levels(streaming.pyramid, fresh.pyramid, "after failed frames");
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, PyramidReuse, ::testing::ValuesIn(kAllIsas),
-                         [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isa_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(EveryIsa, PyramidReuse, ::testing::ValuesIn(kAllIsas), test::isa_test_name);
 
 }  // namespace
 }  // namespace ubd

@@ -18,6 +18,7 @@
 #include "engine/detect/bundle_format.h"
 #include "engine/detect/detector_model.h"
 #include "simd/cascade_kernels.h"
+#include "tests/fuzz/fuzz_blob_input.h"
 
 namespace {
 
@@ -75,31 +76,19 @@ void reseal_members(std::uint8_t* bytes, std::size_t size) {
   for (std::size_t i = 0; i < members && i < ubd::bundle_blob::kMaxMembers; ++i) {
     const std::uint64_t at = table[i].offset, n = table[i].size;
     if (at > blob_bytes || n > blob_bytes - at || n < ubd::blob::kHeaderBytes) continue;
-    std::uint8_t* member = writable + at;
-    const std::uint32_t crc = ubd::crc32(member + ubd::blob::kCrcStart, n - ubd::blob::kCrcStart);
-    std::memcpy(member + 24, &crc, 4);
+    ubd::fuzz::reseal_crc(writable + at, n);
   }
-  const std::uint32_t crc = ubd::crc32(bytes + ubd::blob::kCrcStart, size - ubd::blob::kCrcStart);
-  std::memcpy(bytes + 24, &crc, 4);
+  ubd::fuzz::reseal_crc(bytes, size);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const bool reseal = data[0] & 1;
-  const bool reseal_inner = data[0] & 2;
-  ++data;
-  --size;
-  // Blobs are used in place from aligned memory (mmap, linked arrays): give the reader that.
-  std::vector<std::uint64_t> storage(size / 8 + 1);
-  auto* bytes = reinterpret_cast<std::uint8_t*>(storage.data());
-  if (size) std::memcpy(bytes, data, size);
-  if (reseal && size >= ubd::blob::kHeaderBytes) {
-    const std::uint32_t crc = ubd::crc32(bytes + ubd::blob::kCrcStart, size - ubd::blob::kCrcStart);
-    std::memcpy(bytes + 24, &crc, 4);
-    if (reseal_inner) reseal_members(bytes, size);
-  }
+  ubd::fuzz::FuzzBlob blob(data, size);
+  std::uint8_t* bytes = blob.bytes();
+  size = blob.size();
+  if (blob.resealed() && (blob.mode() & 2)) reseal_members(bytes, size);
 
   ubd::BlobReader reader;
   if (reader.open(bytes, size, 0) == ubd::Status::kOk) {

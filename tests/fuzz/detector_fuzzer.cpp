@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "engine/blob/blob_format.h"
-#include "engine/blob/crc32.h"
 #include "engine/detect/detector.h"
 #include "engine/detect/detector_model.h"
 #include "simd/isa.h"
+#include "tests/fuzz/fuzz_blob_input.h"
 
 namespace {
 
@@ -39,8 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::uint64_t> storage(size / 8 + 1);
   auto* bytes = reinterpret_cast<std::uint8_t*>(storage.data());
   std::memcpy(bytes, data, size);
-  const std::uint32_t crc = ubd::crc32(bytes + ubd::blob::kCrcStart, size - ubd::blob::kCrcStart);
-  std::memcpy(bytes + 24, &crc, 4);
+  ubd::fuzz::reseal_crc(bytes, size);
 
   ubd::DetectorModel model;
   if (model.open(bytes, size) != ubd::Status::kOk) return 0;

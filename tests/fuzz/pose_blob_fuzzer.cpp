@@ -9,26 +9,16 @@
 #include <cstring>
 #include <vector>
 
-#include "engine/blob/blob_format.h"
-#include "engine/blob/crc32.h"
 #include "engine/pose/pose_classifier.h"
 #include "engine/pose/pose_model.h"
 #include "platform/arena.h"
+#include "tests/fuzz/fuzz_blob_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const bool reseal = data[0] & 1;
-  ++data;
-  --size;
-  std::vector<std::uint64_t> storage(size / 8 + 1);
-  auto* bytes = reinterpret_cast<std::uint8_t*>(storage.data());
-  if (size) std::memcpy(bytes, data, size);
-  if (reseal && size >= ubd::blob::kHeaderBytes) {
-    const std::uint32_t crc = ubd::crc32(bytes + ubd::blob::kCrcStart, size - ubd::blob::kCrcStart);
-    std::memcpy(bytes + 24, &crc, 4);
-  }
+  ubd::fuzz::FuzzBlob blob(data, size);
   ubd::PoseModel model;
-  if (model.open(bytes, size) != ubd::Status::kOk) return 0;
+  if (model.open(blob.bytes(), blob.size()) != ubd::Status::kOk) return 0;
   std::vector<std::uint8_t> arena_buf(ubd::PoseClassifier::arena_bytes(model));
   ubd::Arena arena(arena_buf.data(), arena_buf.size());
   ubd::PoseClassifier classifier;

@@ -40,4 +40,24 @@ std::vector<Detection> GoldenDetectorTest::detect(const RgbImage& img, bool nms)
   return std::vector<Detection>(found.items, found.items + found.count);
 }
 
+void GoldenDetectorTest::expect_every_isa_gives_the_scalar_detections(const IsaCheck& also) {
+  for (const GoldenCase& c : kGoldenCases) {
+    RgbImage img;
+    ASSERT_TRUE(read_golden_image(c, &img));
+    ASSERT_TRUE(force_isa(Isa::Scalar));
+    const std::vector<Detection> scalar = detect(img, c.nms);
+    for (Isa isa : kVectorIsas) {
+      if (!force_isa(isa)) continue;
+      const std::vector<Detection> got = detect(img, c.nms);
+      ASSERT_EQ(got.size(), scalar.size()) << isa_name(isa) << " " << c.image;
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(std::memcmp(&got[i], &scalar[i], sizeof(Detection)), 0)
+            << isa_name(isa) << " " << c.image << " detection " << i << ": score " << got[i].score << " vs "
+            << scalar[i].score;
+      }
+      if (also) also(isa, c, got);
+    }
+  }
+}
+
 }  // namespace ubd::test

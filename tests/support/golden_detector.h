@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "engine/detect/detector.h"
+#include "simd/isa.h"
 #include "tests/support/test_data.h"
 
 namespace ubd::test {
@@ -41,6 +43,10 @@ class GoldenDetectorTest : public ::testing::Test {
   // The toolbox's detections for a case.
   std::vector<Detection> reference(const GoldenCase& c);
   std::vector<Detection> detect(const RgbImage& img, bool nms);
+  // Every vector ISA this binary and CPU have gives, on every golden case, the scalar
+  // detections bit for bit; `also` (when given) then checks that ISA's detections further.
+  using IsaCheck = std::function<void(Isa, const GoldenCase&, const std::vector<Detection>&)>;
+  void expect_every_isa_gives_the_scalar_detections(const IsaCheck& also = {});
 
   static constexpr int kMaxW = 1060, kMaxH = 605;  // the largest golden image
   Arithmetic arithmetic_;

@@ -23,6 +23,7 @@
 #include "engine/detect/detector_model.h"
 #include "models/eval/fppi_calibration.h"
 #include "models/format/bundle_blob.h"
+#include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -150,36 +151,20 @@ TEST(FppiCalibration, AffineMapSendsTheMembersPointsOntoTheReferences) {
 
 // --- the commands ---------------------------------------------------------------------------
 
-std::string ubd_binary() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return "";
-  const std::string self(buf, static_cast<std::size_t>(n));
-  return self.substr(0, self.find_last_of('/')) + "/../bin/ubd";
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int run(const std::string& cmd, std::string* out, std::string* err) {
   const std::string out_path = testing::TempDir() + "/ubd_bundle_stdout.txt";
   const std::string err_path = testing::TempDir() + "/ubd_bundle_stderr.txt";
   const int status = std::system((cmd + " > " + out_path + " 2> " + err_path).c_str());
-  *out = slurp(out_path);
-  *err = slurp(err_path);
+  *out = test::slurp(out_path);
+  *err = test::slurp(err_path);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 class BundleCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    ubd_ = ubd_binary();
-    struct stat st {};
-    if (stat(ubd_.c_str(), &st) != 0) GTEST_SKIP() << "ubd executable not built at " << ubd_;
+    ubd_ = test::built_bin_dir() + "/ubd";
+    if (!test::file_exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
     dir_ = testing::TempDir() + "/ubd_bundle_cmd";
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_ + "/neg").c_str());
     // Stand-in "negatives" for the mechanics (the real ones are ../shared/data/negatives):
@@ -221,14 +206,14 @@ TEST_F(BundleCommand, BuildsACalibratedBundleThatDetectEmitsWithMembersAndFullBo
 
   const std::string json = dir_ + "/b.json";
   ASSERT_EQ(run(ubd_ + " detect --no-pose --model " + bundle + " --json " + json + " " + image_, &out, &err), 0) << err;
-  const std::string text = slurp(json);
+  const std::string text = test::slurp(json);
   EXPECT_NE(text.find("\"member\": 0"), std::string::npos) << text;
   EXPECT_NE(text.find("\"member\": 1, \"full_body\": {\"x\": "), std::string::npos) << text;
   // A plain blob's JSON has neither.
   ASSERT_EQ(
       run(ubd_ + " detect --no-pose --model " + shipped_ + "acfinria.ubm --json " + json + " " + image_, &out, &err), 0)
       << err;
-  EXPECT_EQ(slurp(json).find("\"member\""), std::string::npos);
+  EXPECT_EQ(test::slurp(json).find("\"member\""), std::string::npos);
 }
 
 TEST_F(BundleCommand, ClearErrors) {

@@ -106,8 +106,21 @@ class ChannelsGoldenSmall : public ::testing::Test {
     ASSERT_EQ(rgb_.size(), static_cast<std::size_t>(kH * kW * 3)) << "missing tests/golden/chns_small";
     stages_ = compute_small_stages(rgb_);
   }
+  // The small input's final channels through ChannelComputer in one arithmetic (the planes lie
+  // in this fixture's arena).
+  void compute_final_channels(Arithmetic arithmetic, ChannelPlanes* out) {
+    ChannelConfig cfg;
+    cfg.arithmetic = arithmetic;
+    arena_memory_.assign(ChannelComputer::arena_bytes(cfg, kW, kH), 0);
+    Arena arena(arena_memory_.data(), arena_memory_.size());
+    ASSERT_EQ(computer_.init(cfg, kW, kH, arena), Status::kOk);
+    const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
+    ASSERT_EQ(computer_.compute(view, out), Status::kOk);
+  }
   std::vector<std::uint8_t> rgb_;
   SmallStages stages_;
+  std::vector<std::uint8_t> arena_memory_;
+  ChannelComputer computer_;
 };
 
 TEST_F(ChannelsGoldenSmall, Luv) {
@@ -165,15 +178,8 @@ TEST_F(ChannelsGoldenSmall, Histograms) {
 }
 
 TEST_F(ChannelsGoldenSmall, FinalChannelsThroughChannelComputer) {
-  ChannelConfig cfg;
-  cfg.arithmetic = Arithmetic::kReference;
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
-  Arena arena(buf.data(), buf.size());
-  ChannelComputer chn;
-  ASSERT_EQ(chn.init(cfg, kW, kH, arena), Status::kOk);
   ChannelPlanes out;
-  const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
-  ASSERT_EQ(chn.compute(view, &out), Status::kOk);
+  ASSERT_NO_FATAL_FAILURE(compute_final_channels(Arithmetic::kReference, &out));
   ASSERT_EQ(out.width, kCellsW);
   ASSERT_EQ(out.height, kCellsH);
   ASSERT_EQ(out.channels, 10);
@@ -256,15 +262,8 @@ TEST_P(ChannelsGolden640x480, PortableFinalChannelsEqualToScalar) {
 }
 
 TEST_F(ChannelsGoldenSmall, PortableFinalChannelsThroughChannelComputer) {
-  ChannelConfig cfg;
-  cfg.arithmetic = Arithmetic::kPortable;
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
-  Arena arena(buf.data(), buf.size());
-  ChannelComputer chn;
-  ASSERT_EQ(chn.init(cfg, kW, kH, arena), Status::kOk);
   ChannelPlanes out;
-  const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
-  ASSERT_EQ(chn.compute(view, &out), Status::kOk);
+  ASSERT_NO_FATAL_FAILURE(compute_final_channels(Arithmetic::kPortable, &out));
   const float err_colour = max_error(golden("chns_color.bin"), kCellsH, kCellsW, 3, out.plane(0), out.row_stride,
                                      out.channel_stride);
   const float err_all = max_error(golden("chns_all_concat.bin"), kCellsH, kCellsW, 10, out.data, out.row_stride,

@@ -27,29 +27,15 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
 
 namespace {
 
-std::string bin_dir() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return "";
-  std::string self(buf, static_cast<std::size_t>(n));
-  return self.substr(0, self.find_last_of('/')) + "/../bin";
-}
-
-bool exists(const std::string& p) {
-  struct stat st {};
-  return stat(p.c_str(), &st) == 0;
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ubd::test::built_bin_dir;
+using ubd::test::count_of;
+using ubd::test::file_exists;
+using ubd::test::slurp;
 
 void spit(const std::string& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
@@ -71,15 +57,9 @@ Result run(const std::string& cmd) {
   return r;
 }
 
-int count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
 // stderr lines that contain `what`: exactly one, and nothing that looks like a crash.
 void expect_one_line(const Result& r, const std::string& what) {
-  EXPECT_EQ(count(r.err, what), 1) << r.err;
+  EXPECT_EQ(count_of(r.err, what), 1) << r.err;
   const std::size_t at = r.err.find(what);
   if (at != std::string::npos) {
     const std::size_t begin = r.err.rfind('\n', at);
@@ -154,9 +134,9 @@ std::string png_header_only(std::uint32_t w, std::uint32_t h) {
 class HostileInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    ubd_ = bin_dir() + "/ubd";
-    offline_ = bin_dir() + "/ubd-offline";
-    if (!exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
+    ubd_ = built_bin_dir() + "/ubd";
+    offline_ = built_bin_dir() + "/ubd-offline";
+    if (!file_exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
     dir_ = testing::TempDir() + "/ubd_hostile";
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
     sample_ = ubd::test::data_path("../models/samples/pennfudan_FudanPed00047.jpg");
@@ -186,8 +166,8 @@ TEST_F(HostileInput, HugePngHeaderIsRefusedByNameAndLaterInputsGoOn) {
   expect_one_line(r, "image is 1000000x1000000 pixels; ubd's limit is 8192 pixels per side and 16 Mpixel");
   const std::string text = slurp(json);
   EXPECT_TRUE(valid_json_array(text)) << text;
-  EXPECT_EQ(count(text, "\"error\""), 1) << text;
-  EXPECT_EQ(count(text, "\"width\": 472"), 1) << text;  // the later input was processed
+  EXPECT_EQ(count_of(text, "\"error\""), 1) << text;
+  EXPECT_EQ(count_of(text, "\"width\": 472"), 1) << text;  // the later input was processed
 
   const std::string csv = dir_ + "/boxes.csv";
   spit(csv, "image,x,y,w,h\nhuge.png,10,10,100,100\ngood.jpg,259,191,127,127\n");
@@ -197,8 +177,8 @@ TEST_F(HostileInput, HugePngHeaderIsRefusedByNameAndLaterInputsGoOn) {
   expect_one_line(r, "ubd's limit is 8192 pixels per side");
   const std::string ctext = slurp(cjson);
   EXPECT_TRUE(valid_json_array(ctext)) << ctext;
-  EXPECT_EQ(count(ctext, "\"error\""), 1) << ctext;
-  EXPECT_EQ(count(ctext, "\"label\""), 1) << ctext;
+  EXPECT_EQ(count_of(ctext, "\"error\""), 1) << ctext;
+  EXPECT_EQ(count_of(ctext, "\"label\""), 1) << ctext;
 }
 
 // Row: a real, decodable image above the size limit is refused from its header, at once.
@@ -217,7 +197,7 @@ TEST_F(HostileInput, BlobToCOnADirectoryIsAnError) {
   const Result r = run(ubd_ + " blob-to-c " + dir_ + " " + out + " model");
   EXPECT_EQ(r.status, 2) << r.err;
   expect_one_line(r, "is not a regular file");
-  EXPECT_FALSE(exists(out));
+  EXPECT_FALSE(file_exists(out));
 }
 
 // Row: blob-to-c with "*/" in the path produces C that compiles.
@@ -237,7 +217,7 @@ TEST_F(HostileInput, BlobToCWithCommentCloserInThePathCompiles) {
 
 // Row: a MAT file whose struct claims a huge dimension, to import-toolbox.
 TEST_F(HostileInput, MatFileClaimingHugeDimensionsIsRefusedQuickly) {
-  if (!exists(offline_)) GTEST_SKIP() << "ubd-offline not built";
+  if (!file_exists(offline_)) GTEST_SKIP() << "ubd-offline not built";
   // The golden toolbox detector, inflated to a plain MAT v5 file, then its top struct's
   // dimensions patched (1 x 1 -> 1 x 2^31-1, 1 x 2e7) and its first field's (1 x 1 -> 1e5 x 1e5).
   const std::string mat = slurp(ubd::test::data_path("golden/AcfInriaDetector.mat"));
@@ -269,7 +249,7 @@ TEST_F(HostileInput, MatFileClaimingHugeDimensionsIsRefusedQuickly) {
     EXPECT_EQ(r.status, 1) << p.rows << "x" << p.cols << ": " << r.err;
     expect_one_line(r, "malformed MAT file");
     EXPECT_LT(r.seconds, 10.0);
-    EXPECT_FALSE(exists(out));
+    EXPECT_FALSE(file_exists(out));
   }
 }
 
@@ -283,7 +263,7 @@ TEST_F(HostileInput, ArenaThatDoesNotFitIsReportedWithItsSize) {
   EXPECT_EQ(r.status, 1) << r.err;
   expect_one_line(r, "MB for a 4000x3000 frame");
   EXPECT_NE(r.err.find("out of memory: the detector needs "), std::string::npos) << r.err;
-  EXPECT_EQ(count(slurp(json), "\"width\": 472"), 1);
+  EXPECT_EQ(count_of(slurp(json), "\"width\": 472"), 1);
   // Tighter limits: the run ends (done, or a one-line error, or the dynamic loader failing before
   // main when the 244 libraries do not fit), never an abort or a hang.
   for (const char* kb : {"500000", "400000", "300000"}) {
@@ -324,8 +304,8 @@ TEST_F(HostileInput, SameFileNameFromTwoFoldersKeepsBothOutputs) {
   const Result r = run(ubd_ + " detect --json " + json + " --out " + dir_ + "/D " + dir_ + "/a/x.jpg " + dir_ +
                        "/b/x.jpg");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(exists(dir_ + "/D/x.jpg"));
-  EXPECT_TRUE(exists(dir_ + "/D/x-2.jpg"));
+  EXPECT_TRUE(file_exists(dir_ + "/D/x.jpg"));
+  EXPECT_TRUE(file_exists(dir_ + "/D/x-2.jpg"));
   EXPECT_NE(slurp(dir_ + "/D/x.jpg"), slurp(dir_ + "/D/x-2.jpg"));
   const std::string text = slurp(json);
   EXPECT_NE(text.find("\"annotated\": \"" + dir_ + "/D/x-2.jpg\""), std::string::npos) << text;
@@ -334,7 +314,7 @@ TEST_F(HostileInput, SameFileNameFromTwoFoldersKeepsBothOutputs) {
 
 // Row: classify --json /dev/full, detect --json /dev/full, a failed annotated-image write.
 TEST_F(HostileInput, FailedWritesGiveANonZeroExit) {
-  if (!exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  if (!file_exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   const std::string csv = dir_ + "/boxes.csv";
   spit(csv, "image,x,y,w,h\ngood.jpg,259,191,127,127\n");
   Result r = run(ubd_ + " classify --boxes " + csv + " --json /dev/full");
@@ -356,7 +336,7 @@ TEST_F(HostileInput, UnusablePoseModelIsAnError) {
   Result r = run(ubd_ + " detect --pose-model " + dir_ + "/missing.ubm --json " + json + " " + good_);
   EXPECT_EQ(r.status, 2) << r.err;
   expect_one_line(r, "--pose-model: cannot open pose model");
-  EXPECT_FALSE(exists(json));
+  EXPECT_FALSE(file_exists(json));
   r = run(ubd_ + " detect --pose-model " + ubd::test::data_path("../models/shipped/acfinria.ubm") + " " + good_);
   EXPECT_EQ(r.status, 2) << r.err;
   expect_one_line(r, "--pose-model");
@@ -386,7 +366,7 @@ TEST_F(HostileInput, InterruptedRunLeavesValidJsonAndNeverEmptiesTheEarlierFile)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (DIR* d = opendir(out.c_str())) {
         while (const dirent* e = readdir(d))
-          if (std::strstr(e->d_name, ".ubd-") != nullptr && count(slurp(out + "/" + e->d_name), "\"image\"") >= 3)
+          if (std::strstr(e->d_name, ".ubd-") != nullptr && count_of(slurp(out + "/" + e->d_name), "\"image\"") >= 3)
             running = true;
         closedir(d);
       }
@@ -407,7 +387,7 @@ TEST_F(HostileInput, InterruptedRunLeavesValidJsonAndNeverEmptiesTheEarlierFile)
     EXPECT_TRUE(valid_json_array(text)) << text.substr(text.size() > 300 ? text.size() - 300 : 0);
     EXPECT_NE(text.find(sig == SIGINT ? "{\"interrupted\": \"SIGINT\"}" : "{\"interrupted\": \"SIGTERM\"}"),
               std::string::npos);
-    EXPECT_GE(count(text, "\"detections\""), 3);
+    EXPECT_GE(count_of(text, "\"detections\""), 3);
     EXPECT_EQ(temp_files(out), 0);
   }
 }
@@ -442,8 +422,8 @@ TEST_F(HostileInput, DecoderMessagesAreFoldedIntoOneLine) {
   EXPECT_EQ(r.status, 1) << r.err;
   expect_one_line(r, "cut.jpg: the decoder says: Premature end of JPEG file");
   expect_one_line(r, "cannot decode image " + dir_ + "/cut.png");
-  EXPECT_EQ(count(r.err, "\n"), 2) << r.err;
-  if (exists("/dev/full")) {
+  EXPECT_EQ(count_of(r.err, "\n"), 2) << r.err;
+  if (file_exists("/dev/full")) {
     r = run(ubd_ + " detect --no-pose " + good_ + " > /dev/full");
     EXPECT_EQ(r.status, 2) << r.err;
     expect_one_line(r, "cannot write to stdout");
@@ -458,7 +438,7 @@ TEST_F(HostileInput, SuccessfulRunReplacesTheEarlierOutputAndLeavesNoTemporaryFi
   const Result r = run(ubd_ + " detect --json " + json + " --out " + dir_ + "/o " + good_);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(valid_json_array(slurp(json)));
-  EXPECT_TRUE(exists(dir_ + "/o/good.jpg"));
+  EXPECT_TRUE(file_exists(dir_ + "/o/good.jpg"));
   EXPECT_EQ(temp_files(dir_ + "/o"), 0);
 }
 

@@ -18,29 +18,14 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
 
 namespace {
 
-std::string ubd_binary() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return "";
-  std::string self(buf, static_cast<std::size_t>(n));
-  return self.substr(0, self.find_last_of('/')) + "/../bin/ubd";
-}
-
-bool exists(const std::string& p) {
-  struct stat st {};
-  return stat(p.c_str(), &st) == 0;
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ubd::test::count_of;
+using ubd::test::file_exists;
+using ubd::test::slurp;
 
 // Runs a command line; returns its exit status and its stderr in `err`.
 int run(const std::string& cmd, std::string* err) {
@@ -50,17 +35,11 @@ int run(const std::string& cmd, std::string* err) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-int count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
 class DetectCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    ubd_ = ubd_binary();
-    if (!exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
+    ubd_ = ubd::test::built_bin_dir() + "/ubd";
+    if (!file_exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
     dir_ = testing::TempDir() + "/ubd_detect_cmd";
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_ + "/images").c_str());
     ubd::test::RgbImage img;
@@ -82,10 +61,10 @@ TEST_F(DetectCommand, DefaultModelIsTheBundleAndGivesUpperBodySquares) {
   ASSERT_EQ(run(ubd_ + " detect --no-pose --json " + json + " " + dir_ + "/images/a.png", &err), 0) << err;
   const std::string text = slurp(json);
   // Bundle output: every detection names its member; full-body members add their own box.
-  const std::size_t members = count(text, "\"member\"");
+  const std::size_t members = count_of(text, "\"member\"");
   EXPECT_GT(members, 0u) << text;
-  EXPECT_EQ(members, count(text, "\"score\"")) << text;
-  EXPECT_GT(count(text, "\"full_body\""), 0u) << text;
+  EXPECT_EQ(members, count_of(text, "\"score\"")) << text;
+  EXPECT_GT(count_of(text, "\"full_body\""), 0u) << text;
   // The box (the fields just before each "score") is the upper-body square: w and h print the same.
   for (std::size_t at = text.find("\"score\""); at != std::string::npos; at = text.find("\"score\"", at + 1)) {
     const std::size_t w_at = text.rfind("\"w\": ", at), h_at = text.rfind("\"h\": ", at);
@@ -104,15 +83,15 @@ TEST_F(DetectCommand, MinScoreLeavesOutTheWeakerDetections) {
   ASSERT_EQ(run(ubd_ + " detect --no-pose --min-score 14 --json " + strong + " " + image, &err), 0) << err;
   ASSERT_EQ(run(ubd_ + " detect --no-pose --min-score 1e9 --json " + none + " " + image, &err), 0) << err;
   const std::string a = slurp(all), s = slurp(strong);
-  EXPECT_EQ(count(slurp(none), "\"score\""), 0);
+  EXPECT_EQ(count_of(slurp(none), "\"score\""), 0);
   // Every score of the filtered run is >= 14, and they are exactly the unfiltered run's scores >= 14.
   int strong_in_all = 0;
   for (std::size_t at = a.find("\"score\": "); at != std::string::npos; at = a.find("\"score\": ", at + 1))
     strong_in_all += std::strtod(a.c_str() + at + 9, nullptr) >= 14.0;
   for (std::size_t at = s.find("\"score\": "); at != std::string::npos; at = s.find("\"score\": ", at + 1))
     EXPECT_GE(std::strtod(s.c_str() + at + 9, nullptr), 14.0) << s;
-  EXPECT_EQ(count(s, "\"score\""), strong_in_all);
-  EXPECT_LT(strong_in_all, count(a, "\"score\"")) << "the test image should hold weak boxes too";
+  EXPECT_EQ(count_of(s, "\"score\""), strong_in_all);
+  EXPECT_LT(strong_in_all, count_of(a, "\"score\"")) << "the test image should hold weak boxes too";
   EXPECT_EQ(run(ubd_ + " detect --min-score nan " + image, &err), 2);
 }
 
@@ -130,7 +109,7 @@ TEST_F(DetectCommand, TwoThreadsGiveTheJsonOfOne) {
     ASSERT_EQ(run(ubd_ + " detect" + model + " --threads 1 --json " + one + " " + images, &err), 0) << err;
     ASSERT_EQ(run(ubd_ + " detect" + model + " --threads 2 --json " + two + " " + images, &err), 0) << err;
     const std::string a = without_timings(slurp(one)), b = without_timings(slurp(two));
-    EXPECT_GT(count(a, "\"score\""), 0) << a;
+    EXPECT_GT(count_of(a, "\"score\""), 0) << a;
     EXPECT_EQ(a, b) << model;
   }
   std::string err;
@@ -153,9 +132,9 @@ TEST_F(DetectCommand, ImageWithAcfInriaWritesJsonAndAnnotatedImage) {
   EXPECT_EQ(text.front(), '[');
   EXPECT_NE(text.find("\"image\": \"" + dir_ + "/images/a.png\""), std::string::npos) << text;
   EXPECT_NE(text.find("\"width\": 640, \"height\": 480, \"ms\": "), std::string::npos) << text;
-  EXPECT_EQ(count(text, "\"score\""), 4) << text;                   // the four golden detections
+  EXPECT_EQ(count_of(text, "\"score\""), 4) << text;                   // the four golden detections
   EXPECT_NE(text.find("\"x\": 577.7"), std::string::npos) << text;  // toolbox: 577.777778
-  EXPECT_TRUE(exists(dir_ + "/out/a.png"));
+  EXPECT_TRUE(file_exists(dir_ + "/out/a.png"));
 }
 
 TEST_F(DetectCommand, DirectoryGoesOnPastAnUndecodableFileAndFails) {
@@ -164,8 +143,8 @@ TEST_F(DetectCommand, DirectoryGoesOnPastAnUndecodableFileAndFails) {
   EXPECT_EQ(run(ubd_ + " detect --isa scalar --json " + json + " " + dir_ + "/images", &err), 1);
   EXPECT_NE(err.find("cannot decode image " + dir_ + "/images/broken.jpg"), std::string::npos) << err;
   const std::string text = slurp(json);
-  EXPECT_EQ(count(text, "\"width\""), 2) << text;  // the two good images
-  EXPECT_EQ(count(text, "\"error\""), 1) << text;  // and a record for the broken one
+  EXPECT_EQ(count_of(text, "\"width\""), 2) << text;  // the two good images
+  EXPECT_EQ(count_of(text, "\"error\""), 1) << text;  // and a record for the broken one
   EXPECT_NE(text.find("\"width\": 320, \"height\": 400"), std::string::npos);
 }
 
@@ -182,9 +161,9 @@ TEST_F(DetectCommand, VideoFramesAreNamedByIndex) {
   const std::string text = slurp(json);
   for (const char* idx : {"\"image\": 0,", "\"image\": 1,", "\"image\": 2,"})
     EXPECT_NE(text.find(idx), std::string::npos) << text;
-  EXPECT_TRUE(exists(dir_ + "/vout/clip.avi"));
+  EXPECT_TRUE(file_exists(dir_ + "/vout/clip.avi"));
   ASSERT_EQ(run(ubd_ + " detect --every-frame --max-frames 2 --json " + json + " " + video, &err), 0) << err;
-  EXPECT_EQ(count(slurp(json), "\"image\""), 2);
+  EXPECT_EQ(count_of(slurp(json), "\"image\""), 2);
 }
 
 TEST_F(DetectCommand, VideoRunsInRealTimeDroppingFramesUnlessEveryFrameIsAsked) {
@@ -201,13 +180,13 @@ TEST_F(DetectCommand, VideoRunsInRealTimeDroppingFramesUnlessEveryFrameIsAsked) 
   const std::string live = dir_ + "/live.json", all = dir_ + "/all.json";
   ASSERT_EQ(run(ubd_ + " detect --no-pose --isa scalar --json " + live + " " + video, &err), 0) << err;
   EXPECT_NE(err.find("dropped to keep up"), std::string::npos) << err;
-  const int kept = count(slurp(live), "\"image\"");
+  const int kept = count_of(slurp(live), "\"image\"");
   EXPECT_GT(kept, 0);
   EXPECT_LT(kept, kFrames) << err;
   // The records keep the frames' own indices: the first frame is always processed.
   EXPECT_NE(slurp(live).find("\"image\": 0,"), std::string::npos);
   ASSERT_EQ(run(ubd_ + " detect --no-pose --isa scalar --every-frame --json " + all + " " + video, &err), 0) << err;
-  EXPECT_EQ(count(slurp(all), "\"image\""), kFrames);
+  EXPECT_EQ(count_of(slurp(all), "\"image\""), kFrames);
   EXPECT_EQ(err.find("dropped"), std::string::npos) << err;
   EXPECT_NE(err.find("120 frames in"), std::string::npos) << err;
 }
@@ -292,7 +271,7 @@ TEST_F(ClassifyCommand, LongImagePathsGiveCompleteRecords) {
       text.find("{\"image\": \"" + image + "\", \"x\": 100.00, \"y\": 50.00, \"w\": 80.00, \"h\": 80.00, \"label\": "),
       std::string::npos)
       << text;
-  EXPECT_EQ(count(text, "\"scores\""), 1) << text;
+  EXPECT_EQ(count_of(text, "\"scores\""), 1) << text;
 }
 
 }  // namespace

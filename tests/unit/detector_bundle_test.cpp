@@ -24,6 +24,7 @@
 #include "engine/detect/nms.h"
 #include "simd/isa.h"
 #include "tests/support/alloc_counter.h"
+#include "tests/support/aligned_blob.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -37,39 +38,6 @@ using bundle_blob::BundleParams;
 constexpr float kAcfSide = 0.415f, kAcfTop = 0.003f, kAcfDx = 0.002f;
 constexpr float kAcfScale = 0.120744f, kAcfOffset = 0.85598f;
 
-// Bytes at a 64-byte aligned address (as from mmap), editable.
-class Aligned {
- public:
-  Aligned() = default;
-  explicit Aligned(const std::vector<std::uint8_t>& bytes) { assign(bytes); }
-  void assign(const std::vector<std::uint8_t>& bytes) {
-    storage_.assign(bytes.size() + 64, 0);
-    const auto addr = reinterpret_cast<std::uintptr_t>(storage_.data());
-    data_ = storage_.data() + ((64 - addr % 64) % 64);
-    if (!bytes.empty()) std::memcpy(data_, bytes.data(), bytes.size());
-    size_ = bytes.size();
-  }
-  std::uint8_t* data() { return data_; }
-  std::size_t size() const { return size_; }
-  void reseal() {
-    const std::uint32_t crc = crc32(data_ + blob::kCrcStart, size_ - blob::kCrcStart);
-    std::memcpy(data_ + 24, &crc, 4);
-  }
-  template <typename T>
-  T* section(std::uint32_t id, std::size_t* count = nullptr) {
-    BlobReader r;
-    EXPECT_EQ(r.open(data_, size_, 0), Status::kOk) << r.error();
-    BlobSection s;
-    EXPECT_TRUE(r.find(id, &s));
-    if (count) *count = static_cast<std::size_t>(s.count);
-    return reinterpret_cast<T*>(data_ + (s.data - data_));
-  }
-
- private:
-  std::vector<std::uint8_t> storage_;
-  std::uint8_t* data_ = nullptr;
-  std::size_t size_ = 0;
-};
 
 struct Member {
   std::vector<std::uint8_t> blob;
@@ -142,14 +110,14 @@ std::vector<std::uint8_t> shipped(const char* name) {
 // A detector blob with its params edited (CRC recomputed).
 std::vector<std::uint8_t> edit_params(const std::vector<std::uint8_t>& bytes,
                                       void (*edit)(detector_blob::DetectorParams*)) {
-  Aligned a(bytes);
+  test::AlignedBlob a(bytes);
   edit(a.section<detector_blob::DetectorParams>(detector_blob::kParams));
   a.reseal();
   return std::vector<std::uint8_t>(a.data(), a.data() + a.size());
 }
 
 std::string open_error(const std::vector<std::uint8_t>& bytes) {
-  Aligned a(bytes);
+  test::AlignedBlob a(bytes);
   DetectorModel m;
   const Status s = m.open(a.data(), a.size());
   if (s == Status::kOk) return "";
@@ -205,7 +173,7 @@ class DetectorBundle : public ::testing::Test {
 };
 
 TEST_F(DetectorBundle, OpensAndDescribesTheSharedPyramid) {
-  Aligned a(assemble({Member{ub_}, acf_member()}));
+  test::AlignedBlob a(assemble({Member{ub_}, acf_member()}));
   DetectorModel m;
   ASSERT_EQ(m.open(a.data(), a.size()), Status::kOk) << m.error();
   EXPECT_TRUE(m.is_bundle());
@@ -227,7 +195,7 @@ TEST_F(DetectorBundle, OpensAndDescribesTheSharedPyramid) {
   EXPECT_GT(t, a.data());
   EXPECT_LT(t, a.data() + a.size());
   // A plain blob is a one-member model, not a bundle.
-  Aligned plain(ub_);
+  test::AlignedBlob plain(ub_);
   DetectorModel p;
   ASSERT_EQ(p.open(plain.data(), plain.size()), Status::kOk);
   EXPECT_FALSE(p.is_bundle());
@@ -235,7 +203,7 @@ TEST_F(DetectorBundle, OpensAndDescribesTheSharedPyramid) {
 }
 
 TEST_F(DetectorBundle, OneMemberWithTheIdentityMappingGivesExactlyItsMembersDetections) {
-  Aligned plain_bytes(ub_), bundle_bytes(assemble({Member{ub_}}));
+  test::AlignedBlob plain_bytes(ub_), bundle_bytes(assemble({Member{ub_}}));
   DetectorModel plain, bundle;
   ASSERT_EQ(plain.open(plain_bytes.data(), plain_bytes.size()), Status::kOk);
   ASSERT_EQ(bundle.open(bundle_bytes.data(), bundle_bytes.size()), Status::kOk) << bundle.error();
@@ -264,7 +232,7 @@ void expect_union(const std::vector<std::uint8_t>& ub_, const std::vector<std::u
   const std::vector<std::uint8_t> acf_blob =
       general ? edit_params(acf_, [](detector_blob::DetectorParams* p) { p->tree_depth = 0; }) : acf_;
   Member acf{acf_blob, kAcfSide, kAcfTop, kAcfDx, kAcfScale, kAcfOffset, "full_body"};
-  Aligned bundle_bytes(assemble({Member{ub_}, acf}));
+  test::AlignedBlob bundle_bytes(assemble({Member{ub_}, acf}));
   DetectorModel bundle;
   ASSERT_EQ(bundle.open(bundle_bytes.data(), bundle_bytes.size()), Status::kOk) << bundle.error();
   // Each member alone over the bundle's scales: the shared pyramid runs down to the smaller
@@ -272,8 +240,8 @@ void expect_union(const std::vector<std::uint8_t>& ub_, const std::vector<std::u
   // many levels there are, so AcfInria's reference pyramid is given the same smallest level.
   // Its padding stays its own (16x12 vs the upper body's 12x12): the bundle pads once by the
   // largest and each member scans from its own offset, which must change nothing.
-  Aligned ub_alone(ub_);
-  Aligned acf_alone(edit_params(acf_blob, [](detector_blob::DetectorParams* p) { p->min_h = p->min_w = 40; }));
+  test::AlignedBlob ub_alone(ub_);
+  test::AlignedBlob acf_alone(edit_params(acf_blob, [](detector_blob::DetectorParams* p) { p->min_h = p->min_w = 40; }));
   DetectorModel ub_model, acf_model;
   ASSERT_EQ(ub_model.open(ub_alone.data(), ub_alone.size()), Status::kOk);
   ASSERT_EQ(acf_model.open(acf_alone.data(), acf_alone.size()), Status::kOk) << acf_model.error();
@@ -328,7 +296,7 @@ TEST_F(DetectorBundle, TwoMembersGiveTheNmsOfTheUnionOfTheirMappedWindows) {
 TEST_F(DetectorBundle, AGeneralDepthMemberBesideADepth2One) { expect_union(ub_, acf_, {&frame_}, true); }
 
 TEST_F(DetectorBundle, DetectAndRescanNeverAllocate) {
-  Aligned a(assemble({Member{ub_}, acf_member()}));
+  test::AlignedBlob a(assemble({Member{ub_}, acf_member()}));
   DetectorModel m;
   ASSERT_EQ(m.open(a.data(), a.size()), Status::kOk) << m.error();
   const std::size_t bytes = Detector::arena_bytes(m, 640, 480);
@@ -376,7 +344,7 @@ TEST_F(DetectorBundle, AgreementFusionIsTheFusedWindowsThenTheBundleNms) {
 
 void DetectorBundle::check_agreement_fusion(int box_vote) {
   Member acf = acf_member();
-  Aligned a(assemble({acf, Member{ub_}}));
+  test::AlignedBlob a(assemble({acf, Member{ub_}}));
   BundleParams* p = a.section<BundleParams>(bundle_blob::kParams);
   p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
   p->agree_iou = 0.3f;
@@ -427,8 +395,8 @@ class BadBundle : public DetectorBundle {
     ASSERT_FALSE(tiny_.empty());
   }
   // A valid two-member bundle of small blobs, opened as bytes to damage.
-  Aligned good() { return Aligned(assemble({Member{tiny_}, Member{tiny_, 0.5f, 0.1f, 0.f, 2.f, 1.f, "half"}})); }
-  std::string error_of(Aligned& a, bool reseal = true) {
+  test::AlignedBlob good() { return test::AlignedBlob(assemble({Member{tiny_}, Member{tiny_, 0.5f, 0.1f, 0.f, 2.f, 1.f, "half"}})); }
+  std::string error_of(test::AlignedBlob& a, bool reseal = true) {
     if (reseal) a.reseal();
     return open_error(std::vector<std::uint8_t>(a.data(), a.data() + a.size()));
   }
@@ -438,7 +406,7 @@ class BadBundle : public DetectorBundle {
 #define EXPECT_ERROR_HAS(error, text) EXPECT_NE((error).find(text), std::string::npos) << (error)
 
 TEST_F(BadBundle, TheGoodOneOpens) {
-  Aligned a = good();
+  test::AlignedBlob a = good();
   EXPECT_EQ(error_of(a), "");
 }
 
@@ -478,7 +446,7 @@ TEST_F(BadBundle, MembersThatDisagreeOnChannelsOrScales) {
 TEST_F(BadBundle, TruncatedOrDamagedMembers) {
   // A member cut short: the member table says more bytes than its section holds.
   {
-    Aligned a = good();
+    test::AlignedBlob a = good();
     std::size_t n = 0;
     BundleMember* t = a.section<BundleMember>(bundle_blob::kMembers, &n);
     t[1].size += 64;
@@ -486,13 +454,13 @@ TEST_F(BadBundle, TruncatedOrDamagedMembers) {
   }
   // A member whose own header disagrees with its size in the table (its bytes truncated).
   {
-    Aligned a = good();
+    test::AlignedBlob a = good();
     a.section<BundleMember>(bundle_blob::kMembers)[0].size -= 64;
     EXPECT_ERROR_HAS(error_of(a), "member 0: blob: header says 1088 bytes but 1024 are present");
   }
   // A byte of a member's trees flipped and only the bundle's CRC redone: the member's own CRC catches it.
   {
-    Aligned a = good();
+    test::AlignedBlob a = good();
     std::uint8_t* blobs = a.section<std::uint8_t>(bundle_blob::kMemberBlobs);
     blobs[1088 + 700] ^= 0x40;
     EXPECT_ERROR_HAS(error_of(a), "member 1: blob: CRC mismatch");
@@ -502,22 +470,22 @@ TEST_F(BadBundle, TruncatedOrDamagedMembers) {
                    "member 1: blob: model kind 3, expected 1");
   // Misaligned, overlapping, out-of-order members.
   {
-    Aligned a = good();
+    test::AlignedBlob a = good();
     a.section<BundleMember>(bundle_blob::kMembers)[1].offset -= 32;
     EXPECT_ERROR_HAS(error_of(a), "member 1: offset 1056 is not a multiple of 64");
   }
   {
-    Aligned a = good();
+    test::AlignedBlob a = good();
     a.section<BundleMember>(bundle_blob::kMembers)[1].offset = 64;
     EXPECT_ERROR_HAS(error_of(a), "member 1: offset 64 overlaps the previous member");
   }
   {
-    Aligned a = good();
+    test::AlignedBlob a = good();
     a.section<BundleMember>(bundle_blob::kMembers)[1].offset = std::numeric_limits<std::uint64_t>::max() - 63;
     EXPECT_ERROR_HAS(error_of(a), "run past");
   }
   // The whole bundle truncated anywhere, or its CRC broken: refused, never read past the end.
-  Aligned a = good();
+  test::AlignedBlob a = good();
   for (std::size_t cut = 0; cut < a.size(); cut += 64) {
     const std::string e = open_error(std::vector<std::uint8_t>(a.data(), a.data() + cut));
     EXPECT_NE(e, "") << cut;
@@ -552,26 +520,26 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
       {"reserved", [](BundleMember* e, float, float) { e->reserved[2] = 1; }, "member 1: reserved fields"},
   };
   for (const Case& c : cases) {
-    Aligned a = good();
+    test::AlignedBlob a = good();
     c.edit(&a.section<BundleMember>(bundle_blob::kMembers)[1], nan, inf);
     EXPECT_ERROR_HAS(error_of(a), c.message) << c.what;
   }
   // Bundle-level NMS parameters.
-  Aligned a = good();
+  test::AlignedBlob a = good();
   a.section<BundleParams>(bundle_blob::kParams)->nms_overlap = nan;
   EXPECT_ERROR_HAS(error_of(a), "bundle: NMS parameters invalid");
-  Aligned b = good();
+  test::AlignedBlob b = good();
   b.section<BundleParams>(bundle_blob::kParams)->reserved[6] = 5;
   EXPECT_ERROR_HAS(error_of(b), "bundle: reserved parameter fields");
   // Fusion: a known kind, and agreement parameters exactly when the kind uses them.
-  Aligned c = good();
+  test::AlignedBlob c = good();
   c.section<BundleParams>(bundle_blob::kParams)->fusion = 2;
   EXPECT_ERROR_HAS(error_of(c), "bundle: unknown fusion 2");
-  Aligned d = good();
+  test::AlignedBlob d = good();
   d.section<BundleParams>(bundle_blob::kParams)->agree_iou = 0.3f;
   EXPECT_ERROR_HAS(error_of(d), "union fusion with agreement parameters set");
   for (float iou : {0.f, 1.5f, nan}) {
-    Aligned e = good();
+    test::AlignedBlob e = good();
     BundleParams* p = e.section<BundleParams>(bundle_blob::kParams);
     p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
     p->agree_iou = iou;
@@ -579,14 +547,14 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
     EXPECT_ERROR_HAS(error_of(e), "agreement fusion needs iou in (0, 1]") << iou;
   }
   for (float weight : {-1.f, inf, nan}) {
-    Aligned e = good();
+    test::AlignedBlob e = good();
     BundleParams* p = e.section<BundleParams>(bundle_blob::kParams);
     p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
     p->agree_iou = 0.3f;
     p->agree_weight = weight;
     EXPECT_ERROR_HAS(error_of(e), "agreement fusion needs") << weight;
   }
-  Aligned f = good();
+  test::AlignedBlob f = good();
   BundleParams* p = f.section<BundleParams>(bundle_blob::kParams);
   p->fusion = static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement);
   p->agree_iou = 0.3f;
@@ -596,7 +564,7 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
   EXPECT_EQ(error_of(f), std::string()) << "a valid agreement bundle with box voting opens";
   p->agree_box_vote = 2;
   EXPECT_ERROR_HAS(error_of(f), "bundle: agreement box vote is 2 (0 or 1)");
-  Aligned g = good();
+  test::AlignedBlob g = good();
   g.section<BundleParams>(bundle_blob::kParams)->agree_box_vote = 1;
   EXPECT_ERROR_HAS(error_of(g), "union fusion with agreement parameters set");
 }

@@ -41,25 +41,11 @@ TEST_F(DetectorGolden, MatchesTheToolboxOnEveryImage) {
 }
 
 TEST_F(DetectorGolden, EveryIsaGivesTheScalarDetections) {
-  for (const GoldenCase& c : kGoldenCases) {
-    test::RgbImage img;
-    ASSERT_TRUE(test::read_golden_image(c, &img));
-    ASSERT_TRUE(force_isa(Isa::Scalar));
-    const std::vector<Detection> scalar = detect(img, c.nms);
-    for (Isa isa : kVectorIsas) {
-      if (!force_isa(isa)) continue;
-      const std::vector<Detection> got = detect(img, c.nms);
-      ASSERT_EQ(got.size(), scalar.size()) << isa_name(isa) << " " << c.image;
-      for (std::size_t i = 0; i < got.size(); ++i) {
-        EXPECT_EQ(std::memcmp(&got[i], &scalar[i], sizeof(Detection)), 0)
-            << isa_name(isa) << " " << c.image << " detection " << i << ": score " << got[i].score << " vs "
-            << scalar[i].score;
-      }
-      // Also against the toolbox on this ISA (channels may differ per ISA even if the cascade does not).
-      const test::GoldenMatch m = test::match_golden(reference(c), got);
-      EXPECT_TRUE(m.ok()) << isa_name(isa) << " " << c.image << ": " << test::describe(m);
-    }
-  }
+  // Also against the toolbox on each ISA (channels may differ per ISA even if the cascade does not).
+  expect_every_isa_gives_the_scalar_detections([&](Isa isa, const GoldenCase& c, const std::vector<Detection>& got) {
+    const test::GoldenMatch m = test::match_golden(reference(c), got);
+    EXPECT_TRUE(m.ok()) << isa_name(isa) << " " << c.image << ": " << test::describe(m);
+  });
 }
 
 TEST_F(DetectorGolden, FramesOfOtherSizesInBetweenChangeNothing) {

@@ -14,6 +14,7 @@
 #include "engine/blob/blob_reader.h"
 #include "engine/blob/crc32.h"
 #include "engine/detect/detector_model.h"
+#include "tests/support/aligned_blob.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -22,40 +23,10 @@ namespace {
 using detector_blob::DetectorParams;
 using detector_blob::FeatureRef;
 
-// Blob bytes at a 64-byte aligned address (as from mmap), editable.
-class BlobCopy {
- public:
-  explicit BlobCopy(const std::vector<std::uint8_t>& bytes) : storage_(bytes.size() + 64) {
-    const auto addr = reinterpret_cast<std::uintptr_t>(storage_.data());
-    data_ = storage_.data() + ((64 - addr % 64) % 64);
-    std::memcpy(data_, bytes.data(), bytes.size());
-    size_ = bytes.size();
-  }
-  std::uint8_t* data() { return data_; }
-  std::size_t size() const { return size_; }
-  void reseal() {
-    const std::uint32_t crc = crc32(data_ + blob::kCrcStart, size_ - blob::kCrcStart);
-    std::memcpy(data_ + 24, &crc, 4);
-  }
-  // Pointer to the first element of section `id` (through the container's own table).
-  template <typename T>
-  T* section(std::uint32_t id) {
-    BlobReader r;
-    EXPECT_EQ(r.open(data_, size_, 0), Status::kOk) << r.error();
-    BlobSection s;
-    EXPECT_TRUE(r.find(id, &s));
-    return reinterpret_cast<T*>(data_ + (s.data - data_));
-  }
-
- private:
-  std::vector<std::uint8_t> storage_;
-  std::uint8_t* data_;
-  std::size_t size_;
-};
 
 std::vector<std::uint8_t> shipped_blob() { return test::read_bytes(test::data_path("../models/shipped/acfinria.ubm")); }
 
-std::string open_error(BlobCopy& b, std::size_t size) {
+std::string open_error(test::AlignedBlob& b, std::size_t size) {
   DetectorModel m;
   const Status s = m.open(b.data(), size);
   if (s == Status::kOk) return "";
@@ -74,7 +45,7 @@ class DetectorModelTest : public ::testing::Test {
 };
 
 TEST_F(DetectorModelTest, ShippedAcfInriaHasTheToolboxParameters) {
-  BlobCopy b(bytes_);
+  test::AlignedBlob b(bytes_);
   DetectorModel m;
   ASSERT_EQ(m.open(b.data(), b.size()), Status::kOk) << m.error();
   const DetectorParams& p = m.params();
@@ -108,7 +79,7 @@ TEST_F(DetectorModelTest, ShippedAcfInriaHasTheToolboxParameters) {
 }
 
 TEST_F(DetectorModelTest, TruncationAtEverySectionBoundaryIsRejected) {
-  BlobCopy b(bytes_);
+  test::AlignedBlob b(bytes_);
   BlobReader r;
   ASSERT_EQ(r.open(b.data(), b.size(), blob::kKindDetector), Status::kOk);
   std::vector<std::size_t> cuts = {0, 1, 63, 64, 65, 64 + 32 * static_cast<std::size_t>(r.section_count())};
@@ -130,20 +101,20 @@ TEST_F(DetectorModelTest, TruncationAtEverySectionBoundaryIsRejected) {
 
 TEST_F(DetectorModelTest, FlippedBytesInEverySectionAreRejected) {
   BlobReader r;
-  BlobCopy probe(bytes_);
+  test::AlignedBlob probe(bytes_);
   ASSERT_EQ(r.open(probe.data(), probe.size(), blob::kKindDetector), Status::kOk);
   for (int i = 0; i < r.section_count(); ++i) {
     const BlobSection s = r.section_at(i);
     const std::size_t start = static_cast<std::size_t>(s.data - probe.data());
     for (std::size_t at : {start, start + s.bytes / 2, start + s.bytes - 1}) {
-      BlobCopy b(bytes_);
+      test::AlignedBlob b(bytes_);
       b.data()[at] ^= 0x5A;
       const std::string e = open_error(b, b.size());
       EXPECT_NE(e.find("CRC mismatch"), std::string::npos) << "section " << i << " byte " << at << ": " << e;
     }
   }
   for (std::size_t at : {std::size_t{30}, std::size_t{70}, std::size_t{100}}) {  // count, table
-    BlobCopy b(bytes_);
+    test::AlignedBlob b(bytes_);
     b.data()[at] ^= 0x01;
     EXPECT_FALSE(open_error(b, b.size()).empty()) << "byte " << at;
   }
@@ -151,17 +122,17 @@ TEST_F(DetectorModelTest, FlippedBytesInEverySectionAreRejected) {
 
 TEST_F(DetectorModelTest, WrongMagicVersionKind) {
   {
-    BlobCopy b(bytes_);
+    test::AlignedBlob b(bytes_);
     b.data()[3] = 'x';
     EXPECT_NE(open_error(b, b.size()).find("bad magic"), std::string::npos);
   }
   {
-    BlobCopy b(bytes_);
+    test::AlignedBlob b(bytes_);
     b.data()[8] = 9;
     EXPECT_NE(open_error(b, b.size()).find("format version 9"), std::string::npos);
   }
   {
-    BlobCopy b(bytes_);
+    test::AlignedBlob b(bytes_);
     b.data()[12] = static_cast<std::uint8_t>(blob::kKindPoseClassifier);
     EXPECT_NE(open_error(b, b.size()).find("model kind 2, expected 1"), std::string::npos);
   }
@@ -169,19 +140,19 @@ TEST_F(DetectorModelTest, WrongMagicVersionKind) {
 
 TEST_F(DetectorModelTest, HugeCountsAreRejected) {
   // Section table entry 2 (thresholds): count = 2^62 elements, CRC forged.
-  BlobCopy b(bytes_);
+  test::AlignedBlob b(bytes_);
   const std::uint64_t huge = std::uint64_t{1} << 62;
   std::memcpy(b.data() + 64 + 32 * 2 + 16, &huge, 8);
   b.reseal();
   EXPECT_NE(open_error(b, b.size()).find("do not fit"), std::string::npos);
   // A smaller count that fits but disagrees with the tree count.
-  BlobCopy c(bytes_);
+  test::AlignedBlob c(bytes_);
   std::uint64_t fewer = 2048 * 7 - 1;
   std::memcpy(c.data() + 64 + 32 * 2 + 16, &fewer, 8);
   c.reseal();
   EXPECT_NE(open_error(c, c.size()).find("expected 2048 trees x 7"), std::string::npos) << open_error(c, c.size());
   // Tree count in the parameters far beyond the sections.
-  BlobCopy d(bytes_);
+  test::AlignedBlob d(bytes_);
   d.section<DetectorParams>(detector_blob::kParams)->tree_count = 1 << 30;
   d.reseal();
   EXPECT_NE(open_error(d, d.size()).find("trees out of range"), std::string::npos);
@@ -194,7 +165,7 @@ TEST_F(DetectorModelTest, OutOfRangeFeatureIdsAreRejected) {
   };
   for (const Case& c : {Case{{10, 0, 0, 0}, "channel 10"}, Case{{0, 32, 0, 0}, "row 32"}, Case{{0, 0, 16, 0}, "col 16"},
                         Case{{65535, 65535, 65535, 0}, "channel 65535"}}) {
-    BlobCopy b(bytes_);
+    test::AlignedBlob b(bytes_);
     b.section<FeatureRef>(detector_blob::kFeatures)[7 * 100 + 1] = c.ref;  // tree 100, node 1 (a split)
     b.reseal();
     const std::string e = open_error(b, b.size());
@@ -204,8 +175,8 @@ TEST_F(DetectorModelTest, OutOfRangeFeatureIdsAreRejected) {
 }
 
 TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
-  auto expect = [&](void (*edit)(BlobCopy&), const char* message) {
-    BlobCopy b(bytes_);
+  auto expect = [&](void (*edit)(test::AlignedBlob&), const char* message) {
+    test::AlignedBlob b(bytes_);
     edit(b);
     b.reseal();
     const std::string e = open_error(b, b.size());
@@ -213,7 +184,7 @@ TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
   };
   // Tree 5's root made a well-formed leaf (no feature, no threshold): valid as a general tree only.
   expect(
-      [](BlobCopy& b) {
+      [](test::AlignedBlob& b) {
         b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5] = 0;
         b.reseal();  // section() reads through the container, which checks the CRC
         b.section<FeatureRef>(detector_blob::kFeatures)[7 * 5] = FeatureRef{0, 0, 0, 0};
@@ -221,35 +192,35 @@ TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
         b.section<float>(detector_blob::kThresholds)[7 * 5] = 0.f;
       },
       "not a complete depth-2 tree");
-  expect([](BlobCopy& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 1] = 6; }, "child index 6");
-  expect([](BlobCopy& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 2] = 1; }, "child index 1");
-  expect([](BlobCopy& b) { b.section<float>(detector_blob::kThresholds)[7 * 9] = NAN; }, "threshold not finite");
-  expect([](BlobCopy& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = INFINITY; }, "value inf not finite");
-  expect([](BlobCopy& b) { b.section<float>(detector_blob::kStageThresholds)[3] = NAN; }, "cascade threshold is NaN");
+  expect([](test::AlignedBlob& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 1] = 6; }, "child index 6");
+  expect([](test::AlignedBlob& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 2] = 1; }, "child index 1");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kThresholds)[7 * 9] = NAN; }, "threshold not finite");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = INFINITY; }, "value inf not finite");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kStageThresholds)[3] = NAN; }, "cascade threshold is NaN");
   // Finite but beyond any boosted leaf: a few of them would sum to an infinite score.
-  expect([](BlobCopy& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = 3e38f; }, "not finite within +-10000");
-  expect([](BlobCopy& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 6] = -2e4f; }, "leaf 6: value -20000");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = 3e38f; }, "not finite within +-10000");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 6] = -2e4f; }, "leaf 6: value -20000");
   // Leaves carry no feature and no threshold; every feature's reserved field is zero.
-  expect([](BlobCopy& b) { b.section<float>(detector_blob::kThresholds)[7 * 9 + 3] = 0.5f; },
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kThresholds)[7 * 9 + 3] = 0.5f; },
          "leaf 3: feature or threshold not zero");
-  expect([](BlobCopy& b) { b.section<FeatureRef>(detector_blob::kFeatures)[7 * 9 + 5].row = 1; },
+  expect([](test::AlignedBlob& b) { b.section<FeatureRef>(detector_blob::kFeatures)[7 * 9 + 5].row = 1; },
          "leaf 5: feature or threshold not zero");
-  expect([](BlobCopy& b) { b.section<FeatureRef>(detector_blob::kFeatures)[7 * 9 + 1].reserved = 2; },
+  expect([](test::AlignedBlob& b) { b.section<FeatureRef>(detector_blob::kFeatures)[7 * 9 + 1].reserved = 2; },
          "tree 9 node 1: reserved feature field");
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->lambda_histogram = 3.9e37f; },
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->lambda_histogram = 3.9e37f; },
          "lambdas (0, 0.11579, 3.9e+37, 0.11579) not finite within +-4");
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->stride = 6; }, "stride 6");
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->shrink = 0; }, "shrink 0");
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->padded_h = 90; }, "padded window");
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->reserved[3] = 1; }, "reserved");
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->nms_overlap = 2.f; }, "NMS");
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->orient_bins = -1; }, "channel set");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->stride = 6; }, "stride 6");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->shrink = 0; }, "shrink 0");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->padded_h = 90; }, "padded window");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->reserved[3] = 1; }, "reserved");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->nms_overlap = 2.f; }, "NMS");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->orient_bins = -1; }, "channel set");
   // The pyramid supports at most two octaves up: a blob asking for more would load, then
   // fail every frame with kBadConfig.
-  expect([](BlobCopy& b) { b.section<DetectorParams>(detector_blob::kParams)->octave_up = 3; },
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->octave_up = 3; },
          "not supported by the pyramid");
   // With the depth-2 flag cleared the same trees are valid general trees.
-  BlobCopy g(bytes_);
+  test::AlignedBlob g(bytes_);
   g.section<DetectorParams>(detector_blob::kParams)->tree_depth = 0;
   g.reseal();
   EXPECT_EQ(open_error(g, g.size()), "");

@@ -10,7 +10,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -60,21 +59,7 @@ TEST_F(DetectorPortable, FindsTheToolboxBoxesWithMovedScores) {
   EXPECT_GE(totals.found_share(), 0.30) << test::describe(totals);  // measured 0.339: regression guard
 }
 
-TEST_F(DetectorPortable, EveryIsaGivesTheScalarDetections) {
-  for (const GoldenCase& c : kGoldenCases) {
-    test::RgbImage img;
-    ASSERT_TRUE(test::read_golden_image(c, &img));
-    ASSERT_TRUE(force_isa(Isa::Scalar));
-    const std::vector<Detection> scalar = detect(img, c.nms);
-    for (Isa isa : kVectorIsas) {
-      if (!force_isa(isa)) continue;
-      const std::vector<Detection> got = detect(img, c.nms);
-      ASSERT_EQ(got.size(), scalar.size()) << isa_name(isa) << " " << c.image;
-      EXPECT_EQ(std::memcmp(got.data(), scalar.data(), sizeof(Detection) * got.size()), 0)
-          << isa_name(isa) << " " << c.image;
-    }
-  }
-}
+TEST_F(DetectorPortable, EveryIsaGivesTheScalarDetections) { expect_every_isa_gives_the_scalar_detections(); }
 
 }  // namespace
 }  // namespace ubd

@@ -22,6 +22,7 @@
 #include "models/pose/pose_blob_export.h"
 #include "models/pose/src_classifier.h"
 #include "platform/arena.h"
+#include "tests/support/in_arena.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -29,10 +30,8 @@ namespace {
 
 std::vector<std::uint8_t> small_trained_blob() {
   const PoseFeatureSpec spec{PoseFeatureKind::kHog, false, 0.0f};
-  std::vector<std::uint8_t> buf(PoseFeatureExtractor::arena_bytes(spec));
-  Arena arena(buf.data(), buf.size());
-  PoseFeatureExtractor fx;
-  EXPECT_EQ(fx.init(spec, arena), Status::kOk);
+  test::InArena<PoseFeatureExtractor> fx;
+  EXPECT_EQ(fx.init(spec), Status::kOk);
   constexpr int kAtoms = 24;
   Eigen::MatrixXf f(fx.dims(), kAtoms);
   std::vector<int> labels;

@@ -13,22 +13,15 @@
 #include "models/pose/pose_blob_export.h"
 #include "models/pose/src_classifier.h"
 #include "tests/support/alloc_counter.h"
+#include "tests/support/in_arena.h"
+#include "tests/support/pose_images.h"
 
 namespace ubd {
 namespace {
 
-struct Grey {
-  int w, h;
-  std::vector<std::uint8_t> px;
-  ImageView view() const { return ImageView{px.data(), w, h, w, PixelFormat::kGray8}; }
-};
+using Grey = test::PixelImage;
 
-Grey random_grey(int w, int h, unsigned seed) {
-  Grey g{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h)};
-  std::mt19937 rng(seed);
-  for (auto& p : g.px) p = static_cast<std::uint8_t>(rng() & 255);
-  return g;
-}
+Grey random_grey(int w, int h, unsigned seed) { return test::mt_noise_image(w, h, PixelFormat::kGray8, seed); }
 
 // A small dictionary of real features: random crops, labels round-robin.
 struct Trained {
@@ -39,10 +32,8 @@ struct Trained {
 };
 
 Trained train_random(const PoseFeatureSpec& spec, int atoms, int rank, bool mirror_average = false) {
-  std::vector<std::uint8_t> buf(PoseFeatureExtractor::arena_bytes(spec));
-  Arena arena(buf.data(), buf.size());
-  PoseFeatureExtractor fx;
-  EXPECT_EQ(fx.init(spec, arena), Status::kOk);
+  test::InArena<PoseFeatureExtractor> fx;
+  EXPECT_EQ(fx.init(spec), Status::kOk);
   Eigen::MatrixXf f(fx.dims(), atoms);
   std::vector<int> labels;
   std::vector<std::size_t> all;
@@ -67,11 +58,10 @@ TEST(PoseClassifier, EngineMatchesOfflineSrcWithoutAllocation) {
     PoseModel model;
     ASSERT_EQ(model.open(t.blob.data(), t.blob.size()), Status::kOk) << model.error();
     EXPECT_EQ(model.params().atoms, 40u);
-    std::vector<std::uint8_t> buf(PoseClassifier::arena_bytes(model));
-    Arena arena(buf.data(), buf.size());
-    PoseClassifier pose;
-    ASSERT_EQ(pose.init(model, arena), Status::kOk);
-    EXPECT_EQ(arena.used() + Arena::kAlign, buf.size()) << "arena_bytes is exact (plus the alignment slack)";
+    test::InArena<PoseClassifier> pose;
+    ASSERT_EQ(pose.init(model), Status::kOk);
+    EXPECT_EQ(pose.arena_used() + Arena::kAlign, pose.arena_memory_bytes())
+        << "arena_bytes is exact (plus the alignment slack)";
 
     const Grey frame = random_grey(200, 150, 7);
     const Box box{40.5f, 30.0f, 70.0f, 70.0f};
@@ -82,10 +72,8 @@ TEST(PoseClassifier, EngineMatchesOfflineSrcWithoutAllocation) {
       EXPECT_EQ(scope.allocations(), 0u);
     }
     // Offline on the same features.
-    std::vector<std::uint8_t> fbuf(PoseFeatureExtractor::arena_bytes(spec));
-    Arena farena(fbuf.data(), fbuf.size());
-    PoseFeatureExtractor fx;
-    ASSERT_EQ(fx.init(spec, farena), Status::kOk);
+    test::InArena<PoseFeatureExtractor> fx;
+    ASSERT_EQ(fx.init(spec), Status::kOk);
     Eigen::MatrixXf y(fx.dims(), 1);
     ASSERT_EQ(fx.compute(frame.view(), box, y.data()), Status::kOk);
     const Eigen::MatrixXf a = pose::solve_pinv(t.factors, y);
@@ -105,25 +93,14 @@ TEST(PoseClassifier, EngineMatchesOfflineSrcWithoutAllocation) {
   }
 }
 
-struct Bgr {
-  int w, h;
-  std::vector<std::uint8_t> px;
-  ImageView view() const { return ImageView{px.data(), w, h, 3 * w, PixelFormat::kBgr8}; }
-};
+using Bgr = test::PixelImage;
 
-Bgr random_bgr(int w, int h, unsigned seed) {
-  Bgr b{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 3)};
-  std::mt19937 rng(seed);
-  for (auto& p : b.px) p = static_cast<std::uint8_t>(rng() & 255);
-  return b;
-}
+Bgr random_bgr(int w, int h, unsigned seed) { return test::mt_noise_image(w, h, PixelFormat::kBgr8, seed); }
 
 TEST(PoseClassifier, EngineMatchesOfflineForEveryRuleRidgeAndColour) {
   const PoseFeatureSpec spec{PoseFeatureKind::kGmHog, true, 2.0f};
-  std::vector<std::uint8_t> fbuf(PoseFeatureExtractor::arena_bytes(spec));
-  Arena farena(fbuf.data(), fbuf.size());
-  PoseFeatureExtractor fx;
-  ASSERT_EQ(fx.init(spec, farena), Status::kOk);
+  test::InArena<PoseFeatureExtractor> fx;
+  ASSERT_EQ(fx.init(spec), Status::kOk);
   const int atoms = 48;
   Eigen::MatrixXf f(fx.dims(), atoms);
   std::vector<int> labels;
@@ -160,11 +137,10 @@ TEST(PoseClassifier, EngineMatchesOfflineForEveryRuleRidgeAndColour) {
     EXPECT_EQ(model.subspace_atoms() != nullptr, pose_decision_needs_atoms(d));
     EXPECT_FLOAT_EQ(model.params().ridge, 0.2f);
     EXPECT_FLOAT_EQ(model.feature_spec().luv_weight, 2.0f);
-    std::vector<std::uint8_t> buf(PoseClassifier::arena_bytes(model));
-    Arena arena(buf.data(), buf.size());
-    PoseClassifier pose;
-    ASSERT_EQ(pose.init(model, arena), Status::kOk);
-    EXPECT_EQ(arena.used() + Arena::kAlign, buf.size()) << "arena_bytes is exact (plus the alignment slack)";
+    test::InArena<PoseClassifier> pose;
+    ASSERT_EQ(pose.init(model), Status::kOk);
+    EXPECT_EQ(pose.arena_used() + Arena::kAlign, pose.arena_memory_bytes())
+        << "arena_bytes is exact (plus the alignment slack)";
     PoseResult r;
     {
       test::AllocationScope scope;
@@ -182,14 +158,10 @@ TEST(PoseClassifier, MirrorAveragedModelIsLeftRightSymmetric) {
   PoseModel model;
   ASSERT_EQ(model.open(t.blob.data(), t.blob.size()), Status::kOk) << model.error();
   EXPECT_EQ(model.params().mirror_average, 1u);
-  std::vector<std::uint8_t> buf(PoseClassifier::arena_bytes(model));
-  Arena arena(buf.data(), buf.size());
-  PoseClassifier pose;
-  ASSERT_EQ(pose.init(model, arena), Status::kOk);
+  test::InArena<PoseClassifier> pose;
+  ASSERT_EQ(pose.init(model), Status::kOk);
   const Grey g = random_grey(160, 120, 21);
-  Grey m = g;
-  for (int y = 0; y < g.h; ++y)
-    for (int x = 0; x < g.w; ++x) m.px[y * g.w + x] = g.px[y * g.w + g.w - 1 - x];
+  const Grey m = test::mirrored(g);
   const Box box{30.0f, 20.0f, 64.0f, 64.0f}, mbox{160.0f - 30.0f - 64.0f, 20.0f, 64.0f, 64.0f};
   PoseResult a, b;
   {

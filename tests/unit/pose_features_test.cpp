@@ -9,28 +9,16 @@
 #include "engine/pose/hog_features.h"
 #include "engine/pose/pose_features.h"
 #include "tests/support/alloc_counter.h"
+#include "tests/support/pose_images.h"
 
 namespace ubd {
 namespace {
 
-struct GreyImage {
-  int w, h;
-  std::vector<std::uint8_t> px;
-  ImageView view() const { return ImageView{px.data(), w, h, w, PixelFormat::kGray8}; }
-};
+using GreyImage = test::PixelImage;
+using test::mirrored;
 
 GreyImage random_image(int w, int h, unsigned seed) {
-  GreyImage g{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h)};
-  unsigned s = seed;
-  for (auto& p : g.px) p = static_cast<std::uint8_t>((s = s * 1103515245u + 12345u) >> 24);
-  return g;
-}
-
-GreyImage mirrored(const GreyImage& g) {
-  GreyImage m = g;
-  for (int y = 0; y < g.h; ++y)
-    for (int x = 0; x < g.w; ++x) m.px[y * g.w + x] = g.px[y * g.w + (g.w - 1 - x)];
-  return m;
+  return test::lcg_noise_image(w, h, PixelFormat::kGray8, seed);
 }
 
 std::vector<PoseFeatureSpec> all_specs() {

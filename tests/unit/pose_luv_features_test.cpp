@@ -9,30 +9,16 @@
 #include "engine/pose/crop_resize.h"
 #include "engine/pose/pose_features.h"
 #include "tests/support/alloc_counter.h"
+#include "tests/support/in_arena.h"
+#include "tests/support/pose_images.h"
 
 namespace ubd {
 namespace {
 
-struct BgrImage {
-  int w, h;
-  std::vector<std::uint8_t> px;  // interleaved B, G, R
-  ImageView view() const { return ImageView{px.data(), w, h, 3 * w, PixelFormat::kBgr8}; }
-};
+using BgrImage = test::PixelImage;
+using test::mirrored;
 
-BgrImage random_bgr(int w, int h, unsigned seed) {
-  BgrImage b{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 3)};
-  unsigned s = seed;
-  for (auto& p : b.px) p = static_cast<std::uint8_t>((s = s * 1103515245u + 12345u) >> 24);
-  return b;
-}
-
-BgrImage mirrored(const BgrImage& b) {
-  BgrImage m = b;
-  for (int y = 0; y < b.h; ++y)
-    for (int x = 0; x < b.w; ++x)
-      for (int c = 0; c < 3; ++c) m.px[(y * b.w + x) * 3 + c] = b.px[(y * b.w + b.w - 1 - x) * 3 + c];
-  return m;
-}
+BgrImage random_bgr(int w, int h, unsigned seed) { return test::lcg_noise_image(w, h, PixelFormat::kBgr8, seed); }
 
 TEST(PoseLuv, DimsAndNames) {
   const PoseFeatureSpec ms{PoseFeatureKind::kGmHog, true, 1.0f}, single{PoseFeatureKind::kGmHog, false, 0.5f};
@@ -75,11 +61,10 @@ TEST(PoseLuv, BlockIsCentredWeightedAndMirrors) {
   const Box box{20.0f, 15.0f, 48.0f, 48.0f}, mbox{120.0f - 20.0f - 48.0f, 15.0f, 48.0f, 48.0f};
   for (float weight : {1.0f, 3.0f}) {
     const PoseFeatureSpec spec{PoseFeatureKind::kGmHog, true, weight};
-    std::vector<std::uint8_t> buf(PoseFeatureExtractor::arena_bytes(spec));
-    Arena arena(buf.data(), buf.size());
-    PoseFeatureExtractor fx;
-    ASSERT_EQ(fx.init(spec, arena), Status::kOk);
-    EXPECT_EQ(arena.used() + Arena::kAlign, buf.size()) << "arena_bytes is exact (plus the alignment slack)";
+    test::InArena<PoseFeatureExtractor> fx;
+    ASSERT_EQ(fx.init(spec), Status::kOk);
+    EXPECT_EQ(fx.arena_used() + Arena::kAlign, fx.arena_memory_bytes())
+        << "arena_bytes is exact (plus the alignment slack)";
     std::vector<float> y(fx.dims()), ym(fx.dims());
     {
       test::AllocationScope scope;
@@ -127,10 +112,8 @@ TEST(PoseLuv, WeightScalesTheBlockAgainstTheGreyPart) {
   int i = 0;
   for (float weight : {1.0f, 2.0f}) {
     const PoseFeatureSpec spec{PoseFeatureKind::kGmHog, false, weight};
-    std::vector<std::uint8_t> buf(PoseFeatureExtractor::arena_bytes(spec));
-    Arena arena(buf.data(), buf.size());
-    PoseFeatureExtractor fx;
-    ASSERT_EQ(fx.init(spec, arena), Status::kOk);
+    test::InArena<PoseFeatureExtractor> fx;
+    ASSERT_EQ(fx.init(spec), Status::kOk);
     std::vector<float> y(fx.dims());
     ASSERT_EQ(fx.compute(b.view(), box, y.data()), Status::kOk);
     double grey = 0, colour = 0;

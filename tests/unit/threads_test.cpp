@@ -12,6 +12,7 @@
 
 #include "engine/detect/detector.h"
 #include "engine/pose/pose_classifier.h"
+#include "tests/support/shipped_models.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -60,14 +61,10 @@ class Worker {
 };
 
 TEST(Threads, TwoThreadsSharingOneModelGiveTheSingleThreadResults) {
-  const std::vector<std::uint8_t> det_blob = test::read_bytes(test::data_path("../models/shipped/ubd_default.ubm"));
-  const std::vector<std::uint8_t> pose_blob = test::read_bytes(test::data_path("../models/shipped/pose.ubm"));
-  ASSERT_FALSE(det_blob.empty());
-  ASSERT_FALSE(pose_blob.empty());
-  DetectorModel det_model;
-  ASSERT_EQ(det_model.open(det_blob.data(), det_blob.size()), Status::kOk) << det_model.error();
-  PoseModel pose_model;
-  ASSERT_EQ(pose_model.open(pose_blob.data(), pose_blob.size()), Status::kOk);
+  test::ShippedModels models;
+  ASSERT_TRUE(test::open_shipped_models(&models));
+  const DetectorModel& det_model = models.detector;
+  const PoseModel& pose_model = models.pose;
 
   test::RgbImage a, b;
   ASSERT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &a));

@@ -66,6 +66,22 @@ endif()
 # Every header is included by its path from the repository root: "engine/channels/channels.h".
 include_directories(${CMAKE_SOURCE_DIR})
 
+# The programs of a folder, one per source matching `pattern`: the sources whose names end in
+# `tool_suffix` (_tool_test, _tool_bench) need OpenCV and the offline code and are left out of
+# builds without the tools.
+function(ubd_glob_programs out_var pattern tool_suffix)
+  file(GLOB sources CONFIGURE_DEPENDS ${pattern})
+  set(kept)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    if(name MATCHES "${tool_suffix}$" AND NOT UBD_BUILD_TOOLS)
+      continue()
+    endif()
+    list(APPEND kept ${src})
+  endforeach()
+  set(${out_var} ${kept} PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(platform)
 add_subdirectory(simd)
 add_subdirectory(engine)

@@ -21,6 +21,7 @@ aarch64-linux-gnu-g++/objdump, llvm-mca (llvm-mca-19 when installed, else Debian
 Usage: bench/arm_cost.py [--arith reference|portable|both] [--work DIR] [--out FILE.md]
 """
 import argparse
+import bisect
 import collections
 import os
 import re
@@ -151,14 +152,13 @@ def objects_by_address(map_path):
     return ranges
 
 
+def entries_from(sorted_entries, pc):
+    """How many of the entries (sorted by their first field, an address) start at or below pc."""
+    return bisect.bisect_right(sorted_entries, pc, key=lambda e: e[0])
+
+
 def owner(ranges, pc):
-    lo, hi = 0, len(ranges)
-    while lo < hi:
-        mid = (lo + hi) // 2
-        if ranges[mid][0] <= pc:
-            lo = mid + 1
-        else:
-            hi = mid
+    lo = entries_from(ranges, pc)
     if lo and ranges[lo - 1][0] <= pc < ranges[lo - 1][1]:
         obj = ranges[lo - 1][2]
         m = re.search(r"libubd_(\w+)\.a\((\w+)\.cpp\.o\)", obj)
@@ -263,13 +263,7 @@ def symbol_ranges(arm):
 
 
 def in_neon(syms, pc):
-    lo, hi = 0, len(syms)
-    while lo < hi:
-        mid = (lo + hi) // 2
-        if syms[mid][0] <= pc:
-            lo = mid + 1
-        else:
-            hi = mid
+    lo = entries_from(syms, pc)
     return lo > 0 and syms[lo - 1][1]
 
 

@@ -74,13 +74,8 @@ void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m
   long boxes = 0;
   double pyramid_ms = 0, cascade_ms = 0;
   for (auto _ : state) {
-    const cv::Mat& f = (*frames)[i++ % frames->size()];
-    const ubd::ImageView v{f.data, f.cols, f.rows, static_cast<std::ptrdiff_t>(f.step[0]), ubd::PixelFormat::kBgr8};
     ubd::Detections out;
-    if (det.detect(v, &out) != ubd::Status::kOk) {
-      state.SkipWithError("detect failed");
-      return;
-    }
+    if (!ubd::bench::detect_frame(state, det, *frames, i++, &out)) return;
     boxes += out.count;
     pyramid_ms += det.last_pyramid_ms();
     cascade_ms += det.last_cascade_ms();

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_main.h"
 #include "bench/bench_frame.h"
 #include "engine/channels/channels.h"
 #include "engine/channels/pyramid.h"
@@ -348,11 +349,4 @@ void register_all() {
 }  // namespace
 }  // namespace ubd
 
-int main(int argc, char** argv) {
-  ubd::register_all();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return ubd::bench::run_benchmarks(argc, argv, ubd::register_all); }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_main.h"
 #include "bench/bench_frame.h"
 #include "engine/channels/channels.h"
 #include "engine/channels/pyramid.h"
@@ -135,6 +136,15 @@ void resample_octaves(const ChannelKernels& k, const Setup& s, std::vector<LuvIm
     resample_image(k, i == 0 ? s.full : (*octaves)[0], &(*octaves)[i], axes, weights, scratch);
 }
 
+// The octave images resampled once, outside the timed loop.
+std::vector<LuvImage> resampled_octaves(const Setup& s) {
+  std::vector<LuvImage> octaves = make_octaves(s);
+  std::vector<int> axes;
+  std::vector<float> weights, scratch;
+  resample_octaves(channel_kernels(Arithmetic::kReference), s, &octaves, &axes, &weights, &scratch);
+  return octaves;
+}
+
 void run_octave_images(benchmark::State& state, Isa isa) {
   const Setup* setup_or_null = prepare(state, isa);
   if (setup_or_null == nullptr) return;
@@ -153,12 +163,7 @@ void run_exact_channels(benchmark::State& state, Isa isa) {
   const Setup* setup_or_null = prepare(state, isa);
   if (setup_or_null == nullptr) return;
   const Setup& s = *setup_or_null;
-  std::vector<LuvImage> octaves = make_octaves(s);
-  {
-    std::vector<int> axes;
-    std::vector<float> weights, scratch;
-    resample_octaves(channel_kernels(Arithmetic::kReference), s, &octaves, &axes, &weights, &scratch);
-  }
+  const std::vector<LuvImage> octaves = resampled_octaves(s);
   std::vector<const LuvImage*> images{&s.full};
   for (const LuvImage& o : octaves) images.push_back(&o);
   const ChannelComputer::Input input = ChannelComputer::Input::kConvertedOnly;
@@ -230,11 +235,4 @@ void register_all() {
 }  // namespace
 }  // namespace ubd
 
-int main(int argc, char** argv) {
-  ubd::register_all();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return ubd::bench::run_benchmarks(argc, argv, ubd::register_all); }

@@ -1,5 +1,6 @@
 // The real frames the end-to-end benchmarks cycle through: every .jpg of a folder (by name),
-// decoded beforehand and brought to 640x480, so that decoding is never timed.
+// decoded beforehand and brought to 640x480, so that decoding is never timed; one detection on
+// one of them.
 #pragma once
 
 #include <algorithm>
@@ -7,8 +8,12 @@
 #include <string>
 #include <vector>
 
+#include <benchmark/benchmark.h>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "engine/detect/detector.h"
 
 namespace ubd::bench {
 
@@ -33,6 +38,17 @@ inline std::vector<cv::Mat> load_sequence_frames(const std::string& dir) {
     frames.push_back(m);
   }
   return frames;
+}
+
+// Detects on frame `i` of the cycle (wrapping round); false, with the benchmark marked failed,
+// when the detector refuses it.
+inline bool detect_frame(benchmark::State& state, Detector& det, const std::vector<cv::Mat>& frames, std::size_t i,
+                         Detections* out) {
+  const cv::Mat& f = frames[i % frames.size()];
+  const ImageView v{f.data, f.cols, f.rows, static_cast<std::ptrdiff_t>(f.step[0]), PixelFormat::kBgr8};
+  if (det.detect(v, out) == Status::kOk) return true;
+  state.SkipWithError("detect failed");
+  return false;
 }
 
 }  // namespace ubd::bench

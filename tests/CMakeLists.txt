@@ -15,12 +15,9 @@ target_link_libraries(ubd_test_support PUBLIC ubd_engine gtest)
 target_compile_definitions(ubd_test_support PUBLIC UBD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Tests that need OpenCV/Eigen/offline code are named *_tool_test.cpp and only built with tools.
-file(GLOB UBD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+ubd_glob_programs(UBD_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp _tool_test)
 foreach(src ${UBD_TESTS})
   get_filename_component(name ${src} NAME_WE)
-  if(name MATCHES "_tool_test$" AND NOT UBD_BUILD_TOOLS)
-    continue()
-  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ubd_test_support gtest_main)
   if(name MATCHES "_tool_test$")
@@ -45,6 +42,13 @@ target_link_libraries(detector_pool_test PRIVATE ubd_cli_common)
 if(CMAKE_CROSSCOMPILING)
   set_tests_properties(detector_blob_reseal_test PROPERTIES ENVIRONMENT "UBD_RESEAL_POSITIONS=150")
 endif()
+
+# A test that only reports itself skipped and why, where a dependency of the real one is missing
+# (the test is listed in every build).
+function(ubd_skipped_test name why)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: ${why}")
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+endfunction()
 
 # The runtime stays apart from the offline side: nothing under engine/ includes models/, and the
 # runtime command links none of the offline libraries.
@@ -108,9 +112,7 @@ if(TARGET ubd_python)
   set_tests_properties(python_module_test PROPERTIES TIMEOUT 300
                        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:ubd_python>;PYTHONDONTWRITEBYTECODE=1")
 elseif(UBD_PYTHON)
-  add_test(NAME python_module_test
-           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: pybind11-dev not found (toolchains/install-deps.sh)")
-  set_tests_properties(python_module_test PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+  ubd_skipped_test(python_module_test "pybind11-dev not found (toolchains/install-deps.sh)")
 endif()
 
 # ubd_node against a real roscore (engine/bindings/ros; built when Debian's ROS packages are found).
@@ -133,9 +135,7 @@ if(TARGET ubd_node)
                    ${UBD_ROS_TEST_FRAMES} ${UBD_ROS_PYTHON_DIR})
   set_tests_properties(ros_node_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 elseif(UBD_ROS)
-  add_test(NAME ros_node_test
-           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: Debian's ROS packages not found (toolchains/install-deps.sh)")
-  set_tests_properties(ros_node_test PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+  ubd_skipped_test(ros_node_test "Debian's ROS packages not found (toolchains/install-deps.sh)")
 endif()
 
 # The soak test runs 10,000 frames natively in an optimised build with SIMD; sanitizer, scalar

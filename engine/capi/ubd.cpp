@@ -92,6 +92,19 @@ ubd_status open_model(ubd_model* m, const void* data, std::size_t size, char* me
   return to_c(s);
 }
 
+// Opens the blob into a freshly allocated `m` and gives it to the caller through `out`; on
+// failure `m` is deleted and `out` stays null.
+ubd_status hand_over_opened(ubd_model* m, const void* data, std::size_t size, ubd_model** out, char* message,
+                            std::size_t message_bytes) {
+  const ubd_status s = open_model(m, data, size, message, message_bytes);
+  if (s != UBD_OK) {
+    delete m;
+    return s;
+  }
+  *out = m;
+  return UBD_OK;
+}
+
 constexpr std::size_t kAlign = ubd::Arena::kAlign;
 constexpr std::size_t kHandleBytes = (sizeof(ubd_detector) + kAlign - 1) / kAlign * kAlign;
 static_assert(alignof(ubd_detector) <= kAlign, "handle alignment");
@@ -229,13 +242,7 @@ ubd_status ubd_model_open_file(const char* path, ubd_model** out, char* message,
       delete m;
       return UBD_FILE_ERROR;
     }
-    const ubd_status s = open_model(m, m->file.data(), m->file.size(), message, message_bytes);
-    if (s != UBD_OK) {
-      delete m;
-      return s;
-    }
-    *out = m;
-    return UBD_OK;
+    return hand_over_opened(m, m->file.data(), m->file.size(), out, message, message_bytes);
   } catch (...) {
     return UBD_INTERNAL_ERROR;
   }
@@ -248,13 +255,7 @@ ubd_status ubd_model_open_memory(const void* data, size_t size, ubd_model** out,
     *out = nullptr;
     auto* m = new (std::nothrow) ubd_model();
     if (m == nullptr) return UBD_OUT_OF_MEMORY;
-    const ubd_status s = open_model(m, data, size, message, message_bytes);
-    if (s != UBD_OK) {
-      delete m;
-      return s;
-    }
-    *out = m;
-    return UBD_OK;
+    return hand_over_opened(m, data, size, out, message, message_bytes);
   } catch (...) {
     return UBD_INTERNAL_ERROR;
   }

@@ -34,6 +34,7 @@
 #include "engine/cli/output_file.h"
 #include "engine/detect/detector_model.h"
 #include "engine/cli/progress.h"
+#include "engine/cli/text_options.h"
 #include "platform/file_map.h"
 #include "platform/clock.h"
 #include "simd/arithmetic.h"
@@ -98,6 +99,8 @@ struct Options {
 
 // Parses argv; returns -1 to go on, else the exit code.
 int parse(int argc, char** argv, Options* o) {
+  const TextOption text_options[] = {{"--model", &o->model}, {"--json", &o->json},   {"--out", &o->out_dir},
+                                     {"--isa", &o->isa},     {"--arith", &o->arith}, {"--pose-model", &o->pose_model}};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* dst) {
@@ -111,18 +114,8 @@ int parse(int argc, char** argv, Options* o) {
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
-    } else if (a == "--model") {
-      if (!value(&o->model)) return 2;
-    } else if (a == "--json") {
-      if (!value(&o->json)) return 2;
-    } else if (a == "--out") {
-      if (!value(&o->out_dir)) return 2;
-    } else if (a == "--isa") {
-      if (!value(&o->isa)) return 2;
-    } else if (a == "--arith") {
-      if (!value(&o->arith)) return 2;
-    } else if (a == "--pose-model") {
-      if (!value(&o->pose_model)) return 2;
+    } else if (std::string* slot = text_option_slot(text_options, a)) {
+      if (!value(slot)) return 2;
     } else if (a == "--every-frame") {
       o->every_frame = true;
     } else if (a == "--no-pose") {

@@ -36,6 +36,22 @@ Status validate_pose_box(const ImageView& frame, const Box& box) {
 
 namespace {
 
+// One output sample's place along an axis: the two clamped source indices either side and the
+// weight of the second.
+struct AxisSample {
+  int i0, i1;
+  float w;
+};
+
+// Sample k of n over [start, start + n * step) on an axis of `size` pixels (centres at +0.5).
+inline AxisSample axis_sample(float start, float step, int k, int size) {
+  // Clamped before the int conversion: far-away sample points only ever read the border.
+  const float s = std::clamp(start + (static_cast<float>(k) + 0.5f) * step - 0.5f, -1.0f, static_cast<float>(size));
+  const float f = std::floor(s);
+  return AxisSample{std::clamp(static_cast<int>(f), 0, size - 1), std::clamp(static_cast<int>(f) + 1, 0, size - 1),
+                    s - f};
+}
+
 // The sampling grid of crop_resize_*: calls put(i, j, x0, x1, y0, y1, wx, wy) for each output
 // pixel with its four clamped neighbours and bilinear weights.
 template <typename Put>
@@ -45,21 +61,10 @@ Status sample_box(const ImageView& frame, const Box& box, int n, Put put) {
   if (s != Status::kOk) return s;
   const float step_x = box.w / static_cast<float>(n), step_y = box.h / static_cast<float>(n);
   for (int i = 0; i < n; ++i) {
-    // Clamped before the int conversion: far-away sample points only ever read the border.
-    const float sy = std::clamp(box.y + (static_cast<float>(i) + 0.5f) * step_y - 0.5f, -1.0f,
-                                static_cast<float>(frame.height));
-    const float fy = std::floor(sy);
-    const float wy = sy - fy;
-    const int y0 = std::clamp(static_cast<int>(fy), 0, frame.height - 1);
-    const int y1 = std::clamp(static_cast<int>(fy) + 1, 0, frame.height - 1);
+    const AxisSample y = axis_sample(box.y, step_y, i, frame.height);
     for (int j = 0; j < n; ++j) {
-      const float sx = std::clamp(box.x + (static_cast<float>(j) + 0.5f) * step_x - 0.5f, -1.0f,
-                                  static_cast<float>(frame.width));
-      const float fx = std::floor(sx);
-      const float wx = sx - fx;
-      const int x0 = std::clamp(static_cast<int>(fx), 0, frame.width - 1);
-      const int x1 = std::clamp(static_cast<int>(fx) + 1, 0, frame.width - 1);
-      put(i, j, x0, x1, y0, y1, wx, wy);
+      const AxisSample x = axis_sample(box.x, step_x, j, frame.width);
+      put(i, j, x.i0, x.i1, y.i0, y.i1, x.w, y.w);
     }
   }
   return Status::kOk;

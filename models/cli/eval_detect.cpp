@@ -12,6 +12,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/progress.h"
+#include "engine/cli/text_options.h"
 #include "models/eval/annotation.h"
 #include "models/eval/box_mapping.h"
 #include "models/eval/detection_csv.h"
@@ -94,6 +95,11 @@ int run_eval_detect(int argc, char** argv) {
   std::string haar_xml = kDefaultHaarUpperBody, dpm_xml = "/work/shared/data/peers/inriaperson.xml";
   std::vector<NamedPath> models, lists, robot_lists;
   std::vector<std::string> peers;
+  const ubd::cli::TextOption text_options[] = {
+      {"--data", &data},      {"--views", &views_list},  {"--ignore", &ignore_path},
+      {"--haar", &haar_xml},  {"--dpm-model", &dpm_xml}, {"--cache", &cache},
+      {"--plot", &plot_path}, {"--table", &table_path},  {"--matches", &matches_path},
+      {"--title", &title}};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* opt) -> const char* {
@@ -107,8 +113,8 @@ int run_eval_detect(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::printf("%s", kUsage);
       return 0;
-    } else if (a == "--data") {
-      data = value("--data");
+    } else if (std::string* slot = ubd::cli::text_option_slot(text_options, a)) {
+      *slot = value(a.c_str());
     } else if (a == "--model" || a == "--detections" || a == "--robot-detections") {
       if (!split_named(value(a.c_str()), &np)) {
         std::fprintf(stderr, "eval-detect: %s expects NAME=PATH[@full|@upper]\n", a.c_str());
@@ -123,24 +129,6 @@ int run_eval_detect(int argc, char** argv) {
         if (e == std::string::npos) e = list.size();
         if (e > s) peers.push_back(list.substr(s, e - s));
       }
-    } else if (a == "--views") {
-      views_list = value("--views");
-    } else if (a == "--ignore") {
-      ignore_path = value("--ignore");
-    } else if (a == "--haar") {
-      haar_xml = value("--haar");
-    } else if (a == "--dpm-model") {
-      dpm_xml = value("--dpm-model");
-    } else if (a == "--cache") {
-      cache = value("--cache");
-    } else if (a == "--plot") {
-      plot_path = value("--plot");
-    } else if (a == "--table") {
-      table_path = value("--table");
-    } else if (a == "--matches") {
-      matches_path = value("--matches");
-    } else if (a == "--title") {
-      title = value("--title");
     } else {
       std::fprintf(stderr, "eval-detect: unknown option %s\n%s", a.c_str(), kUsage);
       return 2;

@@ -32,13 +32,9 @@ int run_import_toolbox_checked(int argc, char** argv) {
     std::fprintf(stderr, "ubd-offline import-toolbox: %s\n", error.c_str());
     return 1;
   }
-  const std::vector<std::uint8_t> blob = ubd::build_detector_blob(model, &error);
-  if (blob.empty()) {
-    std::fprintf(stderr, "ubd-offline import-toolbox: the imported model is invalid: %s\n", error.c_str());
-    return 1;
-  }
   // Complete or absent: a temporary file beside OUT.ubm, renamed when written.
-  if (!ubd::cli::write_file_atomically(argv[2], std::string(blob.begin(), blob.end()), &error)) {
+  std::size_t blob_bytes = 0;
+  if (!ubd::write_detector_blob(model, argv[2], "the imported model is invalid: ", &blob_bytes, &error)) {
     std::fprintf(stderr, "ubd-offline import-toolbox: %s\n", error.c_str());
     return 1;
   }
@@ -46,7 +42,7 @@ int run_import_toolbox_checked(int argc, char** argv) {
   std::printf("%s: %d trees of %d nodes (%s), window %dx%d padded %dx%d, stride %d, shrink %d -> %s (%zu bytes)\n",
               report.name.empty() ? argv[1] : report.name.c_str(), report.trees, report.nodes_per_tree,
               report.depth == 2 ? "depth 2" : "general depth", p.model_h, p.model_w, p.padded_h, p.padded_w, p.stride,
-              p.shrink, argv[2], blob.size());
+              p.shrink, argv[2], blob_bytes);
   return 0;
 }
 

@@ -269,4 +269,12 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
   return true;
 }
 
+int parse_pose_command(int argc, char** argv, const char* usage, bool out_required, PoseArgs* args) {
+  if (!parse_pose_args(argc, argv, args)) return 2;
+  if (!args->help && !(out_required && args->out.empty())) return -1;
+  std::printf("%s", usage);
+  print_pose_options();
+  return args->help ? 0 : 2;
+}
+
 }  // namespace ubd::cli

@@ -36,5 +36,9 @@ struct PoseArgs {
 // Parses argv[1..]; prints the problem and returns false on a bad option.
 bool parse_pose_args(int argc, char** argv, PoseArgs* args);
 void print_pose_options();
+// The start of every pose command: parses argv into `args` (holding the command's defaults);
+// on --help, or without --out when `out_required`, prints `usage` and the shared options.
+// Returns -1 to go on, else the exit status (0 after --help, 2 on a bad or missing option).
+int parse_pose_command(int argc, char** argv, const char* usage, bool out_required, PoseArgs* args);
 
 }  // namespace ubd::cli

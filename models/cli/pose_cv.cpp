@@ -337,18 +337,16 @@ std::string stem_of(const std::string& name) {
   return s;
 }
 
+constexpr const char* kCvPoseUsage =
+    "usage: ubd-offline cv-pose --out DIR [--features LIST] [--classifiers pinv,lasso,linear] [options]\n"
+    "  Cross-validation grouped by person over the training sources (N seeds of K folds),\n"
+    "  dev figures beside it (annotated boxes; --detector: the detector's matched boxes).\n"
+    "  Writes DIR/cv.md (tables), confusion matrices and, with --curve-sources, the learning curve.\n";
+
 int run_cv_pose(int argc, char** argv) {
   PoseArgs args;
-  if (!parse_pose_args(argc, argv, &args)) return 2;
-  if (args.help || args.out.empty()) {
-    std::printf(
-        "usage: ubd-offline cv-pose --out DIR [--features LIST] [--classifiers pinv,lasso,linear] [options]\n"
-        "  Cross-validation grouped by person over the training sources (N seeds of K folds),\n"
-        "  dev figures beside it (annotated boxes; --detector: the detector's matched boxes).\n"
-        "  Writes DIR/cv.md (tables), confusion matrices and, with --curve-sources, the learning curve.\n");
-    print_pose_options();
-    return args.help ? 0 : 2;
-  }
+  const int status = parse_pose_command(argc, argv, kCvPoseUsage, true, &args);
+  if (status >= 0) return status;
   mkdir(args.out.c_str(), 0755);
   const std::vector<std::string> classifiers = args.classifiers.empty() ? std::vector<std::string>{"pinv", "linear"}
                                                                         : args.classifiers;

@@ -62,4 +62,12 @@ bool engine_eval(const std::string& blob_path, const std::vector<pose::PoseSampl
   return true;
 }
 
+bool engine_eval_on_detections(const std::string& blob_path, const std::string& detector_blob,
+                               const std::vector<pose::PoseSample>& people, float det_min_score, EngineEval* out,
+                               pose::BoxOffsets* offsets, std::string* error) {
+  std::vector<pose::PoseSample> found;
+  return pose::detect_and_match(detector_blob, people, det_min_score, &found, offsets, error) &&
+         engine_eval(blob_path, found, out, error);
+}
+
 }  // namespace ubd::cli

@@ -242,11 +242,10 @@ int eval_blob(const PoseArgs& args) {
   row("annotated", annotated);
   write_confusion(args.out, "confusion_dev_annotated", "dev, annotated boxes", annotated.truth, annotated.predicted);
   if (!args.detector.empty()) {
-    std::vector<pose::PoseSample> found;
     pose::BoxOffsets off;
     EngineEval detected;
-    if (!pose::detect_and_match(args.detector, people, args.det_min_score, &found, &off, &error) ||
-        !engine_eval(args.pose_model, found, &detected, &error)) {
+    if (!engine_eval_on_detections(args.pose_model, args.detector, people, args.det_min_score, &detected, &off,
+                                   &error)) {
       std::fprintf(stderr, "eval-pose: %s\n", error.c_str());
       return 1;
     }
@@ -271,21 +270,19 @@ int eval_blob(const PoseArgs& args) {
   return 0;
 }
 
+constexpr const char* kEvalPoseUsage =
+    "usage: ubd-offline eval-pose [options] [--out DIR] [--mixes M1,M2,...] [--curve FEATURE] [--montage]\n"
+    "       ubd-offline eval-pose --pose-model POSE.ubm [--detector DETECTOR.ubm] [--out DIR]\n"
+    "  Table 1 (all 11 feature rows unless --features), confusion matrices, optional mix\n"
+    "  comparison (mix = sources[/nomirror|/N]), learning curve + VIPeR CV (--curve).\n"
+    "  --pose-model: that blob through the engine on the dev people, on the annotated boxes and\n"
+    "  on the detector's boxes matched to them (IoU > 0.5), with the box offsets measured.\n";
+
 int run_eval_pose(int argc, char** argv) {
   PoseArgs args;
   args.out = "pose_eval";
-  if (!parse_pose_args(argc, argv, &args)) return 2;
-  if (args.help) {
-    std::printf(
-        "usage: ubd-offline eval-pose [options] [--out DIR] [--mixes M1,M2,...] [--curve FEATURE] [--montage]\n"
-        "       ubd-offline eval-pose --pose-model POSE.ubm [--detector DETECTOR.ubm] [--out DIR]\n"
-        "  Table 1 (all 11 feature rows unless --features), confusion matrices, optional mix\n"
-        "  comparison (mix = sources[/nomirror|/N]), learning curve + VIPeR CV (--curve).\n"
-        "  --pose-model: that blob through the engine on the dev people, on the annotated boxes and\n"
-        "  on the detector's boxes matched to them (IoU > 0.5), with the box offsets measured.\n");
-    print_pose_options();
-    return 0;
-  }
+  const int status = parse_pose_command(argc, argv, kEvalPoseUsage, false, &args);
+  if (status >= 0) return status;
   mkdir(args.out.c_str(), 0755);
   if (!args.pose_model.empty()) return eval_blob(args);
   PoseData data;

@@ -19,17 +19,15 @@ std::string cell(const pose::Accuracies& a) {
   return pose::format_interval(a.acc1) + " | " + pose::format_interval(a.acc2);
 }
 
+constexpr const char* kSweepPoseUsage =
+    "usage: ubd-offline sweep-pose [options] --features LIST --caps LIST --ranks LIST --ridges LIST --rules LIST\n"
+    "  VIPeR 5-fold CV and test-set accuracy of every setting; appends to OUT/sweep.md.\n";
+
 int run_sweep_pose(int argc, char** argv) {
   PoseArgs args;
   args.out = "pose_sweep";
-  if (!parse_pose_args(argc, argv, &args)) return 2;
-  if (args.help) {
-    std::printf(
-        "usage: ubd-offline sweep-pose [options] --features LIST --caps LIST --ranks LIST --ridges LIST --rules LIST\n"
-        "  VIPeR 5-fold CV and test-set accuracy of every setting; appends to OUT/sweep.md.\n");
-    print_pose_options();
-    return 0;
-  }
+  const int status = parse_pose_command(argc, argv, kSweepPoseUsage, false, &args);
+  if (status >= 0) return status;
   if (!args.mix.viper) {
     std::fprintf(stderr, "sweep-pose: the mix must include viper (the cross-validation runs on it)\n");
     return 2;

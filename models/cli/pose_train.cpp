@@ -24,18 +24,16 @@
 namespace ubd::cli {
 namespace {
 
+constexpr const char* kTrainPoseUsage =
+    "usage: ubd-offline train-pose --out POSE.ubm [--features ms-a] [--classifier pinv|linear] [options]\n"
+    "  Trains the pose classifier (SRC with the pseudoinverse at run time, or the class-balanced\n"
+    "  linear model), writes the blob and reports its accuracy on the test people through the\n"
+    "  engine (--detector BLOB: also on that detector's matched boxes).\n";
+
 int run_train_pose(int argc, char** argv) {
   PoseArgs args;
-  if (!parse_pose_args(argc, argv, &args)) return 2;
-  if (args.help || args.out.empty()) {
-    std::printf(
-        "usage: ubd-offline train-pose --out POSE.ubm [--features ms-a] [--classifier pinv|linear] [options]\n"
-        "  Trains the pose classifier (SRC with the pseudoinverse at run time, or the class-balanced\n"
-        "  linear model), writes the blob and reports its accuracy on the test people through the\n"
-        "  engine (--detector BLOB: also on that detector's matched boxes).\n");
-    print_pose_options();
-    return args.help ? 0 : 2;
-  }
+  const int status = parse_pose_command(argc, argv, kTrainPoseUsage, true, &args);
+  if (status >= 0) return status;
   if (args.solver.center || args.solver.power != 1.0f) {
     std::fprintf(stderr,
                  "train-pose: --center / --power are evaluation options; pose blobs (version 1) store neither\n");
@@ -107,11 +105,9 @@ int run_train_pose(int argc, char** argv) {
               pose::format_interval(acc.acc1).c_str(), pose::format_interval(acc.acc2).c_str(), ev.ms_per_person);
   std::printf("%s", pose::confusion_text(pose::confusion_matrix(ev.truth, ev.predicted)).c_str());
   if (!args.detector.empty()) {
-    std::vector<pose::PoseSample> found;
     pose::BoxOffsets off;
     EngineEval dv;
-    if (!pose::detect_and_match(args.detector, people, args.det_min_score, &found, &off, &error) ||
-        !engine_eval(args.out, found, &dv, &error)) {
+    if (!engine_eval_on_detections(args.out, args.detector, people, args.det_min_score, &dv, &off, &error)) {
       std::fprintf(stderr, "train-pose: %s\n", error.c_str());
       return 1;
     }

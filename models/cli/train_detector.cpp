@@ -60,38 +60,40 @@ constexpr const char* kUsage =
     "  --min-pos N          refuse fewer positive windows (default 100)\n"
     "  --seed N --threads N (default 1, all cores)\n";
 
-bool parse_int_list(const std::string& s, std::vector<int>* out) {
-  out->clear();
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const long v = std::strtol(item.c_str(), &end, 10);
-    if (end == item.c_str() || *end != '\0') return false;
-    out->push_back(static_cast<int>(v));
-  }
-  return !out->empty();
-}
-
-bool parse_double_list(const std::string& s, std::vector<double>* out) {
-  out->clear();
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || *end != '\0' || !(std::abs(v) <= 45.0)) return false;
-    out->push_back(v);
-  }
-  return !out->empty();
-}
-
 bool parse_int(const char* s, int* out) {
   char* end = nullptr;
   const long v = std::strtol(s, &end, 10);
   if (end == s || *end != '\0') return false;
   *out = static_cast<int>(v);
   return true;
+}
+
+// Comma-separated items, each read by parse_item(text, &value); false when one does not read or
+// there is none.
+template <typename T, typename ParseItem>
+bool parse_list(const std::string& s, std::vector<T>* out, ParseItem parse_item) {
+  out->clear();
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    T v;
+    if (!parse_item(item, &v)) return false;
+    out->push_back(v);
+  }
+  return !out->empty();
+}
+
+bool parse_int_list(const std::string& s, std::vector<int>* out) {
+  return parse_list(s, out, [](const std::string& item, int* v) { return parse_int(item.c_str(), v); });
+}
+
+// Rotation angles in degrees, each within +-45.
+bool parse_double_list(const std::string& s, std::vector<double>* out) {
+  return parse_list(s, out, [](const std::string& item, double* v) {
+    char* end = nullptr;
+    *v = std::strtod(item.c_str(), &end);
+    return end != item.c_str() && *end == '\0' && std::abs(*v) <= 45.0;
+  });
 }
 
 const char* shape_name(WindowShape s) {
@@ -293,13 +295,9 @@ int run_train_detector(int argc, char** argv) {
     std::fprintf(stderr, "train-detector: %s\n", error.c_str());
     return 1;
   }
-  const std::vector<std::uint8_t> blob = ubd::build_detector_blob(model, &error);
-  if (blob.empty()) {
-    std::fprintf(stderr, "train-detector: cannot build blob: %s\n", error.c_str());
-    return 1;
-  }
-  // Complete or absent (engine/cli/output_file.h): an earlier blob stays until the new one is whole.
-  if (!ubd::cli::write_file_atomically(out_path, std::string(blob.begin(), blob.end()), &error)) {
+  // Complete or absent: an earlier blob stays until the new one is whole.
+  std::size_t blob_bytes = 0;
+  if (!ubd::write_detector_blob(model, out_path, "cannot build blob: ", &blob_bytes, &error)) {
     std::fprintf(stderr, "train-detector: %s\n", error.c_str());
     return 1;
   }
@@ -307,7 +305,7 @@ int run_train_detector(int argc, char** argv) {
   if (!ubd::cli::write_file_atomically(out_path + ".train.txt", text, &error))
     std::fprintf(stderr, "train-detector: %s\n", error.c_str());
   std::fprintf(stderr, "%s", text.c_str());
-  std::printf("wrote %s (%zu bytes, %zu trees) in %.0f s\n", out_path.c_str(), blob.size(),
+  std::printf("wrote %s (%zu bytes, %zu trees) in %.0f s\n", out_path.c_str(), blob_bytes,
               model.stage_thresholds.size(), report.total_seconds);
   return 0;
 }

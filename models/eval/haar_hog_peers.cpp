@@ -7,6 +7,15 @@
 namespace ubd::eval {
 namespace {
 
+// OpenCV's rectangles with their scores (0 where OpenCV gave none).
+std::vector<Detection> detections(const std::vector<cv::Rect>& rects, const std::vector<double>& weights) {
+  std::vector<Detection> out;
+  for (std::size_t i = 0; i < rects.size(); ++i)
+    out.push_back(Detection{Box{float(rects[i].x), float(rects[i].y), float(rects[i].width), float(rects[i].height)},
+                            static_cast<float>(i < weights.size() ? weights[i] : 0.0)});
+  return out;
+}
+
 // Score of a Haar window: the stage-sum confidence of the last stage (detectMultiScale3 with
 // outputRejectLevels); windows are grouped with minNeighbors = 1 so weak ones still appear.
 class HaarUpperBody final : public PeerDetector {
@@ -22,11 +31,7 @@ class HaarUpperBody final : public PeerDetector {
     std::vector<int> levels;
     std::vector<double> weights;
     cascade_.detectMultiScale(grey, rects, levels, weights, 1.05, 1, 0, cv::Size(), cv::Size(), true);
-    std::vector<Detection> out;
-    for (std::size_t i = 0; i < rects.size(); ++i)
-      out.push_back(Detection{Box{float(rects[i].x), float(rects[i].y), float(rects[i].width), float(rects[i].height)},
-                              static_cast<float>(i < weights.size() ? weights[i] : 0.0)});
-    return out;
+    return detections(rects, weights);
   }
 
  private:
@@ -45,11 +50,7 @@ class HogPeople final : public PeerDetector {
     std::vector<cv::Rect> rects;
     std::vector<double> weights;
     hog_.detectMultiScale(bgr, rects, weights, -0.5, cv::Size(8, 8), cv::Size(16, 16), 1.05, 2.0);
-    std::vector<Detection> out;
-    for (std::size_t i = 0; i < rects.size(); ++i)
-      out.push_back(Detection{Box{float(rects[i].x), float(rects[i].y), float(rects[i].width), float(rects[i].height)},
-                              static_cast<float>(i < weights.size() ? weights[i] : 0.0)});
-    return out;
+    return detections(rects, weights);
   }
 
  private:

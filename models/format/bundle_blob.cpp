@@ -6,6 +6,7 @@
 #include "engine/detect/bundle_format.h"
 #include "engine/detect/detector_model.h"
 #include "models/format/blob_writer.h"
+#include "models/format/detector_blob.h"
 
 namespace ubd {
 
@@ -55,16 +56,7 @@ std::vector<std::uint8_t> build_bundle_blob(const BundleSpec& spec, std::string*
   w.add_struct(bundle_blob::kParams, params);
   w.add_array(bundle_blob::kMembers, table);
   w.add_array(bundle_blob::kMemberBlobs, blobs);
-  std::vector<std::uint8_t> bytes = w.finish();
-  // The engine reads sections in place at their alignment: check from a 64-byte aligned copy.
-  std::vector<std::uint64_t> aligned(bytes.size() / 8 + 1);
-  std::memcpy(aligned.data(), bytes.data(), bytes.size());
-  DetectorModel check;
-  if (check.open(aligned.data(), bytes.size()) != Status::kOk) {
-    if (error) *error = check.error();
-    return {};
-  }
-  return bytes;
+  return engine_accepted_blob(w.finish(), error);
 }
 
 }  // namespace ubd

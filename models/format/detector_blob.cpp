@@ -1,9 +1,11 @@
 #include "models/format/detector_blob.h"
 
+#include <cstring>
 #include <limits>
 
 #include "engine/blob/blob_format.h"
 #include "engine/channels/channel_config.h"
+#include "engine/cli/output_file.h"
 #include "engine/detect/detector_model.h"
 #include "models/format/blob_writer.h"
 
@@ -53,13 +55,30 @@ std::vector<std::uint8_t> build_detector_blob(const DetectorModelData& m, std::s
   w.add_array(detector_blob::kChildren, m.children);
   w.add_array(detector_blob::kValues, m.values);
   w.add_array(detector_blob::kStageThresholds, m.stage_thresholds);
-  std::vector<std::uint8_t> bytes = w.finish();
+  return engine_accepted_blob(w.finish(), error);
+}
+
+std::vector<std::uint8_t> engine_accepted_blob(std::vector<std::uint8_t> bytes, std::string* error) {
+  std::vector<std::uint64_t> aligned(bytes.size() / 8 + 1);
+  std::memcpy(aligned.data(), bytes.data(), bytes.size());
   DetectorModel check;
-  if (check.open(bytes.data(), bytes.size()) != Status::kOk) {
+  if (check.open(aligned.data(), bytes.size()) != Status::kOk) {
     if (error) *error = check.error();
     return {};
   }
   return bytes;
+}
+
+bool write_detector_blob(const DetectorModelData& model, const std::string& path, const std::string& invalid_prefix,
+                         std::size_t* bytes, std::string* error) {
+  std::string why;
+  const std::vector<std::uint8_t> blob = build_detector_blob(model, &why);
+  if (blob.empty()) {
+    *error = invalid_prefix + why;
+    return false;
+  }
+  *bytes = blob.size();
+  return cli::write_file_atomically(path, std::string(blob.begin(), blob.end()), error);
 }
 
 }  // namespace ubd

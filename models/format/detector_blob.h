@@ -27,4 +27,15 @@ detector_blob::DetectorParams default_detector_params();
 // The blob bytes, or an empty vector and `error` when the engine would reject the model.
 std::vector<std::uint8_t> build_detector_blob(const DetectorModelData& model, std::string* error);
 
+// `bytes` when the engine's DetectorModel opens them (a detector or a bundle; from an 8-byte
+// aligned copy, as the engine reads sections in place), else an empty vector and `error`.
+std::vector<std::uint8_t> engine_accepted_blob(std::vector<std::uint8_t> bytes, std::string* error);
+
+// Builds the model's blob and writes it complete or not at all (a temporary file beside `path`,
+// renamed when whole: an earlier file stays until then); `bytes` is its size. False with
+// `error`: `invalid_prefix` and the reason when the engine rejects the model, else why the
+// file could not be written.
+bool write_detector_blob(const DetectorModelData& model, const std::string& path, const std::string& invalid_prefix,
+                         std::size_t* bytes, std::string* error);
+
 }  // namespace ubd

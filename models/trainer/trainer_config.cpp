@@ -27,30 +27,30 @@ PyramidConfig detector_pyramid(const WindowGeometry& g) {
 }
 
 bool variant_channels(char variant, ChannelConfig* out) {
-  ChannelConfig c;
-  c.grad_mag = true;
-  c.orient_bins = 6;
-  switch (variant) {
-    case 'a':
-      c.color = ColorMode::kNone;
-      c.lbp = false;
-      break;
-    case 'b':
-      c.color = ColorMode::kLuv;
-      c.lbp = false;
-      break;
-    case 'c':
-      c.color = ColorMode::kLuv;
-      c.lbp = true;
-      break;
-    case 'd':
-      c.color = ColorMode::kNone;
-      c.lbp = true;
-      break;
-    default: return false;
+  // The four channel variants: colour (none or LUV) and LBP (off or on), beside the gradient
+  // magnitude and 6 orientation bins every variant has.
+  struct Variant {
+    char name;
+    ColorMode color;
+    bool lbp;
+  };
+  static constexpr Variant kVariants[] = {
+      {'a', ColorMode::kNone, false},
+      {'b', ColorMode::kLuv, false},
+      {'c', ColorMode::kLuv, true},
+      {'d', ColorMode::kNone, true},
+  };
+  for (const Variant& v : kVariants) {
+    if (v.name != variant) continue;
+    ChannelConfig c;
+    c.grad_mag = true;
+    c.orient_bins = 6;
+    c.color = v.color;
+    c.lbp = v.lbp;
+    *out = c;
+    return true;
   }
-  *out = c;
-  return true;
+  return false;
 }
 
 }  // namespace ubd::train

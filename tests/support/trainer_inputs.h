@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "models/trainer/trainer.h"
+#include "models/trainer/window_geometry.h"
 
 namespace ubd::test {
 
@@ -61,6 +62,20 @@ inline std::string train_error(const train::TrainerConfig& c) {
   std::string err;
   EXPECT_FALSE(train::train_detector(c, &model, &report, &err));
   return err;
+}
+
+// A training window's sizes: the object box and the padded window in pixels, the window in cells.
+struct WindowSizes {
+  int object_h, object_w, padded_h, padded_w, cells_h, cells_w;
+};
+
+inline void expect_window_sizes(const train::WindowGeometry& g, const WindowSizes& want) {
+  EXPECT_EQ(g.object_h, want.object_h) << "object_h";
+  EXPECT_EQ(g.object_w, want.object_w) << "object_w";
+  EXPECT_EQ(g.padded_h, want.padded_h) << "padded_h";
+  EXPECT_EQ(g.padded_w, want.padded_w) << "padded_w";
+  EXPECT_EQ(g.cells_h(), want.cells_h) << "cells_h";
+  EXPECT_EQ(g.cells_w(), want.cells_w) << "cells_w";
 }
 
 }  // namespace ubd::test

@@ -219,37 +219,29 @@ TEST_F(BundleCommand, BuildsACalibratedBundleThatDetectEmitsWithMembersAndFullBo
 TEST_F(BundleCommand, ClearErrors) {
   std::string out, err;
   const std::string bundle = dir_ + "/x.ubm";
-  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_a.ubm --member " + shipped_ +
-                    "acfinria.ubm --out " + bundle,
-                &out, &err),
-            1);
-  EXPECT_NE(err.find("member 1 disagrees with member 0 on color_mode"), std::string::npos) << err;
-  EXPECT_NE(err.find("1 = " + shipped_ + "acfinria.ubm"), std::string::npos) << err;  // which file that is
-  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + dir_ + "/missing.ubm --out " + bundle, &out, &err), 1);
-  EXPECT_NE(err.find("cannot read member blob"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "acfinria.ubm:1,2 --out " + bundle, &out, &err), 2);
-  EXPECT_NE(err.find("expected BLOB[:a,b,c[:scale,offset]]"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
-                    "acfinria.ubm:0.415,0,0:2,1 --calibrate-neg " + dir_ + "/neg --out " + bundle,
-                &out, &err),
-            2);
-  EXPECT_NE(err.find("give one or the other"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
-                    "acfinria.ubm --calibrate-neg " + dir_ + "/nowhere --out " + bundle,
-                &out, &err),
-            1);
-  EXPECT_NE(err.find(dir_ + "/nowhere"), std::string::npos) << err;
-  // Two images cannot give FPPI 1 and 0.1 with any confidence: said so, not guessed.
-  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
-                    "acfinria.ubm --calibrate-neg " + dir_ + "/neg --out " + bundle,
-                &out, &err),
-            1);
-  EXPECT_NE(err.find("too few for two FPPI points"), std::string::npos) << err;
-  EXPECT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
-                    "acfinria.ubm --calibrate-neg " + dir_ + "/neg --fppi 100,50 --out " + bundle,
-                &out, &err),
-            1);
-  EXPECT_NE(err.find("never reach FPPI 100"), std::string::npos) << err;
+  const std::string ub_b = " --member " + shipped_ + "ubd_upperbody_b.ubm";
+  const std::string acf = " --member " + shipped_ + "acfinria.ubm";
+  struct Case {
+    std::string options;  // of `ubd-offline bundle`, before --out
+    int status;
+    std::vector<std::string> said;  // each somewhere in stderr
+  };
+  const Case cases[] = {
+      {" --member " + shipped_ + "ubd_upperbody_a.ubm" + acf,
+       1,
+       {"member 1 disagrees with member 0 on color_mode", "1 = " + shipped_ + "acfinria.ubm"}},  // which file
+      {" --member " + dir_ + "/missing.ubm", 1, {"cannot read member blob"}},
+      {acf + ":1,2", 2, {"expected BLOB[:a,b,c[:scale,offset]]"}},
+      {ub_b + acf + ":0.415,0,0:2,1 --calibrate-neg " + dir_ + "/neg", 2, {"give one or the other"}},
+      {ub_b + acf + " --calibrate-neg " + dir_ + "/nowhere", 1, {dir_ + "/nowhere"}},
+      // Two images cannot give FPPI 1 and 0.1 with any confidence: said so, not guessed.
+      {ub_b + acf + " --calibrate-neg " + dir_ + "/neg", 1, {"too few for two FPPI points"}},
+      {ub_b + acf + " --calibrate-neg " + dir_ + "/neg --fppi 100,50", 1, {"never reach FPPI 100"}},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(run(ubd_ + "-offline bundle" + c.options + " --out " + bundle, &out, &err), c.status) << c.options;
+    for (const std::string& s : c.said) EXPECT_NE(err.find(s), std::string::npos) << err;
+  }
 }
 
 }  // namespace

@@ -35,6 +35,7 @@
 #include "simd/channels/table/channel_scalar.h"
 #include "simd/isa.h"
 #include "tests/support/forced_isa_test.h"
+#include "tests/support/in_arena.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -111,16 +112,13 @@ class ChannelsGoldenSmall : public ::testing::Test {
   void compute_final_channels(Arithmetic arithmetic, ChannelPlanes* out) {
     ChannelConfig cfg;
     cfg.arithmetic = arithmetic;
-    arena_memory_.assign(ChannelComputer::arena_bytes(cfg, kW, kH), 0);
-    Arena arena(arena_memory_.data(), arena_memory_.size());
-    ASSERT_EQ(computer_.init(cfg, kW, kH, arena), Status::kOk);
+    ASSERT_EQ(computer_.init(cfg, kW, kH), Status::kOk);
     const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
     ASSERT_EQ(computer_.compute(view, out), Status::kOk);
   }
   std::vector<std::uint8_t> rgb_;
   SmallStages stages_;
-  std::vector<std::uint8_t> arena_memory_;
-  ChannelComputer computer_;
+  test::InArena<ChannelComputer> computer_;
 };
 
 TEST_F(ChannelsGoldenSmall, Luv) {
@@ -204,10 +202,8 @@ std::vector<float> final_640x480(Arithmetic arithmetic) {
   EXPECT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
   ChannelConfig cfg;
   cfg.arithmetic = arithmetic;
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, img.width, img.height));
-  Arena arena(buf.data(), buf.size());
-  ChannelComputer chn;
-  EXPECT_EQ(chn.init(cfg, img.width, img.height, arena), Status::kOk);
+  test::InArena<ChannelComputer> chn;
+  EXPECT_EQ(chn.init(cfg, img.width, img.height), Status::kOk);
   ChannelPlanes out;
   EXPECT_EQ(chn.compute(img.view(), &out), Status::kOk);
   EXPECT_EQ(out.width, 160);
@@ -283,10 +279,8 @@ namespace {
 
 // Channels of test640x480 for a configuration, copied out as row-major planes.
 std::vector<float> frame_channels(const ChannelConfig& cfg, const test::RgbImage& img, ChannelPlanes* shape) {
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, img.width, img.height));
-  Arena arena(buf.data(), buf.size());
-  ChannelComputer chn;
-  EXPECT_EQ(chn.init(cfg, img.width, img.height, arena), Status::kOk);
+  test::InArena<ChannelComputer> chn;
+  EXPECT_EQ(chn.init(cfg, img.width, img.height), Status::kOk);
   ChannelPlanes out;
   EXPECT_EQ(chn.compute(img.view(), &out), Status::kOk);
   std::vector<float> values;

@@ -132,7 +132,7 @@ TEST_F(DetectCommand, ImageWithAcfInriaWritesJsonAndAnnotatedImage) {
   EXPECT_EQ(text.front(), '[');
   EXPECT_NE(text.find("\"image\": \"" + dir_ + "/images/a.png\""), std::string::npos) << text;
   EXPECT_NE(text.find("\"width\": 640, \"height\": 480, \"ms\": "), std::string::npos) << text;
-  EXPECT_EQ(count_of(text, "\"score\""), 4) << text;                   // the four golden detections
+  EXPECT_EQ(count_of(text, "\"score\""), 4) << text;                // the four golden detections
   EXPECT_NE(text.find("\"x\": 577.7"), std::string::npos) << text;  // toolbox: 577.777778
   EXPECT_TRUE(file_exists(dir_ + "/out/a.png"));
 }

@@ -227,44 +227,34 @@ int sample_positions() {
   return n > 0 ? n : 1000;
 }
 
-TEST(DetectorBlobReseal, EveryBitOfTheTinyDetector) {
-  const std::vector<std::uint8_t> blob = load("fuzz/seeds/detector_3_trees.ubm");
+// Every bit of a checked-in seed (tests/fuzz/seeds/<name>) flipped and re-sealed: some flips
+// must be refused by open().
+void check_every_bit_of_seed(const std::string& name) {
+  const std::vector<std::uint8_t> blob = load("fuzz/seeds/" + name);
   const Tally t = every_bit(blob);
-  report("detector_3_trees.ubm", blob.size(), t);
+  report(name.c_str(), blob.size(), t);
   EXPECT_GT(t.rejected_open, 0);
 }
 
-TEST(DetectorBlobReseal, EveryBitOfTheTinyGeneralDetector) {
-  const std::vector<std::uint8_t> blob = load("fuzz/seeds/detector_3_trees_general.ubm");
-  const Tally t = every_bit(blob);
-  report("detector_3_trees_general.ubm", blob.size(), t);
-  EXPECT_GT(t.rejected_open, 0);
-}
-
-TEST(DetectorBlobReseal, EveryBitOfTheTinyBundle) {
-  const std::vector<std::uint8_t> blob = load("fuzz/seeds/bundle_3_trees_2_members.ubm");
-  const Tally t = every_bit(blob);
-  report("bundle_3_trees_2_members.ubm", blob.size(), t);
-  EXPECT_GT(t.rejected_open, 0);
-}
-
-TEST(DetectorBlobReseal, SampledShippedDetector) {
-  const std::vector<std::uint8_t> blob = load("../models/shipped/ubd_upperbody_b.ubm");
+// Three flips at each of sample_positions() positions of a shipped blob (models/shipped/<name>).
+void check_sampled_shipped(const std::string& name, unsigned rng_seed) {
+  const std::vector<std::uint8_t> blob = load("../models/shipped/" + name);
   const int positions = sample_positions();
-  const Tally t = sampled(blob, positions, 13);
-  report("ubd_upperbody_b.ubm", blob.size(), t);
+  const Tally t = sampled(blob, positions, rng_seed);
+  report(name.c_str(), blob.size(), t);
   EXPECT_EQ(t.trials, 3 * positions);
   EXPECT_GT(t.rejected_open, 0);
 }
 
-TEST(DetectorBlobReseal, SampledShippedBundle) {
-  const std::vector<std::uint8_t> blob = load("../models/shipped/ubd_default.ubm");
-  const int positions = sample_positions();
-  const Tally t = sampled(blob, positions, 17);
-  report("ubd_default.ubm", blob.size(), t);
-  EXPECT_EQ(t.trials, 3 * positions);
-  EXPECT_GT(t.rejected_open, 0);
-}
+TEST(DetectorBlobReseal, EveryBitOfTheTinyDetector) { check_every_bit_of_seed("detector_3_trees.ubm"); }
+
+TEST(DetectorBlobReseal, EveryBitOfTheTinyGeneralDetector) { check_every_bit_of_seed("detector_3_trees_general.ubm"); }
+
+TEST(DetectorBlobReseal, EveryBitOfTheTinyBundle) { check_every_bit_of_seed("bundle_3_trees_2_members.ubm"); }
+
+TEST(DetectorBlobReseal, SampledShippedDetector) { check_sampled_shipped("ubd_upperbody_b.ubm", 13); }
+
+TEST(DetectorBlobReseal, SampledShippedBundle) { check_sampled_shipped("ubd_default.ubm", 17); }
 
 }  // namespace
 }  // namespace ubd

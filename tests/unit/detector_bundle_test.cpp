@@ -38,7 +38,6 @@ using bundle_blob::BundleParams;
 constexpr float kAcfSide = 0.415f, kAcfTop = 0.003f, kAcfDx = 0.002f;
 constexpr float kAcfScale = 0.120744f, kAcfOffset = 0.85598f;
 
-
 struct Member {
   std::vector<std::uint8_t> blob;
   float side = 1, top = 0, dx = 0, scale = 1, offset = 0;
@@ -241,7 +240,8 @@ void expect_union(const std::vector<std::uint8_t>& ub_, const std::vector<std::u
   // Its padding stays its own (16x12 vs the upper body's 12x12): the bundle pads once by the
   // largest and each member scans from its own offset, which must change nothing.
   test::AlignedBlob ub_alone(ub_);
-  test::AlignedBlob acf_alone(edit_params(acf_blob, [](detector_blob::DetectorParams* p) { p->min_h = p->min_w = 40; }));
+  test::AlignedBlob acf_alone(
+      edit_params(acf_blob, [](detector_blob::DetectorParams* p) { p->min_h = p->min_w = 40; }));
   DetectorModel ub_model, acf_model;
   ASSERT_EQ(ub_model.open(ub_alone.data(), ub_alone.size()), Status::kOk);
   ASSERT_EQ(acf_model.open(acf_alone.data(), acf_alone.size()), Status::kOk) << acf_model.error();
@@ -395,7 +395,9 @@ class BadBundle : public DetectorBundle {
     ASSERT_FALSE(tiny_.empty());
   }
   // A valid two-member bundle of small blobs, opened as bytes to damage.
-  test::AlignedBlob good() { return test::AlignedBlob(assemble({Member{tiny_}, Member{tiny_, 0.5f, 0.1f, 0.f, 2.f, 1.f, "half"}})); }
+  test::AlignedBlob good() {
+    return test::AlignedBlob(assemble({Member{tiny_}, Member{tiny_, 0.5f, 0.1f, 0.f, 2.f, 1.f, "half"}}));
+  }
   std::string error_of(test::AlignedBlob& a, bool reseal = true) {
     if (reseal) a.reseal();
     return open_error(std::vector<std::uint8_t>(a.data(), a.data() + a.size()));

@@ -23,7 +23,6 @@ namespace {
 using detector_blob::DetectorParams;
 using detector_blob::FeatureRef;
 
-
 std::vector<std::uint8_t> shipped_blob() { return test::read_bytes(test::data_path("../models/shipped/acfinria.ubm")); }
 
 std::string open_error(test::AlignedBlob& b, std::size_t size) {
@@ -192,14 +191,21 @@ TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
         b.section<float>(detector_blob::kThresholds)[7 * 5] = 0.f;
       },
       "not a complete depth-2 tree");
-  expect([](test::AlignedBlob& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 1] = 6; }, "child index 6");
-  expect([](test::AlignedBlob& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 2] = 1; }, "child index 1");
-  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kThresholds)[7 * 9] = NAN; }, "threshold not finite");
-  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = INFINITY; }, "value inf not finite");
-  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kStageThresholds)[3] = NAN; }, "cascade threshold is NaN");
+  expect([](test::AlignedBlob& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 1] = 6; },
+         "child index 6");
+  expect([](test::AlignedBlob& b) { b.section<std::uint32_t>(detector_blob::kChildren)[7 * 5 + 2] = 1; },
+         "child index 1");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kThresholds)[7 * 9] = NAN; },
+         "threshold not finite");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = INFINITY; },
+         "value inf not finite");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kStageThresholds)[3] = NAN; },
+         "cascade threshold is NaN");
   // Finite but beyond any boosted leaf: a few of them would sum to an infinite score.
-  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = 3e38f; }, "not finite within +-10000");
-  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 6] = -2e4f; }, "leaf 6: value -20000");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 4] = 3e38f; },
+         "not finite within +-10000");
+  expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kValues)[7 * 9 + 6] = -2e4f; },
+         "leaf 6: value -20000");
   // Leaves carry no feature and no threshold; every feature's reserved field is zero.
   expect([](test::AlignedBlob& b) { b.section<float>(detector_blob::kThresholds)[7 * 9 + 3] = 0.5f; },
          "leaf 3: feature or threshold not zero");
@@ -211,10 +217,12 @@ TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
          "lambdas (0, 0.11579, 3.9e+37, 0.11579) not finite within +-4");
   expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->stride = 6; }, "stride 6");
   expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->shrink = 0; }, "shrink 0");
-  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->padded_h = 90; }, "padded window");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->padded_h = 90; },
+         "padded window");
   expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->reserved[3] = 1; }, "reserved");
   expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->nms_overlap = 2.f; }, "NMS");
-  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->orient_bins = -1; }, "channel set");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->orient_bins = -1; },
+         "channel set");
   // The pyramid supports at most two octaves up: a blob asking for more would load, then
   // fail every frame with kBadConfig.
   expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->octave_up = 3; },

@@ -21,22 +21,36 @@
 namespace ubd {
 namespace {
 
+// The shipped AcfInria model in one arithmetic and a detector for frames up to max_w x max_h.
+struct AcfInriaDetector {
+  std::vector<std::uint64_t> aligned;  // the blob, 8-byte aligned as the model requires
+  DetectorModel model;
+  std::vector<std::uint8_t> arena;
+  Detector detector;
+
+  ::testing::AssertionResult open(Arithmetic arithmetic, int max_w, int max_h) {
+    const std::vector<std::uint8_t> blob = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
+    aligned.assign(blob.size() / 8 + 1, 0);
+    std::memcpy(aligned.data(), blob.data(), blob.size());
+    if (model.open(aligned.data(), blob.size()) != Status::kOk)
+      return ::testing::AssertionFailure() << "acfinria.ubm: " << model.error();
+    model.set_arithmetic(arithmetic);
+    arena.resize(Detector::arena_bytes(model, max_w, max_h));
+    if (detector.init(model, max_w, max_h, arena.data(), arena.size()) != Status::kOk)
+      return ::testing::AssertionFailure() << "detector init for " << max_w << "x" << max_h;
+    return ::testing::AssertionSuccess();
+  }
+};
+
 TEST(DetectorPennFudan, EveryDevImageMatchesTheToolbox) {
   const std::string dir = test::shared_path("data/pennfudan/PNGImages");
   if (dir.empty()) GTEST_SKIP() << "../shared/data/pennfudan absent";
   const auto reference = test::read_reference_csv(test::data_path("golden/pennfudan_dev/acfinria_detections.csv"));
   ASSERT_GT(reference.size(), 50u);
 
-  const std::vector<std::uint8_t> blob = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
-  std::vector<std::uint64_t> aligned(blob.size() / 8 + 1);
-  std::memcpy(aligned.data(), blob.data(), blob.size());
-  DetectorModel model;
-  ASSERT_EQ(model.open(aligned.data(), blob.size()), Status::kOk) << model.error();
-  model.set_arithmetic(Arithmetic::kReference);
-  constexpr int kMaxW = 1024, kMaxH = 1024;
-  std::vector<std::uint8_t> arena(Detector::arena_bytes(model, kMaxW, kMaxH));
-  Detector detector;
-  ASSERT_EQ(detector.init(model, kMaxW, kMaxH, arena.data(), arena.size()), Status::kOk);
+  AcfInriaDetector acf;
+  ASSERT_TRUE(acf.open(Arithmetic::kReference, 1024, 1024));
+  Detector& detector = acf.detector;
 
   int images = 0, matched = 0, refs = 0, found = 0;
   double worst_iou = 1, worst_rel = 0;
@@ -71,16 +85,9 @@ TEST(DetectorPennFudan, DISABLED_PortableArithmeticKeeps99PercentOfTheToolboxBox
   const std::string dir = test::shared_path("data/pennfudan/PNGImages");
   if (dir.empty()) GTEST_SKIP() << "../shared/data/pennfudan absent";
   const auto reference = test::read_reference_csv(test::data_path("golden/pennfudan_dev/acfinria_detections.csv"));
-  const std::vector<std::uint8_t> blob = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
-  std::vector<std::uint64_t> aligned(blob.size() / 8 + 1);
-  std::memcpy(aligned.data(), blob.data(), blob.size());
-  DetectorModel model;
-  ASSERT_EQ(model.open(aligned.data(), blob.size()), Status::kOk) << model.error();
-  model.set_arithmetic(Arithmetic::kPortable);
-  constexpr int kMaxW = 1060, kMaxH = 1024;
-  std::vector<std::uint8_t> arena(Detector::arena_bytes(model, kMaxW, kMaxH));
-  Detector detector;
-  ASSERT_EQ(detector.init(model, kMaxW, kMaxH, arena.data(), arena.size()), Status::kOk);
+  AcfInriaDetector acf;
+  ASSERT_TRUE(acf.open(Arithmetic::kPortable, 1060, 1024));
+  Detector& detector = acf.detector;
   const auto run = [&](const ImageView& view, bool nms) {
     Detections got;
     DetectOptions o;

@@ -6,6 +6,7 @@
 
 #include "engine/core/upper_body.h"
 #include "models/eval/annotation.h"
+#include "tests/support/box_expect.h"
 #include "tests/support/test_data.h"
 
 namespace ubd::eval {
@@ -13,39 +14,34 @@ namespace {
 
 const std::string kRoot = ubd::test::data_path("golden/pascal_fixture");
 
+// Reads the fixture's Annotation/<name> into `img` (a failure with the reason when it cannot).
+void read_fixture(const std::string& name, AnnotatedImage* img) {
+  std::string err;
+  ASSERT_TRUE(read_pascal_annotation(kRoot + "/Annotation/" + name, kRoot, img, &err)) << err;
+}
+
 TEST(PascalAnnotation, PennFudanStyleBoxesBecomeZeroBasedContinuous) {
   AnnotatedImage img;
-  std::string err;
-  ASSERT_TRUE(read_pascal_annotation(kRoot + "/Annotation/street01.txt", kRoot, &img, &err)) << err;
+  ASSERT_NO_FATAL_FAILURE(read_fixture("street01.txt", &img));
   EXPECT_EQ(img.width, 64);
   EXPECT_EQ(img.height, 48);
   ASSERT_EQ(img.persons.size(), 2u);
   // (1,1)-(20,40), 1-based inclusive -> [0, 20] x [0, 40]: x 0, y 0, w 20, h 40.
-  EXPECT_FLOAT_EQ(img.persons[0].x, 0.f);
-  EXPECT_FLOAT_EQ(img.persons[0].y, 0.f);
-  EXPECT_FLOAT_EQ(img.persons[0].w, 20.f);
-  EXPECT_FLOAT_EQ(img.persons[0].h, 40.f);
+  ubd::test::expect_box_float_eq(img.persons[0], Box{0.f, 0.f, 20.f, 40.f});
   // (31,9)-(50,48) -> x 30, y 8, w 20, h 40.
-  EXPECT_FLOAT_EQ(img.persons[1].x, 30.f);
-  EXPECT_FLOAT_EQ(img.persons[1].y, 8.f);
-  EXPECT_FLOAT_EQ(img.persons[1].w, 20.f);
-  EXPECT_FLOAT_EQ(img.persons[1].h, 40.f);
+  ubd::test::expect_box_float_eq(img.persons[1], Box{30.f, 8.f, 20.f, 40.f});
   // "PennFudanPed/PNGImages/street01.png" resolves by base name under PNGImages/.
   EXPECT_NE(img.image_path.find("PNGImages/street01.png"), std::string::npos);
 }
 
 TEST(PascalAnnotation, InriaStyleWithCrlfAndCentrePoint) {
   AnnotatedImage img;
-  std::string err;
-  ASSERT_TRUE(read_pascal_annotation(kRoot + "/Annotation/crop000001.txt", kRoot, &img, &err)) << err;
+  ASSERT_NO_FATAL_FAILURE(read_fixture("crop000001.txt", &img));
   EXPECT_EQ(img.width, 32);
   EXPECT_EQ(img.height, 40);
   ASSERT_EQ(img.persons.size(), 1u);  // the centre-point line is not a box
   // (6,3)-(25,37) -> x 5, y 2, w 20, h 35.
-  EXPECT_FLOAT_EQ(img.persons[0].x, 5.f);
-  EXPECT_FLOAT_EQ(img.persons[0].y, 2.f);
-  EXPECT_FLOAT_EQ(img.persons[0].w, 20.f);
-  EXPECT_FLOAT_EQ(img.persons[0].h, 35.f);
+  ubd::test::expect_box_float_eq(img.persons[0], Box{5.f, 2.f, 20.f, 35.f});
   EXPECT_NE(img.image_path.find("crop000001.png"), std::string::npos);
 }
 

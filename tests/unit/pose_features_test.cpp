@@ -17,9 +17,7 @@ namespace {
 using GreyImage = test::PixelImage;
 using test::mirrored;
 
-GreyImage random_image(int w, int h, unsigned seed) {
-  return test::lcg_noise_image(w, h, PixelFormat::kGray8, seed);
-}
+GreyImage random_image(int w, int h, unsigned seed) { return test::lcg_noise_image(w, h, PixelFormat::kGray8, seed); }
 
 std::vector<PoseFeatureSpec> all_specs() {
   std::vector<PoseFeatureSpec> v{{PoseFeatureKind::kHog, false}};

@@ -113,15 +113,10 @@ void expect_exact_levels_equal_whole_image_computation(const Case& tc, const tes
       }
     }
     below_half += from_half && scales[i].scale < 0.5 ? 1 : 0;
-    const std::vector<float> channels = test::whole_frame_channels(spec, cc, image.view());
-    const std::size_t cells = static_cast<std::size_t>(rows) * cols;
-    ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
-    for (int ch = 0; ch < got.channels; ++ch) {
-      const int differ = test::differing_after_post_smoothing(spec, channels, ch, cols, rows, cc.post_smooth_radius,
-                                                              got, pad_h, pad_w);
-      EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale " << scales[i].scale
-                           << ") channel " << ch;
-    }
+    ASSERT_NO_FATAL_FAILURE(test::expect_level_equals_whole_frame(spec, cc, image.view(), got, pad_h, pad_w,
+                                                                  std::string(tc.name) + " on " + isa_name(isa) +
+                                                                      ": level " + std::to_string(i) + " (scale " +
+                                                                      std::to_string(scales[i].scale) + ")"));
     ++checked;
   }
   EXPECT_GE(checked, 2) << tc.name;

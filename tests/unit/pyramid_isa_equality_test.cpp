@@ -92,8 +92,8 @@ const EqualityCase kCases[] = {
     // No colour channels: the gradients of the grey plane.
     {"GradientsOnGreyWithLbp", with_lbp(ColorMode::kNone), 8, 333, 251, "333x251, no colour + LBP"},
     // All in one level-pass call.
-    {"TheMostChannels", with_lbp(ColorMode::kLuv, ChannelConfig::kMaxOrientBins), ChannelConfig::kMaxChannels, 333,
-     251, "333x251, 37 channels"},
+    {"TheMostChannels", with_lbp(ColorMode::kLuv, ChannelConfig::kMaxOrientBins), ChannelConfig::kMaxChannels, 333, 251,
+     "333x251, 37 channels"},
 };
 
 class PyramidIsaEquality : public ::testing::TestWithParam<EqualityCase> {};

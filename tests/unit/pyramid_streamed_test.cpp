@@ -78,15 +78,10 @@ TEST(PyramidStreamed, ExactLevelsResampledFromTheFrameEqualWholeImageComputation
         const int w1 = cols * shrink, h1 = rows * shrink;
         const bool resampled = w1 != tc.width || h1 != tc.height;
         const test::Converted image = resampled ? resample_whole(spec, frame, w1, h1) : frame;
-        const std::vector<float> channels = test::whole_frame_channels(spec, cc, image.view());
-        const std::size_t cells = static_cast<std::size_t>(rows) * cols;
-        ASSERT_EQ(channels.size(), cells * got.channels) << tc.name << " level " << i;
-        for (int ch = 0; ch < got.channels; ++ch) {
-          const int differ = test::differing_after_post_smoothing(spec, channels, ch, cols, rows, cc.post_smooth_radius,
-                                                                  got, pad_h, pad_w);
-          EXPECT_EQ(differ, 0) << tc.name << " on " << isa_name(isa) << ": level " << i << " (scale " << level.scale
-                               << ") channel " << ch;
-        }
+        ASSERT_NO_FATAL_FAILURE(test::expect_level_equals_whole_frame(spec, cc, image.view(), got, pad_h, pad_w,
+                                                                      std::string(tc.name) + " on " + isa_name(isa) +
+                                                                          ": level " + std::to_string(i) + " (scale " +
+                                                                          std::to_string(level.scale) + ")"));
         ++checked;
         streamed += resampled ? 1 : 0;
       }

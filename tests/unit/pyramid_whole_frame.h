@@ -8,11 +8,14 @@
 // pyramid's rounding of pixels to cells.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "engine/channels/channel_planes.h"
@@ -170,6 +173,23 @@ inline int differing_after_post_smoothing(const ChannelKernels& k, const std::ve
       differ += std::memcmp(&a, &b, sizeof(float)) != 0;
     }
   return differ;
+}
+
+// A pyramid level (interior within pad_h x pad_w cells of padding) holds, channel for channel,
+// the whole-frame channels of `image` with kernels k, post-smoothed as the level is; `what`
+// names the level in failures.
+inline void expect_level_equals_whole_frame(const ChannelKernels& k, const ChannelConfig& c,
+                                            const ConvertedImage& image, const ConstChannelPlanes& level, int pad_h,
+                                            int pad_w, const std::string& what) {
+  const int rows = level.height - 2 * pad_h, cols = level.width - 2 * pad_w;
+  const std::vector<float> channels = whole_frame_channels(k, c, image);
+  const std::size_t cells = static_cast<std::size_t>(rows) * cols;
+  ASSERT_EQ(channels.size(), cells * level.channels) << what;
+  for (int ch = 0; ch < level.channels; ++ch) {
+    const int differ = differing_after_post_smoothing(k, channels, ch, cols, rows, c.post_smooth_radius, level, pad_h,
+                                                      pad_w);
+    EXPECT_EQ(differ, 0) << what << " channel " << ch;
+  }
 }
 
 }  // namespace ubd::test

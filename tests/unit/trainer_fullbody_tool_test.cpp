@@ -15,6 +15,7 @@
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/window_crop.h"
+#include "tests/support/box_expect.h"
 #include "tests/support/test_data.h"
 #include "tests/support/trainer_inputs.h"
 
@@ -25,12 +26,7 @@ using test::noise_image;
 
 TEST(FullBodyWindow, Geometry) {
   const WindowGeometry g = window_geometry(WindowShape::kFullBody);
-  EXPECT_EQ(g.object_h, 100);
-  EXPECT_EQ(g.object_w, 41);
-  EXPECT_EQ(g.padded_h, 128);
-  EXPECT_EQ(g.padded_w, 64);
-  EXPECT_EQ(g.cells_h(), 32);
-  EXPECT_EQ(g.cells_w(), 16);
+  test::expect_window_sizes(g, {100, 41, 128, 64, 32, 16});
   EXPECT_EQ(g.frame_pad_h, 12);
   EXPECT_EQ(g.frame_pad_w, 12);
   EXPECT_FALSE(g.square());
@@ -72,10 +68,7 @@ TEST(FullBodyWindow, DetectionMapsToTheUpperBodySquare) {
     const int w = size ? 64 : 96, h = size ? 128 : 160;
     const Box ub = full_body_to_upper_body(object_box(WindowShape::kFullBody, g, w, h));
     const Box truth = inria_upper_body(w, h);
-    EXPECT_NEAR(ub.x, truth.x, 1e-4);
-    EXPECT_NEAR(ub.y, truth.y, 1e-4);
-    EXPECT_NEAR(ub.w, truth.w, 1e-4);
-    EXPECT_NEAR(ub.h, truth.h, 1e-4);
+    ubd::test::expect_box_near(ub, truth, 1e-4);
   }
   // A detection of height 250: side 0.41 * 0.96 * 250, top 5 px below, same centre.
   const Box ub = full_body_to_upper_body(Box{100.f, 50.f, 102.5f, 250.f});

@@ -6,18 +6,15 @@
 #include "models/eval/annotation.h"
 #include "models/trainer/trainer_config.h"
 #include "models/trainer/training_windows.h"
+#include "tests/support/box_expect.h"
+#include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
 
 TEST(HalfBodyWindow, Geometry) {
   const WindowGeometry g = window_geometry(WindowShape::kHalfBody);
-  EXPECT_EQ(g.object_h, 48);
-  EXPECT_EQ(g.object_w, 40);
-  EXPECT_EQ(g.padded_h, 72);
-  EXPECT_EQ(g.padded_w, 64);
-  EXPECT_EQ(g.cells_h(), 18);
-  EXPECT_EQ(g.cells_w(), 16);
+  test::expect_window_sizes(g, {48, 40, 72, 64, 18, 16});
   EXPECT_DOUBLE_EQ(g.pad_h(), 12.0);
   EXPECT_DOUBLE_EQ(g.pad_w(), 12.0);
 }
@@ -48,10 +45,7 @@ TEST(HalfBodyWindow, DetectionMapsBackToTheUpperBodySquare) {
     const int h = w == 64 ? 128 : 160;
     const Box ub = half_body_to_upper_body(object_box(WindowShape::kHalfBody, g, w, h));
     const Box truth = inria_upper_body(w, h);
-    EXPECT_NEAR(ub.x, truth.x, 1e-3);
-    EXPECT_NEAR(ub.y, truth.y, 1e-3);
-    EXPECT_NEAR(ub.w, truth.w, 1e-3);
-    EXPECT_NEAR(ub.h, truth.h, 1e-3);
+    ubd::test::expect_box_near(ub, truth, 1e-3);
   }
   // A detection of height h: square side 0.82 h, same top, same centre.
   const Box ub = half_body_to_upper_body(Box{100.f, 50.f, 100.f, 120.f});

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/bindings/growing_detector.h"
 #include "engine/capi/ubd.h"
 
 namespace py = pybind11;
@@ -76,7 +77,6 @@ class PyDetector {
     const ubd_status s = fit(max_width, max_height, &error);
     if (s != UBD_OK) raise(s, error);
   }
-  ~PyDetector() { ubd_detector_destroy(detector_); }
   PyDetector(const PyDetector&) = delete;
   PyDetector& operator=(const PyDetector&) = delete;
 
@@ -113,12 +113,13 @@ class PyDetector {
     {
       py::gil_scoped_release unlocked;
       std::lock_guard<std::mutex> lock(mutex_);
-      if (image.width > max_width_ || image.height > max_height_)
-        s = fit(std::max(image.width, max_width_), std::max(image.height, max_height_), &fit_error);
-      if (s == UBD_OK) s = ubd_detect(detector_, &image, found_.data(), static_cast<int>(found_.size()), &count);
-      if (s == UBD_OK) kept.assign(found_.begin(), found_.begin() + count);
-      detect_ms = ubd_detector_last_detect_ms(detector_);
-      pose_ms = ubd_detector_last_pose_ms(detector_);
+      if (!detector_.holds(image.width, image.height))
+        s = fit(std::max(image.width, detector_.max_width()), std::max(image.height, detector_.max_height()),
+                &fit_error);
+      if (s == UBD_OK) s = detector_.detect(image, &count);
+      if (s == UBD_OK) kept.assign(detector_.found().begin(), detector_.found().begin() + count);
+      detect_ms = ubd_detector_last_detect_ms(detector_.get());
+      pose_ms = ubd_detector_last_pose_ms(detector_.get());
     }
     if (s != UBD_OK) raise(s, fit_error.empty() ? "detect" : fit_error);
     Result r;
@@ -148,8 +149,8 @@ class PyDetector {
     return r;
   }
 
-  int max_width() const { return max_width_; }
-  int max_height() const { return max_height_; }
+  int max_width() const { return detector_.max_width(); }
+  int max_height() const { return detector_.max_height(); }
   bool has_pose() const { return pose_ != nullptr; }
 
  private:
@@ -166,26 +167,14 @@ class PyDetector {
   // larger frame arrives.
   // No Python calls: runs without the GIL.
   ubd_status fit(int w, int h, std::string* error) {
-    ubd_detector* d = nullptr;
-    const ubd_status s = ubd_detector_create(model_.get(), pose_.get(), w, h, &d);
-    if (s != UBD_OK) {
-      *error = "detector for " + std::to_string(w) + "x" + std::to_string(h) + " frames";
-      return s;
-    }
-    ubd_detector_destroy(detector_);
-    detector_ = d;
-    max_width_ = w;
-    max_height_ = h;
-    found_.resize(static_cast<std::size_t>(ubd_detector_max_detections(d)));
-    return UBD_OK;
+    const ubd_status s = detector_.fit(model_.get(), pose_.get(), w, h);
+    if (s != UBD_OK) *error = "detector for " + std::to_string(w) + "x" + std::to_string(h) + " frames";
+    return s;
   }
 
   ModelPtr model_;
   ModelPtr pose_;
-  ubd_detector* detector_ = nullptr;
-  std::vector<ubd_detection> found_;
-  int max_width_ = 0;
-  int max_height_ = 0;
+  ubd::bindings::GrowingDetector detector_;  // after the models: ends before they close
   std::mutex mutex_;
 };
 

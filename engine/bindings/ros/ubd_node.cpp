@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/bindings/growing_detector.h"
 #include "engine/capi/ubd.h"
 #include "ubd_msgs/UpperBodies.h"
 
@@ -85,7 +86,7 @@ class UbdNode {
       ok_ = false;
       return;
     }
-    out_.bodies.reserve(found_.size());
+    out_.bodies.reserve(detector_.found().size());
     publisher_ = nh.advertise<ubd_msgs::UpperBodies>("upper_bodies", 10);
     if (annotate_) annotated_publisher_ = it_.advertise("image_annotated", 1);
     // TCP_NODELAY on the image connection: without it Nagle's algorithm holds the last segment of
@@ -106,7 +107,7 @@ class UbdNode {
           "callbacks (%.1f per image: message filling, publishing)\n",
           counted_images_, detect_allocations_, callback_allocations_,
           counted_images_ > 0 ? static_cast<double>(callback_allocations_) / counted_images_ : 0.0);
-    ubd_detector_destroy(detector_);
+    detector_.reset();
     ubd_model_close(pose_);
     ubd_model_close(model_);
   }
@@ -116,18 +117,9 @@ class UbdNode {
 
  private:
   bool fit(int w, int h) {
-    ubd_detector* d = nullptr;
-    const ubd_status s = ubd_detector_create(model_, pose_, w, h, &d);
-    if (s != UBD_OK) {
-      ROS_ERROR("ubd: detector for %dx%d images: %s", w, h, ubd_status_message(s));
-      return false;
-    }
-    ubd_detector_destroy(detector_);
-    detector_ = d;
-    max_width_ = w;
-    max_height_ = h;
-    found_.resize(static_cast<std::size_t>(ubd_detector_max_detections(d)));
-    return true;
+    const ubd_status s = detector_.fit(model_, pose_, w, h);
+    if (s != UBD_OK) ROS_ERROR("ubd: detector for %dx%d images: %s", w, h, ubd_status_message(s));
+    return s == UBD_OK;
   }
 
   static bool native_format(const std::string& enc, ubd_pixel_format* f) {
@@ -178,14 +170,14 @@ class UbdNode {
       image.stride = static_cast<std::ptrdiff_t>(converted->image.step);
       image.format = UBD_PIXEL_BGR8;
     }
-    if (image.width > max_width_ || image.height > max_height_) {
-      ROS_WARN("ubd: %dx%d image larger than the detector's %dx%d: re-sizing it", image.width, image.height, max_width_,
-               max_height_);
-      if (!fit(std::max(image.width, max_width_), std::max(image.height, max_height_))) return;
+    if (!detector_.holds(image.width, image.height)) {
+      ROS_WARN("ubd: %dx%d image larger than the detector's %dx%d: re-sizing it", image.width, image.height,
+               detector_.max_width(), detector_.max_height());
+      if (!fit(std::max(image.width, detector_.max_width()), std::max(image.height, detector_.max_height()))) return;
     }
     int count = 0;
     const std::size_t detect_start = allocations();
-    const ubd_status s = ubd_detect(detector_, &image, found_.data(), static_cast<int>(found_.size()), &count);
+    const ubd_status s = detector_.detect(image, &count);
     detect_allocations_ += allocations() - detect_start;
     out_.header = msg->header;
     out_.bodies.resize(s == UBD_OK ? static_cast<std::size_t>(count) : 0);
@@ -193,7 +185,7 @@ class UbdNode {
       ROS_WARN_THROTTLE(5, "ubd: %dx%d %s image: %s", image.width, image.height, msg->encoding.c_str(),
                         ubd_status_message(s));
     for (std::size_t i = 0; i < out_.bodies.size(); ++i) {
-      const ubd_detection& d = found_[i];
+      const ubd_detection& d = detector_.found()[i];
       ubd_msgs::UpperBody& b = out_.bodies[i];
       b.x = d.upper_body.x;
       b.y = d.upper_body.y;
@@ -208,8 +200,8 @@ class UbdNode {
       b.orientation_name = ubd_pose_name(d.pose);
       std::copy(d.pose_scores, d.pose_scores + UBD_POSE_CLASS_COUNT, b.orientation_scores.begin());
     }
-    out_.detect_ms = static_cast<float>(ubd_detector_last_detect_ms(detector_));
-    out_.pose_ms = static_cast<float>(ubd_detector_last_pose_ms(detector_));
+    out_.detect_ms = static_cast<float>(ubd_detector_last_detect_ms(detector_.get()));
+    out_.pose_ms = static_cast<float>(ubd_detector_last_pose_ms(detector_.get()));
     publisher_.publish(out_);
     if (annotate_ && annotated_publisher_.getNumSubscribers() > 0) publish_annotated(image, *msg);
   }
@@ -268,11 +260,10 @@ class UbdNode {
   ros::Publisher publisher_;
   ubd_model* model_ = nullptr;
   ubd_model* pose_ = nullptr;
-  ubd_detector* detector_ = nullptr;
-  std::vector<ubd_detection> found_;
+  ubd::bindings::GrowingDetector detector_;
   ubd_msgs::UpperBodies out_;
   sensor_msgs::Image annotated_;
-  int max_width_ = 640;
+  int max_width_ = 640;  // the size the detector is first built for (it grows for larger images)
   int max_height_ = 480;
   bool annotate_ = false;
   bool ok_ = true;

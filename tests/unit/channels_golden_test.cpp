@@ -34,6 +34,8 @@
 #include "simd/channel_kernels.h"
 #include "simd/channels/table/channel_scalar.h"
 #include "simd/isa.h"
+#include "tests/support/forced_isa_test.h"
+#include "tests/support/in_arena.h"
 #include "tests/support/test_data.h"
 
 namespace ubd {
@@ -105,8 +107,18 @@ class ChannelsGoldenSmall : public ::testing::Test {
     ASSERT_EQ(rgb_.size(), static_cast<std::size_t>(kH * kW * 3)) << "missing tests/golden/chns_small";
     stages_ = compute_small_stages(rgb_);
   }
+  // The small input's final channels through ChannelComputer in one arithmetic (the planes lie
+  // in this fixture's arena).
+  void compute_final_channels(Arithmetic arithmetic, ChannelPlanes* out) {
+    ChannelConfig cfg;
+    cfg.arithmetic = arithmetic;
+    ASSERT_EQ(computer_.init(cfg, kW, kH), Status::kOk);
+    const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
+    ASSERT_EQ(computer_.compute(view, out), Status::kOk);
+  }
   std::vector<std::uint8_t> rgb_;
   SmallStages stages_;
+  test::InArena<ChannelComputer> computer_;
 };
 
 TEST_F(ChannelsGoldenSmall, Luv) {
@@ -164,15 +176,8 @@ TEST_F(ChannelsGoldenSmall, Histograms) {
 }
 
 TEST_F(ChannelsGoldenSmall, FinalChannelsThroughChannelComputer) {
-  ChannelConfig cfg;
-  cfg.arithmetic = Arithmetic::kReference;
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
-  Arena arena(buf.data(), buf.size());
-  ChannelComputer chn;
-  ASSERT_EQ(chn.init(cfg, kW, kH, arena), Status::kOk);
   ChannelPlanes out;
-  const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
-  ASSERT_EQ(chn.compute(view, &out), Status::kOk);
+  ASSERT_NO_FATAL_FAILURE(compute_final_channels(Arithmetic::kReference, &out));
   ASSERT_EQ(out.width, kCellsW);
   ASSERT_EQ(out.height, kCellsH);
   ASSERT_EQ(out.channels, 10);
@@ -189,15 +194,7 @@ TEST_F(ChannelsGoldenSmall, FinalChannelsThroughChannelComputer) {
 }
 
 // Runs a test body with one ISA forced (every ISA this binary and CPU have; others skip).
-class ChannelsGolden640x480 : public ::testing::TestWithParam<Isa> {
- protected:
-  void SetUp() override {
-    saved_ = active_isa();
-    if (!force_isa(GetParam())) GTEST_SKIP() << isa_name(GetParam()) << " not available";
-  }
-  void TearDown() override { force_isa(saved_); }
-  Isa saved_ = Isa::Scalar;
-};
+class ChannelsGolden640x480 : public test::ForcedIsaTest {};
 
 // Final channels of test640x480 in `arithmetic`, as 10 row-major 120 x 160 planes.
 std::vector<float> final_640x480(Arithmetic arithmetic) {
@@ -205,10 +202,8 @@ std::vector<float> final_640x480(Arithmetic arithmetic) {
   EXPECT_TRUE(test::read_ppm(test::data_path("golden/test640x480.ppm"), &img));
   ChannelConfig cfg;
   cfg.arithmetic = arithmetic;
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, img.width, img.height));
-  Arena arena(buf.data(), buf.size());
-  ChannelComputer chn;
-  EXPECT_EQ(chn.init(cfg, img.width, img.height, arena), Status::kOk);
+  test::InArena<ChannelComputer> chn;
+  EXPECT_EQ(chn.init(cfg, img.width, img.height), Status::kOk);
   ChannelPlanes out;
   EXPECT_EQ(chn.compute(img.view(), &out), Status::kOk);
   EXPECT_EQ(out.width, 160);
@@ -263,15 +258,8 @@ TEST_P(ChannelsGolden640x480, PortableFinalChannelsEqualToScalar) {
 }
 
 TEST_F(ChannelsGoldenSmall, PortableFinalChannelsThroughChannelComputer) {
-  ChannelConfig cfg;
-  cfg.arithmetic = Arithmetic::kPortable;
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, kW, kH));
-  Arena arena(buf.data(), buf.size());
-  ChannelComputer chn;
-  ASSERT_EQ(chn.init(cfg, kW, kH, arena), Status::kOk);
   ChannelPlanes out;
-  const ImageView view{rgb_.data(), kW, kH, kW * 3, PixelFormat::kRgb8};
-  ASSERT_EQ(chn.compute(view, &out), Status::kOk);
+  ASSERT_NO_FATAL_FAILURE(compute_final_channels(Arithmetic::kPortable, &out));
   const float err_colour = max_error(golden("chns_color.bin"), kCellsH, kCellsW, 3, out.plane(0), out.row_stride,
                                      out.channel_stride);
   const float err_all = max_error(golden("chns_all_concat.bin"), kCellsH, kCellsW, 10, out.data, out.row_stride,
@@ -281,8 +269,7 @@ TEST_F(ChannelsGoldenSmall, PortableFinalChannelsThroughChannelComputer) {
   EXPECT_LE(err_all, 0.03f);     // measured 0.0155: regression guard (see the top)
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, ChannelsGolden640x480, ::testing::ValuesIn(kAllIsas),
-                         [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isa_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(EveryIsa, ChannelsGolden640x480, ::testing::ValuesIn(kAllIsas), test::isa_test_name);
 
 }  // namespace
 }  // namespace ubd
@@ -292,10 +279,8 @@ namespace {
 
 // Channels of test640x480 for a configuration, copied out as row-major planes.
 std::vector<float> frame_channels(const ChannelConfig& cfg, const test::RgbImage& img, ChannelPlanes* shape) {
-  std::vector<std::uint8_t> buf(ChannelComputer::arena_bytes(cfg, img.width, img.height));
-  Arena arena(buf.data(), buf.size());
-  ChannelComputer chn;
-  EXPECT_EQ(chn.init(cfg, img.width, img.height, arena), Status::kOk);
+  test::InArena<ChannelComputer> chn;
+  EXPECT_EQ(chn.init(cfg, img.width, img.height), Status::kOk);
   ChannelPlanes out;
   EXPECT_EQ(chn.compute(img.view(), &out), Status::kOk);
   std::vector<float> values;

@@ -8,12 +8,59 @@
 //   ChannelPlanes out; chn.compute(frame, &out);   // no heap allocation
 // The output is cropped to a multiple of `shrink`, aggregated (mean over shrink x shrink
 // blocks) and NOT post-smoothed (the pyramid does that, as the toolbox does).
+//
+// STAGES (DESIGN.md section 2), on the image cropped to a multiple of shrink:
+//   colour planes --conv_tri(pre_smooth_radius)--> smoothed     (aggregated: the colour channels)
+//   smoothed --grad_mag--> M, O;   M --conv_tri(norm_radius)--> S;   M = M / (S + norm_const)
+//   M (aggregated: the magnitude channel),  grad_hist(M, O) (the histogram channels),
+//   grey plane --lbp--> codes (aggregated: the LBP channel).
+// Without colour channels the gradients are taken on the smoothed grey plane.
+//
+// BUFFERS (ChannelComputer::Buffers, channel_buffers.h), for images up to W x H, stride
+// floats per row (W rounded up to 16), window = strip_window_rows() rows:
+//   colour[3], gray  W x H   the converted frame (Input::kFrames only; FrameRows fills them top
+//                            down, just ahead of the strips that read them)
+//   smooth           window  RollingRows: the pre-smoothed gradient input, 1 or 3 planes
+//   smooth_stash     pre_smooth_radius rows: finished smoothed rows a filter run would spoil
+//   grad             window  RollingRows: plane 0 M, plane 1 O as int32 acos table indices
+//                            (float memory read as int32 by grad_hist_acos_index)
+//   raw_mag          norm_radius rows: raw M rows the next strip's S reads again
+//   norm             window  S of one strip
+//   lbp              window  LBP codes of one strip
+//   scratch                  conv_tri's row pass
+//   out              W/shrink x H/shrink x channels: the aggregated channels, whole image
+// ALIASING: lbp is norm's memory when both exist (S is used up before the LBP runs); M is
+// normalised in place (rows y0..y1 of grad plane 0), so the last norm_radius raw rows of a
+// strip go to raw_mag first and come back once the strip's M is aggregated.
+//
+// STRIP SCHEDULE (compute_rows; compute_strip in channel_strip.cpp). The image is cut into
+// strips of output rows [y0, y1) of equal height (about 64 rows, whole cells), done top to
+// bottom. Each stage keeps in its window (RollingRows) the rows the next strip reads again
+// and only extends what it has made (smooth_done, grad_done) to what this strip's later
+// stages read. A strip inside the image (n = norm_radius, p = pre_smooth_radius; [ ) a span
+// of frame rows, clipped to [0, H) at the image's edges; kept = made by the strips above):
+//
+//   frame row        y0-n      y0        y0+n                    y1         y1+n
+//   cells, M/(S+c)             [= the strip =====================)
+//   S = conv_tri(M)  [= S rows =============================================)
+//   grad  M, O       [. kept ............[= grad_new =======================)
+//   smooth                     [. kept ......[= smooth_new =======================)
+//   input                            [= smooth_in: smooth_new and p rows each side =====)
+//
+// Order: input (one request to the ConvertedRows source, with the LBP's rows y0-1 .. y1+1)
+//   -> smooth_new (the filter's border rule spoils the p kept rows above it: smooth_stash
+//      keeps them across the run) -> colour cells -> grad_new (the band kernel is told which
+//      neighbour rows exist: nothing to stash) -> S -> raw_mag keeps rows y1-n .. y1
+//   -> M / (S + c) -> magnitude and histogram cells -> raw_mag put back -> LBP cells.
+// A window holds strip_rows + 2 * max(n + 1 + p, 1) rows (strip_window_rows(): a strip's
+// reach). Every row equals the whole-image computation's bit for bit.
 #pragma once
 
 #include <cstddef>
 
 #include "engine/channels/channel_config.h"
 #include "engine/channels/channel_planes.h"
+#include "engine/channels/frame_bound.h"
 #include "engine/core/image_view.h"
 #include "engine/core/status.h"
 #include "platform/arena.h"
@@ -129,11 +176,10 @@ class ChannelComputer {
 
  private:
   ChannelConfig config_;
-  int max_width_ = 0;
-  int max_height_ = 0;
+  FrameBound bound_;
   bool ready_ = false;
   Input input_ = Input::kFrames;
-  // Working buffers carved from the arena by init(); see channels.cpp.
+  // Working buffers carved from the arena by init(): BUFFERS above, channel_buffers.h.
   struct Buffers;
   Buffers* buffers_ = nullptr;
   // The one layout of the working memory, run on a measuring arena and on the real one.
@@ -141,6 +187,7 @@ class ChannelComputer {
                       Buffers* buffers);
   // The full-resolution stages for output pixel rows [y0, y1) (multiples of shrink).
   Status compute_strip(ConvertedRows& source, ChannelPlanes& planes, int y0, int y1);
+  struct Strip;  // channel_strip.cpp: one strip's stages
   Status check_source(const ConvertedImage& image) const;
 };
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <new>
 
+#include "engine/channels/arena_layout.h"
 #include "engine/channels/channels.h"
 #include "engine/channels/level_padding.h"
 #include "engine/channels/level_plan.h"
@@ -255,16 +255,14 @@ std::size_t Pyramid::arena_bytes(const ChannelConfig& channels, const PyramidCon
   if (check_config(channels, pyramid) != Status::kOk || !supported_size(pyramid, max_width, max_height) ||
       !level_count_supported(channels, pyramid, max_width, max_height) || lanes < 1 || lanes > kMaxLanes)
     return 0;
-  Arena measuring;
-  measuring.allocate<Buffers>(1);
-  Buffers layout;
-  lay_out(channels, pyramid, max_width, max_height, lanes, measuring, &layout);
+  const std::size_t own = measure_layout<Buffers>(
+      [&](Arena& measuring, Buffers* b) { lay_out(channels, pyramid, max_width, max_height, lanes, measuring, b); });
   // The nested ChannelComputer::init() refuses a measuring arena, so add its bytes here.
   const int up = 1 << pyramid.octave_up;
   const std::size_t nested = ChannelComputer::layout_bytes(channels, max_width * up + channels.shrink,
                                                            max_height * up + channels.shrink,
                                                            ChannelComputer::Input::kConvertedOnly);
-  std::size_t total = measuring.used();
+  std::size_t total = own;
   for (int l = 0; l < lanes; ++l) total = Arena::add(total, nested);
   total = Arena::with_alignment_slack(total);
   return total == Arena::kImpossible ? 0 : total;
@@ -279,16 +277,14 @@ Status Pyramid::init(const ChannelConfig& channels, const PyramidConfig& pyramid
   if (!supported_size(pyramid, max_width, max_height)) return Status::kBadImageSize;
   if (!level_count_supported(channels, pyramid, max_width, max_height)) return Status::kBadConfig;
   if (arena.measuring()) return Status::kNullPointer;
-  void* slot = arena.allocate<Buffers>(1);
-  if (slot == nullptr) return Status::kArenaTooSmall;
-  Buffers* b = new (slot) Buffers();
-  lay_out(channels, pyramid, max_width, max_height, lanes, arena, b);
-  if (arena.exhausted()) return Status::kArenaTooSmall;
+  Buffers* b = place_layout<Buffers>(arena, [&](Arena& into, Buffers* fresh) {
+    lay_out(channels, pyramid, max_width, max_height, lanes, into, fresh);
+  });
+  if (b == nullptr) return Status::kArenaTooSmall;
   buffers_ = b;
   channel_config_ = channels;
   pyramid_config_ = pyramid;
-  max_width_ = max_width;
-  max_height_ = max_height;
+  bound_ = FrameBound{max_width, max_height};
   ready_ = true;
   return Status::kOk;
 }
@@ -297,7 +293,7 @@ Status Pyramid::compute(const ImageView& frame, const WorkerPool& pool) {
   level_count_ = 0;
   if (!ready_) return Status::kNotInitialised;
   if (const Status s = validate(frame); s != Status::kOk) return s;
-  if (frame.width > max_width_ || frame.height > max_height_) return Status::kFrameTooLarge;
+  if (!bound_.admits(frame.width, frame.height)) return Status::kFrameTooLarge;
   Buffers& b = *buffers_;
   if (frame.width != b.planned_w || frame.height != b.planned_h) {
     b.planned_w = b.planned_h = 0;

@@ -7,6 +7,7 @@
 
 #include "engine/channels/channel_config.h"
 #include "engine/channels/channel_planes.h"
+#include "engine/channels/frame_bound.h"
 #include "engine/core/image_view.h"
 #include "engine/core/status.h"
 #include "engine/core/worker_pool.h"
@@ -125,8 +126,7 @@ class Pyramid {
   PyramidConfig pyramid_config_;
   PyramidLevel levels_[PyramidConfig::kMaxLevels];
   int level_count_ = 0;
-  int max_width_ = 0;
-  int max_height_ = 0;
+  FrameBound bound_;
   bool ready_ = false;
   struct Buffers;
   struct Lane;           // pyramid.cpp: what one lane of work writes

@@ -49,98 +49,86 @@ const float* luv_cube_root_table() {
 namespace scalar {
 namespace {
 
-// The pixels [x_begin, x_end) of one row, with `reciprocal` giving 1/d.
-template <float (*reciprocal)(float)>
-void luv_pixels(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v) {
+// The reference's RGB -> XYZ of one pixel, its matrix rows pre-scaled from [0,255] to [0,1].
+struct Xyz {
+  float x, y, z;
+};
+inline Xyz xyz_of(const std::uint8_t* p, PixelLayout layout) {
   constexpr float kNorm = 1.0f / 255;
-  // Rows of the RGB -> XYZ matrix, pre-scaled from [0,255] to [0,1] (as the reference).
   const float xr = 0.430574f * kNorm, xg = 0.341550f * kNorm, xb = 0.178325f * kNorm;
   const float yr = 0.222015f * kNorm, yg = 0.706655f * kNorm, yb = 0.071330f * kNorm;
   const float zr = 0.020183f * kNorm, zg = 0.129553f * kNorm, zb = 0.939180f * kNorm;
-  const float un = 0.197833f, vn = 0.468331f;  // white point chromaticity
-  const float min_u = -88 * kLuvScale, min_v = -134 * kLuvScale;
+  const float r = p[layout.r], g = p[layout.g], b = p[layout.b];
+  return Xyz{xr * r + xg * g + xb * b, yr * r + yg * g + yb * b, zr * r + zg * g + zb * b};
+}
+
+constexpr float kWhiteU = 0.197833f, kWhiteV = 0.468331f;  // white point chromaticity
+constexpr float kMinU = -88 * kLuvScale, kMinV = -134 * kLuvScale;
+
+// 1 / (X + 15Y + 3Z + 1e-35) in the order of the reference's sums: its SSE path with its
+// approximate reciprocal (reference) or a correctly rounded one (portable), and its exact
+// division path.
+float sse_order_reference_inverse(const Xyz& c) {
+  return detail::reference_rcp_inline(c.x + (1e-35f + (15 * c.y + 3 * c.z)));
+}
+float sse_order_exact_inverse(const Xyz& c) { return 1.0f / (c.x + (1e-35f + (15 * c.y + 3 * c.z))); }
+float exact_division_inverse(const Xyz& c) { return 1 / (c.x + 15 * c.y + 3 * c.z + 1e-35f); }
+
+// The pixels [x_begin, x_end) of one row; L from the cube-root table at (int)(Y * 1024).
+template <float (*inverse)(const Xyz&)>
+void luv_pixels(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v) {
   const float* table = luv_cube_root_table();
-  const int bpp = layout.bytes_per_pixel;
   for (int x = x_begin; x < x_end; ++x) {
-    const std::uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * bpp;
-    const float r = p[layout.r], g = p[layout.g], b = p[layout.b];
-    const float cx = xr * r + xg * g + xb * b;
-    const float cy = yr * r + yg * g + yb * b;
-    const float cz = zr * r + zg * g + zb * b;
-    const float lum = table[static_cast<int>(cy * kTableSteps)];
-    const float inv = reciprocal(cx + (1e-35f + (15 * cy + 3 * cz)));
+    const Xyz c = xyz_of(row + static_cast<std::ptrdiff_t>(x) * layout.bytes_per_pixel, layout);
+    const float lum = table[static_cast<int>(c.y * kTableSteps)];
+    const float inv = inverse(c);
     l[x] = lum;
-    u[x] = lum * ((52 * cx) * inv - 13 * un) - min_u;
-    v[x] = lum * ((117 * cy) * inv - 13 * vn) - min_v;
+    u[x] = lum * ((52 * c.x) * inv - 13 * kWhiteU) - kMinU;
+    v[x] = lum * ((117 * c.y) * inv - 13 * kWhiteV) - kMinV;
   }
 }
 
-float reference_reciprocal(float d) { return detail::reference_rcp_inline(d); }
-float exact_reciprocal(float d) { return 1.0f / d; }
-
-template <float (*reciprocal)(float)>
+template <float (*inverse)(const Xyz&)>
 void luv_plane(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
                float* u, float* v, std::ptrdiff_t dst_stride) {
   for (int y = 0; y < height; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
-    luv_pixels<reciprocal>(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);
+    luv_pixels<inverse>(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);
   }
 }
 
 }  // namespace
 
 void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v) {
-  luv_pixels<reference_reciprocal>(row, layout, x_begin, x_end, l, u, v);
+  luv_pixels<sse_order_reference_inverse>(row, layout, x_begin, x_end, l, u, v);
 }
 
 void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
          float* u, float* v, std::ptrdiff_t dst_stride) {
-  luv_plane<reference_reciprocal>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+  luv_plane<sse_order_reference_inverse>(src, src_stride, layout, width, height, l, u, v, dst_stride);
 }
 
 namespace portable {
 
 void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v) {
-  luv_pixels<exact_reciprocal>(row, layout, x_begin, x_end, l, u, v);
+  luv_pixels<sse_order_exact_inverse>(row, layout, x_begin, x_end, l, u, v);
 }
 
 void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
          float* u, float* v, std::ptrdiff_t dst_stride) {
-  luv_plane<exact_reciprocal>(src, src_stride, layout, width, height, l, u, v, dst_stride);
+  luv_plane<sse_order_exact_inverse>(src, src_stride, layout, width, height, l, u, v, dst_stride);
 }
 
 }  // namespace portable
 
 void luv_exact_division_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u,
                              float* v) {
-  constexpr float kNorm = 1.0f / 255;
-  const float xr = 0.430574f * kNorm, xg = 0.341550f * kNorm, xb = 0.178325f * kNorm;
-  const float yr = 0.222015f * kNorm, yg = 0.706655f * kNorm, yb = 0.071330f * kNorm;
-  const float zr = 0.020183f * kNorm, zg = 0.129553f * kNorm, zb = 0.939180f * kNorm;
-  const float un = 0.197833f, vn = 0.468331f;
-  const float min_u = -88 * kLuvScale, min_v = -134 * kLuvScale;
-  const float* table = luv_cube_root_table();
-  const int bpp = layout.bytes_per_pixel;
-  for (int x = x_begin; x < x_end; ++x) {
-    const std::uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * bpp;
-    const float r = p[layout.r], g = p[layout.g], b = p[layout.b];
-    const float cx = xr * r + xg * g + xb * b;
-    const float cy = yr * r + yg * g + yb * b;
-    const float cz = zr * r + zg * g + zb * b;
-    const float lum = table[static_cast<int>(cy * kTableSteps)];
-    const float inv = 1 / (cx + 15 * cy + 3 * cz + 1e-35f);  // the reference's non-SSE order
-    l[x] = lum;
-    u[x] = lum * (13 * 4 * cx * inv - 13 * un) - min_u;
-    v[x] = lum * (13 * 9 * cy * inv - 13 * vn) - min_v;
-  }
+  luv_pixels<exact_division_inverse>(row, layout, x_begin, x_end, l, u, v);
 }
 
 void luv_exact_division(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height,
                         float* l, float* u, float* v, std::ptrdiff_t dst_stride) {
-  for (int y = 0; y < height; ++y) {
-    const std::ptrdiff_t o = y * dst_stride;
-    luv_exact_division_span(src + y * src_stride, layout, 0, width, l + o, u + o, v + o);
-  }
+  luv_plane<exact_division_inverse>(src, src_stride, layout, width, height, l, u, v, dst_stride);
 }
 
 }  // namespace scalar

@@ -61,7 +61,9 @@ constexpr int kChunk = 256;  // pixels per pass over the stack buffers
 struct OriOut {
   float* ori = nullptr;
   std::int32_t* index = nullptr;
-  OriOut at(int x) const { return {ori != nullptr ? ori + x : nullptr, index != nullptr ? index + x : nullptr}; }
+  OriOut at(std::ptrdiff_t x) const {
+    return {ori != nullptr ? ori + x : nullptr, index != nullptr ? index + x : nullptr};
+  }
   bool wanted() const { return ori != nullptr || index != nullptr; }
 };
 
@@ -182,36 +184,64 @@ void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
     border_pixel<kPortable>(planes, plane_count, row, up, down, gy_scale, width, x, acos_table, mag_row, out);
 }
 
+// Rows [0, rows) of a band: every row a span over the whole width.
+template <bool kPortable>
+void band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows, bool row_above,
+          bool row_below, float* mag, OriOut out, std::ptrdiff_t dst_stride) {
+  for (int y = 0; y < rows; ++y) {
+    const std::ptrdiff_t o = y * dst_stride;
+    span<kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
+                    out.at(o));
+  }
+}
+
 }  // namespace
 
+// The entry points, each in reference (span<false>) and portable (span<true>) arithmetic.
 void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
   span<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
               OriOut{ori_row, nullptr});
 }
+void portable::grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                             int rows, bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row,
+                             float* ori_row) {
+  span<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
+             OriOut{ori_row, nullptr});
+}
 
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  for (int y = 0; y < rows; ++y) {
-    const std::ptrdiff_t o = y * dst_stride;
-    grad_mag_span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
-                  ori != nullptr ? ori + o : nullptr);
-  }
+  band<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{ori, nullptr},
+              dst_stride);
+}
+void portable::grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
+                             int rows, bool row_above, bool row_below, float* mag, float* ori,
+                             std::ptrdiff_t dst_stride) {
+  band<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{ori, nullptr}, dst_stride);
 }
 
 void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
                               int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
                               std::ptrdiff_t dst_stride) {
-  for (int y = 0; y < rows; ++y) {
-    const std::ptrdiff_t o = y * dst_stride;
-    span<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
-                OriOut{nullptr, acos_index + o});
-  }
+  band<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{nullptr, acos_index},
+              dst_stride);
+}
+void portable::grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride,
+                                        int width, int rows, bool row_above, bool row_below, float* mag,
+                                        std::int32_t* acos_index, std::ptrdiff_t dst_stride) {
+  band<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{nullptr, acos_index},
+             dst_stride);
 }
 
+// A whole plane: a band without neighbour rows.
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height, float* mag,
               float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
+  band<false>(planes, plane_count, src_stride, width, height, false, false, mag, OriOut{ori, nullptr}, dst_stride);
+}
+void portable::grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
+                        float* mag, float* ori, std::ptrdiff_t dst_stride) {
+  band<true>(planes, plane_count, src_stride, width, height, false, false, mag, OriOut{ori, nullptr}, dst_stride);
 }
 
 void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {
@@ -233,40 +263,6 @@ void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {
     ori_row[x] = acos_table[index];
   }
 }
-
-namespace portable {
-
-void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
-  span<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
-             OriOut{ori_row, nullptr});
-}
-
-void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  for (int y = 0; y < rows; ++y) {
-    const std::ptrdiff_t o = y * dst_stride;
-    grad_mag_span(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
-                  ori != nullptr ? ori + o : nullptr);
-  }
-}
-
-void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
-                              std::ptrdiff_t dst_stride) {
-  for (int y = 0; y < rows; ++y) {
-    const std::ptrdiff_t o = y * dst_stride;
-    span<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
-               OriOut{nullptr, acos_index + o});
-  }
-}
-
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height, float* mag,
-              float* ori, std::ptrdiff_t dst_stride) {
-  grad_mag_band(planes, plane_count, src_stride, width, height, false, false, mag, ori, dst_stride);
-}
-
-}  // namespace portable
 
 }  // namespace scalar
 }  // namespace ubd

@@ -485,62 +485,82 @@ Status Pyramid::carve_levels(int height, int width, int n) {
   return Status::kOk;
 }
 
+namespace {
+
+// A whole image as the channel computer's converted input.
+ConvertedImage converted_view(const SourceImage& img, int colour_planes, int gray_plane) {
+  ConvertedImage converted;
+  for (int i = 0; i < colour_planes; ++i) converted.colour[i] = img.plane[i];
+  converted.gray = gray_plane >= 0 ? img.plane[gray_plane] : nullptr;
+  converted.width = img.width;
+  converted.height = img.height;
+  converted.stride = img.stride;
+  return converted;
+}
+
+}  // namespace
+
+// The image of the exact level at scale s (w1 x h1 pixels): the frame itself, an image resampled whole
+// (the scale-1/2 image from the frame, the smaller octaves' from it, in `small`), or null for
+// an image streamed from the frame. A pending frame is converted in full first unless the
+// level is the frame.
+struct Pyramid::ExactImage {
+  static Status find(Buffers& b, Lane& lane, double s, int w1, int h1, bool is_frame, OctaveBase* base,
+                     const SourceImage** img);
+};
+
+Status Pyramid::ExactImage::find(Buffers& b, Lane& lane, double s, int w1, int h1, bool is_frame, OctaveBase* base,
+                                 const SourceImage** img) {
+  *img = base->image;
+  if (is_frame) return Status::kOk;
+  if (base->pending_frame != nullptr) {
+    base->pending_frame->convert_rest();
+    base->pending_frame = nullptr;
+  }
+  if (w1 < 1 || h1 < 1) return Status::kInternalError;  // cannot happen: levels are >= 4 cells
+  SourceImage* target = s == 0.5 ? &b.half : base->image == &b.half ? &b.small : nullptr;
+  *img = target;
+  if (target == nullptr) {
+    // Cannot happen (nor streaming from the scale-1/2 image: see lay_out).
+    if (w1 > b.stream_max_w || h1 > b.stream_max_h || base->image == &b.half) return Status::kInternalError;
+    return Status::kOk;
+  }
+  // Cannot happen for frames within the init size (lay_out sized both images for them).
+  if (w1 > target->max_width || h1 > target->max_height) return Status::kInternalError;
+  if (!ImageResampler::resample(b, lane, *base->image, target, w1, h1)) return Status::kInternalError;
+  return Status::kOk;
+}
+
 // The channels of exact level e into the lane's channel computer. A pending frame is
 // converted as the strips of the level that is the frame itself ask for its rows; every other
 // use of b.full comes after the rest is converted.
 Status Pyramid::compute_exact(Lane& lane, int e, int height, int width, OctaveBase* base, ChannelPlanes* exact) {
   Buffers& b = *buffers_;
-  const PyramidConfig& p = pyramid_config_;
   const int shrink = channel_config_.shrink;
-  const int planes = b.colour_planes + (b.gray_plane >= 0 ? 1 : 0);
   const double s = b.scales[e].scale;
   const int h1 = round_cells(height * s, shrink) * shrink, w1 = round_cells(width * s, shrink) * shrink;
+  const SourceImage* img = nullptr;  // the level's image when held whole, null when streamed
   const bool is_frame = h1 == height && w1 == width;
-  if (base->pending_frame != nullptr && !is_frame) {
-    base->pending_frame->convert_rest();
-    base->pending_frame = nullptr;
-  }
-  const SourceImage* img = base->image;  // the level's image when held whole, null when streamed
-  if (!is_frame) {
-    if (w1 < 1 || h1 < 1) return Status::kInternalError;  // cannot happen: levels are >= 4 cells
-    // The scale-1/2 image is kept whole (the smaller octaves are resampled from it), and so
-    // are those smaller octaves' images (in `small`, memory the frame no longer needs);
-    // the others are streamed from the frame.
-    SourceImage* target = s == 0.5 ? &b.half : base->image == &b.half ? &b.small : nullptr;
-    if (target != nullptr) {
-      // Cannot happen for frames within the init size (lay_out sized both images for them).
-      if (w1 > target->max_width || h1 > target->max_height) return Status::kInternalError;
-      if (!ImageResampler::resample(b, lane, *base->image, target, w1, h1)) return Status::kInternalError;
-    } else if (w1 > b.stream_max_w || h1 > b.stream_max_h || base->image == &b.half) {
-      return Status::kInternalError;  // cannot happen (nor streaming from the scale-1/2 image: see lay_out)
-    }
-    img = target;
-  }
+  if (const Status st = ExactImage::find(b, lane, s, w1, h1, is_frame, base, &img); st != Status::kOk) return st;
   // The toolbox resamples the scales below 1/2 from the scale-1/2 image.
+  const PyramidConfig& p = pyramid_config_;
   if (s == 0.5 && img != nullptr && (p.approx > 0 || p.per_octave == 1)) base->image = img;
-
   if (img == &b.full && base->pending_frame != nullptr) {
     FrameRows& frame = *base->pending_frame;
     if (const Status st = lane.channels.compute_rows(frame, img->width, img->height, exact); st != Status::kOk)
       return st;
     frame.convert_rest();  // the rows below the last multiple of shrink, for later resampling
     base->pending_frame = nullptr;
-  } else if (img != nullptr) {
-    ConvertedImage converted;
-    for (int i = 0; i < b.colour_planes; ++i) converted.colour[i] = img->plane[i];
-    converted.gray = b.gray_plane >= 0 ? img->plane[b.gray_plane] : nullptr;
-    converted.width = img->width;
-    converted.height = img->height;
-    converted.stride = img->stride;
-    if (const Status st = lane.channels.compute_converted(converted, exact); st != Status::kOk) return st;
-  } else {
-    StreamedImage streamed(b, lane, *base->image, planes, w1, h1);
-    if (const Status st = lane.channels.compute_rows(streamed, w1, h1, exact); st != Status::kOk)
-      // The streamed sizes were checked against lay_out's above: a size or source failure
-      // here is a sizing bug, not the caller's frame.
-      return st == Status::kFrameTooLarge ? Status::kInternalError : st;
+    return Status::kOk;
   }
-  return Status::kOk;
+  if (img != nullptr)
+    return lane.channels.compute_converted(converted_view(*img, b.colour_planes, b.gray_plane), exact);
+  const int planes = b.colour_planes + (b.gray_plane >= 0 ? 1 : 0);
+  StreamedImage streamed(b, lane, *base->image, planes, w1, h1);
+  const Status st = lane.channels.compute_rows(streamed, w1, h1, exact);
+  // The streamed sizes were checked against lay_out's above: a size or source failure here is
+  // a sizing bug, not the caller's frame.
+  return st == Status::kFrameTooLarge ? Status::kInternalError : st;
 }
 
 // Level i (whose reference is exact level e, with channels `exact`): its interior
@@ -608,70 +628,64 @@ bool Pyramid::lanes_can_split(int n) const {
 //      its levels (the scale-1/2 image from the frame, the smaller octaves from it);
 //   3. the first exact level's own levels, shared out level by level over the lanes.
 // Every level is computed by the same arithmetic as on one lane, so the pyramid is identical.
-Status Pyramid::compute_in_lanes(const ImageView& frame, int n, const WorkerPool& pool) {
-  struct Round {
-    Pyramid* pyramid;
-    const ImageView* frame;
-    int n;
-    std::atomic<int> next_level{0};
-    Status status[kMaxLanes];
-  };
-  Round round;
-  round.pyramid = this;
-  round.frame = &frame;
-  round.n = n;
-  Buffers& b = *buffers_;
-  const int lanes = b.lane_count;
-  auto first_failure = [&]() {
+struct Pyramid::LaneRounds {
+  Pyramid* pyramid;
+  const ImageView* frame;
+  int n;
+  std::atomic<int> next_level{0};
+  Status status[kMaxLanes];
+
+  // Round 1: the lane's band of frame rows converted.
+  static void convert_band(void* context, int lane) {
+    LaneRounds& r = *static_cast<LaneRounds*>(context);
+    Buffers& buf = *r.pyramid->buffers_;
+    const int begin = static_cast<int>(static_cast<long long>(r.frame->height) * lane / buf.lane_count);
+    const int end = static_cast<int>(static_cast<long long>(r.frame->height) * (lane + 1) / buf.lane_count);
+    float* colour[3] = {buf.full.plane[0], buf.full.plane[1], buf.full.plane[2]};
+    ChannelComputer::convert_rows(*r.frame, r.pyramid->channel_config_, colour,
+                                  buf.gray_plane >= 0 ? buf.full.plane[buf.gray_plane] : nullptr, buf.full.stride,
+                                  begin, end);
+  }
+  // Round 2: lane 0 the first exact level's channels, lane 1 every other exact level and its levels.
+  static void split_octaves(void* context, int lane) {
+    LaneRounds& r = *static_cast<LaneRounds*>(context);
+    Pyramid& pyr = *r.pyramid;
+    Buffers& buf = *pyr.buffers_;
+    OctaveBase base{&buf.full, nullptr};
+    const int h = r.frame->height, w = r.frame->width;
+    r.status[lane] = lane == 0 ? pyr.compute_exact(buf.lanes[0], 0, h, w, &base, &buf.first_exact)
+                               : pyr.compute_octaves(buf.lanes[1], 1, h, w, r.n, &base);
+  }
+  // Round 3: the first exact level's own levels, each taken by the next lane free.
+  static void finish_first_levels(void* context, int lane) {
+    LaneRounds& r = *static_cast<LaneRounds*>(context);
+    Pyramid& pyr = *r.pyramid;
+    Buffers& buf = *pyr.buffers_;
+    for (int i = r.next_level.fetch_add(1); i < r.n; i = r.next_level.fetch_add(1)) {
+      if (buf.scales[i].reference != 0) continue;
+      const Status s = pyr.finish_level(buf.lanes[lane], i, 0, buf.first_exact);
+      if (s != Status::kOk) r.status[lane] = s;
+    }
+  }
+  Status first_failure(int lanes) const {
     for (int l = 0; l < lanes; ++l)
-      if (round.status[l] != Status::kOk) return round.status[l];
+      if (status[l] != Status::kOk) return status[l];
     return Status::kOk;
-  };
+  }
+};
 
-  run_tasks(
-      pool, lanes,
-      [](void* context, int lane) {
-        Round& r = *static_cast<Round*>(context);
-        Buffers& buf = *r.pyramid->buffers_;
-        const int lane_count = buf.lane_count;
-        const int begin = static_cast<int>(static_cast<long long>(r.frame->height) * lane / lane_count);
-        const int end = static_cast<int>(static_cast<long long>(r.frame->height) * (lane + 1) / lane_count);
-        float* colour[3] = {buf.full.plane[0], buf.full.plane[1], buf.full.plane[2]};
-        ChannelComputer::convert_rows(*r.frame, r.pyramid->channel_config_, colour,
-                                      buf.gray_plane >= 0 ? buf.full.plane[buf.gray_plane] : nullptr, buf.full.stride,
-                                      begin, end);
-      },
-      &round);
-
-  for (Status& s : round.status) s = Status::kOk;
-  run_tasks(
-      pool, 2,
-      [](void* context, int lane) {
-        Round& r = *static_cast<Round*>(context);
-        Pyramid& pyr = *r.pyramid;
-        Buffers& buf = *pyr.buffers_;
-        OctaveBase base{&buf.full, nullptr};
-        const int h = r.frame->height, w = r.frame->width;
-        r.status[lane] = lane == 0 ? pyr.compute_exact(buf.lanes[0], 0, h, w, &base, &buf.first_exact)
-                                   : pyr.compute_octaves(buf.lanes[1], 1, h, w, r.n, &base);
-      },
-      &round);
-  if (const Status s = first_failure(); s != Status::kOk) return s;
-
-  run_tasks(
-      pool, lanes,
-      [](void* context, int lane) {
-        Round& r = *static_cast<Round*>(context);
-        Pyramid& pyr = *r.pyramid;
-        Buffers& buf = *pyr.buffers_;
-        for (int i = r.next_level.fetch_add(1); i < r.n; i = r.next_level.fetch_add(1)) {
-          if (buf.scales[i].reference != 0) continue;
-          const Status s = pyr.finish_level(buf.lanes[lane], i, 0, buf.first_exact);
-          if (s != Status::kOk) r.status[lane] = s;
-        }
-      },
-      &round);
-  return first_failure();
+Status Pyramid::compute_in_lanes(const ImageView& frame, int n, const WorkerPool& pool) {
+  LaneRounds rounds;
+  rounds.pyramid = this;
+  rounds.frame = &frame;
+  rounds.n = n;
+  const int lanes = buffers_->lane_count;
+  run_tasks(pool, lanes, &LaneRounds::convert_band, &rounds);
+  for (Status& s : rounds.status) s = Status::kOk;
+  run_tasks(pool, 2, &LaneRounds::split_octaves, &rounds);
+  if (const Status s = rounds.first_failure(lanes); s != Status::kOk) return s;
+  run_tasks(pool, lanes, &LaneRounds::finish_first_levels, &rounds);
+  return rounds.first_failure(lanes);
 }
 
 }  // namespace ubd

@@ -134,6 +134,8 @@ class Pyramid {
   struct Layout;         // pyramid.cpp: the parts of lay_out()
   class StreamedImage;   // pyramid.cpp: exact-level rows resampled on request
   class ImageResampler;  // pyramid.cpp: whole exact-level images, a strip at a time
+  struct ExactImage;     // pyramid.cpp: the image an exact level's channels are computed on
+  struct LaneRounds;     // pyramid.cpp: the three rounds of compute_in_lanes
   Buffers* buffers_ = nullptr;
   static void lay_out(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
                       int lanes, Arena& arena, Buffers* buffers);

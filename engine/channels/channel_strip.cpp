@@ -26,10 +26,10 @@ constexpr float kToolboxResampleBias = static_cast<float>(1 + 1e-6);
 
 // Multiplier of the block mean, computed as imResampleMex does for integer factors.
 float block_mean_multiplier(int shrink) {
-  float r = 1.0f;
-  r /= static_cast<float>(shrink);
-  r /= kToolboxResampleBias;
-  return r / static_cast<float>(shrink);
+  float multiplier = 1.0f;
+  multiplier /= static_cast<float>(shrink);
+  multiplier /= kToolboxResampleBias;
+  return multiplier / static_cast<float>(shrink);
 }
 
 // The frame rows one strip's stages read and make (empty for a stage that does not run).
@@ -45,23 +45,23 @@ struct StripRows {
 };
 
 // smooth_done and grad_done: the rows made by the strips above; height: the image's rows.
-StripRows plan_strip_rows(const ChannelConfig& c, int smooth_done, int grad_done, int y0, int y1, int height) {
-  const bool gradients = has_gradients(c);
-  const int grad_need = gradients ? std::min(height, y1 + c.norm_radius) : 0;
-  const int colour_need = c.color_channels() > 0 ? y1 : 0;
+StripRows plan_strip_rows(const ChannelConfig& config, int smooth_done, int grad_done, int y0, int y1, int height) {
+  const bool gradients = has_gradients(config);
+  const int grad_need = gradients ? std::min(height, y1 + config.norm_radius) : 0;
+  const int colour_need = config.color_channels() > 0 ? y1 : 0;
   const int smooth_need = std::max(colour_need, gradients ? std::min(height, grad_need + 1) : 0);
-  StripRows r;
-  r.out = RowSpan{y0, y1};
-  r.grad_new = RowSpan{grad_done, grad_need};
-  r.grad_in = r.grad_new.empty() ? RowSpan{} : r.grad_new.widened(1, height);
-  r.smooth_new = RowSpan{smooth_done, smooth_need};
-  r.smooth_in = r.smooth_new.empty() ? RowSpan{} : r.smooth_new.widened(c.pre_smooth_radius, height);
-  r.colour = c.color_channels() > 0 ? r.out : RowSpan{};
-  r.lbp = c.lbp ? r.out.widened(1, height) : RowSpan{};
+  StripRows plan;
+  plan.out = RowSpan{y0, y1};
+  plan.grad_new = RowSpan{grad_done, grad_need};
+  plan.grad_in = plan.grad_new.empty() ? RowSpan{} : plan.grad_new.widened(1, height);
+  plan.smooth_new = RowSpan{smooth_done, smooth_need};
+  plan.smooth_in = plan.smooth_new.empty() ? RowSpan{} : plan.smooth_new.widened(config.pre_smooth_radius, height);
+  plan.colour = config.color_channels() > 0 ? plan.out : RowSpan{};
+  plan.lbp = config.lbp ? plan.out.widened(1, height) : RowSpan{};
   // Without pre-smoothing the gradients and the colour channels read the converted rows directly.
-  const bool smoothing = c.pre_smooth_radius > 0 && smoothed_planes(c) > 0;
-  r.input = cover(smoothing ? r.smooth_in : cover(r.grad_in, r.colour), r.lbp);
-  return r;
+  const bool smoothing = config.pre_smooth_radius > 0 && smoothed_planes(config) > 0;
+  plan.input = cover(smoothing ? plan.smooth_in : cover(plan.grad_in, plan.colour), plan.lbp);
+  return plan;
 }
 
 }  // namespace
@@ -69,11 +69,11 @@ StripRows plan_strip_rows(const ChannelConfig& c, int smooth_done, int grad_done
 // One strip's stages, in the order compute_strip() runs them, and what they share.
 struct ChannelComputer::Strip {
   Strip(const ChannelComputer& owner, ChannelPlanes& out, int y0, int y1)
-      : computer(owner), c(owner.config_), k(channel_kernels(c.arithmetic)), b(*owner.buffers_), planes(out),
-        width(planes.width * c.shrink), height(planes.height * c.shrink),
-        rows(plan_strip_rows(c, b.smooth_done, b.grad_done, y0, y1, height)),
-        norm_radius(has_gradients(c) ? c.norm_radius : 0), sources(smoothed_planes(c)),
-        smoothing(c.pre_smooth_radius > 0 && sources > 0), block_mean(block_mean_multiplier(c.shrink)) {}
+      : computer(owner), config(owner.config_), kernels(channel_kernels(config.arithmetic)), buffers(*owner.buffers_),
+        planes(out), width(planes.width * config.shrink), height(planes.height * config.shrink),
+        rows(plan_strip_rows(config, buffers.smooth_done, buffers.grad_done, y0, y1, height)),
+        norm_radius(has_gradients(config) ? config.norm_radius : 0), sources(smoothed_planes(config)),
+        smoothing(config.pre_smooth_radius > 0 && sources > 0), block_mean(block_mean_multiplier(config.shrink)) {}
 
   Status read_input(ConvertedRows& source);
   Status pre_smooth();
@@ -85,9 +85,9 @@ struct ChannelComputer::Strip {
   void aggregate_lbp();
 
   const ChannelComputer& computer;
-  const ChannelConfig& c;
-  const ChannelKernels& k;
-  Buffers& b;
+  const ChannelConfig& config;
+  const ChannelKernels& kernels;
+  Buffers& buffers;
   ChannelPlanes& planes;    // the aggregated channels, whole image
   const int width, height;  // pixels of the image (cropped to multiples of shrink)
   const StripRows rows;
@@ -101,28 +101,28 @@ struct ChannelComputer::Strip {
   int y0() const { return rows.out.begin; }
   int y1() const { return rows.out.end; }
   int cells_w() const { return planes.width; }
-  int cell_rows() const { return rows.out.rows() / c.shrink; }
+  int cell_rows() const { return rows.out.rows() / config.shrink; }
   const float* image_row(const float* plane, int y) const {
     return plane + static_cast<std::ptrdiff_t>(y - rows.input.begin) * image.stride;
   }
-  const float* gray_plane() const { return c.color == ColorMode::kGray ? image.colour[0] : image.gray; }
+  const float* gray_plane() const { return config.color == ColorMode::kGray ? image.colour[0] : image.gray; }
   // Converted plane i of the gradient input: a colour plane, or the grey plane without colour.
-  const float* converted_plane(int i) const { return c.color_channels() > 0 ? image.colour[i] : gray_plane(); }
+  const float* converted_plane(int i) const { return config.color_channels() > 0 ? image.colour[i] : gray_plane(); }
   // Row y of gradient input plane i: pre-smoothed, or converted as it is without smoothing.
   const float* smoothed_row(int i, int y) const {
-    return smoothing ? b.smooth.row(i, y) : image_row(converted_plane(i), y);
+    return smoothing ? buffers.smooth.row(i, y) : image_row(converted_plane(i), y);
   }
-  std::ptrdiff_t smoothed_stride() const { return smoothing ? b.stride : image.stride; }
+  std::ptrdiff_t smoothed_stride() const { return smoothing ? buffers.stride : image.stride; }
   // The orientation plane holds acos table indices (int32 bits in float memory).
-  std::int32_t* acos_index_row(int y) const { return reinterpret_cast<std::int32_t*>(b.grad.row(1, y)); }
+  std::int32_t* acos_index_row(int y) const { return reinterpret_cast<std::int32_t*>(buffers.grad.row(1, y)); }
   // The strip's cells of the next `count` channels (taken in order).
   float* take_channels(int count) {
-    float* cells = planes.plane(next_channel) + static_cast<std::ptrdiff_t>(y0() / c.shrink) * cells_w();
+    float* cells = planes.plane(next_channel) + static_cast<std::ptrdiff_t>(y0() / config.shrink) * cells_w();
     next_channel += count;
     return cells;
   }
   void aggregate(const float* rows_y0, std::ptrdiff_t stride, float* cells) const {
-    k.aggregate(rows_y0, stride, cells_w(), cell_rows(), c.shrink, block_mean, cells, cells_w());
+    kernels.aggregate(rows_y0, stride, cells_w(), cell_rows(), config.shrink, block_mean, cells, cells_w());
   }
 };
 
@@ -138,43 +138,47 @@ Status ChannelComputer::Strip::pre_smooth() {
   const int first_read = std::min({rows.colour.empty() ? height : rows.colour.begin,
                                    rows.grad_in.empty() ? height : rows.grad_in.begin,
                                    rows.smooth_in.empty() ? height : rows.smooth_in.begin});
-  b.smooth.drop_rows_before(std::min(first_read, b.smooth_done), b.smooth_done);
+  buffers.smooth.drop_rows_before(std::min(first_read, buffers.smooth_done), buffers.smooth_done);
   if (rows.smooth_new.empty()) return Status::kOk;
   const RowSpan& in = rows.smooth_in;
   // The band's top rows above smooth_new are final already: stashed around the filter run.
-  if (!b.smooth.holds(in.begin, in.end) || !b.smooth_stash.keep(b.smooth, in.begin, rows.smooth_new.begin))
+  if (!buffers.smooth.holds(in.begin, in.end) ||
+      !buffers.smooth_stash.keep(buffers.smooth, in.begin, rows.smooth_new.begin))
     return Status::kInternalError;  // cannot happen: the window is sized for a strip's reach
   for (int i = 0; i < sources; ++i)
-    k.conv_tri(image_row(converted_plane(i), in.begin), image.stride, b.smooth.row(i, in.begin), b.stride, width,
-               in.rows(), c.pre_smooth_radius, b.scratch);
-  b.smooth_stash.put_back(b.smooth);
-  b.smooth_done = rows.smooth_new.end;
+    kernels.conv_tri(image_row(converted_plane(i), in.begin), image.stride, buffers.smooth.row(i, in.begin),
+                     buffers.stride, width, in.rows(), config.pre_smooth_radius, buffers.scratch);
+  buffers.smooth_stash.put_back(buffers.smooth);
+  buffers.smooth_done = rows.smooth_new.end;
   return Status::kOk;
 }
 
 void ChannelComputer::Strip::aggregate_colour() {
-  for (int i = 0; i < c.color_channels(); ++i) aggregate(smoothed_row(i, y0()), smoothed_stride(), take_channels(1));
+  for (int i = 0; i < config.color_channels(); ++i)
+    aggregate(smoothed_row(i, y0()), smoothed_stride(), take_channels(1));
 }
 
 // Drops the gradient rows the normalisation filter no longer reaches, then makes the new ones.
 // The band kernel reads the smoothed rows grad_in around them, so no final row is spoiled.
 Status ChannelComputer::Strip::make_gradients() {
-  if (!has_gradients(c)) return Status::kOk;
+  if (!has_gradients(config)) return Status::kOk;
   const int first_read = std::max(0, y0() - norm_radius);
-  b.grad.drop_rows_before(std::min(first_read, b.grad_done), b.grad_done);
+  buffers.grad.drop_rows_before(std::min(first_read, buffers.grad_done), buffers.grad_done);
   const RowSpan& fresh = rows.grad_new;
   if (fresh.empty()) return Status::kOk;
-  if (!b.grad.holds(fresh.begin, fresh.end))
+  if (!buffers.grad.holds(fresh.begin, fresh.end))
     return Status::kInternalError;  // cannot happen: the window is sized for a strip's reach
   const float* source[3] = {nullptr, nullptr, nullptr};
   for (int i = 0; i < sources; ++i) source[i] = smoothed_row(i, fresh.begin);
   const bool above = fresh.begin > 0, below = fresh.end < height;
-  float* mag = b.grad.row(0, fresh.begin);
-  if (c.orient_bins > 0)
-    k.grad_mag_band_acos_index(source, sources, smoothed_stride(), width, fresh.rows(), above, below, mag,
-                               acos_index_row(fresh.begin), b.stride);
-  else k.grad_mag_band(source, sources, smoothed_stride(), width, fresh.rows(), above, below, mag, nullptr, b.stride);
-  b.grad_done = fresh.end;
+  float* mag = buffers.grad.row(0, fresh.begin);
+  if (config.orient_bins > 0)
+    kernels.grad_mag_band_acos_index(source, sources, smoothed_stride(), width, fresh.rows(), above, below, mag,
+                                     acos_index_row(fresh.begin), buffers.stride);
+  else
+    kernels.grad_mag_band(source, sources, smoothed_stride(), width, fresh.rows(), above, below, mag, nullptr,
+                          buffers.stride);
+  buffers.grad_done = fresh.end;
   return Status::kOk;
 }
 
@@ -184,33 +188,36 @@ Status ChannelComputer::Strip::make_gradients() {
 Status ChannelComputer::Strip::normalise_magnitude() {
   if (norm_radius == 0) return Status::kOk;
   const RowSpan filtered = rows.out.widened(norm_radius, height);
-  k.conv_tri(b.grad.row(0, filtered.begin), b.stride, b.norm, b.stride, width, filtered.rows(), norm_radius, b.scratch);
-  if (!b.raw_mag.keep(b.grad, std::max(y0(), y1() - norm_radius), y1()))
+  kernels.conv_tri(buffers.grad.row(0, filtered.begin), buffers.stride, buffers.norm, buffers.stride, width,
+                   filtered.rows(), norm_radius, buffers.scratch);
+  if (!buffers.raw_mag.keep(buffers.grad, std::max(y0(), y1() - norm_radius), y1()))
     return Status::kInternalError;  // cannot happen: the stash holds norm rows (plane 0 only)
-  const float* s_y0 = b.norm + static_cast<std::ptrdiff_t>(y0() - filtered.begin) * b.stride;
-  k.grad_mag_norm(b.grad.row(0, y0()), s_y0, b.stride, width, rows.out.rows(), c.norm_const);
+  const float* s_y0 = buffers.norm + static_cast<std::ptrdiff_t>(y0() - filtered.begin) * buffers.stride;
+  kernels.grad_mag_norm(buffers.grad.row(0, y0()), s_y0, buffers.stride, width, rows.out.rows(), config.norm_const);
   return Status::kOk;
 }
 
 void ChannelComputer::Strip::aggregate_gradients() {
-  if (!has_gradients(c)) return;
-  const float* mag = b.grad.row(0, y0());
-  if (c.grad_mag) aggregate(mag, b.stride, take_channels(1));
-  if (c.orient_bins > 0)
-    k.grad_hist_acos_index(mag, acos_index_row(y0()), b.stride, width, rows.out.rows(), c.shrink, c.orient_bins,
-                           take_channels(c.orient_bins), cells_w(), planes.channel_stride);
+  if (!has_gradients(config)) return;
+  const float* mag = buffers.grad.row(0, y0());
+  if (config.grad_mag) aggregate(mag, buffers.stride, take_channels(1));
+  if (config.orient_bins > 0)
+    kernels.grad_hist_acos_index(mag, acos_index_row(y0()), buffers.stride, width, rows.out.rows(), config.shrink,
+                                 config.orient_bins, take_channels(config.orient_bins), cells_w(),
+                                 planes.channel_stride);
 }
 
 void ChannelComputer::Strip::restore_raw_magnitude() {
-  if (norm_radius > 0) b.raw_mag.put_back(b.grad);
+  if (norm_radius > 0) buffers.raw_mag.put_back(buffers.grad);
 }
 
 // The LBP codes of the strip's rows (in the norm plane's memory when there is one: S is used by then).
 void ChannelComputer::Strip::aggregate_lbp() {
-  if (!c.lbp) return;
+  if (!config.lbp) return;
   const RowSpan& in = rows.lbp;
-  k.lbp(image_row(gray_plane(), in.begin), image.stride, width, in.rows(), b.lbp, b.stride);
-  aggregate(b.lbp + static_cast<std::ptrdiff_t>(y0() - in.begin) * b.stride, b.stride, take_channels(1));
+  kernels.lbp(image_row(gray_plane(), in.begin), image.stride, width, in.rows(), buffers.lbp, buffers.stride);
+  aggregate(buffers.lbp + static_cast<std::ptrdiff_t>(y0() - in.begin) * buffers.stride, buffers.stride,
+            take_channels(1));
 }
 
 // Output cell rows [y0, y1) / shrink of every channel; strips come in top-down order.

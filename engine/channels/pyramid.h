@@ -64,7 +64,7 @@ struct PyramidLevel {
 //                        |
 //                        +--resample a strip at a time--> lane.rows [(W+s) x window rows]  (streamed
 //                                                         images: scale 1 of odd sizes, octave_up)
-//   image or strips --ChannelComputer (channels.cpp, strips of 64 rows)--> lane.channels: the exact
+//   image or strips --ChannelComputer (channels.h, strips of 64 rows)--> lane.channels: the exact
 //   level's aggregated channels --conv_tri, or resample_smooth for an approximated level, + pad-->
 //   pool: every level's padded channels, level after level (what level(i).channels shows)
 //

@@ -7,6 +7,7 @@
 
 #include "engine/channels/channel_config.h"
 #include "engine/channels/channel_planes.h"
+#include "engine/channels/frame_bound.h"
 #include "engine/core/image_view.h"
 #include "engine/core/status.h"
 #include "engine/core/worker_pool.h"
@@ -63,7 +64,7 @@ struct PyramidLevel {
 //                        |
 //                        +--resample a strip at a time--> lane.rows [(W+s) x window rows]  (streamed
 //                                                         images: scale 1 of odd sizes, octave_up)
-//   image or strips --ChannelComputer (channels.cpp, strips of 64 rows)--> lane.channels: the exact
+//   image or strips --ChannelComputer (channels.h, strips of 64 rows)--> lane.channels: the exact
 //   level's aggregated channels --conv_tri, or resample_smooth for an approximated level, + pad-->
 //   pool: every level's padded channels, level after level (what level(i).channels shows)
 //
@@ -125,8 +126,7 @@ class Pyramid {
   PyramidConfig pyramid_config_;
   PyramidLevel levels_[PyramidConfig::kMaxLevels];
   int level_count_ = 0;
-  int max_width_ = 0;
-  int max_height_ = 0;
+  FrameBound bound_;
   bool ready_ = false;
   struct Buffers;
   struct Lane;           // pyramid.cpp: what one lane of work writes
@@ -134,6 +134,8 @@ class Pyramid {
   struct Layout;         // pyramid.cpp: the parts of lay_out()
   class StreamedImage;   // pyramid.cpp: exact-level rows resampled on request
   class ImageResampler;  // pyramid.cpp: whole exact-level images, a strip at a time
+  struct ExactImage;     // pyramid.cpp: the image an exact level's channels are computed on
+  struct LaneRounds;     // pyramid.cpp: the three rounds of compute_in_lanes
   Buffers* buffers_ = nullptr;
   static void lay_out(const ChannelConfig& channels, const PyramidConfig& pyramid, int max_width, int max_height,
                       int lanes, Arena& arena, Buffers* buffers);

@@ -12,7 +12,7 @@
 
 #include <immintrin.h>
 
-#include "simd/channels/table/channel_kernels_avx2.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/resample/resample_permute_rows_avx2.h"
 #include "simd/resample/resample_plan_avx2.h"
 #include "simd/resample/resample_vector.h"

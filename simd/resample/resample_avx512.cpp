@@ -15,8 +15,7 @@
 // Stack: the plan, 36 KB; on a fallback, the AVX2 kernel's (at most about 50 KB) instead.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
-#include "simd/channels/table/channel_kernels_avx2.h"
-#include "simd/channels/table/channel_kernels_avx512.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/lanes/intrinsics_avx512.h"
 #include "simd/resample/resample_half_avx512.h"
 #include "simd/resample/resample_permute_rows_avx512.h"

@@ -4,7 +4,7 @@
 
 #include <arm_neon.h>
 
-#include "simd/channels/table/channel_kernels_neon.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/resample/resample_vector.h"
 #include "simd/lanes/lanes_neon.h"
 

@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "simd/channels/table/channel_kernels_avx2.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/channels/smoothing/filter_lanes_avx2.h"
 #include "simd/lanes/first_lanes_avx2.h"
 #include "simd/resample/resample_permute_rows_avx2.h"

@@ -13,7 +13,7 @@
 
 #include <cstdint>
 
-#include "simd/channels/table/channel_kernels_avx512.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/channels/smoothing/filter_lanes_avx512.h"
 #include "simd/lanes/first_lanes_avx512.h"
 #include "simd/lanes/intrinsics_avx512.h"

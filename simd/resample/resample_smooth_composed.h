@@ -7,16 +7,13 @@
 #include <cstddef>
 
 #include "simd/channel_kernels.h"
+#include "simd/channels/table/channel_kernels_named.h"
 
 namespace ubd {
 namespace {  // internal linkage: each ISA's file instantiates it with its own kernels
 
-using ResampleKernel = void (*)(const float*, std::ptrdiff_t, float*, std::ptrdiff_t, const ResampleAxis&,
-                                const ResampleAxis&, float, float*);
-using ConvTriKernel = void (*)(const float*, std::ptrdiff_t, float*, std::ptrdiff_t, int, int, int, float*);
-
 // Per plane: resample into dst, then smooth dst in place.
-template <ResampleKernel kResample, ConvTriKernel kConvTri>
+template <ResampleKernel* kResample, ConvTriKernel* kConvTri>
 void resample_smooth_composed(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
                               std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
                               const float* ratio, int radius, float* resample_scratch, float* smooth_scratch) {

@@ -5,7 +5,7 @@
 #include <smmintrin.h>
 
 #include "simd/resample/resample_vector.h"
-#include "simd/channels/table/channel_kernels_sse41.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/lanes/lanes_sse41.h"
 
 namespace ubd::sse41 {

@@ -4,7 +4,7 @@
 
 #include <immintrin.h>
 
-#include "simd/channels/table/channel_kernels_avx2.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/channels/smoothing/filter_lanes_avx2.h"
 #include "simd/channels/smoothing/conv_tri_vector.h"
 

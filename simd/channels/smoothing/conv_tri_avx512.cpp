@@ -3,7 +3,7 @@
 // gain is the lane shift: one valignd, so the radius >= 2 row pass runs in registers.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
-#include "simd/channels/table/channel_kernels_avx512.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/channels/smoothing/filter_lanes_avx512.h"
 #include "simd/lanes/intrinsics_avx512.h"
 #include "simd/channels/smoothing/conv_tri_vector.h"

@@ -5,7 +5,7 @@
 #include <arm_neon.h>
 
 #include "simd/channels/smoothing/conv_tri_vector.h"
-#include "simd/channels/table/channel_kernels_neon.h"
+#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/lanes/lanes_neon.h"
 
 namespace ubd::neon {

@@ -8,8 +8,10 @@
 
 namespace ubd {
 
-const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic) {
-  static const ChannelKernels table = {
+namespace {
+
+constexpr ChannelKernels scalar_reference_table() {
+  return {
       scalar::luv,
       scalar::gray,
       scalar::conv_tri,
@@ -25,26 +27,28 @@ const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic) {
       scalar::multiply,
       scalar::resample_smooth,
   };
-  // The same with the portable arithmetic's entries (simd/arithmetic.h); written out, not
-  // copied at run time, so that both tables are constant-initialised (no code of this
-  // file's ISA runs before its CPU check).
-  static const ChannelKernels portable = {
-      scalar::portable::luv,
-      scalar::gray,
-      scalar::conv_tri,
-      scalar::portable::grad_mag,
-      scalar::portable::grad_mag_band,
-      scalar::portable::grad_mag_band_acos_index,
-      scalar::portable::grad_mag_norm,
-      scalar::grad_hist,
-      scalar::grad_hist_acos_index,
-      scalar::lbp,
-      scalar::aggregate,
-      scalar::resample,
-      scalar::multiply,
-      scalar::resample_smooth,
-  };
-  return arithmetic == Arithmetic::kPortable ? portable : table;
+}
+
+// The reference table with the portable arithmetic's entries (simd/arithmetic.h), every other
+// kernel being the same in both arithmetics.
+constexpr ChannelKernels scalar_portable_table() {
+  ChannelKernels k = scalar_reference_table();
+  k.luv = scalar::portable::luv;
+  k.grad_mag = scalar::portable::grad_mag;
+  k.grad_mag_band = scalar::portable::grad_mag_band;
+  k.grad_mag_band_acos_index = scalar::portable::grad_mag_band_acos_index;
+  k.grad_mag_norm = scalar::portable::grad_mag_norm;
+  return k;
+}
+
+}  // namespace
+
+const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic) {
+  // constexpr: both tables are constant-initialised (no code of this file's ISA runs before
+  // its CPU check).
+  static constexpr ChannelKernels reference = scalar_reference_table();
+  static constexpr ChannelKernels portable = scalar_portable_table();
+  return arithmetic == Arithmetic::kPortable ? portable : reference;
 }
 
 namespace {

@@ -6,35 +6,21 @@
 #include "simd/channels/color/pixel_bytes_neon.h"
 #include "simd/channels/gradient/grad_mag_lanes_neon.h"
 #include "simd/channels/table/channel_kernel_tables.h"
-#include "simd/channels/table/channel_kernels_neon.h"
 #include "simd/channels/table/channel_table_vector.h"
 #include "simd/lanes/lanes_neon.h"
 #include "simd/resample/resample_smooth_composed.h"
 
 namespace ubd {
-namespace {
-
-struct NeonKernels {
-  using Lanes = neon::Lanes;
-  using Pixels = neon::Pixels;
-  using GradMagLanes = neon::GradMagLanes;
-  using Rcp = neon::ReferenceRcp;
-  using RcpPositiveNormal = neon::ReferenceRcpPositiveNormal;
-  using LbpTable = lbp_vector::LookupTable<neon::Lanes>;
-  static constexpr auto conv_tri = neon::conv_tri;
-  static constexpr auto resample = neon::resample;
-  // No fused form: the composition of this ISA's resample and conv_tri
-  // (simd/resample/resample_smooth_composed.h).
-  static constexpr auto resample_smooth = resample_smooth_composed<neon::resample, neon::conv_tri>;
-};
-
-}  // namespace
 
 const ChannelKernels& neon_channel_kernels(Arithmetic arithmetic) {
-  using Kernels = NeonKernels;
-  static constexpr ChannelKernels reference = channel_table_vector::table<Kernels, false>();
-  static constexpr ChannelKernels portable = channel_table_vector::table<Kernels, true>();
-  return arithmetic == Arithmetic::kPortable ? portable : reference;
+  // No fused resample + smooth: the composition of its resample and conv_tri
+  // (simd/resample/resample_smooth_composed.h).
+  using L = neon::Lanes;
+  using Binding =
+      channel_table_vector::Binding<L, neon::Pixels, neon::GradMagLanes, neon::ReferenceRcp,
+                                    neon::ReferenceRcpPositiveNormal, lbp_vector::LookupTable<L>, neon::conv_tri,
+                                    neon::resample, resample_smooth_composed<neon::resample, neon::conv_tri>>;
+  return channel_table_vector::tables<Binding>(arithmetic);
 }
 
 }  // namespace ubd

@@ -1,12 +1,14 @@
 // One vector ISA's ChannelKernels table, written once: the family templates bound to the
 // ISA's lanes, plus the kernels an ISA provides as named functions (schedules of its own:
 // triangle filter, resampling). Instantiated by channel_table_<isa>.cpp,
-// compiled with that ISA's flags; parameters outside a kernel's vector path (e.g. shrink != 4,
+// compiled with that ISA's flags, which only names its Binding; parameters outside a kernel's vector path (e.g. shrink != 4,
 // > 4 bytes per pixel) fall back to scalar inside it.
 //
 // The tables are constexpr, hence constant-initialised: no code of an ISA runs before its CPU
 // check (simd/isa.h).
 #pragma once
+
+#include <type_traits>
 
 #include "simd/channel_kernels.h"
 #include "simd/channels/aggregate/aggregate_vector.h"
@@ -15,15 +17,30 @@
 #include "simd/channels/gradient/grad_mag_vector.h"
 #include "simd/channels/histogram/grad_hist_vector.h"
 #include "simd/channels/lbp/lbp_vector.h"
+#include "simd/channels/table/channel_kernels_named.h"
 
 namespace ubd::channel_table_vector {
 // Internal linkage: each ISA's file compiles its own copy with its own instruction set flags.
 namespace {
 
-// Isa provides: Lanes (simd/lanes/lanes_<isa>.h), Pixels (simd/channels/color/pixel_bytes_<isa>.h),
-// GradMagLanes (simd/channels/gradient/grad_mag_lanes_<isa>.h), Rcp and RcpPositiveNormal
-// (simd/channels/approx/approx_<isa>.h), LbpTable (the 256 pattern values' lookup), and the
-// named kernels conv_tri, resample and resample_smooth.
+// What an ISA binds into its tables: Lanes (simd/lanes/lanes_<isa>.h), Pixels
+// (simd/channels/color/pixel_bytes_<isa>.h), GradMagLanes (simd/channels/gradient/grad_mag_lanes_<isa>.h),
+// Rcp and RcpPositiveNormal (simd/channels/approx/approx_<isa>.h), LbpTable (the 256 pattern
+// values' lookup), and the named kernels (simd/channels/table/channel_kernels_named.h).
+template <class LanesT, class PixelsT, class GradMagLanesT, class RcpT, class RcpPositiveNormalT, class LbpTableT,
+          ConvTriKernel* kConvTri, ResampleKernel* kResample, ResampleSmoothKernel* kResampleSmooth>
+struct Binding {
+  using Lanes = LanesT;
+  using Pixels = PixelsT;
+  using GradMagLanes = GradMagLanesT;
+  using Rcp = RcpT;
+  using RcpPositiveNormal = RcpPositiveNormalT;
+  using LbpTable = LbpTableT;
+  static constexpr ConvTriKernel* conv_tri = kConvTri;
+  static constexpr ResampleKernel* resample = kResample;
+  static constexpr ResampleSmoothKernel* resample_smooth = kResampleSmooth;
+};
+
 template <class Isa, bool kPortable>
 constexpr ChannelKernels table() {
   using L = typename Isa::Lanes;
@@ -45,6 +62,14 @@ constexpr ChannelKernels table() {
   k.multiply = aggregate_vector::multiply<L>;
   k.resample_smooth = Isa::resample_smooth;
   return k;
+}
+
+// The ISA's table for an arithmetic (what <isa>_channel_kernels returns).
+template <class Isa>
+const ChannelKernels& tables(Arithmetic arithmetic) {
+  static constexpr ChannelKernels reference = table<Isa, false>();
+  static constexpr ChannelKernels portable = table<Isa, true>();
+  return arithmetic == Arithmetic::kPortable ? portable : reference;
 }
 
 }  // namespace

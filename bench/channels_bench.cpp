@@ -265,7 +265,7 @@ void run_pyramid(benchmark::State& state, Isa isa, Arithmetic arith) {
 // Refuses (or allows again) the x86 kernels' rcpps/rsqrtps: they then gather from the tables.
 void refuse_approx_hardware(bool refuse) {
 #ifdef UBD_HAVE_AVX2
-  avx2::allow_approx_hardware(!refuse);  // also AVX-512's switch (simd/channels/approx/approx_state_x86.h)
+  avx2::allow_approx_hardware(!refuse);  // also AVX-512's switch (simd/channels/approx/approx_state.h)
 #endif
 #ifdef UBD_HAVE_SSE41
   sse41::allow_approx_hardware(!refuse);

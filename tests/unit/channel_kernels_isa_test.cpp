@@ -77,7 +77,7 @@ std::vector<Variant> variants() {
     out.push_back({isa, false, Arithmetic::kPortable});
     // Tables next, so that the default (reference, instruction allowed) is what remains.
 #ifdef UBD_HAVE_AVX2
-    // AVX-512 shares the AVX2 state (simd/channels/approx/approx_state_x86.h) and its switch.
+    // AVX-512 shares the AVX2 state (simd/channels/approx/approx_state.h) and its switch.
     if ((isa == Isa::Avx2 || isa == Isa::Avx512) && avx2::approx_hardware_agrees())
       out.push_back({isa, true, Arithmetic::kReference});
 #endif

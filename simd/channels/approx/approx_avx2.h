@@ -1,103 +1,42 @@
-// AVX2 forms of the reference's approximate reciprocal and reciprocal square root
-// (reference_rcp / reference_rsqrt of simd/channel_kernels.h), for the channel kernels.
+// The AVX2 policy of the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h, which says
+// why the results are emulated): the lookups are 8-lane gathers; rcpps / rsqrtps replace them
+// where this CPU's passed the check (approx_tables_avx2.cpp). That holds on the AMD CPU the
+// tables were measured on; on a CPU that differs the check fails and the gather is used.
 //
-// Why not _mm256_rcp_ps / _mm256_rsqrt_ps: their results are implementation-defined and
-// differ between CPU vendors (and from the tables the golden outputs were made with). The
-// reference results depend only on the top 12 mantissa bits (rsqrt: plus exponent parity)
-// and scale exactly with the exponent, so a gather from a table built once from
-// reference_rcp / reference_rsqrt themselves, plus an exponent adjustment, gives the
-// same bits for every normal input. Lanes outside the fast path (zero, denormals, inf,
-// NaN, negative rsqrt, results that would flush) go through the scalar functions, so every
-// input gives exactly the scalar result.
-//
-// Where this CPU's rcpps / rsqrtps have been checked to give the table values (once, on
-// first use: every mantissa at two exponents and a strided sample at every exponent of
-// the fast path, see approx_tables_avx2.cpp), the fast path uses the instruction
-// instead of the gather. That holds on the AMD CPU the tables were measured on; on a CPU
-// that differs the check fails and the gather is used.
+// Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
 
 #include <immintrin.h>
 
 #include <cstdint>
 
-#include "simd/channels/approx/approx_state_x86.h"
-#include "simd/channel_kernels.h"
+#include "simd/channels/approx/approx_vector.h"
+#include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
+// Internal linkage: see simd/lanes/lanes_sse41.h.
+namespace {
 
-namespace detail {
-inline __m256 scalar_lanes(__m256 x, float (*f)(float)) {
-  alignas(32) float v[8];
-  _mm256_store_ps(v, x);
-  for (float& e : v) e = f(e);
-  return _mm256_load_ps(v);
-}
-}  // namespace detail
-
-// `a` = approx_state(), fetched once per kernel call (not per vector).
-inline __m256 reference_rcp8(__m256 x, const Approx& a) {
-  const __m256i u = _mm256_castps_si256(x);
-  const __m256i e = _mm256_and_si256(_mm256_srli_epi32(u, 23), _mm256_set1_epi32(0xff));
-  // Fast path: exponent in [1, 252] (normal input, result neither infinite nor flushed).
-  const __m256i bad = _mm256_or_si256(_mm256_cmpeq_epi32(e, _mm256_setzero_si256()),
-                                      _mm256_cmpgt_epi32(e, _mm256_set1_epi32(252)));
-  if (!_mm256_testz_si256(bad, bad)) return detail::scalar_lanes(x, reference_rcp);
-  if (a.hardware) return _mm256_rcp_ps(x);
-  const __m256i k = _mm256_and_si256(_mm256_srli_epi32(u, 11), _mm256_set1_epi32(0xfff));
-  const __m256i t = _mm256_i32gather_epi32(a.rcp, k, 4);
-  // The table result is for an input in [1, 2): lower its exponent by the input's.
-  const __m256i shift = _mm256_slli_epi32(_mm256_sub_epi32(e, _mm256_set1_epi32(127)), 23);
-  const __m256i sign = _mm256_and_si256(u, _mm256_set1_epi32(static_cast<int>(0x80000000u)));
-  return _mm256_castsi256_ps(_mm256_or_si256(_mm256_sub_epi32(t, shift), sign));
-}
-
-inline __m256 reference_rsqrt8(__m256 x, const Approx& a) {
-  const __m256i u = _mm256_castps_si256(x);
-  const __m256i e = _mm256_and_si256(_mm256_srli_epi32(u, 23), _mm256_set1_epi32(0xff));
-  const __m256i zero_or_denormal = _mm256_cmpeq_epi32(e, _mm256_setzero_si256());
-  // Fast path: positive normal finite inputs, plus +-0 / denormals (-> +-inf, handled
-  // below because flat image regions produce them all the time).
-  const __m256i negative = _mm256_cmpgt_epi32(_mm256_setzero_si256(), u);
-  const __m256i bad = _mm256_or_si256(_mm256_andnot_si256(zero_or_denormal, negative),
-                                      _mm256_cmpeq_epi32(e, _mm256_set1_epi32(0xff)));
-  if (!_mm256_testz_si256(bad, bad)) return detail::scalar_lanes(x, reference_rsqrt);
-  const __m256i inf = _mm256_or_si256(_mm256_set1_epi32(0x7f800000),
-                                      _mm256_and_si256(u, _mm256_set1_epi32(static_cast<int>(0x80000000u))));
-  if (a.hardware)
-    return _mm256_castsi256_ps(_mm256_blendv_epi8(_mm256_castps_si256(_mm256_rsqrt_ps(x)), inf, zero_or_denormal));
-  const __m256i unbiased = _mm256_sub_epi32(e, _mm256_set1_epi32(127));
-  const __m256i parity = _mm256_and_si256(unbiased, _mm256_set1_epi32(1));
-  const __m256i k = _mm256_or_si256(_mm256_slli_epi32(parity, 12),
-                                    _mm256_and_si256(_mm256_srli_epi32(u, 11), _mm256_set1_epi32(0xfff)));
-  const __m256i t = _mm256_i32gather_epi32(a.rsqrt, k, 4);
-  // (unbiased - parity) is even: halving it is exact (arithmetic shift keeps the sign).
-  const __m256i half = _mm256_srai_epi32(_mm256_sub_epi32(unbiased, parity), 1);
-  const __m256i r = _mm256_sub_epi32(t, _mm256_slli_epi32(half, 23));
-  return _mm256_castsi256_ps(_mm256_blendv_epi8(r, inf, zero_or_denormal));
-}
-
-// reference_rcp for positive x whose exponent field is in [1, 252] (input and reciprocal
-// normal: reference_rcp8's special-case test could never fire), e.g. the LUV denominator.
-inline __m256 rcp_positive_normal8(__m256 x, const Approx& a) {
-  if (a.hardware) return _mm256_rcp_ps(x);
-  const __m256i u = _mm256_castps_si256(x);
-  const __m256i index = _mm256_and_si256(_mm256_srli_epi32(u, 11), _mm256_set1_epi32(0xfff));
-  const __m256i t = _mm256_i32gather_epi32(a.rcp, index, 4);
-  // The table result is for an input in [1, 2): lower its exponent by the input's.
-  const __m256i exponent = _mm256_and_si256(u, _mm256_set1_epi32(0x7f800000));
-  const __m256i shift = _mm256_sub_epi32(exponent, _mm256_set1_epi32(127 << 23));
-  return _mm256_castsi256_ps(_mm256_sub_epi32(t, shift));
-}
-
-// The two as functors for the family templates (the state fetched once per kernel call).
-struct ReferenceRcp {
-  Approx approx = approx_state();
-  __m256 operator()(__m256 x) const { return reference_rcp8(x, approx); }
-};
-struct ReferenceRcpPositiveNormal {
-  Approx approx = approx_state();
-  __m256 operator()(__m256 x) const { return rcp_positive_normal8(x, approx); }
+struct ApproxLanes : Lanes {
+  typedef std::int32_t Int32s __attribute__((vector_size(32)));
+  typedef std::uint32_t Uint32s __attribute__((vector_size(32)));
+  static Int32s bits(V x) { return (Int32s)_mm256_castps_si256(x); }
+  static V floats(Int32s b) { return _mm256_castsi256_ps((__m256i)b); }
+  static bool any(Int32s mask) { return !_mm256_testz_si256((__m256i)mask, (__m256i)mask); }
+  static Int32s select_bits(Int32s mask, Int32s if_set, Int32s if_clear) {
+    return (Int32s)_mm256_blendv_epi8((__m256i)if_clear, (__m256i)if_set, (__m256i)mask);
+  }
+  static Int32s lookup_bits(const std::int32_t* t, Int32s i) {
+    return (Int32s)_mm256_i32gather_epi32(t, (__m256i)i, 4);
+  }
+  static constexpr bool kHardwareApprox = true;
+  static V hardware_rcp(V x) { return _mm256_rcp_ps(x); }
+  static V hardware_rsqrt(V x) { return _mm256_rsqrt_ps(x); }
+  static ApproxState approx_state() { return avx2::approx_state(); }
 };
 
+using ReferenceRcp = approx_vector::ReferenceRcp<ApproxLanes>;
+using ReferenceRcpPositiveNormal = approx_vector::ReferenceRcpPositiveNormal<ApproxLanes>;
+
+}  // namespace
 }  // namespace ubd::avx2

@@ -18,8 +18,7 @@ namespace ubd::avx2 {
 namespace {
 
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : Lanes {
-  using Approx = avx2::Approx;
+struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
   static void store_index(std::int32_t* p, I v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
   static V min(V a, V b) { return _mm256_min_ps(a, b); }
   static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
@@ -37,7 +36,6 @@ struct GradMagLanes : Lanes {
   static I clamp(I v, int lo, int hi) {
     return _mm256_min_epi32(_mm256_max_epi32(v, _mm256_set1_epi32(lo)), _mm256_set1_epi32(hi));
   }
-  static Approx approx() { return approx_state(); }
   static bool any_inf_or_nan(V m2) {
     const __m256i u = _mm256_castps_si256(m2);
     const __m256i special = _mm256_cmpeq_epi32(_mm256_max_epu32(u, _mm256_set1_epi32(0x7f800000)), u);
@@ -46,22 +44,6 @@ struct GradMagLanes : Lanes {
   static M below_smallest_normal(V m2) {
     return _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(0x00800000), _mm256_castps_si256(m2)));
   }
-  static V reference_rsqrt(V x, const Approx& a) { return reference_rsqrt8(x, a); }
-  static V reference_rcp(V x, const Approx& a) { return reference_rcp8(x, a); }
-  // reference_rsqrt8's fast path without its special-case checks.
-  static V rsqrt_positive_normal(V x, const Approx& a) {
-    if (a.hardware) return _mm256_rsqrt_ps(x);
-    const __m256i u = _mm256_castps_si256(x);
-    const __m256i unbiased = _mm256_sub_epi32(_mm256_srli_epi32(u, 23), _mm256_set1_epi32(127));
-    const __m256i parity = _mm256_and_si256(unbiased, _mm256_set1_epi32(1));
-    const __m256i k = _mm256_or_si256(_mm256_slli_epi32(parity, 12),
-                                      _mm256_and_si256(_mm256_srli_epi32(u, 11), _mm256_set1_epi32(0xfff)));
-    const __m256i t = _mm256_i32gather_epi32(a.rsqrt, k, 4);
-    const __m256i half = _mm256_srai_epi32(_mm256_sub_epi32(unbiased, parity), 1);
-    return _mm256_castsi256_ps(_mm256_sub_epi32(t, _mm256_slli_epi32(half, 23)));
-  }
-  // reference_rcp for a positive normal input (no sign to restore).
-  static V rcp_normal(V x, const Approx& a) { return rcp_positive_normal8(x, a); }
   // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
   static V sqrt(V x) { return _mm256_sqrt_ps(x); }
 };

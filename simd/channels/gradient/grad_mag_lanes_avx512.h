@@ -19,8 +19,7 @@ namespace ubd::avx512 {
 namespace {
 
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : Lanes {
-  using Approx = avx2::Approx;
+struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
   static void store_index(std::int32_t* p, I v) { _mm512_storeu_si512(p, v); }
   // vminps returns its second operand when either is NaN: non-NaN for the constant clamp.
   static V min(V a, V b) { return _mm512_min_ps(a, b); }
@@ -43,17 +42,12 @@ struct GradMagLanes : Lanes {
   static I clamp(I v, int lo, int hi) {
     return _mm512_min_epi32(_mm512_max_epi32(v, _mm512_set1_epi32(lo)), _mm512_set1_epi32(hi));
   }
-  static Approx approx() { return approx_state(); }
   static bool any_inf_or_nan(V m2) {
     return _mm512_cmpge_epu32_mask(_mm512_castps_si512(m2), _mm512_set1_epi32(0x7f800000)) != 0;
   }
   static M below_smallest_normal(V m2) {
     return _mm512_cmplt_epi32_mask(_mm512_castps_si512(m2), _mm512_set1_epi32(0x00800000));
   }
-  static V reference_rsqrt(V x, const Approx& a) { return reference_rsqrt16(x, a); }
-  static V reference_rcp(V x, const Approx& a) { return reference_rcp16(x, a); }
-  static V rsqrt_positive_normal(V x, const Approx& a) { return rsqrt_positive_normal16(x, a); }
-  static V rcp_normal(V x, const Approx& a) { return rcp_positive_normal16(x, a); }
   // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
   static V sqrt(V x) { return _mm512_sqrt_ps(x); }
 };

@@ -20,14 +20,8 @@ namespace ubd::neon {
 // Internal linkage: see simd/lanes/lanes_sse41.h.
 namespace {
 
-struct Tables {
-  const std::uint32_t* rcp;
-  const std::uint32_t* rsqrt;
-};
-
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : Lanes {
-  using Approx = Tables;
+struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
   // memcpy: the angle mode stores the indices into the float orientation row (no aliasing
   // question for the optimiser); compiles to one vector store.
   static void store_index(std::int32_t* p, I v) { std::memcpy(p, &v, sizeof v); }
@@ -50,23 +44,8 @@ struct GradMagLanes : Lanes {
         veorq_u32(vreinterpretq_u32_f32(v), vandq_u32(vreinterpretq_u32_f32(s), vdupq_n_u32(0x80000000u))));
   }
   static I clamp(I v, int lo, int hi) { return vminq_s32(vmaxq_s32(v, vdupq_n_s32(lo)), vdupq_n_s32(hi)); }
-  static Approx approx() { return {rcp_mantissa_table(), rsqrt_mantissa_table()}; }
   static bool any_inf_or_nan(V m2) { return any_lane(vcgeq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x7f800000u))); }
   static M below_smallest_normal(V m2) { return vcltq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x00800000u)); }
-  static V reference_rsqrt(V x, const Approx& a) { return reference_rsqrt4(x, a.rsqrt); }
-  static V reference_rcp(V x, const Approx& a) { return reference_rcp4(x, a.rcp); }
-  // reference_rsqrt4's table path without its special-case checks.
-  static V rsqrt_positive_normal(V x, const Approx& a) {
-    const uint32x4_t u = vreinterpretq_u32_f32(x);
-    const int32x4_t unbiased = vsubq_s32(vreinterpretq_s32_u32(vshrq_n_u32(u, 23)), vdupq_n_s32(127));
-    const int32x4_t parity = vandq_s32(unbiased, vdupq_n_s32(1));
-    const int32x4_t k = vorrq_s32(vshlq_n_s32(parity, 12),
-                                  vreinterpretq_s32_u32(vandq_u32(vshrq_n_u32(u, 11), vdupq_n_u32(0xfff))));
-    const int32x4_t half = vshrq_n_s32(vsubq_s32(unbiased, parity), 1);
-    return vreinterpretq_f32_u32(vsubq_u32(lookup4(a.rsqrt, k), vreinterpretq_u32_s32(vshlq_n_s32(half, 23))));
-  }
-  // reference_rcp for a positive normal input (no sign to restore).
-  static V rcp_normal(V x, const Approx& a) { return rcp_positive_normal4(x, a.rcp); }
 #if defined(__aarch64__)
   // Correctly rounded (IEEE) on AArch64, as on x86 (portable arithmetic).
   static V sqrt(V x) { return vsqrtq_f32(x); }

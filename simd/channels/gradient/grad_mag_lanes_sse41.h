@@ -18,8 +18,7 @@ namespace ubd::sse41 {
 namespace {
 
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : Lanes {
-  using Approx = sse41::Approx;
+struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
   static void store_index(std::int32_t* p, I v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); }
   static V min(V a, V b) { return _mm_min_ps(a, b); }
   static M greater(V a, V b) { return _mm_cmpgt_ps(a, b); }
@@ -37,7 +36,6 @@ struct GradMagLanes : Lanes {
   static I clamp(I v, int lo, int hi) {
     return _mm_min_epi32(_mm_max_epi32(v, _mm_set1_epi32(lo)), _mm_set1_epi32(hi));
   }
-  static Approx approx() { return approx_state(); }
   static bool any_inf_or_nan(V m2) {
     const __m128i u = _mm_castps_si128(m2);
     const __m128i special = _mm_cmpeq_epi32(_mm_max_epu32(u, _mm_set1_epi32(0x7f800000)), u);
@@ -46,21 +44,6 @@ struct GradMagLanes : Lanes {
   static M below_smallest_normal(V m2) {
     return _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(0x00800000), _mm_castps_si128(m2)));
   }
-  static V reference_rsqrt(V x, const Approx& a) { return reference_rsqrt4(x, a); }
-  static V reference_rcp(V x, const Approx& a) { return reference_rcp4(x, a); }
-  // reference_rsqrt4's fast path without its special-case checks.
-  static V rsqrt_positive_normal(V x, const Approx& a) {
-    if (a.hardware) return _mm_rsqrt_ps(x);
-    const __m128i u = _mm_castps_si128(x);
-    const __m128i unbiased = _mm_sub_epi32(_mm_srli_epi32(u, 23), _mm_set1_epi32(127));
-    const __m128i parity = _mm_and_si128(unbiased, _mm_set1_epi32(1));
-    const __m128i k = _mm_or_si128(_mm_slli_epi32(parity, 12),
-                                   _mm_and_si128(_mm_srli_epi32(u, 11), _mm_set1_epi32(0xfff)));
-    const __m128i half = _mm_srai_epi32(_mm_sub_epi32(unbiased, parity), 1);
-    return _mm_castsi128_ps(_mm_sub_epi32(lookup4(a.rsqrt, k), _mm_slli_epi32(half, 23)));
-  }
-  // reference_rcp for a positive normal input (no sign to restore).
-  static V rcp_normal(V x, const Approx& a) { return rcp_positive_normal4(x, a); }
   // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
   static V sqrt(V x) { return _mm_sqrt_ps(x); }
 };

@@ -44,7 +44,7 @@
 //   static V reference_rsqrt(V, const Approx&);    // reference_rsqrt, every input
 //   static V reference_rcp(V, const Approx&);      // reference_rcp, every input
 //   static V rsqrt_positive_normal(V, const Approx&);  // reference_rsqrt where positive normal
-//   static V rcp_normal(V, const Approx&);  // reference_rcp for positive x in [2^-64, 1e10]
+//   static V rcp_positive_normal(V, const Approx&);  // reference_rcp for positive x in [2^-64, 1e10]
 //   static V sqrt(V);  static V div(V, V);   // correctly rounded (portable arithmetic)
 #pragma once
 
@@ -141,7 +141,7 @@ inline void finish(const Winner<L>& w, const Finish<L>& f, float* mag, std::int3
   const V inv = L::select(L::below_smallest_normal(w.m2), f.max_inv,
                           L::min(L::rsqrt_positive_normal(w.m2, f.approx), f.max_inv));
   // inv is in [2^-64, 1e10]: normal, with a normal reciprocal (rcp's fast path).
-  L::store(mag, L::rcp_normal(inv, f.approx));
+  L::store(mag, L::rcp_positive_normal(inv, f.approx));
   // |Gx| * inv <= 1 + 2^-11 here, so the index is within the table without a clamp.
   if (index != nullptr) L::store_index(index, acos_index(w, inv, f));
 }

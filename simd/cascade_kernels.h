@@ -93,17 +93,18 @@ bool cascade_depth2_window(const CascadeDepth2Model& model, const float* window,
 // last surviving lane over, so one long-lived window does not keep a whole vector busy).
 bool cascade_depth2_resume(const CascadeDepth2Model& model, int first, const float* window, float h, float* score);
 }  // namespace scalar
+// The vector scans of depth-2 cascades, with the specification's signature.
 namespace sse41 {
-int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
-}  // namespace sse41
+decltype(scalar::cascade_depth2) cascade_depth2;
+}
 namespace avx2 {
-int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
-}  // namespace avx2
+decltype(scalar::cascade_depth2) cascade_depth2;
+}
 namespace avx512 {
-int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
-}  // namespace avx512
+decltype(scalar::cascade_depth2) cascade_depth2;
+}
 namespace neon {
-int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity);
-}  // namespace neon
+decltype(scalar::cascade_depth2) cascade_depth2;
+}
 
 }  // namespace ubd

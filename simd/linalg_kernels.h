@@ -28,17 +28,18 @@ namespace scalar {
 float dot(const float* a, const float* b, std::size_t n);
 void matvec(const float* A, std::size_t rows, std::size_t cols, std::size_t row_stride, const float* x, float* y);
 }  // namespace scalar
+// The vector kernels, with the specification's signatures.
 namespace sse41 {
-float dot(const float* a, const float* b, std::size_t n);
-void matvec(const float* A, std::size_t rows, std::size_t cols, std::size_t row_stride, const float* x, float* y);
+decltype(scalar::dot) dot;
+decltype(scalar::matvec) matvec;
 }  // namespace sse41
 namespace avx2 {
-float dot(const float* a, const float* b, std::size_t n);
-void matvec(const float* A, std::size_t rows, std::size_t cols, std::size_t row_stride, const float* x, float* y);
+decltype(scalar::dot) dot;
+decltype(scalar::matvec) matvec;
 }  // namespace avx2
 namespace neon {
-float dot(const float* a, const float* b, std::size_t n);
-void matvec(const float* A, std::size_t rows, std::size_t cols, std::size_t row_stride, const float* x, float* y);
+decltype(scalar::dot) dot;
+decltype(scalar::matvec) matvec;
 }  // namespace neon
 
 }  // namespace ubd

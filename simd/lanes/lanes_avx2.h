@@ -68,6 +68,12 @@ struct Lanes {
   static M equal(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a, b)); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm256_blendv_ps(_mm256_and_ps(in1, m1), m0, in0); }
 
+  // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h); see simd/lanes/lanes_sse41.h.
+  static bool any(I mask) { return !_mm256_testz_si256(mask, mask); }
+  static I gather_int(const std::int32_t* table, I index) { return _mm256_i32gather_epi32(table, index, 4); }
+  static V hardware_rcp(V x) { return _mm256_rcp_ps(x); }
+  static V hardware_rsqrt(V x) { return _mm256_rsqrt_ps(x); }
+
   // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
   // fused, and the sum of the lanes.
   static V mul_add(V acc, V a, V b) { return _mm256_fmadd_ps(a, b, acc); }

@@ -96,6 +96,20 @@ struct Lanes {
   static I zero_above(I b, I last) { return _mm512_maskz_mov_epi32(_mm512_cmple_epi32_mask(b, last), b); }
   static M equal(I a, I b) { return _mm512_cmpeq_epi32_mask(a, b); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm512_mask_blend_ps(in0, _mm512_maskz_mov_ps(in1, m1), m0); }
+
+  // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h); see simd/lanes/lanes_sse41.h.
+  // The instructions are rcpps/rsqrtps on the two 256-bit halves (VEX encodings under
+  // AVX-512VL), not vrcp14ps/vrsqrt14ps: those are more accurate than the reference, so they
+  // give other bits.
+  static bool any(I mask) { return _mm512_movepi32_mask(mask) != 0; }
+  static I gather_int(const std::int32_t* table, I index) { return _mm512_i32gather_epi32(index, table, 4); }
+  static V hardware_rcp(V x) { return on_halves<_mm256_rcp_ps>(x); }
+  static V hardware_rsqrt(V x) { return on_halves<_mm256_rsqrt_ps>(x); }
+  template <__m256 (*kOp)(__m256)>
+  static V on_halves(V x) {
+    const __m256 low = kOp(_mm512_castps512_ps256(x));
+    return _mm512_insertf32x8(_mm512_castps256_ps512(low), kOp(_mm512_extractf32x8_ps(x, 1)), 1);
+  }
 };
 
 // A 256-entry float table (the LBP pattern values) held in 16 registers and looked up by

@@ -84,6 +84,14 @@ struct Lanes {
     return vreinterpretq_f32_u32(vbslq_u32(in0, vreinterpretq_u32_f32(m0), m1_bits));
   }
 
+  // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h): whether any lane of an
+  // int32 comparison mask is set (no vmaxvq on ARMv7). No instructions: vrecpe / vrsqrte
+  // return 8-bit estimates that differ from the x86 values the reference carries.
+  static bool any(I mask) {
+    const int32x2_t folded = vorr_s32(vget_low_s32(mask), vget_high_s32(mask));
+    return (vget_lane_s32(folded, 0) | vget_lane_s32(folded, 1)) != 0;
+  }
+
   // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
   // (vmla, on both targets), and the sum of the lanes (by hand: ARMv7 has no vaddvq).
   static V mul_add(V acc, V a, V b) { return vmlaq_f32(acc, a, b); }

@@ -72,6 +72,12 @@ struct Lanes {
   // m0 where in0, else m1 where in1, else +0.
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm_blendv_ps(_mm_and_ps(in1, m1), m0, in0); }
 
+  // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h): whether any lane of an
+  // int32 comparison mask is set, and the ISA's approximate instructions.
+  static bool any(I mask) { return !_mm_testz_si128(mask, mask); }
+  static V hardware_rcp(V x) { return _mm_rcp_ps(x); }
+  static V hardware_rsqrt(V x) { return _mm_rsqrt_ps(x); }
+
   // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
   // (fused where the ISA has FMA), and the sum of the lanes.
   static V mul_add(V acc, V a, V b) { return _mm_add_ps(acc, _mm_mul_ps(a, b)); }

@@ -15,7 +15,7 @@ namespace ubd::approx_check_vector {
 // Internal linkage: each ISA's file compiles its own copy with its own instruction set flags.
 namespace {
 
-template <class B>
+template <class L, ApproxState (*kState)()>
 class HardwareApprox {
  public:
   static bool agrees() {
@@ -28,10 +28,10 @@ class HardwareApprox {
   }
 
  private:
-  using A = approx_vector::Approximations<B>;
-  using V = typename B::V;
-  using S = typename B::Int32s;
-  static constexpr int kLanes = B::kLanes;
+  using A = approx_vector::Approximations<L, kState>;
+  using V = typename L::V;
+  using S = typename A::S;
+  static constexpr int kLanes = L::kLanes;
 
   static const std::int32_t* rcp_table() {
     return reinterpret_cast<const std::int32_t*>(reference_rcp_mantissa_bits());
@@ -39,6 +39,8 @@ class HardwareApprox {
   static const std::int32_t* rsqrt_table() {
     return reinterpret_cast<const std::int32_t*>(reference_rsqrt_mantissa_bits());
   }
+
+  static bool none(S mask) { return !L::any((typename L::I)mask); }
 
   static S lane_index() {
     S lanes{};
@@ -49,16 +51,16 @@ class HardwareApprox {
   // Hardware vs table path on the inputs with the given exponent and mantissas m, m + step, ...
   static bool same_paths(int exponent, std::int32_t mantissa, std::int32_t step, const ApproxState& gather,
                          bool rsqrt) {
-    const V x = B::floats((exponent << 23) | ((mantissa + lane_index() * step) & 0x7fffff));
+    const V x = (V)((exponent << 23) | ((mantissa + lane_index() * step) & 0x7fffff));
     const ApproxState hardware{gather.rcp, gather.rsqrt, true};
     const V a = rsqrt ? A::reference_rsqrt(x, hardware) : A::reference_rcp(x, hardware);
     const V b = rsqrt ? A::reference_rsqrt(x, gather) : A::reference_rcp(x, gather);
-    return !B::any(B::bits(a) != B::bits(b));
+    return none((S)a != (S)b);
   }
 
   // Hardware result bits for the inputs with the given exponent and mantissas m, m + 1, ...,
   // against one expected value (they share their top 12 mantissa bits when m % kLanes == 0).
-  static bool all_equal(V hardware, std::int32_t expected) { return !B::any(B::bits(hardware) != expected); }
+  static bool all_equal(V hardware, std::int32_t expected) { return none((S)hardware != expected); }
 
   // Every mantissa at exponents 127 and 128 (both rsqrt parities; the expected value is the
   // table entry itself, adjusted by the exponent), and at every exponent of the fast paths
@@ -70,10 +72,10 @@ class HardwareApprox {
     const S lanes = lane_index();
     for (std::int32_t m = 0; m < (1 << 23); m += kLanes) {
       const std::int32_t k = m >> 11;
-      const V x127 = B::floats(((127 << 23) | m) + lanes);
-      const V x128 = B::floats(((128 << 23) | m) + lanes);
-      if (!all_equal(B::hardware_rcp(x127), rcp[k]) || !all_equal(B::hardware_rcp(x128), rcp[k] - (1 << 23)) ||
-          !all_equal(B::hardware_rsqrt(x127), rsqrt[k]) || !all_equal(B::hardware_rsqrt(x128), rsqrt[4096 + k]))
+      const V x127 = (V)(((127 << 23) | m) + lanes);
+      const V x128 = (V)(((128 << 23) | m) + lanes);
+      if (!all_equal(L::hardware_rcp(x127), rcp[k]) || !all_equal(L::hardware_rcp(x128), rcp[k] - (1 << 23)) ||
+          !all_equal(L::hardware_rsqrt(x127), rsqrt[k]) || !all_equal(L::hardware_rsqrt(x128), rsqrt[4096 + k]))
         return false;
     }
     const ApproxState gather{rcp, rsqrt, false};

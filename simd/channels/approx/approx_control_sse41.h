@@ -1,4 +1,4 @@
-// Test/benchmark control of the SSE4.1 rcp/rsqrt emulation (simd/channels/approx/approx_sse41.h):
+// Test/benchmark control of the SSE4.1 rcp/rsqrt emulation (simd/channels/approx/approx_vector.h):
 // whether the hardware instruction passed its check on this CPU, and a switch to force
 // the table gathers (so that both paths are tested against scalar). Plain C++, no SSE4.1
 // types: includable from any translation unit, call only when UBD_HAVE_SSE4.1.

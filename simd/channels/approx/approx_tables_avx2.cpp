@@ -1,21 +1,18 @@
 // The AVX2 rcp/rsqrt state (simd/channels/approx/approx_state.h) and its test switch
 // (simd/channels/approx/approx_control_avx2.h): simd/channels/approx/approx_check_vector.h bound to
-// the AVX2 policy, so that this CPU's AVX2 rcpps / rsqrtps are the ones checked.
+// the AVX2 lanes, so that this CPU's AVX2 rcpps / rsqrtps are the ones checked.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
-#include "simd/channels/approx/approx_avx2.h"
 #include "simd/channels/approx/approx_check_vector.h"
 #include "simd/channels/approx/approx_control_avx2.h"
+#include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
 
-using Hardware = approx_check_vector::HardwareApprox<ApproxLanes>;
+using Hardware = approx_check_vector::HardwareApprox<Lanes, approx_state>;
 
 bool approx_hardware_agrees() { return Hardware::agrees(); }
 void allow_approx_hardware(bool allow) { Hardware::allow(allow); }
 ApproxState approx_state() { return Hardware::state(); }
-
-// Builds the tables and runs the instruction check now rather than inside the first frame.
-void prepare_channel_approx() { (void)approx_state(); }
 
 }  // namespace ubd::avx2

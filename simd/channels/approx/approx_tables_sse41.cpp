@@ -1,21 +1,18 @@
 // The SSE4.1 rcp/rsqrt state (simd/channels/approx/approx_state.h) and its test switch
 // (simd/channels/approx/approx_control_sse41.h): simd/channels/approx/approx_check_vector.h bound to
-// the SSE4.1 policy, so that this CPU's SSE4.1 rcpps / rsqrtps are the ones checked.
+// the SSE4.1 lanes, so that this CPU's SSE4.1 rcpps / rsqrtps are the ones checked.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
-#include "simd/channels/approx/approx_sse41.h"
 #include "simd/channels/approx/approx_check_vector.h"
 #include "simd/channels/approx/approx_control_sse41.h"
+#include "simd/lanes/lanes_sse41.h"
 
 namespace ubd::sse41 {
 
-using Hardware = approx_check_vector::HardwareApprox<ApproxLanes>;
+using Hardware = approx_check_vector::HardwareApprox<Lanes, approx_state>;
 
 bool approx_hardware_agrees() { return Hardware::agrees(); }
 void allow_approx_hardware(bool allow) { Hardware::allow(allow); }
 ApproxState approx_state() { return Hardware::state(); }
-
-// Builds the tables and runs the instruction check now rather than inside the first frame.
-void prepare_channel_approx() { (void)approx_state(); }
 
 }  // namespace ubd::sse41

@@ -2,7 +2,7 @@
 // (simd/channels/gradient/grad_mag_vector.h: 8 pixels of a row at a time, bit-exact with
 // simd/channels/gradient/grad_mag_scalar.cpp), bound in the AVX2 channel tables
 // (simd/channels/table/channel_table_avx2.cpp). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the
-// reference table values, else table gathers (simd/channels/approx/approx_avx2.h).
+// reference table values, else table gathers (simd/channels/approx/approx_vector.h).
 //
 // Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <immintrin.h>
 
-#include "simd/channels/approx/approx_avx2.h"
+#include "simd/channels/approx/approx_vector.h"
 #include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
@@ -18,7 +18,7 @@ namespace ubd::avx2 {
 namespace {
 
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
+struct GradMagLanes : approx_vector::Approximations<Lanes, approx_state> {
   static void store_index(std::int32_t* p, I v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
   static V min(V a, V b) { return _mm256_min_ps(a, b); }
   static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }

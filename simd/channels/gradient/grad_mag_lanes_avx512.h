@@ -3,14 +3,14 @@
 // simd/channels/gradient/grad_mag_scalar.cpp), bound in the AVX-512 channel tables
 // (simd/channels/table/channel_table_avx512.cpp). opmask registers for the lane selections; rsqrt/rcp are rsqrtps/rcpps
 // where this CPU's were checked to give the reference table values, else table gathers
-// (simd/channels/approx/approx_avx512.h).
+// (simd/channels/approx/approx_vector.h).
 //
 // Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
 
 #include <cstdint>
 
-#include "simd/channels/approx/approx_avx512.h"
+#include "simd/channels/approx/approx_vector.h"
 #include "simd/lanes/intrinsics_avx512.h"
 #include "simd/lanes/lanes_avx512.h"
 
@@ -19,7 +19,7 @@ namespace ubd::avx512 {
 namespace {
 
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
+struct GradMagLanes : approx_vector::Approximations<Lanes, avx2::approx_state> {
   static void store_index(std::int32_t* p, I v) { _mm512_storeu_si512(p, v); }
   // vminps returns its second operand when either is NaN: non-NaN for the constant clamp.
   static V min(V a, V b) { return _mm512_min_ps(a, b); }

@@ -2,7 +2,7 @@
 // (simd/channels/gradient/grad_mag_vector.h: 4 pixels of a row at a time, bit-exact with
 // simd/channels/gradient/grad_mag_scalar.cpp), bound in the NEON channel tables
 // (simd/channels/table/channel_table_neon.cpp). rsqrt/rcp come from the reference tables by four loads each
-// (simd/channels/approx/approx_neon.h: vrsqrte/vrecpe give other values).
+// (simd/channels/approx/approx_vector.h: vrsqrte/vrecpe give other values).
 //
 // Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
@@ -13,7 +13,7 @@
 #include <cstring>
 #include <limits>
 
-#include "simd/channels/approx/approx_neon.h"
+#include "simd/channels/approx/approx_vector.h"
 #include "simd/lanes/lanes_neon.h"
 
 namespace ubd::neon {
@@ -21,7 +21,7 @@ namespace ubd::neon {
 namespace {
 
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
+struct GradMagLanes : approx_vector::Approximations<Lanes, approx_state> {
   // memcpy: the angle mode stores the indices into the float orientation row (no aliasing
   // question for the optimiser); compiles to one vector store.
   static void store_index(std::int32_t* p, I v) { std::memcpy(p, &v, sizeof v); }
@@ -44,7 +44,9 @@ struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
         veorq_u32(vreinterpretq_u32_f32(v), vandq_u32(vreinterpretq_u32_f32(s), vdupq_n_u32(0x80000000u))));
   }
   static I clamp(I v, int lo, int hi) { return vminq_s32(vmaxq_s32(v, vdupq_n_s32(lo)), vdupq_n_s32(hi)); }
-  static bool any_inf_or_nan(V m2) { return any_lane(vcgeq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x7f800000u))); }
+  static bool any_inf_or_nan(V m2) {
+    return any(vreinterpretq_s32_u32(vcgeq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x7f800000u))));
+  }
   static M below_smallest_normal(V m2) { return vcltq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x00800000u)); }
 #if defined(__aarch64__)
   // Correctly rounded (IEEE) on AArch64, as on x86 (portable arithmetic).

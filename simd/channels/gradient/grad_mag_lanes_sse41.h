@@ -2,7 +2,7 @@
 // (simd/channels/gradient/grad_mag_vector.h: 4 pixels of a row at a time, bit-exact with
 // simd/channels/gradient/grad_mag_scalar.cpp), bound in the SSE4.1 channel tables
 // (simd/channels/table/channel_table_sse41.cpp). rsqrt/rcp are rsqrtps/rcpps where this CPU's were checked to give the
-// reference table values, else four table loads (simd/channels/approx/approx_sse41.h; SSE has no gather).
+// reference table values, else four table loads (simd/channels/approx/approx_vector.h; SSE has no gather).
 //
 // Include simd/lanes/fp_contract_off.h first in every file that includes this one.
 #pragma once
@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <smmintrin.h>
 
-#include "simd/channels/approx/approx_sse41.h"
+#include "simd/channels/approx/approx_vector.h"
 #include "simd/lanes/lanes_sse41.h"
 
 namespace ubd::sse41 {
@@ -18,7 +18,7 @@ namespace ubd::sse41 {
 namespace {
 
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : approx_vector::Approximations<ApproxLanes> {
+struct GradMagLanes : approx_vector::Approximations<Lanes, approx_state> {
   static void store_index(std::int32_t* p, I v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); }
   static V min(V a, V b) { return _mm_min_ps(a, b); }
   static M greater(V a, V b) { return _mm_cmpgt_ps(a, b); }

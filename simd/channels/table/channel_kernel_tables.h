@@ -11,15 +11,9 @@ namespace ubd {
 const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic);
 #ifdef UBD_HAVE_SSE41
 const ChannelKernels& sse41_channel_kernels(Arithmetic arithmetic);
-namespace sse41 {
-void prepare_channel_approx();  // one-time rcp/rsqrt tables and instruction check
-}
 #endif
 #ifdef UBD_HAVE_AVX2
 const ChannelKernels& avx2_channel_kernels(Arithmetic arithmetic);
-namespace avx2 {
-void prepare_channel_approx();
-}
 #endif
 #ifdef UBD_HAVE_AVX512
 const ChannelKernels& avx512_channel_kernels(Arithmetic arithmetic);

@@ -2,6 +2,7 @@
 // directory was compiled (UBD_HAVE_* from simd/CMakeLists.txt) and the CPU supports them.
 #include "simd/channel_kernels.h"
 
+#include "simd/channels/approx/approx_state.h"
 #include "simd/channels/table/channel_kernel_tables.h"
 #include "simd/channels/lbp/lbp_patterns.h"
 #include "simd/channels/table/channel_scalar.h"
@@ -87,11 +88,12 @@ const ChannelKernels& channel_kernels(Arithmetic arithmetic) { return channel_ke
 
 void prepare_channel_kernels() {
   lbp_pattern_values();  // the vector LBP kernels' table (a function-local static)
+  // The rcp/rsqrt tables and instruction checks, now rather than inside the first frame.
 #ifdef UBD_HAVE_SSE41
-  if (isa_available(Isa::Sse41)) sse41::prepare_channel_approx();
+  if (isa_available(Isa::Sse41)) (void)sse41::approx_state();
 #endif
 #ifdef UBD_HAVE_AVX2
-  if (isa_available(Isa::Avx2)) avx2::prepare_channel_approx();
+  if (isa_available(Isa::Avx2)) (void)avx2::approx_state();
 #endif
 }
 

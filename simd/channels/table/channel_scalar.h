@@ -71,21 +71,15 @@ void lbp_span(const float* gray, std::ptrdiff_t src_stride, int width, int heigh
 // reference's approximate reciprocal / rsqrt, with correctly rounded division and square root
 // instead (the definitions sit beside the reference forms, simd/channels/color/luv_scalar.cpp,
 // simd/channels/gradient/grad_mag_scalar.cpp, simd/channels/gradient/grad_mag_norm_scalar.cpp). Every other kernel is
-// the same in both arithmetics. ----
+// the same in both arithmetics; each has its reference form's signature. ----
 namespace portable {
-void luv(const std::uint8_t* src, std::ptrdiff_t src_stride, PixelLayout layout, int width, int height, float* l,
-         float* u, float* v, std::ptrdiff_t dst_stride);
-void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height, float* mag,
-              float* ori, std::ptrdiff_t dst_stride);
-void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride);
-void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
-                              int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
-                              std::ptrdiff_t dst_stride);
-void grad_mag_norm(float* mag, const float* smooth, std::ptrdiff_t stride, int width, int height, float norm_const);
-void luv_span(const std::uint8_t* row, PixelLayout layout, int x_begin, int x_end, float* l, float* u, float* v);
-void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
-                   bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row);
+decltype(scalar::luv) luv;
+decltype(scalar::grad_mag) grad_mag;
+decltype(scalar::grad_mag_band) grad_mag_band;
+decltype(scalar::grad_mag_band_acos_index) grad_mag_band_acos_index;
+decltype(scalar::grad_mag_norm) grad_mag_norm;
+decltype(scalar::luv_span) luv_span;
+decltype(scalar::grad_mag_span) grad_mag_span;
 }  // namespace portable
 
 }  // namespace ubd::scalar

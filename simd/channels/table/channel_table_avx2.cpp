@@ -2,7 +2,6 @@
 // bound to the AVX2 lanes, approximations and named kernels.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
-#include "simd/channels/approx/approx_avx2.h"
 #include "simd/channels/color/pixel_bytes_avx2.h"
 #include "simd/channels/gradient/grad_mag_lanes_avx2.h"
 #include "simd/channels/table/channel_kernel_tables.h"
@@ -14,9 +13,9 @@ namespace ubd {
 const ChannelKernels& avx2_channel_kernels(Arithmetic arithmetic) {
   // Fused resample + smooth: simd/resample/resample_smooth_avx2.cpp.
   using L = avx2::Lanes;
-  using Binding = channel_table_vector::Binding<L, avx2::Pixels, avx2::GradMagLanes, avx2::ReferenceRcp,
-                                                avx2::ReferenceRcpPositiveNormal, lbp_vector::LookupTable<L>,
-                                                avx2::conv_tri, avx2::resample, avx2::resample_smooth>;
+  using Binding =
+      channel_table_vector::Binding<L, avx2::Pixels, avx2::GradMagLanes, avx2::approx_state, lbp_vector::LookupTable<L>,
+                                    avx2::conv_tri, avx2::resample, avx2::resample_smooth>;
   return channel_table_vector::tables<Binding>(arithmetic);
 }
 

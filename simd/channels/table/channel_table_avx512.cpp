@@ -2,7 +2,6 @@
 // bound to the AVX-512 lanes, approximations and named kernels.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
-#include "simd/channels/approx/approx_avx512.h"
 #include "simd/channels/color/pixel_bytes_avx512.h"
 #include "simd/channels/gradient/grad_mag_lanes_avx512.h"
 #include "simd/channels/table/channel_kernel_tables.h"
@@ -14,9 +13,9 @@ namespace ubd {
 const ChannelKernels& avx512_channel_kernels(Arithmetic arithmetic) {
   // Fused resample + smooth: simd/resample/resample_smooth_avx512.cpp.
   using L = avx512::Lanes;
-  using Binding = channel_table_vector::Binding<L, avx512::Pixels, avx512::GradMagLanes, avx512::ReferenceRcp,
-                                                avx512::ReferenceRcpPositiveNormal, avx512::Table256InRegisters,
-                                                avx512::conv_tri, avx512::resample, avx512::resample_smooth>;
+  using Binding = channel_table_vector::Binding<L, avx512::Pixels, avx512::GradMagLanes, avx2::approx_state,
+                                                avx512::Table256InRegisters, avx512::conv_tri, avx512::resample,
+                                                avx512::resample_smooth>;
   return channel_table_vector::tables<Binding>(arithmetic);
 }
 

@@ -12,6 +12,7 @@
 
 #include "simd/channel_kernels.h"
 #include "simd/channels/aggregate/aggregate_vector.h"
+#include "simd/channels/approx/approx_vector.h"
 #include "simd/channels/color/color_vector.h"
 #include "simd/channels/gradient/grad_mag_norm_vector.h"
 #include "simd/channels/gradient/grad_mag_vector.h"
@@ -25,16 +26,16 @@ namespace {
 
 // What an ISA binds into its tables: Lanes (simd/lanes/lanes_<isa>.h), Pixels
 // (simd/channels/color/pixel_bytes_<isa>.h), GradMagLanes (simd/channels/gradient/grad_mag_lanes_<isa>.h),
-// Rcp and RcpPositiveNormal (simd/channels/approx/approx_<isa>.h), LbpTable (the 256 pattern
-// values' lookup), and the named kernels (simd/channels/table/channel_kernels_named.h).
-template <class LanesT, class PixelsT, class GradMagLanesT, class RcpT, class RcpPositiveNormalT, class LbpTableT,
+// the rcp/rsqrt state (simd/channels/approx/approx_state.h), LbpTable (the 256 pattern values'
+// lookup), and the named kernels (simd/channels/table/channel_kernels_named.h).
+template <class LanesT, class PixelsT, class GradMagLanesT, ApproxState (*kApproxState)(), class LbpTableT,
           ConvTriKernel* kConvTri, ResampleKernel* kResample, ResampleSmoothKernel* kResampleSmooth>
 struct Binding {
   using Lanes = LanesT;
   using Pixels = PixelsT;
   using GradMagLanes = GradMagLanesT;
-  using Rcp = RcpT;
-  using RcpPositiveNormal = RcpPositiveNormalT;
+  using Rcp = approx_vector::ReferenceRcp<LanesT, kApproxState>;
+  using RcpPositiveNormal = approx_vector::ReferenceRcpPositiveNormal<LanesT, kApproxState>;
   using LbpTable = LbpTableT;
   static constexpr ConvTriKernel* conv_tri = kConvTri;
   static constexpr ResampleKernel* resample = kResample;

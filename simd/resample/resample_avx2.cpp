@@ -13,6 +13,7 @@
 #include <immintrin.h>
 
 #include "simd/channels/table/channel_kernels_named.h"
+#include "simd/resample/resample_permute_passes.h"
 #include "simd/resample/resample_permute_rows_avx2.h"
 #include "simd/resample/resample_plan_avx2.h"
 #include "simd/resample/resample_vector.h"
@@ -67,21 +68,9 @@ struct ResampleLanes : Lanes {
   }
 };
 
-__attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t src_stride, float* dst,
-                                                std::ptrdiff_t dst_stride, const ResampleAxis& x, const ResampleAxis& y,
-                                                float ratio, float* scratch) {
-  ResamplePermutePlan plan;
-  if (!plan_resample_permute(x, &plan)) return false;
-  const int mid_w = x.dst_len, rows = y.src_len;
-  auto produce_rows = [&](int done, int need) {
-    const int count = permute_rows_next(done, need, rows, kRowBatch);
-    permute_rows(src + done * src_stride, src_stride, x.src_len, count, plan,
-                 scratch + static_cast<std::ptrdiff_t>(done) * mid_w, mid_w);
-    return done + count;
-  };
-  resample_vector::fused_passes<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch, produce_rows);
-  return true;
-}
+// The permute schedule (simd/resample/resample_permute_passes.h); false when x does not fit its plan.
+constexpr auto permute_resample =
+    resample_permute_passes::resample<ResampleLanes, plan_resample_permute, permute_rows, kRowBatch>;
 
 // The transposed schedule, out of line as well: whatever a compiler inlines (clang inlined it
 // into resample(), whose frame then held its 50 KB under the permute pass' 36 KB), at most

@@ -18,6 +18,7 @@
 #include "simd/channels/table/channel_kernels_named.h"
 #include "simd/lanes/intrinsics_avx512.h"
 #include "simd/resample/resample_half_avx512.h"
+#include "simd/resample/resample_permute_passes.h"
 #include "simd/resample/resample_permute_rows_avx512.h"
 #include "simd/resample/resample_plan_avx512.h"
 #include "simd/resample/resample_vector.h"
@@ -26,22 +27,9 @@
 namespace ubd::avx512 {
 namespace {
 
-// The permute schedule; false (nothing written) when x does not fit its plan. Not inlined:
-// its plan (36 KB) leaves the stack before a fallback to AVX2 puts that kernel's 50 KB on it.
-__attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t src_stride, float* dst,
-                                                std::ptrdiff_t dst_stride, const ResampleAxis& x, const ResampleAxis& y,
-                                                float ratio, float* scratch) {
-  ResamplePermutePlan plan;
-  if (!plan_resample_permute(x, &plan)) return false;
-  const int mid_w = x.dst_len, rows = y.src_len;
-  resample_vector::fused_passes<Lanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch, [&](int done, int need) {
-    const int count = permute_rows_next(done, need, rows, kRowBatch);
-    permute_rows(src + done * src_stride, src_stride, count, plan, scratch + static_cast<std::ptrdiff_t>(done) * mid_w,
-                 mid_w);
-    return done + count;
-  });
-  return true;
-}
+// The permute schedule (simd/resample/resample_permute_passes.h); false when x does not fit its plan.
+constexpr auto permute_resample =
+    resample_permute_passes::resample<Lanes, plan_resample_permute, permute_rows, kRowBatch>;
 
 }  // namespace
 

@@ -47,8 +47,10 @@ void group_rows(const ResamplePermuteGroup& g, const ResamplePermuteTap* tap, co
 }
 
 // Input rows [0, rows) of `in` -> their x.dst_len outputs each, rows of `out` (mid_w apart).
-void permute_rows(const float* in, std::ptrdiff_t in_stride, int rows, const ResamplePermutePlan& p, float* out,
-                  int mid_w) {
+// src_len is not needed here (the masked loads stay inside the plan's windows); it is taken
+// for the shared schedules (simd/resample/resample_permute_passes.h).
+void permute_rows(const float* in, std::ptrdiff_t in_stride, int /*src_len*/, int rows, const ResamplePermutePlan& p,
+                  float* out, int mid_w) {
   for (int i = 0; i < p.groups; ++i) {
     const ResamplePermuteGroup& g = p.group[i];
     const ResamplePermuteTap* tap = p.tap + g.first_tap;

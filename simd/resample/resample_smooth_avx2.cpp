@@ -14,13 +14,12 @@
 
 #include <cstdint>
 
-#include "simd/channels/table/channel_kernels_named.h"
 #include "simd/channels/smoothing/filter_lanes_avx2.h"
 #include "simd/lanes/first_lanes_avx2.h"
 #include "simd/resample/resample_permute_rows_avx2.h"
 #include "simd/resample/resample_plan_avx2.h"
-#include "simd/resample/resample_smooth_fused_avx2.h"
-#include "simd/resample/resample_smooth_composed.h"
+#include "simd/resample/resample_permute_passes.h"
+#include "simd/resample/resample_smooth_fused.h"
 #include "simd/resample/resample_smooth_vector.h"
 #include "simd/resample/resample_vector.h"
 
@@ -41,41 +40,14 @@ struct SmoothLanes : FilterLanes {
   static void store_first(float* p, V v, Tail m) { _mm256_maskstore_ps(p, m, v); }
 };
 
-// The fused planes under a permute plan made here, once for all of them; false (nothing
-// written) when x does not fit the plan. Not inlined, as avx2::resample's twin: the plan
-// and the ring leave the stack before a fallback runs.
-__attribute__((noinline)) bool fused_planes(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
-                                            std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
-                                            const ResampleAxis& y, const float* ratio, float* resample_scratch) {
-  ResamplePermutePlan plan;
-  if (!plan_resample_permute(x, &plan)) return false;
-  const int src_len = x.src_len, mid_w = x.dst_len;  // by value, as the AVX-512 twin
-  resample_smooth_vector::resample_smooth_planes<SmoothLanes>(
-      src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch, kRowBatch,
-      [&plan, src_stride, src_len, mid_w](const float* in, int count, float* out) {
-        permute_rows(in, src_stride, src_len, count, plan, out, mid_w);
-      });
-  return true;
-}
-
 }  // namespace
 
 bool resample_smooth_fused(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
                            std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
                            const float* ratio, int radius, float* resample_scratch) {
-  if (radius != 1 || resample_vector::has_no_output(x, y) || resample_vector::is_exact_halving(x) ||
-      !resample_smooth_vector::fits(x, y) ||
-      resample_smooth_vector::dst_overlaps_src(src, src_stride, dst, dst_stride, planes, x, y))
-    return false;
-  return fused_planes(src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch);
-}
-
-void resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
-                     int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
-                     float* resample_scratch, float* smooth_scratch) {
-  if (!resample_smooth_fused(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius, resample_scratch))
-    resample_smooth_composed<resample, conv_tri>(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius,
-                                                 resample_scratch, smooth_scratch);
+  return resample_smooth_vector::may_fuse(src, src_stride, dst, dst_stride, planes, x, y, radius) &&
+         resample_permute_passes::resample_smooth<SmoothLanes, plan_resample_permute, permute_rows, kRowBatch>(
+             src, src_stride, dst, dst_stride, planes, x, y, ratio, resample_scratch);
 }
 
 }  // namespace ubd::avx2

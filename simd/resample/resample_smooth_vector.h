@@ -76,6 +76,15 @@ inline bool dst_overlaps_src(const float* const* src, std::ptrdiff_t src_stride,
   return false;
 }
 
+// Whether a fused ISA's pass may take the call at all (else it runs the composition): radius 1,
+// some output, x not an exact 2:1 shrink (the ISA resample's own schedule), fits(), no overlap.
+// The permute plan may still refuse x.
+inline bool may_fuse(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
+                     int planes, const ResampleAxis& x, const ResampleAxis& y, int radius) {
+  return radius == 1 && !resample_vector::has_no_output(x, y) && !resample_vector::is_exact_halving(x) && fits(x, y) &&
+         !dst_overlaps_src(src, src_stride, dst, dst_stride, planes, x, y);
+}
+
 template <class L>
 struct Fused {
   using V = typename L::V;

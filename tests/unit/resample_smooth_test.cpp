@@ -20,10 +20,7 @@
 #include "simd/channel_kernels.h"
 #include "simd/isa.h"
 #if defined(UBD_HAVE_AVX2)
-#include "simd/resample/resample_smooth_fused_avx2.h"
-#endif
-#if defined(UBD_HAVE_AVX512)
-#include "simd/resample/resample_smooth_fused_avx512.h"
+#include "simd/resample/resample_smooth_fused.h"
 #endif
 #include "tests/support/isa_under_test.h"
 #include "tests/support/resample_axis.h"

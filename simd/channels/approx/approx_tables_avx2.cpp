@@ -9,10 +9,8 @@
 
 namespace ubd::avx2 {
 
-using Hardware = approx_check_vector::HardwareApprox<Lanes, approx_state>;
-
-bool approx_hardware_agrees() { return Hardware::agrees(); }
-void allow_approx_hardware(bool allow) { Hardware::allow(allow); }
-ApproxState approx_state() { return Hardware::state(); }
+bool approx_hardware_agrees() { return approx_check_vector::HardwareApprox<Lanes, approx_state>::agrees(); }
+void allow_approx_hardware(bool allow) { approx_check_vector::HardwareApprox<Lanes, approx_state>::allow(allow); }
+ApproxState approx_state() { return approx_check_vector::HardwareApprox<Lanes, approx_state>::state(); }
 
 }  // namespace ubd::avx2

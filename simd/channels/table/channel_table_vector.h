@@ -19,6 +19,7 @@
 #include "simd/channels/histogram/grad_hist_vector.h"
 #include "simd/channels/lbp/lbp_vector.h"
 #include "simd/channels/table/channel_kernels_named.h"
+#include "simd/resample/resample_smooth_composed.h"
 
 namespace ubd::channel_table_vector {
 // Internal linkage: each ISA's file compiles its own copy with its own instruction set flags.
@@ -26,10 +27,13 @@ namespace {
 
 // What an ISA binds into its tables: Lanes (simd/lanes/lanes_<isa>.h), Pixels
 // (simd/channels/color/pixel_bytes_<isa>.h), GradMagLanes (simd/channels/gradient/grad_mag_lanes_<isa>.h),
-// the rcp/rsqrt state (simd/channels/approx/approx_state.h), LbpTable (the 256 pattern values'
-// lookup), and the named kernels (simd/channels/table/channel_kernels_named.h).
-template <class LanesT, class PixelsT, class GradMagLanesT, ApproxState (*kApproxState)(), class LbpTableT,
-          ConvTriKernel* kConvTri, ResampleKernel* kResample, ResampleSmoothKernel* kResampleSmooth>
+// the rcp/rsqrt state (simd/channels/approx/approx_state.h), the named kernels
+// (simd/channels/table/channel_kernels_named.h), the lookup of the 256 LBP pattern values (by
+// default the lanes' own) and the fused resample + smooth pass (simd/resample/resample_smooth_fused.h;
+// by default none: the composition of the ISA's resample and conv_tri).
+template <class LanesT, class PixelsT, class GradMagLanesT, ApproxState (*kApproxState)(), ConvTriKernel* kConvTri,
+          ResampleKernel* kResample, class LbpTableT = lbp_vector::LookupTable<LanesT>,
+          ResampleSmoothFused* kResampleSmoothFused = nullptr>
 struct Binding {
   using Lanes = LanesT;
   using Pixels = PixelsT;
@@ -39,7 +43,7 @@ struct Binding {
   using LbpTable = LbpTableT;
   static constexpr ConvTriKernel* conv_tri = kConvTri;
   static constexpr ResampleKernel* resample = kResample;
-  static constexpr ResampleSmoothKernel* resample_smooth = kResampleSmooth;
+  static constexpr auto resample_smooth = resample_smooth_fused_or_composed<kResampleSmoothFused, kResample, kConvTri>;
 };
 
 template <class Isa, bool kPortable>

@@ -40,11 +40,15 @@ struct Lanes {
   static void load_cells_transposed(const float* p, V out[4]) {
     // Row i of each 128-bit lane: cell i (low lane) and cell i + 4 (high lane), so that the
     // in-lane 4 x 4 transpose leaves cells 0..3 in the low lane and 4..7 in the high one.
-    __m256 r[4];
+    V r[4];
     for (int i = 0; i < 4; ++i)
       r[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 4 * i)), _mm_loadu_ps(p + 16 + 4 * i), 1);
-    const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-    const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    transpose_halves(r, out);
+  }
+  // 4 x 4 transposes within each 128-bit half: out[s] half h lane k = in[k] half h lane s.
+  static void transpose_halves(const V in[4], V out[4]) {
+    const V t0 = _mm256_unpacklo_ps(in[0], in[1]), t1 = _mm256_unpackhi_ps(in[0], in[1]);
+    const V t2 = _mm256_unpacklo_ps(in[2], in[3]), t3 = _mm256_unpackhi_ps(in[2], in[3]);
     out[0] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
     out[1] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
     out[2] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
@@ -73,6 +77,22 @@ struct Lanes {
   static I gather_int(const std::int32_t* table, I index) { return _mm256_i32gather_epi32(table, index, 4); }
   static V hardware_rcp(V x) { return _mm256_rcp_ps(x); }
   static V hardware_rsqrt(V x) { return _mm256_rsqrt_ps(x); }
+
+  // For the triangle filters (simd/channels/smoothing/conv_tri_vector.h and the fused level
+  // pass, simd/resample/resample_smooth_vector.h: both use these, so that the two filters round
+  // every sum the same way). a + 2b in one fused multiply-add: 2b is exact (a power-of-two
+  // scaling), so rounding a + 2b once is what the separate multiply and add give (unless 2b
+  // overflows, |b| >= 2^127). Lane shifts take two instructions (vperm2f128 + vpalignr): the
+  // row pass of radius >= 2 measured 8% slower with them than with unaligned loads.
+  static V add_twice(V a, V b) { return _mm256_fmadd_ps(_mm256_set1_ps(2.0f), b, a); }
+  template <int K>
+  static V shift(V a, V b) {                                                      // lanes K .. K + 7 of a:b, 0 < K < 8
+    const __m256i mid = _mm256_castps_si256(_mm256_permute2f128_ps(a, b, 0x21));  // lanes 4 .. 11
+    if constexpr (K == 4) return _mm256_castsi256_ps(mid);
+    if constexpr (K < 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(mid, _mm256_castps_si256(a), 4 * K));
+    if constexpr (K > 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(b), mid, 4 * (K - 4)));
+  }
+  static constexpr bool kCheapShifts = false;
 
   // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
   // fused, and the sum of the lanes.

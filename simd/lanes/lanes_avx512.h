@@ -97,6 +97,14 @@ struct Lanes {
   static M equal(I a, I b) { return _mm512_cmpeq_epi32_mask(a, b); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm512_mask_blend_ps(in0, _mm512_maskz_mov_ps(in1, m1), m0); }
 
+  // For the triangle filters; see simd/lanes/lanes_avx2.h (a lane shift is one valignd here).
+  static V add_twice(V a, V b) { return _mm512_fmadd_ps(_mm512_set1_ps(2.0f), b, a); }
+  template <int K>
+  static V shift(V a, V b) {  // lanes K .. K + 15 of a:b, 0 < K < 16
+    return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(b), _mm512_castps_si512(a), K));
+  }
+  static constexpr bool kCheapShifts = true;
+
   // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h); see simd/lanes/lanes_sse41.h.
   // The instructions are rcpps/rsqrtps on the two 256-bit halves (VEX encodings under
   // AVX-512VL), not vrcp14ps/vrsqrt14ps: those are more accurate than the reference, so they

@@ -22,16 +22,6 @@
 namespace ubd::avx2 {
 namespace {
 
-// 4 x 4 transposes within each 128-bit half: out[s] half h lane k = in[k] half h lane s.
-inline void transpose_halves(const __m256* in, __m256* out) {
-  const __m256 t0 = _mm256_unpacklo_ps(in[0], in[1]), t1 = _mm256_unpackhi_ps(in[0], in[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(in[2], in[3]), t3 = _mm256_unpackhi_ps(in[2], in[3]);
-  out[0] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
-  out[1] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
-  out[2] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
-  out[3] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
-}
-
 struct ResampleLanes : Lanes {
   // Loading, the 8 x 8 transpose does its 128-bit half in the loads (two-register loads
   // of 4 samples), leaving 16 in-lane shuffles instead of 24. Storing, it keeps whole-vector
@@ -45,13 +35,13 @@ struct ResampleLanes : Lanes {
       b[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(rows[k] + j + 4)),
                                   _mm_loadu_ps(rows[k + 4] + j + 4), 1);
     }
-    transpose_halves(a, v);
-    transpose_halves(b, v + 4);
+    Lanes::transpose_halves(a, v);
+    Lanes::transpose_halves(b, v + 4);
   }
   static void store_transposed(V (&v)[8], float* const (&rows)[8], int j) {
     V lo[4], hi[4];  // lo[k]: outputs j .. j+3 of rows k (low half) and k+4 (high); hi: j+4 .. j+7
-    transpose_halves(v, lo);
-    transpose_halves(v + 4, hi);
+    Lanes::transpose_halves(v, lo);
+    Lanes::transpose_halves(v + 4, hi);
     for (int k = 0; k < 4; ++k) {
       _mm256_storeu_ps(rows[k] + j, _mm256_permute2f128_ps(lo[k], hi[k], 0x20));
       _mm256_storeu_ps(rows[k + 4] + j, _mm256_permute2f128_ps(lo[k], hi[k], 0x31));

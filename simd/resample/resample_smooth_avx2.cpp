@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "simd/channels/smoothing/filter_lanes_avx2.h"
+#include "simd/lanes/lanes_avx2.h"
 #include "simd/lanes/first_lanes_avx2.h"
 #include "simd/resample/resample_permute_rows_avx2.h"
 #include "simd/resample/resample_plan_avx2.h"
@@ -27,8 +27,8 @@ namespace ubd::avx2 {
 namespace {
 
 // The lane policy of simd/resample/resample_smooth_vector.h: the filters' shared arithmetic
-// (simd/channels/smoothing/filter_lanes_avx2.h), plus the permutes and masked tails of the fused pass.
-struct SmoothLanes : FilterLanes {
+// (simd/lanes/lanes_avx2.h), plus the permutes and masked tails of the fused pass.
+struct SmoothLanes : Lanes {
   using Index = __m256i;
   static Index indices(const std::int32_t* lanes) {
     return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));

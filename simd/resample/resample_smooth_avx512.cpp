@@ -13,7 +13,7 @@
 
 #include <cstdint>
 
-#include "simd/channels/smoothing/filter_lanes_avx512.h"
+#include "simd/lanes/lanes_avx512.h"
 #include "simd/lanes/first_lanes_avx512.h"
 #include "simd/lanes/intrinsics_avx512.h"
 #include "simd/resample/resample_permute_rows_avx512.h"
@@ -27,8 +27,8 @@ namespace ubd::avx512 {
 namespace {
 
 // The lane policy of simd/resample/resample_smooth_vector.h: the filters' shared arithmetic
-// (simd/channels/smoothing/filter_lanes_avx512.h), plus the permutes and masked tails of the fused pass.
-struct SmoothLanes : FilterLanes {
+// (simd/lanes/lanes_avx512.h), plus the permutes and masked tails of the fused pass.
+struct SmoothLanes : Lanes {
   using Index = __m512i;
   static Index indices(const std::int32_t* lanes) { return _mm512_loadu_si512(lanes); }
   static V permute(V v, Index i) { return _mm512_permutexvar_ps(i, v); }

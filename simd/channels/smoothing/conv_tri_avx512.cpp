@@ -4,22 +4,15 @@
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_kernels_named.h"
-#include "simd/channels/smoothing/filter_lanes_avx512.h"
 #include "simd/lanes/intrinsics_avx512.h"
 #include "simd/channels/smoothing/conv_tri_vector.h"
+#include "simd/lanes/lanes_avx512.h"
 
 namespace ubd::avx512 {
-namespace {
-
-struct ConvTriLanes : FilterLanes {
-  static constexpr bool kCheapShifts = true;
-};
-
-}  // namespace
 
 void conv_tri(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrdiff_t dst_stride, int width, int height,
               int radius, float* scratch) {
-  conv_tri_vector::conv_tri<ConvTriLanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
+  conv_tri_vector::conv_tri<Lanes>(src, src_stride, dst, dst_stride, width, height, radius, scratch);
 }
 
 }  // namespace ubd::avx512

@@ -23,14 +23,8 @@ namespace {
 // `count` cleared.
 ResamplePermuteGroup finish_group(int d_begin, int count, int base, int hi, int first_tap, int lanes, int slots,
                                   const std::uint32_t* masks, ResamplePermuteTap* tap) {
-  ResamplePermuteGroup g;
-  g.d_begin = d_begin;
-  g.count = count;
-  g.base = base;
-  g.window_len = hi - base + 1;
-  g.taps = slots;
-  g.first_tap = first_tap;
-  for (int t = 0; t < kPermuteMaxTaps; ++t) g.tap_lanes[t] = t < slots ? masks[t] : 0;
+  ResamplePermuteGroup g = permute_group(d_begin, count, base, hi - base + 1, slots, first_tap);
+  for (int t = 0; t < slots; ++t) g.tap_lanes[t] = masks[t];
   for (int t = 0; t < slots; ++t) {
     for (int k = count; k < lanes; ++k) {
       tap[t].index[k] = 0;

@@ -80,6 +80,38 @@ inline int permute_rows_next(int done, int need, int rows, int batch) {
 // The planners' shared entry: clears the plan, then runs plan_groups(std::integral_constant<int,
 // S>{}) for x's slot count S in 1 .. kPermuteMaxTaps (each planner's loop is a template on S);
 // false for an axis with an output without taps, or with more than kPermuteMaxTaps.
+// The group of `count` outputs from d_begin, reading [base, base + window_len), with `taps` tap
+// positions from plan.tap[first_tap]; no lanes in them yet (tap_lanes 0).
+inline ResamplePermuteGroup permute_group(int d_begin, int count, int base, int window_len, int taps, int first_tap) {
+  ResamplePermuteGroup g;
+  g.d_begin = d_begin;
+  g.count = count;
+  g.base = base;
+  g.window_len = window_len;
+  g.taps = taps;
+  g.first_tap = first_tap;
+  for (int t = 0; t < kPermuteMaxTaps; ++t) g.tap_lanes[t] = 0;
+  return g;
+}
+
+// The group-by-group loop of the vector planners: plan_group(d, first_tap, group) fills the
+// group that starts at output d, with kSlots tap positions from plan->tap[first_tap], and
+// returns its output count (0: the axis does not fit the plan).
+template <int kSlots, class PlanGroup>
+bool plan_each_group(const ResampleAxis& x, ResamplePermutePlan* plan, PlanGroup plan_group) {
+  int groups = 0, used = 0;
+  for (int d = 0; d < x.dst_len;) {
+    if (groups == ResamplePermutePlan::kMaxGroups || used + kSlots > ResamplePermutePlan::kMaxTaps) return false;
+    const int count = plan_group(d, used, plan->group[groups]);
+    if (count == 0) return false;
+    ++groups;
+    used += kSlots;
+    d += count;
+  }
+  plan->groups = groups;
+  return true;
+}
+
 template <class PlanGroups>
 bool plan_by_slot_count(const ResampleAxis& x, ResamplePermutePlan* plan, PlanGroups plan_groups) {
   static_assert(kPermuteMaxTaps == 4, "one case per slot count");

@@ -19,9 +19,7 @@ template <int kSlots>
 bool plan_groups(const ResampleAxis& x, ResamplePermutePlan* plan) {
   constexpr int kWindow = 32;
   const __m512i zero = _mm512_setzero_si512(), one = _mm512_set1_epi32(1);
-  int groups = 0, used = 0;
-  for (int d = 0; d < x.dst_len;) {
-    if (groups == ResamplePermutePlan::kMaxGroups || used + kSlots > ResamplePermutePlan::kMaxTaps) return false;
+  return plan_each_group<kSlots>(x, plan, [&](int d, int used, ResamplePermuteGroup& g) {
     const __mmask16 valid = first_lanes(x.dst_len - d);
     const __m512i first = _mm512_maskz_loadu_epi32(valid, x.begin + d);
     const __m512i end = _mm512_maskz_loadu_epi32(valid, x.begin + d + 1);
@@ -33,33 +31,23 @@ bool plan_groups(const ResampleAxis& x, ResamplePermutePlan* plan) {
                            _mm512_cmplt_epi32_mask(_mm512_sub_epi32(hi, _mm512_set1_epi32(base)),
                                                    _mm512_set1_epi32(kWindow));
     const int count = __builtin_ctz(~static_cast<std::uint32_t>(fits));  // bit 16 is clear: at most 16
-    if (count == 0) return false;                                        // output d alone reads more than the window
+    if (count == 0) return 0;                                            // output d alone reads more than the window
     const __mmask16 group = first_lanes(count);
-    ResamplePermuteGroup& g = plan->group[groups++];
-    g.d_begin = d;
-    g.count = count;
-    g.base = base;
-    g.window_len = _mm512_mask_reduce_max_epi32(group, hi) - base + 1;
-    g.taps = kSlots;
-    g.first_tap = used;
+    g = permute_group(d, count, base, _mm512_mask_reduce_max_epi32(group, hi) - base + 1, kSlots, used);
     const __m512i taps = _mm512_sub_epi32(end, first);
-    for (int k = 0; k < kPermuteMaxTaps; ++k) g.tap_lanes[k] = 0;
     for (int k = 0; k < kSlots; ++k) {
       const __m512i kk = _mm512_set1_epi32(k);
       const __m512i t = _mm512_min_epi32(_mm512_add_epi32(first, kk), last);
       const __mmask16 real = _mm512_mask_cmpgt_epi32_mask(group, taps, kk);
       const __m512i index = _mm512_mask_i32gather_epi32(zero, group, t, x.index, 4);
-      if (_mm512_mask_cmpneq_epi32_mask(real, index, _mm512_add_epi32(lo, kk)) != 0) return false;  // not consecutive
+      if (_mm512_mask_cmpneq_epi32_mask(real, index, _mm512_add_epi32(lo, kk)) != 0) return 0;  // not consecutive
       ResamplePermuteTap& tap = plan->tap[used + k];
       _mm512_store_si512(tap.index, _mm512_maskz_sub_epi32(group, index, _mm512_set1_epi32(base)));
       _mm512_store_ps(tap.weight, _mm512_mask_i32gather_ps(_mm512_setzero_ps(), real, t, x.weight, 4));
       g.tap_lanes[k] = real;
     }
-    used += kSlots;
-    d += count;
-  }
-  plan->groups = groups;
-  return true;
+    return count;
+  });
 }
 
 }  // namespace

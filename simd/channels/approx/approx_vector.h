@@ -65,7 +65,7 @@ struct Approximations : L {
     const S u = (S)x;
     const S e = exponent_field(u);
     // Fast path: exponent in [1, 252] (normal input, result neither infinite nor flushed).
-    if (any((e == 0) | (e > 252))) return on_each_lane(x, ubd::reference_rcp);
+    if (any_set((e == 0) | (e > 252))) return on_each_lane(x, ubd::reference_rcp);
     if constexpr (kHardwareApprox) {
       if (a.hardware) return L::hardware_rcp(x);
     }
@@ -82,7 +82,7 @@ struct Approximations : L {
     // Fast path: positive normal finite inputs, plus +-0 / denormals (-> +-inf, handled
     // below because flat image regions produce them all the time).
     const S negative = u < 0;
-    if (any((negative & ~zero_or_denormal) | (e == 0xff))) return on_each_lane(x, ubd::reference_rsqrt);
+    if (any_set((negative & ~zero_or_denormal) | (e == 0xff))) return on_each_lane(x, ubd::reference_rsqrt);
     const S inf = (u & kSignBit) | 0x7f800000;
     return (V)(zero_or_denormal ? inf : (S)rsqrt_positive_normal(x, a));
   }
@@ -113,7 +113,7 @@ struct Approximations : L {
   }
 
  private:
-  static bool any(S mask) { return L::any((typename L::I)mask); }
+  static bool any_set(S mask) { return L::any((typename L::I)mask); }
   // table[index] per lane.
   static S lookup(const std::int32_t* table, S index) {
     if constexpr (HasGather<L>::value) {

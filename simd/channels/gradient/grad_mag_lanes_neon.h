@@ -45,7 +45,7 @@ struct GradMagLanes : approx_vector::Approximations<Lanes, approx_state> {
   }
   static I clamp(I v, int lo, int hi) { return vminq_s32(vmaxq_s32(v, vdupq_n_s32(lo)), vdupq_n_s32(hi)); }
   static bool any_inf_or_nan(V m2) {
-    return any(vreinterpretq_s32_u32(vcgeq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x7f800000u))));
+    return Lanes::any(vreinterpretq_s32_u32(vcgeq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x7f800000u))));
   }
   static M below_smallest_normal(V m2) { return vcltq_u32(vreinterpretq_u32_f32(m2), vdupq_n_u32(0x00800000u)); }
 #if defined(__aarch64__)

@@ -15,8 +15,6 @@ namespace ubd::avx512 {
 namespace {
 
 struct CascadeLanes : Lanes {
-  using M = __mmask16;
-  using I = __m512i;
   // Survivors past the list stage are few and spatially clustered: 16 adjacent windows run
   // mostly dead lanes (with a 16-lane last stage the cascade was ~10% slower than AVX2).
   using Last = avx2::CascadeLanes;
@@ -25,10 +23,6 @@ struct CascadeLanes : Lanes {
   static constexpr int kListRarity = 8;
   static constexpr bool kGatherChild = true;
 
-  static M less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
-  static M above(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_NLE_UQ); }
-  static V select(M m, V if_set, V if_clear) { return _mm512_mask_blend_ps(m, if_clear, if_set); }
-  static M both(M a, M b) { return _kand_mask16(a, b); }
   static M all() { return static_cast<M>(0xFFFF); }
   static I lane() { return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15); }
   static M first_lanes(int n) { return _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(n), lane()); }

@@ -17,17 +17,12 @@ struct Lanes4 {
 };
 
 struct CascadeLanes : Lanes {
-  using M = uint32x4_t;
   using I = Lanes4;
   using Last = CascadeLanes;
   // Listed lanes cost a scalar load each, as with SSE4.1, whose measured best this is.
   static constexpr int kListRarity = 4;
   static constexpr bool kGatherChild = false;
 
-  static M less(V a, V b) { return vcltq_f32(a, b); }
-  static M above(V a, V b) { return vmvnq_u32(vcleq_f32(a, b)); }
-  static V select(M m, V if_set, V if_clear) { return vbslq_f32(m, if_set, if_clear); }
-  static M both(M a, M b) { return vandq_u32(a, b); }
   static M all() { return vdupq_n_u32(0xFFFFFFFFu); }
   static M first_lanes(int n) {
     static const std::int32_t kLane[4] = {0, 1, 2, 3};

@@ -32,18 +32,12 @@ constexpr CompressTable make_compress_table() {
 constexpr CompressTable kCompress = make_compress_table();
 
 struct CascadeLanes : Lanes {
-  using M = __m128;
-  using I = __m128i;
   using Last = CascadeLanes;
   // Listed lanes cost a scalar load each (peds30: 1/4 best; 1/8 was 10% slower on AcfInria),
   // so they load all three nodes rather than select a child first.
   static constexpr int kListRarity = 4;
   static constexpr bool kGatherChild = false;
 
-  static M less(V a, V b) { return _mm_cmplt_ps(a, b); }
-  static M above(V a, V b) { return _mm_cmpnle_ps(a, b); }
-  static V select(M m, V if_set, V if_clear) { return _mm_blendv_ps(if_clear, if_set, m); }
-  static M both(M a, M b) { return _mm_and_ps(a, b); }
   static M all() { return _mm_castsi128_ps(_mm_set1_epi32(-1)); }
   static M first_lanes(int n) {
     return _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(n), _mm_setr_epi32(0, 1, 2, 3)));

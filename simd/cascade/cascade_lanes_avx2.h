@@ -32,8 +32,6 @@ constexpr CompressTable make_compress_table() {
 constexpr CompressTable kCompress = make_compress_table();
 
 struct CascadeLanes : Lanes {
-  using M = __m256;
-  using I = __m256i;
   using Last = CascadeLanes;  // the last trees too run 8 adjacent windows per vector
   // A hardware gather costs about as much as 8 scalar loads here, so the list pays off only
   // once few windows are left (peds30: 1/2 was 10% slower on AcfInria, 1/16 on the trained
@@ -41,11 +39,6 @@ struct CascadeLanes : Lanes {
   static constexpr int kListRarity = 8;
   static constexpr bool kGatherChild = true;
 
-  static M less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
-  static M above(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NLE_UQ); }
-  // blendv picks its second operand where the mask is set.
-  static V select(M m, V if_set, V if_clear) { return _mm256_blendv_ps(if_clear, if_set, m); }
-  static M both(M a, M b) { return _mm256_and_ps(a, b); }
   static M all() { return _mm256_castsi256_ps(_mm256_set1_epi32(-1)); }
   static I lane() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
   static M first_lanes(int n) { return _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(n), lane())); }

@@ -71,6 +71,13 @@ struct Lanes {
   static I zero_above(I b, I last) { return _mm256_andnot_si256(_mm256_cmpgt_epi32(b, last), b); }
   static M equal(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a, b)); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm256_blendv_ps(_mm256_and_ps(in1, m1), m0, in0); }
+  // Comparisons and selection; see simd/lanes/lanes_sse41.h.
+  static V min(V a, V b) { return _mm256_min_ps(a, b); }
+  static M less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+  static M above(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NLE_UQ); }
+  static V select(M m, V if_set, V if_clear) { return _mm256_blendv_ps(if_clear, if_set, m); }
+  static M both(M a, M b) { return _mm256_and_ps(a, b); }
 
   // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h); see simd/lanes/lanes_sse41.h.
   static bool any(I mask) { return !_mm256_testz_si256(mask, mask); }

@@ -34,6 +34,7 @@ struct Lanes {
   static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
   static V div(V a, V b) { return _mm512_div_ps(a, b); }
   static I splat_int(int v) { return _mm512_set1_epi32(v); }
+  // vcvttps2dq gives 0x80000000 for NaN and out-of-range lanes, as the AVX2 and scalar x86 forms.
   static I truncate(V v) { return _mm512_cvttps_epi32(v); }
   static V to_float(I v) { return _mm512_cvtepi32_ps(v); }
 
@@ -96,6 +97,14 @@ struct Lanes {
   static I zero_above(I b, I last) { return _mm512_maskz_mov_epi32(_mm512_cmple_epi32_mask(b, last), b); }
   static M equal(I a, I b) { return _mm512_cmpeq_epi32_mask(a, b); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm512_mask_blend_ps(in0, _mm512_maskz_mov_ps(in1, m1), m0); }
+  // Comparisons and selection; see simd/lanes/lanes_sse41.h. vminps returns its second operand
+  // when either is NaN: non-NaN for a constant clamp.
+  static V min(V a, V b) { return _mm512_min_ps(a, b); }
+  static M less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+  static M greater(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+  static M above(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_NLE_UQ); }
+  static V select(M m, V if_set, V if_clear) { return _mm512_mask_blend_ps(m, if_clear, if_set); }
+  static M both(M a, M b) { return _kand_mask16(a, b); }
 
   // For the triangle filters; see simd/lanes/lanes_avx2.h (a lane shift is one valignd here).
   static V add_twice(V a, V b) { return _mm512_fmadd_ps(_mm512_set1_ps(2.0f), b, a); }

@@ -83,6 +83,13 @@ struct Lanes {
     const uint32x4_t m1_bits = vandq_u32(in1, vreinterpretq_u32_f32(m1));
     return vreinterpretq_f32_u32(vbslq_u32(in0, vreinterpretq_u32_f32(m0), m1_bits));
   }
+  // Comparisons and selection; see simd/lanes/lanes_sse41.h.
+  static V min(V a, V b) { return vminq_f32(a, b); }
+  static M less(V a, V b) { return vcltq_f32(a, b); }
+  static M greater(V a, V b) { return vcgtq_f32(a, b); }
+  static M above(V a, V b) { return vmvnq_u32(vcleq_f32(a, b)); }
+  static V select(M m, V if_set, V if_clear) { return vbslq_f32(m, if_set, if_clear); }
+  static M both(M a, M b) { return vandq_u32(a, b); }
 
   // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h): whether any lane of an
   // int32 comparison mask is set (no vmaxvq on ARMv7). No instructions: vrecpe / vrsqrte

@@ -71,6 +71,14 @@ struct Lanes {
   static M equal(I a, I b) { return _mm_castsi128_ps(_mm_cmpeq_epi32(a, b)); }
   // m0 where in0, else m1 where in1, else +0.
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm_blendv_ps(_mm_and_ps(in1, m1), m0, in0); }
+  // Comparisons and selection of the gradient and cascade schedules: less is false with a NaN,
+  // above (!(a <= b)) true with one; select takes if_set where m is set.
+  static V min(V a, V b) { return _mm_min_ps(a, b); }
+  static M less(V a, V b) { return _mm_cmplt_ps(a, b); }
+  static M greater(V a, V b) { return _mm_cmpgt_ps(a, b); }
+  static M above(V a, V b) { return _mm_cmpnle_ps(a, b); }
+  static V select(M m, V if_set, V if_clear) { return _mm_blendv_ps(if_clear, if_set, m); }
+  static M both(M a, M b) { return _mm_and_ps(a, b); }
 
   // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h): whether any lane of an
   // int32 comparison mask is set, and the ISA's approximate instructions.

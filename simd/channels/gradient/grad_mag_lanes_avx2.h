@@ -20,16 +20,11 @@ namespace {
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
 struct GradMagLanes : approx_vector::Approximations<Lanes, approx_state> {
   static void store_index(std::int32_t* p, I v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
-  static V min(V a, V b) { return _mm256_min_ps(a, b); }
-  static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
-  static M less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
-  static V select(M m, V if_set, V if_clear) { return _mm256_blendv_ps(if_clear, if_set, m); }
   // maxps returns its second operand unless the first is strictly greater (also for a NaN):
   // the blend, in one instruction that is cheaper than blendv on Intel cores.
   static V keep_larger(V candidate, V best, M) { return _mm256_max_ps(candidate, best); }
   static V previous_or_self(V v) { return _mm256_permutevar8x32_ps(v, _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6)); }
   static V next_or_self(V v) { return _mm256_permutevar8x32_ps(v, _mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 7)); }
-  static I truncate(V v) { return _mm256_cvttps_epi32(v); }
   static V xor_sign_of(V v, V s) {
     return _mm256_xor_ps(v, _mm256_and_ps(s, _mm256_castsi256_ps(_mm256_set1_epi32(static_cast<int>(0x80000000u)))));
   }

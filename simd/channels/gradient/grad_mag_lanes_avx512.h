@@ -21,11 +21,6 @@ namespace {
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
 struct GradMagLanes : approx_vector::Approximations<Lanes, avx2::approx_state> {
   static void store_index(std::int32_t* p, I v) { _mm512_storeu_si512(p, v); }
-  // vminps returns its second operand when either is NaN: non-NaN for the constant clamp.
-  static V min(V a, V b) { return _mm512_min_ps(a, b); }
-  static M greater(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
-  static M less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
-  static V select(M m, V if_set, V if_clear) { return _mm512_mask_blend_ps(m, if_clear, if_set); }
   static V keep_larger(V candidate, V best, M wins) { return _mm512_mask_mov_ps(best, wins, candidate); }
   static V previous_or_self(V v) {
     return _mm512_permutexvar_ps(_mm512_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14), v);
@@ -33,8 +28,6 @@ struct GradMagLanes : approx_vector::Approximations<Lanes, avx2::approx_state> {
   static V next_or_self(V v) {
     return _mm512_permutexvar_ps(_mm512_setr_epi32(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 15), v);
   }
-  // vcvttps2dq gives 0x80000000 for NaN and out-of-range lanes, as the AVX2 and scalar x86 forms.
-  static I truncate(V v) { return _mm512_cvttps_epi32(v); }
   static V xor_sign_of(V v, V s) {
     return _mm512_castsi512_ps(_mm512_ternarylogic_epi32(_mm512_castps_si512(v), _mm512_castps_si512(s),
                                                          _mm512_set1_epi32(static_cast<int>(0x80000000u)), 0x78));

@@ -25,10 +25,6 @@ struct GradMagLanes : approx_vector::Approximations<Lanes, approx_state> {
   // memcpy: the angle mode stores the indices into the float orientation row (no aliasing
   // question for the optimiser); compiles to one vector store.
   static void store_index(std::int32_t* p, I v) { std::memcpy(p, &v, sizeof v); }
-  static V min(V a, V b) { return vminq_f32(a, b); }
-  static M greater(V a, V b) { return vcgtq_f32(a, b); }
-  static M less(V a, V b) { return vcltq_f32(a, b); }
-  static V select(M m, V if_set, V if_clear) { return vbslq_f32(m, if_set, if_clear); }
   // The blend itself: vmaxq would return a NaN candidate where the blend keeps `best`.
   static V keep_larger(V candidate, V best, M wins) { return vbslq_f32(wins, candidate, best); }
   static V previous_or_self(V v) { return vextq_f32(vdupq_lane_f32(vget_low_f32(v), 0), v, 3); }

@@ -20,16 +20,11 @@ namespace {
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
 struct GradMagLanes : approx_vector::Approximations<Lanes, approx_state> {
   static void store_index(std::int32_t* p, I v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); }
-  static V min(V a, V b) { return _mm_min_ps(a, b); }
-  static M greater(V a, V b) { return _mm_cmpgt_ps(a, b); }
-  static M less(V a, V b) { return _mm_cmplt_ps(a, b); }
-  static V select(M m, V if_set, V if_clear) { return _mm_blendv_ps(if_clear, if_set, m); }
   // maxps returns its second operand unless the first is strictly greater (also for a NaN):
   // the blend, in one instruction.
   static V keep_larger(V candidate, V best, M) { return _mm_max_ps(candidate, best); }
   static V previous_or_self(V v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 1, 0, 0)); }
   static V next_or_self(V v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 2, 1)); }
-  static I truncate(V v) { return _mm_cvttps_epi32(v); }
   static V xor_sign_of(V v, V s) {
     return _mm_xor_ps(v, _mm_and_ps(s, _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u)))));
   }

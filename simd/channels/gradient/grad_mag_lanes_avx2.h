@@ -11,6 +11,7 @@
 #include <immintrin.h>
 
 #include "simd/channels/approx/approx_vector.h"
+#include "simd/channels/gradient/grad_mag_lanes_x86.h"
 #include "simd/lanes/lanes_avx2.h"
 
 namespace ubd::avx2 {
@@ -18,27 +19,12 @@ namespace ubd::avx2 {
 namespace {
 
 // The gradient schedule's operations beyond the lanes (simd/channels/gradient/grad_mag_vector.h).
-struct GradMagLanes : approx_vector::Approximations<Lanes, approx_state> {
-  static void store_index(std::int32_t* p, I v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
+struct GradMagLanes : grad_mag_x86::GradMagOps<approx_vector::Approximations<Lanes, approx_state>> {
   // maxps returns its second operand unless the first is strictly greater (also for a NaN):
   // the blend, in one instruction that is cheaper than blendv on Intel cores.
   static V keep_larger(V candidate, V best, M) { return _mm256_max_ps(candidate, best); }
   static V previous_or_self(V v) { return _mm256_permutevar8x32_ps(v, _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6)); }
   static V next_or_self(V v) { return _mm256_permutevar8x32_ps(v, _mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 7)); }
-  static V xor_sign_of(V v, V s) {
-    return _mm256_xor_ps(v, _mm256_and_ps(s, _mm256_castsi256_ps(_mm256_set1_epi32(static_cast<int>(0x80000000u)))));
-  }
-  static I clamp(I v, int lo, int hi) {
-    return _mm256_min_epi32(_mm256_max_epi32(v, _mm256_set1_epi32(lo)), _mm256_set1_epi32(hi));
-  }
-  static bool any_inf_or_nan(V m2) {
-    const __m256i u = _mm256_castps_si256(m2);
-    const __m256i special = _mm256_cmpeq_epi32(_mm256_max_epu32(u, _mm256_set1_epi32(0x7f800000)), u);
-    return !_mm256_testz_si256(special, special);
-  }
-  static M below_smallest_normal(V m2) {
-    return _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(0x00800000), _mm256_castps_si256(m2)));
-  }
   // Correctly rounded (IEEE), so the same bits on every x86 CPU (portable arithmetic).
   static V sqrt(V x) { return _mm256_sqrt_ps(x); }
 };

@@ -100,6 +100,19 @@ struct Lanes {
     if constexpr (K > 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(b), mid, 4 * (K - 4)));
   }
   static constexpr bool kCheapShifts = false;
+  // For the fused level pass (simd/resample/resample_smooth_vector.h): lane permutes, and the
+  // masked last vector of a row (the first n lanes, 1 <= n <= 8).
+  using Index = __m256i;
+  static Index indices(const std::int32_t* lanes) {
+    return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
+  }
+  static V permute(V v, Index i) { return _mm256_permutevar8x32_ps(v, i); }
+  using Tail = __m256i;
+  static Tail tail_lanes(int n) {
+    return _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+  }
+  static V load_tail(const float* p, Tail m) { return _mm256_maskload_ps(p, m); }
+  static void store_tail(float* p, V v, Tail m) { _mm256_maskstore_ps(p, m, v); }
 
   // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
   // fused, and the sum of the lanes.

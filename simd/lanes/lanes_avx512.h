@@ -113,6 +113,14 @@ struct Lanes {
     return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(b), _mm512_castps_si512(a), K));
   }
   static constexpr bool kCheapShifts = true;
+  // For the fused level pass; see simd/lanes/lanes_avx2.h (here 1 <= n <= 16).
+  using Index = __m512i;
+  static Index indices(const std::int32_t* lanes) { return _mm512_loadu_si512(lanes); }
+  static V permute(V v, Index i) { return _mm512_permutexvar_ps(i, v); }
+  using Tail = __mmask16;
+  static Tail tail_lanes(int n) { return static_cast<Tail>((1u << n) - 1); }
+  static V load_tail(const float* p, Tail m) { return _mm512_maskz_loadu_ps(m, p); }
+  static void store_tail(float* p, V v, Tail m) { _mm512_mask_storeu_ps(p, m, v); }
 
   // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h); see simd/lanes/lanes_sse41.h.
   // The instructions are rcpps/rsqrtps on the two 256-bit halves (VEX encodings under

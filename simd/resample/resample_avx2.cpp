@@ -8,12 +8,24 @@
 //
 // Stack: the permute plan (36 KB) or the transposed pass' plan and window (about 50 KB), never
 // both (each schedule runs in a function of its own).
+//
+// AVX2 level pass (ChannelKernels::resample_smooth): the permute row pass planned once for
+// all the level's planes, each plane then resampled and radius-1 smoothed in one sweep
+// (simd/resample/resample_smooth_vector.h), 8 lanes. Bit-exact with the composition of avx2::resample
+// and avx2::conv_tri, which it runs instead for what resample_smooth_fused() refuses: other
+// radii, x exact 2:1 shrinks (avx2::resample's transposed row pass), axes the permute plan
+// refuses (more than 4 taps per output, an output reading more than its 16-sample window, or
+// more than its 96 groups of at most 8 outputs: any row over 768 outputs), rows over 1024
+// outputs, outputs of more than 64 column taps, overlap.
+//
+// Stack of the level pass: the permute plan and the filter's ring, 49 KB.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
 
 #include "simd/channels/table/channel_kernels_named.h"
 #include "simd/resample/resample_permute_passes.h"
+#include "simd/resample/resample_smooth_fused.h"
 #include "simd/resample/resample_permute_rows_avx2.h"
 #include "simd/resample/resample_plan_avx2.h"
 #include "simd/resample/resample_vector.h"
@@ -78,6 +90,14 @@ void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
   if (resample_vector::has_no_output(x, y)) return;
   if (resample_vector::is_exact_halving(x) || !permute_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch))
     transposed_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
+}
+
+// The fused level pass (simd/resample/resample_permute_passes.h).
+bool resample_smooth_fused(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                           std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
+                           const float* ratio, int radius, float* resample_scratch) {
+  return resample_permute_passes::resample_smooth<Lanes, plan_resample_permute, permute_rows, kRowBatch>(
+      src, src_stride, dst, dst_stride, planes, x, y, ratio, radius, resample_scratch);
 }
 
 }  // namespace ubd::avx2

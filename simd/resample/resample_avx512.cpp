@@ -13,12 +13,25 @@
 // the AVX2 one's time: plan 0.03 ms, row pass 0.12, column pass 0.09 of 0.28.
 //
 // Stack: the plan, 36 KB; on a fallback, the AVX2 kernel's (at most about 50 KB) instead.
+//
+// AVX-512 level pass (ChannelKernels::resample_smooth): the permute row pass planned once for
+// all the level's planes, each plane then resampled and radius-1 smoothed in one sweep
+// (simd/resample/resample_smooth_vector.h), 16 lanes. Bit-exact with the composition of
+// avx512::resample and avx512::conv_tri, which it runs instead for what
+// resample_smooth_fused() refuses: other radii, x an exact 2:1 shrink (avx512::resample halves
+// both axes itself or hands x-only halving to AVX2), axes the permute plan refuses (more
+// than 4 taps per output, an output reading more than its 32-sample window, or more than its
+// 96 groups of at most 16 outputs), rows over 1024 outputs, outputs of more than 64 column
+// taps, overlap.
+//
+// Stack of the level pass: the permute plan and the filter's ring, 49 KB.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include "simd/channels/table/channel_kernels_named.h"
 #include "simd/lanes/intrinsics_avx512.h"
 #include "simd/resample/resample_half_avx512.h"
 #include "simd/resample/resample_permute_passes.h"
+#include "simd/resample/resample_smooth_fused.h"
 #include "simd/resample/resample_permute_rows_avx512.h"
 #include "simd/resample/resample_plan_avx512.h"
 #include "simd/resample/resample_vector.h"
@@ -39,6 +52,14 @@ void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
   if (resample_vector::has_no_output(x, y) || resample_half(src, src_stride, dst, dst_stride, x, y, ratio)) return;
   if (resample_vector::is_exact_halving(x) || !permute_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch))
     avx2::resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
+}
+
+// The fused level pass (simd/resample/resample_permute_passes.h).
+bool resample_smooth_fused(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                           std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
+                           const float* ratio, int radius, float* resample_scratch) {
+  return resample_permute_passes::resample_smooth<Lanes, plan_resample_permute, permute_rows, kRowBatch>(
+      src, src_stride, dst, dst_stride, planes, x, y, ratio, radius, resample_scratch);
 }
 
 }  // namespace ubd::avx512

@@ -39,11 +39,12 @@ template <class L, Planner* kPlan, RowPass* kRows, int kRowBatch>
   return true;
 }
 
-// The planes of one level, under one plan for all of them.
+// The planes of one level, under one plan for all of them (simd/resample/resample_smooth_fused.h);
+// false also for what resample_smooth_vector::may_fuse() refuses.
 template <class L, Planner* kPlan, RowPass* kRows, int kRowBatch>
-[[gnu::noinline]] bool resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
-                                       std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
-                                       const ResampleAxis& y, const float* ratio, float* resample_scratch) {
+[[gnu::noinline]] bool resample_smooth_planned(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                                               std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
+                                               const ResampleAxis& y, const float* ratio, float* resample_scratch) {
   ResamplePermutePlan plan;
   if (!kPlan(x, &plan)) return false;
   const int src_len = x.src_len, mid_w = x.dst_len;  // by value: read through x, the pass was 4% slower (BM_LevelPass)
@@ -53,6 +54,14 @@ template <class L, Planner* kPlan, RowPass* kRows, int kRowBatch>
         kRows(in, src_stride, src_len, count, plan, out, mid_w);
       });
   return true;
+}
+template <class L, Planner* kPlan, RowPass* kRows, int kRowBatch>
+bool resample_smooth(const float* const* src, std::ptrdiff_t src_stride, float* const* dst, std::ptrdiff_t dst_stride,
+                     int planes, const ResampleAxis& x, const ResampleAxis& y, const float* ratio, int radius,
+                     float* resample_scratch) {
+  return resample_smooth_vector::may_fuse(src, src_stride, dst, dst_stride, planes, x, y, radius) &&
+         resample_smooth_planned<L, kPlan, kRows, kRowBatch>(src, src_stride, dst, dst_stride, planes, x, y, ratio,
+                                                             resample_scratch);
 }
 
 }  // namespace

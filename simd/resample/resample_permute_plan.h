@@ -1,7 +1,7 @@
 // Planning of the permute row pass of the vector resample schedule (AVX-512's and AVX2's:
 // the passes in simd/resample/resample_permute_rows_avx512.h and simd/resample/resample_permute_rows_avx2.h,
 // run by simd/resample/resample_avx512.cpp, simd/resample/resample_avx2.cpp and the fused level passes,
-// simd/resample/resample_smooth_avx512.cpp and simd/resample/resample_smooth_avx2.cpp).
+// simd/resample/resample_avx512.cpp and simd/resample/resample_avx2.cpp).
 //
 // That pass resamples each input row `lanes` consecutive outputs per vector: the input
 // samples such a group of outputs reads lie in a short window (at most 2 * lanes samples

@@ -1,6 +1,6 @@
 // The AVX-512 permute row pass (simd/resample/resample_permute_plan.h with 16 lanes), shared by the
 // resample kernel (simd/resample/resample_avx512.cpp) and the fused level pass
-// (simd/resample/resample_smooth_avx512.cpp), which plan it once and run it over several planes.
+// (simd/resample/resample_avx512.cpp), which plan it once and run it over several planes.
 // Include it after simd/lanes/fp_contract_off.h, from AVX-512-flagged files only (internal
 // linkage).
 #pragma once

@@ -1,4 +1,4 @@
-// The AVX2 and AVX-512 fused level passes alone (simd/resample/resample_smooth_<isa>.cpp): what
+// The AVX2 and AVX-512 fused level passes alone (simd/resample/resample_<isa>.cpp): what
 // their tables' resample_smooth runs when it takes the call (resample_smooth_fused_or_composed,
 // simd/resample/resample_smooth_composed.h), exposed so that tests can tell it took it from the
 // composition it falls back to. Plain declarations: includable from any file.

@@ -27,9 +27,9 @@
 //   template <int K> static V shift(V a, V b);    // lanes K .. K + N - 1 of a:b
 //   using Index = ...;  static Index indices(const std::int32_t* lanes);  // N lane numbers
 //   static V permute(V v, Index i);               // lane k = v lane i[k]
-//   using Tail = ...;  static Tail first(int n);  // the first n lanes, 1 <= n <= N
-//   static V load_first(const float* p, Tail);    // the other lanes 0, not read
-//   static void store_first(float* p, V v, Tail);
+//   using Tail = ...;  static Tail tail_lanes(int n);  // the first n lanes, 1 <= n <= N
+//   static V load_tail(const float* p, Tail);          // the other lanes 0, not read
+//   static void store_tail(float* p, V v, Tail);
 //
 // The row pass is the caller's (advance_rows, as in resample_vector::fused_passes): the ISA
 // files plan their permute row pass once per level and run it over every plane
@@ -99,7 +99,7 @@ struct Fused {
     explicit Row(int width) {
       vectors = (width + N - 1) / N;
       const int last_lanes = width - (vectors - 1) * N;
-      last = L::first(last_lanes);
+      last = L::tail_lanes(last_lanes);
       std::int32_t l[N], r[N];
       for (int k = 0; k < N; ++k) {
         l[k] = k > 0 ? k - 1 : 0;
@@ -122,7 +122,7 @@ struct Fused {
     const int last = shape.vectors - 1;
     auto samples = [&](int v) {  // resampled samples v*N ..
       const int x = v * N;
-      auto load = [&](const float* p) { return v == last ? L::load_first(p + x, shape.last) : L::load(p + x); };
+      auto load = [&](const float* p) { return v == last ? L::load_tail(p + x, shape.last) : L::load(p + x); };
       V acc = L::mul(load(rows[0]), weight(0));
       for (int i = 1; i < n; ++i) acc = L::add(acc, L::mul(load(rows[i]), weight(i)));
       return acc;
@@ -134,7 +134,7 @@ struct Fused {
       L::store(t + x, filtered);
       if (out == nullptr) return;
       const V o = L::add(L::add_twice(L::load(prev + x), L::load(cur + x)), filtered);
-      if (v == last) L::store_first(out + x, o, shape.last);
+      if (v == last) L::store_tail(out + x, o, shape.last);
       else L::store(out + x, o);
     };
     V centre = samples(0);
@@ -154,7 +154,7 @@ struct Fused {
       const int x = v * N;
       const V c = L::load(cur + x);
       const V o = L::add(L::add_twice(L::load(prev + x), c), c);
-      if (v == shape.vectors - 1) L::store_first(out + x, o, shape.last);
+      if (v == shape.vectors - 1) L::store_tail(out + x, o, shape.last);
       else L::store(out + x, o);
     }
   }

@@ -8,7 +8,7 @@
 // pre-scaled weights, the products summed left to right as in the scalar expressions (no
 // FMA: include simd/lanes/fp_contract_off.h first), the cube-root table
 // read at the truncated index, and the reciprocal given by the caller: the reference's
-// (simd/channels/approx/approx_<isa>.h) or, portable arithmetic, the correctly rounded 1 / d.
+// (simd/channels/approx/approx_vector.h) or, portable arithmetic, the correctly rounded 1 / d.
 #pragma once
 
 #include <cstddef>

@@ -16,7 +16,7 @@ namespace ubd::grad_mag_norm_vector {
 // Internal linkage: each ISA's file compiles its own copy with its own instruction set flags.
 namespace {
 
-// Rcp: the reference reciprocal of simd/channels/approx/approx_<isa>.h.
+// Rcp: the reference reciprocal of simd/channels/approx/approx_vector.h.
 template <class L, class Rcp>
 struct ReferenceDivide {
   Rcp rcp;

@@ -11,7 +11,7 @@
 namespace ubd {
 
 const ChannelKernels& avx2_channel_kernels(Arithmetic arithmetic) {
-  // The fused resample + smooth of simd/resample/resample_smooth_avx2.cpp.
+  // The fused resample + smooth of simd/resample/resample_avx2.cpp.
   return channel_table_vector::tables<
       channel_table_vector::Binding<avx2::Lanes, avx2::Pixels, avx2::GradMagLanes, avx2::approx_state, avx2::conv_tri,
                                     avx2::resample, lbp_vector::LookupTable<avx2::Lanes>, avx2::resample_smooth_fused>>(

@@ -12,7 +12,7 @@ namespace ubd {
 
 const ChannelKernels& avx512_channel_kernels(Arithmetic arithmetic) {
   // The LBP table in registers (simd/lanes/lanes_avx512.h); the fused resample + smooth of
-  // simd/resample/resample_smooth_avx512.cpp.
+  // simd/resample/resample_avx512.cpp.
   return channel_table_vector::tables<channel_table_vector::Binding<
       avx512::Lanes, avx512::Pixels, avx512::GradMagLanes, avx2::approx_state, avx512::conv_tri, avx512::resample,
       avx512::Table256InRegisters, avx512::resample_smooth_fused>>(arithmetic);

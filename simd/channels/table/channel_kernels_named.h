@@ -1,8 +1,9 @@
 // The vector channel kernels that have schedules of their own (conv_tri:
 // simd/channels/smoothing/conv_tri_<isa>.cpp; resample: simd/resample/; the fused resample +
-// smooth: simd/resample/resample_smooth_fused.h), named entries of an ISA's tables (channel_table_<isa>.cpp); the other entries
-// are family templates bound there. Same contracts as the entries of simd/channel_kernels.h, and
-// bit-exact with the scalar reference (tests/unit/channel_kernels_isa_test.cpp).
+// smooth: simd/resample/resample_smooth_fused.h), named entries of an ISA's tables
+// (channel_table_<isa>.cpp); the other entries are family templates bound there. Same
+// contracts as the entries of simd/channel_kernels.h, and bit-exact with the scalar reference
+// (tests/unit/channel_kernels_isa_test.cpp).
 //
 // Declared through the table's own entry types, so that a definition whose signature drifts from
 // its table entry is a link error, not a silent overload. Plain declarations: includable from a

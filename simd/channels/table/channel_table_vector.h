@@ -1,8 +1,8 @@
 // One vector ISA's ChannelKernels table, written once: the family templates bound to the
 // ISA's lanes, plus the kernels an ISA provides as named functions (schedules of its own:
-// triangle filter, resampling). Instantiated by channel_table_<isa>.cpp,
-// compiled with that ISA's flags, which only names its Binding; parameters outside a kernel's vector path (e.g. shrink != 4,
-// > 4 bytes per pixel) fall back to scalar inside it.
+// triangle filter, resampling). Instantiated by channel_table_<isa>.cpp, compiled with that
+// ISA's flags, which only names its Binding; parameters outside a kernel's vector path (e.g.
+// shrink != 4, > 4 bytes per pixel) fall back to scalar inside it.
 //
 // The tables are constexpr, hence constant-initialised: no code of an ISA runs before its CPU
 // check (simd/isa.h).

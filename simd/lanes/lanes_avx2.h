@@ -40,11 +40,15 @@ struct Lanes {
   static void load_cells_transposed(const float* p, V out[4]) {
     // Row i of each 128-bit lane: cell i (low lane) and cell i + 4 (high lane), so that the
     // in-lane 4 x 4 transpose leaves cells 0..3 in the low lane and 4..7 in the high one.
-    __m256 r[4];
+    V r[4];
     for (int i = 0; i < 4; ++i)
       r[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 4 * i)), _mm_loadu_ps(p + 16 + 4 * i), 1);
-    const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-    const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    transpose_halves(r, out);
+  }
+  // 4 x 4 transposes within each 128-bit half: out[s] half h lane k = in[k] half h lane s.
+  static void transpose_halves(const V in[4], V out[4]) {
+    const V t0 = _mm256_unpacklo_ps(in[0], in[1]), t1 = _mm256_unpackhi_ps(in[0], in[1]);
+    const V t2 = _mm256_unpacklo_ps(in[2], in[3]), t3 = _mm256_unpackhi_ps(in[2], in[3]);
     out[0] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
     out[1] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
     out[2] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
@@ -67,6 +71,48 @@ struct Lanes {
   static I zero_above(I b, I last) { return _mm256_andnot_si256(_mm256_cmpgt_epi32(b, last), b); }
   static M equal(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a, b)); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm256_blendv_ps(_mm256_and_ps(in1, m1), m0, in0); }
+  // Comparisons and selection; see simd/lanes/lanes_sse41.h.
+  static V min(V a, V b) { return _mm256_min_ps(a, b); }
+  static M less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+  static M above(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NLE_UQ); }
+  static V select(M m, V if_set, V if_clear) { return _mm256_blendv_ps(if_clear, if_set, m); }
+  static M both(M a, M b) { return _mm256_and_ps(a, b); }
+
+  // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h); see simd/lanes/lanes_sse41.h.
+  static bool any(I mask) { return !_mm256_testz_si256(mask, mask); }
+  static I gather_int(const std::int32_t* table, I index) { return _mm256_i32gather_epi32(table, index, 4); }
+  static V hardware_rcp(V x) { return _mm256_rcp_ps(x); }
+  static V hardware_rsqrt(V x) { return _mm256_rsqrt_ps(x); }
+
+  // For the triangle filters (simd/channels/smoothing/conv_tri_vector.h and the fused level
+  // pass, simd/resample/resample_smooth_vector.h: both use these, so that the two filters round
+  // every sum the same way). a + 2b in one fused multiply-add: 2b is exact (a power-of-two
+  // scaling), so rounding a + 2b once is what the separate multiply and add give (unless 2b
+  // overflows, |b| >= 2^127). Lane shifts take two instructions (vperm2f128 + vpalignr): the
+  // row pass of radius >= 2 measured 8% slower with them than with unaligned loads.
+  static V add_twice(V a, V b) { return _mm256_fmadd_ps(_mm256_set1_ps(2.0f), b, a); }
+  template <int K>
+  static V shift(V a, V b) {                                                      // lanes K .. K + 7 of a:b, 0 < K < 8
+    const __m256i mid = _mm256_castps_si256(_mm256_permute2f128_ps(a, b, 0x21));  // lanes 4 .. 11
+    if constexpr (K == 4) return _mm256_castsi256_ps(mid);
+    if constexpr (K < 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(mid, _mm256_castps_si256(a), 4 * K));
+    if constexpr (K > 4) return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(b), mid, 4 * (K - 4)));
+  }
+  static constexpr bool kCheapShifts = false;
+  // For the fused level pass (simd/resample/resample_smooth_vector.h): lane permutes, and the
+  // masked last vector of a row (the first n lanes, 1 <= n <= 8).
+  using Index = __m256i;
+  static Index indices(const std::int32_t* lanes) {
+    return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
+  }
+  static V permute(V v, Index i) { return _mm256_permutevar8x32_ps(v, i); }
+  using Tail = __m256i;
+  static Tail tail_lanes(int n) {
+    return _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+  }
+  static V load_tail(const float* p, Tail m) { return _mm256_maskload_ps(p, m); }
+  static void store_tail(float* p, V v, Tail m) { _mm256_maskstore_ps(p, m, v); }
 
   // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
   // fused, and the sum of the lanes.

@@ -34,6 +34,7 @@ struct Lanes {
   static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
   static V div(V a, V b) { return _mm512_div_ps(a, b); }
   static I splat_int(int v) { return _mm512_set1_epi32(v); }
+  // vcvttps2dq gives 0x80000000 for NaN and out-of-range lanes, as the AVX2 and scalar x86 forms.
   static I truncate(V v) { return _mm512_cvttps_epi32(v); }
   static V to_float(I v) { return _mm512_cvtepi32_ps(v); }
 
@@ -96,6 +97,44 @@ struct Lanes {
   static I zero_above(I b, I last) { return _mm512_maskz_mov_epi32(_mm512_cmple_epi32_mask(b, last), b); }
   static M equal(I a, I b) { return _mm512_cmpeq_epi32_mask(a, b); }
   static V bin_value(M in0, V m0, M in1, V m1) { return _mm512_mask_blend_ps(in0, _mm512_maskz_mov_ps(in1, m1), m0); }
+  // Comparisons and selection; see simd/lanes/lanes_sse41.h. vminps returns its second operand
+  // when either is NaN: non-NaN for a constant clamp.
+  static V min(V a, V b) { return _mm512_min_ps(a, b); }
+  static M less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+  static M greater(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+  static M above(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_NLE_UQ); }
+  static V select(M m, V if_set, V if_clear) { return _mm512_mask_blend_ps(m, if_clear, if_set); }
+  static M both(M a, M b) { return _kand_mask16(a, b); }
+
+  // For the triangle filters; see simd/lanes/lanes_avx2.h (a lane shift is one valignd here).
+  static V add_twice(V a, V b) { return _mm512_fmadd_ps(_mm512_set1_ps(2.0f), b, a); }
+  template <int K>
+  static V shift(V a, V b) {  // lanes K .. K + 15 of a:b, 0 < K < 16
+    return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(b), _mm512_castps_si512(a), K));
+  }
+  static constexpr bool kCheapShifts = true;
+  // For the fused level pass; see simd/lanes/lanes_avx2.h (here 1 <= n <= 16).
+  using Index = __m512i;
+  static Index indices(const std::int32_t* lanes) { return _mm512_loadu_si512(lanes); }
+  static V permute(V v, Index i) { return _mm512_permutexvar_ps(i, v); }
+  using Tail = __mmask16;
+  static Tail tail_lanes(int n) { return static_cast<Tail>((1u << n) - 1); }
+  static V load_tail(const float* p, Tail m) { return _mm512_maskz_loadu_ps(m, p); }
+  static void store_tail(float* p, V v, Tail m) { _mm512_mask_storeu_ps(p, m, v); }
+
+  // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h); see simd/lanes/lanes_sse41.h.
+  // The instructions are rcpps/rsqrtps on the two 256-bit halves (VEX encodings under
+  // AVX-512VL), not vrcp14ps/vrsqrt14ps: those are more accurate than the reference, so they
+  // give other bits.
+  static bool any(I mask) { return _mm512_movepi32_mask(mask) != 0; }
+  static I gather_int(const std::int32_t* table, I index) { return _mm512_i32gather_epi32(index, table, 4); }
+  static V hardware_rcp(V x) { return on_halves<_mm256_rcp_ps>(x); }
+  static V hardware_rsqrt(V x) { return on_halves<_mm256_rsqrt_ps>(x); }
+  template <__m256 (*kOp)(__m256)>
+  static V on_halves(V x) {
+    const __m256 low = kOp(_mm512_castps512_ps256(x));
+    return _mm512_insertf32x8(_mm512_castps256_ps512(low), kOp(_mm512_extractf32x8_ps(x, 1)), 1);
+  }
 };
 
 // A 256-entry float table (the LBP pattern values) held in 16 registers and looked up by

@@ -83,6 +83,21 @@ struct Lanes {
     const uint32x4_t m1_bits = vandq_u32(in1, vreinterpretq_u32_f32(m1));
     return vreinterpretq_f32_u32(vbslq_u32(in0, vreinterpretq_u32_f32(m0), m1_bits));
   }
+  // Comparisons and selection; see simd/lanes/lanes_sse41.h.
+  static V min(V a, V b) { return vminq_f32(a, b); }
+  static M less(V a, V b) { return vcltq_f32(a, b); }
+  static M greater(V a, V b) { return vcgtq_f32(a, b); }
+  static M above(V a, V b) { return vmvnq_u32(vcleq_f32(a, b)); }
+  static V select(M m, V if_set, V if_clear) { return vbslq_f32(m, if_set, if_clear); }
+  static M both(M a, M b) { return vandq_u32(a, b); }
+
+  // For the rcp/rsqrt emulation (simd/channels/approx/approx_vector.h): whether any lane of an
+  // int32 comparison mask is set (no vmaxvq on ARMv7). No instructions: vrecpe / vrsqrte
+  // return 8-bit estimates that differ from the x86 values the reference carries.
+  static bool any(I mask) {
+    const int32x2_t folded = vorr_s32(vget_low_s32(mask), vget_high_s32(mask));
+    return (vget_lane_s32(folded, 0) | vget_lane_s32(folded, 1)) != 0;
+  }
 
   // For the kernels specified to rounding only (simd/linalg/linalg_vector.h): acc + a * b
   // (vmla, on both targets), and the sum of the lanes (by hand: ARMv7 has no vaddvq).

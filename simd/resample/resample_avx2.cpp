@@ -8,11 +8,24 @@
 //
 // Stack: the permute plan (36 KB) or the transposed pass' plan and window (about 50 KB), never
 // both (each schedule runs in a function of its own).
+//
+// AVX2 level pass (ChannelKernels::resample_smooth): the permute row pass planned once for
+// all the level's planes, each plane then resampled and radius-1 smoothed in one sweep
+// (simd/resample/resample_smooth_vector.h), 8 lanes. Bit-exact with the composition of avx2::resample
+// and avx2::conv_tri, which it runs instead for what resample_smooth_fused() refuses: other
+// radii, x exact 2:1 shrinks (avx2::resample's transposed row pass), axes the permute plan
+// refuses (more than 4 taps per output, an output reading more than its 16-sample window, or
+// more than its 96 groups of at most 8 outputs: any row over 768 outputs), rows over 1024
+// outputs, outputs of more than 64 column taps, overlap.
+//
+// Stack of the level pass: the permute plan and the filter's ring, 49 KB.
 #include "simd/lanes/fp_contract_off.h"  // first: see there
 
 #include <immintrin.h>
 
-#include "simd/channels/table/channel_kernels_avx2.h"
+#include "simd/channels/table/channel_kernels_named.h"
+#include "simd/resample/resample_permute_passes.h"
+#include "simd/resample/resample_smooth_fused.h"
 #include "simd/resample/resample_permute_rows_avx2.h"
 #include "simd/resample/resample_plan_avx2.h"
 #include "simd/resample/resample_vector.h"
@@ -20,16 +33,6 @@
 
 namespace ubd::avx2 {
 namespace {
-
-// 4 x 4 transposes within each 128-bit half: out[s] half h lane k = in[k] half h lane s.
-inline void transpose_halves(const __m256* in, __m256* out) {
-  const __m256 t0 = _mm256_unpacklo_ps(in[0], in[1]), t1 = _mm256_unpackhi_ps(in[0], in[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(in[2], in[3]), t3 = _mm256_unpackhi_ps(in[2], in[3]);
-  out[0] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
-  out[1] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t2)));
-  out[2] = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
-  out[3] = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t1), _mm256_castps_pd(t3)));
-}
 
 struct ResampleLanes : Lanes {
   // Loading, the 8 x 8 transpose does its 128-bit half in the loads (two-register loads
@@ -44,13 +47,13 @@ struct ResampleLanes : Lanes {
       b[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(rows[k] + j + 4)),
                                   _mm_loadu_ps(rows[k + 4] + j + 4), 1);
     }
-    transpose_halves(a, v);
-    transpose_halves(b, v + 4);
+    Lanes::transpose_halves(a, v);
+    Lanes::transpose_halves(b, v + 4);
   }
   static void store_transposed(V (&v)[8], float* const (&rows)[8], int j) {
     V lo[4], hi[4];  // lo[k]: outputs j .. j+3 of rows k (low half) and k+4 (high); hi: j+4 .. j+7
-    transpose_halves(v, lo);
-    transpose_halves(v + 4, hi);
+    Lanes::transpose_halves(v, lo);
+    Lanes::transpose_halves(v + 4, hi);
     for (int k = 0; k < 4; ++k) {
       _mm256_storeu_ps(rows[k] + j, _mm256_permute2f128_ps(lo[k], hi[k], 0x20));
       _mm256_storeu_ps(rows[k + 4] + j, _mm256_permute2f128_ps(lo[k], hi[k], 0x31));
@@ -67,21 +70,9 @@ struct ResampleLanes : Lanes {
   }
 };
 
-__attribute__((noinline)) bool permute_resample(const float* src, std::ptrdiff_t src_stride, float* dst,
-                                                std::ptrdiff_t dst_stride, const ResampleAxis& x, const ResampleAxis& y,
-                                                float ratio, float* scratch) {
-  ResamplePermutePlan plan;
-  if (!plan_resample_permute(x, &plan)) return false;
-  const int mid_w = x.dst_len, rows = y.src_len;
-  auto produce_rows = [&](int done, int need) {
-    const int count = permute_rows_next(done, need, rows, kRowBatch);
-    permute_rows(src + done * src_stride, src_stride, x.src_len, count, plan,
-                 scratch + static_cast<std::ptrdiff_t>(done) * mid_w, mid_w);
-    return done + count;
-  };
-  resample_vector::fused_passes<ResampleLanes>(src, src_stride, dst, dst_stride, x, y, ratio, scratch, produce_rows);
-  return true;
-}
+// The permute schedule (simd/resample/resample_permute_passes.h); false when x does not fit its plan.
+constexpr auto permute_resample =
+    resample_permute_passes::resample<ResampleLanes, plan_resample_permute, permute_rows, kRowBatch>;
 
 // The transposed schedule, out of line as well: whatever a compiler inlines (clang inlined it
 // into resample(), whose frame then held its 50 KB under the permute pass' 36 KB), at most
@@ -99,6 +90,14 @@ void resample(const float* src, std::ptrdiff_t src_stride, float* dst, std::ptrd
   if (resample_vector::has_no_output(x, y)) return;
   if (resample_vector::is_exact_halving(x) || !permute_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch))
     transposed_resample(src, src_stride, dst, dst_stride, x, y, ratio, scratch);
+}
+
+// The fused level pass (simd/resample/resample_permute_passes.h).
+bool resample_smooth_fused(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
+                           std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
+                           const float* ratio, int radius, float* resample_scratch) {
+  return resample_permute_passes::resample_smooth<Lanes, plan_resample_permute, permute_rows, kRowBatch>(
+      src, src_stride, dst, dst_stride, planes, x, y, ratio, radius, resample_scratch);
 }
 
 }  // namespace ubd::avx2

@@ -1,6 +1,6 @@
 // The AVX-512 permute row pass (simd/resample/resample_permute_plan.h with 16 lanes), shared by the
 // resample kernel (simd/resample/resample_avx512.cpp) and the fused level pass
-// (simd/resample/resample_smooth_avx512.cpp), which plan it once and run it over several planes.
+// (simd/resample/resample_avx512.cpp), which plan it once and run it over several planes.
 // Include it after simd/lanes/fp_contract_off.h, from AVX-512-flagged files only (internal
 // linkage).
 #pragma once
@@ -47,8 +47,10 @@ void group_rows(const ResamplePermuteGroup& g, const ResamplePermuteTap* tap, co
 }
 
 // Input rows [0, rows) of `in` -> their x.dst_len outputs each, rows of `out` (mid_w apart).
-void permute_rows(const float* in, std::ptrdiff_t in_stride, int rows, const ResamplePermutePlan& p, float* out,
-                  int mid_w) {
+// src_len is not needed here (the masked loads stay inside the plan's windows); it is taken
+// for the shared schedules (simd/resample/resample_permute_passes.h).
+void permute_rows(const float* in, std::ptrdiff_t in_stride, int /*src_len*/, int rows, const ResamplePermutePlan& p,
+                  float* out, int mid_w) {
   for (int i = 0; i < p.groups; ++i) {
     const ResamplePermuteGroup& g = p.group[i];
     const ResamplePermuteTap* tap = p.tap + g.first_tap;

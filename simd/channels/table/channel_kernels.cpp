@@ -2,14 +2,17 @@
 // directory was compiled (UBD_HAVE_* from simd/CMakeLists.txt) and the CPU supports them.
 #include "simd/channel_kernels.h"
 
+#include "simd/channels/approx/approx_state.h"
 #include "simd/channels/table/channel_kernel_tables.h"
 #include "simd/channels/lbp/lbp_patterns.h"
 #include "simd/channels/table/channel_scalar.h"
 
 namespace ubd {
 
-const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic) {
-  static const ChannelKernels table = {
+namespace {
+
+constexpr ChannelKernels scalar_reference_table() {
+  return {
       scalar::luv,
       scalar::gray,
       scalar::conv_tri,
@@ -25,26 +28,28 @@ const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic) {
       scalar::multiply,
       scalar::resample_smooth,
   };
-  // The same with the portable arithmetic's entries (simd/arithmetic.h); written out, not
-  // copied at run time, so that both tables are constant-initialised (no code of this
-  // file's ISA runs before its CPU check).
-  static const ChannelKernels portable = {
-      scalar::portable::luv,
-      scalar::gray,
-      scalar::conv_tri,
-      scalar::portable::grad_mag,
-      scalar::portable::grad_mag_band,
-      scalar::portable::grad_mag_band_acos_index,
-      scalar::portable::grad_mag_norm,
-      scalar::grad_hist,
-      scalar::grad_hist_acos_index,
-      scalar::lbp,
-      scalar::aggregate,
-      scalar::resample,
-      scalar::multiply,
-      scalar::resample_smooth,
-  };
-  return arithmetic == Arithmetic::kPortable ? portable : table;
+}
+
+// The reference table with the portable arithmetic's entries (simd/arithmetic.h), every other
+// kernel being the same in both arithmetics.
+constexpr ChannelKernels scalar_portable_table() {
+  ChannelKernels k = scalar_reference_table();
+  k.luv = scalar::portable::luv;
+  k.grad_mag = scalar::portable::grad_mag;
+  k.grad_mag_band = scalar::portable::grad_mag_band;
+  k.grad_mag_band_acos_index = scalar::portable::grad_mag_band_acos_index;
+  k.grad_mag_norm = scalar::portable::grad_mag_norm;
+  return k;
+}
+
+}  // namespace
+
+const ChannelKernels& scalar_channel_kernels(Arithmetic arithmetic) {
+  // constexpr: both tables are constant-initialised (no code of this file's ISA runs before
+  // its CPU check).
+  static constexpr ChannelKernels reference = scalar_reference_table();
+  static constexpr ChannelKernels portable = scalar_portable_table();
+  return arithmetic == Arithmetic::kPortable ? portable : reference;
 }
 
 namespace {
@@ -83,11 +88,12 @@ const ChannelKernels& channel_kernels(Arithmetic arithmetic) { return channel_ke
 
 void prepare_channel_kernels() {
   lbp_pattern_values();  // the vector LBP kernels' table (a function-local static)
+  // The rcp/rsqrt tables and instruction checks, now rather than inside the first frame.
 #ifdef UBD_HAVE_SSE41
-  if (isa_available(Isa::Sse41)) sse41::prepare_channel_approx();
+  if (isa_available(Isa::Sse41)) (void)sse41::approx_state();
 #endif
 #ifdef UBD_HAVE_AVX2
-  if (isa_available(Isa::Avx2)) avx2::prepare_channel_approx();
+  if (isa_available(Isa::Avx2)) (void)avx2::approx_state();
 #endif
 }
 

@@ -28,6 +28,12 @@
 #include "simd/channel_kernels.h"
 #include "simd/channels/approx/approx_state.h"
 
+// GCC drops the alignment attribute of __m128 / __m256 / NEON types used as template arguments
+// and warns; the templates here only take their sizes and pass them by value, so nothing depends
+// on it.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+
 namespace ubd::approx_vector {
 // Internal linkage: each ISA's file compiles its own copy with its own instruction set flags.
 namespace {
@@ -154,3 +160,5 @@ struct ReferenceRcpPositiveNormal {
 
 }  // namespace
 }  // namespace ubd::approx_vector
+
+#pragma GCC diagnostic pop

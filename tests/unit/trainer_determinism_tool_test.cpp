@@ -109,5 +109,43 @@ TEST(TrainerMining, MarginMinesWindowsTheCascadeNarrowlyRejects) {
   EXPECT_GE(lenient.rounds[0].mined_parts, strict.rounds[0].mined_parts);
 }
 
+// Mining the person-free images also upscaled and mirrored (TrainerConfig::negative_upscales,
+// mirror_negative_images): more false positives found than on the originals alone, the same
+// bytes for any thread count, and bad factors refused with a message.
+TEST(TrainerDeterminism, UpscaledAndMirroredNegativeMiningFindsMoreSameBytes) {
+  const std::string pos = ubd::test::shared_path("data/inria_pos");
+  const std::string neg = ubd::test::shared_path("data/negatives");
+  if (pos.empty() || neg.empty()) GTEST_SKIP() << "../shared/data not present";
+  auto config = [&](int threads, bool augmented) {
+    TrainerConfig c = tiny(pos, neg, threads, 3);
+    c.negatives_per_image = 200;  // large, so that the count mined says how many the scans found
+    c.parts_per_crop = 0;
+    if (augmented) c.negative_upscales = {1.0, 2.0}, c.mirror_negative_images = true;
+    return c;
+  };
+  TrainReport plain_report, r2, r1;
+  const auto plain = train_blob(config(2, false), &plain_report);
+  const auto a = train_blob(config(2, true), &r2);
+  const auto b = train_blob(config(1, true), &r1);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b) << "same seed, different thread count: blobs differ";
+  ASSERT_EQ(r2.rounds.size(), 2u);
+  ASSERT_EQ(plain_report.rounds.size(), 2u);
+  // Four scans per image (two scales, each mirrored) against one: the same first model finds
+  // more windows to mine, and the models then differ.
+  EXPECT_GT(r2.rounds[0].mined, plain_report.rounds[0].mined);
+  EXPECT_NE(a, plain);
+
+  for (const std::vector<double>& bad : {std::vector<double>{}, {0.5}, {1.0, 5.0}}) {
+    TrainerConfig c = config(1, false);
+    c.negative_upscales = bad;
+    DetectorModelData model;
+    TrainReport report;
+    std::string err;
+    EXPECT_FALSE(train_detector(c, &model, &report, &err));
+    EXPECT_NE(err.find("negative upscales"), std::string::npos) << err;
+  }
+}
+
 }  // namespace
 }  // namespace ubd::train

@@ -26,15 +26,13 @@ void resample_smooth_composed(const float* const* src, std::ptrdiff_t src_stride
 }
 
 // The entry of a table: kFused (simd/resample/resample_smooth_fused.h) where it takes the call,
-// else (and without a fused pass, kFused null) the composition.
+// else (and without a fused pass, kFused = no_fused_pass) the composition.
 template <ResampleSmoothFused* kFused, ResampleKernel* kResample, ConvTriKernel* kConvTri>
 void resample_smooth_fused_or_composed(const float* const* src, std::ptrdiff_t src_stride, float* const* dst,
                                        std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x,
                                        const ResampleAxis& y, const float* ratio, int radius, float* resample_scratch,
                                        float* smooth_scratch) {
-  if constexpr (kFused != nullptr) {
-    if (kFused(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius, resample_scratch)) return;
-  }
+  if (kFused(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius, resample_scratch)) return;
   resample_smooth_composed<kResample, kConvTri>(src, src_stride, dst, dst_stride, planes, x, y, ratio, radius,
                                                 resample_scratch, smooth_scratch);
 }

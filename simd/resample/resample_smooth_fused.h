@@ -19,6 +19,14 @@ using ResampleSmoothFused = bool(const float* const* src, std::ptrdiff_t src_str
                                  std::ptrdiff_t dst_stride, int planes, const ResampleAxis& x, const ResampleAxis& y,
                                  const float* ratio, int radius, float* resample_scratch);
 
+// The tables of ISAs without a fused pass bind this one, which never takes the call (a function
+// rather than a null pointer: comparing a function's address with null is not a constant
+// expression under GCC's sanitizers).
+inline bool no_fused_pass(const float* const*, std::ptrdiff_t, float* const*, std::ptrdiff_t, int, const ResampleAxis&,
+                          const ResampleAxis&, const float*, int, float*) {
+  return false;
+}
+
 namespace avx2 {
 ResampleSmoothFused resample_smooth_fused;
 }

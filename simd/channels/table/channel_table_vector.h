@@ -33,7 +33,7 @@ namespace {
 // by default none: the composition of the ISA's resample and conv_tri).
 template <class LanesT, class PixelsT, class GradMagLanesT, ApproxState (*kApproxState)(), ConvTriKernel* kConvTri,
           ResampleKernel* kResample, class LbpTableT = lbp_vector::LookupTable<LanesT>,
-          ResampleSmoothFused* kResampleSmoothFused = nullptr>
+          ResampleSmoothFused* kResampleSmoothFused = no_fused_pass>
 struct Binding {
   using Lanes = LanesT;
   using Pixels = PixelsT;

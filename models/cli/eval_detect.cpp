@@ -2,6 +2,7 @@
 // lists on a PASCAL-annotated image set, against upper-body squares (DESIGN.md section 6).
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -47,7 +48,9 @@ constexpr const char* kUsage =
     "  --plot PNG              MR-FPPI plots, one per view: PNG with _full / _robot before the extension\n"
     "  --table MD              the tables (printed in any case)\n"
     "  --matches CSV           per detector, view and annotated person: the matched detection (or none)\n"
-    "  --title TEXT            plot title (the view is appended)\n";
+    "  --title TEXT            plot title (the view is appended)\n"
+    "  --iou X                 match a detection to a person at IoU > X (default 0.5, PASCAL's; a lower X\n"
+    "                          shows how much of the miss rate is localisation)\n";
 
 struct NamedPath {
   std::string name, path;
@@ -95,6 +98,7 @@ int run_eval_detect(int argc, char** argv) {
   std::string haar_xml = kDefaultHaarUpperBody, dpm_xml = "/work/shared/data/peers/inriaperson.xml";
   std::vector<NamedPath> models, lists, robot_lists;
   std::vector<std::string> peers;
+  double iou = kPascalIou;
   const ubd::cli::TextOption text_options[] = {
       {"--data", &data},      {"--views", &views_list},  {"--ignore", &ignore_path},
       {"--haar", &haar_xml},  {"--dpm-model", &dpm_xml}, {"--cache", &cache},
@@ -121,6 +125,14 @@ int run_eval_detect(int argc, char** argv) {
         return 2;
       }
       (a == "--model" ? models : a == "--detections" ? lists : robot_lists).push_back(np);
+    } else if (a == "--iou") {
+      const std::string v = value("--iou");
+      char* end = nullptr;
+      iou = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(iou > 0 && iou < 1)) {
+        std::fprintf(stderr, "eval-detect: --iou %s: expected a number in (0, 1)\n", v.c_str());
+        return 2;
+      }
     } else if (a == "--peers") {
       std::string list = value("--peers");
       if (list == "all") list = "haar,hog,dpm";
@@ -226,12 +238,14 @@ int run_eval_detect(int argc, char** argv) {
 
   std::vector<DetectorScore> scores;
   for (const auto& e : sources) {
-    if (!score_in_views(e, views, truth, ignore_by_view, &scores, &error)) {
+    if (!score_in_views(e, views, truth, ignore_by_view, &scores, &error, iou)) {
       std::fprintf(stderr, "eval-detect: %s: %s\n", e.name.c_str(), error.c_str());
       return 1;
     }
   }
-  std::string table = "LAMR with ignore regions (targets) and without:\n\n" + summary_table_markdown(scores, views);
+  std::string table = "LAMR with ignore regions (targets) and without";
+  if (iou != kPascalIou) table += " (matched at IoU > " + std::to_string(iou).substr(0, 4) + ", not PASCAL's 0.5)";
+  table += ":\n\n" + summary_table_markdown(scores, views);
   for (View v : views) table += std::string("\n") + view_name(v) + " view:\n\n" + view_table_markdown(scores, v);
   table += "\nLocalisation of matched detections against the ground-truth square (mean ± sd):\n\n" +
            localisation_table_markdown(scores);

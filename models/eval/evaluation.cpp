@@ -22,7 +22,8 @@ std::vector<std::vector<Box>> upper_body_truth(const std::vector<AnnotatedImage>
 }
 
 DetectorScore score_detector(const std::string& name, const std::vector<std::vector<Detection>>& per_image,
-                             const std::vector<std::vector<Box>>& truth, const std::vector<std::vector<Box>>& ignore) {
+                             const std::vector<std::vector<Box>>& truth, const std::vector<std::vector<Box>>& ignore,
+                             double iou) {
   DetectorScore s;
   s.name = name;
   std::vector<MatchedDetection> pooled;
@@ -31,7 +32,7 @@ DetectorScore score_detector(const std::string& name, const std::vector<std::vec
   for (std::size_t i = 0; i < truth.size(); ++i) {
     gt += static_cast<int>(truth[i].size());
     const auto& dets = i < per_image.size() ? per_image[i] : none;
-    std::vector<MatchedDetection> m = match_detections(dets, truth[i]);
+    std::vector<MatchedDetection> m = match_detections(dets, truth[i], iou);
     if (i < ignore.size()) mark_ignored(dets, ignore[i], &m);
     std::vector<PersonMatch> persons(truth[i].size());
     for (std::size_t g = 0; g < truth[i].size(); ++g) {

@@ -13,6 +13,7 @@
 
 #include "engine/core/box.h"
 #include "models/eval/annotation.h"
+#include "models/eval/matching.h"
 #include "models/eval/miss_rate.h"
 #include "models/eval/robot_view.h"
 
@@ -47,10 +48,12 @@ struct DetectorScore {
 std::vector<std::vector<Box>> upper_body_truth(const std::vector<AnnotatedImage>& images);
 
 // per_image[i], truth[i] and ignore[i] (ignore regions; may be empty or shorter) belong to
-// image i. Matching is done once; ignore regions then only drop unmatched detections.
+// image i. Matching is done once (a detection matches a person at IoU > iou; PASCAL's 0.5 unless
+// asked otherwise, e.g. to see how much of a miss rate is localisation); ignore regions then only
+// drop unmatched detections.
 DetectorScore score_detector(const std::string& name, const std::vector<std::vector<Detection>>& per_image,
                              const std::vector<std::vector<Box>>& truth,
-                             const std::vector<std::vector<Box>>& ignore = {});
+                             const std::vector<std::vector<Box>>& ignore = {}, double iou = kPascalIou);
 
 // Log-log MR vs FPPI (x 10^-3..10^1, y 0.05..1 as in Dollar's plots) with ignore regions
 // applied, LAMR in each label. `scores` are those of one view, drawn and listed in the given

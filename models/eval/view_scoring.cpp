@@ -24,7 +24,7 @@ std::vector<std::vector<Box>> ignore_regions_in_view(const IgnoreRegionsByImage&
 bool score_in_views(const DetectorSource& source, const std::vector<View>& views,
                     const std::vector<std::vector<Box>>& truth,
                     const std::vector<std::vector<std::vector<Box>>>& ignore_by_view,
-                    std::vector<DetectorScore>* scores, std::string* error) {
+                    std::vector<DetectorScore>* scores, std::string* error, double iou) {
   BoxMapping mapping = identity_mapping();
   std::string mapping_text;
   PerImage fit_raw;
@@ -51,7 +51,7 @@ bool score_in_views(const DetectorSource& source, const std::vector<View>& views
     }
     if (mapped)
       for (auto& d : raw) d = apply_mapping(mapping, d);
-    DetectorScore s = score_detector(source.name, raw, truth, ignore_by_view[vi]);
+    DetectorScore s = score_detector(source.name, raw, truth, ignore_by_view[vi], iou);
     s.view = v;
     s.mapping = mapping_text;
     s.ms_per_image = ms;

@@ -41,9 +41,10 @@ std::vector<std::vector<Box>> ignore_regions_in_view(const IgnoreRegionsByImage&
                                                      const std::vector<AnnotatedImage>& set, View view);
 
 // Appends one score per view of `views` the source has; ignore_by_view[i] belongs to views[i].
+// `iou`: the matching threshold of score_detector() (the mapping fit keeps PASCAL's).
 bool score_in_views(const DetectorSource& source, const std::vector<View>& views,
                     const std::vector<std::vector<Box>>& truth,
                     const std::vector<std::vector<std::vector<Box>>>& ignore_by_view,
-                    std::vector<DetectorScore>* scores, std::string* error);
+                    std::vector<DetectorScore>* scores, std::string* error, double iou = kPascalIou);
 
 }  // namespace ubd::eval

@@ -94,6 +94,19 @@ TEST(ScoreDetector, EndToEndOnTwoImages) {
   EXPECT_EQ(s.detections, 3);
 }
 
+TEST(DetectorScore, TheMatchingThresholdDecidesWhatANearMissIs) {
+  // A square shifted by a third of its side: IoU (2/3) / (4/3) = 0.5 exactly, not above it.
+  const std::vector<std::vector<Box>> truth = {{Box{0, 0, 30, 30}}};
+  const std::vector<std::vector<Detection>> dets = {{Detection{Box{10, 0, 30, 30}, 1.0f}}};
+  const DetectorScore pascal = score_detector("x", dets, truth);
+  EXPECT_FALSE(pascal.persons[0].found);
+  EXPECT_DOUBLE_EQ(pascal.mr_at_1, 1.0);
+  const DetectorScore loose = score_detector("x", dets, truth, {}, 0.3);
+  EXPECT_TRUE(loose.persons[0].found);
+  EXPECT_NEAR(loose.persons[0].iou, 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(loose.mr_at_1, 0.0);
+}
+
 TEST(BoxMapping, FitRecoversAKnownMapping) {
   // A full-body "peer" whose boxes are the person box scaled by 1.1 about its centre and
   // shifted down 2% of the height: the fitted mapping must map them back onto the squares.

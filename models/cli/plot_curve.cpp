@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/cli/command.h"
+#include "models/common/number_text.h"
 #include "models/common/plot.h"
 
 namespace ubd {
@@ -26,12 +27,6 @@ constexpr const char* kUsage =
     "  --y-range LO,HI   y axis range (default: the data's, padded)\n";
 
 constexpr std::size_t kMaxPointTicks = 12;
-
-bool parse_number(const std::string& s, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(s.c_str(), &end);
-  return end != s.c_str() && *end == '\0' && std::isfinite(*out);
-}
 
 // Reads the points; false with a message naming the file and line.
 bool read_points(const std::string& path, std::vector<plot::Series>* out, std::string* error) {
@@ -48,7 +43,7 @@ bool read_points(const std::string& path, std::vector<plot::Series>* out, std::s
     std::string label, xs, ys, extra;
     double x = 0, y = 0;
     if (!std::getline(ss, label, ',') || !std::getline(ss, xs, ',') || !std::getline(ss, ys, ',') ||
-        std::getline(ss, extra, ',') || label.empty() || !parse_number(xs, &x) || !parse_number(ys, &y))
+        std::getline(ss, extra, ',') || label.empty() || !common::parse_double(xs, &x) || !common::parse_double(ys, &y))
       return *error = path + ":" + std::to_string(line_no) + ": expected series,x,y with finite numbers", false;
     if (!by_label.count(label)) order.push_back(label), by_label[label].label = label;
     by_label[label].x.push_back(x), by_label[label].y.push_back(y);
@@ -103,8 +98,8 @@ int run_plot_curve(int argc, char** argv) {
     else if (a == "--y-range") {
       const std::string v = value();
       const std::size_t comma = v.find(',');
-      if (comma == std::string::npos || !parse_number(v.substr(0, comma), &chart.y_min) ||
-          !parse_number(v.substr(comma + 1), &chart.y_max) || !(chart.y_min < chart.y_max)) {
+      if (comma == std::string::npos || !common::parse_double(v.substr(0, comma), &chart.y_min) ||
+          !common::parse_double(v.substr(comma + 1), &chart.y_max) || !(chart.y_min < chart.y_max)) {
         std::fprintf(stderr, "plot-curve: --y-range expects LO,HI with LO < HI, got '%s'\n", v.c_str());
         return 2;
       }

@@ -14,13 +14,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine/blob/blob_format.h"
 #include "engine/cli/command.h"
 #include "engine/cli/output_file.h"
+#include "models/common/number_text.h"
 #include "models/common/plot.h"
 #include "models/trainer/blob_cascade.h"
 #include "models/trainer/image_folder.h"
@@ -31,6 +31,10 @@
 
 namespace {
 using namespace ubd::train;
+using ubd::common::parse_double;
+using ubd::common::parse_double_list;
+using ubd::common::parse_int;
+using ubd::common::parse_int_list;
 
 constexpr const char* kUsage =
     "usage: ubd-offline tighten-cascade --model BLOB --shape upperbody|halfbody|fullbody --pos DIR|--pos-boxes CSV\n"
@@ -57,28 +61,10 @@ constexpr const char* kUsage =
   std::exit(2);
 }
 
-bool parse_number(const std::string& s, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(s.c_str(), &end);
-  return !s.empty() && end != s.c_str() && *end == '\0';
-}
-
-bool parse_list(const std::string& s, std::vector<double>* out) {
-  out->clear();
-  std::stringstream ss(s);
-  std::string item;
-  double v = 0;
-  while (std::getline(ss, item, ','))
-    if (parse_number(item, &v)) out->push_back(v);
-    else return false;
-  return !out->empty();
-}
-
 int whole(const std::string& option, const char* text) {
-  double v = 0;
-  if (!parse_number(text, &v) || v != static_cast<int>(v))
-    usage_error(option + " expects an integer, got '" + text + "'");
-  return static_cast<int>(v);
+  int v = 0;
+  if (!parse_int(text, &v)) usage_error(option + " expects an integer, got '" + text + "'");
+  return v;
 }
 
 bool read_blob(const std::string& path, std::vector<std::uint8_t>* out) {
@@ -157,33 +143,28 @@ int run_tighten_cascade(int argc, char** argv) {
     else if (a == "--plot") plot_path = value();
     else if (a == "--keep") {
       const char* v = value();
-      if (!parse_number(v, &keep) || !(keep > 0 && keep <= 1)) usage_error("--keep expects a fraction in (0, 1]");
+      if (!parse_double(v, &keep, 0, 1) || !(keep > 0)) usage_error("--keep expects a fraction in (0, 1]");
     } else if (a == "--reject") {
       const char* v = value();
-      if (!parse_number(v, &reject) || !(reject >= 0 && reject < 1))
-        usage_error("--reject expects a fraction in [0, 1)");
+      if (!parse_double(v, &reject, 0, 1) || !(reject < 1)) usage_error("--reject expects a fraction in [0, 1)");
     } else if (a == "--rule") {
       const std::string v = value();
       if (v != "tight" && v != "toolbox") usage_error("--rule is tight or toolbox");
       toolbox = v == "toolbox";
     } else if (a == "--cv") {
-      if (!parse_list(value(), &cv_keeps)) usage_error("--cv expects a comma list of fractions in [0, 1]");
-      for (double k : cv_keeps)
-        if (!(k >= 0 && k <= 1)) usage_error("--cv expects a comma list of fractions in [0, 1]");
+      if (!parse_double_list(value(), &cv_keeps, 0, 1)) usage_error("--cv expects a comma list of fractions in [0, 1]");
     } else if (a == "--rotations") {
-      if (!parse_list(value(), &cfg.rotations_deg)) usage_error("--rotations expects a comma list of angles");
-      for (double r : cfg.rotations_deg)
-        if (!(std::abs(r) <= 45)) usage_error("--rotations expects angles within +-45 degrees");
+      if (!parse_double_list(value(), &cfg.rotations_deg, -45, 45))
+        usage_error("--rotations expects a comma list of angles within +-45 degrees");
     } else if (a == "--edge-cut") {
       const char* v = value();
-      if (!parse_number(v, &cfg.edge_cut_fraction) || !(cfg.edge_cut_fraction >= 0 && cfg.edge_cut_fraction <= 1))
+      if (!parse_double(v, &cfg.edge_cut_fraction, 0, 1))
         usage_error(std::string("--edge-cut expects a fraction in [0, 1], got '") + v + "'");
     } else if (a == "--edge-cut-cells") {
-      std::vector<double> v;
-      if (!parse_list(value(), &v) || v.size() != 2 || v[0] < 0 || v[1] < 0 || v[0] != static_cast<int>(v[0]) ||
-          v[1] != static_cast<int>(v[1]))
+      std::vector<int> v;
+      if (!parse_int_list(value(), &v, 0) || v.size() != 2)
         usage_error("--edge-cut-cells expects BOTTOM,SIDE cell counts >= 0");
-      cfg.edge_cut_max_bottom = static_cast<int>(v[0]), cfg.edge_cut_max_side = static_cast<int>(v[1]);
+      cfg.edge_cut_max_bottom = v[0], cfg.edge_cut_max_side = v[1];
     } else {
       std::fprintf(stderr, "tighten-cascade: unknown option %s\n%s", a.c_str(), kUsage);
       return 2;

@@ -1,7 +1,6 @@
 // `ubd-offline train-detector`: trains an upper-body, half-body or full-body detector blob
 // (models/trainer) and writes a short training report beside it (BLOB.train.txt) for the model
 // card; for the non-square shapes the report ends with the mapping of its boxes to the upper-body square.
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,12 +14,17 @@
 #include "models/format/detector_blob.h"
 #include "models/eval/annotation.h"
 #include "models/format/blob_writer.h"
+#include "models/common/number_text.h"
 #include "models/trainer/parallel.h"
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
 
 namespace {
 using namespace ubd::train;
+using ubd::common::parse_double;
+using ubd::common::parse_double_list;
+using ubd::common::parse_int;
+using ubd::common::parse_int_list;
 
 constexpr const char* kUsage =
     "usage: ubd-offline train-detector --pos DIR|--pos-boxes CSV --neg DIR --out BLOB [options]\n"
@@ -67,42 +71,6 @@ constexpr const char* kUsage =
     "  --cascade-reject F   fraction of the training positives the cascade may reject, those whose\n"
     "                       running scores dip lowest (default 0.01; models/trainer/CASCADE_RULES.md)\n"
     "  --seed N --threads N (default 1, all cores)\n";
-
-bool parse_int(const char* s, int* out) {
-  char* end = nullptr;
-  const long v = std::strtol(s, &end, 10);
-  if (end == s || *end != '\0') return false;
-  *out = static_cast<int>(v);
-  return true;
-}
-
-// Comma-separated items, each read by parse_item(text, &value); false when one does not read or
-// there is none.
-template <typename T, typename ParseItem>
-bool parse_list(const std::string& s, std::vector<T>* out, ParseItem parse_item) {
-  out->clear();
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    T v;
-    if (!parse_item(item, &v)) return false;
-    out->push_back(v);
-  }
-  return !out->empty();
-}
-
-bool parse_int_list(const std::string& s, std::vector<int>* out) {
-  return parse_list(s, out, [](const std::string& item, int* v) { return parse_int(item.c_str(), v); });
-}
-
-// Rotation angles in degrees, each within +-45.
-bool parse_double_list(const std::string& s, std::vector<double>* out) {
-  return parse_list(s, out, [](const std::string& item, double* v) {
-    char* end = nullptr;
-    *v = std::strtod(item.c_str(), &end);
-    return end != item.c_str() && *end == '\0' && std::abs(*v) <= 45.0;
-  });
-}
 
 const char* shape_name(WindowShape s) {
   return s == WindowShape::kFullBody ? "fullbody" : s == WindowShape::kHalfBody ? "halfbody" : "upperbody";
@@ -216,13 +184,15 @@ int run_train_detector(int argc, char** argv) {
         return 2;
       }
     } else if (a == "--rotations") {
-      if (!parse_double_list(value(), &cfg.rotations_deg)) {
+      if (!parse_double_list(value(), &cfg.rotations_deg, -45.0, 45.0)) {
         std::fprintf(stderr, "train-detector: --rotations expects a comma list of angles within +-45 degrees\n");
         return 2;
       }
     } else if (a == "--neg-upscales") {
-      if (!parse_double_list(value(), &cfg.negative_upscales)) {
-        std::fprintf(stderr, "train-detector: --neg-upscales expects a comma list of factors within [1, 4]\n");
+      const char* v = value();
+      if (!parse_double_list(v, &cfg.negative_upscales, 1.0, 4.0)) {
+        std::fprintf(stderr, "train-detector: --neg-upscales expects a comma list of factors within [1, 4], got '%s'\n",
+                     v);
         return 2;
       }
     } else if (a == "--neg-mirror") {
@@ -243,12 +213,12 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--no-nested-parts") cfg.nested_part_negatives = false;
     else if (a == "--mining-margin") {
       const char* v = value();
-      char* end = nullptr;
-      cfg.mining_margin = std::strtof(v, &end);
-      if (end == v || *end != '\0' || !(cfg.mining_margin >= 0.f) || cfg.mining_margin > 1e6f) {
+      double margin = 0;
+      if (!parse_double(v, &margin, 0.0, 1e6)) {
         std::fprintf(stderr, "train-detector: --mining-margin expects a number >= 0, got '%s'\n", v);
         return 2;
       }
+      cfg.mining_margin = static_cast<float>(margin);
     } else if (a == "--object") int_value(&object_px);
     else if (a == "--padded") int_value(&padded_px);
     else if (a == "--shape") {
@@ -267,16 +237,14 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--near-miss") cfg.near_miss_negatives = true;
     else if (a == "--edge-cut-cells") {
       std::vector<int> v;
-      if (!parse_int_list(value(), &v) || v.size() != 2 || v[0] < 0 || v[1] < 0) {
+      if (!parse_int_list(value(), &v, 0) || v.size() != 2) {
         std::fprintf(stderr, "train-detector: --edge-cut-cells expects BOTTOM,SIDE cell counts >= 0\n");
         return 2;
       }
       cfg.edge_cut_max_bottom = v[0], cfg.edge_cut_max_side = v[1];
     } else if (a == "--edge-cut") {
       const char* v = value();
-      char* end = nullptr;
-      cfg.edge_cut_fraction = std::strtod(v, &end);
-      if (end == v || *end != '\0' || !(cfg.edge_cut_fraction >= 0.0 && cfg.edge_cut_fraction <= 1.0)) {
+      if (!parse_double(v, &cfg.edge_cut_fraction, 0.0, 1.0)) {
         std::fprintf(stderr, "train-detector: --edge-cut expects a fraction in [0, 1], got '%s'\n", v);
         return 2;
       }
@@ -290,17 +258,13 @@ int run_train_detector(int argc, char** argv) {
       }
     } else if (a == "--cascade-keep") {
       const char* v = value();
-      char* end = nullptr;
-      cfg.cascade_keep = std::strtod(v, &end);
-      if (end == v || *end != '\0' || !(cfg.cascade_keep > 0.0 && cfg.cascade_keep <= 1.0)) {
+      if (!parse_double(v, &cfg.cascade_keep, 0.0, 1.0) || !(cfg.cascade_keep > 0.0)) {
         std::fprintf(stderr, "train-detector: --cascade-keep expects a fraction in (0, 1], got '%s'\n", v);
         return 2;
       }
     } else if (a == "--cascade-reject") {
       const char* v = value();
-      char* end = nullptr;
-      cfg.max_positive_rejection = std::strtod(v, &end);
-      if (end == v || *end != '\0' || !(cfg.max_positive_rejection >= 0.0 && cfg.max_positive_rejection < 1.0)) {
+      if (!parse_double(v, &cfg.max_positive_rejection, 0.0, 1.0) || !(cfg.max_positive_rejection < 1.0)) {
         std::fprintf(stderr, "train-detector: --cascade-reject expects a fraction in [0, 1), got '%s'\n", v);
         return 2;
       }

@@ -1,13 +1,18 @@
 // The trainer refuses bad input with a message naming the problem: missing folders,
-// unreadable images, too few positives, a window larger than the images.
+// unreadable images, too few positives, a window larger than the images; its command
+// (`ubd-offline train-detector`) refuses an option value with one line naming that option.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "models/trainer/trainer.h"
+#include "tests/support/built_commands.h"
 #include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
@@ -84,6 +89,47 @@ TEST(TrainerRefuses, InconsistentConfig) {
   c.geometry = WindowGeometry{};
   c.rotations_deg = {};
   EXPECT_NE(train_error(c).find("no positive rotations"), std::string::npos);
+}
+
+struct CommandResult {
+  int status = -1;
+  std::string err;
+};
+
+// `ubd-offline train-detector` with folders that do not exist: a run that got past the options
+// would fail in the trainer instead (status 1).
+CommandResult train_command(const std::string& options) {
+  const std::string err_path = testing::TempDir() + "/ubd_train_command_stderr.txt";
+  const std::string cmd = test::built_bin_dir() + "/ubd-offline train-detector --pos /nonexistent/pos --neg " +
+                          "/nonexistent/neg --out " + testing::TempDir() + "/ubd_never.ubm " + options +
+                          " > /dev/null 2> " + err_path;
+  const int st = std::system(cmd.c_str());
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, test::slurp(err_path)};
+}
+
+TEST(TrainerCommandRefuses, NegativeUpscalesOutsideOneToFourByName) {
+  if (!test::file_exists(test::built_bin_dir() + "/ubd-offline")) GTEST_SKIP() << "ubd-offline not built";
+  for (const char* bad : {"0.5", "5", "50", "1,,2", "1,", "2x"}) {
+    SCOPED_TRACE(bad);
+    const CommandResult r = train_command(std::string("--neg-upscales '") + bad + "'");
+    EXPECT_EQ(r.status, 2) << r.err;
+    const std::string expected = "train-detector: --neg-upscales expects a comma list of factors within [1, 4], got '";
+    EXPECT_EQ(r.err, expected + bad + "'\n");
+  }
+}
+
+TEST(TrainerCommandRefuses, RotationsOutsidePlusMinus45AndBadLists) {
+  if (!test::file_exists(test::built_bin_dir() + "/ubd-offline")) GTEST_SKIP() << "ubd-offline not built";
+  for (const char* bad : {"46", "-3,0,", "3;0"}) {
+    SCOPED_TRACE(bad);
+    const CommandResult r = train_command(std::string("--rotations '") + bad + "'");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(test::count_of(r.err, "\n"), 1) << r.err;
+    EXPECT_NE(r.err.find("--rotations expects"), std::string::npos) << r.err;
+  }
+  const CommandResult r = train_command("--rounds 32,128,");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--rounds expects"), std::string::npos) << r.err;
 }
 
 }  // namespace

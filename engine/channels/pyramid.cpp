@@ -16,7 +16,6 @@ namespace ubd {
 namespace {
 
 constexpr int kMaxSourcePlanes = 4;  // up to 3 colour planes and the grey plane
-constexpr int kMaxOctaveUp = 2;
 // imResampleMex divides its ratio by (1 + 1e-6); the pyramid resamples through it.
 constexpr float kToolboxResampleBias = static_cast<float>(1 + 1e-6);
 constexpr std::ptrdiff_t kRowAlignFloats = 16;  // 64-byte rows
@@ -45,7 +44,7 @@ int level_cells_bound(int pixels, int shrink, const PyramidConfig& p, int i) {
 // The upsampled octaves (octave_up) must fit the channel computer's limits too.
 bool supported_size(const PyramidConfig& p, int max_w, int max_h) {
   if (!ChannelComputer::frame_size_supported(max_w, max_h)) return false;
-  const long long up = 1LL << std::max(0, std::min(p.octave_up, kMaxOctaveUp));
+  const long long up = 1LL << std::max(0, std::min(p.octave_up, PyramidConfig::kMaxOctaveUp));
   return ChannelComputer::frame_size_supported(static_cast<int>(max_w * up + 64), static_cast<int>(max_h * up + 64));
 }
 
@@ -138,7 +137,7 @@ struct Pyramid::OctaveBase {
 Status Pyramid::check_config(const ChannelConfig& c, const PyramidConfig& p) {
   if (ChannelComputer::check_config(c) != Status::kOk) return Status::kBadConfig;
   if (p.per_octave < 1 || p.per_octave > PyramidConfig::kMaxLevels) return Status::kBadConfig;
-  if (p.octave_up < 0 || p.octave_up > kMaxOctaveUp) return Status::kBadConfig;
+  if (p.octave_up < 0 || p.octave_up > PyramidConfig::kMaxOctaveUp) return Status::kBadConfig;
   if (p.approx < 0 || p.pad_h < 0 || p.pad_w < 0 || p.min_h < 1 || p.min_w < 1) return Status::kBadConfig;
   return Status::kOk;
 }

@@ -30,6 +30,9 @@ struct PyramidConfig {
   int min_h = 100;  // smallest image (pixels) a level may have: the model's object size
   int min_w = 41;
   static constexpr int kMaxLevels = 64;
+  // Most octaves above the frame: the 2^octave_up-times frame must stay within the channel
+  // computer's size limits. Detector blobs are checked against this (cascade_model.cpp).
+  static constexpr int kMaxOctaveUp = 2;
 };
 
 struct PyramidLevel {

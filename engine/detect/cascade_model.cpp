@@ -71,9 +71,11 @@ Status CascadeModel::check_params() {
   if (!in_range(p.pre_smooth_radius, 0, 16) || !in_range(p.norm_radius, 0, 32) ||
       !in_range(p.post_smooth_radius, 0, 16) || !(p.norm_const > 0.f && std::isfinite(p.norm_const)))
     return reader_.fail("detector: channel smoothing/normalisation parameters out of range");
-  if (!in_range(p.per_octave, 1, 64) || !in_range(p.octave_up, 0, 4) || !in_range(p.approx, 0, 64))
-    return reader_.fail("detector: pyramid (%d per octave, %d up, %d approximated) out of range", p.per_octave,
-                        p.octave_up, p.approx);
+  if (!in_range(p.per_octave, 1, PyramidConfig::kMaxLevels) || !in_range(p.approx, 0, 64))
+    return reader_.fail("detector: pyramid (%d per octave, %d approximated) out of range", p.per_octave, p.approx);
+  if (!in_range(p.octave_up, 0, PyramidConfig::kMaxOctaveUp))
+    return reader_.fail("detector: octave_up %d out of range 0..%d (the pyramid's most octaves above the frame)",
+                        p.octave_up, PyramidConfig::kMaxOctaveUp);
   const float lambdas[] = {p.lambda_color, p.lambda_magnitude, p.lambda_histogram, p.lambda_lbp};
   for (float lambda : lambdas)
     if (!(std::fabs(lambda) <= kMaxLambdaMagnitude))  // false for NaN too

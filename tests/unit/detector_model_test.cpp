@@ -223,10 +223,14 @@ TEST_F(DetectorModelTest, BrokenTreesAndParametersAreRejected) {
   expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->nms_overlap = 2.f; }, "NMS");
   expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->orient_bins = -1; },
          "channel set");
-  // The pyramid supports at most two octaves up: a blob asking for more would load, then
-  // fail every frame with kBadConfig.
+  // The pyramid supports at most PyramidConfig::kMaxOctaveUp (2) octaves up: a blob asking for
+  // more is refused at open, by name, instead of failing every frame with kBadConfig.
   expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->octave_up = 3; },
-         "not supported by the pyramid");
+         "octave_up 3 out of range 0..2");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->octave_up = -1; },
+         "octave_up -1 out of range 0..2");
+  expect([](test::AlignedBlob& b) { b.section<DetectorParams>(detector_blob::kParams)->per_octave = 65; },
+         "pyramid (65 per octave");
   // With the depth-2 flag cleared the same trees are valid general trees.
   test::AlignedBlob g(bytes_);
   g.section<DetectorParams>(detector_blob::kParams)->tree_depth = 0;

@@ -72,7 +72,11 @@ std::vector<Span> member_spans(const std::vector<std::uint8_t>& blob) {
   for (std::size_t m = 0; m < member_count; ++m) {
     bundle_blob::BundleMember entry{};
     std::memcpy(&entry, blob.data() + members_at + m * sizeof entry, sizeof entry);
-    spans.push_back(Span{blobs_at + entry.offset, entry.size});
+    // The table of an unchanged bundle: every member lies inside the blob, so its 64-bit offset
+    // and size fit a 32-bit size_t too.
+    const std::uint64_t end = std::uint64_t{blobs_at} + entry.offset + entry.size;
+    EXPECT_LE(end, blob.size()) << "member " << m;
+    spans.push_back(Span{static_cast<std::size_t>(blobs_at + entry.offset), static_cast<std::size_t>(entry.size)});
   }
   return spans;
 }

@@ -15,4 +15,10 @@ foreach(src ${UBD_BENCHES})
   endif()
   target_compile_definitions(${name} PRIVATE UBD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  # A flag the program does not know is one line on stderr and exit status 1, before any
+  # benchmark runs or data is read.
+  if(UBD_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
+    add_test(NAME ${name}_refuses_unknown_flags
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refuses_unknown_flag.sh $<TARGET_FILE:${name}>)
+  endif()
 endforeach()

@@ -27,6 +27,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench/bench_main.h"
 #include "bench/sequence_frames.h"
 #include "engine/cli/worker_threads.h"
 #include "engine/detect/detector.h"
@@ -115,6 +116,7 @@ int main(int argc, char** argv) {
     args.push_back(argv[i]);
   }
   int n_args = static_cast<int>(args.size());
+  if (!ubd::bench::read_benchmark_flags(&n_args, args.data())) return 1;
   auto frames = std::make_shared<std::vector<cv::Mat>>(ubd::bench::load_sequence_frames(frames_dir));
   if (frames->empty()) {
     std::fprintf(stderr, "no frames in %s (give --frames DIR): nothing to measure\n", frames_dir.c_str());
@@ -159,8 +161,5 @@ int main(int argc, char** argv) {
             ->UseRealTime();
       }
   }
-  benchmark::Initialize(&n_args, args.data());
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return ubd::bench::run_selected_benchmarks();
 }

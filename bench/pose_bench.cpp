@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_main.h"
 #include "engine/pose/pose_classifier.h"
 #include "engine/pose/src_scores.h"
 #include "platform/arena.h"
@@ -144,10 +145,4 @@ void register_all() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  register_all();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return ubd::bench::run_benchmarks(argc, argv, register_all); }

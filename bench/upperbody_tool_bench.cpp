@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench/bench_main.h"
 #include "bench/sequence_frames.h"
 #include "engine/detect/detector.h"
 #include "platform/file_map.h"
@@ -54,6 +55,7 @@ void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (!ubd::bench::read_benchmark_flags(&argc, argv)) return 1;
   auto frames = std::make_shared<std::vector<cv::Mat>>(ubd::bench::load_sequence_frames(kFrames));
   if (frames->empty()) {
     std::fprintf(stderr, "no frames in %s: nothing to measure\n", kFrames);
@@ -78,8 +80,5 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return ubd::bench::run_selected_benchmarks();
 }

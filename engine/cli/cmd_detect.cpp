@@ -46,7 +46,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N]\n"
     "                  [--threads N] INPUT...\n"
-    "  INPUT      an image file, a directory of images, a video file, or camera:N\n"
+    "  INPUT      an image file, a directory of images, a video file or a named pipe carrying one, or camera:N\n"
     "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME
     ",\n"
     "             else the first detector blob there\n"

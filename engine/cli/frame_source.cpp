@@ -91,6 +91,11 @@ bool is_regular_file(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+bool is_fifo(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode);
+}
+
 bool is_image_path(const std::string& path) {
   static const char* const kExtensions[] = {"png", "jpg", "jpeg", "ppm", "pgm", "pnm", "bmp", "tif", "tiff", "webp"};
   const std::string ext = lower_extension(path);
@@ -205,11 +210,14 @@ bool FrameSource::open(const std::string& input, std::string* error) {
     }
     return true;
   }
-  if (!is_regular_file(input)) {
+  // A named pipe is read once, front to back: only a video stream can come through it (an image
+  // is read twice, header check then decoding).
+  const bool pipe = is_fifo(input);
+  if (!pipe && !is_regular_file(input)) {
     *error = "cannot read '" + input + "': no such file, directory or camera:N";
     return false;
   }
-  if (is_image_path(input)) {
+  if (!pipe && is_image_path(input)) {
     kind_ = SourceKind::kImage;
     files_.push_back(input);
     return true;

@@ -69,6 +69,7 @@ class FrameSource {
 bool is_image_path(const std::string& path);
 bool is_directory(const std::string& path);
 bool is_regular_file(const std::string& path);
+bool is_fifo(const std::string& path);  // a named pipe (mkfifo)
 // The image files of a directory, sorted by name (what a directory input processes).
 std::vector<std::string> list_image_directory(const std::string& dir);
 

@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/inotify.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -20,7 +23,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -342,38 +344,77 @@ TEST_F(HostileInput, UnusablePoseModelIsAnError) {
   expect_one_line(r, "--pose-model");
 }
 
-// Row: SIGINT / SIGTERM / SIGKILL during detect --json over a video.
+// Files in `dir` named like an output's temporary file whose text holds `what` `times` times or more.
+bool temp_file_holds(const std::string& dir, const std::string& what, int times) {
+  bool found = false;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (const dirent* e = readdir(d))
+      if (std::strstr(e->d_name, ".ubd-") != nullptr && count_of(slurp(dir + "/" + e->d_name), what) >= times)
+        found = true;
+    closedir(d);
+  }
+  return found;
+}
+
+// Row: SIGINT / SIGTERM / SIGKILL during detect --json over a video. The video comes through a
+// named pipe that holds only its first frames until the signal is sent, so the run cannot end
+// before it however the processes are scheduled; inotify says when the records are written.
 TEST_F(HostileInput, InterruptedRunLeavesValidJsonAndNeverEmptiesTheEarlierFile) {
-  const std::string clip = video("long.avi", 400);
+  const std::string clip_bytes = slurp(video("long.avi", 40));
+  // About a dozen 320x240 frames: enough for the demuxer to open the stream and for three records.
+  const std::string first_frames = clip_bytes.substr(0, 300000);
+  ASSERT_LT(first_frames.size(), clip_bytes.size());
+  const std::string stream = dir_ + "/stream.avi";
   for (const int sig : {SIGTERM, SIGINT, SIGKILL}) {
     SCOPED_TRACE("signal " + std::to_string(sig));
     const std::string out = dir_ + "/run";
-    std::system(("rm -rf " + out + " && mkdir -p " + out).c_str());
+    std::system(("rm -rf " + out + " " + stream + " && mkdir -p " + out).c_str());
     const std::string json = out + "/frames.json";
     spit(json, "OLD");
+    ASSERT_EQ(mkfifo(stream.c_str(), 0600), 0) << std::strerror(errno);
+    // Read-write: the open does not wait for a reader, and the pipe stays open (no end of the
+    // video) until this end is closed. The pipe is made large enough to take the frames at once.
+    const int feed = open(stream.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC);
+    ASSERT_GE(feed, 0) << std::strerror(errno);
+    fcntl(feed, F_SETPIPE_SZ, 1 << 20);
+    ASSERT_EQ(write(feed, first_frames.data(), first_frames.size()), static_cast<ssize_t>(first_frames.size()))
+        << "the pipe cannot hold the first frames: " << std::strerror(errno);
+    const int watch = inotify_init1(IN_CLOEXEC);
+    ASSERT_GE(watch, 0) << std::strerror(errno);
+    ASSERT_GE(inotify_add_watch(watch, out.c_str(), IN_CREATE | IN_MODIFY | IN_CLOSE_WRITE | IN_MOVED_TO), 0);
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       const int null = open("/dev/null", O_WRONLY);
       dup2(null, 1);
       dup2(null, 2);
-      execl(ubd_.c_str(), "ubd", "detect", "--json", json.c_str(), clip.c_str(), static_cast<char*>(nullptr));
+      execl(ubd_.c_str(), "ubd", "detect", "--every-frame", "--json", json.c_str(), stream.c_str(),
+            static_cast<char*>(nullptr));
       _exit(127);
     }
-    // Wait until a few records are in the temporary file, then check the earlier file is intact.
-    bool running = false;
-    for (int i = 0; i < 600 && !running; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (DIR* d = opendir(out.c_str())) {
-        while (const dirent* e = readdir(d))
-          if (std::strstr(e->d_name, ".ubd-") != nullptr && count_of(slurp(out + "/" + e->d_name), "\"image\"") >= 3)
-            running = true;
-        closedir(d);
+    // Until three records are in the temporary file: every write to it wakes the poll; a minute
+    // without one is a run that is stuck.
+    bool running = false, exited = false;
+    while (!(running = temp_file_holds(out, "\"image\"", 3))) {
+      int status = 0;
+      if ((exited = waitpid(pid, &status, WNOHANG) == pid)) break;
+      pollfd p{watch, POLLIN, 0};
+      if (poll(&p, 1, 60000) <= 0) break;
+      char events[4096];
+      [[maybe_unused]] const ssize_t n = read(watch, events, sizeof events);
+    }
+    close(watch);
+    if (!running) {
+      close(feed);
+      if (!exited) {
+        kill(pid, SIGKILL);
+        waitpid(pid, nullptr, 0);
       }
     }
-    ASSERT_TRUE(running) << "the run never wrote records";
+    ASSERT_TRUE(running) << (exited ? "the run ended before it wrote three records" : "the run never wrote records");
     EXPECT_EQ(slurp(json), "OLD") << "the earlier output was touched before the run ended";
     kill(pid, sig);
+    close(feed);  // the end of the stream: a run still reading it after the signal stops there
     int status = 0;
     ASSERT_EQ(waitpid(pid, &status, 0), pid);
     if (sig == SIGKILL) {

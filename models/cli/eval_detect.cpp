@@ -14,6 +14,7 @@
 #include "engine/cli/command.h"
 #include "engine/cli/progress.h"
 #include "engine/cli/text_options.h"
+#include "models/common/number_text.h"
 #include "models/eval/annotation.h"
 #include "models/eval/box_mapping.h"
 #include "models/eval/detection_csv.h"
@@ -127,9 +128,8 @@ int run_eval_detect(int argc, char** argv) {
       (a == "--model" ? models : a == "--detections" ? lists : robot_lists).push_back(np);
     } else if (a == "--iou") {
       const std::string v = value("--iou");
-      char* end = nullptr;
-      iou = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(iou > 0 && iou < 1)) {
+      // Open interval: 0 would match every overlap, 1 nothing.
+      if (!ubd::common::parse_double(v, &iou, 1e-9, 1 - 1e-9)) {
         std::fprintf(stderr, "eval-detect: --iou %s: expected a number in (0, 1)\n", v.c_str());
         return 2;
       }

@@ -128,9 +128,13 @@ void border_pixel(const float* const* planes, int plane_count, std::ptrdiff_t ro
 
 namespace {
 
-template <bool kPortable>
+// kAcosIndex: the caller wants acos indices (out.index), else angles (out.ori, may be null). As a
+// constant, the other pointer's tests fold away in the per-pixel loop.
+template <bool kPortable, bool kAcosIndex>
 void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows, bool row_above,
           bool row_below, int y, int x_begin, int x_end, float* mag_row, OriOut out) {
+  if constexpr (kAcosIndex) out.ori = nullptr;
+  else out.index = nullptr;
   // Row offsets and scale of the vertical difference for this row.
   const grad_mag_rows::RowRule rule = grad_mag_rows::row_rule(y, rows, row_above, row_below, src_stride);
   const std::ptrdiff_t up = rule.up, down = rule.down;
@@ -185,63 +189,66 @@ void span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride
 }
 
 // Rows [0, rows) of a band: every row a span over the whole width.
-template <bool kPortable>
+template <bool kPortable, bool kAcosIndex>
 void band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows, bool row_above,
           bool row_below, float* mag, OriOut out, std::ptrdiff_t dst_stride) {
   for (int y = 0; y < rows; ++y) {
     const std::ptrdiff_t o = y * dst_stride;
-    span<kPortable>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width, mag + o,
-                    out.at(o));
+    span<kPortable, kAcosIndex>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, 0, width,
+                                mag + o, out.at(o));
   }
 }
 
 }  // namespace
 
-// The entry points, each in reference (span<false>) and portable (span<true>) arithmetic.
+// The entry points, each in reference (kPortable false) and portable arithmetic.
 void grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row, float* ori_row) {
-  span<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
-              OriOut{ori_row, nullptr});
+  span<false, false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
+                     OriOut{ori_row, nullptr});
 }
 void portable::grad_mag_span(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
                              int rows, bool row_above, bool row_below, int y, int x_begin, int x_end, float* mag_row,
                              float* ori_row) {
-  span<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
-             OriOut{ori_row, nullptr});
+  span<true, false>(planes, plane_count, src_stride, width, rows, row_above, row_below, y, x_begin, x_end, mag_row,
+                    OriOut{ori_row, nullptr});
 }
 
 void grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int rows,
                    bool row_above, bool row_below, float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  band<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{ori, nullptr},
-              dst_stride);
+  band<false, false>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{ori, nullptr},
+                     dst_stride);
 }
 void portable::grad_mag_band(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
                              int rows, bool row_above, bool row_below, float* mag, float* ori,
                              std::ptrdiff_t dst_stride) {
-  band<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{ori, nullptr}, dst_stride);
+  band<true, false>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{ori, nullptr},
+                    dst_stride);
 }
 
 void grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width,
                               int rows, bool row_above, bool row_below, float* mag, std::int32_t* acos_index,
                               std::ptrdiff_t dst_stride) {
-  band<false>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{nullptr, acos_index},
-              dst_stride);
+  band<false, true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag,
+                    OriOut{nullptr, acos_index}, dst_stride);
 }
 void portable::grad_mag_band_acos_index(const float* const* planes, int plane_count, std::ptrdiff_t src_stride,
                                         int width, int rows, bool row_above, bool row_below, float* mag,
                                         std::int32_t* acos_index, std::ptrdiff_t dst_stride) {
-  band<true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{nullptr, acos_index},
-             dst_stride);
+  band<true, true>(planes, plane_count, src_stride, width, rows, row_above, row_below, mag, OriOut{nullptr, acos_index},
+                   dst_stride);
 }
 
 // A whole plane: a band without neighbour rows.
 void grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height, float* mag,
               float* ori, std::ptrdiff_t dst_stride) {
-  band<false>(planes, plane_count, src_stride, width, height, false, false, mag, OriOut{ori, nullptr}, dst_stride);
+  band<false, false>(planes, plane_count, src_stride, width, height, false, false, mag, OriOut{ori, nullptr},
+                     dst_stride);
 }
 void portable::grad_mag(const float* const* planes, int plane_count, std::ptrdiff_t src_stride, int width, int height,
                         float* mag, float* ori, std::ptrdiff_t dst_stride) {
-  band<true>(planes, plane_count, src_stride, width, height, false, false, mag, OriOut{ori, nullptr}, dst_stride);
+  band<true, false>(planes, plane_count, src_stride, width, height, false, false, mag, OriOut{ori, nullptr},
+                    dst_stride);
 }
 
 void grad_mag_angles_from_indices(float* ori_row, int x_begin, int x_end) {

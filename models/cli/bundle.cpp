@@ -3,10 +3,7 @@
 // one pyramid. With --calibrate-neg the score calibration is chosen on person-free training
 // negatives (never on evaluation images): models/eval/fppi_calibration.h says how.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -14,9 +11,11 @@
 #include <vector>
 
 #include "engine/cli/command.h"
+#include "engine/cli/output_file.h"
 #include "engine/detect/detector.h"
 #include "engine/detect/nms.h"
 #include "engine/cli/progress.h"
+#include "models/common/number_text.h"
 #include "models/eval/detector_runner.h"
 #include "models/eval/fppi_calibration.h"
 #include "models/format/blob_writer.h"
@@ -56,19 +55,16 @@ struct MemberArg {
   bool explicit_calibration = false;
 };
 
+// A comma list of finite numbers that a float holds: the bundle stores its mappings and fusion
+// parameters as floats.
 bool parse_floats(const std::string& text, std::vector<float>* out) {
+  std::vector<double> values;
   out->clear();
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    char* end = nullptr;
-    const float v = std::strtof(item.c_str(), &end);
-    if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v)) return false;
-    out->push_back(v);
-    if (comma == std::string::npos) return true;
-    start = comma + 1;
-  }
+  if (!ubd::common::parse_double_list(text, &values, -std::numeric_limits<float>::max(),
+                                      std::numeric_limits<float>::max()))
+    return false;
+  for (double v : values) out->push_back(static_cast<float>(v));
+  return true;
 }
 
 // BLOB[:a,b,c[:scale,offset]], read from the right so that paths may hold colons.
@@ -248,22 +244,26 @@ int run_bundle(int argc, char** argv) {
     } else if (a == "--calibrate-neg" && has_value) {
       neg_dir = argv[++i];
     } else if (a == "--fppi" && has_value) {
-      std::vector<float> v;
-      if (!parse_floats(argv[++i], &v) || v.size() != 2 || !(v[0] > v[1]) || !(v[1] > 0)) {
-        std::fprintf(stderr, "ubd-offline bundle: --fppi needs HI,LO with HI > LO > 0\n");
+      std::vector<double> v;
+      const char* text = argv[++i];
+      if (!ubd::common::parse_double_list(text, &v) || v.size() != 2 || !(v[0] > v[1]) || !(v[1] > 0)) {
+        std::fprintf(stderr, "ubd-offline bundle: --fppi needs HI,LO with HI > LO > 0, got '%s'\n", text);
         return 2;
       }
       fppi_hi = v[0], fppi_lo = v[1];
     } else if (a == "--max-images" && has_value) {
-      max_images = std::atoi(argv[++i]);
-      if (max_images <= 0) {
-        std::fprintf(stderr, "ubd-offline bundle: --max-images needs a positive number\n");
+      const char* text = argv[++i];
+      if (!ubd::common::parse_int(text, &max_images, 1)) {
+        std::fprintf(stderr, "ubd-offline bundle: --max-images needs a positive integer, got '%s'\n", text);
         return 2;
       }
     } else if (a == "--agree" && has_value) {
       std::vector<float> v;
-      if (!parse_floats(argv[++i], &v) || v.size() != 2 || !(v[0] > 0 && v[0] <= 1) || !(v[1] >= 0 && v[1] <= 100)) {
-        std::fprintf(stderr, "ubd-offline bundle: --agree needs IOU,WEIGHT with 0 < IOU <= 1, 0 <= WEIGHT <= 100\n");
+      const char* text = argv[++i];
+      if (!parse_floats(text, &v) || v.size() != 2 || !(v[0] > 0 && v[0] <= 1) || !(v[1] >= 0 && v[1] <= 100)) {
+        std::fprintf(stderr,
+                     "ubd-offline bundle: --agree needs IOU,WEIGHT with 0 < IOU <= 1, 0 <= WEIGHT <= 100, got '%s'\n",
+                     text);
         return 2;
       }
       agree_iou = v[0], agree_weight = v[1];
@@ -327,10 +327,8 @@ int run_bundle(int argc, char** argv) {
     std::fprintf(stderr, "ubd-offline bundle: %s (members: %s)\n", error.c_str(), which.c_str());
     return 1;
   }
-  FILE* f = std::fopen(out.c_str(), "wb");
-  const bool written = f != nullptr && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  if (f == nullptr || std::fclose(f) != 0 || !written) {
-    std::fprintf(stderr, "ubd-offline bundle: cannot write %s\n", out.c_str());
+  if (!ubd::cli::write_file_atomically(out, std::string(bytes.begin(), bytes.end()), &error)) {
+    std::fprintf(stderr, "ubd-offline bundle: %s\n", error.c_str());
     return 1;
   }
   ubd::eval::DetectorRunner check;

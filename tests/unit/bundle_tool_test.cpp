@@ -237,11 +237,39 @@ TEST_F(BundleCommand, ClearErrors) {
       // Two images cannot give FPPI 1 and 0.1 with any confidence: said so, not guessed.
       {ub_b + acf + " --calibrate-neg " + dir_ + "/neg", 1, {"too few for two FPPI points"}},
       {ub_b + acf + " --calibrate-neg " + dir_ + "/neg --fppi 100,50", 1, {"never reach FPPI 100"}},
+      // Numbers are the whole value, and the message names the option and what it was given.
+      {ub_b + " --max-images 5x", 2, {"--max-images needs a positive integer, got '5x'"}},
+      {ub_b + " --max-images 0", 2, {"--max-images needs a positive integer, got '0'"}},
+      {ub_b + " --max-images 99999999999", 2, {"got '99999999999'"}},
+      {ub_b + " --fppi 2,0.5x", 2, {"--fppi needs HI,LO with HI > LO > 0, got '2,0.5x'"}},
+      {ub_b + " --fppi ' 2,0.5'", 2, {"got ' 2,0.5'"}},
+      {ub_b + " --fppi 0.5,2", 2, {"got '0.5,2'"}},
+      {ub_b + " --agree 0.5,1e39", 2, {"--agree needs IOU,WEIGHT", "got '0.5,1e39'"}},
   };
   for (const Case& c : cases) {
+    std::remove(bundle.c_str());
     EXPECT_EQ(run(ubd_ + "-offline bundle" + c.options + " --out " + bundle, &out, &err), c.status) << c.options;
     for (const std::string& s : c.said) EXPECT_NE(err.find(s), std::string::npos) << err;
+    EXPECT_FALSE(test::file_exists(bundle)) << c.options;
   }
+}
+
+// A write that fails part way (here: past the file size limit, with SIGXFSZ ignored so that the
+// write reports EFBIG) leaves no partial bundle behind, and an earlier bundle of that name intact.
+TEST_F(BundleCommand, AFailedWriteLeavesNoPartialBundle) {
+  std::string out, err;
+  const std::string bundle = dir_ + "/partial.ubm";
+  const std::string build = ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --out " + bundle;
+  const std::string limited = "trap '' XFSZ; ulimit -f 64; exec " + build;
+  ASSERT_EQ(run(limited, &out, &err), 1) << err;
+  EXPECT_NE(err.find("cannot write"), std::string::npos) << err;
+  EXPECT_EQ(err.find('\n'), err.size() - 1) << err;  // one line
+  EXPECT_FALSE(test::file_exists(bundle));
+  ASSERT_EQ(run(build, &out, &err), 0) << err;
+  const std::vector<std::uint8_t> complete = test::read_bytes(bundle);
+  ASSERT_GT(complete.size(), 64u * 1024u);  // larger than the limit above in any block unit
+  ASSERT_EQ(run(limited, &out, &err), 1) << err;
+  EXPECT_EQ(test::read_bytes(bundle), complete);
 }
 
 }  // namespace

@@ -5,13 +5,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/cli/command.h"
+#include "engine/cli/output_file.h"
 #include "engine/cli/progress.h"
 #include "engine/cli/text_options.h"
 #include "models/common/number_text.h"
@@ -250,7 +250,10 @@ int run_eval_detect(int argc, char** argv) {
   table += "\nLocalisation of matched detections against the ground-truth square (mean ± sd):\n\n" +
            localisation_table_markdown(scores);
   std::printf("%s", table.c_str());
-  if (!table_path.empty()) std::ofstream(table_path) << table;
+  if (!table_path.empty() && !ubd::cli::write_file_atomically(table_path, table, &error)) {
+    std::fprintf(stderr, "eval-detect: --table: %s\n", error.c_str());
+    return 1;
+  }
   if (!matches_path.empty() && !write_matches_csv(matches_path, scores, set, &error)) {
     std::fprintf(stderr, "eval-detect: %s\n", error.c_str());
     return 1;

@@ -32,7 +32,8 @@ class EvalDetectCommand : public ::testing::Test {
   // Exit status; stdout and stderr in out_ and err_.
   int run(const std::string& options) {
     const std::string cmd = offline_ + " eval-detect --data " + test::data_path("golden/pascal_fixture") +
-                            " --views full --detections d=" + dir_ + "/d.csv" + options + " > " + dir_ + "/out.txt 2> " + dir_ + "/err.txt";
+                            " --views full --detections d=" + dir_ + "/d.csv" + options + " > " + dir_ +
+                            "/out.txt 2> " + dir_ + "/err.txt";
     const int status = std::system(cmd.c_str());
     out_ = test::slurp(dir_ + "/out.txt");
     err_ = test::slurp(dir_ + "/err.txt");

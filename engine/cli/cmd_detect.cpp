@@ -123,9 +123,12 @@ int parse(int argc, char** argv, Options* o) {
     } else if (a == "--max-frames") {
       std::string n;
       if (!value(&n)) return 2;
-      o->max_frames = std::strtol(n.c_str(), nullptr, 10);
-      if (o->max_frames <= 0) {
-        std::fprintf(stderr, "ubd detect: --max-frames needs a positive number\n");
+      char* end = nullptr;
+      errno = 0;
+      o->max_frames = std::strtol(n.c_str(), &end, 10);
+      // The whole value, in range: "5x" or an overflow is a mistake, not 5 or "unlimited".
+      if (end == n.c_str() || *end != '\0' || errno == ERANGE || o->max_frames <= 0) {
+        std::fprintf(stderr, "ubd detect: --max-frames needs a positive integer, got '%s'\n", n.c_str());
         return 2;
       }
     } else if (a == "--threads") {

@@ -164,6 +164,12 @@ TEST_F(DetectCommand, VideoFramesAreNamedByIndex) {
   EXPECT_TRUE(file_exists(dir_ + "/vout/clip.avi"));
   ASSERT_EQ(run(ubd_ + " detect --every-frame --max-frames 2 --json " + json + " " + video, &err), 0) << err;
   EXPECT_EQ(count_of(slurp(json), "\"image\""), 2);
+  // The whole value, not as much of it as reads: "2x" is not 2, an overflow is not "no limit".
+  for (const char* bad : {"2x", "0", "-1", "", "99999999999999999999"}) {
+    EXPECT_EQ(run(ubd_ + " detect --max-frames '" + bad + "' " + video, &err), 2) << bad;
+    EXPECT_NE(err.find(std::string("--max-frames needs a positive integer, got '") + bad + "'"), std::string::npos)
+        << err;
+  }
 }
 
 TEST_F(DetectCommand, VideoRunsInRealTimeDroppingFramesUnlessEveryFrameIsAsked) {

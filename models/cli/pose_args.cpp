@@ -1,10 +1,10 @@
 #include "models/cli/pose_args.h"
 
-#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <limits>
 #include <sstream>
+
+#include "models/common/number_text.h"
 
 namespace ubd::cli {
 using pose::DataOptions;
@@ -20,6 +20,77 @@ bool parse_feature_list(const std::string& text, std::vector<PoseFeatureSpec>* o
     out->push_back(s);
   }
   return !out->empty();
+}
+
+// The readers below take the whole value (models/common/number_text.h: "5x" and "" are refused)
+// within a range that makes sense for the option, and print one line naming the option and the
+// value when it does not read; the ranges are wide, they only keep out what cannot be meant.
+constexpr int kMaxCount = 1000000;  // columns, ranks, copies: far beyond any data set here
+constexpr double kMaxWeight = 1e6;  // lambdas and ridges, relative or absolute
+constexpr int kMaxJitterCopies = 100;
+constexpr int kMaxTestViaPx = 4096;
+constexpr int kMaxThreads = 256;
+constexpr int kMaxBag = 1000;
+constexpr int kMaxSeeds = 1000;  // also the most folds
+
+bool int_value(const char* prog, const std::string& opt, const char* v, int lo, int hi, int* out) {
+  if (common::parse_int(v, out, lo, hi)) return true;
+  std::fprintf(stderr, "%s: %s needs an integer from %d to %d, got '%s'\n", prog, opt.c_str(), lo, hi, v);
+  return false;
+}
+
+bool seed_value(const char* prog, const std::string& opt, const char* v, unsigned* out) {
+  int seed = 0;
+  if (!int_value(prog, opt, v, 0, std::numeric_limits<int>::max(), &seed)) return false;
+  *out = static_cast<unsigned>(seed);
+  return true;
+}
+
+bool number_value(const char* prog, const std::string& opt, const char* v, double lo, double hi, double* out) {
+  if (common::parse_double(v, out, lo, hi)) return true;
+  std::fprintf(stderr, "%s: %s needs a number from %g to %g, got '%s'\n", prog, opt.c_str(), lo, hi, v);
+  return false;
+}
+
+bool float_value(const char* prog, const std::string& opt, const char* v, double lo, double hi, float* out) {
+  double d = 0;
+  if (!number_value(prog, opt, v, lo, hi, &d)) return false;
+  *out = static_cast<float>(d);
+  return true;
+}
+
+// Comma lists add to what earlier uses of the option gave.
+bool append_ints(const char* prog, const std::string& opt, const char* v, int lo, int hi, std::vector<int>* out) {
+  std::vector<int> items;
+  if (!common::parse_int_list(v, &items, lo, hi)) {
+    std::fprintf(stderr, "%s: %s needs a comma list of integers from %d to %d, got '%s'\n", prog, opt.c_str(), lo, hi,
+                 v);
+    return false;
+  }
+  out->insert(out->end(), items.begin(), items.end());
+  return true;
+}
+
+bool append_numbers(const char* prog, const std::string& opt, const char* v, double lo, double hi,
+                    std::vector<double>* out) {
+  std::vector<double> items;
+  if (!common::parse_double_list(v, &items, lo, hi)) {
+    std::fprintf(stderr, "%s: %s needs a comma list of numbers from %g to %g, got '%s'\n", prog, opt.c_str(), lo, hi,
+                 v);
+    return false;
+  }
+  out->insert(out->end(), items.begin(), items.end());
+  return true;
+}
+
+// Exactly `n` comma-separated numbers that a float holds.
+bool float_tuple(const char* v, std::size_t n, float* const* out) {
+  std::vector<double> items;
+  if (!common::parse_double_list(v, &items, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max()) ||
+      items.size() != n)
+    return false;
+  for (std::size_t k = 0; k < n; ++k) *out[k] = static_cast<float>(items[k]);
+  return true;
 }
 
 }  // namespace
@@ -70,6 +141,7 @@ void print_pose_options() {
 
 bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
   float luv_weight = kPoseDefaultLuvWeight;
+  double number = 0;  // a value read before it is checked and stored
   for (int i = 1; i < argc; ++i) {
     const std::string opt = argv[i];
     auto value = [&](const char** out) {
@@ -112,7 +184,7 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       a->mix.mirror = false;
     } else if (opt == "--per-class") {
       if (!value(&v)) return false;
-      a->mix.per_class = std::atoi(v);
+      if (!int_value(argv[0], opt, v, 0, kMaxCount, &a->mix.per_class)) return false;
     } else if (opt == "--features") {
       if (!value(&v)) return false;
       if (!parse_feature_list(v, &a->features)) {
@@ -121,43 +193,45 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       }
     } else if (opt == "--lambda") {
       if (!value(&v)) return false;
-      a->solver.lasso.lambda = std::atof(v);
+      if (!number_value(argv[0], opt, v, 0, kMaxWeight, &a->solver.lasso.lambda)) return false;
     } else if (opt == "--max-active") {
       if (!value(&v)) return false;
-      a->solver.lasso.max_active = std::atoi(v);
+      if (!int_value(argv[0], opt, v, 1, kMaxCount, &a->solver.lasso.max_active)) return false;
     } else if (opt == "--rank") {
       if (!value(&v)) return false;
-      a->solver.pinv_rank = std::atoi(v);
+      if (!int_value(argv[0], opt, v, 0, kMaxCount, &a->solver.pinv_rank)) return false;
     } else if (opt == "--jitter") {
       if (!value(&v)) return false;
-      a->data.jitter = std::max(0, std::atoi(v));
+      if (!int_value(argv[0], opt, v, 0, kMaxJitterCopies, &a->data.jitter)) return false;
     } else if (opt == "--train-geometry" || opt == "--test-geometry") {
       if (!value(&v)) return false;
       const bool train = opt == "--train-geometry";
       float* g[3] = {train ? &a->data.train_scale : &a->data.test_scale, train ? &a->data.train_dx : &a->data.test_dx,
                      train ? &a->data.train_dy : &a->data.test_dy};
-      if (std::sscanf(v, "%f,%f,%f", g[0], g[1], g[2]) != 3 || !(*g[0] > 0.25f && *g[0] < 4.0f)) {
+      if (!float_tuple(v, 3, g) || !(*g[0] > 0.25f && *g[0] < 4.0f)) {
         std::fprintf(stderr, "%s: %s needs S,DX,DY with 0.25 < S < 4, got '%s'\n", argv[0], opt.c_str(), v);
         return false;
       }
     } else if (opt == "--test-via") {
       if (!value(&v)) return false;
-      a->data.test_via_px = std::max(0, std::atoi(v));
+      if (!int_value(argv[0], opt, v, 0, kMaxTestViaPx, &a->data.test_via_px)) return false;
     } else if (opt == "--mirror-test") {
       a->solver.mirror_test = true;
     } else if (opt == "--center") {
       a->solver.center = true;
     } else if (opt == "--power") {
       if (!value(&v)) return false;
-      a->solver.power = static_cast<float>(std::atof(v));
+      // Signed power of every feature: 0 would make them all +-1, and beyond 10 nothing is left.
+      if (!float_value(argv[0], opt, v, 0.01, 10, &a->solver.power)) return false;
     } else if (opt == "--no-lasso") {
       a->solver.run_lasso = false;
     } else if (opt == "--threads") {
       if (!value(&v)) return false;
-      a->solver.threads = a->data.threads = std::max(1, std::atoi(v));
+      if (!int_value(argv[0], opt, v, 1, kMaxThreads, &a->solver.threads)) return false;
+      a->data.threads = a->solver.threads;
     } else if (opt == "--seed") {
       if (!value(&v)) return false;
-      a->mix.seed = static_cast<unsigned>(std::strtoul(v, nullptr, 10));
+      if (!seed_value(argv[0], opt, v, &a->mix.seed)) return false;
     } else if (opt == "--out") {
       if (!value(&v)) return false;
       a->out = v;
@@ -171,39 +245,40 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       }
     } else if (opt == "--luv-weight") {
       if (!value(&v)) return false;
-      luv_weight = static_cast<float>(std::atof(v));
-      if (!(luv_weight > 0 && luv_weight < 1e6f)) {
+      if (!common::parse_double(v, &number, 0, 1e6) || !(number > 0 && number < 1e6)) {
         std::fprintf(stderr, "%s: --luv-weight must be in (0, 1e6), got '%s'\n", argv[0], v);
         return false;
       }
+      luv_weight = static_cast<float>(number);
     } else if (opt == "--bag") {
       if (!value(&v)) return false;
-      a->bag = std::max(1, std::atoi(v));
+      if (!int_value(argv[0], opt, v, 1, kMaxBag, &a->bag)) return false;
     } else if (opt == "--ridge") {
       if (!value(&v)) return false;
-      a->solver.ridge = std::atof(v);
+      if (!number_value(argv[0], opt, v, 0, kMaxWeight, &a->solver.ridge)) return false;
     } else if (opt == "--decision") {
       if (!value(&v)) return false;
       if (!parse_pose_decision(v, &a->solver.decision)) {
         std::fprintf(stderr, "%s: unknown decision rule '%s'\n", argv[0], v);
         return false;
       }
-    } else if (opt == "--ranks" || opt == "--caps" || opt == "--ridges" || opt == "--rules") {
+    } else if (opt == "--ranks" || opt == "--caps") {
+      if (!value(&v)) return false;
+      if (!append_ints(argv[0], opt, v, 0, kMaxCount, opt == "--ranks" ? &a->ranks : &a->caps)) return false;
+    } else if (opt == "--ridges") {
+      if (!value(&v)) return false;
+      if (!append_numbers(argv[0], opt, v, 0, kMaxWeight, &a->ridges)) return false;
+    } else if (opt == "--rules") {
       if (!value(&v)) return false;
       std::stringstream ss(v);
       std::string item;
       while (std::getline(ss, item, ',')) {
-        if (opt == "--ranks") a->ranks.push_back(std::atoi(item.c_str()));
-        else if (opt == "--caps") a->caps.push_back(std::atoi(item.c_str()));
-        else if (opt == "--ridges") a->ridges.push_back(std::atof(item.c_str()));
-        else {
-          PoseDecision d;
-          if (!parse_pose_decision(item.c_str(), &d)) {
-            std::fprintf(stderr, "%s: unknown decision rule '%s'\n", argv[0], item.c_str());
-            return false;
-          }
-          a->rules.push_back(d);
+        PoseDecision d;
+        if (!parse_pose_decision(item.c_str(), &d)) {
+          std::fprintf(stderr, "%s: unknown decision rule '%s'\n", argv[0], item.c_str());
+          return false;
         }
+        a->rules.push_back(d);
       }
     } else if (opt == "--classifiers" || opt == "--classifier") {
       if (!value(&v)) return false;
@@ -218,27 +293,32 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       }
     } else if (opt == "--lambdas") {
       if (!value(&v)) return false;
-      std::stringstream ss(v);
-      std::string item;
-      while (std::getline(ss, item, ',')) a->lambdas.push_back(std::atof(item.c_str()));
+      if (!append_numbers(argv[0], opt, v, 0, kMaxWeight, &a->lambdas)) return false;
     } else if (opt == "--seeds") {
       if (!value(&v)) return false;
-      a->seeds = std::max(1, std::atoi(v));
+      if (!int_value(argv[0], opt, v, 1, kMaxSeeds, &a->seeds)) return false;
     } else if (opt == "--folds") {
       if (!value(&v)) return false;
-      a->folds = std::atoi(v) <= 0 ? 0 : std::max(2, std::atoi(v));  // 0: dev figures only
+      // 0: dev figures only; one fold would train and test on nothing.
+      if (!int_value(argv[0], opt, v, 0, kMaxSeeds, &a->folds)) return false;
+      if (a->folds == 1) {
+        std::fprintf(stderr, "%s: --folds needs 0 (no cross-validation) or at least 2, got '%s'\n", argv[0], v);
+        return false;
+      }
     } else if (opt == "--detector") {
       if (!value(&v)) return false;
       a->detector = v;
     } else if (opt == "--det-min-score") {
       if (!value(&v)) return false;
-      a->det_min_score = static_cast<float>(std::atof(v));
+      if (!float_value(argv[0], opt, v, -1e30, 1e30, &a->det_min_score)) return false;
     } else if (opt == "--cv-detector-like") {
       if (!value(&v)) return false;
       DataOptions& d = a->data;
-      if (std::sscanf(v, "%f,%f,%f,%f,%f,%f", &d.det_dx, &d.det_dx_sd, &d.det_dy, &d.det_dy_sd, &d.det_log_scale,
-                      &d.det_log_scale_sd) != 6) {
-        std::fprintf(stderr, "%s: --cv-detector-like needs DX,SD,DY,SD,LOGS,SD, got '%s'\n", argv[0], v);
+      float* const fields[6] = {&d.det_dx,    &d.det_dx_sd,     &d.det_dy,
+                                &d.det_dy_sd, &d.det_log_scale, &d.det_log_scale_sd};
+      if (!float_tuple(v, 6, fields) || d.det_dx_sd < 0 || d.det_dy_sd < 0 || d.det_log_scale_sd < 0) {
+        std::fprintf(stderr, "%s: --cv-detector-like needs DX,SD,DY,SD,LOGS,SD with every SD >= 0, got '%s'\n", argv[0],
+                     v);
         return false;
       }
     } else if (opt == "--curve-sources") {
@@ -248,15 +328,14 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       a->pose_model = v;
     } else if (opt == "--jitter-seed") {
       if (!value(&v)) return false;
-      a->data.jitter_seed = static_cast<unsigned>(std::strtoul(v, nullptr, 10));
+      if (!seed_value(argv[0], opt, v, &a->data.jitter_seed)) return false;
     } else if (opt == "--jitter-shift" || opt == "--jitter-scale") {
       if (!value(&v)) return false;
-      const float x = static_cast<float>(std::atof(v));
-      if (!(x >= 0 && x < 0.5f)) {
+      if (!common::parse_double(v, &number, 0, 0.5) || !(number < 0.5)) {
         std::fprintf(stderr, "%s: %s must be in [0, 0.5), got '%s'\n", argv[0], opt.c_str(), v);
         return false;
       }
-      (opt == "--jitter-shift" ? a->data.jitter_shift : a->data.jitter_scale) = x;
+      (opt == "--jitter-shift" ? a->data.jitter_shift : a->data.jitter_scale) = static_cast<float>(number);
     } else if (opt == "--montage") {
       a->montage = true;
     } else {

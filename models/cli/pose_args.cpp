@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "models/common/number_text.h"
 
@@ -59,23 +60,18 @@ bool float_value(const char* prog, const std::string& opt, const char* v, double
   return true;
 }
 
-// Comma lists add to what earlier uses of the option gave.
-bool append_ints(const char* prog, const std::string& opt, const char* v, int lo, int hi, std::vector<int>* out) {
-  std::vector<int> items;
-  if (!common::parse_int_list(v, &items, lo, hi)) {
-    std::fprintf(stderr, "%s: %s needs a comma list of integers from %d to %d, got '%s'\n", prog, opt.c_str(), lo, hi,
-                 v);
-    return false;
-  }
-  out->insert(out->end(), items.begin(), items.end());
-  return true;
+bool parse_list(const char* v, std::vector<int>* out, int lo, int hi) { return common::parse_int_list(v, out, lo, hi); }
+bool parse_list(const char* v, std::vector<double>* out, double lo, double hi) {
+  return common::parse_double_list(v, out, lo, hi);
 }
 
-bool append_numbers(const char* prog, const std::string& opt, const char* v, double lo, double hi,
-                    std::vector<double>* out) {
-  std::vector<double> items;
-  if (!common::parse_double_list(v, &items, lo, hi)) {
-    std::fprintf(stderr, "%s: %s needs a comma list of numbers from %g to %g, got '%s'\n", prog, opt.c_str(), lo, hi,
+// Comma lists add to what earlier uses of the option gave.
+template <typename T>
+bool append_list(const char* prog, const std::string& opt, const char* v, T lo, T hi, std::vector<T>* out) {
+  std::vector<T> items;
+  if (!parse_list(v, &items, lo, hi)) {
+    std::fprintf(stderr, "%s: %s needs a comma list of %s from %g to %g, got '%s'\n", prog, opt.c_str(),
+                 std::is_integral<T>::value ? "integers" : "numbers", static_cast<double>(lo), static_cast<double>(hi),
                  v);
     return false;
   }
@@ -264,10 +260,10 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       }
     } else if (opt == "--ranks" || opt == "--caps") {
       if (!value(&v)) return false;
-      if (!append_ints(argv[0], opt, v, 0, kMaxCount, opt == "--ranks" ? &a->ranks : &a->caps)) return false;
+      if (!append_list(argv[0], opt, v, 0, kMaxCount, opt == "--ranks" ? &a->ranks : &a->caps)) return false;
     } else if (opt == "--ridges") {
       if (!value(&v)) return false;
-      if (!append_numbers(argv[0], opt, v, 0, kMaxWeight, &a->ridges)) return false;
+      if (!append_list(argv[0], opt, v, 0.0, kMaxWeight, &a->ridges)) return false;
     } else if (opt == "--rules") {
       if (!value(&v)) return false;
       std::stringstream ss(v);
@@ -293,7 +289,7 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       }
     } else if (opt == "--lambdas") {
       if (!value(&v)) return false;
-      if (!append_numbers(argv[0], opt, v, 0, kMaxWeight, &a->lambdas)) return false;
+      if (!append_list(argv[0], opt, v, 0.0, kMaxWeight, &a->lambdas)) return false;
     } else if (opt == "--seeds") {
       if (!value(&v)) return false;
       if (!int_value(argv[0], opt, v, 1, kMaxSeeds, &a->seeds)) return false;

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -31,6 +33,15 @@ inline std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Runs `cmd` in the shell with its stdout and stderr sent to `files`.out and `files`.err; returns
+// the exit status (-1 when it did not exit) and, where asked, what it printed.
+inline int run_shell(const std::string& cmd, const std::string& files, std::string* out, std::string* err) {
+  const int status = std::system((cmd + " > " + files + ".out 2> " + files + ".err").c_str());
+  if (out != nullptr) *out = slurp(files + ".out");
+  if (err != nullptr) *err = slurp(files + ".err");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // How often `what` occurs in `text` (overlapping occurrences count).

@@ -152,12 +152,7 @@ TEST(FppiCalibration, AffineMapSendsTheMembersPointsOntoTheReferences) {
 // --- the commands ---------------------------------------------------------------------------
 
 int run(const std::string& cmd, std::string* out, std::string* err) {
-  const std::string out_path = testing::TempDir() + "/ubd_bundle_stdout.txt";
-  const std::string err_path = testing::TempDir() + "/ubd_bundle_stderr.txt";
-  const int status = std::system((cmd + " > " + out_path + " 2> " + err_path).c_str());
-  *out = test::slurp(out_path);
-  *err = test::slurp(err_path);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::run_shell(cmd, testing::TempDir() + "/ubd_bundle_command", out, err);
 }
 
 class BundleCommand : public ::testing::Test {

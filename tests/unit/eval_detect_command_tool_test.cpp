@@ -3,8 +3,6 @@
 // table that cannot be written is a one-line error and a failed run, not a silent partial file.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -16,46 +14,41 @@
 namespace ubd {
 namespace {
 
-class EvalDetectCommand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    offline_ = test::built_bin_dir() + "/ubd-offline";
-    if (!test::file_exists(offline_)) GTEST_SKIP() << "ubd-offline executable not built at " << offline_;
-    dir_ = testing::TempDir() + "/ubd_eval_detect_cmd";
-    std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
-    // A few detections on both images; what they score does not matter here, only the tables.
-    std::ofstream(dir_ + "/d.csv") << "image,x,y,w,h,score\n"
-                                   << "street01.png,0,0,20,40,2.0\n"
-                                   << "street01.png,30,8,20,40,1.5\n"
-                                   << "crop000001.png,2,2,10,10,0.5\n";
-  }
-  // Exit status; stdout and stderr in out_ and err_.
-  int run(const std::string& options) {
-    const std::string cmd = offline_ + " eval-detect --data " + test::data_path("golden/pascal_fixture") +
-                            " --views full --detections d=" + dir_ + "/d.csv" + options + " > " + dir_ +
-                            "/out.txt 2> " + dir_ + "/err.txt";
-    const int status = std::system(cmd.c_str());
-    out_ = test::slurp(dir_ + "/out.txt");
-    err_ = test::slurp(dir_ + "/err.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string offline_, dir_, out_, err_;
-};
+const std::string kDir = testing::TempDir() + "/ubd_eval_detect_cmd";
+const std::string kOffline = test::built_bin_dir() + "/ubd-offline";
 
-TEST_F(EvalDetectCommand, TableFileIsThePrintedTables) {
-  const std::string table = dir_ + "/t.md";
-  ASSERT_EQ(run(" --table " + table), 0) << err_;
-  EXPECT_NE(out_.find("LAMR"), std::string::npos) << out_;
-  EXPECT_EQ(test::slurp(table), out_);
+// `ubd-offline eval-detect` on the fixture with a fresh detection list, then OPTIONS: the exit
+// status, and what it printed in *out and *err.
+int eval_detect(const std::string& options, std::string* out, std::string* err) {
+  std::system(("rm -rf " + kDir + " && mkdir -p " + kDir).c_str());
+  // A few detections on both images; what they score does not matter here, only the tables.
+  std::ofstream(kDir + "/d.csv") << "image,x,y,w,h,score\n"
+                                 << "street01.png,0,0,20,40,2.0\n"
+                                 << "street01.png,30,8,20,40,1.5\n"
+                                 << "crop000001.png,2,2,10,10,0.5\n";
+  return test::run_shell(kOffline + " eval-detect --data " + test::data_path("golden/pascal_fixture") +
+                             " --views full --detections d=" + kDir + "/d.csv" + options,
+                         kDir + "/command", out, err);
 }
 
-TEST_F(EvalDetectCommand, UnwritableTableIsAOneLineErrorAndFailsTheRun) {
-  const std::string table = dir_ + "/no_such_dir/t.md";
-  EXPECT_EQ(run(" --table " + table), 1) << err_;
-  const std::size_t line = err_.rfind('\n', err_.size() - 2);
-  const std::string last = err_.substr(line == std::string::npos ? 0 : line + 1);
-  EXPECT_EQ(last.rfind("eval-detect: --table: ", 0), 0u) << err_;
-  EXPECT_NE(last.find(table), std::string::npos) << err_;
+TEST(EvalDetectCommand, TableFileIsThePrintedTables) {
+  if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
+  std::string out, err;
+  const std::string table = kDir + "/t.md";
+  ASSERT_EQ(eval_detect(" --table " + table, &out, &err), 0) << err;
+  EXPECT_NE(out.find("LAMR"), std::string::npos) << out;
+  EXPECT_EQ(test::slurp(table), out);
+}
+
+TEST(EvalDetectCommand, UnwritableTableIsAOneLineErrorAndFailsTheRun) {
+  if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
+  std::string out, err;
+  const std::string table = kDir + "/no_such_dir/t.md";
+  EXPECT_EQ(eval_detect(" --table " + table, &out, &err), 1) << err;
+  const std::size_t line = err.rfind('\n', err.size() - 2);
+  const std::string last = err.substr(line == std::string::npos ? 0 : line + 1);
+  EXPECT_EQ(last.rfind("eval-detect: --table: ", 0), 0u) << err;
+  EXPECT_NE(last.find(table), std::string::npos) << err;
   EXPECT_FALSE(test::file_exists(table));
 }
 

@@ -3,9 +3,6 @@
 // and one that does not exits 2 with one line naming the option and the value.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <string>
 
 #include "tests/support/built_commands.h"
@@ -13,35 +10,32 @@
 namespace ubd {
 namespace {
 
-class PoseOptions : public ::testing::Test {
- protected:
-  void SetUp() override {
-    offline_ = test::built_bin_dir() + "/ubd-offline";
-    if (!test::file_exists(offline_)) GTEST_SKIP() << "ubd-offline executable not built at " << offline_;
-    err_path_ = testing::TempDir() + "/ubd_pose_args_stderr.txt";
-  }
-  // Exit status of `train-pose OPTIONS --help`; its stderr in err_.
-  int run(const std::string& options) {
-    const int status = std::system(
-        (offline_ + " train-pose " + options + " --help > /dev/null 2> " + err_path_).c_str());
-    err_ = test::slurp(err_path_);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string offline_, err_path_, err_;
-};
+const std::string kOffline = test::built_bin_dir() + "/ubd-offline";
 
-TEST_F(PoseOptions, ValuesInRangeAreTaken) {
-  EXPECT_EQ(run("--per-class 0 --lambda 0.01 --max-active 150 --rank 100 --jitter 2 --test-via 48 --power 0.5 "
+// The exit status of `ubd-offline train-pose OPTIONS --help`; its stderr in *err.
+int train_pose_help(const std::string& options, std::string* err) {
+  return test::run_shell(kOffline + " train-pose " + options + " --help", testing::TempDir() + "/ubd_pose_args",
+                         nullptr, err);
+}
+
+TEST(PoseOptions, ValuesInRangeAreTaken) {
+  if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
+  std::string err;
+  EXPECT_EQ(train_pose_help(
+                "--per-class 0 --lambda 0.01 --max-active 150 --rank 100 --jitter 2 --test-via 48 --power 0.5 "
                 "--threads 2 --seed 7 --luv-weight 3 --bag 2 --ridge 1e-3 --seeds 3 --folds 0 --det-min-score -2.5 "
                 "--jitter-seed 9 --jitter-shift 0.1 --jitter-scale 0.2 --ranks 50,100 --caps 0,250 --ridges 0,0.1 "
                 "--lambdas 3,10 --train-geometry 1.2,0,-0.1 --test-geometry 0.9,0.05,0 "
-                "--cv-detector-like 0,0.1,0.02,0.1,0,0.2"),
+                "--cv-detector-like 0,0.1,0.02,0.1,0,0.2",
+                &err),
             0)
-      << err_;
-  EXPECT_EQ(run("--folds 5"), 0) << err_;
+      << err;
+  EXPECT_EQ(train_pose_help("--folds 5", &err), 0) << err;
 }
 
-TEST_F(PoseOptions, ValuesThatDoNotReadAreRefusedNamingOptionAndValue) {
+TEST(PoseOptions, ValuesThatDoNotReadAreRefusedNamingOptionAndValue) {
+  if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
+  std::string err;
   const char* const cases[][2] = {
       {"--per-class", "5x"},
       {"--per-class", "-1"},
@@ -76,11 +70,11 @@ TEST_F(PoseOptions, ValuesThatDoNotReadAreRefusedNamingOptionAndValue) {
   };
   for (const auto& c : cases) {
     const std::string option = c[0], value = c[1];
-    EXPECT_EQ(run(option + " '" + value + "'"), 2) << option << " " << value;
+    EXPECT_EQ(train_pose_help(option + " '" + value + "'", &err), 2) << option << " " << value;
     const std::string line = "train-pose: " + option + " ";
-    EXPECT_EQ(err_.rfind(line, 0), 0u) << err_;
-    EXPECT_NE(err_.find("got '" + value + "'"), std::string::npos) << err_;
-    EXPECT_EQ(err_.find('\n'), err_.size() - 1) << err_;
+    EXPECT_EQ(err.rfind(line, 0), 0u) << err;
+    EXPECT_NE(err.find("got '" + value + "'"), std::string::npos) << err;
+    EXPECT_EQ(err.find('\n'), err.size() - 1) << err;
   }
 }
 

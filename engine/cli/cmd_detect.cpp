@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -42,6 +43,21 @@
 
 namespace ubd::cli {
 namespace {
+
+// A number given whole: strtol/strtod alone would take " 5" (leading space) or the 5 of "5x".
+bool whole_long(const std::string& text, long* out) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;
+  char* end = nullptr;
+  errno = 0;
+  *out = std::strtol(text.c_str(), &end, 10);
+  return *end == '\0' && errno != ERANGE;
+}
+bool whole_double(const std::string& text, double* out) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;
+  char* end = nullptr;
+  *out = std::strtod(text.c_str(), &end);
+  return *end == '\0' && std::isfinite(*out);
+}
 
 constexpr const char* kUsage =
     "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N]\n"
@@ -123,20 +139,18 @@ int parse(int argc, char** argv, Options* o) {
     } else if (a == "--max-frames") {
       std::string n;
       if (!value(&n)) return 2;
-      char* end = nullptr;
-      errno = 0;
-      o->max_frames = std::strtol(n.c_str(), &end, 10);
+      long frames = 0;
       // The whole value, in range: "5x" or an overflow is a mistake, not 5 or "unlimited".
-      if (end == n.c_str() || *end != '\0' || errno == ERANGE || o->max_frames <= 0) {
+      if (!whole_long(n, &frames) || frames <= 0) {
         std::fprintf(stderr, "ubd detect: --max-frames needs a positive integer, got '%s'\n", n.c_str());
         return 2;
       }
+      o->max_frames = frames;
     } else if (a == "--threads") {
       std::string n;
       if (!value(&n)) return 2;
-      char* end = nullptr;
-      const long t = std::strtol(n.c_str(), &end, 10);
-      if (end == n.c_str() || *end != '\0' || t < 1 || t > DetectorLimits::kMaxWorkers) {
+      long t = 0;
+      if (!whole_long(n, &t) || t < 1 || t > DetectorLimits::kMaxWorkers) {
         std::fprintf(stderr, "ubd detect: --threads needs a number from 1 to %d\n", DetectorLimits::kMaxWorkers);
         return 2;
       }
@@ -144,9 +158,7 @@ int parse(int argc, char** argv, Options* o) {
     } else if (a == "--min-score") {
       std::string v;
       if (!value(&v)) return 2;
-      char* end = nullptr;
-      o->min_score = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !std::isfinite(o->min_score)) {
+      if (!whole_double(v, &o->min_score)) {
         std::fprintf(stderr, "ubd detect: --min-score needs a number, got '%s'\n", v.c_str());
         return 2;
       }

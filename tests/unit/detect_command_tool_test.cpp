@@ -92,7 +92,11 @@ TEST_F(DetectCommand, MinScoreLeavesOutTheWeakerDetections) {
     EXPECT_GE(std::strtod(s.c_str() + at + 9, nullptr), 14.0) << s;
   EXPECT_EQ(count_of(s, "\"score\""), strong_in_all);
   EXPECT_LT(strong_in_all, count_of(a, "\"score\"")) << "the test image should hold weak boxes too";
-  EXPECT_EQ(run(ubd_ + " detect --min-score nan " + image, &err), 2);
+  // The whole value: a leading space or trailing text is a mistake, not the number it starts with.
+  for (const char* bad : {"nan", "' 14'", "14x", "''", "1e999"}) {
+    EXPECT_EQ(run(ubd_ + " detect --min-score " + bad + " " + image, &err), 2) << bad;
+    EXPECT_NE(err.find("--min-score needs a number"), std::string::npos) << err;
+  }
 }
 
 // The JSON without its timings ("ms" fields), which differ from run to run.
@@ -117,6 +121,8 @@ TEST_F(DetectCommand, TwoThreadsGiveTheJsonOfOne) {
   EXPECT_NE(err.find("--threads"), std::string::npos) << err;
   EXPECT_EQ(run(ubd_ + " detect --threads 65 " + images, &err), 2);
   EXPECT_EQ(run(ubd_ + " detect --threads 2x " + images, &err), 2);
+  EXPECT_EQ(run(ubd_ + " detect --threads ' 2' " + images, &err), 2);
+  EXPECT_EQ(run(ubd_ + " detect --threads 99999999999999999999 " + images, &err), 2);
 }
 
 TEST_F(DetectCommand, ImageWithAcfInriaWritesJsonAndAnnotatedImage) {
@@ -165,7 +171,7 @@ TEST_F(DetectCommand, VideoFramesAreNamedByIndex) {
   ASSERT_EQ(run(ubd_ + " detect --every-frame --max-frames 2 --json " + json + " " + video, &err), 0) << err;
   EXPECT_EQ(count_of(slurp(json), "\"image\""), 2);
   // The whole value, not as much of it as reads: "2x" is not 2, an overflow is not "no limit".
-  for (const char* bad : {"2x", "0", "-1", "", "99999999999999999999"}) {
+  for (const char* bad : {"2x", "0", "-1", "", "99999999999999999999", " 2"}) {
     EXPECT_EQ(run(ubd_ + " detect --max-frames '" + bad + "' " + video, &err), 2) << bad;
     EXPECT_NE(err.find(std::string("--max-frames needs a positive integer, got '") + bad + "'"), std::string::npos)
         << err;

@@ -1,6 +1,7 @@
 // `ubd-offline eval-detect` through the built executable on the two-image PASCAL fixture, with a
 // precomputed detection list (no detector runs): the --table file is the printed tables, and a
-// table that cannot be written is a one-line error and a failed run, not a silent partial file.
+// table that cannot be written is a one-line error and a failed run, not a silent partial file;
+// --iou X is stated in the tables, and a threshold outside (0, 1) is refused.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -50,6 +51,20 @@ TEST(EvalDetectCommand, UnwritableTableIsAOneLineErrorAndFailsTheRun) {
   EXPECT_EQ(last.rfind("eval-detect: --table: ", 0), 0u) << err;
   EXPECT_NE(last.find(table), std::string::npos) << err;
   EXPECT_FALSE(test::file_exists(table));
+}
+
+TEST(EvalDetectCommand, IouThresholdIsStatedAndBadOnesAreRefused) {
+  if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
+  std::string out, err;
+  ASSERT_EQ(eval_detect(" --iou 0.3", &out, &err), 0) << err;
+  EXPECT_NE(out.find("(matched at IoU > 0.30, not PASCAL's 0.5)"), std::string::npos) << out;
+  ASSERT_EQ(eval_detect("", &out, &err), 0) << err;
+  EXPECT_EQ(out.find("matched at IoU"), std::string::npos) << out;
+  for (const char* bad : {"0", "1", "0.3x", "-0.2", "nan"}) {
+    EXPECT_EQ(eval_detect(std::string(" --iou ") + bad, &out, &err), 2) << bad;
+    EXPECT_NE(err.find(std::string("eval-detect: --iou ") + bad + ": expected a number in (0, 1)"), std::string::npos)
+        << err;
+  }
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 # The runtime command `ubd` (detect, classify, blob-to-c): the engine and OpenCV's image and video
 # I/O (core, imgproc, imgcodecs, videoio), nothing from models/. Each cmd_*.cpp registers one
-# sub-command (command.h); main.cpp dispatches. The registry, the progress bar, the C-array writer
-# and the thread pool of `detect --threads` are ubd_cli_common (no OpenCV), which the offline
+# sub-command (command.h); main.cpp dispatches. The registry, the progress bar, the C-array writer,
+# the option-number parser and the thread pool of `detect --threads` are ubd_cli_common (no OpenCV), which the offline
 # command `ubd-offline` (models/cli), the tests and the benchmarks share.
 add_library(ubd_cli_common STATIC command.cpp progress.cpp worker_threads.cpp blob_c_array.cpp output_file.cpp
-            image_header.cpp pnm_image.cpp box_csv.cpp)
+            number_text.cpp image_header.cpp pnm_image.cpp box_csv.cpp)
 find_package(Threads REQUIRED)  # worker_threads: the thread pool `ubd detect --threads` owns
 target_link_libraries(ubd_cli_common PUBLIC ubd_engine Threads::Threads)
 

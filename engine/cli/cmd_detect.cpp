@@ -5,7 +5,6 @@
 #include <signal.h>
 #include <sys/stat.h>
 
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +30,7 @@
 #include "engine/cli/detection_json.h"
 #include "engine/cli/detector_session.h"
 #include "engine/cli/frame_source.h"
+#include "engine/cli/number_text.h"
 #include "engine/cli/model_locator.h"
 #include "engine/cli/output_file.h"
 #include "engine/detect/detector_model.h"
@@ -43,21 +43,6 @@
 
 namespace ubd::cli {
 namespace {
-
-// A number given whole: strtol/strtod alone would take " 5" (leading space) or the 5 of "5x".
-bool whole_long(const std::string& text, long* out) {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;
-  char* end = nullptr;
-  errno = 0;
-  *out = std::strtol(text.c_str(), &end, 10);
-  return *end == '\0' && errno != ERANGE;
-}
-bool whole_double(const std::string& text, double* out) {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;
-  char* end = nullptr;
-  *out = std::strtod(text.c_str(), &end);
-  return *end == '\0' && std::isfinite(*out);
-}
 
 constexpr const char* kUsage =
     "usage: ubd detect [--model BLOB] [--json OUT.json] [--out DIR] [--isa NAME] [--arith MODE] [--max-frames N]\n"
@@ -139,9 +124,9 @@ int parse(int argc, char** argv, Options* o) {
     } else if (a == "--max-frames") {
       std::string n;
       if (!value(&n)) return 2;
-      long frames = 0;
+      int frames = 0;
       // The whole value, in range: "5x" or an overflow is a mistake, not 5 or "unlimited".
-      if (!whole_long(n, &frames) || frames <= 0) {
+      if (!parse_int(n, &frames, 1)) {
         std::fprintf(stderr, "ubd detect: --max-frames needs a positive integer, got '%s'\n", n.c_str());
         return 2;
       }
@@ -149,16 +134,16 @@ int parse(int argc, char** argv, Options* o) {
     } else if (a == "--threads") {
       std::string n;
       if (!value(&n)) return 2;
-      long t = 0;
-      if (!whole_long(n, &t) || t < 1 || t > DetectorLimits::kMaxWorkers) {
+      int t = 0;
+      if (!parse_int(n, &t, 1, DetectorLimits::kMaxWorkers)) {
         std::fprintf(stderr, "ubd detect: --threads needs a number from 1 to %d\n", DetectorLimits::kMaxWorkers);
         return 2;
       }
-      o->threads = static_cast<int>(t);
+      o->threads = t;
     } else if (a == "--min-score") {
       std::string v;
       if (!value(&v)) return 2;
-      if (!whole_double(v, &o->min_score)) {
+      if (!parse_double(v, &o->min_score)) {
         std::fprintf(stderr, "ubd detect: --min-score needs a number, got '%s'\n", v.c_str());
         return 2;
       }

@@ -15,7 +15,7 @@
 #include "engine/detect/detector.h"
 #include "engine/detect/nms.h"
 #include "engine/cli/progress.h"
-#include "models/common/number_text.h"
+#include "engine/cli/number_text.h"
 #include "models/eval/detector_runner.h"
 #include "models/eval/fppi_calibration.h"
 #include "models/format/blob_writer.h"
@@ -60,8 +60,8 @@ struct MemberArg {
 bool parse_floats(const std::string& text, std::vector<float>* out) {
   std::vector<double> values;
   out->clear();
-  if (!ubd::common::parse_double_list(text, &values, -std::numeric_limits<float>::max(),
-                                      std::numeric_limits<float>::max()))
+  if (!ubd::cli::parse_double_list(text, &values, -std::numeric_limits<float>::max(),
+                                   std::numeric_limits<float>::max()))
     return false;
   for (double v : values) out->push_back(static_cast<float>(v));
   return true;
@@ -246,14 +246,14 @@ int run_bundle(int argc, char** argv) {
     } else if (a == "--fppi" && has_value) {
       std::vector<double> v;
       const char* text = argv[++i];
-      if (!ubd::common::parse_double_list(text, &v) || v.size() != 2 || !(v[0] > v[1]) || !(v[1] > 0)) {
+      if (!ubd::cli::parse_double_list(text, &v) || v.size() != 2 || !(v[0] > v[1]) || !(v[1] > 0)) {
         std::fprintf(stderr, "ubd-offline bundle: --fppi needs HI,LO with HI > LO > 0, got '%s'\n", text);
         return 2;
       }
       fppi_hi = v[0], fppi_lo = v[1];
     } else if (a == "--max-images" && has_value) {
       const char* text = argv[++i];
-      if (!ubd::common::parse_int(text, &max_images, 1)) {
+      if (!ubd::cli::parse_int(text, &max_images, 1)) {
         std::fprintf(stderr, "ubd-offline bundle: --max-images needs a positive integer, got '%s'\n", text);
         return 2;
       }

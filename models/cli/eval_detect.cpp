@@ -14,7 +14,7 @@
 #include "engine/cli/output_file.h"
 #include "engine/cli/progress.h"
 #include "engine/cli/text_options.h"
-#include "models/common/number_text.h"
+#include "engine/cli/number_text.h"
 #include "models/eval/annotation.h"
 #include "models/eval/box_mapping.h"
 #include "models/eval/detection_csv.h"
@@ -129,7 +129,7 @@ int run_eval_detect(int argc, char** argv) {
     } else if (a == "--iou") {
       const std::string v = value("--iou");
       // Open interval: 0 would match every overlap, 1 nothing.
-      if (!ubd::common::parse_double(v, &iou, 1e-9, 1 - 1e-9)) {
+      if (!ubd::cli::parse_double(v, &iou, 1e-9, 1 - 1e-9)) {
         std::fprintf(stderr, "eval-detect: --iou %s: expected a number in (0, 1)\n", v.c_str());
         return 2;
       }
@@ -244,7 +244,11 @@ int run_eval_detect(int argc, char** argv) {
     }
   }
   std::string table = "LAMR with ignore regions (targets) and without";
-  if (iou != kPascalIou) table += " (matched at IoU > " + std::to_string(iou).substr(0, 4) + ", not PASCAL's 0.5)";
+  if (iou != kPascalIou) {
+    char stated[64];
+    std::snprintf(stated, sizeof stated, " (matched at IoU > %g, not PASCAL's 0.5)", iou);
+    table += stated;
+  }
   table += ":\n\n" + summary_table_markdown(scores, views);
   for (View v : views) table += std::string("\n") + view_name(v) + " view:\n\n" + view_table_markdown(scores, v);
   table += "\nLocalisation of matched detections against the ground-truth square (mean ± sd):\n\n" +

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/cli/command.h"
-#include "models/common/number_text.h"
+#include "engine/cli/number_text.h"
 #include "models/common/plot.h"
 
 namespace ubd {
@@ -43,7 +43,7 @@ bool read_points(const std::string& path, std::vector<plot::Series>* out, std::s
     std::string label, xs, ys, extra;
     double x = 0, y = 0;
     if (!std::getline(ss, label, ',') || !std::getline(ss, xs, ',') || !std::getline(ss, ys, ',') ||
-        std::getline(ss, extra, ',') || label.empty() || !common::parse_double(xs, &x) || !common::parse_double(ys, &y))
+        std::getline(ss, extra, ',') || label.empty() || !cli::parse_double(xs, &x) || !cli::parse_double(ys, &y))
       return *error = path + ":" + std::to_string(line_no) + ": expected series,x,y with finite numbers", false;
     if (!by_label.count(label)) order.push_back(label), by_label[label].label = label;
     by_label[label].x.push_back(x), by_label[label].y.push_back(y);
@@ -98,8 +98,8 @@ int run_plot_curve(int argc, char** argv) {
     else if (a == "--y-range") {
       const std::string v = value();
       const std::size_t comma = v.find(',');
-      if (comma == std::string::npos || !common::parse_double(v.substr(0, comma), &chart.y_min) ||
-          !common::parse_double(v.substr(comma + 1), &chart.y_max) || !(chart.y_min < chart.y_max)) {
+      if (comma == std::string::npos || !cli::parse_double(v.substr(0, comma), &chart.y_min) ||
+          !cli::parse_double(v.substr(comma + 1), &chart.y_max) || !(chart.y_min < chart.y_max)) {
         std::fprintf(stderr, "plot-curve: --y-range expects LO,HI with LO < HI, got '%s'\n", v.c_str());
         return 2;
       }

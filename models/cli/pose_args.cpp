@@ -5,7 +5,7 @@
 #include <sstream>
 #include <type_traits>
 
-#include "models/common/number_text.h"
+#include "engine/cli/number_text.h"
 
 namespace ubd::cli {
 using pose::DataOptions;
@@ -23,7 +23,7 @@ bool parse_feature_list(const std::string& text, std::vector<PoseFeatureSpec>* o
   return !out->empty();
 }
 
-// The readers below take the whole value (models/common/number_text.h: "5x" and "" are refused)
+// The readers below take the whole value (engine/cli/number_text.h: "5x" and "" are refused)
 // within a range that makes sense for the option, and print one line naming the option and the
 // value when it does not read; the ranges are wide, they only keep out what cannot be meant.
 constexpr int kMaxCount = 1000000;  // columns, ranks, copies: far beyond any data set here
@@ -35,7 +35,7 @@ constexpr int kMaxBag = 1000;
 constexpr int kMaxSeeds = 1000;  // also the most folds
 
 bool int_value(const char* prog, const std::string& opt, const char* v, int lo, int hi, int* out) {
-  if (common::parse_int(v, out, lo, hi)) return true;
+  if (parse_int(v, out, lo, hi)) return true;
   std::fprintf(stderr, "%s: %s needs an integer from %d to %d, got '%s'\n", prog, opt.c_str(), lo, hi, v);
   return false;
 }
@@ -48,7 +48,7 @@ bool seed_value(const char* prog, const std::string& opt, const char* v, unsigne
 }
 
 bool number_value(const char* prog, const std::string& opt, const char* v, double lo, double hi, double* out) {
-  if (common::parse_double(v, out, lo, hi)) return true;
+  if (parse_double(v, out, lo, hi)) return true;
   std::fprintf(stderr, "%s: %s needs a number from %g to %g, got '%s'\n", prog, opt.c_str(), lo, hi, v);
   return false;
 }
@@ -60,9 +60,9 @@ bool float_value(const char* prog, const std::string& opt, const char* v, double
   return true;
 }
 
-bool parse_list(const char* v, std::vector<int>* out, int lo, int hi) { return common::parse_int_list(v, out, lo, hi); }
+bool parse_list(const char* v, std::vector<int>* out, int lo, int hi) { return parse_int_list(v, out, lo, hi); }
 bool parse_list(const char* v, std::vector<double>* out, double lo, double hi) {
-  return common::parse_double_list(v, out, lo, hi);
+  return parse_double_list(v, out, lo, hi);
 }
 
 // Comma lists add to what earlier uses of the option gave.
@@ -82,7 +82,7 @@ bool append_list(const char* prog, const std::string& opt, const char* v, T lo, 
 // Exactly `n` comma-separated numbers that a float holds.
 bool float_tuple(const char* v, std::size_t n, float* const* out) {
   std::vector<double> items;
-  if (!common::parse_double_list(v, &items, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max()) ||
+  if (!parse_double_list(v, &items, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max()) ||
       items.size() != n)
     return false;
   for (std::size_t k = 0; k < n; ++k) *out[k] = static_cast<float>(items[k]);
@@ -241,7 +241,7 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       }
     } else if (opt == "--luv-weight") {
       if (!value(&v)) return false;
-      if (!common::parse_double(v, &number, 0, 1e6) || !(number > 0 && number < 1e6)) {
+      if (!parse_double(v, &number, 0, 1e6) || !(number > 0 && number < 1e6)) {
         std::fprintf(stderr, "%s: --luv-weight must be in (0, 1e6), got '%s'\n", argv[0], v);
         return false;
       }
@@ -327,7 +327,7 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       if (!seed_value(argv[0], opt, v, &a->data.jitter_seed)) return false;
     } else if (opt == "--jitter-shift" || opt == "--jitter-scale") {
       if (!value(&v)) return false;
-      if (!common::parse_double(v, &number, 0, 0.5) || !(number < 0.5)) {
+      if (!parse_double(v, &number, 0, 0.5) || !(number < 0.5)) {
         std::fprintf(stderr, "%s: %s must be in [0, 0.5), got '%s'\n", argv[0], opt.c_str(), v);
         return false;
       }

@@ -20,7 +20,7 @@
 #include "engine/blob/blob_format.h"
 #include "engine/cli/command.h"
 #include "engine/cli/output_file.h"
-#include "models/common/number_text.h"
+#include "engine/cli/number_text.h"
 #include "models/common/plot.h"
 #include "models/trainer/blob_cascade.h"
 #include "models/trainer/image_folder.h"
@@ -31,10 +31,10 @@
 
 namespace {
 using namespace ubd::train;
-using ubd::common::parse_double;
-using ubd::common::parse_double_list;
-using ubd::common::parse_int;
-using ubd::common::parse_int_list;
+using ubd::cli::parse_double;
+using ubd::cli::parse_double_list;
+using ubd::cli::parse_int;
+using ubd::cli::parse_int_list;
 
 constexpr const char* kUsage =
     "usage: ubd-offline tighten-cascade --model BLOB --shape upperbody|halfbody|fullbody --pos DIR|--pos-boxes CSV\n"

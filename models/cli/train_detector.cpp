@@ -14,17 +14,17 @@
 #include "models/format/detector_blob.h"
 #include "models/eval/annotation.h"
 #include "models/format/blob_writer.h"
-#include "models/common/number_text.h"
+#include "engine/cli/number_text.h"
 #include "models/trainer/parallel.h"
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
 
 namespace {
 using namespace ubd::train;
-using ubd::common::parse_double;
-using ubd::common::parse_double_list;
-using ubd::common::parse_int;
-using ubd::common::parse_int_list;
+using ubd::cli::parse_double;
+using ubd::cli::parse_double_list;
+using ubd::cli::parse_int;
+using ubd::cli::parse_int_list;
 
 constexpr const char* kUsage =
     "usage: ubd-offline train-detector --pos DIR|--pos-boxes CSV --neg DIR --out BLOB [options]\n"

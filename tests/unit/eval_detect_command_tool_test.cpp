@@ -57,7 +57,9 @@ TEST(EvalDetectCommand, IouThresholdIsStatedAndBadOnesAreRefused) {
   if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
   std::string out, err;
   ASSERT_EQ(eval_detect(" --iou 0.3", &out, &err), 0) << err;
-  EXPECT_NE(out.find("(matched at IoU > 0.30, not PASCAL's 0.5)"), std::string::npos) << out;
+  EXPECT_NE(out.find("(matched at IoU > 0.3, not PASCAL's 0.5)"), std::string::npos) << out;
+  ASSERT_EQ(eval_detect(" --iou 0.125", &out, &err), 0) << err;
+  EXPECT_NE(out.find("(matched at IoU > 0.125, not PASCAL's 0.5)"), std::string::npos) << out;
   ASSERT_EQ(eval_detect("", &out, &err), 0) << err;
   EXPECT_EQ(out.find("matched at IoU"), std::string::npos) << out;
   for (const char* bad : {"0", "1", "0.3x", "-0.2", "nan"}) {

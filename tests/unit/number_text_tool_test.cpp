@@ -1,13 +1,13 @@
-// The offline commands' number and list parser (models/common/number_text.h): the whole text is
+// The offline commands' number and list parser (engine/cli/number_text.h): the whole text is
 // the number or nothing is read; lists refuse empty items; ranges are inclusive and checked
 // per item; integers that an int cannot hold are refused, not wrapped.
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "models/common/number_text.h"
+#include "engine/cli/number_text.h"
 
-namespace ubd::common {
+namespace ubd::cli {
 namespace {
 
 TEST(NumberText, DoublesReadWholeTextOnly) {
@@ -81,4 +81,4 @@ TEST(NumberText, ListRangesApplyToEachItem) {
 }
 
 }  // namespace
-}  // namespace ubd::common
+}  // namespace ubd::cli

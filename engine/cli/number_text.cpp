@@ -1,11 +1,11 @@
-#include "models/common/number_text.h"
+#include "engine/cli/number_text.h"
 
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
-namespace ubd::common {
+namespace ubd::cli {
 namespace {
 
 // strtod and strtol skip leading white space themselves; an option value with it is a typo.
@@ -60,4 +60,4 @@ bool parse_int_list(const std::string& text, std::vector<int>* out, int lo, int 
   return parse_list(text, out, [&](const std::string& item, int* v) { return parse_int(item, v, lo, hi); });
 }
 
-}  // namespace ubd::common
+}  // namespace ubd::cli

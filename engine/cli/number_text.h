@@ -1,14 +1,14 @@
-// Numbers and comma lists in the offline commands' option values ("--rounds 32,128",
+// Numbers and comma lists in the commands' option values ("--threads 2", "--rounds 32,128",
 // "--keep 0.99"): the whole text must be the number, so "3x", " 3", "" and "1,,2" are refused
 // instead of read as far as they go, and an option can name the value it could not use.
-// Offline-only (models/common): the runtime command `ubd` reads no number lists.
+// Part of ubd_cli_common: the runtime command `ubd` and the offline `ubd-offline` share it.
 #pragma once
 
 #include <limits>
 #include <string>
 #include <vector>
 
-namespace ubd::common {
+namespace ubd::cli {
 
 // A finite decimal number (strtod's forms, "nan" and "inf" refused) within [lo, hi].
 bool parse_double(const std::string& text, double* out, double lo = -std::numeric_limits<double>::max(),
@@ -25,4 +25,4 @@ bool parse_double_list(const std::string& text, std::vector<double>* out,
 bool parse_int_list(const std::string& text, std::vector<int>* out, int lo = std::numeric_limits<int>::min(),
                     int hi = std::numeric_limits<int>::max());
 
-}  // namespace ubd::common
+}  // namespace ubd::cli

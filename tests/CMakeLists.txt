@@ -19,7 +19,8 @@ ubd_glob_programs(UBD_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp _tool_te
 foreach(src ${UBD_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE ubd_test_support gtest_main)
+  # ubd_cli_common (no OpenCV) too: its parsers and file helpers are tested without a process.
+  target_link_libraries(${name} PRIVATE ubd_test_support ubd_cli_common gtest_main)
   if(name MATCHES "_tool_test$")
     target_link_libraries(${name} PRIVATE ubd_offline)
     # Tool tests may also run the built commands (bin/ubd, bin/ubd-offline) and use the runtime
@@ -34,8 +35,6 @@ foreach(src ${UBD_TESTS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
-# The worker-pool tests run the engine on the runtime command's thread pool (engine/cli).
-target_link_libraries(detector_pool_test PRIVATE ubd_cli_common)
 
 # Under qemu-user a re-sealed trial costs about ten times more: a smaller sample of positions
 # keeps the test far inside its timeout (the native run samples 1000).

@@ -1,5 +1,4 @@
 // `ubd blob-to-c BLOB OUT.c NAME`: the blob as a const, 64-byte-aligned C array for firmware.
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -9,12 +8,13 @@
 #include "engine/cli/blob_c_array.h"
 #include "engine/cli/command.h"
 #include "engine/cli/frame_source.h"
+#include "engine/cli/input_file.h"
 #include "engine/cli/output_file.h"
 
 namespace {
 
 // Largest blob embedded (the shipped ones are 0.1-2 MB): a C file of ~6 bytes per blob byte.
-constexpr long kMaxBlobBytes = 256L << 20;
+constexpr std::size_t kMaxBlobBytes = std::size_t(256) << 20;
 
 int run_blob_to_c_checked(int argc, char** argv) {
   if (argc != 4) {
@@ -39,27 +39,14 @@ int run_blob_to_c_checked(int argc, char** argv) {
     std::fprintf(stderr, "ubd blob-to-c: OUT.c %s is the blob itself; refusing to write over it\n", out_path.c_str());
     return 2;
   }
-  FILE* in = std::fopen(in_path.c_str(), "rb");
-  if (in == nullptr) {
-    std::fprintf(stderr, "ubd blob-to-c: cannot read %s: %s\n", in_path.c_str(), std::strerror(errno));
+  std::vector<std::uint8_t> blob;
+  std::string read_error;
+  if (!ubd::cli::read_whole_file(in_path, &blob, &read_error, "", kMaxBlobBytes + 1)) {
+    std::fprintf(stderr, "ubd blob-to-c: %s\n", read_error.c_str());
     return 2;
   }
-  std::vector<std::uint8_t> blob;
-  std::uint8_t chunk[65536];
-  std::size_t n;
-  bool too_big = false;
-  while ((n = std::fread(chunk, 1, sizeof chunk, in)) > 0) {
-    blob.insert(blob.end(), chunk, chunk + n);
-    if (static_cast<long>(blob.size()) > kMaxBlobBytes) {
-      too_big = true;
-      break;
-    }
-  }
-  const bool read_error = std::ferror(in) != 0;
-  std::fclose(in);
-  if (read_error || too_big) {
-    std::fprintf(stderr, "ubd blob-to-c: %s: %s\n", in_path.c_str(),
-                 too_big ? "larger than 256 MB, not a model blob" : "read error");
+  if (blob.size() > kMaxBlobBytes) {
+    std::fprintf(stderr, "ubd blob-to-c: %s: larger than 256 MB, not a model blob\n", in_path.c_str());
     return 2;
   }
   // Refuse to embed something the engine would reject later, on the robot.

@@ -11,6 +11,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/image_header.h"
+#include "engine/cli/input_file.h"
 #include "engine/cli/pnm_image.h"
 
 #if UBD_CLI_OPENCV
@@ -136,21 +137,8 @@ bool decode_image_file(const std::string& path, FrameImage* image, std::string* 
     }
     *image = to_bgr8(decoded);
 #else
-    FILE* f = std::fopen(path.c_str(), "rb");
-    if (f == nullptr) {
-      *error = "cannot open image " + path;
-      return false;
-    }
     std::vector<std::uint8_t> bytes;
-    std::uint8_t chunk[65536];
-    std::size_t n;
-    while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0) bytes.insert(bytes.end(), chunk, chunk + n);
-    const bool bad = std::ferror(f) != 0;
-    std::fclose(f);
-    if (bad) {
-      *error = "cannot read image " + path;
-      return false;
-    }
+    if (!read_whole_file(path, &bytes, error, "image")) return false;
     FrameImage m;
     std::string why;
     if (!decode_pnm(bytes.data(), bytes.size(), &m.pixels, &m.cols, &m.rows, &why)) {

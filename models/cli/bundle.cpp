@@ -4,13 +4,12 @@
 // negatives (never on evaluation images): models/eval/fppi_calibration.h says how.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "engine/cli/command.h"
+#include "engine/cli/input_file.h"
 #include "engine/cli/output_file.h"
 #include "engine/detect/detector.h"
 #include "engine/detect/nms.h"
@@ -89,13 +88,7 @@ bool parse_member(const std::string& arg, MemberArg* m, std::string* error) {
     }
   }
   m->path = path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = "cannot read member blob " + path;
-    return false;
-  }
-  m->spec.blob.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return true;
+  return ubd::cli::read_whole_file(path, &m->spec.blob, error, "member blob");
 }
 
 // Every member's false-positive scores on the negatives, member by member: the uncalibrated

@@ -1,10 +1,8 @@
 #include "models/cli/pose_engine_eval.h"
 
-#include <fstream>
-#include <iterator>
-
 #include <opencv2/imgcodecs.hpp>
 
+#include "engine/cli/input_file.h"
 #include "engine/pose/pose_classifier.h"
 #include "platform/arena.h"
 #include "platform/clock.h"
@@ -13,12 +11,8 @@ namespace ubd::cli {
 
 bool engine_eval(const std::string& blob_path, const std::vector<pose::PoseSample>& samples, EngineEval* out,
                  std::string* error) {
-  std::ifstream in(blob_path, std::ios::binary);
-  if (!in) {
-    *error = "cannot read " + blob_path;
-    return false;
-  }
-  const std::vector<char> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> blob;
+  if (!read_whole_file(blob_path, &blob, error)) return false;
   PoseModel model;
   if (model.open(blob.data(), blob.size()) != Status::kOk) {
     *error = blob_path + ": the engine rejects the blob: " + model.error();

@@ -12,13 +12,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "engine/blob/blob_format.h"
 #include "engine/cli/command.h"
+#include "engine/cli/input_file.h"
 #include "engine/cli/output_file.h"
 #include "engine/cli/number_text.h"
 #include "models/common/plot.h"
@@ -65,13 +64,6 @@ int whole(const std::string& option, const char* text) {
   int v = 0;
   if (!parse_int(text, &v)) usage_error(option + " expects an integer, got '" + text + "'");
   return v;
-}
-
-bool read_blob(const std::string& path, std::vector<std::uint8_t>* out) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return false;
-  out->assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-  return !f.bad();
 }
 
 std::uint32_t model_kind(const std::vector<std::uint8_t>& blob) {
@@ -191,8 +183,9 @@ int run_tighten_cascade(int argc, char** argv) {
     return 1;
   }
   std::vector<std::uint8_t> blob;
-  if (!read_blob(model_path, &blob)) {
-    std::fprintf(stderr, "tighten-cascade: %s: cannot read the file\n", model_path.c_str());
+  std::string read_error;
+  if (!ubd::cli::read_whole_file(model_path, &blob, &read_error)) {
+    std::fprintf(stderr, "tighten-cascade: %s\n", read_error.c_str());
     return 1;
   }
   if (model_kind(blob) == ubd::blob::kKindDetectorBundle) {

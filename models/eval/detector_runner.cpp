@@ -2,20 +2,15 @@
 
 #include <algorithm>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
+#include "engine/cli/input_file.h"
 #include "platform/clock.h"
 
 namespace ubd::eval {
 
 bool DetectorRunner::open_file(const std::string& path, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = "cannot read detector blob " + path;
-    return false;
-  }
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> bytes;
+  if (!cli::read_whole_file(path, &bytes, error, "detector blob")) return false;
   if (!open_bytes(bytes, error)) {
     *error = path + ": " + *error;
     return false;

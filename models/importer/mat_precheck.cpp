@@ -6,6 +6,8 @@
 #include <cstring>
 #include <vector>
 
+#include "engine/cli/input_file.h"
+
 namespace ubd::mat {
 namespace {
 
@@ -186,26 +188,11 @@ bool precheck_mat_bytes(const std::uint8_t* d, std::size_t size, std::string* er
 }
 
 bool precheck_mat_file(const std::string& path, std::string* error) {
-  FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    *error = "cannot open " + path;
-    return false;
-  }
+  constexpr std::size_t kMaxBytes = std::size_t(1) << 30;
   std::vector<std::uint8_t> bytes;
-  std::uint8_t chunk[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0) {
-    bytes.insert(bytes.end(), chunk, chunk + n);
-    if (bytes.size() > (std::size_t(1) << 30)) {
-      std::fclose(f);
-      *error = path + ": larger than 1 GiB";
-      return false;
-    }
-  }
-  const bool bad = std::ferror(f) != 0;
-  std::fclose(f);
-  if (bad) {
-    *error = "cannot read " + path;
+  if (!cli::read_whole_file(path, &bytes, error, "", kMaxBytes + 1)) return false;
+  if (bytes.size() > kMaxBytes) {
+    *error = path + ": larger than 1 GiB";
     return false;
   }
   std::string why;

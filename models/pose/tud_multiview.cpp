@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
+#include "engine/cli/input_file.h"
 #include "engine/pose/pose_class.h"
 
 namespace ubd::pose {
@@ -72,14 +72,8 @@ bool read_tud_annotation_list(const std::string& root, const std::string& list_f
                               const TudClassMap& map, int first_group, std::vector<PoseSample>* out,
                               std::string* error) {
   const std::string path = root + "/" + list_file;
-  std::ifstream in(path);
-  if (!in) {
-    *error = "cannot read " + path;
-    return false;
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string xml = buffer.str();
+  std::string xml;
+  if (!cli::read_whole_file(path, &xml, error)) return false;
   if (xml.find("<annotationlist>") == std::string::npos) {
     *error = path + ": not an annotation list (no <annotationlist>)";
     return false;

@@ -46,7 +46,7 @@ if(UBD_FUZZ_MATIO AND UBD_FUZZ_MATIO_INCLUDE AND ZLIB_FOUND)
     ${CMAKE_SOURCE_DIR}/models/format/detector_blob.cpp
     ${CMAKE_SOURCE_DIR}/models/format/blob_writer.cpp)
   target_include_directories(mat_importer_fuzzer PRIVATE ${UBD_FUZZ_MATIO_INCLUDE})
-  # BlobWriter writes through the runtime's complete-or-absent file writer (ubd_cli_common).
+  # The pre-check reads and BlobWriter writes through the runtime's file helpers (ubd_cli_common).
   target_link_libraries(mat_importer_fuzzer PRIVATE ubd_cli_common ubd_engine ${UBD_FUZZ_MATIO} ZLIB::ZLIB)
 else()
   message(STATUS "ubd: libmatio not found: mat_importer_fuzzer skipped")

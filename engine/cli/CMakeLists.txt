@@ -1,11 +1,11 @@
 # The runtime command `ubd` (detect, classify, blob-to-c): the engine and OpenCV's image and video
 # I/O (core, imgproc, imgcodecs, videoio), nothing from models/. Each cmd_*.cpp registers one
 # sub-command (command.h); main.cpp dispatches. The registry, the progress bar, the C-array writer,
-# whole-file input and atomic output, the option-number parser and the thread pool of
-# `detect --threads` are ubd_cli_common (no OpenCV), which the offline command `ubd-offline`
-# (models/cli), the tests and the benchmarks share.
+# whole-file input and atomic output, the option reader, the option-number parser and the thread
+# pool of `detect --threads` are ubd_cli_common (no OpenCV), which the offline command
+# `ubd-offline` (models/cli), the tests and the benchmarks share.
 add_library(ubd_cli_common STATIC command.cpp progress.cpp worker_threads.cpp blob_c_array.cpp output_file.cpp
-            input_file.cpp number_text.cpp image_header.cpp pnm_image.cpp box_csv.cpp)
+            input_file.cpp option_reader.cpp number_text.cpp image_header.cpp pnm_image.cpp box_csv.cpp)
 find_package(Threads REQUIRED)  # worker_threads: the thread pool `ubd detect --threads` owns
 target_link_libraries(ubd_cli_common PUBLIC ubd_engine Threads::Threads)
 
@@ -31,7 +31,8 @@ endif()
 file(GLOB UBD_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 file(GLOB UBD_CLI_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(cmd_[^/]*|main|command|progress|worker_threads|blob_c_array)\\.cpp$")
-list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(output_file|input_file|number_text|image_header|pnm_image|box_csv)\\.cpp$")
+list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(output_file|input_file|option_reader|number_text)\\.cpp$")
+list(FILTER UBD_CLI_SUPPORT EXCLUDE REGEX "/(image_header|pnm_image|box_csv)\\.cpp$")
 add_library(ubd_cli_support STATIC ${UBD_CLI_SUPPORT})
 target_compile_definitions(ubd_cli_support PUBLIC UBD_CLI_OPENCV=${UBD_CLI_IO_OPENCV})
 target_link_libraries(ubd_cli_support PUBLIC ubd_cli_common ubd_engine)

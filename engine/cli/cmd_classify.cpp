@@ -19,8 +19,10 @@
 #include "engine/cli/command.h"
 #include "engine/cli/detection_json.h"
 #include "engine/cli/frame_image.h"
+#include "engine/cli/option_reader.h"
 #include "engine/cli/output_file.h"
 #include "engine/cli/pose_engine.h"
+#include "engine/cli/text_options.h"
 
 namespace ubd::cli {
 namespace {
@@ -29,10 +31,12 @@ namespace {
 // 2 nothing could run (usage, model, CSV, output).
 int run_classify_checked(int argc, char** argv) {
   std::string model_path = default_pose_model(), boxes_path, json_path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if ((a == "--model" || a == "--boxes" || a == "--json") && i + 1 < argc) {
-      (a == "--model" ? model_path : a == "--boxes" ? boxes_path : json_path) = argv[++i];
+  const TextOption text_options[] = {{"--model", &model_path}, {"--boxes", &boxes_path}, {"--json", &json_path}};
+  OptionReader args("ubd classify", argc, argv);
+  while (args.next()) {
+    const std::string& a = args.option();
+    if (std::string* slot = text_option_slot(text_options, a)) {
+      *slot = args.value();
     } else if (a == "--help" || a == "-h") {
       std::printf(
           "usage: ubd classify [--model POSE_BLOB] --boxes BOXES.csv [--json OUT.json]\n"
@@ -44,7 +48,7 @@ int run_classify_checked(int argc, char** argv) {
           default_pose_model().c_str());
       return 0;
     } else {
-      std::fprintf(stderr, "ubd classify: unknown or incomplete option %s (see --help)\n", a.c_str());
+      std::fprintf(stderr, "ubd classify: unknown option %s (see --help)\n", a.c_str());
       return 2;
     }
   }

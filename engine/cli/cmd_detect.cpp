@@ -31,6 +31,7 @@
 #include "engine/cli/detector_session.h"
 #include "engine/cli/frame_source.h"
 #include "engine/cli/number_text.h"
+#include "engine/cli/option_reader.h"
 #include "engine/cli/model_locator.h"
 #include "engine/cli/output_file.h"
 #include "engine/detect/detector_model.h"
@@ -102,28 +103,20 @@ struct Options {
 int parse(int argc, char** argv, Options* o) {
   const TextOption text_options[] = {{"--model", &o->model}, {"--json", &o->json},   {"--out", &o->out_dir},
                                      {"--isa", &o->isa},     {"--arith", &o->arith}, {"--pose-model", &o->pose_model}};
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string* dst) {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "ubd detect: %s needs a value\n", a.c_str());
-        return false;
-      }
-      *dst = argv[++i];
-      return true;
-    };
+  OptionReader args("ubd detect", argc, argv);
+  while (args.next()) {
+    const std::string& a = args.option();
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
     } else if (std::string* slot = text_option_slot(text_options, a)) {
-      if (!value(slot)) return 2;
+      *slot = args.value();
     } else if (a == "--every-frame") {
       o->every_frame = true;
     } else if (a == "--no-pose") {
       o->pose = false;
     } else if (a == "--max-frames") {
-      std::string n;
-      if (!value(&n)) return 2;
+      const std::string n = args.value();
       int frames = 0;
       // The whole value, in range: "5x" or an overflow is a mistake, not 5 or "unlimited".
       if (!parse_int(n, &frames, 1)) {
@@ -132,8 +125,7 @@ int parse(int argc, char** argv, Options* o) {
       }
       o->max_frames = frames;
     } else if (a == "--threads") {
-      std::string n;
-      if (!value(&n)) return 2;
+      const std::string n = args.value();
       int t = 0;
       if (!parse_int(n, &t, 1, DetectorLimits::kMaxWorkers)) {
         std::fprintf(stderr, "ubd detect: --threads needs a number from 1 to %d\n", DetectorLimits::kMaxWorkers);
@@ -141,8 +133,7 @@ int parse(int argc, char** argv, Options* o) {
       }
       o->threads = t;
     } else if (a == "--min-score") {
-      std::string v;
-      if (!value(&v)) return 2;
+      const std::string v = args.value();
       if (!parse_double(v, &o->min_score)) {
         std::fprintf(stderr, "ubd detect: --min-score needs a number, got '%s'\n", v.c_str());
         return 2;

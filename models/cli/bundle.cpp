@@ -10,6 +10,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/input_file.h"
+#include "engine/cli/option_reader.h"
 #include "engine/cli/output_file.h"
 #include "engine/detect/detector.h"
 #include "engine/detect/nms.h"
@@ -215,44 +216,44 @@ int run_bundle(int argc, char** argv) {
   float agree_iou = 0, agree_weight = 0;  // 0: union fusion
   bool box_vote = false;
   std::string error;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
+  ubd::cli::OptionReader args("ubd-offline bundle", argc, argv, kUsage);
+  while (args.next()) {
+    const std::string& a = args.option();
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
-    } else if (a == "--member" && has_value) {
+    } else if (a == "--member") {
       MemberArg m;
-      if (!parse_member(argv[++i], &m, &error)) {
+      if (!parse_member(args.value(), &m, &error)) {
         std::fprintf(stderr, "ubd-offline bundle: %s\n", error.c_str());
         return error.rfind("cannot read", 0) == 0 ? 1 : 2;
       }
       members.push_back(std::move(m));
-    } else if (a == "--label" && has_value) {
+    } else if (a == "--label") {
       if (members.empty()) {
         std::fprintf(stderr, "ubd-offline bundle: --label names the preceding --member\n");
         return 2;
       }
-      members.back().spec.label = argv[++i];
-    } else if (a == "--calibrate-neg" && has_value) {
-      neg_dir = argv[++i];
-    } else if (a == "--fppi" && has_value) {
+      members.back().spec.label = args.value();
+    } else if (a == "--calibrate-neg") {
+      neg_dir = args.value();
+    } else if (a == "--fppi") {
       std::vector<double> v;
-      const char* text = argv[++i];
+      const char* text = args.value();
       if (!ubd::cli::parse_double_list(text, &v) || v.size() != 2 || !(v[0] > v[1]) || !(v[1] > 0)) {
         std::fprintf(stderr, "ubd-offline bundle: --fppi needs HI,LO with HI > LO > 0, got '%s'\n", text);
         return 2;
       }
       fppi_hi = v[0], fppi_lo = v[1];
-    } else if (a == "--max-images" && has_value) {
-      const char* text = argv[++i];
+    } else if (a == "--max-images") {
+      const char* text = args.value();
       if (!ubd::cli::parse_int(text, &max_images, 1)) {
         std::fprintf(stderr, "ubd-offline bundle: --max-images needs a positive integer, got '%s'\n", text);
         return 2;
       }
-    } else if (a == "--agree" && has_value) {
+    } else if (a == "--agree") {
       std::vector<float> v;
-      const char* text = argv[++i];
+      const char* text = args.value();
       if (!parse_floats(text, &v) || v.size() != 2 || !(v[0] > 0 && v[0] <= 1) || !(v[1] >= 0 && v[1] <= 100)) {
         std::fprintf(stderr,
                      "ubd-offline bundle: --agree needs IOU,WEIGHT with 0 < IOU <= 1, 0 <= WEIGHT <= 100, got '%s'\n",
@@ -262,11 +263,10 @@ int run_bundle(int argc, char** argv) {
       agree_iou = v[0], agree_weight = v[1];
     } else if (a == "--box-vote") {
       box_vote = true;
-    } else if (a == "--out" && has_value) {
-      out = argv[++i];
+    } else if (a == "--out") {
+      out = args.value();
     } else {
-      std::fprintf(stderr, "ubd-offline bundle: %s %s\n%s",
-                   has_value || a.rfind("--", 0) != 0 ? "unknown argument" : "missing value for", a.c_str(), kUsage);
+      std::fprintf(stderr, "ubd-offline bundle: unknown argument %s\n%s", a.c_str(), kUsage);
       return 2;
     }
   }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_reader.h"
 #include "engine/cli/output_file.h"
 #include "engine/cli/progress.h"
 #include "engine/cli/text_options.h"
@@ -105,36 +106,30 @@ int run_eval_detect(int argc, char** argv) {
       {"--haar", &haar_xml},  {"--dpm-model", &dpm_xml}, {"--cache", &cache},
       {"--plot", &plot_path}, {"--table", &table_path},  {"--matches", &matches_path},
       {"--title", &title}};
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* opt) -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "eval-detect: %s needs a value\n", opt);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+  ubd::cli::OptionReader args("eval-detect", argc, argv);
+  while (args.next()) {
+    const std::string& a = args.option();
     NamedPath np;
     if (a == "--help" || a == "-h") {
       std::printf("%s", kUsage);
       return 0;
     } else if (std::string* slot = ubd::cli::text_option_slot(text_options, a)) {
-      *slot = value(a.c_str());
+      *slot = args.value();
     } else if (a == "--model" || a == "--detections" || a == "--robot-detections") {
-      if (!split_named(value(a.c_str()), &np)) {
+      if (!split_named(args.value(), &np)) {
         std::fprintf(stderr, "eval-detect: %s expects NAME=PATH[@full|@upper]\n", a.c_str());
         return 2;
       }
       (a == "--model" ? models : a == "--detections" ? lists : robot_lists).push_back(np);
     } else if (a == "--iou") {
-      const std::string v = value("--iou");
+      const std::string v = args.value();
       // Open interval: 0 would match every overlap, 1 nothing.
       if (!ubd::cli::parse_double(v, &iou, 1e-9, 1 - 1e-9)) {
         std::fprintf(stderr, "eval-detect: --iou %s: expected a number in (0, 1)\n", v.c_str());
         return 2;
       }
     } else if (a == "--peers") {
-      std::string list = value("--peers");
+      std::string list = args.value();
       if (list == "all") list = "haar,hog,dpm";
       for (std::size_t s = 0, e; s <= list.size(); s = e + 1) {
         e = list.find(',', s);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_reader.h"
 #include "engine/cli/number_text.h"
 #include "models/common/plot.h"
 
@@ -80,23 +81,17 @@ int run_plot_curve(int argc, char** argv) {
   std::string csv, out;
   plot::LineChart chart;
   bool y_range = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "plot-curve: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--csv") csv = value();
-    else if (a == "--out") out = value();
-    else if (a == "--title") chart.title = value();
-    else if (a == "--x-label") chart.x_label = value();
-    else if (a == "--y-label") chart.y_label = value();
+  cli::OptionReader args("plot-curve", argc, argv);
+  while (args.next()) {
+    const std::string& a = args.option();
+    if (a == "--csv") csv = args.value();
+    else if (a == "--out") out = args.value();
+    else if (a == "--title") chart.title = args.value();
+    else if (a == "--x-label") chart.x_label = args.value();
+    else if (a == "--y-label") chart.y_label = args.value();
     else if (a == "--log-x") chart.log_x = true;
     else if (a == "--y-range") {
-      const std::string v = value();
+      const std::string v = args.value();
       const std::size_t comma = v.find(',');
       if (comma == std::string::npos || !cli::parse_double(v.substr(0, comma), &chart.y_min) ||
           !cli::parse_double(v.substr(comma + 1), &chart.y_max) || !(chart.y_min < chart.y_max)) {

@@ -21,6 +21,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_reader.h"
 #include "engine/cli/output_file.h"
 #include "models/common/person_extent.h"
 #include "models/trainer/image_folder.h"
@@ -251,13 +252,13 @@ bool write_csvs(const std::string& data, const SetGeometry& s, const std::vector
 
 int run_pos_boxes(int argc, char** argv) {
   std::string data, out_dir, measure_dir;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
+  ubd::cli::OptionReader args("pos-boxes", argc, argv, kUsage);
+  while (args.next()) {
+    const std::string& a = args.option();
     if (a == "--help" || a == "-h") return std::printf("%s", kUsage), 0;
-    if (i + 1 >= argc) return std::fprintf(stderr, "pos-boxes: %s needs a value\n%s", a.c_str(), kUsage), 2;
-    if (a == "--data") data = argv[++i];
-    else if (a == "--out-dir") out_dir = argv[++i];
-    else if (a == "--measure") measure_dir = argv[++i];
+    if (a == "--data") data = args.value();
+    else if (a == "--out-dir") out_dir = args.value();
+    else if (a == "--measure") measure_dir = args.value();
     else return std::fprintf(stderr, "pos-boxes: unknown option %s\n%s", a.c_str(), kUsage), 2;
   }
   if (data.empty() || (out_dir.empty() && measure_dir.empty())) return std::fprintf(stderr, "%s", kUsage), 2;

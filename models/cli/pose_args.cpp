@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "engine/cli/number_text.h"
+#include "engine/cli/option_reader.h"
 
 namespace ubd::cli {
 using pose::DataOptions;
@@ -138,33 +139,26 @@ void print_pose_options() {
 bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
   float luv_weight = kPoseDefaultLuvWeight;
   double number = 0;  // a value read before it is checked and stored
-  for (int i = 1; i < argc; ++i) {
-    const std::string opt = argv[i];
-    auto value = [&](const char** out) {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s: missing value for %s\n", argv[0], opt.c_str());
-        return false;
-      }
-      *out = argv[++i];
-      return true;
-    };
+  OptionReader args(argv[0], argc, argv);
+  while (args.next()) {
+    const std::string& opt = args.option();
     const char* v = nullptr;
     if (opt == "--help" || opt == "-h") {
       a->help = true;
     } else if (opt == "--data") {
-      if (!value(&v)) return false;
+      v = args.value();
       a->data.data_root = v;
     } else if (opt == "--tud") {
-      if (!value(&v)) return false;
+      v = args.value();
       a->data.tud_root = v;
     } else if (opt == "--tud-map") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!pose::parse_tud_class_map(v, &a->data.tud_map)) {
         std::fprintf(stderr, "%s: --tud-map needs 8 class names, got '%s'\n", argv[0], v);
         return false;
       }
     } else if (opt == "--mix") {
-      if (!value(&v)) return false;
+      v = args.value();
       const bool mirror = a->mix.mirror;
       if (!pose::parse_mix(v, &a->mix)) {
         std::fprintf(stderr, "%s: unknown mix '%s'\n", argv[0], v);
@@ -172,35 +166,35 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       }
       a->mix.mirror = mirror;
     } else if (opt == "--mixes") {
-      if (!value(&v)) return false;
+      v = args.value();
       std::stringstream ss(v);
       std::string m;
       while (std::getline(ss, m, ',')) a->mixes.push_back(m);
     } else if (opt == "--no-mirror") {
       a->mix.mirror = false;
     } else if (opt == "--per-class") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!int_value(argv[0], opt, v, 0, kMaxCount, &a->mix.per_class)) return false;
     } else if (opt == "--features") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!parse_feature_list(v, &a->features)) {
         std::fprintf(stderr, "%s: bad feature list '%s'\n", argv[0], v);
         return false;
       }
     } else if (opt == "--lambda") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!number_value(argv[0], opt, v, 0, kMaxWeight, &a->solver.lasso.lambda)) return false;
     } else if (opt == "--max-active") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!int_value(argv[0], opt, v, 1, kMaxCount, &a->solver.lasso.max_active)) return false;
     } else if (opt == "--rank") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!int_value(argv[0], opt, v, 0, kMaxCount, &a->solver.pinv_rank)) return false;
     } else if (opt == "--jitter") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!int_value(argv[0], opt, v, 0, kMaxJitterCopies, &a->data.jitter)) return false;
     } else if (opt == "--train-geometry" || opt == "--test-geometry") {
-      if (!value(&v)) return false;
+      v = args.value();
       const bool train = opt == "--train-geometry";
       float* g[3] = {train ? &a->data.train_scale : &a->data.test_scale, train ? &a->data.train_dx : &a->data.test_dx,
                      train ? &a->data.train_dy : &a->data.test_dy};
@@ -209,30 +203,30 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
         return false;
       }
     } else if (opt == "--test-via") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!int_value(argv[0], opt, v, 0, kMaxTestViaPx, &a->data.test_via_px)) return false;
     } else if (opt == "--mirror-test") {
       a->solver.mirror_test = true;
     } else if (opt == "--center") {
       a->solver.center = true;
     } else if (opt == "--power") {
-      if (!value(&v)) return false;
+      v = args.value();
       // Signed power of every feature: 0 would make them all +-1, and beyond 10 nothing is left.
       if (!float_value(argv[0], opt, v, 0.01, 10, &a->solver.power)) return false;
     } else if (opt == "--no-lasso") {
       a->solver.run_lasso = false;
     } else if (opt == "--threads") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!int_value(argv[0], opt, v, 1, kMaxThreads, &a->solver.threads)) return false;
       a->data.threads = a->solver.threads;
     } else if (opt == "--seed") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!seed_value(argv[0], opt, v, &a->mix.seed)) return false;
     } else if (opt == "--out") {
-      if (!value(&v)) return false;
+      v = args.value();
       a->out = v;
     } else if (opt == "--curve") {
-      if (!value(&v)) return false;
+      v = args.value();
       a->curve = v;
       PoseFeatureSpec s;
       if (!parse_pose_feature_name(v, &s)) {
@@ -240,32 +234,32 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
         return false;
       }
     } else if (opt == "--luv-weight") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!parse_double(v, &number, 0, 1e6) || !(number > 0 && number < 1e6)) {
         std::fprintf(stderr, "%s: --luv-weight must be in (0, 1e6), got '%s'\n", argv[0], v);
         return false;
       }
       luv_weight = static_cast<float>(number);
     } else if (opt == "--bag") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!int_value(argv[0], opt, v, 1, kMaxBag, &a->bag)) return false;
     } else if (opt == "--ridge") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!number_value(argv[0], opt, v, 0, kMaxWeight, &a->solver.ridge)) return false;
     } else if (opt == "--decision") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!parse_pose_decision(v, &a->solver.decision)) {
         std::fprintf(stderr, "%s: unknown decision rule '%s'\n", argv[0], v);
         return false;
       }
     } else if (opt == "--ranks" || opt == "--caps") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!append_list(argv[0], opt, v, 0, kMaxCount, opt == "--ranks" ? &a->ranks : &a->caps)) return false;
     } else if (opt == "--ridges") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!append_list(argv[0], opt, v, 0.0, kMaxWeight, &a->ridges)) return false;
     } else if (opt == "--rules") {
-      if (!value(&v)) return false;
+      v = args.value();
       std::stringstream ss(v);
       std::string item;
       while (std::getline(ss, item, ',')) {
@@ -277,7 +271,7 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
         a->rules.push_back(d);
       }
     } else if (opt == "--classifiers" || opt == "--classifier") {
-      if (!value(&v)) return false;
+      v = args.value();
       std::stringstream ss(v);
       std::string item;
       while (std::getline(ss, item, ',')) {
@@ -288,13 +282,13 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
         a->classifiers.push_back(item);
       }
     } else if (opt == "--lambdas") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!append_list(argv[0], opt, v, 0.0, kMaxWeight, &a->lambdas)) return false;
     } else if (opt == "--seeds") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!int_value(argv[0], opt, v, 1, kMaxSeeds, &a->seeds)) return false;
     } else if (opt == "--folds") {
-      if (!value(&v)) return false;
+      v = args.value();
       // 0: dev figures only; one fold would train and test on nothing.
       if (!int_value(argv[0], opt, v, 0, kMaxSeeds, &a->folds)) return false;
       if (a->folds == 1) {
@@ -302,13 +296,13 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
         return false;
       }
     } else if (opt == "--detector") {
-      if (!value(&v)) return false;
+      v = args.value();
       a->detector = v;
     } else if (opt == "--det-min-score") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!float_value(argv[0], opt, v, -1e30, 1e30, &a->det_min_score)) return false;
     } else if (opt == "--cv-detector-like") {
-      if (!value(&v)) return false;
+      v = args.value();
       DataOptions& d = a->data;
       float* const fields[6] = {&d.det_dx,    &d.det_dx_sd,     &d.det_dy,
                                 &d.det_dy_sd, &d.det_log_scale, &d.det_log_scale_sd};
@@ -320,13 +314,13 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
     } else if (opt == "--curve-sources") {
       a->curve_sources = true;
     } else if (opt == "--pose-model") {
-      if (!value(&v)) return false;
+      v = args.value();
       a->pose_model = v;
     } else if (opt == "--jitter-seed") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!seed_value(argv[0], opt, v, &a->data.jitter_seed)) return false;
     } else if (opt == "--jitter-shift" || opt == "--jitter-scale") {
-      if (!value(&v)) return false;
+      v = args.value();
       if (!parse_double(v, &number, 0, 0.5) || !(number < 0.5)) {
         std::fprintf(stderr, "%s: %s must be in [0, 0.5), got '%s'\n", argv[0], opt.c_str(), v);
         return false;

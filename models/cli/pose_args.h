@@ -33,7 +33,8 @@ struct PoseArgs {
   bool help = false;
 };
 
-// Parses argv[1..]; prints the problem and returns false on a bad option.
+// Parses argv[1..]; prints the problem and returns false on a bad option (an option without
+// its value exits 2 at once, as in every command: engine/cli/option_reader.h).
 bool parse_pose_args(int argc, char** argv, PoseArgs* args);
 void print_pose_options();
 // The start of every pose command: parses argv into `args` (holding the command's defaults);

@@ -18,6 +18,7 @@
 #include "engine/blob/blob_format.h"
 #include "engine/cli/command.h"
 #include "engine/cli/input_file.h"
+#include "engine/cli/option_reader.h"
 #include "engine/cli/output_file.h"
 #include "engine/cli/number_text.h"
 #include "models/common/plot.h"
@@ -108,53 +109,51 @@ int run_tighten_cascade(int argc, char** argv) {
   bool toolbox = false;
   int neg_windows = 5000, max_neg_images = 0;
   std::vector<double> cv_keeps;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* {
-      if (i + 1 >= argc) usage_error(a + " needs a value");
-      return argv[++i];
-    };
+  ubd::cli::OptionReader args("tighten-cascade", argc, argv);
+  while (args.next()) {
+    const std::string& a = args.option();
     if (a == "--help" || a == "-h") {
       std::printf("%s", kUsage);
       return 0;
-    } else if (a == "--model") model_path = value();
-    else if (a == "--out") out_path = value();
-    else if (a == "--shape") shape = value();
-    else if (a == "--pos") cfg.positives_dir = value();
-    else if (a == "--extra-pos") cfg.extra_positives_dir = value();
-    else if (a == "--pos-boxes") cfg.positive_box_csvs.push_back(value());
-    else if (a == "--pos-root") cfg.positive_box_root = value();
-    else if (a == "--max-pos-boxes") cfg.max_positive_boxes = whole(a, value());
-    else if (a == "--max-pos-images") cfg.max_positive_images = whole(a, value());
-    else if (a == "--neg") neg_dir = value();
-    else if (a == "--neg-windows") neg_windows = whole(a, value());
-    else if (a == "--max-neg-images") max_neg_images = whole(a, value());
-    else if (a == "--min-pos") cfg.min_positives = whole(a, value());
-    else if (a == "--threads") cfg.threads = whole(a, value());
-    else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(whole(a, value()));
-    else if (a == "--plot") plot_path = value();
+    } else if (a == "--model") model_path = args.value();
+    else if (a == "--out") out_path = args.value();
+    else if (a == "--shape") shape = args.value();
+    else if (a == "--pos") cfg.positives_dir = args.value();
+    else if (a == "--extra-pos") cfg.extra_positives_dir = args.value();
+    else if (a == "--pos-boxes") cfg.positive_box_csvs.push_back(args.value());
+    else if (a == "--pos-root") cfg.positive_box_root = args.value();
+    else if (a == "--max-pos-boxes") cfg.max_positive_boxes = whole(a, args.value());
+    else if (a == "--max-pos-images") cfg.max_positive_images = whole(a, args.value());
+    else if (a == "--neg") neg_dir = args.value();
+    else if (a == "--neg-windows") neg_windows = whole(a, args.value());
+    else if (a == "--max-neg-images") max_neg_images = whole(a, args.value());
+    else if (a == "--min-pos") cfg.min_positives = whole(a, args.value());
+    else if (a == "--threads") cfg.threads = whole(a, args.value());
+    else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(whole(a, args.value()));
+    else if (a == "--plot") plot_path = args.value();
     else if (a == "--keep") {
-      const char* v = value();
+      const char* v = args.value();
       if (!parse_double(v, &keep, 0, 1) || !(keep > 0)) usage_error("--keep expects a fraction in (0, 1]");
     } else if (a == "--reject") {
-      const char* v = value();
+      const char* v = args.value();
       if (!parse_double(v, &reject, 0, 1) || !(reject < 1)) usage_error("--reject expects a fraction in [0, 1)");
     } else if (a == "--rule") {
-      const std::string v = value();
+      const std::string v = args.value();
       if (v != "tight" && v != "toolbox") usage_error("--rule is tight or toolbox");
       toolbox = v == "toolbox";
     } else if (a == "--cv") {
-      if (!parse_double_list(value(), &cv_keeps, 0, 1)) usage_error("--cv expects a comma list of fractions in [0, 1]");
+      if (!parse_double_list(args.value(), &cv_keeps, 0, 1))
+        usage_error("--cv expects a comma list of fractions in [0, 1]");
     } else if (a == "--rotations") {
-      if (!parse_double_list(value(), &cfg.rotations_deg, -45, 45))
+      if (!parse_double_list(args.value(), &cfg.rotations_deg, -45, 45))
         usage_error("--rotations expects a comma list of angles within +-45 degrees");
     } else if (a == "--edge-cut") {
-      const char* v = value();
+      const char* v = args.value();
       if (!parse_double(v, &cfg.edge_cut_fraction, 0, 1))
         usage_error(std::string("--edge-cut expects a fraction in [0, 1], got '") + v + "'");
     } else if (a == "--edge-cut-cells") {
       std::vector<int> v;
-      if (!parse_int_list(value(), &v, 0) || v.size() != 2)
+      if (!parse_int_list(args.value(), &v, 0) || v.size() != 2)
         usage_error("--edge-cut-cells expects BOTTOM,SIDE cell counts >= 0");
       cfg.edge_cut_max_bottom = v[0], cfg.edge_cut_max_side = v[1];
     } else {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_reader.h"
 #include "engine/cli/output_file.h"
 #include "engine/core/upper_body.h"
 #include "models/format/detector_blob.h"
@@ -145,17 +146,11 @@ int run_train_detector(int argc, char** argv) {
   char variant = 'b';
   std::string out_path;
   int object_px = 0, padded_px = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "train-detector: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+  ubd::cli::OptionReader args("train-detector", argc, argv);
+  while (args.next()) {
+    const std::string& a = args.option();
     auto int_value = [&](int* dst) {
-      const char* v = value();
+      const char* v = args.value();
       if (!parse_int(v, dst)) {
         std::fprintf(stderr, "train-detector: %s expects an integer, got '%s'\n", a.c_str(), v);
         std::exit(2);
@@ -164,32 +159,32 @@ int run_train_detector(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::printf("%s", kUsage);
       return 0;
-    } else if (a == "--pos") cfg.positives_dir = value();
-    else if (a == "--extra-pos") cfg.extra_positives_dir = value();
-    else if (a == "--pos-boxes") cfg.positive_box_csvs.push_back(value());
-    else if (a == "--pos-root") cfg.positive_box_root = value();
+    } else if (a == "--pos") cfg.positives_dir = args.value();
+    else if (a == "--extra-pos") cfg.extra_positives_dir = args.value();
+    else if (a == "--pos-boxes") cfg.positive_box_csvs.push_back(args.value());
+    else if (a == "--pos-root") cfg.positive_box_root = args.value();
     else if (a == "--max-pos-boxes") int_value(&cfg.max_positive_boxes);
-    else if (a == "--neg") cfg.negatives_dir = value();
-    else if (a == "--out") out_path = value();
+    else if (a == "--neg") cfg.negatives_dir = args.value();
+    else if (a == "--out") out_path = args.value();
     else if (a == "--variant") {
-      const char* v = value();
+      const char* v = args.value();
       variant = v[0];
       if (std::strlen(v) != 1 || !variant_channels(variant, &cfg.channels)) {
         std::fprintf(stderr, "train-detector: unknown variant '%s' (a, b, c or d)\n", v);
         return 2;
       }
     } else if (a == "--rounds") {
-      if (!parse_int_list(value(), &cfg.rounds)) {
+      if (!parse_int_list(args.value(), &cfg.rounds)) {
         std::fprintf(stderr, "train-detector: --rounds expects a comma list of tree counts\n");
         return 2;
       }
     } else if (a == "--rotations") {
-      if (!parse_double_list(value(), &cfg.rotations_deg, -45.0, 45.0)) {
+      if (!parse_double_list(args.value(), &cfg.rotations_deg, -45.0, 45.0)) {
         std::fprintf(stderr, "train-detector: --rotations expects a comma list of angles within +-45 degrees\n");
         return 2;
       }
     } else if (a == "--neg-upscales") {
-      const char* v = value();
+      const char* v = args.value();
       if (!parse_double_list(v, &cfg.negative_upscales, 1.0, 4.0)) {
         std::fprintf(stderr, "train-detector: --neg-upscales expects a comma list of factors within [1, 4], got '%s'\n",
                      v);
@@ -198,7 +193,7 @@ int run_train_detector(int argc, char** argv) {
     } else if (a == "--neg-mirror") {
       cfg.mirror_negative_images = true;
     } else if (a == "--boost") {
-      const std::string v = value();
+      const std::string v = args.value();
       if (v == "discrete") cfg.boost = BoostKind::kDiscrete;
       else if (v == "real") cfg.boost = BoostKind::kReal;
       else {
@@ -212,7 +207,7 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--no-part-neg") cfg.person_part_negatives = false;
     else if (a == "--no-nested-parts") cfg.nested_part_negatives = false;
     else if (a == "--mining-margin") {
-      const char* v = value();
+      const char* v = args.value();
       double margin = 0;
       if (!parse_double(v, &margin, 0.0, 1e6)) {
         std::fprintf(stderr, "train-detector: --mining-margin expects a number >= 0, got '%s'\n", v);
@@ -222,7 +217,7 @@ int run_train_detector(int argc, char** argv) {
     } else if (a == "--object") int_value(&object_px);
     else if (a == "--padded") int_value(&padded_px);
     else if (a == "--shape") {
-      const std::string v = value();
+      const std::string v = args.value();
       if (v == "upperbody") cfg.shape = WindowShape::kUpperBody;
       else if (v == "fullbody") cfg.shape = WindowShape::kFullBody;
       else if (v == "halfbody") cfg.shape = WindowShape::kHalfBody;
@@ -230,26 +225,26 @@ int run_train_detector(int argc, char** argv) {
         std::fprintf(stderr, "train-detector: --shape is upperbody, halfbody or fullbody\n");
         return 2;
       }
-    } else if (a == "--street-neg") cfg.street_negatives_dir = value();
+    } else if (a == "--street-neg") cfg.street_negatives_dir = args.value();
     else if (a == "--street-margin") int_value(&cfg.street_mask_margin);
     else if (a == "--street-initial-neg") int_value(&cfg.street_initial_negatives);
     else if (a == "--max-street-images") int_value(&cfg.max_street_images);
     else if (a == "--near-miss") cfg.near_miss_negatives = true;
     else if (a == "--edge-cut-cells") {
       std::vector<int> v;
-      if (!parse_int_list(value(), &v, 0) || v.size() != 2) {
+      if (!parse_int_list(args.value(), &v, 0) || v.size() != 2) {
         std::fprintf(stderr, "train-detector: --edge-cut-cells expects BOTTOM,SIDE cell counts >= 0\n");
         return 2;
       }
       cfg.edge_cut_max_bottom = v[0], cfg.edge_cut_max_side = v[1];
     } else if (a == "--edge-cut") {
-      const char* v = value();
+      const char* v = args.value();
       if (!parse_double(v, &cfg.edge_cut_fraction, 0.0, 1.0)) {
         std::fprintf(stderr, "train-detector: --edge-cut expects a fraction in [0, 1], got '%s'\n", v);
         return 2;
       }
     } else if (a == "--cascade") {
-      const std::string v = value();
+      const std::string v = args.value();
       if (v == "toolbox") cfg.cascade_rule = CascadeRule::kToolbox;
       else if (v == "tight") cfg.cascade_rule = CascadeRule::kTight;
       else {
@@ -257,13 +252,13 @@ int run_train_detector(int argc, char** argv) {
         return 2;
       }
     } else if (a == "--cascade-keep") {
-      const char* v = value();
+      const char* v = args.value();
       if (!parse_double(v, &cfg.cascade_keep, 0.0, 1.0) || !(cfg.cascade_keep > 0.0)) {
         std::fprintf(stderr, "train-detector: --cascade-keep expects a fraction in (0, 1], got '%s'\n", v);
         return 2;
       }
     } else if (a == "--cascade-reject") {
-      const char* v = value();
+      const char* v = args.value();
       if (!parse_double(v, &cfg.max_positive_rejection, 0.0, 1.0) || !(cfg.max_positive_rejection < 1.0)) {
         std::fprintf(stderr, "train-detector: --cascade-reject expects a fraction in [0, 1), got '%s'\n", v);
         return 2;

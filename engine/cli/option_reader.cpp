@@ -1,0 +1,22 @@
+#include "engine/cli/option_reader.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace ubd::cli {
+
+bool OptionReader::next() {
+  if (at_ + 1 >= argc_) return false;
+  option_ = argv_[++at_];
+  return true;
+}
+
+const char* OptionReader::value() {
+  if (at_ + 1 >= argc_) {
+    std::fprintf(stderr, "%s: %s needs a value\n%s", command_, option_.c_str(), usage_ != nullptr ? usage_ : "");
+    std::exit(2);
+  }
+  return argv_[++at_];
+}
+
+}  // namespace ubd::cli

@@ -36,11 +36,13 @@ inline std::string slurp(const std::string& path) {
 }
 
 // Runs `cmd` in the shell with its stdout and stderr sent to `files`.out and `files`.err; returns
-// the exit status (-1 when it did not exit) and, where asked, what it printed.
+// the exit status (128 + N when the shell was killed by signal N, as a shell reports it) and,
+// where asked, what it printed.
 inline int run_shell(const std::string& cmd, const std::string& files, std::string* out, std::string* err) {
   const int status = std::system((cmd + " > " + files + ".out 2> " + files + ".err").c_str());
   if (out != nullptr) *out = slurp(files + ".out");
   if (err != nullptr) *err = slurp(files + ".err");
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

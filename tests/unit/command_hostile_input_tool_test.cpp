@@ -21,7 +21,6 @@
 #include <cstring>
 #include <dirent.h>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -49,13 +48,11 @@ struct Result {
 
 // Runs a shell command line with a 120 s guard (a hang fails the test instead of the suite).
 Result run(const std::string& cmd) {
-  const std::string err_path = testing::TempDir() + "/ubd_hostile_stderr.txt";
   const auto t0 = std::chrono::steady_clock::now();
-  const int st = std::system(("timeout -s KILL 120 sh -c '" + cmd + "' > /dev/null 2> " + err_path).c_str());
   Result r;
+  r.status = ubd::test::run_shell("timeout -s KILL 120 sh -c '" + cmd + "'", testing::TempDir() + "/ubd_hostile",
+                                  nullptr, &r.err);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.err = slurp(err_path);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   return r;
 }
 

@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
@@ -29,10 +28,7 @@ using ubd::test::slurp;
 
 // Runs a command line; returns its exit status and its stderr in `err`.
 int run(const std::string& cmd, std::string* err) {
-  const std::string err_path = testing::TempDir() + "/ubd_detect_stderr.txt";
-  const int status = std::system((cmd + " > /dev/null 2> " + err_path).c_str());
-  *err = slurp(err_path);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return ubd::test::run_shell(cmd, testing::TempDir() + "/ubd_detect", nullptr, err);
 }
 
 class DetectCommand : public ::testing::Test {

@@ -26,12 +26,11 @@ class PlotCurve : public testing::Test {
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
   }
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ + "/" + name) << text; }
-  // Exit status of the command; its stderr goes to dir_/err.txt.
+  // Exit status of the command; its stderr goes to dir_/run.err.
   int run(const std::string& args) {
-    const int rc = std::system((offline_ + " plot-curve " + args + " 2> " + dir_ + "/err.txt").c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return ubd::test::run_shell(offline_ + " plot-curve " + args, dir_ + "/run", nullptr, nullptr);
   }
-  std::string err() { return slurp(dir_ + "/err.txt"); }
+  std::string err() { return slurp(dir_ + "/run.err"); }
   std::string offline_, dir_;
 };
 

@@ -5,7 +5,6 @@
 // give the same thresholds as the tool applied to its default blob.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,7 +12,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,18 +23,14 @@
 #include "models/trainer/tighten_folds.h"
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_positives.h"
+#include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
 #include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
 namespace {
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 std::vector<std::uint8_t> bytes_of(const std::string& p) {
   const std::string s = slurp(p);
@@ -94,11 +88,7 @@ class TightenCascade : public ::testing::Test {
   }
 
   int run(const std::string& args, std::string* out, std::string* err) const {
-    const std::string o = dir_ + "/stdout.txt", e = dir_ + "/stderr.txt";
-    const int status = std::system((tool_ + " tighten-cascade " + args + " > " + o + " 2> " + e).c_str());
-    *out = slurp(o);
-    *err = slurp(e);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return test::run_shell(tool_ + " tighten-cascade " + args, dir_ + "/run", out, err);
   }
   std::string positives_args() const { return "--shape upperbody --pos " + pos_ + " --edge-cut 0.3 --seed 3"; }
 

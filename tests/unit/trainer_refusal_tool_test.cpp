@@ -3,8 +3,6 @@
 // (`ubd-offline train-detector`) refuses an option value with one line naming that option.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -99,12 +97,11 @@ struct CommandResult {
 // `ubd-offline train-detector` with folders that do not exist: a run that got past the options
 // would fail in the trainer instead (status 1).
 CommandResult train_command(const std::string& options) {
-  const std::string err_path = testing::TempDir() + "/ubd_train_command_stderr.txt";
   const std::string cmd = test::built_bin_dir() + "/ubd-offline train-detector --pos /nonexistent/pos --neg " +
-                          "/nonexistent/neg --out " + testing::TempDir() + "/ubd_never.ubm " + options +
-                          " > /dev/null 2> " + err_path;
-  const int st = std::system(cmd.c_str());
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, test::slurp(err_path)};
+                          "/nonexistent/neg --out " + testing::TempDir() + "/ubd_never.ubm " + options;
+  CommandResult r;
+  r.status = test::run_shell(cmd, testing::TempDir() + "/ubd_train_command", nullptr, &r.err);
+  return r;
 }
 
 TEST(TrainerCommandRefuses, NegativeUpscalesOutsideOneToFourByName) {

@@ -1,4 +1,4 @@
-// The offline commands' number and list parser (engine/cli/number_text.h): the whole text is
+// The commands' number and list parser (engine/cli/number_text.h): the whole text is
 // the number or nothing is read; lists refuse empty items; ranges are inclusive and checked
 // per item; integers that an int cannot hold are refused, not wrapped.
 #include <gtest/gtest.h>

@@ -60,4 +60,11 @@ bool parse_int_list(const std::string& text, std::vector<int>* out, int lo, int 
   return parse_list(text, out, [&](const std::string& item, int* v) { return parse_int(item, v, lo, hi); });
 }
 
+bool parse_name_list(const std::string& text, std::vector<std::string>* out) {
+  return parse_list(text, out, [](const std::string& item, std::string* v) {
+    *v = item;
+    return !item.empty();
+  });
+}
+
 }  // namespace ubd::cli

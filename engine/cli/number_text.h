@@ -24,5 +24,8 @@ bool parse_double_list(const std::string& text, std::vector<double>* out,
                        double lo = -std::numeric_limits<double>::max(), double hi = std::numeric_limits<double>::max());
 bool parse_int_list(const std::string& text, std::vector<int>* out, int lo = std::numeric_limits<int>::min(),
                     int hi = std::numeric_limits<int>::max());
+// Comma-separated names ("--mixes inria,tud"), each kept as given. False (and *out cleared) when
+// the list or an item is empty: "a,,b" and "a," are slips, not a request for an unnamed item.
+bool parse_name_list(const std::string& text, std::vector<std::string>* out);
 
 }  // namespace ubd::cli

@@ -66,6 +66,17 @@ bool parse_list(const char* v, std::vector<double>* out, double lo, double hi) {
   return parse_double_list(v, out, lo, hi);
 }
 
+// A comma list of names without empty items, added to what earlier uses of the option gave.
+bool append_names(const char* prog, const std::string& opt, const char* v, std::vector<std::string>* out) {
+  std::vector<std::string> names;
+  if (!parse_name_list(v, &names)) {
+    std::fprintf(stderr, "%s: %s needs a comma list without empty items, got '%s'\n", prog, opt.c_str(), v);
+    return false;
+  }
+  out->insert(out->end(), names.begin(), names.end());
+  return true;
+}
+
 // Comma lists add to what earlier uses of the option gave.
 template <typename T>
 bool append_list(const char* prog, const std::string& opt, const char* v, T lo, T hi, std::vector<T>* out) {
@@ -167,9 +178,7 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       a->mix.mirror = mirror;
     } else if (opt == "--mixes") {
       v = args.value();
-      std::stringstream ss(v);
-      std::string m;
-      while (std::getline(ss, m, ',')) a->mixes.push_back(m);
+      if (!append_names(argv[0], opt, v, &a->mixes)) return false;
     } else if (opt == "--no-mirror") {
       a->mix.mirror = false;
     } else if (opt == "--per-class") {
@@ -272,14 +281,14 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       }
     } else if (opt == "--classifiers" || opt == "--classifier") {
       v = args.value();
-      std::stringstream ss(v);
-      std::string item;
-      while (std::getline(ss, item, ',')) {
+      const std::size_t before = a->classifiers.size();
+      if (!append_names(argv[0], opt, v, &a->classifiers)) return false;
+      for (std::size_t c = before; c < a->classifiers.size(); ++c) {
+        const std::string& item = a->classifiers[c];
         if (item != "pinv" && item != "lasso" && item != "linear") {
           std::fprintf(stderr, "%s: unknown classifier '%s' (pinv, lasso, linear)\n", argv[0], item.c_str());
           return false;
         }
-        a->classifiers.push_back(item);
       }
     } else if (opt == "--lambdas") {
       v = args.value();

@@ -3,6 +3,7 @@
 // per item; integers that an int cannot hold are refused, not wrapped.
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "engine/cli/number_text.h"
@@ -78,6 +79,17 @@ TEST(NumberText, ListRangesApplyToEachItem) {
   std::vector<int> i;
   EXPECT_TRUE(parse_int_list("0,3", &i, 0));
   EXPECT_FALSE(parse_int_list("3,-1", &i, 0));
+}
+
+TEST(NumberText, NameListsKeepItemsAndRefuseEmptyOnes) {
+  std::vector<std::string> n;
+  ASSERT_TRUE(parse_name_list("inria,tud+peta,x y", &n));
+  EXPECT_EQ(n, (std::vector<std::string>{"inria", "tud+peta", "x y"}));
+  for (const char* bad : {"", ",", "a,", ",a", "a,,b"}) {
+    n = {"left"};
+    EXPECT_FALSE(parse_name_list(bad, &n)) << "'" << bad << "'";
+    EXPECT_TRUE(n.empty()) << "'" << bad << "'";
+  }
 }
 
 }  // namespace

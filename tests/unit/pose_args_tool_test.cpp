@@ -26,7 +26,8 @@ TEST(PoseOptions, ValuesInRangeAreTaken) {
                 "--threads 2 --seed 7 --luv-weight 3 --bag 2 --ridge 1e-3 --seeds 3 --folds 0 --det-min-score -2.5 "
                 "--jitter-seed 9 --jitter-shift 0.1 --jitter-scale 0.2 --ranks 50,100 --caps 0,250 --ridges 0,0.1 "
                 "--lambdas 3,10 --train-geometry 1.2,0,-0.1 --test-geometry 0.9,0.05,0 "
-                "--cv-detector-like 0,0.1,0.02,0.1,0,0.2",
+                "--cv-detector-like 0,0.1,0.02,0.1,0,0.2 --mixes inria,tud --mixes peta --classifiers pinv,linear "
+                "--classifier lasso",
                 &err),
             0)
       << err;
@@ -67,6 +68,13 @@ TEST(PoseOptions, ValuesThatDoNotReadAreRefusedNamingOptionAndValue) {
       {"--test-geometry", "1,0"},
       {"--cv-detector-like", "0,0.1,0,0.1,0,-1"},
       {"--cv-detector-like", "0,0,0,0,0,0,0"},
+      {"--mixes", "inria,,tud"},
+      {"--mixes", "inria,"},
+      {"--mixes", ",inria"},
+      {"--mixes", ""},
+      {"--classifiers", "pinv,,linear"},
+      {"--classifiers", "pinv,"},
+      {"--classifier", ""},
   };
   for (const auto& c : cases) {
     const std::string option = c[0], value = c[1];

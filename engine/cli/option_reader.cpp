@@ -19,4 +19,9 @@ const char* OptionReader::value() {
   return argv_[++at_];
 }
 
+void OptionReader::refuse(const std::string& message) const {
+  std::fprintf(stderr, "%s: %s\n", command_, message.c_str());
+  std::exit(2);
+}
+
 }  // namespace ubd::cli

@@ -20,6 +20,9 @@ class OptionReader {
   bool is(const char* name) const { return option_ == name; }
   // The argument after the current option, taken; the usage error above when there is none.
   const char* value();
+  const char* command() const { return command_; }
+  // Any other usage error: "<command>: <message>" on stderr and exit status 2.
+  [[noreturn]] void refuse(const std::string& message) const;
 
  private:
   const char* command_;

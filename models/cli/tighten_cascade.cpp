@@ -21,6 +21,7 @@
 #include "engine/cli/option_reader.h"
 #include "engine/cli/output_file.h"
 #include "engine/cli/number_text.h"
+#include "models/cli/positive_options.h"
 #include "models/common/plot.h"
 #include "models/trainer/blob_cascade.h"
 #include "models/trainer/image_folder.h"
@@ -34,7 +35,6 @@ using namespace ubd::train;
 using ubd::cli::parse_double;
 using ubd::cli::parse_double_list;
 using ubd::cli::parse_int;
-using ubd::cli::parse_int_list;
 
 constexpr const char* kUsage =
     "usage: ubd-offline tighten-cascade --model BLOB --shape upperbody|halfbody|fullbody --pos DIR|--pos-boxes CSV\n"
@@ -112,24 +112,16 @@ int run_tighten_cascade(int argc, char** argv) {
   ubd::cli::OptionReader args("tighten-cascade", argc, argv);
   while (args.next()) {
     const std::string& a = args.option();
+    if (ubd::cli::read_positive_option(args, &cfg)) continue;
     if (a == "--help" || a == "-h") {
       std::printf("%s", kUsage);
       return 0;
     } else if (a == "--model") model_path = args.value();
     else if (a == "--out") out_path = args.value();
     else if (a == "--shape") shape = args.value();
-    else if (a == "--pos") cfg.positives_dir = args.value();
-    else if (a == "--extra-pos") cfg.extra_positives_dir = args.value();
-    else if (a == "--pos-boxes") cfg.positive_box_csvs.push_back(args.value());
-    else if (a == "--pos-root") cfg.positive_box_root = args.value();
-    else if (a == "--max-pos-boxes") cfg.max_positive_boxes = whole(a, args.value());
-    else if (a == "--max-pos-images") cfg.max_positive_images = whole(a, args.value());
     else if (a == "--neg") neg_dir = args.value();
     else if (a == "--neg-windows") neg_windows = whole(a, args.value());
     else if (a == "--max-neg-images") max_neg_images = whole(a, args.value());
-    else if (a == "--min-pos") cfg.min_positives = whole(a, args.value());
-    else if (a == "--threads") cfg.threads = whole(a, args.value());
-    else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(whole(a, args.value()));
     else if (a == "--plot") plot_path = args.value();
     else if (a == "--keep") {
       const char* v = args.value();
@@ -144,18 +136,6 @@ int run_tighten_cascade(int argc, char** argv) {
     } else if (a == "--cv") {
       if (!parse_double_list(args.value(), &cv_keeps, 0, 1))
         usage_error("--cv expects a comma list of fractions in [0, 1]");
-    } else if (a == "--rotations") {
-      if (!parse_double_list(args.value(), &cfg.rotations_deg, -45, 45))
-        usage_error("--rotations expects a comma list of angles within +-45 degrees");
-    } else if (a == "--edge-cut") {
-      const char* v = args.value();
-      if (!parse_double(v, &cfg.edge_cut_fraction, 0, 1))
-        usage_error(std::string("--edge-cut expects a fraction in [0, 1], got '") + v + "'");
-    } else if (a == "--edge-cut-cells") {
-      std::vector<int> v;
-      if (!parse_int_list(args.value(), &v, 0) || v.size() != 2)
-        usage_error("--edge-cut-cells expects BOTTOM,SIDE cell counts >= 0");
-      cfg.edge_cut_max_bottom = v[0], cfg.edge_cut_max_side = v[1];
     } else {
       std::fprintf(stderr, "tighten-cascade: unknown option %s\n%s", a.c_str(), kUsage);
       return 2;

@@ -2,7 +2,6 @@
 // (models/trainer) and writes a short training report beside it (BLOB.train.txt) for the model
 // card; for the non-square shapes the report ends with the mapping of its boxes to the upper-body square.
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include "engine/cli/option_reader.h"
 #include "engine/cli/output_file.h"
 #include "engine/core/upper_body.h"
+#include "models/cli/positive_options.h"
 #include "models/format/detector_blob.h"
 #include "models/eval/annotation.h"
 #include "models/format/blob_writer.h"
@@ -151,20 +151,13 @@ int run_train_detector(int argc, char** argv) {
     const std::string& a = args.option();
     auto int_value = [&](int* dst) {
       const char* v = args.value();
-      if (!parse_int(v, dst)) {
-        std::fprintf(stderr, "train-detector: %s expects an integer, got '%s'\n", a.c_str(), v);
-        std::exit(2);
-      }
+      if (!parse_int(v, dst)) args.refuse(a + " expects an integer, got '" + v + "'");
     };
+    if (ubd::cli::read_positive_option(args, &cfg)) continue;
     if (a == "--help" || a == "-h") {
       std::printf("%s", kUsage);
       return 0;
-    } else if (a == "--pos") cfg.positives_dir = args.value();
-    else if (a == "--extra-pos") cfg.extra_positives_dir = args.value();
-    else if (a == "--pos-boxes") cfg.positive_box_csvs.push_back(args.value());
-    else if (a == "--pos-root") cfg.positive_box_root = args.value();
-    else if (a == "--max-pos-boxes") int_value(&cfg.max_positive_boxes);
-    else if (a == "--neg") cfg.negatives_dir = args.value();
+    } else if (a == "--neg") cfg.negatives_dir = args.value();
     else if (a == "--out") out_path = args.value();
     else if (a == "--variant") {
       const char* v = args.value();
@@ -176,11 +169,6 @@ int run_train_detector(int argc, char** argv) {
     } else if (a == "--rounds") {
       if (!parse_int_list(args.value(), &cfg.rounds)) {
         std::fprintf(stderr, "train-detector: --rounds expects a comma list of tree counts\n");
-        return 2;
-      }
-    } else if (a == "--rotations") {
-      if (!parse_double_list(args.value(), &cfg.rotations_deg, -45.0, 45.0)) {
-        std::fprintf(stderr, "train-detector: --rotations expects a comma list of angles within +-45 degrees\n");
         return 2;
       }
     } else if (a == "--neg-upscales") {
@@ -230,20 +218,7 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--street-initial-neg") int_value(&cfg.street_initial_negatives);
     else if (a == "--max-street-images") int_value(&cfg.max_street_images);
     else if (a == "--near-miss") cfg.near_miss_negatives = true;
-    else if (a == "--edge-cut-cells") {
-      std::vector<int> v;
-      if (!parse_int_list(args.value(), &v, 0) || v.size() != 2) {
-        std::fprintf(stderr, "train-detector: --edge-cut-cells expects BOTTOM,SIDE cell counts >= 0\n");
-        return 2;
-      }
-      cfg.edge_cut_max_bottom = v[0], cfg.edge_cut_max_side = v[1];
-    } else if (a == "--edge-cut") {
-      const char* v = args.value();
-      if (!parse_double(v, &cfg.edge_cut_fraction, 0.0, 1.0)) {
-        std::fprintf(stderr, "train-detector: --edge-cut expects a fraction in [0, 1], got '%s'\n", v);
-        return 2;
-      }
-    } else if (a == "--cascade") {
+    else if (a == "--cascade") {
       const std::string v = args.value();
       if (v == "toolbox") cfg.cascade_rule = CascadeRule::kToolbox;
       else if (v == "tight") cfg.cascade_rule = CascadeRule::kTight;
@@ -263,15 +238,8 @@ int run_train_detector(int argc, char** argv) {
         std::fprintf(stderr, "train-detector: --cascade-reject expects a fraction in [0, 1), got '%s'\n", v);
         return 2;
       }
-    } else if (a == "--max-pos-images") int_value(&cfg.max_positive_images);
-    else if (a == "--max-neg-images") int_value(&cfg.max_negative_images);
-    else if (a == "--min-pos") int_value(&cfg.min_positives);
-    else if (a == "--threads") int_value(&cfg.threads);
-    else if (a == "--seed") {
-      int s = 0;
-      int_value(&s);
-      cfg.seed = static_cast<std::uint64_t>(s);
-    } else {
+    } else if (a == "--max-neg-images") int_value(&cfg.max_negative_images);
+    else {
       std::fprintf(stderr, "train-detector: unknown option %s\n%s", a.c_str(), kUsage);
       return 2;
     }

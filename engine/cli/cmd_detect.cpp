@@ -637,7 +637,8 @@ int run_detect_checked(int argc, char** argv) {
 
   install_interrupt_handlers();
   DetectRun run(options, model, plan, std::move(annotators));
-  if (!run.open_outputs()) return 2;
+  // A signal while a FIFO waits for its reader is an interruption, not an unusable output.
+  if (!run.open_outputs()) return interrupted() ? 128 + interrupt_signal() : 2;
   for (const std::string& input : options.inputs) {
     if (interrupted() || run.output_failed()) break;
     run.run_input(input);

@@ -1,7 +1,6 @@
 #include "engine/cli/detection_json.h"
 
-#include <cerrno>
-#include <cstring>
+#include <cstdio>
 
 namespace ubd::cli {
 
@@ -36,13 +35,8 @@ bool DetectionJsonWriter::open(const std::string& path, std::string* error) {
 
 bool DetectionJsonWriter::put(const std::string& text) {
   if (failed_ || !out_.is_open()) return false;
-  // Flushed per record: a record is on disk when the frame is done, and a full disk shows at once.
+  // Unbuffered (OutputFile): a record is in the file when its frame is done, and a full disk shows at once.
   if (!out_.write(text.data(), text.size(), &error_)) {
-    failed_ = true;
-    return false;
-  }
-  if (std::fflush(out_.stream()) != 0) {
-    error_ = "cannot write " + out_.destination() + ": " + std::strerror(errno);
     failed_ = true;
     return false;
   }

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -82,9 +83,14 @@ bool OutputFile::open(const std::string& destination, std::string* error) {
       return false;
     }
     direct_ = true;  // a device or a pipe: no rename possible, write it directly
-    file_ = std::fopen(destination.c_str(), "wb");
-    if (file_ == nullptr) {
-      *error = "cannot open " + destination + " for writing: " + errno_text();
+    // No O_CREAT: a destination that disappeared since the stat() is not created here unguarded.
+    // Opening a FIFO waits for its reader; a signal ends the wait (no SA_RESTART).
+    fd_ = ::open(destination.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd_ < 0) {
+      *error = errno == EINTR && interrupted()
+                   ? "interrupted (signal " + std::to_string(interrupt_signal()) + ") while waiting for a reader of " +
+                         destination
+                   : "cannot open " + destination + " for writing: " + errno_text();
       return false;
     }
     return true;
@@ -107,51 +113,57 @@ bool OutputFile::open(const std::string& destination, std::string* error) {
   fchmod(fd, 0644);
   temp_ = buf.data();
   remember(temp_);
-  file_ = fdopen(fd, "wb");
-  if (file_ == nullptr) {
-    close(fd);
-    *error = "cannot write " + destination + ": " + errno_text();
-    abandon();
-    return false;
-  }
+  fd_ = fd;
   return true;
 }
 
+// Unbuffered, straight to the descriptor: a write that a signal interrupts (a pipe whose reader
+// has paused) is resumed where it stopped, which stdio cannot do (it drops the unwritten part).
 bool OutputFile::write(const void* data, std::size_t size, std::string* error) {
-  if (file_ == nullptr) {
+  if (fd_ < 0) {
     failed_ = true;
     *error = "cannot write " + destination_ + ": not open";
     return false;
   }
-  if (size > 0 && std::fwrite(data, 1, size, file_) != size) {
-    failed_ = true;
-    *error = "cannot write " + destination_ + ": " + errno_text();
-    return false;
+  const char* at = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd_, at, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      failed_ = true;
+      *error = "cannot write " + destination_ + ": " + (n < 0 ? errno_text() : std::string("nothing written"));
+      return false;
+    }
+    at += n;
+    size -= static_cast<std::size_t>(n);
   }
   return true;
 }
 
-void OutputFile::release_stream() {
-  if (file_ != nullptr) std::fclose(file_);
-  file_ = nullptr;
+void OutputFile::close_descriptor() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
 }
+
+void OutputFile::release_stream() { close_descriptor(); }
 
 // No fsync: the rename makes the output appear whole to every reader even if the process dies;
 // surviving a power cut is not promised (and an fsync per annotated image would cost a run over
 // a large directory dearly).
 bool OutputFile::commit(std::string* error) {
-  bool ok = !failed_;
-  errno = 0;
-  if (file_ != nullptr) {
-    if (std::fflush(file_) != 0 || std::ferror(file_) != 0) ok = false;
-    if (std::fclose(file_) != 0) ok = false;
-    file_ = nullptr;
-  }
-  if (!ok) {
-    *error = "cannot write " + destination_ + ": " + (errno ? errno_text() : std::string("write error"));
+  if (failed_) {
+    *error = "cannot write " + destination_ + ": an earlier write failed";
     abandon();
     return false;
   }
+  // close() reports what the file system only learns late (quota, NFS); EINTR still closes it.
+  if (fd_ >= 0 && ::close(fd_) != 0 && errno != EINTR) {
+    fd_ = -1;
+    *error = "cannot write " + destination_ + ": " + errno_text();
+    abandon();
+    return false;
+  }
+  fd_ = -1;
   if (!direct_ && !temp_.empty()) {
     if (std::rename(temp_.c_str(), destination_.c_str()) != 0) {
       *error = "cannot rename the finished output to " + destination_ + ": " + errno_text();
@@ -166,8 +178,7 @@ bool OutputFile::commit(std::string* error) {
 }
 
 void OutputFile::abandon() {
-  if (file_ != nullptr) std::fclose(file_);
-  file_ = nullptr;
+  close_descriptor();
   if (!temp_.empty()) {
     unlink(temp_.c_str());
     forget(temp_);

@@ -5,7 +5,6 @@
 // (/dev/stdout, /dev/full, a FIFO) is written directly, and every write error is reported.
 #pragma once
 
-#include <cstdio>
 #include <string>
 
 namespace ubd::cli {
@@ -20,24 +19,25 @@ class OutputFile {
   // Creates the temporary file. The temporary name keeps the destination's extension so that
   // encoders choosing the format by name (video writers) can write to temp_path() themselves.
   bool open(const std::string& destination, std::string* error);
-  FILE* stream() const { return file_; }
   const std::string& temp_path() const { return temp_; }
   const std::string& destination() const { return destination_; }
-  // Writes bytes; false (and error) on a short write.
+  // Writes all the bytes (resumed after a signal); false (and error) when the file takes no more.
   bool write(const void* data, std::size_t size, std::string* error);
-  // Flushes, closes and renames into place; false with `error` when any write failed.
+  // Closes and renames into place; false with `error` when any write failed.
   bool commit(std::string* error);
   // Closes and removes the temporary file.
   void abandon();
-  bool is_open() const { return file_ != nullptr || !temp_.empty(); }
-  // Closes the stream but keeps the temporary file for an external writer (e.g. a video encoder
+  bool is_open() const { return fd_ >= 0 || !temp_.empty(); }
+  // Closes the descriptor but keeps the temporary file for an external writer (e.g. a video encoder
   // that opens temp_path() itself); commit() then renames it.
   void release_stream();
 
  private:
+  void close_descriptor();
+
   std::string destination_;
   std::string temp_;  // empty when writing the destination directly
-  FILE* file_ = nullptr;
+  int fd_ = -1;
   bool direct_ = false;
   bool failed_ = false;
 };

@@ -433,6 +433,134 @@ TEST_F(HostileInput, InterruptedRunLeavesValidJsonAndNeverEmptiesTheEarlierFile)
   }
 }
 
+// Starts `ubd args...` with stdout to /dev/null and stderr to `err_path`; the child's pid.
+pid_t start_ubd(const std::string& ubd, const std::vector<std::string>& args, const std::string& err_path) {
+  std::vector<char*> argv{const_cast<char*>("ubd")};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(null, 1);
+    dup2(err, 2);
+    execv(ubd.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits (60 s at most) until the process sleeps in the kernel at a place whose name contains one
+// of `places` (/proc/PID/wchan: "pipe_write" blocked writing a full pipe, "wait_for_partner"
+// opening a FIFO nobody reads). false when it exited or never got there.
+bool wait_until_blocked_in(pid_t pid, const std::vector<std::string>& places) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    const std::string where = slurp("/proc/" + std::to_string(pid) + "/wchan");
+    for (const std::string& p : places)
+      if (where.find(p) != std::string::npos) return true;
+    pollfd none{-1, 0, 0};
+    poll(&none, 0, 2);  // a short wait between looks, not a guess at how long the run takes
+  }
+  return false;
+}
+
+// Waits (60 s at most) until no signal is pending for the process (/proc/PID/status SigPnd and
+// ShdPnd zero): a signal it was sent has been taken, its handler has run.
+bool wait_until_signal_taken(pid_t pid) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::istringstream status(slurp("/proc/" + std::to_string(pid) + "/status"));
+    int pending_sets = 0, empty_sets = 0;
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("SigPnd:", 0) != 0 && line.rfind("ShdPnd:", 0) != 0) continue;
+      ++pending_sets;
+      if (line.find_first_not_of("0\t ", 7) == std::string::npos) ++empty_sets;
+    }
+    if (pending_sets == 2 && empty_sets == 2) return true;
+    pollfd none{-1, 0, 0};
+    poll(&none, 0, 2);
+  }
+  return false;
+}
+
+// Everything the pipe's writers send until they all close it (60 s without data is a hang).
+std::string read_until_eof(int fd) {
+  std::string text;
+  for (;;) {
+    pollfd p{fd, POLLIN, 0};
+    if (poll(&p, 1, 60000) <= 0) return text + "<no data for 60 s>";
+    char buf[65536];
+    const ssize_t n = read(fd, buf, sizeof buf);
+    if (n == 0) return text;
+    if (n < 0 && errno != EAGAIN && errno != EINTR) return text + "<read error>";
+    if (n > 0) text.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+// Row: SIGTERM / SIGINT while `detect --json FIFO` is blocked writing to a reader that has stopped
+// reading: once the reader reads again, it gets a whole JSON document ending with the
+// interruption record; the write is not lost and no write error is reported.
+TEST_F(HostileInput, SignalWhileTheJsonPipeIsFullStillEndsTheDocument) {
+  // 200 records of about 1.4 KB: far more than the 4 KB pipe the reader leaves unread.
+  const std::string clip = video("pipe.avi", 200);
+  const std::string fifo = dir_ + "/frames.json";
+  for (const int sig : {SIGTERM, SIGINT}) {
+    SCOPED_TRACE("signal " + std::to_string(sig));
+    unlink(fifo.c_str());
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    // The read end first (non-blocking: it needs no writer), so the command's open does not wait.
+    const int reader = open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    ASSERT_GE(reader, 0) << std::strerror(errno);
+    fcntl(reader, F_SETPIPE_SZ, 4096);
+    const std::string err = dir_ + "/pipe_err.txt";
+    const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--every-frame", "--json", fifo, clip}, err);
+    ASSERT_GT(pid, 0);
+    const bool blocked = wait_until_blocked_in(pid, {"pipe_write"});
+    if (!blocked) kill(pid, SIGKILL);
+    ASSERT_TRUE(blocked) << "the command never blocked writing the full pipe: " << slurp(err);
+    kill(pid, sig);
+    // The reader reads only once the signal has been taken, so the blocked write sees it.
+    EXPECT_TRUE(wait_until_signal_taken(pid));
+    const std::string text = read_until_eof(reader);
+    close(reader);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    EXPECT_TRUE(valid_json_array(text)) << text.substr(text.size() > 300 ? text.size() - 300 : 0);
+    EXPECT_NE(text.find(sig == SIGINT ? "{\"interrupted\": \"SIGINT\"}" : "{\"interrupted\": \"SIGTERM\"}"),
+              std::string::npos)
+        << text.substr(text.size() > 300 ? text.size() - 300 : 0);
+    EXPECT_GE(count_of(text, "\"detections\""), 2);
+    const std::string said = slurp(err);
+    EXPECT_EQ(said.find("cannot write"), std::string::npos) << said;
+    EXPECT_EQ(count_of(said, "interrupted (signal " + std::to_string(sig) + ")"), 1) << said;
+  }
+}
+
+// Row: a signal while `detect --json FIFO` waits for the FIFO's reader: one line, 128 + N.
+TEST_F(HostileInput, SignalWhileWaitingForTheJsonReaderIsAnInterruption) {
+  const std::string fifo = dir_ + "/nobody.json";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  const std::string err = dir_ + "/open_err.txt";
+  const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--json", fifo, good_}, err);
+  ASSERT_GT(pid, 0);
+  const bool blocked = wait_until_blocked_in(pid, {"wait_for_partner", "fifo_open", "pipe_wait"});
+  if (!blocked) kill(pid, SIGKILL);
+  ASSERT_TRUE(blocked) << "the command never waited for the reader: " << slurp(err);
+  kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const std::string said = slurp(err);
+  EXPECT_EQ(count_of(said, "\n"), 1) << said;
+  EXPECT_EQ(count_of(said, "interrupted (signal 15) while waiting for a reader of " + fifo), 1) << said;
+}
+
 // Row: a truncated video is reported.
 TEST_F(HostileInput, TruncatedVideoIsReported) {
   const std::string clip = video("whole.avi", 40);

@@ -54,7 +54,8 @@ constexpr const char* kUsage =
     "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention; with a\n"
     "             bundle, x/y/w/h is the upper-body square, \"member\" the member that found it and a\n"
     "             mapped member's own box follows under its label, e.g. \"full_body\")\n"
-    "  --out      write annotated images (same name) / videos (<name>.avi) into DIR\n"
+    "  --out      write annotated images (same name) / videos (<name>.avi) into DIR (an image's place\n"
+    "             may be a named pipe, which gets the encoded image; a video's must be a file)\n"
     "  --isa      force an instruction set: scalar, sse41, avx2, avx512, neon (default: best available)\n"
     "  --arith    channel arithmetic: reference (the toolbox's rcp/rsqrt, default) or portable (correctly\n"
     "             rounded division and sqrt: the same detections on every CPU and ISA, no tables)\n"
@@ -174,7 +175,23 @@ bool make_directories(const std::string& path, std::string* error) {
       return false;
     }
   }
+  // EEXIST also means a file or a FIFO of that name: refused here, not once per output.
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    *error = path + " is not a directory";
+    return false;
+  }
   return true;
+}
+
+// What stands at `path` when it is not a regular file ("" when it is one or nothing is there).
+std::string non_regular_kind(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return "";
+  if (S_ISDIR(st.st_mode)) return "directory";
+  if (S_ISFIFO(st.st_mode)) return "named pipe";
+  if (S_ISSOCK(st.st_mode)) return "socket";
+  return "device";
 }
 
 std::string base_name(const std::string& path) {
@@ -194,6 +211,9 @@ std::string extension(const std::string& name) {
   return dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
 }
 
+// Annotated videos are MJPG in AVI, whatever the input's container.
+constexpr const char* kVideoExtension = ".avi";
+
 // Where each input's annotated copy goes (--out), decided before anything runs: never over an
 // input (or the models or the JSON), and files of the same name from different folders apart.
 class OutputPlan {
@@ -204,7 +224,7 @@ class OutputPlan {
     if (!o.pose_model.empty()) protected_files.push_back(o.pose_model);
     for (const std::string& input : o.inputs) {
       if (input.rfind("camera:", 0) == 0) {
-        wanted.emplace_back(input, "camera" + input.substr(7) + ".avi");
+        wanted.emplace_back(input, "camera" + input.substr(7) + kVideoExtension);
         continue;
       }
       if (is_directory(input)) {
@@ -215,7 +235,7 @@ class OutputPlan {
         continue;
       }
       protected_files.push_back(input);
-      wanted.emplace_back(input, is_image_path(input) ? base_name(input) : stem(base_name(input)) + ".avi");
+      wanted.emplace_back(input, is_image_path(input) ? base_name(input) : stem(base_name(input)) + kVideoExtension);
     }
     // Inputs by device and inode, so that another spelling of the same file is caught too.
     std::map<std::pair<dev_t, ino_t>, std::string> inputs;
@@ -248,6 +268,14 @@ class OutputPlan {
       }
       if (!o.json.empty() && same_file(path, o.json)) {
         *error = "--out would write " + path + " over the --json file";
+        return false;
+      }
+      // An annotated image is encoded in memory, so a pipe or device takes it as it is; the AVI
+      // writer seeks back to finish its headers and opens the path itself, which needs a file.
+      const std::string kind = extension(candidate) == kVideoExtension ? non_regular_kind(path) : "";
+      if (!kind.empty()) {
+        *error = "--out: the annotated video " + path + " would go to a " + kind +
+                 "; a video needs a regular file (its writer seeks back to finish it)";
         return false;
       }
       if (candidate != name)

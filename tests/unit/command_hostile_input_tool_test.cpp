@@ -561,6 +561,47 @@ TEST_F(HostileInput, SignalWhileWaitingForTheJsonReaderIsAnInterruption) {
   EXPECT_EQ(count_of(said, "interrupted (signal 15) while waiting for a reader of " + fifo), 1) << said;
 }
 
+// Row: --out DIR where DIR/good.jpg is a named pipe gets the encoded annotated image; a video's
+// place being a pipe, or DIR itself not a directory, is refused before anything runs (no wait).
+TEST_F(HostileInput, AnnotatedImageGoesIntoANamedPipeAndAVideoIsRefusedOne) {
+  const std::string out = dir_ + "/D";
+  ASSERT_EQ(mkdir(out.c_str(), 0755), 0);
+  const std::string image_fifo = out + "/good.jpg";
+  ASSERT_EQ(mkfifo(image_fifo.c_str(), 0600), 0) << std::strerror(errno);
+  const int reader = open(image_fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  ASSERT_GE(reader, 0) << std::strerror(errno);
+  const std::string json = dir_ + "/fifo_out.json", err = dir_ + "/fifo_err.txt";
+  const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--json", json, "--out", out, good_}, err);
+  ASSERT_GT(pid, 0);
+  const std::string bytes = read_until_eof(reader);
+  close(reader);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(err);
+  const cv::Mat annotated = cv::imdecode(std::vector<unsigned char>(bytes.begin(), bytes.end()), cv::IMREAD_COLOR);
+  const cv::Mat input = cv::imread(good_);
+  ASSERT_FALSE(annotated.empty()) << bytes.size() << " bytes that do not decode";
+  EXPECT_EQ(annotated.size(), input.size());
+  EXPECT_NE(slurp(json).find("\"annotated\": \"" + image_fifo + "\""), std::string::npos) << slurp(json);
+  EXPECT_EQ(temp_files(out), 0);
+
+  const std::string clip = video("clip.avi", 3);
+  const std::string video_fifo = out + "/clip.avi";
+  ASSERT_EQ(mkfifo(video_fifo.c_str(), 0600), 0) << std::strerror(errno);
+  Result r = run(ubd_ + " detect --no-pose --out " + out + " " + clip);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "the annotated video " + video_fifo + " would go to a named pipe; a video needs a regular file");
+  EXPECT_LT(r.seconds, 30.0);
+
+  r = run(ubd_ + " detect --no-pose --out " + image_fifo + " " + good_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, image_fifo + " is not a directory");
+  r = run(ubd_ + " detect --no-pose --json " + good_ + "/x.json " + clip);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, good_ + " is not a directory");
+}
+
 // Row: a truncated video is reported.
 TEST_F(HostileInput, TruncatedVideoIsReported) {
   const std::string clip = video("whole.avi", 40);

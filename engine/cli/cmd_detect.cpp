@@ -35,6 +35,7 @@
 #include "engine/cli/output_file.h"
 #include "engine/detect/detector_model.h"
 #include "engine/cli/progress.h"
+#include "engine/cli/riff_file.h"
 #include "engine/cli/text_options.h"
 #include "platform/file_map.h"
 #include "platform/clock.h"
@@ -363,6 +364,7 @@ class DetectRun {
   int failures_ = 0;
   bool output_failed_ = false;  // a write failed: stop, nothing more can be recorded
   bool progress_line_ = false;
+  int stdout_errno_ = 0;  // why printing failed, kept from when it did
 };
 
 bool DetectRun::open_outputs() {
@@ -432,6 +434,12 @@ void DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
                   d.detection.box.w, d.detection.box.h, d.detection.score, member, d.label.empty() ? "" : " ",
                   d.label.c_str());
     }
+    // A stdout that takes no more (`| head`: SIGPIPE is ignored) stops the run like a full disk;
+    // finish() says so.
+    if (std::ferror(stdout) != 0) {
+      stdout_errno_ = errno;
+      output_failed_ = true;
+    }
   }
 }
 
@@ -499,6 +507,10 @@ void DetectRun::close_video(bool keep) {
   std::string error;
   if (!keep) {
     video_file_.abandon();
+  } else if (!riff_file_is_whole(video_file_.temp_path(), &error)) {
+    const std::string destination = video_file_.destination();
+    video_file_.abandon();
+    fail(destination, false, "cannot write the annotated video " + destination + ": " + error);
   } else if (!video_file_.commit(&error)) {
     fail(video_file_.destination(), false, "cannot write the annotated video: " + error);
   }
@@ -608,7 +620,8 @@ int DetectRun::finish() {
   }
   // Printed detections (no --json/--out): stdout must have taken them (`> /dev/full`).
   if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
-    std::fprintf(stderr, "ubd detect: cannot write to stdout: %s\n", std::strerror(errno));
+    std::fprintf(stderr, "ubd detect: cannot write to stdout: %s\n",
+                 std::strerror(stdout_errno_ ? stdout_errno_ : errno));
     return 2;
   }
   if (output_failed_) return 2;

@@ -59,6 +59,13 @@ void install_interrupt_handlers() {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGHUP, &sa, nullptr);
+  // A reader that went away (SIGPIPE) or a file-size limit reached (SIGXFSZ) would kill the run
+  // silently, leaving temporary files; ignored, the write fails with EPIPE / EFBIG and is reported.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGPIPE, &ignore, nullptr);
+  sigaction(SIGXFSZ, &ignore, nullptr);
 }
 
 bool interrupted() { return g_signal != 0; }
@@ -87,10 +94,9 @@ bool OutputFile::open(const std::string& destination, std::string* error) {
     // Opening a FIFO waits for its reader; a signal ends the wait (no SA_RESTART).
     fd_ = ::open(destination.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
     if (fd_ < 0) {
-      *error = errno == EINTR && interrupted()
-                   ? "interrupted (signal " + std::to_string(interrupt_signal()) + ") while waiting for a reader of " +
-                         destination
-                   : "cannot open " + destination + " for writing: " + errno_text();
+      *error = errno == EINTR && interrupted() ? "interrupted (signal " + std::to_string(interrupt_signal()) +
+                                                     ") while waiting for a reader of " + destination
+                                               : "cannot open " + destination + " for writing: " + errno_text();
       return false;
     }
     return true;

@@ -47,7 +47,8 @@ bool write_file_atomically(const std::string& path, const std::string& content, 
 
 // SIGINT / SIGTERM handling for long runs: the first signal sets interrupted() (the command
 // finishes the current frame, closes its outputs and exits 128 + signal); a second one removes
-// every uncommitted temporary file and exits at once.
+// every uncommitted temporary file and exits at once. SIGPIPE and SIGXFSZ are ignored, so that a
+// write to a closed pipe or past the file-size limit fails and is reported like a full disk.
 void install_interrupt_handlers();
 bool interrupted();
 int interrupt_signal();  // the signal number, 0 when none

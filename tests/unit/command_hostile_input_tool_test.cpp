@@ -49,7 +49,7 @@ struct Result {
 
 // Runs a shell command line with a 120 s guard (a hang fails the test instead of the suite).
 Result run(const std::string& cmd) {
-  const std::string err_path = testing::TempDir() + "/ubd_hostile_stderr.txt";
+  const std::string err_path = testing::TempDir() + "/ubd_hostile_stderr_" + std::to_string(getpid()) + ".txt";
   const auto t0 = std::chrono::steady_clock::now();
   const int st = std::system(("timeout -s KILL 120 sh -c '" + cmd + "' > /dev/null 2> " + err_path).c_str());
   Result r;
@@ -139,12 +139,16 @@ class HostileInput : public ::testing::Test {
     ubd_ = built_bin_dir() + "/ubd";
     offline_ = built_bin_dir() + "/ubd-offline";
     if (!file_exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
-    dir_ = testing::TempDir() + "/ubd_hostile";
+    // Per process: the test binaries of other build trees may run at the same time.
+    dir_ = testing::TempDir() + "/ubd_hostile_" + std::to_string(getpid());
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
     sample_ = ubd::test::data_path("../models/samples/pennfudan_FudanPed00047.jpg");
     good_ = dir_ + "/good.jpg";
     spit(good_, slurp(sample_));
     ASSERT_FALSE(slurp(good_).empty());
+  }
+  void TearDown() override {
+    if (!dir_.empty() && !HasFailure()) std::system(("rm -rf " + dir_).c_str());
   }
   std::string video(const std::string& name, int frames, int w = 320, int h = 240) {
     const std::string path = dir_ + "/" + name;
@@ -433,16 +437,18 @@ TEST_F(HostileInput, InterruptedRunLeavesValidJsonAndNeverEmptiesTheEarlierFile)
   }
 }
 
-// Starts `ubd args...` with stdout to /dev/null and stderr to `err_path`; the child's pid.
-pid_t start_ubd(const std::string& ubd, const std::vector<std::string>& args, const std::string& err_path) {
+// Starts `ubd args...` with stdout to `out_fd` (/dev/null when -1) and stderr to `err_path`; the
+// child's pid.
+pid_t start_ubd(const std::string& ubd, const std::vector<std::string>& args, const std::string& err_path,
+                int out_fd = -1) {
   std::vector<char*> argv{const_cast<char*>("ubd")};
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
-    const int null = open("/dev/null", O_WRONLY);
+    const int out = out_fd >= 0 ? out_fd : open("/dev/null", O_WRONLY);
     const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(null, 1);
+    dup2(out, 1);
     dup2(err, 2);
     execv(ubd.c_str(), argv.data());
     _exit(127);
@@ -600,6 +606,66 @@ TEST_F(HostileInput, AnnotatedImageGoesIntoANamedPipeAndAVideoIsRefusedOne) {
   r = run(ubd_ + " detect --no-pose --json " + good_ + "/x.json " + clip);
   EXPECT_EQ(r.status, 2) << r.err;
   expect_one_line(r, good_ + " is not a directory");
+}
+
+// Row: the file-size limit (`ulimit -f`) reached by the JSON or by an annotated video: reported
+// like a full disk (SIGXFSZ would kill the run and leave temporary files); a video the encoder
+// could not finish is not renamed into place.
+TEST_F(HostileInput, FileSizeLimitIsAWriteErrorAndLeavesNoPartialOutput) {
+  const std::string clip = video("clip.avi", 3);  // its annotated copy is about 90 KB
+  const std::string out = dir_ + "/E", json = dir_ + "/limited.json";
+  Result r = run("ulimit -f 40; exec " + ubd_ + " detect --no-pose --every-frame --json " + json + " --out " + out +
+                 " " + clip);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "cannot write the annotated video " + out + "/clip.avi: the encoder's writes were cut short");
+  EXPECT_FALSE(file_exists(out + "/clip.avi"));
+  EXPECT_EQ(temp_files(out), 0);
+  const std::string text = slurp(json);
+  EXPECT_TRUE(valid_json_array(text)) << text;
+  EXPECT_EQ(count_of(text, "\"error\": \"cannot write the annotated video"), 1) << text;
+
+  r = run("ulimit -f 1; exec " + ubd_ + " detect --no-pose --every-frame --json " + json + " " + clip);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "cannot write " + json + ": File too large");
+  EXPECT_EQ(temp_files(dir_), 0);
+}
+
+// Row: the JSON pipe's reader goes away while the command is blocked writing to it: one line
+// "Broken pipe", rc 2 (SIGPIPE would kill the run), the unfinished annotated video removed; the
+// same for printed detections into a pipe whose reader is gone.
+TEST_F(HostileInput, ReaderLeavingTheJsonPipeIsAWriteError) {
+  const std::string clip = video("pipe.avi", 200);
+  const std::string fifo = dir_ + "/frames.json", out = dir_ + "/V", err = dir_ + "/epipe_err.txt";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  const int reader = open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  ASSERT_GE(reader, 0) << std::strerror(errno);
+  fcntl(reader, F_SETPIPE_SZ, 4096);
+  const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--every-frame", "--json", fifo, "--out", out, clip}, err);
+  ASSERT_GT(pid, 0);
+  const bool blocked = wait_until_blocked_in(pid, {"pipe_write"});
+  if (!blocked) kill(pid, SIGKILL);
+  close(reader);
+  ASSERT_TRUE(blocked) << "the command never blocked writing the full pipe: " << slurp(err);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string said = slurp(err);
+  EXPECT_EQ(count_of(said, "cannot write " + fifo + ": Broken pipe"), 1) << said;
+  EXPECT_FALSE(file_exists(out + "/pipe.avi"));
+  EXPECT_EQ(temp_files(out), 0);
+
+  // Printed detections into a pipe nobody reads (`ubd detect ... | head` once head is gone).
+  int ends[2];
+  ASSERT_EQ(pipe(ends), 0);
+  close(ends[0]);
+  const pid_t printer = start_ubd(ubd_, {"detect", "--no-pose", good_, good_}, err, ends[1]);
+  close(ends[1]);
+  ASSERT_GT(printer, 0);
+  ASSERT_EQ(waitpid(printer, &status, 0), printer);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(slurp(err), "ubd detect: cannot write to stdout: Broken pipe\n");
 }
 
 // Row: a truncated video is reported.

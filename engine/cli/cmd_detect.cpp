@@ -4,6 +4,7 @@
 // images, video files or cameras (camera:N). Single-threaded. OpenCV decodes and draws only.
 #include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -202,6 +203,40 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? p : p.substr(slash + 1);
 }
 
+std::string parent_dir(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// The absolute, lexically normal form of a path ("d/./x", "d//x" and "e/../d/x" are "<cwd>/d/x").
+std::string normal_path(const std::string& path) {
+  std::string whole = path;
+  char cwd[4096];
+  if (path.empty() || path[0] != '/') whole = std::string(getcwd(cwd, sizeof cwd) ? cwd : ".") + "/" + path;
+  std::vector<std::string> parts;
+  for (std::size_t from = 0; from <= whole.size();) {
+    std::size_t to = whole.find('/', from);
+    if (to == std::string::npos) to = whole.size();
+    const std::string part = whole.substr(from, to - from);
+    if (part == "..") {
+      if (!parts.empty()) parts.pop_back();
+    } else if (!part.empty() && part != ".") {
+      parts.push_back(part);
+    }
+    from = to + 1;
+  }
+  std::string out;
+  for (const std::string& part : parts) out += "/" + part;
+  return out.empty() ? "/" : out;
+}
+
+// Whether two outputs would land on the same file, also when neither exists yet (the JSON is
+// renamed into place at the end of the run, over whatever an annotated copy wrote there).
+bool same_destination(const std::string& a, const std::string& b) {
+  if (same_file(a, b) || normal_path(a) == normal_path(b)) return true;
+  return base_name(a) == base_name(b) && same_file(parent_dir(a), parent_dir(b));
+}
+
 std::string stem(const std::string& name) {
   const std::size_t dot = name.find_last_of('.');
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
@@ -267,7 +302,7 @@ class OutputPlan {
                  "; choose another output directory";
         return false;
       }
-      if (!o.json.empty() && same_file(path, o.json)) {
+      if (!o.json.empty() && same_destination(path, o.json)) {
         *error = "--out would write " + path + " over the --json file";
         return false;
       }

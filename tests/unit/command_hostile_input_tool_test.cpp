@@ -297,6 +297,14 @@ TEST_F(HostileInput, OutNeverWritesOverAnInput) {
   r = run(ubd_ + " detect --json " + good_ + " " + good_);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(slurp(good_), before);
+  // So is --json naming an annotated copy's place, however spelled, before either exists (the JSON
+  // renamed into place at the end would replace the copy).
+  for (const std::string& json : {dir_ + "/new/good.jpg", dir_ + "/new/./good.jpg", dir_ + "/x/../new//good.jpg"}) {
+    r = run(ubd_ + " detect --no-pose --json " + json + " --out " + dir_ + "/new " + good_);
+    EXPECT_EQ(r.status, 2) << json << ": " << r.err;
+    expect_one_line(r, "--out would write " + dir_ + "/new/good.jpg over the --json file");
+    EXPECT_FALSE(file_exists(dir_ + "/new/good.jpg"));
+  }
 }
 
 // Row: --out D a/x.jpg b/x.jpg: both annotated copies kept.

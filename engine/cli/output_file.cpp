@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -49,6 +50,30 @@ void on_signal(int sig) {
 
 std::string errno_text() { return std::strerror(errno); }
 
+std::string parent_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// Whether `path` reaches an open descriptor: /dev/stdout, /dev/fd/N, /proc/self/fd/N or a link
+// to one. Its folder is /proc's, where no temporary file can be made, and renaming over it would
+// replace the link (/dev/stdout itself, as root) instead of writing to the descriptor.
+bool names_a_descriptor(const std::string& path) {
+  std::string at = path;
+  for (int hop = 0; hop < 8; ++hop) {  // a chain of links, as far as the kernel follows one
+    char dir[PATH_MAX];
+    if (realpath(parent_of(at).c_str(), dir) != nullptr && std::strncmp(dir, "/proc/", 6) == 0) return true;
+    struct stat st {};
+    if (lstat(at.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return false;
+    char target[PATH_MAX];
+    const ssize_t n = readlink(at.c_str(), target, sizeof target - 1);
+    if (n <= 0) return false;
+    target[n] = '\0';
+    at = target[0] == '/' ? std::string(target) : parent_of(at) + "/" + target;
+  }
+  return false;
+}
+
 }  // namespace
 
 void install_interrupt_handlers() {
@@ -84,15 +109,18 @@ bool OutputFile::open(const std::string& destination, std::string* error) {
   destination_ = destination;
   failed_ = false;
   struct stat st {};
-  if (stat(destination.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    if (S_ISDIR(st.st_mode)) {
-      *error = destination + " is a directory";
-      return false;
-    }
-    direct_ = true;  // a device or a pipe: no rename possible, write it directly
+  const bool exists = stat(destination.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) {
+    *error = destination + " is a directory";
+    return false;
+  }
+  if (exists && (!S_ISREG(st.st_mode) || names_a_descriptor(destination))) {
+    direct_ = true;  // a device, a pipe or a descriptor: no rename possible, write it directly
     // No O_CREAT: a destination that disappeared since the stat() is not created here unguarded.
-    // Opening a FIFO waits for its reader; a signal ends the wait (no SA_RESTART).
-    fd_ = ::open(destination.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    // A regular file behind a descriptor (`--json /dev/stdout >> log`) is appended to, as the
+    // shell's redirection would be. Opening a FIFO waits for its reader; a signal ends the wait.
+    const int append = S_ISREG(st.st_mode) ? O_APPEND : 0;
+    fd_ = ::open(destination.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | append);
     if (fd_ < 0) {
       *error = errno == EINTR && interrupted() ? "interrupted (signal " + std::to_string(interrupt_signal()) +
                                                      ") while waiting for a reader of " + destination

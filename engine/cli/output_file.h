@@ -2,7 +2,8 @@
 // destination's directory (".<name>.ubd-XXXXXX<ext>") and renames it over the destination on
 // commit(); until then an earlier file of that name is untouched, and on failure, destruction or a
 // fatal signal the temporary file is removed. A destination that exists and is not a regular file
-// (/dev/stdout, /dev/full, a FIFO) is written directly, and every write error is reported.
+// (/dev/full, a FIFO) or names an open descriptor (/dev/stdout, /dev/fd/N, also when it is
+// redirected to a file) is written directly, and every write error is reported.
 #pragma once
 
 #include <string>

@@ -714,6 +714,29 @@ TEST_F(HostileInput, DecoderMessagesAreFoldedIntoOneLine) {
   }
 }
 
+// Row: --json naming the descriptor of a stdout redirected to a file (/proc/self/fd/1, a link to
+// it, /dev/fd/1; /dev/stdout is the same, not run here: a failure as root would replace it).
+TEST_F(HostileInput, JsonToAStdoutRedirectedToAFileReachesTheFile) {
+  const std::string link = dir_ + "/my_stdout";
+  ASSERT_EQ(symlink("/proc/self/fd/1", link.c_str()), 0) << std::strerror(errno);
+  for (const std::string& json : {std::string("/proc/self/fd/1"), link, std::string("/dev/fd/1")}) {
+    SCOPED_TRACE(json);
+    const std::string out = dir_ + "/stdout.json";
+    spit(out, "[]\n");  // appended to, as `>>` asks
+    const Result r = run(ubd_ + " detect --no-pose --json " + json + " " + good_ + " >> " + out);
+    EXPECT_EQ(r.status, 0) << r.err;
+    const std::string text = slurp(out);
+    ASSERT_GT(text.size(), 3u);
+    EXPECT_EQ(text.substr(0, 3), "[]\n");
+    EXPECT_TRUE(valid_json_array(text.substr(3))) << text;
+    EXPECT_EQ(count_of(text, "\"width\": 472"), 1) << text;
+    EXPECT_EQ(temp_files(dir_), 0);
+  }
+  struct stat st {};
+  ASSERT_EQ(lstat(link.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link was replaced by a file";
+}
+
 // Outputs replace an earlier file only when complete; nothing temporary is left behind.
 TEST_F(HostileInput, SuccessfulRunReplacesTheEarlierOutputAndLeavesNoTemporaryFile) {
   const std::string json = dir_ + "/o/result.json";

@@ -203,11 +203,6 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? p : p.substr(slash + 1);
 }
 
-std::string parent_dir(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-}
-
 // The absolute, lexically normal form of a path ("d/./x", "d//x" and "e/../d/x" are "<cwd>/d/x").
 std::string normal_path(const std::string& path) {
   std::string whole = path;
@@ -234,7 +229,7 @@ std::string normal_path(const std::string& path) {
 // renamed into place at the end of the run, over whatever an annotated copy wrote there).
 bool same_destination(const std::string& a, const std::string& b) {
   if (same_file(a, b) || normal_path(a) == normal_path(b)) return true;
-  return base_name(a) == base_name(b) && same_file(parent_dir(a), parent_dir(b));
+  return base_name(a) == base_name(b) && same_file(parent_of(a), parent_of(b));
 }
 
 std::string stem(const std::string& name) {

@@ -50,11 +50,6 @@ void on_signal(int sig) {
 
 std::string errno_text() { return std::strerror(errno); }
 
-std::string parent_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-}
-
 // Whether `path` reaches an open descriptor: /dev/stdout, /dev/fd/N, /proc/self/fd/N or a link
 // to one. Its folder is /proc's, where no temporary file can be made, and renaming over it would
 // replace the link (/dev/stdout itself, as root) instead of writing to the descriptor.
@@ -95,6 +90,11 @@ void install_interrupt_handlers() {
 
 bool interrupted() { return g_signal != 0; }
 int interrupt_signal() { return g_signal; }
+
+std::string parent_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
 
 bool same_file(const std::string& a, const std::string& b) {
   struct stat sa {

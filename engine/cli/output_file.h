@@ -54,6 +54,9 @@ void install_interrupt_handlers();
 bool interrupted();
 int interrupt_signal();  // the signal number, 0 when none
 
+// The folder part of a path: "." for a bare name, "/" for a name in the root.
+std::string parent_of(const std::string& path);
+
 // Same file (device and inode) as an existing path; false when either does not exist.
 bool same_file(const std::string& a, const std::string& b);
 

@@ -4,6 +4,7 @@
 // images, video files or cameras (camera:N). Single-threaded. OpenCV decodes and draws only.
 #include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -36,6 +37,7 @@
 #include "engine/cli/output_file.h"
 #include "engine/detect/detector_model.h"
 #include "engine/cli/progress.h"
+#include "engine/cli/riff_file.h"
 #include "engine/cli/text_options.h"
 #include "platform/file_map.h"
 #include "platform/clock.h"
@@ -55,7 +57,8 @@ constexpr const char* kUsage =
     "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention; with a\n"
     "             bundle, x/y/w/h is the upper-body square, \"member\" the member that found it and a\n"
     "             mapped member's own box follows under its label, e.g. \"full_body\")\n"
-    "  --out      write annotated images (same name) / videos (<name>.avi) into DIR\n"
+    "  --out      write annotated images (same name) / videos (<name>.avi) into DIR (an image's place\n"
+    "             may be a named pipe, which gets the encoded image; a video's must be a file)\n"
     "  --isa      force an instruction set: scalar, sse41, avx2, avx512, neon (default: best available)\n"
     "  --arith    channel arithmetic: reference (the toolbox's rcp/rsqrt, default) or portable (correctly\n"
     "             rounded division and sqrt: the same detections on every CPU and ISA, no tables)\n"
@@ -165,7 +168,23 @@ bool make_directories(const std::string& path, std::string* error) {
       return false;
     }
   }
+  // EEXIST also means a file or a FIFO of that name: refused here, not once per output.
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    *error = path + " is not a directory";
+    return false;
+  }
   return true;
+}
+
+// What stands at `path` when it is not a regular file ("" when it is one or nothing is there).
+std::string non_regular_kind(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return "";
+  if (S_ISDIR(st.st_mode)) return "directory";
+  if (S_ISFIFO(st.st_mode)) return "named pipe";
+  if (S_ISSOCK(st.st_mode)) return "socket";
+  return "device";
 }
 
 std::string base_name(const std::string& path) {
@@ -173,6 +192,35 @@ std::string base_name(const std::string& path) {
   while (p.size() > 1 && p.back() == '/') p.pop_back();
   const std::size_t slash = p.find_last_of('/');
   return slash == std::string::npos ? p : p.substr(slash + 1);
+}
+
+// The absolute, lexically normal form of a path ("d/./x", "d//x" and "e/../d/x" are "<cwd>/d/x").
+std::string normal_path(const std::string& path) {
+  std::string whole = path;
+  char cwd[4096];
+  if (path.empty() || path[0] != '/') whole = std::string(getcwd(cwd, sizeof cwd) ? cwd : ".") + "/" + path;
+  std::vector<std::string> parts;
+  for (std::size_t from = 0; from <= whole.size();) {
+    std::size_t to = whole.find('/', from);
+    if (to == std::string::npos) to = whole.size();
+    const std::string part = whole.substr(from, to - from);
+    if (part == "..") {
+      if (!parts.empty()) parts.pop_back();
+    } else if (!part.empty() && part != ".") {
+      parts.push_back(part);
+    }
+    from = to + 1;
+  }
+  std::string out;
+  for (const std::string& part : parts) out += "/" + part;
+  return out.empty() ? "/" : out;
+}
+
+// Whether two outputs would land on the same file, also when neither exists yet (the JSON is
+// renamed into place at the end of the run, over whatever an annotated copy wrote there).
+bool same_destination(const std::string& a, const std::string& b) {
+  if (same_file(a, b) || normal_path(a) == normal_path(b)) return true;
+  return base_name(a) == base_name(b) && same_file(parent_of(a), parent_of(b));
 }
 
 std::string stem(const std::string& name) {
@@ -185,6 +233,9 @@ std::string extension(const std::string& name) {
   return dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
 }
 
+// Annotated videos are MJPG in AVI, whatever the input's container.
+constexpr const char* kVideoExtension = ".avi";
+
 // Where each input's annotated copy goes (--out), decided before anything runs: never over an
 // input (or the models or the JSON), and files of the same name from different folders apart.
 class OutputPlan {
@@ -195,7 +246,7 @@ class OutputPlan {
     if (!o.pose_model.empty()) protected_files.push_back(o.pose_model);
     for (const std::string& input : o.inputs) {
       if (input.rfind("camera:", 0) == 0) {
-        wanted.emplace_back(input, "camera" + input.substr(7) + ".avi");
+        wanted.emplace_back(input, "camera" + input.substr(7) + kVideoExtension);
         continue;
       }
       if (is_directory(input)) {
@@ -206,7 +257,7 @@ class OutputPlan {
         continue;
       }
       protected_files.push_back(input);
-      wanted.emplace_back(input, is_image_path(input) ? base_name(input) : stem(base_name(input)) + ".avi");
+      wanted.emplace_back(input, is_image_path(input) ? base_name(input) : stem(base_name(input)) + kVideoExtension);
     }
     // Inputs by device and inode, so that another spelling of the same file is caught too.
     std::map<std::pair<dev_t, ino_t>, std::string> inputs;
@@ -237,8 +288,16 @@ class OutputPlan {
                  "; choose another output directory";
         return false;
       }
-      if (!o.json.empty() && same_file(path, o.json)) {
+      if (!o.json.empty() && same_destination(path, o.json)) {
         *error = "--out would write " + path + " over the --json file";
+        return false;
+      }
+      // An annotated image is encoded in memory, so a pipe or device takes it as it is; the AVI
+      // writer seeks back to finish its headers and opens the path itself, which needs a file.
+      const std::string kind = extension(candidate) == kVideoExtension ? non_regular_kind(path) : "";
+      if (!kind.empty()) {
+        *error = "--out: the annotated video " + path + " would go to a " + kind +
+                 "; a video needs a regular file (its writer seeks back to finish it)";
         return false;
       }
       if (candidate != name)
@@ -326,6 +385,7 @@ class DetectRun {
   int failures_ = 0;
   bool output_failed_ = false;  // a write failed: stop, nothing more can be recorded
   bool progress_line_ = false;
+  int stdout_errno_ = 0;  // why printing failed, kept from when it did
 };
 
 bool DetectRun::open_outputs() {
@@ -395,6 +455,12 @@ void DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
                   d.detection.box.w, d.detection.box.h, d.detection.score, member, d.label.empty() ? "" : " ",
                   d.label.c_str());
     }
+    // A stdout that takes no more (`| head`: SIGPIPE is ignored) stops the run like a full disk;
+    // finish() says so.
+    if (std::ferror(stdout) != 0) {
+      stdout_errno_ = errno;
+      output_failed_ = true;
+    }
   }
 }
 
@@ -462,6 +528,10 @@ void DetectRun::close_video(bool keep) {
   std::string error;
   if (!keep) {
     video_file_.abandon();
+  } else if (!riff_file_is_whole(video_file_.temp_path(), &error)) {
+    const std::string destination = video_file_.destination();
+    video_file_.abandon();
+    fail(destination, false, "cannot write the annotated video " + destination + ": " + error);
   } else if (!video_file_.commit(&error)) {
     fail(video_file_.destination(), false, "cannot write the annotated video: " + error);
   }
@@ -571,7 +641,8 @@ int DetectRun::finish() {
   }
   // Printed detections (no --json/--out): stdout must have taken them (`> /dev/full`).
   if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
-    std::fprintf(stderr, "ubd detect: cannot write to stdout: %s\n", std::strerror(errno));
+    std::fprintf(stderr, "ubd detect: cannot write to stdout: %s\n",
+                 std::strerror(stdout_errno_ ? stdout_errno_ : errno));
     return 2;
   }
   if (output_failed_) return 2;
@@ -628,7 +699,8 @@ int run_detect_checked(int argc, char** argv) {
 
   install_interrupt_handlers();
   DetectRun run(options, model, plan, std::move(annotators));
-  if (!run.open_outputs()) return 2;
+  // A signal while a FIFO waits for its reader is an interruption, not an unusable output.
+  if (!run.open_outputs()) return interrupted() ? 128 + interrupt_signal() : 2;
   for (const std::string& input : options.inputs) {
     if (interrupted() || run.output_failed()) break;
     run.run_input(input);

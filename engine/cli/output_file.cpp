@@ -5,8 +5,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -48,6 +50,25 @@ void on_signal(int sig) {
 
 std::string errno_text() { return std::strerror(errno); }
 
+// Whether `path` reaches an open descriptor: /dev/stdout, /dev/fd/N, /proc/self/fd/N or a link
+// to one. Its folder is /proc's, where no temporary file can be made, and renaming over it would
+// replace the link (/dev/stdout itself, as root) instead of writing to the descriptor.
+bool names_a_descriptor(const std::string& path) {
+  std::string at = path;
+  for (int hop = 0; hop < 8; ++hop) {  // a chain of links, as far as the kernel follows one
+    char dir[PATH_MAX];
+    if (realpath(parent_of(at).c_str(), dir) != nullptr && std::strncmp(dir, "/proc/", 6) == 0) return true;
+    struct stat st {};
+    if (lstat(at.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return false;
+    char target[PATH_MAX];
+    const ssize_t n = readlink(at.c_str(), target, sizeof target - 1);
+    if (n <= 0) return false;
+    target[n] = '\0';
+    at = target[0] == '/' ? std::string(target) : parent_of(at) + "/" + target;
+  }
+  return false;
+}
+
 }  // namespace
 
 void install_interrupt_handlers() {
@@ -58,10 +79,22 @@ void install_interrupt_handlers() {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGHUP, &sa, nullptr);
+  // A reader that went away (SIGPIPE) or a file-size limit reached (SIGXFSZ) would kill the run
+  // silently, leaving temporary files; ignored, the write fails with EPIPE / EFBIG and is reported.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGPIPE, &ignore, nullptr);
+  sigaction(SIGXFSZ, &ignore, nullptr);
 }
 
 bool interrupted() { return g_signal != 0; }
 int interrupt_signal() { return g_signal; }
+
+std::string parent_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
 
 bool same_file(const std::string& a, const std::string& b) {
   struct stat sa {
@@ -76,15 +109,22 @@ bool OutputFile::open(const std::string& destination, std::string* error) {
   destination_ = destination;
   failed_ = false;
   struct stat st {};
-  if (stat(destination.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    if (S_ISDIR(st.st_mode)) {
-      *error = destination + " is a directory";
-      return false;
-    }
-    direct_ = true;  // a device or a pipe: no rename possible, write it directly
-    file_ = std::fopen(destination.c_str(), "wb");
-    if (file_ == nullptr) {
-      *error = "cannot open " + destination + " for writing: " + errno_text();
+  const bool exists = stat(destination.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) {
+    *error = destination + " is a directory";
+    return false;
+  }
+  if (exists && (!S_ISREG(st.st_mode) || names_a_descriptor(destination))) {
+    direct_ = true;  // a device, a pipe or a descriptor: no rename possible, write it directly
+    // No O_CREAT: a destination that disappeared since the stat() is not created here unguarded.
+    // A regular file behind a descriptor (`--json /dev/stdout >> log`) is appended to, as the
+    // shell's redirection would be. Opening a FIFO waits for its reader; a signal ends the wait.
+    const int append = S_ISREG(st.st_mode) ? O_APPEND : 0;
+    fd_ = ::open(destination.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | append);
+    if (fd_ < 0) {
+      *error = errno == EINTR && interrupted() ? "interrupted (signal " + std::to_string(interrupt_signal()) +
+                                                     ") while waiting for a reader of " + destination
+                                               : "cannot open " + destination + " for writing: " + errno_text();
       return false;
     }
     return true;
@@ -107,51 +147,57 @@ bool OutputFile::open(const std::string& destination, std::string* error) {
   fchmod(fd, 0644);
   temp_ = buf.data();
   remember(temp_);
-  file_ = fdopen(fd, "wb");
-  if (file_ == nullptr) {
-    close(fd);
-    *error = "cannot write " + destination + ": " + errno_text();
-    abandon();
-    return false;
-  }
+  fd_ = fd;
   return true;
 }
 
+// Unbuffered, straight to the descriptor: a write that a signal interrupts (a pipe whose reader
+// has paused) is resumed where it stopped, which stdio cannot do (it drops the unwritten part).
 bool OutputFile::write(const void* data, std::size_t size, std::string* error) {
-  if (file_ == nullptr) {
+  if (fd_ < 0) {
     failed_ = true;
     *error = "cannot write " + destination_ + ": not open";
     return false;
   }
-  if (size > 0 && std::fwrite(data, 1, size, file_) != size) {
-    failed_ = true;
-    *error = "cannot write " + destination_ + ": " + errno_text();
-    return false;
+  const char* at = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd_, at, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      failed_ = true;
+      *error = "cannot write " + destination_ + ": " + (n < 0 ? errno_text() : std::string("nothing written"));
+      return false;
+    }
+    at += n;
+    size -= static_cast<std::size_t>(n);
   }
   return true;
 }
 
-void OutputFile::release_stream() {
-  if (file_ != nullptr) std::fclose(file_);
-  file_ = nullptr;
+void OutputFile::close_descriptor() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
 }
+
+void OutputFile::release_stream() { close_descriptor(); }
 
 // No fsync: the rename makes the output appear whole to every reader even if the process dies;
 // surviving a power cut is not promised (and an fsync per annotated image would cost a run over
 // a large directory dearly).
 bool OutputFile::commit(std::string* error) {
-  bool ok = !failed_;
-  errno = 0;
-  if (file_ != nullptr) {
-    if (std::fflush(file_) != 0 || std::ferror(file_) != 0) ok = false;
-    if (std::fclose(file_) != 0) ok = false;
-    file_ = nullptr;
-  }
-  if (!ok) {
-    *error = "cannot write " + destination_ + ": " + (errno ? errno_text() : std::string("write error"));
+  if (failed_) {
+    *error = "cannot write " + destination_ + ": an earlier write failed";
     abandon();
     return false;
   }
+  // close() reports what the file system only learns late (quota, NFS); EINTR still closes it.
+  if (fd_ >= 0 && ::close(fd_) != 0 && errno != EINTR) {
+    fd_ = -1;
+    *error = "cannot write " + destination_ + ": " + errno_text();
+    abandon();
+    return false;
+  }
+  fd_ = -1;
   if (!direct_ && !temp_.empty()) {
     if (std::rename(temp_.c_str(), destination_.c_str()) != 0) {
       *error = "cannot rename the finished output to " + destination_ + ": " + errno_text();
@@ -166,8 +212,7 @@ bool OutputFile::commit(std::string* error) {
 }
 
 void OutputFile::abandon() {
-  if (file_ != nullptr) std::fclose(file_);
-  file_ = nullptr;
+  close_descriptor();
   if (!temp_.empty()) {
     unlink(temp_.c_str());
     forget(temp_);

@@ -2,10 +2,10 @@
 // destination's directory (".<name>.ubd-XXXXXX<ext>") and renames it over the destination on
 // commit(); until then an earlier file of that name is untouched, and on failure, destruction or a
 // fatal signal the temporary file is removed. A destination that exists and is not a regular file
-// (/dev/stdout, /dev/full, a FIFO) is written directly, and every write error is reported.
+// (/dev/full, a FIFO) or names an open descriptor (/dev/stdout, /dev/fd/N, also when it is
+// redirected to a file) is written directly, and every write error is reported.
 #pragma once
 
-#include <cstdio>
 #include <string>
 
 namespace ubd::cli {
@@ -20,24 +20,25 @@ class OutputFile {
   // Creates the temporary file. The temporary name keeps the destination's extension so that
   // encoders choosing the format by name (video writers) can write to temp_path() themselves.
   bool open(const std::string& destination, std::string* error);
-  FILE* stream() const { return file_; }
   const std::string& temp_path() const { return temp_; }
   const std::string& destination() const { return destination_; }
-  // Writes bytes; false (and error) on a short write.
+  // Writes all the bytes (resumed after a signal); false (and error) when the file takes no more.
   bool write(const void* data, std::size_t size, std::string* error);
-  // Flushes, closes and renames into place; false with `error` when any write failed.
+  // Closes and renames into place; false with `error` when any write failed.
   bool commit(std::string* error);
   // Closes and removes the temporary file.
   void abandon();
-  bool is_open() const { return file_ != nullptr || !temp_.empty(); }
-  // Closes the stream but keeps the temporary file for an external writer (e.g. a video encoder
+  bool is_open() const { return fd_ >= 0 || !temp_.empty(); }
+  // Closes the descriptor but keeps the temporary file for an external writer (e.g. a video encoder
   // that opens temp_path() itself); commit() then renames it.
   void release_stream();
 
  private:
+  void close_descriptor();
+
   std::string destination_;
   std::string temp_;  // empty when writing the destination directly
-  FILE* file_ = nullptr;
+  int fd_ = -1;
   bool direct_ = false;
   bool failed_ = false;
 };
@@ -47,10 +48,14 @@ bool write_file_atomically(const std::string& path, const std::string& content, 
 
 // SIGINT / SIGTERM handling for long runs: the first signal sets interrupted() (the command
 // finishes the current frame, closes its outputs and exits 128 + signal); a second one removes
-// every uncommitted temporary file and exits at once.
+// every uncommitted temporary file and exits at once. SIGPIPE and SIGXFSZ are ignored, so that a
+// write to a closed pipe or past the file-size limit fails and is reported like a full disk.
 void install_interrupt_handlers();
 bool interrupted();
 int interrupt_signal();  // the signal number, 0 when none
+
+// The folder part of a path: "." for a bare name, "/" for a name in the root.
+std::string parent_of(const std::string& path);
 
 // Same file (device and inode) as an existing path; false when either does not exist.
 bool same_file(const std::string& a, const std::string& b);

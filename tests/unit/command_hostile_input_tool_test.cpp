@@ -50,8 +50,8 @@ struct Result {
 Result run(const std::string& cmd) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r;
-  r.status = ubd::test::run_shell("timeout -s KILL 120 sh -c '" + cmd + "'", testing::TempDir() + "/ubd_hostile",
-                                  nullptr, &r.err);
+  r.status = ubd::test::run_shell("timeout -s KILL 120 sh -c '" + cmd + "'",
+                                  testing::TempDir() + "/ubd_hostile_run_" + std::to_string(getpid()), nullptr, &r.err);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -136,12 +136,16 @@ class HostileInput : public ::testing::Test {
     ubd_ = built_bin_dir() + "/ubd";
     offline_ = built_bin_dir() + "/ubd-offline";
     if (!file_exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
-    dir_ = testing::TempDir() + "/ubd_hostile";
+    // Per process: the test binaries of other build trees may run at the same time.
+    dir_ = testing::TempDir() + "/ubd_hostile_" + std::to_string(getpid());
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
     sample_ = ubd::test::data_path("../models/samples/pennfudan_FudanPed00047.jpg");
     good_ = dir_ + "/good.jpg";
     spit(good_, slurp(sample_));
     ASSERT_FALSE(slurp(good_).empty());
+  }
+  void TearDown() override {
+    if (!dir_.empty() && !HasFailure()) std::system(("rm -rf " + dir_).c_str());
   }
   std::string video(const std::string& name, int frames, int w = 320, int h = 240) {
     const std::string path = dir_ + "/" + name;
@@ -290,6 +294,14 @@ TEST_F(HostileInput, OutNeverWritesOverAnInput) {
   r = run(ubd_ + " detect --json " + good_ + " " + good_);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(slurp(good_), before);
+  // So is --json naming an annotated copy's place, however spelled, before either exists (the JSON
+  // renamed into place at the end would replace the copy).
+  for (const std::string& json : {dir_ + "/new/good.jpg", dir_ + "/new/./good.jpg", dir_ + "/x/../new//good.jpg"}) {
+    r = run(ubd_ + " detect --no-pose --json " + json + " --out " + dir_ + "/new " + good_);
+    EXPECT_EQ(r.status, 2) << json << ": " << r.err;
+    expect_one_line(r, "--out would write " + dir_ + "/new/good.jpg over the --json file");
+    EXPECT_FALSE(file_exists(dir_ + "/new/good.jpg"));
+  }
 }
 
 // Row: --out D a/x.jpg b/x.jpg: both annotated copies kept.
@@ -430,6 +442,237 @@ TEST_F(HostileInput, InterruptedRunLeavesValidJsonAndNeverEmptiesTheEarlierFile)
   }
 }
 
+// Starts `ubd args...` with stdout to `out_fd` (/dev/null when -1) and stderr to `err_path`; the
+// child's pid.
+pid_t start_ubd(const std::string& ubd, const std::vector<std::string>& args, const std::string& err_path,
+                int out_fd = -1) {
+  std::vector<char*> argv{const_cast<char*>("ubd")};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int out = out_fd >= 0 ? out_fd : open("/dev/null", O_WRONLY);
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(out, 1);
+    dup2(err, 2);
+    execv(ubd.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits (60 s at most) until the process sleeps in the kernel at a place whose name contains one
+// of `places` (/proc/PID/wchan: "pipe_write" blocked writing a full pipe, "wait_for_partner"
+// opening a FIFO nobody reads). false when it exited or never got there.
+bool wait_until_blocked_in(pid_t pid, const std::vector<std::string>& places) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    const std::string where = slurp("/proc/" + std::to_string(pid) + "/wchan");
+    for (const std::string& p : places)
+      if (where.find(p) != std::string::npos) return true;
+    pollfd none{-1, 0, 0};
+    poll(&none, 0, 2);  // a short wait between looks, not a guess at how long the run takes
+  }
+  return false;
+}
+
+// Waits (60 s at most) until no signal is pending for the process (/proc/PID/status SigPnd and
+// ShdPnd zero): a signal it was sent has been taken, its handler has run.
+bool wait_until_signal_taken(pid_t pid) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::istringstream status(slurp("/proc/" + std::to_string(pid) + "/status"));
+    int pending_sets = 0, empty_sets = 0;
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("SigPnd:", 0) != 0 && line.rfind("ShdPnd:", 0) != 0) continue;
+      ++pending_sets;
+      if (line.find_first_not_of("0\t ", 7) == std::string::npos) ++empty_sets;
+    }
+    if (pending_sets == 2 && empty_sets == 2) return true;
+    pollfd none{-1, 0, 0};
+    poll(&none, 0, 2);
+  }
+  return false;
+}
+
+// Everything the pipe's writers send until they all close it (60 s without data is a hang).
+std::string read_until_eof(int fd) {
+  std::string text;
+  for (;;) {
+    pollfd p{fd, POLLIN, 0};
+    if (poll(&p, 1, 60000) <= 0) return text + "<no data for 60 s>";
+    char buf[65536];
+    const ssize_t n = read(fd, buf, sizeof buf);
+    if (n == 0) return text;
+    if (n < 0 && errno != EAGAIN && errno != EINTR) return text + "<read error>";
+    if (n > 0) text.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+// Row: SIGTERM / SIGINT while `detect --json FIFO` is blocked writing to a reader that has stopped
+// reading: once the reader reads again, it gets a whole JSON document ending with the
+// interruption record; the write is not lost and no write error is reported.
+TEST_F(HostileInput, SignalWhileTheJsonPipeIsFullStillEndsTheDocument) {
+  // 200 records of about 1.4 KB: far more than the 4 KB pipe the reader leaves unread.
+  const std::string clip = video("pipe.avi", 200);
+  const std::string fifo = dir_ + "/frames.json";
+  for (const int sig : {SIGTERM, SIGINT}) {
+    SCOPED_TRACE("signal " + std::to_string(sig));
+    unlink(fifo.c_str());
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    // The read end first (non-blocking: it needs no writer), so the command's open does not wait.
+    const int reader = open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    ASSERT_GE(reader, 0) << std::strerror(errno);
+    fcntl(reader, F_SETPIPE_SZ, 4096);
+    const std::string err = dir_ + "/pipe_err.txt";
+    const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--every-frame", "--json", fifo, clip}, err);
+    ASSERT_GT(pid, 0);
+    const bool blocked = wait_until_blocked_in(pid, {"pipe_write"});
+    if (!blocked) kill(pid, SIGKILL);
+    ASSERT_TRUE(blocked) << "the command never blocked writing the full pipe: " << slurp(err);
+    kill(pid, sig);
+    // The reader reads only once the signal has been taken, so the blocked write sees it.
+    EXPECT_TRUE(wait_until_signal_taken(pid));
+    const std::string text = read_until_eof(reader);
+    close(reader);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    EXPECT_TRUE(valid_json_array(text)) << text.substr(text.size() > 300 ? text.size() - 300 : 0);
+    EXPECT_NE(text.find(sig == SIGINT ? "{\"interrupted\": \"SIGINT\"}" : "{\"interrupted\": \"SIGTERM\"}"),
+              std::string::npos)
+        << text.substr(text.size() > 300 ? text.size() - 300 : 0);
+    EXPECT_GE(count_of(text, "\"detections\""), 2);
+    const std::string said = slurp(err);
+    EXPECT_EQ(said.find("cannot write"), std::string::npos) << said;
+    EXPECT_EQ(count_of(said, "interrupted (signal " + std::to_string(sig) + ")"), 1) << said;
+  }
+}
+
+// Row: a signal while `detect --json FIFO` waits for the FIFO's reader: one line, 128 + N.
+TEST_F(HostileInput, SignalWhileWaitingForTheJsonReaderIsAnInterruption) {
+  const std::string fifo = dir_ + "/nobody.json";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  const std::string err = dir_ + "/open_err.txt";
+  const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--json", fifo, good_}, err);
+  ASSERT_GT(pid, 0);
+  const bool blocked = wait_until_blocked_in(pid, {"wait_for_partner", "fifo_open", "pipe_wait"});
+  if (!blocked) kill(pid, SIGKILL);
+  ASSERT_TRUE(blocked) << "the command never waited for the reader: " << slurp(err);
+  kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const std::string said = slurp(err);
+  EXPECT_EQ(count_of(said, "\n"), 1) << said;
+  EXPECT_EQ(count_of(said, "interrupted (signal 15) while waiting for a reader of " + fifo), 1) << said;
+}
+
+// Row: --out DIR where DIR/good.jpg is a named pipe gets the encoded annotated image; a video's
+// place being a pipe, or DIR itself not a directory, is refused before anything runs (no wait).
+TEST_F(HostileInput, AnnotatedImageGoesIntoANamedPipeAndAVideoIsRefusedOne) {
+  const std::string out = dir_ + "/D";
+  ASSERT_EQ(mkdir(out.c_str(), 0755), 0);
+  const std::string image_fifo = out + "/good.jpg";
+  ASSERT_EQ(mkfifo(image_fifo.c_str(), 0600), 0) << std::strerror(errno);
+  const int reader = open(image_fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  ASSERT_GE(reader, 0) << std::strerror(errno);
+  const std::string json = dir_ + "/fifo_out.json", err = dir_ + "/fifo_err.txt";
+  const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--json", json, "--out", out, good_}, err);
+  ASSERT_GT(pid, 0);
+  const std::string bytes = read_until_eof(reader);
+  close(reader);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(err);
+  const cv::Mat annotated = cv::imdecode(std::vector<unsigned char>(bytes.begin(), bytes.end()), cv::IMREAD_COLOR);
+  const cv::Mat input = cv::imread(good_);
+  ASSERT_FALSE(annotated.empty()) << bytes.size() << " bytes that do not decode";
+  EXPECT_EQ(annotated.size(), input.size());
+  EXPECT_NE(slurp(json).find("\"annotated\": \"" + image_fifo + "\""), std::string::npos) << slurp(json);
+  EXPECT_EQ(temp_files(out), 0);
+
+  const std::string clip = video("clip.avi", 3);
+  const std::string video_fifo = out + "/clip.avi";
+  ASSERT_EQ(mkfifo(video_fifo.c_str(), 0600), 0) << std::strerror(errno);
+  Result r = run(ubd_ + " detect --no-pose --out " + out + " " + clip);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "the annotated video " + video_fifo + " would go to a named pipe; a video needs a regular file");
+  EXPECT_LT(r.seconds, 30.0);
+
+  r = run(ubd_ + " detect --no-pose --out " + image_fifo + " " + good_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, image_fifo + " is not a directory");
+  r = run(ubd_ + " detect --no-pose --json " + good_ + "/x.json " + clip);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, good_ + " is not a directory");
+}
+
+// Row: the file-size limit (`ulimit -f`) reached by the JSON or by an annotated video: reported
+// like a full disk (SIGXFSZ would kill the run and leave temporary files); a video the encoder
+// could not finish is not renamed into place.
+TEST_F(HostileInput, FileSizeLimitIsAWriteErrorAndLeavesNoPartialOutput) {
+  const std::string clip = video("clip.avi", 3);  // its annotated copy is about 90 KB
+  const std::string out = dir_ + "/E", json = dir_ + "/limited.json";
+  Result r = run("ulimit -f 40; exec " + ubd_ + " detect --no-pose --every-frame --json " + json + " --out " + out +
+                 " " + clip);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_one_line(r, "cannot write the annotated video " + out + "/clip.avi: the encoder's writes were cut short");
+  EXPECT_FALSE(file_exists(out + "/clip.avi"));
+  EXPECT_EQ(temp_files(out), 0);
+  const std::string text = slurp(json);
+  EXPECT_TRUE(valid_json_array(text)) << text;
+  EXPECT_EQ(count_of(text, "\"error\": \"cannot write the annotated video"), 1) << text;
+
+  r = run("ulimit -f 1; exec " + ubd_ + " detect --no-pose --every-frame --json " + json + " " + clip);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "cannot write " + json + ": File too large");
+  EXPECT_EQ(temp_files(dir_), 0);
+}
+
+// Row: the JSON pipe's reader goes away while the command is blocked writing to it: one line
+// "Broken pipe", rc 2 (SIGPIPE would kill the run), the unfinished annotated video removed; the
+// same for printed detections into a pipe whose reader is gone.
+TEST_F(HostileInput, ReaderLeavingTheJsonPipeIsAWriteError) {
+  const std::string clip = video("pipe.avi", 200);
+  const std::string fifo = dir_ + "/frames.json", out = dir_ + "/V", err = dir_ + "/epipe_err.txt";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  const int reader = open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  ASSERT_GE(reader, 0) << std::strerror(errno);
+  fcntl(reader, F_SETPIPE_SZ, 4096);
+  const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--every-frame", "--json", fifo, "--out", out, clip}, err);
+  ASSERT_GT(pid, 0);
+  const bool blocked = wait_until_blocked_in(pid, {"pipe_write"});
+  if (!blocked) kill(pid, SIGKILL);
+  close(reader);
+  ASSERT_TRUE(blocked) << "the command never blocked writing the full pipe: " << slurp(err);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string said = slurp(err);
+  EXPECT_EQ(count_of(said, "cannot write " + fifo + ": Broken pipe"), 1) << said;
+  EXPECT_FALSE(file_exists(out + "/pipe.avi"));
+  EXPECT_EQ(temp_files(out), 0);
+
+  // Printed detections into a pipe nobody reads (`ubd detect ... | head` once head is gone).
+  int ends[2];
+  ASSERT_EQ(pipe(ends), 0);
+  close(ends[0]);
+  const pid_t printer = start_ubd(ubd_, {"detect", "--no-pose", good_, good_}, err, ends[1]);
+  close(ends[1]);
+  ASSERT_GT(printer, 0);
+  ASSERT_EQ(waitpid(printer, &status, 0), printer);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(slurp(err), "ubd detect: cannot write to stdout: Broken pipe\n");
+}
+
 // Row: a truncated video is reported.
 TEST_F(HostileInput, TruncatedVideoIsReported) {
   const std::string clip = video("whole.avi", 40);
@@ -466,6 +709,29 @@ TEST_F(HostileInput, DecoderMessagesAreFoldedIntoOneLine) {
     EXPECT_EQ(r.status, 2) << r.err;
     expect_one_line(r, "cannot write to stdout");
   }
+}
+
+// Row: --json naming the descriptor of a stdout redirected to a file (/proc/self/fd/1, a link to
+// it, /dev/fd/1; /dev/stdout is the same, not run here: a failure as root would replace it).
+TEST_F(HostileInput, JsonToAStdoutRedirectedToAFileReachesTheFile) {
+  const std::string link = dir_ + "/my_stdout";
+  ASSERT_EQ(symlink("/proc/self/fd/1", link.c_str()), 0) << std::strerror(errno);
+  for (const std::string& json : {std::string("/proc/self/fd/1"), link, std::string("/dev/fd/1")}) {
+    SCOPED_TRACE(json);
+    const std::string out = dir_ + "/stdout.json";
+    spit(out, "[]\n");  // appended to, as `>>` asks
+    const Result r = run(ubd_ + " detect --no-pose --json " + json + " " + good_ + " >> " + out);
+    EXPECT_EQ(r.status, 0) << r.err;
+    const std::string text = slurp(out);
+    ASSERT_GT(text.size(), 3u);
+    EXPECT_EQ(text.substr(0, 3), "[]\n");
+    EXPECT_TRUE(valid_json_array(text.substr(3))) << text;
+    EXPECT_EQ(count_of(text, "\"width\": 472"), 1) << text;
+    EXPECT_EQ(temp_files(dir_), 0);
+  }
+  struct stat st {};
+  ASSERT_EQ(lstat(link.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link was replaced by a file";
 }
 
 // Outputs replace an earlier file only when complete; nothing temporary is left behind.

@@ -40,6 +40,8 @@ constexpr const char* kUsage =
     "  --variant a|b|c|d    channel set: a GM+HOG, b LUV+GM+HOG, c LUV+GM+HOG+LBP, d GM+HOG+LBP (default b)\n"
     "  --rounds LIST        trees per bootstrapping round (default 32,128,512,2048)\n"
     "  --boost discrete|real  leaf rule (default discrete, the toolbox's)\n"
+    "  --tree-depth D       levels of every tree, 1-4 (default 2, the paper's; depth 2 runs the engine's\n"
+    "                       SIMD kernels, other depths its scalar general walk)\n"
     "  --initial-neg N      random negative windows (default 10000)\n"
     "  --neg-per-image N    false positives mined per image and round (default 25)\n"
     "  --max-neg N          accumulated negatives kept (default 25000)\n"
@@ -100,16 +102,17 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << c.edge_cut_fraction << "\nedge_cut_cells " << c.edge_cut_max_bottom << "," << c.edge_cut_max_side
     << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
     << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop " << c.parts_per_crop << "\nboost "
-    << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\nnested_parts " << c.nested_part_negatives
-    << "\nmining_margin " << c.mining_margin << "\nnegative_upscales " << join_numbers(c.negative_upscales)
-    << "\nmirror_negative_images " << c.mirror_negative_images << "\nrotations " << c.rotations_deg.size()
-    << "\nextra_positives " << c.extra_positives_dir << "\npositive_box_csvs " << join(c.positive_box_csvs)
-    << "\nmax_positive_boxes " << c.max_positive_boxes << "\npositive_boxes " << r.positive_boxes << "\nseed " << c.seed
-    << "\nthreads " << c.threads << "\npositive_images " << r.positive_images << "\npositives " << r.positives
-    << "\npart_negatives " << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images "
-    << r.negative_images << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages "
-    << r.relaxed_stages << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall "
-    << r.training_positive_recall << "\nsample_seconds " << r.sample_seconds << "\n";
+    << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\ntree_depth " << c.tree_depth << "\nnested_parts "
+    << c.nested_part_negatives << "\nmining_margin " << c.mining_margin << "\nnegative_upscales "
+    << join_numbers(c.negative_upscales) << "\nmirror_negative_images " << c.mirror_negative_images << "\nrotations "
+    << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\npositive_box_csvs "
+    << join(c.positive_box_csvs) << "\nmax_positive_boxes " << c.max_positive_boxes << "\npositive_boxes "
+    << r.positive_boxes << "\nseed " << c.seed << "\nthreads " << c.threads << "\npositive_images " << r.positive_images
+    << "\npositives " << r.positives << "\npart_negatives " << r.part_negatives << "\nrandom_negatives "
+    << r.random_negatives << "\nnegative_images " << r.negative_images << "\nlowest_stage_threshold "
+    << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages << "\npositive_rejection "
+    << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall << "\nsample_seconds "
+    << r.sample_seconds << "\n";
   if (c.cascade_rule == CascadeRule::kTight) o << "cascade tight\ncascade_keep " << c.cascade_keep << "\n";
   if (c.max_positive_rejection != TrainerConfig{}.max_positive_rejection)
     o << "cascade_reject " << c.max_positive_rejection << "\n";
@@ -191,7 +194,11 @@ int run_train_detector(int argc, char** argv) {
     } else if (a == "--initial-neg") int_value(&cfg.initial_negatives);
     else if (a == "--neg-per-image") int_value(&cfg.negatives_per_image);
     else if (a == "--max-neg") int_value(&cfg.max_negatives);
-    else if (a == "--parts-per-crop") int_value(&cfg.parts_per_crop);
+    else if (a == "--tree-depth") {
+      const char* v = args.value();
+      if (!parse_int(v, &cfg.tree_depth, 1, ubd::train::kMaxTreeDepth))
+        args.refuse("--tree-depth expects 1.." + std::to_string(ubd::train::kMaxTreeDepth) + ", got '" + v + "'");
+    } else if (a == "--parts-per-crop") int_value(&cfg.parts_per_crop);
     else if (a == "--no-part-neg") cfg.person_part_negatives = false;
     else if (a == "--no-nested-parts") cfg.nested_part_negatives = false;
     else if (a == "--mining-margin") {

@@ -73,48 +73,55 @@ Split best_split(const QuantizedFeatures& d, const std::vector<int>& idx, const 
   return best;
 }
 
-// Trains one tree; fills per-sample leaf index so the caller can update weights.
-Depth2Tree train_tree(const QuantizedFeatures& d, const std::vector<double>& w, const std::vector<std::int8_t>& y,
-                      BoostKind kind, int threads, std::vector<std::uint8_t>* leaf_of, double* error) {
-  std::vector<int> all(static_cast<std::size_t>(d.samples));
-  std::iota(all.begin(), all.end(), 0);
-  const Split root = best_split(d, all, w, y, threads);
-  std::vector<int> side[2];
-  const std::uint8_t* r = d.row(root.feature);
-  for (int i : all) side[r[i] <= root.bin ? 0 : 1].push_back(i);
-  const Split child[2] = {best_split(d, side[0], w, y, threads), best_split(d, side[1], w, y, threads)};
-
-  Depth2Tree t;
-  t.feature[0] = root.feature;
-  t.bin[0] = static_cast<std::uint8_t>(root.bin);
-  double leaf_wp[4], leaf_wn[4];
-  for (int s = 0; s < 2; ++s) {
-    t.feature[1 + s] = child[s].feature;
-    t.bin[1 + s] = static_cast<std::uint8_t>(child[s].bin);
-    for (int k = 0; k < 2; ++k) leaf_wp[2 * s + k] = child[s].wp[k], leaf_wn[2 * s + k] = child[s].wn[k];
+// Trains one complete tree of `depth` levels, one split per node chosen on the samples that reach
+// it (level order, as the blob stores them); fills each sample's leaf index for the weight update.
+BoostedTree train_tree(const QuantizedFeatures& d, const std::vector<double>& w, const std::vector<std::int8_t>& y,
+                       BoostKind kind, int depth, int threads, std::vector<std::uint8_t>* leaf_of, double* error) {
+  BoostedTree t;
+  t.depth = depth;
+  const int splits = t.splits();
+  std::vector<std::vector<int>> reach(static_cast<std::size_t>(2 * splits + 1));  // samples at each node
+  reach[0].resize(static_cast<std::size_t>(d.samples));
+  std::iota(reach[0].begin(), reach[0].end(), 0);
+  std::vector<double> leaf_wp(static_cast<std::size_t>(t.leaves())), leaf_wn(leaf_wp.size());
+  for (int n = 0; n < splits; ++n) {
+    const std::vector<int>& here = reach[static_cast<std::size_t>(n)];
+    const Split split = best_split(d, here, w, y, threads);
+    t.feature[n] = split.feature;
+    t.bin[n] = static_cast<std::uint8_t>(split.bin);
+    t.threshold[n] = d.threshold(split.feature, split.bin);
+    const std::uint8_t* r = d.row(split.feature);
+    for (int i : here) reach[static_cast<std::size_t>(2 * n + (r[i] <= split.bin ? 1 : 2))].push_back(i);
+    if (2 * n + 1 >= splits) {  // children are leaves: their weights are the split's two sides
+      for (int k = 0; k < 2; ++k) {
+        leaf_wp[static_cast<std::size_t>(2 * n + 1 + k - splits)] = split.wp[k];
+        leaf_wn[static_cast<std::size_t>(2 * n + 1 + k - splits)] = split.wn[k];
+      }
+    }
   }
-  for (int k = 0; k < 3; ++k) t.threshold[k] = d.threshold(t.feature[k], t.bin[k]);
 
   double err = 0;
-  for (int k = 0; k < 4; ++k) err += std::min(leaf_wp[k], leaf_wn[k]);
+  for (int k = 0; k < t.leaves(); ++k)
+    err += std::min(leaf_wp[static_cast<std::size_t>(k)], leaf_wn[static_cast<std::size_t>(k)]);
   const double total = std::accumulate(w.begin(), w.end(), 0.0);
   err /= total;
   if (kind == BoostKind::kDiscrete) {
     const double e = std::clamp(err, kMinError, 1 - kMinError);
     const double alpha = std::clamp(0.5 * std::log((1 - e) / e), -kMaxAlpha, kMaxAlpha);
-    for (int k = 0; k < 4; ++k) t.leaf[k] = static_cast<float>(leaf_wp[k] >= leaf_wn[k] ? alpha : -alpha);
+    for (int k = 0; k < t.leaves(); ++k)
+      t.leaf[k] = static_cast<float>(
+          leaf_wp[static_cast<std::size_t>(k)] >= leaf_wn[static_cast<std::size_t>(k)] ? alpha : -alpha);
   } else {
-    for (int k = 0; k < 4; ++k) {
-      const double v = 0.5 * std::log((leaf_wp[k] / total + kRealSmoothing) / (leaf_wn[k] / total + kRealSmoothing));
+    for (int k = 0; k < t.leaves(); ++k) {
+      const double v = 0.5 * std::log((leaf_wp[static_cast<std::size_t>(k)] / total + kRealSmoothing) /
+                                      (leaf_wn[static_cast<std::size_t>(k)] / total + kRealSmoothing));
       t.leaf[k] = static_cast<float>(std::clamp(v, -kMaxRealLeaf, kMaxRealLeaf));
     }
   }
   leaf_of->resize(static_cast<std::size_t>(d.samples));
-  for (int s = 0; s < 2; ++s) {
-    const std::uint8_t* c = d.row(t.feature[1 + s]);
-    for (int i : side[s])
-      (*leaf_of)[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(2 * s + (c[i] <= t.bin[1 + s] ? 0 : 1));
-  }
+  for (int k = 0; k < t.leaves(); ++k)
+    for (int i : reach[static_cast<std::size_t>(splits + k)])
+      (*leaf_of)[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(k);
   *error = err;
   return t;
 }
@@ -137,7 +144,7 @@ BoostedModel boost_trees(const QuantizedFeatures& data, const std::vector<std::i
   std::vector<std::uint8_t> leaf_of;
   for (int t = 0; t < options.trees; ++t) {
     double err = 0;
-    Depth2Tree tree = train_tree(data, w, labels, options.kind, options.threads, &leaf_of, &err);
+    BoostedTree tree = train_tree(data, w, labels, options.kind, options.tree_depth, options.threads, &leaf_of, &err);
     if (t == 0) stats->first_error = err;
     stats->last_error = err;
     double sum = 0;

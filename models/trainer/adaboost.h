@@ -1,4 +1,4 @@
-// Boosting of depth-2 trees on quantised features.
+// Boosting of complete trees (depth 2 by default, the paper's) on quantised features.
 //
 // Every split is chosen the toolbox's way: over all features and the 255 bin boundaries,
 // the one minimising the weighted classification error of its two sides
@@ -25,6 +25,7 @@ enum class BoostKind { kDiscrete, kReal };
 struct BoostOptions {
   int trees = 2048;
   BoostKind kind = BoostKind::kDiscrete;
+  int tree_depth = 2;  // 1..kMaxTreeDepth
   int threads = 2;
   std::string progress_label = "boosting";
 };

@@ -1,9 +1,11 @@
-// The trainer's boosted model: depth-2 trees over the window feature vector, with the
-// detector's cascade rule (sum leaves; reject once the running sum <= stage threshold).
+// The trainer's boosted model: complete binary trees of depth 1..kMaxTreeDepth over the window
+// feature vector, with the detector's cascade rule (sum leaves; reject once the running sum <=
+// stage threshold).
 //
-// Tree layout (matches the blob's 7-node trees): split 0 is the root, split 1 its left child,
-// split 2 its right child; leaves 0..3 are left-left, left-right, right-left, right-right.
-// A split goes left when feature < threshold.
+// Tree layout (the blob's: node n's children are 2n+1 and 2n+2): splits 0 .. 2^depth - 2 in level
+// order, leaves 0 .. 2^depth - 1 from left to right. At depth 2: split 0 is the root, split 1 its
+// left child, split 2 its right child; leaves 0..3 are left-left, left-right, right-left,
+// right-right. A split goes left when feature < threshold.
 #pragma once
 
 #include <cstddef>
@@ -12,21 +14,28 @@
 
 namespace ubd::train {
 
-struct Depth2Tree {
-  int feature[3] = {0, 0, 0};
-  float threshold[3] = {0, 0, 0};
-  std::uint8_t bin[3] = {0, 0, 0};  // the same splits on quantised data: left when bin <= this
-  float leaf[4] = {0, 0, 0, 0};
+constexpr int kMaxTreeDepth = 4;
+
+struct BoostedTree {
+  static constexpr int kMaxSplits = (1 << kMaxTreeDepth) - 1;
+  int depth = 2;
+  int feature[kMaxSplits] = {};
+  float threshold[kMaxSplits] = {};
+  std::uint8_t bin[kMaxSplits] = {};  // the same splits on quantised data: left when bin <= this
+  float leaf[kMaxSplits + 1] = {};
+
+  int splits() const { return (1 << depth) - 1; }
+  int leaves() const { return 1 << depth; }
 };
 
-inline int leaf_index(const Depth2Tree& t, const float* x) {
-  const bool left = x[t.feature[0]] < t.threshold[0];
-  const int s = left ? 1 : 2;
-  return (left ? 0 : 2) + (x[t.feature[s]] < t.threshold[s] ? 0 : 1);
+inline int leaf_index(const BoostedTree& t, const float* x) {
+  int n = 0;
+  for (int level = 0; level < t.depth; ++level) n = 2 * n + (x[t.feature[n]] < t.threshold[n] ? 1 : 2);
+  return n - t.splits();
 }
 
 struct BoostedModel {
-  std::vector<Depth2Tree> trees;
+  std::vector<BoostedTree> trees;
   // Reject once the running sum <= stage_thresholds[t] after tree t; empty = the toolbox's
   // constant -1 (cascade_calibration.h fills it).
   std::vector<float> stage_thresholds;

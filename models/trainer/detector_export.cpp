@@ -5,7 +5,8 @@
 namespace ubd::train {
 
 DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig& ch, const WindowGeometry& g) {
-  constexpr int kNodes = 7;
+  const int depth = model.trees.empty() ? 2 : model.trees[0].depth;
+  const int splits = (1 << depth) - 1, nodes = 2 * splits + 1;
   DetectorModelData d;
   detector_blob::DetectorParams& p = d.params;
   p = default_detector_params();
@@ -15,8 +16,8 @@ DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig
   p.padded_w = g.padded_w;
   p.stride = ch.shrink;
   p.tree_count = static_cast<std::int32_t>(model.trees.size());
-  p.nodes_per_tree = kNodes;
-  p.tree_depth = 2;
+  p.nodes_per_tree = nodes;
+  p.tree_depth = depth == 2 ? 2 : 0;  // 2 selects the engine's depth-2 kernels; 0 is its general walk
   p.color_mode = static_cast<std::int32_t>(ch.color);
   p.grad_mag = ch.grad_mag ? 1 : 0;
   p.orient_bins = ch.orient_bins;
@@ -40,13 +41,12 @@ DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig
   p.min_w = pyr.min_w;
 
   for (std::size_t ti = 0; ti < model.trees.size(); ++ti) {
-    const Depth2Tree& t = model.trees[ti];
+    const BoostedTree& t = model.trees[ti];
     d.stage_thresholds.push_back(model.stage_threshold(ti));
-    // Node order: 0 root, 1/2 its children, 3..6 the leaves LL, LR, RL, RR.
-    const std::uint32_t children[kNodes] = {1, 3, 5, 0, 0, 0, 0};
-    for (int n = 0; n < kNodes; ++n) {
-      d.children.push_back(children[n]);
-      if (n < 3) {
+    // Node order: the splits in level order (node n's children are 2n+1, 2n+2), then the leaves.
+    for (int n = 0; n < nodes; ++n) {
+      if (n < splits) {
+        d.children.push_back(static_cast<std::uint32_t>(2 * n + 1));
         const FeaturePosition fp = feature_position(t.feature[n], g.cells_h(), g.cells_w());
         d.features.push_back(detector_blob::FeatureRef{static_cast<std::uint16_t>(fp.channel),
                                                        static_cast<std::uint16_t>(fp.row),
@@ -54,9 +54,10 @@ DetectorModelData export_detector(const BoostedModel& model, const ChannelConfig
         d.thresholds.push_back(t.threshold[n]);
         d.values.push_back(0.f);
       } else {
+        d.children.push_back(0);
         d.features.push_back(detector_blob::FeatureRef{0, 0, 0, 0});
         d.thresholds.push_back(0.f);
-        d.values.push_back(t.leaf[n - 3]);
+        d.values.push_back(t.leaf[n - splits]);
       }
     }
   }

@@ -1,4 +1,4 @@
-// The trained model as detector blob data (engine/detect/detector_format.h): 7-node trees,
+// The trained model as detector blob data (engine/detect/detector_format.h): complete trees,
 // features as (channel, row, col) in the padded window, the window geometry, the channel set
 // and the detector pyramid the features were computed with.
 #pragma once

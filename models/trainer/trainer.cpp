@@ -43,6 +43,8 @@ bool check_config(const TrainerConfig& c, std::string* error) {
   for (std::size_t i = 0; i < c.rounds.size(); ++i)
     if (c.rounds[i] <= 0 || (i && c.rounds[i] < c.rounds[i - 1]))
       return *error = "rounds must be positive and non-decreasing tree counts", false;
+  if (c.tree_depth < 1 || c.tree_depth > kMaxTreeDepth)
+    return *error = "tree depth must be 1.." + std::to_string(kMaxTreeDepth), false;
   if (c.threads < 1) return *error = "threads must be >= 1", false;
   if (c.rotations_deg.empty()) return *error = "no positive rotations (0 alone keeps the crops as they are)", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
@@ -165,6 +167,7 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     BoostOptions bo;
     bo.trees = rr.trees;
     bo.kind = cfg.boost;
+    bo.tree_depth = cfg.tree_depth;
     bo.threads = cfg.threads;
     bo.progress_label = "  boosting";
     BoostStats stats;

@@ -39,6 +39,7 @@ struct TrainerConfig {
   WindowGeometry geometry;                         // window_geometry(shape) unless changed
   std::vector<int> rounds = {32, 128, 512, 2048};  // trees per bootstrapping round; the last is the model
   BoostKind boost = BoostKind::kDiscrete;
+  int tree_depth = 2;  // levels of every tree, 1..kMaxTreeDepth (the paper: 2)
 
   // Samples.
   std::vector<double> rotations_deg = {-3.0, 0.0, 3.0};

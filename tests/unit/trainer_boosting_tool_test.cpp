@@ -1,14 +1,18 @@
-// Quantisation, depth-2 tree boosting and soft-cascade calibration on synthetic data whose
-// answer is known by construction.
+// Quantisation, tree boosting (depth 2, and the other depths), export of the trees in the blob's
+// layout, and soft-cascade calibration on synthetic data whose answer is known by construction.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "engine/detect/cascade_model.h"
 #include "models/trainer/adaboost.h"
+#include "models/trainer/blob_cascade.h"
 #include "models/trainer/cascade_calibration.h"
+#include "models/trainer/detector_export.h"
 #include "models/trainer/quantized_features.h"
+#include "models/trainer/window_geometry.h"
 
 namespace ubd::train {
 namespace {
@@ -85,7 +89,7 @@ TEST(Boosting, FindsTheInformativeFeaturesAndFitsTheData) {
     EXPECT_LT(stats.first_error, 0.5);
     if (kind == BoostKind::kDiscrete) {  // braces: EXPECT_* expands to an if/else
       for (const auto& t : m.trees)
-        for (float v : t.leaf) EXPECT_FLOAT_EQ(std::abs(v), std::abs(t.leaf[0]));  // +-alpha
+        for (int k = 0; k < t.leaves(); ++k) EXPECT_FLOAT_EQ(std::abs(t.leaf[k]), std::abs(t.leaf[0]));  // +-alpha
     }
   }
 }
@@ -111,6 +115,84 @@ TEST(Boosting, SameTreesForAnyThreadCount) {
       EXPECT_EQ(a.trees[t].threshold[k], b.trees[t].threshold[k]);
       EXPECT_EQ(a.trees[t].leaf[k], b.trees[t].leaf[k]);
     }
+}
+
+// Labels by the sign of x0 * x1 * x2 (three-way parity) over features that are otherwise noise:
+// no sum of functions of two features each predicts it better than chance, so depth-2 trees
+// cannot learn it while depth-3 trees can.
+void parity(int n, int features, std::uint64_t seed, std::vector<float>* x, std::vector<std::int8_t>* y) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> g(0.f, 1.f);
+  x->assign(static_cast<std::size_t>(n) * features, 0.f);
+  y->assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    float* row = x->data() + static_cast<std::size_t>(i) * features;
+    for (int f = 0; f < features; ++f) row[f] = g(rng);
+    (*y)[static_cast<std::size_t>(i)] = row[0] * row[1] * row[2] > 0 ? 1 : -1;
+  }
+}
+
+TEST(TreeDepth, ThreeLevelsLearnWhatTwoCannot) {
+  std::vector<float> x, xt;
+  std::vector<std::int8_t> y, yt;
+  parity(4000, kFeatures, 21, &x, &y);
+  parity(4000, kFeatures, 22, &xt, &yt);  // held out
+  const QuantizedFeatures q = quantize_features(x, 4000, kFeatures, 2);
+  double held_out_error[5] = {};
+  for (int depth : {2, 3}) {
+    BoostOptions o;
+    o.trees = 64;
+    o.kind = BoostKind::kReal;
+    o.tree_depth = depth;
+    BoostStats stats;
+    const BoostedModel m = boost_trees(q, y, o, &stats);
+    ASSERT_EQ(m.trees.size(), 64u);
+    for (const BoostedTree& t : m.trees) ASSERT_EQ(t.depth, depth);
+    held_out_error[depth] = training_error(m, xt, yt);
+  }
+  EXPECT_GT(held_out_error[2], 0.35) << "depth 2 should be near chance on three-way parity";
+  EXPECT_LT(held_out_error[3], 0.15) << "depth 3 should learn it";
+}
+
+// Every depth exports to the blob's layout (node n's children 2n+1 and 2n+2, leaves after the
+// splits), the engine's model reader accepts it, and the engine's walk of the blob gives the
+// trainer's scores tree by tree. Depth 2 keeps the engine's fast-path flag.
+TEST(TreeDepth, ExportedTreesScoreAsTheTrainerScores) {
+  const WindowGeometry g = window_geometry(WindowShape::kUpperBody);
+  const ChannelConfig ch;
+  const int features = ch.channel_count() * g.cells_h() * g.cells_w();
+  constexpr int kSamples = 600;
+  std::vector<float> x;
+  std::vector<std::int8_t> y;
+  parity(kSamples, features, 31, &x, &y);
+  const QuantizedFeatures q = quantize_features(x, kSamples, features, 2);
+  for (int depth = 1; depth <= kMaxTreeDepth; ++depth) {
+    SCOPED_TRACE("depth " + std::to_string(depth));
+    BoostOptions o;
+    o.trees = 8;
+    o.kind = BoostKind::kReal;
+    o.tree_depth = depth;
+    BoostStats stats;
+    const BoostedModel m = boost_trees(q, y, o, &stats);
+    std::string error;
+    std::vector<std::uint8_t> blob = build_detector_blob(export_detector(m, ch, g), &error);
+    ASSERT_FALSE(blob.empty()) << error;
+    CascadeModel view;
+    ASSERT_EQ(view.open(blob.data(), blob.size()), Status::kOk) << view.error();
+    EXPECT_EQ(view.nodes_per_tree(), (2 << depth) - 1);
+    EXPECT_EQ(view.params().tree_depth, depth == 2 ? 2 : 0);
+    const BlobCascadeTraces traces(view, g, x);
+    ASSERT_EQ(traces.samples(), static_cast<std::size_t>(kSamples));
+    std::vector<float> running(m.trees.size());
+    for (int i = 0; i < kSamples; ++i) {
+      traces.trace(static_cast<std::size_t>(i), running.data());
+      float h = 0;
+      for (std::size_t t = 0; t < m.trees.size(); ++t) {
+        h += m.trees[t].leaf[leaf_index(m.trees[t], x.data() + static_cast<std::size_t>(i) * features)];
+        ASSERT_EQ(running[t], h) << "sample " << i << " tree " << t;
+      }
+    }
+  }
 }
 
 TEST(Calibration, KeepsTheRequestedShareOfPositives) {

@@ -87,6 +87,9 @@ TEST(TrainerRefuses, InconsistentConfig) {
   c.geometry = WindowGeometry{};
   c.rotations_deg = {};
   EXPECT_NE(train_error(c).find("no positive rotations"), std::string::npos);
+  c.rotations_deg = {0.0};
+  c.tree_depth = kMaxTreeDepth + 1;
+  EXPECT_NE(train_error(c).find("tree depth must be 1.."), std::string::npos);
 }
 
 struct CommandResult {
@@ -127,6 +130,16 @@ TEST(TrainerCommandRefuses, RotationsOutsidePlusMinus45AndBadLists) {
   const CommandResult r = train_command("--rounds 32,128,");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("--rounds expects"), std::string::npos) << r.err;
+}
+
+TEST(TrainerCommandRefuses, TreeDepthOutsideOneToFour) {
+  if (!test::file_exists(test::built_bin_dir() + "/ubd-offline")) GTEST_SKIP() << "ubd-offline not built";
+  for (const char* bad : {"0", "5", "2x", "", " 3"}) {
+    SCOPED_TRACE(bad);
+    const CommandResult r = train_command(std::string("--tree-depth '") + bad + "'");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, std::string("train-detector: --tree-depth expects 1..4, got '") + bad + "'\n");
+  }
 }
 
 }  // namespace

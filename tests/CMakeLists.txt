@@ -63,8 +63,12 @@ endif()
 # (runtime_sample_json_test; tolerances there).
 if(TARGET ubd)
   set(UBD_RUNTIME_JSON ${CMAKE_BINARY_DIR}/tests/runtime_sample.json)
+  # Written under a name of its own and renamed into place, so that two test runs over one build
+  # at once never read each other's half-written file (both write the same JSON).
+  string(REPLACE ";" " " ubd_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
   add_test(NAME runtime_sample_detect
-    COMMAND ubd detect --json ${UBD_RUNTIME_JSON} ${CMAKE_SOURCE_DIR}/models/samples/pennfudan_FudanPed00047.ppm)
+    COMMAND sh -c "${ubd_emulator} '$<TARGET_FILE:ubd>' detect --json '${UBD_RUNTIME_JSON}.$$' \
+'${CMAKE_SOURCE_DIR}/models/samples/pennfudan_FudanPed00047.ppm' && mv '${UBD_RUNTIME_JSON}.$$' '${UBD_RUNTIME_JSON}'")
   set_tests_properties(runtime_sample_detect PROPERTIES FIXTURES_SETUP runtime_sample TIMEOUT 600)
   set_tests_properties(runtime_sample_json_test PROPERTIES FIXTURES_REQUIRED runtime_sample
     ENVIRONMENT "UBD_RUNTIME_JSON=${UBD_RUNTIME_JSON}")

@@ -37,11 +37,13 @@ if ! command -v clang-format > /dev/null; then
 fi
 
 status=0
-if ! clang-format --dry-run --Werror "${sources[@]}" 2> /tmp/ubd_check_format.$$; then
-  grep -oE '^[^:]+\.(c|cc|cpp|h|hpp)' /tmp/ubd_check_format.$$ | sort -u | sed 's/^/not formatted: /'
+# A file of this run's own (mktemp): two checks at once must not read each other's findings.
+findings=$(mktemp)
+trap 'rm -f "$findings"' EXIT
+if ! clang-format --dry-run --Werror "${sources[@]}" 2> "$findings"; then
+  grep -oE '^[^:]+\.(c|cc|cpp|h|hpp)' "$findings" | sort -u | sed 's/^/not formatted: /'
   status=1
 fi
-rm -f /tmp/ubd_check_format.$$
 mapfile -t others < <(files_matching '*CMakeLists.txt' '*.cmake' '*.sh' '*.py')
 # Columns are characters, not bytes (a UTF-8 dash is one column, as clang-format counts it).
 long=$(python3 - "$max_columns" "${sources[@]}" "${others[@]}" <<'PY'

@@ -4,6 +4,7 @@
 # engine's (REFERENCE: the same detect_sample.cpp linked against the build tree).
 # With PYTHON (native builds with the module), the installed module is imported and run too.
 # -D: BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR C_COMPILER CXX_COMPILER IMAGE REFERENCE [TOOLCHAIN] [EMULATOR] [PYTHON]
+# (WORK_DIR: the prefix of the run's scratch folder, WORK_DIR.XXXXXX)
 cmake_minimum_required(VERSION 3.22)
 
 function(run)
@@ -15,9 +16,14 @@ function(run)
 endfunction()
 
 string(REPLACE "|" ";" EMULATOR "${EMULATOR}")
+# A folder of this run's own beside WORK_DIR (mktemp): two test runs over one build at once must
+# not remove or overwrite each other's install. Removed when the test passes, kept when it fails.
+execute_process(COMMAND mktemp -d ${WORK_DIR}.XXXXXX RESULT_VARIABLE rc OUTPUT_VARIABLE WORK_DIR
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "mktemp -d ${WORK_DIR}.XXXXXX failed (${rc})")
+endif()
 set(prefix ${WORK_DIR}/prefix)
-file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR})
 
 # The package's own install components only (the build may hold other installable programs).
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component ubd)
@@ -97,3 +103,4 @@ print(''.join('%.3f %.3f %.3f %.3f %.4f\\n' % (tuple(b) + (s,)) for b, s in rows
   endif()
   message(STATUS "installed Python module: same detections")
 endif()
+file(REMOVE_RECURSE ${WORK_DIR})

@@ -16,6 +16,7 @@
 
 #include "models/trainer/trainer.h"
 #include "models/trainer/window_geometry.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::test {
 
@@ -33,10 +34,10 @@ inline cv::Mat noise_image(int w, int h, std::uint64_t seed) {
 // Image i of a folder, w x h.
 using ImageMaker = std::function<cv::Mat(int w, int h, int i)>;
 
-// A fresh folder TempDir()/<name> holding img0.png .. img<count-1>.png made by `make`.
+// A fresh folder temp_path(name), of this test process alone, holding img0.png .. img<count-1>.png made by `make`.
 inline std::string image_folder(const std::string& name, int count, int w, int h, const ImageMaker& make) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  const fs::path dir = fs::path(temp_path(name));
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (int i = 0; i < count; ++i) cv::imwrite((dir / ("img" + std::to_string(i) + ".png")).string(), make(w, h, i));

@@ -12,6 +12,7 @@
 #include "engine/detect/detector_model.h"
 #include "engine/cli/blob_c_array.h"
 #include "tests/support/test_data.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd {
 namespace {
@@ -27,8 +28,7 @@ TEST(BlobCArray, IdentifierCheck) {
 TEST(BlobCArray, EngineLoadsTheLinkedArrayInPlace) {
   const std::vector<std::uint8_t> blob = test::read_bytes(test::data_path("../models/shipped/acfinria.ubm"));
   ASSERT_FALSE(blob.empty());
-  const std::string dir = testing::TempDir();
-  const std::string c_path = dir + "/ubd_blob_array.c", so_path = dir + "/ubd_blob_array.so";
+  const std::string c_path = test::temp_path("blob_array.c"), so_path = test::temp_path("blob_array.so");
   {
     std::ofstream out(c_path);
     out << blob_to_c_source(blob, "ubd_test_model", "acfinria.ubm");

@@ -25,6 +25,7 @@
 #include "models/format/bundle_blob.h"
 #include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd {
 namespace {
@@ -152,7 +153,7 @@ TEST(FppiCalibration, AffineMapSendsTheMembersPointsOntoTheReferences) {
 // --- the commands ---------------------------------------------------------------------------
 
 int run(const std::string& cmd, std::string* out, std::string* err) {
-  return test::run_shell(cmd, testing::TempDir() + "/ubd_bundle_command", out, err);
+  return test::run_shell(cmd, test::temp_path("bundle_command"), out, err);
 }
 
 class BundleCommand : public ::testing::Test {
@@ -160,7 +161,7 @@ class BundleCommand : public ::testing::Test {
   void SetUp() override {
     ubd_ = test::built_bin_dir() + "/ubd";
     if (!test::file_exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
-    dir_ = testing::TempDir() + "/ubd_bundle_cmd";
+    dir_ = test::temp_path("bundle_cmd");
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_ + "/neg").c_str());
     // Stand-in "negatives" for the mechanics (the real ones are ../shared/data/negatives):
     // the golden frames and crops of them, so that both members fire often enough.

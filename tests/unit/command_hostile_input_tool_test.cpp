@@ -30,6 +30,7 @@
 
 #include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
+#include "tests/support/temp_path.h"
 
 namespace {
 
@@ -50,8 +51,8 @@ struct Result {
 Result run(const std::string& cmd) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r;
-  r.status = ubd::test::run_shell("timeout -s KILL 120 sh -c '" + cmd + "'", testing::TempDir() + "/ubd_hostile",
-                                  nullptr, &r.err);
+  r.status = ubd::test::run_shell("timeout -s KILL 120 sh -c '" + cmd + "'", ubd::test::temp_path("hostile"), nullptr,
+                                  &r.err);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -136,7 +137,7 @@ class HostileInput : public ::testing::Test {
     ubd_ = built_bin_dir() + "/ubd";
     offline_ = built_bin_dir() + "/ubd-offline";
     if (!file_exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
-    dir_ = testing::TempDir() + "/ubd_hostile";
+    dir_ = ubd::test::temp_path("hostile");
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
     sample_ = ubd::test::data_path("../models/samples/pennfudan_FudanPed00047.jpg");
     good_ = dir_ + "/good.jpg";

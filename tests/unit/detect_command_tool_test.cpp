@@ -19,6 +19,7 @@
 
 #include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
+#include "tests/support/temp_path.h"
 
 namespace {
 
@@ -28,7 +29,7 @@ using ubd::test::slurp;
 
 // Runs a command line; returns its exit status and its stderr in `err`.
 int run(const std::string& cmd, std::string* err) {
-  return ubd::test::run_shell(cmd, testing::TempDir() + "/ubd_detect", nullptr, err);
+  return ubd::test::run_shell(cmd, ubd::test::temp_path("detect"), nullptr, err);
 }
 
 class DetectCommand : public ::testing::Test {
@@ -36,7 +37,7 @@ class DetectCommand : public ::testing::Test {
   void SetUp() override {
     ubd_ = ubd::test::built_bin_dir() + "/ubd";
     if (!file_exists(ubd_)) GTEST_SKIP() << "ubd executable not built at " << ubd_;
-    dir_ = testing::TempDir() + "/ubd_detect_cmd";
+    dir_ = ubd::test::temp_path("detect_cmd");
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_ + "/images").c_str());
     ubd::test::RgbImage img;
     ASSERT_TRUE(ubd::test::read_ppm(ubd::test::data_path("golden/test640x480.ppm"), &img));

@@ -8,6 +8,7 @@
 #include "models/eval/annotation.h"
 #include "tests/support/box_expect.h"
 #include "tests/support/test_data.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::eval {
 namespace {
@@ -70,14 +71,14 @@ TEST(PascalAnnotation, RefusesMissingFilesAndBadBoxes) {
   EXPECT_FALSE(read_pascal_annotation(kRoot + "/Annotation/nope.txt", kRoot, &img, &err));
   EXPECT_NE(err.find("cannot open"), std::string::npos);
 
-  const std::string bad = ::testing::TempDir() + "/bad_box.txt";
+  const std::string bad = test::temp_path("bad_box.txt");
   std::ofstream(bad) << "Image size (X x Y x C) : 10 x 10 x 3\n"
                         "Bounding box for object 1 \"PASperson\" (Xmin, Ymin) - (Xmax, Ymax) : (5, 5) - (x, 9)\n";
   EXPECT_FALSE(read_pascal_annotation(bad, kRoot, &img, &err));
   EXPECT_NE(err.find(":2: unreadable bounding box"), std::string::npos) << err;
 
   std::vector<AnnotatedImage> set;
-  EXPECT_FALSE(read_pascal_dataset(::testing::TempDir() + "/no_such_dataset", &set, &err));
+  EXPECT_FALSE(read_pascal_dataset(test::temp_path("no_such_dataset"), &set, &err));
   EXPECT_NE(err.find("no Annotation/"), std::string::npos);
 }
 

@@ -11,11 +11,12 @@
 
 #include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd {
 namespace {
 
-const std::string kDir = testing::TempDir() + "/ubd_eval_detect_cmd";
+const std::string kDir = test::temp_path("eval_detect_cmd");
 const std::string kOffline = test::built_bin_dir() + "/ubd-offline";
 
 // `ubd-offline eval-detect` on the fixture with a fresh detection list, then OPTIONS: the exit

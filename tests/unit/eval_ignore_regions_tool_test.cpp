@@ -8,6 +8,7 @@
 #include "models/eval/evaluation.h"
 #include "models/eval/ignore_regions.h"
 #include "models/eval/matching.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::eval {
 namespace {
@@ -103,7 +104,7 @@ TEST(IgnoreRegions, LamrWithAndWithoutOnAConstructedSet) {
 }
 
 TEST(IgnoreRegions, ReadsTheCsvAndRefusesBadLines) {
-  const std::string path = ::testing::TempDir() + "/ignore.csv";
+  const std::string path = test::temp_path("ignore.csv");
   std::ofstream(path) << "image,x,y,w,h,kind\n"
                          "a.png,-10.5,40.25,62,62,person\n"
                          "a.png,1,2,3,4,group\n"

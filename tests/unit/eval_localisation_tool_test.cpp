@@ -8,6 +8,7 @@
 
 #include "models/eval/evaluation.h"
 #include "models/eval/localisation.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::eval {
 namespace {
@@ -56,7 +57,7 @@ TEST(Localisation, MatchesCsvHasOneLinePerPersonAndView) {
   DetectorScore full = score_detector("my, model", dets, truth);
   DetectorScore robot = full;
   robot.view = View::kRobot;
-  const std::string path = ::testing::TempDir() + "/matches.csv";
+  const std::string path = test::temp_path("matches.csv");
   std::string err;
   ASSERT_TRUE(write_matches_csv(path, {full, robot}, set, &err)) << err;
   std::ifstream in(path);

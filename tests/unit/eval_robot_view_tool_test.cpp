@@ -12,12 +12,13 @@
 #include "models/eval/robot_view.h"
 #include "models/eval/ubd_blob_source.h"
 #include "tests/support/test_data.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::eval {
 namespace {
 
 TEST(RobotView, CutRowOfAHandWrittenAnnotation) {
-  const std::string path = ::testing::TempDir() + "/robot_cut.txt";
+  const std::string path = test::temp_path("robot_cut.txt");
   std::ofstream(path)
       << "Image size (X x Y x C) : 120 x 100 x 3\n"
          "Bounding box for object 1 \"PASpersonWalking\" (Xmin, Ymin) - (Xmax, Ymax) : (11, 21) - (40, 100)\n"

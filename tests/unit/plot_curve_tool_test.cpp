@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/support/built_commands.h"
+#include "tests/support/temp_path.h"
 
 namespace {
 
@@ -22,7 +23,7 @@ class PlotCurve : public testing::Test {
   void SetUp() override {
     offline_ = built_bin_dir() + "/ubd-offline";
     if (!file_exists(offline_)) GTEST_SKIP() << "ubd-offline not built at " << offline_;
-    dir_ = testing::TempDir() + "/ubd_plot_curve";
+    dir_ = ubd::test::temp_path("plot_curve");
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
   }
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ + "/" + name) << text; }

@@ -5,13 +5,14 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "models/common/plot.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::plot {
 namespace {
 
 // The chart written to a temporary PNG and read back (empty, with a failure, when not written).
 cv::Mat drawn(const LineChart& c, const std::string& file_name) {
-  const std::string path = ::testing::TempDir() + "/" + file_name;
+  const std::string path = test::temp_path(file_name);
   std::string err;
   EXPECT_TRUE(write_line_chart(c, path, &err)) << err;
   const cv::Mat img = cv::imread(path);
@@ -64,14 +65,14 @@ TEST(Plot, RejectsBadRangesAndMismatchedHeatMaps) {
   c.log_x = true;
   c.x_min = 0;  // log axis cannot start at 0
   std::string err;
-  EXPECT_FALSE(write_line_chart(c, ::testing::TempDir() + "/x.png", &err));
+  EXPECT_FALSE(write_line_chart(c, test::temp_path("x.png"), &err));
   HeatMap m;
   m.row_labels = {"a", "b"};
   m.col_labels = {"a", "b"};
   m.values = {1, 2, 3};
-  EXPECT_FALSE(write_heat_map(m, ::testing::TempDir() + "/y.png", &err));
+  EXPECT_FALSE(write_heat_map(m, test::temp_path("y.png"), &err));
   m.values = {3, 1, 0, 4};
-  EXPECT_TRUE(write_heat_map(m, ::testing::TempDir() + "/y.png", &err)) << err;
+  EXPECT_TRUE(write_heat_map(m, test::temp_path("y.png"), &err)) << err;
 }
 
 }  // namespace

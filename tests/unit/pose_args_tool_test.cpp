@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tests/support/built_commands.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd {
 namespace {
@@ -14,8 +15,7 @@ const std::string kOffline = test::built_bin_dir() + "/ubd-offline";
 
 // The exit status of `ubd-offline train-pose OPTIONS --help`; its stderr in *err.
 int train_pose_help(const std::string& options, std::string* err) {
-  return test::run_shell(kOffline + " train-pose " + options + " --help", testing::TempDir() + "/ubd_pose_args",
-                         nullptr, err);
+  return test::run_shell(kOffline + " train-pose " + options + " --help", test::temp_path("pose_args"), nullptr, err);
 }
 
 TEST(PoseOptions, ValuesInRangeAreTaken) {

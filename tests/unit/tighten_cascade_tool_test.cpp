@@ -26,6 +26,7 @@
 #include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
 #include "tests/support/trainer_inputs.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::train {
 namespace {
@@ -76,7 +77,7 @@ class TightenCascade : public ::testing::Test {
                               [](int w, int h, int i) { return test::noise_image(w, h, 100 + i); });
     neg_ = test::image_folder("ubd_tighten_neg", 4, 160, 160,
                               [](int w, int h, int i) { return test::noise_image(w, h, 900 + i); });
-    dir_ = testing::TempDir() + "/ubd_tighten";
+    dir_ = test::temp_path("tighten");
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
     DetectorModelData model;
     std::string err;

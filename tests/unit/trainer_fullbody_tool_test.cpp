@@ -18,6 +18,7 @@
 #include "tests/support/box_expect.h"
 #include "tests/support/test_data.h"
 #include "tests/support/trainer_inputs.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::train {
 namespace {
@@ -80,7 +81,7 @@ TEST(FullBodyWindow, DetectionMapsToTheUpperBodySquare) {
 
 TEST(FullBodyWindow, RandomNegativesHaveTheModelAspect) {
   const WindowGeometry g = window_geometry(WindowShape::kFullBody);
-  const std::string dir = ::testing::TempDir() + "/ubd_fullbody_neg";
+  const std::string dir = test::temp_path("fullbody_neg");
   std::filesystem::create_directories(dir);
   cv::imwrite(dir + "/a.png", noise_image(300, 200, 1));
   std::vector<WindowJob> jobs;

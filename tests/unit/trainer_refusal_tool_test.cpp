@@ -12,6 +12,7 @@
 #include "models/trainer/trainer.h"
 #include "tests/support/built_commands.h"
 #include "tests/support/trainer_inputs.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::train {
 namespace {
@@ -98,9 +99,9 @@ struct CommandResult {
 // would fail in the trainer instead (status 1).
 CommandResult train_command(const std::string& options) {
   const std::string cmd = test::built_bin_dir() + "/ubd-offline train-detector --pos /nonexistent/pos --neg " +
-                          "/nonexistent/neg --out " + testing::TempDir() + "/ubd_never.ubm " + options;
+                          "/nonexistent/neg --out " + test::temp_path("never.ubm") + " " + options;
   CommandResult r;
-  r.status = test::run_shell(cmd, testing::TempDir() + "/ubd_train_command", nullptr, &r.err);
+  r.status = test::run_shell(cmd, test::temp_path("train_command"), nullptr, &r.err);
   return r;
 }
 

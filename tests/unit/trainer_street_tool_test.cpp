@@ -12,6 +12,7 @@
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
 #include "tests/support/trainer_inputs.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::train {
 namespace {
@@ -26,7 +27,7 @@ cv::Mat texture(int w, int h, int seed) {
 
 // DIR/frames/f<i>.jpg and DIR/person_masks/f<i>.png, a person blob at x 150..170, y 60..140.
 std::string make_street(const std::string& name, int count) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("ubd_street_" + name);
+  const fs::path dir = fs::path(test::temp_path("street_" + name));
   fs::remove_all(dir);
   fs::create_directories(dir / "frames");
   fs::create_directories(dir / "person_masks");

@@ -129,13 +129,13 @@ int run_eval_detect(int argc, char** argv) {
         return 2;
       }
     } else if (a == "--peers") {
-      std::string list = args.value();
-      if (list == "all") list = "haar,hog,dpm";
-      for (std::size_t s = 0, e; s <= list.size(); s = e + 1) {
-        e = list.find(',', s);
-        if (e == std::string::npos) e = list.size();
-        if (e > s) peers.push_back(list.substr(s, e - s));
+      const std::string v = args.value();
+      std::vector<std::string> names;
+      if (!ubd::cli::parse_name_list(v == "all" ? "haar,hog,dpm" : v, &names)) {
+        std::fprintf(stderr, "eval-detect: --peers needs a comma list without empty items, got '%s'\n", v.c_str());
+        return 2;
       }
+      peers.insert(peers.end(), names.begin(), names.end());
     } else {
       std::fprintf(stderr, "eval-detect: unknown option %s\n%s", a.c_str(), kUsage);
       return 2;

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <limits>
-#include <sstream>
 #include <type_traits>
 
 #include "engine/cli/number_text.h"
@@ -12,16 +11,15 @@ namespace ubd::cli {
 using pose::DataOptions;
 namespace {
 
-bool parse_feature_list(const std::string& text, std::vector<PoseFeatureSpec>* out) {
+// The features named, in order; false at the first name that is not one.
+bool parse_features(const std::vector<std::string>& names, std::vector<PoseFeatureSpec>* out) {
   out->clear();
-  std::stringstream ss(text);
-  std::string name;
-  while (std::getline(ss, name, ',')) {
+  for (const std::string& name : names) {
     PoseFeatureSpec s;
     if (!parse_pose_feature_name(name.c_str(), &s)) return false;
     out->push_back(s);
   }
-  return !out->empty();
+  return true;
 }
 
 // The readers below take the whole value (engine/cli/number_text.h: "5x" and "" are refused)
@@ -186,7 +184,9 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       if (!int_value(argv[0], opt, v, 0, kMaxCount, &a->mix.per_class)) return false;
     } else if (opt == "--features") {
       v = args.value();
-      if (!parse_feature_list(v, &a->features)) {
+      std::vector<std::string> names;
+      if (!append_names(argv[0], opt, v, &names)) return false;
+      if (!parse_features(names, &a->features)) {
         std::fprintf(stderr, "%s: bad feature list '%s'\n", argv[0], v);
         return false;
       }
@@ -269,9 +269,9 @@ bool parse_pose_args(int argc, char** argv, PoseArgs* a) {
       if (!append_list(argv[0], opt, v, 0.0, kMaxWeight, &a->ridges)) return false;
     } else if (opt == "--rules") {
       v = args.value();
-      std::stringstream ss(v);
-      std::string item;
-      while (std::getline(ss, item, ',')) {
+      std::vector<std::string> names;
+      if (!append_names(argv[0], opt, v, &names)) return false;
+      for (const std::string& item : names) {
         PoseDecision d;
         if (!parse_pose_decision(item.c_str(), &d)) {
           std::fprintf(stderr, "%s: unknown decision rule '%s'\n", argv[0], item.c_str());

@@ -70,5 +70,15 @@ TEST(EvalDetectCommand, IouThresholdIsStatedAndBadOnesAreRefused) {
   }
 }
 
+// An empty item is a slip, not a request for no peer: refused before any peer is made.
+TEST(EvalDetectCommand, PeerListsWithEmptyItemsAreRefused) {
+  if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
+  std::string out, err;
+  for (const char* bad : {"hog,,haar", "hog,", ",hog", ""}) {
+    EXPECT_EQ(eval_detect(std::string(" --peers '") + bad + "'", &out, &err), 2) << bad;
+    EXPECT_EQ(err, std::string("eval-detect: --peers needs a comma list without empty items, got '") + bad + "'\n");
+  }
+}
+
 }  // namespace
 }  // namespace ubd

@@ -27,7 +27,7 @@ TEST(PoseOptions, ValuesInRangeAreTaken) {
                 "--jitter-seed 9 --jitter-shift 0.1 --jitter-scale 0.2 --ranks 50,100 --caps 0,250 --ridges 0,0.1 "
                 "--lambdas 3,10 --train-geometry 1.2,0,-0.1 --test-geometry 0.9,0.05,0 "
                 "--cv-detector-like 0,0.1,0.02,0.1,0,0.2 --mixes inria,tud --mixes peta --classifiers pinv,linear "
-                "--classifier lasso",
+                "--classifier lasso --features hog,ms-a --rules share,residual-norm",
                 &err),
             0)
       << err;
@@ -75,6 +75,12 @@ TEST(PoseOptions, ValuesThatDoNotReadAreRefusedNamingOptionAndValue) {
       {"--classifiers", "pinv,,linear"},
       {"--classifiers", "pinv,"},
       {"--classifier", ""},
+      {"--features", "hog,,ms-a"},
+      {"--features", "hog,"},
+      {"--features", ""},
+      {"--rules", "share,,balanced"},
+      {"--rules", "share,"},
+      {"--rules", ",share"},
   };
   for (const auto& c : cases) {
     const std::string option = c[0], value = c[1];
@@ -84,6 +90,16 @@ TEST(PoseOptions, ValuesThatDoNotReadAreRefusedNamingOptionAndValue) {
     EXPECT_NE(err.find("got '" + value + "'"), std::string::npos) << err;
     EXPECT_EQ(err.find('\n'), err.size() - 1) << err;
   }
+}
+
+// An item that is there but is not a feature or a rule: the command's own line, exit 2.
+TEST(PoseOptions, UnknownFeaturesAndRulesAreRefused) {
+  if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
+  std::string err;
+  EXPECT_EQ(train_pose_help("--features hog,ms-x", &err), 2);
+  EXPECT_EQ(err, "train-pose: bad feature list 'hog,ms-x'\n");
+  EXPECT_EQ(train_pose_help("--rules share,median", &err), 2);
+  EXPECT_EQ(err, "train-pose: unknown decision rule 'median'\n");
 }
 
 }  // namespace

@@ -184,10 +184,7 @@ int run_train_detector(int argc, char** argv) {
       const std::string v = args.value();
       if (v == "discrete") cfg.boost = BoostKind::kDiscrete;
       else if (v == "real") cfg.boost = BoostKind::kReal;
-      else {
-        std::fprintf(stderr, "train-detector: --boost is discrete or real\n");
-        return 2;
-      }
+      else args.refuse("--boost is discrete or real");
     } else if (a == "--initial-neg") int_value(&cfg.initial_negatives);
     else if (a == "--neg-per-image") int_value(&cfg.negatives_per_image);
     else if (a == "--max-neg") int_value(&cfg.max_negatives);
@@ -209,10 +206,7 @@ int run_train_detector(int argc, char** argv) {
       if (v == "upperbody") cfg.shape = WindowShape::kUpperBody;
       else if (v == "fullbody") cfg.shape = WindowShape::kFullBody;
       else if (v == "halfbody") cfg.shape = WindowShape::kHalfBody;
-      else {
-        std::fprintf(stderr, "train-detector: --shape is upperbody, halfbody or fullbody\n");
-        return 2;
-      }
+      else args.refuse("--shape is upperbody, halfbody or fullbody");
     } else if (a == "--street-neg") cfg.street_negatives_dir = args.value();
     else if (a == "--street-margin") int_value(&cfg.street_mask_margin);
     else if (a == "--street-initial-neg") int_value(&cfg.street_initial_negatives);
@@ -222,10 +216,7 @@ int run_train_detector(int argc, char** argv) {
       const std::string v = args.value();
       if (v == "toolbox") cfg.cascade_rule = CascadeRule::kToolbox;
       else if (v == "tight") cfg.cascade_rule = CascadeRule::kTight;
-      else {
-        std::fprintf(stderr, "train-detector: --cascade is toolbox or tight\n");
-        return 2;
-      }
+      else args.refuse("--cascade is toolbox or tight");
     } else if (a == "--cascade-keep") {
       const char* v = args.value();
       if (!parse_double(v, &cfg.cascade_keep, 0.0, 1.0) || !(cfg.cascade_keep > 0.0)) {

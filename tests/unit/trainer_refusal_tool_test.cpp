@@ -130,5 +130,21 @@ TEST(TrainerCommandRefuses, RotationsOutsidePlusMinus45AndBadLists) {
   EXPECT_NE(r.err.find("--rounds expects"), std::string::npos) << r.err;
 }
 
+// The named choices: a value that is none of them gets one line that lists them, status 2.
+TEST(TrainerCommandRefuses, UnknownBoostShapeAndCascadeListingTheChoices) {
+  if (!test::file_exists(test::built_bin_dir() + "/ubd-offline")) GTEST_SKIP() << "ubd-offline not built";
+  const char* const cases[][2] = {
+      {"--boost gentle", "train-detector: --boost is discrete or real\n"},
+      {"--shape head", "train-detector: --shape is upperbody, halfbody or fullbody\n"},
+      {"--cascade loose", "train-detector: --cascade is toolbox or tight\n"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c[0]);
+    const CommandResult r = train_command(c[0]);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, c[1]);
+  }
+}
+
 }  // namespace
 }  // namespace ubd::train

@@ -11,11 +11,12 @@
 
 #include "tests/support/built_commands.h"
 #include "tests/support/test_data.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd {
 namespace {
 
-const std::string kDir = testing::TempDir() + "/ubd_eval_detect_cmd";
+const std::string kDir = test::temp_path("eval_detect_cmd");
 const std::string kOffline = test::built_bin_dir() + "/ubd-offline";
 
 // `ubd-offline eval-detect` on the fixture with a fresh detection list, then OPTIONS: the exit
@@ -66,6 +67,16 @@ TEST(EvalDetectCommand, IouThresholdIsStatedAndBadOnesAreRefused) {
     EXPECT_EQ(eval_detect(std::string(" --iou ") + bad, &out, &err), 2) << bad;
     EXPECT_NE(err.find(std::string("eval-detect: --iou ") + bad + ": expected a number in (0, 1)"), std::string::npos)
         << err;
+  }
+}
+
+// An empty item is a slip, not a request for no peer: refused before any peer is made.
+TEST(EvalDetectCommand, PeerListsWithEmptyItemsAreRefused) {
+  if (!test::file_exists(kOffline)) GTEST_SKIP() << "ubd-offline not built at " << kOffline;
+  std::string out, err;
+  for (const char* bad : {"hog,,haar", "hog,", ",hog", ""}) {
+    EXPECT_EQ(eval_detect(std::string(" --peers '") + bad + "'", &out, &err), 2) << bad;
+    EXPECT_EQ(err, std::string("eval-detect: --peers needs a comma list without empty items, got '") + bad + "'\n");
   }
 }
 

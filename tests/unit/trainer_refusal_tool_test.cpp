@@ -12,6 +12,7 @@
 #include "models/trainer/trainer.h"
 #include "tests/support/built_commands.h"
 #include "tests/support/trainer_inputs.h"
+#include "tests/support/temp_path.h"
 
 namespace ubd::train {
 namespace {
@@ -101,9 +102,9 @@ struct CommandResult {
 // would fail in the trainer instead (status 1).
 CommandResult train_command(const std::string& options) {
   const std::string cmd = test::built_bin_dir() + "/ubd-offline train-detector --pos /nonexistent/pos --neg " +
-                          "/nonexistent/neg --out " + testing::TempDir() + "/ubd_never.ubm " + options;
+                          "/nonexistent/neg --out " + test::temp_path("never.ubm") + " " + options;
   CommandResult r;
-  r.status = test::run_shell(cmd, testing::TempDir() + "/ubd_train_command", nullptr, &r.err);
+  r.status = test::run_shell(cmd, test::temp_path("train_command"), nullptr, &r.err);
   return r;
 }
 
@@ -139,6 +140,22 @@ TEST(TrainerCommandRefuses, TreeDepthOutsideOneToFour) {
     const CommandResult r = train_command(std::string("--tree-depth '") + bad + "'");
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(r.err, std::string("train-detector: --tree-depth expects 1..4, got '") + bad + "'\n");
+  }
+}
+
+// The named choices: a value that is none of them gets one line that lists them, status 2.
+TEST(TrainerCommandRefuses, UnknownBoostShapeAndCascadeListingTheChoices) {
+  if (!test::file_exists(test::built_bin_dir() + "/ubd-offline")) GTEST_SKIP() << "ubd-offline not built";
+  const char* const cases[][2] = {
+      {"--boost gentle", "train-detector: --boost is discrete or real\n"},
+      {"--shape head", "train-detector: --shape is upperbody, halfbody or fullbody\n"},
+      {"--cascade loose", "train-detector: --cascade is toolbox or tight\n"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c[0]);
+    const CommandResult r = train_command(c[0]);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, c[1]);
   }
 }
 

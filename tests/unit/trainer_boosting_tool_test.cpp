@@ -132,6 +132,15 @@ void parity(int n, int features, std::uint64_t seed, std::vector<float>* x, std:
   }
 }
 
+BoostedModel real_boost(const QuantizedFeatures& q, const std::vector<std::int8_t>& y, int trees, int depth) {
+  BoostOptions o;
+  o.trees = trees;
+  o.kind = BoostKind::kReal;
+  o.tree_depth = depth;
+  BoostStats stats;
+  return boost_trees(q, y, o, &stats);
+}
+
 TEST(TreeDepth, ThreeLevelsLearnWhatTwoCannot) {
   std::vector<float> x, xt;
   std::vector<std::int8_t> y, yt;
@@ -140,12 +149,7 @@ TEST(TreeDepth, ThreeLevelsLearnWhatTwoCannot) {
   const QuantizedFeatures q = quantize_features(x, 4000, kFeatures, 2);
   double held_out_error[5] = {};
   for (int depth : {2, 3}) {
-    BoostOptions o;
-    o.trees = 64;
-    o.kind = BoostKind::kReal;
-    o.tree_depth = depth;
-    BoostStats stats;
-    const BoostedModel m = boost_trees(q, y, o, &stats);
+    const BoostedModel m = real_boost(q, y, 64, depth);
     ASSERT_EQ(m.trees.size(), 64u);
     for (const BoostedTree& t : m.trees) ASSERT_EQ(t.depth, depth);
     held_out_error[depth] = training_error(m, xt, yt);
@@ -168,12 +172,7 @@ TEST(TreeDepth, ExportedTreesScoreAsTheTrainerScores) {
   const QuantizedFeatures q = quantize_features(x, kSamples, features, 2);
   for (int depth = 1; depth <= kMaxTreeDepth; ++depth) {
     SCOPED_TRACE("depth " + std::to_string(depth));
-    BoostOptions o;
-    o.trees = 8;
-    o.kind = BoostKind::kReal;
-    o.tree_depth = depth;
-    BoostStats stats;
-    const BoostedModel m = boost_trees(q, y, o, &stats);
+    const BoostedModel m = real_boost(q, y, 8, depth);
     std::string error;
     std::vector<std::uint8_t> blob = build_detector_blob(export_detector(m, ch, g), &error);
     ASSERT_FALSE(blob.empty()) << error;

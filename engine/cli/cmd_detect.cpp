@@ -4,10 +4,10 @@
 // images, video files or cameras (camera:N). Single-threaded. OpenCV decodes and draws only.
 #include <signal.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -122,28 +122,19 @@ int parse(int argc, char** argv, Options* o) {
       const std::string n = args.value();
       int frames = 0;
       // The whole value, in range: "5x" or an overflow is a mistake, not 5 or "unlimited".
-      if (!parse_int(n, &frames, 1)) {
-        std::fprintf(stderr, "ubd detect: --max-frames needs a positive integer, got '%s'\n", n.c_str());
-        return 2;
-      }
+      if (!parse_int(n, &frames, 1)) args.refuse("--max-frames needs a positive integer, got '" + n + "'");
       o->max_frames = frames;
     } else if (a == "--threads") {
       const std::string n = args.value();
       int t = 0;
-      if (!parse_int(n, &t, 1, DetectorLimits::kMaxWorkers)) {
-        std::fprintf(stderr, "ubd detect: --threads needs a number from 1 to %d\n", DetectorLimits::kMaxWorkers);
-        return 2;
-      }
+      if (!parse_int(n, &t, 1, DetectorLimits::kMaxWorkers))
+        args.refuse("--threads needs a number from 1 to " + std::to_string(DetectorLimits::kMaxWorkers));
       o->threads = t;
     } else if (a == "--min-score") {
       const std::string v = args.value();
-      if (!parse_double(v, &o->min_score)) {
-        std::fprintf(stderr, "ubd detect: --min-score needs a number, got '%s'\n", v.c_str());
-        return 2;
-      }
+      if (!parse_double(v, &o->min_score)) args.refuse("--min-score needs a number, got '" + v + "'");
     } else if (a.size() > 1 && a[0] == '-' && a[1] == '-') {
-      std::fprintf(stderr, "ubd detect: unknown option %s (see --help)\n", a.c_str());
-      return 2;
+      args.refuse("unknown option " + a + " (see --help)");
     } else {
       o->inputs.push_back(a);
     }
@@ -194,26 +185,12 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? p : p.substr(slash + 1);
 }
 
-// The absolute, lexically normal form of a path ("d/./x", "d//x" and "e/../d/x" are "<cwd>/d/x").
+// The absolute, lexically normal form of a path ("d/./x", "d//x" and "e/../d/x" are "<cwd>/d/x"),
+// also when nothing is there yet.
 std::string normal_path(const std::string& path) {
-  std::string whole = path;
-  char cwd[4096];
-  if (path.empty() || path[0] != '/') whole = std::string(getcwd(cwd, sizeof cwd) ? cwd : ".") + "/" + path;
-  std::vector<std::string> parts;
-  for (std::size_t from = 0; from <= whole.size();) {
-    std::size_t to = whole.find('/', from);
-    if (to == std::string::npos) to = whole.size();
-    const std::string part = whole.substr(from, to - from);
-    if (part == "..") {
-      if (!parts.empty()) parts.pop_back();
-    } else if (!part.empty() && part != ".") {
-      parts.push_back(part);
-    }
-    from = to + 1;
-  }
-  std::string out;
-  for (const std::string& part : parts) out += "/" + part;
-  return out.empty() ? "/" : out;
+  std::error_code ec;
+  const std::filesystem::path whole = std::filesystem::absolute(path, ec);
+  return (ec ? std::filesystem::path(path) : whole).lexically_normal().string();
 }
 
 // Whether two outputs would land on the same file, also when neither exists yet (the JSON is

@@ -165,22 +165,14 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--variant") {
       const char* v = args.value();
       variant = v[0];
-      if (std::strlen(v) != 1 || !variant_channels(variant, &cfg.channels)) {
-        std::fprintf(stderr, "train-detector: unknown variant '%s' (a, b, c or d)\n", v);
-        return 2;
-      }
+      if (std::strlen(v) != 1 || !variant_channels(variant, &cfg.channels))
+        args.refuse(std::string("unknown variant '") + v + "' (a, b, c or d)");
     } else if (a == "--rounds") {
-      if (!parse_int_list(args.value(), &cfg.rounds)) {
-        std::fprintf(stderr, "train-detector: --rounds expects a comma list of tree counts\n");
-        return 2;
-      }
+      if (!parse_int_list(args.value(), &cfg.rounds)) args.refuse("--rounds expects a comma list of tree counts");
     } else if (a == "--neg-upscales") {
       const char* v = args.value();
-      if (!parse_double_list(v, &cfg.negative_upscales, 1.0, 4.0)) {
-        std::fprintf(stderr, "train-detector: --neg-upscales expects a comma list of factors within [1, 4], got '%s'\n",
-                     v);
-        return 2;
-      }
+      if (!parse_double_list(v, &cfg.negative_upscales, 1.0, 4.0))
+        args.refuse(std::string("--neg-upscales expects a comma list of factors within [1, 4], got '") + v + "'");
     } else if (a == "--neg-mirror") {
       cfg.mirror_negative_images = true;
     } else if (a == "--boost") {
@@ -201,10 +193,8 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--mining-margin") {
       const char* v = args.value();
       double margin = 0;
-      if (!parse_double(v, &margin, 0.0, 1e6)) {
-        std::fprintf(stderr, "train-detector: --mining-margin expects a number >= 0, got '%s'\n", v);
-        return 2;
-      }
+      if (!parse_double(v, &margin, 0.0, 1e6))
+        args.refuse(std::string("--mining-margin expects a number >= 0, got '") + v + "'");
       cfg.mining_margin = static_cast<float>(margin);
     } else if (a == "--object") int_value(&object_px);
     else if (a == "--padded") int_value(&padded_px);
@@ -226,16 +216,12 @@ int run_train_detector(int argc, char** argv) {
       else args.refuse("--cascade is toolbox or tight");
     } else if (a == "--cascade-keep") {
       const char* v = args.value();
-      if (!parse_double(v, &cfg.cascade_keep, 0.0, 1.0) || !(cfg.cascade_keep > 0.0)) {
-        std::fprintf(stderr, "train-detector: --cascade-keep expects a fraction in (0, 1], got '%s'\n", v);
-        return 2;
-      }
+      if (!parse_double(v, &cfg.cascade_keep, 0.0, 1.0) || !(cfg.cascade_keep > 0.0))
+        args.refuse(std::string("--cascade-keep expects a fraction in (0, 1], got '") + v + "'");
     } else if (a == "--cascade-reject") {
       const char* v = args.value();
-      if (!parse_double(v, &cfg.max_positive_rejection, 0.0, 1.0) || !(cfg.max_positive_rejection < 1.0)) {
-        std::fprintf(stderr, "train-detector: --cascade-reject expects a fraction in [0, 1), got '%s'\n", v);
-        return 2;
-      }
+      if (!parse_double(v, &cfg.max_positive_rejection, 0.0, 1.0) || !(cfg.max_positive_rejection < 1.0))
+        args.refuse(std::string("--cascade-reject expects a fraction in [0, 1), got '") + v + "'");
     } else if (a == "--max-neg-images") int_value(&cfg.max_negative_images);
     else {
       std::fprintf(stderr, "train-detector: unknown option %s\n%s", a.c_str(), kUsage);

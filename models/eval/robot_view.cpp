@@ -9,11 +9,19 @@ const char* view_name(View v) { return v == View::kFull ? "full" : "robot"; }
 
 bool parse_views(const std::string& list, std::vector<View>* out, std::string* error) {
   out->clear();
+  if (list.empty()) {
+    *error = "no view given (full, robot)";
+    return false;
+  }
   for (std::size_t s = 0, e; s <= list.size(); s = e + 1) {
     e = list.find(',', s);
     if (e == std::string::npos) e = list.size();
     const std::string name = list.substr(s, e - s);
-    if (name.empty()) continue;
+    if (name.empty()) {
+      // "full," or "full,,robot" is a slip, not a request for fewer views.
+      *error = "empty item in the view list '" + list + "' (full, robot)";
+      return false;
+    }
     View v;
     if (name == "full") v = View::kFull;
     else if (name == "robot") v = View::kRobot;
@@ -26,10 +34,6 @@ bool parse_views(const std::string& list, std::vector<View>* out, std::string* e
       return false;
     }
     out->push_back(v);
-  }
-  if (out->empty()) {
-    *error = "no view given (full, robot)";
-    return false;
   }
   return true;
 }

@@ -69,6 +69,9 @@ TEST(RobotView, ParsesViewLists) {
   EXPECT_FALSE(parse_views("side", &v, &err));
   EXPECT_NE(err.find("unknown view 'side'"), std::string::npos);
   EXPECT_FALSE(parse_views("", &v, &err));
+  EXPECT_FALSE(parse_views("full,", &v, &err));
+  EXPECT_FALSE(parse_views("full,,robot", &v, &err));
+  EXPECT_NE(err.find("empty item"), std::string::npos) << err;
 }
 
 TEST(RobotView, PeerCachesAreKeyedByView) {

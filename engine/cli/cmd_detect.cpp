@@ -54,9 +54,10 @@ constexpr const char* kUsage =
     "  --model    detector blob or detector bundle (.ubm); default: <exe dir>/models/" UBD_DEFAULT_MODEL_NAME
     ",\n"
     "             else the first detector blob there\n"
-    "  --json     write one JSON record per frame (boxes in the toolbox's 0-based pixel convention; with a\n"
-    "             bundle, x/y/w/h is the upper-body square, \"member\" the member that found it and a\n"
-    "             mapped member's own box follows under its label, e.g. \"full_body\")\n"
+    "  --json     write one JSON record per frame to OUT.json ('-': stdout); boxes in the toolbox's\n"
+    "             0-based pixel convention; with a bundle, x/y/w/h is the upper-body square, \"member\"\n"
+    "             the member that found it and a mapped member's own box follows under its label,\n"
+    "             e.g. \"full_body\"\n"
     "  --out      write annotated images (same name) / videos (<name>.avi) into DIR (an image's place\n"
     "             may be a named pipe, which gets the encoded image; a video's must be a file)\n"
     "  --isa      force an instruction set: scalar, sse41, avx2, avx512, neon (default: best available)\n"
@@ -139,6 +140,9 @@ int parse(int argc, char** argv, Options* o) {
       o->inputs.push_back(a);
     }
   }
+  // "-" is the usual spelling of standard output; /proc/self/fd/1 is the name the JSON writer already
+  // writes through in place (a pipe, a terminal or a redirected file), and one rename cannot replace.
+  if (o->json == "-") o->json = "/proc/self/fd/1";
   if (o->inputs.empty()) {
     std::fprintf(stderr, "ubd detect: no INPUT given (see --help)\n");
     return 2;
@@ -160,8 +164,7 @@ bool make_directories(const std::string& path, std::string* error) {
     }
   }
   // EEXIST also means a file or a FIFO of that name: refused here, not once per output.
-  struct stat st {};
-  if (stat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+  if (destination_kind(path) != DestinationKind::kDirectory) {
     *error = path + " is not a directory";
     return false;
   }
@@ -169,15 +172,6 @@ bool make_directories(const std::string& path, std::string* error) {
 }
 
 // What stands at `path` when it is not a regular file ("" when it is one or nothing is there).
-std::string non_regular_kind(const std::string& path) {
-  struct stat st {};
-  if (stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return "";
-  if (S_ISDIR(st.st_mode)) return "directory";
-  if (S_ISFIFO(st.st_mode)) return "named pipe";
-  if (S_ISSOCK(st.st_mode)) return "socket";
-  return "device";
-}
-
 std::string base_name(const std::string& path) {
   std::string p = path;
   while (p.size() > 1 && p.back() == '/') p.pop_back();
@@ -271,9 +265,10 @@ class OutputPlan {
       }
       // An annotated image is encoded in memory, so a pipe or device takes it as it is; the AVI
       // writer seeks back to finish its headers and opens the path itself, which needs a file.
-      const std::string kind = extension(candidate) == kVideoExtension ? non_regular_kind(path) : "";
-      if (!kind.empty()) {
-        *error = "--out: the annotated video " + path + " would go to a " + kind +
+      const DestinationKind kind = extension(candidate) == kVideoExtension ? destination_kind(path)
+                                                                           : DestinationKind::kAbsent;
+      if (kind != DestinationKind::kAbsent && kind != DestinationKind::kRegular) {
+        *error = "--out: the annotated video " + path + " would go to a " + kind_name(kind) +
                  "; a video needs a regular file (its writer seeks back to finish it)";
         return false;
       }

@@ -102,24 +102,45 @@ bool same_file(const std::string& a, const std::string& b) {
   return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+DestinationKind destination_kind(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) return DestinationKind::kAbsent;
+  if (S_ISREG(st.st_mode)) return DestinationKind::kRegular;
+  if (S_ISDIR(st.st_mode)) return DestinationKind::kDirectory;
+  if (S_ISFIFO(st.st_mode)) return DestinationKind::kPipe;
+  if (S_ISSOCK(st.st_mode)) return DestinationKind::kSocket;
+  return DestinationKind::kDevice;
+}
+
+const char* kind_name(DestinationKind kind) {
+  switch (kind) {
+    case DestinationKind::kAbsent: return "missing file";
+    case DestinationKind::kRegular: return "regular file";
+    case DestinationKind::kDirectory: return "directory";
+    case DestinationKind::kPipe: return "named pipe";
+    case DestinationKind::kSocket: return "socket";
+    case DestinationKind::kDevice: return "device";
+  }
+  return "file";
+}
+
 OutputFile::~OutputFile() { abandon(); }
 
 bool OutputFile::open(const std::string& destination, std::string* error) {
   abandon();
   destination_ = destination;
   failed_ = false;
-  struct stat st {};
-  const bool exists = stat(destination.c_str(), &st) == 0;
-  if (exists && S_ISDIR(st.st_mode)) {
+  const DestinationKind kind = destination_kind(destination);
+  if (kind == DestinationKind::kDirectory) {
     *error = destination + " is a directory";
     return false;
   }
-  if (exists && (!S_ISREG(st.st_mode) || names_a_descriptor(destination))) {
+  if (kind != DestinationKind::kAbsent && (kind != DestinationKind::kRegular || names_a_descriptor(destination))) {
     direct_ = true;  // a device, a pipe or a descriptor: no rename possible, write it directly
     // No O_CREAT: a destination that disappeared since the stat() is not created here unguarded.
     // A regular file behind a descriptor (`--json /dev/stdout >> log`) is appended to, as the
     // shell's redirection would be. Opening a FIFO waits for its reader; a signal ends the wait.
-    const int append = S_ISREG(st.st_mode) ? O_APPEND : 0;
+    const int append = kind == DestinationKind::kRegular ? O_APPEND : 0;
     fd_ = ::open(destination.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | append);
     if (fd_ < 0) {
       *error = errno == EINTR && interrupted() ? "interrupted (signal " + std::to_string(interrupt_signal()) +

@@ -57,6 +57,12 @@ int interrupt_signal();  // the signal number, 0 when none
 // The folder part of a path: "." for a bare name, "/" for a name in the root.
 std::string parent_of(const std::string& path);
 
+// What a destination path names now (following links): nothing, a regular file, or something an
+// OutputFile must write in place or refuse. kind_name() words it for an error line.
+enum class DestinationKind { kAbsent, kRegular, kDirectory, kPipe, kSocket, kDevice };
+DestinationKind destination_kind(const std::string& path);
+const char* kind_name(DestinationKind kind);
+
 // Same file (device and inode) as an existing path; false when either does not exist.
 bool same_file(const std::string& a, const std::string& b);
 

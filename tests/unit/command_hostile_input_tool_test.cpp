@@ -734,6 +734,20 @@ TEST_F(HostileInput, JsonToAStdoutRedirectedToAFileReachesTheFile) {
   EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link was replaced by a file";
 }
 
+// Row: `--json -` is standard output, piped or redirected; no file named "-" appears.
+TEST_F(HostileInput, JsonDashIsStandardOutput) {
+  const std::string out = dir_ + "/dash.json";
+  Result r = run("cd " + dir_ + " && " + ubd_ + " detect --no-pose --json - " + good_ + " > " + out);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(valid_json_array(slurp(out))) << slurp(out);
+  EXPECT_EQ(count_of(slurp(out), "\"width\": 472"), 1);
+  r = run("cd " + dir_ + " && " + ubd_ + " detect --no-pose --json - " + good_ + " | cat > " + out);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(valid_json_array(slurp(out))) << slurp(out);
+  EXPECT_FALSE(file_exists(dir_ + "/-"));
+  EXPECT_EQ(temp_files(dir_), 0);
+}
+
 // Outputs replace an earlier file only when complete; nothing temporary is left behind.
 TEST_F(HostileInput, SuccessfulRunReplacesTheEarlierOutputAndLeavesNoTemporaryFile) {
   const std::string json = dir_ + "/o/result.json";

@@ -28,6 +28,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "bench/bench_main.h"
+#include "bench/model_flags.h"
 #include "bench/sequence_frames.h"
 #include "engine/cli/worker_threads.h"
 #include "engine/detect/detector.h"
@@ -95,28 +96,10 @@ void run_detector(benchmark::State& state, const std::shared_ptr<LoadedModel>& m
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string frames_dir = ubd::bench::peds30_dir();
-  std::vector<char*> args;
-  std::vector<std::pair<std::string, std::string>> extra_models;  // --model NAME=BLOB
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
-      frames_dir = argv[++i];
-      continue;
-    }
-    if (std::strcmp(argv[i], "--model") == 0 && i + 1 < argc) {
-      const std::string spec = argv[++i];
-      const std::size_t eq = spec.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) {
-        std::fprintf(stderr, "--model expects NAME=BLOB, got '%s'\n", spec.c_str());
-        return 2;
-      }
-      extra_models.emplace_back(spec.substr(0, eq), spec.substr(eq + 1));
-      continue;
-    }
-    args.push_back(argv[i]);
-  }
-  int n_args = static_cast<int>(args.size());
-  if (!ubd::bench::read_benchmark_flags(&n_args, args.data())) return 1;
+  ubd::bench::ModelFlags flags;
+  if (const int status = ubd::bench::read_model_flags(argc, argv, &flags); status != 0) return status;
+  const std::string& frames_dir = flags.frames_dir;
+  const std::vector<std::pair<std::string, std::string>>& extra_models = flags.models;
   auto frames = std::make_shared<std::vector<cv::Mat>>(ubd::bench::load_sequence_frames(frames_dir));
   if (frames->empty()) {
     std::fprintf(stderr, "no frames in %s (give --frames DIR): nothing to measure\n", frames_dir.c_str());

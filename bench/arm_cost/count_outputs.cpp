@@ -117,7 +117,7 @@ WRAP(_ZN3ubd6scalar8resampleEPKflPflRKNS_12ResampleAxisES6_fS3_, void,
      (s, ss, d, ds, x, y, r, t), add("resample", double(x.dst_len) * y.dst_len))
 WRAP(_ZN3ubd6scalar8multiplyEPfliif, void, (float* d, ptrdiff_t s, int w, int h, float f), (d, s, w, h, f),
      add("multiply", double(w) * h))
-WRAP(_ZN3ubd6scalar14cascade_depth2ERKNS_18CascadeDepth2ModelERKNS_11CascadeGridEPNS_10CascadeHitEi, int,
+WRAP(_ZN3ubd6scalar14cascade_depth2ERKNS_18CascadePackedModelILi2EEERKNS_11CascadeGridEPNS_10CascadeHitEi, int,
      (const ubd::CascadeDepth2Model& m, const ubd::CascadeGrid& g, ubd::CascadeHit* hits, int cap), (m, g, hits, cap),
      add("cascade_depth2", depth2_trees(m, g));
      add("cascade windows", double(g.rows) * g.cols))

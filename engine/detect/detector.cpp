@@ -44,6 +44,35 @@ Headroom pyramid_headroom(const DetectorModel& model, int max_w, int max_h) {
 
 int pyramid_lanes(const DetectorLimits& limits) { return std::min(limits.max_workers, Pyramid::kMaxLanes); }
 
+// D when every tree of `model` is a complete depth-D tree in heap order (split n's children are
+// 2n + 1 and 2n + 2, the 2^D leaves after the splits: the trainer's layout and the depth-2 flag's)
+// for D = 2, 3, 4, the depths with packed kernels; 0 otherwise (the general walk).
+int complete_depth(const CascadeModel& model) {
+  const int k = model.nodes_per_tree();
+  const int depth = k == 7 ? 2 : k == 15 ? 3 : k == 31 ? 4 : 0;
+  if (depth == 0) return 0;
+  const int splits = (1 << depth) - 1;
+  for (int t = 0; t < model.tree_count(); ++t) {
+    const std::uint32_t* children = model.children() + static_cast<std::size_t>(t) * k;
+    for (int n = 0; n < k; ++n)
+      if (children[n] != (n < splits ? static_cast<std::uint32_t>(2 * n + 1) : 0u)) return 0;
+  }
+  return depth;
+}
+
+// Copies the thresholds, leaves and stage thresholds of a complete depth-D model into packed trees.
+template <int D>
+void pack_trees(const CascadeModel& model, CascadeTree<D>* trees) {
+  constexpr int kSplits = CascadeTree<D>::kSplits;
+  for (int t = 0; t < model.tree_count(); ++t) {
+    const std::size_t base = static_cast<std::size_t>(t) * (2 * kSplits + 1);
+    CascadeTree<D>& tree = trees[t];
+    for (int n = 0; n < kSplits; ++n) tree.threshold[n] = model.thresholds()[base + n];
+    for (int l = 0; l <= kSplits; ++l) tree.leaf[l] = model.values()[base + kSplits + l];
+    tree.stage_threshold = model.stage_thresholds()[t];
+  }
+}
+
 int windows_along(int cells, int shrink, int window, int stride) {
   const int room = cells * shrink - window + 1;
   return room <= 0 ? 0 : (room + stride - 1) / stride;
@@ -84,12 +113,17 @@ void Detector::layout_own(Arena& arena) {
   for (int m = 0; m < model_.member_count(); ++m) {
     const detector_blob::DetectorParams& p = model_.member(m).params();
     MemberScan& scan = scans_[m];
-    if (p.tree_depth == 2) {
+    scan.packed_depth = limits_.packed_trees ? complete_depth(model_.member(m)) : 0;
+    if (scan.packed_depth != 0) {
+      const std::size_t trees = static_cast<std::size_t>(p.tree_count);
+      if (scan.packed_depth == 2) scan.depth2_trees = arena.allocate<CascadeDepth2Tree>(trees);
+      if (scan.packed_depth == 3) scan.depth3_trees = arena.allocate<CascadeDepth3Tree>(trees);
+      if (scan.packed_depth == 4) scan.depth4_trees = arena.allocate<CascadeDepth4Tree>(trees);
       scan.offset_slot_count = std::max(1, std::min(levels, PyramidConfig::kMaxLevels));
-      scan.depth2_trees = arena.allocate<CascadeDepth2Tree>(static_cast<std::size_t>(p.tree_count));
       scan.offset_slots = arena.allocate<OffsetSlot>(static_cast<std::size_t>(scan.offset_slot_count));
-      scan.depth2_offsets = arena.allocate<std::uint32_t>(static_cast<std::size_t>(scan.offset_slot_count) * 3 *
-                                                          p.tree_count);
+      const std::size_t splits = (std::size_t{1} << scan.packed_depth) - 1;
+      scan.packed_offsets = arena.allocate<std::uint32_t>(static_cast<std::size_t>(scan.offset_slot_count) * splits *
+                                                          trees);
     } else {
       scan.node_offsets = arena.allocate<std::uint32_t>(static_cast<std::size_t>(p.tree_count) * p.nodes_per_tree);
     }
@@ -136,18 +170,14 @@ Status Detector::init(const DetectorModel& model, int max_width, int max_height,
   if (arena.exhausted()) return Status::kArenaTooSmall;
 
   nms_ = model_.nms_params();
-  // Level-independent parts of the packed depth-2 trees; offsets follow per level.
+  // Level-independent parts of the packed trees; offsets follow per level.
   for (int m = 0; m < model_.member_count(); ++m) {
     const CascadeModel& cascade = model_.member(m);
     MemberScan& scan = scans_[m];
-    if (scan.depth2_trees == nullptr) continue;
-    for (int t = 0; t < cascade.tree_count(); ++t) {
-      const std::size_t base = static_cast<std::size_t>(t) * 7;
-      CascadeDepth2Tree& tree = scan.depth2_trees[t];
-      for (int n = 0; n < 3; ++n) tree.threshold[n] = cascade.thresholds()[base + n];
-      for (int l = 0; l < 4; ++l) tree.leaf[l] = cascade.values()[base + 3 + l];
-      tree.stage_threshold = cascade.stage_thresholds()[t];
-    }
+    if (scan.packed_depth == 0) continue;
+    if (scan.depth2_trees != nullptr) pack_trees(cascade, scan.depth2_trees);
+    if (scan.depth3_trees != nullptr) pack_trees(cascade, scan.depth3_trees);
+    if (scan.depth4_trees != nullptr) pack_trees(cascade, scan.depth4_trees);
     for (int i = 0; i < scan.offset_slot_count; ++i) scan.offset_slots[i] = OffsetSlot();
   }
   have_pyramid_ = false;
@@ -184,18 +214,22 @@ std::uint32_t offset_of(const detector_blob::FeatureRef& f, const ConstChannelPl
 
 }  // namespace
 
-const std::uint32_t* Detector::depth2_offsets(int member, int level_index, const ConstChannelPlanes& planes) {
+const std::uint32_t* Detector::packed_offsets(int member, int level_index, const ConstChannelPlanes& planes) {
   const CascadeModel& cascade = model_.member(member);
   MemberScan& scan = scans_[member];
   const int tree_count = cascade.tree_count();
+  const int splits = (1 << scan.packed_depth) - 1;
+  const int k = cascade.nodes_per_tree();
   const int slot = std::min(level_index, scan.offset_slot_count - 1);
-  std::uint32_t* offsets = scan.depth2_offsets + static_cast<std::size_t>(slot) * 3 * tree_count;
+  std::uint32_t* offsets = scan.packed_offsets + static_cast<std::size_t>(slot) * splits * tree_count;
   OffsetSlot& cached = scan.offset_slots[slot];
   if (planes.row_stride == cached.row_stride && planes.channel_stride == cached.channel_stride) return offsets;
   if (!offsets_fit(cascade, planes)) return nullptr;
   const detector_blob::FeatureRef* features = cascade.features();
   for (int t = 0; t < tree_count; ++t)
-    for (int n = 0; n < 3; ++n) offsets[3 * t + n] = offset_of(features[static_cast<std::size_t>(t) * 7 + n], planes);
+    for (int n = 0; n < splits; ++n)
+      offsets[static_cast<std::size_t>(splits) * t + n] = offset_of(features[static_cast<std::size_t>(t) * k + n],
+                                                                    planes);
   cached.row_stride = planes.row_stride;
   cached.channel_stride = planes.channel_stride;
   return offsets;
@@ -249,13 +283,16 @@ Status Detector::scan_level(int member, int level_index, CascadeHit* hits, Candi
   const CascadeKernels& kernels = cascade_kernels();
   MemberScan& scan = scans_[member];
   int found;
-  if (scan.depth2_trees != nullptr) {
-    CascadeDepth2Model m;
-    m.trees = scan.depth2_trees;
-    m.offsets = depth2_offsets(member, level_index, planes);
-    m.tree_count = p.tree_count;
-    if (m.offsets == nullptr) return Status::kFrameTooLarge;
-    found = kernels.depth2(m, grid, hits, hit_capacity_);
+  if (scan.packed_depth != 0) {
+    const std::uint32_t* offsets = packed_offsets(member, level_index, planes);
+    if (offsets == nullptr) return Status::kFrameTooLarge;
+    if (scan.packed_depth == 2) {
+      found = kernels.depth2(CascadeDepth2Model{scan.depth2_trees, offsets, p.tree_count}, grid, hits, hit_capacity_);
+    } else if (scan.packed_depth == 3) {
+      found = kernels.depth3(CascadeDepth3Model{scan.depth3_trees, offsets, p.tree_count}, grid, hits, hit_capacity_);
+    } else {
+      found = kernels.depth4(CascadeDepth4Model{scan.depth4_trees, offsets, p.tree_count}, grid, hits, hit_capacity_);
+    }
   } else {
     if (const Status s = compile_general(member, planes); s != Status::kOk) return s;
     CascadeGeneralModel m;
@@ -353,10 +390,10 @@ Status Detector::scan_pyramid(Detections* out, const DetectOptions& options) {
 }
 
 // Scans write their member's offset table for their level: lanes may share them out when every
-// (member, level) has a table of its own (depth-2 trees, a slot per level).
+// (member, level) has a table of its own (packed trees, a slot per level).
 bool Detector::scans_can_split() const {
   for (int m = 0; m < model_.member_count(); ++m)
-    if (scans_[m].depth2_trees == nullptr || pyramid_.level_count() > scans_[m].offset_slot_count) return false;
+    if (scans_[m].packed_depth == 0 || pyramid_.level_count() > scans_[m].offset_slot_count) return false;
   return true;
 }
 

@@ -32,8 +32,8 @@
 // a pool. Each lane has its own scratch in the arena: at 640x480 with the default max_candidates,
 // +5.4 MB for the second worker (4.8 MB of it the pyramid's second lane) and +0.65 MB (hit and
 // candidate lists) for each further one, on AcfInria's 15.5 MB. Models whose trees are not
-// depth 2 scan their levels on the calling thread (their feature offsets are compiled per level
-// into one table). Pose classification (engine/pose) stays on the caller's thread.
+// complete trees of depth 2, 3 or 4 scan their levels on the calling thread (their feature
+// offsets are compiled per level into one table). Pose classification (engine/pose) stays on the caller's thread.
 #pragma once
 
 #include <cstddef>
@@ -59,6 +59,10 @@ struct DetectorLimits {
   // calling thread only. At most kMaxWorkers. The pyramid uses at most 2 of them.
   int max_workers = 1;
   static constexpr int kMaxWorkers = 64;
+  // false: every member on the general tree walk, even one of complete depth-2/3/4 trees, which
+  // otherwise scans packed (the same detections; the walk is their reference, for tests and
+  // benchmarks).
+  bool packed_trees = true;
 };
 
 struct DetectOptions {
@@ -79,8 +83,8 @@ class Detector {
 
   // Exact arena bytes for `model` and frames up to max_width x max_height (alignment slack
   // included); 0 when the model is invalid or the size impossible. Besides the pyramid and the
-  // candidate lists it holds one feature-offset table per pyramid level and bundle member (3
-  // offsets per tree: ~24 KB per level for AcfInria's 2048 trees), so that no frame recompiles them.
+  // candidate lists it holds one feature-offset table per pyramid level and bundle member (2^D - 1
+  // offsets per depth-D tree: ~24 KB per level for AcfInria's 2048 depth-2 trees), so that no frame recompiles them.
   static std::size_t arena_bytes(const DetectorModel& model, int max_width, int max_height,
                                  const DetectorLimits& limits = DetectorLimits());
 
@@ -116,17 +120,20 @@ class Detector {
  private:
   // Per member: its packed trees and feature-offset tables (the level planes' strides are the
   // same for every member, but each member's features index its own window).
-  // Depth-2 models: level-independent trees, and one offset table per pyramid level (levels
-  // keep their strides from frame to frame, so a table is compiled once, not per frame: 2048
-  // trees cost more to compile than the cascade spends on a typical level). Levels past the
-  // last slot share it.
+  // Models of complete depth-D trees (D = 2, 3, 4): level-independent packed trees, and one
+  // offset table per pyramid level (levels keep their strides from frame to frame, so a table
+  // is compiled once, not per frame: 2048 trees cost more to compile than the cascade spends on
+  // a typical level). Levels past the last slot share it.
   struct OffsetSlot {
     int row_stride = -1;
     std::size_t channel_stride = 0;
   };
   struct MemberScan {
+    int packed_depth = 0;  // D of a packed member, 0 on the general walk
     CascadeDepth2Tree* depth2_trees = nullptr;
-    std::uint32_t* depth2_offsets = nullptr;  // [offset_slot_count][3 * tree_count]
+    CascadeDepth3Tree* depth3_trees = nullptr;
+    CascadeDepth4Tree* depth4_trees = nullptr;
+    std::uint32_t* packed_offsets = nullptr;  // [offset_slot_count][(2^D - 1) * tree_count]
     OffsetSlot* offset_slots = nullptr;
     int offset_slot_count = 0;
     std::uint32_t* node_offsets = nullptr;  // general models (one level at a time)
@@ -137,9 +144,9 @@ class Detector {
   // Carves the detector's own blocks (not the pyramid's) from `arena`; the same code sizes
   // them on a measuring arena in arena_bytes().
   void layout_own(Arena& arena);
-  // Feature offsets of a member's depth-2 trees for a level's strides, from the level's cache
+  // Feature offsets of a packed member's splits for a level's strides, from the level's cache
   // slot (compiled only when the slot last held other strides); nullptr when they do not fit 32 bits.
-  const std::uint32_t* depth2_offsets(int member, int level_index, const ConstChannelPlanes& planes);
+  const std::uint32_t* packed_offsets(int member, int level_index, const ConstChannelPlanes& planes);
   Status compile_general(int member, const ConstChannelPlanes& planes);
   // Scratch and output of one lane's cascade scans.
   struct ScanLane {

@@ -1,4 +1,4 @@
-// The batch bookkeeping of the vector depth-2 kernels (DESIGN.md section 4, tests in
+// The batch bookkeeping of the vector packed-tree kernels (depth 2, 3, 4) (DESIGN.md section 4, tests in
 // tests/unit/cascade_kernels_test.cpp); the schedule itself is written once, over a lane
 // binding per ISA, in simd/cascade/cascade_vector.h.
 //
@@ -21,6 +21,7 @@
 
 #include <cstdint>
 
+#include "simd/cascade/cascade_packed_walk.h"
 #include "simd/cascade_kernels.h"
 
 namespace ubd::cascade_batch {
@@ -70,7 +71,8 @@ constexpr int kProbeWindows = 32;
 // ISA's `rarity`; where the count lands depends on the model (peds30 with rarity 8: AcfInria
 // mostly 5 or 7 trees, the trained upper-body models 10 to 16) and on the image. Any choice
 // gives the same scores.
-inline int first_trees(const CascadeDepth2Model& model, const CascadeGrid& grid, int limit, int rarity) {
+template <int D>
+inline int first_trees(const CascadePackedModel<D>& model, const CascadeGrid& grid, int limit, int rarity) {
   if (limit <= 1 || grid.rows <= 0 || grid.cols <= 0) return limit < 1 ? 0 : limit;
   int alive_after[64] = {};  // [t]: sampled windows still alive after tree t
   const long long windows = static_cast<long long>(grid.rows) * grid.cols;
@@ -80,10 +82,8 @@ inline int first_trees(const CascadeDepth2Model& model, const CascadeGrid& grid,
     const float* window = grid.origin + (w / grid.cols) * grid.row_step + (w % grid.cols) * grid.col_step;
     float h = 0.f;
     for (int t = 0; t < limit; ++t) {
-      const CascadeDepth2Tree& tree = model.trees[t];
-      const std::uint32_t* offset = model.offsets + 3 * t;
-      const int node = window[offset[0]] < tree.threshold[0] ? 1 : 2;
-      h += tree.leaf[(node - 1) * 2 + (window[offset[node]] < tree.threshold[node] ? 0 : 1)];
+      const CascadeTree<D>& tree = model.trees[t];
+      h += cascade_packed::packed_leaf<D>(tree, model.offsets + CascadeTree<D>::kSplits * t, window);
       if (h <= tree.stage_threshold) break;
       ++alive_after[t];
     }

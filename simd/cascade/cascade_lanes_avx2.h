@@ -1,7 +1,7 @@
 // The AVX2 lane binding of simd/cascade/cascade_vector.h: 8 windows per vector. Adjacent windows are
 // one unaligned load per node (col_step == 1), strided and listed ones a hardware gather; the
-// list is compacted with a permutation per vector. Included by avx2/cascade_depth2.cpp and,
-// for its last-tree stage, avx512/cascade_depth2.cpp (internal linkage: each compiles its own
+// list is compacted with a permutation per vector. Included by cascade_packed_avx2.cpp and,
+// for its last-tree stage, cascade_packed_avx512.cpp (internal linkage: each compiles its own
 // copy with its own flags).
 #pragma once
 

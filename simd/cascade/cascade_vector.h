@@ -1,10 +1,13 @@
-// The depth-2 soft cascade for the vector ISAs: the breadth-first batch schedule of
-// simd/cascade/cascade_batch.h written once, instantiated by the SSE4.1, AVX2, AVX-512 and NEON
-// cascade_depth2.cpp files with their lane binding. Include it only from those files.
+// The packed soft cascades (complete trees of depth D = 2, 3, 4) for the vector ISAs: the
+// breadth-first batch schedule of simd/cascade/cascade_batch.h written once over the tree depth
+// and the lane binding, instantiated by the SSE4.1, AVX2, AVX-512 and NEON cascade_packed_<isa>.cpp
+// files. Include it only from those files.
 //
-// Every window gets the additions of simd/cascade/cascade_depth2_scalar.cpp (the specification) in
+// Every window gets the additions of simd/cascade/cascade_packed_scalar.cpp (the specification) in
 // the same order and stops at the same tree, so scores are bit-exact; survivors come out in
-// row-major order.
+// row-major order. A tree's leaf is found without branches: each of its 2^D - 1 splits is
+// compared in every lane and the leaves are selected bottom-up (the same code for every D;
+// depth 2 keeps its child-only loads for listed windows, below).
 //
 // The lane binding L provides (V: float vector, M: lane mask, I: kLanes int32 window offsets
 // or indices, opaque to the schedule, which only makes them and hands them back):
@@ -13,9 +16,9 @@
 //                                       // narrower one (adjacent windows of a few clustered
 //                                       // survivors: a wide vector runs mostly dead lanes)
 //   static constexpr int kListRarity;   // first_trees() hand-over fraction, see cascade_batch.h
-//   static constexpr bool kGatherChild; // listed windows load the root, then only the child
-//                                       // they go to (worth it where a gather costs as much
-//                                       // as kLanes loads); needs add_unless
+//   static constexpr bool kGatherChild; // listed windows of depth-2 trees load the root, then
+//                                       // only the child they go to (worth it where a gather
+//                                       // costs as much as kLanes loads); needs add_unless
 //   static V zero();  static V splat(float);  static V add(V, V);
 //   static V load(const float*);  static void store(float*, V);  (unaligned)
 //   static M less(V a, V b);   // a < b, false with a NaN
@@ -50,41 +53,66 @@ namespace {
 template <class L>
 using List = cascade_batch::SurvivorList<L::kLanes>;
 
-// Node n of tree t is read at window + offsets[3*t + n].
-inline const std::uint32_t* node_offsets(const CascadeDepth2Model& model, int t) {
-  return model.offsets + 3 * static_cast<std::size_t>(t);
+// Split n of tree t is read at window + offsets[kSplits*t + n].
+template <int D>
+inline const std::uint32_t* node_offsets(const CascadePackedModel<D>& model, int t) {
+  return model.offsets + static_cast<std::size_t>(CascadeTree<D>::kSplits) * t;
 }
 
-// The leaf each lane reaches, given its features at the tree's three split nodes.
-template <class L>
-inline typename L::V leaf_value(const CascadeDepth2Tree& tree, typename L::V f0, typename L::V f1, typename L::V f2) {
-  const auto left0 = L::less(f0, L::splat(tree.threshold[0]));
-  const auto left1 = L::less(f1, L::splat(tree.threshold[1]));
-  const auto left2 = L::less(f2, L::splat(tree.threshold[2]));
-  const auto under1 = L::select(left1, L::splat(tree.leaf[0]), L::splat(tree.leaf[1]));
-  const auto under2 = L::select(left2, L::splat(tree.leaf[2]), L::splat(tree.leaf[3]));
-  return L::select(left0, under1, under2);
+// The value of the leaf each lane reaches below node N, given `feature(n)`, the lanes' features
+// at split n: both subtrees' values, then the lanes' choice between them (bottom-up selects).
+template <class L, int D, int N, class Feature>
+inline typename L::V subtree_value(const CascadeTree<D>& tree, const Feature& feature) {
+  constexpr int kSplits = CascadeTree<D>::kSplits;
+  if constexpr (N >= kSplits) {
+    return L::splat(tree.leaf[N - kSplits]);
+  } else {
+    const auto left = L::less(feature(N), L::splat(tree.threshold[N]));
+    return L::select(left, subtree_value<L, D, 2 * N + 1>(tree, feature),
+                     subtree_value<L, D, 2 * N + 2>(tree, feature));
+  }
+}
+
+// The leaf each lane reaches, its features at split n read from node[n] + x (contiguous windows).
+template <class L, int D>
+inline typename L::V loaded_leaf(const CascadeTree<D>& tree, const float* const* node, std::ptrdiff_t x) {
+  return subtree_value<L, D, 0>(tree, [&](int n) { return L::load(node[n] + x); });
+}
+
+// The same, features gathered at node[n] + offsets.
+template <class L, int D>
+inline typename L::V gathered_leaf(const CascadeTree<D>& tree, const float* const* node, typename L::I offsets) {
+  return subtree_value<L, D, 0>(tree, [&](int n) { return L::gather(node[n], offsets); });
 }
 
 // Lanes that pass the stage: !(h <= stage threshold), the scalar loop's test, NaN-exact.
-template <class L>
-inline typename L::M passes(const CascadeDepth2Tree& tree, typename L::V h) {
+template <class L, int D>
+inline typename L::M passes(const CascadeTree<D>& tree, typename L::V h) {
   return L::above(h, L::splat(tree.stage_threshold));
 }
 
+// Pointers to the feature of every split of tree t for the window at `base`.
+template <int D>
+struct NodePointers {
+  const float* at[CascadeTree<D>::kSplits];
+  NodePointers(const CascadePackedModel<D>& model, int t, const float* base) {
+    const std::uint32_t* offset = node_offsets(model, t);
+    for (int n = 0; n < CascadeTree<D>::kSplits; ++n) at[n] = base + offset[n];
+  }
+};
+
 // The first `first` trees of kLanes windows at grid offsets `offsets` (lanes outside `valid`
 // are dropped; their offsets must still be windows of the grid), survivors appended to the list.
-template <class L>
-inline void gathered_first_trees(const CascadeDepth2Model& model, int first, const float* origin, typename L::I offsets,
-                                 typename L::M valid, typename L::I index, List<L>& list) {
+template <class L, int D>
+inline void gathered_first_trees(const CascadePackedModel<D>& model, int first, const float* origin,
+                                 typename L::I offsets, typename L::M valid, typename L::I index, List<L>& list) {
   auto h = L::zero();
   auto alive = valid;
   for (int t = 0; t < first; ++t) {
-    const CascadeDepth2Tree& tree = model.trees[t];
-    const std::uint32_t* offset = node_offsets(model, t);
-    h = L::add(h, leaf_value<L>(tree, L::gather(origin + offset[0], offsets), L::gather(origin + offset[1], offsets),
-                                L::gather(origin + offset[2], offsets)));
-    alive = L::both(alive, passes<L>(tree, h));
+    const CascadeTree<D>& tree = model.trees[t];
+    const NodePointers<D> node(model, t, origin);
+    h = L::add(h, gathered_leaf<L, D>(tree, node.at, offsets));
+    alive = L::both(alive, passes<L, D>(tree, h));
   }
   list.count = L::append_live(list, list.count, alive, offsets, h, index);
 }
@@ -94,8 +122,8 @@ inline void gathered_first_trees(const CascadeDepth2Model& model, int first, con
 // kLanes windows that ends at the segment end, the lanes already covered masked off (plain
 // loads instead of a gather); else, or in rows narrower than a vector, a gathered vector
 // whose missing lanes repeat window c.
-template <class L, bool kContiguous>
-void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid& grid, int r, int c0, int len,
+template <class L, bool kContiguous, int D>
+void first_segment(const CascadePackedModel<D>& model, int first, const CascadeGrid& grid, int r, int c0, int len,
                    List<L>& list) {
   constexpr int n = L::kLanes;
   const int step = static_cast<int>(grid.col_step);
@@ -117,18 +145,15 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
       h[blocks] = L::zero();
       alive[blocks] = L::from_bits(((1 << n) - 1) & ~((1 << (n - left)) - 1));
     }
-    // Tree by tree over the whole segment, so that each node's features stream through one
-    // row of one channel (a handful of prefetch streams instead of 3 per tree).
+    // Tree by tree over the whole segment, so that each split's features stream through one
+    // row of one channel (a handful of prefetch streams instead of 2^D - 1 per tree).
     const float* row = grid.origin + row_offset + c0;
     for (int t = 0; t < first; ++t) {
-      const CascadeDepth2Tree& tree = model.trees[t];
-      const std::uint32_t* offset = node_offsets(model, t);
-      const float* p0 = row + offset[0];
-      const float* p1 = row + offset[1];
-      const float* p2 = row + offset[2];
+      const CascadeTree<D>& tree = model.trees[t];
+      const NodePointers<D> node(model, t, row);
       const auto advance = [&](int x, typename L::V& hx, typename L::M& alive_x) {
-        hx = L::add(hx, leaf_value<L>(tree, L::load(p0 + x), L::load(p1 + x), L::load(p2 + x)));
-        alive_x = L::both(alive_x, passes<L>(tree, hx));
+        hx = L::add(hx, loaded_leaf<L, D>(tree, node.at, x));
+        alive_x = L::both(alive_x, passes<L, D>(tree, hx));
       };
       for (int b = 0; b < blocks; ++b) advance(b * n, h[b], alive[b]);
       if (overlap) advance(len - n, h[blocks], alive[blocks]);
@@ -142,17 +167,19 @@ void first_segment(const CascadeDepth2Model& model, int first, const CascadeGrid
     c += blocks * n;
   } else {
     for (; c + n <= c0 + len; c += n)
-      gathered_first_trees<L>(model, first, grid.origin, L::strided(row_offset + c * step, step, n), L::all(),
-                              L::iota(row_index + c), list);
+      gathered_first_trees<L, D>(model, first, grid.origin, L::strided(row_offset + c * step, step, n), L::all(),
+                                 L::iota(row_index + c), list);
   }
   if (c == c0 + len) return;
   const int left = c0 + len - c;
-  gathered_first_trees<L>(model, first, grid.origin, L::strided(row_offset + c * step, step, left),
-                          L::first_lanes(left), L::iota(row_index + c), list);
+  gathered_first_trees<L, D>(model, first, grid.origin, L::strided(row_offset + c * step, step, left),
+                             L::first_lanes(left), L::iota(row_index + c), list);
 }
 
-// The leaf each listed lane reaches, loading the root's feature and then only that of the
-// child the lane goes to: base + offsets + right_minus_left where the root goes right.
+// The leaf of a depth-2 tree for listed lanes, loading the root's feature and then only that
+// of the child the lane goes to: base + offsets + right_minus_left where the root goes right.
+// Deeper trees gather every split: a lane's node at level k is one of 2^k, whose offsets no
+// single difference relates.
 template <class L>
 inline typename L::V child_gathered_leaf(const CascadeDepth2Tree& tree, const float* root, const float* left_child,
                                          int right_minus_left, typename L::I offsets) {
@@ -165,36 +192,46 @@ inline typename L::V child_gathered_leaf(const CascadeDepth2Tree& tree, const fl
   return L::select(left0, under1, under2);
 }
 
+// The difference of the offsets of a depth-2 tree's right and left children when adding it in
+// int32 lanes keeps them int32 (child-only loads), else no value (every split gathered).
+template <int D>
+inline bool child_delta(const std::uint32_t* offset, int* delta) {
+  if constexpr (D != 2) {
+    return false;
+  } else {
+    const long long d = static_cast<long long>(offset[2]) - static_cast<long long>(offset[1]);
+    *delta = static_cast<int>(d);
+    return d >= -cascade_batch::kMaxLaneOffset && d <= cascade_batch::kMaxLaneOffset;
+  }
+}
+
 // The leaf of one tree for listed windows at grid offsets `offsets`.
-template <class L>
-inline typename L::V listed_leaf(const CascadeDepth2Tree& tree, const float* const node[3], bool child_gather,
+template <class L, int D>
+inline typename L::V listed_leaf(const CascadeTree<D>& tree, const float* const* node, bool child_gather,
                                  int right_minus_left, typename L::I offsets) {
-  if constexpr (L::kGatherChild) {
+  if constexpr (L::kGatherChild && D == 2) {
     if (child_gather) return child_gathered_leaf<L>(tree, node[0], node[1], right_minus_left, offsets);
   }
-  return leaf_value<L>(tree, L::gather(node[0], offsets), L::gather(node[1], offsets), L::gather(node[2], offsets));
+  return gathered_leaf<L, D>(tree, node, offsets);
 }
 
 // Trees first .. last-1 over the list, one tree at a time, compacting in place (the write
 // position never passes the read position, and entries past the end are windows too, see
 // append_live).
-template <class L>
-void list_trees(const CascadeDepth2Model& model, int first, int last, const float* origin, List<L>& list) {
+template <class L, int D>
+void list_trees(const CascadePackedModel<D>& model, int first, int last, const float* origin, List<L>& list) {
   constexpr int n = L::kLanes;
   for (int t = first; t < last && list.count > 0; ++t) {
-    const CascadeDepth2Tree& tree = model.trees[t];
-    const std::uint32_t* offset = node_offsets(model, t);
-    const float* const node[3] = {origin + offset[0], origin + offset[1], origin + offset[2]};
-    // The child offset difference is added in int32 lanes: only when it keeps them int32.
-    const long long delta = static_cast<long long>(offset[2]) - static_cast<long long>(offset[1]);
-    const bool child_gather = delta >= -cascade_batch::kMaxLaneOffset && delta <= cascade_batch::kMaxLaneOffset;
+    const CascadeTree<D>& tree = model.trees[t];
+    const NodePointers<D> node(model, t, origin);
+    int delta = 0;
+    const bool child_gather = child_delta<D>(node_offsets(model, t), &delta);
     int kept = 0;
     for (int i = 0; i < list.count; i += n) {
       const auto valid = L::first_lanes(list.count - i);
       const auto offsets = L::listed_offsets(list.offset + i, valid);
-      const auto h = L::add(L::load(list.score + i),
-                            listed_leaf<L>(tree, node, child_gather, static_cast<int>(delta), offsets));
-      kept = L::append_live(list, kept, L::both(valid, passes<L>(tree, h)), offsets, h,
+      const auto h = L::add(L::load(list.score + i), listed_leaf<L, D>(tree, node.at, child_gather, delta, offsets));
+      kept = L::append_live(list, kept, L::both(valid, passes<L, D>(tree, h)), offsets, h,
                             L::load_offsets(list.index + i));
     }
     list.count = kept;
@@ -205,8 +242,8 @@ void list_trees(const CascadeDepth2Model& model, int first, int last, const floa
 // live lanes `mask` have running scores `scores`; returns the survivors' mask, their scores
 // in `scores`. Dead lanes keep their score. A single live lane finishes on the scalar path,
 // so one long-lived window does not keep the whole vector busy.
-template <class L, bool kContiguous>
-int last_trees(const CascadeDepth2Model& model, int first, const float* window, std::ptrdiff_t col_step, int mask,
+template <class L, bool kContiguous, int D>
+int last_trees(const CascadePackedModel<D>& model, int first, const float* window, std::ptrdiff_t col_step, int mask,
                float* scores) {
   const auto lane_offsets = L::strided(0, static_cast<int>(col_step), L::kLanes);
   auto alive = L::from_bits(mask);
@@ -215,21 +252,15 @@ int last_trees(const CascadeDepth2Model& model, int first, const float* window, 
     if ((mask & (mask - 1)) == 0) {
       L::store(scores, h);
       const int lane = __builtin_ctz(static_cast<unsigned>(mask));
-      const bool passed = scalar::cascade_depth2_resume(model, t, window + lane * col_step, scores[lane],
-                                                        &scores[lane]);
+      const bool passed = scalar::cascade_resume(model, t, window + lane * col_step, scores[lane], &scores[lane]);
       return passed ? mask : 0;
     }
-    const CascadeDepth2Tree& tree = model.trees[t];
-    const std::uint32_t* offset = node_offsets(model, t);
-    const float* p0 = window + offset[0];
-    const float* p1 = window + offset[1];
-    const float* p2 = window + offset[2];
-    const auto f0 = kContiguous ? L::load(p0) : L::gather(p0, lane_offsets);
-    const auto f1 = kContiguous ? L::load(p1) : L::gather(p1, lane_offsets);
-    const auto f2 = kContiguous ? L::load(p2) : L::gather(p2, lane_offsets);
-    const auto next = L::add(h, leaf_value<L>(tree, f0, f1, f2));
+    const CascadeTree<D>& tree = model.trees[t];
+    const NodePointers<D> node(model, t, window);
+    const auto next = L::add(
+        h, kContiguous ? loaded_leaf<L, D>(tree, node.at, 0) : gathered_leaf<L, D>(tree, node.at, lane_offsets));
     h = L::select(alive, next, h);
-    alive = L::both(alive, passes<L>(tree, next));
+    alive = L::both(alive, passes<L, D>(tree, next));
     mask = L::bits(alive);
     if (mask == 0) return 0;
   }
@@ -237,21 +268,21 @@ int last_trees(const CascadeDepth2Model& model, int first, const float* window, 
   return mask;
 }
 
-template <class L, bool kContiguous>
-int scan(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
+template <class L, bool kContiguous, int D>
+int scan(const CascadePackedModel<D>& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
   using Last = typename L::Last;
   constexpr int n = Last::kLanes;
   const int listed = model.tree_count < cascade_batch::kListTrees ? model.tree_count : cascade_batch::kListTrees;
   const int first = cascade_batch::first_trees(model, grid, listed, L::kListRarity);
   List<L> list;
   auto finish = [&](List<L>& l, int found) {
-    list_trees<L>(model, first, listed, grid.origin, l);
+    list_trees<L, D>(model, first, listed, grid.origin, l);
     cascade_batch::for_each_run<n>(l, grid.cols, [&](int r, int start, int mask, float* scores) {
       const float* window = grid.origin + r * grid.row_step + start * grid.col_step;
       if (grid.cols < n) {
-        mask = scalar::cascade_depth2_resume(model, listed, window, scores[0], &scores[0]) ? 1 : 0;
+        mask = scalar::cascade_resume(model, listed, window, scores[0], &scores[0]) ? 1 : 0;
       } else if (listed < model.tree_count) {
-        mask = last_trees<Last, kContiguous>(model, listed, window, grid.col_step, mask, scores);
+        mask = last_trees<Last, kContiguous, D>(model, listed, window, grid.col_step, mask, scores);
       }
       for (int j = 0; j < n; ++j) {
         if (!(mask & (1 << j))) continue;
@@ -263,16 +294,35 @@ int scan(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* h
   };
   return cascade_batch::scan(
       grid, list,
-      [&](List<L>& l, int r, int c0, int len) { first_segment<L, kContiguous>(model, first, grid, r, c0, len, l); },
+      [&](List<L>& l, int r, int c0, int len) { first_segment<L, kContiguous, D>(model, first, grid, r, c0, len, l); },
       finish);
 }
 
-template <class L>
-int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  if (!cascade_batch::fits_lanes(grid)) return scalar::cascade_depth2(model, grid, hits, capacity);
-  if (grid.col_step == 1) return scan<L, true>(model, grid, hits, capacity);
-  return scan<L, false>(model, grid, hits, capacity);
+// The scan of a packed cascade of depth D with lane binding L (grids whose offsets do not fit
+// the int32 lanes go to the scalar reference).
+template <class L, int D>
+int cascade_packed(const CascadePackedModel<D>& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
+  if (!cascade_batch::fits_lanes(grid)) {
+    if constexpr (D == 2) return scalar::cascade_depth2(model, grid, hits, capacity);
+    if constexpr (D == 3) return scalar::cascade_depth3(model, grid, hits, capacity);
+    if constexpr (D == 4) return scalar::cascade_depth4(model, grid, hits, capacity);
+  }
+  if (grid.col_step == 1) return scan<L, true, D>(model, grid, hits, capacity);
+  return scan<L, false, D>(model, grid, hits, capacity);
 }
 
 }  // namespace
 }  // namespace ubd::cascade_vector
+
+// The table entries of an ISA (its depth-2, -3 and -4 scans with the specification's
+// signature), defined in the ISA's namespace over its lane binding `Lanes`.
+#define UBD_CASCADE_PACKED_ENTRIES(Lanes)                                                                        \
+  int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) { \
+    return cascade_vector::cascade_packed<Lanes>(model, grid, hits, capacity);                                   \
+  }                                                                                                              \
+  int cascade_depth3(const CascadeDepth3Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) { \
+    return cascade_vector::cascade_packed<Lanes>(model, grid, hits, capacity);                                   \
+  }                                                                                                              \
+  int cascade_depth4(const CascadeDepth4Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) { \
+    return cascade_vector::cascade_packed<Lanes>(model, grid, hits, capacity);                                   \
+  }

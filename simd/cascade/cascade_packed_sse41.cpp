@@ -1,4 +1,4 @@
-// SSE4.1 depth-2 soft cascade: the schedule of simd/cascade/cascade_vector.h with 4 windows per
+// SSE4.1 packed soft cascades (depth 2, 3, 4): the schedule of simd/cascade/cascade_vector.h with 4 windows per
 // vector. Without a gather instruction, listed and strided windows are loaded lane by lane;
 // the list is compacted with a byte shuffle per vector. Same additions per window as the
 // scalar twin.
@@ -73,8 +73,6 @@ struct CascadeLanes : Lanes {
 
 }  // namespace
 
-int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  return cascade_vector::cascade_depth2<CascadeLanes>(model, grid, hits, capacity);
-}
+UBD_CASCADE_PACKED_ENTRIES(CascadeLanes)
 
 }  // namespace ubd::sse41

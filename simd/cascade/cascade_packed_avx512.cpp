@@ -1,4 +1,4 @@
-// AVX-512 depth-2 soft cascade: the schedule of simd/cascade/cascade_vector.h with 16 windows per
+// AVX-512 packed soft cascades (depth 2, 3, 4): the schedule of simd/cascade/cascade_vector.h with 16 windows per
 // vector for the first trees and the list, 8 (the AVX2 binding) for the last trees. Lane
 // masks are opmask registers, strided and listed windows native gathers, and the list is
 // compacted with vpcompressd / vcompressps into a register, stored whole (the list has 16
@@ -50,8 +50,6 @@ struct CascadeLanes : Lanes {
 
 }  // namespace
 
-int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  return cascade_vector::cascade_depth2<CascadeLanes>(model, grid, hits, capacity);
-}
+UBD_CASCADE_PACKED_ENTRIES(CascadeLanes)
 
 }  // namespace ubd::avx512

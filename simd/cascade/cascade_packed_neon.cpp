@@ -1,4 +1,4 @@
-// NEON depth-2 soft cascade (aarch64 and ARMv7): the schedule of simd/cascade/cascade_vector.h with
+// NEON packed soft cascades (depth 2, 3, 4) (aarch64 and ARMv7): the schedule of simd/cascade/cascade_vector.h with
 // 4 windows per vector. Window offsets and indices stay in core registers (ARMv7 moves from
 // NEON to core registers are slow), so listed and strided windows are loaded lane by lane
 // and the list is compacted by branch-free scalar stores (ARMv7 has neither movemask nor a
@@ -72,8 +72,6 @@ struct CascadeLanes : Lanes {
 
 }  // namespace
 
-int cascade_depth2(const CascadeDepth2Model& model, const CascadeGrid& grid, CascadeHit* hits, int capacity) {
-  return cascade_vector::cascade_depth2<CascadeLanes>(model, grid, hits, capacity);
-}
+UBD_CASCADE_PACKED_ENTRIES(CascadeLanes)
 
 }  // namespace ubd::neon

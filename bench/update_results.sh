@@ -12,8 +12,8 @@ reps=${2:-5}
 min_time=${3:-0.5}
 out_dir=$(mktemp -d)
 trap 'rm -rf "$out_dir"' EXIT
-benches=(channels_bench pyramid_parts_bench cascade_bench pose_bench detector_tool_bench bundle_tool_bench
-  upperbody_tool_bench)
+benches=(channels_bench pyramid_parts_bench cascade_bench packed_cascade_tool_bench pose_bench detector_tool_bench
+  bundle_tool_bench upperbody_tool_bench)
 load_before=$(cut -d' ' -f1 /proc/loadavg)
 for b in "${benches[@]}"; do
   exe="$build/bench/$b"

@@ -212,6 +212,17 @@ std::uint32_t offset_of(const detector_blob::FeatureRef& f, const ConstChannelPl
                                     static_cast<std::size_t>(f.row) * planes.row_stride + f.col);
 }
 
+// The split offsets of a complete depth-D member for a level's strides, kSplits per tree.
+template <int D>
+void compile_split_offsets(const CascadeModel& model, const ConstChannelPlanes& planes, std::uint32_t* offsets) {
+  constexpr int kSplits = CascadeTree<D>::kSplits;
+  const detector_blob::FeatureRef* features = model.features();
+  for (int t = 0; t < model.tree_count(); ++t)
+    for (int n = 0; n < kSplits; ++n)
+      offsets[static_cast<std::size_t>(kSplits) * t + n] = offset_of(
+          features[static_cast<std::size_t>(t) * (2 * kSplits + 1) + n], planes);
+}
+
 }  // namespace
 
 const std::uint32_t* Detector::packed_offsets(int member, int level_index, const ConstChannelPlanes& planes) {
@@ -219,17 +230,14 @@ const std::uint32_t* Detector::packed_offsets(int member, int level_index, const
   MemberScan& scan = scans_[member];
   const int tree_count = cascade.tree_count();
   const int splits = (1 << scan.packed_depth) - 1;
-  const int k = cascade.nodes_per_tree();
   const int slot = std::min(level_index, scan.offset_slot_count - 1);
   std::uint32_t* offsets = scan.packed_offsets + static_cast<std::size_t>(slot) * splits * tree_count;
   OffsetSlot& cached = scan.offset_slots[slot];
   if (planes.row_stride == cached.row_stride && planes.channel_stride == cached.channel_stride) return offsets;
   if (!offsets_fit(cascade, planes)) return nullptr;
-  const detector_blob::FeatureRef* features = cascade.features();
-  for (int t = 0; t < tree_count; ++t)
-    for (int n = 0; n < splits; ++n)
-      offsets[static_cast<std::size_t>(splits) * t + n] = offset_of(features[static_cast<std::size_t>(t) * k + n],
-                                                                    planes);
+  if (scan.packed_depth == 2) compile_split_offsets<2>(cascade, planes, offsets);
+  if (scan.packed_depth == 3) compile_split_offsets<3>(cascade, planes, offsets);
+  if (scan.packed_depth == 4) compile_split_offsets<4>(cascade, planes, offsets);
   cached.row_stride = planes.row_stride;
   cached.channel_stride = planes.channel_stride;
   return offsets;

@@ -42,6 +42,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 
 #include "simd/cascade/cascade_batch.h"
 #include "simd/cascade_kernels.h"
@@ -67,28 +70,41 @@ inline typename L::V subtree_value(const CascadeTree<D>& tree, const Feature& fe
   if constexpr (N >= kSplits) {
     return L::splat(tree.leaf[N - kSplits]);
   } else {
-    const auto left = L::less(feature(N), L::splat(tree.threshold[N]));
+    const auto left = L::less(feature(std::integral_constant<int, N>()), L::splat(tree.threshold[N]));
     return L::select(left, subtree_value<L, D, 2 * N + 1>(tree, feature),
                      subtree_value<L, D, 2 * N + 2>(tree, feature));
   }
 }
 
-// The leaf each lane reaches, its features at split n read from node[n] + x (contiguous windows).
-template <class L, int D>
-inline typename L::V loaded_leaf(const CascadeTree<D>& tree, const float* const* node, std::ptrdiff_t x) {
-  return subtree_value<L, D, 0>(tree, [&](int n) { return L::load(node[n] + x); });
+// The leaf each lane reaches, its features at split n read from std::get<n>(node) + x (contiguous
+// windows; `node` a tuple of the splits' feature pointers, see split_pointers()).
+template <class L, int D, class Pointers>
+inline typename L::V loaded_leaf(const CascadeTree<D>& tree, const Pointers& node, std::ptrdiff_t x) {
+  return subtree_value<L, D, 0>(tree, [&](auto n) { return L::load(std::get<n>(node) + x); });
 }
 
 // The same, features gathered at node[n] + offsets.
 template <class L, int D>
 inline typename L::V gathered_leaf(const CascadeTree<D>& tree, const float* const* node, typename L::I offsets) {
-  return subtree_value<L, D, 0>(tree, [&](int n) { return L::gather(node[n], offsets); });
+  return subtree_value<L, D, 0>(tree, [&](auto n) { return L::gather(node[n], offsets); });
 }
 
 // Lanes that pass the stage: !(h <= stage threshold), the scalar loop's test, NaN-exact.
 template <class L, int D>
 inline typename L::M passes(const CascadeTree<D>& tree, typename L::V h) {
   return L::above(h, L::splat(tree.stage_threshold));
+}
+
+// The feature pointers of tree t's splits for the window at `base`, as a tuple of scalars
+// (which a loop keeps in registers).
+template <int D, std::size_t... N>
+inline auto split_pointers(const CascadePackedModel<D>& model, int t, const float* base, std::index_sequence<N...>) {
+  const std::uint32_t* offset = node_offsets(model, t);
+  return std::make_tuple((base + offset[N])...);
+}
+template <int D>
+inline auto split_pointers(const CascadePackedModel<D>& model, int t, const float* base) {
+  return split_pointers(model, t, base, std::make_index_sequence<CascadeTree<D>::kSplits>());
 }
 
 // Pointers to the feature of every split of tree t for the window at `base`.
@@ -115,6 +131,33 @@ inline void gathered_first_trees(const CascadePackedModel<D>& model, int first, 
     alive = L::both(alive, passes<L, D>(tree, h));
   }
   list.count = L::append_live(list, list.count, alive, offsets, h, index);
+}
+
+// One tree over kLanes adjacent windows at x: running scores hx, live lanes alive_x.
+template <class L, int D, class Pointers>
+inline void advance_block(const CascadeTree<D>& tree, const Pointers& node, std::ptrdiff_t x, typename L::V& hx,
+                          typename L::M& alive_x) {
+  hx = L::add(hx, loaded_leaf<L, D>(tree, node, x));
+  alive_x = L::both(alive_x, passes<L, D>(tree, hx));
+}
+
+// Trees 0 .. first-1 over the adjacent windows of a row segment starting at `row`: `blocks`
+// whole vectors from the segment start, then, when `overlap`, the vector ending at the segment
+// end (x = last). Tree by tree over the whole segment, so that each split's features stream
+// through one row of one channel (a handful of prefetch streams instead of 2^D - 1 per tree).
+// The loops get a function of their own and local copies of each tree and its pointers: vector
+// stores may alias anything, so values read through a pointer are reloaded after each, and
+// inlined in the scan the pointers did not stay in registers.
+template <class L, int D>
+__attribute__((noinline)) void contiguous_first_trees(const CascadePackedModel<D>& model, int first, const float* row,
+                                                      int blocks, bool overlap, int last, typename L::V* h,
+                                                      typename L::M* alive) {
+  for (int t = 0; t < first; ++t) {
+    const CascadeTree<D> tree = model.trees[t];
+    const auto node = split_pointers(model, t, row);
+    for (int b = 0; b < blocks; ++b) advance_block<L, D>(tree, node, b * L::kLanes, h[b], alive[b]);
+    if (overlap) advance_block<L, D>(tree, node, last, h[blocks], alive[blocks]);
+  }
 }
 
 // First trees of windows (r, c0 .. c0+len-1): whole vectors of adjacent windows, then the
@@ -145,19 +188,7 @@ void first_segment(const CascadePackedModel<D>& model, int first, const CascadeG
       h[blocks] = L::zero();
       alive[blocks] = L::from_bits(((1 << n) - 1) & ~((1 << (n - left)) - 1));
     }
-    // Tree by tree over the whole segment, so that each split's features stream through one
-    // row of one channel (a handful of prefetch streams instead of 2^D - 1 per tree).
-    const float* row = grid.origin + row_offset + c0;
-    for (int t = 0; t < first; ++t) {
-      const CascadeTree<D>& tree = model.trees[t];
-      const NodePointers<D> node(model, t, row);
-      const auto advance = [&](int x, typename L::V& hx, typename L::M& alive_x) {
-        hx = L::add(hx, loaded_leaf<L, D>(tree, node.at, x));
-        alive_x = L::both(alive_x, passes<L, D>(tree, hx));
-      };
-      for (int b = 0; b < blocks; ++b) advance(b * n, h[b], alive[b]);
-      if (overlap) advance(len - n, h[blocks], alive[blocks]);
-    }
+    contiguous_first_trees<L, D>(model, first, grid.origin + row_offset + c0, blocks, overlap, len - n, h, alive);
     for (int b = 0; b < vectors; ++b) {
       const int x = b < blocks ? b * n : len - n;
       list.count = L::append_live(list, list.count, alive[b], L::iota(row_offset + c0 + x), h[b],
@@ -256,9 +287,9 @@ int last_trees(const CascadePackedModel<D>& model, int first, const float* windo
       return passed ? mask : 0;
     }
     const CascadeTree<D>& tree = model.trees[t];
-    const NodePointers<D> node(model, t, window);
-    const auto next = L::add(
-        h, kContiguous ? loaded_leaf<L, D>(tree, node.at, 0) : gathered_leaf<L, D>(tree, node.at, lane_offsets));
+    const auto next = L::add(h, kContiguous
+                                    ? loaded_leaf<L, D>(tree, split_pointers(model, t, window), 0)
+                                    : gathered_leaf<L, D>(tree, NodePointers<D>(model, t, window).at, lane_offsets));
     h = L::select(alive, next, h);
     alive = L::both(alive, passes<L, D>(tree, next));
     mask = L::bits(alive);

@@ -44,12 +44,15 @@ Headroom pyramid_headroom(const DetectorModel& model, int max_w, int max_h) {
 
 int pyramid_lanes(const DetectorLimits& limits) { return std::min(limits.max_workers, Pyramid::kMaxLanes); }
 
-// D when every tree of `model` is a complete depth-D tree in heap order (split n's children are
-// 2n + 1 and 2n + 2, the 2^D leaves after the splits: the trainer's layout and the depth-2 flag's)
-// for D = 2, 3, 4, the depths with packed kernels; 0 otherwise (the general walk).
-int complete_depth(const CascadeModel& model) {
+// The depth of a member's packed scan: 2 for a model flagged depth 2 (the blob reader checked
+// its trees), 3 or 4 when every tree is a complete tree of that depth in heap order (split n's
+// children are 2n + 1 and 2n + 2, the 2^D leaves after the splits: the trainer's layout, which
+// it exports with flag 0); 0 otherwise, the general walk (also a depth-2 model without the
+// flag, which is how the tests run the walk on the toolbox's trees).
+int packed_depth_of(const CascadeModel& model) {
+  if (model.params().tree_depth == 2) return 2;
   const int k = model.nodes_per_tree();
-  const int depth = k == 7 ? 2 : k == 15 ? 3 : k == 31 ? 4 : 0;
+  const int depth = k == 15 ? 3 : k == 31 ? 4 : 0;
   if (depth == 0) return 0;
   const int splits = (1 << depth) - 1;
   for (int t = 0; t < model.tree_count(); ++t) {
@@ -113,7 +116,7 @@ void Detector::layout_own(Arena& arena) {
   for (int m = 0; m < model_.member_count(); ++m) {
     const detector_blob::DetectorParams& p = model_.member(m).params();
     MemberScan& scan = scans_[m];
-    scan.packed_depth = limits_.packed_trees ? complete_depth(model_.member(m)) : 0;
+    scan.packed_depth = limits_.packed_trees ? packed_depth_of(model_.member(m)) : 0;
     if (scan.packed_depth != 0) {
       const std::size_t trees = static_cast<std::size_t>(p.tree_count);
       if (scan.packed_depth == 2) scan.depth2_trees = arena.allocate<CascadeDepth2Tree>(trees);

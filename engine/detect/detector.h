@@ -31,9 +31,10 @@
 // the one-thread order: the detections are identical, in the same order, to a detector without
 // a pool. Each lane has its own scratch in the arena: at 640x480 with the default max_candidates,
 // +5.4 MB for the second worker (4.8 MB of it the pyramid's second lane) and +0.65 MB (hit and
-// candidate lists) for each further one, on AcfInria's 15.5 MB. Models whose trees are not
-// complete trees of depth 2, 3 or 4 scan their levels on the calling thread (their feature
-// offsets are compiled per level into one table). Pose classification (engine/pose) stays on the caller's thread.
+// candidate lists) for each further one, on AcfInria's 15.5 MB. Members on the general tree
+// walk (trees neither flagged depth 2 nor complete of depth 3 or 4) scan their levels on the
+// calling thread (their feature offsets are compiled per level into one table). Pose
+// classification (engine/pose) stays on the caller's thread.
 #pragma once
 
 #include <cstddef>
@@ -59,9 +60,9 @@ struct DetectorLimits {
   // calling thread only. At most kMaxWorkers. The pyramid uses at most 2 of them.
   int max_workers = 1;
   static constexpr int kMaxWorkers = 64;
-  // false: every member on the general tree walk, even one of complete depth-2/3/4 trees, which
-  // otherwise scans packed (the same detections; the walk is their reference, for tests and
-  // benchmarks).
+  // false: every member on the general tree walk, even a depth-2 model or one of complete
+  // depth-3/4 trees, which otherwise scan packed (the same detections; the walk is their
+  // reference, for tests and benchmarks).
   bool packed_trees = true;
 };
 
@@ -120,7 +121,7 @@ class Detector {
  private:
   // Per member: its packed trees and feature-offset tables (the level planes' strides are the
   // same for every member, but each member's features index its own window).
-  // Models of complete depth-D trees (D = 2, 3, 4): level-independent packed trees, and one
+  // Depth-2 models and models of complete depth-3/4 trees: level-independent packed trees, and one
   // offset table per pyramid level (levels keep their strides from frame to frame, so a table
   // is compiled once, not per frame: 2048 trees cost more to compile than the cascade spends on
   // a typical level). Levels past the last slot share it.

@@ -17,9 +17,13 @@ namespace {
 // root, go to child 2n + 1 when the feature is below the threshold, else 2n + 2, D times.
 template <int D>
 inline float packed_leaf(const CascadeTree<D>& tree, const std::uint32_t* offset, const float* window) {
-  int node = 0;
-  for (int level = 0; level < D; ++level) node = 2 * node + (window[offset[node]] < tree.threshold[node] ? 1 : 2);
-  return tree.leaf[node - CascadeTree<D>::kSplits];
+  // The last split level's nodes are kSplits/2 .. kSplits-1; node n there has leaves
+  // 2 (n - kSplits/2) and the one after (the form the compiler keeps in registers).
+  constexpr int kLastLevel = CascadeTree<D>::kSplits / 2;
+  int node = window[offset[0]] < tree.threshold[0] ? 1 : 2;
+  for (int level = 1; level < D - 1; ++level) node = 2 * node + (window[offset[node]] < tree.threshold[node] ? 1 : 2);
+  const int right = window[offset[node]] < tree.threshold[node] ? 0 : 1;
+  return tree.leaf[2 * (node - kLastLevel) + right];
 }
 
 // Trees first .. tree_count-1 of one window from running score h; false at the first stage whose

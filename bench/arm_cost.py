@@ -11,10 +11,12 @@ Method (bench/arm_cost/frame_driver.cpp runs the frame between marker calls):
      repeated (100 iterations; calls costed as plain branches). Frame cycles = sum over blocks
      of executions x cycles. Not modelled: caches and memory bandwidth (llvm-mca assumes L1
      hits), branch mispredictions, overlap between consecutive blocks.
-  3. Each block is attributed to the object file its code came from (the static link's map), so
-     simd/neon/<kernel>.cpp's cycles (plus simd/scalar/<kernel>.cpp's: at the NEON ISA scalar
-     kernel code runs only as the NEON kernels' tails and fallbacks) divided by the outputs that
-     kernel produced in the same phase, counted natively (frame_driver linked with
+  3. Each block is attributed to the object file its code came from (the static link's map): a
+     simd/ file ending in _neon.cpp is NEON code of the kernel its name starts with, one ending in
+     _scalar.cpp scalar code of that kernel (at the NEON ISA it runs only as the NEON kernels' tails
+     and fallbacks, so it is added to them). The objects binding several kernels (the channel table,
+     linalg) are split by the function symbol the block is in. A kernel's cycles divided by the
+     outputs it produced in the same phase, counted natively (frame_driver linked with
      bench/arm_cost/count_outputs.cpp, which wraps every scalar kernel-table entry), give cycles per output.
 Needs: build/release and build/aarch64 built (their static libraries), qemu-aarch64,
 aarch64-linux-gnu-g++/objdump, llvm-mca (llvm-mca-19 when installed, else Debian's llvm-mca).
@@ -34,16 +36,27 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CPUS = [("Cortex-A72", "cortex-a72", 1.5), ("Cortex-A76", "neoverse-n1", 2.4)]  # name, llvm-mca cpu, GHz
 PHASES = {1: "pyramid (AcfInria)", 2: "pyramid + cascade + NMS (AcfInria detect)",
           3: "upper-body d detect + one pose classification"}
-# Kernel object -> the count_outputs.cpp key of its outputs, and the phase it is costed in.
+# Kernel (its simd/ files' name without the _<isa>.cpp suffix, or the function family of a shared
+# object) -> the count_outputs.cpp key of its outputs, the phase it is costed in, and the unit.
 KERNELS = collections.OrderedDict([
     ("luv", ("luv", 2, "pixel")), ("conv_tri", ("conv_tri", 2, "pixel")),
     ("grad_mag", ("grad_mag", 2, "pixel")), ("grad_mag_norm", ("grad_mag_norm", 2, "pixel")),
     ("grad_hist", ("grad_hist", 2, "pixel")), ("aggregate", ("aggregate", 2, "cell")),
-    ("resample", ("resample", 2, "sample")), ("cascade_depth2", ("cascade_depth2", 2, "tree")),
+    ("resample", ("resample", 2, "sample")), ("cascade_packed", ("cascade_depth2", 2, "tree")),
     ("gray", ("gray", 3, "pixel")), ("lbp", ("lbp", 3, "pixel")),
     ("linalg_dot", ("linalg_dot", 3, "mul-add")), ("linalg_matvec", ("linalg_matvec", 3, "mul-add")),
     ("multiply", ("multiply", 2, "pixel")),
 ])
+# The objects that bind several kernels' templates: the kernel of a function in them comes from
+# its qualified name (first rule that matches; the family namespaces of simd/channels/*_vector.h).
+SHARED_OBJECTS = {
+    "channel_table": [(r"::color_vector::.*gray", "gray"), (r"::color_vector::", "luv"),
+                      (r"::grad_mag_norm_vector::", "grad_mag_norm"), (r"::grad_mag_vector::", "grad_mag"),
+                      (r"::grad_hist_vector::", "grad_hist"), (r"::lbp_vector::", "lbp"),
+                      (r"::aggregate_vector::.*multiply$", "multiply"), (r"::aggregate_vector::", "aggregate"),
+                      (r"::approx_vector::", "approx"), (r"resample_smooth", "resample_smooth")],
+    "linalg": [(r"::matvec\b", "linalg_matvec"), (r"::dot\b", "linalg_dot")],
+}
 
 
 def run(cmd, **kw):
@@ -218,13 +231,9 @@ def estimate(arith, work):
     counts = native_counts(native, arith)
     executions, blocks = qemu_profile(arm, arith, work)
     ranges = objects_by_address(arm + ".map")
-    # libubd_simd.a names its members by basename only: neon/luv.cpp.o and scalar/luv.cpp.o
-    # are both luv.cpp.o in the map, so the directory comes from the files (and, where a
-    # basename is in both, from the symbol: ubd::neon or a template on a neon lane type).
-    neon_files = set(f[:-4] for f in os.listdir(os.path.join(ROOT, "simd/neon")) if f.endswith(".cpp"))
-    scalar_files = set(f[:-4] for f in os.listdir(os.path.join(ROOT, "simd/scalar")) if f.endswith(".cpp"))
     text = instruction_text(arm)
-    neon_syms = symbol_ranges(arm)
+    functions = function_symbols(arm)
+    objects = isa_objects()
     pcs = sorted(set(pc for p in executions for pc in executions[p]))
     cycles = {cpu: mca_cycles(pcs, blocks, text, cpu, work) for _, cpu, _ in CPUS}
 
@@ -232,10 +241,7 @@ def estimate(arith, work):
         w = owner(ranges, pc)
         if not w.startswith("simd "):
             return w
-        base = w[5:]
-        if base in neon_files and base in scalar_files:
-            return ("simd/neon " if in_neon(neon_syms, pc) else "simd/scalar ") + base
-        return ("simd/neon " if base in neon_files else "simd/scalar " if base in scalar_files else "simd ") + base
+        return kernel_of(objects, w[5:], function_at(functions, pc))
 
     result = {"counts": counts, "phases": {}}
     for p in PHASES:
@@ -251,20 +257,55 @@ def estimate(arith, work):
     return result
 
 
-def symbol_ranges(arm):
-    """Sorted (address, is_neon) of every function symbol: neon code is in ubd::neon or a
-    template instantiated with a neon lane type."""
+def function_symbols(arm):
+    """Sorted (address, demangled name) of every function symbol."""
     out = []
     for line in run(["aarch64-linux-gnu-nm", "-C", "-n", "--defined-only", arm]).splitlines():
         parts = line.split(" ", 2)
         if len(parts) == 3 and parts[1] in "tTwW":
-            out.append((int(parts[0], 16), "ubd::neon::" in parts[2] or "neon::(anonymous" in parts[2]))
+            out.append((int(parts[0], 16), parts[2]))
     return out
 
 
-def in_neon(syms, pc):
-    lo = entries_from(syms, pc)
-    return lo > 0 and syms[lo - 1][1]
+def function_at(functions, pc):
+    lo = entries_from(functions, pc)
+    return functions[lo - 1][1] if lo else ""
+
+
+def qualified_name(function):
+    """The demangled name without its template arguments and parameters (which name other
+    families' types): 'void ubd::color_vector::luv<...>(...)' -> 'void ubd::color_vector::luv'."""
+    name = function.replace("(anonymous namespace)", "anon")
+    return re.split(r"[<(]", name, 1)[0]
+
+
+def isa_objects():
+    """{object basename: (kernel stem, 'neon' or 'scalar')} of the simd/ files named <stem>_neon.cpp
+    or <stem>_scalar.cpp. libubd_simd.a names its members by basename only, so a basename in two
+    folders could not be told apart in the link map."""
+    found = {}
+    for folder, _, files in os.walk(os.path.join(ROOT, "simd")):
+        for f in files:
+            m = re.match(r"^(\w+?)_(neon|scalar)\.cpp$", f)
+            if not m:
+                continue
+            if f[:-4] in found:
+                sys.exit(f"simd/ has two files named {f}: the link map cannot tell their code apart")
+            found[f[:-4]] = (m.group(1), m.group(2))
+    return found
+
+
+def kernel_of(objects, base, function):
+    """'simd/neon K', 'simd/scalar K' or 'simd BASE' for a code block of the simd/ object BASE.cpp."""
+    if base not in objects:
+        return "simd " + base
+    stem, isa = objects[base]
+    if stem in SHARED_OBJECTS:
+        name = qualified_name(function)
+        kernel = next((k for rule, k in SHARED_OBJECTS[stem] if re.search(rule, name)), stem + " (other)")
+    else:
+        kernel = stem
+    return f"simd/{isa} {kernel}"
 
 
 def report(results):

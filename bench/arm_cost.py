@@ -315,10 +315,12 @@ def report(results):
         lines.append("| NEON kernel | unit | outputs / frame | " +
                      " | ".join(f"{n} cycles / output" for n, _, _ in CPUS) + " |")
         lines.append("|---|---|---|" + "---|" * len(CPUS))
+        not_run = []
         for k, (key, phase, unit) in KERNELS.items():
             outputs = r["counts"][phase].get(key, 0)
             owners = r["phases"][phase]["owners"]
             if not outputs or ("simd/neon " + k) not in owners:
+                not_run.append(k)
                 continue
             # At the NEON ISA, scalar kernel code runs only as NEON kernels' tails and fallbacks
             # (narrow planes, leftover cascade lanes): the kernel of the same name's.
@@ -326,6 +328,8 @@ def report(results):
             o.update(owners.get("simd/scalar " + k, {}))
             cells = " | ".join(f"{o[cpu] / outputs:.2f}" for _, cpu, _ in CPUS)
             lines.append(f"| {k} | {unit} | {outputs:,.0f} | {cells} |")
+        if not_run:
+            lines.append(f"\nNot run by the frame's phase (no outputs or no NEON code executed): {', '.join(not_run)}.")
         lines.append("")
         lines.append("| per 640x480 frame | dynamic instructions (qemu) | " +
                      " | ".join(f"{n} Mcycles (ms at {ghz} GHz)" for n, _, ghz in CPUS) + " |")

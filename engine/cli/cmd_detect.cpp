@@ -171,7 +171,6 @@ bool make_directories(const std::string& path, std::string* error) {
   return true;
 }
 
-// What stands at `path` when it is not a regular file ("" when it is one or nothing is there).
 std::string base_name(const std::string& path) {
   std::string p = path;
   while (p.size() > 1 && p.back() == '/') p.pop_back();

@@ -9,9 +9,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <string>
 #include <utility>
@@ -21,19 +18,16 @@
 #include "bench/model_flags.h"
 #include "bench/sequence_frames.h"
 #include "engine/detect/detector.h"
+#include "platform/file_map.h"
 #include "simd/isa.h"
 
 namespace {
 
 struct LoadedModel {
-  std::vector<std::uint64_t> storage;  // aligned copy: blobs are used in place
+  ubd::MappedFile file;  // the blob mapped and used in place, as the engine's callers do
   ubd::DetectorModel model;
   bool open(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    storage.assign(bytes.size() / 8 + 1, 0);
-    std::memcpy(storage.data(), bytes.data(), bytes.size());
-    return !bytes.empty() && model.open(storage.data(), bytes.size()) == ubd::Status::kOk;
+    return file.open(path.c_str()) && model.open(file.data(), file.size()) == ubd::Status::kOk;
   }
 };
 

@@ -46,6 +46,8 @@ constexpr const char* kUsage =
     "  --neg-per-image N    false positives mined per image and round (default 25)\n"
     "  --max-neg N          accumulated negatives kept (default 25000)\n"
     "  --no-part-neg        no torso/legs negatives from the positive crops\n"
+    "  --part-boxes CSV     crops with a person box (as --pos-boxes, same --pos-root) that give only\n"
+    "                       person-part negatives and part mining, never positives; repeatable\n"
     "  --rotations LIST     positive augmentation angles in degrees (default -3,0,3)\n"
     "  --no-nested-parts    no nested/shifted person-part squares (training_windows.h)\n"
     "  --mining-margin X    mine windows scoring up to X below every stage threshold (default 0)\n"
@@ -107,12 +109,12 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << join_numbers(c.negative_upscales) << "\nmirror_negative_images " << c.mirror_negative_images << "\nrotations "
     << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\npositive_box_csvs "
     << join(c.positive_box_csvs) << "\nmax_positive_boxes " << c.max_positive_boxes << "\npositive_boxes "
-    << r.positive_boxes << "\nseed " << c.seed << "\nthreads " << c.threads << "\npositive_images " << r.positive_images
-    << "\npositives " << r.positives << "\npart_negatives " << r.part_negatives << "\nrandom_negatives "
-    << r.random_negatives << "\nnegative_images " << r.negative_images << "\nlowest_stage_threshold "
-    << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages << "\npositive_rejection "
-    << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall << "\nsample_seconds "
-    << r.sample_seconds << "\n";
+    << r.positive_boxes << "\npart_box_csvs " << join(c.part_box_csvs) << "\npart_box_images " << r.part_box_images
+    << "\nseed " << c.seed << "\nthreads " << c.threads << "\npositive_images " << r.positive_images << "\npositives "
+    << r.positives << "\npart_negatives " << r.part_negatives << "\nrandom_negatives " << r.random_negatives
+    << "\nnegative_images " << r.negative_images << "\nlowest_stage_threshold " << r.lowest_stage_threshold
+    << "\nrelaxed_stages " << r.relaxed_stages << "\npositive_rejection " << r.positive_rejection
+    << "\ntraining_positive_recall " << r.training_positive_recall << "\nsample_seconds " << r.sample_seconds << "\n";
   if (c.cascade_rule == CascadeRule::kTight) o << "cascade tight\ncascade_keep " << c.cascade_keep << "\n";
   if (c.max_positive_rejection != TrainerConfig{}.max_positive_rejection)
     o << "cascade_reject " << c.max_positive_rejection << "\n";
@@ -189,6 +191,7 @@ int run_train_detector(int argc, char** argv) {
         args.refuse("--tree-depth expects 1.." + std::to_string(ubd::train::kMaxTreeDepth) + ", got '" + v + "'");
     } else if (a == "--parts-per-crop") int_value(&cfg.parts_per_crop);
     else if (a == "--no-part-neg") cfg.person_part_negatives = false;
+    else if (a == "--part-boxes") cfg.part_box_csvs.push_back(args.value());
     else if (a == "--no-nested-parts") cfg.nested_part_negatives = false;
     else if (a == "--mining-margin") {
       const char* v = args.value();

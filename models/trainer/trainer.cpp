@@ -46,6 +46,8 @@ bool check_config(const TrainerConfig& c, std::string* error) {
   if (c.tree_depth < 1 || c.tree_depth > kMaxTreeDepth)
     return *error = "tree depth must be 1.." + std::to_string(kMaxTreeDepth), false;
   if (c.threads < 1) return *error = "threads must be >= 1", false;
+  if (!c.part_box_csvs.empty() && !c.person_part_negatives && c.parts_per_crop == 0)
+    return *error = "part-box crops give only person-part negatives, and both kinds are off", false;
   if (c.rotations_deg.empty()) return *error = "no positive rotations (0 alone keeps the crops as they are)", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
   if (!(c.max_positive_rejection >= 0.0 && c.max_positive_rejection < 1.0))
@@ -97,29 +99,38 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
   if (!cfg.street_negatives_dir.empty() &&
       !masks.load(cfg.street_negatives_dir, cfg.max_street_images, cfg.street_mask_margin, &street, error))
     return false;
+  std::vector<PositiveBox> part_boxes;
+  if (!read_positive_boxes(cfg.part_box_csvs, cfg.positive_box_root, 0, &part_boxes, error)) return false;
   const std::vector<std::string>& pos = positives.crops;
   const std::vector<PositiveBox>& boxes = positives.boxes;
   const int first_box = static_cast<int>(pos.size());
   std::vector<std::string> images = positives.images;
+  const int first_part_box = static_cast<int>(images.size());
+  for (const PositiveBox& b : part_boxes) images.push_back(b.path);
   const int first_negative = static_cast<int>(images.size());
   images.insert(images.end(), neg.begin(), neg.end());
   const int first_street = static_cast<int>(images.size());
   images.insert(images.end(), street.begin(), street.end());
   report->positive_images = first_box;
   report->positive_boxes = static_cast<int>(boxes.size());
+  report->part_box_images = static_cast<int>(part_boxes.size());
   report->negative_images = static_cast<int>(neg.size());
   report->street_images = static_cast<int>(street.size());
 
   std::vector<WindowJob> pos_jobs = std::move(positives.jobs), part_jobs, neg_jobs;
-  // Each positive image's object box, for the person-part mining (rotation does not move it).
+  // Each positive and part-box image's object box, for the person-part mining (rotation does
+  // not move it).
   std::vector<Box> part_truth(static_cast<std::size_t>(first_negative));
   for (std::size_t i = 0; i < positives.uncut; ++i)
     part_truth[static_cast<std::size_t>(pos_jobs[i].image)] = pos_jobs[i].object;
+  for (std::size_t i = 0; i < part_boxes.size(); ++i)
+    part_truth[first_part_box + i] = object_box_of_person(cfg.shape, cfg.geometry, part_boxes[i].person);
   report->edge_cut_positives = static_cast<int>(pos_jobs.size() - positives.uncut);
   if (cfg.person_part_negatives) {
     const PartOptions parts{cfg.nested_part_negatives, cfg.near_miss_negatives};
     person_part_jobs(pos, 0, cfg.shape, cfg.geometry, parts, &part_jobs);
     positive_box_part_jobs(boxes, first_box, cfg.shape, cfg.geometry, parts, &part_jobs);
+    positive_box_part_jobs(part_boxes, first_part_box, cfg.shape, cfg.geometry, parts, &part_jobs);
   }
   if (!random_negative_jobs(neg, first_negative, cfg.initial_negatives, cfg.seed, cfg.geometry, &neg_jobs, error))
     return false;

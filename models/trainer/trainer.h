@@ -33,6 +33,7 @@ struct RoundReport {
 struct TrainReport {
   int positive_images = 0;  // crops of the INRIA convention (positives_dir, extra_positives_dir)
   int positive_boxes = 0;   // crops with a person box (positive_box_csvs)
+  int part_box_images = 0;  // crops giving only person-part negatives (part_box_csvs)
   int positives = 0, part_negatives = 0, random_negatives = 0, negative_images = 0;
   int edge_cut_positives = 0;                   // of the positives
   int street_images = 0, street_negatives = 0;  // street_negatives: of the random negatives

@@ -23,6 +23,10 @@ struct TrainerConfig {
   std::vector<std::string> positive_box_csvs;
   std::string positive_box_root;
   int max_positive_boxes = 0;
+  // Crops with a person box (same CSV format and root) used only for person-part negatives,
+  // never as positives: large people, whose parts the runtime sees sharp at downscaled levels
+  // where the INRIA crops' parts can only be cut from upscaled (blurred) images.
+  std::vector<std::string> part_box_csvs;
   // Street frames with person masks (CamVid layout: DIR/frames/<stem>.jpg|png and
   // DIR/person_masks/<stem>.png, white = person): random windows and mined false positives
   // only where the padded window is clear of the mask dilated by street_mask_margin pixels.

@@ -1,7 +1,8 @@
 // Positives from crops with explicit person boxes (models/trainer/positive_boxes.h): the
 // object box derived from the person box, the border replication where the window runs past a
 // tight crop, the refusals of every bad input naming the CSV line, the person-part filter, and
-// a tiny training on the shipped VIPeR boxes that gives the same bytes for any thread count.
+// a tiny training on the shipped VIPeR boxes that gives the same bytes for any thread count, and
+// crops that give only person-part negatives (--part-boxes).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -245,6 +246,66 @@ TEST(PositiveBoxes, TrainingOnShippedViperBoxesIsDeterministic) {
   EXPECT_EQ(report.positives, 24 * 6);
   // Tight 48 px crops: only the parts inside them (torso, legs, four nested squares).
   EXPECT_EQ(report.part_negatives, 24 * 6);
+}
+
+TEST(PositiveBoxes, PartBoxCropsGiveOnlyPartNegatives) {
+  const std::string data = ubd::test::shared_path("data");
+  const std::string neg = ubd::test::shared_path("data/negatives");
+  if (data.empty() || neg.empty()) GTEST_SKIP() << "../shared/data not present";
+  // The first five large TownCentre people of the shipped CSV (persons 111-306 px tall).
+  std::ifstream all(ubd::test::data_path("../models/trainer/positive_boxes/TownCentre_all.csv"));
+  std::string line, text;
+  for (int i = 0; i < 6 && std::getline(all, line); ++i) text += line + "\n";
+  const std::string part_csv = write_csv("town5.csv", text);
+  std::vector<PositiveBox> part_boxes;
+  std::string err;
+  ASSERT_TRUE(read_positive_boxes({part_csv}, data, 0, &part_boxes, &err)) << err;
+  ASSERT_EQ(part_boxes.size(), 5u);
+  const WindowGeometry g = window_geometry(WindowShape::kFullBody);
+  std::vector<WindowJob> expected_parts;
+  positive_box_part_jobs(part_boxes, 0, WindowShape::kFullBody, g, PartOptions{true, false}, &expected_parts);
+  ASSERT_GT(expected_parts.size(), 0u);
+
+  auto config = [&](int threads, bool with_parts) {
+    TrainerConfig c;
+    c.positive_box_csvs = {ubd::test::data_path("../models/trainer/positive_boxes/viper_side.csv")};
+    c.positive_box_root = data;
+    c.max_positive_boxes = 24;
+    if (with_parts) c.part_box_csvs = {part_csv};
+    c.negatives_dir = neg;
+    c.shape = WindowShape::kFullBody;
+    c.geometry = g;
+    variant_channels('b', &c.channels);
+    c.max_negative_images = 10;
+    c.rounds = {4, 16};
+    c.initial_negatives = 300;
+    c.negatives_per_image = 10;
+    c.threads = threads;
+    c.seed = 5;
+    return c;
+  };
+  TrainReport plain, with_parts;
+  DetectorModelData model;
+  ASSERT_TRUE(train_detector(config(1, false), &model, &plain, &err)) << err;
+  std::vector<std::vector<std::uint8_t>> blobs;
+  for (int threads : {2, 1}) {
+    ASSERT_TRUE(train_detector(config(threads, true), &model, &with_parts, &err)) << err;
+    blobs.push_back(build_detector_blob(model, &err));
+    ASSERT_FALSE(blobs.back().empty()) << err;
+  }
+  EXPECT_EQ(blobs[0], blobs[1]) << "same seed, different thread count: blobs differ";
+  // The positives are the VIPeR boxes alone; the part-box crops add only their parts.
+  EXPECT_EQ(with_parts.positives, plain.positives);
+  EXPECT_EQ(with_parts.positive_boxes, 24);
+  EXPECT_EQ(with_parts.part_box_images, 5);
+  EXPECT_EQ(with_parts.part_negatives, plain.part_negatives + static_cast<int>(expected_parts.size()));
+
+  // With both kinds of part negatives off, part-box crops would give nothing: refused.
+  TrainerConfig off = config(1, true);
+  off.person_part_negatives = false;
+  off.parts_per_crop = 0;
+  EXPECT_FALSE(train_detector(off, &model, &with_parts, &err));
+  EXPECT_NE(err.find("part-box"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -212,25 +212,29 @@ TEST(PositiveBoxes, PartNegativesOnlyWhereTheyLieInTheCrop) {
   }
 }
 
+// A tiny training on the first 24 shipped VIPeR side-view boxes and 10 negative images.
+TrainerConfig tiny_viper_training(const std::string& data, const std::string& neg, char variant, int threads,
+                                  std::uint64_t seed) {
+  TrainerConfig c;
+  c.positive_box_csvs = {ubd::test::data_path("../models/trainer/positive_boxes/viper_side.csv")};
+  c.positive_box_root = data;
+  c.max_positive_boxes = 24;
+  c.negatives_dir = neg;
+  variant_channels(variant, &c.channels);
+  c.max_negative_images = 10;
+  c.rounds = {4, 16};
+  c.initial_negatives = 300;
+  c.negatives_per_image = 10;
+  c.threads = threads;
+  c.seed = seed;
+  return c;
+}
+
 TEST(PositiveBoxes, TrainingOnShippedViperBoxesIsDeterministic) {
   const std::string data = ubd::test::shared_path("data");
   const std::string neg = ubd::test::shared_path("data/negatives");
   if (data.empty() || neg.empty()) GTEST_SKIP() << "../shared/data not present";
-  auto config = [&](int threads) {
-    TrainerConfig c;
-    c.positive_box_csvs = {ubd::test::data_path("../models/trainer/positive_boxes/viper_side.csv")};
-    c.positive_box_root = data;
-    c.max_positive_boxes = 24;
-    c.negatives_dir = neg;
-    variant_channels('c', &c.channels);
-    c.max_negative_images = 10;
-    c.rounds = {4, 16};
-    c.initial_negatives = 300;
-    c.negatives_per_image = 10;
-    c.threads = threads;
-    c.seed = 3;
-    return c;
-  };
+  auto config = [&](int threads) { return tiny_viper_training(data, neg, 'c', threads, 3); };
   std::vector<std::vector<std::uint8_t>> blobs;
   TrainReport report;
   for (int threads : {2, 1}) {
@@ -267,21 +271,10 @@ TEST(PositiveBoxes, PartBoxCropsGiveOnlyPartNegatives) {
   ASSERT_GT(expected_parts.size(), 0u);
 
   auto config = [&](int threads, bool with_parts) {
-    TrainerConfig c;
-    c.positive_box_csvs = {ubd::test::data_path("../models/trainer/positive_boxes/viper_side.csv")};
-    c.positive_box_root = data;
-    c.max_positive_boxes = 24;
+    TrainerConfig c = tiny_viper_training(data, neg, 'b', threads, 5);
     if (with_parts) c.part_box_csvs = {part_csv};
-    c.negatives_dir = neg;
     c.shape = WindowShape::kFullBody;
     c.geometry = g;
-    variant_channels('b', &c.channels);
-    c.max_negative_images = 10;
-    c.rounds = {4, 16};
-    c.initial_negatives = 300;
-    c.negatives_per_image = 10;
-    c.threads = threads;
-    c.seed = 5;
     return c;
   };
   TrainReport plain, with_parts;

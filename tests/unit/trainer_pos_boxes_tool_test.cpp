@@ -256,7 +256,7 @@ TEST(PositiveBoxes, PartBoxCropsGiveOnlyPartNegatives) {
   const std::string data = ubd::test::shared_path("data");
   const std::string neg = ubd::test::shared_path("data/negatives");
   if (data.empty() || neg.empty()) GTEST_SKIP() << "../shared/data not present";
-  // The first five large TownCentre people of the shipped CSV (persons 111-306 px tall).
+  // The first five TownCentre people of the shipped CSV (persons 137-294 px tall).
   std::ifstream all(ubd::test::data_path("../models/trainer/positive_boxes/TownCentre_all.csv"));
   std::string line, text;
   for (int i = 0; i < 6 && std::getline(all, line); ++i) text += line + "\n";

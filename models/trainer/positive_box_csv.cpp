@@ -61,10 +61,10 @@ bool read_positive_box_csv(std::istream& in, const std::string& csv_name, const 
     PositiveBox box;
     std::string why;
     if (!parse_line(t, root, &box, &why) || (check && !check(&box, &why)))
-      return *error = "positive boxes " + csv_name + ":" + std::to_string(n) + ": " + why, false;
+      return *error = csv_name + ":" + std::to_string(n) + ": " + why, false;
     out->push_back(box);
   }
-  if (in.bad()) return *error = "error reading positive-box CSV " + csv_name, false;
+  if (in.bad()) return *error = "error reading " + csv_name, false;
   return true;
 }
 

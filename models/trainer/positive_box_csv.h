@@ -28,7 +28,7 @@ using PositiveBoxCheck = std::function<bool(PositiveBox* box, std::string* why)>
 
 // Appends the boxes of one CSV stream to *out, each passed through `check` (may be empty), until
 // out holds max_boxes (0 = no limit). A relative file name is joined to `root` (empty: as written).
-// False with *error = "positive boxes <csv_name>:<line>: <why>" at the first refused line.
+// False with *error = "<csv_name>:<line>: <why>" at the first refused line.
 bool read_positive_box_csv(std::istream& in, const std::string& csv_name, const std::string& root, int max_boxes,
                            const PositiveBoxCheck& check, std::vector<PositiveBox>* out, std::string* error);
 

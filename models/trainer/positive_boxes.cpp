@@ -35,13 +35,14 @@ bool inside_crop(const Box& b, const PositiveBox& crop) {
 }  // namespace
 
 bool read_positive_boxes(const std::vector<std::string>& csvs, const std::string& root, int max_boxes,
-                         std::vector<PositiveBox>* out, std::string* error) {
+                         const std::string& flag, std::vector<PositiveBox>* out, std::string* error) {
   for (const std::string& csv : csvs) {
     // The limit is reached: later CSVs are neither opened nor read.
     if (max_boxes > 0 && static_cast<int>(out->size()) >= max_boxes) return true;
     std::ifstream in(csv);
-    if (!in) return *error = "cannot read positive-box CSV " + csv, false;
-    if (!read_positive_box_csv(in, csv, root, max_boxes, check_box, out, error)) return false;
+    if (!in) return *error = flag + ": cannot read CSV " + csv, false;
+    if (!read_positive_box_csv(in, csv, root, max_boxes, check_box, out, error))
+      return *error = flag + " " + *error, false;
   }
   return true;
 }

@@ -34,9 +34,10 @@ constexpr double kBoxOverhang = 0.05;   // of the person box's height, per side
 constexpr double kPartOverhang = 0.10;  // of the part's object box size, per side
 
 // Reads the CSVs in order, stopping after max_boxes lines in all (0 = all), and checks every
-// image and box (see above).
+// image and box (see above). Errors begin with `flag`, the option that named the CSVs
+// ("--pos-boxes" or "--part-boxes"), so the user knows which list holds the bad file.
 bool read_positive_boxes(const std::vector<std::string>& csvs, const std::string& root, int max_boxes,
-                         std::vector<PositiveBox>* out, std::string* error);
+                         const std::string& flag, std::vector<PositiveBox>* out, std::string* error);
 
 // One entry of the image list per box: jobs for box i use image image_offset + i.
 void positive_box_jobs(const std::vector<PositiveBox>& boxes, int image_offset, const std::vector<double>& rotations,

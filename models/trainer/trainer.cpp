@@ -100,7 +100,8 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
       !masks.load(cfg.street_negatives_dir, cfg.max_street_images, cfg.street_mask_margin, &street, error))
     return false;
   std::vector<PositiveBox> part_boxes;
-  if (!read_positive_boxes(cfg.part_box_csvs, cfg.positive_box_root, 0, &part_boxes, error)) return false;
+  if (!read_positive_boxes(cfg.part_box_csvs, cfg.positive_box_root, 0, "--part-boxes", &part_boxes, error))
+    return false;
   const std::vector<std::string>& pos = positives.crops;
   const std::vector<PositiveBox>& boxes = positives.boxes;
   const int first_box = static_cast<int>(pos.size());

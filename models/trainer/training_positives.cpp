@@ -25,7 +25,8 @@ bool collect_training_positives(const TrainerConfig& cfg, TrainingPositives* out
       !list_limited(cfg.extra_positives_dir, cfg.max_positive_images, &extra, error))
     return false;
   out->crops.insert(out->crops.end(), extra.begin(), extra.end());
-  if (!read_positive_boxes(cfg.positive_box_csvs, cfg.positive_box_root, cfg.max_positive_boxes, &out->boxes, error))
+  if (!read_positive_boxes(cfg.positive_box_csvs, cfg.positive_box_root, cfg.max_positive_boxes, "--pos-boxes",
+                           &out->boxes, error))
     return false;
   const int first_box = static_cast<int>(out->crops.size());
   out->images = out->crops;

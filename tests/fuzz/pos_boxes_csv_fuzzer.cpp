@@ -39,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<ubd::train::PositiveBox> boxes;
   std::string error;
   if (!ubd::train::read_positive_box_csv(in, "fuzz.csv", "root", max_boxes, check_parsed, &boxes, &error)) {
-    if (error.compare(0, 24, "positive boxes fuzz.csv:") != 0) std::abort();
+    if (error.compare(0, 9, "fuzz.csv:") != 0) std::abort();
     return 0;
   }
   if (max_boxes > 0 && static_cast<int>(boxes.size()) > max_boxes) std::abort();

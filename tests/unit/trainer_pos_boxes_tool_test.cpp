@@ -51,7 +51,7 @@ std::string write_csv(const std::string& name, const std::string& text) {
 
 bool read(const std::string& csv, std::vector<PositiveBox>* boxes, std::string* err, int max_boxes = 0) {
   boxes->clear();
-  return read_positive_boxes({csv}, temp_dir(), max_boxes, boxes, err);
+  return read_positive_boxes({csv}, temp_dir(), max_boxes, "--pos-boxes", boxes, err);
 }
 
 TEST(PositiveBoxes, ObjectBoxesFollowThePersonBox) {
@@ -99,7 +99,7 @@ TEST(PositiveBoxes, ReadsLinesSkipsHeaderAndCommentsAndStopsAtMax) {
   EXPECT_EQ(boxes.size(), 2u);
   // Several CSVs are read in order, the limit over all of them.
   boxes.clear();
-  ASSERT_TRUE(read_positive_boxes({csv, csv}, temp_dir(), 4, &boxes, &err)) << err;
+  ASSERT_TRUE(read_positive_boxes({csv, csv}, temp_dir(), 4, "--pos-boxes", &boxes, &err)) << err;
   EXPECT_EQ(boxes.size(), 4u);
 }
 
@@ -108,7 +108,7 @@ TEST(PositiveBoxes, RefusesEveryBadInputNamingTheLine) {
   std::vector<PositiveBox> boxes;
   std::string err;
   EXPECT_FALSE(read(temp_dir() + "/absent.csv", &boxes, &err));
-  EXPECT_NE(err.find("cannot read positive-box CSV"), std::string::npos) << err;
+  EXPECT_EQ(err.rfind("--pos-boxes: cannot read CSV", 0), 0u) << err;
   EXPECT_NE(err.find("absent.csv"), std::string::npos) << err;
   struct Case {
     const char* line;
@@ -131,7 +131,7 @@ TEST(PositiveBoxes, RefusesEveryBadInputNamingTheLine) {
     const std::string csv = write_csv("bad.csv", std::string("file,x,y,w,h\nc.png,4,3,40,120\n") + c.line + "\n");
     EXPECT_FALSE(read(csv, &boxes, &err)) << c.line;
     EXPECT_NE(err.find(c.why), std::string::npos) << c.line << ": " << err;
-    EXPECT_NE(err.find("bad.csv:3"), std::string::npos) << c.line << ": " << err;
+    EXPECT_EQ(err.rfind("--pos-boxes " + csv + ":3: ", 0), 0u) << c.line << ": " << err;
   }
   // Within the 5% overhang: accepted (a head top a few pixels above a tight crop).
   const std::string csv = write_csv("edge.csv", "c.png,-2,-3,52,130\n");
@@ -263,7 +263,7 @@ TEST(PositiveBoxes, PartBoxCropsGiveOnlyPartNegatives) {
   const std::string part_csv = write_csv("town5.csv", text);
   std::vector<PositiveBox> part_boxes;
   std::string err;
-  ASSERT_TRUE(read_positive_boxes({part_csv}, data, 0, &part_boxes, &err)) << err;
+  ASSERT_TRUE(read_positive_boxes({part_csv}, data, 0, "--part-boxes", &part_boxes, &err)) << err;
   ASSERT_EQ(part_boxes.size(), 5u);
   const WindowGeometry g = window_geometry(WindowShape::kFullBody);
   std::vector<WindowJob> expected_parts;
@@ -299,6 +299,13 @@ TEST(PositiveBoxes, PartBoxCropsGiveOnlyPartNegatives) {
   off.parts_per_crop = 0;
   EXPECT_FALSE(train_detector(off, &model, &with_parts, &err));
   EXPECT_NE(err.find("part-box"), std::string::npos) << err;
+
+  // A bad part-box CSV is refused before any training, naming its option and its line.
+  const std::string bad_csv = write_csv("town_bad.csv", text + "absent.png,1,2,30,90\n");
+  TrainerConfig bad = config(1, true);
+  bad.part_box_csvs = {bad_csv};
+  EXPECT_FALSE(train_detector(bad, &model, &with_parts, &err));
+  EXPECT_EQ(err.rfind("--part-boxes " + bad_csv + ":7: cannot read image", 0), 0u) << err;
 }
 
 }  // namespace

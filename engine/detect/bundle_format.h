@@ -36,7 +36,10 @@ struct BundleParams {
   // kAgreement: 1 = box voting, the second opinion also moves the earlier box toward its own,
   // weighted by the scores (bundle_fusion.h); 0 = the earlier box keeps its place. kUnion: 0.
   std::int32_t agree_box_vote;
-  std::int32_t reserved[7];  // zero
+  // kAgreement: box voting inside each member's own NMS, IoU in (0, 1] (bundle_fusion.h,
+  // AgreementParams::member_vote_iou); 0 = off. kUnion: 0.
+  float member_vote_iou;
+  std::int32_t reserved[6];  // zero
 };
 static_assert(sizeof(BundleParams) == 64, "BundleParams layout");
 

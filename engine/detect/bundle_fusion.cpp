@@ -8,9 +8,10 @@ namespace {
 
 // NMS of one member's windows on the member's own boxes (its NMS was tuned on them, and the
 // mapping to squares may change which of two boxes is the smaller one).
-int member_nms(Candidate* first, int count, const NmsParams& params, std::uint8_t* scratch) {
+int member_nms(Candidate* first, int count, const NmsParams& params, float vote_iou, std::uint8_t* scratch) {
   NmsParams own = params;
   own.boxes = NmsBoxes::kSource;
+  own.vote_iou = vote_iou;
   return non_max_suppression(first, count, own, scratch);
 }
 
@@ -43,7 +44,7 @@ int fuse_by_agreement(Candidate* candidates, int count, const NmsParams* member_
   for (int m = 0; m < member_count && m < kMaxFusedMembers; ++m) {
     int end = read;
     while (end < count && candidates[end].detection.member == m) ++end;
-    const int kept = member_nms(candidates + read, end - read, member_nms_params[m], scratch);
+    const int kept = member_nms(candidates + read, end - read, member_nms_params[m], params.member_vote_iou, scratch);
     std::move(candidates + read, candidates + read + kept, candidates + write);
     begin[m] = write;
     write += kept;

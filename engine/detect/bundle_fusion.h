@@ -16,7 +16,8 @@
 // average of the two weighted by the earlier box's score so far and the share added to it
 // (each clipped at 0, a non-positive box takes the opinion's place). The running score is the
 // running weight, so no per-box state beyond the candidate is needed. detection.source (the
-// member's own window) is left as it was found.
+// member's own window) is left as it was found by the member's NMS (which, with member_vote_iou,
+// has already moved it to its own windows' weighted place).
 //
 // USAGE
 //   // candidates[0, count): every member's windows (member index in detection.member,
@@ -38,6 +39,9 @@ struct AgreementParams {
   float iou = 0.3f;       // IoU of two mapped squares that makes them the same person
   float weight = 0.5f;    // share of the later member's score added to the earlier box
   bool box_vote = false;  // see "Box voting" above
+  // Box voting inside each member's own NMS (NmsParams::vote_iou; 0 = off): each member's kept
+  // box first takes the score-weighted place of its own windows around it.
+  float member_vote_iou = 0.f;
 };
 
 // member_nms[m]: member m's own NMS (applied to detection.source). scratch: >= count bytes.

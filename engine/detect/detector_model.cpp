@@ -117,15 +117,20 @@ Status DetectorModel::open_bundle(const void* data, std::size_t size) {
     return fail("bundle: NMS parameters invalid (type %d, overlap kind %d, overlap %g, threshold %g)", p.nms_type,
                 p.nms_overlap_kind, static_cast<double>(p.nms_overlap), static_cast<double>(p.nms_score_threshold));
   if (p.fusion == static_cast<std::int32_t>(bundle_blob::Fusion::kUnion)) {
-    if (p.agree_iou != 0.f || p.agree_weight != 0.f || p.agree_box_vote != 0)
-      return fail("bundle: union fusion with agreement parameters set (iou %g, weight %g, box vote %d; all must be 0)",
-                  static_cast<double>(p.agree_iou), static_cast<double>(p.agree_weight), p.agree_box_vote);
+    if (p.agree_iou != 0.f || p.agree_weight != 0.f || p.agree_box_vote != 0 || p.member_vote_iou != 0.f)
+      return fail(
+          "bundle: union fusion with agreement parameters set (iou %g, weight %g, box vote %d, member vote %g; all "
+          "must be 0)",
+          static_cast<double>(p.agree_iou), static_cast<double>(p.agree_weight), p.agree_box_vote,
+          static_cast<double>(p.member_vote_iou));
   } else if (p.fusion == static_cast<std::int32_t>(bundle_blob::Fusion::kAgreement)) {
     if (!(p.agree_iou > 0.f && p.agree_iou <= 1.f) || !(p.agree_weight >= 0.f && p.agree_weight <= 100.f))
       return fail("bundle: agreement fusion needs iou in (0, 1] and weight in [0, 100] (got %g, %g)",
                   static_cast<double>(p.agree_iou), static_cast<double>(p.agree_weight));
     if (p.agree_box_vote != 0 && p.agree_box_vote != 1)
       return fail("bundle: agreement box vote is %d (0 or 1)", p.agree_box_vote);
+    if (!(p.member_vote_iou >= 0.f && p.member_vote_iou <= 1.f))
+      return fail("bundle: member vote IoU %g is outside [0, 1] (0 = off)", static_cast<double>(p.member_vote_iou));
   } else {
     return fail("bundle: unknown fusion %d (0 union, 1 agreement)", p.fusion);
   }
@@ -182,6 +187,7 @@ Status DetectorModel::open_bundle(const void* data, std::size_t size) {
   agreement_.iou = p.agree_iou;
   agreement_.weight = p.agree_weight;
   agreement_.box_vote = p.agree_box_vote == 1;
+  agreement_.member_vote_iou = p.member_vote_iou;
   bundle_ = true;
   return Status::kOk;
 }

@@ -1,7 +1,8 @@
 // Non-maximum suppression of detection candidates (DESIGN.md section 4, the toolbox's bbNms
 // 'maxg'): sorted by score, a box suppresses every lower-scored box it overlaps by more than
 // `overlap`, where overlap = intersection / area of the smaller box (or / union); a box that
-// is suppressed suppresses nothing. In place, no allocation.
+// is suppressed suppresses nothing. Optionally a kept box then takes the score-weighted place
+// of the boxes it suppressed (NmsParams::vote_iou). In place, no allocation.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +27,13 @@ struct NmsParams {
   // member's own NMS has already settled its boxes, on its own boxes).
   bool across_members_only = false;
   NmsBoxes boxes = NmsBoxes::kBox;
+  // Box voting inside each cluster (0 = off): a kept box becomes the average of itself and the
+  // boxes it suppressed that overlap it by IoU >= vote_iou (on the compared boxes), weighted by
+  // their scores clipped at 0 (its own weight at least 1e-3). Both Detection::box and ::source
+  // move; which boxes are kept and their scores do not change. Why: a detector answers a person
+  // with a cloud of windows around the true place and scale, and the single strongest window is a
+  // noisier estimate of the place than the cloud's score-weighted centre.
+  float vote_iou = 0.f;
 };
 
 // A detection plus the position at which the toolbox would have produced it, so ties in

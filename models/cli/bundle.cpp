@@ -42,6 +42,9 @@ constexpr const char* kUsage =
     "             WEIGHT x its score to it and is dropped (default: union, one NMS over all windows)\n"
     "  --box-vote           with --agree: the dropped box also pulls the kept one toward it, weighted\n"
     "             by the scores (box voting, bundle_fusion.h)\n"
+    "  --member-vote IOU    with --agree: each member's NMS moves a kept box to the score-weighted\n"
+    "             average of itself and the boxes it suppressed that overlap it by IoU >= IOU\n"
+    "             (box voting inside a member, engine/detect/nms.h; default off)\n"
     "  --out      the bundle blob to write\n"
     "Members must agree on channels and pyramid scales; pads and windows may differ.\n"
     "example: ubd-offline bundle --member ubd_upperbody_b.ubm --member acfinria.ubm:0.415,0.003,0.002 \\\n"
@@ -215,6 +218,7 @@ int run_bundle(int argc, char** argv) {
   int max_images = 0;
   float agree_iou = 0, agree_weight = 0;  // 0: union fusion
   bool box_vote = false;
+  float member_vote_iou = 0;  // 0: off
   std::string error;
   ubd::cli::OptionReader args("ubd-offline bundle", argc, argv, kUsage);
   while (args.next()) {
@@ -263,6 +267,14 @@ int run_bundle(int argc, char** argv) {
       agree_iou = v[0], agree_weight = v[1];
     } else if (a == "--box-vote") {
       box_vote = true;
+    } else if (a == "--member-vote") {
+      std::vector<float> v;
+      const char* text = args.value();
+      if (!parse_floats(text, &v) || v.size() != 1 || !(v[0] > 0 && v[0] <= 1)) {
+        std::fprintf(stderr, "ubd-offline bundle: --member-vote needs an IoU with 0 < IOU <= 1, got '%s'\n", text);
+        return 2;
+      }
+      member_vote_iou = v[0];
     } else if (a == "--out") {
       out = args.value();
     } else {
@@ -274,8 +286,9 @@ int run_bundle(int argc, char** argv) {
     std::fputs(kUsage, stderr);
     return 2;
   }
-  if (box_vote && !(agree_iou > 0)) {
-    std::fprintf(stderr, "ubd-offline bundle: --box-vote needs --agree IOU,WEIGHT\n");
+  if ((box_vote || member_vote_iou > 0) && !(agree_iou > 0)) {
+    std::fprintf(stderr, "ubd-offline bundle: %s needs --agree IOU,WEIGHT\n",
+                 box_vote ? "--box-vote" : "--member-vote");
     return 2;
   }
   if (!neg_dir.empty())
@@ -294,6 +307,7 @@ int run_bundle(int argc, char** argv) {
     spec.fusion = ubd::bundle_blob::Fusion::kAgreement;
     spec.agree_iou = agree_iou, spec.agree_weight = agree_weight;
     spec.agree_box_vote = box_vote;
+    spec.member_vote_iou = member_vote_iou;
   }
   // The bundle's NMS is its first member's: members trained with the toolbox defaults agree.
   {
@@ -329,12 +343,16 @@ int run_bundle(int argc, char** argv) {
   const ubd::PyramidConfig pc = check.model().pyramid_config();
   std::printf("%s: %zu bytes, %d members, one pyramid padded %dx%d px down to %dx%d px levels\n", out.c_str(),
               bytes.size(), check.model().member_count(), pc.pad_h, pc.pad_w, pc.min_h, pc.min_w);
-  if (check.model().fusion() == ubd::bundle_blob::Fusion::kAgreement)
-    std::printf("  fusion: agreement (IoU >= %g adds %g x the later member's score%s)\n",
-                static_cast<double>(check.model().agreement().iou),
-                static_cast<double>(check.model().agreement().weight),
-                check.model().agreement().box_vote ? ", box voting" : "");
-  else std::printf("  fusion: union (one NMS over every member's windows)\n");
+  if (check.model().fusion() == ubd::bundle_blob::Fusion::kAgreement) {
+    const ubd::AgreementParams& agree = check.model().agreement();
+    std::printf("  fusion: agreement (IoU >= %g adds %g x the later member's score%s", static_cast<double>(agree.iou),
+                static_cast<double>(agree.weight), agree.box_vote ? ", box voting" : "");
+    if (agree.member_vote_iou > 0)
+      std::printf(", box voting inside members at IoU >= %g", static_cast<double>(agree.member_vote_iou));
+    std::printf(")\n");
+  } else {
+    std::printf("  fusion: union (one NMS over every member's windows)\n");
+  }
   for (int m = 0; m < check.model().member_count(); ++m) {
     const ubd::detector_blob::DetectorParams& p = check.model().member(m).params();
     const ubd::MemberMapping& map = check.model().mapping(m);

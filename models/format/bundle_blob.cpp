@@ -28,6 +28,7 @@ std::vector<std::uint8_t> build_bundle_blob(const BundleSpec& spec, std::string*
   params.agree_iou = spec.agree_iou;
   params.agree_weight = spec.agree_weight;
   params.agree_box_vote = spec.agree_box_vote ? 1 : 0;
+  params.member_vote_iou = spec.member_vote_iou;
 
   std::vector<bundle_blob::BundleMember> table(spec.members.size());
   std::vector<std::uint8_t> blobs;

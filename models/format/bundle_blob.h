@@ -30,6 +30,7 @@ struct BundleSpec {
   bundle_blob::Fusion fusion = bundle_blob::Fusion::kUnion;  // bundle_format.h
   float agree_iou = 0, agree_weight = 0;                     // kAgreement only
   bool agree_box_vote = false;                               // kAgreement only
+  float member_vote_iou = 0;                                 // kAgreement only; 0 = off
 };
 
 // NMS settings of a detector blob (the bundle's defaults: those of its first member).

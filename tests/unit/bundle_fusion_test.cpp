@@ -132,6 +132,30 @@ TEST(AgreementFusion, BoxVotingMovesTheKeptBoxByTheScoreShares) {
   EXPECT_EQ(c[0].detection.member, 0);
 }
 
+TEST(AgreementFusion, MemberVotingMovesAMembersKeptBoxBeforeTheOpinions) {
+  // Member 0: A and its weaker neighbour B (IoU 2250 / 2750 on the own boxes, which are the
+  // squares here); member 1: C, a second opinion on the same person.
+  const std::vector<Candidate> start = {make(0, Box{100, 100, 50, 50}, 3.0f, 0),
+                                        make(0, Box{105, 100, 50, 50}, 1.0f, 1),
+                                        make(1, Box{100, 100, 50, 50}, 2.0f, 2)};
+  const NmsParams own[2] = {greedy_min(), greedy_min()};
+  std::vector<std::uint8_t> scratch(start.size());
+  AgreementParams params{0.3f, 0.5f, false};
+  params.member_vote_iou = 0.5f;
+  std::vector<Candidate> c = start;
+  ASSERT_EQ(fuse_by_agreement(c.data(), 3, own, 2, params, scratch.data()), 1);
+  EXPECT_NEAR(c[0].detection.box.x, (3 * 100.0 + 1 * 105.0) / 4, 1e-4);  // B's vote; C only adds score
+  EXPECT_NEAR(c[0].detection.source.x, (3 * 100.0 + 1 * 105.0) / 4, 1e-4);
+  EXPECT_FLOAT_EQ(c[0].detection.score, 4.0f);
+  // Above B's IoU, and with member voting off, A stays where it was found.
+  for (float off : {0.9f, 0.f}) {
+    params.member_vote_iou = off;
+    c = start;
+    ASSERT_EQ(fuse_by_agreement(c.data(), 3, own, 2, params, scratch.data()), 1);
+    EXPECT_EQ(c[0].detection.box.x, 100.f) << off;
+  }
+}
+
 TEST(AgreementFusion, BoxVotingClipsNonPositiveWeights) {
   const NmsParams own[2] = {greedy_min(), greedy_min()};
   std::vector<std::uint8_t> scratch(2);

@@ -241,6 +241,9 @@ TEST_F(BundleCommand, ClearErrors) {
       {ub_b + " --fppi ' 2,0.5'", 2, {"got ' 2,0.5'"}},
       {ub_b + " --fppi 0.5,2", 2, {"got '0.5,2'"}},
       {ub_b + " --agree 0.5,1e39", 2, {"--agree needs IOU,WEIGHT", "got '0.5,1e39'"}},
+      {ub_b + " --member-vote 0.5", 2, {"--member-vote needs --agree IOU,WEIGHT"}},
+      {ub_b + " --agree 0.3,0.5 --member-vote 0", 2, {"--member-vote needs an IoU with 0 < IOU <= 1, got '0'"}},
+      {ub_b + " --agree 0.3,0.5 --member-vote 0.5x", 2, {"got '0.5x'"}},
   };
   for (const Case& c : cases) {
     std::remove(bundle.c_str());
@@ -248,6 +251,22 @@ TEST_F(BundleCommand, ClearErrors) {
     for (const std::string& s : c.said) EXPECT_NE(err.find(s), std::string::npos) << err;
     EXPECT_FALSE(test::file_exists(bundle)) << c.options;
   }
+}
+
+TEST_F(BundleCommand, StoresTheAgreementAndVotingSettingsItPrints) {
+  std::string out, err;
+  const std::string bundle = dir_ + "/v.ubm";
+  ASSERT_EQ(run(ubd_ + "-offline bundle --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+                    "acfinria.ubm:0.415,0.003,0.002:0.5,1 --agree 0.3,0.5 --box-vote --member-vote 0.5 --out " + bundle,
+                &out, &err),
+            0)
+      << err;
+  EXPECT_NE(out.find("box voting, box voting inside members at IoU >= 0.5)"), std::string::npos) << out;
+  Opened o;
+  ASSERT_EQ(o.open(test::read_bytes(bundle)), Status::kOk) << o.model.error();
+  EXPECT_EQ(o.model.fusion(), bundle_blob::Fusion::kAgreement);
+  EXPECT_TRUE(o.model.agreement().box_vote);
+  EXPECT_EQ(o.model.agreement().member_vote_iou, 0.5f);
 }
 
 // A write that fails part way (here: past the file size limit, with SIGXFSZ ignored so that the

@@ -162,7 +162,7 @@ class DetectorBundle : public ::testing::Test {
   }
   void TearDown() override { force_isa(best_isa()); }
   // The agreement test's body, with and without box voting.
-  void check_agreement_fusion(int box_vote);
+  void check_agreement_fusion(int box_vote, float member_vote_iou);
   Member acf_member() const {
     Member m{acf_, kAcfSide, kAcfTop, kAcfDx, kAcfScale, kAcfOffset, "full_body"};
     return m;
@@ -336,13 +336,15 @@ TEST_F(DetectorBundle, DetectAndRescanNeverAllocate) {
 // fuse_by_agreement (its semantics: bundle_fusion_test) and then the bundle's NMS; and no
 // allocation on the way.
 TEST_F(DetectorBundle, AgreementFusionIsTheFusedWindowsThenTheBundleNms) {
-  for (int box_vote : {0, 1}) {
-    SCOPED_TRACE(box_vote ? "box voting" : "no box voting");
-    check_agreement_fusion(box_vote);
-  }
+  for (int box_vote : {0, 1})
+    for (float member_vote_iou : {0.f, 0.5f}) {
+      SCOPED_TRACE(box_vote ? "box voting" : "no box voting");
+      SCOPED_TRACE(member_vote_iou > 0 ? "voting inside members" : "no voting inside members");
+      check_agreement_fusion(box_vote, member_vote_iou);
+    }
 }
 
-void DetectorBundle::check_agreement_fusion(int box_vote) {
+void DetectorBundle::check_agreement_fusion(int box_vote, float member_vote_iou) {
   Member acf = acf_member();
   test::AlignedBlob a(assemble({acf, Member{ub_}}));
   BundleParams* p = a.section<BundleParams>(bundle_blob::kParams);
@@ -350,11 +352,13 @@ void DetectorBundle::check_agreement_fusion(int box_vote) {
   p->agree_iou = 0.3f;
   p->agree_weight = 0.5f;
   p->agree_box_vote = box_vote;
+  p->member_vote_iou = member_vote_iou;
   a.reseal();
   DetectorModel m;
   ASSERT_EQ(m.open(a.data(), a.size()), Status::kOk) << m.error();
   ASSERT_EQ(m.fusion(), bundle_blob::Fusion::kAgreement);
   ASSERT_EQ(m.agreement().box_vote, box_vote == 1);
+  ASSERT_EQ(m.agreement().member_vote_iou, member_vote_iou);
   for (const test::RgbImage* image : {&frame_, &crop_}) {
     const std::vector<Detection> raw = run(m, image->view(), false);
     std::vector<Candidate> c;
@@ -531,7 +535,7 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
   a.section<BundleParams>(bundle_blob::kParams)->nms_overlap = nan;
   EXPECT_ERROR_HAS(error_of(a), "bundle: NMS parameters invalid");
   test::AlignedBlob b = good();
-  b.section<BundleParams>(bundle_blob::kParams)->reserved[6] = 5;
+  b.section<BundleParams>(bundle_blob::kParams)->reserved[5] = 5;
   EXPECT_ERROR_HAS(error_of(b), "bundle: reserved parameter fields");
   // Fusion: a known kind, and agreement parameters exactly when the kind uses them.
   test::AlignedBlob c = good();
@@ -569,6 +573,16 @@ TEST_F(BadBundle, NonFiniteOrOutOfRangeMappingAndCalibration) {
   test::AlignedBlob g = good();
   g.section<BundleParams>(bundle_blob::kParams)->agree_box_vote = 1;
   EXPECT_ERROR_HAS(error_of(g), "union fusion with agreement parameters set");
+  p->agree_box_vote = 1;
+  p->member_vote_iou = 0.5f;
+  EXPECT_EQ(error_of(f), std::string()) << "voting inside members opens";
+  for (float iou : {-0.1f, 1.5f, nan}) {
+    p->member_vote_iou = iou;
+    EXPECT_ERROR_HAS(error_of(f), "bundle: member vote IoU") << iou;
+  }
+  test::AlignedBlob h = good();
+  h.section<BundleParams>(bundle_blob::kParams)->member_vote_iou = 0.5f;
+  EXPECT_ERROR_HAS(error_of(h), "member vote 0.5; all must be 0");
 }
 
 TEST_F(BadBundle, PlainBlobMessagesAreUnchanged) {

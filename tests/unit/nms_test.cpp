@@ -1,6 +1,7 @@
 // NMS as DESIGN.md section 4 states it (the toolbox's bbNms 'maxg' with ovrDnm 'min').
 #include <gtest/gtest.h>
 
+#include <random>
 #include <vector>
 
 #include "engine/detect/nms.h"
@@ -93,6 +94,65 @@ TEST(Nms, NoneTypeOnlySorts) {
   EXPECT_EQ(kept[0].detection.score, 3.f);
   EXPECT_EQ(kept[2].detection.score, 1.f);
   EXPECT_EQ(run({}, NmsParams()).size(), 0u);
+}
+
+// Box voting (NmsParams::vote_iou), worked out by hand. Every box's source is its box doubled,
+// so that both are seen to move by the same weights.
+Candidate voter(float x, float y, float w, float h, float score) {
+  Candidate c = cand(x, y, w, h, score);
+  c.detection.source = Box{2 * x, 2 * y, 2 * w, 2 * h};
+  return c;
+}
+
+TEST(NmsVoting, TheKeptBoxTakesTheScoreWeightedPlaceOfTheBoxesItSuppressed) {
+  NmsParams p;
+  p.vote_iou = 0.5f;
+  const auto kept = run({voter(0, 0, 10, 10, 3.f), voter(1, 0, 10, 10, 1.f),  // IoU 90/110: votes with weight 1
+                         voter(3, 0, 10, 10, 2.f),    // min overlap 0.7 (suppressed), IoU 70/130: votes
+                         voter(2, 2, 6, 6, 0.5f),     // inside (suppressed), IoU 0.36: does not vote
+                         voter(0.5f, 0, 10, 10, -1),  // suppressed, votes with weight 0
+                         voter(50, 0, 10, 10, 1.f)},  // alone: kept where it is
+                        p);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].detection.score, 3.f);  // scores do not change
+  EXPECT_NEAR(kept[0].detection.box.x, (3 * 0 + 1 * 1 + 2 * 3) / 6.0, 1e-6);
+  EXPECT_EQ(kept[0].detection.box.y, 0.f);
+  EXPECT_EQ(kept[0].detection.box.w, 10.f);
+  EXPECT_NEAR(kept[0].detection.source.x, 2 * 7 / 6.0, 1e-6);
+  EXPECT_EQ(kept[0].detection.source.w, 20.f);
+  EXPECT_EQ(kept[1].detection.box.x, 50.f);
+  EXPECT_EQ(kept[1].detection.source.x, 100.f);
+  // A kept box scoring <= 0 keeps a small weight: a positive neighbour moves it almost all the way.
+  p.overlap_kind = detector_blob::NmsOverlap::kUnion;
+  p.overlap = 0.3f;
+  const auto low = run({voter(0, 0, 10, 10, -1.f), voter(1, 0, 10, 10, -2.f)}, p);
+  ASSERT_EQ(low.size(), 1u);
+  EXPECT_EQ(low[0].detection.box.x, 0.f);  // weights 1e-3 and 0
+}
+
+TEST(NmsVoting, WhichBoxesAreKeptDoesNotChange) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> place(0, 200), side(10, 60), score(-2, 10);
+  std::vector<Candidate> boxes;
+  for (int i = 0; i < 300; ++i) {
+    const float s = side(random);
+    boxes.push_back(cand(place(random), place(random), s, s, score(random), static_cast<std::uint64_t>(i)));
+  }
+  for (detector_blob::NmsOverlap kind : {detector_blob::NmsOverlap::kMin, detector_blob::NmsOverlap::kUnion}) {
+    NmsParams plain;
+    plain.overlap_kind = kind;
+    NmsParams voting = plain;
+    voting.vote_iou = 0.5f;
+    const auto a = run(boxes, plain), b = run(boxes, voting);
+    ASSERT_EQ(a.size(), b.size());
+    int moved = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].order, b[i].order) << i;
+      EXPECT_EQ(a[i].detection.score, b[i].detection.score) << i;
+      moved += a[i].detection.box.x != b[i].detection.box.x;
+    }
+    EXPECT_GT(moved, 0);  // the test's boxes do cluster
+  }
 }
 
 }  // namespace

@@ -6,6 +6,9 @@
 //   {"image":..,"x":..,"y":..,"w":..,"h":..,"label":"SW","scores":{"N":..,...}}
 // written as a JSON array to --json (or stdout). A row whose box the engine rejects gets
 // "error" instead of label/scores, and the command exits with status 1 at the end.
+// SIGINT / SIGTERM / SIGHUP stop the run at the next row (or end a wait for the CSV or an image
+// that is a named pipe): nothing is written, since a JSON of some rows would read as a whole
+// answer, and the exit status is 128 + the signal.
 // OpenCV only decodes images here; all the work is the engine's.
 #include <cstdio>
 #include <cstdlib>
@@ -27,8 +30,16 @@
 namespace ubd::cli {
 namespace {
 
+// The run stopped for a signal: one line, no output, 128 + N.
+int interrupted_exit(std::size_t rows_done, std::size_t rows) {
+  const int sig = interrupt_signal();
+  std::fprintf(stderr, "ubd classify: interrupted (signal %d) after %zu of %zu rows; no JSON written\n", sig, rows_done,
+               rows);
+  return 128 + sig;
+}
+
 // Exit status: 0 every row classified, 1 some rows failed (each has an "error" record),
-// 2 nothing could run (usage, model, CSV, output).
+// 2 nothing could run (usage, model, CSV, output), 128 + N interrupted by signal N.
 int run_classify_checked(int argc, char** argv) {
   std::string model_path = default_pose_model(), boxes_path, json_path;
   const TextOption text_options[] = {{"--model", &model_path}, {"--boxes", &boxes_path}, {"--json", &json_path}};
@@ -44,7 +55,9 @@ int run_classify_checked(int argc, char** argv) {
           "  Default model: %s\n"
           "  A row that fails (image unreadable, box rejected) gets an \"error\" record and a line on\n"
           "  stderr; the others go on. --json is written to a temporary file and renamed when done.\n"
-          "  Exit status: 0 all rows classified, 1 some rows failed, 2 nothing could run.\n",
+          "  SIGINT/SIGTERM: the run stops at the next row and writes nothing.\n"
+          "  Exit status: 0 all rows classified, 1 some rows failed, 2 nothing could run,\n"
+          "  128+N interrupted by signal N.\n",
           default_pose_model().c_str());
       return 0;
     } else {
@@ -60,6 +73,7 @@ int run_classify_checked(int argc, char** argv) {
     std::fprintf(stderr, "ubd classify: --json %s is an input; refusing to write over it\n", json_path.c_str());
     return 2;
   }
+  install_interrupt_handlers();
   std::string error;
   PoseEngine engine;
   if (!engine.load(model_path, &error)) {
@@ -69,7 +83,10 @@ int run_classify_checked(int argc, char** argv) {
   PoseClassifier& classifier = engine.classifier;
   Status s = Status::kOk;
   std::vector<BoxRow> rows;
-  if (!read_boxes(boxes_path, &rows, &error)) {
+  const bool read = read_boxes(boxes_path, &rows, &error);
+  // A signal during a read (a CSV that is a named pipe) ends it early: not the end of the list.
+  if (interrupted()) return interrupted_exit(0, rows.size());
+  if (!read) {
     std::fprintf(stderr, "ubd classify: %s\n", error.c_str());
     return 2;
   }
@@ -85,12 +102,14 @@ int run_classify_checked(int argc, char** argv) {
   FrameImage img;
   int failures = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (interrupted()) return interrupted_exit(i, rows.size());
     const BoxRow& r = rows[i];
     if (r.image != loaded_path) {  // consecutive rows of one image decode it once
       img = FrameImage();
       decode_error.clear();
       if (!decode_image_file(r.image, &img, &decode_error)) img = FrameImage();
       loaded_path = r.image;
+      if (interrupted()) return interrupted_exit(i, rows.size());  // the decode's failure is the signal's
     }
     // Built as a string: a long image path must not be cut short.
     char numbers[256];  // four finite floats with %.2f: at most 4 * 43 characters and the keys
@@ -115,6 +134,7 @@ int run_classify_checked(int argc, char** argv) {
     json << (i + 1 < rows.size() ? ",\n" : "\n");
   }
   json << "]\n";
+  if (interrupted()) return interrupted_exit(rows.size(), rows.size());
   const std::string text = json.str();
   if (json_path.empty()) {
     if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {

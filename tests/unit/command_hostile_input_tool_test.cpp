@@ -572,6 +572,36 @@ TEST_F(HostileInput, SignalWhileWaitingForTheJsonReaderIsAnInterruption) {
   EXPECT_EQ(count_of(said, "interrupted (signal 15) while waiting for a reader of " + fifo), 1) << said;
 }
 
+// Row: SIGTERM / SIGINT while `classify` waits for a box CSV that is a named pipe nobody writes:
+// one line, 128 + N, and no JSON (an earlier file of that name is left as it was, and no
+// temporary file stays behind).
+TEST_F(HostileInput, SignalWhileClassifyWaitsForItsCsvWritesNothing) {
+  const std::string fifo = dir_ + "/boxes.csv", json = dir_ + "/pose.json";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  for (const int sig : {SIGTERM, SIGINT}) {
+    SCOPED_TRACE("signal " + std::to_string(sig));
+    spit(json, "earlier\n");
+    const std::string err = dir_ + "/classify_err.txt";
+    const pid_t pid = start_ubd(ubd_, {"classify", "--boxes", fifo, "--json", json}, err);
+    ASSERT_GT(pid, 0);
+    const bool blocked = wait_until_blocked_in(pid, {"wait_for_partner", "fifo_open", "pipe_wait"});
+    if (!blocked) kill(pid, SIGKILL);
+    ASSERT_TRUE(blocked) << "classify never waited for the CSV's writer: " << slurp(err);
+    kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    const std::string said = slurp(err);
+    EXPECT_EQ(count_of(said, "\n"), 1) << said;
+    EXPECT_EQ(count_of(said, "ubd classify: interrupted (signal " + std::to_string(sig) + ") after 0 of 0 rows"), 1)
+        << said;
+    EXPECT_EQ(slurp(json), "earlier\n");
+    const Result listing = run("ls -A " + dir_ + " >&2");
+    EXPECT_EQ(listing.err.find(".ubd-"), std::string::npos) << listing.err;  // OutputFile's temporary names
+  }
+}
+
 // Row: --out DIR where DIR/good.jpg is a named pipe gets the encoded annotated image; a video's
 // place being a pipe, or DIR itself not a directory, is refused before anything runs (no wait).
 TEST_F(HostileInput, AnnotatedImageGoesIntoANamedPipeAndAVideoIsRefusedOne) {

@@ -364,9 +364,11 @@ bool DetectRun::open_outputs() {
   // on a fresh checkout.
   const std::size_t slash = options_.json.find_last_of('/');
   const std::string json_dir = slash == std::string::npos ? std::string() : options_.json.substr(0, slash);
+  // --out is checked before the JSON opens, so that a refused folder leaves no JSON behind.
   const bool ok = (json_dir.empty() || make_directories(json_dir, &error_)) &&
-                  (options_.json.empty() || json_.open(options_.json, &error_)) &&
-                  (options_.out_dir.empty() || make_directories(options_.out_dir, &error_));
+                  (options_.out_dir.empty() ||
+                   (make_directories(options_.out_dir, &error_) && can_create_files_in(options_.out_dir, &error_))) &&
+                  (options_.json.empty() || json_.open(options_.json, &error_));
   if (!ok) std::fprintf(stderr, "ubd detect: %s\n", error_.c_str());
   return ok;
 }

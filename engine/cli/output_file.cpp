@@ -88,6 +88,20 @@ void install_interrupt_handlers() {
   sigaction(SIGXFSZ, &ignore, nullptr);
 }
 
+bool can_create_files_in(const std::string& dir, std::string* error) {
+  std::string pattern = dir + (dir.empty() || dir.back() == '/' ? "" : "/") + ".ubd-probe-XXXXXX";
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  const int fd = mkstemp(buf.data());
+  if (fd < 0) {
+    *error = "cannot create files in " + dir + ": " + errno_text();
+    return false;
+  }
+  close(fd);
+  unlink(buf.data());
+  return true;
+}
+
 bool interrupted() { return g_signal != 0; }
 int interrupt_signal() { return g_signal; }
 

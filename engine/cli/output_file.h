@@ -54,6 +54,11 @@ void install_interrupt_handlers();
 bool interrupted();
 int interrupt_signal();  // the signal number, 0 when none
 
+// Whether a file can be made in folder `dir` now (a file is made and removed again): a folder
+// that refuses files (read-only, or a kernel file system such as /proc) is then reported once,
+// before a run, instead of once per output. `error` says why not.
+bool can_create_files_in(const std::string& dir, std::string* error);
+
 // The folder part of a path: "." for a bare name, "/" for a name in the root.
 std::string parent_of(const std::string& path);
 

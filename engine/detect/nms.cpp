@@ -22,7 +22,7 @@ namespace {
 // Score-weighted sums of the boxes of one cluster (NmsParams::vote_iou).
 class BoxVote {
  public:
-  BoxVote(const Detection& kept) { add(kept, std::max(static_cast<double>(kept.score), 1e-3)); }
+  explicit BoxVote(const Detection& kept) { add(kept, std::max(static_cast<double>(kept.score), 1e-3)); }
   void add(const Detection& d) { add(d, std::max(static_cast<double>(d.score), 0.0)); }
   void write_to(Detection* kept) const {
     kept->box = mean(0);

@@ -602,6 +602,18 @@ TEST_F(HostileInput, SignalWhileClassifyWaitsForItsCsvWritesNothing) {
   }
 }
 
+// Row: --out naming a folder that refuses new files (/proc/1 refuses them even to root, where a
+// read-only folder would not): one line before anything runs, rc 2, no JSON, instead of an
+// error for every input.
+TEST_F(HostileInput, OutFolderThatRefusesFilesIsRefusedOnceUpFront) {
+  const std::string json = dir_ + "/refused.json";
+  const Result r = run(ubd_ + " detect --no-pose --json " + json + " --out /proc/1 " + good_ + " " + good_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_one_line(r, "ubd detect: cannot create files in /proc/1: ");
+  EXPECT_EQ(count_of(r.err, "\n"), 1) << r.err;
+  EXPECT_FALSE(file_exists(json));
+}
+
 // Row: --out DIR where DIR/good.jpg is a named pipe gets the encoded annotated image; a video's
 // place being a pipe, or DIR itself not a directory, is refused before anything runs (no wait).
 TEST_F(HostileInput, AnnotatedImageGoesIntoANamedPipeAndAVideoIsRefusedOne) {

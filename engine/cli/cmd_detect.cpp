@@ -79,8 +79,10 @@ constexpr const char* kUsage =
     "place when done. --out never writes over an input; inputs of the same file name from different\n"
     "folders get NAME-2.EXT, NAME-3.EXT (the JSON record's \"annotated\" field names the file).\n"
     "A failed input or frame is reported on stderr (one line) and gets a JSON record with \"error\";\n"
-    "the other inputs go on. SIGINT/SIGTERM: the current frame finishes, the JSON is closed (ending\n"
-    "with {\"interrupted\": ..}) and an unfinished annotated video is removed.\n"
+    "an image whose annotated copy cannot be written keeps its detection record, with\n"
+    "\"annotated_error\" in place of \"annotated\". The other inputs go on.\n"
+    "SIGINT/SIGTERM: the current frame finishes, the JSON is closed (ending with\n"
+    "{\"interrupted\": ..}) and an unfinished annotated video is removed.\n"
     "Exit status: 0 all inputs done, 1 some inputs or frames failed (or a video ended early),\n"
     "2 nothing could run (usage, model, outputs), 128+N interrupted by signal N.\n";
 
@@ -335,9 +337,13 @@ class DetectRun {
  private:
   void run_source(const std::string& input);
   void process(const Frame& frame, const FrameSource& source, bool print);
+  // Reports and counts a failure; fail() also gives it a JSON record of its own.
+  void report(const std::string& message);
   void fail(const std::string& name, bool index_name, const std::string& message);
+  // Writes the annotated copy and returns its path. A still image's failure comes back in
+  // *still_error, for the image's own record; a video's is reported once, as the video's.
   std::string write_annotated(const Frame& frame, const FrameSource& source,
-                              const std::vector<AnnotatedDetection>& dets);
+                              const std::vector<AnnotatedDetection>& dets, std::string* still_error);
   void close_video(bool keep);
 
   const Options& options_;
@@ -373,9 +379,13 @@ bool DetectRun::open_outputs() {
   return ok;
 }
 
-void DetectRun::fail(const std::string& name, bool index_name, const std::string& message) {
+void DetectRun::report(const std::string& message) {
   std::fprintf(stderr, "%subd detect: %s\n", progress_line_ ? "\n" : "", message.c_str());
   ++failures_;
+}
+
+void DetectRun::fail(const std::string& name, bool index_name, const std::string& message) {
+  report(message);
   if (!json_.write_error(name, index_name, message)) {
     std::fprintf(stderr, "ubd detect: %s\n", json_.error().c_str());
     output_failed_ = true;
@@ -411,8 +421,15 @@ void DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
   }
   std::string extra;
   if (!options_.out_dir.empty()) {
-    const std::string written = write_annotated(frame, source, dets);
-    if (!written.empty() && !frame.from_stream) extra = "\"annotated\": " + json_string(written);
+    std::string copy_error;
+    const std::string written = write_annotated(frame, source, dets, &copy_error);
+    // One record per image: the detections stand even when their drawing could not be written.
+    if (!copy_error.empty()) {
+      report(copy_error);
+      extra = "\"annotated_error\": " + json_string(copy_error);
+    } else if (!written.empty() && !frame.from_stream) {
+      extra = "\"annotated\": " + json_string(written);
+    }
   }
   if (!json_.write_frame(frame.name, frame.from_stream, bgr.cols, bgr.rows, ms, dets, extra)) {
     std::fprintf(stderr, "ubd detect: %s\n", json_.error().c_str());
@@ -437,9 +454,8 @@ void DetectRun::process(const Frame& frame, const FrameSource& source, bool prin
   }
 }
 
-// Writes the annotated copy; returns its path ("" when it failed, which is reported and counted).
 std::string DetectRun::write_annotated(const Frame& frame, const FrameSource& source,
-                                       const std::vector<AnnotatedDetection>& dets) {
+                                       const std::vector<AnnotatedDetection>& dets, std::string* still_error) {
 #if UBD_CLI_OPENCV
   cv::Mat canvas = frame.bgr.clone();
   draw_detections(canvas, dets, annotator_views_);
@@ -454,12 +470,12 @@ std::string DetectRun::write_annotated(const Frame& frame, const FrameSource& so
       error = one_line(e.what());
     }
     if (!ok) {
-      fail(frame.name, false, "cannot encode the annotated copy " + path + (error.empty() ? "" : ": " + error));
+      *still_error = "cannot encode the annotated copy " + path + (error.empty() ? "" : ": " + error);
       return "";
     }
     OutputFile out;
     if (!out.open(path, &error) || !out.write(encoded.data(), encoded.size(), &error) || !out.commit(&error)) {
-      fail(frame.name, false, "cannot write the annotated copy: " + error);
+      *still_error = "cannot write the annotated copy: " + error;
       return "";
     }
     return path;
@@ -487,6 +503,7 @@ std::string DetectRun::write_annotated(const Frame& frame, const FrameSource& so
   (void)frame;
   (void)source;
   (void)dets;
+  (void)still_error;
   return "";
 #endif
 }

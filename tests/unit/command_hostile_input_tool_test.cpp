@@ -334,11 +334,19 @@ TEST_F(HostileInput, FailedWritesGiveANonZeroExit) {
   r = run(ubd_ + " detect --json /dev/full " + good_);
   EXPECT_EQ(r.status, 2) << r.err;
   expect_one_line(r, "cannot write /dev/full");
-  // The annotated copy's place is taken by a directory: that input fails, the run says so.
+  // The annotated copy's place is taken by a directory: that input fails, the run says so, and
+  // the image keeps one record, its detections with the copy's error beside them.
   std::system(("mkdir -p " + dir_ + "/D/good.jpg").c_str());
-  r = run(ubd_ + " detect --out " + dir_ + "/D " + good_);
+  const std::string json = dir_ + "/copy.json";
+  r = run(ubd_ + " detect --no-pose --out " + dir_ + "/D --json " + json + " " + good_);
   EXPECT_EQ(r.status, 1) << r.err;
   expect_one_line(r, "cannot write the annotated copy");
+  const std::string text = slurp(json);
+  EXPECT_EQ(count_of(text, "\"image\""), 1) << text;
+  EXPECT_EQ(count_of(text, "\"annotated_error\": \"cannot write the annotated copy"), 1) << text;
+  EXPECT_EQ(count_of(text, "\"detections\": ["), 1) << text;
+  EXPECT_EQ(count_of(text, "\"error\""), 0) << text;
+  EXPECT_EQ(count_of(text, "\"annotated\""), 0) << text;
 }
 
 // Row: --pose-model naming a missing or a wrong blob.
@@ -497,6 +505,44 @@ bool wait_until_signal_taken(pid_t pid) {
   return false;
 }
 
+// Where a process sleeps while opening a FIFO that has nobody at its other end (kernels name it
+// differently).
+const std::vector<std::string> kWaitingForFifoPartner{"wait_for_partner", "fifo_open", "pipe_wait"};
+
+// How a run interrupted by interrupt_when_blocked() ended.
+struct Interrupted {
+  bool ok = false;       // it blocked, took the signal and exited
+  int exit_status = -1;  // when ok
+  std::string problem;   // when not
+};
+
+// Starts `ubd args...` (stderr to `err_path`), waits until it blocks in one of `places`, sends it
+// `sig` and waits for it to end.
+Interrupted interrupt_when_blocked(const std::string& ubd, const std::vector<std::string>& args,
+                                   const std::string& err_path, const std::vector<std::string>& places, int sig) {
+  Interrupted r;
+  const pid_t pid = start_ubd(ubd, args, err_path);
+  if (pid <= 0) {
+    r.problem = std::string("fork failed: ") + std::strerror(errno);
+    return r;
+  }
+  if (!wait_until_blocked_in(pid, places)) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+    r.problem = "the command never blocked where expected: " + slurp(err_path);
+    return r;
+  }
+  kill(pid, sig);
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) {
+    r.problem = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) : "no exit status";
+    return r;
+  }
+  r.ok = true;
+  r.exit_status = WEXITSTATUS(status);
+  return r;
+}
+
 // Everything the pipe's writers send until they all close it (60 s without data is a hang).
 std::string read_until_eof(int fd) {
   std::string text;
@@ -557,16 +603,10 @@ TEST_F(HostileInput, SignalWhileWaitingForTheJsonReaderIsAnInterruption) {
   const std::string fifo = dir_ + "/nobody.json";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
   const std::string err = dir_ + "/open_err.txt";
-  const pid_t pid = start_ubd(ubd_, {"detect", "--no-pose", "--json", fifo, good_}, err);
-  ASSERT_GT(pid, 0);
-  const bool blocked = wait_until_blocked_in(pid, {"wait_for_partner", "fifo_open", "pipe_wait"});
-  if (!blocked) kill(pid, SIGKILL);
-  ASSERT_TRUE(blocked) << "the command never waited for the reader: " << slurp(err);
-  kill(pid, SIGTERM);
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const Interrupted ended = interrupt_when_blocked(ubd_, {"detect", "--no-pose", "--json", fifo, good_}, err,
+                                                   kWaitingForFifoPartner, SIGTERM);
+  ASSERT_TRUE(ended.ok) << ended.problem;
+  EXPECT_EQ(ended.exit_status, 128 + SIGTERM);
   const std::string said = slurp(err);
   EXPECT_EQ(count_of(said, "\n"), 1) << said;
   EXPECT_EQ(count_of(said, "interrupted (signal 15) while waiting for a reader of " + fifo), 1) << said;
@@ -582,16 +622,10 @@ TEST_F(HostileInput, SignalWhileClassifyWaitsForItsCsvWritesNothing) {
     SCOPED_TRACE("signal " + std::to_string(sig));
     spit(json, "earlier\n");
     const std::string err = dir_ + "/classify_err.txt";
-    const pid_t pid = start_ubd(ubd_, {"classify", "--boxes", fifo, "--json", json}, err);
-    ASSERT_GT(pid, 0);
-    const bool blocked = wait_until_blocked_in(pid, {"wait_for_partner", "fifo_open", "pipe_wait"});
-    if (!blocked) kill(pid, SIGKILL);
-    ASSERT_TRUE(blocked) << "classify never waited for the CSV's writer: " << slurp(err);
-    kill(pid, sig);
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
-    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    const Interrupted ended = interrupt_when_blocked(ubd_, {"classify", "--boxes", fifo, "--json", json}, err,
+                                                     kWaitingForFifoPartner, sig);
+    ASSERT_TRUE(ended.ok) << ended.problem;
+    EXPECT_EQ(ended.exit_status, 128 + sig);
     const std::string said = slurp(err);
     EXPECT_EQ(count_of(said, "\n"), 1) << said;
     EXPECT_EQ(count_of(said, "ubd classify: interrupted (signal " + std::to_string(sig) + ") after 0 of 0 rows"), 1)

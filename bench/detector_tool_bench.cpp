@@ -17,6 +17,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include "engine/detect/detector.h"
+#include "platform/file_map.h"
 #include "simd/isa.h"
 
 namespace {
@@ -43,21 +44,13 @@ const std::vector<cv::Mat>& frames() {
 }
 
 struct Engine {
-  std::vector<std::uint64_t> blob;
+  ubd::MappedFile blob;  // the model is used in place, as the engine is meant to
   ubd::DetectorModel model;
   std::vector<std::uint8_t> arena;
   ubd::Detector detector;
   bool ok = false;
   Engine() {
-    FILE* f = std::fopen(kBlob.c_str(), "rb");
-    if (f == nullptr) return;
-    std::fseek(f, 0, SEEK_END);
-    const long size = std::ftell(f);
-    std::fseek(f, 0, SEEK_SET);
-    blob.resize(static_cast<std::size_t>(size) / 8 + 1);
-    const bool read = std::fread(blob.data(), 1, static_cast<std::size_t>(size), f) == static_cast<std::size_t>(size);
-    std::fclose(f);
-    if (!read || model.open(blob.data(), static_cast<std::size_t>(size)) != ubd::Status::kOk) return;
+    if (!blob.open(kBlob.c_str()) || model.open(blob.data(), blob.size()) != ubd::Status::kOk) return;
     arena.resize(ubd::Detector::arena_bytes(model, 640, 480));
     ok = detector.init(model, 640, 480, arena.data(), arena.size()) == ubd::Status::kOk;
   }

@@ -50,6 +50,23 @@ void on_signal(int sig) {
 
 std::string errno_text() { return std::strerror(errno); }
 
+// Creates ".NAME.ubd-XXXXXX.EXT" (EXT kept so that encoders choosing the format by name can write
+// it) in `dir` ("" or ending in '/'), mode 0644, remembered for the signal handler; its path in
+// *path. The descriptor, or -1 with errno set.
+int create_temp_file(const std::string& dir, const std::string& name, std::string* path) {
+  const std::size_t dot = name.find_last_of('.');
+  const std::string ext = dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
+  std::string pattern = dir + "." + name + ".ubd-XXXXXX" + ext;
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  const int fd = mkstemps(buf.data(), static_cast<int>(ext.size()));
+  if (fd < 0) return -1;
+  fchmod(fd, 0644);
+  *path = buf.data();
+  remember(*path);
+  return fd;
+}
+
 // Whether `path` reaches an open descriptor: /dev/stdout, /dev/fd/N, /proc/self/fd/N or a link
 // to one. Its folder is /proc's, where no temporary file can be made, and renaming over it would
 // replace the link (/dev/stdout itself, as root) instead of writing to the descriptor.
@@ -89,16 +106,15 @@ void install_interrupt_handlers() {
 }
 
 bool can_create_files_in(const std::string& dir, std::string* error) {
-  std::string pattern = dir + (dir.empty() || dir.back() == '/' ? "" : "/") + ".ubd-probe-XXXXXX";
-  std::vector<char> buf(pattern.begin(), pattern.end());
-  buf.push_back('\0');
-  const int fd = mkstemp(buf.data());
+  std::string probe;
+  const int fd = create_temp_file(dir + (dir.empty() || dir.back() == '/' ? "" : "/"), "probe", &probe);
   if (fd < 0) {
     *error = "cannot create files in " + dir + ": " + errno_text();
     return false;
   }
   close(fd);
-  unlink(buf.data());
+  unlink(probe.c_str());
+  forget(probe);
   return true;
 }
 
@@ -168,20 +184,12 @@ bool OutputFile::open(const std::string& destination, std::string* error) {
   const std::size_t slash = destination.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "" : destination.substr(0, slash + 1);
   const std::string name = slash == std::string::npos ? destination : destination.substr(slash + 1);
-  const std::size_t dot = name.find_last_of('.');
-  const std::string ext = dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
-  std::string pattern = dir + "." + name + ".ubd-XXXXXX" + ext;
-  std::vector<char> buf(pattern.begin(), pattern.end());
-  buf.push_back('\0');
-  const int fd = mkstemps(buf.data(), static_cast<int>(ext.size()));
+  const int fd = create_temp_file(dir, name, &temp_);
   if (fd < 0) {
     *error = "cannot create a file in " + (dir.empty() ? std::string(".") : dir) + " for " + destination + ": " +
              errno_text();
     return false;
   }
-  fchmod(fd, 0644);
-  temp_ = buf.data();
-  remember(temp_);
   fd_ = fd;
   return true;
 }

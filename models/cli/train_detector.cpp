@@ -67,6 +67,8 @@ constexpr const char* kUsage =
     "                       fraction of the positive windows (default 0)\n"
     "  --edge-cut-cells B,S  most cells cut at the bottom / a side (default 0,0 = the frame padding, 3)\n"
     "  --near-miss          add near-miss squares (IoU 0.43-0.46) to the person-part negatives\n"
+    "  --lower-parts        add six smaller squares lower on the body (chest and belly, IoU 0.19-0.42)\n"
+    "                       to the person-part negatives (upper and half body)\n"
     "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
     "  --min-pos N          refuse fewer positive windows (default 100)\n"
     "  --cascade toolbox|tight  stage thresholds: the toolbox's -1, relaxed to keep 99% of the\n"
@@ -102,19 +104,20 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << c.street_negatives_dir << "\nstreet_mask_margin " << c.street_mask_margin << "\nstreet_images "
     << r.street_images << "\nstreet_random_negatives " << r.street_negatives << "\nedge_cut_fraction "
     << c.edge_cut_fraction << "\nedge_cut_cells " << c.edge_cut_max_bottom << "," << c.edge_cut_max_side
-    << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives
-    << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop " << c.parts_per_crop << "\nboost "
-    << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\ntree_depth " << c.tree_depth << "\nnested_parts "
-    << c.nested_part_negatives << "\nmining_margin " << c.mining_margin << "\nnegative_upscales "
-    << join_numbers(c.negative_upscales) << "\nmirror_negative_images " << c.mirror_negative_images << "\nrotations "
-    << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\npositive_box_csvs "
-    << join(c.positive_box_csvs) << "\nmax_positive_boxes " << c.max_positive_boxes << "\npositive_boxes "
-    << r.positive_boxes << "\npart_box_csvs " << join(c.part_box_csvs) << "\npart_box_images " << r.part_box_images
-    << "\nseed " << c.seed << "\nthreads " << c.threads << "\npositive_images " << r.positive_images << "\npositives "
-    << r.positives << "\npart_negatives " << r.part_negatives << "\nrandom_negatives " << r.random_negatives
-    << "\nnegative_images " << r.negative_images << "\nlowest_stage_threshold " << r.lowest_stage_threshold
-    << "\nrelaxed_stages " << r.relaxed_stages << "\npositive_rejection " << r.positive_rejection
-    << "\ntraining_positive_recall " << r.training_positive_recall << "\nsample_seconds " << r.sample_seconds << "\n";
+    << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives << "\nlower_parts "
+    << c.lower_part_negatives << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop "
+    << c.parts_per_crop << "\nboost " << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\ntree_depth "
+    << c.tree_depth << "\nnested_parts " << c.nested_part_negatives << "\nmining_margin " << c.mining_margin
+    << "\nnegative_upscales " << join_numbers(c.negative_upscales) << "\nmirror_negative_images "
+    << c.mirror_negative_images << "\nrotations " << c.rotations_deg.size() << "\nextra_positives "
+    << c.extra_positives_dir << "\npositive_box_csvs " << join(c.positive_box_csvs) << "\nmax_positive_boxes "
+    << c.max_positive_boxes << "\npositive_boxes " << r.positive_boxes << "\npart_box_csvs " << join(c.part_box_csvs)
+    << "\npart_box_images " << r.part_box_images << "\nseed " << c.seed << "\nthreads " << c.threads
+    << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
+    << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
+    << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
+    << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall
+    << "\nsample_seconds " << r.sample_seconds << "\n";
   if (c.cascade_rule == CascadeRule::kTight) o << "cascade tight\ncascade_keep " << c.cascade_keep << "\n";
   if (c.max_positive_rejection != TrainerConfig{}.max_positive_rejection)
     o << "cascade_reject " << c.max_positive_rejection << "\n";
@@ -212,6 +215,7 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--street-initial-neg") int_value(&cfg.street_initial_negatives);
     else if (a == "--max-street-images") int_value(&cfg.max_street_images);
     else if (a == "--near-miss") cfg.near_miss_negatives = true;
+    else if (a == "--lower-parts") cfg.lower_part_negatives = true;
     else if (a == "--cascade") {
       const std::string v = args.value();
       if (v == "toolbox") cfg.cascade_rule = CascadeRule::kToolbox;

@@ -48,6 +48,11 @@ bool check_config(const TrainerConfig& c, std::string* error) {
   if (c.threads < 1) return *error = "threads must be >= 1", false;
   if (!c.part_box_csvs.empty() && !c.person_part_negatives && c.parts_per_crop == 0)
     return *error = "part-box crops give only person-part negatives, and both kinds are off", false;
+  if ((c.near_miss_negatives || c.lower_part_negatives) && c.shape == WindowShape::kFullBody)
+    return *error = "near-miss and lower-part negatives are upper-body squares: upperbody and halfbody shapes only",
+           false;
+  if ((c.near_miss_negatives || c.lower_part_negatives) && !c.person_part_negatives)
+    return *error = "near-miss and lower-part negatives are person-part negatives, which are off", false;
   if (c.rotations_deg.empty()) return *error = "no positive rotations (0 alone keeps the crops as they are)", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
   if (!(c.max_positive_rejection >= 0.0 && c.max_positive_rejection < 1.0))
@@ -128,7 +133,7 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     part_truth[first_part_box + i] = object_box_of_person(cfg.shape, cfg.geometry, part_boxes[i].person);
   report->edge_cut_positives = static_cast<int>(pos_jobs.size() - positives.uncut);
   if (cfg.person_part_negatives) {
-    const PartOptions parts{cfg.nested_part_negatives, cfg.near_miss_negatives};
+    const PartOptions parts{cfg.nested_part_negatives, cfg.near_miss_negatives, cfg.lower_part_negatives};
     person_part_jobs(pos, 0, cfg.shape, cfg.geometry, parts, &part_jobs);
     positive_box_part_jobs(boxes, first_box, cfg.shape, cfg.geometry, parts, &part_jobs);
     positive_box_part_jobs(part_boxes, first_part_box, cfg.shape, cfg.geometry, parts, &part_jobs);

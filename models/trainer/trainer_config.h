@@ -53,6 +53,9 @@ struct TrainerConfig {
   // Near-miss squares (IoU 0.3-0.5 with the upper body: larger, and shifted up or down by
   // 0.4 side) added to the person-part negatives; upper-body shape only.
   bool near_miss_negatives = false;
+  // Six smaller squares lower on the body (chest and belly) added to the person-part
+  // negatives (training_windows.h); upper- and half-body shapes.
+  bool lower_part_negatives = false;
   // Edge-cut positives: this fraction of the positive windows gets one more copy whose bottom
   // (2/3 of the copies) or one side (1/3) is replaced by the pyramid's border padding, as if
   // the frame ended there (training_windows.h has the cut distribution). 0 = none.

@@ -40,6 +40,9 @@ bool image_size(const std::string& path, int* w, int* h, std::string* error) {
 constexpr PartLayout kFullBodyParts[] = {{0.5, 0.0, 0.0}, {0.65, 0.0, 0.0}, {1.0, 0.0, -0.6}, {1.0, 0.0, 0.6}};
 // Near misses of the upper-body square (side, top offset, sideways offset; fractions of it).
 constexpr PartLayout kNearMissLayouts[] = {{1.45, -0.1, 0.0}, {1.0, -0.4, 0.0}, {1.0, 0.4, 0.0}};
+// Smaller squares lower on the body (chest and belly; IoU 0.25, 0.19, 0.42, 0.26, 0.41, 0.24).
+constexpr PartLayout kLowerPartLayouts[] = {{0.5, 0.4, 0.0},   {0.5, 0.6, 0.0}, {0.65, 0.3, 0.0},
+                                            {0.65, 0.55, 0.0}, {0.8, 0.4, 0.0}, {0.8, 0.6, 0.0}};
 
 Box person_box(int width, int height) {
   const double top = (height - kInriaWindowHeight) / 2 + kInriaTopMargin;
@@ -148,6 +151,10 @@ std::vector<Box> near_miss_squares(const Box& ub) {
   return layout_boxes(ub, kNearMissLayouts, sizeof kNearMissLayouts / sizeof kNearMissLayouts[0]);
 }
 
+std::vector<Box> lower_part_squares(const Box& ub) {
+  return layout_boxes(ub, kLowerPartLayouts, sizeof kLowerPartLayouts / sizeof kLowerPartLayouts[0]);
+}
+
 std::vector<Box> person_part_boxes(WindowShape shape, const WindowGeometry& g, const PartOptions& parts, const Box& p,
                                    const Box& ub, const Box& object) {
   if (shape == WindowShape::kFullBody)
@@ -163,6 +170,8 @@ std::vector<Box> person_part_boxes(WindowShape shape, const WindowGeometry& g, c
     for (const Box& sq : nested_part_squares(ub)) add(sq);
   if (parts.near_miss)
     for (const Box& sq : near_miss_squares(ub)) add(sq);
+  if (parts.lower)
+    for (const Box& sq : lower_part_squares(ub)) add(sq);
   return out;
 }
 

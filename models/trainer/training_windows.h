@@ -27,6 +27,13 @@
 // above the head top, IoU 0.46), and the square shifted 0.4 side up and down (IoU 0.43),
 // the near-misses (IoU 0.3-0.5) that the nested layouts do not cover.
 //
+// Lower-part negatives (upper and half body, optional): squares 0.5x, 0.65x and 0.8x the upper
+// body, their tops 0.3-0.6 of its side below the head top (IoU 0.19-0.42). Grown to half
+// bodies they are a half body found on a person's chest and belly: the commonest strong
+// robot-view mistake of the depth-3 half body (12 of its 30 strongest false positives were
+// squares 0.47-0.84x the true one and 0.1-0.6 of its side lower), which the nested layouts,
+// reaching 0.4 of the side lower at 0.6x, do not cover.
+//
 // Edge-cut positives: a seeded fraction of the positive windows gets a copy cut as by a
 // frame border: 2/3 of them at the bottom, 1/3 on the right or (mirrored copies) the left,
 // by 1 up to frame_pad / shrink cells (uniform). The detector scans only windows that
@@ -85,6 +92,7 @@ bool positive_jobs(const std::vector<std::string>& paths, int image_offset, cons
 struct PartOptions {
   bool nested = true;  // the six nested/shifted squares (upper body)
   bool near_miss = false;
+  bool lower = false;  // the six lower, smaller squares
 };
 void person_part_jobs(const std::vector<std::string>& paths, int image_offset, WindowShape shape,
                       const WindowGeometry& g, const PartOptions& parts, std::vector<WindowJob>* jobs);
@@ -94,6 +102,7 @@ std::vector<Box> person_part_boxes(WindowShape shape, const WindowGeometry& g, c
 // The six nested/shifted squares of an upper-body square (exposed for tests).
 std::vector<Box> nested_part_squares(const Box& upper_body);
 std::vector<Box> near_miss_squares(const Box& upper_body);
+std::vector<Box> lower_part_squares(const Box& upper_body);
 
 // Appends edge-cut copies of a seeded `fraction` of `positives` (see above); `cells` caps
 // the cuts (0 = the frame padding's cells).

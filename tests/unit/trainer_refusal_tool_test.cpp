@@ -91,6 +91,14 @@ TEST(TrainerRefuses, InconsistentConfig) {
   c.rotations_deg = {0.0};
   c.tree_depth = kMaxTreeDepth + 1;
   EXPECT_NE(train_error(c).find("tree depth must be 1.."), std::string::npos);
+  c.tree_depth = 2;
+  c.lower_part_negatives = true;
+  c.person_part_negatives = false;
+  EXPECT_NE(train_error(c).find("person-part negatives, which are off"), std::string::npos);
+  c.person_part_negatives = true;
+  c.shape = WindowShape::kFullBody;
+  c.geometry = window_geometry(WindowShape::kFullBody);
+  EXPECT_NE(train_error(c).find("upperbody and halfbody shapes only"), std::string::npos);
 }
 
 struct CommandResult {

@@ -1,5 +1,5 @@
-// Training-window geometry: positives cut pixel for pixel, the nested/shifted person-part
-// squares, and the bootstrapping margin's range check.
+// Training-window geometry: positives cut pixel for pixel, the person-part squares (nested,
+// shifted, lower), and the bootstrapping margin's range check.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,7 @@
 #include "models/trainer/trainer.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/window_crop.h"
+#include "tests/support/box_expect.h"
 #include "tests/support/trainer_inputs.h"
 
 namespace ubd::train {
@@ -84,6 +85,36 @@ TEST(TrainingWindows, NestedPartSquaresAreWrongButInside) {
     }
   }
   EXPECT_EQ(smaller, 4);
+}
+
+TEST(TrainingWindows, LowerPartSquaresAreSmallerLowerAndWrong) {
+  const Box ub = inria_upper_body(96, 160);
+  const std::vector<Box> parts = lower_part_squares(ub);
+  ASSERT_EQ(parts.size(), 6u);
+  for (const Box& p : parts) {
+    const double iou = eval::intersection_over_union(p, ub);
+    EXPECT_LT(iou, kPartMaxIou) << p.y << " " << p.w;
+    EXPECT_GT(iou, 0.15);
+    EXPECT_EQ(p.w, p.h);
+    EXPECT_LT(p.w, 0.85f * ub.w);
+    EXPECT_GE(p.y - ub.y, 0.3f * ub.w - 1e-4f);  // on the chest and belly, not the head
+    EXPECT_NEAR(p.x + p.w / 2, ub.x + ub.w / 2, 1e-4);
+    EXPECT_LE(p.y + p.h, 160.f);
+  }
+}
+
+TEST(TrainingWindows, LowerPartsAddSixPartNegativesPerPerson) {
+  const WindowGeometry g = window_geometry(WindowShape::kHalfBody);
+  const Box p = inria_person(96, 160), ub = inria_upper_body(96, 160);
+  const Box object = object_box(WindowShape::kHalfBody, g, 96, 160);
+  PartOptions parts;
+  const std::size_t without = person_part_boxes(WindowShape::kHalfBody, g, parts, p, ub, object).size();
+  parts.lower = true;
+  const std::vector<Box> with = person_part_boxes(WindowShape::kHalfBody, g, parts, p, ub, object);
+  ASSERT_EQ(with.size(), without + 6);
+  const std::vector<Box> squares = lower_part_squares(ub);
+  for (std::size_t i = 0; i < 6; ++i)
+    ubd::test::expect_box_near(with[without + i], upper_body_to_half_body(squares[i], g), 1e-4);
 }
 
 TEST(TrainingWindows, MiningMarginMustBeANonNegativeNumber) {

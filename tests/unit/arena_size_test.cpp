@@ -23,7 +23,7 @@ constexpr int kWidth = 640, kHeight = 480;
 // The arenas hold pointer-sized tables, so 32-bit targets (armhf) need a little less.
 constexpr bool k64Bit = sizeof(void*) == 8;
 constexpr std::size_t kAcfInriaBytes = k64Bit ? 16227008 : 16222784;
-constexpr std::size_t kDefaultBundleBytes = k64Bit ? 18201280 : 18196416;
+constexpr std::size_t kDefaultBundleBytes = k64Bit ? 18725568 : 18720704;
 constexpr std::size_t kPoseBytes = k64Bit ? 166400 : 166208;
 
 // A shipped model file, 8-byte aligned as the models read it in place.

@@ -69,6 +69,8 @@ constexpr const char* kUsage =
     "  --near-miss          add near-miss squares (IoU 0.43-0.46) to the person-part negatives\n"
     "  --lower-parts        add six smaller squares lower on the body (chest and belly, IoU 0.19-0.42)\n"
     "                       to the person-part negatives (upper and half body)\n"
+    "  --edge-cut-parts F   add an edge-cut copy (cut as the positives' copies, --edge-cut-cells) of this\n"
+    "                       fraction of the person-part negatives (default 0)\n"
     "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
     "  --min-pos N          refuse fewer positive windows (default 100)\n"
     "  --cascade toolbox|tight  stage thresholds: the toolbox's -1, relaxed to keep 99% of the\n"
@@ -104,7 +106,8 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << c.street_negatives_dir << "\nstreet_mask_margin " << c.street_mask_margin << "\nstreet_images "
     << r.street_images << "\nstreet_random_negatives " << r.street_negatives << "\nedge_cut_fraction "
     << c.edge_cut_fraction << "\nedge_cut_cells " << c.edge_cut_max_bottom << "," << c.edge_cut_max_side
-    << "\nedge_cut_positives " << r.edge_cut_positives << "\nnear_miss " << c.near_miss_negatives << "\nlower_parts "
+    << "\nedge_cut_positives " << r.edge_cut_positives << "\nedge_cut_part_fraction " << c.edge_cut_part_fraction
+    << "\nedge_cut_parts " << r.edge_cut_parts << "\nnear_miss " << c.near_miss_negatives << "\nlower_parts "
     << c.lower_part_negatives << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop "
     << c.parts_per_crop << "\nboost " << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\ntree_depth "
     << c.tree_depth << "\nnested_parts " << c.nested_part_negatives << "\nmining_margin " << c.mining_margin
@@ -196,7 +199,11 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--no-part-neg") cfg.person_part_negatives = false;
     else if (a == "--part-boxes") cfg.part_box_csvs.push_back(args.value());
     else if (a == "--no-nested-parts") cfg.nested_part_negatives = false;
-    else if (a == "--mining-margin") {
+    else if (a == "--edge-cut-parts") {
+      const char* v = args.value();
+      if (!parse_double(v, &cfg.edge_cut_part_fraction, 0.0, 1.0))
+        args.refuse(std::string("--edge-cut-parts expects a fraction in [0, 1], got '") + v + "'");
+    } else if (a == "--mining-margin") {
       const char* v = args.value();
       double margin = 0;
       if (!parse_double(v, &margin, 0.0, 1e6))

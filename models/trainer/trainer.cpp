@@ -35,6 +35,10 @@ bool check_config(const TrainerConfig& c, std::string* error) {
     return *error = "window: frame padding must be a non-negative multiple of shrink", false;
   if (!(c.edge_cut_fraction >= 0.0 && c.edge_cut_fraction <= 1.0))
     return *error = "edge-cut fraction must be within [0, 1]", false;
+  if (!(c.edge_cut_part_fraction >= 0.0 && c.edge_cut_part_fraction <= 1.0))
+    return *error = "edge-cut part fraction must be within [0, 1]", false;
+  if (c.edge_cut_part_fraction > 0.0 && !c.person_part_negatives)
+    return *error = "edge-cut part negatives are cut copies of the person-part negatives, which are off", false;
   if (c.edge_cut_max_bottom < 0 || c.edge_cut_max_side < 0) return *error = "edge-cut cell caps must be >= 0", false;
   if (c.street_mask_margin < 0) return *error = "street mask margin must be >= 0", false;
   if (!c.street_negatives_dir.empty() && c.street_initial_negatives < 1)
@@ -137,6 +141,10 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     person_part_jobs(pos, 0, cfg.shape, cfg.geometry, parts, &part_jobs);
     positive_box_part_jobs(boxes, first_box, cfg.shape, cfg.geometry, parts, &part_jobs);
     positive_box_part_jobs(part_boxes, first_part_box, cfg.shape, cfg.geometry, parts, &part_jobs);
+    const std::size_t uncut_parts = part_jobs.size();
+    edge_cut_jobs(std::vector<WindowJob>(part_jobs), cfg.edge_cut_part_fraction,
+                  EdgeCutCells{cfg.edge_cut_max_bottom, cfg.edge_cut_max_side}, cfg.geometry, ~cfg.seed, &part_jobs);
+    report->edge_cut_parts = static_cast<int>(part_jobs.size() - uncut_parts);
   }
   if (!random_negative_jobs(neg, first_negative, cfg.initial_negatives, cfg.seed, cfg.geometry, &neg_jobs, error))
     return false;

@@ -36,6 +36,7 @@ struct TrainReport {
   int part_box_images = 0;  // crops giving only person-part negatives (part_box_csvs)
   int positives = 0, part_negatives = 0, random_negatives = 0, negative_images = 0;
   int edge_cut_positives = 0;                   // of the positives
+  int edge_cut_parts = 0;                       // of the person-part negatives
   int street_images = 0, street_negatives = 0;  // street_negatives: of the random negatives
   int features = 0;
   float lowest_stage_threshold = -1;  // calibration: most lenient stage threshold

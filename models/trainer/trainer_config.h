@@ -56,6 +56,10 @@ struct TrainerConfig {
   // Six smaller squares lower on the body (chest and belly) added to the person-part
   // negatives (training_windows.h); upper- and half-body shapes.
   bool lower_part_negatives = false;
+  // This fraction of the person-part negatives gets an edge-cut copy too, cut as the positives'
+  // copies are (edge_cut_max_*): a person's part whose window the frame cuts, so that the border
+  // padding itself does not read as evidence of a person. 0 = none.
+  double edge_cut_part_fraction = 0.0;
   // Edge-cut positives: this fraction of the positive windows gets one more copy whose bottom
   // (2/3 of the copies) or one side (1/3) is replaced by the pyramid's border padding, as if
   // the frame ended there (training_windows.h has the cut distribution). 0 = none.

@@ -43,7 +43,9 @@
 // window's last cell; a frame edge higher up, through the square, hides the person from the
 // model at every scale where the square is cut), for the full body the 3 cells below the feet. Larger caps
 // (EdgeCutCells) add cuts the detector never meets (the shipped upper-body b recipe was
-// measured with bottom 6, side 4).
+// measured with bottom 6, side 4). The person-part negatives can get the same cut copies
+// (TrainerConfig::edge_cut_part_fraction): a part of a person at the frame's edge, padded as the
+// cut positives are, so that the padding alone is no evidence of a person.
 //
 // Random negatives: boxes at uniform positions and log-uniform sizes (object size up to
 // what the image holds with its context) in the person-free images.

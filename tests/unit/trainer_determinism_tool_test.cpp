@@ -75,6 +75,7 @@ TEST(TrainerDeterminism, StreetNegativesAndEdgeCutsSameSeedSameBytes) {
     c.street_initial_negatives = 200;
     c.edge_cut_fraction = 0.5;
     c.near_miss_negatives = true;
+    c.edge_cut_part_fraction = 0.5;
     return c;
   };
   TrainReport r1, r2;
@@ -86,7 +87,10 @@ TEST(TrainerDeterminism, StreetNegativesAndEdgeCutsSameSeedSameBytes) {
   EXPECT_GT(r1.street_negatives, 150);
   EXPECT_GT(r1.edge_cut_positives, 40);
   EXPECT_EQ(r1.positives, 144 + r1.edge_cut_positives);
-  EXPECT_EQ(r1.part_negatives, 24 * (2 + 6 + 3));
+  // Torso, legs, 6 nested, 3 near-miss squares per crop, and cut copies of about half of them.
+  EXPECT_GT(r1.edge_cut_parts, 24 * 11 / 2 - 40);
+  EXPECT_LT(r1.edge_cut_parts, 24 * 11 / 2 + 40);
+  EXPECT_EQ(r1.part_negatives, 24 * (2 + 6 + 3) + r1.edge_cut_parts);
   EXPECT_GT(r1.rounds[0].mined_street, 0);
 }
 

@@ -95,7 +95,14 @@ TEST(TrainerRefuses, InconsistentConfig) {
   c.lower_part_negatives = true;
   c.person_part_negatives = false;
   EXPECT_NE(train_error(c).find("person-part negatives, which are off"), std::string::npos);
+  c.lower_part_negatives = false;
+  c.edge_cut_part_fraction = 0.3;
+  EXPECT_NE(train_error(c).find("edge-cut part negatives are cut copies"), std::string::npos);
+  c.edge_cut_part_fraction = 1.5;
   c.person_part_negatives = true;
+  EXPECT_NE(train_error(c).find("edge-cut part fraction must be within [0, 1]"), std::string::npos);
+  c.edge_cut_part_fraction = 0.0;
+  c.lower_part_negatives = true;
   c.shape = WindowShape::kFullBody;
   c.geometry = window_geometry(WindowShape::kFullBody);
   EXPECT_NE(train_error(c).find("upperbody and halfbody shapes only"), std::string::npos);

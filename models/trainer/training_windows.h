@@ -32,7 +32,8 @@
 // bodies they are a half body found on a person's chest and belly: the commonest strong
 // robot-view mistake of the depth-3 half body (12 of its 30 strongest false positives were
 // squares 0.47-0.84x the true one and 0.1-0.6 of its side lower), which the nested layouts,
-// reaching 0.4 of the side lower at 0.6x, do not cover.
+// reaching 0.4 of the side lower at 0.6x, do not cover. Measured worse in the robot view
+// (upperbody_dev_experiments.md), so no shipped recipe uses them.
 //
 // Edge-cut positives: a seeded fraction of the positive windows gets a copy cut as by a
 // frame border: 2/3 of them at the bottom, 1/3 on the right or (mirrored copies) the left,
@@ -45,7 +46,8 @@
 // (EdgeCutCells) add cuts the detector never meets (the shipped upper-body b recipe was
 // measured with bottom 6, side 4). The person-part negatives can get the same cut copies
 // (TrainerConfig::edge_cut_part_fraction): a part of a person at the frame's edge, padded as the
-// cut positives are, so that the padding alone is no evidence of a person.
+// cut positives are, so that the padding alone is no evidence of a person. They also cost people
+// cut at the waist, who look the same below the cut (measured, upperbody_dev_experiments.md).
 //
 // Random negatives: boxes at uniform positions and log-uniform sizes (object size up to
 // what the image holds with its context) in the person-free images.

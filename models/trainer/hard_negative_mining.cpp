@@ -42,6 +42,9 @@ struct ScanPlan {
   const double* upscales;
   int n_upscales;
   bool mirror;
+  // Per image (indexed like `count`): > 0 scans only its rows above this one, the frame cut
+  // there (WindowJob::frame_rows); nullptr = whole images.
+  const std::vector<int>* frame_rows = nullptr;
 };
 
 bool mine(const std::vector<std::string>& images, int first, int count, const BoostedModel& model,
@@ -64,8 +67,10 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
   std::vector<cv::Mat> decoded(static_cast<std::size_t>(count));
   int max_w = 1, max_h = 1;
   for (int i = 0; i < count; ++i) {
-    if (!load_bgr(images[static_cast<std::size_t>(first + i)], &decoded[static_cast<std::size_t>(i)], error))
-      return false;
+    cv::Mat& image = decoded[static_cast<std::size_t>(i)];
+    if (!load_bgr(images[static_cast<std::size_t>(first + i)], &image, error)) return false;
+    const int rows = plan.frame_rows ? (*plan.frame_rows)[static_cast<std::size_t>(i)] : 0;
+    if (rows > 0 && rows < image.rows) image = image.rowRange(0, rows).clone();
     const double up = *std::max_element(upscales, upscales + n_upscales);
     max_w = std::max(max_w, static_cast<int>(decoded[static_cast<std::size_t>(i)].cols * up + 1));
     max_h = std::max(max_h, static_cast<int>(decoded[static_cast<std::size_t>(i)].rows * up + 1));
@@ -121,7 +126,8 @@ bool mine(const std::vector<std::string>& images, int first, int count, const Bo
   if (failed) return false;
   for (int i = 0; i < count; ++i)
     for (const Candidate& c : kept[static_cast<std::size_t>(i)])
-      jobs->push_back(WindowJob{first + i, c.box, 0.0, c.mirrored});
+      jobs->push_back(WindowJob{first + i, c.box, 0.0, c.mirrored, 0, 0,
+                                plan.frame_rows ? (*plan.frame_rows)[static_cast<std::size_t>(i)] : 0});
   return true;
 }
 
@@ -160,7 +166,7 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
 
 bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
                        const BoostedModel& model, const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs,
-                       std::string* error) {
+                       std::string* error, const std::vector<int>* frame_rows) {
   const int count = static_cast<int>(truth.size());
   auto wrong_part_of_person = [&](std::size_t i, std::vector<Candidate> found, int n) {
     std::vector<Candidate> out;
@@ -171,9 +177,10 @@ bool mine_person_parts(const std::vector<std::string>& images, int first, const 
     }
     return out;
   };
-  const ScanPlan plan{kPartUpscales, static_cast<int>(sizeof kPartUpscales / sizeof kPartUpscales[0]), false};
-  return mine(images, first, count, model, cfg, per_image, plan, wrong_part_of_person, "  mining person parts", jobs,
-              error);
+  const ScanPlan plan{kPartUpscales, static_cast<int>(sizeof kPartUpscales / sizeof kPartUpscales[0]), false,
+                      frame_rows};
+  return mine(images, first, count, model, cfg, per_image, plan, wrong_part_of_person,
+              frame_rows ? "  mining person parts, frame-cut crops" : "  mining person parts", jobs, error);
 }
 
 }  // namespace ubd::train

@@ -8,7 +8,8 @@
 //    the crop's object box (upper-body square or full-body box) is below kPartMaxIou are
 //    wrong in position or scale (PASCAL counts them as false positives), the best
 //    `per_image` of each crop are kept. Person-free negatives never contain these, and on
-//    street images they are the strongest false alarms;
+//    street images they are the strongest false alarms. Optionally also on a copy of each
+//    crop cut by the frame below the waist (TrainerConfig::frame_cut_part_mining);
 //  - with street frames: false positives whose padded window is clear of the frame's
 //    dilated person mask (street_negatives.h).
 // The scan uses the model's stage thresholds lowered by TrainerConfig::mining_margin.
@@ -41,8 +42,10 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
                         const BoostedModel& model, const TrainerConfig& cfg, int per_image,
                         std::vector<WindowJob>* jobs, std::string* error);
 // truth[i]: the object box of images[first + i] (the positive crop's upper-body square or full-body box).
+// frame_rows (optional, like truth): scan each image cut by a frame's bottom at that row
+// (training_windows.h, frame_cut_rows); the mined windows carry the cut (WindowJob::frame_rows).
 bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
                        const BoostedModel& model, const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs,
-                       std::string* error);
+                       std::string* error, const std::vector<int>* frame_rows = nullptr);
 
 }  // namespace ubd::train

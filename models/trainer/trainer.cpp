@@ -57,6 +57,10 @@ bool check_config(const TrainerConfig& c, std::string* error) {
            false;
   if ((c.near_miss_negatives || c.lower_part_negatives) && !c.person_part_negatives)
     return *error = "near-miss and lower-part negatives are person-part negatives, which are off", false;
+  if (c.frame_cut_part_mining && c.shape == WindowShape::kFullBody)
+    return *error = "frame-cut part mining cuts people below the waist: upperbody and halfbody shapes only", false;
+  if (c.frame_cut_part_mining && c.parts_per_crop == 0)
+    return *error = "frame-cut part mining needs person-part mining (parts per crop > 0)", false;
   if (c.rotations_deg.empty()) return *error = "no positive rotations (0 alone keeps the crops as they are)", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
   if (!(c.max_positive_rejection >= 0.0 && c.max_positive_rejection < 1.0))
@@ -135,6 +139,8 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     part_truth[static_cast<std::size_t>(pos_jobs[i].image)] = pos_jobs[i].object;
   for (std::size_t i = 0; i < part_boxes.size(); ++i)
     part_truth[first_part_box + i] = object_box_of_person(cfg.shape, cfg.geometry, part_boxes[i].person);
+  const std::vector<int> cut_rows = cfg.frame_cut_part_mining ? frame_cut_rows(part_truth, cfg.shape, cfg.seed)
+                                                              : std::vector<int>();
   report->edge_cut_positives = static_cast<int>(pos_jobs.size() - positives.uncut);
   if (cfg.person_part_negatives) {
     const PartOptions parts{cfg.nested_part_negatives, cfg.near_miss_negatives, cfg.lower_part_negatives};
@@ -142,8 +148,8 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
     positive_box_part_jobs(boxes, first_box, cfg.shape, cfg.geometry, parts, &part_jobs);
     positive_box_part_jobs(part_boxes, first_part_box, cfg.shape, cfg.geometry, parts, &part_jobs);
     const std::size_t uncut_parts = part_jobs.size();
-    edge_cut_jobs(std::vector<WindowJob>(part_jobs), cfg.edge_cut_part_fraction,
-                  EdgeCutCells{cfg.edge_cut_max_bottom, cfg.edge_cut_max_side}, cfg.geometry, ~cfg.seed, &part_jobs);
+    add_edge_cut_copies(&part_jobs, cfg.edge_cut_part_fraction,
+                        EdgeCutCells{cfg.edge_cut_max_bottom, cfg.edge_cut_max_side}, cfg.geometry, ~cfg.seed);
     report->edge_cut_parts = static_cast<int>(part_jobs.size() - uncut_parts);
   }
   if (!random_negative_jobs(neg, first_negative, cfg.initial_negatives, cfg.seed, cfg.geometry, &neg_jobs, error))
@@ -226,11 +232,19 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
         if (!mine_person_parts(images, 0, part_truth, model, cfg, cfg.parts_per_crop, &mined, error)) return false;
         rr.mined_parts = static_cast<int>(mined.size()) - rr.mined;
       }
+      if (cfg.frame_cut_part_mining) {
+        const std::size_t before = mined.size();
+        if (!mine_person_parts(images, 0, part_truth, model, cfg, cfg.parts_per_crop, &mined, error, &cut_rows))
+          return false;
+        rr.mined_cut_parts = static_cast<int>(mined.size() - before);
+      }
       if (!compute_window_features(images, mined, setup, cfg.threads, "  mined windows", &xn, error)) return false;
       subsample_rows(&xn, nf, static_cast<std::size_t>(cfg.max_negatives), cfg.seed + r + 1);
       rr.mine_seconds = (monotonic_ms() - t0) / 1000.0;
-      std::fprintf(stderr, "  mined %d false positives (%d in street frames), %d person parts (%zu negatives kept)\n",
-                   rr.mined, rr.mined_street, rr.mined_parts, xn.size() / nf);
+      std::fprintf(stderr,
+                   "  mined %d false positives (%d in street frames), %d person parts, %d on frame-cut crops (%zu "
+                   "negatives kept)\n",
+                   rr.mined, rr.mined_street, rr.mined_parts, rr.mined_cut_parts, xn.size() / nf);
     }
     report->rounds.push_back(rr);
   }

@@ -22,10 +22,11 @@ namespace ubd::train {
 
 struct RoundReport {
   int trees = 0;
-  int negatives = 0;     // negatives the round trained on
-  int mined = 0;         // false positives added after it (0 for the last round)
-  int mined_street = 0;  // of which in street frames
-  int mined_parts = 0;   // person-part mistakes added after it
+  int negatives = 0;        // negatives the round trained on
+  int mined = 0;            // false positives added after it (0 for the last round)
+  int mined_street = 0;     // of which in street frames
+  int mined_parts = 0;      // person-part mistakes added after it
+  int mined_cut_parts = 0;  // and on the frame-cut crops (TrainerConfig::frame_cut_part_mining)
   double boost_seconds = 0, mine_seconds = 0;
   double first_error = 0, last_error = 0;
 };

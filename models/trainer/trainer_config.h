@@ -69,6 +69,14 @@ struct TrainerConfig {
   int negatives_per_image = 25;  // bootstrapping: at most this many false positives per image and round
   int max_negatives = 25000;     // accumulated negatives kept (older ones subsampled)
   int parts_per_crop = 3;        // bootstrapping: person-part mistakes per positive crop and round
+  // Person-part mining also on a copy of each positive and part-box crop cut by the frame's
+  // bottom below the person's waist (training_windows.h, frame_cut_rows), parts_per_crop more
+  // per crop and round: the runtime's mistakes on a person the frame cuts (hips, hands, bags
+  // and torso read with the border padding below them), cut where the runtime sees them cut.
+  // Unlike edge-cut copies of fixed part squares (edge_cut_part_fraction), the cut is never
+  // above the waist, so a cut part never has the padding where a cut positive has its waist.
+  // Upper and half body.
+  bool frame_cut_part_mining = false;
   // Bootstrapping scans with every stage threshold lowered by this much, so that windows the
   // cascade narrowly rejects are mined too (the person-free images run out of false
   // positives that pass the full cascade after a few rounds). 0 = the model as exported.

@@ -41,8 +41,8 @@ bool collect_training_positives(const TrainerConfig& cfg, TrainingPositives* out
     return false;
   }
   out->uncut = out->jobs.size();
-  edge_cut_jobs(std::vector<WindowJob>(out->jobs), cfg.edge_cut_fraction,
-                EdgeCutCells{cfg.edge_cut_max_bottom, cfg.edge_cut_max_side}, cfg.geometry, cfg.seed, &out->jobs);
+  add_edge_cut_copies(&out->jobs, cfg.edge_cut_fraction, EdgeCutCells{cfg.edge_cut_max_bottom, cfg.edge_cut_max_side},
+                      cfg.geometry, cfg.seed);
   return true;
 }
 

@@ -63,6 +63,11 @@ std::vector<Box> layout_boxes(const Box& ref, const PartLayout* layouts, std::si
   return out;
 }
 
+template <std::size_t N>
+std::vector<Box> layout_boxes(const Box& ref, const PartLayout (&layouts)[N]) {
+  return layout_boxes(ref, layouts, N);
+}
+
 }  // namespace
 
 Box inria_upper_body(int width, int height) {
@@ -143,22 +148,15 @@ bool positive_jobs(const std::vector<std::string>& paths, int image_offset, cons
   return true;
 }
 
-std::vector<Box> nested_part_squares(const Box& ub) {
-  return layout_boxes(ub, kNestedLayouts, sizeof kNestedLayouts / sizeof kNestedLayouts[0]);
-}
+std::vector<Box> nested_part_squares(const Box& ub) { return layout_boxes(ub, kNestedLayouts); }
 
-std::vector<Box> near_miss_squares(const Box& ub) {
-  return layout_boxes(ub, kNearMissLayouts, sizeof kNearMissLayouts / sizeof kNearMissLayouts[0]);
-}
+std::vector<Box> near_miss_squares(const Box& ub) { return layout_boxes(ub, kNearMissLayouts); }
 
-std::vector<Box> lower_part_squares(const Box& ub) {
-  return layout_boxes(ub, kLowerPartLayouts, sizeof kLowerPartLayouts / sizeof kLowerPartLayouts[0]);
-}
+std::vector<Box> lower_part_squares(const Box& ub) { return layout_boxes(ub, kLowerPartLayouts); }
 
 std::vector<Box> person_part_boxes(WindowShape shape, const WindowGeometry& g, const PartOptions& parts, const Box& p,
                                    const Box& ub, const Box& object) {
-  if (shape == WindowShape::kFullBody)
-    return layout_boxes(object, kFullBodyParts, sizeof kFullBodyParts / sizeof kFullBodyParts[0]);
+  if (shape == WindowShape::kFullBody) return layout_boxes(object, kFullBodyParts);
   // Half-body parts are the upper-body parts' squares, each grown to the half body it would
   // be the upper body of: the same mistakes of place and scale.
   std::vector<Box> out;
@@ -189,8 +187,8 @@ void person_part_jobs(const std::vector<std::string>& paths, int image_offset, W
   }
 }
 
-void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, const EdgeCutCells& cells,
-                   const WindowGeometry& g, std::uint64_t seed, std::vector<WindowJob>* jobs) {
+void add_edge_cut_copies(std::vector<WindowJob>* jobs, double fraction, const EdgeCutCells& cells,
+                         const WindowGeometry& g, std::uint64_t seed) {
   if (!(fraction > 0.0)) return;
   // By default the cuts the detector can meet: a window overhangs the frame by at most its padding.
   const int max_bottom = std::min(cells.bottom > 0 ? cells.bottom : g.frame_pad_h / g.shrink, g.cells_h() - 1);
@@ -199,14 +197,29 @@ void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, con
   std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ull + 0x5EED);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto pick = [&](int n) { return 1 + std::min(n - 1, static_cast<int>(u(rng) * n)); };
-  for (const WindowJob& p : positives) {
+  const std::size_t originals = jobs->size();
+  for (std::size_t i = 0; i < originals; ++i) {
     const double take = u(rng), kind = u(rng);
     if (take >= fraction) continue;
-    WindowJob j = p;
+    WindowJob j = (*jobs)[i];  // a copy: push_back may move the vector
     if ((kind < 2.0 / 3.0 && max_bottom > 0) || max_side < 1) j.cut_bottom = pick(max_bottom);
     else j.cut_right = pick(max_side);  // on a mirrored copy: the person's other side
     jobs->push_back(j);
   }
+}
+
+std::vector<int> frame_cut_rows(const std::vector<Box>& objects, WindowShape shape, std::uint64_t seed) {
+  std::vector<int> rows(objects.size(), 0);
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const Box& o = objects[i];
+    if (!(o.w > 0 && o.h > 0)) continue;
+    const double height = shape == WindowShape::kHalfBody ? o.h / kHalfBodyObjectPerPerson
+                                                          : o.w / kUpperBodySidePerHeight;
+    std::mt19937_64 rng(seed * 0xA24BAED4963EE407ull + i);
+    const double c = kFrameCutLow + kFrameCutSpan * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    rows[i] = static_cast<int>(std::ceil(o.y + c * height));
+  }
+  return rows;
 }
 
 bool random_negative_jobs(const std::vector<std::string>& paths, int image_offset, int count, std::uint64_t seed,

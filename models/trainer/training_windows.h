@@ -108,13 +108,22 @@ std::vector<Box> nested_part_squares(const Box& upper_body);
 std::vector<Box> near_miss_squares(const Box& upper_body);
 std::vector<Box> lower_part_squares(const Box& upper_body);
 
-// Appends edge-cut copies of a seeded `fraction` of `positives` (see above); `cells` caps
-// the cuts (0 = the frame padding's cells).
+// Appends to *jobs edge-cut copies of a seeded `fraction` of the jobs it holds on entry (see
+// above); `cells` caps the cuts (0 = the frame padding's cells).
 struct EdgeCutCells {
   int bottom = 0, side = 0;
 };
-void edge_cut_jobs(const std::vector<WindowJob>& positives, double fraction, const EdgeCutCells& cells,
-                   const WindowGeometry& g, std::uint64_t seed, std::vector<WindowJob>* jobs);
+void add_edge_cut_copies(std::vector<WindowJob>* jobs, double fraction, const EdgeCutCells& cells,
+                         const WindowGeometry& g, std::uint64_t seed);
+
+// Frame-cut part mining (TrainerConfig::frame_cut_part_mining): the row at which a copy of
+// each image is cut, as by the bottom of a frame, ceil(top + c h) of the person whose object
+// box (upper-body square or half body) objects[i] is, c uniform in
+// [kFrameCutLow, kFrameCutLow + kFrameCutSpan) (seeded per image): the robot view's cut at the
+// waist (DESIGN.md section 6) and a little below it, where a person's own hips, hands and bags
+// meet the frame's bottom edge. 0 for an image without an object box.
+constexpr double kFrameCutLow = 0.5, kFrameCutSpan = 0.15;
+std::vector<int> frame_cut_rows(const std::vector<Box>& objects, WindowShape shape, std::uint64_t seed);
 
 // `count` random boxes spread evenly over the images (image i gets its share; its random
 // stream depends only on seed and i). Refuses images smaller than the padded window.

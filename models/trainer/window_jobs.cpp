@@ -82,9 +82,15 @@ bool compute_window_features(const std::vector<std::string>& images, const std::
         failed = true, *error = err;
         return;
       }
+      // The image down to a job's frame_rows: a copy, since cut_window's border replication
+      // would read the rows below the end of a view.
+      cv::Mat cut_frame;
       for (std::size_t k = group_start[g]; k < group_start[g + 1]; ++k) {
         const WindowJob& job = jobs[order[k]];
-        cv::Mat crop = cut_window(image, job.object, setup.geometry, job.angle_deg, job.mirror);
+        const int rows = job.frame_rows > 0 ? std::min(job.frame_rows, image.rows) : image.rows;
+        if (rows < image.rows && cut_frame.rows != rows) cut_frame = image.rowRange(0, rows).clone();
+        const cv::Mat& frame = rows < image.rows ? cut_frame : image;
+        cv::Mat crop = cut_window(frame, job.object, setup.geometry, job.angle_deg, job.mirror);
         if (crop.empty()) {
           std::lock_guard<std::mutex> lock(error_mutex);
           failed = true,
@@ -97,7 +103,7 @@ bool compute_window_features(const std::vector<std::string>& images, const std::
           failed = true, *error = err;
           return;
         }
-        zero_padding_cells(job, image.cols, image.rows, setup, out);
+        zero_padding_cells(job, frame.cols, frame.rows, setup, out);
         progress.tick();
       }
       if (failed) return;

@@ -21,6 +21,10 @@ struct WindowJob {
   // Edge cut (WindowFeatures::compute_cut): window cells at the bottom / right of the final
   // (mirrored) window replaced by the pyramid's frame-border padding.
   int cut_bottom = 0, cut_right = 0;
+  // > 0: the frame ends at this image row (a frame cutting the person, as the robot's view
+  // cuts people at the waist): rows below it do not exist, and the window's cells below it
+  // are padded as the detector pads a frame border (see compute_window_features).
+  int frame_rows = 0;
 };
 
 struct FeatureSetup {

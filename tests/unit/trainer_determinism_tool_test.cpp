@@ -94,6 +94,32 @@ TEST(TrainerDeterminism, StreetNegativesAndEdgeCutsSameSeedSameBytes) {
   EXPECT_GT(r1.rounds[0].mined_street, 0);
 }
 
+// Person parts mined also on frame-cut copies of the crops (TrainerConfig::frame_cut_part_mining):
+// more mistakes found, the same bytes for any thread count, a different model.
+TEST(TrainerDeterminism, FrameCutPartMiningFindsMoreSameBytes) {
+  const std::string pos = ubd::test::shared_path("data/inria_pos");
+  const std::string neg = ubd::test::shared_path("data/negatives");
+  if (pos.empty() || neg.empty()) GTEST_SKIP() << "../shared/data not present";
+  auto config = [&](int threads, bool cut) {
+    TrainerConfig c = tiny(pos, neg, threads, 7);
+    c.frame_cut_part_mining = cut;
+    return c;
+  };
+  TrainReport plain_report, r1, r2;
+  const auto plain = train_blob(config(2, false), &plain_report);
+  const auto a = train_blob(config(2, true), &r1);
+  const auto b = train_blob(config(1, true), &r2);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b) << "same seed, different thread count: blobs differ";
+  ASSERT_EQ(r1.rounds.size(), 2u);
+  EXPECT_EQ(plain_report.rounds[0].mined_cut_parts, 0);
+  EXPECT_GT(r1.rounds[0].mined_cut_parts, 0) << "a 4-tree model errs on people cut by the frame";
+  EXPECT_LE(r1.rounds[0].mined_cut_parts, 24 * TrainerConfig{}.parts_per_crop);
+  // The whole crops' mining is the plain run's (same first model); the cut crops' comes on top.
+  EXPECT_EQ(r1.rounds[0].mined_parts, plain_report.rounds[0].mined_parts);
+  EXPECT_NE(a, plain);
+}
+
 TEST(TrainerMining, MarginMinesWindowsTheCascadeNarrowlyRejects) {
   const std::string pos = ubd::test::shared_path("data/inria_pos");
   const std::string neg = ubd::test::shared_path("data/negatives");

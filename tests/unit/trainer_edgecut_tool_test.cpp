@@ -6,11 +6,15 @@
 
 #include <random>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "engine/channels/pyramid.h"
 #include "models/trainer/trainer_config.h"
 #include "models/trainer/training_windows.h"
 #include "models/trainer/window_crop.h"
 #include "models/trainer/window_features.h"
+#include "models/trainer/window_jobs.h"
+#include "tests/support/temp_path.h"
 #include "platform/arena.h"
 
 namespace ubd::train {
@@ -109,9 +113,15 @@ TEST(EdgeCut, SideCutCellsEqualThePyramidPadding) {
 
 TEST(EdgeCut, JobsFollowTheCutDistribution) {
   const WindowGeometry g;
-  std::vector<WindowJob> pos(3000, WindowJob{0, Box{10.f, 10.f, 40.f, 40.f}, 0.0, false});
-  std::vector<WindowJob> cut;
-  edge_cut_jobs(pos, 0.3, EdgeCutCells{}, g, 1, &cut);
+  const std::vector<WindowJob> pos(3000, WindowJob{0, Box{10.f, 10.f, 40.f, 40.f}, 0.0, false});
+  // The cut copies appended after the originals, which stay as they were.
+  auto copies = [&](double fraction, const EdgeCutCells& cells) {
+    std::vector<WindowJob> jobs = pos;
+    add_edge_cut_copies(&jobs, fraction, cells, g, 1);
+    for (std::size_t i = 0; i < pos.size(); ++i) EXPECT_EQ(jobs[i].cut_bottom + jobs[i].cut_right, 0);
+    return std::vector<WindowJob>(jobs.begin() + static_cast<std::ptrdiff_t>(pos.size()), jobs.end());
+  };
+  const std::vector<WindowJob> cut = copies(0.3, EdgeCutCells{});
   EXPECT_NEAR(static_cast<double>(cut.size()) / pos.size(), 0.3, 0.04);
   int bottom = 0;
   for (const WindowJob& j : cut) {
@@ -121,24 +131,83 @@ TEST(EdgeCut, JobsFollowTheCutDistribution) {
     bottom += j.cut_bottom > 0;
   }
   EXPECT_NEAR(static_cast<double>(bottom) / cut.size(), 2.0 / 3.0, 0.06);
-  std::vector<WindowJob> none;
-  edge_cut_jobs(pos, 0.0, EdgeCutCells{}, g, 1, &none);
-  EXPECT_TRUE(none.empty());
+  EXPECT_TRUE(copies(0.0, EdgeCutCells{}).empty());
   // Same seed, same cuts.
-  std::vector<WindowJob> again;
-  edge_cut_jobs(pos, 0.3, EdgeCutCells{}, g, 1, &again);
+  const std::vector<WindowJob> again = copies(0.3, EdgeCutCells{});
   ASSERT_EQ(again.size(), cut.size());
   for (std::size_t i = 0; i < cut.size(); ++i) EXPECT_EQ(again[i].cut_bottom, cut[i].cut_bottom);
   // Wider caps reach further.
-  std::vector<WindowJob> wide;
-  edge_cut_jobs(pos, 0.3, EdgeCutCells{6, 4}, g, 1, &wide);
   int deep = 0;
-  for (const WindowJob& j : wide) {
+  for (const WindowJob& j : copies(0.3, EdgeCutCells{6, 4})) {
     EXPECT_LE(j.cut_bottom, 6);
     EXPECT_LE(j.cut_right, 4);
     deep += j.cut_bottom > 3 || j.cut_right > 3;
   }
   EXPECT_GT(deep, 0);
+}
+
+// A window job whose frame ends at a row (WindowJob::frame_rows, the frame-cut crops of
+// person-part mining) is described exactly as the same window in an image cut at that row.
+TEST(FrameCut, JobOnACutFrameEqualsTheWindowInTheCutImage) {
+  const cv::Mat image = smooth_noise(120, 200, 5);
+  const std::string whole = test::temp_path("frame_cut_whole.png");
+  const std::string cut = test::temp_path("frame_cut_rows.png");
+  ASSERT_TRUE(cv::imwrite(whole, image));
+  ASSERT_TRUE(cv::imwrite(cut, image.rowRange(0, 130).clone()));
+  ChannelConfig ch;
+  ASSERT_TRUE(variant_channels('c', &ch));  // LUV, M, H, LBP: every channel kind
+  const WindowGeometry g = window_geometry(WindowShape::kHalfBody);
+  const FeatureSetup setup{ch, detector_pyramid(g), g};
+  // Object rows 70..118: the padded window reaches row 130, the frame's last 8 rows below
+  // the cut, or 12 rows at 2x scale (object 96 px high).
+  std::vector<WindowJob> on_whole, on_cut;
+  for (const Box& object : {Box{30.f, 70.f, 40.f, 48.f}, Box{10.f, 40.f, 80.f, 96.f}, Box{20.f, 20.f, 40.f, 48.f}}) {
+    WindowJob j{0, object, 0.0, false};
+    on_whole.push_back(j);
+    j.frame_rows = 130;
+    on_whole.push_back(j);
+    j.mirror = true;
+    on_whole.push_back(j);
+    on_cut.push_back(WindowJob{0, object, 0.0, false});
+    on_cut.push_back(WindowJob{0, object, 0.0, false});
+    on_cut.push_back(WindowJob{0, object, 0.0, true});
+  }
+  std::vector<float> a, b;
+  std::string err;
+  ASSERT_TRUE(compute_window_features(std::vector<std::string>{whole}, on_whole, setup, 2, "whole", &a, &err)) << err;
+  ASSERT_TRUE(compute_window_features(std::vector<std::string>{cut}, on_cut, setup, 2, "cut", &b, &err)) << err;
+  const std::size_t nf = static_cast<std::size_t>(window_feature_count(setup));
+  ASSERT_EQ(a.size(), 9 * nf);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t j = 1; j < 9; ++j)
+    if (j % 3)
+      EXPECT_EQ(std::vector<float>(a.begin() + j * nf, a.begin() + (j + 1) * nf),
+                std::vector<float>(b.begin() + j * nf, b.begin() + (j + 1) * nf))
+          << "job " << j;
+  // The cut reaches the first two windows (they differ from their uncut selves), not the third.
+  auto job = [&](std::size_t j) { return std::vector<float>(a.begin() + j * nf, a.begin() + (j + 1) * nf); };
+  EXPECT_NE(job(0), job(1));
+  EXPECT_NE(job(3), job(4));
+  EXPECT_EQ(job(6), job(7));
+}
+
+TEST(FrameCut, RowsBetweenTheWaistAndBelowItSeededPerImage) {
+  // INRIA-convention objects of a 96 px person whose head top is row 32: half body 48 px
+  // high, upper-body square 39.36 px.
+  const std::vector<Box> half(200, Box{28.f, 32.f, 40.f, 48.f}), upper(200, Box{28.f, 32.f, 39.36f, 39.36f});
+  for (WindowShape shape : {WindowShape::kHalfBody, WindowShape::kUpperBody}) {
+    const std::vector<int> rows = frame_cut_rows(shape == WindowShape::kHalfBody ? half : upper, shape, 1);
+    ASSERT_EQ(rows.size(), 200u);
+    int lowest = 1 << 30, highest = 0;
+    for (int r : rows) lowest = std::min(lowest, r), highest = std::max(highest, r);
+    EXPECT_GE(lowest, 80);   // ceil(32 + 0.5 x 96): the waist
+    EXPECT_LE(highest, 95);  // ceil(32 + 0.65 x 96)
+    EXPECT_LE(lowest, 82);   // spread over the range
+    EXPECT_GE(highest, 93);
+    EXPECT_EQ(rows, frame_cut_rows(shape == WindowShape::kHalfBody ? half : upper, shape, 1));
+    EXPECT_NE(rows, frame_cut_rows(shape == WindowShape::kHalfBody ? half : upper, shape, 2));
+  }
+  EXPECT_EQ(frame_cut_rows({Box{}}, WindowShape::kHalfBody, 1), std::vector<int>{0}) << "no object box, no cut";
 }
 
 TEST(EdgeCut, RefusesACutLeavingNoWindow) {

@@ -106,6 +106,14 @@ TEST(TrainerRefuses, InconsistentConfig) {
   c.shape = WindowShape::kFullBody;
   c.geometry = window_geometry(WindowShape::kFullBody);
   EXPECT_NE(train_error(c).find("upperbody and halfbody shapes only"), std::string::npos);
+  c.lower_part_negatives = false;
+  c.frame_cut_part_mining = true;
+  EXPECT_NE(train_error(c).find("frame-cut part mining cuts people below the waist: upperbody and halfbody"),
+            std::string::npos);
+  c.shape = WindowShape::kHalfBody;
+  c.geometry = window_geometry(WindowShape::kHalfBody);
+  c.parts_per_crop = 0;
+  EXPECT_NE(train_error(c).find("frame-cut part mining needs person-part mining"), std::string::npos);
 }
 
 struct CommandResult {

@@ -1,7 +1,8 @@
 // `ubd-offline bundle --member BLOB[:a,b,c[:scale,offset]] [--label NAME] ... [--calibrate-neg DIR] --out OUT.ubm`:
 // several detector blobs -> one detector bundle (engine/detect/bundle_format.h), scanned over
-// one pyramid. With --calibrate-neg the score calibration is chosen on person-free training
-// negatives (never on evaluation images): models/eval/fppi_calibration.h says how.
+// one pyramid. With --calibrate-neg (and --calibrate-street) the score calibration is chosen on
+// person-free training negatives and street frames clear of their person masks (never on
+// evaluation images): models/eval/fppi_calibration.h says how.
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -21,6 +22,7 @@
 #include "models/format/blob_writer.h"
 #include "models/format/bundle_blob.h"
 #include "models/trainer/image_folder.h"
+#include "models/trainer/street_negatives.h"
 
 namespace {
 
@@ -34,9 +36,12 @@ constexpr const char* kUsage =
     "  --calibrate-neg DIR  choose every non-reference member's scale,offset so that the members'\n"
     "             false-positives-per-image curves on the person-free images in DIR coincide\n"
     "             at two FPPI points (training negatives, never the evaluation set)\n"
+    "  --calibrate-street DIR  also street frames with person masks (DIR/frames, DIR/person_masks;\n"
+    "             shared/data/camvid): their detections clear of the mask dilated by 8 px count as\n"
+    "             false positives, and the frames as images\n"
     "  --fppi HI,LO         the two FPPI points (default: 1,0.1 when every member's curve reaches\n"
     "             1.25 x FPPI 1 on DIR, else the first of 0.5,0.05  0.2,0.02  0.1,0.01  0.05,0.005 that does)\n"
-    "  --max-images N       use the first N images of DIR (sorted by name)\n"
+    "  --max-images N       use the first N images of DIR (sorted by name), and N street frames\n"
     "  --agree IOU,WEIGHT   agreement fusion (engine/detect/bundle_fusion.h): each member's own NMS,\n"
     "             then a later member's box overlapping an earlier member's by IoU >= IOU adds\n"
     "             WEIGHT x its score to it and is dropped (default: union, one NMS over all windows)\n"
@@ -51,6 +56,7 @@ constexpr const char* kUsage =
     "           --label full_body --calibrate-neg ../shared/data/negatives --out ub_plus_acf.ubm\n";
 
 constexpr int kCalibrationMaxCandidates = 1 << 18;
+constexpr int kStreetMaskMargin = 8;  // px, the trainer's default (TrainerConfig::street_mask_margin)
 
 struct MemberArg {
   std::string path;
@@ -97,8 +103,11 @@ bool parse_member(const std::string& arg, MemberArg* m, std::string* error) {
 
 // Every member's false-positive scores on the negatives, member by member: the uncalibrated
 // bundle runs once per image (one pyramid, as at run time) without NMS, and each member's
-// windows get the bundle's NMS among themselves only, as if it ran alone.
+// windows get the bundle's NMS among themselves only, as if it ran alone. Images from
+// `first_street` on are the frames of `masks`: there only boxes (the member's own) clear of the
+// frame's dilated person mask are false positives.
 bool member_false_positives(const std::vector<std::uint8_t>& bundle_bytes, const std::vector<std::string>& images,
+                            std::size_t first_street, const ubd::train::StreetMasks& masks,
                             std::vector<std::vector<float>>* scores, std::string* error) {
   ubd::eval::DetectorRunner runner;
   if (!runner.open_bytes(bundle_bytes, error)) return false;
@@ -128,7 +137,9 @@ bool member_false_positives(const std::vector<std::uint8_t>& bundle_bytes, const
       suppressed.assign(mine.size(), 0);
       const int kept = ubd::non_max_suppression(mine.data(), static_cast<int>(mine.size()), model.nms_params(),
                                                 suppressed.data());
-      for (int j = 0; j < kept; ++j) (*scores)[static_cast<std::size_t>(m)].push_back(mine[j].detection.score);
+      for (int j = 0; j < kept; ++j)
+        if (i < first_street || masks.clear(i - first_street, mine[j].detection.source))
+          (*scores)[static_cast<std::size_t>(m)].push_back(mine[j].detection.score);
     }
     progress.tick();
   }
@@ -159,11 +170,18 @@ bool choose_fppi(const std::vector<std::vector<float>>& scores, int images, doub
   return false;
 }
 
-bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_images, double fppi_hi, double fppi_lo,
-               const ubd::BundleSpec& base, std::string* error) {
+bool calibrate(std::vector<MemberArg>* members, const std::string& dir, const std::string& street_dir, int max_images,
+               double fppi_hi, double fppi_lo, const ubd::BundleSpec& base, std::string* error) {
   std::vector<std::string> images;
   if (!ubd::train::list_images(dir, &images, error)) return false;
   if (max_images > 0 && images.size() > static_cast<std::size_t>(max_images)) images.resize(max_images);
+  const std::size_t first_street = images.size();
+  ubd::train::StreetMasks masks;
+  if (!street_dir.empty()) {
+    std::vector<std::string> frames;
+    if (!masks.load(street_dir, max_images, kStreetMaskMargin, &frames, error)) return false;
+    images.insert(images.end(), frames.begin(), frames.end());
+  }
   // Measured with every member uncalibrated; the reference's own calibration is applied after.
   ubd::BundleSpec raw = base;
   for (ubd::BundleMemberSpec& m : raw.members) m.score_scale = 1, m.score_offset = 0;
@@ -175,10 +193,15 @@ bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_
     return false;
   }
   std::vector<std::vector<float>> scores;
-  if (!member_false_positives(bytes, images, &scores, error)) return false;
+  if (!member_false_positives(bytes, images, first_street, masks, &scores, error)) return false;
   const int n = static_cast<int>(images.size());
   if (fppi_hi <= 0 && !choose_fppi(scores, n, &fppi_hi, &fppi_lo, error)) return false;
-  std::printf("calibration on %d person-free images in %s, FPPI points %g and %g:\n", n, dir.c_str(), fppi_hi, fppi_lo);
+  if (street_dir.empty())
+    std::printf("calibration on %d person-free images in %s, FPPI points %g and %g:\n", n, dir.c_str(), fppi_hi,
+                fppi_lo);
+  else
+    std::printf("calibration on %zu person-free images in %s and %zu street frames in %s, FPPI points %g and %g:\n",
+                first_street, dir.c_str(), images.size() - first_street, street_dir.c_str(), fppi_hi, fppi_lo);
   std::vector<double> hi(members->size()), lo(members->size());
   for (std::size_t m = 0; m < members->size(); ++m) {
     std::string why;
@@ -213,7 +236,7 @@ bool calibrate(std::vector<MemberArg>* members, const std::string& dir, int max_
 
 int run_bundle(int argc, char** argv) {
   std::vector<MemberArg> members;
-  std::string out, neg_dir;
+  std::string out, neg_dir, street_dir;
   double fppi_hi = 0, fppi_lo = 0;  // 0: chosen from the negatives (choose_fppi)
   int max_images = 0;
   float agree_iou = 0, agree_weight = 0;  // 0: union fusion
@@ -241,6 +264,8 @@ int run_bundle(int argc, char** argv) {
       members.back().spec.label = args.value();
     } else if (a == "--calibrate-neg") {
       neg_dir = args.value();
+    } else if (a == "--calibrate-street") {
+      street_dir = args.value();
     } else if (a == "--fppi") {
       std::vector<double> v;
       const char* text = args.value();
@@ -291,6 +316,10 @@ int run_bundle(int argc, char** argv) {
                  box_vote ? "--box-vote" : "--member-vote");
     return 2;
   }
+  if (!street_dir.empty() && neg_dir.empty()) {
+    std::fprintf(stderr, "ubd-offline bundle: --calibrate-street adds frames to --calibrate-neg's images: give both\n");
+    return 2;
+  }
   if (!neg_dir.empty())
     for (std::size_t m = 1; m < members.size(); ++m)
       if (members[m].explicit_calibration) {
@@ -319,7 +348,7 @@ int run_bundle(int argc, char** argv) {
     ubd::copy_nms(first.model().params(), &spec);
   }
   if (!neg_dir.empty()) {
-    if (!calibrate(&members, neg_dir, max_images, fppi_hi, fppi_lo, spec, &error)) {
+    if (!calibrate(&members, neg_dir, street_dir, max_images, fppi_hi, fppi_lo, spec, &error)) {
       std::fprintf(stderr, "ubd-offline bundle: calibration: %s\n", error.c_str());
       return 1;
     }

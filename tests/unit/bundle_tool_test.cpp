@@ -212,6 +212,82 @@ TEST_F(BundleCommand, BuildsACalibratedBundleThatDetectEmitsWithMembersAndFullBo
   EXPECT_EQ(test::slurp(json).find("\"member\""), std::string::npos);
 }
 
+// The false-positive count and scale/offset `bundle` printed for member m.
+struct PrintedCalibration {
+  long false_positives = -1;
+  std::string mapping;  // "scale S offset O"
+};
+PrintedCalibration printed_calibration(const std::string& out, int m) {
+  PrintedCalibration c;
+  const std::size_t line = out.find("  member " + std::to_string(m) + " ");
+  if (line == std::string::npos) return c;
+  const std::string text = out.substr(line, out.find('\n', line) - line);
+  const std::size_t fp = text.find(" false positives");
+  std::size_t start = text.rfind(' ', text.find_last_not_of(' ', fp - 1)) + 1;
+  c.false_positives = std::strtol(text.c_str() + start, nullptr, 10);
+  c.mapping = text.substr(text.find("scale "));
+  return c;
+}
+
+// --calibrate-street: street frames count as images, and only their detections clear of the
+// person mask as false positives. With the negatives themselves as frames: masks that cover
+// nothing double every count and keep the calibration (the same curves over twice the
+// images); masks that cover everything add images but no false positive.
+TEST_F(BundleCommand, StreetFramesCountOnlyDetectionsClearOfTheirMasks) {
+  std::string out, err;
+  const std::string members = " --member " + shipped_ + "ubd_upperbody_b.ubm --member " + shipped_ +
+                              "acfinria.ubm:0.415,0.003,0.002 --fppi 2,0.5 --out " + dir_ + "/s.ubm";
+  auto street = [&](const std::string& name, int mask_value) {
+    const std::string d = dir_ + "/" + name;
+    std::system(("mkdir -p " + d + "/frames " + d + "/person_masks").c_str());
+    for (const char* stem : {"test640x480", "crop001501"}) {
+      const cv::Mat frame = cv::imread(dir_ + "/neg/" + stem + ".png");
+      EXPECT_TRUE(cv::imwrite(d + "/frames/" + stem + ".png", frame));
+      EXPECT_TRUE(cv::imwrite(d + "/person_masks/" + stem + ".png",
+                              cv::Mat(frame.rows, frame.cols, CV_8UC1, cv::Scalar(mask_value))));
+    }
+    return d;
+  };
+  ASSERT_EQ(run(ubd_ + "-offline bundle --calibrate-neg " + dir_ + "/neg" + members, &out, &err), 0) << err;
+  const PrintedCalibration plain[] = {printed_calibration(out, 0), printed_calibration(out, 1)};
+  ASSERT_GT(plain[0].false_positives, 0) << out;
+  ASSERT_GT(plain[1].false_positives, 0) << out;
+
+  ASSERT_EQ(
+      run(ubd_ + "-offline bundle --calibrate-neg " + dir_ + "/neg --calibrate-street " + street("empty", 0) + members,
+          &out, &err),
+      0)
+      << err;
+  EXPECT_NE(out.find("calibration on 2 person-free images in " + dir_ + "/neg and 2 street frames in"),
+            std::string::npos)
+      << out;
+  for (int m = 0; m < 2; ++m) {
+    EXPECT_EQ(printed_calibration(out, m).false_positives, 2 * plain[m].false_positives) << out;
+    EXPECT_EQ(printed_calibration(out, m).mapping, plain[m].mapping) << out;
+  }
+
+  // FPPI 2 over four images needs 8 detections per member: give points the halved rate reaches.
+  const std::string full = street("full", 255);
+  ASSERT_EQ(run(ubd_ + "-offline bundle --calibrate-neg " + dir_ + "/neg --calibrate-street " + full +
+                    members.substr(0, members.find(" --fppi")) + " --fppi 1,0.25 --out " + dir_ + "/s.ubm",
+                &out, &err),
+            0)
+      << err;
+  for (int m = 0; m < 2; ++m) EXPECT_EQ(printed_calibration(out, m).false_positives, plain[m].false_positives) << out;
+
+  // A frame without its mask, and street frames without negatives: refused, nothing written.
+  std::remove((dir_ + "/s.ubm").c_str());
+  std::remove((full + "/person_masks/crop001501.png").c_str());
+  EXPECT_EQ(
+      run(ubd_ + "-offline bundle --calibrate-neg " + dir_ + "/neg --calibrate-street " + full + members, &out, &err),
+      1);
+  EXPECT_NE(err.find("crop001501"), std::string::npos) << err;
+  EXPECT_EQ(run(ubd_ + "-offline bundle --calibrate-street " + full + members, &out, &err), 2);
+  EXPECT_NE(err.find("--calibrate-street adds frames to --calibrate-neg's images: give both"), std::string::npos)
+      << err;
+  EXPECT_FALSE(test::file_exists(dir_ + "/s.ubm"));
+}
+
 TEST_F(BundleCommand, ClearErrors) {
   std::string out, err;
   const std::string bundle = dir_ + "/x.ubm";

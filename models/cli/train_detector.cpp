@@ -73,6 +73,7 @@ constexpr const char* kUsage =
     "                       fraction of the person-part negatives (default 0)\n"
     "  --frame-cut-mining   mine person parts also on a copy of each crop cut by the frame's bottom 0.5-0.65\n"
     "                       of the person's height below the head top (upper and half body)\n"
+    "  --frame-cut-max-iou X  there, only windows of IoU < X with the person's box (0 < X <= 0.5, default 0.5)\n"
     "  --max-pos-images N --max-neg-images N  use only the first N files (tiny runs)\n"
     "  --min-pos N          refuse fewer positive windows (default 100)\n"
     "  --cascade toolbox|tight  stage thresholds: the toolbox's -1, relaxed to keep 99% of the\n"
@@ -111,18 +112,19 @@ std::string report_text(const TrainerConfig& c, const TrainReport& r, char varia
     << "\nedge_cut_positives " << r.edge_cut_positives << "\nedge_cut_part_fraction " << c.edge_cut_part_fraction
     << "\nedge_cut_parts " << r.edge_cut_parts << "\nnear_miss " << c.near_miss_negatives << "\nlower_parts "
     << c.lower_part_negatives << "\npart_negatives_on " << c.person_part_negatives << "\nparts_per_crop "
-    << c.parts_per_crop << "\nframe_cut_mining " << c.frame_cut_part_mining << "\nboost "
-    << (c.boost == BoostKind::kDiscrete ? "discrete" : "real") << "\ntree_depth " << c.tree_depth << "\nnested_parts "
-    << c.nested_part_negatives << "\nmining_margin " << c.mining_margin << "\nnegative_upscales "
-    << join_numbers(c.negative_upscales) << "\nmirror_negative_images " << c.mirror_negative_images << "\nrotations "
-    << c.rotations_deg.size() << "\nextra_positives " << c.extra_positives_dir << "\npositive_box_csvs "
-    << join(c.positive_box_csvs) << "\nmax_positive_boxes " << c.max_positive_boxes << "\npositive_boxes "
-    << r.positive_boxes << "\npart_box_csvs " << join(c.part_box_csvs) << "\npart_box_images " << r.part_box_images
-    << "\nseed " << c.seed << "\nthreads " << c.threads << "\npositive_images " << r.positive_images << "\npositives "
-    << r.positives << "\npart_negatives " << r.part_negatives << "\nrandom_negatives " << r.random_negatives
-    << "\nnegative_images " << r.negative_images << "\nlowest_stage_threshold " << r.lowest_stage_threshold
-    << "\nrelaxed_stages " << r.relaxed_stages << "\npositive_rejection " << r.positive_rejection
-    << "\ntraining_positive_recall " << r.training_positive_recall << "\nsample_seconds " << r.sample_seconds << "\n";
+    << c.parts_per_crop << "\nframe_cut_mining " << c.frame_cut_part_mining << "\nframe_cut_max_iou "
+    << c.frame_cut_part_max_iou << "\nboost " << (c.boost == BoostKind::kDiscrete ? "discrete" : "real")
+    << "\ntree_depth " << c.tree_depth << "\nnested_parts " << c.nested_part_negatives << "\nmining_margin "
+    << c.mining_margin << "\nnegative_upscales " << join_numbers(c.negative_upscales) << "\nmirror_negative_images "
+    << c.mirror_negative_images << "\nrotations " << c.rotations_deg.size() << "\nextra_positives "
+    << c.extra_positives_dir << "\npositive_box_csvs " << join(c.positive_box_csvs) << "\nmax_positive_boxes "
+    << c.max_positive_boxes << "\npositive_boxes " << r.positive_boxes << "\npart_box_csvs " << join(c.part_box_csvs)
+    << "\npart_box_images " << r.part_box_images << "\nseed " << c.seed << "\nthreads " << c.threads
+    << "\npositive_images " << r.positive_images << "\npositives " << r.positives << "\npart_negatives "
+    << r.part_negatives << "\nrandom_negatives " << r.random_negatives << "\nnegative_images " << r.negative_images
+    << "\nlowest_stage_threshold " << r.lowest_stage_threshold << "\nrelaxed_stages " << r.relaxed_stages
+    << "\npositive_rejection " << r.positive_rejection << "\ntraining_positive_recall " << r.training_positive_recall
+    << "\nsample_seconds " << r.sample_seconds << "\n";
   if (c.cascade_rule == CascadeRule::kTight) o << "cascade tight\ncascade_keep " << c.cascade_keep << "\n";
   if (c.max_positive_rejection != TrainerConfig{}.max_positive_rejection)
     o << "cascade_reject " << c.max_positive_rejection << "\n";
@@ -203,7 +205,11 @@ int run_train_detector(int argc, char** argv) {
     else if (a == "--part-boxes") cfg.part_box_csvs.push_back(args.value());
     else if (a == "--no-nested-parts") cfg.nested_part_negatives = false;
     else if (a == "--frame-cut-mining") cfg.frame_cut_part_mining = true;
-    else if (a == "--edge-cut-parts") {
+    else if (a == "--frame-cut-max-iou") {
+      const char* v = args.value();
+      if (!parse_double(v, &cfg.frame_cut_part_max_iou, 1e-9, 0.5))
+        args.refuse(std::string("--frame-cut-max-iou expects an IoU in (0, 0.5], got '") + v + "'");
+    } else if (a == "--edge-cut-parts") {
       const char* v = args.value();
       if (!parse_double(v, &cfg.edge_cut_part_fraction, 0.0, 1.0))
         args.refuse(std::string("--edge-cut-parts expects a fraction in [0, 1], got '") + v + "'");

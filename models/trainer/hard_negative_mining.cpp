@@ -166,12 +166,12 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
 
 bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
                        const BoostedModel& model, const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs,
-                       std::string* error, const std::vector<int>* frame_rows) {
+                       std::string* error, double max_iou, const std::vector<int>* frame_rows) {
   const int count = static_cast<int>(truth.size());
   auto wrong_part_of_person = [&](std::size_t i, std::vector<Candidate> found, int n) {
     std::vector<Candidate> out;
     for (const auto& d : found) {
-      if (eval::intersection_over_union(d.box, truth[i]) >= kPartMaxIou) continue;
+      if (eval::intersection_over_union(d.box, truth[i]) >= max_iou) continue;
       out.push_back(d);
       if (static_cast<int>(out.size()) >= n) break;
     }

@@ -42,10 +42,11 @@ bool mine_street_images(const std::vector<std::string>& images, int first, const
                         const BoostedModel& model, const TrainerConfig& cfg, int per_image,
                         std::vector<WindowJob>* jobs, std::string* error);
 // truth[i]: the object box of images[first + i] (the positive crop's upper-body square or full-body box).
-// frame_rows (optional, like truth): scan each image cut by a frame's bottom at that row
-// (training_windows.h, frame_cut_rows); the mined windows carry the cut (WindowJob::frame_rows).
+// Windows overlapping it by IoU >= max_iou are not mistakes. frame_rows (optional, like truth):
+// scan each image cut by a frame's bottom at that row (training_windows.h, frame_cut_rows); the
+// mined windows carry the cut (WindowJob::frame_rows).
 bool mine_person_parts(const std::vector<std::string>& images, int first, const std::vector<Box>& truth,
                        const BoostedModel& model, const TrainerConfig& cfg, int per_image, std::vector<WindowJob>* jobs,
-                       std::string* error, const std::vector<int>* frame_rows = nullptr);
+                       std::string* error, double max_iou = kPartMaxIou, const std::vector<int>* frame_rows = nullptr);
 
 }  // namespace ubd::train

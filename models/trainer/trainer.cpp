@@ -61,6 +61,8 @@ bool check_config(const TrainerConfig& c, std::string* error) {
     return *error = "frame-cut part mining cuts people below the waist: upperbody and halfbody shapes only", false;
   if (c.frame_cut_part_mining && c.parts_per_crop == 0)
     return *error = "frame-cut part mining needs person-part mining (parts per crop > 0)", false;
+  if (!(c.frame_cut_part_max_iou > 0.0 && c.frame_cut_part_max_iou <= kPartMaxIou))
+    return *error = "frame-cut part mining's IoU bound must be within (0, 0.5]", false;
   if (c.rotations_deg.empty()) return *error = "no positive rotations (0 alone keeps the crops as they are)", false;
   if (c.initial_negatives < 1) return *error = "initial negatives must be >= 1", false;
   if (!(c.max_positive_rejection >= 0.0 && c.max_positive_rejection < 1.0))
@@ -234,7 +236,8 @@ bool train_detector(const TrainerConfig& cfg, DetectorModelData* out, TrainRepor
       }
       if (cfg.frame_cut_part_mining) {
         const std::size_t before = mined.size();
-        if (!mine_person_parts(images, 0, part_truth, model, cfg, cfg.parts_per_crop, &mined, error, &cut_rows))
+        if (!mine_person_parts(images, 0, part_truth, model, cfg, cfg.parts_per_crop, &mined, error,
+                               cfg.frame_cut_part_max_iou, &cut_rows))
           return false;
         rr.mined_cut_parts = static_cast<int>(mined.size() - before);
       }

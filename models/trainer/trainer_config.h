@@ -77,6 +77,10 @@ struct TrainerConfig {
   // above the waist, so a cut part never has the padding where a cut positive has its waist.
   // Upper and half body.
   bool frame_cut_part_mining = false;
+  // On the frame-cut crops only windows overlapping the crop's object box by IoU below this are
+  // mined (the whole crops' bound is PASCAL's 0.5, kPartMaxIou): lower keeps near misses of a
+  // cut person, which share most of its window, out of the negatives.
+  double frame_cut_part_max_iou = 0.5;
   // Bootstrapping scans with every stage threshold lowered by this much, so that windows the
   // cascade narrowly rejects are mined too (the person-free images run out of false
   // positives that pass the full cascade after a few rounds). 0 = the model as exported.

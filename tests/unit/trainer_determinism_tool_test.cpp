@@ -118,6 +118,14 @@ TEST(TrainerDeterminism, FrameCutPartMiningFindsMoreSameBytes) {
   // The whole crops' mining is the plain run's (same first model); the cut crops' comes on top.
   EXPECT_EQ(r1.rounds[0].mined_parts, plain_report.rounds[0].mined_parts);
   EXPECT_NE(a, plain);
+  // A lower IoU bound on the cut crops mines no more than the default's.
+  TrainerConfig strict = config(2, true);
+  strict.frame_cut_part_max_iou = 0.2;
+  TrainReport r3;
+  train_blob(strict, &r3);
+  ASSERT_EQ(r3.rounds.size(), 2u);
+  EXPECT_LE(r3.rounds[0].mined_cut_parts, r1.rounds[0].mined_cut_parts);
+  EXPECT_EQ(r3.rounds[0].mined_parts, r1.rounds[0].mined_parts);
 }
 
 TEST(TrainerMining, MarginMinesWindowsTheCascadeNarrowlyRejects) {

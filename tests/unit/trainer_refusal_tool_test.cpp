@@ -114,6 +114,9 @@ TEST(TrainerRefuses, InconsistentConfig) {
   c.geometry = window_geometry(WindowShape::kHalfBody);
   c.parts_per_crop = 0;
   EXPECT_NE(train_error(c).find("frame-cut part mining needs person-part mining"), std::string::npos);
+  c.parts_per_crop = 3;
+  c.frame_cut_part_max_iou = 0.7;
+  EXPECT_NE(train_error(c).find("frame-cut part mining's IoU bound must be within (0, 0.5]"), std::string::npos);
 }
 
 struct CommandResult {
@@ -163,6 +166,17 @@ TEST(TrainerCommandRefuses, TreeDepthOutsideOneToFour) {
     const CommandResult r = train_command(std::string("--tree-depth '") + bad + "'");
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(r.err, std::string("train-detector: --tree-depth expects 1..4, got '") + bad + "'\n");
+  }
+}
+
+TEST(TrainerCommandRefuses, FrameCutIouOutsideZeroToHalf) {
+  if (!test::file_exists(test::built_bin_dir() + "/ubd-offline")) GTEST_SKIP() << "ubd-offline not built";
+  for (const char* bad : {"0", "0.6", "0.3x", "-0.1"}) {
+    SCOPED_TRACE(bad);
+    const CommandResult r = train_command(std::string("--frame-cut-mining --frame-cut-max-iou '") + bad + "'");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err,
+              std::string("train-detector: --frame-cut-max-iou expects an IoU in (0, 0.5], got '") + bad + "'\n");
   }
 }
 

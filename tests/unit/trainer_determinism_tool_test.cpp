@@ -3,6 +3,8 @@
 // the engine, and a different seed gives a different model.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "engine/detect/detector_model.h"
 #include "models/format/detector_blob.h"
 #include "models/trainer/trainer.h"
@@ -34,6 +36,24 @@ std::vector<std::uint8_t> train_blob(const TrainerConfig& c, TrainReport* report
   std::vector<std::uint8_t> blob = build_detector_blob(model, &err);
   EXPECT_FALSE(blob.empty()) << err;
   return blob;
+}
+
+// A config's run without and with a change (`config(threads, changed)`), the changed one on 2
+// and on 1 threads, which must give the same bytes.
+struct ChangedRuns {
+  std::vector<std::uint8_t> plain, changed;
+  TrainReport plain_report, changed_report;
+};
+ChangedRuns plain_and_changed(const std::function<TrainerConfig(int threads, bool changed)>& config) {
+  ChangedRuns r;
+  TrainReport one_thread;
+  r.plain = train_blob(config(2, false), &r.plain_report);
+  r.changed = train_blob(config(2, true), &r.changed_report);
+  EXPECT_FALSE(r.changed.empty());
+  EXPECT_EQ(r.changed, train_blob(config(1, true), &one_thread)) << "same seed, different thread count: blobs differ";
+  EXPECT_EQ(r.changed_report.rounds.size(), 2u);
+  EXPECT_EQ(r.plain_report.rounds.size(), 2u);
+  return r;
 }
 
 TEST(TrainerDeterminism, SameSeedSameBytes) {
@@ -105,19 +125,15 @@ TEST(TrainerDeterminism, FrameCutPartMiningFindsMoreSameBytes) {
     c.frame_cut_part_mining = cut;
     return c;
   };
-  TrainReport plain_report, r1, r2;
-  const auto plain = train_blob(config(2, false), &plain_report);
-  const auto a = train_blob(config(2, true), &r1);
-  const auto b = train_blob(config(1, true), &r2);
-  ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a, b) << "same seed, different thread count: blobs differ";
+  const ChangedRuns runs = plain_and_changed(config);
+  const TrainReport &plain_report = runs.plain_report, &r1 = runs.changed_report;
   ASSERT_EQ(r1.rounds.size(), 2u);
   EXPECT_EQ(plain_report.rounds[0].mined_cut_parts, 0);
   EXPECT_GT(r1.rounds[0].mined_cut_parts, 0) << "a 4-tree model errs on people cut by the frame";
   EXPECT_LE(r1.rounds[0].mined_cut_parts, 24 * TrainerConfig{}.parts_per_crop);
   // The whole crops' mining is the plain run's (same first model); the cut crops' comes on top.
   EXPECT_EQ(r1.rounds[0].mined_parts, plain_report.rounds[0].mined_parts);
-  EXPECT_NE(a, plain);
+  EXPECT_NE(runs.changed, runs.plain);
   // A lower IoU bound on the cut crops mines no more than the default's.
   TrainerConfig strict = config(2, true);
   strict.frame_cut_part_max_iou = 0.2;
@@ -161,18 +177,13 @@ TEST(TrainerDeterminism, UpscaledAndMirroredNegativeMiningFindsMoreSameBytes) {
     if (augmented) c.negative_upscales = {1.0, 2.0}, c.mirror_negative_images = true;
     return c;
   };
-  TrainReport plain_report, r2, r1;
-  const auto plain = train_blob(config(2, false), &plain_report);
-  const auto a = train_blob(config(2, true), &r2);
-  const auto b = train_blob(config(1, true), &r1);
-  ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a, b) << "same seed, different thread count: blobs differ";
-  ASSERT_EQ(r2.rounds.size(), 2u);
-  ASSERT_EQ(plain_report.rounds.size(), 2u);
+  const ChangedRuns runs = plain_and_changed(config);
+  ASSERT_EQ(runs.changed_report.rounds.size(), 2u);
+  ASSERT_EQ(runs.plain_report.rounds.size(), 2u);
   // Four scans per image (two scales, each mirrored) against one: the same first model finds
   // more windows to mine, and the models then differ.
-  EXPECT_GT(r2.rounds[0].mined, plain_report.rounds[0].mined);
-  EXPECT_NE(a, plain);
+  EXPECT_GT(runs.changed_report.rounds[0].mined, runs.plain_report.rounds[0].mined);
+  EXPECT_NE(runs.changed, runs.plain);
 
   for (const std::vector<double>& bad : {std::vector<double>{}, {0.5}, {1.0, 5.0}}) {
     TrainerConfig c = config(1, false);
